@@ -1,0 +1,70 @@
+// The platform layer: what the renderer and the panels need from a window system, and
+// nothing more. A platform creates the GL 3.3 core context (and keeps it current on the
+// calling thread), feeds input, and presents frames. Two implementations exist: the GLFW
+// window (glfw_platform.h, `drape view`) and the OSMesa off-screen buffer (app/headless/,
+// `drape shot`). The renderer (app/render/) includes this header only, never GLFW.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace drape {
+
+/// A GL entry point as returned by glfwGetProcAddress / OSMesaGetProcAddress.
+using GlProc = void (*)();
+/// A GL entry point lookup (handed to the glad loader by Renderer::init).
+using GlGetProcAddress = GlProc (*)(const char* name);
+
+/// Mouse buttons in InputState::mouse_down.
+enum MouseButton { kMouseLeft = 0, kMouseRight = 1, kMouseMiddle = 2 };
+
+/// Input as of the last Platform::poll(). Coordinates are window pixels, origin top-left.
+struct InputState {
+    float mouse_x = 0.0f;                       ///< cursor x (window pixels)
+    float mouse_y = 0.0f;                       ///< cursor y (window pixels, down)
+    bool mouse_down[3] = {false, false, false};  ///< left, right, middle held
+    float wheel = 0.0f;                         ///< wheel steps since the last poll (+ = away from user)
+    bool shift = false;                         ///< a shift key is held
+    /// Shortcut keys pressed since the last poll, as lower-case ASCII ('p', 'r', ' ', ...).
+    std::vector<char> keys_pressed;
+    int window_w = 1;   ///< window size (the mouse's coordinate space)
+    int window_h = 1;   ///< window size
+    int fb_w = 1;       ///< framebuffer size in pixels (what glViewport gets)
+    int fb_h = 1;       ///< framebuffer size in pixels
+};
+
+/// A window (or off-screen buffer) with a current GL 3.3 core context.
+class Platform {
+public:
+    virtual ~Platform() = default;
+
+    /// Short name for messages ("glfw", "osmesa").
+    virtual const char* name() const = 0;
+    /// GL entry point lookup for the current context (for Renderer::init).
+    virtual GlGetProcAddress gl_loader() const = 0;
+
+    /// Installs the platform side of Dear ImGui on the current ImGui context (the GLFW
+    /// backend, or nothing off-screen). Called once after ImGui::CreateContext().
+    virtual bool init_imgui() = 0;
+    /// Removes what init_imgui installed. Called before ImGui::DestroyContext().
+    virtual void shutdown_imgui() = 0;
+
+    /// Processes window events and refreshes input(). Returns false once the user asked
+    /// to close the window (off-screen: never).
+    virtual bool poll() = 0;
+    /// Input as of the last poll(). Wheel and keys_pressed cover only the last poll.
+    virtual const InputState& input() const = 0;
+    /// The platform half of an ImGui frame: must set io.DisplaySize, io.DeltaTime,
+    /// io.MousePos, io.MouseDown[0..2], io.MouseWheel and io.KeyShift (the GLFW backend
+    /// does all of it; off-screen, feed_imgui_input() in app/render/viewer_app.h does).
+    /// Called once per frame, before ImGui::NewFrame().
+    virtual void new_imgui_frame() = 0;
+    /// Shows the frame just rendered (swap buffers; off-screen: glFinish).
+    virtual void present() = 0;
+    /// Monotonic seconds (for fps and real-time pacing).
+    virtual double time() const = 0;
+    /// Sets the window title (off-screen: ignored).
+    virtual void set_title(const std::string& title) { (void)title; }
+};
+
+}  // namespace drape

@@ -1,0 +1,44 @@
+// Orbit camera and the small matrix math the renderer needs (column-major, like GL).
+#pragma once
+
+#include "drape/math.h"
+#include "drape/pick.h"
+
+namespace drape {
+
+/// A 4x4 matrix, column-major (m[col * 4 + row]), as glUniformMatrix4fv expects.
+struct Mat4 {
+    float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};  ///< identity by default
+};
+/// Matrix product a * b.
+Mat4 operator*(const Mat4& a, const Mat4& b);
+/// Translation then uniform scale: maps p to center + s * p.
+Mat4 translate_scale(Vec3 center, float s);
+
+/// Orbits a target point: yaw around +y, pitch above the horizon, distance from the target.
+struct Camera {
+    Vec3 target{0.0f, 1.0f, 0.0f};  ///< point looked at (m)
+    float yaw = 0.7f;               ///< radians around +y
+    float pitch = 0.35f;            ///< radians above the horizon
+    float distance = 4.0f;          ///< m from the target
+    float fov_y = 0.8f;             ///< vertical field of view (radians)
+
+    /// Back to the default view of the scene.
+    void reset() { *this = Camera(); }
+    /// Rotates by a mouse motion in pixels.
+    void orbit(float dx_px, float dy_px);
+    /// Moves the target in the view plane by a mouse motion in pixels (window height `h_px`).
+    void pan(float dx_px, float dy_px, int h_px);
+    /// Moves closer (steps > 0) or farther, geometrically.
+    void zoom(float steps);
+    /// Eye position (m).
+    Vec3 eye() const;
+    /// World to view matrix.
+    Mat4 view() const;
+    /// Perspective projection for a width / height ratio.
+    Mat4 projection(float aspect) const;
+    /// The ray through window pixel (x, y) (origin top-left) of a w x h window.
+    Ray ray(float x, float y, int w, int h) const;
+};
+
+}  // namespace drape

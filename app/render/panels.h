@@ -1,0 +1,92 @@
+// The ImGui panels (Solver, Scene, Stats). They read the simulation and return what the user
+// asked for as Actions; ViewerApp applies them between solver steps. Keeping every UI decision
+// here means a click in the off-screen tests changes the Simulation exactly as in the window.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "drape/mesh.h"
+#include "drape/metrics.h"
+#include "drape/scene.h"
+#include "drape/simulation.h"
+#include "render/renderer.h"
+
+namespace drape {
+
+/// How the current cloth was built, so the Scene panel can rebuild it with changes.
+struct SceneDesc {
+    bool use_mesh = false;  ///< mesh instead of grid
+    GridSpec grid;          ///< grid spec (when !use_mesh)
+    std::string mesh_path;  ///< OBJ file (when use_mesh)
+    MeshOptions mesh;       ///< mesh placement (when use_mesh)
+    Pins pins = Pins::None; ///< pinned corners
+};
+
+/// One request from the panels or the keyboard.
+struct Action {
+    /// What to do.
+    enum class Kind {
+        TogglePause,   ///< pause / resume
+        Step,          ///< one frame while paused
+        Reset,         ///< back to the initial state
+        SetMode,       ///< `mode`
+        SetBackend,    ///< `backend` (state kept)
+        SetParams,     ///< `params`
+        SetHybrid,     ///< `fraction`
+        Rebuild,       ///< new cloth from `scene` (params, mode and backend kept)
+    };
+    Kind kind = Kind::TogglePause;        ///< what
+    SolveMode mode = SolveMode::Hybrid;   ///< for SetMode
+    std::string backend;                  ///< for SetBackend
+    SimParams params;                     ///< for SetParams
+    float fraction = 0.0f;                ///< for SetHybrid
+    SceneDesc scene;                      ///< for Rebuild
+};
+
+/// Length of the plotted histories (frames).
+constexpr int kHistory = 240;
+
+/// Measurements the panels show; ViewerApp fills them (only while the solver is idle).
+struct Stats {
+    double fps = 0.0;               ///< rendered frames per second (smoothed)
+    double frame_ms = 0.0;          ///< wall time of one rendered frame (smoothed)
+    double sim_ms = 0.0;            ///< solver time per simulated frame (smoothed)
+    double sim_fps = 0.0;           ///< simulated frames per second of wall time
+    bool slower_than_real_time = false;  ///< the solver cannot keep 1 s simulated per 1 s
+    StageTimes stages;              ///< per-stage times of the last step (per frame)
+    StretchError stretch;           ///< of the last measured state
+    long long frame = 0;            ///< simulated frames since reset
+    BackendInfo backend;            ///< running backend
+    std::string backend_note;       ///< why this backend (e.g. "no CUDA device: omp")
+    std::string vertex_path;        ///< "host upload" / "CUDA-GL interop" (+ why)
+    std::string gl_version;         ///< GL_VERSION of the context
+    std::string error;              ///< last failure (non-finite state, bad rebuild), shown in red
+    std::vector<float> fps_history;      ///< last kHistory fps values
+    std::vector<float> sim_ms_history;   ///< last kHistory sim ms values
+    std::vector<float> stretch_history;  ///< last kHistory mean stretch errors
+};
+
+/// What the panels keep between frames (and what they edit that is not in the Simulation).
+struct UiState {
+    ViewState view;            ///< camera and display toggles (the panels flip them)
+    bool paused = false;       ///< simulation paused
+    bool show_panels = true;   ///< draw the panels at all
+    SceneDesc scene;           ///< the current cloth's description (edited, then Rebuild)
+    std::vector<std::string> backends;  ///< backends selectable here (available_backends())
+    std::vector<std::string> meshes;    ///< OBJ files found in the assets' meshes folder
+    int mesh_choice = -1;      ///< index into meshes for the next load
+};
+
+/// Draws the three panels for the current ImGui frame.
+class Panels {
+public:
+    /// Draws Solver, Scene and Stats; returns the user's requests in the order made.
+    /// Display toggles (wireframe, pass view, ...) change `ui` directly.
+    std::vector<Action> draw(const Simulation& sim, const Stats& stats, UiState& ui);
+};
+
+/// Appends a value to a history, keeping the last kHistory.
+void push_history(std::vector<float>& history, float value);
+
+}  // namespace drape

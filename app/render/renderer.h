@@ -1,0 +1,82 @@
+// The scene renderer: cloth (two-sided, smooth-shaded, or wireframe, or painted by solver
+// pass), sphere, checkered ground, the dragged particle, and the ImGui draw data. It draws
+// into whatever GL 3.3 core context is current; the platform layer (app/platform/) made it.
+// No GLFW, no OSMesa in here: the window and the screenshot tests share this code.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "drape/plan.h"
+#include "drape/result.h"
+#include "drape/simulation.h"
+#include "platform/platform.h"
+#include "render/camera.h"
+
+namespace drape {
+
+/// What to draw and from where; edited by the camera controls, the keys and the panels.
+struct ViewState {
+    Camera camera;            ///< the view
+    bool wireframe = false;   ///< cloth triangles as lines
+    bool pass_view = false;   ///< paint constraints by solver pass instead of shading
+    int pass_type = -1;       ///< pass view: -1 all constraints, else one ConstraintType
+    bool show_ground = true;  ///< draw the checkered ground
+    int marked = -1;          ///< particle to mark (the dragged one), -1 none
+    Vec3 marked_at;           ///< where to draw the mark (m)
+};
+
+/// An RGB colour, components 0..1.
+struct Rgb {
+    float r = 1.0f;  ///< red
+    float g = 1.0f;  ///< green
+    float b = 1.0f;  ///< blue
+};
+/// Colour of pass `index` in the pass view: each color (independent pass) its own hue,
+/// every dependent (Jacobi) pass the same warning red-orange. Panels use it for the histogram.
+Rgb pass_color(const PassPlan& plan, int index);
+
+/// Draws the scene and the UI into the current GL context.
+class Renderer {
+public:
+    Renderer();
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    /// Loads GL through `loader` (glad), checks for GL >= 3.3 core, builds shaders and meshes
+    /// and initialises the ImGui OpenGL3 backend (an ImGui context must exist). Fails with a
+    /// clear message (e.g. "OpenGL 3.3 core needed, context gives 2.1 Mesa ...").
+    Status init(GlGetProcAddress loader);
+    /// Frees GL objects and the ImGui OpenGL3 backend. Safe to call twice.
+    void shutdown();
+    /// The GL version string of the context (after init).
+    const std::string& gl_version() const;
+
+    /// Takes a cloth's topology (triangles) and, for the pass view, its constraints and pass
+    /// plan. Call after (re)building the cloth and after every plan change.
+    void set_cloth(const ClothModel& model, const PassPlan& plan);
+    /// Host path: uploads positions and normals (both num_particles long).
+    void upload_vertices(const std::vector<Vec3>& x, const std::vector<Vec3>& n);
+    /// Device path: lets a GPU solver write the vertex buffer directly (CUDA-GL interop).
+    /// Returns false, once and for good, when the solver or the GL context cannot do it
+    /// (CPU backend, context not on the NVIDIA driver); then use upload_vertices().
+    bool upload_from_solver(Solver& solver);
+    /// How the last vertices arrived ("host upload" or "CUDA-GL interop"), and why not interop.
+    const std::string& vertex_path() const;
+
+    /// Draws the 3D scene for `sim`'s parameters (sphere) into a fb_w x fb_h framebuffer.
+    void draw(const Simulation& sim, const ViewState& view, int fb_w, int fb_h);
+    /// Draws ImGui's current draw data (after ImGui::Render()).
+    void draw_imgui();
+    /// Reads the framebuffer (bottom-up rows flipped) and writes it as PNG. Call after
+    /// drawing, before the platform presents.
+    Status save_png(const std::string& path, int fb_w, int fb_h) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace drape

@@ -1,0 +1,69 @@
+// The viewer's frame loop, shared by the window (`drape view`) and the off-screen screenshot
+// path (`drape shot`): input -> camera / grab / shortcuts -> panels -> actions -> solver ->
+// draw. It owns the Simulation, the Renderer and the ImGui context; a Platform gives it the
+// GL context and input.
+//
+// Real-time mode (the window): the solver runs on a worker thread, so a solver slower than
+// real time never freezes the UI; each rendered frame simulates at most what wall time owes
+// and at most ~30 ms of work, and the Stats panel then says "slower than real time".
+// Lockstep mode (tests, --frames): exactly one simulated frame per rendered frame, on the
+// calling thread, so screenshots are reproducible.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "drape/simulation.h"
+#include "platform/platform.h"
+#include "render/panels.h"
+
+namespace drape {
+
+/// How the viewer runs.
+struct ViewerConfig {
+    bool lockstep = false;        ///< one simulated frame per rendered frame, no worker thread
+    SceneDesc scene;              ///< how the initial cloth was built (for rebuilds)
+    SolverOptions solver_options; ///< threads / device for backend switches
+    std::string backend_note;     ///< why this backend was chosen (shown in title and panel)
+    std::string mesh_dir;         ///< folder of OBJ files for the Scene panel ("" = find_asset_dir)
+};
+
+/// Sets the ImGui IO for one frame from platform input (what the GLFW backend does in a
+/// window): display size, delta time, mouse position / buttons / wheel, shift. For off-screen
+/// platforms; call before ImGui::NewFrame().
+void feed_imgui_input(const InputState& in, float dt);
+
+/// The assets folder: next to the executable (<exe dir>/assets), then <exe dir>/../share/drape,
+/// then the source tree's assets/. "" when none exists.
+std::string find_asset_dir();
+
+/// The viewer: one instance per window / off-screen buffer.
+class ViewerApp {
+public:
+    /// Takes the simulation; nothing touches GL until init().
+    ViewerApp(Platform& platform, std::unique_ptr<Simulation> sim, ViewerConfig config);
+    ~ViewerApp();
+    ViewerApp(const ViewerApp&) = delete;
+    ViewerApp& operator=(const ViewerApp&) = delete;
+
+    /// Creates the ImGui context, the platform's ImGui side and the renderer. On failure
+    /// (e.g. no GL 3.3) the message says why; nothing is left half-initialised.
+    Status init();
+    /// One rendered frame. With a `screenshot` path, the frame (UI included) is also written
+    /// as PNG before it is presented. Returns false when the window was closed.
+    bool frame(const std::string& screenshot = "");
+    /// Waits for the worker thread, then returns the simulation (for final reports).
+    Simulation& simulation();
+    /// The panels' state (camera, toggles, pause): tests and commands may set it.
+    UiState& ui();
+    /// The measurements shown in the Stats panel.
+    const Stats& stats() const;
+    /// First hard failure: non-finite state, screenshot not written. Empty when none.
+    const std::string& error() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace drape
