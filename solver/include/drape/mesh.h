@@ -1,0 +1,58 @@
+// Cloth from a Wavefront OBJ triangle mesh (any mesh, not only grids).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "drape/model.h"
+#include "drape/result.h"
+#include "drape/scene.h"
+#include "drape/tunables.h"
+
+namespace drape {
+
+/// How a mesh is turned into a cloth and placed in the scene.
+struct MeshOptions {
+    float width = 1.0f;    ///< scaled so its larger horizontal extent is this wide (m); <= 0 keeps size
+    float height = 2.2f;   ///< its lowest point is placed at this y (m), centred over the origin in x-z
+    bool stretch = true;   ///< one constraint per unique edge
+    bool bending = true;   ///< one per interior edge, between the two opposite vertices
+    /// Pins::TopCorners pins the two ends of the mesh's top edge: the highest vertices (largest
+    /// y) if the mesh stands up, else, for a mesh lying flat, the edge with the smallest z (as
+    /// for grids); of those, the ones with the smallest and the largest x.
+    Pins pins = Pins::None;
+    /// Largest vertex count accepted (after welding); only tests lower it.
+    long long max_particles = kMaxParticles;
+};
+
+/// A polygon soup as read from a file: positions and faces (0-based vertex indices, >= 3 each).
+struct PolygonMesh {
+    std::vector<Vec3> vertices;            ///< positions as in the file
+    std::vector<std::vector<int>> faces;   ///< polygons, in file order
+};
+
+/// Loads, welds, triangulates and validates an OBJ file and builds its constraints. Warnings
+/// (degenerate or duplicate faces, non-manifold edges: skipped or repaired) go to `warnings`.
+/// Fails with a clear message for a missing/empty/unreadable file, no triangles, non-finite
+/// coordinates, out-of-range indices or more than kMaxParticles vertices.
+Result<ClothModel> load_obj_cloth(const std::string& path, const MeshOptions& options,
+                                  std::vector<std::string>* warnings = nullptr);
+
+/// Reads an OBJ file into a polygon soup (tinyobjloader), checking what the loader does not:
+/// every coordinate a finite float (the raw text is scanned, since the loader reads "nan" as 0)
+/// and every face index in range. Fails with a message naming the file and the line.
+Result<PolygonMesh> read_obj(const std::string& path, std::vector<std::string>* warnings = nullptr);
+
+/// The cloth of a polygon soup: welds equal positions, drops unused vertices, triangulates
+/// (quads along the shorter diagonal, larger polygons as fans), skips degenerate and duplicate
+/// triangles and those that would put a third triangle on an edge, orients the triangles
+/// consistently, places the mesh (see MeshOptions), gives each vertex a third of its
+/// triangles' area as mass (normalised to a mean of 1, like grids) and builds the constraints:
+/// stretch per unique edge, then bending per interior edge, each in order of first appearance.
+Result<ClothModel> build_mesh_cloth(const PolygonMesh& mesh, const MeshOptions& options,
+                                    std::vector<std::string>* warnings = nullptr);
+
+/// The .obj files directly in `dir`, sorted by name (empty if the folder is missing).
+std::vector<std::string> list_mesh_files(const std::string& dir);
+
+}  // namespace drape
