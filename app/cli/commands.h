@@ -1,0 +1,20 @@
+// Each command registers itself on the root CLI11 app. Commands return their exit code
+// through `exit_code`: 0 ok, 1 simulation failure (e.g. non-finite), 2 bad input or setup.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace drape {
+
+/// `drape run`: simulate the scene headless, print a report (JSON with --json).
+void register_run_command(CLI::App& root, int& exit_code);
+/// `drape bench`: one JSON line per backend x mode x size.
+void register_bench_command(CLI::App& root, int& exit_code);
+/// `drape view`: the OpenGL viewer (a stub that explains itself in builds without it).
+void register_view_command(CLI::App& root, int& exit_code);
+/// `drape shot`: render off-screen through OSMesa (a stub in builds without the viewer).
+void register_shot_command(CLI::App& root, int& exit_code);
+/// What `drape` with no subcommand does: the viewer where built, else an explanation.
+int run_default_command(int& exit_code);
+
+}  // namespace drape

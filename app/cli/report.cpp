@@ -1,0 +1,99 @@
+#include "cli/report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "drape/metrics.h"
+
+namespace drape {
+
+Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms) {
+    frame_ms.clear();
+    for (int f = 0; f < frames; ++f) {
+        Status st = sim.step(1);
+        if (!st.ok()) return st;
+        frame_ms.push_back(sim.solver().stage_times().total_ms);
+    }
+    return Status::success();
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+nlohmann::json make_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note) {
+    using nlohmann::json;
+    const BackendInfo info = sim.solver().info();
+    const std::vector<Vec3> x = sim.positions();
+    const StretchError se = stretch_error(sim.model(), x);
+    const PositionStats ps = position_stats(x, sim.params());
+    const PassPlan& plan = sim.plan();
+
+    json passes = json::array();
+    int independent = 0;
+    for (const Pass& p : plan.passes) {
+        passes.push_back({{"size", p.size()}, {"independent", p.independent}});
+        independent += p.independent ? 1 : 0;
+    }
+    const double ms = median(frame_ms);
+    const double solves_per_frame = static_cast<double>(sim.model().num_constraints()) * sim.params().substeps;
+    json stages = json::object();
+    const StageTimes st = sim.solver().stage_times();
+    for (int s = 0; s < static_cast<int>(Stage::Count); ++s) stages[to_string(static_cast<Stage>(s))] = st.ms[s];
+
+    json r = {
+        {"backend", info.name},
+        {"device", info.device},
+        {"threads", info.threads},
+        {"mode", to_string(plan.mode)},
+        {"scene", sim.model().name},
+        {"particles", sim.model().num_particles()},
+        {"constraints", sim.model().num_constraints()},
+        {"colors", sim.coloring().num_colors},
+        {"coloring_order", sim.coloring().order},
+        {"max_valence", sim.max_valence()},
+        {"plan_colors", plan.num_colors},
+        {"hybrid_fraction", sim.hybrid_fraction()},
+        {"passes", passes},
+        {"independent_passes", independent},
+        {"substeps", sim.params().substeps},
+        {"dt", sim.params().frame_dt},
+        {"frames", sim.frame()},
+        {"ms_per_frame", ms},
+        {"constraint_solves_per_s", ms > 0.0 ? solves_per_frame / (ms * 1e-3) : 0.0},
+        {"last_frame_stage_ms", stages},
+        {"stages_fused", st.fused},
+        {"stretch_error_mean", se.mean},
+        {"stretch_error_max", se.max},
+        {"min_y", ps.min_y},
+        {"mean_y", ps.mean_y},
+        {"max_sphere_depth", ps.max_sphere_depth},
+        {"finite", ps.finite},
+        {"state_hash", hash_hex(state_hash(x))},
+    };
+    if (!note.empty()) r["note"] = note;
+    return r;
+}
+
+std::string format_report(const nlohmann::json& r) {
+    std::ostringstream o;
+    o << "drape run: " << r["scene"].get<std::string>() << ", " << r["particles"] << " particles, "
+      << r["constraints"] << " constraints\n"
+      << "  backend " << r["backend"].get<std::string>() << " (" << r["device"].get<std::string>() << ", "
+      << r["threads"] << " threads), mode " << r["mode"].get<std::string>() << "\n"
+      << "  colors " << r["colors"] << " (max valence " << r["max_valence"] << "), passes "
+      << r["passes"].size() << " (" << r["independent_passes"] << " independent)\n"
+      << "  " << r["frames"] << " frames x " << r["substeps"] << " substeps, " << r["ms_per_frame"].get<double>()
+      << " ms/frame (median)\n"
+      << "  stretch error mean " << r["stretch_error_mean"].get<double>() << ", max "
+      << r["stretch_error_max"].get<double>() << "\n"
+      << "  min y " << r["min_y"].get<double>() << ", mean y " << r["mean_y"].get<double>() << ", hash "
+      << r["state_hash"].get<std::string>() << "\n";
+    return o.str();
+}
+
+}  // namespace drape

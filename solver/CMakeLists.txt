@@ -1,0 +1,44 @@
+# drape_solver: the model, coloring, plans, metrics and every backend. No GL, no window.
+add_library(drape_solver STATIC
+  src/model.cpp
+  src/grid.cpp
+  src/params.cpp
+  src/coloring.cpp
+  src/plan.cpp
+  src/metrics.cpp
+  src/pick.cpp
+  src/simulation.cpp
+  src/factory.cpp
+  src/cpu_info.cpp
+  src/common/host_cloth.cpp
+  src/serial/serial_solver.cpp
+  src/omp/omp_solver.cpp
+)
+target_include_directories(drape_solver
+  PUBLIC include
+  PRIVATE src)
+target_link_libraries(drape_solver PUBLIC OpenMP::OpenMP_CXX PRIVATE drape_warnings)
+# Bitwise determinism across backends needs the same float operations everywhere: no
+# fused multiply-add contraction on the CPU (the default x86-64 target has none anyway).
+target_compile_options(drape_solver PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+
+if(DRAPE_CUDA)
+  enable_language(CUDA)
+  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES OR CMAKE_CUDA_ARCHITECTURES STREQUAL "52")
+    # sm_75 PTX runs on any card from Turing on (JIT); native code for Hopper.
+    set(CMAKE_CUDA_ARCHITECTURES "75-virtual;90-real")
+  endif()
+  set(CMAKE_CUDA_STANDARD 17)
+  set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+  find_package(CUDAToolkit REQUIRED)
+  file(GLOB DRAPE_CUDA_SOURCES CONFIGURE_DEPENDS src/cuda/*.cu src/cuda/*.cpp)
+  target_sources(drape_solver PRIVATE ${DRAPE_CUDA_SOURCES})
+  target_compile_definitions(drape_solver PUBLIC DRAPE_HAS_CUDA=1)
+  target_link_libraries(drape_solver PUBLIC CUDA::cudart_static)
+  set_target_properties(drape_solver PROPERTIES
+    CUDA_ARCHITECTURES "${CMAKE_CUDA_ARCHITECTURES}"
+    CUDA_SEPARABLE_COMPILATION OFF)
+endif()
+
+# drape_io: file formats (OBJ meshes); separate so the solver itself has no file deps.
+include(${CMAKE_CURRENT_SOURCE_DIR}/io.cmake)

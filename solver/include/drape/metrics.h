@@ -1,0 +1,39 @@
+// Measurements of a cloth state: what the CLI reports and the tests check.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "drape/model.h"
+#include "drape/params.h"
+
+namespace drape {
+
+/// Relative stretch error |l - l0| / l0 over the stretch constraints.
+struct StretchError {
+    double mean = 0.0;  ///< mean over stretch constraints
+    double max = 0.0;   ///< largest
+};
+/// Stretch error of `x` against the model's rest lengths.
+StretchError stretch_error(const ClothModel& model, const std::vector<Vec3>& x);
+
+/// Summary of positions for reports.
+struct PositionStats {
+    double min_y = 0.0;            ///< lowest particle
+    double mean_y = 0.0;           ///< mean height
+    double max_sphere_depth = 0.0;  ///< deepest penetration into the sphere (m), 0 if none
+    bool finite = true;            ///< no NaN or infinity
+};
+/// Stats of `x` (sphere depth measured against params' sphere, if enabled).
+PositionStats position_stats(const std::vector<Vec3>& x, const SimParams& params);
+
+/// 64-bit FNV-1a over the bytes of the positions: equal hashes mean bitwise-equal states.
+uint64_t state_hash(const std::vector<Vec3>& x);
+/// The hash as 16 lower-case hex digits.
+std::string hash_hex(uint64_t h);
+
+/// Largest |a - b| component difference (for cross-backend comparisons).
+double max_abs_diff(const std::vector<Vec3>& a, const std::vector<Vec3>& b);
+
+}  // namespace drape

@@ -1,0 +1,69 @@
+// The cloth model: a generic constraint graph over particles. Nothing here (or in any
+// solver) assumes a grid; grids and meshes are just two builders of this structure.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "drape/math.h"
+
+namespace drape {
+
+/// What a distance constraint models; each type has its own XPBD compliance.
+enum class ConstraintType : uint32_t {
+    Stretch = 0,  ///< along the cloth's edges
+    Shear = 1,    ///< across a cell's diagonals
+    Bending = 2,  ///< between particles two edges apart
+};
+/// Number of constraint types (size of per-type arrays).
+constexpr int kNumConstraintTypes = 3;
+/// Lower-case name of a constraint type ("stretch", "shear", "bending").
+const char* to_string(ConstraintType t);
+
+/// One distance constraint |x_a - x_b| = rest. 16 bytes so a GPU thread reads it in one load.
+struct DistanceConstraint {
+    int32_t a = 0;                                ///< first particle
+    int32_t b = 0;                                ///< second particle
+    float rest = 0.0f;                            ///< rest length (m)
+    ConstraintType type = ConstraintType::Stretch;  ///< which compliance applies
+};
+static_assert(sizeof(DistanceConstraint) == 16, "constraint must stay 16 bytes");
+
+/// A rendering / picking triangle (counter-clockwise seen from the front side).
+struct Triangle {
+    int32_t v[3] = {0, 0, 0};  ///< particle indices
+};
+
+/// Particles (structure of arrays), constraints and triangles of one cloth.
+struct ClothModel {
+    std::vector<Vec3> positions;                 ///< initial positions (m)
+    std::vector<float> inv_mass;                 ///< inverse masses; 0 = pinned
+    std::vector<DistanceConstraint> constraints;  ///< in builder order (solvers reorder by pass)
+    std::vector<Triangle> triangles;             ///< surface for rendering and ray picks
+    std::string name;                            ///< e.g. "grid 100x100" or a mesh file name
+
+    /// Number of particles.
+    int num_particles() const { return static_cast<int>(positions.size()); }
+    /// Number of constraints.
+    int num_constraints() const { return static_cast<int>(constraints.size()); }
+    /// Count of constraints of one type.
+    int count(ConstraintType t) const;
+};
+
+/// Checks indices, finiteness and sizes; returns an error message or "" when the model is usable.
+std::string validate_model(const ClothModel& model);
+
+/// Largest number of constraints meeting at one particle: a lower bound on the colors.
+int max_valence(const ClothModel& model);
+
+/// Compressed rows: for each particle (or other row) a contiguous run of entries.
+struct Csr {
+    std::vector<int32_t> offsets;  ///< size rows + 1
+    std::vector<int32_t> entries;  ///< row r is entries[offsets[r] .. offsets[r+1])
+};
+
+/// Triangles incident to each particle, in increasing triangle order (for normals by gathering).
+Csr vertex_triangles(const ClothModel& model);
+
+}  // namespace drape

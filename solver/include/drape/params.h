@@ -1,0 +1,32 @@
+// Run-time simulation parameters: what the viewer's panels and the CLI change.
+// Compile-time tunables with their reasons live in tunables.h.
+#pragma once
+
+#include "drape/math.h"
+#include "drape/model.h"
+
+namespace drape {
+
+/// Everything a substep needs besides the model. Defaults are the seed's scene.
+struct SimParams {
+    Vec3 gravity{0.0f, -10.0f, 0.0f};  ///< m/s^2
+    float frame_dt = 1.0f / 60.0f;     ///< one frame (s), split into substeps
+    int substeps = 30;                 ///< substeps per frame
+    /// XPBD compliance per ConstraintType (m/N); 0 = the seed's hard constraints.
+    float compliance[kNumConstraintTypes] = {0.0f, 0.0f, 0.0f};
+    float jacobi_scale = 0.2f;         ///< s in x += s * d (the seed's demo uses 0.2)
+    bool sphere = true;                ///< collide with the sphere
+    Vec3 sphere_center{0.0f, 1.5f, 0.0f};  ///< m
+    float sphere_radius = 0.5f;        ///< m
+    bool ground = true;                ///< collide with the plane y = 0
+    float thickness = 0.001f;          ///< collision thickness (m)
+    float friction = 0.01f;            ///< blend toward the previous position on contact, 0..1
+
+    /// Substep length (s).
+    float sdt() const { return frame_dt / static_cast<float>(substeps); }
+};
+
+/// Returns an error message for unusable parameters (NaN, negative, zero substeps...), or "".
+std::string validate_params(const SimParams& p);
+
+}  // namespace drape

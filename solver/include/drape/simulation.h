@@ -1,0 +1,97 @@
+// Simulation: the backend-independent owner of a cloth run. Holds the model, coloring, pass
+// plan and parameters; drives one Solver; switches mode (new plan, same state) and backend
+// (state moved across); implements pin / drag on top of Solver::set_particle. The CLI, the
+// viewer and the screenshot tests all go through this class.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "drape/coloring.h"
+#include "drape/model.h"
+#include "drape/params.h"
+#include "drape/pick.h"
+#include "drape/plan.h"
+#include "drape/result.h"
+#include "drape/solver.h"
+
+namespace drape {
+
+/// A cloth, its solver and the interaction state.
+class Simulation {
+public:
+    /// Colors the model, builds the plan for `mode` and loads it into a new `backend` solver.
+    static Result<std::unique_ptr<Simulation>> create(ClothModel model, const SimParams& params,
+                                                      const std::string& backend, SolveMode mode,
+                                                      const SolverOptions& options = {},
+                                                      float hybrid_fraction = -1.0f);
+
+    /// Advances frames one at a time (the dragged particle is held each frame). Fails, naming
+    /// the frame, as soon as the state is no longer finite (the caller stops or resets).
+    Status step(int frames = 1);
+    /// Back to the model's initial positions, zero velocity, model masses; drag released.
+    void reset();
+
+    /// Current mode.
+    SolveMode mode() const { return plan_.mode; }
+    /// Switches the solve mode (new plan, state kept).
+    void set_mode(SolveMode mode);
+    /// Hybrid threshold (fraction of all constraints); rebuilds the plan if hybrid.
+    void set_hybrid_fraction(float fraction);
+    /// Current hybrid threshold.
+    float hybrid_fraction() const { return hybrid_fraction_; }
+    /// Switches backend, moving the current state across. On failure the old one stays.
+    Status set_backend(const std::string& backend, const SolverOptions& options = {});
+    /// Replaces the parameters (validated; on error nothing changes).
+    Status set_params(const SimParams& params);
+
+    /// Pins (inverse mass 0) or unpins (model mass) one particle.
+    void set_pinned(int particle, bool pinned);
+    /// Picks the particle under the ray and holds it at the hit depth. False on a miss.
+    bool grab(const Ray& ray);
+    /// Moves the held particle to the ray's point at the grab depth.
+    void drag(const Ray& ray);
+    /// Releases the held particle, restoring its mass.
+    void release();
+    /// Held particle or -1.
+    int grabbed() const { return grabbed_; }
+
+    /// The model (initial state and topology).
+    const ClothModel& model() const { return model_; }
+    /// The coloring of all constraints.
+    const Coloring& coloring() const { return coloring_; }
+    /// The current plan.
+    const PassPlan& plan() const { return plan_; }
+    /// Current parameters.
+    const SimParams& params() const { return params_; }
+    /// Largest particle valence.
+    int max_valence() const { return max_valence_; }
+    /// The solver.
+    Solver& solver() { return *solver_; }
+    /// The solver.
+    const Solver& solver() const { return *solver_; }
+    /// Frames simulated since create/reset.
+    long long frame() const { return frame_; }
+    /// Current positions (copied from the solver).
+    std::vector<Vec3> positions() const;
+
+private:
+    Simulation() = default;
+    void rebuild_plan();
+
+    ClothModel model_;
+    SimParams params_;
+    Coloring coloring_;
+    PassPlan plan_;
+    float hybrid_fraction_ = 0.0f;
+    int max_valence_ = 0;
+    std::unique_ptr<Solver> solver_;
+    long long frame_ = 0;
+    std::vector<float> inv_mass_;   // current masses without the drag (pins included)
+    int grabbed_ = -1;
+    float grab_t_ = 0.0f;
+    Vec3 grab_target_;
+};
+
+}  // namespace drape

@@ -1,0 +1,134 @@
+// drape solver interface.
+//
+// Design
+// ------
+// A cloth is a constraint graph (model.h): particles with inverse masses and distance
+// constraints between pairs of them. One frame is `substeps` repetitions of
+//
+//     integrate   v += g dt; p = x; x += v dt      (pinned particles, w = 0, stay put)
+//     collide     sphere and ground: blend toward p by the friction, then project out
+//     solve       the passes of the PassPlan, in order
+//     velocity    v = (x - p) / dt
+//
+// followed by vertex normals for rendering. XPBD with one iteration per substep: the
+// multiplier starts at 0 every substep, so dlambda = -C / (w_a + w_b + alpha / dt^2) and no
+// lambda needs to be stored.
+//
+// The hard part is solving constraints in parallel. Two constraints that share a particle
+// race when both move it. The PassPlan (plan.h) is the answer, and it is data, not code:
+//   - an independent pass holds one color of the greedy coloring (coloring.h); no two of
+//     its constraints share a particle, so every thread may write its two particles
+//     directly: a parallel Gauss-Seidel pass, deterministic for any thread count;
+//   - a dependent (Jacobi) pass computes every constraint's correction from the same
+//     positions, then every particle *gathers* its corrections in a fixed order (a CSR
+//     adjacency, ascending) and moves by s * sum. No float atomics anywhere, so the sum,
+//     and the result, does not depend on threads or scheduling.
+// Jacobi, coloring and hybrid are three plans; switching mode swaps the plan and keeps the
+// particles' state. The per-constraint and per-particle formulas live once, in
+// src/common/constraint_math.h, which every backend includes (CUDA as __device__ code).
+//
+// Backends are siblings behind this interface: `serial` is the reference, written for
+// clarity; `omp` spreads the same loops over all cores; `cuda` runs them on the GPU.
+// create_solver() returns a solver or an error message (e.g. no CUDA device), never throws
+// for an unavailable backend. The solver knows nothing of windows or GL: where a renderer
+// wants vertices on the GPU it hands the solver a device pointer to write to.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "drape/model.h"
+#include "drape/params.h"
+#include "drape/plan.h"
+#include "drape/result.h"
+
+namespace drape {
+
+/// Stages of a frame, for timing (in the order they run in a substep).
+enum class Stage {
+    Integrate = 0,     ///< integrate + collisions
+    SolveColored = 1,  ///< all independent passes
+    SolveJacobi = 2,   ///< all dependent passes
+    Velocity = 3,      ///< v = (x - p) / dt
+    Normals = 4,       ///< vertex normals, once per frame
+    Count = 5,
+};
+/// Name of a stage ("integrate", "colored", "jacobi", "velocity", "normals").
+const char* to_string(Stage s);
+
+/// Milliseconds spent per stage over the last step() call (0 where a backend fuses stages:
+/// then the fused time is reported under the first of them and `fused` says so).
+struct StageTimes {
+    double ms[static_cast<int>(Stage::Count)] = {0, 0, 0, 0, 0};  ///< per stage
+    double total_ms = 0.0;  ///< wall time of the whole step() call
+    bool fused = false;     ///< stages were not timed separately
+};
+
+/// The state that moves across backends.
+struct ParticleState {
+    std::vector<Vec3> x;         ///< positions
+    std::vector<Vec3> v;         ///< velocities
+    std::vector<float> inv_mass;  ///< current inverse masses (pins and drags included)
+};
+
+/// What the backend is and where it runs.
+struct BackendInfo {
+    std::string name;    ///< "serial", "omp" or "cuda"
+    std::string device;  ///< CPU model or GPU name
+    int threads = 1;     ///< CPU threads used (GPU: multiprocessors)
+};
+
+/// Options for creating a solver.
+struct SolverOptions {
+    int threads = 0;  ///< omp: threads to use, 0 = all cores
+    int device = 0;   ///< cuda: device ordinal
+};
+
+/// A solver backend: owns the particle state of one cloth and advances it.
+class Solver {
+public:
+    virtual ~Solver() = default;
+
+    /// Name, device and thread count.
+    virtual BackendInfo info() const = 0;
+    /// Takes the topology and plan, sets x to the model's positions, v to 0, masses to the model's.
+    virtual void load(const ClothModel& model, const PassPlan& plan, const SimParams& params) = 0;
+    /// Replaces the pass plan (same model); the particle state is kept.
+    virtual void set_plan(const PassPlan& plan) = 0;
+    /// Replaces the parameters; the particle state is kept.
+    virtual void set_params(const SimParams& params) = 0;
+    /// Advances `frames` frames (each: all substeps, then normals). Returns when done.
+    virtual void step(int frames) = 0;
+    /// Copies the particle state out.
+    virtual ParticleState get_state() const = 0;
+    /// Replaces the particle state (sizes must match the loaded model).
+    virtual void set_state(const ParticleState& state) = 0;
+    /// Copies the current positions out.
+    virtual void get_positions(std::vector<Vec3>& out) const = 0;
+    /// Copies the current vertex normals (as of the last step) out.
+    virtual void get_normals(std::vector<Vec3>& out) const = 0;
+    /// Sets one particle's position and inverse mass now (pin, unpin, drag); velocity is zeroed.
+    virtual void set_particle(int index, Vec3 position, float inv_mass) = 0;
+    /// False when any position or velocity is NaN or infinite.
+    virtual bool finite() const = 0;
+    /// Per-stage times of the last step().
+    virtual StageTimes stage_times() const = 0;
+    /// GPU backends: writes positions and normals interleaved (x y z nx ny nz, floats) into
+    /// device memory at `device_ptr` (e.g. a mapped GL buffer) and returns true. CPU backends
+    /// return false: the caller uploads from get_positions()/get_normals() instead.
+    virtual bool write_vertices_to_device(void* device_ptr) { (void)device_ptr; return false; }
+};
+
+/// Backends compiled into this build, in preference order ("cuda" first where built).
+std::vector<std::string> compiled_backends();
+/// Backends that can run here now (cuda only with a usable device).
+std::vector<std::string> available_backends();
+/// "cuda" where usable, else "omp" (with `reason` saying why cuda is not used).
+std::string auto_backend(std::string* reason = nullptr);
+/// Creates "serial", "omp" or "cuda"; fails with a clear message (unknown name, not compiled
+/// in, no usable device).
+Result<std::unique_ptr<Solver>> create_solver(const std::string& backend,
+                                              const SolverOptions& options = {});
+
+}  // namespace drape

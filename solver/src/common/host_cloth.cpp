@@ -1,0 +1,58 @@
+#include "common/host_cloth.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace drape {
+
+void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params) {
+    x = model.positions;
+    v.assign(x.size(), Vec3{});
+    prev = x;
+    w = model.inv_mass;
+    triangles = model.triangles;
+    vertex_tris = vertex_triangles(model);
+    face_n.assign(triangles.size(), Vec3{});
+    normals.assign(x.size(), Vec3{0.0f, 1.0f, 0.0f});
+    set_plan(new_plan);
+    set_params(new_params);
+}
+
+void HostCloth::set_plan(const PassPlan& new_plan) {
+    plan = new_plan;
+    g.assign(plan.constraints.size(), Vec3{});
+}
+
+void HostCloth::set_params(const SimParams& new_params) {
+    params = new_params;
+    consts = make_substep_consts(params);
+}
+
+ParticleState HostCloth::get_state() const { return ParticleState{x, v, w}; }
+
+void HostCloth::set_state(const ParticleState& s) {
+    if (s.x.size() != x.size() || s.v.size() != x.size() || s.inv_mass.size() != x.size())
+        throw std::invalid_argument("set_state: particle count differs from the loaded cloth");
+    x = s.x;
+    v = s.v;
+    w = s.inv_mass;
+    prev = x;
+}
+
+void HostCloth::set_particle(int i, Vec3 pos, float inv_mass) {
+    if (i < 0 || i >= n()) throw std::out_of_range("set_particle: index out of range");
+    x[i] = pos;
+    prev[i] = pos;
+    v[i] = Vec3{};
+    w[i] = inv_mass;
+}
+
+bool HostCloth::finite() const {
+    for (size_t i = 0; i < x.size(); ++i) {
+        const Vec3 a = x[i], b = v[i];
+        if (!std::isfinite(a.x + a.y + a.z) || !std::isfinite(b.x + b.y + b.z)) return false;
+    }
+    return true;
+}
+
+}  // namespace drape

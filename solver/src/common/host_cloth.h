@@ -1,0 +1,63 @@
+// Particle state and plan data of a CPU backend, shared by `serial` and `omp` (which differ
+// only in how they loop). Not a backend itself.
+#pragma once
+
+#include <chrono>
+#include <vector>
+
+#include "common/constraint_math.h"
+#include "drape/plan.h"
+#include "drape/solver.h"
+
+namespace drape {
+
+/// Host arrays of one cloth in plan order, plus scratch for Jacobi passes and normals.
+struct HostCloth {
+    std::vector<Vec3> x;        ///< positions
+    std::vector<Vec3> v;        ///< velocities
+    std::vector<Vec3> prev;     ///< positions at the start of the substep
+    std::vector<float> w;       ///< inverse masses (current)
+    std::vector<Vec3> normals;  ///< vertex normals of the last frame
+    std::vector<Vec3> face_n;   ///< scratch: per-triangle normals
+    std::vector<Vec3> g;        ///< scratch: per-constraint Jacobi corrections (plan order)
+    std::vector<Triangle> triangles;  ///< for normals
+    Csr vertex_tris;            ///< triangles per vertex, ascending (normals by gathering)
+    PassPlan plan;              ///< constraints in plan order, passes, Jacobi adjacency
+    SimParams params;           ///< current parameters
+    SubstepConsts consts;       ///< derived from params
+
+    /// Number of particles.
+    int n() const { return static_cast<int>(x.size()); }
+    /// Takes the model's topology and initial state.
+    void load(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params);
+    /// Replaces the plan.
+    void set_plan(const PassPlan& new_plan);
+    /// Replaces the parameters.
+    void set_params(const SimParams& new_params);
+    /// Copies the state out.
+    ParticleState get_state() const;
+    /// Replaces the state (sizes must match).
+    void set_state(const ParticleState& s);
+    /// Sets one particle (velocity zeroed).
+    void set_particle(int i, Vec3 pos, float inv_mass);
+    /// No NaN or infinity in x or v.
+    bool finite() const;
+};
+
+/// Adds elapsed milliseconds to StageTimes entries.
+class StageClock {
+public:
+    /// Starts timing.
+    StageClock() : last_(std::chrono::steady_clock::now()) {}
+    /// Adds the time since the previous mark to `stage` and restarts.
+    void mark(StageTimes& t, Stage stage) {
+        auto now = std::chrono::steady_clock::now();
+        t.ms[static_cast<int>(stage)] += std::chrono::duration<double, std::milli>(now - last_).count();
+        last_ = now;
+    }
+
+private:
+    std::chrono::steady_clock::time_point last_;
+};
+
+}  // namespace drape

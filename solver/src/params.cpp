@@ -1,0 +1,29 @@
+#include <cmath>
+#include <string>
+
+#include "drape/params.h"
+
+namespace drape {
+
+static bool fin(float v) { return std::isfinite(v); }
+static bool fin3(Vec3 v) { return fin(v.x) && fin(v.y) && fin(v.z); }
+
+std::string validate_params(const SimParams& p) {
+    if (!fin3(p.gravity)) return "gravity must be finite";
+    if (!fin(p.frame_dt) || !(p.frame_dt > 0.0f)) return "the frame step must be positive and finite";
+    if (p.substeps < 1) return "substeps must be at least 1";
+    if (p.substeps > 10000) return "substeps must be at most 10000";
+    for (int t = 0; t < kNumConstraintTypes; ++t)
+        if (!fin(p.compliance[t]) || p.compliance[t] < 0.0f)
+            return std::string("the ") + to_string(static_cast<ConstraintType>(t)) +
+                   " compliance must be finite and >= 0";
+    if (!fin(p.jacobi_scale) || !(p.jacobi_scale > 0.0f) || p.jacobi_scale > 1.0f)
+        return "the Jacobi scale must be in (0, 1]";
+    if (!fin3(p.sphere_center)) return "the sphere centre must be finite";
+    if (!fin(p.sphere_radius) || p.sphere_radius < 0.0f) return "the sphere radius must be finite and >= 0";
+    if (!fin(p.thickness) || p.thickness < 0.0f) return "the thickness must be finite and >= 0";
+    if (!fin(p.friction) || p.friction < 0.0f || p.friction > 1.0f) return "friction must be in [0, 1]";
+    return "";
+}
+
+}  // namespace drape

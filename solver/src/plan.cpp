@@ -1,0 +1,183 @@
+#include "drape/plan.h"
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+
+namespace drape {
+
+const char* to_string(SolveMode m) {
+    switch (m) {
+        case SolveMode::Jacobi: return "jacobi";
+        case SolveMode::Coloring: return "coloring";
+        case SolveMode::Hybrid: return "hybrid";
+        case SolveMode::SeedSplit: return "seed";
+    }
+    return "unknown";
+}
+
+Result<SolveMode> parse_mode(const std::string& name) {
+    for (SolveMode m : {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit})
+        if (name == to_string(m)) return m;
+    return Result<SolveMode>::failure("unknown mode '" + name + "' (choose jacobi, coloring, hybrid or seed)");
+}
+
+namespace {
+
+// Colors of `coloring` restricted to `ids`, largest first (ties: lower color first).
+std::vector<std::vector<int>> classes_by_size(const Coloring& coloring, const std::vector<int>& ids) {
+    std::vector<std::vector<int>> cls(coloring.num_colors);
+    for (int id : ids) cls[coloring.color[id]].push_back(id);
+    std::vector<int> idx(cls.size());
+    std::iota(idx.begin(), idx.end(), 0);
+    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return cls[a].size() > cls[b].size(); });
+    std::vector<std::vector<int>> out;
+    for (int i : idx)
+        if (!cls[i].empty()) out.push_back(std::move(cls[i]));
+    return out;
+}
+
+// Mean solve rank of a class: bending 0, shear 1, stretch 2.
+double type_rank(const ClothModel& model, const std::vector<int>& cls) {
+    static const double rank[kNumConstraintTypes] = {2.0, 1.0, 0.0};  // by ConstraintType value
+    double sum = 0.0;
+    for (int id : cls) sum += rank[static_cast<int>(model.constraints[id].type)];
+    return cls.empty() ? 0.0 : sum / static_cast<double>(cls.size());
+}
+
+// Gauss-Seidel satisfies best what it solves last, so the passes run bending, then shear,
+// then stretch (stable: equal ranks stay largest first). Measured on grids 100 and 200
+// (docs/BENCHMARKS.md): mean stretch error 0.0054 -> 0.0029 at 100x100 against the
+// largest-first order, and below the seed's split at both sizes.
+void order_for_accuracy(const ClothModel& model, std::vector<std::vector<int>>& classes) {
+    std::stable_sort(classes.begin(), classes.end(), [&](const std::vector<int>& a, const std::vector<int>& b) {
+        return type_rank(model, a) < type_rank(model, b);
+    });
+}
+struct Builder {
+    const ClothModel& model;
+    PassPlan& plan;
+    void add_pass(const std::vector<int>& ids, bool independent, int color) {
+        if (ids.empty()) return;
+        Pass p;
+        p.begin = static_cast<int>(plan.order.size());
+        plan.order.insert(plan.order.end(), ids.begin(), ids.end());
+        p.end = static_cast<int>(plan.order.size());
+        p.independent = independent;
+        p.color = color;
+        plan.passes.push_back(p);
+    }
+};
+
+// Incident constraints per particle for one Jacobi pass, entries 2*position+side, ascending.
+Csr jacobi_adjacency(const PassPlan& plan, const Pass& pass, int num_particles) {
+    Csr csr;
+    csr.offsets.assign(num_particles + 1, 0);
+    for (int k = pass.begin; k < pass.end; ++k) {
+        ++csr.offsets[plan.constraints[k].a + 1];
+        ++csr.offsets[plan.constraints[k].b + 1];
+    }
+    for (int i = 0; i < num_particles; ++i) csr.offsets[i + 1] += csr.offsets[i];
+    csr.entries.resize(csr.offsets[num_particles]);
+    std::vector<int32_t> fill(csr.offsets.begin(), csr.offsets.end() - 1);
+    for (int k = pass.begin; k < pass.end; ++k) {
+        csr.entries[fill[plan.constraints[k].a]++] = 2 * k;
+        csr.entries[fill[plan.constraints[k].b]++] = 2 * k + 1;
+    }
+    return csr;
+}
+
+}  // namespace
+
+PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode mode, float hybrid_fraction) {
+    PassPlan plan;
+    plan.mode = mode;
+    plan.hybrid_fraction = mode == SolveMode::Hybrid ? hybrid_fraction : 0.0f;
+    Builder b{model, plan};
+    const int m = model.num_constraints();
+    std::vector<int> all(m);
+    std::iota(all.begin(), all.end(), 0);
+
+    switch (mode) {
+        case SolveMode::Jacobi:
+            plan.num_colors = coloring.num_colors;
+            b.add_pass(all, false, -1);
+            break;
+        case SolveMode::Coloring:
+        case SolveMode::Hybrid: {
+            plan.num_colors = coloring.num_colors;
+            const double threshold = mode == SolveMode::Hybrid ? static_cast<double>(hybrid_fraction) * m : 0.0;
+            std::vector<int> tail;
+            std::vector<std::vector<int>> colored;
+            for (std::vector<int>& cls : classes_by_size(coloring, all)) {
+                if (mode == SolveMode::Coloring || static_cast<double>(cls.size()) >= threshold)
+                    colored.push_back(std::move(cls));
+                else
+                    tail.insert(tail.end(), cls.begin(), cls.end());
+            }
+            std::sort(tail.begin(), tail.end());
+            order_for_accuracy(model, colored);
+            // The Jacobi tail (scaled by s, so the loosest) runs first and the colored passes
+            // then correct what it leaves.
+            b.add_pass(tail, false, -1);
+            for (const std::vector<int>& cls : colored) b.add_pass(cls, true, coloring.color[cls.front()]);
+            break;
+        }
+        case SolveMode::SeedSplit: {
+            std::vector<int> stretch, rest;
+            for (int k = 0; k < m; ++k)
+                (model.constraints[k].type == ConstraintType::Stretch ? stretch : rest).push_back(k);
+            Coloring sc = color_constraints(model, stretch);
+            plan.num_colors = sc.num_colors;
+            // As the seed's demo: the colored stretch passes, then one Jacobi pass for the rest.
+            for (const std::vector<int>& cls : classes_by_size(sc, stretch)) b.add_pass(cls, true, sc.color[cls.front()]);
+            b.add_pass(rest, false, -1);
+            break;
+        }
+    }
+
+    plan.constraints.resize(plan.order.size());
+    for (size_t k = 0; k < plan.order.size(); ++k) plan.constraints[k] = model.constraints[plan.order[k]];
+    plan.pass_of.assign(plan.order.size(), 0);
+    for (size_t p = 0; p < plan.passes.size(); ++p) {
+        Pass& pass = plan.passes[p];
+        std::fill(plan.pass_of.begin() + pass.begin, plan.pass_of.begin() + pass.end, static_cast<int>(p));
+        if (!pass.independent) {
+            pass.adjacency = static_cast<int>(plan.adjacency.size());
+            plan.adjacency.push_back(jacobi_adjacency(plan, pass, model.num_particles()));
+        }
+    }
+    return plan;
+}
+
+std::string check_plan(const ClothModel& model, const PassPlan& plan) {
+    const int m = model.num_constraints();
+    if (static_cast<int>(plan.order.size()) != m) return "plan does not hold every constraint";
+    std::vector<char> seen(m, 0);
+    for (int k = 0; k < m; ++k) {
+        int id = plan.order[k];
+        if (id < 0 || id >= m || seen[id]) return "plan holds constraint " + std::to_string(id) + " twice or out of range";
+        seen[id] = 1;
+        const DistanceConstraint& a = plan.constraints[k];
+        const DistanceConstraint& c = model.constraints[id];
+        if (a.a != c.a || a.b != c.b || a.rest != c.rest || a.type != c.type) return "plan constraint copy differs";
+    }
+    int next = 0;
+    std::vector<int> stamp(model.positions.size(), -1);
+    for (size_t p = 0; p < plan.passes.size(); ++p) {
+        const Pass& pass = plan.passes[p];
+        if (pass.begin != next || pass.end <= pass.begin) return "passes are not contiguous";
+        next = pass.end;
+        if (!pass.independent) continue;
+        for (int k = pass.begin; k < pass.end; ++k)
+            for (int q : {plan.constraints[k].a, plan.constraints[k].b}) {
+                if (stamp[q] == static_cast<int>(p))
+                    return "independent pass " + std::to_string(p) + " touches particle " + std::to_string(q) + " twice";
+                stamp[q] = static_cast<int>(p);
+            }
+    }
+    if (next != m) return "passes do not cover every constraint";
+    return "";
+}
+
+}  // namespace drape

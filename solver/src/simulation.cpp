@@ -1,0 +1,128 @@
+#include "drape/simulation.h"
+
+#include <string>
+
+#include "drape/tunables.h"
+
+namespace drape {
+
+using SimResult = Result<std::unique_ptr<Simulation>>;
+
+SimResult Simulation::create(ClothModel model, const SimParams& params, const std::string& backend,
+                             SolveMode mode, const SolverOptions& options, float hybrid_fraction) {
+    std::string err = validate_model(model);
+    if (err.empty()) err = validate_params(params);
+    if (!err.empty()) return SimResult::failure(err);
+    if (hybrid_fraction < 0.0f) hybrid_fraction = kDefaultHybridFraction;
+    if (!(hybrid_fraction <= 1.0f)) return SimResult::failure("the hybrid fraction must be in [0, 1]");
+
+    Result<std::unique_ptr<Solver>> solver = create_solver(backend, options);
+    if (!solver) return SimResult::failure(solver.error());
+
+    std::unique_ptr<Simulation> sim(new Simulation());
+    sim->model_ = std::move(model);
+    sim->params_ = params;
+    sim->hybrid_fraction_ = hybrid_fraction;
+    sim->coloring_ = color_constraints(sim->model_);
+    sim->max_valence_ = drape::max_valence(sim->model_);
+    sim->plan_ = make_plan(sim->model_, sim->coloring_, mode, hybrid_fraction);
+    sim->solver_ = solver.take();
+    sim->solver_->load(sim->model_, sim->plan_, sim->params_);
+    sim->inv_mass_ = sim->model_.inv_mass;
+    return SimResult(std::move(sim));
+}
+
+Status Simulation::step(int frames) {
+    for (int f = 0; f < frames; ++f) {
+        if (grabbed_ >= 0) solver_->set_particle(grabbed_, grab_target_, 0.0f);
+        solver_->step(1);
+        ++frame_;
+        if (!solver_->finite())
+            return Status::failure("the simulation became non-finite (NaN or infinity) at frame " +
+                                   std::to_string(frame_));
+    }
+    return Status::success();
+}
+
+void Simulation::reset() {
+    solver_->load(model_, plan_, params_);
+    inv_mass_ = model_.inv_mass;
+    grabbed_ = -1;
+    frame_ = 0;
+}
+
+void Simulation::rebuild_plan() {
+    plan_ = make_plan(model_, coloring_, plan_.mode, hybrid_fraction_);
+    solver_->set_plan(plan_);
+}
+
+void Simulation::set_mode(SolveMode mode) {
+    plan_.mode = mode;
+    rebuild_plan();
+}
+
+void Simulation::set_hybrid_fraction(float fraction) {
+    if (!(fraction >= 0.0f && fraction <= 1.0f)) return;
+    hybrid_fraction_ = fraction;
+    if (plan_.mode == SolveMode::Hybrid) rebuild_plan();
+}
+
+Status Simulation::set_backend(const std::string& backend, const SolverOptions& options) {
+    Result<std::unique_ptr<Solver>> next = create_solver(backend, options);
+    if (!next) return Status::failure(next.error());
+    ParticleState state = solver_->get_state();
+    std::unique_ptr<Solver> s = next.take();
+    s->load(model_, plan_, params_);
+    s->set_state(state);
+    solver_ = std::move(s);
+    return Status::success();
+}
+
+Status Simulation::set_params(const SimParams& params) {
+    std::string err = validate_params(params);
+    if (!err.empty()) return Status::failure(err);
+    params_ = params;
+    solver_->set_params(params_);
+    return Status::success();
+}
+
+std::vector<Vec3> Simulation::positions() const {
+    std::vector<Vec3> x;
+    solver_->get_positions(x);
+    return x;
+}
+
+void Simulation::set_pinned(int particle, bool pinned) {
+    if (particle < 0 || particle >= model_.num_particles()) return;
+    const float free_mass = model_.inv_mass[particle] > 0.0f ? model_.inv_mass[particle] : 1.0f;
+    inv_mass_[particle] = pinned ? 0.0f : free_mass;
+    if (particle == grabbed_) return;  // applied on release
+    solver_->set_particle(particle, positions()[particle], inv_mass_[particle]);
+}
+
+bool Simulation::grab(const Ray& ray) {
+    release();
+    const std::vector<Vec3> x = positions();
+    PickHit hit = pick(model_.triangles, x, ray);
+    if (hit.particle < 0) return false;
+    grabbed_ = hit.particle;
+    grab_t_ = hit.t;
+    grab_target_ = ray_point(ray, hit.t);
+    solver_->set_particle(grabbed_, grab_target_, 0.0f);
+    return true;
+}
+
+void Simulation::drag(const Ray& ray) {
+    if (grabbed_ < 0) return;
+    grab_target_ = ray_point(ray, grab_t_);
+    solver_->set_particle(grabbed_, grab_target_, 0.0f);
+}
+
+void Simulation::release() {
+    if (grabbed_ < 0) return;
+    const int i = grabbed_;
+    grabbed_ = -1;
+    solver_->set_particle(i, positions()[i], inv_mass_[i]);
+}
+
+}  // namespace drape

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Core solver tests (CPU backends).
+add_executable(drape_tests
+  test_model.cpp
+  test_coloring.cpp
+  test_plan.cpp
+  test_solver.cpp
+  test_determinism.cpp
+  test_interaction.cpp
+)
+target_link_libraries(drape_tests PRIVATE drape_solver GTest::gtest_main drape_warnings)
+gtest_discover_tests(drape_tests DISCOVERY_TIMEOUT 60)
+
+# CLI tests: run the real executable with good and bad arguments.
+add_test(NAME cli_tests
+  COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh)
+
+# Fragments owned by the other parts of the project.
+include(${CMAKE_CURRENT_SOURCE_DIR}/mesh_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cuda_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/viewer_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/shot_tests.cmake OPTIONAL)
