@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# One run on a GPU host: build the CUDA backend, run its tests, compute-sanitizer (memcheck,
+# racecheck, synccheck) on them, then the benchmarks. Logs go to $OUT (default /tmp/drape-gpu).
+#
+#   scripts/gpu_check.sh [stage...]     stages: build tests bench cli sanitize fmad (default: all but fmad)
+#
+# The host needs nvcc, CMake and ninja. Debian packages it lacks (gtest, CLI11, nlohmann-json,
+# tinyobjloader) are unpacked from .debs/ when present (fetch them with
+# `cd .debs && apt-get download libgtest-dev libgmock-dev googletest libcli11-dev
+#  nlohmann-json3-dev libtinyobjloader-dev libtinyobjloader2rc10`).
+set -uo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+OUT="${OUT:-/tmp/drape-gpu}"
+BUILD="${BUILD:-/tmp/drape-build-gpu}"
+ARCH="${CUDA_ARCH:-90}"
+JOBS="$(nproc)"
+mkdir -p "$OUT"
+STAGES="${*:-build tests bench cli sanitize}"
+has() { [[ " $STAGES " == *" $1 "* ]]; }
+status=0
+note() { echo "== $*" | tee -a "$OUT/summary.txt"; }
+
+PFX=/tmp/drape-pfx
+if compgen -G "$ROOT/.debs/*.deb" >/dev/null; then
+    mkdir -p "$PFX"
+    for f in "$ROOT"/.debs/*.deb; do dpkg -x "$f" "$PFX"; done
+    export LD_LIBRARY_PATH="$PFX/usr/lib/x86_64-linux-gnu:${LD_LIBRARY_PATH:-}"
+    PREFIX_ARG="-DCMAKE_PREFIX_PATH=$PFX/usr"
+else
+    PREFIX_ARG=""
+fi
+
+{ date -u; nvidia-smi; nvcc --version; } >"$OUT/device.txt" 2>&1
+note "device: $(nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader 2>/dev/null | head -1), $(date -u +%F)"
+
+configure_build() {  # dir, extra cmake args...
+    local dir="$1"; shift
+    cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDRAPE_CUDA=ON -DDRAPE_VIEWER=OFF \
+        -DCMAKE_CUDA_ARCHITECTURES="$ARCH" $PREFIX_ARG "$@" >>"$OUT/build.log" 2>&1 &&
+        ninja -C "$dir" -j "$JOBS" drape_cuda_tests drape_cuda_bench drape >>"$OUT/build.log" 2>&1
+}
+
+if has build; then
+    start=$SECONDS
+    if configure_build "$BUILD"; then
+        note "build ok ($((SECONDS - start)) s)"
+        # Resource report of the kernels (registers, spills) for the notes.
+        cuobjdump --dump-resource-usage "$BUILD/solver/libdrape_solver.a" 2>/dev/null |
+            grep -E "Function|REG" | sed 's/_ZN5drape4cuda[^ ]*k_/k_/' >>"$OUT/build.log"
+    else
+        note "BUILD FAILED"; tail -40 "$OUT/build.log"; exit 1
+    fi
+fi
+TESTS="$BUILD/tests/drape_cuda_tests"
+BENCH="$BUILD/tests/drape_cuda_bench"
+
+if has tests; then
+    start=$SECONDS
+    timeout 300 "$TESTS" >"$OUT/tests.log" 2>&1
+    rc=$?
+    note "tests rc=$rc ($((SECONDS - start)) s): $(grep -E '^\[  (PASSED|FAILED|SKIPPED) ' "$OUT/tests.log" | tr '\n' ' ')"
+    grep -E '^\[  FAILED' "$OUT/tests.log" | head -20
+    grep -E '^\[cuda vs serial\]' "$OUT/tests.log" | sort -u | awk '$7 != "max|dx|=0"' | head -5
+    [ $rc -eq 0 ] || status=1
+fi
+
+if has bench; then
+    J="$OUT/bench.jsonl"
+    "$BENCH" --grids 100 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,persistent \
+        --blocks 1,2,4,8,16,33,66,132 --frames 200 --warmup 20 --compare >>"$J" 2>>"$OUT/bench.err"
+    "$BENCH" --grids 500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,persistent \
+        --blocks 0,66,132 --frames 100 --warmup 10 --compare >>"$J" 2>>"$OUT/bench.err"
+    timeout 200 "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph-fold,persistent --blocks 132 \
+        --frames 20 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
+    note "bench: $(wc -l <"$J") lines"
+    python3 - "$J" <<'EOF' | tee -a "$OUT/summary.txt"
+import json, sys
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    if "compare" in r:
+        print(f"  cmp {r['grid']:>5} {r['mode']:<9} dx10={r['max_abs_dx_10']:.3g} dx60={r['max_abs_dx_60']:.3g} equal={r['hash_equal_60']}")
+    else:
+        print(f"  {r['grid']:>5} {r['mode']:<9} {r['variant']:<11} b={r['blocks_requested']:<3} "
+              f"{r['ms_per_frame']:.4f} ms/f (step1 {r['ms_per_frame_step1']:.4f}) {r['gsolves_per_s']:.1f} G/s "
+              f"passes={r['passes']} stretch={r['stretch_mean']:.2e} {r['hash']}")
+EOF
+fi
+
+if has cli; then
+    "$BUILD/app/drape" bench --backends cuda --modes hybrid,coloring,jacobi,seed --grids 100,500 --frames 50 \
+        >"$OUT/cli_bench.jsonl" 2>&1
+    note "drape bench rc=$? ($(wc -l <"$OUT/cli_bench.jsonl") lines)"
+fi
+
+if has sanitize; then
+    # A subset covering every kernel and variant (the full suite is ~3M launches).
+    FILTER='*hybrid_launch:*seed_graph:*jacobi_graph_fold:*coloring_persistent_1:*seed_persistent_3:CudaSolverApi.*:CudaSolver.CooperativeGrid*'
+    for tool in memcheck:150 racecheck:100 synccheck:80; do
+        limit=${tool#*:}; tool=${tool%:*}
+        start=$SECONDS
+        timeout "$limit" compute-sanitizer --tool "$tool" --error-exitcode 99 "$TESTS" --gtest_filter="$FILTER" \
+            >>"$OUT/sanitizer.log" 2>&1
+        rc=$?
+        note "compute-sanitizer $tool rc=$rc ($((SECONDS - start)) s): $(grep -E 'ERROR SUMMARY|RACECHECK SUMMARY' "$OUT/sanitizer.log" | tail -1)"
+        [ $rc -eq 0 ] || status=1
+    done
+fi
+
+if has fmad; then
+    # The same backend with FMA contraction allowed: how far it drifts from serial.
+    if configure_build "$BUILD-fmad" -DDRAPE_CUDA_FMAD=ON; then
+        timeout 200 "$BUILD-fmad/tests/drape_cuda_tests" --gtest_filter='*MatchesSerial*' >"$OUT/fmad.log" 2>&1
+        note "fmad tests rc=$?"
+        "$BUILD-fmad/tests/drape_cuda_bench" --grids 100,500 --modes hybrid,coloring,jacobi,seed --variants auto \
+            --frames 20 --warmup 2 --compare 2>&1 | grep compare >>"$OUT/fmad.log"
+        grep compare "$OUT/fmad.log" | tee -a "$OUT/summary.txt"
+    else
+        note "fmad build failed"
+    fi
+fi
+exit $status

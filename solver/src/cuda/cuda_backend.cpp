@@ -1,0 +1,97 @@
+// Factory entry points of the CUDA backend (cuda_backend.h). The variant of the solver can be
+// forced for benchmarks with DRAPE_CUDA_VARIANT (launch, graph, graph-fold, persistent, auto)
+// and the persistent grid with DRAPE_CUDA_BLOCKS; both are read when a solver is created.
+#include "cuda/cuda_backend.h"
+
+#include <cuda_runtime.h>
+
+#include <cstdlib>
+#include <exception>
+
+#include "cuda/cuda_solver.h"
+
+namespace drape {
+
+namespace {
+
+// Oldest architecture the build has code for (PTX for sm_75, see solver/CMakeLists.txt).
+constexpr int kMinMajor = 7;
+constexpr int kMinMinor = 5;
+
+bool device_usable(int device, std::string* detail) {
+    cudaDeviceProp prop{};
+    cudaError_t err = cudaGetDeviceProperties(&prop, device);
+    if (err != cudaSuccess) {
+        if (detail) *detail = std::string("cannot query CUDA device: ") + cudaGetErrorString(err);
+        return false;
+    }
+    if (prop.major < kMinMajor || (prop.major == kMinMajor && prop.minor < kMinMinor)) {
+        if (detail) {
+            *detail = std::string(prop.name) + " has compute capability " + std::to_string(prop.major) + "." +
+                      std::to_string(prop.minor) + "; the cuda backend needs 7.5 or newer";
+        }
+        return false;
+    }
+    if (detail) *detail = prop.name;
+    return true;
+}
+
+}  // namespace
+
+bool cuda_usable(std::string* detail) {
+    int count = 0;
+    cudaError_t err = cudaGetDeviceCount(&count);
+    if (err != cudaSuccess) {
+        cudaGetLastError();  // clear the sticky-free error so later calls start clean
+        if (detail) *detail = std::string("no usable CUDA device (") + cudaGetErrorString(err) + ")";
+        return false;
+    }
+    if (count == 0) {
+        if (detail) *detail = "no CUDA device found";
+        return false;
+    }
+    return device_usable(0, detail);
+}
+
+std::unique_ptr<Solver> make_cuda_solver(const SolverOptions& options, std::string* error) {
+    auto fail = [&](const std::string& m) -> std::unique_ptr<Solver> {
+        if (error) *error = m;
+        return nullptr;
+    };
+    int count = 0;
+    cudaError_t err = cudaGetDeviceCount(&count);
+    if (err != cudaSuccess) {
+        cudaGetLastError();
+        return fail(std::string("no usable CUDA device (") + cudaGetErrorString(err) + ")");
+    }
+    if (count == 0) return fail("no CUDA device found");
+    if (options.device < 0 || options.device >= count) {
+        return fail("CUDA device " + std::to_string(options.device) + " does not exist (" + std::to_string(count) +
+                    " found)");
+    }
+    std::string detail;
+    if (!device_usable(options.device, &detail)) return fail(detail);
+
+    cuda::Variant variant = cuda::Variant::Auto;
+    if (const char* env = std::getenv("DRAPE_CUDA_VARIANT")) {
+        if (!cuda::parse_variant(env, &variant)) {
+            return fail(std::string("DRAPE_CUDA_VARIANT='") + env +
+                        "' is not one of launch, graph, graph-fold, persistent, auto");
+        }
+    }
+    int blocks = 0;
+    if (const char* env = std::getenv("DRAPE_CUDA_BLOCKS")) {
+        char* end = nullptr;
+        long b = std::strtol(env, &end, 10);
+        if (end == env || *end != '\0' || b < 0 || b > 1 << 20)
+            return fail(std::string("DRAPE_CUDA_BLOCKS='") + env + "' is not a block count (0 = by size)");
+        blocks = static_cast<int>(b);
+    }
+    try {
+        return std::make_unique<cuda::CudaSolver>(options.device, variant, blocks);
+    } catch (const std::exception& e) {
+        return fail(e.what());
+    }
+}
+
+}  // namespace drape

@@ -1,0 +1,115 @@
+// Per-stage kernels: one thread per particle or per constraint, one launch per stage.
+#include "cuda/cuda_kernels.h"
+#include "cuda/cuda_ops.cuh"
+#include "cuda/cuda_util.h"
+
+namespace drape {
+namespace cuda {
+namespace {
+
+int blocks_for(int n) { return (n + kBlock - 1) / kBlock; }
+
+__global__ void __launch_bounds__(kBlock) k_integrate(DeviceView d, SubstepConsts c, int fold) {
+    int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < d.num_particles) integrate_item(d, c, i, fold != 0);
+}
+
+__global__ void __launch_bounds__(kBlock) k_velocity(DeviceView d, SubstepConsts c) {
+    int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < d.num_particles) velocity_item(d, c, i);
+}
+
+__global__ void __launch_bounds__(kBlock) k_independent(DeviceView d, SubstepConsts c, int begin, int end) {
+    int k = begin + blockIdx.x * blockDim.x + threadIdx.x;
+    if (k < end) independent_item(d, c, k);
+}
+
+__global__ void __launch_bounds__(kBlock) k_jacobi_correction(DeviceView d, SubstepConsts c, int begin, int end) {
+    int k = begin + blockIdx.x * blockDim.x + threadIdx.x;
+    if (k < end) jacobi_correction_item(d, c, k);
+}
+
+__global__ void __launch_bounds__(kBlock) k_jacobi_gather(DeviceView d, SubstepConsts c, const int32_t* offsets,
+                                                          const int32_t* entries) {
+    int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < d.num_particles) jacobi_gather_item(d, c, offsets, entries, i);
+}
+
+__global__ void __launch_bounds__(kBlock) k_normals(DeviceView d, SubstepConsts c, int velocity) {
+    int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < d.num_particles) normal_item(d, c, i, velocity != 0);
+}
+
+__global__ void __launch_bounds__(kBlock) k_write_vertices(DeviceView d, float* out) {
+    int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= d.num_particles) return;
+    float4 x = d.x[i];
+    Vec3 n = d.normals[i];
+    float* o = out + 6 * static_cast<size_t>(i);
+    o[0] = x.x; o[1] = x.y; o[2] = x.z;
+    o[3] = n.x; o[4] = n.y; o[5] = n.z;
+}
+
+// OR-reduction: a block's threads vote, one thread per block raises the flag. Every writer
+// stores the same value, so the result cannot depend on order.
+__global__ void __launch_bounds__(kBlock) k_finite(DeviceView d, int* flag) {
+    int i = blockIdx.x * blockDim.x + threadIdx.x;
+    int bad = 0;
+    if (i < d.num_particles) {
+        float4 x = d.x[i];
+        float4 v = d.v[i];
+        bad = !(isfinite(x.x) && isfinite(x.y) && isfinite(x.z) && isfinite(v.x) && isfinite(v.y) && isfinite(v.z));
+    }
+    if (__syncthreads_or(bad) && threadIdx.x == 0) *flag = 1;
+}
+
+}  // namespace
+
+void launch_integrate(const DeviceView& d, const SubstepConsts& c, bool fold_velocity, cudaStream_t stream) {
+    if (d.num_particles == 0) return;
+    k_integrate<<<blocks_for(d.num_particles), kBlock, 0, stream>>>(d, c, fold_velocity ? 1 : 0);
+    CUDA_CHECK_LAUNCH("k_integrate");
+}
+
+void launch_velocity(const DeviceView& d, const SubstepConsts& c, cudaStream_t stream) {
+    if (d.num_particles == 0) return;
+    k_velocity<<<blocks_for(d.num_particles), kBlock, 0, stream>>>(d, c);
+    CUDA_CHECK_LAUNCH("k_velocity");
+}
+
+void launch_independent(const DeviceView& d, const SubstepConsts& c, int begin, int end, cudaStream_t stream) {
+    if (end <= begin) return;
+    k_independent<<<blocks_for(end - begin), kBlock, 0, stream>>>(d, c, begin, end);
+    CUDA_CHECK_LAUNCH("k_independent");
+}
+
+void launch_jacobi(const DeviceView& d, const SubstepConsts& c, int begin, int end, const int32_t* offsets,
+                   const int32_t* entries, cudaStream_t stream) {
+    if (end <= begin || d.num_particles == 0) return;
+    k_jacobi_correction<<<blocks_for(end - begin), kBlock, 0, stream>>>(d, c, begin, end);
+    CUDA_CHECK_LAUNCH("k_jacobi_correction");
+    k_jacobi_gather<<<blocks_for(d.num_particles), kBlock, 0, stream>>>(d, c, offsets, entries);
+    CUDA_CHECK_LAUNCH("k_jacobi_gather");
+}
+
+void launch_normals(const DeviceView& d, const SubstepConsts& c, bool velocity, cudaStream_t stream) {
+    if (d.num_particles == 0) return;
+    k_normals<<<blocks_for(d.num_particles), kBlock, 0, stream>>>(d, c, velocity ? 1 : 0);
+    CUDA_CHECK_LAUNCH("k_normals");
+}
+
+void launch_write_vertices(const DeviceView& d, float* out, cudaStream_t stream) {
+    if (d.num_particles == 0) return;
+    k_write_vertices<<<blocks_for(d.num_particles), kBlock, 0, stream>>>(d, out);
+    CUDA_CHECK_LAUNCH("k_write_vertices");
+}
+
+void launch_finite(const DeviceView& d, int* flag, cudaStream_t stream) {
+    CUDA_CHECK(cudaMemsetAsync(flag, 0, sizeof(int), stream));
+    if (d.num_particles == 0) return;
+    k_finite<<<blocks_for(d.num_particles), kBlock, 0, stream>>>(d, flag);
+    CUDA_CHECK_LAUNCH("k_finite");
+}
+
+}  // namespace cuda
+}  // namespace drape

@@ -1,0 +1,366 @@
+// CudaSolver: state on the device, a frame issued as separate launches, a CUDA graph or one
+// persistent kernel (see Variant). Every variant runs the same per-item device functions in
+// the same order, so all of them give the same bits.
+#include "cuda/cuda_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+namespace drape {
+namespace cuda {
+
+const char* to_string(Variant v) {
+    switch (v) {
+        case Variant::Launch: return "launch";
+        case Variant::Graph: return "graph";
+        case Variant::GraphFold: return "graph-fold";
+        case Variant::Persistent: return "persistent";
+        case Variant::Auto: return "auto";
+    }
+    return "?";
+}
+
+bool parse_variant(const std::string& name, Variant* out) {
+    for (Variant v : {Variant::Launch, Variant::Graph, Variant::GraphFold, Variant::Persistent, Variant::Auto}) {
+        if (name == to_string(v)) {
+            *out = v;
+            return true;
+        }
+    }
+    return false;
+}
+
+CudaSolver::CudaSolver(int device, Variant variant, int persistent_blocks)
+    : binding_(device), requested_(variant), blocks_request_(persistent_blocks) {
+    cudaDeviceProp prop{};
+    CUDA_CHECK(cudaGetDeviceProperties(&prop, device));
+    device_name_ = prop.name;
+    sms_ = prop.multiProcessorCount;
+    flag_.resize(1);
+}
+
+void CudaSolver::bind() const { CUDA_CHECK(cudaSetDevice(binding_.device)); }
+
+void CudaSolver::require_loaded(const char* what) const {
+    if (!loaded_) throw std::logic_error(std::string("cuda solver: ") + what + " before load()");
+}
+
+BackendInfo CudaSolver::info() const {
+    BackendInfo i;
+    i.name = "cuda";
+    i.device = device_name_;
+    i.threads = sms_;
+    return i;
+}
+
+DeviceView CudaSolver::view() const {
+    DeviceView d;
+    d.x = x_.get();
+    d.prev = prev_.get();
+    d.v = v_.get();
+    d.normals = normals_.get();
+    d.g = g_.get();
+    d.cons = cons_.get();
+    d.tris = tris_.get();
+    d.vt_offsets = vt_offsets_.get();
+    d.vt_entries = vt_entries_.get();
+    d.num_particles = np_;
+    d.num_constraints = nc_;
+    return d;
+}
+
+void CudaSolver::load(const ClothModel& model, const PassPlan& plan, const SimParams& params) {
+    bind();
+    loaded_ = false;
+    try {
+        load_unchecked(model, plan, params);
+    } catch (...) {
+        loaded_ = false;
+        throw;
+    }
+}
+
+void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params) {
+    np_ = model.num_particles();
+    if (model.inv_mass.size() != static_cast<size_t>(np_))
+        throw std::invalid_argument("cuda solver: model masses do not match its positions");
+    x_.resize(np_);
+    prev_.resize(np_);
+    v_.resize(np_);
+    normals_.resize(np_);
+    tris_.upload(model.triangles);
+    Csr vt = vertex_triangles(model);
+    vt_offsets_.upload(vt.offsets);
+    vt_entries_.upload(vt.entries);
+    loaded_ = true;
+
+    ParticleState s;
+    s.x = model.positions;
+    s.v.assign(np_, Vec3{0.0f, 0.0f, 0.0f});
+    s.inv_mass = model.inv_mass;
+    set_state(s);
+    // Until the first step the normals are +y, as in the CPU backends.
+    normals_.upload(std::vector<Vec3>(np_, Vec3{0.0f, 1.0f, 0.0f}));
+    CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));
+    params_ = params;
+    consts_ = make_substep_consts(params);
+    set_plan(plan);
+}
+
+void CudaSolver::set_plan(const PassPlan& plan) {
+    require_loaded("set_plan");
+    bind();
+    graph_.reset();
+    nc_ = static_cast<int>(plan.constraints.size());
+    cons_.upload(plan.constraints);
+    passes_ = plan.passes;
+    adj_offsets_.clear();
+    adj_entries_.clear();
+    for (const Csr& csr : plan.adjacency) {
+        if (csr.offsets.size() != static_cast<size_t>(np_) + 1)
+            throw std::invalid_argument("cuda solver: plan adjacency does not match the particle count");
+        adj_offsets_.emplace_back();
+        adj_offsets_.back().upload(csr.offsets);
+        adj_entries_.emplace_back();
+        adj_entries_.back().upload(csr.entries);
+    }
+    bool any_jacobi = false;
+    std::vector<DevicePass> dp;
+    for (const Pass& p : passes_) {
+        if (p.begin < 0 || p.end > nc_ || p.begin > p.end)
+            throw std::invalid_argument("cuda solver: pass range outside the plan");
+        DevicePass q;
+        q.begin = p.begin;
+        q.end = p.end;
+        q.independent = p.independent ? 1 : 0;
+        if (!p.independent) {
+            if (p.adjacency < 0 || p.adjacency >= static_cast<int>(adj_offsets_.size()))
+                throw std::invalid_argument("cuda solver: Jacobi pass without adjacency");
+            q.offsets = adj_offsets_[p.adjacency].get();
+            q.entries = adj_entries_[p.adjacency].get();
+            any_jacobi = true;
+        }
+        dp.push_back(q);
+    }
+    g_.resize(any_jacobi ? static_cast<size_t>(nc_) : 0);
+    device_passes_.upload(dp);
+    resolve_variant();
+}
+
+void CudaSolver::resolve_variant() {
+    active_ = requested_;
+    if (active_ == Variant::Auto)
+        active_ = np_ <= kAutoPersistentMaxParticles ? Variant::Persistent : Variant::GraphFold;
+    persistent_blocks_ = 1;
+    if (active_ == Variant::Persistent) {
+        int max_blocks = persistent_max_blocks(binding_.device);
+        int want = blocks_request_;
+        if (want <= 0) {
+            // Enough threads for a few items each: barriers get dearer with every block.
+            int work = np_;
+            for (const Pass& p : passes_) work = std::max(work, p.size());
+            const int per_block = kPersistentBlock * 4;
+            want = (work + per_block - 1) / per_block;
+        }
+        persistent_blocks_ = std::max(1, std::min(want, max_blocks));
+    }
+}
+
+void CudaSolver::set_params(const SimParams& params) {
+    require_loaded("set_params");
+    params_ = params;
+    consts_ = make_substep_consts(params);
+    graph_.reset();
+}
+
+void CudaSolver::enqueue_frame(bool fold, bool timed) {
+    const DeviceView d = view();
+    cudaStream_t st = stream_.get();
+    size_t next = 0;
+    Stage current = Stage::Count;
+    auto mark = [&](Stage s) {
+        if (!timed || s == current) return;
+        if (next == events_.size()) events_.emplace_back();
+        CUDA_CHECK(cudaEventRecord(events_[next].get(), st));
+        event_stage_.resize(std::max(event_stage_.size(), next + 1));
+        event_stage_[next++] = s;
+        current = s;
+    };
+    // Timed frames append after the events already recorded in this step.
+    if (timed) next = event_stage_.empty() ? 0 : event_stage_.size();
+    for (int s = 0; s < params_.substeps; ++s) {
+        mark(Stage::Integrate);
+        launch_integrate(d, consts_, fold && s > 0, st);
+        for (const Pass& p : passes_) {
+            if (p.independent) {
+                mark(Stage::SolveColored);
+                launch_independent(d, consts_, p.begin, p.end, st);
+            } else {
+                mark(Stage::SolveJacobi);
+                launch_jacobi(d, consts_, p.begin, p.end, adj_offsets_[p.adjacency].get(),
+                              adj_entries_[p.adjacency].get(), st);
+            }
+        }
+        if (!fold) {
+            mark(Stage::Velocity);
+            launch_velocity(d, consts_, st);
+        }
+    }
+    mark(Stage::Normals);
+    launch_normals(d, consts_, fold, st);  // folded: the frame's last velocity is finished here
+    mark(Stage::Count);                    // end marker
+}
+
+void CudaSolver::step_launch(int frames) {
+    event_stage_.clear();
+    for (int f = 0; f < frames; ++f) enqueue_frame(false, true);
+    CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
+    for (size_t k = 0; k + 1 < event_stage_.size(); ++k) {
+        if (event_stage_[k] == Stage::Count) continue;  // a frame's end marker
+        float ms = 0.0f;
+        CUDA_CHECK(cudaEventElapsedTime(&ms, events_[k].get(), events_[k + 1].get()));
+        times_.ms[static_cast<int>(event_stage_[k])] += ms;
+    }
+    times_.fused = false;
+}
+
+void CudaSolver::step_graph(int frames) {
+    const bool fold = active_ == Variant::GraphFold;
+    cudaStream_t st = stream_.get();
+    if (!graph_.ready() || graph_fold_ != fold) {
+        CUDA_CHECK(cudaStreamBeginCapture(st, cudaStreamCaptureModeThreadLocal));
+        try {
+            enqueue_frame(fold, false);
+        } catch (...) {
+            cudaGraph_t broken = nullptr;
+            log_error(cudaStreamEndCapture(st, &broken), "cudaStreamEndCapture");
+            if (broken != nullptr) log_error(cudaGraphDestroy(broken), "cudaGraphDestroy");
+            throw;
+        }
+        cudaGraph_t graph = nullptr;
+        CUDA_CHECK(cudaStreamEndCapture(st, &graph));
+        graph_.instantiate(graph);
+        graph_fold_ = fold;
+    }
+    CUDA_CHECK(cudaEventRecord(start_.get(), st));
+    for (int f = 0; f < frames; ++f) CUDA_CHECK(cudaGraphLaunch(graph_.get(), st));
+    CUDA_CHECK(cudaEventRecord(stop_.get(), st));
+    CUDA_CHECK(cudaEventSynchronize(stop_.get()));
+}
+
+void CudaSolver::step_persistent(int frames) {
+    PersistentArgs a;
+    a.d = view();
+    a.c = consts_;
+    a.passes = device_passes_.get();
+    a.num_passes = static_cast<int>(passes_.size());
+    a.substeps = params_.substeps;
+    a.frames = frames;
+    cudaStream_t st = stream_.get();
+    CUDA_CHECK(cudaEventRecord(start_.get(), st));
+    launch_persistent(a, persistent_blocks_, st);
+    CUDA_CHECK(cudaEventRecord(stop_.get(), st));
+    CUDA_CHECK(cudaEventSynchronize(stop_.get()));
+}
+
+void CudaSolver::step(int frames) {
+    require_loaded("step");
+    bind();
+    times_ = StageTimes{};
+    if (frames <= 0 || np_ == 0) return;
+    auto t0 = std::chrono::steady_clock::now();
+    if (active_ == Variant::Launch) {
+        step_launch(frames);
+    } else {
+        if (active_ == Variant::Persistent) step_persistent(frames); else step_graph(frames);
+        float ms = 0.0f;
+        CUDA_CHECK(cudaEventElapsedTime(&ms, start_.get(), stop_.get()));
+        times_.ms[static_cast<int>(Stage::Integrate)] = ms;
+        times_.fused = true;
+    }
+    CUDA_CHECK(cudaGetLastError());  // faults inside kernels surface at the sync
+    times_.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+ParticleState CudaSolver::get_state() const {
+    require_loaded("get_state");
+    bind();
+    std::vector<float4> x, v;
+    x_.download(x);
+    v_.download(v);
+    ParticleState s;
+    s.x.resize(np_);
+    s.v.resize(np_);
+    s.inv_mass.resize(np_);
+    for (int i = 0; i < np_; ++i) {
+        s.x[i] = Vec3{x[i].x, x[i].y, x[i].z};
+        s.inv_mass[i] = x[i].w;
+        s.v[i] = Vec3{v[i].x, v[i].y, v[i].z};
+    }
+    return s;
+}
+
+void CudaSolver::set_state(const ParticleState& state) {
+    require_loaded("set_state");
+    const size_t n = static_cast<size_t>(np_);
+    if (state.x.size() != n || state.v.size() != n || state.inv_mass.size() != n)
+        throw std::invalid_argument("cuda solver: set_state sizes do not match the loaded model");
+    bind();
+    std::vector<float4> x(n), v(n);
+    for (size_t i = 0; i < n; ++i) {
+        x[i] = make_float4(state.x[i].x, state.x[i].y, state.x[i].z, state.inv_mass[i]);
+        v[i] = make_float4(state.v[i].x, state.v[i].y, state.v[i].z, 0.0f);
+    }
+    x_.upload(x);
+    v_.upload(v);
+}
+
+void CudaSolver::get_positions(std::vector<Vec3>& out) const {
+    require_loaded("get_positions");
+    bind();
+    std::vector<float4> x;
+    x_.download(x);
+    out.resize(x.size());
+    for (size_t i = 0; i < x.size(); ++i) out[i] = Vec3{x[i].x, x[i].y, x[i].z};
+}
+
+void CudaSolver::get_normals(std::vector<Vec3>& out) const {
+    require_loaded("get_normals");
+    bind();
+    normals_.download(out);
+}
+
+void CudaSolver::set_particle(int index, Vec3 position, float inv_mass) {
+    require_loaded("set_particle");
+    if (index < 0 || index >= np_) throw std::out_of_range("cuda solver: set_particle index out of range");
+    bind();
+    const float4 x = make_float4(position.x, position.y, position.z, inv_mass);
+    const float4 zero = make_float4(0.0f, 0.0f, 0.0f, 0.0f);
+    CUDA_CHECK(cudaMemcpy(x_.get() + index, &x, sizeof(float4), cudaMemcpyHostToDevice));
+    CUDA_CHECK(cudaMemcpy(v_.get() + index, &zero, sizeof(float4), cudaMemcpyHostToDevice));
+}
+
+bool CudaSolver::finite() const {
+    require_loaded("finite");
+    bind();
+    launch_finite(view(), flag_.get(), stream_.get());
+    int bad = 0;
+    CUDA_CHECK(cudaMemcpyAsync(&bad, flag_.get(), sizeof(int), cudaMemcpyDeviceToHost, stream_.get()));
+    CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
+    return bad == 0;
+}
+
+StageTimes CudaSolver::stage_times() const { return times_; }
+
+bool CudaSolver::write_vertices_to_device(void* device_ptr) {
+    require_loaded("write_vertices_to_device");
+    if (device_ptr == nullptr) return false;
+    bind();
+    launch_write_vertices(view(), static_cast<float*>(device_ptr), stream_.get());
+    CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
+    return true;
+}
+
+}  // namespace cuda
+}  // namespace drape

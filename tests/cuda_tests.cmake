@@ -1,0 +1,12 @@
+# CUDA backend tests (tests/test_cuda*.cpp) and the CUDA benchmark tool. Built only with
+# DRAPE_CUDA; without a device every test but the factory's skips with a message.
+if(DRAPE_CUDA)
+  add_executable(drape_cuda_tests
+    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_solver.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_api.cpp)
+  target_link_libraries(drape_cuda_tests PRIVATE drape_solver GTest::gtest_main drape_warnings)
+  gtest_discover_tests(drape_cuda_tests DISCOVERY_TIMEOUT 60)
+
+  add_executable(drape_cuda_bench ${CMAKE_CURRENT_LIST_DIR}/test_cuda_bench.cpp)
+  target_link_libraries(drape_cuda_bench PRIVATE drape_solver drape_warnings)
+endif()

@@ -1,0 +1,174 @@
+// The CUDA backend against the serial reference, in every mode and every way of issuing a
+// frame: bitwise-equal positions, velocities and normals (the build uses --fmad=false, so the
+// GPU does the same float operations as the CPU), and bitwise-equal runs run to run.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "drape/metrics.h"
+#include "drape/solver.h"
+#include "test_cuda_util.h"
+
+namespace drape {
+namespace cuda_test {
+
+bool have_device(std::string* why) {
+    auto r = create_solver("cuda");
+    if (!r.ok()) {
+        *why = r.error();
+        return false;
+    }
+    return true;
+}
+
+namespace {
+
+const SolveMode kModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
+const char* const kVariants[] = {"launch", "graph", "graph-fold", "persistent:1", "persistent:3", "auto"};
+
+using Combo = std::tuple<SolveMode, const char*>;
+
+std::string combo_name(const testing::TestParamInfo<Combo>& info) {
+    std::string s = std::string(to_string(std::get<0>(info.param))) + "_" + std::get<1>(info.param);
+    for (char& c : s)
+        if (c == '-' || c == ':') c = '_';
+    return s;
+}
+
+class CudaModes : public testing::TestWithParam<Combo> {};
+
+// Largest difference of positions, velocities and normals between two simulations.
+struct Diff {
+    double x = 0.0, v = 0.0, n = 0.0;
+};
+Diff compare(Simulation& a, Simulation& b) {
+    ParticleState sa = a.solver().get_state(), sb = b.solver().get_state();
+    std::vector<Vec3> na, nb;
+    a.solver().get_normals(na);
+    b.solver().get_normals(nb);
+    Diff d;
+    d.x = max_abs_diff(sa.x, sb.x);
+    d.v = max_abs_diff(sa.v, sb.v);
+    d.n = max_abs_diff(na, nb);
+    return d;
+}
+
+TEST_P(CudaModes, MatchesSerialAfter10And60Frames) {
+    DRAPE_REQUIRE_CUDA();
+    const auto [mode, variant] = GetParam();
+    select_variant(variant);
+    const ClothModel model = contact_scene(24);
+    auto gpu = make_sim(model, "cuda", mode);
+    auto cpu = make_sim(model, "serial", mode);
+    ASSERT_TRUE(gpu && cpu);
+    for (int checkpoint : {10, 60}) {
+        ASSERT_TRUE(gpu->step(checkpoint - static_cast<int>(gpu->frame())).ok());
+        ASSERT_TRUE(cpu->step(checkpoint - static_cast<int>(cpu->frame())).ok());
+        const Diff d = compare(*gpu, *cpu);
+        std::printf("[cuda vs serial] mode=%s variant=%s frames=%d max|dx|=%.3g max|dv|=%.3g max|dn|=%.3g\n",
+                    to_string(mode), variant, checkpoint, d.x, d.v, d.n);
+#if defined(DRAPE_CUDA_FMAD)
+        // With contraction on, rounding differs per operation; contact amplifies it.
+        EXPECT_LT(d.x, checkpoint <= 10 ? 1e-3 : 5e-2) << "frame " << checkpoint;
+#else
+        EXPECT_EQ(d.x, 0.0) << "positions differ from serial at frame " << checkpoint;
+        EXPECT_EQ(d.v, 0.0) << "velocities differ from serial at frame " << checkpoint;
+        EXPECT_EQ(d.n, 0.0) << "normals differ from serial at frame " << checkpoint;
+        EXPECT_EQ(state_hash(gpu->positions()), state_hash(cpu->positions()));
+#endif
+    }
+    // The cloth has fallen past the sphere's top (2.0 m) and drapes over it.
+    const PositionStats ps = position_stats(gpu->positions(), gpu->params());
+    EXPECT_LT(ps.min_y, 1.9);
+}
+
+TEST_P(CudaModes, BitwiseIdenticalRunToRun) {
+    DRAPE_REQUIRE_CUDA();
+    const auto [mode, variant] = GetParam();
+    select_variant(variant);
+    const ClothModel model = contact_scene(40, Pins::TopCorners);
+    auto a = make_sim(model, "cuda", mode);
+    auto b = make_sim(model, "cuda", mode);
+    ASSERT_TRUE(a && b);
+    ASSERT_TRUE(a->step(45).ok());
+    ASSERT_TRUE(b->step(45).ok());
+    const uint64_t ha = state_hash(a->positions());
+    EXPECT_EQ(ha, state_hash(b->positions()));
+    const Diff d = compare(*a, *b);
+    EXPECT_EQ(d.v, 0.0);
+    EXPECT_EQ(d.n, 0.0);
+    // A reset replays the same bits.
+    a->reset();
+    ASSERT_TRUE(a->step(45).ok());
+    EXPECT_EQ(ha, state_hash(a->positions()));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllModesAllVariants, CudaModes,
+                         testing::Combine(testing::ValuesIn(kModes), testing::ValuesIn(kVariants)), combo_name);
+
+// Switching mode mid-run keeps the state and gives what the serial backend gives.
+TEST(CudaSolver, ModeSwitchMidRunMatchesSerial) {
+    DRAPE_REQUIRE_CUDA();
+    select_variant("auto");
+    const ClothModel model = contact_scene(20, Pins::TopCorners);
+    auto gpu = make_sim(model, "cuda", SolveMode::Coloring);
+    auto cpu = make_sim(model, "serial", SolveMode::Coloring);
+    ASSERT_TRUE(gpu && cpu);
+    for (SolveMode m : {SolveMode::Jacobi, SolveMode::SeedSplit, SolveMode::Hybrid}) {
+        ASSERT_TRUE(gpu->step(4).ok());
+        ASSERT_TRUE(cpu->step(4).ok());
+        gpu->set_mode(m);
+        cpu->set_mode(m);
+    }
+    ASSERT_TRUE(gpu->step(4).ok());
+    ASSERT_TRUE(cpu->step(4).ok());
+#if !defined(DRAPE_CUDA_FMAD)
+    EXPECT_EQ(state_hash(gpu->positions()), state_hash(cpu->positions()));
+#endif
+    EXPECT_LT(max_abs_diff(gpu->positions(), cpu->positions()), 1e-3);
+}
+
+// Moving the state between backends (serial -> cuda -> serial) loses nothing.
+TEST(CudaSolver, BackendSwitchMovesState) {
+    DRAPE_REQUIRE_CUDA();
+    select_variant("graph-fold");
+    const ClothModel model = contact_scene(16);
+    auto moved = make_sim(model, "serial", SolveMode::Hybrid);
+    auto ref = make_sim(model, "serial", SolveMode::Hybrid);
+    ASSERT_TRUE(moved && ref);
+    ASSERT_TRUE(moved->step(5).ok());
+    ASSERT_TRUE(ref->step(5).ok());
+    ASSERT_TRUE(moved->set_backend("cuda").ok());
+    EXPECT_EQ(moved->solver().info().name, "cuda");
+    ASSERT_TRUE(moved->step(5).ok());
+    ASSERT_TRUE(moved->set_backend("serial").ok());
+    ASSERT_TRUE(moved->step(5).ok());
+    ASSERT_TRUE(ref->step(10).ok());
+#if !defined(DRAPE_CUDA_FMAD)
+    EXPECT_EQ(state_hash(moved->positions()), state_hash(ref->positions()));
+#endif
+    EXPECT_LT(max_abs_diff(moved->positions(), ref->positions()), 1e-3);
+}
+
+// A cloth large enough for the cooperative grid with many blocks and grid-stride loops.
+TEST(CudaSolver, CooperativeGridOnLargerClothMatchesSerial) {
+    DRAPE_REQUIRE_CUDA();
+    select_variant("persistent:0");  // blocks chosen by size: several for this cloth
+    const ClothModel model = contact_scene(120);
+    auto gpu = make_sim(model, "cuda", SolveMode::Hybrid);
+    auto cpu = make_sim(model, "serial", SolveMode::Hybrid);
+    ASSERT_TRUE(gpu && cpu);
+    ASSERT_TRUE(gpu->step(3).ok());
+    ASSERT_TRUE(cpu->step(3).ok());
+#if !defined(DRAPE_CUDA_FMAD)
+    EXPECT_EQ(state_hash(gpu->positions()), state_hash(cpu->positions()));
+#endif
+    EXPECT_LT(max_abs_diff(gpu->positions(), cpu->positions()), 1e-4);
+}
+
+}  // namespace
+}  // namespace cuda_test
+}  // namespace drape

@@ -1,0 +1,66 @@
+// Helpers shared by the CUDA tests: skipping without a device, choosing the solver variant,
+// building the scenes the tests compare on.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "drape/scene.h"
+#include "drape/simulation.h"
+
+namespace drape {
+namespace cuda_test {
+
+/// True when a usable CUDA device exists; `why` gets the factory's reason otherwise.
+bool have_device(std::string* why);
+
+/// Skips the current test, with the reason, when no CUDA device can be used.
+#define DRAPE_REQUIRE_CUDA()                                                                  \
+    do {                                                                                     \
+        std::string why_;                                                                    \
+        if (!::drape::cuda_test::have_device(&why_))                                          \
+            GTEST_SKIP() << "no usable CUDA device, CUDA test skipped: " << why_;             \
+    } while (0)
+
+/// Selects the CUDA variant for solvers created afterwards: "launch", "graph", "graph-fold",
+/// "auto", or "persistent:B" (B blocks; 1 = one block with __syncthreads, more = cooperative).
+inline void select_variant(const std::string& spec) {
+    std::string name = spec;
+    std::string blocks = "0";
+    const size_t colon = spec.find(':');
+    if (colon != std::string::npos) {
+        name = spec.substr(0, colon);
+        blocks = spec.substr(colon + 1);
+    }
+    setenv("DRAPE_CUDA_VARIANT", name.c_str(), 1);
+    setenv("DRAPE_CUDA_BLOCKS", blocks.c_str(), 1);
+}
+
+/// A grid cloth falling onto the sphere and the ground: contact on most particles by frame 40.
+inline ClothModel contact_scene(int n, Pins pins = Pins::None) {
+    GridSpec g;
+    g.nx = n;
+    g.ny = n;
+    g.spacing = 1.6f / static_cast<float>(n);  // wider than the sphere: drapes over it
+    g.height = 2.1f;
+    Result<ClothModel> m = build_grid(g);
+    EXPECT_TRUE(m.ok()) << m.error();
+    ClothModel model = m.take();
+    apply_pins(model, pins);
+    return model;
+}
+
+/// Creates a simulation or fails the test.
+inline std::unique_ptr<Simulation> make_sim(const ClothModel& model, const std::string& backend, SolveMode mode,
+                                            const SimParams& params = SimParams{}) {
+    auto r = Simulation::create(model, params, backend, mode);
+    EXPECT_TRUE(r.ok()) << backend << ": " << r.error();
+    if (!r.ok()) return nullptr;
+    return r.take();
+}
+
+}  // namespace cuda_test
+}  // namespace drape
