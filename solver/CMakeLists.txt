@@ -38,6 +38,18 @@ if(DRAPE_CUDA)
   set_target_properties(drape_solver PROPERTIES
     CUDA_ARCHITECTURES "${CMAKE_CUDA_ARCHITECTURES}"
     CUDA_SEPARABLE_COMPILATION OFF)
+  # Same float operations as the CPU backends (which build with -ffp-contract=off): no fused
+  # multiply-add, IEEE division and square root, so the GPU reproduces serial bit for bit.
+  # DRAPE_CUDA_FMAD=ON measures what contraction would change (docs/CUDA_NOTES.md).
+  option(DRAPE_CUDA_FMAD "Let nvcc contract a*b+c into FMA (results then differ from serial)" OFF)
+  if(DRAPE_CUDA_FMAD)
+    target_compile_options(drape_solver PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=true>)
+    target_compile_definitions(drape_solver PUBLIC DRAPE_CUDA_FMAD=1)
+  else()
+    target_compile_options(drape_solver PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=false>)
+  endif()
+  target_compile_options(drape_solver PRIVATE
+    $<$<COMPILE_LANGUAGE:CUDA>:-prec-div=true -prec-sqrt=true -ftz=false>)
 endif()
 
 # drape_io: file formats (OBJ meshes); separate so the solver itself has no file deps.
