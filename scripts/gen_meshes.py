@@ -11,7 +11,8 @@ winding) facing +y, about 1 m across; drape scales and places them over the sphe
   square_jitter  irregular Delaunay triangulation of a square (jittered grid points)
   disc           round tablecloth: rings of points with random phases
   flag_strip     flag with a strip refined 4x across it: valence jumps where densities meet
-  fan_disc       polar tablecloth whose 48 spokes meet at the centre: one vertex of valence 48
+  stress/fan_disc  polar tablecloth whose 48 spokes meet at the centre: one vertex of valence 48
+                 (96 constraints), where the plain Jacobi sum diverges (docs/BENCHMARKS.md)
 """
 import argparse
 import math
@@ -239,21 +240,24 @@ def main(argv):
     ap.add_argument("--seed", type=int, default=DEFAULT_SEED)
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
+    # (folder under --out, name, description, builder). stress/ holds meshes beyond what every
+    # mode handles (assets/meshes/*.obj is what the tests drape in every mode).
     meshes = [
-        ("square_jitter", "irregular Delaunay triangulation of a 1 m square, jittered 81x81 points",
+        ("", "square_jitter", "irregular Delaunay triangulation of a 1 m square, jittered 81x81 points",
          make_square),
-        ("disc", "round tablecloth, 51 rings of points with random phases", make_disc),
-        ("flag_strip", "1.5 x 1 m flag with a strip refined 4x (x in 0.6..0.9), Delaunay", make_flag),
-        ("fan_disc", "polar tablecloth, 48 spokes meeting at the centre (not Delaunay)", make_fan_disc),
+        ("", "disc", "round tablecloth, 51 rings of points with random phases", make_disc),
+        ("", "flag_strip", "1.5 x 1 m flag with a strip refined 4x (x in 0.6..0.9), Delaunay", make_flag),
+        ("stress", "fan_disc", "polar tablecloth, 48 spokes meeting at the centre (not Delaunay)", make_fan_disc),
     ]
-    for i, (name, desc, make) in enumerate(meshes):
+    for i, (sub, name, desc, make) in enumerate(meshes):
         rng = random.Random(args.seed * 1000 + i)
         p, tris = make(rng)
         flips = delaunay_flips(p, tris) if name != "fan_disc" else 0
         lo, hi, ne = valence_stats(len(p), tris)
-        write_obj(os.path.join(args.out, name + ".obj"), name, desc, p, tris, args.seed)
-        print("%-14s %6d vertices %6d triangles %6d edges, valence %d..%d, %d Delaunay flips"
-              % (name, len(p), len(tris), ne, lo, hi, flips))
+        os.makedirs(os.path.join(args.out, sub), exist_ok=True)
+        write_obj(os.path.join(args.out, sub, name + ".obj"), name, desc, p, tris, args.seed)
+        print("%-21s %6d vertices %6d triangles %6d edges, valence %d..%d, %d Delaunay flips"
+              % (os.path.join(sub, name), len(p), len(tris), ne, lo, hi, flips))
     return 0
 
 
