@@ -39,9 +39,11 @@ public:
     /// glfwSetWindowTitle.
     void set_title(const std::string& title) override;
 
+    /// Window state (defined in glfw_platform.cpp; public so GLFW's C callbacks reach it).
+    struct Impl;
+
 private:
     GlfwPlatform() = default;
-    struct Impl;
     std::unique_ptr<Impl> impl_;
 };
 

@@ -19,6 +19,7 @@ namespace drape {
 /// What to draw and from where; edited by the camera controls, the keys and the panels.
 struct ViewState {
     Camera camera;            ///< the view
+    Camera home;              ///< where "reset camera" goes (framed on the current cloth)
     bool wireframe = false;   ///< cloth triangles as lines
     bool pass_view = false;   ///< paint constraints by solver pass instead of shading
     int pass_type = -1;       ///< pass view: -1 all constraints, else one ConstraintType
@@ -68,6 +69,9 @@ public:
 
     /// Draws the 3D scene for `sim`'s parameters (sphere) into a fb_w x fb_h framebuffer.
     void draw(const Simulation& sim, const ViewState& view, int fb_w, int fb_h);
+    /// The renderer half of an ImGui frame (builds the font atlas on first use). Call before
+    /// ImGui::NewFrame().
+    void new_imgui_frame();
     /// Draws ImGui's current draw data (after ImGui::Render()).
     void draw_imgui();
     /// Reads the framebuffer (bottom-up rows flipped) and writes it as PNG. Call after

@@ -1,0 +1,216 @@
+// Solver and Scene panels (the Stats panel is in panels_stats.cpp).
+#include "render/panels.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "render/panels_internal.h"
+
+namespace drape {
+
+void push_history(std::vector<float>& history, float value) {
+    history.push_back(value);
+    if (history.size() > static_cast<size_t>(kHistory))
+        history.erase(history.begin(), history.begin() + static_cast<long>(history.size() - kHistory));
+}
+
+namespace {
+
+void emit(std::vector<Action>& out, Action::Kind kind) {
+    Action a;
+    a.kind = kind;
+    out.push_back(a);
+}
+
+void emit_params(std::vector<Action>& out, const SimParams& p) {
+    Action a;
+    a.kind = Action::Kind::SetParams;
+    a.params = p;
+    out.push_back(a);
+}
+
+void emit_rebuild(std::vector<Action>& out, const SceneDesc& scene) {
+    Action a;
+    a.kind = Action::Kind::Rebuild;
+    a.scene = scene;
+    out.push_back(a);
+}
+
+void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out) {
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Solver")) {
+        ImGui::End();
+        return;
+    }
+    const std::string current = stats.backend.name;
+    ImGui::Text("%s on %s", current.c_str(), stats.backend.device.c_str());
+    if (!stats.backend_note.empty()) ImGui::TextDisabled("%s", stats.backend_note.c_str());
+    if (ImGui::BeginCombo("backend", current.c_str())) {
+        for (const std::string& b : ui.backends) {
+            if (ImGui::Selectable(b.c_str(), b == current) && b != current) {
+                Action a;
+                a.kind = Action::Kind::SetBackend;
+                a.backend = b;
+                out.push_back(a);
+            }
+        }
+        ImGui::EndCombo();
+    }
+
+    const SolveMode modes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
+    const char* labels[] = {"Jacobi (j)", "Coloring (c)", "Hybrid (h)", "Seed split"};
+    for (int i = 0; i < 4; ++i) {
+        if (i % 2) ImGui::SameLine(160);
+        if (ImGui::RadioButton(labels[i], sim.mode() == modes[i]) && sim.mode() != modes[i]) {
+            Action a;
+            a.kind = Action::Kind::SetMode;
+            a.mode = modes[i];
+            out.push_back(a);
+        }
+    }
+
+    SimParams p = sim.params();
+    bool changed = false;
+    changed |= ImGui::SliderInt("substeps", &p.substeps, 1, 100);
+    changed |= ImGui::SliderFloat("Jacobi scale", &p.jacobi_scale, 0.05f, 1.0f, "%.2f");
+    float frac = sim.hybrid_fraction();
+    ImGui::SliderFloat("hybrid threshold", &frac, 0.0f, 0.2f, "%.3f");
+    if (ImGui::IsItemDeactivatedAfterEdit()) {  // replanning per slider tick would stall
+        Action a;
+        a.kind = Action::Kind::SetHybrid;
+        a.fraction = frac;
+        out.push_back(a);
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("colors with at least this fraction of all constraints stay colored;\n"
+                          "smaller ones join one Jacobi pass");
+    ImGui::TextUnformatted("compliance (m/N, 0 = hard)");
+    const char* types[] = {"stretch", "shear", "bending"};
+    for (int t = 0; t < kNumConstraintTypes; ++t)
+        changed |= ImGui::SliderFloat(types[t], &p.compliance[t], 0.0f, 1e-2f, "%.1e",
+                                      ImGuiSliderFlags_Logarithmic);
+    changed |= ImGui::DragFloat3("gravity", &p.gravity.x, 0.1f, -50.0f, 50.0f, "%.1f");
+    if (changed) emit_params(out, p);
+
+    if (ImGui::Button(ui.paused ? "Resume (p)" : "Pause (p)")) emit(out, Action::Kind::TogglePause);
+    ImGui::SameLine();
+    if (ImGui::Button("Step (space)")) emit(out, Action::Kind::Step);
+    ImGui::SameLine();
+    if (ImGui::Button("Reset (r)")) emit(out, Action::Kind::Reset);
+
+    ImGui::Separator();
+    ImGui::Checkbox("wireframe (w)", &ui.view.wireframe);
+    ImGui::SameLine(160);
+    ImGui::Checkbox("ground", &ui.view.show_ground);
+    ImGui::Checkbox("paint by pass", &ui.view.pass_view);
+    if (ui.view.pass_view) {
+        const char* filters[] = {"all constraints", "stretch", "shear", "bending"};
+        int f = ui.view.pass_type + 1;
+        ImGui::SetNextItemWidth(160);
+        if (ImGui::Combo("show", &f, filters, 4)) ui.view.pass_type = f - 1;
+        ImGui::TextColored(ImVec4(1.0f, 0.25f, 0.05f, 1.0f), "red-orange");
+        ImGui::SameLine();
+        ImGui::TextUnformatted("= Jacobi pass, hues = colors");
+    }
+    if (ImGui::Button("Reset camera")) ui.view.camera = ui.view.home;
+    ImGui::SameLine();
+    ImGui::TextDisabled("RMB orbit, MMB pan, wheel zoom");
+    ImGui::TextDisabled("LMB (or Shift+LMB) on cloth drags it");
+    ImGui::End();
+}
+
+void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out) {
+    ImGui::SetNextWindowPos(ImVec2(8, 452), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Scene")) {
+        ImGui::End();
+        return;
+    }
+    ImGui::Text("%s: %d particles", sim.model().name.c_str(), sim.model().num_particles());
+    SceneDesc& sc = ui.scene;
+    int n[2] = {sc.grid.nx, sc.grid.ny};
+    ImGui::SetNextItemWidth(140);
+    if (ImGui::InputInt2("grid", n)) {
+        sc.grid.nx = std::clamp(n[0], 1, 4000);
+        sc.grid.ny = std::clamp(n[1], 1, 4000);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Rebuild")) {
+        SceneDesc d = sc;
+        d.use_mesh = false;
+        emit_rebuild(out, d);
+    }
+
+    SimParams p = sim.params();
+    bool changed = ImGui::Checkbox("sphere", &p.sphere);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(150);
+    changed |= ImGui::SliderFloat("radius", &p.sphere_radius, 0.1f, 2.0f, "%.2f m");
+    if (changed) emit_params(out, p);
+
+    int pins = sc.pins == Pins::TopCorners ? 1 : 0;
+    ImGui::TextUnformatted("pins:");
+    ImGui::SameLine();
+    bool repin = ImGui::RadioButton("none", &pins, 0);
+    ImGui::SameLine();
+    repin |= ImGui::RadioButton("top corners", &pins, 1);
+    if (repin) {
+        SceneDesc d = sc;
+        d.pins = pins ? Pins::TopCorners : Pins::None;
+        emit_rebuild(out, d);
+    }
+
+    ImGui::TextUnformatted("presets:");
+    ImGui::SameLine();
+    if (ImGui::Button("seed 500x500")) {
+        SceneDesc d;
+        d.grid = GridSpec();  // the seed's scene: 500x500 cells of 1 cm
+        emit_rebuild(out, d);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("small fast")) {
+        SceneDesc d;
+        d.grid.nx = d.grid.ny = 40;
+        d.grid.spacing = 0.05f;  // 2 m: drapes over the 1 m sphere
+        emit_rebuild(out, d);
+    }
+
+    if (ui.meshes.empty()) {
+        ImGui::TextDisabled("no OBJ meshes found in assets/meshes");
+    } else {
+        const int k = std::clamp(ui.mesh_choice, 0, static_cast<int>(ui.meshes.size()) - 1);
+        const std::string shown = std::filesystem::path(ui.meshes[k]).filename().string();
+        ImGui::SetNextItemWidth(170);
+        if (ImGui::BeginCombo("##mesh", shown.c_str())) {
+            for (size_t i = 0; i < ui.meshes.size(); ++i) {
+                std::string name = std::filesystem::path(ui.meshes[i]).filename().string();
+                if (ImGui::Selectable(name.c_str(), static_cast<int>(i) == k)) ui.mesh_choice = static_cast<int>(i);
+            }
+            ImGui::EndCombo();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Load mesh")) {
+            SceneDesc d = sc;
+            d.use_mesh = true;
+            d.mesh_path = ui.meshes[k];
+            d.mesh.width = 2.0f;  // wider than the sphere, so it drapes
+            emit_rebuild(out, d);
+        }
+    }
+    ImGui::End();
+}
+
+}  // namespace
+
+std::vector<Action> Panels::draw(const Simulation& sim, const Stats& stats, UiState& ui) {
+    std::vector<Action> out;
+    solver_panel(sim, stats, ui, out);
+    scene_panel(sim, ui, out);
+    stats_panel(sim, stats, ui);
+    return out;
+}
+
+}  // namespace drape

@@ -1,0 +1,344 @@
+#include <glad/gl.h>
+
+#include "render/renderer.h"
+
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "render/gl_interop.h"
+#include "render/scene_meshes.h"
+#include "render/shaders.h"
+
+namespace drape {
+
+namespace {
+constexpr float kBackground[3] = {0.11f, 0.12f, 0.14f};
+const Vec3 kLightDir{0.35f, 0.85f, 0.4f};  // towards the light; normalised at use
+
+Vec3 unit(Vec3 v) { return v * (1.0f / length(v)); }
+}  // namespace
+
+struct Renderer::Impl {
+    bool ready = false;
+    bool imgui_ready = false;
+    std::string gl_version;
+    GLuint lit = 0, ground = 0, pass = 0;
+    // Cloth.
+    GLuint cloth_vao = 0, cloth_vbo = 0, cloth_ebo = 0, cloth_tbo = 0;
+    int num_particles = 0;
+    GLsizei cloth_indices = 0;
+    std::vector<float> staging;
+    // Pass view lines.
+    GLuint pass_vao = 0, pass_inst = 0;
+    GLsizei pass_count = 0;
+    int pass_type = -2;  // filter the buffer was built for; -2 = stale
+    PassPlan plan_copy;
+    // Sphere and ground.
+    GLuint sphere_vao = 0, sphere_vbo = 0, sphere_ebo = 0;
+    GLsizei sphere_indices = 0;
+    GLuint ground_vao = 0, ground_vbo = 0;
+    float scene_size = 1.0f;  // cloth extent (m): scales the checker and the marker
+    // Vertex path.
+    GlInterop interop;
+    bool interop_refused = false;
+    std::string vertex_path = "host upload";
+
+    void build_pass_lines(int type) {
+        std::vector<PassLine> lines = pass_lines(plan_copy, type);
+        glBindBuffer(GL_ARRAY_BUFFER, pass_inst);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(PassLine)),
+                     lines.data(), GL_STATIC_DRAW);
+        pass_count = static_cast<GLsizei>(lines.size());
+        pass_type = type;
+    }
+};
+
+Renderer::Renderer() : impl_(new Impl) {}
+Renderer::~Renderer() { shutdown(); }
+
+const std::string& Renderer::gl_version() const { return impl_->gl_version; }
+const std::string& Renderer::vertex_path() const { return impl_->vertex_path; }
+
+Status Renderer::init(GlGetProcAddress loader) {
+    Impl& m = *impl_;
+    int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(loader));
+    if (version == 0) return Status::failure("could not load OpenGL entry points");
+    const char* vs = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    m.gl_version = vs ? vs : "?";
+    int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
+    if (major * 10 + minor < 33)
+        return Status::failure("OpenGL 3.3 core needed, the context gives " + m.gl_version);
+
+    std::string err;
+    m.lit = build_program(kLitVertexShader, kLitFragmentShader, &err);
+    if (m.lit) m.ground = build_program(kGroundVertexShader, kGroundFragmentShader, &err);
+    if (m.ground) m.pass = build_program(kPassVertexShader, kPassFragmentShader, &err);
+    if (!m.pass) return Status::failure(err);
+
+    // Sphere.
+    std::vector<float> sv;
+    std::vector<unsigned> si;
+    make_unit_sphere(48, 24, sv, si);
+    glGenVertexArrays(1, &m.sphere_vao);
+    glBindVertexArray(m.sphere_vao);
+    glGenBuffers(1, &m.sphere_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, m.sphere_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(sv.size() * sizeof(float)), sv.data(), GL_STATIC_DRAW);
+    glGenBuffers(1, &m.sphere_ebo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.sphere_ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(si.size() * sizeof(unsigned)), si.data(),
+                 GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<void*>(3 * sizeof(float)));
+    m.sphere_indices = static_cast<GLsizei>(si.size());
+
+    // Ground: one big quad; the shader fades it out long before its edge.
+    const float g = 60.0f;
+    const float quad[8] = {-g, -g, g, -g, -g, g, g, g};
+    glGenVertexArrays(1, &m.ground_vao);
+    glBindVertexArray(m.ground_vao);
+    glGenBuffers(1, &m.ground_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, m.ground_vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof(quad), quad, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+
+    // Cloth buffers (sized in set_cloth).
+    glGenVertexArrays(1, &m.cloth_vao);
+    glGenBuffers(1, &m.cloth_vbo);
+    glGenBuffers(1, &m.cloth_ebo);
+    glGenTextures(1, &m.cloth_tbo);
+    glGenVertexArrays(1, &m.pass_vao);
+    glGenBuffers(1, &m.pass_inst);
+    glBindVertexArray(m.pass_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, m.pass_inst);
+    glEnableVertexAttribArray(0);
+    glVertexAttribIPointer(0, 2, GL_INT, sizeof(PassLine), reinterpret_cast<void*>(offsetof(PassLine, a)));
+    glVertexAttribDivisor(0, 1);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(PassLine),
+                          reinterpret_cast<void*>(offsetof(PassLine, rgb)));
+    glVertexAttribDivisor(1, 1);
+    glBindVertexArray(0);
+
+    if (!ImGui_ImplOpenGL3_Init("#version 330 core"))
+        return Status::failure("the ImGui OpenGL3 backend failed to initialise");
+    m.imgui_ready = true;
+    m.ready = true;
+    return Status::success();
+}
+
+void Renderer::shutdown() {
+    Impl& m = *impl_;
+    if (m.imgui_ready) {
+        ImGui_ImplOpenGL3_Shutdown();
+        m.imgui_ready = false;
+    }
+    if (!m.ready) return;
+    m.interop.detach();
+    GLuint bufs[] = {m.cloth_vbo, m.cloth_ebo, m.pass_inst, m.sphere_vbo, m.sphere_ebo, m.ground_vbo};
+    glDeleteBuffers(6, bufs);
+    GLuint vaos[] = {m.cloth_vao, m.pass_vao, m.sphere_vao, m.ground_vao};
+    glDeleteVertexArrays(4, vaos);
+    glDeleteTextures(1, &m.cloth_tbo);
+    glDeleteProgram(m.lit);
+    glDeleteProgram(m.ground);
+    glDeleteProgram(m.pass);
+    m.ready = false;
+}
+
+void Renderer::set_cloth(const ClothModel& model, const PassPlan& plan) {
+    Impl& m = *impl_;
+    m.interop.detach();  // the buffer is reallocated below
+    m.num_particles = model.num_particles();
+    glBindVertexArray(m.cloth_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, m.cloth_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.num_particles) * 6 * sizeof(float), nullptr,
+                 GL_DYNAMIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<void*>(3 * sizeof(float)));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.cloth_ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(model.triangles.size() * sizeof(Triangle)),
+                 model.triangles.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    m.cloth_indices = static_cast<GLsizei>(model.triangles.size() * 3);
+    glBindTexture(GL_TEXTURE_BUFFER, m.cloth_tbo);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32F, m.cloth_vbo);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+
+    float lo = 1e30f, hi = -1e30f;
+    for (const Vec3& p : model.positions) {
+        lo = std::min({lo, p.x, p.z});
+        hi = std::max({hi, p.x, p.z});
+    }
+    m.scene_size = model.positions.empty() ? 1.0f : std::max(hi - lo, 0.2f);
+    m.plan_copy = plan;
+    m.pass_type = -2;
+}
+
+void Renderer::upload_vertices(const std::vector<Vec3>& x, const std::vector<Vec3>& n) {
+    Impl& m = *impl_;
+    const size_t count = std::min({x.size(), n.size(), static_cast<size_t>(m.num_particles)});
+    m.staging.resize(count * 6);
+    for (size_t i = 0; i < count; ++i) {
+        float* d = &m.staging[i * 6];
+        d[0] = x[i].x; d[1] = x[i].y; d[2] = x[i].z;
+        d[3] = n[i].x; d[4] = n[i].y; d[5] = n[i].z;
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, m.cloth_vbo);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.staging.size() * sizeof(float)),
+                    m.staging.data());
+}
+
+bool Renderer::upload_from_solver(Solver& solver) {
+    Impl& m = *impl_;
+    if (m.interop_refused) return false;
+    std::string why;
+    if (solver.info().name != "cuda") {
+        m.vertex_path = "host upload (CPU backend)";
+        return false;  // CPU backends: not a refusal, a later CUDA backend may still use interop
+    }
+    if (!m.interop.attached() && !m.interop.attach(m.cloth_vbo, &why)) {
+        m.interop_refused = true;
+        m.vertex_path = "host upload (interop refused: " + why + ")";
+        return false;
+    }
+    if (!m.interop.write(solver, &why)) {
+        m.interop.detach();
+        m.interop_refused = true;
+        m.vertex_path = "host upload (interop failed: " + why + ")";
+        return false;
+    }
+    m.vertex_path = "CUDA-GL interop (no host copy)";
+    return true;
+}
+
+void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int fb_h) {
+    Impl& m = *impl_;
+    const SimParams& prm = sim.params();
+    glViewport(0, 0, fb_w, fb_h);
+    glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+
+    const Camera& cam = view.camera;
+    Mat4 vp = cam.projection(static_cast<float>(fb_w) / static_cast<float>(std::max(fb_h, 1))) * cam.view();
+    Vec3 eye = cam.eye(), light = unit(kLightDir);
+
+    if (view.show_ground) {
+        glUseProgram(m.ground);
+        glUniformMatrix4fv(glGetUniformLocation(m.ground, "u_viewproj"), 1, GL_FALSE, vp.m);
+        // Checker squares a tenth of the cloth; the ground fades out a few cloths away.
+        glUniform1f(glGetUniformLocation(m.ground, "u_cell"), std::max(0.05f, m.scene_size * 0.1f));
+        glUniform1f(glGetUniformLocation(m.ground, "u_fade"), std::max(3.0f, m.scene_size * 3.0f));
+        glUniform3fv(glGetUniformLocation(m.ground, "u_background"), 1, kBackground);
+        glUniform3f(glGetUniformLocation(m.ground, "u_light"), light.x, light.y, light.z);
+        glBindVertexArray(m.ground_vao);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+
+    glUseProgram(m.lit);
+    const GLint u_model = glGetUniformLocation(m.lit, "u_model");
+    const GLint u_front = glGetUniformLocation(m.lit, "u_front");
+    const GLint u_back = glGetUniformLocation(m.lit, "u_back");
+    const GLint u_flat = glGetUniformLocation(m.lit, "u_flat");
+    glUniformMatrix4fv(glGetUniformLocation(m.lit, "u_viewproj"), 1, GL_FALSE, vp.m);
+    glUniform3f(glGetUniformLocation(m.lit, "u_eye"), eye.x, eye.y, eye.z);
+    glUniform3f(glGetUniformLocation(m.lit, "u_light"), light.x, light.y, light.z);
+    glUniform1i(u_flat, 0);
+
+    if (prm.sphere) {
+        // Drawn a little inside the collision radius so the resting cloth never dips into it.
+        Mat4 model = translate_scale(prm.sphere_center, prm.sphere_radius * 0.98f);
+        glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
+        glUniform3f(u_front, 0.75f, 0.72f, 0.68f);
+        glUniform3f(u_back, 0.75f, 0.72f, 0.68f);
+        glBindVertexArray(m.sphere_vao);
+        glDrawElements(GL_TRIANGLES, m.sphere_indices, GL_UNSIGNED_INT, nullptr);
+    }
+
+    Mat4 identity;
+    glUniformMatrix4fv(u_model, 1, GL_FALSE, identity.m);
+    glBindVertexArray(m.cloth_vao);
+    if (view.wireframe && !view.pass_view) {
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glUniform1i(u_flat, 1);
+        glUniform3f(u_front, 0.55f, 0.85f, 1.0f);
+        glDrawElements(GL_TRIANGLES, m.cloth_indices, GL_UNSIGNED_INT, nullptr);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        glUniform1i(u_flat, 0);
+    } else {
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.0f, 1.0f);  // lines of the pass view win the depth test
+        if (view.pass_view) {
+            glUniform3f(u_front, 0.32f, 0.32f, 0.34f);
+            glUniform3f(u_back, 0.26f, 0.26f, 0.28f);
+        } else {
+            glUniform3f(u_front, 0.20f, 0.45f, 0.85f);  // front: blue
+            glUniform3f(u_back, 0.90f, 0.55f, 0.15f);   // back: orange
+        }
+        glDrawElements(GL_TRIANGLES, m.cloth_indices, GL_UNSIGNED_INT, nullptr);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+
+    if (view.pass_view) {
+        if (m.pass_type != view.pass_type) m.build_pass_lines(view.pass_type);
+        glUseProgram(m.pass);
+        glUniformMatrix4fv(glGetUniformLocation(m.pass, "u_viewproj"), 1, GL_FALSE, vp.m);
+        glUniform3f(glGetUniformLocation(m.pass, "u_eye"), eye.x, eye.y, eye.z);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_BUFFER, m.cloth_tbo);
+        glUniform1i(glGetUniformLocation(m.pass, "u_vertices"), 0);
+        glBindVertexArray(m.pass_vao);
+        glDrawArraysInstanced(GL_LINES, 0, 2, m.pass_count);
+        glBindTexture(GL_TEXTURE_BUFFER, 0);
+        glUseProgram(m.lit);
+    }
+
+    if (view.marked >= 0) {
+        Mat4 model = translate_scale(view.marked_at, std::max(0.012f, m.scene_size * 0.015f));
+        glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
+        glUniform3f(u_front, 1.0f, 0.15f, 0.15f);
+        glUniform3f(u_back, 1.0f, 0.15f, 0.15f);
+        glBindVertexArray(m.sphere_vao);
+        glDisable(GL_DEPTH_TEST);  // the mark shows through the cloth it holds
+        glDrawElements(GL_TRIANGLES, m.sphere_indices, GL_UNSIGNED_INT, nullptr);
+        glEnable(GL_DEPTH_TEST);
+    }
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+void Renderer::new_imgui_frame() { ImGui_ImplOpenGL3_NewFrame(); }
+
+void Renderer::draw_imgui() { ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData()); }
+
+Status Renderer::save_png(const std::string& path, int fb_w, int fb_h) const {
+    if (fb_w <= 0 || fb_h <= 0) return Status::failure("empty framebuffer");
+    std::vector<unsigned char> px(static_cast<size_t>(fb_w) * static_cast<size_t>(fb_h) * 3);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, fb_w, fb_h, GL_RGB, GL_UNSIGNED_BYTE, px.data());
+    // GL rows are bottom-up, PNG rows top-down.
+    const size_t row = static_cast<size_t>(fb_w) * 3;
+    std::vector<unsigned char> flipped(px.size());
+    for (int y = 0; y < fb_h; ++y)
+        std::copy_n(&px[static_cast<size_t>(fb_h - 1 - y) * row], row, &flipped[static_cast<size_t>(y) * row]);
+    if (!stbi_write_png(path.c_str(), fb_w, fb_h, 3, flipped.data(), static_cast<int>(row)))
+        return Status::failure("could not write " + path);
+    return Status::success();
+}
+
+}  // namespace drape

@@ -1,0 +1,75 @@
+#include "render/scene_meshes.h"
+
+#include <cmath>
+
+namespace drape {
+
+namespace {
+// HSV (h in turns, s, v in 0..1) to RGB.
+Rgb hsv(float h, float s, float v) {
+    h = h - std::floor(h);
+    float f = h * 6.0f;
+    int i = static_cast<int>(f) % 6;
+    float fr = f - std::floor(f);
+    float p = v * (1 - s), q = v * (1 - s * fr), t = v * (1 - s * (1 - fr));
+    switch (i) {
+        case 0: return {v, t, p};
+        case 1: return {q, v, p};
+        case 2: return {p, v, t};
+        case 3: return {p, q, v};
+        case 4: return {t, p, v};
+        default: return {v, p, q};
+    }
+}
+}  // namespace
+
+Rgb pass_color(const PassPlan& plan, int index) {
+    if (index < 0 || index >= static_cast<int>(plan.passes.size())) return {0.5f, 0.5f, 0.5f};
+    const Pass& p = plan.passes[index];
+    // Jacobi is the one warning colour; colours avoid its red-orange hue band.
+    if (!p.independent) return {1.0f, 0.25f, 0.05f};
+    int c = p.color >= 0 ? p.color : index;
+    // Golden-ratio hue steps keep neighbouring colors distinct for any count.
+    float h = 0.12f + 0.8f * std::fmod(static_cast<float>(c) * 0.618034f, 1.0f);
+    float v = (c / 7) % 2 == 0 ? 0.95f : 0.7f;
+    return hsv(h, 0.75f, v);
+}
+
+void make_unit_sphere(int slices, int stacks, std::vector<float>& verts,
+                      std::vector<unsigned>& indices) {
+    verts.clear();
+    indices.clear();
+    const float pi = 3.14159265358979f;
+    for (int j = 0; j <= stacks; ++j) {
+        float th = pi * static_cast<float>(j) / static_cast<float>(stacks);
+        for (int i = 0; i <= slices; ++i) {
+            float ph = 2.0f * pi * static_cast<float>(i) / static_cast<float>(slices);
+            float x = std::sin(th) * std::cos(ph), y = std::cos(th), z = std::sin(th) * std::sin(ph);
+            verts.insert(verts.end(), {x, y, z, x, y, z});
+        }
+    }
+    const unsigned row = static_cast<unsigned>(slices + 1);
+    for (int j = 0; j < stacks; ++j)
+        for (int i = 0; i < slices; ++i) {
+            unsigned a = static_cast<unsigned>(j) * row + static_cast<unsigned>(i);
+            unsigned b = a + row;
+            indices.insert(indices.end(), {a, a + 1, b, a + 1, b + 1, b});
+        }
+}
+
+std::vector<PassLine> pass_lines(const PassPlan& plan, int type) {
+    std::vector<PassLine> out;
+    out.reserve(plan.constraints.size());
+    std::vector<Rgb> colors(plan.passes.size());
+    for (size_t i = 0; i < plan.passes.size(); ++i) colors[i] = pass_color(plan, static_cast<int>(i));
+    for (size_t k = 0; k < plan.constraints.size(); ++k) {
+        const DistanceConstraint& c = plan.constraints[k];
+        if (type >= 0 && static_cast<int>(c.type) != type) continue;
+        int pass = k < plan.pass_of.size() ? plan.pass_of[k] : -1;
+        Rgb rgb = pass >= 0 ? colors[static_cast<size_t>(pass)] : Rgb{0.5f, 0.5f, 0.5f};
+        out.push_back(PassLine{c.a, c.b, {rgb.r, rgb.g, rgb.b}});
+    }
+    return out;
+}
+
+}  // namespace drape

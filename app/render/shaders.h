@@ -1,0 +1,25 @@
+// GLSL 330 core sources, embedded so the program finds them from any working directory,
+// and the helper that compiles and links them. Include glad/gl.h before this header.
+#pragma once
+
+#include <string>
+
+namespace drape {
+
+/// Lit surfaces (cloth, sphere, marker): two-sided, front/back colours, directional light.
+extern const char* const kLitVertexShader;
+/// Fragment shader of the lit surfaces (u_flat = 1 draws one unlit colour, for wireframes).
+extern const char* const kLitFragmentShader;
+/// Checkered ground plane y = 0 that fades into the background with distance.
+extern const char* const kGroundVertexShader;
+/// Fragment shader of the ground.
+extern const char* const kGroundFragmentShader;
+/// Pass view: one line per constraint (instanced), ends fetched from the vertex buffer.
+extern const char* const kPassVertexShader;
+/// Fragment shader of the pass view.
+extern const char* const kPassFragmentShader;
+
+/// Compiles and links a program; 0 with the GL info log in `error` on failure.
+unsigned build_program(const char* vertex, const char* fragment, std::string* error);
+
+}  // namespace drape

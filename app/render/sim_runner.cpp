@@ -1,0 +1,96 @@
+#include "render/sim_runner.h"
+
+#include <chrono>
+
+namespace drape {
+
+SimRunner::SimRunner(bool threaded) : threaded_(threaded) {
+    if (threaded_) worker_ = std::thread([this] { loop(); });
+}
+
+SimRunner::~SimRunner() {
+    if (!threaded_) return;
+    {
+        std::unique_lock<std::mutex> lock(mutex_);
+        cv_.wait(lock, [this] { return !busy_; });
+        quit_ = true;
+    }
+    cv_.notify_all();
+    worker_.join();
+}
+
+bool SimRunner::busy() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return busy_;
+}
+
+void SimRunner::start(Simulation& sim, int max_frames, double budget_ms) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        sim_ = &sim;
+        max_frames_ = max_frames < 1 ? 1 : max_frames;
+        budget_ms_ = budget_ms;
+        busy_ = true;
+    }
+    if (!threaded_) {
+        run_batch();
+        std::lock_guard<std::mutex> lock(mutex_);
+        busy_ = false;
+        return;
+    }
+    cv_.notify_all();
+}
+
+void SimRunner::wait() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait(lock, [this] { return !busy_; });
+}
+
+BatchResult SimRunner::take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    BatchResult r = result_;
+    result_.fresh = false;
+    return r;
+}
+
+void SimRunner::run_batch() {
+    // Only this thread touches sim_ and result_ while busy_ is set.
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+    BatchResult r;
+    for (int i = 0; i < max_frames_; ++i) {
+        Status s = sim_->step(1);
+        if (!s.ok()) {
+            r.error = s.error;
+            break;
+        }
+        ++r.frames;
+        const StageTimes st = sim_->solver().stage_times();
+        for (int k = 0; k < static_cast<int>(Stage::Count); ++k) r.stages.ms[k] += st.ms[k];
+        r.stages.total_ms += st.total_ms;
+        r.stages.fused = st.fused;
+        if (std::chrono::duration<double, std::milli>(clock::now() - t0).count() >= budget_ms_) break;
+    }
+    r.wall_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+    if (r.frames > 0) {
+        for (double& ms : r.stages.ms) ms /= r.frames;
+        r.stages.total_ms /= r.frames;
+    }
+    r.fresh = true;
+    result_ = r;
+}
+
+void SimRunner::loop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+        cv_.wait(lock, [this] { return quit_ || busy_; });
+        if (quit_) return;
+        lock.unlock();
+        run_batch();
+        lock.lock();
+        busy_ = false;
+        cv_.notify_all();
+    }
+}
+
+}  // namespace drape

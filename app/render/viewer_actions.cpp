@@ -1,0 +1,151 @@
+// Applying what the panels, keys and mouse asked for. Runs only while the solver is idle.
+#include <algorithm>
+#include <cmath>
+
+#include "drape/mesh.h"
+#include "drape/pick.h"
+#include "drape/scene.h"
+#include "render/viewer_app_impl.h"
+
+namespace drape {
+
+void ViewerApp::Impl::apply_pointer() {
+    if (pointer.grab) {
+        pointer.grab = false;
+        const std::vector<Vec3> x = sim->positions();
+        const PickHit hit = pick(sim->model().triangles, x, pointer.grab_ray);
+        if (sim->grab(pointer.grab_ray)) {
+            grab_t = hit.t;
+            ui.view.marked = sim->grabbed();
+            ui.view.marked_at = ray_point(pointer.grab_ray, grab_t);
+        } else {
+            left_grabbing = false;
+            // A left drag that misses the cloth orbits, unless Shift asked for a grab only.
+            left_orbiting = prev_input.mouse_down[kMouseLeft] && !prev_input.shift;
+        }
+    }
+    if (pointer.drag) {
+        pointer.drag = false;
+        if (sim->grabbed() >= 0) {
+            sim->drag(pointer.drag_ray);
+            ui.view.marked_at = ray_point(pointer.drag_ray, grab_t);
+        }
+    }
+    if (pointer.release) {
+        pointer.release = false;
+        sim->release();
+        ui.view.marked = -1;
+    }
+}
+
+void ViewerApp::Impl::apply_actions() {
+    std::vector<Action> todo;
+    todo.swap(actions);
+    for (const Action& a : todo) apply(a);
+}
+
+void ViewerApp::Impl::apply(const Action& a) {
+    switch (a.kind) {
+        case Action::Kind::TogglePause:
+            ui.paused = !ui.paused;
+            break;
+        case Action::Kind::Step:
+            if (ui.paused) ++step_requests;
+            break;
+        case Action::Kind::Reset:
+            sim->reset();
+            ui.view.marked = -1;
+            left_grabbing = false;
+            owed_frames = 0.0;
+            stats.error.clear();
+            stats.frame = 0;
+            break;
+        case Action::Kind::SetMode:
+            if (sim->mode() != a.mode) {
+                sim->set_mode(a.mode);
+                renderer.set_cloth(sim->model(), sim->plan());
+            }
+            break;
+        case Action::Kind::SetHybrid:
+            sim->set_hybrid_fraction(a.fraction);
+            renderer.set_cloth(sim->model(), sim->plan());
+            break;
+        case Action::Kind::SetBackend: {
+            if (a.backend == sim->solver().info().name) break;
+            Status s = sim->set_backend(a.backend, config.solver_options);
+            if (!s.ok()) {
+                stats.error = "backend " + a.backend + ": " + s.error;
+            } else {
+                stats.backend_note = "chosen in the Solver panel";
+                stats.error.clear();
+            }
+            stats.backend = sim->solver().info();
+            renderer.set_cloth(sim->model(), sim->plan());  // the interop buffer re-registers
+            break;
+        }
+        case Action::Kind::SetParams: {
+            Status s = sim->set_params(a.params);
+            if (!s.ok()) stats.error = s.error;
+            break;
+        }
+        case Action::Kind::Rebuild: {
+            Status s = rebuild(a.scene);
+            if (!s.ok()) stats.error = s.error;
+            break;
+        }
+    }
+    update_title();
+}
+
+Status ViewerApp::Impl::rebuild(const SceneDesc& scene) {
+    std::vector<std::string> warnings;
+    Result<ClothModel> model = Result<ClothModel>::failure("no cloth");
+    if (scene.use_mesh) {
+        MeshOptions mo = scene.mesh;
+        mo.pins = scene.pins;
+        model = load_obj_cloth(scene.mesh_path, mo, &warnings);
+    } else {
+        model = build_grid(scene.grid);
+        if (model) apply_pins(model.value(), scene.pins);
+    }
+    if (!model) return Status::failure(model.error());
+    const std::string backend = sim->solver().info().name;
+    auto next = Simulation::create(model.take(), sim->params(), backend, sim->mode(),
+                                   config.solver_options, sim->hybrid_fraction());
+    if (!next) return Status::failure(next.error());
+    sim = next.take();
+    ui.scene = scene;
+    ui.view.marked = -1;
+    left_grabbing = false;
+    owed_frames = 0.0;
+    stats.error = warnings.empty() ? "" : "mesh: " + warnings.front();
+    stats.frame = 0;
+    stats.backend = sim->solver().info();
+    on_new_cloth();
+    ui.view.camera = ui.view.home;
+    upload_vertices(last_time);
+    return Status::success();
+}
+
+void ViewerApp::Impl::on_new_cloth() {
+    renderer.set_cloth(sim->model(), sim->plan());
+    float extent = 0.0f;
+    for (const Vec3& p : sim->model().positions)
+        extent = std::max({extent, std::fabs(p.x), std::fabs(p.z)});
+    const SimParams& prm = sim->params();
+    if (prm.sphere) extent = std::max(extent, prm.sphere_radius);
+    Camera home;
+    home.target = Vec3{0.0f, prm.sphere ? prm.sphere_center.y * 0.6f : 0.6f, 0.0f};
+    // Far enough that the cloth's half-width and the sphere fit the vertical field of view.
+    home.distance = std::max(2.5f, 2.6f * extent + 1.2f);
+    ui.view.home = home;
+}
+
+void ViewerApp::Impl::update_title() {
+    std::string t = "drape - " + sim->model().name + " - " + std::string(to_string(sim->mode())) + " - " +
+                    stats.backend.name;
+    if (!stats.backend_note.empty()) t += " (" + stats.backend_note + ")";
+    platform.set_title(t);
+}
+
+}  // namespace drape

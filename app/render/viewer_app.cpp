@@ -1,0 +1,269 @@
+#include "render/viewer_app.h"
+
+#include <imgui.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "drape/metrics.h"
+#include "render/viewer_app_impl.h"
+
+namespace drape {
+
+namespace {
+constexpr double kBatchBudgetMs = 25.0;  // solver work per rendered frame: keeps the UI >= 30 fps
+constexpr double kMaxOwedFrames = 3.0;   // beyond this, simulated time is dropped, not caught up
+constexpr double kStretchEverySec = 0.25;  // stretch error costs a pass over all constraints
+
+double ema(double old, double value) { return old <= 0.0 ? value : old * 0.9 + value * 0.1; }
+}  // namespace
+
+void feed_imgui_input(const InputState& in, float dt) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(in.window_w), static_cast<float>(in.window_h));
+    io.DisplayFramebufferScale = ImVec2(static_cast<float>(in.fb_w) / static_cast<float>(std::max(in.window_w, 1)),
+                                        static_cast<float>(in.fb_h) / static_cast<float>(std::max(in.window_h, 1)));
+    io.DeltaTime = dt > 0.0f ? dt : 1.0f / 60.0f;
+    io.MousePos = ImVec2(in.mouse_x, in.mouse_y);
+    for (int i = 0; i < 3; ++i) io.MouseDown[i] = in.mouse_down[i];
+    io.MouseWheel = in.wheel;
+    io.KeyShift = in.shift;
+}
+
+std::string find_asset_dir() {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    std::vector<fs::path> candidates;
+    fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        candidates.push_back(exe.parent_path() / "assets");
+        candidates.push_back(exe.parent_path().parent_path() / "share" / "drape");
+    }
+    candidates.emplace_back(DRAPE_SOURCE_ASSETS);
+    for (const fs::path& p : candidates)
+        if (fs::is_directory(p, ec)) return p.string();
+    return "";
+}
+
+ViewerApp::ViewerApp(Platform& platform, std::unique_ptr<Simulation> sim, ViewerConfig config)
+    : impl_(new Impl(platform, std::move(sim), std::move(config))) {}
+
+ViewerApp::~ViewerApp() {
+    Impl& m = *impl_;
+    m.runner.reset();  // joins the worker before anything it uses goes away
+    m.renderer.shutdown();
+    if (m.platform_imgui) m.platform.shutdown_imgui();
+    if (m.imgui_context) ImGui::DestroyContext();
+}
+
+Simulation& ViewerApp::simulation() {
+    if (impl_->runner) impl_->runner->wait();
+    return *impl_->sim;
+}
+UiState& ViewerApp::ui() { return impl_->ui; }
+const Stats& ViewerApp::stats() const { return impl_->stats; }
+const std::string& ViewerApp::error() const { return impl_->error; }
+
+Status ViewerApp::init() {
+    Impl& m = *impl_;
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    m.imgui_context = true;
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini written into the working directory
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().WindowRounding = 4.0f;
+    if (!m.platform.init_imgui()) return Status::failure("the ImGui platform backend failed to initialise");
+    m.platform_imgui = true;
+    Status s = m.renderer.init(m.platform.gl_loader());
+    if (!s.ok()) return s;
+    m.renderer_ready = true;
+    m.runner = std::make_unique<SimRunner>(!m.config.lockstep);
+
+    m.ui.backends = available_backends();
+    m.ui.scene = m.config.scene;
+    std::string mesh_dir = m.config.mesh_dir;
+    if (mesh_dir.empty()) {
+        std::string assets = find_asset_dir();
+        if (!assets.empty()) mesh_dir = assets + "/meshes";
+    }
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(mesh_dir, ec))
+        if (e.path().extension() == ".obj") m.ui.meshes.push_back(e.path().string());
+    std::sort(m.ui.meshes.begin(), m.ui.meshes.end());
+    if (!m.ui.meshes.empty()) m.ui.mesh_choice = 0;
+
+    m.stats.backend_note = m.config.backend_note;
+    m.stats.gl_version = m.renderer.gl_version();
+    m.stats.backend = m.sim->solver().info();
+    m.on_new_cloth();
+    m.ui.view.camera = m.ui.view.home;
+    m.last_time = m.platform.time();
+    m.window_start = m.last_time;
+    m.upload_vertices(m.last_time);
+    m.update_title();
+    return Status::success();
+}
+
+bool ViewerApp::frame(const std::string& screenshot) {
+    Impl& m = *impl_;
+    if (!m.platform.poll()) return false;
+    const InputState& in = m.platform.input();
+    const double now = m.platform.time();
+    const double dt = std::clamp(now - m.last_time, 0.0, 0.25);
+    m.last_time = now;
+
+    m.renderer.new_imgui_frame();
+    m.platform.new_imgui_frame();
+    ImGui::NewFrame();
+    const ImGuiIO& io = ImGui::GetIO();
+    m.handle_pointer(in, io.WantCaptureMouse);
+    m.handle_keys(in, io.WantCaptureKeyboard);
+    if (m.ui.show_panels) {
+        std::vector<Action> acts = m.panels.draw(*m.sim, m.stats, m.ui);
+        m.actions.insert(m.actions.end(), acts.begin(), acts.end());
+    }
+
+    if (dt > 0.0) {
+        m.stats.fps = ema(m.stats.fps, 1.0 / dt);
+        m.stats.frame_ms = ema(m.stats.frame_ms, dt * 1000.0);
+    }
+    push_history(m.stats.fps_history, static_cast<float>(m.stats.fps));
+    if (!m.ui.paused) m.owed_frames = std::min(m.owed_frames + dt / m.sim->params().frame_dt, kMaxOwedFrames);
+    if (now - m.window_start >= 0.5) {
+        m.stats.sim_fps = static_cast<double>(m.window_frames) / (now - m.window_start);
+        m.stats.slower_than_real_time =
+            !m.ui.paused && !m.config.lockstep && m.stats.sim_fps < 0.9 / m.sim->params().frame_dt;
+        m.window_start = now;
+        m.window_frames = 0;
+    }
+
+    if (!m.runner->busy()) {
+        m.take_batch();
+        m.apply_pointer();
+        m.apply_actions();
+        if (m.config.lockstep) {
+            m.start_batch(dt);
+            m.take_batch();
+            m.upload_vertices(now);
+        } else {
+            m.upload_vertices(now);
+            m.start_batch(dt);
+        }
+    }
+    m.prev_input = in;
+
+    m.renderer.draw(*m.sim, m.ui.view, in.fb_w, in.fb_h);
+    ImGui::Render();
+    m.renderer.draw_imgui();
+    if (!screenshot.empty()) {
+        Status s = m.renderer.save_png(screenshot, in.fb_w, in.fb_h);
+        if (!s.ok() && m.error.empty()) m.error = s.error;
+    }
+    m.platform.present();
+    return true;
+}
+
+void ViewerApp::Impl::handle_pointer(const InputState& in, bool imgui_mouse) {
+    Camera& cam = ui.view.camera;
+    const float dx = in.mouse_x - prev_input.mouse_x, dy = in.mouse_y - prev_input.mouse_y;
+    const bool left = in.mouse_down[kMouseLeft], was_left = prev_input.mouse_down[kMouseLeft];
+    auto ray = [&] { return cam.ray(in.mouse_x, in.mouse_y, in.window_w, in.window_h); };
+    if (left && !was_left) {
+        if (!imgui_mouse) {
+            left_grabbing = true;
+            pointer.grab = true;
+            pointer.grab_ray = ray();
+        }
+    } else if (left && was_left) {
+        if (left_grabbing && (dx != 0.0f || dy != 0.0f)) {
+            pointer.drag = true;
+            pointer.drag_ray = ray();
+        } else if (left_orbiting) {
+            cam.orbit(dx, dy);
+        }
+    } else if (!left && was_left) {
+        if (left_grabbing) pointer.release = true;
+        left_grabbing = left_orbiting = false;
+    }
+    const bool right = in.mouse_down[kMouseRight], middle = in.mouse_down[kMouseMiddle];
+    if (right && !prev_input.mouse_down[kMouseRight]) right_active = !imgui_mouse;
+    if (!right) right_active = false;
+    if (right_active) cam.orbit(dx, dy);
+    if (middle && !prev_input.mouse_down[kMouseMiddle]) middle_active = !imgui_mouse;
+    if (!middle) middle_active = false;
+    if (middle_active) cam.pan(dx, dy, in.window_h);
+    if (in.wheel != 0.0f && !imgui_mouse) cam.zoom(in.wheel);
+}
+
+void ViewerApp::Impl::handle_keys(const InputState& in, bool imgui_keyboard) {
+    if (imgui_keyboard) return;  // typing into a panel field
+    for (char k : in.keys_pressed) {
+        Action a;
+        switch (k) {
+            case 'p': a.kind = Action::Kind::TogglePause; break;
+            case 'r': a.kind = Action::Kind::Reset; break;
+            case ' ': a.kind = Action::Kind::Step; break;
+            case 'j': a.kind = Action::Kind::SetMode; a.mode = SolveMode::Jacobi; break;
+            case 'c': a.kind = Action::Kind::SetMode; a.mode = SolveMode::Coloring; break;
+            case 'h': a.kind = Action::Kind::SetMode; a.mode = SolveMode::Hybrid; break;
+            case 'w': ui.view.wireframe = !ui.view.wireframe; continue;
+            default: continue;
+        }
+        actions.push_back(a);
+    }
+}
+
+void ViewerApp::Impl::upload_vertices(double now) {
+    const bool device = renderer.upload_from_solver(sim->solver());
+    if (!device) {
+        sim->solver().get_positions(host_x);
+        sim->solver().get_normals(host_n);
+        renderer.upload_vertices(host_x, host_n);
+    }
+    stats.vertex_path = renderer.vertex_path();
+    if (config.lockstep || last_stretch_time < 0.0 || now - last_stretch_time >= kStretchEverySec) {
+        if (device) host_x = sim->positions();
+        stats.stretch = stretch_error(sim->model(), host_x);
+        push_history(stats.stretch_history, static_cast<float>(stats.stretch.mean));
+        last_stretch_time = now;
+    }
+}
+
+void ViewerApp::Impl::take_batch() {
+    BatchResult r = runner->take();
+    if (!r.fresh) return;
+    owed_frames = std::max(0.0, owed_frames - r.frames);
+    window_frames += r.frames;
+    if (r.frames > 0) {
+        stats.sim_ms = ema(stats.sim_ms, r.wall_ms / r.frames);
+        stats.stages = r.stages;
+        push_history(stats.sim_ms_history, static_cast<float>(r.wall_ms / r.frames));
+    }
+    if (!r.error.empty()) {
+        stats.error = r.error + " (paused; press r to reset)";
+        if (error.empty()) error = r.error;
+        ui.paused = true;
+    }
+    stats.frame = sim->frame();
+}
+
+void ViewerApp::Impl::start_batch(double dt) {
+    (void)dt;
+    int frames = 0;
+    if (ui.paused) {
+        if (step_requests > 0) {
+            frames = 1;
+            --step_requests;
+        }
+    } else if (config.lockstep) {
+        frames = 1;
+    } else {
+        frames = static_cast<int>(std::floor(owed_frames));
+    }
+    if (frames < 1) return;
+    runner->start(*sim, frames, config.lockstep ? 1e30 : kBatchBudgetMs);
+}
+
+}  // namespace drape
