@@ -27,7 +27,7 @@ bool have_device(std::string* why) {
 namespace {
 
 const SolveMode kModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
-const char* const kVariants[] = {"launch", "graph", "graph-fold", "persistent:1", "persistent:3", "auto"};
+const char* const kVariants[] = {"launch", "graph", "graph-fold", "persistent:1", "persistent:3", "cluster", "auto"};
 
 using Combo = std::tuple<SolveMode, const char*>;
 
@@ -153,20 +153,26 @@ TEST(CudaSolver, BackendSwitchMovesState) {
     EXPECT_LT(max_abs_diff(moved->positions(), ref->positions()), 1e-3);
 }
 
-// A cloth large enough for the cooperative grid with many blocks and grid-stride loops.
-TEST(CudaSolver, CooperativeGridOnLargerClothMatchesSerial) {
+// Cloths large enough for the cooperative grid with many blocks and grid-stride loops, and
+// for a cluster of 10-15 blocks with 1024- and 4096-particle slices.
+TEST(CudaSolver, LargerClothsMatchSerialInPersistentAndCluster) {
     DRAPE_REQUIRE_CUDA();
-    select_variant("persistent:0");  // blocks chosen by size: several for this cloth
-    const ClothModel model = contact_scene(120);
-    auto gpu = make_sim(model, "cuda", SolveMode::Hybrid);
-    auto cpu = make_sim(model, "serial", SolveMode::Hybrid);
-    ASSERT_TRUE(gpu && cpu);
-    ASSERT_TRUE(gpu->step(3).ok());
-    ASSERT_TRUE(cpu->step(3).ok());
+    for (int n : {120, 200}) {
+        const ClothModel model = contact_scene(n);
+        auto cpu = make_sim(model, "serial", SolveMode::SeedSplit);
+        ASSERT_TRUE(cpu);
+        ASSERT_TRUE(cpu->step(2).ok());
+        for (const char* variant : {"persistent:0", "cluster"}) {
+            select_variant(variant);  // persistent:0 = blocks chosen by size: several here
+            auto gpu = make_sim(model, "cuda", SolveMode::SeedSplit);
+            ASSERT_TRUE(gpu);
+            ASSERT_TRUE(gpu->step(2).ok());
 #if !defined(DRAPE_CUDA_FMAD)
-    EXPECT_EQ(state_hash(gpu->positions()), state_hash(cpu->positions()));
+            EXPECT_EQ(state_hash(gpu->positions()), state_hash(cpu->positions())) << n << " " << variant;
 #endif
-    EXPECT_LT(max_abs_diff(gpu->positions(), cpu->positions()), 1e-4);
+            EXPECT_LT(max_abs_diff(gpu->positions(), cpu->positions()), 1e-4) << n << " " << variant;
+        }
+    }
 }
 
 }  // namespace

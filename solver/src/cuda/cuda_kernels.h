@@ -4,7 +4,9 @@
 
 #include <cuda_runtime.h>
 
+#include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "common/constraint_math.h"
 #include "drape/model.h"
@@ -72,6 +74,20 @@ int persistent_max_blocks(int device);
 /// Runs args.frames frames in one launch. blocks == 1 synchronises with __syncthreads; more
 /// blocks use a cooperative launch with grid-wide barriers (blocks <= persistent_max_blocks).
 void launch_persistent(const PersistentArgs& args, int blocks, cudaStream_t stream);
+
+/// Threads per block of the cluster kernel.
+constexpr int kClusterBlock = 1024;
+/// How a cloth is split over one thread-block cluster.
+struct ClusterConfig {
+    int shift = 0;          ///< block r owns particles [r << shift, (r + 1) << shift)
+    int blocks = 0;         ///< blocks in the cluster (the whole grid)
+    size_t smem_bytes = 0;  ///< dynamic shared memory per block (x, v, prev of its slice)
+};
+/// Plans the cluster kernel for a cloth on `device` (sm_90+, up to 16 blocks, the slices in
+/// shared memory). False with `why` when it cannot run there.
+bool cluster_config(int device, int num_particles, ClusterConfig* out, std::string* why);
+/// Runs args.frames frames in one cluster launch.
+void launch_cluster(const PersistentArgs& args, const ClusterConfig& config, cudaStream_t stream);
 
 }  // namespace cuda
 }  // namespace drape

@@ -1,7 +1,8 @@
-// Per-item device functions of a substep, shared by the per-stage kernels and the persistent
-// kernel so both run exactly the same arithmetic (the formulas themselves are in
-// common/constraint_math.h). Positions are read with plain loads (never the non-coherent
-// path): in the persistent kernel other blocks write them between barriers.
+// Per-item device functions of a substep, shared by the per-stage, persistent and cluster
+// kernels so all of them run exactly the same arithmetic (the formulas themselves are in
+// common/constraint_math.h). Particles are reached through pointers the caller computes
+// (global memory, or another block's shared memory in the cluster kernel). Positions are read
+// with plain loads, never the non-coherent path: other blocks write them between barriers.
 #pragma once
 
 #include "cuda/cuda_kernels.h"
@@ -25,61 +26,92 @@ __device__ __forceinline__ DistanceConstraint load_constraint(const DistanceCons
     return c;
 }
 
-/// Integrate + collide particle i (optionally finishing the previous substep's velocity first).
-__device__ __forceinline__ void integrate_item(const DeviceView& d, const SubstepConsts& c, int i, bool fold) {
-    float4 xi = d.x[i];
-    Vec3 x = xyz(xi);
-    Vec3 v = xyz(d.v[i]);
-    if (fold) v = substep_velocity(c, x, xyz(d.prev[i]));
+/// Integrate + collide one particle (optionally finishing the previous substep's velocity first).
+__device__ __forceinline__ void integrate_at(const SubstepConsts& c, float4* x, float4* v, float4* prev, bool fold) {
+    float4 xi = *x;
+    Vec3 p0 = xyz(xi);
+    Vec3 vel = xyz(*v);
+    if (fold) vel = substep_velocity(c, p0, xyz(*prev));
     Vec3 p;
-    integrate_particle(c, xi.w, x, v, p);
-    d.x[i] = with_w(x, xi.w);
-    d.prev[i] = with_w(p, 0.0f);
-    d.v[i] = with_w(v, 0.0f);
+    integrate_particle(c, xi.w, p0, vel, p);
+    *x = with_w(p0, xi.w);
+    *prev = with_w(p, 0.0f);
+    *v = with_w(vel, 0.0f);
 }
 
-/// v = (x - prev) / dt for particle i.
-__device__ __forceinline__ void velocity_item(const DeviceView& d, const SubstepConsts& c, int i) {
-    d.v[i] = with_w(substep_velocity(c, xyz(d.x[i]), xyz(d.prev[i])), 0.0f);
+/// v = (x - prev) / dt for one particle.
+__device__ __forceinline__ void velocity_at(const SubstepConsts& c, const float4* x, float4* v, const float4* prev) {
+    *v = with_w(substep_velocity(c, xyz(*x), xyz(*prev)), 0.0f);
 }
 
-/// Gauss-Seidel update of plan constraint k (its colour shares no particle with it).
-__device__ __forceinline__ void independent_item(const DeviceView& d, const SubstepConsts& c, int k) {
-    DistanceConstraint con = load_constraint(d.cons, k);
-    float4 a = d.x[con.a];
-    float4 b = d.x[con.b];
+/// Gauss-Seidel update of one constraint (its colour shares no particle with it).
+__device__ __forceinline__ void independent_at(const SubstepConsts& c, const DistanceConstraint& con, float4* pa,
+                                               float4* pb) {
+    float4 a = *pa;
+    float4 b = *pb;
     Vec3 g = distance_correction(xyz(a), xyz(b), a.w, b.w, con.rest, c.alpha[static_cast<int>(con.type)]);
-    d.x[con.a] = with_w(xyz(a) + a.w * g, a.w);
-    d.x[con.b] = with_w(xyz(b) - b.w * g, b.w);
+    *pa = with_w(xyz(a) + a.w * g, a.w);
+    *pb = with_w(xyz(b) - b.w * g, b.w);
 }
 
-/// Jacobi correction of plan constraint k into d.g[k] (positions only read).
-__device__ __forceinline__ void jacobi_correction_item(const DeviceView& d, const SubstepConsts& c, int k) {
-    DistanceConstraint con = load_constraint(d.cons, k);
-    float4 a = d.x[con.a];
-    float4 b = d.x[con.b];
-    d.g[k] = distance_correction(xyz(a), xyz(b), a.w, b.w, con.rest, c.alpha[static_cast<int>(con.type)]);
+/// Jacobi correction of one constraint (positions only read).
+__device__ __forceinline__ Vec3 jacobi_correction_at(const SubstepConsts& c, const DistanceConstraint& con,
+                                                     const float4* pa, const float4* pb) {
+    float4 a = *pa;
+    float4 b = *pb;
+    return distance_correction(xyz(a), xyz(b), a.w, b.w, con.rest, c.alpha[static_cast<int>(con.type)]);
 }
 
 /// Jacobi gather for particle i: its corrections in ascending entry order, scaled by s.
-__device__ __forceinline__ void jacobi_gather_item(const DeviceView& d, const SubstepConsts& c,
-                                                   const int32_t* offsets, const int32_t* entries, int i) {
-    // Every particle is updated, touched or not (x + s * 0), exactly as the serial backend
-    // does: it turns a -0 coordinate into +0, and bitwise equality needs the same.
-    float4 xi = d.x[i];
-    Vec3 sum = gather_jacobi(entries, offsets[i], offsets[i + 1], d.g, xi.w);
-    d.x[i] = with_w(xyz(xi) + c.jacobi_scale * sum, xi.w);
+/// Every particle is updated, touched or not (x + s * 0), exactly as the serial backend does:
+/// that turns a -0 coordinate into +0, and bitwise equality needs the same.
+__device__ __forceinline__ void jacobi_gather_at(const SubstepConsts& c, const int32_t* offsets,
+                                                 const int32_t* entries, const Vec3* g, int i, float4* x) {
+    float4 xi = *x;
+    Vec3 sum = gather_jacobi(entries, offsets[i], offsets[i + 1], g, xi.w);
+    *x = with_w(xyz(xi) + c.jacobi_scale * sum, xi.w);
 }
 
-/// Vertex normal of i from its triangles (ascending), and optionally its velocity.
-__device__ __forceinline__ void normal_item(const DeviceView& d, const SubstepConsts& c, int i, bool velocity) {
+/// Vertex normal of i from its triangles (ascending); `pos(p)` points at particle p.
+template <class Pos>
+__device__ __forceinline__ Vec3 vertex_normal(const DeviceView& d, int i, Pos pos) {
     Vec3 n{0.0f, 0.0f, 0.0f};
     int end = d.vt_offsets[i + 1];
     for (int k = d.vt_offsets[i]; k < end; ++k) {
         Triangle t = d.tris[d.vt_entries[k]];
-        n += face_normal(xyz(d.x[t.v[0]]), xyz(d.x[t.v[1]]), xyz(d.x[t.v[2]]));
+        n += face_normal(xyz(*pos(t.v[0])), xyz(*pos(t.v[1])), xyz(*pos(t.v[2])));
     }
-    d.normals[i] = finish_normal(n);
+    return finish_normal(n);
+}
+
+// Global-memory forms used by the per-stage and persistent kernels.
+
+/// Integrate particle i in global memory.
+__device__ __forceinline__ void integrate_item(const DeviceView& d, const SubstepConsts& c, int i, bool fold) {
+    integrate_at(c, d.x + i, d.v + i, d.prev + i, fold);
+}
+/// Velocity of particle i in global memory.
+__device__ __forceinline__ void velocity_item(const DeviceView& d, const SubstepConsts& c, int i) {
+    velocity_at(c, d.x + i, d.v + i, d.prev + i);
+}
+/// Independent update of plan constraint k in global memory.
+__device__ __forceinline__ void independent_item(const DeviceView& d, const SubstepConsts& c, int k) {
+    DistanceConstraint con = load_constraint(d.cons, k);
+    independent_at(c, con, d.x + con.a, d.x + con.b);
+}
+/// Jacobi correction of plan constraint k into d.g[k].
+__device__ __forceinline__ void jacobi_correction_item(const DeviceView& d, const SubstepConsts& c, int k) {
+    DistanceConstraint con = load_constraint(d.cons, k);
+    d.g[k] = jacobi_correction_at(c, con, d.x + con.a, d.x + con.b);
+}
+/// Jacobi gather of particle i in global memory.
+__device__ __forceinline__ void jacobi_gather_item(const DeviceView& d, const SubstepConsts& c,
+                                                   const int32_t* offsets, const int32_t* entries, int i) {
+    jacobi_gather_at(c, offsets, entries, d.g, i, d.x + i);
+}
+/// Normal (and optionally velocity) of particle i in global memory.
+__device__ __forceinline__ void normal_item(const DeviceView& d, const SubstepConsts& c, int i, bool velocity) {
+    d.normals[i] = vertex_normal(d, i, [&](int p) { return d.x + p; });
     if (velocity) velocity_item(d, c, i);
 }
 

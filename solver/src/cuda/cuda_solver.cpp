@@ -16,13 +16,15 @@ const char* to_string(Variant v) {
         case Variant::Graph: return "graph";
         case Variant::GraphFold: return "graph-fold";
         case Variant::Persistent: return "persistent";
+        case Variant::Cluster: return "cluster";
         case Variant::Auto: return "auto";
     }
     return "?";
 }
 
 bool parse_variant(const std::string& name, Variant* out) {
-    for (Variant v : {Variant::Launch, Variant::Graph, Variant::GraphFold, Variant::Persistent, Variant::Auto}) {
+    for (Variant v : {Variant::Launch, Variant::Graph, Variant::GraphFold, Variant::Persistent, Variant::Cluster,
+                      Variant::Auto}) {
         if (name == to_string(v)) {
             *out = v;
             return true;
@@ -49,7 +51,7 @@ void CudaSolver::require_loaded(const char* what) const {
 BackendInfo CudaSolver::info() const {
     BackendInfo i;
     i.name = "cuda";
-    i.device = device_name_;
+    i.device = device_name_ + " (" + to_string(active_) + ")";
     i.threads = sms_;
     return i;
 }
@@ -150,8 +152,15 @@ void CudaSolver::set_plan(const PassPlan& plan) {
 
 void CudaSolver::resolve_variant() {
     active_ = requested_;
-    if (active_ == Variant::Auto)
-        active_ = np_ <= kAutoPersistentMaxParticles ? Variant::Persistent : Variant::GraphFold;
+    std::string why;
+    const bool cluster_ok = np_ > 0 && cluster_config(binding_.device, np_, &cluster_, &why);
+    // Asked for where it cannot run (pre-Hopper, cloth too large): the persistent kernel is
+    // the nearest thing; info() names the variant actually used.
+    if (active_ == Variant::Cluster && !cluster_ok) active_ = Variant::Persistent;
+    if (active_ == Variant::Auto) {
+        if (cluster_ok) active_ = Variant::Cluster;
+        else active_ = np_ <= kAutoPersistentMaxParticles ? Variant::Persistent : Variant::GraphFold;
+    }
     persistent_blocks_ = 1;
     if (active_ == Variant::Persistent) {
         int max_blocks = persistent_max_blocks(binding_.device);
@@ -264,6 +273,21 @@ void CudaSolver::step_persistent(int frames) {
     CUDA_CHECK(cudaEventSynchronize(stop_.get()));
 }
 
+void CudaSolver::step_cluster(int frames) {
+    PersistentArgs a;
+    a.d = view();
+    a.c = consts_;
+    a.passes = device_passes_.get();
+    a.num_passes = static_cast<int>(passes_.size());
+    a.substeps = params_.substeps;
+    a.frames = frames;
+    cudaStream_t st = stream_.get();
+    CUDA_CHECK(cudaEventRecord(start_.get(), st));
+    launch_cluster(a, cluster_, st);
+    CUDA_CHECK(cudaEventRecord(stop_.get(), st));
+    CUDA_CHECK(cudaEventSynchronize(stop_.get()));
+}
+
 void CudaSolver::step(int frames) {
     require_loaded("step");
     bind();
@@ -273,7 +297,9 @@ void CudaSolver::step(int frames) {
     if (active_ == Variant::Launch) {
         step_launch(frames);
     } else {
-        if (active_ == Variant::Persistent) step_persistent(frames); else step_graph(frames);
+        if (active_ == Variant::Persistent) step_persistent(frames);
+        else if (active_ == Variant::Cluster) step_cluster(frames);
+        else step_graph(frames);
         float ms = 0.0f;
         CUDA_CHECK(cudaEventElapsedTime(&ms, start_.get(), stop_.get()));
         times_.ms[static_cast<int>(Stage::Integrate)] = ms;

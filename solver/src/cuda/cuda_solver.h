@@ -19,9 +19,10 @@ enum class Variant {
     Graph,       ///< the same launches captured once per plan as a CUDA graph of one frame
     GraphFold,   ///< graph, with the velocity update folded into the next substep's integrate
     Persistent,  ///< whole frames in one (cooperative) persistent kernel with barriers
+    Cluster,     ///< whole frames in one thread-block cluster, particles in shared memory (sm_90)
     Auto,        ///< chosen by cloth size at load()
 };
-/// "launch", "graph", "graph-fold", "persistent", "auto".
+/// "launch", "graph", "graph-fold", "persistent", "cluster", "auto".
 const char* to_string(Variant v);
 /// Parses a variant name; false when unknown.
 bool parse_variant(const std::string& name, Variant* out);
@@ -72,6 +73,7 @@ private:
     void step_launch(int frames);
     void step_graph(int frames);
     void step_persistent(int frames);
+    void step_cluster(int frames);
     DeviceView view() const;
 
     DeviceBinding binding_;
@@ -81,6 +83,7 @@ private:
     Variant active_ = Variant::Launch;
     int blocks_request_ = 0;
     int persistent_blocks_ = 1;
+    ClusterConfig cluster_;
 
     bool loaded_ = false;
     int np_ = 0;
