@@ -59,6 +59,13 @@ void register_bench_command(CLI::App& root, int& exit_code) {
                 exit_code = 2;
                 return;
             }
+        if (meshes->empty())
+            for (const std::string& g : scenes)
+                if (!parse_grid(g, 100)) {
+                    std::cerr << "drape bench: " << parse_grid(g, 100).error() << "\n";
+                    exit_code = 2;
+                    return;
+                }
         exit_code = 0;
         for (const std::string& scene_name : scenes) {
             SceneOptions o = *opts;

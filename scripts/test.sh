@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine (packages, .venv with glad2), builds drape with its tests
+# and runs them all. Safe to run again. CUDA code is compiled where nvcc exists; its tests
+# skip with a message when no GPU is present.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+build=${DRAPE_BUILD_DIR:-build}
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDRAPE_TESTS=ON \
+      -DPython3_EXECUTABLE="$PWD/.venv/bin/python" ${DRAPE_CMAKE_ARGS:-}
+cmake --build "$build" -j"$(nproc)"
+export MESA_SHADER_CACHE_DISABLE=true
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900

@@ -1,0 +1,114 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "drape/metrics.h"
+#include "test_helpers.h"
+
+namespace drape {
+
+// A ray straight down through (x, z).
+static Ray down_at(float x, float z) { return Ray{Vec3{x, 5.0f, z}, Vec3{0.0f, -1.0f, 0.0f}}; }
+
+TEST(Interaction, PickFindsTheNearestVertexUnderTheRay) {
+    ClothModel m = test::grid(10, 10);
+    PickHit h = pick(m.triangles, m.positions, down_at(0.021f, -0.018f));
+    ASSERT_GE(h.particle, 0);
+    EXPECT_NEAR(m.positions[h.particle].x, 0.02f, 1e-6f);
+    EXPECT_NEAR(m.positions[h.particle].z, -0.02f, 1e-6f);
+    EXPECT_NEAR(h.t, 5.0f - 2.2f, 1e-5f);
+    EXPECT_LT(pick(m.triangles, m.positions, down_at(3.0f, 0.0f)).particle, 0);  // beside the cloth
+    EXPECT_LT(pick(m.triangles, m.positions, Ray{Vec3{0, 5, 0}, Vec3{0, 1, 0}}).particle, 0);  // away
+}
+
+TEST(Interaction, DragHoldsTheParticleAtTheRayDepthAndReleaseRestoresMass) {
+    for (const char* backend : {"serial", "omp"}) {
+        SimParams p;
+        p.sphere = false;
+        auto s = test::sim(test::grid(10, 10), backend, SolveMode::Coloring, 0, p);
+        ASSERT_TRUE(s->grab(down_at(0.0f, 0.0f)));
+        const int i = s->grabbed();
+        ASSERT_GE(i, 0);
+        // Move the ray sideways: the particle follows at the same depth (y = 2.2).
+        s->drag(down_at(0.3f, 0.1f));
+        ASSERT_TRUE(s->step(20).ok());
+        Vec3 held = s->positions()[i];
+        EXPECT_FLOAT_EQ(held.x, 0.3f);
+        EXPECT_FLOAT_EQ(held.y, 2.2f);
+        EXPECT_FLOAT_EQ(held.z, 0.1f);
+        EXPECT_EQ(s->solver().get_state().inv_mass[i], 0.0f);
+        s->release();
+        EXPECT_EQ(s->grabbed(), -1);
+        EXPECT_EQ(s->solver().get_state().inv_mass[i], 1.0f);
+        ASSERT_TRUE(s->step(10).ok());
+        EXPECT_LT(s->positions()[i].y, 2.2f - 0.01f);  // falls again
+    }
+}
+
+TEST(Interaction, PinnedParticlesStayAndUnpinnedOnesFall) {
+    SimParams p;
+    p.sphere = false;
+    auto s = test::sim(test::grid(20, 20), "omp", SolveMode::Hybrid, 0, p);
+    const int far = s->model().num_particles() - 1;  // the opposite corner
+    const Vec3 start = s->positions()[0];
+    s->set_pinned(0, true);
+    // It swings like a pendulum about the pin: track the far corner's lowest point.
+    float lowest = start.y;
+    for (int f = 0; f < 60; ++f) {
+        ASSERT_TRUE(s->step(1).ok());
+        const std::vector<Vec3> x = s->positions();
+        ASSERT_FLOAT_EQ(x[0].x, start.x);
+        ASSERT_FLOAT_EQ(x[0].y, start.y);
+        ASSERT_FLOAT_EQ(x[0].z, start.z);
+        lowest = std::min(lowest, x[far].y);
+    }
+    EXPECT_LT(lowest, start.y - 0.2f);        // swung down...
+    EXPECT_GT(lowest, start.y - 0.2f * 1.5f);  // ...but no further than the diagonal allows
+    s->set_pinned(0, false);
+    ASSERT_TRUE(s->step(10).ok());
+    EXPECT_LT(s->positions()[0].y, start.y - 0.01f);
+}
+
+TEST(Interaction, SwitchingBackendKeepsTheStateBitwise) {
+    auto a = test::sim(test::grid(20, 20), "serial", SolveMode::Hybrid);
+    auto b = test::sim(test::grid(20, 20), "serial", SolveMode::Hybrid);
+    ASSERT_TRUE(a->step(20).ok());
+    ASSERT_TRUE(b->step(20).ok());
+    ASSERT_TRUE(b->set_backend("omp").ok());
+    EXPECT_EQ(b->solver().info().name, "omp");
+    ASSERT_TRUE(a->step(20).ok());
+    ASSERT_TRUE(b->step(20).ok());
+    EXPECT_EQ(state_hash(a->positions()), state_hash(b->positions()));
+    EXPECT_FALSE(b->set_backend("nonsense").ok());
+    EXPECT_EQ(b->solver().info().name, "omp");  // unchanged on failure
+}
+
+TEST(Interaction, SwitchingModeKeepsPositionsAndReplansOnly) {
+    auto s = test::sim(test::grid(20, 20), "omp", SolveMode::Coloring);
+    ASSERT_TRUE(s->step(15).ok());
+    const std::vector<Vec3> before = s->positions();
+    s->set_mode(SolveMode::Jacobi);
+    EXPECT_EQ(s->mode(), SolveMode::Jacobi);
+    EXPECT_EQ(s->plan().passes.size(), 1u);
+    EXPECT_EQ(state_hash(s->positions()), state_hash(before));
+    ASSERT_TRUE(s->step(5).ok());
+    s->reset();
+    EXPECT_EQ(s->frame(), 0);
+    EXPECT_EQ(state_hash(s->positions()), state_hash(s->model().positions));
+}
+
+TEST(Interaction, ParametersAreValidated) {
+    auto s = test::sim(test::grid(4, 4), "serial", SolveMode::Coloring);
+    SimParams p = s->params();
+    p.substeps = 0;
+    EXPECT_FALSE(s->set_params(p).ok());
+    p = s->params();
+    p.friction = NAN;
+    EXPECT_FALSE(s->set_params(p).ok());
+    p = s->params();
+    p.jacobi_scale = 0.25f;
+    EXPECT_TRUE(s->set_params(p).ok());
+    EXPECT_FLOAT_EQ(s->params().jacobi_scale, 0.25f);
+}
+
+}  // namespace drape
