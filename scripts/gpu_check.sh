@@ -66,11 +66,11 @@ fi
 
 if has bench; then
     J="$OUT/bench.jsonl"
-    "$BENCH" --grids 100 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,persistent,cluster \
+    "$BENCH" --grids 100 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,graph-pdl,persistent,cluster \
         --blocks 1,2,4,8,16,33,66,132 --frames 200 --warmup 20 --compare >>"$J" 2>>"$OUT/bench.err"
-    "$BENCH" --grids 500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,persistent \
+    "$BENCH" --grids 500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,graph-pdl,persistent \
         --blocks 0,66,132 --frames 100 --warmup 10 --compare >>"$J" 2>>"$OUT/bench.err"
-    timeout 200 "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph-fold,persistent --blocks 132 \
+    timeout 200 "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent --blocks 132 \
         --frames 20 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
     note "bench: $(wc -l <"$J") lines"
     python3 - "$J" <<'EOF' | tee -a "$OUT/summary.txt"
@@ -94,7 +94,7 @@ fi
 
 if has sanitize; then
     # A subset covering every kernel and variant (the full suite is ~3M launches).
-    FILTER='*hybrid_launch:*seed_graph:*jacobi_graph_fold:*coloring_persistent_1:*seed_persistent_3:*jacobi_cluster:*seed_cluster:CudaSolverApi.*:CudaSolver.LargerCloths*'
+    FILTER='*hybrid_launch:*seed_graph:*jacobi_graph_fold:*coloring_persistent_1:*seed_persistent_3:*jacobi_cluster:*seed_cluster:*hybrid_graph_pdl:CudaSolverApi.*:CudaSolver.LargerCloths*'
     for tool in memcheck:150 racecheck:100 synccheck:80; do
         limit=${tool#*:}; tool=${tool%:*}
         start=$SECONDS

@@ -166,7 +166,7 @@ TEST(CudaSolverApi, WriteVerticesToDeviceInterleavesPositionsAndNormals) {
 TEST(CudaSolverApi, StageTimesSayWhetherFused) {
     DRAPE_REQUIRE_CUDA();
     const ClothModel model = contact_scene(10);
-    for (const char* v : {"launch", "graph", "graph-fold", "persistent:1"}) {
+    for (const char* v : {"launch", "graph", "graph-fold", "graph-pdl", "persistent:1", "cluster"}) {
         select_variant(v);
         auto sim = make_sim(model, "cuda", SolveMode::SeedSplit);
         ASSERT_TRUE(sim);

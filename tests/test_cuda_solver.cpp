@@ -27,7 +27,8 @@ bool have_device(std::string* why) {
 namespace {
 
 const SolveMode kModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
-const char* const kVariants[] = {"launch", "graph", "graph-fold", "persistent:1", "persistent:3", "cluster", "auto"};
+const char* const kVariants[] = {"launch",       "graph",        "graph-fold", "graph-pdl",
+                                 "persistent:1", "persistent:3", "cluster",    "auto"};
 
 using Combo = std::tuple<SolveMode, const char*>;
 

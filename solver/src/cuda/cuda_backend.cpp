@@ -1,5 +1,6 @@
 // Factory entry points of the CUDA backend (cuda_backend.h). The variant of the solver can be
-// forced for benchmarks with DRAPE_CUDA_VARIANT (launch, graph, graph-fold, persistent, cluster, auto)
+// forced for benchmarks with DRAPE_CUDA_VARIANT (launch, graph, graph-fold, graph-pdl,
+// persistent, cluster, auto)
 // and the persistent grid with DRAPE_CUDA_BLOCKS; both are read when a solver is created.
 #include "cuda/cuda_backend.h"
 
@@ -76,7 +77,7 @@ std::unique_ptr<Solver> make_cuda_solver(const SolverOptions& options, std::stri
     if (const char* env = std::getenv("DRAPE_CUDA_VARIANT")) {
         if (!cuda::parse_variant(env, &variant)) {
             return fail(std::string("DRAPE_CUDA_VARIANT='") + env +
-                        "' is not one of launch, graph, graph-fold, persistent, cluster, auto");
+                        "' is not one of launch, graph, graph-fold, graph-pdl, persistent, cluster, auto");
         }
     }
     int blocks = 0;

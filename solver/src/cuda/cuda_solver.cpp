@@ -15,6 +15,7 @@ const char* to_string(Variant v) {
         case Variant::Launch: return "launch";
         case Variant::Graph: return "graph";
         case Variant::GraphFold: return "graph-fold";
+        case Variant::GraphPdl: return "graph-pdl";
         case Variant::Persistent: return "persistent";
         case Variant::Cluster: return "cluster";
         case Variant::Auto: return "auto";
@@ -23,8 +24,8 @@ const char* to_string(Variant v) {
 }
 
 bool parse_variant(const std::string& name, Variant* out) {
-    for (Variant v : {Variant::Launch, Variant::Graph, Variant::GraphFold, Variant::Persistent, Variant::Cluster,
-                      Variant::Auto}) {
+    for (Variant v : {Variant::Launch, Variant::Graph, Variant::GraphFold, Variant::GraphPdl, Variant::Persistent,
+                      Variant::Cluster, Variant::Auto}) {
         if (name == to_string(v)) {
             *out = v;
             return true;
@@ -39,6 +40,7 @@ CudaSolver::CudaSolver(int device, Variant variant, int persistent_blocks)
     CUDA_CHECK(cudaGetDeviceProperties(&prop, device));
     device_name_ = prop.name;
     sms_ = prop.multiProcessorCount;
+    major_ = prop.major;
     flag_.resize(1);
 }
 
@@ -157,6 +159,7 @@ void CudaSolver::resolve_variant() {
     // Asked for where it cannot run (pre-Hopper, cloth too large): the persistent kernel is
     // the nearest thing; info() names the variant actually used.
     if (active_ == Variant::Cluster && !cluster_ok) active_ = Variant::Persistent;
+    if (active_ == Variant::GraphPdl && major_ < 9) active_ = Variant::GraphFold;
     if (active_ == Variant::Auto) {
         if (cluster_ok) active_ = Variant::Cluster;
         else active_ = np_ <= kAutoPersistentMaxParticles ? Variant::Persistent : Variant::GraphFold;
@@ -183,7 +186,7 @@ void CudaSolver::set_params(const SimParams& params) {
     graph_.reset();
 }
 
-void CudaSolver::enqueue_frame(bool fold, bool timed) {
+void CudaSolver::enqueue_frame(bool fold, bool timed, bool pdl) {
     const DeviceView d = view();
     cudaStream_t st = stream_.get();
     size_t next = 0;
@@ -200,30 +203,30 @@ void CudaSolver::enqueue_frame(bool fold, bool timed) {
     if (timed) next = event_stage_.empty() ? 0 : event_stage_.size();
     for (int s = 0; s < params_.substeps; ++s) {
         mark(Stage::Integrate);
-        launch_integrate(d, consts_, fold && s > 0, st);
+        launch_integrate(d, consts_, fold && s > 0, st, pdl);
         for (const Pass& p : passes_) {
             if (p.independent) {
                 mark(Stage::SolveColored);
-                launch_independent(d, consts_, p.begin, p.end, st);
+                launch_independent(d, consts_, p.begin, p.end, st, pdl);
             } else {
                 mark(Stage::SolveJacobi);
                 launch_jacobi(d, consts_, p.begin, p.end, adj_offsets_[p.adjacency].get(),
-                              adj_entries_[p.adjacency].get(), st);
+                              adj_entries_[p.adjacency].get(), st, pdl);
             }
         }
         if (!fold) {
             mark(Stage::Velocity);
-            launch_velocity(d, consts_, st);
+            launch_velocity(d, consts_, st, pdl);
         }
     }
     mark(Stage::Normals);
-    launch_normals(d, consts_, fold, st);  // folded: the frame's last velocity is finished here
+    launch_normals(d, consts_, fold, st, pdl);  // folded: the frame's last velocity is finished here
     mark(Stage::Count);                    // end marker
 }
 
 void CudaSolver::step_launch(int frames) {
     event_stage_.clear();
-    for (int f = 0; f < frames; ++f) enqueue_frame(false, true);
+    for (int f = 0; f < frames; ++f) enqueue_frame(false, true, false);
     CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
     for (size_t k = 0; k + 1 < event_stage_.size(); ++k) {
         if (event_stage_[k] == Stage::Count) continue;  // a frame's end marker
@@ -235,12 +238,13 @@ void CudaSolver::step_launch(int frames) {
 }
 
 void CudaSolver::step_graph(int frames) {
-    const bool fold = active_ == Variant::GraphFold;
+    const bool fold = active_ == Variant::GraphFold || active_ == Variant::GraphPdl;
+    const bool pdl = active_ == Variant::GraphPdl;
     cudaStream_t st = stream_.get();
-    if (!graph_.ready() || graph_fold_ != fold) {
+    if (!graph_.ready() || graph_variant_ != active_) {
         CUDA_CHECK(cudaStreamBeginCapture(st, cudaStreamCaptureModeThreadLocal));
         try {
-            enqueue_frame(fold, false);
+            enqueue_frame(fold, false, pdl);
         } catch (...) {
             cudaGraph_t broken = nullptr;
             log_error(cudaStreamEndCapture(st, &broken), "cudaStreamEndCapture");
@@ -250,7 +254,7 @@ void CudaSolver::step_graph(int frames) {
         cudaGraph_t graph = nullptr;
         CUDA_CHECK(cudaStreamEndCapture(st, &graph));
         graph_.instantiate(graph);
-        graph_fold_ = fold;
+        graph_variant_ = active_;
     }
     CUDA_CHECK(cudaEventRecord(start_.get(), st));
     for (int f = 0; f < frames; ++f) CUDA_CHECK(cudaGraphLaunch(graph_.get(), st));

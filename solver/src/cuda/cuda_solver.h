@@ -18,11 +18,12 @@ enum class Variant {
     Launch,      ///< one launch per stage, velocity its own kernel; per-stage CUDA event timings
     Graph,       ///< the same launches captured once per plan as a CUDA graph of one frame
     GraphFold,   ///< graph, with the velocity update folded into the next substep's integrate
+    GraphPdl,    ///< graph-fold with programmatic dependent launches (sm_90): launch gaps overlap
     Persistent,  ///< whole frames in one (cooperative) persistent kernel with barriers
     Cluster,     ///< whole frames in one thread-block cluster, particles in shared memory (sm_90)
     Auto,        ///< chosen by cloth size at load()
 };
-/// "launch", "graph", "graph-fold", "persistent", "cluster", "auto".
+/// "launch", "graph", "graph-fold", "graph-pdl", "persistent", "cluster", "auto".
 const char* to_string(Variant v);
 /// Parses a variant name; false when unknown.
 bool parse_variant(const std::string& name, Variant* out);
@@ -69,7 +70,7 @@ private:
     void bind() const;
     void require_loaded(const char* what) const;
     void resolve_variant();
-    void enqueue_frame(bool fold, bool timed);
+    void enqueue_frame(bool fold, bool timed, bool pdl);
     void step_launch(int frames);
     void step_graph(int frames);
     void step_persistent(int frames);
@@ -103,7 +104,8 @@ private:
     mutable DeviceBuffer<int> flag_;
 
     GraphExec graph_;
-    bool graph_fold_ = false;  // what the captured graph was built with
+    Variant graph_variant_ = Variant::Auto;  // what the captured graph was built for
+    int major_ = 0;                          // compute capability
     Event start_, stop_;
     std::vector<Event> events_;                 // stage boundaries (Launch variant)
     std::vector<Stage> event_stage_;            // stage that starts at each event
