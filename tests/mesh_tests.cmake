@@ -5,7 +5,8 @@ set(DRAPE_MESH_ASSETS ${CMAKE_CURRENT_LIST_DIR}/../assets/meshes)
 add_executable(drape_mesh_tests
   ${CMAKE_CURRENT_LIST_DIR}/test_mesh_loader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_mesh_bad_input.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_mesh_assets.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_mesh_assets.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_mesh_coloring.cpp)
 target_compile_definitions(drape_mesh_tests PRIVATE DRAPE_ASSET_DIR="${DRAPE_MESH_ASSETS}")
 target_link_libraries(drape_mesh_tests PRIVATE drape_io GTest::gtest_main drape_warnings)
 gtest_discover_tests(drape_mesh_tests DISCOVERY_TIMEOUT 60)
@@ -17,3 +18,7 @@ if(TARGET drape)
     COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>
             bash ${CMAKE_CURRENT_LIST_DIR}/mesh_cli_test.sh ${DRAPE_MESH_ASSETS})
 endif()
+
+# Not a test: the coloring / mode / hybrid-threshold study behind docs/BENCHMARKS.md (## Meshes).
+add_executable(drape_mesh_study ${CMAKE_CURRENT_LIST_DIR}/mesh_coloring_study.cpp)
+target_link_libraries(drape_mesh_study PRIVATE drape_io drape_warnings)
