@@ -9,11 +9,16 @@ set(DRAPE_SHOT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shots)
 set(DRAPE_SHOT_OUT ${CMAKE_BINARY_DIR}/shots)
 # Goldens belong to llvmpipe (softpipe differs in pixels); its shader cache is kept out of
 # $HOME, and its thread count fixed (results do not depend on it, the 2-core CI does).
+# OMP_WAIT_POLICY=passive: with llvmpipe's threads and a parallel ctest on 2 cores, spinning
+# OpenMP barriers made one omp shot take 43 s instead of 0.9 s (same PNG bytes either way).
 set(DRAPE_SHOT_ENV
   GALLIUM_DRIVER=llvmpipe
   MESA_SHADER_CACHE_DISABLE=true
   LP_NUM_THREADS=2
-  OMP_NUM_THREADS=2)
+  OMP_NUM_THREADS=2
+  OMP_WAIT_POLICY=passive)
+# The cloth's front colour (app/render/renderer.cpp, lit shading of u_front): the smoke test's probe.
+set(DRAPE_CLOTH_RGB "0.20 0.45 0.85")
 
 add_executable(drape_image_tool ${DRAPE_SHOT_DIR}/image_tool.cpp)
 target_link_libraries(drape_image_tool PRIVATE drape_image drape_warnings)
@@ -55,5 +60,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/ui_tests.cpp)
     DRAPE_UI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/ui/golden"
     DRAPE_UI_OUT_DIR="${CMAKE_BINARY_DIR}/ui")
   gtest_discover_tests(drape_ui_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS ui ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe")
+    PROPERTIES LABELS ui ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe;OMP_WAIT_POLICY=passive")
 endif()

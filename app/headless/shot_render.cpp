@@ -5,7 +5,8 @@ namespace drape {
 Result<Image> render_shot(std::unique_ptr<Simulation> sim, OsmesaPlatform& platform,
                           const ShotView& view, const ViewerConfig& config) {
     ViewerConfig cfg = config;
-    cfg.lockstep = true;  // no worker thread, no wall-clock pacing
+    cfg.lockstep = true;      // no worker thread, no wall-clock pacing
+    cfg.reproducible = true;  // no CPU name or solver wall times in the panels
     ViewerApp app(platform, std::move(sim), cfg);
     Status started = app.init();
     if (!started.ok()) return Result<Image>::failure(started.error);

@@ -8,15 +8,14 @@ command -v xvfb-run >/dev/null || { echo "skip: xvfb-run not installed"; exit 77
 mkdir -p "$OUT_DIR"
 shot=$OUT_DIR/smoke_view.png
 rm -f "$shot"
-for mode in jacobi coloring hybrid; do
-  xvfb-run -a -s '-screen 0 1280x720x24' \
-    "$DRAPE_BIN" view --grid 40 --backend serial --mode "$mode" --frames 200 --screenshot "$shot"
-  rc=$?
-  [ $rc -eq 0 ] || { echo "FAIL: drape view ($mode) exited $rc"; exit 1; }
-  [ -s "$shot" ] || { echo "FAIL: drape view ($mode) wrote no screenshot"; exit 1; }
-  # Thresholds: a flat clear colour has variance 0; the draped scene with panels has
-  # hundreds. 2000 cloth-coloured pixels is a small part of a 40x40 cloth at 1280x720.
-  # shellcheck disable=SC2086
-  "$IMAGE_TOOL" stats "$shot" $CLOTH_RGB 100 2000 || { echo "FAIL: $mode screenshot looks blank: $shot"; exit 1; }
-done
+# The viewer's own default scene for CPUs (the seed's 5 m cloth, 100x100 cells) on omp.
+xvfb-run -a -s '-screen 0 1280x720x24' \
+  "$DRAPE_BIN" view --backend omp --mode hybrid --frames 120 --screenshot "$shot"
+rc=$?
+[ $rc -eq 0 ] || { echo "FAIL: drape view exited $rc"; exit 1; }
+[ -s "$shot" ] || { echo "FAIL: drape view wrote no screenshot"; exit 1; }
+# Thresholds: a flat clear colour has variance 0, the draped scene with panels hundreds; the
+# default cloth covers a large part of the window, 20000 pixels is a fraction of it.
+# shellcheck disable=SC2086
+"$IMAGE_TOOL" stats "$shot" $CLOTH_RGB 100 20000 || { echo "FAIL: the screenshot looks blank or shows no cloth: $shot"; exit 1; }
 echo "ok smoke_view"
