@@ -16,7 +16,14 @@ void push_history(std::vector<float>& history, float value) {
         history.erase(history.begin(), history.begin() + static_cast<long>(history.size() - kHistory));
 }
 
+void note_rect(std::map<std::string, std::array<float, 4>>& rects, const std::string& name) {
+    const ImVec2 lo = ImGui::GetItemRectMin(), size = ImGui::GetItemRectSize();
+    rects[name] = {lo.x, lo.y, size.x, size.y};
+}
+
 namespace {
+
+using Rects = std::map<std::string, std::array<float, 4>>;
 
 void emit(std::vector<Action>& out, Action::Kind kind) {
     Action a;
@@ -38,17 +45,24 @@ void emit_rebuild(std::vector<Action>& out, const SceneDesc& scene) {
     out.push_back(a);
 }
 
-void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out) {
+void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out,
+                  Rects& r) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Solver")) {
+    ImGui::SetNextWindowSizeConstraints(ImVec2(330, 0), ImVec2(330, 10000));
+    if (!ImGui::Begin("Solver", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;
     }
     const std::string current = stats.backend.name;
     ImGui::Text("%s on %s", current.c_str(), stats.backend.device.c_str());
-    if (!stats.backend_note.empty()) ImGui::TextDisabled("%s", stats.backend_note.c_str());
-    if (ImGui::BeginCombo("backend", current.c_str())) {
+    if (!stats.backend_note.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("%s", stats.backend_note.c_str());
+        ImGui::PopStyleColor();
+    }
+    const bool backend_open = ImGui::BeginCombo("backend", current.c_str());
+    note_rect(r, "backend");
+    if (backend_open) {
         for (const std::string& b : ui.backends) {
             if (ImGui::Selectable(b.c_str(), b == current) && b != current) {
                 Action a;
@@ -62,9 +76,12 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
 
     const SolveMode modes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
     const char* labels[] = {"Jacobi (j)", "Coloring (c)", "Hybrid (h)", "Seed split"};
+    const char* names[] = {"Jacobi", "Coloring", "Hybrid", "Seed split"};
     for (int i = 0; i < 4; ++i) {
         if (i % 2) ImGui::SameLine(160);
-        if (ImGui::RadioButton(labels[i], sim.mode() == modes[i]) && sim.mode() != modes[i]) {
+        const bool pressed = ImGui::RadioButton(labels[i], sim.mode() == modes[i]);
+        note_rect(r, names[i]);
+        if (pressed && sim.mode() != modes[i]) {
             Action a;
             a.kind = Action::Kind::SetMode;
             a.mode = modes[i];
@@ -75,9 +92,12 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
     SimParams p = sim.params();
     bool changed = false;
     changed |= ImGui::SliderInt("substeps", &p.substeps, 1, 100);
+    note_rect(r, "substeps");
     changed |= ImGui::SliderFloat("Jacobi scale", &p.jacobi_scale, 0.05f, 1.0f, "%.2f");
+    note_rect(r, "Jacobi scale");
     float frac = sim.hybrid_fraction();
     ImGui::SliderFloat("hybrid threshold", &frac, 0.0f, 0.2f, "%.3f");
+    note_rect(r, "hybrid threshold");
     if (ImGui::IsItemDeactivatedAfterEdit()) {  // replanning per slider tick would stall
         Action a;
         a.kind = Action::Kind::SetHybrid;
@@ -95,17 +115,24 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
     changed |= ImGui::DragFloat3("gravity", &p.gravity.x, 0.1f, -50.0f, 50.0f, "%.1f");
     if (changed) emit_params(out, p);
 
-    if (ImGui::Button(ui.paused ? "Resume (p)" : "Pause (p)")) emit(out, Action::Kind::TogglePause);
+    // "###pause": one ID whichever label shows, so a click lands on the same widget.
+    if (ImGui::Button(ui.paused ? "Resume (p)###pause" : "Pause (p)###pause")) emit(out, Action::Kind::TogglePause);
+    note_rect(r, "Pause");
     ImGui::SameLine();
     if (ImGui::Button("Step (space)")) emit(out, Action::Kind::Step);
+    note_rect(r, "Step");
     ImGui::SameLine();
     if (ImGui::Button("Reset (r)")) emit(out, Action::Kind::Reset);
+    note_rect(r, "Reset");
 
     ImGui::Separator();
     ImGui::Checkbox("wireframe (w)", &ui.view.wireframe);
+    note_rect(r, "wireframe");
     ImGui::SameLine(160);
     ImGui::Checkbox("ground", &ui.view.show_ground);
+    note_rect(r, "ground");
     ImGui::Checkbox("paint by pass", &ui.view.pass_view);
+    note_rect(r, "paint by pass");
     if (ui.view.pass_view) {
         const char* filters[] = {"all constraints", "stretch", "shear", "bending"};
         int f = ui.view.pass_type + 1;
@@ -116,16 +143,18 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
         ImGui::TextUnformatted("= Jacobi pass, hues = colors");
     }
     if (ImGui::Button("Reset camera")) ui.view.camera = ui.view.home;
+    note_rect(r, "Reset camera");
     ImGui::SameLine();
     ImGui::TextDisabled("RMB orbit, MMB pan, wheel zoom");
     ImGui::TextDisabled("LMB (or Shift+LMB) on cloth drags it");
     ImGui::End();
 }
 
-void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out) {
-    ImGui::SetNextWindowPos(ImVec2(8, 452), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Scene")) {
+void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rects& r) {
+    // Anchored bottom-left, so the Solver panel above may grow (pass view options).
+    ImGui::SetNextWindowPos(ImVec2(8, ImGui::GetIO().DisplaySize.y - 8), ImGuiCond_FirstUseEver, ImVec2(0, 1));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(330, 0), ImVec2(330, 10000));
+    if (!ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;
     }
@@ -137,26 +166,32 @@ void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out) {
         sc.grid.nx = std::clamp(n[0], 1, 4000);
         sc.grid.ny = std::clamp(n[1], 1, 4000);
     }
+    note_rect(r, "grid");
     ImGui::SameLine();
     if (ImGui::Button("Rebuild")) {
         SceneDesc d = sc;
         d.use_mesh = false;
         emit_rebuild(out, d);
     }
+    note_rect(r, "Rebuild");
 
     SimParams p = sim.params();
     bool changed = ImGui::Checkbox("sphere", &p.sphere);
+    note_rect(r, "sphere");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(150);
     changed |= ImGui::SliderFloat("radius", &p.sphere_radius, 0.1f, 2.0f, "%.2f m");
+    note_rect(r, "radius");
     if (changed) emit_params(out, p);
 
     int pins = sc.pins == Pins::TopCorners ? 1 : 0;
     ImGui::TextUnformatted("pins:");
     ImGui::SameLine();
     bool repin = ImGui::RadioButton("none", &pins, 0);
+    note_rect(r, "pins none");
     ImGui::SameLine();
     repin |= ImGui::RadioButton("top corners", &pins, 1);
+    note_rect(r, "pins top corners");
     if (repin) {
         SceneDesc d = sc;
         d.pins = pins ? Pins::TopCorners : Pins::None;
@@ -170,6 +205,7 @@ void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out) {
         d.grid = GridSpec();  // the seed's scene: 500x500 cells of 1 cm
         emit_rebuild(out, d);
     }
+    note_rect(r, "seed 500x500");
     ImGui::SameLine();
     if (ImGui::Button("small fast")) {
         SceneDesc d;
@@ -177,6 +213,7 @@ void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out) {
         d.grid.spacing = 0.05f;  // 2 m: drapes over the 1 m sphere
         emit_rebuild(out, d);
     }
+    note_rect(r, "small fast");
 
     if (ui.meshes.empty()) {
         ImGui::TextDisabled("no OBJ meshes found in assets/meshes");
@@ -199,6 +236,7 @@ void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out) {
             d.mesh.width = 2.0f;  // wider than the sphere, so it drapes
             emit_rebuild(out, d);
         }
+        note_rect(r, "Load mesh");
     }
     ImGui::End();
 }
@@ -207,8 +245,9 @@ void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out) {
 
 std::vector<Action> Panels::draw(const Simulation& sim, const Stats& stats, UiState& ui) {
     std::vector<Action> out;
-    solver_panel(sim, stats, ui, out);
-    scene_panel(sim, ui, out);
+    rects_.clear();
+    solver_panel(sim, stats, ui, out, rects_);
+    scene_panel(sim, ui, out, rects_);
     stats_panel(sim, stats, ui);
     return out;
 }

@@ -3,6 +3,8 @@
 // here means a click in the off-screen tests changes the Simulation exactly as in the window.
 #pragma once
 
+#include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -54,6 +56,7 @@ struct Stats {
     double sim_ms = 0.0;            ///< solver time per simulated frame (smoothed)
     double sim_fps = 0.0;           ///< simulated frames per second of wall time
     bool slower_than_real_time = false;  ///< the solver cannot keep 1 s simulated per 1 s
+    bool lockstep = false;          ///< one simulated frame per rendered frame (no pacing)
     StageTimes stages;              ///< per-stage times of the last step (per frame)
     StretchError stretch;           ///< of the last measured state
     long long frame = 0;            ///< simulated frames since reset
@@ -84,7 +87,20 @@ public:
     /// Draws Solver, Scene and Stats; returns the user's requests in the order made.
     /// Display toggles (wireframe, pass view, ...) change `ui` directly.
     std::vector<Action> draw(const Simulation& sim, const Stats& stats, UiState& ui);
+    /// Screen rectangles (x, y, w, h in window pixels) of the clickable widgets of the last
+    /// draw(), by stable name, for click tests: "Jacobi", "Coloring", "Hybrid", "Seed split",
+    /// "backend", "Pause" (also while it reads Resume), "Step", "Reset", "wireframe", "ground",
+    /// "paint by pass", "Reset camera", "grid", "Rebuild", "sphere", "radius", "pins none",
+    /// "pins top corners", "seed 500x500", "small fast", "Load mesh", "substeps",
+    /// "Jacobi scale", "hybrid threshold". Only widgets of expanded panels appear.
+    const std::map<std::string, std::array<float, 4>>& widget_rects() const { return rects_; }
+
+private:
+    std::map<std::string, std::array<float, 4>> rects_;
 };
+
+/// Records the last ImGui item's rectangle under `name` (used while the panels draw).
+void note_rect(std::map<std::string, std::array<float, 4>>& rects, const std::string& name);
 
 /// Appends a value to a history, keeping the last kHistory.
 void push_history(std::vector<float>& history, float value);

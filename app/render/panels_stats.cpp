@@ -58,8 +58,8 @@ void plot(const char* label, const std::vector<float>& v, const char* fmt) {
 void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 348, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Stats")) {
+    ImGui::SetNextWindowSizeConstraints(ImVec2(340, 0), ImVec2(340, 10000));
+    if (!ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;
     }
@@ -69,6 +69,8 @@ void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
     else if (stats.slower_than_real_time)
         ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.2f, 1.0f), "slower than real time: %.0f of %.0f frames/s",
                            stats.sim_fps, 1.0 / sim.params().frame_dt);
+    else if (stats.lockstep)
+        ImGui::Text("lockstep (1 sim frame per drawn frame), #%lld", stats.frame);
     else
         ImGui::Text("real time: %.0f frames/s, frame %lld", stats.sim_fps, stats.frame);
     if (!stats.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.35f, 1.0f), "%s", stats.error.c_str());

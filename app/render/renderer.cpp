@@ -17,7 +17,7 @@
 namespace drape {
 
 namespace {
-constexpr float kBackground[3] = {0.11f, 0.12f, 0.14f};
+constexpr float kBackground[3] = {kBackgroundColor.r, kBackgroundColor.g, kBackgroundColor.b};
 const Vec3 kLightDir{0.35f, 0.85f, 0.4f};  // towards the light; normalised at use
 
 Vec3 unit(Vec3 v) { return v * (1.0f / length(v)); }
@@ -242,8 +242,8 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
         glUseProgram(m.ground);
         glUniformMatrix4fv(glGetUniformLocation(m.ground, "u_viewproj"), 1, GL_FALSE, vp.m);
         // Checker squares a tenth of the cloth; the ground fades out a few cloths away.
-        glUniform1f(glGetUniformLocation(m.ground, "u_cell"), std::max(0.05f, m.scene_size * 0.1f));
-        glUniform1f(glGetUniformLocation(m.ground, "u_fade"), std::max(3.0f, m.scene_size * 3.0f));
+        glUniform1f(glGetUniformLocation(m.ground, "u_cell"), std::max(0.25f, m.scene_size * 0.1f));
+        glUniform1f(glGetUniformLocation(m.ground, "u_fade"), std::max(4.0f, m.scene_size * 3.0f));
         glUniform3fv(glGetUniformLocation(m.ground, "u_background"), 1, kBackground);
         glUniform3f(glGetUniformLocation(m.ground, "u_light"), light.x, light.y, light.z);
         glBindVertexArray(m.ground_vao);
@@ -264,8 +264,8 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
         // Drawn a little inside the collision radius so the resting cloth never dips into it.
         Mat4 model = translate_scale(prm.sphere_center, prm.sphere_radius * 0.98f);
         glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
-        glUniform3f(u_front, 0.75f, 0.72f, 0.68f);
-        glUniform3f(u_back, 0.75f, 0.72f, 0.68f);
+        glUniform3f(u_front, kSphereColor.r, kSphereColor.g, kSphereColor.b);
+        glUniform3f(u_back, kSphereColor.r, kSphereColor.g, kSphereColor.b);
         glBindVertexArray(m.sphere_vao);
         glDrawElements(GL_TRIANGLES, m.sphere_indices, GL_UNSIGNED_INT, nullptr);
     }
@@ -287,8 +287,8 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
             glUniform3f(u_front, 0.32f, 0.32f, 0.34f);
             glUniform3f(u_back, 0.26f, 0.26f, 0.28f);
         } else {
-            glUniform3f(u_front, 0.20f, 0.45f, 0.85f);  // front: blue
-            glUniform3f(u_back, 0.90f, 0.55f, 0.15f);   // back: orange
+            glUniform3f(u_front, kClothFront.r, kClothFront.g, kClothFront.b);
+            glUniform3f(u_back, kClothBack.r, kClothBack.g, kClothBack.b);
         }
         glDrawElements(GL_TRIANGLES, m.cloth_indices, GL_UNSIGNED_INT, nullptr);
         glDisable(GL_POLYGON_OFFSET_FILL);

@@ -34,6 +34,15 @@ struct Rgb {
     float g = 1.0f;  ///< green
     float b = 1.0f;  ///< blue
 };
+/// Cloth front side (the side the triangles' counter-clockwise winding faces): blue.
+constexpr Rgb kClothFront{0.20f, 0.45f, 0.85f};
+/// Cloth back side: orange.
+constexpr Rgb kClothBack{0.90f, 0.55f, 0.15f};
+/// Sphere colour.
+constexpr Rgb kSphereColor{0.75f, 0.72f, 0.68f};
+/// Background (clear) colour; the ground fades into it.
+constexpr Rgb kBackgroundColor{0.11f, 0.12f, 0.14f};
+
 /// Colour of pass `index` in the pass view: each color (independent pass) its own hue,
 /// every dependent (Jacobi) pass the same warning red-orange. Panels use it for the histogram.
 Rgb pass_color(const PassPlan& plan, int index);

@@ -79,7 +79,7 @@ void ViewerApp::Impl::apply(const Action& a) {
                 stats.backend_note = "chosen in the Solver panel";
                 stats.error.clear();
             }
-            stats.backend = sim->solver().info();
+            refresh_backend();
             renderer.set_cloth(sim->model(), sim->plan());  // the interop buffer re-registers
             break;
         }
@@ -120,7 +120,7 @@ Status ViewerApp::Impl::rebuild(const SceneDesc& scene) {
     owed_frames = 0.0;
     stats.error = warnings.empty() ? "" : "mesh: " + warnings.front();
     stats.frame = 0;
-    stats.backend = sim->solver().info();
+    refresh_backend();
     on_new_cloth();
     ui.view.camera = ui.view.home;
     upload_vertices(last_time);
@@ -135,10 +135,19 @@ void ViewerApp::Impl::on_new_cloth() {
     const SimParams& prm = sim->params();
     if (prm.sphere) extent = std::max(extent, prm.sphere_radius);
     Camera home;
-    home.target = Vec3{0.0f, prm.sphere ? prm.sphere_center.y * 0.6f : 0.6f, 0.0f};
-    // Far enough that the cloth's half-width and the sphere fit the vertical field of view.
-    home.distance = std::max(2.5f, 2.6f * extent + 1.2f);
+    // Looking at the space between the ground and the sphere, from far enough that the
+    // cloth's half-width, the sphere and the ground under it fit the field of view.
+    home.target = Vec3{0.0f, prm.sphere ? std::max(0.3f, prm.sphere_center.y - 0.5f) : 0.5f, 0.0f};
+    home.distance = std::max(3.8f, 2.6f * extent + 1.2f);
     ui.view.home = home;
+}
+
+void ViewerApp::Impl::refresh_backend() {
+    stats.backend = sim->solver().info();
+    if (config.reproducible) {  // goldens must not name this machine's CPU or GPU
+        stats.backend.device = "this machine";
+        stats.backend.threads = 0;
+    }
 }
 
 void ViewerApp::Impl::update_title() {

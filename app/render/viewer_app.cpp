@@ -64,6 +64,7 @@ Simulation& ViewerApp::simulation() {
 }
 UiState& ViewerApp::ui() { return impl_->ui; }
 const Stats& ViewerApp::stats() const { return impl_->stats; }
+const Panels& ViewerApp::panels() const { return impl_->panels; }
 const std::string& ViewerApp::error() const { return impl_->error; }
 
 Status ViewerApp::init() {
@@ -95,8 +96,9 @@ Status ViewerApp::init() {
     if (!m.ui.meshes.empty()) m.ui.mesh_choice = 0;
 
     m.stats.backend_note = m.config.backend_note;
-    m.stats.gl_version = m.renderer.gl_version();
-    m.stats.backend = m.sim->solver().info();
+    m.stats.lockstep = m.config.lockstep;
+    m.stats.gl_version = m.config.reproducible ? "3.3 core or later" : m.renderer.gl_version();
+    m.refresh_backend();
     m.on_new_cloth();
     m.ui.view.camera = m.ui.view.home;
     m.last_time = m.platform.time();
@@ -126,8 +128,9 @@ bool ViewerApp::frame(const std::string& screenshot) {
     }
 
     if (dt > 0.0) {
-        m.stats.fps = ema(m.stats.fps, 1.0 / dt);
+        // Averaged over frame times, not rates: one slow frame among fast ones must show.
         m.stats.frame_ms = ema(m.stats.frame_ms, dt * 1000.0);
+        m.stats.fps = 1000.0 / m.stats.frame_ms;
     }
     push_history(m.stats.fps_history, static_cast<float>(m.stats.fps));
     if (!m.ui.paused) m.owed_frames = std::min(m.owed_frames + dt / m.sim->params().frame_dt, kMaxOwedFrames);
@@ -236,7 +239,7 @@ void ViewerApp::Impl::take_batch() {
     if (!r.fresh) return;
     owed_frames = std::max(0.0, owed_frames - r.frames);
     window_frames += r.frames;
-    if (r.frames > 0) {
+    if (r.frames > 0 && !config.reproducible) {  // wall-clock values: not in reproducible shots
         stats.sim_ms = ema(stats.sim_ms, r.wall_ms / r.frames);
         stats.stages = r.stages;
         push_history(stats.sim_ms_history, static_cast<float>(r.wall_ms / r.frames));

@@ -26,6 +26,10 @@ struct ViewerConfig {
     SolverOptions solver_options; ///< threads / device for backend switches
     std::string backend_note;     ///< why this backend was chosen (shown in title and panel)
     std::string mesh_dir;         ///< folder of OBJ files for the Scene panel ("" = find_asset_dir)
+    /// Shots and UI goldens: no machine-specific text (CPU / GPU name, threads, GL version) and
+    /// no wall-clock solver timings (sim ms and stage times stay 0); fps and frame ms then
+    /// come from Platform::time() only, as always.
+    bool reproducible = false;
 };
 
 /// Sets the ImGui IO for one frame from platform input (what the GLFW backend does in a
@@ -56,6 +60,8 @@ public:
     Simulation& simulation();
     /// The panels' state (camera, toggles, pause): tests and commands may set it.
     UiState& ui();
+    /// The panels (for widget_rects() in click tests).
+    const Panels& panels() const;
     /// The measurements shown in the Stats panel.
     const Stats& stats() const;
     /// First hard failure: non-finite state, screenshot not written. Empty when none.

@@ -69,6 +69,7 @@ struct ViewerApp::Impl {
     void start_batch(double dt);
     void on_new_cloth();
     void update_title();
+    void refresh_backend();
 };
 
 }  // namespace drape

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "cli/commands.h"
 #include "cli/scene_options.h"
@@ -32,6 +33,15 @@ struct ViewOptions {
 
 const char* kHeadlessHint = "use the headless commands instead: drape run, drape shot";
 
+/// OpenMP threads when --threads is not given: one core is left to the render thread (and
+/// llvmpipe), because OpenMP's barriers stall badly when a thread loses its core: 100x100
+/// hybrid in the window took 835 ms/frame with 2 threads, 43 ms with 1 on 2 cores
+/// (docs/BENCHMARKS.md, "Viewer").
+int default_viewer_threads() {
+    const unsigned hw = std::thread::hardware_concurrency();
+    return hw > 1 ? static_cast<int>(hw) - 1 : 1;
+}
+
 int run_view(SceneOptions opts, const ViewOptions& vo) {
     // The default cloth depends on where it will run.
     std::string why;
@@ -49,11 +59,14 @@ int run_view(SceneOptions opts, const ViewOptions& vo) {
     if (!opts.mesh.empty()) {
         desc.use_mesh = true;
         desc.mesh_path = opts.mesh;
-    } else {
-        Result<GridSpec> g = parse_grid(opts.grid, cuda ? kCudaGrid : kCpuGrid);
-        desc.grid = g.value();  // build_scene already accepted it
+    }
+    // The grid the Scene panel starts from: the one given, else this machine's default.
+    desc.grid.nx = desc.grid.ny = cuda ? kCudaGrid : kCpuGrid;
+    desc.grid.spacing = kSeedClothSize / static_cast<float>(desc.grid.nx);
+    if (!opts.grid.empty()) {
+        desc.grid = parse_grid(opts.grid, kCpuGrid).value();  // build_scene accepted it: 1 cm cells
+    } else if (opts.mesh.empty()) {
         if (default_scene && !cuda) {
-            desc.grid.spacing = kSeedClothSize / static_cast<float>(kCpuGrid);
             Result<ClothModel> m = build_grid(desc.grid);
             if (!m) {
                 std::cerr << "drape view: " << m.error() << "\n";
@@ -132,18 +145,21 @@ void register_view_command(CLI::App& root, int& exit_code) {
     cmd->add_flag("--wireframe", vo->wireframe, "start in wireframe");
     cmd->add_flag("--pass-view", vo->pass_view, "start painting constraints by solver pass");
     cmd->add_flag("--paused", vo->paused, "start paused");
-    cmd->callback([opts, vo, &exit_code]() {
+    cmd->callback([cmd, opts, vo, &exit_code]() {
         if (!vo->screenshot.empty() && opts->frames <= 0) {
             std::cerr << "drape view: --screenshot needs --frames N (N >= 1)\n";
             exit_code = 2;
             return;
         }
+        if (cmd->get_option("--threads")->count() == 0) opts->threads = default_viewer_threads();
         exit_code = run_view(*opts, *vo);
     });
 }
 
 int run_default_command(int& exit_code) {
-    exit_code = run_view(SceneOptions(), ViewOptions());
+    SceneOptions opts;
+    opts.threads = default_viewer_threads();
+    exit_code = run_view(opts, ViewOptions());
     return exit_code;
 }
 
