@@ -139,6 +139,7 @@ void ViewerApp::Impl::on_new_cloth() {
     // cloth's half-width, the sphere and the ground under it fit the field of view.
     home.target = Vec3{0.0f, prm.sphere ? std::max(0.3f, prm.sphere_center.y - 0.5f) : 0.5f, 0.0f};
     home.distance = std::max(3.8f, 2.6f * extent + 1.2f);
+    home.pitch = 0.45f;  // from above the cloth's start height: never edge-on at frame 0
     ui.view.home = home;
 }
 

@@ -94,9 +94,13 @@ Status ViewerApp::init() {
         if (e.path().extension() == ".obj") m.ui.meshes.push_back(e.path().string());
     std::sort(m.ui.meshes.begin(), m.ui.meshes.end());
     if (!m.ui.meshes.empty()) m.ui.mesh_choice = 0;
+    for (size_t i = 0; i < m.ui.meshes.size(); ++i)  // the running mesh, if it is one of them
+        if (m.ui.scene.use_mesh && std::filesystem::equivalent(m.ui.meshes[i], m.ui.scene.mesh_path, ec))
+            m.ui.mesh_choice = static_cast<int>(i);
 
     m.stats.backend_note = m.config.backend_note;
     m.stats.lockstep = m.config.lockstep;
+    m.stats.frame = m.sim->frame();  // the caller may hand over a simulation that already ran
     m.stats.gl_version = m.config.reproducible ? "3.3 core or later" : m.renderer.gl_version();
     m.refresh_backend();
     m.on_new_cloth();
@@ -105,6 +109,13 @@ Status ViewerApp::init() {
     m.window_start = m.last_time;
     m.upload_vertices(m.last_time);
     m.update_title();
+    // ImGui hides auto-sized windows on their first frame while it measures them: one unseen
+    // frame here, so even `--frames 1` shows the panels. Its actions are dropped.
+    m.renderer.new_imgui_frame();
+    m.platform.new_imgui_frame();
+    ImGui::NewFrame();
+    m.panels.draw(*m.sim, m.stats, m.ui);
+    ImGui::EndFrame();
     return Status::success();
 }
 
