@@ -16,7 +16,12 @@ ARCH="${CUDA_ARCH:-90}"
 JOBS="$(nproc)"
 mkdir -p "$OUT"
 STAGES="${*:-build tests bench cli sanitize}"
-has() { [[ " $STAGES " == *" $1 "* ]]; }
+DEADLINE="${DEADLINE:-570}"  # seconds: stages that would start later are skipped (one 600 s call)
+has() {
+    [[ " $STAGES " == *" $1 "* ]] || return 1
+    if [ "$SECONDS" -ge "$DEADLINE" ]; then note "skipped $1: deadline"; return 1; fi
+}
+left() { local l=$((DEADLINE - SECONDS)); [ "$l" -lt "$1" ] && echo "$l" || echo "$1"; }
 status=0
 note() { echo "== $*" | tee -a "$OUT/summary.txt"; }
 
@@ -56,7 +61,7 @@ BENCH="$BUILD/tests/drape_cuda_bench"
 
 if has tests; then
     start=$SECONDS
-    timeout 300 "$TESTS" >"$OUT/tests.log" 2>&1
+    timeout "$(left 300)" "$TESTS" >"$OUT/tests.log" 2>&1
     rc=$?
     note "tests rc=$rc ($((SECONDS - start)) s): $(grep -E '^\[  (PASSED|FAILED|SKIPPED) ' "$OUT/tests.log" | tr '\n' ' ')"
     grep -E '^\[  FAILED' "$OUT/tests.log" | head -20
@@ -66,11 +71,11 @@ fi
 
 if has bench; then
     J="$OUT/bench.jsonl"
-    "$BENCH" --grids 100 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,graph-pdl,persistent,cluster \
+    timeout "$(left 150)" "$BENCH" --grids 100 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,graph-pdl,persistent,cluster \
         --blocks 1,2,4,8,16,33,66,132 --frames 200 --warmup 20 --compare >>"$J" 2>>"$OUT/bench.err"
-    "$BENCH" --grids 500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,graph-pdl,persistent \
+    timeout "$(left 200)" "$BENCH" --grids 500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,graph-pdl,persistent \
         --blocks 0,66,132 --frames 100 --warmup 10 --compare >>"$J" 2>>"$OUT/bench.err"
-    timeout 200 "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent --blocks 132 \
+    timeout "$(left 200)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent --blocks 132 \
         --frames 20 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
     note "bench: $(wc -l <"$J") lines"
     python3 - "$J" <<'EOF' | tee -a "$OUT/summary.txt"
@@ -87,7 +92,7 @@ EOF
 fi
 
 if has cli; then
-    "$BUILD/app/drape" bench --backends cuda --modes hybrid,coloring,jacobi,seed --grids 100,500 --frames 50 \
+    timeout "$(left 120)" "$BUILD/app/drape" bench --backends cuda --modes hybrid,coloring,jacobi,seed --grids 100,500 --frames 50 \
         >"$OUT/cli_bench.jsonl" 2>&1
     note "drape bench rc=$? ($(wc -l <"$OUT/cli_bench.jsonl") lines)"
 fi
@@ -96,7 +101,8 @@ if has sanitize; then
     # A subset covering every kernel and variant (the full suite is ~3M launches).
     FILTER='*hybrid_launch:*seed_graph:*jacobi_graph_fold:*coloring_persistent_1:*seed_persistent_3:*jacobi_cluster:*seed_cluster:*hybrid_graph_pdl:CudaSolverApi.*:CudaSolver.LargerCloths*'
     for tool in memcheck:150 racecheck:100 synccheck:80; do
-        limit=${tool#*:}; tool=${tool%:*}
+        limit=$(left "${tool#*:}"); tool=${tool%:*}
+        [ "$limit" -gt 10 ] || { note "skipped $tool: deadline"; continue; }
         start=$SECONDS
         timeout "$limit" compute-sanitizer --tool "$tool" --error-exitcode 99 "$TESTS" --gtest_filter="$FILTER" \
             >>"$OUT/sanitizer.log" 2>&1
@@ -109,7 +115,7 @@ fi
 if has fmad; then
     # The same backend with FMA contraction allowed: how far it drifts from serial.
     if configure_build "$BUILD-fmad" -DDRAPE_CUDA_FMAD=ON; then
-        timeout 200 "$BUILD-fmad/tests/drape_cuda_tests" --gtest_filter='*MatchesSerial*' >"$OUT/fmad.log" 2>&1
+        timeout "$(left 200)" "$BUILD-fmad/tests/drape_cuda_tests" --gtest_filter='*MatchesSerial*' >"$OUT/fmad.log" 2>&1
         note "fmad tests rc=$?"
         "$BUILD-fmad/tests/drape_cuda_bench" --grids 100,500 --modes hybrid,coloring,jacobi,seed --variants auto \
             --frames 20 --warmup 2 --compare 2>&1 | grep compare >>"$OUT/fmad.log"
