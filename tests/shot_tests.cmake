@@ -50,7 +50,10 @@ add_test(NAME shot.smoke_view
           DRAPE_BIN=$<TARGET_FILE:drape> IMAGE_TOOL=$<TARGET_FILE:drape_image_tool>
           OUT_DIR=${DRAPE_SHOT_OUT} "CLOTH_RGB=${DRAPE_CLOTH_RGB}"
           bash ${DRAPE_SHOT_DIR}/smoke_view.sh)
-set_tests_properties(shot.smoke_view PROPERTIES LABELS shot TIMEOUT 300 SKIP_RETURN_CODE 77)
+# RESOURCE_LOCK: concurrent `xvfb-run -a` can race for one display number; other Xvfb tests
+# should take the same lock.
+set_tests_properties(shot.smoke_view PROPERTIES LABELS shot TIMEOUT 300 SKIP_RETURN_CODE 77
+  RESOURCE_LOCK xvfb)
 
 # UI tests: ImGui driven through io.MousePos / io.MouseDown on the off-screen platform.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/ui_tests.cpp)
