@@ -63,7 +63,7 @@ if has tests; then
     start=$SECONDS
     timeout "$(left 300)" "$TESTS" >"$OUT/tests.log" 2>&1
     rc=$?
-    note "tests rc=$rc ($((SECONDS - start)) s): $(grep -E '^\[  (PASSED|FAILED|SKIPPED) ' "$OUT/tests.log" | tr '\n' ' ')"
+    note "tests rc=$rc ($((SECONDS - start)) s): $(grep -E '^\[ +(PASSED|FAILED|SKIPPED) +\] [0-9]+ test' "$OUT/tests.log" | tr '\n' ' ')"
     grep -E '^\[  FAILED' "$OUT/tests.log" | head -20
     grep -E '^\[cuda vs serial\]' "$OUT/tests.log" | sort -u | awk '$7 != "max|dx|=0"' | head -5
     [ $rc -eq 0 ] || status=1
