@@ -17,7 +17,7 @@ set(DRAPE_SHOT_ENV
   LP_NUM_THREADS=2
   OMP_NUM_THREADS=2
   OMP_WAIT_POLICY=passive)
-# The cloth's front colour (app/render/renderer.cpp, lit shading of u_front): the smoke test's probe.
+# The cloth's front colour, kClothFront in app/render/renderer.h: the smoke test's probe.
 set(DRAPE_CLOTH_RGB "0.20 0.45 0.85")
 
 add_executable(drape_image_tool ${DRAPE_SHOT_DIR}/image_tool.cpp)

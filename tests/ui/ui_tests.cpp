@@ -1,5 +1,6 @@
 // UI tests: the viewer's own panels, rendered off-screen (OSMesa) and clicked through
-// io.MousePos / io.MouseDown[0] alone (no platform backend). Each click must change the
+// io.MousePos / io.MouseDown[0] alone (no platform backend), at the widget rectangles the
+// panels record (Panels::widget_rects). Each click must change the
 // Simulation as in the window; the frame afterwards is compared with a golden image.
 // Goldens are only written by scripts/regen_goldens.sh (DRAPE_UI_WRITE_GOLDENS=1).
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 #include "drape/simulation.h"
 #include "image.h"
 #include "osmesa_platform.h"
+#include "render/camera.h"
 #include "render/viewer_app.h"
 
 namespace drape {
@@ -62,29 +64,35 @@ protected:
     // Off every panel and off the cloth: hovers nothing, clicks nothing.
     void park_mouse() { platform_->set_mouse(-100.0f, -100.0f, false); }
 
-    // Screen rect of the widget `label` submitted at the top of ImGui window `window`. Found
-    // through the nav system: ImGui records the rect of the nav-focused item whenever that
-    // item is submitted, so focusing its ID and drawing one frame gives the rect.
-    ImRect find_widget(const char* window, const char* label) {
-        ImGuiWindow* w = ImGui::FindWindowByName(window);
-        if (!w) {
-            ADD_FAILURE() << "no ImGui window '" << window << "'";
+    // Screen rect of a panel widget by the stable name the panels record it under.
+    ImRect panel_widget(const std::string& name) {
+        const auto& rects = app_->panels().widget_rects();
+        auto it = rects.find(name);
+        if (it == rects.end()) {
+            ADD_FAILURE() << "the panels recorded no widget '" << name << "'";
             return ImRect();
         }
-        const ImGuiID id = ImHashStr(label, 0, w->ID);  // the ID ImGui gives it in that window
-        ImGui::SetFocusID(id, w);
+        const auto& r = it->second;  // x, y, w, h
+        return ImRect(r[0], r[1], r[0] + r[2], r[1] + r[3]);
+    }
+
+    // Screen rect of item `label` of an open popup (a combo's list, which the panels do not
+    // record). Found through imgui_internal.h: ImGui records the rect of the nav-focused item
+    // whenever that item is submitted, so focusing its ID and drawing one frame gives it.
+    ImRect popup_item(ImGuiWindow* popup, const char* label) {
+        const ImGuiID id = ImHashStr(label, 0, popup->ID);  // the ID ImGui gives it there
+        ImGui::SetFocusID(id, popup);
         frame();
         ImGuiContext& g = *ImGui::GetCurrentContext();
         if (g.NavId != id || !g.NavIdIsAlive) {
-            ADD_FAILURE() << "no widget '" << label << "' in window '" << window << "'";
+            ADD_FAILURE() << "no item '" << label << "' in popup '" << popup->Name << "'";
             return ImRect();
         }
-        return ImGui::WindowRectRelToAbs(w, w->NavRectRel[ImGuiNavLayer_Main]);
+        return ImGui::WindowRectRelToAbs(popup, popup->NavRectRel[ImGuiNavLayer_Main]);
     }
 
-    // A press and release over the widget's centre, one frame each, as a user's click.
-    void click(const char* window, const char* label) {
-        const ImRect r = find_widget(window, label);
+    // A press and release over the rect's centre, one frame each, as a user's click.
+    void click_at(const ImRect& r) {
         if (r.GetWidth() <= 0.0f) return;
         const ImVec2 c = r.GetCenter();
         platform_->set_mouse(c.x, c.y, false);  // hover first, as a real pointer arrives
@@ -96,16 +104,17 @@ protected:
         park_mouse();
         frame();  // the panels now show the new state
     }
+    void click(const std::string& name) { click_at(panel_widget(name)); }
 
-    // Opens the combo `combo` in `window` and clicks its item `item`.
-    void choose(const char* window, const char* combo, const char* item) {
-        click(window, combo);
+    // Opens the combo recorded as `combo` and clicks its item `item`.
+    void choose(const std::string& combo, const char* item) {
+        click(combo);
         ImGuiContext& g = *ImGui::GetCurrentContext();
         if (g.OpenPopupStack.Size == 0 || !g.OpenPopupStack.back().Window) {
             ADD_FAILURE() << "combo '" << combo << "' did not open";
             return;
         }
-        click(g.OpenPopupStack.back().Window->Name, item);
+        click_at(popup_item(g.OpenPopupStack.back().Window, item));
     }
 
     // Compares the current frame with tests/ui/golden/NAME.png; on failure writes the actual
@@ -135,21 +144,32 @@ protected:
                       << "golden: " << golden << "\nactual: " << actual << "\ndiff:   " << diff;
     }
 
+    // Window pixel (origin top-left) where particle `i` is drawn, through the view's camera.
+    ImVec2 screen_of(int i) {
+        const Vec3 x = sim().positions()[i];
+        const Camera& cam = app_->ui().view.camera;
+        const Mat4 pv = cam.projection(float(kWidth) / float(kHeight)) * cam.view();
+        float clip[4];
+        for (int r = 0; r < 4; ++r)
+            clip[r] = pv.m[0 * 4 + r] * x.x + pv.m[1 * 4 + r] * x.y + pv.m[2 * 4 + r] * x.z + pv.m[3 * 4 + r];
+        return ImVec2((clip[0] / clip[3] + 1.0f) * 0.5f * kWidth, (1.0f - clip[1] / clip[3]) * 0.5f * kHeight);
+    }
+
     std::unique_ptr<OsmesaPlatform> platform_;
     std::unique_ptr<ViewerApp> app_;
 };
 
 TEST_F(UiTest, ModeButtonsSwitchTheSolveMode) {
     ASSERT_EQ(sim().mode(), SolveMode::Jacobi);
-    click("Solver", "Coloring (c)");
+    click("Coloring");
     EXPECT_EQ(sim().mode(), SolveMode::Coloring);
     for (const Pass& p : sim().plan().passes) EXPECT_TRUE(p.independent);
     EXPECT_EQ(sim().frame(), kStartFrame);  // paused: clicking never steps
     expect_golden("ui_g40s10_serial_coloring_f030_clicked");
 
-    click("Solver", "Hybrid (h)");
+    click("Hybrid");
     EXPECT_EQ(sim().mode(), SolveMode::Hybrid);
-    click("Solver", "Jacobi (j)");
+    click("Jacobi");
     EXPECT_EQ(sim().mode(), SolveMode::Jacobi);
     ASSERT_EQ(sim().plan().passes.size(), 1u);
     EXPECT_FALSE(sim().plan().passes[0].independent);
@@ -158,7 +178,7 @@ TEST_F(UiTest, ModeButtonsSwitchTheSolveMode) {
 TEST_F(UiTest, BackendSelectorMovesTheStateToOmp) {
     ASSERT_EQ(sim().solver().info().name, "serial");
     const std::vector<Vec3> before = sim().positions();
-    choose("Solver", "backend", "omp");
+    choose("backend", "omp");
     ASSERT_EQ(sim().solver().info().name, "omp");
     const std::vector<Vec3> after = sim().positions();
     ASSERT_EQ(after.size(), before.size());
@@ -171,25 +191,25 @@ TEST_F(UiTest, BackendSelectorMovesTheStateToOmp) {
 
 TEST_F(UiTest, PauseStepResumeAndReset) {
     ASSERT_TRUE(app_->ui().paused);
-    click("Solver", "Step (space)");
+    click("Step");
     EXPECT_EQ(sim().frame(), kStartFrame + 1);
     EXPECT_TRUE(app_->ui().paused);
 
-    click("Solver", "Resume (p)###pause");
+    click("Pause");
     EXPECT_FALSE(app_->ui().paused);
     const long long running = sim().frame();
     EXPECT_GT(running, kStartFrame + 1);  // lockstep: one frame per rendered frame
     frame();
     EXPECT_EQ(sim().frame(), running + 1);
 
-    click("Solver", "Pause (p)###pause");
+    click("Pause");
     EXPECT_TRUE(app_->ui().paused);
     const long long paused_at = sim().frame();
     frame();
     frame();
     EXPECT_EQ(sim().frame(), paused_at);
 
-    click("Solver", "Reset (r)");
+    click("Reset");
     EXPECT_EQ(sim().frame(), 0);
     const std::vector<Vec3> x = sim().positions();
     const std::vector<Vec3>& x0 = sim().model().positions;
@@ -198,6 +218,48 @@ TEST_F(UiTest, PauseStepResumeAndReset) {
         ASSERT_TRUE(x[i].x == x0[i].x && x[i].y == x0[i].y && x[i].z == x0[i].z) << "particle " << i;
     EXPECT_TRUE(app_->ui().paused);
     expect_golden("ui_g40s10_serial_jacobi_f000_reset");
+}
+
+TEST_F(UiTest, LeftDragOnTheClothGrabsAndMovesIt) {
+    const int centre = 20 * 41 + 20;  // middle particle of the 41x41 grid
+    const ImVec2 p = screen_of(centre);
+    const float y0 = sim().positions()[centre].y;
+    platform_->set_mouse(p.x, p.y, false);
+    frame();
+    ASSERT_FALSE(ImGui::GetIO().WantCaptureMouse) << "the cloth's centre is under a panel";
+    platform_->set_mouse(p.x, p.y, true);
+    frame();
+    const int held = sim().grabbed();
+    ASSERT_GE(held, 0) << "the press on the cloth grabbed nothing";
+    for (int k = 1; k <= 4; ++k) {  // drag 80 px upwards
+        platform_->set_mouse(p.x, p.y - 20.0f * k, true);
+        frame();
+    }
+    EXPECT_GT(sim().positions()[held].y, y0 + 0.1f);  // paused: only the drag moved it
+    expect_golden("ui_g40s10_serial_jacobi_f030_dragged");
+    platform_->set_mouse(p.x, p.y - 80.0f, false);
+    frame();
+    EXPECT_EQ(sim().grabbed(), -1);
+}
+
+TEST_F(UiTest, PressOnAPanelNeverReachesTheCloth) {
+    const int centre = 20 * 41 + 20;
+    const ImVec2 p = screen_of(centre);
+    ImGui::SetWindowPos("Solver", ImVec2(p.x - 100.0f, p.y - 100.0f));  // the panel over the cloth
+    frame();
+    const Camera before = app_->ui().view.camera;
+    platform_->set_mouse(p.x, p.y, false);
+    frame();
+    ASSERT_TRUE(ImGui::GetIO().WantCaptureMouse);
+    platform_->set_mouse(p.x, p.y, true);
+    frame();
+    platform_->set_mouse(p.x + 30.0f, p.y - 30.0f, true);
+    frame();
+    EXPECT_EQ(sim().grabbed(), -1);
+    EXPECT_EQ(app_->ui().view.camera.yaw, before.yaw);  // no orbit either
+    EXPECT_EQ(app_->ui().view.camera.pitch, before.pitch);
+    platform_->set_mouse(p.x + 30.0f, p.y - 30.0f, false);
+    frame();
 }
 
 }  // namespace
