@@ -1,0 +1,216 @@
+// The viewer's mouse and keyboard handling in a real GLFW window (ctest runs this under
+// xvfb-run): the camera ray grabs the cloth, drags it and lets go; presses over a panel never
+// reach the cloth (ImGui's WantCaptureMouse); camera controls; the shortcut keys.
+// Input is scripted through feed_imgui_input, exactly as an off-screen platform feeds it.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "drape/pick.h"
+#include "drape/scene.h"
+#include "platform/glfw_platform.h"
+#include "render/viewer_app.h"
+
+namespace drape {
+namespace {
+
+/// A GLFW window whose input comes from the test, not from X.
+class ScriptedPlatform : public Platform {
+public:
+    explicit ScriptedPlatform(std::unique_ptr<GlfwPlatform> real) : real_(std::move(real)) {}
+    const char* name() const override { return "scripted"; }
+    GlGetProcAddress gl_loader() const override { return real_->gl_loader(); }
+    bool init_imgui() override { return true; }  // no GLFW backend: input is ours
+    void shutdown_imgui() override {}
+    bool poll() override {
+        real_->poll();
+        const InputState& r = real_->input();
+        in_ = script;
+        in_.window_w = r.window_w;
+        in_.window_h = r.window_h;
+        in_.fb_w = r.fb_w;
+        in_.fb_h = r.fb_h;
+        script.keys_pressed.clear();
+        script.wheel = 0.0f;
+        return true;
+    }
+    const InputState& input() const override { return in_; }
+    void new_imgui_frame() override { feed_imgui_input(in_, 1.0f / 60.0f); }
+    void present() override { real_->present(); }
+    double time() const override { return frames_ / 60.0; }
+
+    InputState script;  ///< what the next poll() delivers
+    int frames_ = 0;    ///< advanced by the test per frame (deterministic time)
+
+private:
+    std::unique_ptr<GlfwPlatform> real_;
+    InputState in_;
+};
+
+struct Viewer {
+    std::unique_ptr<ScriptedPlatform> platform;
+    std::unique_ptr<ViewerApp> app;
+
+    void frame() {
+        ++platform->frames_;
+        ASSERT_TRUE(app->frame());
+    }
+    void mouse(float x, float y, bool left = false, bool right = false) {
+        platform->script.mouse_x = x;
+        platform->script.mouse_y = y;
+        platform->script.mouse_down[kMouseLeft] = left;
+        platform->script.mouse_down[kMouseRight] = right;
+    }
+};
+
+/// A paused 1 m cloth (20x20 cells of 5 cm) in a 1280x720 window, camera close above it.
+Viewer open_viewer() {
+    Viewer v;
+    auto real = GlfwPlatform::create(1280, 720, "drape viewer test", false);
+    EXPECT_TRUE(real.ok()) << real.error() << " (run under xvfb-run)";
+    if (!real) return v;
+    v.platform = std::make_unique<ScriptedPlatform>(real.take());
+    GridSpec g;
+    g.nx = g.ny = 20;
+    g.spacing = 0.05f;
+    auto model = build_grid(g);
+    EXPECT_TRUE(model.ok());
+    auto sim = Simulation::create(model.take(), SimParams{}, "serial", SolveMode::Hybrid);
+    EXPECT_TRUE(sim.ok()) << sim.error();
+    ViewerConfig cfg;
+    cfg.lockstep = true;
+    cfg.scene.grid = g;
+    v.app = std::make_unique<ViewerApp>(*v.platform, sim.take(), cfg);
+    Status s = v.app->init();
+    EXPECT_TRUE(s.ok()) << s.error;
+    v.app->ui().paused = true;
+    Camera& cam = v.app->ui().view.camera;
+    cam.target = Vec3{0.0f, 2.2f, 0.0f};  // the cloth fills the whole window
+    cam.distance = 0.5f;
+    cam.pitch = 1.2f;
+    return v;
+}
+
+/// Window pixel of a world point for the viewer's camera.
+void project(const Camera& cam, Vec3 p, float& x, float& y) {
+    Mat4 vp = cam.projection(1280.0f / 720.0f) * cam.view();
+    float c[4];
+    for (int r = 0; r < 4; ++r)
+        c[r] = vp.m[0 * 4 + r] * p.x + vp.m[1 * 4 + r] * p.y + vp.m[2 * 4 + r] * p.z + vp.m[3 * 4 + r];
+    x = (c[0] / c[3] * 0.5f + 0.5f) * 1280.0f;
+    y = (0.5f - c[1] / c[3] * 0.5f) * 720.0f;
+}
+
+TEST(ViewerInput, LeftDragGrabsMovesAndReleasesTheCloth) {
+    Viewer v = open_viewer();
+    ASSERT_TRUE(v.app);
+    Simulation& sim = v.app->simulation();
+    const int centre = 10 * 21 + 10;  // particle (10, 10)
+    const Vec3 start = sim.positions()[centre];
+    float x = 0, y = 0;
+    project(v.app->ui().view.camera, start, x, y);
+    v.mouse(x, y);
+    v.frame();
+    v.mouse(x, y, true);
+    v.frame();
+    ASSERT_GE(sim.grabbed(), 0) << "press at (" << x << ", " << y << ") did not grab";
+    EXPECT_EQ(v.app->ui().view.marked, sim.grabbed());
+    const int held = sim.grabbed();
+    const Vec3 before = sim.positions()[held];
+    for (int i = 1; i <= 4; ++i) {  // drag towards the top of the window: the particle rises
+        v.mouse(x, y - 20.0f * static_cast<float>(i), true);
+        v.frame();
+    }
+    // The held particle sits where the last mouse ray crosses the grab depth.
+    const Camera& cam = v.app->ui().view.camera;
+    const PickHit hit = pick(sim.model().triangles, std::vector<Vec3>(sim.model().positions), cam.ray(x, y, 1280, 720));
+    ASSERT_EQ(hit.particle, held);
+    const Vec3 want = ray_point(cam.ray(x, y - 80.0f, 1280, 720), hit.t);
+    const Vec3 after = sim.positions()[held];
+    EXPECT_NEAR(after.x, want.x, 1e-4f);
+    EXPECT_NEAR(after.y, want.y, 1e-4f);
+    EXPECT_NEAR(after.z, want.z, 1e-4f);
+    EXPECT_GT(length(after - before), 0.03f) << "dragged particle did not follow the mouse";
+    v.mouse(x, y - 80.0f, false);
+    v.frame();
+    EXPECT_EQ(sim.grabbed(), -1);
+    EXPECT_EQ(v.app->ui().view.marked, -1);
+}
+
+TEST(ViewerInput, PressOverAPanelNeverReachesTheCloth) {
+    Viewer v = open_viewer();
+    ASSERT_TRUE(v.app);
+    Simulation& sim = v.app->simulation();
+    v.frame();  // panels laid out
+    const auto& rects = v.app->panels().widget_rects();
+    ASSERT_TRUE(rects.count("substeps"));
+    // Just right of the Solver panel's left edge, on its "substeps" row but left of the slider.
+    const auto r = rects.at("substeps");
+    const float px = r[0] - 4.0f, py = r[1] + r[3] * 0.5f;
+    v.mouse(px, py);
+    v.frame();
+    v.mouse(px, py, true);
+    v.frame();
+    EXPECT_EQ(sim.grabbed(), -1) << "a press on the panel grabbed the cloth";
+    v.mouse(px, py, false);
+    v.frame();
+    // The same press with the panels hidden does grab: the cloth is under that pixel.
+    v.app->ui().show_panels = false;
+    v.frame();
+    v.mouse(px, py, true);
+    v.frame();
+    EXPECT_GE(sim.grabbed(), 0);
+}
+
+TEST(ViewerInput, RightDragOrbitsAndWheelZooms) {
+    Viewer v = open_viewer();
+    ASSERT_TRUE(v.app);
+    Camera& cam = v.app->ui().view.camera;
+    const float yaw = cam.yaw, dist = cam.distance;
+    v.mouse(640, 360);
+    v.frame();
+    v.mouse(640, 360, false, true);
+    v.frame();
+    v.mouse(740, 360, false, true);
+    v.frame();
+    EXPECT_GT(cam.yaw, yaw + 0.1f);
+    v.mouse(740, 360);
+    v.platform->script.wheel = 2.0f;
+    v.frame();
+    EXPECT_LT(cam.distance, dist * 0.95f);
+    EXPECT_EQ(v.app->simulation().grabbed(), -1);
+}
+
+TEST(ViewerInput, ShortcutKeys) {
+    Viewer v = open_viewer();
+    ASSERT_TRUE(v.app);
+    Simulation& sim = v.app->simulation();
+    v.mouse(640, 360);
+    auto key = [&](char k) {
+        v.platform->script.keys_pressed.push_back(k);
+        v.frame();
+    };
+    key('j');
+    EXPECT_EQ(sim.mode(), SolveMode::Jacobi);
+    key('c');
+    EXPECT_EQ(sim.mode(), SolveMode::Coloring);
+    key('h');
+    EXPECT_EQ(sim.mode(), SolveMode::Hybrid);
+    const long long f0 = sim.frame();
+    key(' ');  // single step while paused
+    EXPECT_EQ(sim.frame(), f0 + 1);
+    key('w');
+    EXPECT_TRUE(v.app->ui().view.wireframe);
+    key('p');  // resume: lockstep runs one frame per drawn frame
+    EXPECT_FALSE(v.app->ui().paused);
+    v.frame();
+    EXPECT_GT(sim.frame(), f0 + 1);
+    key('r');
+    EXPECT_EQ(sim.frame(), 1);  // reset, then this frame's step
+    key('p');
+    EXPECT_TRUE(v.app->ui().paused);
+}
+
+}  // namespace
+}  // namespace drape

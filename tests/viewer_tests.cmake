@@ -1,0 +1,37 @@
+# Viewer tests (issue 4): the real GLFW window under Xvfb. Only where the viewer is built.
+if(NOT TARGET drape_viewer)
+  return()
+endif()
+find_program(DRAPE_XVFB_RUN xvfb-run)
+set(DRAPE_VIEWER_ENV MESA_SHADER_CACHE_DISABLE=true OMP_WAIT_POLICY=passive LP_NUM_THREADS=2)
+
+# No display: one clear line, exit 2 (needs no Xvfb).
+add_test(NAME viewer.no_display
+  COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display.sh)
+set_tests_properties(viewer.no_display PROPERTIES LABELS viewer TIMEOUT 60)
+
+if(NOT DRAPE_XVFB_RUN)
+  message(STATUS "drape: xvfb-run not found; window tests of the viewer are not registered")
+  return()
+endif()
+set(_xvfb ${DRAPE_XVFB_RUN} -a -s "-screen 0 1280x720x24")
+
+# Mouse / keyboard: grab-drag-release by camera ray, panels capture the mouse, camera, keys.
+add_executable(drape_viewer_tests ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer_input.cpp)
+target_link_libraries(drape_viewer_tests PRIVATE drape_viewer GTest::gtest_main drape_warnings)
+add_test(NAME viewer.input COMMAND ${_xvfb} $<TARGET_FILE:drape_viewer_tests>)
+set_tests_properties(viewer.input PROPERTIES LABELS viewer TIMEOUT 300
+  ENVIRONMENT "${DRAPE_VIEWER_ENV}")
+
+# A few hundred frames in every mode on both CPU backends, without error.
+foreach(_backend serial omp)
+  foreach(_mode jacobi coloring hybrid seed)
+    add_test(NAME viewer.run_${_backend}_${_mode}
+      COMMAND ${_xvfb} $<TARGET_FILE:drape> view --backend ${_backend} --mode ${_mode}
+              --grid 30 --frames 300 --threads 2)
+    set_tests_properties(viewer.run_${_backend}_${_mode} PROPERTIES LABELS viewer TIMEOUT 300
+      ENVIRONMENT "${DRAPE_VIEWER_ENV}"
+      PASS_REGULAR_EXPRESSION "300 frames rendered.*300 simulated")
+  endforeach()
+endforeach()
