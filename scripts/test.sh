@@ -10,4 +10,7 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDRAPE_TESTS=ON \
       -DPython3_EXECUTABLE="$PWD/.venv/bin/python" ${DRAPE_CMAKE_ARGS:-}
 cmake --build "$build" -j"$(nproc)"
 export MESA_SHADER_CACHE_DISABLE=true
+# ctest runs tests side by side on few cores: spinning OpenMP barriers then starve each other
+# (docs/BENCHMARKS.md, Screenshots: 43 s vs 0.9 s for one shot). Sleep-waiting costs nothing here.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
