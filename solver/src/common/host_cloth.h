@@ -44,6 +44,36 @@ struct HostCloth {
     bool finite() const;
 };
 
+/// What both CPU backends share: the Solver calls that only move host state. A backend adds
+/// info() and step(), its loops over `cloth_`.
+class HostSolver : public Solver {
+public:
+    /// Loads the model (see Solver::load).
+    void load(const ClothModel& m, const PassPlan& p, const SimParams& s) override { cloth_.load(m, p, s); }
+    /// Replaces the plan.
+    void set_plan(const PassPlan& p) override { cloth_.set_plan(p); }
+    /// Replaces the parameters.
+    void set_params(const SimParams& s) override { cloth_.set_params(s); }
+    /// Copies the state out.
+    ParticleState get_state() const override { return cloth_.get_state(); }
+    /// Replaces the state.
+    void set_state(const ParticleState& s) override { cloth_.set_state(s); }
+    /// Copies positions out.
+    void get_positions(std::vector<Vec3>& out) const override { out = cloth_.x; }
+    /// Copies normals out.
+    void get_normals(std::vector<Vec3>& out) const override { out = cloth_.normals; }
+    /// Sets one particle.
+    void set_particle(int i, Vec3 pos, float w) override { cloth_.set_particle(i, pos, w); }
+    /// No NaN or infinity.
+    bool finite() const override { return cloth_.finite(); }
+    /// Times of the last step().
+    StageTimes stage_times() const override { return times_; }
+
+protected:
+    HostCloth cloth_;    ///< the state
+    StageTimes times_;   ///< filled by step()
+};
+
 /// Adds elapsed milliseconds to StageTimes entries.
 class StageClock {
 public:

@@ -15,36 +15,26 @@
 namespace drape {
 namespace {
 
-class OmpSolver final : public Solver {
+class OmpSolver final : public HostSolver {
 public:
     explicit OmpSolver(int threads) : threads_(threads > 0 ? threads : omp_get_max_threads()) {}
 
     BackendInfo info() const override { return BackendInfo{"omp", cpu_model_name(), threads_}; }
-    void load(const ClothModel& m, const PassPlan& p, const SimParams& s) override { c_.load(m, p, s); }
-    void set_plan(const PassPlan& p) override { c_.set_plan(p); }
-    void set_params(const SimParams& s) override { c_.set_params(s); }
-    ParticleState get_state() const override { return c_.get_state(); }
-    void set_state(const ParticleState& s) override { c_.set_state(s); }
-    void get_positions(std::vector<Vec3>& out) const override { out = c_.x; }
-    void get_normals(std::vector<Vec3>& out) const override { out = c_.normals; }
-    void set_particle(int i, Vec3 pos, float w) override { c_.set_particle(i, pos, w); }
-    bool finite() const override { return c_.finite(); }
-    StageTimes stage_times() const override { return times_; }
 
     void step(int frames) override {
         times_ = StageTimes{};
         const auto start = std::chrono::steady_clock::now();
-        const int n = c_.n();
-        const int substeps = c_.params.substeps;
-        const SubstepConsts& k = c_.consts;
-        Vec3* x = c_.x.data();
-        Vec3* v = c_.v.data();
-        Vec3* prev = c_.prev.data();
-        const float* w = c_.w.data();
-        const DistanceConstraint* cons = c_.plan.constraints.data();
-        Vec3* g = c_.g.data();
-        const std::vector<Pass>& passes = c_.plan.passes;
-        const int num_tris = static_cast<int>(c_.triangles.size());
+        const int n = cloth_.n();
+        const int substeps = cloth_.params.substeps;
+        const SubstepConsts& k = cloth_.consts;
+        Vec3* x = cloth_.x.data();
+        Vec3* v = cloth_.v.data();
+        Vec3* prev = cloth_.prev.data();
+        const float* w = cloth_.w.data();
+        const DistanceConstraint* cons = cloth_.plan.constraints.data();
+        Vec3* g = cloth_.g.data();
+        const std::vector<Pass>& passes = cloth_.plan.passes;
+        const int num_tris = static_cast<int>(cloth_.triangles.size());
         StageClock clock;
 
 #pragma omp parallel num_threads(threads_)
@@ -75,7 +65,7 @@ public:
                                 g[c] = distance_correction(x[con.a], x[con.b], w[con.a], w[con.b], con.rest,
                                                            k.alpha[static_cast<int>(con.type)]);
                             }
-                            const Csr& adj = c_.plan.adjacency[pass.adjacency];
+                            const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
                             const int32_t* off = adj.offsets.data();
                             const int32_t* ent = adj.entries.data();
 #pragma omp for schedule(static)
@@ -100,14 +90,14 @@ public:
 private:
     // Called inside the parallel region: face normals, then each vertex gathers its faces.
     void compute_normals(int num_tris, int n) {
-        const Vec3* x = c_.x.data();
-        Vec3* fn = c_.face_n.data();
-        const Triangle* tris = c_.triangles.data();
+        const Vec3* x = cloth_.x.data();
+        Vec3* fn = cloth_.face_n.data();
+        const Triangle* tris = cloth_.triangles.data();
 #pragma omp for schedule(static)
         for (int t = 0; t < num_tris; ++t) fn[t] = face_normal(x[tris[t].v[0]], x[tris[t].v[1]], x[tris[t].v[2]]);
-        const int32_t* off = c_.vertex_tris.offsets.data();
-        const int32_t* ent = c_.vertex_tris.entries.data();
-        Vec3* normals = c_.normals.data();
+        const int32_t* off = cloth_.vertex_tris.offsets.data();
+        const int32_t* ent = cloth_.vertex_tris.entries.data();
+        Vec3* normals = cloth_.normals.data();
 #pragma omp for schedule(static)
         for (int i = 0; i < n; ++i) {
             Vec3 sum{};
@@ -117,8 +107,6 @@ private:
     }
 
     int threads_;
-    HostCloth c_;
-    StageTimes times_;
 };
 
 }  // namespace

@@ -12,29 +12,19 @@
 namespace drape {
 namespace {
 
-class SerialSolver final : public Solver {
+class SerialSolver final : public HostSolver {
 public:
     BackendInfo info() const override { return BackendInfo{"serial", cpu_model_name(), 1}; }
-    void load(const ClothModel& m, const PassPlan& p, const SimParams& s) override { c_.load(m, p, s); }
-    void set_plan(const PassPlan& p) override { c_.set_plan(p); }
-    void set_params(const SimParams& s) override { c_.set_params(s); }
-    ParticleState get_state() const override { return c_.get_state(); }
-    void set_state(const ParticleState& s) override { c_.set_state(s); }
-    void get_positions(std::vector<Vec3>& out) const override { out = c_.x; }
-    void get_normals(std::vector<Vec3>& out) const override { out = c_.normals; }
-    void set_particle(int i, Vec3 pos, float w) override { c_.set_particle(i, pos, w); }
-    bool finite() const override { return c_.finite(); }
-    StageTimes stage_times() const override { return times_; }
 
     void step(int frames) override {
         times_ = StageTimes{};
         const auto start = std::chrono::steady_clock::now();
         StageClock clock;
         for (int f = 0; f < frames; ++f) {
-            for (int s = 0; s < c_.params.substeps; ++s) {
+            for (int s = 0; s < cloth_.params.substeps; ++s) {
                 integrate();
                 clock.mark(times_, Stage::Integrate);
-                for (const Pass& pass : c_.plan.passes) {
+                for (const Pass& pass : cloth_.plan.passes) {
                     if (pass.independent) {
                         solve_independent(pass);
                         clock.mark(times_, Stage::SolveColored);
@@ -55,50 +45,48 @@ public:
 
 private:
     void integrate() {
-        for (int i = 0; i < c_.n(); ++i) integrate_particle(c_.consts, c_.w[i], c_.x[i], c_.v[i], c_.prev[i]);
+        for (int i = 0; i < cloth_.n(); ++i) integrate_particle(cloth_.consts, cloth_.w[i], cloth_.x[i], cloth_.v[i], cloth_.prev[i]);
     }
 
     void solve_independent(const Pass& pass) {
         for (int k = pass.begin; k < pass.end; ++k) {
-            const DistanceConstraint& con = c_.plan.constraints[k];
-            const float wa = c_.w[con.a], wb = c_.w[con.b];
-            const Vec3 g = distance_correction(c_.x[con.a], c_.x[con.b], wa, wb, con.rest,
-                                               c_.consts.alpha[static_cast<int>(con.type)]);
-            c_.x[con.a] += wa * g;
-            c_.x[con.b] -= wb * g;
+            const DistanceConstraint& con = cloth_.plan.constraints[k];
+            const float wa = cloth_.w[con.a], wb = cloth_.w[con.b];
+            const Vec3 g = distance_correction(cloth_.x[con.a], cloth_.x[con.b], wa, wb, con.rest,
+                                               cloth_.consts.alpha[static_cast<int>(con.type)]);
+            cloth_.x[con.a] += wa * g;
+            cloth_.x[con.b] -= wb * g;
         }
     }
 
     void solve_jacobi(const Pass& pass) {
         // Every constraint reads the same positions; corrections are summed, then scaled.
-        d_.assign(c_.x.size(), Vec3{});
+        d_.assign(cloth_.x.size(), Vec3{});
         for (int k = pass.begin; k < pass.end; ++k) {
-            const DistanceConstraint& con = c_.plan.constraints[k];
-            const float wa = c_.w[con.a], wb = c_.w[con.b];
-            const Vec3 g = distance_correction(c_.x[con.a], c_.x[con.b], wa, wb, con.rest,
-                                               c_.consts.alpha[static_cast<int>(con.type)]);
+            const DistanceConstraint& con = cloth_.plan.constraints[k];
+            const float wa = cloth_.w[con.a], wb = cloth_.w[con.b];
+            const Vec3 g = distance_correction(cloth_.x[con.a], cloth_.x[con.b], wa, wb, con.rest,
+                                               cloth_.consts.alpha[static_cast<int>(con.type)]);
             d_[con.a] += wa * g;
             d_[con.b] -= wb * g;
         }
-        for (int i = 0; i < c_.n(); ++i) c_.x[i] += c_.consts.jacobi_scale * d_[i];
+        for (int i = 0; i < cloth_.n(); ++i) cloth_.x[i] += cloth_.consts.jacobi_scale * d_[i];
     }
 
     void update_velocities() {
-        for (int i = 0; i < c_.n(); ++i) c_.v[i] = substep_velocity(c_.consts, c_.x[i], c_.prev[i]);
+        for (int i = 0; i < cloth_.n(); ++i) cloth_.v[i] = substep_velocity(cloth_.consts, cloth_.x[i], cloth_.prev[i]);
     }
 
     void compute_normals() {
-        for (Vec3& n : c_.normals) n = Vec3{};
-        for (const Triangle& t : c_.triangles) {
-            const Vec3 fn = face_normal(c_.x[t.v[0]], c_.x[t.v[1]], c_.x[t.v[2]]);
-            for (int j = 0; j < 3; ++j) c_.normals[t.v[j]] += fn;
+        for (Vec3& n : cloth_.normals) n = Vec3{};
+        for (const Triangle& t : cloth_.triangles) {
+            const Vec3 fn = face_normal(cloth_.x[t.v[0]], cloth_.x[t.v[1]], cloth_.x[t.v[2]]);
+            for (int j = 0; j < 3; ++j) cloth_.normals[t.v[j]] += fn;
         }
-        for (Vec3& n : c_.normals) n = finish_normal(n);
+        for (Vec3& n : cloth_.normals) n = finish_normal(n);
     }
 
-    HostCloth c_;
     std::vector<Vec3> d_;  // Jacobi sums
-    StageTimes times_;
 };
 
 }  // namespace
