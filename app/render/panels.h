@@ -58,6 +58,7 @@ struct Stats {
     bool slower_than_real_time = false;  ///< the solver cannot keep 1 s simulated per 1 s
     bool lockstep = false;          ///< one simulated frame per rendered frame (no pacing)
     StageTimes stages;              ///< per-stage times of the last step (per frame)
+    double upload_ms = 0.0;         ///< vertices to the GL buffer (host copy or interop), smoothed
     StretchError stretch;           ///< of the last measured state
     long long frame = 0;            ///< simulated frames since reset
     BackendInfo backend;            ///< running backend

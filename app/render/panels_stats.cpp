@@ -84,6 +84,11 @@ void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
             ImGui::TableNextColumn();
             ImGui::Text("%.3f ms", stats.stages.ms[s]);
         }
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted("upload");
+        ImGui::TableNextColumn();
+        ImGui::Text("%.3f ms", stats.upload_ms);
         ImGui::EndTable();
     }
     ImGui::TextDisabled("vertices: %s", stats.vertex_path.c_str());

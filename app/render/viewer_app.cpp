@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 
@@ -230,12 +231,16 @@ void ViewerApp::Impl::handle_keys(const InputState& in, bool imgui_keyboard) {
 }
 
 void ViewerApp::Impl::upload_vertices(double now) {
+    const auto t0 = std::chrono::steady_clock::now();
     const bool device = renderer.upload_from_solver(sim->solver());
     if (!device) {
         sim->solver().get_positions(host_x);
         sim->solver().get_normals(host_n);
         renderer.upload_vertices(host_x, host_n);
     }
+    if (!config.reproducible)
+        stats.upload_ms =
+            ema(stats.upload_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     stats.vertex_path = renderer.vertex_path();
     if (config.lockstep || last_stretch_time < 0.0 || now - last_stretch_time >= kStretchEverySec) {
         if (device) host_x = sim->positions();
