@@ -106,7 +106,7 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     set_state(s);
     // Until the first step the normals are +y, as in the CPU backends.
     normals_.upload(std::vector<Vec3>(np_, Vec3{0.0f, 1.0f, 0.0f}));
-    CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));
+    if (np_ > 0) CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));
     params_ = params;
     consts_ = make_substep_consts(params);
     set_plan(plan);
