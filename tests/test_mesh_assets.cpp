@@ -82,12 +82,14 @@ SphereContact contact(const std::vector<Vec3>& x, const SimParams& p) {
     return c;
 }
 
+// The serial backend here (the omp one is checked against it bit for bit below and in the
+// core tests); it is also the one a loaded 2-core machine runs fastest.
 class MeshDrape : public ::testing::TestWithParam<SolveMode> {};
 
 TEST_P(MeshDrape, EveryAssetDrapesOntoTheSphere) {
     const SimParams params;
     for (const std::string& path : assets()) {
-        Result<std::unique_ptr<Simulation>> sim = Simulation::create(load_asset(path), params, "omp", GetParam());
+        Result<std::unique_ptr<Simulation>> sim = Simulation::create(load_asset(path), params, "serial", GetParam());
         ASSERT_TRUE(sim.ok()) << sim.error();
         EXPECT_EQ(check_plan(sim.value()->model(), sim.value()->plan()), "") << path;
         // 30 frames = 0.5 s: the cloth falls the 0.2 m to the sphere's top and wraps over it.
@@ -125,6 +127,11 @@ TEST(MeshDeterminism, SameStateOnAnyThreadCount) {
         }
         EXPECT_EQ(hashes[0], hashes[1]) << to_string(mode);
         EXPECT_EQ(hashes[0], hashes[2]) << to_string(mode);
+        // The serial backend (used by the drape tests above) gives the same bits.
+        auto serial = Simulation::create(load_asset(path), SimParams{}, "serial", mode);
+        ASSERT_TRUE(serial.ok()) << serial.error();
+        ASSERT_TRUE(serial.value()->step(12).ok());
+        EXPECT_EQ(state_hash(serial.value()->positions()), hashes[0]) << to_string(mode);
         // And the run is not trivially static: it moved away from the start.
         auto start = Simulation::create(load_asset(path), SimParams{}, "serial", mode);
         ASSERT_TRUE(start.ok());
@@ -146,7 +153,7 @@ TEST(MeshStress, FanDiscColorsAndDrapesInColoredModes) {
     EXPECT_GE(c.num_colors, 96);
     const SimParams params;
     for (SolveMode mode : {SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit}) {
-        auto sim = Simulation::create(m, params, "omp", mode);
+        auto sim = Simulation::create(m, params, "serial", mode);
         ASSERT_TRUE(sim.ok()) << sim.error();
         const Status st = sim.value()->step(30);
         ASSERT_TRUE(st.ok()) << to_string(mode) << ": " << st.error;
@@ -163,7 +170,7 @@ TEST(MeshDeterminism, PinnedFlagHangs) {
     ASSERT_TRUE(m.ok()) << m.error();
     SimParams params;
     params.sphere = false;
-    auto sim = Simulation::create(m.take(), params, "omp", SolveMode::Hybrid);
+    auto sim = Simulation::create(m.take(), params, "serial", SolveMode::Hybrid);
     ASSERT_TRUE(sim.ok()) << sim.error();
     ASSERT_TRUE(sim.value()->step(30).ok());
     const std::vector<Vec3> x = sim.value()->positions();
