@@ -21,7 +21,9 @@ set(_xvfb ${DRAPE_XVFB_RUN} -a -s "-screen 0 1280x720x24")
 add_executable(drape_viewer_tests ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer_input.cpp)
 target_link_libraries(drape_viewer_tests PRIVATE drape_viewer GTest::gtest_main drape_warnings)
 add_test(NAME viewer.input COMMAND ${_xvfb} $<TARGET_FILE:drape_viewer_tests>)
-set_tests_properties(viewer.input PROPERTIES LABELS viewer TIMEOUT 300
+# RESOURCE_LOCK xvfb (shared with tests/shot_tests.cmake): concurrent `xvfb-run -a` can race
+# for one display number.
+set_tests_properties(viewer.input PROPERTIES LABELS viewer TIMEOUT 300 RESOURCE_LOCK xvfb
   ENVIRONMENT "${DRAPE_VIEWER_ENV}")
 
 # A few hundred frames in every mode on both CPU backends, without error.
@@ -31,6 +33,7 @@ foreach(_backend serial omp)
       COMMAND ${_xvfb} $<TARGET_FILE:drape> view --backend ${_backend} --mode ${_mode}
               --grid 30 --frames 300 --threads 2)
     set_tests_properties(viewer.run_${_backend}_${_mode} PROPERTIES LABELS viewer TIMEOUT 300
+      RESOURCE_LOCK xvfb
       ENVIRONMENT "${DRAPE_VIEWER_ENV}"
       PASS_REGULAR_EXPRESSION "300 frames rendered.*300 simulated")
   endforeach()

@@ -65,6 +65,8 @@ struct Stats {
     std::string backend_note;       ///< why this backend (e.g. "no CUDA device: omp")
     std::string vertex_path;        ///< "host upload" / "CUDA-GL interop" (+ why)
     std::string gl_version;         ///< GL_VERSION of the context
+    int draw_stride = 1;            ///< >1: the cloth is drawn over every k-th grid vertex
+    int type_counts[kNumConstraintTypes] = {0, 0, 0};  ///< constraints per type (set per cloth)
     std::string error;              ///< last failure (non-finite state, bad rebuild), shown in red
     std::vector<float> fps_history;      ///< last kHistory fps values
     std::vector<float> sim_ms_history;   ///< last kHistory sim ms values

@@ -92,12 +92,14 @@ void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
         ImGui::EndTable();
     }
     ImGui::TextDisabled("vertices: %s", stats.vertex_path.c_str());
+    if (stats.draw_stride > 1)
+        ImGui::TextDisabled("drawn over every %d. vertex (software GL)", stats.draw_stride);
 
     ImGui::Separator();
     const ClothModel& m = sim.model();
     ImGui::Text("%d particles, %d constraints", m.num_particles(), m.num_constraints());
-    ImGui::Text("  stretch %d  shear %d  bending %d", m.count(ConstraintType::Stretch),
-                m.count(ConstraintType::Shear), m.count(ConstraintType::Bending));
+    ImGui::Text("  stretch %d  shear %d  bending %d", stats.type_counts[0], stats.type_counts[1],
+                stats.type_counts[2]);
     ImGui::Text("%d colors (max valence %d), mode %s", sim.coloring().num_colors, sim.max_valence(),
                 to_string(sim.mode()));
     ImGui::TextUnformatted("pass sizes (solve order):");

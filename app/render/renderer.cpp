@@ -19,6 +19,10 @@ namespace drape {
 namespace {
 constexpr float kBackground[3] = {kBackgroundColor.r, kBackgroundColor.g, kBackgroundColor.b};
 const Vec3 kLightDir{0.35f, 0.85f, 0.4f};  // towards the light; normalised at use
+// Software GL (llvmpipe) draws about 5M triangles/s on the 2-core VM: 500x500 cells (500k
+// triangles) held the window at 3.8 fps (docs/BENCHMARKS.md, "Viewer"). Above this many,
+// grid cloths are drawn over every k-th vertex there; the solver and picking keep all of them.
+constexpr size_t kSoftwareTriangleBudget = 120000;
 
 Vec3 unit(Vec3 v) { return v * (1.0f / length(v)); }
 }  // namespace
@@ -47,6 +51,8 @@ struct Renderer::Impl {
     GlInterop interop;
     bool interop_refused = false;
     std::string vertex_path = "host upload";
+    bool software_gl = false;  // llvmpipe / softpipe: vertex throughput is the limit
+    int draw_stride = 1;       // grid vertices skipped per drawn one (1 = full resolution)
 
     void build_pass_lines(int type) {
         std::vector<PassLine> lines = pass_lines(plan_copy, type);
@@ -63,6 +69,7 @@ Renderer::~Renderer() { shutdown(); }
 
 const std::string& Renderer::gl_version() const { return impl_->gl_version; }
 const std::string& Renderer::vertex_path() const { return impl_->vertex_path; }
+int Renderer::draw_stride() const { return impl_->draw_stride; }
 
 Status Renderer::init(GlGetProcAddress loader) {
     Impl& m = *impl_;
@@ -70,6 +77,11 @@ Status Renderer::init(GlGetProcAddress loader) {
     if (version == 0) return Status::failure("could not load OpenGL entry points");
     const char* vs = reinterpret_cast<const char*>(glGetString(GL_VERSION));
     m.gl_version = vs ? vs : "?";
+    const char* rs = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string renderer = rs ? rs : "";
+    m.software_gl = renderer.find("llvmpipe") != std::string::npos ||
+                    renderer.find("softpipe") != std::string::npos ||
+                    renderer.find("Software") != std::string::npos;
     int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
     if (major * 10 + minor < 33)
         return Status::failure("OpenGL 3.3 core needed, the context gives " + m.gl_version);
@@ -168,11 +180,15 @@ void Renderer::set_cloth(const ClothModel& model, const PassPlan& plan) {
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                           reinterpret_cast<void*>(3 * sizeof(float)));
+    std::vector<Triangle> coarse;
+    if (m.software_gl) coarse = coarse_grid_triangles(model, kSoftwareTriangleBudget, &m.draw_stride);
+    else m.draw_stride = 1;
+    const std::vector<Triangle>& tris = coarse.empty() ? model.triangles : coarse;
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.cloth_ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(model.triangles.size() * sizeof(Triangle)),
-                 model.triangles.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(tris.size() * sizeof(Triangle)), tris.data(),
+                 GL_STATIC_DRAW);
     glBindVertexArray(0);
-    m.cloth_indices = static_cast<GLsizei>(model.triangles.size() * 3);
+    m.cloth_indices = static_cast<GLsizei>(tris.size() * 3);
     glBindTexture(GL_TEXTURE_BUFFER, m.cloth_tbo);
     glTexBuffer(GL_TEXTURE_BUFFER, GL_R32F, m.cloth_vbo);
     glBindTexture(GL_TEXTURE_BUFFER, 0);

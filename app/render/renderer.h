@@ -76,6 +76,9 @@ public:
     /// How the last vertices arrived ("host upload" or "CUDA-GL interop"), and why not interop.
     const std::string& vertex_path() const;
 
+    /// 1, or k when a large grid cloth is drawn over every k-th vertex (software GL only).
+    int draw_stride() const;
+
     /// Draws the 3D scene for `sim`'s parameters (sphere) into a fb_w x fb_h framebuffer.
     void draw(const Simulation& sim, const ViewState& view, int fb_w, int fb_h);
     /// The renderer half of an ImGui frame (builds the font atlas on first use). Call before

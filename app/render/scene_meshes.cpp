@@ -1,6 +1,8 @@
 #include "render/scene_meshes.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace drape {
 
@@ -55,6 +57,32 @@ void make_unit_sphere(int slices, int stacks, std::vector<float>& verts,
             unsigned b = a + row;
             indices.insert(indices.end(), {a, a + 1, b, a + 1, b + 1, b});
         }
+}
+
+std::vector<Triangle> coarse_grid_triangles(const ClothModel& model, size_t budget, int* stride) {
+    if (stride) *stride = 1;
+    int nx = 0, ny = 0;
+    if (model.triangles.size() <= budget || std::sscanf(model.name.c_str(), "grid %dx%d", &nx, &ny) != 2 ||
+        nx < 1 || ny < 1)
+        return {};
+    const int cols = nx + 1;
+    auto id = [cols](int i, int j) { return j * cols + i; };
+    if (static_cast<long long>(model.num_particles()) != static_cast<long long>(cols) * (ny + 1) ||
+        model.triangles.size() != 2ull * nx * ny)
+        return {};
+    const Triangle& t0 = model.triangles[0];  // build_grid's first cell, to be sure of the layout
+    if (t0.v[0] != id(0, 0) || t0.v[1] != id(0, 1) || t0.v[2] != id(1, 0)) return {};
+    int k = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(model.triangles.size()) / budget)));
+    k = std::max(k, 2);
+    std::vector<Triangle> out;
+    for (int j = 0; j < ny; j += k)
+        for (int i = 0; i < nx; i += k) {
+            const int i1 = std::min(i + k, nx), j1 = std::min(j + k, ny);
+            out.push_back(Triangle{{id(i, j), id(i, j1), id(i1, j)}});
+            out.push_back(Triangle{{id(i1, j), id(i, j1), id(i1, j1)}});
+        }
+    if (stride) *stride = k;
+    return out;
 }
 
 std::vector<PassLine> pass_lines(const PassPlan& plan, int type) {

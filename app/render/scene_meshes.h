@@ -12,6 +12,12 @@ namespace drape {
 void make_unit_sphere(int slices, int stacks, std::vector<float>& verts,
                       std::vector<unsigned>& indices);
 
+/// For a grid cloth made by build_grid (recognised by its name "grid NXxNY", counts and
+/// triangle layout) and more than `budget` triangles: a coarser surface over every k-th grid
+/// vertex, k the smallest stride that fits the budget, with the same winding. Empty for any
+/// other model or when it fits. `stride` gets k (1 when empty).
+std::vector<Triangle> coarse_grid_triangles(const ClothModel& model, size_t budget, int* stride);
+
 /// One entry per pass view line: the two particles and the line's colour.
 struct PassLine {
     int a = 0;      ///< first particle

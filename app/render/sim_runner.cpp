@@ -1,8 +1,16 @@
 #include "render/sim_runner.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <chrono>
 
 namespace drape {
+
+namespace {
+constexpr int kWorkerNice = 4;  // CFS weight ~40% of the UI thread: it yields, without starving
+}  // namespace
 
 SimRunner::SimRunner(bool threaded) : threaded_(threaded) {
     if (threaded_) worker_ = std::thread([this] { loop(); });
@@ -81,6 +89,10 @@ void SimRunner::run_batch() {
 }
 
 void SimRunner::loop() {
+    // The window's thread goes first when cores are short: a nicer solver thread (and the
+    // OpenMP threads it starts, which inherit it) simulates less instead of starving the UI.
+    // Failure (e.g. a sandbox refusing) only loses that preference.
+    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kWorkerNice);
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
         cv_.wait(lock, [this] { return quit_ || busy_; });

@@ -129,6 +129,8 @@ Status ViewerApp::Impl::rebuild(const SceneDesc& scene) {
 
 void ViewerApp::Impl::on_new_cloth() {
     renderer.set_cloth(sim->model(), sim->plan());
+    for (int t = 0; t < kNumConstraintTypes; ++t)  // counted once: a pass over all constraints
+        stats.type_counts[t] = sim->model().count(static_cast<ConstraintType>(t));
     float extent = 0.0f;
     for (const Vec3& p : sim->model().positions)
         extent = std::max({extent, std::fabs(p.x), std::fabs(p.z)});

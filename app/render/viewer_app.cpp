@@ -242,6 +242,7 @@ void ViewerApp::Impl::upload_vertices(double now) {
         stats.upload_ms =
             ema(stats.upload_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     stats.vertex_path = renderer.vertex_path();
+    stats.draw_stride = renderer.draw_stride();
     if (config.lockstep || last_stretch_time < 0.0 || now - last_stretch_time >= kStretchEverySec) {
         if (device) host_x = sim->positions();
         stats.stretch = stretch_error(sim->model(), host_x);

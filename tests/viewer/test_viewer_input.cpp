@@ -15,10 +15,21 @@
 namespace drape {
 namespace {
 
-/// A GLFW window whose input comes from the test, not from X.
+/// One window for all tests: each open is a chance to race another Xvfb user for the display.
+GlfwPlatform* shared_window() {
+    static std::unique_ptr<GlfwPlatform> window;
+    if (!window) {
+        auto real = GlfwPlatform::create(1280, 720, "drape viewer test", false);
+        EXPECT_TRUE(real.ok()) << real.error() << " (run under xvfb-run)";
+        if (real) window = real.take();
+    }
+    return window.get();
+}
+
+/// The shared GLFW window, with input from the test instead of X.
 class ScriptedPlatform : public Platform {
 public:
-    explicit ScriptedPlatform(std::unique_ptr<GlfwPlatform> real) : real_(std::move(real)) {}
+    explicit ScriptedPlatform(GlfwPlatform* real) : real_(real) {}
     const char* name() const override { return "scripted"; }
     GlGetProcAddress gl_loader() const override { return real_->gl_loader(); }
     bool init_imgui() override { return true; }  // no GLFW backend: input is ours
@@ -44,7 +55,7 @@ public:
     int frames_ = 0;    ///< advanced by the test per frame (deterministic time)
 
 private:
-    std::unique_ptr<GlfwPlatform> real_;
+    GlfwPlatform* real_;
     InputState in_;
 };
 
@@ -67,10 +78,9 @@ struct Viewer {
 /// A paused 1 m cloth (20x20 cells of 5 cm) in a 1280x720 window, camera close above it.
 Viewer open_viewer() {
     Viewer v;
-    auto real = GlfwPlatform::create(1280, 720, "drape viewer test", false);
-    EXPECT_TRUE(real.ok()) << real.error() << " (run under xvfb-run)";
+    GlfwPlatform* real = shared_window();
     if (!real) return v;
-    v.platform = std::make_unique<ScriptedPlatform>(real.take());
+    v.platform = std::make_unique<ScriptedPlatform>(real);
     GridSpec g;
     g.nx = g.ny = 20;
     g.spacing = 0.05f;
