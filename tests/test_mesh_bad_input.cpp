@@ -1,6 +1,7 @@
 // Bad OBJ input: every case fails with a clear message (never a crash, never a silent 0).
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <string>
@@ -94,6 +95,24 @@ TEST(MeshBadInput, IndicesOutOfRange) {
     expect_failure(std::string(kSquare) + "f 1 2 3\nf 1 3 99\n", "face 2");
     expect_failure(std::string(kSquare) + "f -9 1 2\n", "4 vertices");  // relative index before the first
     expect_failure(std::string(kSquare) + "f 0 1 2\n", "line 5");        // OBJ indices start at 1
+}
+
+TEST(MeshBadInput, PolygonWithTooManyCorners) {
+    // The loader keeps at most 255 corners per face; more would be cut off without a word.
+    std::string text, face = "f";
+    for (int i = 0; i < 256; ++i) {
+        const double a = 6.283185307179586 * i / 256;
+        text += "v " + std::to_string(std::cos(a)) + " 0 " + std::to_string(-std::sin(a)) + "\n";
+        face += " " + std::to_string(i + 1);
+    }
+    expect_failure(text + face + "\n", "a face with 256 corners");
+    // 255 corners load, as a fan of 253 triangles.
+    ScratchDir dir;
+    std::string ok = "f";
+    for (int i = 0; i < 255; ++i) ok += " " + std::to_string(i + 1);
+    Result<ClothModel> r = load_obj_cloth(dir.write("ok.obj", text + ok + "\n"), MeshOptions{});
+    ASSERT_TRUE(r.ok()) << r.error();
+    EXPECT_EQ(r.value().triangles.size(), 253u);
 }
 
 TEST(MeshBadInput, AboveTheParticleLimit) {

@@ -171,6 +171,35 @@ TEST(MeshRepair, WindingIsMadeConsistentAndFacesUp) {
         }
 }
 
+TEST(MeshRepair, MoebiusStripIsReportedNonOrientable) {
+    // 12 quads around a loop with a half twist: no consistent winding exists.
+    std::string text;
+    const int n = 12;
+    for (int i = 0; i < n; ++i) {
+        const double t = 6.283185307179586 * i / n;
+        for (double s : {-0.2, 0.2}) {
+            const double r = 1.0 + s * std::cos(t / 2);
+            text += "v " + std::to_string(r * std::cos(t)) + " " + std::to_string(s * std::sin(t / 2)) + " " +
+                    std::to_string(r * std::sin(t)) + "\n";
+        }
+    }
+    for (int i = 0; i < n; ++i) {
+        const int a = 2 * i + 1, b = 2 * i + 2;
+        const int c = i + 1 < n ? 2 * i + 4 : 1, d = i + 1 < n ? 2 * i + 3 : 2;  // the twist closes it
+        text += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " +
+                std::to_string(d) + "\n";
+    }
+    std::vector<std::string> w;
+    auto r = load_text(text, &w);
+    ASSERT_TRUE(r.ok()) << r.error();
+    EXPECT_EQ(r.value().triangles.size(), 2u * n);
+    EXPECT_EQ(count_matching(w, "non-orientable"), 1);
+    // n rungs + n diagonals inside, the single boundary loop of 2n edges: V - E + F = 0.
+    EXPECT_EQ(r.value().count(ConstraintType::Stretch), 4 * n);
+    EXPECT_EQ(r.value().count(ConstraintType::Bending), 2 * n);
+    EXPECT_EQ(validate_model(r.value()), "");
+}
+
 TEST(MeshPlacement, ScaledCentredAndAboveTheSphere) {
     // A 4 x 2 rectangle far from the origin, tilted so it has some height.
     auto r = load_text("v 10 5 10\nv 14 5 10\nv 14 6 12\nv 10 6 12\nf 1 4 3 2\n");

@@ -19,6 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Largest polygon tinyobjloader reads intact (its per-face corner count is an unsigned char).
+constexpr int kMaxFaceCorners = 255;
+
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
 // Parses one token as a finite float (locale-independent). The loader itself would turn
@@ -31,8 +34,8 @@ bool finite_float_token(const char* begin, const char* end) {
     return std::isfinite(value) && std::fabs(value) <= static_cast<double>(FLT_MAX);
 }
 
-// Scans the raw text: every "v" line must hold at least three finite numbers. Returns "" or the
-// message naming the first bad line. Also reports whether the text holds anything but blanks
+// Scans the raw text: every "v" line must hold at least three finite numbers, and no "f" line
+// more corners than the loader keeps. Returns "" or the message naming the first bad line. Also reports whether the text holds anything but blanks
 // and comments, and how many vertex lines it has.
 std::string scan_vertices(const std::string& text, bool* has_content, long long* vertex_lines) {
     *has_content = false;
@@ -49,6 +52,21 @@ std::string scan_vertices(const std::string& text, bool* has_content, long long*
         while (p < end && is_space(*p)) ++p;
         if (p == end || *p == '#') continue;
         *has_content = true;
+        if (end - p >= 2 && p[0] == 'f' && is_space(p[1])) {
+            // tinyobjloader stores a face's corner count in one byte: a larger polygon would
+            // silently lose corners.
+            int corners = 0;
+            for (const char* q = p + 1; q < end && *q != '#';) {
+                while (q < end && is_space(*q)) ++q;
+                if (q == end || *q == '#') break;
+                ++corners;
+                while (q < end && !is_space(*q) && *q != '#') ++q;
+            }
+            if (corners > kMaxFaceCorners)
+                return "line " + std::to_string(line_no) + ": a face with " + std::to_string(corners) +
+                       " corners (at most " + std::to_string(kMaxFaceCorners) + ")";
+            continue;
+        }
         if (!(end - p >= 2 && p[0] == 'v' && is_space(p[1]))) continue;
         ++*vertex_lines;
         p += 2;
