@@ -22,3 +22,10 @@ endif()
 # Not a test: the coloring / mode / hybrid-threshold study behind docs/BENCHMARKS.md (## Meshes).
 add_executable(drape_mesh_study ${CMAKE_CURRENT_LIST_DIR}/mesh_coloring_study.cpp)
 target_link_libraries(drape_mesh_study PRIVATE drape_io drape_warnings)
+
+# The committed assets are byte for byte what scripts/gen_meshes.py makes (stdlib Python only).
+find_program(DRAPE_MESH_PYTHON NAMES python3 python)
+if(DRAPE_MESH_PYTHON)
+  add_test(NAME mesh_assets_reproducible
+    COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/mesh_assets_test.sh ${DRAPE_MESH_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/..)
+endif()
