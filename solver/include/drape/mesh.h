@@ -50,6 +50,9 @@ Result<PolygonMesh> read_obj(const std::string& path, std::vector<std::string>* 
 /// consistently, places the mesh (see MeshOptions), gives each vertex a third of its
 /// triangles' area as mass (normalised to a mean of 1, like grids) and builds the constraints:
 /// stretch per unique edge, then bending per interior edge, each in order of first appearance.
+/// A bending pair that is already an edge or another edge's bending pair is not repeated (around
+/// a valence-4 vertex two interior edges share their opposite pair; a duplicate would only
+/// double that constraint's weight in Jacobi).
 Result<ClothModel> build_mesh_cloth(const PolygonMesh& mesh, const MeshOptions& options,
                                     std::vector<std::string>* warnings = nullptr);
 
