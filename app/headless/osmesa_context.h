@@ -25,7 +25,9 @@ public:
     static Result<std::unique_ptr<OsmesaContext>> create(int width, int height);
     /// Destroys the context.
     ~OsmesaContext();
+    /// Not copyable: owns the context and its buffer.
     OsmesaContext(const OsmesaContext&) = delete;
+    /// Not copyable.
     OsmesaContext& operator=(const OsmesaContext&) = delete;
 
     /// Makes this context current on the calling thread again.
