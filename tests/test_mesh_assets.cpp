@@ -1,7 +1,10 @@
 // The committed mesh assets: they load cleanly, color validly, and every mode drapes them
 // onto the sphere without NaN or penetration, bit-for-bit the same on any thread count.
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <set>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -43,6 +46,10 @@ TEST(MeshAssets, LoadWithoutWarningsAndWithinSize) {
         EXPECT_GE(m.num_particles(), 1000) << path;
         EXPECT_LE(m.num_particles(), 20000) << path;
         EXPECT_EQ(validate_model(m), "") << path;
+        // No particle pair is constrained twice (the constraint graph is simple).
+        std::set<std::pair<int, int>> pairs;
+        for (const DistanceConstraint& c : m.constraints) pairs.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+        EXPECT_EQ(pairs.size(), m.constraints.size()) << path;
         // Euler characteristic of a disc-like patch: V - E + F = 1.
         EXPECT_EQ(m.num_particles() - m.count(ConstraintType::Stretch) + static_cast<int>(m.triangles.size()), 1)
             << path;

@@ -100,6 +100,26 @@ TEST(MeshCounts, StripOfQuads) {
     }
 }
 
+TEST(MeshCounts, BendingPairsAroundAValence4VertexAreNotRepeated) {
+    // 3x3 vertices, the four quads split by the diagonals that miss the centre (vertex 5): the
+    // centre has four edges, and opposite spokes share their bending pair.
+    std::string s;
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) s += "v " + std::to_string(i) + " 0 " + std::to_string(j) + "\n";
+    s += "f 1 2 4\nf 2 5 4\nf 2 3 6\nf 2 6 5\nf 4 5 8\nf 4 8 7\nf 5 6 8\nf 6 9 8\n";
+    auto r = load_text(s);
+    ASSERT_TRUE(r.ok()) << r.error();
+    const ClothModel& m = r.value();
+    EXPECT_EQ(m.count(ConstraintType::Stretch), 16);
+    // 8 interior edges: 4 diagonals (4 pairs) + 4 spokes (only 2 distinct pairs: 4-6 and 2-8).
+    EXPECT_EQ(m.count(ConstraintType::Bending), 6);
+    std::set<std::pair<int, int>> pairs;
+    for (const DistanceConstraint& c : m.constraints) pairs.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+    EXPECT_EQ(pairs.size(), m.constraints.size()) << "a particle pair is constrained twice";
+    EXPECT_TRUE(pairs.count({3, 5}));
+    EXPECT_TRUE(pairs.count({1, 7}));
+}
+
 TEST(MeshCounts, ConstraintTypesCanBeTurnedOff) {
     MeshOptions opt;
     opt.bending = false;
