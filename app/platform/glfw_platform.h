@@ -16,6 +16,7 @@ public:
     /// (no display, no GL 3.3 core context).
     static Result<std::unique_ptr<GlfwPlatform>> create(int width, int height,
                                                         const std::string& title, bool vsync);
+    /// Closes the window and terminates GLFW.
     ~GlfwPlatform() override;
 
     /// "glfw".
@@ -43,8 +44,9 @@ public:
     struct Impl;
 
 private:
+    /// Use create().
     GlfwPlatform() = default;
-    std::unique_ptr<Impl> impl_;
+    std::unique_ptr<Impl> impl_;  ///< the state
 };
 
 }  // namespace drape

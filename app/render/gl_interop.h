@@ -14,9 +14,13 @@ namespace drape {
 /// One registered GL buffer.
 class GlInterop {
 public:
+    /// Nothing registered / created yet.
     GlInterop();
+    /// Releases what it holds.
     ~GlInterop();
+    /// Not copyable (owns GL / thread / solver state).
     GlInterop(const GlInterop&) = delete;
+    /// Not copyable.
     GlInterop& operator=(const GlInterop&) = delete;
 
     /// Registers GL buffer `vbo` with CUDA (write-discard). False with the reason in `why`
@@ -31,8 +35,9 @@ public:
     bool write(Solver& solver, std::string* why);
 
 private:
+    /// State and GL / CUDA objects, defined in the .cpp.
     struct Impl;
-    std::unique_ptr<Impl> impl_;
+    std::unique_ptr<Impl> impl_;  ///< the state
 };
 
 }  // namespace drape

@@ -99,7 +99,7 @@ public:
     const std::map<std::string, std::array<float, 4>>& widget_rects() const { return rects_; }
 
 private:
-    std::map<std::string, std::array<float, 4>> rects_;
+    std::map<std::string, std::array<float, 4>> rects_;  ///< filled by draw()
 };
 
 /// Records the last ImGui item's rectangle under `name` (used while the panels draw).

@@ -50,9 +50,13 @@ Rgb pass_color(const PassPlan& plan, int index);
 /// Draws the scene and the UI into the current GL context.
 class Renderer {
 public:
+    /// Nothing registered / created yet.
     Renderer();
+    /// Releases what it holds.
     ~Renderer();
+    /// Not copyable (owns GL / thread / solver state).
     Renderer(const Renderer&) = delete;
+    /// Not copyable.
     Renderer& operator=(const Renderer&) = delete;
 
     /// Loads GL through `loader` (glad), checks for GL >= 3.3 core, builds shaders and meshes
@@ -91,8 +95,9 @@ public:
     Status save_png(const std::string& path, int fb_w, int fb_h) const;
 
 private:
+    /// State and GL / CUDA objects, defined in the .cpp.
     struct Impl;
-    std::unique_ptr<Impl> impl_;
+    std::unique_ptr<Impl> impl_;  ///< the state
 };
 
 }  // namespace drape

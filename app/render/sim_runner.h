@@ -25,8 +25,11 @@ class SimRunner {
 public:
     /// `threaded` false: start() runs the batch before returning.
     explicit SimRunner(bool threaded);
+    /// Waits for a running batch, then joins the worker.
     ~SimRunner();
+    /// Not copyable (owns GL / thread / solver state).
     SimRunner(const SimRunner&) = delete;
+    /// Not copyable.
     SimRunner& operator=(const SimRunner&) = delete;
 
     /// True while a batch runs (the Simulation must not be touched then).
@@ -40,19 +43,21 @@ public:
     BatchResult take();
 
 private:
+    /// Steps the batch (on the worker, or inline).
     void run_batch();
+    /// The worker: waits for start(), runs, signals idle.
     void loop();
 
-    bool threaded_;
-    mutable std::mutex mutex_;
-    std::condition_variable cv_;
-    bool busy_ = false;
-    bool quit_ = false;
-    Simulation* sim_ = nullptr;
-    int max_frames_ = 0;
-    double budget_ms_ = 0.0;
-    BatchResult result_;
-    std::thread worker_;
+    bool threaded_;                  ///< a worker thread exists
+    mutable std::mutex mutex_;       ///< guards the fields below between threads
+    std::condition_variable cv_;     ///< start / idle / quit signals
+    bool busy_ = false;              ///< a batch is running
+    bool quit_ = false;              ///< the worker should exit
+    Simulation* sim_ = nullptr;      ///< what the batch steps
+    int max_frames_ = 0;             ///< batch limit in frames
+    double budget_ms_ = 0.0;         ///< batch limit in work time
+    BatchResult result_;             ///< last finished batch
+    std::thread worker_;             ///< the worker (threaded only)
 };
 
 }  // namespace drape

@@ -67,6 +67,7 @@ UiState& ViewerApp::ui() { return impl_->ui; }
 const Stats& ViewerApp::stats() const { return impl_->stats; }
 const Panels& ViewerApp::panels() const { return impl_->panels; }
 const std::string& ViewerApp::error() const { return impl_->error; }
+const std::string& ViewerApp::screenshot_error() const { return impl_->screenshot_error; }
 
 Status ViewerApp::init() {
     Impl& m = *impl_;
@@ -174,6 +175,7 @@ bool ViewerApp::frame(const std::string& screenshot) {
     m.renderer.draw_imgui();
     if (!screenshot.empty()) {
         Status s = m.renderer.save_png(screenshot, in.fb_w, in.fb_h);
+        m.screenshot_error = s.error;
         if (!s.ok() && m.error.empty()) m.error = s.error;
     }
     m.platform.present();

@@ -46,8 +46,11 @@ class ViewerApp {
 public:
     /// Takes the simulation; nothing touches GL until init().
     ViewerApp(Platform& platform, std::unique_ptr<Simulation> sim, ViewerConfig config);
+    /// Joins the worker, frees GL objects and the ImGui context.
     ~ViewerApp();
+    /// Not copyable (owns GL / thread / solver state).
     ViewerApp(const ViewerApp&) = delete;
+    /// Not copyable.
     ViewerApp& operator=(const ViewerApp&) = delete;
 
     /// Creates the ImGui context, the platform's ImGui side and the renderer. On failure
@@ -66,10 +69,13 @@ public:
     const Stats& stats() const;
     /// First hard failure: non-finite state, screenshot not written. Empty when none.
     const std::string& error() const;
+    /// Why the last requested screenshot was not written ("" when it was, or none was asked).
+    const std::string& screenshot_error() const;
 
 private:
+    /// State and GL / CUDA objects, defined in the .cpp.
     struct Impl;
-    std::unique_ptr<Impl> impl_;
+    std::unique_ptr<Impl> impl_;  ///< the state
 };
 
 }  // namespace drape

@@ -22,53 +22,67 @@ struct PendingPointer {
     bool release = false;  ///< let go
 };
 
+/// Everything ViewerApp owns and tracks between frames.
 struct ViewerApp::Impl {
-    Platform& platform;
-    std::unique_ptr<Simulation> sim;
-    ViewerConfig config;
-    Renderer renderer;
-    Panels panels;
-    UiState ui;
-    Stats stats;
-    std::unique_ptr<SimRunner> runner;
-    std::string error;
-    bool imgui_context = false;
-    bool platform_imgui = false;
-    bool renderer_ready = false;
+    Platform& platform;                  ///< context and input
+    std::unique_ptr<Simulation> sim;     ///< the cloth (touched only while the runner is idle)
+    ViewerConfig config;                 ///< how we run
+    Renderer renderer;                   ///< scene + ImGui drawing
+    Panels panels;                       ///< Solver, Scene, Stats
+    UiState ui;                          ///< panel state, view toggles, camera
+    Stats stats;                         ///< what the Stats panel shows
+    std::unique_ptr<SimRunner> runner;   ///< worker thread (or inline in lockstep)
+    std::string error;                   ///< first hard failure
+    std::string screenshot_error;        ///< last screenshot failure
+    bool imgui_context = false;          ///< ImGui::CreateContext done
+    bool platform_imgui = false;         ///< platform's ImGui side installed
+    bool renderer_ready = false;         ///< renderer initialised
 
-    // Input.
-    InputState prev_input;
-    bool left_grabbing = false;   // left button holds (or is trying to hold) the cloth
-    bool left_orbiting = false;   // left button missed the cloth: it orbits instead
-    bool right_active = false;    // right drag started over the scene: orbit
-    bool middle_active = false;   // middle drag started over the scene: pan
-    float grab_t = 0.0f;          // depth of the held particle along the ray
-    PendingPointer pointer;
-    std::vector<Action> actions;
+    InputState prev_input;               ///< last frame's input (edges, motion deltas)
+    bool left_grabbing = false;          ///< left button holds (or is trying to hold) the cloth
+    bool left_orbiting = false;          ///< left button missed the cloth: it orbits instead
+    bool right_active = false;           ///< right drag started over the scene: orbit
+    bool middle_active = false;          ///< middle drag started over the scene: pan
+    float grab_t = 0.0f;                 ///< depth of the held particle along the ray
+    PendingPointer pointer;              ///< mouse work waiting for an idle solver
+    std::vector<Action> actions;         ///< panel / key work waiting for an idle solver
 
-    // Pacing and stats.
-    double last_time = 0.0;
-    double owed_frames = 0.0;     // real-time frames not yet simulated
-    int step_requests = 0;        // single steps asked for while paused
-    double window_start = 0.0;    // for sim frames per wall second
-    long long window_frames = 0;
-    double last_stretch_time = -1.0;
-    std::vector<Vec3> host_x, host_n;
+    double last_time = 0.0;              ///< platform time of the last frame
+    double owed_frames = 0.0;            ///< real-time frames not yet simulated
+    int step_requests = 0;               ///< single steps asked for while paused
+    double window_start = 0.0;           ///< start of the sim-frames-per-second window
+    long long window_frames = 0;         ///< frames simulated in that window
+    double last_stretch_time = -1.0;     ///< when the stretch error was last measured
+    std::vector<Vec3> host_x;            ///< host copy of positions (host upload path)
+    std::vector<Vec3> host_n;            ///< host copy of normals (host upload path)
 
+    /// Takes the pieces; nothing touches GL yet.
     Impl(Platform& p, std::unique_ptr<Simulation> s, ViewerConfig c)
         : platform(p), sim(std::move(s)), config(std::move(c)) {}
 
+    /// Camera moves now; grab / drag / release are queued (WantCaptureMouse respected).
     void handle_pointer(const InputState& in, bool imgui_mouse);
+    /// Shortcut keys to actions (not while ImGui wants the keyboard).
     void handle_keys(const InputState& in, bool imgui_keyboard);
+    /// Applies queued grab / drag / release (solver idle).
     void apply_pointer();
+    /// Applies queued actions in order (solver idle).
     void apply_actions();
+    /// Applies one action.
     void apply(const Action& a);
+    /// Replaces the cloth by the scene's (params, mode, backend kept); old one kept on failure.
     Status rebuild(const SceneDesc& scene);
+    /// Vertices to the GL buffer (interop or host), stretch error now and then.
     void upload_vertices(double now);
+    /// Folds a finished batch into the stats.
     void take_batch();
+    /// Starts the next batch if any frame is owed (or a single step asked for).
     void start_batch(double dt);
+    /// Renderer topology, counts and home camera for a new cloth.
     void on_new_cloth();
+    /// Window title: cloth, mode, backend and why.
     void update_title();
+    /// stats.backend from the solver (machine names hidden when reproducible).
     void refresh_backend();
 };
 

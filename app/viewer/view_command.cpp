@@ -126,7 +126,7 @@ int run_view(SceneOptions opts, const ViewOptions& vo) {
     }
     if (!app.error().empty()) {
         std::cerr << "drape view: " << app.error() << "\n";
-        return app.error().find("write") != std::string::npos ? 2 : 1;
+        return app.screenshot_error().empty() ? 1 : 2;  // a bad output path is bad input
     }
     return 0;
 }
