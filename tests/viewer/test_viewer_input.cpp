@@ -76,7 +76,7 @@ struct Viewer {
 };
 
 /// A paused 1 m cloth (20x20 cells of 5 cm) in a 1280x720 window, camera close above it.
-Viewer open_viewer() {
+Viewer open_viewer(bool lockstep = true) {
     Viewer v;
     GlfwPlatform* real = shared_window();
     if (!real) return v;
@@ -89,7 +89,7 @@ Viewer open_viewer() {
     auto sim = Simulation::create(model.take(), SimParams{}, "serial", SolveMode::Hybrid);
     EXPECT_TRUE(sim.ok()) << sim.error();
     ViewerConfig cfg;
-    cfg.lockstep = true;
+    cfg.lockstep = lockstep;
     cfg.scene.grid = g;
     v.app = std::make_unique<ViewerApp>(*v.platform, sim.take(), cfg);
     Status s = v.app->init();
@@ -220,6 +220,20 @@ TEST(ViewerInput, ShortcutKeys) {
     EXPECT_EQ(sim.frame(), 1);  // reset, then this frame's step
     key('p');
     EXPECT_TRUE(v.app->ui().paused);
+}
+
+TEST(ViewerInput, RealTimeModeStepsOnTheWorkerAndAppliesKeysBetweenBatches) {
+    Viewer v = open_viewer(false);
+    ASSERT_TRUE(v.app);
+    v.app->ui().paused = false;
+    v.mouse(640, 360);
+    for (int i = 0; i < 30; ++i) v.frame();  // 0.5 s of platform time: ~30 frames owed
+    v.platform->script.keys_pressed.push_back('c');
+    for (int i = 0; i < 30; ++i) v.frame();
+    Simulation& sim = v.app->simulation();  // waits for the worker
+    EXPECT_EQ(sim.mode(), SolveMode::Coloring);
+    EXPECT_GT(sim.frame(), 0);
+    EXPECT_TRUE(v.app->error().empty()) << v.app->error();
 }
 
 }  // namespace
