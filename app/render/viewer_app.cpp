@@ -170,9 +170,10 @@ bool ViewerApp::frame(const std::string& screenshot) {
     }
     m.prev_input = in;
 
-    m.renderer.draw(*m.sim, m.ui.view, in.fb_w, in.fb_h);
+    const bool visible = in.fb_w > 0 && in.fb_h > 0;  // a minimised window has no pixels
+    if (visible) m.renderer.draw(*m.sim, m.ui.view, in.fb_w, in.fb_h);
     ImGui::Render();
-    m.renderer.draw_imgui();
+    if (visible) m.renderer.draw_imgui();
     if (!screenshot.empty()) {
         Status s = m.renderer.save_png(screenshot, in.fb_w, in.fb_h);
         m.screenshot_error = s.error;
