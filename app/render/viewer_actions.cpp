@@ -9,7 +9,7 @@
 
 namespace drape {
 
-void ViewerApp::Impl::apply_pointer() {
+void ViewerApp::Impl::apply_pointer(const InputState& in) {
     if (pointer.grab) {
         pointer.grab = false;
         const std::vector<Vec3> x = sim->positions();
@@ -21,7 +21,7 @@ void ViewerApp::Impl::apply_pointer() {
         } else {
             left_grabbing = false;
             // A left drag that misses the cloth orbits, unless Shift asked for a grab only.
-            left_orbiting = prev_input.mouse_down[kMouseLeft] && !prev_input.shift;
+            left_orbiting = in.mouse_down[kMouseLeft] && !in.shift;
         }
     }
     if (pointer.drag) {

@@ -157,7 +157,7 @@ bool ViewerApp::frame(const std::string& screenshot) {
 
     if (!m.runner->busy()) {
         m.take_batch();
-        m.apply_pointer();
+        m.apply_pointer(in);
         m.apply_actions();
         if (m.config.lockstep) {
             m.start_batch(dt);

@@ -64,8 +64,8 @@ struct ViewerApp::Impl {
     void handle_pointer(const InputState& in, bool imgui_mouse);
     /// Shortcut keys to actions (not while ImGui wants the keyboard).
     void handle_keys(const InputState& in, bool imgui_keyboard);
-    /// Applies queued grab / drag / release (solver idle).
-    void apply_pointer();
+    /// Applies queued grab / drag / release (solver idle); `in` is this frame's input.
+    void apply_pointer(const InputState& in);
     /// Applies queued actions in order (solver idle).
     void apply_actions();
     /// Applies one action.

@@ -173,6 +173,31 @@ TEST(ViewerInput, PressOverAPanelNeverReachesTheCloth) {
     EXPECT_GE(sim.grabbed(), 0);
 }
 
+TEST(ViewerInput, LeftDragThatMissesTheClothOrbitsUnlessShiftIsHeld) {
+    Viewer v = open_viewer();
+    ASSERT_TRUE(v.app);
+    Camera& cam = v.app->ui().view.camera;
+    cam = v.app->ui().view.home;  // the whole scene in view: the top centre is sky
+    const float yaw = cam.yaw;
+    v.mouse(640, 12);
+    v.frame();
+    v.mouse(640, 12, true);
+    v.frame();
+    v.mouse(740, 12, true);
+    v.frame();
+    EXPECT_EQ(v.app->simulation().grabbed(), -1);
+    EXPECT_GT(cam.yaw, yaw + 0.1f) << "a left drag on empty space should orbit";
+    v.mouse(740, 12);
+    v.frame();
+    const float yaw2 = cam.yaw;
+    v.platform->script.shift = true;  // Shift + left is a grab only: a miss does nothing
+    v.mouse(740, 12, true);
+    v.frame();
+    v.mouse(840, 12, true);
+    v.frame();
+    EXPECT_EQ(cam.yaw, yaw2);
+}
+
 TEST(ViewerInput, RightDragOrbitsAndWheelZooms) {
     Viewer v = open_viewer();
     ASSERT_TRUE(v.app);
