@@ -10,7 +10,8 @@ add_executable(drape_tests
   test_determinism.cpp
   test_interaction.cpp
 )
-target_link_libraries(drape_tests PRIVATE drape_solver GTest::gtest_main drape_warnings)
+target_link_libraries(drape_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
+target_compile_definitions(drape_tests PRIVATE DRAPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(drape_tests DISCOVERY_TIMEOUT 60)
 
 # CLI tests: run the real executable with good and bad arguments.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "drape/mesh.h"
 #include "drape/metrics.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
@@ -103,6 +104,18 @@ TEST(Solver, NonFiniteStateStopsNamingTheFrame) {
     Status st = s->step(5);
     ASSERT_FALSE(st.ok());
     EXPECT_NE(st.error.find("frame 4"), std::string::npos) << st.error;
+}
+
+TEST(Solver, JacobiStaysFiniteAtAHighValenceVertex) {
+    // 48 spokes meet at the fan's centre: 96 constraints at one particle. With the seed's
+    // global s alone the summed corrections overshoot and the run turns NaN near frame 14.
+    Result<ClothModel> m = load_obj_cloth(DRAPE_ASSETS_DIR "/meshes/stress/fan_disc.obj", MeshOptions{});
+    ASSERT_TRUE(m.ok()) << m.error();
+    ASSERT_GT(max_valence(m.value()), 4 * kJacobiFullValence);
+    auto s = test::sim(m.take(), "omp", SolveMode::Jacobi);
+    Status st = s->step(120);
+    EXPECT_TRUE(st.ok()) << st.error;
+    EXPECT_LT(stretch_error(s->model(), s->positions()).mean, 0.1);
 }
 
 TEST(Solver, ComplianceSoftensConstraints) {

@@ -24,6 +24,13 @@ constexpr float kDefaultHybridFraction = 0.01f;
 /// first), which never increases the color count; a few rounds remove most of the tail.
 constexpr int kRecolorRounds = 4;
 
+/// Jacobi: a particle with more corrections than this in one pass moves by
+/// s * kJacobiFullValence / count times their sum instead of s times it. The seed's global s
+/// (0.2-0.25) is tuned for a grid, where a particle has at most 12 constraints; a sum of many
+/// more overshoots (a fan vertex with 96 diverged to NaN in 14 frames). Up to 12 the scale is
+/// exactly s, so grids give bitwise the seed's update.
+constexpr int kJacobiFullValence = 12;
+
 /// Ray picks ignore hits closer than this along the ray (m), e.g. the camera plane.
 constexpr float kPickMinDistance = 1e-4f;
 

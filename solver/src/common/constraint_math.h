@@ -93,6 +93,12 @@ DRAPE_HD Vec3 finish_normal(Vec3 n) {
     return n * (1.0f / len);
 }
 
+/// Jacobi scale of a particle with `count` corrections in the pass: s up to
+/// kJacobiFullValence, then s * kJacobiFullValence / count (see tunables.h).
+DRAPE_HD float jacobi_particle_scale(float s, int count) {
+    return count > kJacobiFullValence ? s * (static_cast<float>(kJacobiFullValence) / static_cast<float>(count)) : s;
+}
+
 /// Jacobi gather for one particle over its CSR row: sum of +-w * g_c in entry order
 /// (ascending), the order a serial scatter over constraints would add them.
 DRAPE_HD Vec3 gather_jacobi(const int32_t* entries, int begin, int end, const Vec3* g, float w) {

@@ -69,7 +69,7 @@ __device__ __forceinline__ void jacobi_gather_at(const SubstepConsts& c, const i
                                                  const int32_t* entries, const Vec3* g, int i, float4* x) {
     float4 xi = *x;
     Vec3 sum = gather_jacobi(entries, offsets[i], offsets[i + 1], g, xi.w);
-    *x = with_w(xyz(xi) + c.jacobi_scale * sum, xi.w);
+    *x = with_w(xyz(xi) + jacobi_particle_scale(c.jacobi_scale, offsets[i + 1] - offsets[i]) * sum, xi.w);
 }
 
 /// Vertex normal of i from its triangles (ascending); `pos(p)` points at particle p.

@@ -70,7 +70,8 @@ public:
                             const int32_t* ent = adj.entries.data();
 #pragma omp for schedule(static)
                             for (int i = 0; i < n; ++i)
-                                x[i] += k.jacobi_scale * gather_jacobi(ent, off[i], off[i + 1], g, w[i]);
+                                x[i] += jacobi_particle_scale(k.jacobi_scale, off[i + 1] - off[i]) *
+                                        gather_jacobi(ent, off[i], off[i + 1], g, w[i]);
                             if (master) clock.mark(times_, Stage::SolveJacobi);
                         }
                     }

@@ -70,7 +70,10 @@ private:
             d_[con.a] += wa * g;
             d_[con.b] -= wb * g;
         }
-        for (int i = 0; i < cloth_.n(); ++i) cloth_.x[i] += cloth_.consts.jacobi_scale * d_[i];
+        // The scale shrinks for particles with many corrections (tunables.h, kJacobiFullValence).
+        const std::vector<int32_t>& count = cloth_.plan.adjacency[pass.adjacency].offsets;
+        for (int i = 0; i < cloth_.n(); ++i)
+            cloth_.x[i] += jacobi_particle_scale(cloth_.consts.jacobi_scale, count[i + 1] - count[i]) * d_[i];
     }
 
     void update_velocities() {
