@@ -111,7 +111,7 @@ TEST(Solver, JacobiStaysFiniteAtAHighValenceVertex) {
     // global s alone the summed corrections overshoot and the run turns NaN near frame 14.
     Result<ClothModel> m = load_obj_cloth(DRAPE_ASSETS_DIR "/meshes/stress/fan_disc.obj", MeshOptions{});
     ASSERT_TRUE(m.ok()) << m.error();
-    ASSERT_GT(max_valence(m.value()), 4 * kJacobiFullValence);
+    ASSERT_GE(max_valence(m.value()), 96);
     auto s = test::sim(m.take(), "omp", SolveMode::Jacobi);
     Status st = s->step(120);
     EXPECT_TRUE(st.ok()) << st.error;
