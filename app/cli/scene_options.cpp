@@ -15,6 +15,7 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o, bool with_frames) {
         ->capture_default_str();
     cmd->add_option("--mode", o.mode, "jacobi | coloring | hybrid | seed")->capture_default_str();
     cmd->add_option("--grid", o.grid, "grid cells: N or NXxNY (spacing 0.01 m)");
+    cmd->add_option("--spacing", o.spacing, "grid cell size in m")->capture_default_str();
     cmd->add_option("--mesh", o.mesh, "Wavefront OBJ cloth instead of a grid");
     cmd->add_option("--pins", o.pins, "none | corners (grid: two corners; mesh: highest vertices)")
         ->capture_default_str();
@@ -70,6 +71,9 @@ static std::string check_numbers(const SceneOptions& o) {
         return "unknown backend '" + o.backend + "' (choose auto, serial, omp or cuda)";
     if (o.pins != "none" && o.pins != "corners") return "unknown --pins '" + o.pins + "' (choose none or corners)";
     if (!o.grid.empty() && !o.mesh.empty()) return "--grid and --mesh exclude each other";
+    if (!std::isfinite(o.spacing) || !(o.spacing >= 1e-4) || o.spacing > 1.0)
+        return "--spacing must be a finite number in [0.0001, 1] m";
+    if (!o.mesh.empty() && o.spacing != 0.01) return "--spacing applies to grids, not to --mesh";
     return "";
 }
 
@@ -92,6 +96,7 @@ Result<SceneSetup> build_scene(const SceneOptions& o, int default_grid) {
     } else {
         Result<GridSpec> g = parse_grid(o.grid, default_grid);
         if (!g) return R::failure(g.error());
+        g.value().spacing = static_cast<float>(o.spacing);
         Result<ClothModel> m = build_grid(g.value());
         if (!m) return R::failure(m.error());
         s.model = m.take();

@@ -20,6 +20,7 @@ struct SceneOptions {
     std::string backend = "auto";  ///< auto | serial | omp | cuda
     std::string mode = "hybrid";   ///< jacobi | coloring | hybrid | seed
     std::string grid;              ///< "N" or "NXxNY"; empty = the command's default
+    double spacing = 0.01;         ///< grid cell size (m)
     std::string mesh;              ///< OBJ file instead of a grid
     std::string pins = "none";     ///< none | corners
     int frames = 0;                ///< frames to simulate (command-specific default)

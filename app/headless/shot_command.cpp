@@ -20,7 +20,6 @@ struct ShotOptions {
     SceneOptions scene;
     std::string out;
     std::string size = "320x240";
-    double spacing = 0.0;  // grid cell size (m); 0 = the shared default (0.01 m)
     ShotView view;
     bool quiet = false;
 };
@@ -31,32 +30,16 @@ int fail(const std::string& message) {
 }
 
 // How the cloth was built, for the Scene panel (which rebuilds from it).
-SceneDesc scene_desc(const SceneOptions& s, double spacing) {
+SceneDesc scene_desc(const SceneOptions& s) {
     SceneDesc d;
     d.use_mesh = !s.mesh.empty();
     d.mesh_path = s.mesh;
     auto grid = parse_grid(s.grid, kDefaultShotGrid);
     if (grid) d.grid = grid.value();
-    if (spacing > 0.0) d.grid.spacing = static_cast<float>(spacing);
+    d.grid.spacing = static_cast<float>(s.spacing);
     d.pins = s.pins == "corners" ? Pins::TopCorners : Pins::None;
     d.mesh.pins = d.pins;
     return d;
-}
-
-// A small grid at the shared 1 cm spacing is a 40 cm patch that sits on the 1 m sphere like
-// a cap; goldens want the seed's picture (cloth draped over the sphere) from few particles.
-Status respace_grid(const SceneOptions& s, double spacing, ClothModel& model) {
-    if (!(spacing > 0.0 && spacing <= 1.0)) return Status::failure("--spacing must be in (0, 1] m");
-    if (!s.mesh.empty()) return Status::failure("--spacing applies to grids, not to --mesh");
-    auto grid = parse_grid(s.grid, kDefaultShotGrid);
-    if (!grid) return Status::failure(grid.error());
-    GridSpec g = grid.value();
-    g.spacing = static_cast<float>(spacing);
-    auto built = build_grid(g);
-    if (!built) return Status::failure(built.error());
-    model = built.take();
-    apply_pins(model, s.pins == "corners" ? Pins::TopCorners : Pins::None);
-    return Status::success();
 }
 
 int run_shot(const ShotOptions& o) {
@@ -68,10 +51,6 @@ int run_shot(const ShotOptions& o) {
 
     auto setup = build_scene(o.scene, kDefaultShotGrid);
     if (!setup) return fail(setup.error());
-    if (o.spacing != 0.0) {
-        Status respaced = respace_grid(o.scene, o.spacing, setup.value().model);
-        if (!respaced.ok()) return fail(respaced.error);
-    }
     // The context before the simulation: a machine without OSMesa fails in milliseconds.
     auto platform = OsmesaPlatform::create(size.value().first, size.value().second);
     if (!platform) return fail(platform.error());
@@ -87,7 +66,7 @@ int run_shot(const ShotOptions& o) {
         return 1;
     }
     ViewerConfig config;
-    config.scene = scene_desc(o.scene, o.spacing);
+    config.scene = scene_desc(o.scene);
     config.backend_note = note;
     config.solver_options.threads = o.scene.threads;
     auto image = render_shot(sim.take(), *platform.value(), o.view, config);
@@ -113,10 +92,6 @@ void register_shot_command(CLI::App& root, int& exit_code) {
     cmd->add_option("--out", opts->out, "PNG file to write (written to a temp file, then renamed)")
         ->required();
     cmd->add_option("--size", opts->size, "image size WxH")->capture_default_str();
-    // Only if the shared scene options do not (yet) have it: CLI11 throws on a duplicate.
-    if (!cmd->get_option_no_throw("--spacing"))
-        cmd->add_option("--spacing", opts->spacing, "grid cell size in m (default 0.01)")
-            ->check(CLI::Range(1e-4, 1.0));
     cmd->add_flag("--ui", opts->view.ui, "draw the ImGui panels");
     cmd->add_flag("--wireframe", opts->view.wireframe, "draw the cloth as wireframe");
     cmd->add_flag("--pass-view", opts->view.pass_colors, "paint the cloth by solver pass");

@@ -85,6 +85,8 @@ expect_refused "threads negative" run --threads -2
 expect_refused "jacobi scale nan" run --jacobi-scale nan
 expect_refused "hybrid fraction" run --hybrid-fraction 2
 expect_refused "pins" run --pins all
+expect_refused "spacing negative" run --spacing -1
+expect_refused "spacing nan" run --spacing nan
 expect_refused "mesh missing" run --mesh "$tmp/none.obj"
 expect_refused "bench bad backend" bench --backends omp,metal
 expect_refused "bench bad mode" bench --modes jacobi,foo
