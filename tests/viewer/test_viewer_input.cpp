@@ -4,7 +4,9 @@
 // Input is scripted through feed_imgui_input, exactly as an off-screen platform feeds it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "drape/pick.h"
@@ -29,7 +31,8 @@ GlfwPlatform* shared_window() {
 /// The shared GLFW window, with input from the test instead of X.
 class ScriptedPlatform : public Platform {
 public:
-    explicit ScriptedPlatform(GlfwPlatform* real) : real_(real) {}
+    /// Sizes are known from the start (ViewerApp::init lays out the panels before any poll).
+    explicit ScriptedPlatform(GlfwPlatform* real) : real_(real) { poll(); }
     const char* name() const override { return "scripted"; }
     GlGetProcAddress gl_loader() const override { return real_->gl_loader(); }
     bool init_imgui() override { return true; }  // no GLFW backend: input is ours
@@ -245,6 +248,39 @@ TEST(ViewerInput, ShortcutKeys) {
     EXPECT_EQ(sim.frame(), 1);  // reset, then this frame's step
     key('p');
     EXPECT_TRUE(v.app->ui().paused);
+}
+
+/// Clicks the centre of a named panel widget (press in one frame, release in the next).
+void click(Viewer& v, const std::string& name) {
+    const auto& rects = v.app->panels().widget_rects();
+    ASSERT_TRUE(rects.count(name)) << "no widget '" << name << "'";
+    const auto r = rects.at(name);
+    const float x = r[0] + std::min(r[2] * 0.5f, 8.0f), y = r[1] + r[3] * 0.5f;
+    v.mouse(x, y);
+    v.frame();
+    v.mouse(x, y, true);
+    v.frame();
+    v.mouse(x, y, false);
+    v.frame();
+}
+
+TEST(ViewerInput, ScenePanelRebuildsPinsAndTogglesTheSphere) {
+    Viewer v = open_viewer();
+    ASSERT_TRUE(v.app);
+    v.frame();
+    click(v, "small fast");
+    EXPECT_EQ(v.app->simulation().model().name, "grid 40x40");
+    EXPECT_EQ(v.app->simulation().frame(), 0);
+    click(v, "pins top corners");
+    const Simulation& sim = v.app->simulation();
+    EXPECT_EQ(v.app->ui().scene.pins, Pins::TopCorners);
+    int pinned = 0;
+    for (float w : sim.model().inv_mass) pinned += w == 0.0f;
+    EXPECT_EQ(pinned, 2);
+    EXPECT_EQ(sim.model().name, "grid 40x40");  // the rebuild kept the grid
+    ASSERT_TRUE(sim.params().sphere);
+    click(v, "sphere");
+    EXPECT_FALSE(v.app->simulation().params().sphere);
 }
 
 TEST(ViewerInput, RealTimeModeStepsOnTheWorkerAndAppliesKeysBetweenBatches) {
