@@ -14,7 +14,7 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o, bool with_frames) {
     cmd->add_option("--backend", o.backend, "auto | serial | omp | cuda (auto: cuda where usable, else omp)")
         ->capture_default_str();
     cmd->add_option("--mode", o.mode, "jacobi | coloring | hybrid | seed")->capture_default_str();
-    cmd->add_option("--grid", o.grid, "grid cells: N or NXxNY (spacing 0.01 m)");
+    cmd->add_option("--grid", o.grid, "grid cells: N or NXxNY (cells of --spacing)");
     cmd->add_option("--spacing", o.spacing, "grid cell size in m")->capture_default_str();
     cmd->add_option("--mesh", o.mesh, "Wavefront OBJ cloth instead of a grid");
     cmd->add_option("--pins", o.pins, "none | corners (grid: two corners; mesh: highest vertices)")

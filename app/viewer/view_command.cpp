@@ -63,9 +63,12 @@ int run_view(SceneOptions opts, const ViewOptions& vo) {
     // The grid the Scene panel starts from: the one given, else this machine's default.
     desc.grid.nx = desc.grid.ny = cuda ? kCudaGrid : kCpuGrid;
     desc.grid.spacing = kSeedClothSize / static_cast<float>(desc.grid.nx);
+    const bool spacing_given = opts.spacing != SceneOptions{}.spacing;
     if (!opts.grid.empty()) {
-        desc.grid = parse_grid(opts.grid, kCpuGrid).value();  // build_scene accepted it: 1 cm cells
+        desc.grid = parse_grid(opts.grid, kCpuGrid).value();  // build_scene accepted it
+        desc.grid.spacing = static_cast<float>(opts.spacing);
     } else if (opts.mesh.empty()) {
+        if (spacing_given) desc.grid.spacing = static_cast<float>(opts.spacing);
         if (default_scene && !cuda) {
             Result<ClothModel> m = build_grid(desc.grid);
             if (!m) {
