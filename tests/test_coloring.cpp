@@ -65,8 +65,7 @@ TEST(Coloring, ShuffledGridGivesALongTailThatRecoloringShrinks) {
     Coloring best = color_constraints(shuffled_model);
     EXPECT_EQ(check_coloring(shuffled_model, best), "");
     // Fewer colors, or as many with a tail no larger.
-    EXPECT_LE(best.num_colors, shuffled.num_colors);
-    if (best.num_colors == shuffled.num_colors) EXPECT_LE(tail_size(best, 12), tail_size(shuffled, 12));
+    EXPECT_LT(best.num_colors, shuffled.num_colors);  // recoloring removes colors (16 -> 14)
     std::cout << "shuffled 60x60 grid: greedy " << shuffled.num_colors << " colors (tail " << tail_size(shuffled, 12)
               << "), best " << best.num_colors << " (" << best.order << ", tail " << tail_size(best, 12) << ")\n";
 }

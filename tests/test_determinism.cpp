@@ -8,8 +8,9 @@
 
 namespace drape {
 
-// A cloth with an irregular coloring (shuffled constraints give a Jacobi tail in hybrid),
-// draped long enough to be in contact with the sphere.
+// A cloth with an irregular coloring (shuffled constraints: 14 colors of uneven size), draped
+// long enough to be in contact with the sphere. Hybrid runs at a 5 % threshold, so its plan
+// mixes a Jacobi tail with colored passes.
 static ClothModel scene() {
     ClothModel m = test::grid(30, 30);
     std::mt19937 rng(42);
@@ -18,7 +19,10 @@ static ClothModel scene() {
 }
 
 static uint64_t run_hash(const std::string& backend, SolveMode mode, int threads, int frames = 40) {
-    auto s = test::sim(scene(), backend, mode, threads);
+    auto s = test::sim(scene(), backend, mode, threads, SimParams{}, 0.05f);
+    bool mixed = false;
+    for (const Pass& p : s->plan().passes) mixed |= mode == SolveMode::Hybrid && !p.independent;
+    EXPECT_EQ(mixed, mode == SolveMode::Hybrid);
     EXPECT_TRUE(s->step(frames).ok());
     return state_hash(s->positions());
 }

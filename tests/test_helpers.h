@@ -24,10 +24,11 @@ inline ClothModel grid(int nx, int ny, float height = 2.2f) {
 
 /// A simulation of `model` with default (seed) parameters.
 inline std::unique_ptr<Simulation> sim(ClothModel model, const std::string& backend, SolveMode mode,
-                                       int threads = 0, SimParams params = SimParams{}) {
+                                       int threads = 0, SimParams params = SimParams{},
+                                       float hybrid_fraction = -1.0f) {
     SolverOptions o;
     o.threads = threads;
-    auto r = Simulation::create(std::move(model), params, backend, mode, o);
+    auto r = Simulation::create(std::move(model), params, backend, mode, o, hybrid_fraction);
     EXPECT_TRUE(r.ok()) << r.error();
     return r.take();
 }

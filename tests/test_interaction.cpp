@@ -57,9 +57,9 @@ TEST(Interaction, PinnedParticlesStayAndUnpinnedOnesFall) {
     for (int f = 0; f < 60; ++f) {
         ASSERT_TRUE(s->step(1).ok());
         const std::vector<Vec3> x = s->positions();
-        ASSERT_FLOAT_EQ(x[0].x, start.x);
-        ASSERT_FLOAT_EQ(x[0].y, start.y);
-        ASSERT_FLOAT_EQ(x[0].z, start.z);
+        ASSERT_EQ(x[0].x, start.x);  // exactly: a pinned particle is never written
+        ASSERT_EQ(x[0].y, start.y);
+        ASSERT_EQ(x[0].z, start.z);
         lowest = std::min(lowest, x[far].y);
     }
     EXPECT_LT(lowest, start.y - 0.2f);        // swung down...
@@ -86,15 +86,56 @@ TEST(Interaction, SwitchingBackendKeepsTheStateBitwise) {
 TEST(Interaction, SwitchingModeKeepsPositionsAndReplansOnly) {
     auto s = test::sim(test::grid(20, 20), "omp", SolveMode::Coloring);
     ASSERT_TRUE(s->step(15).ok());
-    const std::vector<Vec3> before = s->positions();
+    const ParticleState before = s->solver().get_state();
     s->set_mode(SolveMode::Jacobi);
     EXPECT_EQ(s->mode(), SolveMode::Jacobi);
     EXPECT_EQ(s->plan().passes.size(), 1u);
-    EXPECT_EQ(state_hash(s->positions()), state_hash(before));
+    const ParticleState after = s->solver().get_state();
+    EXPECT_EQ(state_hash(after.x), state_hash(before.x));
+    EXPECT_EQ(state_hash(after.v), state_hash(before.v));
+    EXPECT_NE(state_hash(before.v), state_hash(std::vector<Vec3>(before.v.size())));  // moving
     ASSERT_TRUE(s->step(5).ok());
     s->reset();
     EXPECT_EQ(s->frame(), 0);
     EXPECT_EQ(state_hash(s->positions()), state_hash(s->model().positions));
+}
+
+TEST(Interaction, BackendSwitchCarriesPinsDragAndNormals) {
+    auto s = test::sim(test::grid(12, 12), "serial", SolveMode::Coloring);
+    s->set_pinned(3, true);
+    ASSERT_TRUE(s->grab(down_at(0.0f, 0.0f)));
+    const int held = s->grabbed();
+    ASSERT_TRUE(s->step(5).ok());
+    ASSERT_TRUE(s->set_backend("omp").ok());
+    const ParticleState st = s->solver().get_state();
+    EXPECT_EQ(st.inv_mass[3], 0.0f);
+    EXPECT_EQ(st.inv_mass[held], 0.0f);
+    std::vector<Vec3> n;
+    s->solver().get_normals(n);
+    ASSERT_EQ(n.size(), st.x.size());
+    for (const Vec3& v : n) EXPECT_NEAR(length(v), 1.0f, 1e-5f);  // recomputed, not left empty
+}
+
+TEST(Interaction, UnpinRestoresAModelPinnedParticlesMass) {
+    ClothModel m = test::grid(4, 4);
+    for (float& w : m.inv_mass) w = 0.5f;  // mass 2 everywhere
+    apply_pins(m, Pins::TopCorners);
+    auto s = test::sim(m, "serial", SolveMode::Coloring);
+    s->set_pinned(0, false);
+    EXPECT_EQ(s->solver().get_state().inv_mass[0], 0.5f);
+}
+
+TEST(Interaction, DragDepthIsADistanceWhateverTheRayLength) {
+    SimParams p;
+    p.sphere = false;
+    auto s = test::sim(test::grid(10, 10), "serial", SolveMode::Coloring, 0, p);
+    ASSERT_TRUE(s->grab(down_at(0.0f, 0.0f)));
+    s->drag(Ray{Vec3{0.1f, 5.0f, 0.0f}, Vec3{0.0f, -2.0f, 0.0f}});  // same line, longer direction
+    ASSERT_TRUE(s->step(1).ok());
+    EXPECT_NEAR(s->positions()[s->grabbed()].y, 2.2f, 1e-5f);
+    s->drag(Ray{Vec3{NAN, 5.0f, 0.0f}, Vec3{0.0f, -1.0f, 0.0f}});  // ignored
+    EXPECT_FALSE(s->grab(Ray{Vec3{0, 5, 0}, Vec3{0, 0, 0}}));
+    ASSERT_TRUE(s->step(1).ok());
 }
 
 TEST(Interaction, ParametersAreValidated) {
@@ -104,6 +145,12 @@ TEST(Interaction, ParametersAreValidated) {
     EXPECT_FALSE(s->set_params(p).ok());
     p = s->params();
     p.friction = NAN;
+    EXPECT_FALSE(s->set_params(p).ok());
+    p = s->params();
+    p.substeps = 300;  // 0.056 ms substeps: below what float32 positions resolve
+    EXPECT_FALSE(s->set_params(p).ok());
+    p = s->params();
+    p.frame_dt = 1e-30f;
     EXPECT_FALSE(s->set_params(p).ok());
     p = s->params();
     p.jacobi_scale = 0.25f;

@@ -98,6 +98,14 @@ TEST(Plan, JacobiAdjacencyListsEachIncidenceOnceAscending) {
     }
 }
 
+TEST(Plan, RefusesAPartialColoring) {
+    ClothModel m = test::grid(4, 4);
+    std::vector<int> some = {0, 1, 2};
+    Coloring partial = greedy_color(m, some);  // the rest are -1
+    EXPECT_THROW(make_plan(m, partial, SolveMode::Coloring, 0.0f), std::invalid_argument);
+    EXPECT_NO_THROW(make_plan(m, partial, SolveMode::Jacobi, 0.0f));
+}
+
 TEST(Plan, ParsesModeNames) {
     EXPECT_EQ(parse_mode("jacobi").value(), SolveMode::Jacobi);
     EXPECT_EQ(parse_mode("seed").value(), SolveMode::SeedSplit);

@@ -97,6 +97,14 @@ TEST(Solver, DegenerateConstraintsGiveNoNaN) {
     }
 }
 
+TEST(Solver, FiniteMeansEveryComponentFinite) {
+    auto s = test::sim(test::grid(2, 2), "omp", SolveMode::Coloring);
+    s->solver().set_particle(1, Vec3{3e38f, 3e38f, 0.0f}, 0.0f);  // huge but finite
+    EXPECT_TRUE(s->solver().finite());
+    s->solver().set_particle(1, Vec3{0.0f, INFINITY, 0.0f}, 0.0f);
+    EXPECT_FALSE(s->solver().finite());
+}
+
 TEST(Solver, NonFiniteStateStopsNamingTheFrame) {
     auto s = test::sim(test::grid(4, 4), "serial", SolveMode::Coloring);
     ASSERT_TRUE(s->step(3).ok());

@@ -28,6 +28,8 @@ void register_bench_command(CLI::App& root, int& exit_code) {
     opts->frames = 20;
     CLI::App* cmd = root.add_subcommand("bench", "time backends x modes x sizes; one JSON line per run");
     add_scene_options(cmd, *opts);
+    // bench takes its scenes from the lists below, not from the single-scene options.
+    for (const char* single : {"--grid", "--mesh", "--backend", "--mode"}) cmd->remove_option(cmd->get_option(single));
     cmd->add_option("--backends", *backends, "comma-separated backends")->capture_default_str();
     cmd->add_option("--modes", *modes, "comma-separated modes (seed = the seed demo's split)")
         ->capture_default_str();
@@ -97,7 +99,8 @@ void register_bench_command(CLI::App& root, int& exit_code) {
                     }
                     nlohmann::json r = make_report(*sim.value(), ms, note);
                     r["warmup"] = *warmup;
-                    std::cout << r.dump() << std::endl;
+                    r["frames"] = o.frames;  // timed frames (the warmup ran before them)
+                    std::cout << r.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
                 }
             }
         }

@@ -41,7 +41,7 @@ void register_run_command(CLI::App& root, int& exit_code) {
         }
         nlohmann::json r = make_report(*sim.value(), frame_ms, note);
         if (*json_out)
-            std::cout << r.dump() << std::endl;
+            std::cout << r.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
         else
             std::cout << format_report(r);
         exit_code = 0;

@@ -11,12 +11,14 @@
 namespace drape {
 
 void add_scene_options(CLI::App* cmd, SceneOptions& o, bool with_frames) {
+    const CLI::Validator non_empty([](std::string& v) { return v.empty() ? std::string("must not be empty") : ""; },
+                                   "NONEMPTY");
     cmd->add_option("--backend", o.backend, "auto | serial | omp | cuda (auto: cuda where usable, else omp)")
         ->capture_default_str();
     cmd->add_option("--mode", o.mode, "jacobi | coloring | hybrid | seed")->capture_default_str();
-    cmd->add_option("--grid", o.grid, "grid cells: N or NXxNY (cells of --spacing)");
+    cmd->add_option("--grid", o.grid, "grid cells: N or NXxNY (cells of --spacing)")->check(non_empty);
     cmd->add_option("--spacing", o.spacing, "grid cell size in m")->capture_default_str();
-    cmd->add_option("--mesh", o.mesh, "Wavefront OBJ cloth instead of a grid");
+    cmd->add_option("--mesh", o.mesh, "Wavefront OBJ cloth instead of a grid")->check(non_empty);
     cmd->add_option("--pins", o.pins, "none | corners (grid: two corners; mesh: highest vertices)")
         ->capture_default_str();
     if (with_frames) cmd->add_option("--frames", o.frames, "frames to simulate")->capture_default_str();
@@ -26,7 +28,7 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o, bool with_frames) {
     cmd->add_option("--jacobi-scale", o.jacobi_scale, "Jacobi scale s in (0, 1]")->capture_default_str();
     cmd->add_option("--hybrid-fraction", o.hybrid_fraction,
                     "hybrid: colors holding at least this fraction of all constraints stay colored")
-        ->default_str(std::to_string(kDefaultHybridFraction));
+        ->capture_default_str();
     cmd->add_flag("--no-sphere", o.no_sphere, "remove the sphere");
 }
 
@@ -58,14 +60,14 @@ Result<GridSpec> parse_grid(const std::string& text, int default_n) {
 
 static std::string check_numbers(const SceneOptions& o) {
     if (o.frames < 0) return "--frames must be >= 0";
+    if (o.frames > kMaxFrames) return "--frames must be at most " + std::to_string(kMaxFrames);
     if (o.substeps < 1) return "--substeps must be >= 1";
     if (o.substeps > 10000) return "--substeps must be <= 10000";
     if (!std::isfinite(o.dt) || !(o.dt > 0.0) || o.dt > 1.0) return "--dt must be a finite number in (0, 1] seconds";
     if (o.threads < 0 || o.threads > 1024) return "--threads must be in 0..1024";
     if (!std::isfinite(o.jacobi_scale) || !(o.jacobi_scale > 0.0) || o.jacobi_scale > 1.0)
         return "--jacobi-scale must be a finite number in (0, 1]";
-    if (!std::isfinite(o.hybrid_fraction) || o.hybrid_fraction > 1.0 ||
-        (o.hybrid_fraction < 0.0 && o.hybrid_fraction != -1.0))
+    if (!std::isfinite(o.hybrid_fraction) || o.hybrid_fraction > 1.0 || o.hybrid_fraction < 0.0)
         return "--hybrid-fraction must be a finite number in [0, 1]";
     if (o.backend != "auto" && o.backend != "serial" && o.backend != "omp" && o.backend != "cuda")
         return "unknown backend '" + o.backend + "' (choose auto, serial, omp or cuda)";

@@ -12,6 +12,7 @@
 #include "drape/plan.h"
 #include "drape/scene.h"
 #include "drape/simulation.h"
+#include "drape/tunables.h"
 
 namespace drape {
 
@@ -28,7 +29,7 @@ struct SceneOptions {
     double dt = 1.0 / 60.0;        ///< frame step (s)
     int threads = 0;               ///< omp threads, 0 = all cores
     double jacobi_scale = 0.2;     ///< s
-    double hybrid_fraction = -1.0; ///< < 0: the default (tunables.h)
+    double hybrid_fraction = kDefaultHybridFraction;  ///< hybrid threshold, [0, 1]
     bool no_sphere = false;        ///< drop the sphere
 };
 

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "drape/params.h"
+#include "drape/tunables.h"
 
 namespace drape {
 
@@ -13,6 +14,9 @@ std::string validate_params(const SimParams& p) {
     if (!fin(p.frame_dt) || !(p.frame_dt > 0.0f)) return "the frame step must be positive and finite";
     if (p.substeps < 1) return "substeps must be at least 1";
     if (p.substeps > 10000) return "substeps must be at most 10000";
+    if (!(p.sdt() >= kMinSubstepDt))
+        return "the substep (frame step / substeps) must be at least 0.1 ms: float32 positions "
+               "cannot resolve shorter ones";
     for (int t = 0; t < kNumConstraintTypes; ++t)
         if (!fin(p.compliance[t]) || p.compliance[t] < 0.0f)
             return std::string("the ") + to_string(static_cast<ConstraintType>(t)) +

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 
 namespace drape {
@@ -90,6 +91,12 @@ Csr jacobi_adjacency(const PassPlan& plan, const Pass& pass, int num_particles) 
 }  // namespace
 
 PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode mode, float hybrid_fraction) {
+    if (coloring.color.size() != model.constraints.size())
+        throw std::invalid_argument("make_plan: the coloring does not match the model");
+    if (mode == SolveMode::Coloring || mode == SolveMode::Hybrid)
+        for (int c : coloring.color)
+            if (c < 0 || c >= coloring.num_colors)
+                throw std::invalid_argument("make_plan: every constraint must be colored");
     PassPlan plan;
     plan.mode = mode;
     plan.hybrid_fraction = mode == SolveMode::Hybrid ? hybrid_fraction : 0.0f;

@@ -1,5 +1,6 @@
 #include "drape/simulation.h"
 
+#include <cmath>
 #include <string>
 
 #include "drape/tunables.h"
@@ -7,6 +8,32 @@
 namespace drape {
 
 using SimResult = Result<std::unique_ptr<Simulation>>;
+
+namespace {
+
+// The mass a particle gets when unpinned. A particle pinned in the model has lost its own
+// (apply_pins overwrites it), so it takes the mean of its constraint neighbours' (1 on grids).
+std::vector<float> free_masses(const ClothModel& m) {
+    std::vector<float> out = m.inv_mass;
+    std::vector<double> sum(m.positions.size(), 0.0);
+    std::vector<int> count(m.positions.size(), 0);
+    for (const DistanceConstraint& c : m.constraints) {
+        if (m.inv_mass[c.b] > 0.0f) { sum[c.a] += m.inv_mass[c.b]; ++count[c.a]; }
+        if (m.inv_mass[c.a] > 0.0f) { sum[c.b] += m.inv_mass[c.a]; ++count[c.b]; }
+    }
+    for (size_t i = 0; i < out.size(); ++i)
+        if (out[i] == 0.0f) out[i] = count[i] > 0 ? static_cast<float>(sum[i] / count[i]) : 1.0f;
+    return out;
+}
+
+bool finite_ray(const Ray& r) {
+    const float v[6] = {r.origin.x, r.origin.y, r.origin.z, r.dir.x, r.dir.y, r.dir.z};
+    for (float f : v)
+        if (!std::isfinite(f)) return false;
+    return length(r.dir) > 0.0f;
+}
+
+}  // namespace
 
 SimResult Simulation::create(ClothModel model, const SimParams& params, const std::string& backend,
                              SolveMode mode, const SolverOptions& options, float hybrid_fraction) {
@@ -29,6 +56,7 @@ SimResult Simulation::create(ClothModel model, const SimParams& params, const st
     sim->solver_ = solver.take();
     sim->solver_->load(sim->model_, sim->plan_, sim->params_);
     sim->inv_mass_ = sim->model_.inv_mass;
+    sim->free_mass_ = free_masses(sim->model_);
     return SimResult(std::move(sim));
 }
 
@@ -94,27 +122,27 @@ std::vector<Vec3> Simulation::positions() const {
 
 void Simulation::set_pinned(int particle, bool pinned) {
     if (particle < 0 || particle >= model_.num_particles()) return;
-    const float free_mass = model_.inv_mass[particle] > 0.0f ? model_.inv_mass[particle] : 1.0f;
-    inv_mass_[particle] = pinned ? 0.0f : free_mass;
+    inv_mass_[particle] = pinned ? 0.0f : free_mass_[particle];
     if (particle == grabbed_) return;  // applied on release
     solver_->set_particle(particle, positions()[particle], inv_mass_[particle]);
 }
 
 bool Simulation::grab(const Ray& ray) {
     release();
+    if (!finite_ray(ray)) return false;
     const std::vector<Vec3> x = positions();
     PickHit hit = pick(model_.triangles, x, ray);
     if (hit.particle < 0) return false;
     grabbed_ = hit.particle;
-    grab_t_ = hit.t;
+    grab_depth_ = hit.t * length(ray.dir);
     grab_target_ = ray_point(ray, hit.t);
     solver_->set_particle(grabbed_, grab_target_, 0.0f);
     return true;
 }
 
 void Simulation::drag(const Ray& ray) {
-    if (grabbed_ < 0) return;
-    grab_target_ = ray_point(ray, grab_t_);
+    if (grabbed_ < 0 || !finite_ray(ray)) return;
+    grab_target_ = ray_point(ray, grab_depth_ / length(ray.dir));
     solver_->set_particle(grabbed_, grab_target_, 0.0f);
 }
 

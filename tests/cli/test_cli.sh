@@ -9,17 +9,20 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 ok()  { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 
-# expect_refused <description> <args...>: exit 2, exactly one line on stderr, nothing on stdout.
+# expect_refused <description> <needle> <args...>: exit 2, exactly one line on stderr that
+# contains <needle> (the reason, not just any complaint), nothing on stdout.
 expect_refused() {
-  local what=$1; shift
+  local what=$1 needle=$2; shift 2
   "$bin" "$@" >"$tmp/out" 2>"$tmp/err" </dev/null
   local rc=$?
   local lines; lines=$(grep -c . "$tmp/err")
   if [ $rc -ne 2 ]; then bad "$what: exit $rc, want 2 ($*)"; cat "$tmp/err"; return; fi
   if [ "$lines" -ne 1 ]; then bad "$what: $lines stderr lines, want 1 ($*)"; cat "$tmp/err"; return; fi
   if [ -s "$tmp/out" ]; then bad "$what: printed to stdout ($*)"; return; fi
+  if ! grep -qiF -- "$needle" "$tmp/err"; then bad "$what: stderr lacks '$needle' ($*)"; cat "$tmp/err"; return; fi
   ok
 }
+assets=$(cd "$(dirname "$0")/../../assets" && pwd)
 
 # JSON run with the documented keys.
 "$bin" run --grid 12 --frames 5 --backend omp --mode hybrid --json >"$tmp/run.json" 2>"$tmp/err"
@@ -46,11 +49,21 @@ then ok; else bad "run --json keys (rc $rc)"; cat "$tmp/err"; fi
 "$bin" run --grid 8 --frames 0 --json --backend omp >"$tmp/b.json" 2>/dev/null || bad "frames 0 omp"
 python3 -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); assert a["frames"]==0 and a["state_hash"]==b["state_hash"]' \
   "$tmp/a.json" "$tmp/b.json" && ok || bad "frames 0 hash"
+# After contact (frame 30), on a mesh whose hybrid plan has a Jacobi tail: same hash for
+# serial and omp at 1 and 2 threads, and different hashes for different modes.
+hashes=""
 for m in jacobi coloring hybrid seed; do
-  h1=$("$bin" run --grid 10 --frames 8 --mode $m --threads 1 --backend omp --json 2>/dev/null | python3 -c 'import json,sys; print(json.load(sys.stdin)["state_hash"])')
-  h2=$("$bin" run --grid 10 --frames 8 --mode $m --threads 2 --backend omp --json 2>/dev/null | python3 -c 'import json,sys; print(json.load(sys.stdin)["state_hash"])')
-  [ -n "$h1" ] && [ "$h1" = "$h2" ] && ok || bad "hash across threads, mode $m: $h1 vs $h2"
+  hs=""
+  for b in "serial --threads 1" "omp --threads 1" "omp --threads 2"; do
+    hs="$hs $("$bin" run --mesh "$assets/meshes/square_jitter.obj" --frames 30 --mode $m --backend $b --json 2>/dev/null | python3 -c 'import json,sys; print(json.load(sys.stdin)["state_hash"])')"
+  done
+  set -- $hs
+  [ $# -eq 3 ] && [ "$1" = "$2" ] && [ "$2" = "$3" ] && ok || bad "hash across backends/threads, mode $m:$hs"
+  hashes="$hashes $1"
 done
+[ "$(echo $hashes | tr ' ' '\n' | sort -u | wc -l)" = 4 ] && ok || bad "modes should differ after contact:$hashes"
+"$bin" run --grid 6 --spacing 0.02 --frames 1 --json 2>/dev/null | grep -q '"particles":49' && ok || bad "--spacing accepted"
+"$bin" bench --backends serial --modes jacobi --grids 4 --frames 3 --warmup 2 2>/dev/null | grep -q '"frames":3' && ok || bad "bench frames = timed frames"
 
 # Plain-text report and help on every command.
 "$bin" run --grid 6 --frames 2 --backend serial 2>/dev/null | grep -q "stretch error" && ok || bad "text report"
@@ -64,36 +77,43 @@ n=$(python3 -c 'import json,sys; print(sum(1 for l in open(sys.argv[1]) if json.
 [ "$n" = 8 ] && ok || bad "bench lines: $n, want 8"
 
 # Bad input: one clear line, exit 2.
-expect_refused "unknown option" run --bogus
-expect_refused "unknown mode" run --mode gauss
-expect_refused "unknown backend" run --backend metal
-expect_refused "non-number frames" run --frames ten
-expect_refused "negative frames" run --frames -1
-expect_refused "zero substeps" run --substeps 0
-expect_refused "negative substeps" run --substeps -5
-expect_refused "grid zero" run --grid 0
-expect_refused "grid negative" run --grid -4
-expect_refused "grid junk" run --grid 12y7
-expect_refused "grid zero side" run --grid 10x0
-expect_refused "grid above limit" run --grid 100000
-expect_refused "grid above limit 2" run --grid 5000x5000
-expect_refused "dt nan" run --dt nan
-expect_refused "dt inf" run --dt inf
-expect_refused "dt negative" run --dt -0.01
-expect_refused "dt zero" run --dt 0
-expect_refused "threads negative" run --threads -2
-expect_refused "jacobi scale nan" run --jacobi-scale nan
-expect_refused "hybrid fraction" run --hybrid-fraction 2
-expect_refused "pins" run --pins all
-expect_refused "spacing negative" run --spacing -1
-expect_refused "spacing nan" run --spacing nan
-expect_refused "mesh missing" run --mesh "$tmp/none.obj"
-expect_refused "bench bad backend" bench --backends omp,metal
-expect_refused "bench bad mode" bench --modes jacobi,foo
-expect_refused "bench bad grid" bench --grids 10,abc --frames 1
-expect_refused "unknown command" fly
+expect_refused "unknown option" "bogus" run --bogus
+expect_refused "unknown mode" "gauss" run --mode gauss
+expect_refused "unknown backend" "metal" run --backend metal
+expect_refused "non-number frames" "frames" run --frames ten
+expect_refused "negative frames" "--frames" run --frames -1
+expect_refused "zero substeps" "substeps" run --substeps 0
+expect_refused "negative substeps" "substeps" run --substeps -5
+expect_refused "grid zero" "--grid" run --grid 0
+expect_refused "grid negative" "--grid" run --grid -4
+expect_refused "grid junk" "--grid" run --grid 12y7
+expect_refused "grid zero side" "--grid" run --grid 10x0
+expect_refused "grid above limit" "limit" run --grid 100000
+expect_refused "grid above limit 2" "limit" run --grid 5000x5000
+expect_refused "dt nan" "--dt" run --dt nan
+expect_refused "dt inf" "--dt" run --dt inf
+expect_refused "dt negative" "--dt" run --dt -0.01
+expect_refused "dt zero" "--dt" run --dt 0
+expect_refused "threads negative" "--threads" run --threads -2
+expect_refused "jacobi scale nan" "--jacobi-scale" run --jacobi-scale nan
+expect_refused "hybrid fraction" "--hybrid-fraction" run --hybrid-fraction 2
+expect_refused "pins" "--pins" run --pins all
+expect_refused "spacing negative" "--spacing must" run --spacing -1
+expect_refused "spacing nan" "--spacing must" run --spacing nan
+expect_refused "mesh missing" "none.obj" run --mesh "$tmp/none.obj"
+expect_refused "bench bad backend" "metal" bench --backends omp,metal
+expect_refused "bench bad mode" "foo" bench --modes jacobi,foo
+expect_refused "bench bad grid" "abc" bench --grids 10,abc --frames 1
+expect_refused "unknown command" "fly" fly
+expect_refused "hybrid fraction -1" "--hybrid-fraction" run --hybrid-fraction -1
+expect_refused "empty grid" "empty" run --grid ""
+expect_refused "empty mesh" "empty" run --mesh ""
+expect_refused "frames above the cap" "--frames" run --frames 2000000
+expect_refused "substeps below float resolution" "substep" run --grid 4 --substeps 300
+expect_refused "tiny dt" "substep" run --grid 4 --dt 1e-30
+expect_refused "bench takes no --grid" "grid" bench --grid 7
 if [ -z "$(command -v nvidia-smi)" ] || ! nvidia-smi -L >/dev/null 2>&1; then
-  expect_refused "cuda asked explicitly without a GPU" run --backend cuda --grid 4 --frames 1
+  expect_refused "cuda asked explicitly without a GPU" "cuda" run --backend cuda --grid 4 --frames 1
 fi
 
 echo "$pass passed, $fail failed"

@@ -51,7 +51,7 @@ struct PassPlan {
 };
 
 /// Builds the plan for a mode. `coloring` must color all constraints (used by coloring and
-/// hybrid); SeedSplit colors the stretch constraints on its own.
+/// hybrid; std::invalid_argument otherwise); SeedSplit colors the stretch constraints on its own.
 PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode mode,
                    float hybrid_fraction);
 

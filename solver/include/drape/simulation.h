@@ -89,8 +89,9 @@ private:
     std::unique_ptr<Solver> solver_;
     long long frame_ = 0;
     std::vector<float> inv_mass_;   // current masses without the drag (pins included)
+    std::vector<float> free_mass_;  // what unpinning restores (model-pinned: neighbours' mean)
     int grabbed_ = -1;
-    float grab_t_ = 0.0f;
+    float grab_depth_ = 0.0f;       // distance from the ray origin (m)
     Vec3 grab_target_;
 };
 

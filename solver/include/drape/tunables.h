@@ -3,10 +3,20 @@
 
 namespace drape {
 
-/// Largest cloth accepted (particles). 2^24: a 4096x4096 grid; about 100M constraints
-/// (1.6 GB) is what a 24 GB host and an 80 GB GPU still hold comfortably. Anything larger
-/// is refused up front so a typo never tries to allocate terabytes.
+/// Largest cloth accepted (particles). 2^24: a 4095x4095 grid, ~100M constraints. The CPU
+/// path holds about 140 bytes per constraint (model, plan, adjacency; measured 0.8-0.9 GB at
+/// 1000x1000), so the largest grid needs ~14 GB: within a 24 GB host. Anything larger is
+/// refused up front so a typo never tries to allocate terabytes.
 constexpr long long kMaxParticles = 1LL << 24;
+
+/// Shortest substep accepted (s). Float32 positions of metre-scale coordinates round away a
+/// move below ~1e-7 m: with g dt^2 under that (dt < ~1e-4 s) a resting particle never starts
+/// to fall (v = (x - p) / dt resets it to 0), and dt^2 underflows for absurd steps.
+constexpr float kMinSubstepDt = 1e-4f;
+
+/// Most frames one CLI run simulates (a typo must not run for days or store per-frame
+/// timings in gigabytes).
+constexpr int kMaxFrames = 1000000;
 
 /// Constraints shorter than this (m) are skipped: their direction is undefined and
 /// dividing by the length would give NaN.

@@ -13,7 +13,8 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
     triangles = model.triangles;
     vertex_tris = vertex_triangles(model);
     face_n.assign(triangles.size(), Vec3{});
-    normals.assign(x.size(), Vec3{0.0f, 1.0f, 0.0f});
+    normals.assign(x.size(), Vec3{});
+    compute_normals();
     set_plan(new_plan);
     set_params(new_params);
 }
@@ -37,6 +38,16 @@ void HostCloth::set_state(const ParticleState& s) {
     v = s.v;
     w = s.inv_mass;
     prev = x;
+    compute_normals();  // a renderer may draw before the next step
+}
+
+void HostCloth::compute_normals() {
+    for (Vec3& n : normals) n = Vec3{};
+    for (const Triangle& t : triangles) {
+        const Vec3 fn = face_normal(x[t.v[0]], x[t.v[1]], x[t.v[2]]);
+        for (int j = 0; j < 3; ++j) normals[t.v[j]] += fn;
+    }
+    for (Vec3& n : normals) n = finish_normal(n);
 }
 
 void HostCloth::set_particle(int i, Vec3 pos, float inv_mass) {
@@ -48,10 +59,9 @@ void HostCloth::set_particle(int i, Vec3 pos, float inv_mass) {
 }
 
 bool HostCloth::finite() const {
-    for (size_t i = 0; i < x.size(); ++i) {
-        const Vec3 a = x[i], b = v[i];
-        if (!std::isfinite(a.x + a.y + a.z) || !std::isfinite(b.x + b.y + b.z)) return false;
-    }
+    auto ok = [](Vec3 a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); };
+    for (size_t i = 0; i < x.size(); ++i)
+        if (!ok(x[i]) || !ok(v[i])) return false;
     return true;
 }
 

@@ -42,6 +42,9 @@ struct HostCloth {
     void set_particle(int i, Vec3 pos, float inv_mass);
     /// No NaN or infinity in x or v.
     bool finite() const;
+    /// Vertex normals from the current positions: face normals scattered in triangle order
+    /// (the order the omp backend gathers in, so both give the same bits).
+    void compute_normals();
 };
 
 /// What both CPU backends share: the Solver calls that only move host state. A backend adds

@@ -36,7 +36,7 @@ public:
                 update_velocities();
                 clock.mark(times_, Stage::Velocity);
             }
-            compute_normals();
+            cloth_.compute_normals();
             clock.mark(times_, Stage::Normals);
         }
         times_.total_ms =
@@ -78,15 +78,6 @@ private:
 
     void update_velocities() {
         for (int i = 0; i < cloth_.n(); ++i) cloth_.v[i] = substep_velocity(cloth_.consts, cloth_.x[i], cloth_.prev[i]);
-    }
-
-    void compute_normals() {
-        for (Vec3& n : cloth_.normals) n = Vec3{};
-        for (const Triangle& t : cloth_.triangles) {
-            const Vec3 fn = face_normal(cloth_.x[t.v[0]], cloth_.x[t.v[1]], cloth_.x[t.v[2]]);
-            for (int j = 0; j < 3; ++j) cloth_.normals[t.v[j]] += fn;
-        }
-        for (Vec3& n : cloth_.normals) n = finish_normal(n);
     }
 
     std::vector<Vec3> d_;  // Jacobi sums
