@@ -20,7 +20,8 @@ target_include_directories(drape_solver
 target_link_libraries(drape_solver PUBLIC OpenMP::OpenMP_CXX PRIVATE drape_warnings)
 # Bitwise determinism across backends needs the same float operations everywhere: no
 # fused multiply-add contraction on the CPU (the default x86-64 target has none anyway).
-target_compile_options(drape_solver PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+# -fno-math-errno: sqrtf becomes one instruction (no errno branch); results are unchanged.
+target_compile_options(drape_solver PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off -fno-math-errno>)
 
 if(DRAPE_CUDA)
   enable_language(CUDA)
