@@ -1,6 +1,7 @@
 #include "drape/simulation.h"
 
 #include <cmath>
+#include <exception>
 #include <string>
 
 #include "drape/tunables.h"
@@ -54,7 +55,11 @@ SimResult Simulation::create(ClothModel model, const SimParams& params, const st
     sim->max_valence_ = drape::max_valence(sim->model_);
     sim->plan_ = make_plan(sim->model_, sim->coloring_, mode, hybrid_fraction);
     sim->solver_ = solver.take();
-    sim->solver_->load(sim->model_, sim->plan_, sim->params_);
+    try {
+        sim->solver_->load(sim->model_, sim->plan_, sim->params_);
+    } catch (const std::exception& e) {  // e.g. a GPU out of memory
+        return SimResult::failure(std::string("the ") + backend + " backend could not load the cloth: " + e.what());
+    }
     sim->inv_mass_ = sim->model_.inv_mass;
     sim->free_mass_ = free_masses(sim->model_);
     return SimResult(std::move(sim));
@@ -100,8 +105,12 @@ Status Simulation::set_backend(const std::string& backend, const SolverOptions& 
     if (!next) return Status::failure(next.error());
     ParticleState state = solver_->get_state();
     std::unique_ptr<Solver> s = next.take();
-    s->load(model_, plan_, params_);
-    s->set_state(state);
+    try {
+        s->load(model_, plan_, params_);
+        s->set_state(state);
+    } catch (const std::exception& e) {  // the old solver stays in charge
+        return Status::failure(std::string("the ") + backend + " backend could not take the cloth: " + e.what());
+    }
     solver_ = std::move(s);
     return Status::success();
 }
