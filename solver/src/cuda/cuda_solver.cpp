@@ -262,7 +262,8 @@ void CudaSolver::step_graph(int frames) {
     CUDA_CHECK(cudaEventSynchronize(stop_.get()));
 }
 
-void CudaSolver::step_persistent(int frames) {
+// Persistent and cluster variants: one launch runs all frames; only the launcher differs.
+void CudaSolver::step_resident(int frames) {
     PersistentArgs a;
     a.d = view();
     a.c = consts_;
@@ -272,22 +273,10 @@ void CudaSolver::step_persistent(int frames) {
     a.frames = frames;
     cudaStream_t st = stream_.get();
     CUDA_CHECK(cudaEventRecord(start_.get(), st));
-    launch_persistent(a, persistent_blocks_, st);
-    CUDA_CHECK(cudaEventRecord(stop_.get(), st));
-    CUDA_CHECK(cudaEventSynchronize(stop_.get()));
-}
-
-void CudaSolver::step_cluster(int frames) {
-    PersistentArgs a;
-    a.d = view();
-    a.c = consts_;
-    a.passes = device_passes_.get();
-    a.num_passes = static_cast<int>(passes_.size());
-    a.substeps = params_.substeps;
-    a.frames = frames;
-    cudaStream_t st = stream_.get();
-    CUDA_CHECK(cudaEventRecord(start_.get(), st));
-    launch_cluster(a, cluster_, st);
+    if (active_ == Variant::Cluster)
+        launch_cluster(a, cluster_, st);
+    else
+        launch_persistent(a, persistent_blocks_, st);
     CUDA_CHECK(cudaEventRecord(stop_.get(), st));
     CUDA_CHECK(cudaEventSynchronize(stop_.get()));
 }
@@ -301,8 +290,7 @@ void CudaSolver::step(int frames) {
     if (active_ == Variant::Launch) {
         step_launch(frames);
     } else {
-        if (active_ == Variant::Persistent) step_persistent(frames);
-        else if (active_ == Variant::Cluster) step_cluster(frames);
+        if (active_ == Variant::Persistent || active_ == Variant::Cluster) step_resident(frames);
         else step_graph(frames);
         float ms = 0.0f;
         CUDA_CHECK(cudaEventElapsedTime(&ms, start_.get(), stop_.get()));

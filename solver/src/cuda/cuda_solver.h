@@ -73,8 +73,7 @@ private:
     void enqueue_frame(bool fold, bool timed, bool pdl);
     void step_launch(int frames);
     void step_graph(int frames);
-    void step_persistent(int frames);
-    void step_cluster(int frames);
+    void step_resident(int frames);  // persistent and cluster variants: one launch for all frames
     DeviceView view() const;
 
     DeviceBinding binding_;
