@@ -1,4 +1,5 @@
 #include "common/host_cloth.h"
+#include "common/host_normals.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -13,7 +14,6 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
     triangles = model.triangles;
     vertex_tris = vertex_triangles(model);
     face_n.assign(triangles.size(), Vec3{});
-    normals.assign(x.size(), Vec3{});
     compute_normals();
     set_plan(new_plan);
     set_params(new_params);
@@ -41,14 +41,7 @@ void HostCloth::set_state(const ParticleState& s) {
     compute_normals();  // a renderer may draw before the next step
 }
 
-void HostCloth::compute_normals() {
-    for (Vec3& n : normals) n = Vec3{};
-    for (const Triangle& t : triangles) {
-        const Vec3 fn = face_normal(x[t.v[0]], x[t.v[1]], x[t.v[2]]);
-        for (int j = 0; j < 3; ++j) normals[t.v[j]] += fn;
-    }
-    for (Vec3& n : normals) n = finish_normal(n);
-}
+void HostCloth::compute_normals() { host_vertex_normals(triangles, x, normals); }
 
 void HostCloth::set_particle(int i, Vec3 pos, float inv_mass) {
     if (i < 0 || i >= n()) throw std::out_of_range("set_particle: index out of range");

@@ -3,6 +3,8 @@
 // the same order, so all of them give the same bits.
 #include "cuda/cuda_solver.h"
 
+#include "common/host_normals.h"
+
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
@@ -94,6 +96,7 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     v_.resize(np_);
     normals_.resize(np_);
     tris_.upload(model.triangles);
+    host_tris_ = model.triangles;
     Csr vt = vertex_triangles(model);
     vt_offsets_.upload(vt.offsets);
     vt_entries_.upload(vt.entries);
@@ -103,9 +106,7 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     s.x = model.positions;
     s.v.assign(np_, Vec3{0.0f, 0.0f, 0.0f});
     s.inv_mass = model.inv_mass;
-    set_state(s);
-    // Until the first step the normals are +y, as in the CPU backends.
-    normals_.upload(std::vector<Vec3>(np_, Vec3{0.0f, 1.0f, 0.0f}));
+    set_state(s);  // also the normals of the initial positions, as in the CPU backends
     if (np_ > 0) CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));
     params_ = params;
     consts_ = make_substep_consts(params);
@@ -332,6 +333,11 @@ void CudaSolver::set_state(const ParticleState& state) {
     }
     x_.upload(x);
     v_.upload(v);
+    // A renderer may draw before the next step: normals of the new positions (host formula,
+    // same order and bits as the normals kernel's gather).
+    std::vector<Vec3> n_host;
+    host_vertex_normals(host_tris_, state.x, n_host);
+    normals_.upload(n_host);
 }
 
 void CudaSolver::get_positions(std::vector<Vec3>& out) const {

@@ -97,6 +97,7 @@ private:
     DeviceBuffer<Vec3> normals_, g_;
     DeviceBuffer<DistanceConstraint> cons_;
     DeviceBuffer<Triangle> tris_;
+    std::vector<Triangle> host_tris_;  // for normals of state set from the host
     DeviceBuffer<int32_t> vt_offsets_, vt_entries_;
     std::vector<DeviceBuffer<int32_t>> adj_offsets_, adj_entries_;
     DeviceBuffer<DevicePass> device_passes_;
