@@ -17,6 +17,15 @@
 namespace drape {
 
 namespace {
+
+// Vertex layout of every mesh here: interleaved position (location 0) and normal (location 1),
+// 6 floats per vertex (what Solver::write_vertices_to_device writes too).
+void set_position_normal_layout() {
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+}
 constexpr float kBackground[3] = {kBackgroundColor.r, kBackgroundColor.g, kBackgroundColor.b};
 const Vec3 kLightDir{0.35f, 0.85f, 0.4f};  // towards the light; normalised at use
 // Software GL (llvmpipe) draws about 5M triangles/s on the 2-core VM: 500x500 cells (500k
@@ -105,11 +114,7 @@ Status Renderer::init(GlGetProcAddress loader) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.sphere_ebo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(si.size() * sizeof(unsigned)), si.data(),
                  GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<void*>(3 * sizeof(float)));
+    set_position_normal_layout();
     m.sphere_indices = static_cast<GLsizei>(si.size());
 
     // Ground: one big quad; the shader fades it out long before its edge.
@@ -175,11 +180,7 @@ void Renderer::set_cloth(const ClothModel& model, const PassPlan& plan) {
     glBindBuffer(GL_ARRAY_BUFFER, m.cloth_vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.num_particles) * 6 * sizeof(float), nullptr,
                  GL_DYNAMIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<void*>(3 * sizeof(float)));
+    set_position_normal_layout();
     std::vector<Triangle> coarse;
     if (m.software_gl) coarse = coarse_grid_triangles(model, kSoftwareTriangleBudget, &m.draw_stride);
     else m.draw_stride = 1;
