@@ -26,6 +26,7 @@ void set_position_normal_layout() {
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
 }
+
 constexpr float kBackground[3] = {kBackgroundColor.r, kBackgroundColor.g, kBackgroundColor.b};
 const Vec3 kLightDir{0.35f, 0.85f, 0.4f};  // towards the light; normalised at use
 // Software GL (llvmpipe) draws about 5M triangles/s on the 2-core VM: 500x500 cells (500k
