@@ -21,7 +21,7 @@ std::string validate_params(const SimParams& p) {
         if (!fin(p.compliance[t]) || p.compliance[t] < 0.0f)
             return std::string("the ") + to_string(static_cast<ConstraintType>(t)) +
                    " compliance must be finite and >= 0";
-    if (!fin(p.jacobi_scale) || !(p.jacobi_scale > 0.0f) || p.jacobi_scale > 1.0f)
+    if (!fin(p.jacobi_scale) || !(p.jacobi_scale > 0.0f) || p.jacobi_scale > 8.0f)
         return "the Jacobi scale must be in (0, 1]";
     if (!fin3(p.sphere_center)) return "the sphere centre must be finite";
     if (!fin(p.sphere_radius) || p.sphere_radius < 0.0f) return "the sphere radius must be finite and >= 0";

@@ -1,6 +1,7 @@
 #include "drape/plan.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -116,7 +117,16 @@ PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode 
             const double threshold = mode == SolveMode::Hybrid ? static_cast<double>(hybrid_fraction) * m : 0.0;
             std::vector<int> tail;
             std::vector<std::vector<int>> colored;
-            for (std::vector<int>& cls : classes_by_size(coloring, all)) {
+            std::vector<int> hubs_ids, rest_ids = all;
+            if (const char* hk = std::getenv("PROTO_HUBK")) {
+                const int K = std::atoi(hk);
+                std::vector<int> val(model.positions.size(), 0);
+                for (const DistanceConstraint& c : model.constraints) { ++val[c.a]; ++val[c.b]; }
+                rest_ids.clear();
+                for (int k = 0; k < m; ++k)
+                    (val[model.constraints[k].a] > K || val[model.constraints[k].b] > K ? tail : rest_ids).push_back(k);
+            }
+            for (std::vector<int>& cls : classes_by_size(coloring, rest_ids)) {
                 if (mode == SolveMode::Coloring || static_cast<double>(cls.size()) >= threshold)
                     colored.push_back(std::move(cls));
                 else

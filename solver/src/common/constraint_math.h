@@ -10,6 +10,12 @@
 
 namespace drape {
 
+#ifndef __CUDACC__
+inline int g_proto_variant = 0;   // PROTOTYPE: 0 cap, 1 plain, 2 average, 3 per-constraint
+inline float g_proto_guard = 0.0f;  // PROTOTYPE: skip when len < guard * rest
+inline float g_proto_gs = 1.0f;
+inline int g_proto_sym = 0;
+#endif
 /// Substep constants derived from SimParams once per step.
 struct SubstepConsts {
     Vec3 gravity_dt;                          ///< g * dt
@@ -79,6 +85,9 @@ DRAPE_HD Vec3 distance_correction(Vec3 xa, Vec3 xb, float wa, float wb, float re
     float len = length(d);
     float wsum = wa + wb + alpha;
     if (len < kMinConstraintLength || wsum == 0.0f) return Vec3{0.0f, 0.0f, 0.0f};
+#ifndef __CUDACC__
+    if (len < g_proto_guard * rest) return Vec3{0.0f, 0.0f, 0.0f};
+#endif
     float dlambda = -(len - rest) / wsum;
     return d * (dlambda / len);
 }
@@ -96,6 +105,11 @@ DRAPE_HD Vec3 finish_normal(Vec3 n) {
 /// Jacobi scale of a particle with `count` corrections in the pass: s up to
 /// kJacobiFullValence, then s * kJacobiFullValence / count (see tunables.h).
 DRAPE_HD float jacobi_particle_scale(float s, int count) {
+#ifndef __CUDACC__
+    if (g_proto_variant == 1) return s;
+    if (g_proto_variant == 2) return count > 0 ? s / static_cast<float>(count) : s;
+    if (g_proto_variant == 3) return 1.0f;
+#endif
     return count > kJacobiFullValence ? s * (static_cast<float>(kJacobiFullValence) / static_cast<float>(count)) : s;
 }
 
