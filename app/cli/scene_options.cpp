@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 
 #include "drape/mesh.h"
@@ -25,7 +26,9 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o, bool with_frames) {
     cmd->add_option("--substeps", o.substeps, "substeps per frame")->capture_default_str();
     cmd->add_option("--dt", o.dt, "frame step in seconds, split into the substeps")->capture_default_str();
     cmd->add_option("--threads", o.threads, "omp threads (0 = all cores)")->capture_default_str();
-    cmd->add_option("--jacobi-scale", o.jacobi_scale, "Jacobi scale s in (0, 1]")->capture_default_str();
+    std::ostringstream jacobi_help;
+    jacobi_help << "Jacobi relaxation in (0, " << kMaxJacobiScale << "]";
+    cmd->add_option("--jacobi-scale", o.jacobi_scale, jacobi_help.str())->capture_default_str();
     cmd->add_option("--hybrid-fraction", o.hybrid_fraction,
                     "hybrid: colors holding at least this fraction of all constraints stay colored")
         ->capture_default_str();
@@ -65,8 +68,11 @@ static std::string check_numbers(const SceneOptions& o) {
     if (o.substeps > 10000) return "--substeps must be <= 10000";
     if (!std::isfinite(o.dt) || !(o.dt > 0.0) || o.dt > 1.0) return "--dt must be a finite number in (0, 1] seconds";
     if (o.threads < 0 || o.threads > 1024) return "--threads must be in 0..1024";
-    if (!std::isfinite(o.jacobi_scale) || !(o.jacobi_scale > 0.0) || o.jacobi_scale > 1.0)
-        return "--jacobi-scale must be a finite number in (0, 1]";
+    if (!std::isfinite(o.jacobi_scale) || !(o.jacobi_scale > 0.0) || static_cast<float>(o.jacobi_scale) > kMaxJacobiScale) {
+        std::ostringstream m;
+        m << "--jacobi-scale must be a finite number in (0, " << kMaxJacobiScale << "]";
+        return m.str();
+    }
     if (!std::isfinite(o.hybrid_fraction) || o.hybrid_fraction > 1.0 || o.hybrid_fraction < 0.0)
         return "--hybrid-fraction must be a finite number in [0, 1]";
     if (o.backend != "auto" && o.backend != "serial" && o.backend != "omp" && o.backend != "cuda")

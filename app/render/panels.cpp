@@ -93,7 +93,7 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
     bool changed = false;
     changed |= ImGui::SliderInt("substeps", &p.substeps, 1, 100);
     note_rect(r, "substeps");
-    changed |= ImGui::SliderFloat("Jacobi scale", &p.jacobi_scale, 0.05f, 1.0f, "%.2f");
+    changed |= ImGui::SliderFloat("Jacobi scale", &p.jacobi_scale, 0.05f, kMaxJacobiScale, "%.2f");
     note_rect(r, "Jacobi scale");
     float frac = sim.hybrid_fraction();
     ImGui::SliderFloat("hybrid threshold", &frac, 0.0f, 0.2f, "%.3f");

@@ -1,10 +1,15 @@
+#include <algorithm>
 #include <cmath>
+#include <new>
 #include <string>
 
 #include "drape/scene.h"
+#include "drape/simulation.h"
 #include "drape/tunables.h"
 
 namespace drape {
+
+static Result<ClothModel> build_grid_unchecked(const GridSpec& s, long long particles);
 
 Result<ClothModel> build_grid(const GridSpec& s) {
     if (s.nx < 1 || s.ny < 1) return Result<ClothModel>::failure("grid size must be at least 1x1");
@@ -16,6 +21,17 @@ Result<ClothModel> build_grid(const GridSpec& s) {
     if (!(s.spacing > 0.0f) || !std::isfinite(s.spacing) || !std::isfinite(s.height))
         return Result<ClothModel>::failure("grid spacing must be positive and finite");
 
+    try {
+        return build_grid_unchecked(s, particles);
+    } catch (const std::bad_alloc&) {
+        const long long nx = s.nx, ny = s.ny;
+        const long long constraints = (s.stretch ? nx * (ny + 1) + (nx + 1) * ny : 0) + (s.shear ? 2 * nx * ny : 0) +
+                                      (s.bending ? (nx + 1) * std::max(0LL, ny - 1) + (ny + 1) * std::max(0LL, nx - 1) : 0);
+        return Result<ClothModel>::failure(out_of_memory_message(particles, constraints));
+    }
+}
+
+static Result<ClothModel> build_grid_unchecked(const GridSpec& s, long long particles) {
     ClothModel m;
     m.name = "grid " + std::to_string(s.nx) + "x" + std::to_string(s.ny);
     const int cols = s.nx + 1, rows = s.ny + 1;

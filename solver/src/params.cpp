@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "drape/params.h"
@@ -8,21 +9,27 @@ namespace drape {
 
 static bool fin(float v) { return std::isfinite(v); }
 static bool fin3(Vec3 v) { return fin(v.x) && fin(v.y) && fin(v.z); }
+static std::string num(float v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", static_cast<double>(v));
+    return buf;
+}
 
 std::string validate_params(const SimParams& p) {
     if (!fin3(p.gravity)) return "gravity must be finite";
-    if (!fin(p.frame_dt) || !(p.frame_dt > 0.0f)) return "the frame step must be positive and finite";
+    if (!fin(p.frame_dt) || !(p.frame_dt > 0.0f) || p.frame_dt > kMaxFrameDt)
+        return "the frame step must be in (0, " + num(kMaxFrameDt) + "] s";
     if (p.substeps < 1) return "substeps must be at least 1";
-    if (p.substeps > 10000) return "substeps must be at most 10000";
+    if (p.substeps > kMaxSubsteps) return "substeps must be at most " + std::to_string(kMaxSubsteps);
     if (!(p.sdt() >= kMinSubstepDt))
-        return "the substep (frame step / substeps) must be at least 0.1 ms: float32 positions "
-               "cannot resolve shorter ones";
+        return "the substep (frame step / substeps) must be at least " + num(kMinSubstepDt * 1e3f) +
+               " ms: float32 positions cannot resolve a resting particle's first fall in shorter ones";
     for (int t = 0; t < kNumConstraintTypes; ++t)
         if (!fin(p.compliance[t]) || p.compliance[t] < 0.0f)
             return std::string("the ") + to_string(static_cast<ConstraintType>(t)) +
                    " compliance must be finite and >= 0";
-    if (!fin(p.jacobi_scale) || !(p.jacobi_scale > 0.0f) || p.jacobi_scale > 8.0f)
-        return "the Jacobi scale must be in (0, 1]";
+    if (!fin(p.jacobi_scale) || !(p.jacobi_scale > 0.0f) || p.jacobi_scale > kMaxJacobiScale)
+        return "the Jacobi scale must be in (0, " + num(kMaxJacobiScale) + "]";
     if (!fin3(p.sphere_center)) return "the sphere centre must be finite";
     if (!fin(p.sphere_radius) || p.sphere_radius < 0.0f) return "the sphere radius must be finite and >= 0";
     if (!fin(p.thickness) || p.thickness < 0.0f) return "the thickness must be finite and >= 0";

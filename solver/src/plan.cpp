@@ -1,10 +1,11 @@
 #include "drape/plan.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+
+#include "drape/tunables.h"
 
 namespace drape {
 
@@ -71,6 +72,22 @@ struct Builder {
     }
 };
 
+// Splits `ids` into those Gauss-Seidel may solve (both particles' valence at most
+// kMaxGaussSeidelValence, tunables.h) and the rest, which go to the mode's Jacobi pass.
+void split_by_valence(const ClothModel& model, const std::vector<int>& ids, std::vector<int>* colored,
+                      std::vector<int>* jacobi) {
+    std::vector<int> valence(model.positions.size(), 0);
+    for (const DistanceConstraint& c : model.constraints) {
+        ++valence[c.a];
+        ++valence[c.b];
+    }
+    for (int id : ids) {
+        const DistanceConstraint& c = model.constraints[id];
+        const bool hub = valence[c.a] > kMaxGaussSeidelValence || valence[c.b] > kMaxGaussSeidelValence;
+        (hub ? jacobi : colored)->push_back(id);
+    }
+}
+
 // Incident constraints per particle for one Jacobi pass, entries 2*position+side, ascending.
 Csr jacobi_adjacency(const PassPlan& plan, const Pass& pass, int num_particles) {
     Csr csr;
@@ -115,18 +132,10 @@ PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode 
         case SolveMode::Hybrid: {
             plan.num_colors = coloring.num_colors;
             const double threshold = mode == SolveMode::Hybrid ? static_cast<double>(hybrid_fraction) * m : 0.0;
-            std::vector<int> tail;
+            std::vector<int> tail, gauss_seidel;
             std::vector<std::vector<int>> colored;
-            std::vector<int> hubs_ids, rest_ids = all;
-            if (const char* hk = std::getenv("PROTO_HUBK")) {
-                const int K = std::atoi(hk);
-                std::vector<int> val(model.positions.size(), 0);
-                for (const DistanceConstraint& c : model.constraints) { ++val[c.a]; ++val[c.b]; }
-                rest_ids.clear();
-                for (int k = 0; k < m; ++k)
-                    (val[model.constraints[k].a] > K || val[model.constraints[k].b] > K ? tail : rest_ids).push_back(k);
-            }
-            for (std::vector<int>& cls : classes_by_size(coloring, rest_ids)) {
+            split_by_valence(model, all, &gauss_seidel, &tail);
+            for (std::vector<int>& cls : classes_by_size(coloring, gauss_seidel)) {
                 if (mode == SolveMode::Coloring || static_cast<double>(cls.size()) >= threshold)
                     colored.push_back(std::move(cls));
                 else
@@ -134,16 +143,18 @@ PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode 
             }
             std::sort(tail.begin(), tail.end());
             order_for_accuracy(model, colored);
-            // The Jacobi tail (scaled by s, so the loosest) runs first and the colored passes
-            // then correct what it leaves.
+            // The Jacobi tail (small colors and hub constraints; the loosest solve) runs first
+            // and the colored passes then correct what it leaves.
             b.add_pass(tail, false, -1);
             for (const std::vector<int>& cls : colored) b.add_pass(cls, true, coloring.color[cls.front()]);
             break;
         }
         case SolveMode::SeedSplit: {
-            std::vector<int> stretch, rest;
+            std::vector<int> all_stretch, stretch, rest;
             for (int k = 0; k < m; ++k)
-                (model.constraints[k].type == ConstraintType::Stretch ? stretch : rest).push_back(k);
+                (model.constraints[k].type == ConstraintType::Stretch ? all_stretch : rest).push_back(k);
+            split_by_valence(model, all_stretch, &stretch, &rest);
+            std::sort(rest.begin(), rest.end());
             Coloring sc = color_constraints(model, stretch);
             plan.num_colors = sc.num_colors;
             // As the seed's demo: the colored stretch passes, then one Jacobi pass for the rest.

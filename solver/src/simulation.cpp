@@ -1,6 +1,8 @@
 #include "drape/simulation.h"
 
 #include <cmath>
+#include <cstdio>
+#include <new>
 #include <exception>
 #include <string>
 
@@ -36,8 +38,26 @@ bool finite_ray(const Ray& r) {
 
 }  // namespace
 
+std::string out_of_memory_message(long long particles, long long constraints) {
+    const double gb = static_cast<double>(constraints * kBytesPerConstraint) / 1e9;
+    char size[32];
+    std::snprintf(size, sizeof size, "%.2g", gb);
+    return "not enough memory for a cloth of " + std::to_string(particles) + " particles and " +
+           std::to_string(constraints) + " constraints (it needs about " + size + " GB)";
+}
+
 SimResult Simulation::create(ClothModel model, const SimParams& params, const std::string& backend,
                              SolveMode mode, const SolverOptions& options, float hybrid_fraction) {
+    const long long particles = model.num_particles(), constraints = model.num_constraints();
+    try {
+        return create_unchecked(std::move(model), params, backend, mode, options, hybrid_fraction);
+    } catch (const std::bad_alloc&) {
+        return SimResult::failure(out_of_memory_message(particles, constraints));
+    }
+}
+
+SimResult Simulation::create_unchecked(ClothModel model, const SimParams& params, const std::string& backend,
+                                       SolveMode mode, const SolverOptions& options, float hybrid_fraction) {
     std::string err = validate_model(model);
     if (err.empty()) err = validate_params(params);
     if (!err.empty()) return SimResult::failure(err);
@@ -57,6 +77,8 @@ SimResult Simulation::create(ClothModel model, const SimParams& params, const st
     sim->solver_ = solver.take();
     try {
         sim->solver_->load(sim->model_, sim->plan_, sim->params_);
+    } catch (const std::bad_alloc&) {
+        throw;  // the caller names the size
     } catch (const std::exception& e) {  // e.g. a GPU out of memory
         return SimResult::failure(std::string("the ") + backend + " backend could not load the cloth: " + e.what());
     }
@@ -68,11 +90,16 @@ SimResult Simulation::create(ClothModel model, const SimParams& params, const st
 Status Simulation::step(int frames) {
     for (int f = 0; f < frames; ++f) {
         if (grabbed_ >= 0) solver_->set_particle(grabbed_, grab_target_, 0.0f);
+        solver_->save_checkpoint();
         solver_->step(1);
-        ++frame_;
-        if (!solver_->finite())
+        if (!solver_->finite()) {
+            solver_->restore_checkpoint();
             return Status::failure("the simulation became non-finite (NaN or infinity) at frame " +
-                                   std::to_string(frame_));
+                                   std::to_string(frame_ + 1) + " (mode " + to_string(plan_.mode) + ", backend " +
+                                   solver_->info().name + "); the state of frame " + std::to_string(frame_) +
+                                   " is kept");
+        }
+        ++frame_;
     }
     return Status::success();
 }

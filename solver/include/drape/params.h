@@ -14,7 +14,9 @@ struct SimParams {
     int substeps = 30;                 ///< substeps per frame
     /// XPBD compliance per ConstraintType (m/N); 0 = the seed's hard constraints.
     float compliance[kNumConstraintTypes] = {0.0f, 0.0f, 0.0f};
-    float jacobi_scale = 0.2f;         ///< s in x += s * d (the seed's demo uses 0.2)
+    /// Jacobi relaxation omega in (0, kMaxJacobiScale]: a particle moves by omega / b_i times
+    /// its summed corrections, b_i a bound of how much they can overlap (constraint_math.h).
+    float jacobi_scale = 1.2f;
     bool sphere = true;                ///< collide with the sphere
     Vec3 sphere_center{0.0f, 1.5f, 0.0f};  ///< m
     float sphere_radius = 0.5f;        ///< m

@@ -12,9 +12,11 @@
 namespace drape {
 
 /// How the constraints are split into passes.
+/// In every mode a constraint at a particle with more than kMaxGaussSeidelValence constraints
+/// (a hub, tunables.h) is solved in the mode's Jacobi pass, never colored.
 enum class SolveMode {
     Jacobi,     ///< one dependent pass with all constraints
-    Coloring,   ///< one independent pass per color (bending, shear, then stretch colors)
+    Coloring,   ///< one independent pass per color (bending, shear, then stretch colors); hubs: Jacobi first
     Hybrid,     ///< the small-color tail as one Jacobi pass, then the big colors as independent passes
     SeedSplit,  ///< the seed demo's split: stretch colored, shear + bending one Jacobi pass
 };

@@ -18,6 +18,9 @@
 
 namespace drape {
 
+/// The one line for a cloth that does not fit in memory: its size and about how much it needs.
+std::string out_of_memory_message(long long particles, long long constraints);
+
 /// A cloth, its solver and the interaction state.
 class Simulation {
 public:
@@ -27,8 +30,10 @@ public:
                                                       const SolverOptions& options = {},
                                                       float hybrid_fraction = -1.0f);
 
-    /// Advances frames one at a time (the dragged particle is held each frame). Fails, naming
-    /// the frame, as soon as the state is no longer finite (the caller stops or resets).
+    /// Advances frames one at a time (the dragged particle is held each frame). As soon as a
+    /// frame leaves the state non-finite it is undone (the state of the frame before is kept,
+    /// so nothing shows or writes NaN) and step fails naming that frame, the mode and the
+    /// backend; the caller stops or resets.
     Status step(int frames = 1);
     /// Back to the model's initial positions, zero velocity, model masses; drag released.
     void reset();
@@ -78,6 +83,9 @@ public:
 
 private:
     Simulation() = default;
+    static Result<std::unique_ptr<Simulation>> create_unchecked(ClothModel model, const SimParams& params,
+                                                                const std::string& backend, SolveMode mode,
+                                                                const SolverOptions& options, float hybrid_fraction);
     void rebuild_plan();
 
     ClothModel model_;

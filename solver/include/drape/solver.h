@@ -112,6 +112,11 @@ public:
     virtual void set_particle(int index, Vec3 position, float inv_mass) = 0;
     /// False when any position or velocity is NaN or infinite.
     virtual bool finite() const = 0;
+    /// Copies the particle state (positions, velocities, masses, normals) aside inside the
+    /// solver, without leaving its device; Simulation takes one before every frame.
+    virtual void save_checkpoint() = 0;
+    /// Returns to the state of the last save_checkpoint() (none yet: nothing changes).
+    virtual void restore_checkpoint() = 0;
     /// Per-stage times of the last step().
     virtual StageTimes stage_times() const = 0;
     /// GPU backends: writes positions and normals interleaved (x y z nx ny nz, floats) into

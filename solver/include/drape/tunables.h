@@ -9,10 +9,22 @@ namespace drape {
 /// refused up front so a typo never tries to allocate terabytes.
 constexpr long long kMaxParticles = 1LL << 24;
 
-/// Shortest substep accepted (s). Float32 positions of metre-scale coordinates round away a
-/// move below ~1e-7 m: with g dt^2 under that (dt < ~1e-4 s) a resting particle never starts
-/// to fall (v = (x - p) / dt resets it to 0), and dt^2 underflows for absurd steps.
-constexpr float kMinSubstepDt = 1e-4f;
+/// Memory a CPU simulation holds per constraint (bytes), for the message when a cloth does
+/// not fit: model, plan, adjacency and solver copies, measured 0.8-0.9 GB at 1000x1000 (6M
+/// constraints). Only an estimate in a message; allocations themselves decide.
+constexpr long long kBytesPerConstraint = 140;
+
+/// Shortest substep accepted (s). A resting particle starts to fall only if g dt^2 is more
+/// than half the float32 spacing of its height (v = (x - p) / dt resets to 0 otherwise):
+/// at dt = 1.6e-4 s that holds below y = 8 m. Measured: a cloth at 2.2 m never fell at
+/// dt = 1.04e-4 s (160 substeps of 1/60 s) and fell at 1.11e-4 s (150).
+constexpr float kMinSubstepDt = 1.6e-4f;
+
+/// Longest frame step accepted (s).
+constexpr float kMaxFrameDt = 1.0f;
+
+/// Most substeps per frame accepted.
+constexpr int kMaxSubsteps = 10000;
 
 /// Most frames one CLI run simulates (a typo must not run for days or store per-frame
 /// timings in gigabytes).
@@ -34,12 +46,21 @@ constexpr float kDefaultHybridFraction = 0.01f;
 /// first), which never increases the color count; a few rounds remove most of the tail.
 constexpr int kRecolorRounds = 4;
 
-/// Jacobi: a particle with more corrections than this in one pass moves by
-/// s * kJacobiFullValence / count times their sum instead of s times it. The seed's global s
-/// (0.2-0.25) is tuned for a grid, where a particle has at most 12 constraints; a sum of many
-/// more overshoots (a fan vertex with 96 diverged to NaN in 14 frames). Up to 12 the scale is
-/// exactly s, so grids give bitwise the seed's update.
-constexpr int kJacobiFullValence = 12;
+/// Largest Jacobi relaxation omega accepted (SimParams::jacobi_scale). The linearised substep
+/// is stable for every mesh iff omega <= 4/3 (constraint_math.h, jacobi_step); measured:
+/// 1.33 drapes every stress mesh, 1.5 leaves slivers tangled, 1.7 diverges on three of them
+/// (docs/BENCHMARKS.md). 1.3 keeps a margin for what the linearisation leaves out (contact,
+/// large rotations).
+constexpr float kMaxJacobiScale = 1.3f;
+
+/// Gauss-Seidel (colored passes) is used only for constraints whose particles both have at
+/// most this many constraints; the others join the mode's Jacobi pass. A high-valence hub
+/// with light neighbours is moved once per color in a sweep, and that sweep's iteration has
+/// slow complex eigenvalues, which the velocity update amplifies: needle fans of 28 spokes
+/// (valence 56) and more blew up in coloring, hybrid and seed mode, 24 spokes did not
+/// (docs/BENCHMARKS.md). Grids (12) and the Delaunay assets (<= 17) are below it, so their
+/// plans are unchanged.
+constexpr int kMaxGaussSeidelValence = 24;
 
 /// Ray picks ignore hits closer than this along the ray (m), e.g. the camera plane.
 constexpr float kPickMinDistance = 1e-4f;

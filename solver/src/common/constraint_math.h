@@ -10,21 +10,16 @@
 
 namespace drape {
 
-#ifndef __CUDACC__
-inline int g_proto_variant = 0;   // PROTOTYPE: 0 cap, 1 plain, 2 average, 3 per-constraint
-inline float g_proto_guard = 0.0f;  // PROTOTYPE: skip when len < guard * rest
-inline float g_proto_gs = 1.0f;
-inline int g_proto_sym = 0;
-#endif
 /// Substep constants derived from SimParams once per step.
 struct SubstepConsts {
     Vec3 gravity_dt;                          ///< g * dt
     float dt = 0.0f;                          ///< substep length
     float inv_dt = 0.0f;                      ///< 1 / dt
     float alpha[kNumConstraintTypes] = {0, 0, 0};  ///< compliance / dt^2 per type
-    float jacobi_scale = 0.0f;                ///< s
+    float jacobi_scale = 0.0f;                ///< omega of the Jacobi step (see jacobi_step)
     int sphere = 0;                           ///< sphere collision on
     Vec3 sphere_center;                       ///< m
+    float sphere_radius = 0.0f;               ///< m
     float sphere_reach = 0.0f;                ///< radius + thickness
     int ground = 0;                           ///< ground collision on
     float ground_y = 0.0f;                    ///< thickness above y = 0
@@ -41,6 +36,7 @@ inline SubstepConsts make_substep_consts(const SimParams& p) {
     c.jacobi_scale = p.jacobi_scale;
     c.sphere = p.sphere ? 1 : 0;
     c.sphere_center = p.sphere_center;
+    c.sphere_radius = p.sphere_radius;
     c.sphere_reach = p.sphere_radius + p.thickness;
     c.ground = p.ground ? 1 : 0;
     c.ground_y = p.thickness;
@@ -77,6 +73,23 @@ DRAPE_HD Vec3 substep_velocity(const SubstepConsts& c, Vec3 x, Vec3 prev) {
     return (x - prev) * c.inv_dt;
 }
 
+/// End of a substep for one particle: one the solve has pulled inside the sphere or below the
+/// ground plane itself (deeper than the collision thickness) goes back onto that surface, then
+/// v = (x - prev) / dt. Collisions are resolved before the solve (integrate_particle); without
+/// this a drag pulls neighbours through the sphere. A drape that never goes that deep keeps
+/// its bits. Pinned particles (w = 0) neither move nor collide.
+DRAPE_HD Vec3 finish_substep(const SubstepConsts& c, float w, Vec3& x, Vec3 prev) {
+    if (w != 0.0f) {
+        if (c.sphere) {
+            Vec3 d = x - c.sphere_center;
+            float len = length(d);
+            if (len < c.sphere_radius && len > kMinConstraintLength) x = c.sphere_center + d * (c.sphere_radius / len);
+        }
+        if (c.ground && x.y < 0.0f) x.y = 0.0f;
+    }
+    return substep_velocity(c, x, prev);
+}
+
 /// XPBD distance constraint with the multiplier starting at 0: returns g = dlambda * n with
 /// n = (x_a - x_b) / |x_a - x_b|, so particle a moves by +w_a g and b by -w_b g.
 /// Zero length or w_a + w_b + alpha = 0 give g = 0 (no NaN).
@@ -85,9 +98,6 @@ DRAPE_HD Vec3 distance_correction(Vec3 xa, Vec3 xb, float wa, float wb, float re
     float len = length(d);
     float wsum = wa + wb + alpha;
     if (len < kMinConstraintLength || wsum == 0.0f) return Vec3{0.0f, 0.0f, 0.0f};
-#ifndef __CUDACC__
-    if (len < g_proto_guard * rest) return Vec3{0.0f, 0.0f, 0.0f};
-#endif
     float dlambda = -(len - rest) / wsum;
     return d * (dlambda / len);
 }
@@ -102,25 +112,100 @@ DRAPE_HD Vec3 finish_normal(Vec3 n) {
     return n * (1.0f / len);
 }
 
-/// Jacobi scale of a particle with `count` corrections in the pass: s up to
-/// kJacobiFullValence, then s * kJacobiFullValence / count (see tunables.h).
-DRAPE_HD float jacobi_particle_scale(float s, int count) {
-#ifndef __CUDACC__
-    if (g_proto_variant == 1) return s;
-    if (g_proto_variant == 2) return count > 0 ? s / static_cast<float>(count) : s;
-    if (g_proto_variant == 3) return 1.0f;
-#endif
-    return count > kJacobiFullValence ? s * (static_cast<float>(kJacobiFullValence) / static_cast<float>(count)) : s;
+// Jacobi passes. Every constraint c of the pass computes, from the same positions, its unit
+// direction n_c and multiplier step dlambda_c (jacobi_term). Each particle i bounds how much
+// its constraints can overlap, b_i = (tr G_i^4)^(1/4) >= lambda_max(G_i), G_i = sum n_c n_c^T
+// over its constraints in the pass, and takes the rate r_i = omega / b_i (jacobi_rate). Both
+// ends of c then move by the same fraction s_c = min(r_a, r_b) of their XPBD correction:
+//
+//     dx_a += s_c w_a dlambda_c n_c,   dx_b -= s_c w_b dlambda_c n_c   (gather_jacobi).
+//
+// Equal fractions at both ends keep linear momentum (m_a dx_a + m_b dx_b = 0); a per-particle
+// scale does not, and a cloth resting on the ground crawls away (docs/BENCHMARKS.md).
+// Why it cannot diverge: linearised, a substep maps the error e of the predicted positions to
+// (I - S) e with S = sum_c s_c w-weighted projections. By Cauchy-Schwarz
+// (n.(e_a - e_b))^2 / (w_a + w_b) <= (n.e_a)^2 / w_a + (n.e_b)^2 / w_b, so in the mass metric
+// S <= max_i lambda_max(sum_c s_c n_c n_c^T) <= max_i r_i b_i = omega, whatever the mesh
+// (slivers, needles, hubs of any valence, any masses). The velocity update makes the substep
+// recurrence e' = (I - S)(2e - e_prev), stable iff every eigenvalue of I - S lies in
+// [-1/3, 1]: omega <= 4/3 (tunables.h kMaxJacobiScale keeps a margin). The seed's
+// x += s * sum has no b_i: s * lambda_max above 4/3 diverges (a grid at s >= 0.3; slivers,
+// hubs and drags at 0.2). (tr G^4)^(1/4) needs only + * and sqrt, so every backend computes
+// the same bits; it is within 2^(1/4) of lambda_max for a flat cloth.
+
+/// One constraint's share of a Jacobi pass. 16 bytes: one float4 on the GPU.
+struct alignas(16) JacobiTerm {
+    Vec3 n;                ///< unit direction (x_a - x_b) / |x_a - x_b|; 0 when degenerate
+    float dlambda = 0.0f;  ///< a moves by +s w_a dlambda n, b by -s w_b dlambda n
+};
+
+/// The Jacobi term of a distance constraint (multiplier starting at 0, as
+/// distance_correction). Zero length or w_a + w_b + alpha = 0 give n = 0, dlambda = 0.
+DRAPE_HD JacobiTerm jacobi_term(Vec3 xa, Vec3 xb, float wa, float wb, float rest, float alpha) {
+    Vec3 d = xa - xb;
+    float len = length(d);
+    float wsum = wa + wb + alpha;
+    JacobiTerm t;
+    if (len < kMinConstraintLength || wsum == 0.0f) return t;
+    t.n = d * (1.0f / len);
+    t.dlambda = -(len - rest) / wsum;
+    return t;
 }
 
-/// Jacobi gather for one particle over its CSR row: sum of +-w * g_c in entry order
-/// (ascending), the order a serial scatter over constraints would add them.
-DRAPE_HD Vec3 gather_jacobi(const int32_t* entries, int begin, int end, const Vec3* g, float w) {
+/// The Gram matrix G = sum n n^T of a particle's constraint directions (xx yy zz xy xz yz).
+struct JacobiGram {
+    float g[6] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};  ///< the six distinct entries
+};
+
+/// Adds one direction to G.
+DRAPE_HD void gram_add(JacobiGram& s, Vec3 n) {
+    s.g[0] += n.x * n.x;
+    s.g[1] += n.y * n.y;
+    s.g[2] += n.z * n.z;
+    s.g[3] += n.x * n.y;
+    s.g[4] += n.x * n.z;
+    s.g[5] += n.y * n.z;
+}
+
+/// The particle's rate omega / (tr G^4)^(1/4) (0 without directions).
+DRAPE_HD float jacobi_rate(const JacobiGram& s, float omega) {
+    const float a = s.g[0], b = s.g[1], c = s.g[2], xy = s.g[3], xz = s.g[4], yz = s.g[5];
+    // G^2 (symmetric); tr G^4 = |G^2|_F^2.
+    const float q0 = a * a + xy * xy + xz * xz, q1 = xy * xy + b * b + yz * yz, q2 = xz * xz + yz * yz + c * c;
+    const float q3 = a * xy + xy * b + xz * yz, q4 = a * xz + xy * yz + xz * c, q5 = xy * xz + b * yz + yz * c;
+    const float tr4 = q0 * q0 + q1 * q1 + q2 * q2 + 2.0f * (q3 * q3 + q4 * q4 + q5 * q5);
+    const float bound = sqrtf(sqrtf(tr4));
+    return bound > 0.0f ? omega / bound : 0.0f;
+}
+
+/// Rate of one particle from its CSR row: its directions in entry order (ascending), the order
+/// a serial scatter over constraints adds them in.
+DRAPE_HD float gather_jacobi_rate(const int32_t* entries, int begin, int end, const JacobiTerm* terms,
+                                  float omega) {
+    JacobiGram s;
+    for (int k = begin; k < end; ++k) gram_add(s, terms[entries[k] >> 1].n);
+    return jacobi_rate(s, omega);
+}
+
+/// Adds one constraint's move of a particle (inverse mass w) to `d`: the fraction s of its
+/// XPBD correction, negated when the particle is the constraint's b.
+DRAPE_HD void jacobi_add(Vec3& d, const JacobiTerm& t, float w, float s, bool b_side) {
+    Vec3 c = t.n * (w * (s * t.dlambda));
+    if (b_side) d -= c; else d += c;
+}
+
+/// The smaller of two rates: the fraction both ends of a constraint move by.
+DRAPE_HD float jacobi_fraction(float ra, float rb) { return ra < rb ? ra : rb; }
+
+/// Move of particle i (inverse mass w, rate rate[i]) over its CSR row, in entry order.
+DRAPE_HD Vec3 gather_jacobi(const int32_t* entries, int begin, int end, const JacobiTerm* terms,
+                            const DistanceConstraint* cons, const float* rate, int i, float w) {
     Vec3 d{0.0f, 0.0f, 0.0f};
     for (int k = begin; k < end; ++k) {
-        int e = entries[k];
-        Vec3 wg = w * g[e >> 1];
-        if (e & 1) d -= wg; else d += wg;
+        const int e = entries[k];
+        const bool b_side = (e & 1) != 0;
+        const DistanceConstraint& c = cons[e >> 1];
+        jacobi_add(d, terms[e >> 1], w, jacobi_fraction(rate[i], rate[b_side ? c.a : c.b]), b_side);
     }
     return d;
 }

@@ -11,17 +11,19 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
     v.assign(x.size(), Vec3{});
     prev = x;
     w = model.inv_mass;
+    rate.assign(x.size(), 0.0f);
     triangles = model.triangles;
     vertex_tris = vertex_triangles(model);
     face_n.assign(triangles.size(), Vec3{});
     compute_normals();
+    ck_x_.clear();  // a checkpoint belongs to the cloth it was taken of
     set_plan(new_plan);
     set_params(new_params);
 }
 
 void HostCloth::set_plan(const PassPlan& new_plan) {
     plan = new_plan;
-    g.assign(plan.constraints.size(), Vec3{});
+    g.assign(plan.constraints.size(), JacobiTerm{});
 }
 
 void HostCloth::set_params(const SimParams& new_params) {
@@ -56,6 +58,22 @@ bool HostCloth::finite() const {
     for (size_t i = 0; i < x.size(); ++i)
         if (!ok(x[i]) || !ok(v[i])) return false;
     return true;
+}
+
+void HostCloth::save_checkpoint() {
+    ck_x_ = x;
+    ck_v_ = v;
+    ck_w_ = w;
+    ck_normals_ = normals;
+}
+
+void HostCloth::restore_checkpoint() {
+    if (ck_x_.size() != x.size()) return;  // none taken for this cloth
+    x = ck_x_;
+    v = ck_v_;
+    w = ck_w_;
+    normals = ck_normals_;
+    prev = x;
 }
 
 }  // namespace drape

@@ -19,7 +19,8 @@ struct HostCloth {
     std::vector<float> w;       ///< inverse masses (current)
     std::vector<Vec3> normals;  ///< vertex normals of the last frame
     std::vector<Vec3> face_n;   ///< scratch: per-triangle normals
-    std::vector<Vec3> g;        ///< scratch: per-constraint Jacobi corrections (plan order)
+    std::vector<JacobiTerm> g;  ///< scratch: per-constraint Jacobi terms (plan order)
+    std::vector<float> rate;    ///< scratch: per-particle Jacobi rates
     std::vector<Triangle> triangles;  ///< for normals
     Csr vertex_tris;            ///< triangles per vertex, ascending (normals by gathering)
     PassPlan plan;              ///< constraints in plan order, passes, Jacobi adjacency
@@ -42,9 +43,17 @@ struct HostCloth {
     void set_particle(int i, Vec3 pos, float inv_mass);
     /// No NaN or infinity in x or v.
     bool finite() const;
+    /// Copies x, v, w and normals aside (reusing the storage).
+    void save_checkpoint();
+    /// Back to the copied state (no copy yet: unchanged).
+    void restore_checkpoint();
     /// Vertex normals from the current positions: face normals scattered in triangle order
     /// (the order the omp backend gathers in, so both give the same bits).
     void compute_normals();
+
+private:
+    std::vector<Vec3> ck_x_, ck_v_, ck_normals_;  // checkpoint
+    std::vector<float> ck_w_;
 };
 
 /// What both CPU backends share: the Solver calls that only move host state. A backend adds
@@ -69,6 +78,10 @@ public:
     void set_particle(int i, Vec3 pos, float w) override { cloth_.set_particle(i, pos, w); }
     /// No NaN or infinity.
     bool finite() const override { return cloth_.finite(); }
+    /// Copies the state aside.
+    void save_checkpoint() override { cloth_.save_checkpoint(); }
+    /// Back to the copied state.
+    void restore_checkpoint() override { cloth_.restore_checkpoint(); }
     /// Times of the last step().
     StageTimes stage_times() const override { return times_; }
 

@@ -40,7 +40,7 @@ __global__ void __launch_bounds__(kClusterBlock, 1) k_cluster(PersistentArgs a, 
     const int stride = blocks * blockDim.x;
     for (int f = 0; f < a.frames; ++f) {
         for (int s = 0; s < a.substeps; ++s) {
-            const bool fold = s > 0;  // the frame's last velocity is finished with the normals
+            const bool fold = s > 0;  // the frame's last velocity is finished before the normals
             for (int i = threadIdx.x; i < own; i += blockDim.x) integrate_at(a.c, xs + i, vs + i, ps + i, fold);
             cluster.sync();
             for (int p = 0; p < a.num_passes; ++p) {
@@ -57,15 +57,17 @@ __global__ void __launch_bounds__(kClusterBlock, 1) k_cluster(PersistentArgs a, 
                     }
                     cluster.sync();  // release/acquire at cluster scope: g is visible to all
                     for (int i = threadIdx.x; i < own; i += blockDim.x)
-                        jacobi_gather_at(a.c, pass.offsets, pass.entries, d.g, base + i, xs + i);
+                        jacobi_rate_at(a.c, pass.offsets, pass.entries, d.g, base + i, d.rate);
+                    cluster.sync();  // and so are the rates
+                    for (int i = threadIdx.x; i < own; i += blockDim.x)
+                        jacobi_gather_at(d, pass.offsets, pass.entries, base + i, xs + i);
                 }
                 cluster.sync();
             }
         }
-        for (int i = threadIdx.x; i < own; i += blockDim.x) {
-            d.normals[base + i] = vertex_normal(d, base + i, X);
-            velocity_at(a.c, xs + i, vs + i, ps + i);
-        }
+        for (int i = threadIdx.x; i < own; i += blockDim.x) velocity_at(a.c, xs + i, vs + i, ps + i);
+        cluster.sync();  // normals read the neighbours' finished positions
+        for (int i = threadIdx.x; i < own; i += blockDim.x) d.normals[base + i] = vertex_normal(d, base + i, X);
         cluster.sync();  // no block may leave (or move on) while others read its particles
     }
     for (int i = threadIdx.x; i < own; i += blockDim.x) {

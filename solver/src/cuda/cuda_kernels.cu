@@ -72,19 +72,26 @@ __global__ void __launch_bounds__(kBlock) k_jacobi_correction(DeviceView d, Subs
     if (k < end) d.g[k] = jacobi_correction_at(c, con, d.x + con.a, d.x + con.b);
 }
 
-__global__ void __launch_bounds__(kBlock) k_jacobi_gather(DeviceView d, SubstepConsts c, const int32_t* offsets,
-                                                          const int32_t* entries) {
+__global__ void __launch_bounds__(kBlock) k_jacobi_rate(DeviceView d, SubstepConsts c, const int32_t* offsets,
+                                                        const int32_t* entries) {
     pdl_launch_dependents();
     pdl_wait();
     int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < d.num_particles) jacobi_gather_item(d, c, offsets, entries, i);
+    if (i < d.num_particles) jacobi_rate_item(d, c, offsets, entries, i);
 }
 
-__global__ void __launch_bounds__(kBlock) k_normals(DeviceView d, SubstepConsts c, int velocity) {
+__global__ void __launch_bounds__(kBlock) k_jacobi_gather(DeviceView d, const int32_t* offsets, const int32_t* entries) {
     pdl_launch_dependents();
     pdl_wait();
     int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < d.num_particles) normal_item(d, c, i, velocity != 0);
+    if (i < d.num_particles) jacobi_gather_item(d, offsets, entries, i);
+}
+
+__global__ void __launch_bounds__(kBlock) k_normals(DeviceView d) {
+    pdl_launch_dependents();
+    pdl_wait();
+    int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < d.num_particles) normal_item(d, i);
 }
 
 __global__ void __launch_bounds__(kBlock) k_write_vertices(DeviceView d, float* out) {
@@ -132,12 +139,13 @@ void launch_jacobi(const DeviceView& d, const SubstepConsts& c, int begin, int e
                    const int32_t* entries, cudaStream_t stream, bool pdl) {
     if (end <= begin || d.num_particles == 0) return;
     launch(k_jacobi_correction, blocks_for(end - begin), pdl, stream, "k_jacobi_correction", d, c, begin, end);
-    launch(k_jacobi_gather, blocks_for(d.num_particles), pdl, stream, "k_jacobi_gather", d, c, offsets, entries);
+    launch(k_jacobi_rate, blocks_for(d.num_particles), pdl, stream, "k_jacobi_rate", d, c, offsets, entries);
+    launch(k_jacobi_gather, blocks_for(d.num_particles), pdl, stream, "k_jacobi_gather", d, offsets, entries);
 }
 
-void launch_normals(const DeviceView& d, const SubstepConsts& c, bool velocity, cudaStream_t stream, bool pdl) {
+void launch_normals(const DeviceView& d, cudaStream_t stream, bool pdl) {
     if (d.num_particles == 0) return;
-    launch(k_normals, blocks_for(d.num_particles), pdl, stream, "k_normals", d, c, velocity ? 1 : 0);
+    launch(k_normals, blocks_for(d.num_particles), pdl, stream, "k_normals", d);
 }
 
 void launch_write_vertices(const DeviceView& d, float* out, cudaStream_t stream) {

@@ -22,7 +22,8 @@ struct DeviceView {
     float4* prev = nullptr;   ///< positions at the substep's start (w unused)
     float4* v = nullptr;      ///< velocities (w unused)
     Vec3* normals = nullptr;  ///< vertex normals of the last frame
-    Vec3* g = nullptr;        ///< Jacobi corrections per plan constraint
+    JacobiTerm* g = nullptr;  ///< Jacobi terms per plan constraint
+    float* rate = nullptr;    ///< Jacobi rates per particle
     const DistanceConstraint* cons = nullptr;  ///< constraints in plan order
     const Triangle* tris = nullptr;            ///< triangles
     const int32_t* vt_offsets = nullptr;       ///< vertex -> triangles CSR offsets
@@ -47,17 +48,18 @@ constexpr int kBlock = 256;
 /// v = (x - prev) / dt is computed first (the velocity kernel folded into this one).
 void launch_integrate(const DeviceView& d, const SubstepConsts& c, bool fold_velocity, cudaStream_t stream,
                       bool pdl = false);
-/// v = (x - prev) / dt for every particle.
+/// End of a substep for every particle: back onto a surface it was pulled through, then
+/// v = (x - prev) / dt (finish_substep).
 void launch_velocity(const DeviceView& d, const SubstepConsts& c, cudaStream_t stream, bool pdl = false);
 /// One independent pass over plan constraints [begin, end): each thread moves its two particles.
 void launch_independent(const DeviceView& d, const SubstepConsts& c, int begin, int end, cudaStream_t stream,
                         bool pdl = false);
-/// One Jacobi pass: corrections of [begin, end) into d.g, then a per-particle gather over the CSR.
+/// One Jacobi pass: terms of [begin, end) into d.g, per-particle rates into d.rate, then a
+/// per-particle gather over the CSR.
 void launch_jacobi(const DeviceView& d, const SubstepConsts& c, int begin, int end, const int32_t* offsets,
                    const int32_t* entries, cudaStream_t stream, bool pdl = false);
-/// Vertex normals by gathering over each vertex's triangles; with `velocity` also v = (x - prev) / dt.
-void launch_normals(const DeviceView& d, const SubstepConsts& c, bool velocity, cudaStream_t stream,
-                    bool pdl = false);
+/// Vertex normals by gathering over each vertex's triangles.
+void launch_normals(const DeviceView& d, cudaStream_t stream, bool pdl = false);
 /// Writes x y z nx ny nz floats per vertex to `out` (device memory).
 void launch_write_vertices(const DeviceView& d, float* out, cudaStream_t stream);
 /// Sets *flag (device int, zeroed first) to 1 when any position or velocity is not finite.

@@ -31,7 +31,7 @@ __device__ __forceinline__ void integrate_at(const SubstepConsts& c, float4* x, 
     float4 xi = *x;
     Vec3 p0 = xyz(xi);
     Vec3 vel = xyz(*v);
-    if (fold) vel = substep_velocity(c, p0, xyz(*prev));
+    if (fold) vel = finish_substep(c, xi.w, p0, xyz(*prev));
     Vec3 p;
     integrate_particle(c, xi.w, p0, vel, p);
     *x = with_w(p0, xi.w);
@@ -39,9 +39,12 @@ __device__ __forceinline__ void integrate_at(const SubstepConsts& c, float4* x, 
     *v = with_w(vel, 0.0f);
 }
 
-/// v = (x - prev) / dt for one particle.
-__device__ __forceinline__ void velocity_at(const SubstepConsts& c, const float4* x, float4* v, const float4* prev) {
-    *v = with_w(substep_velocity(c, xyz(*x), xyz(*prev)), 0.0f);
+/// End of a substep for one particle (finish_substep: surfaces, then v = (x - prev) / dt).
+__device__ __forceinline__ void velocity_at(const SubstepConsts& c, float4* x, float4* v, const float4* prev) {
+    float4 xi = *x;
+    Vec3 p = xyz(xi);
+    *v = with_w(finish_substep(c, xi.w, p, xyz(*prev)), 0.0f);
+    *x = with_w(p, xi.w);
 }
 
 /// Gauss-Seidel update of one constraint (its colour shares no particle with it).
@@ -54,22 +57,29 @@ __device__ __forceinline__ void independent_at(const SubstepConsts& c, const Dis
     *pb = with_w(xyz(b) - b.w * g, b.w);
 }
 
-/// Jacobi correction of one constraint (positions only read).
-__device__ __forceinline__ Vec3 jacobi_correction_at(const SubstepConsts& c, const DistanceConstraint& con,
-                                                     const float4* pa, const float4* pb) {
+/// Jacobi term of one constraint (positions only read).
+__device__ __forceinline__ JacobiTerm jacobi_correction_at(const SubstepConsts& c, const DistanceConstraint& con,
+                                                           const float4* pa, const float4* pb) {
     float4 a = *pa;
     float4 b = *pb;
-    return distance_correction(xyz(a), xyz(b), a.w, b.w, con.rest, c.alpha[static_cast<int>(con.type)]);
+    return jacobi_term(xyz(a), xyz(b), a.w, b.w, con.rest, c.alpha[static_cast<int>(con.type)]);
 }
 
-/// Jacobi gather for particle i: its corrections in ascending entry order, scaled by s.
-/// Every particle is updated, touched or not (x + s * 0), exactly as the serial backend does:
-/// that turns a -0 coordinate into +0, and bitwise equality needs the same.
-__device__ __forceinline__ void jacobi_gather_at(const SubstepConsts& c, const int32_t* offsets,
-                                                 const int32_t* entries, const Vec3* g, int i, float4* x) {
+/// Jacobi rate of particle i from its terms' directions in ascending entry order.
+__device__ __forceinline__ void jacobi_rate_at(const SubstepConsts& c, const int32_t* offsets, const int32_t* entries,
+                                               const JacobiTerm* g, int i, float* rate) {
+    rate[i] = gather_jacobi_rate(entries, offsets[i], offsets[i + 1], g, c.jacobi_scale);
+}
+
+/// Jacobi gather for particle i: its terms in ascending entry order, each scaled by the
+/// smaller rate of its two particles. Every particle is updated, touched or not (x + 0),
+/// exactly as the serial backend does: that turns a -0 coordinate into +0, and bitwise
+/// equality needs the same.
+__device__ __forceinline__ void jacobi_gather_at(const DeviceView& d, const int32_t* offsets, const int32_t* entries,
+                                                 int i, float4* x) {
     float4 xi = *x;
-    Vec3 sum = gather_jacobi(entries, offsets[i], offsets[i + 1], g, xi.w);
-    *x = with_w(xyz(xi) + jacobi_particle_scale(c.jacobi_scale, offsets[i + 1] - offsets[i]) * sum, xi.w);
+    Vec3 move = gather_jacobi(entries, offsets[i], offsets[i + 1], d.g, d.cons, d.rate, i, xi.w);
+    *x = with_w(xyz(xi) + move, xi.w);
 }
 
 /// Vertex normal of i from its triangles (ascending); `pos(p)` points at particle p.
@@ -99,20 +109,24 @@ __device__ __forceinline__ void independent_item(const DeviceView& d, const Subs
     DistanceConstraint con = load_constraint(d.cons, k);
     independent_at(c, con, d.x + con.a, d.x + con.b);
 }
-/// Jacobi correction of plan constraint k into d.g[k].
+/// Jacobi term of plan constraint k into d.g[k].
 __device__ __forceinline__ void jacobi_correction_item(const DeviceView& d, const SubstepConsts& c, int k) {
     DistanceConstraint con = load_constraint(d.cons, k);
     d.g[k] = jacobi_correction_at(c, con, d.x + con.a, d.x + con.b);
 }
-/// Jacobi gather of particle i in global memory.
-__device__ __forceinline__ void jacobi_gather_item(const DeviceView& d, const SubstepConsts& c,
-                                                   const int32_t* offsets, const int32_t* entries, int i) {
-    jacobi_gather_at(c, offsets, entries, d.g, i, d.x + i);
+/// Jacobi rate of particle i into d.rate[i].
+__device__ __forceinline__ void jacobi_rate_item(const DeviceView& d, const SubstepConsts& c, const int32_t* offsets,
+                                                 const int32_t* entries, int i) {
+    jacobi_rate_at(c, offsets, entries, d.g, i, d.rate);
 }
-/// Normal (and optionally velocity) of particle i in global memory.
-__device__ __forceinline__ void normal_item(const DeviceView& d, const SubstepConsts& c, int i, bool velocity) {
+/// Jacobi gather of particle i in global memory.
+__device__ __forceinline__ void jacobi_gather_item(const DeviceView& d, const int32_t* offsets,
+                                                   const int32_t* entries, int i) {
+    jacobi_gather_at(d, offsets, entries, i, d.x + i);
+}
+/// Normal of particle i in global memory (after every particle's last finish_substep).
+__device__ __forceinline__ void normal_item(const DeviceView& d, int i) {
     d.normals[i] = vertex_normal(d, i, [&](int p) { return d.x + p; });
-    if (velocity) velocity_item(d, c, i);
 }
 
 }  // namespace cuda

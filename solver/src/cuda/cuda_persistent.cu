@@ -32,7 +32,7 @@ __global__ void __launch_bounds__(kPersistentBlock) k_persistent(PersistentArgs 
     for (int f = 0; f < a.frames; ++f) {
         for (int s = 0; s < a.substeps; ++s) {
             // The previous substep's velocity is folded in; a frame's last one is finished
-            // with the normals, so every frame ends with a complete state.
+            // before the normals, so every frame ends with a complete state.
             const bool fold = s > 0;
             for (int i = tid; i < np; i += stride) integrate_item(d, a.c, i, fold);
             barrier<kGrid>();
@@ -43,12 +43,16 @@ __global__ void __launch_bounds__(kPersistentBlock) k_persistent(PersistentArgs 
                 } else {
                     for (int k = ps.begin + tid; k < ps.end; k += stride) jacobi_correction_item(d, a.c, k);
                     barrier<kGrid>();
-                    for (int i = tid; i < np; i += stride) jacobi_gather_item(d, a.c, ps.offsets, ps.entries, i);
+                    for (int i = tid; i < np; i += stride) jacobi_rate_item(d, a.c, ps.offsets, ps.entries, i);
+                    barrier<kGrid>();
+                    for (int i = tid; i < np; i += stride) jacobi_gather_item(d, ps.offsets, ps.entries, i);
                 }
                 barrier<kGrid>();
             }
         }
-        for (int i = tid; i < np; i += stride) normal_item(d, a.c, i, true);
+        for (int i = tid; i < np; i += stride) velocity_item(d, a.c, i);
+        barrier<kGrid>();  // normals read the neighbours' finished positions
+        for (int i = tid; i < np; i += stride) normal_item(d, i);
         if (f + 1 < a.frames) barrier<kGrid>();
     }
 }

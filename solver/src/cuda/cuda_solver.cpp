@@ -67,6 +67,7 @@ DeviceView CudaSolver::view() const {
     d.v = v_.get();
     d.normals = normals_.get();
     d.g = g_.get();
+    d.rate = rate_.get();
     d.cons = cons_.get();
     d.tris = tris_.get();
     d.vt_offsets = vt_offsets_.get();
@@ -88,6 +89,7 @@ void CudaSolver::load(const ClothModel& model, const PassPlan& plan, const SimPa
 }
 
 void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params) {
+    ck_valid_ = false;
     np_ = model.num_particles();
     if (model.inv_mass.size() != static_cast<size_t>(np_))
         throw std::invalid_argument("cuda solver: model masses do not match its positions");
@@ -149,6 +151,7 @@ void CudaSolver::set_plan(const PassPlan& plan) {
         dp.push_back(q);
     }
     g_.resize(any_jacobi ? static_cast<size_t>(nc_) : 0);
+    rate_.resize(any_jacobi ? static_cast<size_t>(np_) : 0);
     device_passes_.upload(dp);
     resolve_variant();
 }
@@ -220,8 +223,12 @@ void CudaSolver::enqueue_frame(bool fold, bool timed, bool pdl) {
             launch_velocity(d, consts_, st, pdl);
         }
     }
+    if (fold) {  // the frame's last substep, finished before the normals read its positions
+        mark(Stage::Velocity);
+        launch_velocity(d, consts_, st, pdl);
+    }
     mark(Stage::Normals);
-    launch_normals(d, consts_, fold, st, pdl);  // folded: the frame's last velocity is finished here
+    launch_normals(d, st, pdl);
     mark(Stage::Count);                    // end marker
 }
 
@@ -373,6 +380,34 @@ bool CudaSolver::finite() const {
     CUDA_CHECK(cudaMemcpyAsync(&bad, flag_.get(), sizeof(int), cudaMemcpyDeviceToHost, stream_.get()));
     CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
     return bad == 0;
+}
+
+void CudaSolver::save_checkpoint() {
+    require_loaded("save_checkpoint");
+    bind();
+    ck_x_.resize(x_.size());
+    ck_v_.resize(v_.size());
+    ck_normals_.resize(normals_.size());
+    cudaStream_t st = stream_.get();
+    if (np_ > 0) {
+        CUDA_CHECK(cudaMemcpyAsync(ck_x_.get(), x_.get(), sizeof(float4) * x_.size(), cudaMemcpyDeviceToDevice, st));
+        CUDA_CHECK(cudaMemcpyAsync(ck_v_.get(), v_.get(), sizeof(float4) * v_.size(), cudaMemcpyDeviceToDevice, st));
+        CUDA_CHECK(cudaMemcpyAsync(ck_normals_.get(), normals_.get(), sizeof(Vec3) * normals_.size(),
+                                   cudaMemcpyDeviceToDevice, st));
+    }
+    ck_valid_ = true;
+}
+
+void CudaSolver::restore_checkpoint() {
+    require_loaded("restore_checkpoint");
+    if (!ck_valid_ || np_ == 0) return;
+    bind();
+    cudaStream_t st = stream_.get();
+    CUDA_CHECK(cudaMemcpyAsync(x_.get(), ck_x_.get(), sizeof(float4) * x_.size(), cudaMemcpyDeviceToDevice, st));
+    CUDA_CHECK(cudaMemcpyAsync(v_.get(), ck_v_.get(), sizeof(float4) * v_.size(), cudaMemcpyDeviceToDevice, st));
+    CUDA_CHECK(cudaMemcpyAsync(normals_.get(), ck_normals_.get(), sizeof(Vec3) * normals_.size(),
+                               cudaMemcpyDeviceToDevice, st));
+    CUDA_CHECK(cudaStreamSynchronize(st));
 }
 
 StageTimes CudaSolver::stage_times() const { return times_; }

@@ -57,6 +57,8 @@ public:
     void get_normals(std::vector<Vec3>& out) const override;
     void set_particle(int index, Vec3 position, float inv_mass) override;
     bool finite() const override;
+    void save_checkpoint() override;
+    void restore_checkpoint() override;
     StageTimes stage_times() const override;
     bool write_vertices_to_device(void* device_ptr) override;
 
@@ -94,7 +96,12 @@ private:
 
     Stream stream_;
     DeviceBuffer<float4> x_, prev_, v_;
-    DeviceBuffer<Vec3> normals_, g_;
+    DeviceBuffer<Vec3> normals_;
+    DeviceBuffer<JacobiTerm> g_;
+    DeviceBuffer<float> rate_;
+    DeviceBuffer<float4> ck_x_, ck_v_;  // checkpoint, device to device
+    DeviceBuffer<Vec3> ck_normals_;
+    bool ck_valid_ = false;
     DeviceBuffer<DistanceConstraint> cons_;
     DeviceBuffer<Triangle> tris_;
     std::vector<Triangle> host_tris_;  // for normals of state set from the host

@@ -32,7 +32,8 @@ public:
         Vec3* prev = cloth_.prev.data();
         const float* w = cloth_.w.data();
         const DistanceConstraint* cons = cloth_.plan.constraints.data();
-        Vec3* g = cloth_.g.data();
+        JacobiTerm* g = cloth_.g.data();
+        float* rate = cloth_.rate.data();
         const std::vector<Pass>& passes = cloth_.plan.passes;
         const int num_tris = static_cast<int>(cloth_.triangles.size());
         StageClock clock;
@@ -62,22 +63,24 @@ public:
 #pragma omp for schedule(static)
                             for (int c = pass.begin; c < pass.end; ++c) {
                                 const DistanceConstraint con = cons[c];
-                                g[c] = distance_correction(x[con.a], x[con.b], w[con.a], w[con.b], con.rest,
-                                                           k.alpha[static_cast<int>(con.type)]);
+                                g[c] = jacobi_term(x[con.a], x[con.b], w[con.a], w[con.b], con.rest,
+                                                   k.alpha[static_cast<int>(con.type)]);
                             }
                             const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
                             const int32_t* off = adj.offsets.data();
                             const int32_t* ent = adj.entries.data();
 #pragma omp for schedule(static)
                             for (int i = 0; i < n; ++i)
-                                x[i] += jacobi_particle_scale(k.jacobi_scale, off[i + 1] - off[i]) *
-                                        gather_jacobi(ent, off[i], off[i + 1], g, w[i]);
+                                rate[i] = gather_jacobi_rate(ent, off[i], off[i + 1], g, k.jacobi_scale);
+#pragma omp for schedule(static)
+                            for (int i = 0; i < n; ++i)
+                                x[i] += gather_jacobi(ent, off[i], off[i + 1], g, cons, rate, i, w[i]);
                             if (master) clock.mark(times_, Stage::SolveJacobi);
                         }
                     }
 
 #pragma omp for schedule(static)
-                    for (int i = 0; i < n; ++i) v[i] = substep_velocity(k, x[i], prev[i]);
+                    for (int i = 0; i < n; ++i) v[i] = finish_substep(k, w[i], x[i], prev[i]);
                     if (master) clock.mark(times_, Stage::Velocity);
                 }
                 compute_normals(num_tris, n);

@@ -1,0 +1,230 @@
+// Nothing diverges: every mode on every CPU backend drapes each hostile-but-valid stress mesh
+// (assets/meshes/stress/, scripts/gen_hostile_meshes.py) for 300 frames; a held particle may
+// jump metres; every accepted Jacobi scale and substep count works; a frame that still turns
+// non-finite is undone and named.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "drape/mesh.h"
+#include "drape/metrics.h"
+#include "drape/scene.h"
+#include "drape/simulation.h"
+#include "drape/tunables.h"
+
+namespace drape {
+namespace {
+
+const SolveMode kModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
+
+ClothModel stress_mesh(const std::string& name) {
+    Result<ClothModel> m = load_obj_cloth(std::string(DRAPE_STRESS_DIR) + "/" + name + ".obj", MeshOptions{});
+    EXPECT_TRUE(m.ok()) << name << ": " << m.error();
+    return m.ok() ? m.take() : ClothModel{};
+}
+
+std::unique_ptr<Simulation> make_sim(const ClothModel& m, const std::string& backend, SolveMode mode,
+                                     SimParams p = SimParams{}) {
+    SolverOptions o;
+    o.threads = 2;
+    auto r = Simulation::create(m, p, backend, mode, o);
+    EXPECT_TRUE(r.ok()) << r.error();
+    return r.ok() ? r.take() : nullptr;
+}
+
+// The state is one a cloth can be in: finite, outside the sphere and above the ground (the
+// collision thickness is the tolerance), and near the scene (a blown-up solve flies off).
+void expect_in_scene(const std::vector<Vec3>& x, const SimParams& p, const std::string& what) {
+    const PositionStats st = position_stats(x, p);
+    EXPECT_TRUE(st.finite) << what;
+    EXPECT_LE(st.max_sphere_depth, p.thickness) << what;
+    EXPECT_GE(st.min_y, -p.thickness) << what;
+    for (const Vec3& q : x) {
+        ASSERT_LT(std::fabs(q.x) + std::fabs(q.z), 4.0f) << what;
+        ASSERT_LT(q.y, 3.0f) << what;
+    }
+}
+
+class StressMesh : public ::testing::TestWithParam<const char*> {};
+
+// 300 frames (5 s: the fall, the contact that broke the seed's Jacobi, and the settling).
+TEST_P(StressMesh, EveryModeOnEveryCpuBackendDrapesIt) {
+    const ClothModel m = stress_mesh(GetParam());
+    ASSERT_GT(m.num_particles(), 0);
+    for (SolveMode mode : kModes) {
+        uint64_t hash[2] = {0, 0};
+        for (int b = 0; b < 2; ++b) {
+            const std::string backend = b == 0 ? "serial" : "omp";
+            const std::string what = std::string(GetParam()) + " " + to_string(mode) + " " + backend;
+            auto sim = make_sim(m, backend, mode);
+            ASSERT_TRUE(sim);
+            const Status st = sim->step(300);
+            ASSERT_TRUE(st.ok()) << what << ": " << st.error;
+            const std::vector<Vec3> x = sim->positions();
+            expect_in_scene(x, sim->params(), what);
+            hash[b] = state_hash(x);
+            if (b == 0) {
+                const StretchError e = stretch_error(m, x);
+                std::printf("[ stretch  ] %-12s %-8s mean %.3e max %.3e\n", GetParam(), to_string(mode), e.mean, e.max);
+                RecordProperty(std::string("stretch_mean_") + to_string(mode), std::to_string(e.mean));
+            }
+        }
+        EXPECT_EQ(hash[0], hash[1]) << GetParam() << " " << to_string(mode) << ": omp differs from serial";
+    }
+}
+
+const char* const kStress[] = {"zipped_disc", "slivers", "needle_fan", "hub1000", "mixed_scales", "bowtie_fans"};
+INSTANTIATE_TEST_SUITE_P(Hostile, StressMesh, ::testing::ValuesIn(kStress));
+
+// The meshes are as hostile as they claim (so the test above tests something).
+TEST(StressMeshes, AreHostile) {
+    auto min_rest = [](const ClothModel& m) {
+        float r = 1e9f;
+        for (const DistanceConstraint& c : m.constraints) r = std::fmin(r, c.rest);
+        return r;
+    };
+    auto max_rest = [](const ClothModel& m) {
+        float r = 0.0f;
+        for (const DistanceConstraint& c : m.constraints)
+            if (c.type == ConstraintType::Stretch) r = std::fmax(r, c.rest);
+        return r;
+    };
+    EXPECT_GE(max_valence(stress_mesh("hub1000")), 1000);
+    EXPECT_GE(max_valence(stress_mesh("bowtie_fans")), 96);
+    EXPECT_LT(min_rest(stress_mesh("slivers")), 2e-5f);      // 10 um sliver strips
+    EXPECT_LT(min_rest(stress_mesh("zipped_disc")), 1e-4f);  // points microns apart on a ring
+    EXPECT_GT(max_rest(stress_mesh("needle_fan")), 1.0f);    // edges longer than the 1 m cloth
+    const ClothModel mixed = stress_mesh("mixed_scales");
+    EXPECT_LT(min_rest(mixed), 1.5e-3f);
+    EXPECT_GT(max_rest(mixed), 0.4f);
+    std::vector<std::string> warnings;
+    ASSERT_TRUE(load_obj_cloth(std::string(DRAPE_STRESS_DIR) + "/zipped_disc.obj", MeshOptions{}, &warnings).ok());
+    ASSERT_EQ(warnings.size(), 1u);  // its five non-manifold fin triangles
+    EXPECT_NE(warnings[0].find("5 triangles skipped"), std::string::npos) << warnings[0];
+}
+
+// A 1 m cloth (20 x 20 cells of 5 cm) draped for 30 frames, one particle grabbed and moved
+// `jump` metres sideways in one frame, held there 30 frames, released for 30. The seed's
+// Jacobi turned NaN within 4 frames of a 1.4 m jump.
+void drag_jump(const std::string& backend, SolveMode mode, float jump) {
+    GridSpec g;
+    g.nx = g.ny = 20;
+    g.spacing = 0.05f;
+    Result<ClothModel> m = build_grid(g);
+    ASSERT_TRUE(m.ok());
+    auto sim = make_sim(m.value(), backend, mode);
+    ASSERT_TRUE(sim);
+    const std::string what = backend + " " + to_string(mode) + " jump " + std::to_string(jump);
+    ASSERT_TRUE(sim->step(30).ok()) << what;
+    Ray r{sim->positions()[220] + Vec3{0.0f, 1.0f, 0.0f}, Vec3{0.0f, -1.0f, 0.0f}};  // the centre
+    ASSERT_TRUE(sim->grab(r)) << what;
+    r.origin.x += jump;
+    sim->drag(r);
+    const int held = sim->grabbed();
+    for (int f = 0; f < 30; ++f) {
+        const Status st = sim->step(1);
+        ASSERT_TRUE(st.ok()) << what << ": " << st.error;
+    }
+    const Vec3 at = sim->positions()[held];
+    EXPECT_NEAR(at.x, r.origin.x, 1e-3f * (1.0f + jump)) << what;  // held where it was dragged
+    sim->release();
+    for (int f = 0; f < 30; ++f) {
+        const Status st = sim->step(1);
+        ASSERT_TRUE(st.ok()) << what << ": " << st.error;
+    }
+    EXPECT_TRUE(position_stats(sim->positions(), sim->params()).finite) << what;
+}
+
+TEST(Drag, AHeldParticleMayJumpMetresInEveryMode) {
+    for (const char* backend : {"serial", "omp"})
+        for (SolveMode mode : kModes)
+            for (float jump : {1.4f, 5.0f, 100.0f}) drag_jump(backend, mode, jump);
+}
+
+// The command: `drape run --grid 100 --mode jacobi --jacobi-scale 0.3` went NaN by
+// frame 16; now every value the validation accepts drapes the grid and the zipped disc.
+TEST(Params, EveryAcceptedJacobiScaleDrapes) {
+    GridSpec g;
+    g.nx = g.ny = 100;
+    const ClothModel grid = build_grid(g).take();
+    const ClothModel disc = stress_mesh("zipped_disc");
+    for (float s : {0.05f, 0.3f, 0.6f, 1.0f, kMaxJacobiScale}) {
+        SimParams p;
+        p.jacobi_scale = s;
+        ASSERT_EQ(validate_params(p), "") << s;
+        for (const ClothModel* m : {&grid, &disc}) {
+            auto sim = make_sim(*m, "omp", SolveMode::Jacobi, p);
+            ASSERT_TRUE(sim);
+            const Status st = sim->step(m == &grid ? 40 : 120);
+            ASSERT_TRUE(st.ok()) << "scale " << s << ": " << st.error;
+            expect_in_scene(sim->positions(), p, "scale " + std::to_string(s));
+        }
+    }
+}
+
+TEST(Params, RangesAreWhatWorks) {
+    SimParams p;
+    p.jacobi_scale = kMaxJacobiScale;
+    EXPECT_EQ(validate_params(p), "");
+    p.jacobi_scale = std::nextafter(kMaxJacobiScale, 2.0f);
+    EXPECT_NE(validate_params(p), "");
+    p.jacobi_scale = 0.0f;
+    EXPECT_NE(validate_params(p), "");
+    p = SimParams{};
+    p.substeps = static_cast<int>(p.frame_dt / kMinSubstepDt);  // the most at 60 frames/s
+    EXPECT_EQ(validate_params(p), "");
+    ++p.substeps;
+    EXPECT_NE(validate_params(p), "");
+    p = SimParams{};
+    p.frame_dt = std::nextafter(kMaxFrameDt, 2.0f);
+    EXPECT_NE(validate_params(p), "");
+}
+
+// At the shortest accepted substep a cloth at rest still starts to fall (below that, float32
+// rounds g dt^2 away and it hangs in the air for ever).
+TEST(Params, TheShortestAcceptedSubstepStillFalls) {
+    GridSpec g;
+    g.nx = g.ny = 4;
+    SimParams p;
+    p.sphere = false;
+    p.substeps = static_cast<int>(p.frame_dt / kMinSubstepDt);
+    ASSERT_EQ(validate_params(p), "");
+    auto sim = make_sim(build_grid(g).take(), "serial", SolveMode::Coloring, p);
+    ASSERT_TRUE(sim);
+    ASSERT_TRUE(sim->step(10).ok());
+    for (const Vec3& x : sim->positions()) EXPECT_LT(x.y, g.height - 0.01f);
+}
+
+// A frame that turns non-finite anyway (here: a particle set to 3e38 m from outside, finite
+// until the step squares it) is undone; the error names the frame, the mode and the backend,
+// and what the caller then shows is finite.
+TEST(Divergence, TheNonFiniteFrameIsUndoneAndNamed) {
+    for (const char* backend : {"serial", "omp"}) {
+        GridSpec g;
+        g.nx = g.ny = 6;
+        auto sim = make_sim(build_grid(g).take(), backend, SolveMode::Hybrid);
+        ASSERT_TRUE(sim);
+        ASSERT_TRUE(sim->step(5).ok());
+        sim->solver().set_particle(3, Vec3{3e38f, 2.0f, 0.0f}, 1.0f);
+        const std::vector<Vec3> before = sim->positions();
+        const Status st = sim->step(3);
+        ASSERT_FALSE(st.ok());
+        EXPECT_NE(st.error.find("frame 6"), std::string::npos) << st.error;
+        EXPECT_NE(st.error.find("mode hybrid"), std::string::npos) << st.error;
+        EXPECT_NE(st.error.find(std::string("backend ") + backend), std::string::npos) << st.error;
+        EXPECT_EQ(sim->frame(), 5);
+        EXPECT_EQ(state_hash(sim->positions()), state_hash(before));  // the state before the frame
+        EXPECT_TRUE(sim->solver().finite());
+        std::vector<Vec3> n;
+        sim->solver().get_normals(n);
+        EXPECT_TRUE(position_stats(n, SimParams{}).finite);
+        sim->reset();
+        EXPECT_TRUE(sim->step(2).ok());
+    }
+}
+
+}  // namespace
+}  // namespace drape
