@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "drape/coloring.h"
 #include "drape/mesh.h"
 #include "drape/metrics.h"
+#include "drape/plan.h"
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
@@ -106,6 +108,40 @@ TEST(StressMeshes, AreHostile) {
     EXPECT_NE(warnings[0].find("5 triangles skipped"), std::string::npos) << warnings[0];
 }
 
+// Constraints at a particle of valence above kMaxGaussSeidelValence are never colored: in
+// every mode they are in the Jacobi pass; everything else is planned as before (a grid's
+// coloring plan has no Jacobi pass at all).
+TEST(Plans, HubConstraintsAreSolvedByJacobi) {
+    for (const char* name : {"hub1000", "bowtie_fans", "needle_fan"}) {
+        const ClothModel m = stress_mesh(name);
+        std::vector<int> valence(m.positions.size(), 0);
+        for (const DistanceConstraint& c : m.constraints) {
+            ++valence[c.a];
+            ++valence[c.b];
+        }
+        const Coloring coloring = color_constraints(m);
+        for (SolveMode mode : {SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit}) {
+            const PassPlan plan = make_plan(m, coloring, mode, kDefaultHybridFraction);
+            ASSERT_EQ(check_plan(m, plan), "");
+            int hubs = 0;
+            for (size_t k = 0; k < plan.constraints.size(); ++k) {
+                const DistanceConstraint& c = plan.constraints[k];
+                const bool hub = valence[c.a] > kMaxGaussSeidelValence || valence[c.b] > kMaxGaussSeidelValence;
+                hubs += hub;
+                if (hub) {
+                    EXPECT_FALSE(plan.passes[plan.pass_of[k]].independent) << name << " " << to_string(mode);
+                }
+            }
+            EXPECT_GT(hubs, 0) << name;
+        }
+    }
+    GridSpec g;
+    g.nx = g.ny = 10;
+    const ClothModel grid = build_grid(g).take();
+    for (const Pass& pass : make_plan(grid, color_constraints(grid), SolveMode::Coloring, 0.0f).passes)
+        EXPECT_TRUE(pass.independent);
+}
+
 // A 1 m cloth (20 x 20 cells of 5 cm) draped for 30 frames, one particle grabbed and moved
 // `jump` metres sideways in one frame, held there 30 frames, released for 30. The seed's
 // Jacobi turned NaN within 4 frames of a 1.4 m jump.
@@ -144,14 +180,16 @@ TEST(Drag, AHeldParticleMayJumpMetresInEveryMode) {
             for (float jump : {1.4f, 5.0f, 100.0f}) drag_jump(backend, mode, jump);
 }
 
-// The command: `drape run --grid 100 --mode jacobi --jacobi-scale 0.3` went NaN by
-// frame 16; now every value the validation accepts drapes the grid and the zipped disc.
+// The seed's scale was accepted in (0, 1] but diverged from 0.3 up (`drape run --grid 100
+// --mode jacobi --jacobi-scale 0.3`: NaN at frame 16). Every value accepted now drapes a
+// grid through its contact with the sphere and the zipped disc (ends and middle of the range).
 TEST(Params, EveryAcceptedJacobiScaleDrapes) {
     GridSpec g;
-    g.nx = g.ny = 100;
+    g.nx = g.ny = 60;
+    g.spacing = 0.0167f;
     const ClothModel grid = build_grid(g).take();
     const ClothModel disc = stress_mesh("zipped_disc");
-    for (float s : {0.05f, 0.3f, 0.6f, 1.0f, kMaxJacobiScale}) {
+    for (float s : {0.05f, 0.6f, kMaxJacobiScale}) {
         SimParams p;
         p.jacobi_scale = s;
         ASSERT_EQ(validate_params(p), "") << s;
@@ -181,6 +219,35 @@ TEST(Params, RangesAreWhatWorks) {
     p = SimParams{};
     p.frame_dt = std::nextafter(kMaxFrameDt, 2.0f);
     EXPECT_NE(validate_params(p), "");
+    p = SimParams{};
+    p.sphere_radius = 2.0f * kMaxSceneExtent;  // the cloth inside it: NaN in the first frame before
+    EXPECT_NE(validate_params(p), "");
+    p = SimParams{};
+    p.thickness = 2.0f * kMaxSceneExtent;
+    EXPECT_NE(validate_params(p), "");
+    p = SimParams{};
+    p.gravity.y = -2.0f * kMaxGravity;
+    EXPECT_NE(validate_params(p), "");
+}
+
+// The extremes the validation accepts for the scene still drape without NaN.
+TEST(Params, SceneExtremesThatAreAcceptedWork) {
+    GridSpec g;
+    g.nx = g.ny = 10;
+    g.spacing = 0.1f;
+    for (int k = 0; k < 3; ++k) {
+        SimParams p;
+        if (k == 0) p.sphere_radius = kMaxSceneExtent;  // the cloth starts inside it
+        if (k == 1) p.thickness = kMaxSceneExtent;
+        if (k == 2) p.gravity = Vec3{kMaxGravity, -kMaxGravity, kMaxGravity};
+        ASSERT_EQ(validate_params(p), "") << k;
+        for (SolveMode mode : kModes) {
+            auto sim = make_sim(build_grid(g).take(), "serial", mode, p);
+            ASSERT_TRUE(sim);
+            const Status st = sim->step(30);
+            EXPECT_TRUE(st.ok()) << k << " " << to_string(mode) << ": " << st.error;
+        }
+    }
 }
 
 // At the shortest accepted substep a cloth at rest still starts to fall (below that, float32

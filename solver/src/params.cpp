@@ -9,6 +9,7 @@ namespace drape {
 
 static bool fin(float v) { return std::isfinite(v); }
 static bool fin3(Vec3 v) { return fin(v.x) && fin(v.y) && fin(v.z); }
+static bool within(Vec3 v, float m) { return std::fabs(v.x) <= m && std::fabs(v.y) <= m && std::fabs(v.z) <= m; }
 static std::string num(float v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", static_cast<double>(v));
@@ -16,7 +17,8 @@ static std::string num(float v) {
 }
 
 std::string validate_params(const SimParams& p) {
-    if (!fin3(p.gravity)) return "gravity must be finite";
+    if (!fin3(p.gravity) || !within(p.gravity, kMaxGravity))
+        return "gravity components must be finite and within +-" + num(kMaxGravity) + " m/s^2";
     if (!fin(p.frame_dt) || !(p.frame_dt > 0.0f) || p.frame_dt > kMaxFrameDt)
         return "the frame step must be in (0, " + num(kMaxFrameDt) + "] s";
     if (p.substeps < 1) return "substeps must be at least 1";
@@ -30,9 +32,13 @@ std::string validate_params(const SimParams& p) {
                    " compliance must be finite and >= 0";
     if (!fin(p.jacobi_scale) || !(p.jacobi_scale > 0.0f) || p.jacobi_scale > kMaxJacobiScale)
         return "the Jacobi scale must be in (0, " + num(kMaxJacobiScale) + "]";
-    if (!fin3(p.sphere_center)) return "the sphere centre must be finite";
-    if (!fin(p.sphere_radius) || p.sphere_radius < 0.0f) return "the sphere radius must be finite and >= 0";
-    if (!fin(p.thickness) || p.thickness < 0.0f) return "the thickness must be finite and >= 0";
+    const std::string extent = num(kMaxSceneExtent) + " m";
+    if (!fin3(p.sphere_center) || !within(p.sphere_center, kMaxSceneExtent))
+        return "the sphere centre must be finite and within +-" + extent;
+    if (!fin(p.sphere_radius) || p.sphere_radius < 0.0f || p.sphere_radius > kMaxSceneExtent)
+        return "the sphere radius must be in [0, " + extent + "]";
+    if (!fin(p.thickness) || p.thickness < 0.0f || p.thickness > kMaxSceneExtent)
+        return "the thickness must be in [0, " + extent + "]";
     if (!fin(p.friction) || p.friction < 0.0f || p.friction > 1.0f) return "friction must be in [0, 1]";
     return "";
 }

@@ -26,6 +26,14 @@ constexpr float kMaxFrameDt = 1.0f;
 /// Most substeps per frame accepted.
 constexpr int kMaxSubsteps = 10000;
 
+/// Largest sphere centre coordinate, sphere radius and collision thickness accepted (m).
+/// Float32 still spaces positions 0.06 mm apart at 1 km; a cloth inside a sphere of 1e20 m
+/// was projected to its surface and turned NaN in the first frame.
+constexpr float kMaxSceneExtent = 1000.0f;
+
+/// Largest gravity component accepted (m/s^2): 100 g, twice what the viewer's control offers.
+constexpr float kMaxGravity = 1000.0f;
+
 /// Most frames one CLI run simulates (a typo must not run for days or store per-frame
 /// timings in gigabytes).
 constexpr int kMaxFrames = 1000000;
