@@ -135,7 +135,9 @@ Status Simulation::set_backend(const std::string& backend, const SolverOptions& 
     try {
         s->load(model_, plan_, params_);
         s->set_state(state);
-    } catch (const std::exception& e) {  // the old solver stays in charge
+    } catch (const std::bad_alloc&) {  // the old solver stays in charge
+        return Status::failure(out_of_memory_message(model_.num_particles(), model_.num_constraints()));
+    } catch (const std::exception& e) {
         return Status::failure(std::string("the ") + backend + " backend could not take the cloth: " + e.what());
     }
     solver_ = std::move(s);
