@@ -1,5 +1,9 @@
-# The drape executable: headless commands always; the viewer and the OSMesa screenshot
-# path where DRAPE_VIEWER is on (their fragments live with their sources).
+# The drape executable. app/ by role:
+#   cli/       the commands (run, bench, view, shot): they parse options and call the rest
+#   viewer/    the viewer's frame loop, panels, actions and solver thread (drape_viewer)
+#   render/    the OpenGL renderer, shaders, camera, CUDA-GL interop, PNG writing (drape_render)
+#   platform/  the GL context and input: GLFW window, OSMesa off-screen buffer (drape_platform_*)
+# Without DRAPE_VIEWER only the headless commands are built; stubs explain what is missing.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
@@ -16,16 +20,36 @@ target_link_libraries(drape_cli PUBLIC drape_solver drape_io CLI11::CLI11 nlohma
 add_executable(drape main.cpp)
 target_link_libraries(drape PRIVATE drape_cli drape_warnings)
 
-# viewer.cmake defines drape_render (renderer + panels) and drape_viewer (GLFW platform,
-# view command); headless.cmake defines drape_headless (OSMesa platform, shot command).
-# Each links itself into drape. Without them, stubs explain what this build lacks.
-if(DRAPE_VIEWER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.cmake)
-else()
-  target_sources(drape PRIVATE cli/no_view.cpp)
+if(NOT DRAPE_VIEWER)
+  target_sources(drape PRIVATE cli/no_view.cpp cli/no_shot.cpp)
+  return()
 endif()
-if(DRAPE_VIEWER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/headless/headless.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/headless/headless.cmake)
-else()
-  target_sources(drape PRIVATE cli/no_shot.cpp)
+
+# Shared by render/, platform/ and viewer/ (imported targets are visible below this folder).
+find_package(PkgConfig REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+pkg_check_modules(DRAPE_IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(DRAPE_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_library(DRAPE_STB_LIB stb REQUIRED)  # libstb-dev: the implementations are built in
+set(DRAPE_IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+foreach(_f imgui_impl_opengl3.cpp imgui_impl_glfw.cpp)
+  if(NOT EXISTS ${DRAPE_IMGUI_BACKENDS}/${_f})
+    message(FATAL_ERROR "drape viewer: ${DRAPE_IMGUI_BACKENDS}/${_f} missing (install libimgui-dev)")
+  endif()
+endforeach()
+include(${PROJECT_SOURCE_DIR}/third_party/glad/glad.cmake)
+
+add_subdirectory(render)
+add_subdirectory(platform)
+add_subdirectory(viewer)
+
+target_sources(drape PRIVATE cli/view_command.cpp cli/shot_command.cpp)
+target_link_libraries(drape PRIVATE drape_viewer drape_platform_glfw drape_platform_osmesa)
+
+# OBJ meshes next to the executable, so the Scene panel finds them from any working dir.
+if(EXISTS ${PROJECT_SOURCE_DIR}/assets/meshes)
+  add_custom_command(TARGET drape POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/assets/meshes
+            $<TARGET_FILE_DIR:drape>/assets/meshes
+    VERBATIM)
 endif()

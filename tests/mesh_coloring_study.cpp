@@ -18,6 +18,7 @@
 #include "drape/plan.h"
 #include "drape/solver.h"
 #include "drape/tunables.h"
+#include "edge_coloring.h"
 
 namespace {
 

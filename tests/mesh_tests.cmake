@@ -1,4 +1,4 @@
-# Mesh tests (issue 6): the OBJ loader, bad input, and every asset in every mode.
+# Mesh tests: the OBJ loader, bad input, and every asset in every mode.
 # Included from tests/CMakeLists.txt after find_package(GTest) and include(GoogleTest).
 set(DRAPE_MESH_ASSETS ${CMAKE_CURRENT_LIST_DIR}/../assets/meshes)
 
@@ -6,7 +6,8 @@ add_executable(drape_mesh_tests
   ${CMAKE_CURRENT_LIST_DIR}/test_mesh_loader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_mesh_bad_input.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_mesh_assets.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_mesh_coloring.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_mesh_coloring.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/edge_coloring.cpp)
 target_compile_definitions(drape_mesh_tests PRIVATE DRAPE_ASSET_DIR="${DRAPE_MESH_ASSETS}")
 target_link_libraries(drape_mesh_tests PRIVATE drape_io GTest::gtest_main drape_warnings)
 gtest_discover_tests(drape_mesh_tests DISCOVERY_TIMEOUT 60)
@@ -20,7 +21,8 @@ if(TARGET drape)
 endif()
 
 # Not a test: the coloring / mode / hybrid-threshold study behind docs/BENCHMARKS.md (## Meshes).
-add_executable(drape_mesh_study ${CMAKE_CURRENT_LIST_DIR}/mesh_coloring_study.cpp)
+add_executable(drape_mesh_study ${CMAKE_CURRENT_LIST_DIR}/mesh_coloring_study.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/edge_coloring.cpp)
 target_link_libraries(drape_mesh_study PRIVATE drape_io drape_warnings)
 
 # The committed assets are byte for byte what scripts/gen_meshes.py makes (stdlib Python only).

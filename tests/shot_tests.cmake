@@ -1,7 +1,7 @@
-# Screenshot tests (issue 5): golden images rendered off-screen by OSMesa, `drape shot` bad
-# input, UI tests that click the ImGui panels, and the real-window smoke test under Xvfb.
-# Only where the viewer and the OSMesa path are built.
-if(NOT TARGET drape_headless)
+# Screenshot tests: golden images rendered off-screen by OSMesa, `drape shot` bad input, UI
+# tests that click the ImGui panels, and the real-window smoke test under Xvfb. Only where the
+# viewer and the OSMesa platform are built.
+if(NOT TARGET drape_platform_osmesa)
   return()
 endif()
 
@@ -20,8 +20,13 @@ set(DRAPE_SHOT_ENV
 # The cloth's front colour, kClothFront in app/render/renderer.h: the smoke test's probe.
 set(DRAPE_CLOTH_RGB "0.20 0.45 0.85")
 
+# Reading PNGs and the golden comparison policy: test code, not part of drape.
+add_library(drape_test_image STATIC ${DRAPE_SHOT_DIR}/image_compare.cpp)
+target_include_directories(drape_test_image PUBLIC ${DRAPE_SHOT_DIR})
+target_link_libraries(drape_test_image PUBLIC drape_image PRIVATE ${DRAPE_STB_LIB} drape_warnings)
+
 add_executable(drape_image_tool ${DRAPE_SHOT_DIR}/image_tool.cpp)
-target_link_libraries(drape_image_tool PRIVATE drape_image drape_warnings)
+target_link_libraries(drape_image_tool PRIVATE drape_test_image drape_warnings)
 
 # One test per golden case (tests/shots/cases.txt), so ctest -j runs them side by side.
 file(STRINGS ${DRAPE_SHOT_DIR}/cases.txt _drape_cases REGEX "^[a-z]")
@@ -58,7 +63,8 @@ set_tests_properties(shot.smoke_view PROPERTIES LABELS shot TIMEOUT 300 SKIP_RET
 # UI tests: ImGui driven through io.MousePos / io.MouseDown on the off-screen platform.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/ui_tests.cpp)
   add_executable(drape_ui_tests ${CMAKE_CURRENT_SOURCE_DIR}/ui/ui_tests.cpp)
-  target_link_libraries(drape_ui_tests PRIVATE drape_headless GTest::gtest_main drape_warnings)
+  target_link_libraries(drape_ui_tests PRIVATE drape_viewer drape_platform_osmesa drape_test_image
+    GTest::gtest_main drape_warnings)
   target_compile_definitions(drape_ui_tests PRIVATE
     DRAPE_UI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/ui/golden"
     DRAPE_UI_OUT_DIR="${CMAKE_BINARY_DIR}/ui")

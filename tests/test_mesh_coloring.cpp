@@ -8,6 +8,7 @@
 #include "drape/coloring.h"
 #include "drape/mesh.h"
 #include "drape/scene.h"
+#include "edge_coloring.h"
 #include "mesh_test_util.h"
 
 namespace drape {

@@ -1,5 +1,5 @@
-# Viewer tests (issue 4): the real GLFW window under Xvfb. Only where the viewer is built.
-if(NOT TARGET drape_viewer)
+# Viewer tests: the real GLFW window under Xvfb. Only where the viewer is built.
+if(NOT TARGET drape_platform_glfw)
   return()
 endif()
 find_program(DRAPE_XVFB_RUN xvfb-run)
@@ -19,7 +19,7 @@ set(_xvfb ${DRAPE_XVFB_RUN} -a -s "-screen 0 1280x720x24")
 
 # Mouse / keyboard: grab-drag-release by camera ray, panels capture the mouse, camera, keys.
 add_executable(drape_viewer_tests ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer_input.cpp)
-target_link_libraries(drape_viewer_tests PRIVATE drape_viewer GTest::gtest_main drape_warnings)
+target_link_libraries(drape_viewer_tests PRIVATE drape_viewer drape_platform_glfw GTest::gtest_main drape_warnings)
 add_test(NAME viewer.input COMMAND ${_xvfb} $<TARGET_FILE:drape_viewer_tests>)
 # RESOURCE_LOCK xvfb (shared with tests/shot_tests.cmake): concurrent `xvfb-run -a` can race
 # for one display number.

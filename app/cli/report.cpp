@@ -1,7 +1,6 @@
 #include "cli/report.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <sstream>
 
 #include "drape/metrics.h"
@@ -18,12 +17,16 @@ Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms) {
     return Status::success();
 }
 
+namespace {
+
 double median(std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
     const size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
+
+}  // namespace
 
 nlohmann::json make_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note) {
     using nlohmann::json;

@@ -14,10 +14,8 @@ namespace drape {
 /// returns the error (naming the frame) and leaves `frame_ms` partial.
 Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms);
 
-/// Median of the values (0 for none).
-double median(std::vector<double> v);
-
-/// The report: backend, device, threads, mode, sizes, colors, passes, timings, errors, hash.
+/// The report: backend, device, threads, mode, sizes, colors, passes, timings (the median of
+/// `frame_ms`), errors, hash.
 nlohmann::json make_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note);
 
 /// A short human-readable version of the report.

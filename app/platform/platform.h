@@ -1,19 +1,17 @@
-// The platform layer: what the renderer and the panels need from a window system, and
-// nothing more. A platform creates the GL 3.3 core context (and keeps it current on the
-// calling thread), feeds input, and presents frames. Two implementations exist: the GLFW
-// window (glfw_platform.h, `drape view`) and the OSMesa off-screen buffer (app/headless/,
-// `drape shot`). The renderer (app/render/) includes this header only, never GLFW.
+// The platform layer: what the viewer needs from a window system, and nothing more. A platform
+// creates the GL 3.3 core context (and keeps it current on the calling thread), feeds input,
+// and presents frames. Two backends sit side by side, as Dear ImGui's platform backends do: the
+// GLFW window (glfw_platform.h, `drape view`) and the OSMesa off-screen buffer
+// (osmesa_platform.h, `drape shot` and the UI tests). The viewer (app/viewer/) sees this
+// header only; the renderer (app/render/) sees none of app/platform/.
 #pragma once
 
 #include <string>
 #include <vector>
 
-namespace drape {
+#include "render/gl_loader.h"
 
-/// A GL entry point as returned by glfwGetProcAddress / OSMesaGetProcAddress.
-using GlProc = void (*)();
-/// A GL entry point lookup (handed to the glad loader by Renderer::init).
-using GlGetProcAddress = GlProc (*)(const char* name);
+namespace drape {
 
 /// Mouse buttons in InputState::mouse_down.
 enum MouseButton { kMouseLeft = 0, kMouseRight = 1, kMouseMiddle = 2 };
@@ -56,7 +54,7 @@ public:
     virtual const InputState& input() const = 0;
     /// The platform half of an ImGui frame: must set io.DisplaySize, io.DeltaTime,
     /// io.MousePos, io.MouseDown[0..2], io.MouseWheel and io.KeyShift (the GLFW backend
-    /// does all of it; off-screen, feed_imgui_input() in app/render/viewer_app.h does).
+    /// does all of it; off-screen, feed_imgui_input() does).
     /// Called once per frame, before ImGui::NewFrame().
     virtual void new_imgui_frame() = 0;
     /// Shows the frame just rendered (swap buffers; off-screen: glFinish).
@@ -66,5 +64,10 @@ public:
     /// Sets the window title (off-screen: ignored).
     virtual void set_title(const std::string& title) { (void)title; }
 };
+
+/// Sets the ImGui IO for one frame from platform input (what the GLFW backend does in a
+/// window): display size, delta time, mouse position / buttons / wheel, shift. For platforms
+/// without an ImGui backend; call before ImGui::NewFrame().
+void feed_imgui_input(const InputState& in, float dt);
 
 }  // namespace drape

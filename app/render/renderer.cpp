@@ -4,7 +4,6 @@
 
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
-#include <stb_image_write.h>
 
 #include <algorithm>
 #include <cmath>
@@ -344,19 +343,20 @@ void Renderer::new_imgui_frame() { ImGui_ImplOpenGL3_NewFrame(); }
 
 void Renderer::draw_imgui() { ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData()); }
 
-Status Renderer::save_png(const std::string& path, int fb_w, int fb_h) const {
-    if (fb_w <= 0 || fb_h <= 0) return Status::failure("empty framebuffer");
-    std::vector<unsigned char> px(static_cast<size_t>(fb_w) * static_cast<size_t>(fb_h) * 3);
+Image Renderer::read_pixels(int fb_w, int fb_h) const {
+    Image img;
+    img.width = std::max(fb_w, 0);
+    img.height = std::max(fb_h, 0);
+    img.rgba.resize(static_cast<size_t>(img.width) * img.height * 4);
+    if (img.rgba.empty()) return img;
+    glFinish();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, fb_w, fb_h, GL_RGB, GL_UNSIGNED_BYTE, px.data());
-    // GL rows are bottom-up, PNG rows top-down.
-    const size_t row = static_cast<size_t>(fb_w) * 3;
-    std::vector<unsigned char> flipped(px.size());
-    for (int y = 0; y < fb_h; ++y)
-        std::copy_n(&px[static_cast<size_t>(fb_h - 1 - y) * row], row, &flipped[static_cast<size_t>(y) * row]);
-    if (!stbi_write_png(path.c_str(), fb_w, fb_h, 3, flipped.data(), static_cast<int>(row)))
-        return Status::failure("could not write " + path);
-    return Status::success();
+    glReadPixels(0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    flip_rows(img);  // GL rows are bottom-up, PNG rows top-down
+    // Alpha in the framebuffer is whatever blending left there; a screenshot is opaque.
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+    return img;
 }
 
 }  // namespace drape

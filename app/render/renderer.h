@@ -1,7 +1,7 @@
 // The scene renderer: cloth (two-sided, smooth-shaded, or wireframe, or painted by solver
 // pass), sphere, checkered ground, the dragged particle, and the ImGui draw data. It draws
-// into whatever GL 3.3 core context is current; the platform layer (app/platform/) made it.
-// No GLFW, no OSMesa in here: the window and the screenshot tests share this code.
+// into whatever GL 3.3 core context is current and makes none: a platform (app/platform/)
+// did. No GLFW, no OSMesa in here: the window and the screenshot tests share this code.
 #pragma once
 
 #include <memory>
@@ -11,8 +11,9 @@
 #include "drape/plan.h"
 #include "drape/result.h"
 #include "drape/simulation.h"
-#include "platform/platform.h"
 #include "render/camera.h"
+#include "render/gl_loader.h"
+#include "render/image.h"
 
 namespace drape {
 
@@ -90,9 +91,9 @@ public:
     void new_imgui_frame();
     /// Draws ImGui's current draw data (after ImGui::Render()).
     void draw_imgui();
-    /// Reads the framebuffer (bottom-up rows flipped) and writes it as PNG. Call after
-    /// drawing, before the platform presents.
-    Status save_png(const std::string& path, int fb_w, int fb_h) const;
+    /// Reads the default framebuffer (rows flipped top-down, alpha 255). Call after drawing,
+    /// before the platform presents.
+    Image read_pixels(int fb_w, int fb_h) const;
 
 private:
     /// State and GL / CUDA objects, defined in the .cpp.

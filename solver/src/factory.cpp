@@ -21,6 +21,11 @@ const char* to_string(Stage s) {
     return "unknown";
 }
 
+const std::vector<std::string>& backend_names() {
+    static const std::vector<std::string> names = {"serial", "omp", "cuda"};
+    return names;
+}
+
 std::vector<std::string> compiled_backends() {
 #if defined(DRAPE_HAS_CUDA)
     return {"cuda", "omp", "serial"};
@@ -70,7 +75,7 @@ Result<std::unique_ptr<Solver>> create_solver(const std::string& backend, const 
         return R(std::move(s));
 #endif
     }
-    return R::failure("unknown backend '" + backend + "' (choose serial, omp or cuda)");
+    return R::failure("unknown backend '" + backend + "' (choose " + choice_list(backend_names()) + ")");
 }
 
 }  // namespace drape

@@ -17,10 +17,32 @@ const char* to_string(SolveMode m) {
     return "unknown";
 }
 
+const std::vector<SolveMode>& solve_modes() {
+    static const std::vector<SolveMode> modes = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid,
+                                                 SolveMode::SeedSplit};
+    return modes;
+}
+
+const char* mode_label(SolveMode m) {
+    switch (m) {
+        case SolveMode::Jacobi: return "Jacobi";
+        case SolveMode::Coloring: return "Coloring";
+        case SolveMode::Hybrid: return "Hybrid";
+        case SolveMode::SeedSplit: return "Seed split";
+    }
+    return "unknown";
+}
+
+std::string mode_choices() {
+    std::vector<std::string> names;
+    for (SolveMode m : solve_modes()) names.push_back(to_string(m));
+    return choice_list(names);
+}
+
 Result<SolveMode> parse_mode(const std::string& name) {
-    for (SolveMode m : {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit})
+    for (SolveMode m : solve_modes())
         if (name == to_string(m)) return m;
-    return Result<SolveMode>::failure("unknown mode '" + name + "' (choose jacobi, coloring, hybrid or seed)");
+    return Result<SolveMode>::failure("unknown mode '" + name + "' (choose " + mode_choices() + ")");
 }
 
 namespace {

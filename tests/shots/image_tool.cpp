@@ -1,5 +1,5 @@
 // drape_image_tool: the screenshot tests' image checks, on the one comparison policy in
-// app/headless/image.cpp.
+// tests/shots/image_compare.cpp.
 //   compare GOLDEN ACTUAL DIFF   exit 0 when ACTUAL matches GOLDEN within golden_tolerance();
 //                                else writes DIFF (differences in red) and exits 1
 //   stats IMAGE R G B MIN_VARIANCE MIN_PIXELS
@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "image.h"
+#include "image_compare.h"
 
 using namespace drape;
 

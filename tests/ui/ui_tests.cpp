@@ -16,10 +16,10 @@
 
 #include "drape/scene.h"
 #include "drape/simulation.h"
-#include "image.h"
-#include "osmesa_platform.h"
+#include "image_compare.h"
+#include "platform/osmesa_platform.h"
 #include "render/camera.h"
-#include "render/viewer_app.h"
+#include "viewer/viewer_app.h"
 
 namespace drape {
 namespace {
@@ -57,8 +57,9 @@ protected:
 
     Simulation& sim() { return app_->simulation(); }
 
+    // One frame, read back into last_ (what expect_golden compares).
     void frame() {
-        ASSERT_TRUE(app_->frame());
+        ASSERT_TRUE(app_->frame(&last_));
         ASSERT_EQ(app_->error(), "");
     }
     // Off every panel and off the cloth: hovers nothing, clicks nothing.
@@ -120,7 +121,7 @@ protected:
     // Compares the current frame with tests/ui/golden/NAME.png; on failure writes the actual
     // and diff images under the build's ui/ folder and prints their paths.
     void expect_golden(const std::string& name) {
-        const Image img = platform_->read_pixels();
+        const Image& img = last_;
         const std::string golden = std::string(DRAPE_UI_GOLDEN_DIR) + "/" + name + ".png";
         const char* regen = std::getenv("DRAPE_UI_WRITE_GOLDENS");
         if (regen && std::string(regen) == "1") {
@@ -157,6 +158,7 @@ protected:
 
     std::unique_ptr<OsmesaPlatform> platform_;
     std::unique_ptr<ViewerApp> app_;
+    Image last_;
 };
 
 TEST_F(UiTest, ModeButtonsSwitchTheSolveMode) {

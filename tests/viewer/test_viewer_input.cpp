@@ -12,7 +12,7 @@
 #include "drape/pick.h"
 #include "drape/scene.h"
 #include "platform/glfw_platform.h"
-#include "render/viewer_app.h"
+#include "viewer/viewer_app.h"
 
 namespace drape {
 namespace {

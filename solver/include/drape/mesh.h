@@ -4,7 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "drape/coloring.h"
 #include "drape/model.h"
 #include "drape/result.h"
 #include "drape/scene.h"
@@ -55,13 +54,6 @@ Result<PolygonMesh> read_obj(const std::string& path, std::vector<std::string>* 
 /// double that constraint's weight in Jacobi).
 Result<ClothModel> build_mesh_cloth(const PolygonMesh& mesh, const MeshOptions& options,
                                     std::vector<std::string>* warnings = nullptr);
-
-/// Edge coloring by Misra-Gries: particles are vertices, constraints edges, so a simple graph
-/// (no repeated particle pair) gets at most max_valence + 1 colors (Vizing), where first-fit
-/// greedy can need up to 2 max_valence - 1. Colors are numbered by decreasing size; repeated
-/// pairs, if any, take first-fit colors above. Constraints not in `ids` get -1. A proposal for
-/// meshes, measured against color_constraints in docs/BENCHMARKS.md (## Meshes).
-Coloring vizing_color(const ClothModel& model, const std::vector<int>& ids);
 
 /// The .obj files directly in `dir`, sorted by name (empty if the folder is missing).
 std::vector<std::string> list_mesh_files(const std::string& dir);

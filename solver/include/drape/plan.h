@@ -18,8 +18,14 @@ enum class SolveMode {
     Hybrid,     ///< the small-color tail as one Jacobi pass, then the big colors as independent passes
     SeedSplit,  ///< the seed demo's split: stretch colored, shear + bending one Jacobi pass
 };
-/// "jacobi", "coloring", "hybrid", "seed".
+/// Every mode, in the order commands and panels list them.
+const std::vector<SolveMode>& solve_modes();
+/// "jacobi", "coloring", "hybrid", "seed": the name commands take.
 const char* to_string(SolveMode m);
+/// "Jacobi", "Coloring", "Hybrid", "Seed split": the name panels show.
+const char* mode_label(SolveMode m);
+/// The mode names, for messages: "jacobi, coloring, hybrid or seed".
+std::string mode_choices();
 /// Parses a mode name; fails with the list of valid names.
 Result<SolveMode> parse_mode(const std::string& name);
 

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace drape {
 
@@ -44,5 +45,13 @@ struct Status {
     /// Failure with a message.
     static Status failure(std::string m) { return {std::move(m)}; }
 };
+
+/// "a, b or c": the choices an error message offers.
+inline std::string choice_list(const std::vector<std::string>& names) {
+    std::string out;
+    for (size_t i = 0; i < names.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+    return out;
+}
 
 }  // namespace drape

@@ -1,9 +1,18 @@
-// Scene builders: the seed's grid cloth and the default scene description.
+// A scene: the cloth (a grid or an OBJ mesh), its pins, the parameters (colliders included) and
+// how it is solved, in one description that every command and the viewer build from.
 #pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "drape/model.h"
 #include "drape/params.h"
+#include "drape/plan.h"
 #include "drape/result.h"
+#include "drape/simulation.h"
+#include "drape/solver.h"
+#include "drape/tunables.h"
 
 namespace drape {
 
@@ -31,5 +40,37 @@ Result<ClothModel> build_grid(const GridSpec& spec);
 
 /// Sets inverse mass 0 on the chosen particles (grid corners, or for meshes the highest vertices).
 void apply_pins(ClothModel& model, Pins pins);
+
+/// How a scene is solved: the solve mode, its hybrid threshold and the backend.
+struct SolveSetup {
+    SolveMode mode = SolveMode::Hybrid;                ///< jacobi, coloring, hybrid or seed
+    float hybrid_fraction = kDefaultHybridFraction;    ///< hybrid threshold, [0, 1]
+    std::string backend = "auto";                      ///< a backend_names() entry, or "auto"
+    SolverOptions options;                             ///< threads, device
+};
+
+/// Everything a simulation is made from. A new kind of input is one field here: the cloth's
+/// source, its pins, the parameters (the colliders live in SimParams, where the solver reads
+/// them: today the sphere and the ground) and the solve setup.
+struct SceneDesc {
+    GridSpec grid;             ///< the cloth when mesh_path is empty (cells, spacing, height)
+    std::string mesh_path;     ///< an OBJ file instead of the grid
+    float mesh_width = 1.0f;   ///< the mesh is scaled to this width (m), see MeshOptions
+    Pins pins = Pins::None;    ///< which particles start pinned
+    SimParams params;          ///< step, substeps, compliance, colliders
+    SolveSetup solve;          ///< mode, hybrid threshold, backend
+};
+
+/// The cloth of a scene: the grid, or the mesh read from mesh_path, with its pins. Mesh repairs
+/// go to `warnings`. Fails with one line (bad grid size, unreadable or unusable mesh).
+/// Defined in drape_io (it reads files).
+Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>* warnings = nullptr);
+
+/// The simulation of a scene on `cloth` (from build_cloth). Backend "auto" becomes
+/// auto_backend(); if that picked cuda and it fails to start, it falls back to omp. `note`
+/// gets why the backend is the one it is ("" when asked for by name). An explicitly named
+/// backend that fails is an error.
+Result<std::unique_ptr<Simulation>> create_simulation(const SceneDesc& scene, ClothModel cloth,
+                                                      std::string* note = nullptr);
 
 }  // namespace drape

@@ -120,6 +120,8 @@ public:
     virtual bool write_vertices_to_device(void* device_ptr) { (void)device_ptr; return false; }
 };
 
+/// Every backend drape knows, whether built here or not: "serial", "omp", "cuda".
+const std::vector<std::string>& backend_names();
 /// Backends compiled into this build, in preference order ("cuda" first where built).
 std::vector<std::string> compiled_backends();
 /// Backends that can run here now (cuda only with a usable device).

@@ -13,29 +13,26 @@
 #include <memory>
 #include <string>
 
+#include "drape/scene.h"
 #include "drape/simulation.h"
 #include "platform/platform.h"
-#include "render/panels.h"
+#include "render/image.h"
+#include "viewer/panels.h"
 
 namespace drape {
 
 /// How the viewer runs.
 struct ViewerConfig {
     bool lockstep = false;        ///< one simulated frame per rendered frame, no worker thread
-    SceneDesc scene;              ///< how the initial cloth was built (for rebuilds)
-    SolverOptions solver_options; ///< threads / device for backend switches
+    /// How the initial cloth was built (the Scene panel rebuilds from it; solve.options are
+    /// used for backend switches).
+    SceneDesc scene;
     std::string backend_note;     ///< why this backend was chosen (shown in title and panel)
-    std::string mesh_dir;         ///< folder of OBJ files for the Scene panel ("" = find_asset_dir)
     /// Shots and UI goldens: no machine-specific text (CPU / GPU name, threads, GL version) and
     /// no wall-clock solver timings (sim ms and stage times stay 0); fps and frame ms then
     /// come from Platform::time() only, as always.
     bool reproducible = false;
 };
-
-/// Sets the ImGui IO for one frame from platform input (what the GLFW backend does in a
-/// window): display size, delta time, mouse position / buttons / wheel, shift. For off-screen
-/// platforms; call before ImGui::NewFrame().
-void feed_imgui_input(const InputState& in, float dt);
 
 /// The assets folder: next to the executable (<exe dir>/assets), then <exe dir>/../share/drape,
 /// then the source tree's assets/. "" when none exists.
@@ -56,9 +53,9 @@ public:
     /// Creates the ImGui context, the platform's ImGui side and the renderer. On failure
     /// (e.g. no GL 3.3) the message says why; nothing is left half-initialised.
     Status init();
-    /// One rendered frame. With a `screenshot` path, the frame (UI included) is also written
-    /// as PNG before it is presented. Returns false when the window was closed.
-    bool frame(const std::string& screenshot = "");
+    /// One rendered frame. With `capture`, the frame (UI included) is also read back into it
+    /// before it is presented. Returns false when the window was closed.
+    bool frame(Image* capture = nullptr);
     /// Waits for the worker thread, then returns the simulation (for final reports).
     Simulation& simulation();
     /// The panels' state (camera, toggles, pause): tests and commands may set it.
@@ -67,10 +64,8 @@ public:
     const Panels& panels() const;
     /// The measurements shown in the Stats panel.
     const Stats& stats() const;
-    /// First hard failure: non-finite state, screenshot not written. Empty when none.
+    /// First hard failure (a non-finite state). Empty when none.
     const std::string& error() const;
-    /// Why the last requested screenshot was not written ("" when it was, or none was asked).
-    const std::string& screenshot_error() const;
 
 private:
     /// State and GL / CUDA objects, defined in the .cpp.

@@ -1,15 +1,15 @@
-#include "render/viewer_app.h"
+#include "viewer/viewer_app.h"
 
 #include <imgui.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 
+#include "drape/mesh.h"
 #include "drape/metrics.h"
-#include "render/viewer_app_impl.h"
+#include "viewer/viewer_app_impl.h"
 
 namespace drape {
 
@@ -20,18 +20,6 @@ constexpr double kStretchEverySec = 0.25;  // stretch error costs a pass over al
 
 double ema(double old, double value) { return old <= 0.0 ? value : old * 0.9 + value * 0.1; }
 }  // namespace
-
-void feed_imgui_input(const InputState& in, float dt) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(static_cast<float>(in.window_w), static_cast<float>(in.window_h));
-    io.DisplayFramebufferScale = ImVec2(static_cast<float>(in.fb_w) / static_cast<float>(std::max(in.window_w, 1)),
-                                        static_cast<float>(in.fb_h) / static_cast<float>(std::max(in.window_h, 1)));
-    io.DeltaTime = dt > 0.0f ? dt : 1.0f / 60.0f;
-    io.MousePos = ImVec2(in.mouse_x, in.mouse_y);
-    for (int i = 0; i < 3; ++i) io.MouseDown[i] = in.mouse_down[i];
-    io.MouseWheel = in.wheel;
-    io.KeyShift = in.shift;
-}
 
 std::string find_asset_dir() {
     namespace fs = std::filesystem;
@@ -46,6 +34,16 @@ std::string find_asset_dir() {
     for (const fs::path& p : candidates)
         if (fs::is_directory(p, ec)) return p.string();
     return "";
+}
+
+void ViewerApp::Impl::list_meshes() {
+    const std::string assets = find_asset_dir();
+    ui.meshes = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/meshes");
+    if (!ui.meshes.empty()) ui.mesh_choice = 0;
+    std::error_code ec;
+    for (size_t i = 0; i < ui.meshes.size(); ++i)  // the running mesh, if it is one of them
+        if (!ui.scene.mesh_path.empty() && std::filesystem::equivalent(ui.meshes[i], ui.scene.mesh_path, ec))
+            ui.mesh_choice = static_cast<int>(i);
 }
 
 ViewerApp::ViewerApp(Platform& platform, std::unique_ptr<Simulation> sim, ViewerConfig config)
@@ -67,7 +65,6 @@ UiState& ViewerApp::ui() { return impl_->ui; }
 const Stats& ViewerApp::stats() const { return impl_->stats; }
 const Panels& ViewerApp::panels() const { return impl_->panels; }
 const std::string& ViewerApp::error() const { return impl_->error; }
-const std::string& ViewerApp::screenshot_error() const { return impl_->screenshot_error; }
 
 Status ViewerApp::init() {
     Impl& m = *impl_;
@@ -81,24 +78,11 @@ Status ViewerApp::init() {
     m.platform_imgui = true;
     Status s = m.renderer.init(m.platform.gl_loader());
     if (!s.ok()) return s;
-    m.renderer_ready = true;
     m.runner = std::make_unique<SimRunner>(!m.config.lockstep);
 
     m.ui.backends = available_backends();
     m.ui.scene = m.config.scene;
-    std::string mesh_dir = m.config.mesh_dir;
-    if (mesh_dir.empty()) {
-        std::string assets = find_asset_dir();
-        if (!assets.empty()) mesh_dir = assets + "/meshes";
-    }
-    std::error_code ec;
-    for (const auto& e : std::filesystem::directory_iterator(mesh_dir, ec))
-        if (e.path().extension() == ".obj") m.ui.meshes.push_back(e.path().string());
-    std::sort(m.ui.meshes.begin(), m.ui.meshes.end());
-    if (!m.ui.meshes.empty()) m.ui.mesh_choice = 0;
-    for (size_t i = 0; i < m.ui.meshes.size(); ++i)  // the running mesh, if it is one of them
-        if (m.ui.scene.use_mesh && std::filesystem::equivalent(m.ui.meshes[i], m.ui.scene.mesh_path, ec))
-            m.ui.mesh_choice = static_cast<int>(i);
+    m.list_meshes();
 
     m.stats.backend_note = m.config.backend_note;
     m.stats.lockstep = m.config.lockstep;
@@ -121,7 +105,7 @@ Status ViewerApp::init() {
     return Status::success();
 }
 
-bool ViewerApp::frame(const std::string& screenshot) {
+bool ViewerApp::frame(Image* capture) {
     Impl& m = *impl_;
     if (!m.platform.poll()) return false;
     const InputState& in = m.platform.input();
@@ -129,58 +113,65 @@ bool ViewerApp::frame(const std::string& screenshot) {
     const double dt = std::clamp(now - m.last_time, 0.0, 0.25);
     m.last_time = now;
 
-    m.renderer.new_imgui_frame();
-    m.platform.new_imgui_frame();
-    ImGui::NewFrame();
-    const ImGuiIO& io = ImGui::GetIO();
-    m.handle_pointer(in, io.WantCaptureMouse);
-    m.handle_keys(in, io.WantCaptureKeyboard);
-    if (m.ui.show_panels) {
-        std::vector<Action> acts = m.panels.draw(*m.sim, m.stats, m.ui);
-        m.actions.insert(m.actions.end(), acts.begin(), acts.end());
-    }
-
-    if (dt > 0.0) {
-        // Averaged over frame times, not rates: one slow frame among fast ones must show.
-        m.stats.frame_ms = ema(m.stats.frame_ms, dt * 1000.0);
-        m.stats.fps = 1000.0 / m.stats.frame_ms;
-    }
-    push_history(m.stats.fps_history, static_cast<float>(m.stats.fps));
-    if (!m.ui.paused) m.owed_frames = std::min(m.owed_frames + dt / m.sim->params().frame_dt, kMaxOwedFrames);
-    if (now - m.window_start >= 0.5) {
-        m.stats.sim_fps = static_cast<double>(m.window_frames) / (now - m.window_start);
-        m.stats.slower_than_real_time =
-            !m.ui.paused && !m.config.lockstep && m.stats.sim_fps < 0.9 / m.sim->params().frame_dt;
-        m.window_start = now;
-        m.window_frames = 0;
-    }
-
-    if (!m.runner->busy()) {
-        m.take_batch();
-        m.apply_pointer(in);
-        m.apply_actions();
-        if (m.config.lockstep) {
-            m.start_batch(dt);
-            m.take_batch();
-            m.upload_vertices(now);
-        } else {
-            m.upload_vertices(now);
-            m.start_batch(dt);
-        }
-    }
+    m.begin_ui(in);
+    m.update_rates(now, dt);
+    if (!m.runner->busy()) m.advance(in, now);
     m.prev_input = in;
-
-    const bool visible = in.fb_w > 0 && in.fb_h > 0;  // a minimised window has no pixels
-    if (visible) m.renderer.draw(*m.sim, m.ui.view, in.fb_w, in.fb_h);
-    ImGui::Render();
-    if (visible) m.renderer.draw_imgui();
-    if (!screenshot.empty()) {
-        Status s = m.renderer.save_png(screenshot, in.fb_w, in.fb_h);
-        m.screenshot_error = s.error;
-        if (!s.ok() && m.error.empty()) m.error = s.error;
-    }
+    m.draw(in, capture);
     m.platform.present();
     return true;
+}
+
+void ViewerApp::Impl::begin_ui(const InputState& in) {
+    renderer.new_imgui_frame();
+    platform.new_imgui_frame();
+    ImGui::NewFrame();
+    const ImGuiIO& io = ImGui::GetIO();
+    handle_pointer(in, io.WantCaptureMouse);
+    handle_keys(in, io.WantCaptureKeyboard);
+    if (ui.show_panels) {
+        std::vector<Action> acts = panels.draw(*sim, stats, ui);
+        actions.insert(actions.end(), acts.begin(), acts.end());
+    }
+}
+
+void ViewerApp::Impl::update_rates(double now, double dt) {
+    if (dt > 0.0) {
+        // Averaged over frame times, not rates: one slow frame among fast ones must show.
+        stats.frame_ms = ema(stats.frame_ms, dt * 1000.0);
+        stats.fps = 1000.0 / stats.frame_ms;
+    }
+    push_history(stats.fps_history, static_cast<float>(stats.fps));
+    if (!ui.paused) owed_frames = std::min(owed_frames + dt / sim->params().frame_dt, kMaxOwedFrames);
+    if (now - window_start >= 0.5) {
+        stats.sim_fps = static_cast<double>(window_frames) / (now - window_start);
+        stats.slower_than_real_time =
+            !ui.paused && !config.lockstep && stats.sim_fps < 0.9 / sim->params().frame_dt;
+        window_start = now;
+        window_frames = 0;
+    }
+}
+
+void ViewerApp::Impl::advance(const InputState& in, double now) {
+    take_batch();
+    apply_pointer(in);
+    apply_actions();
+    if (config.lockstep) {
+        start_batch();
+        take_batch();
+        upload_vertices(now);
+    } else {
+        upload_vertices(now);
+        start_batch();
+    }
+}
+
+void ViewerApp::Impl::draw(const InputState& in, Image* capture) {
+    const bool visible = in.fb_w > 0 && in.fb_h > 0;  // a minimised window has no pixels
+    if (visible) renderer.draw(*sim, ui.view, in.fb_w, in.fb_h);
+    ImGui::Render();
+    if (visible) renderer.draw_imgui();
+    if (capture) *capture = renderer.read_pixels(in.fb_w, in.fb_h);
 }
 
 void ViewerApp::Impl::handle_pointer(const InputState& in, bool imgui_mouse) {
@@ -272,8 +263,7 @@ void ViewerApp::Impl::take_batch() {
     stats.frame = sim->frame();
 }
 
-void ViewerApp::Impl::start_batch(double dt) {
-    (void)dt;
+void ViewerApp::Impl::start_batch() {
     int frames = 0;
     if (ui.paused) {
         if (step_requests > 0) {

@@ -8,22 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "drape/mesh.h"
 #include "drape/metrics.h"
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "render/renderer.h"
 
 namespace drape {
-
-/// How the current cloth was built, so the Scene panel can rebuild it with changes.
-struct SceneDesc {
-    bool use_mesh = false;  ///< mesh instead of grid
-    GridSpec grid;          ///< grid spec (when !use_mesh)
-    std::string mesh_path;  ///< OBJ file (when use_mesh)
-    MeshOptions mesh;       ///< mesh placement (when use_mesh)
-    Pins pins = Pins::None; ///< pinned corners
-};
 
 /// One request from the panels or the keyboard.
 struct Action {

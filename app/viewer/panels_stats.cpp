@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "render/panels_internal.h"
+#include "viewer/panels_internal.h"
 
 namespace drape {
 

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "render/panels.h"
+#include "viewer/panels.h"
 #include "render/renderer.h"
-#include "render/sim_runner.h"
-#include "render/viewer_app.h"
+#include "viewer/sim_runner.h"
+#include "viewer/viewer_app.h"
 
 namespace drape {
 
@@ -33,10 +33,8 @@ struct ViewerApp::Impl {
     Stats stats;                         ///< what the Stats panel shows
     std::unique_ptr<SimRunner> runner;   ///< worker thread (or inline in lockstep)
     std::string error;                   ///< first hard failure
-    std::string screenshot_error;        ///< last screenshot failure
     bool imgui_context = false;          ///< ImGui::CreateContext done
     bool platform_imgui = false;         ///< platform's ImGui side installed
-    bool renderer_ready = false;         ///< renderer initialised
 
     InputState prev_input;               ///< last frame's input (edges, motion deltas)
     bool left_grabbing = false;          ///< left button holds (or is trying to hold) the cloth
@@ -60,6 +58,16 @@ struct ViewerApp::Impl {
     Impl(Platform& p, std::unique_ptr<Simulation> s, ViewerConfig c)
         : platform(p), sim(std::move(s)), config(std::move(c)) {}
 
+    /// The OBJ files of the assets' meshes folder for the Scene panel, the running one chosen.
+    void list_meshes();
+    /// ImGui frame start, input to camera / queued work, the panels.
+    void begin_ui(const InputState& in);
+    /// fps, owed real-time frames, simulated frames per second.
+    void update_rates(double now, double dt);
+    /// With the solver idle: finished batch in, queued work applied, next batch out, vertices up.
+    void advance(const InputState& in, double now);
+    /// The scene and the panels; read back into `capture` when given.
+    void draw(const InputState& in, Image* capture);
     /// Camera moves now; grab / drag / release are queued (WantCaptureMouse respected).
     void handle_pointer(const InputState& in, bool imgui_mouse);
     /// Shortcut keys to actions (not while ImGui wants the keyboard).
@@ -77,7 +85,7 @@ struct ViewerApp::Impl {
     /// Folds a finished batch into the stats.
     void take_batch();
     /// Starts the next batch if any frame is owed (or a single step asked for).
-    void start_batch(double dt);
+    void start_batch();
     /// Renderer topology, counts and home camera for a new cloth.
     void on_new_cloth();
     /// Window title: cloth, mode, backend and why.

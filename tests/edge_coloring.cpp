@@ -1,5 +1,8 @@
 // Misra-Gries edge coloring: particles are vertices, constraints edges; at most max valence + 1
 // colors on a simple graph (Vizing's bound), where first-fit greedy may need up to 2*max - 1.
+// Used by the mesh tests and the coloring study only; the solver colors with coloring.h.
+#include "edge_coloring.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
@@ -7,8 +10,6 @@
 #include <unordered_set>
 #include <vector>
 
-#include "drape/coloring.h"
-#include "drape/mesh.h"
 
 namespace drape {
 namespace {

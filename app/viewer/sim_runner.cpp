@@ -1,4 +1,4 @@
-#include "render/sim_runner.h"
+#include "viewer/sim_runner.h"
 
 #include <sys/resource.h>
 #include <sys/syscall.h>

@@ -2,12 +2,14 @@
 // Every check that can fail runs before the simulation does, so bad input costs nothing and
 // leaves nothing behind; the PNG itself is written to a temp file and renamed.
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/scene_options.h"
-#include "shot.h"
+#include "platform/osmesa_platform.h"
+#include "viewer/still.h"
 
 namespace drape {
 
@@ -20,7 +22,7 @@ struct ShotOptions {
     SceneOptions scene;
     std::string out;
     std::string size = "320x240";
-    ShotView view;
+    StillView view;
     bool quiet = false;
 };
 
@@ -29,33 +31,38 @@ int fail(const std::string& message) {
     return 2;
 }
 
-// How the cloth was built, for the Scene panel (which rebuilds from it).
-SceneDesc scene_desc(const SceneOptions& s) {
-    SceneDesc d;
-    d.use_mesh = !s.mesh.empty();
-    d.mesh_path = s.mesh;
-    auto grid = parse_grid(s.grid, kDefaultShotGrid);
-    if (grid) d.grid = grid.value();
-    d.grid.spacing = static_cast<float>(s.spacing);
-    d.pins = s.pins == "corners" ? Pins::TopCorners : Pins::None;
-    d.mesh.pins = d.pins;
-    return d;
+Result<std::pair<int, int>> parse_size(const std::string& text) {
+    using R = Result<std::pair<int, int>>;
+    const std::string why = "--size must be WxH with each side 1.." + std::to_string(kMaxOffscreenSize) +
+                            " (got '" + text + "')";
+    const size_t x = text.find_first_of("xX");
+    if (x == std::string::npos || x == 0 || x + 1 >= text.size()) return R::failure(why);
+    long v[2] = {0, 0};
+    const std::string parts[2] = {text.substr(0, x), text.substr(x + 1)};
+    for (int i = 0; i < 2; ++i) {
+        if (parts[i].size() > 6) return R::failure(why);
+        for (char c : parts[i])
+            if (c < '0' || c > '9') return R::failure(why);
+        v[i] = std::strtol(parts[i].c_str(), nullptr, 10);
+        if (v[i] < 1 || v[i] > kMaxOffscreenSize) return R::failure(why);
+    }
+    return std::make_pair(static_cast<int>(v[0]), static_cast<int>(v[1]));
 }
 
 int run_shot(const ShotOptions& o) {
     auto size = parse_size(o.size);
     if (!size) return fail(size.error());
-    if (o.scene.frames < 0) return fail("--frames must be >= 0");
     Status writable = check_writable(o.out);
     if (!writable.ok()) return fail(writable.error);
-
-    auto setup = build_scene(o.scene, kDefaultShotGrid);
-    if (!setup) return fail(setup.error());
+    Result<SceneDesc> scene = scene_from_options(o.scene, kDefaultShotGrid);
+    if (!scene) return fail(scene.error());
+    Result<ClothModel> cloth = build_cloth(scene.value());
+    if (!cloth) return fail(cloth.error());
     // The context before the simulation: a machine without OSMesa fails in milliseconds.
     auto platform = OsmesaPlatform::create(size.value().first, size.value().second);
     if (!platform) return fail(platform.error());
-    std::string note = setup.value().backend_note;
-    auto sim = make_simulation(setup.value(), o.scene, &note);
+    std::string note;
+    auto sim = create_simulation(scene.value(), cloth.take(), &note);
     if (!sim) return fail(sim.error());
 
     const std::string backend = sim.value()->solver().info().name;
@@ -66,18 +73,16 @@ int run_shot(const ShotOptions& o) {
         return 1;
     }
     ViewerConfig config;
-    config.scene = scene_desc(o.scene);
+    config.scene = scene.value();
     config.backend_note = note;
-    config.solver_options.threads = o.scene.threads;
-    auto image = render_shot(sim.take(), *platform.value(), o.view, config);
+    auto image = render_still(sim.take(), *platform.value(), o.view, config);
     if (!image) return fail(image.error());
     Status wrote = write_png_atomic(o.out, image.value());
     if (!wrote.ok()) return fail(wrote.error);
     if (!o.quiet)
-        std::printf("wrote %s (%dx%d, frame %d, %s %s, %s)%s%s\n", o.out.c_str(),
-                    image.value().width, image.value().height, o.scene.frames, backend.c_str(),
-                    mode.c_str(), platform.value()->description().c_str(),
-                    note.empty() ? "" : "; ", note.c_str());
+        std::printf("wrote %s (%dx%d, frame %d, %s %s, %s)%s%s\n", o.out.c_str(), image.value().width,
+                    image.value().height, o.scene.frames, backend.c_str(), mode.c_str(),
+                    platform.value()->description().c_str(), note.empty() ? "" : "; ", note.c_str());
     return 0;
 }
 

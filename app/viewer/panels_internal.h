@@ -1,7 +1,7 @@
 // Internal to the panels: the Stats panel lives in its own file.
 #pragma once
 
-#include "render/panels.h"
+#include "viewer/panels.h"
 
 namespace drape {
 

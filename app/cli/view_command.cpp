@@ -8,7 +8,7 @@
 #include "cli/scene_options.h"
 #include "drape/scene.h"
 #include "platform/glfw_platform.h"
-#include "render/viewer_app.h"
+#include "viewer/viewer_app.h"
 
 namespace drape {
 
@@ -42,94 +42,87 @@ int default_viewer_threads() {
     return hw > 1 ? static_cast<int>(hw) - 1 : 1;
 }
 
-int run_view(SceneOptions opts, const ViewOptions& vo) {
-    // The default cloth depends on where it will run.
-    std::string why;
-    const bool default_scene = opts.grid.empty() && opts.mesh.empty();
-    const std::string planned = opts.backend == "auto" ? auto_backend(&why) : opts.backend;
-    const bool cuda = planned == "cuda";
-    Result<SceneSetup> setup = build_scene(opts, cuda ? kCudaGrid : kCpuGrid);
-    if (!setup) {
-        std::cerr << "drape view: " << setup.error() << "\n";
-        return 2;
+int fail(const std::string& why, const char* hint = nullptr) {
+    std::cerr << "drape view: " << why << (hint ? std::string("; ") + hint : "") << "\n";
+    return 2;
+}
+
+/// The scene of the options. The default grid depends on where it will run: the seed's
+/// 500x500 on a GPU, else kCpuGrid cells over the same 5 m (the Scene panel's grid for a mesh
+/// too). `cpu_sized` is set when that CPU default was taken.
+Result<SceneDesc> view_scene(const SceneOptions& opts, bool* cpu_sized) {
+    const bool cuda = (opts.backend == "auto" ? auto_backend() : opts.backend) == "cuda";
+    const int n = cuda ? kCudaGrid : kCpuGrid;
+    Result<SceneDesc> scene = scene_from_options(opts, n);
+    if (scene && opts.grid.empty() && opts.default_spacing())
+        scene.value().grid.spacing = kSeedClothSize / static_cast<float>(n);
+    *cpu_sized = !cuda && opts.grid.empty() && opts.mesh.empty();
+    return scene;
+}
+
+/// Runs the window until closed, or for `frames` frames (> 0), the last one read into `last`.
+int frame_loop(ViewerApp& app, int frames, Image* last) {
+    int rendered = 0;
+    for (;;) {
+        const bool final_frame = frames > 0 && rendered + 1 == frames;
+        if (!app.frame(final_frame ? last : nullptr)) break;
+        ++rendered;
+        if (final_frame) break;
     }
-    for (const std::string& w : setup.value().warnings) std::cerr << "drape view: warning: " << w << "\n";
-    SceneDesc desc;
-    desc.pins = opts.pins == "corners" ? Pins::TopCorners : Pins::None;
-    if (!opts.mesh.empty()) {
-        desc.use_mesh = true;
-        desc.mesh_path = opts.mesh;
+    return rendered;
+}
+
+void print_summary(ViewerApp& app, int rendered, double secs) {
+    const Simulation& done = app.simulation();
+    const Stats& st = app.stats();
+    std::printf("drape view: %d frames rendered in %.2f s (%.1f fps), %lld simulated, sim %.2f ms/frame, "
+                "%s %s, %s, %s\n",
+                rendered, secs, secs > 0 ? rendered / secs : 0.0, done.frame(), st.sim_ms, done.model().name.c_str(),
+                to_string(done.mode()), st.backend.name.c_str(), st.vertex_path.c_str());
+}
+
+int run_view(const SceneOptions& opts, const ViewOptions& vo) {
+    bool cpu_sized = false;
+    Result<SceneDesc> scene = view_scene(opts, &cpu_sized);
+    if (!scene) return fail(scene.error());
+    if (!vo.screenshot.empty()) {
+        Status writable = check_writable(vo.screenshot);
+        if (!writable.ok()) return fail(writable.error);
     }
-    // The grid the Scene panel starts from: the one given, else this machine's default.
-    desc.grid.nx = desc.grid.ny = cuda ? kCudaGrid : kCpuGrid;
-    desc.grid.spacing = kSeedClothSize / static_cast<float>(desc.grid.nx);
-    const bool spacing_given = opts.spacing != SceneOptions{}.spacing;
-    if (!opts.grid.empty()) {
-        desc.grid = parse_grid(opts.grid, kCpuGrid).value();  // build_scene accepted it
-        desc.grid.spacing = static_cast<float>(opts.spacing);
-    } else if (opts.mesh.empty()) {
-        if (spacing_given) desc.grid.spacing = static_cast<float>(opts.spacing);
-        if (default_scene && !cuda) {
-            Result<ClothModel> m = build_grid(desc.grid);
-            if (!m) {
-                std::cerr << "drape view: " << m.error() << "\n";
-                return 2;
-            }
-            setup.value().model = m.take();
-            apply_pins(setup.value().model, desc.pins);
-        }
-    }
+    std::vector<std::string> warnings;
+    Result<ClothModel> cloth = build_cloth(scene.value(), &warnings);
+    if (!cloth) return fail(cloth.error());
+    for (const std::string& w : warnings) std::cerr << "drape view: warning: " << w << "\n";
     std::string note;
-    auto sim = make_simulation(setup.value(), opts, &note);
-    if (!sim) {
-        std::cerr << "drape view: " << sim.error() << "\n";
-        return 2;
-    }
-    if (note.empty() && default_scene && !cuda) note = "CPU-sized default scene";
-    else if (default_scene && !cuda) note += "; CPU-sized default scene";
+    auto sim = create_simulation(scene.value(), cloth.take(), &note);
+    if (!sim) return fail(sim.error());
+    if (cpu_sized) note += note.empty() ? "CPU-sized default scene" : "; CPU-sized default scene";
 
     const bool bounded = opts.frames > 0;
     auto platform = GlfwPlatform::create(vo.width, vo.height, "drape", !bounded);
-    if (!platform) {
-        std::cerr << "drape view: " << platform.error() << "; " << kHeadlessHint << "\n";
-        return 2;
-    }
+    if (!platform) return fail(platform.error(), kHeadlessHint);
     ViewerConfig cfg;
     cfg.lockstep = bounded && !vo.realtime;
-    cfg.scene = desc;
-    cfg.solver_options.threads = opts.threads;
+    cfg.scene = scene.value();
     cfg.backend_note = note;
     ViewerApp app(*platform.value(), sim.take(), cfg);
     Status s = app.init();
-    if (!s.ok()) {
-        std::cerr << "drape view: " << s.error << "; " << kHeadlessHint << "\n";
-        return 2;
-    }
+    if (!s.ok()) return fail(s.error, kHeadlessHint);
     app.ui().view.wireframe = vo.wireframe;
     app.ui().view.pass_view = vo.pass_view;
     app.ui().paused = vo.paused;
 
-    int rendered = 0;
+    Image last;
     const double t0 = platform.value()->time();
-    for (;;) {
-        const bool last = bounded && rendered + 1 == opts.frames;
-        if (!app.frame(last ? vo.screenshot : std::string())) break;
-        ++rendered;
-        if (last) break;
-    }
-    const double secs = platform.value()->time() - t0;
-    const Simulation& done = app.simulation();
-    const Stats& st = app.stats();
-    if (bounded) {
-        std::printf("drape view: %d frames rendered in %.2f s (%.1f fps), %lld simulated, sim %.2f ms/frame, "
-                    "%s %s, %s, %s\n",
-                    rendered, secs, secs > 0 ? rendered / secs : 0.0, done.frame(), st.sim_ms,
-                    done.model().name.c_str(), to_string(done.mode()), st.backend.name.c_str(),
-                    st.vertex_path.c_str());
+    const int rendered = frame_loop(app, opts.frames, vo.screenshot.empty() ? nullptr : &last);
+    if (bounded) print_summary(app, rendered, platform.value()->time() - t0);
+    if (!vo.screenshot.empty()) {
+        Status wrote = write_png_atomic(vo.screenshot, last);
+        if (!wrote.ok()) return fail(wrote.error);  // a bad output path is bad input
     }
     if (!app.error().empty()) {
         std::cerr << "drape view: " << app.error() << "\n";
-        return app.screenshot_error().empty() ? 1 : 2;  // a bad output path is bad input
+        return 1;
     }
     return 0;
 }

@@ -1,9 +1,9 @@
-#include "shot.h"
+#include "viewer/still.h"
 
 namespace drape {
 
-Result<Image> render_shot(std::unique_ptr<Simulation> sim, OsmesaPlatform& platform,
-                          const ShotView& view, const ViewerConfig& config) {
+Result<Image> render_still(std::unique_ptr<Simulation> sim, Platform& platform, const StillView& view,
+                           const ViewerConfig& config) {
     ViewerConfig cfg = config;
     cfg.lockstep = true;      // no worker thread, no wall-clock pacing
     cfg.reproducible = true;  // no CPU name or solver wall times in the panels
@@ -15,12 +15,13 @@ Result<Image> render_shot(std::unique_ptr<Simulation> sim, OsmesaPlatform& platf
     ui.show_panels = view.ui;
     ui.view.wireframe = view.wireframe;
     ui.view.pass_view = view.pass_colors;
+    Image image;
     for (int i = 0; i < kSettleFrames; ++i) {
-        platform.set_mouse(-1.0f, -1.0f, false);  // off-screen: hovers nothing
-        if (!app.frame()) return Result<Image>::failure("the off-screen frame loop stopped");
+        const bool last = i + 1 == kSettleFrames;
+        if (!app.frame(last ? &image : nullptr)) return Result<Image>::failure("the off-screen frame loop stopped");
         if (!app.error().empty()) return Result<Image>::failure(app.error());
     }
-    return platform.read_pixels();
+    return image;
 }
 
 }  // namespace drape

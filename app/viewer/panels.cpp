@@ -1,12 +1,12 @@
 // Solver and Scene panels (the Stats panel is in panels_stats.cpp).
-#include "render/panels.h"
+#include "viewer/panels.h"
 
 #include <imgui.h>
 
 #include <algorithm>
 #include <filesystem>
 
-#include "render/panels_internal.h"
+#include "viewer/panels_internal.h"
 
 namespace drape {
 
@@ -45,14 +45,18 @@ void emit_rebuild(std::vector<Action>& out, const SceneDesc& scene) {
     out.push_back(a);
 }
 
-void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out,
-                  Rects& r) {
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(330, 0), ImVec2(330, 10000));
-    if (!ImGui::Begin("Solver", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::End();
-        return;
+// Shortcut key of a mode's radio button ('\0': none), as handle_keys binds them.
+char mode_key(SolveMode m) {
+    switch (m) {
+        case SolveMode::Jacobi: return 'j';
+        case SolveMode::Coloring: return 'c';
+        case SolveMode::Hybrid: return 'h';
+        case SolveMode::SeedSplit: break;
     }
+    return '\0';
+}
+
+void backend_row(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r) {
     const std::string current = stats.backend.name;
     ImGui::Text("%s on %s", current.c_str(), stats.backend.device.c_str());
     if (!stats.backend_note.empty()) {
@@ -62,25 +66,27 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
     }
     const bool backend_open = ImGui::BeginCombo("backend", current.c_str());
     note_rect(r, "backend");
-    if (backend_open) {
-        for (const std::string& b : ui.backends) {
-            if (ImGui::Selectable(b.c_str(), b == current) && b != current) {
-                Action a;
-                a.kind = Action::Kind::SetBackend;
-                a.backend = b;
-                out.push_back(a);
-            }
+    if (!backend_open) return;
+    for (const std::string& b : ui.backends) {
+        if (ImGui::Selectable(b.c_str(), b == current) && b != current) {
+            Action a;
+            a.kind = Action::Kind::SetBackend;
+            a.backend = b;
+            out.push_back(a);
         }
-        ImGui::EndCombo();
     }
+    ImGui::EndCombo();
+}
 
-    const SolveMode modes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
-    const char* labels[] = {"Jacobi (j)", "Coloring (c)", "Hybrid (h)", "Seed split"};
-    const char* names[] = {"Jacobi", "Coloring", "Hybrid", "Seed split"};
-    for (int i = 0; i < 4; ++i) {
+// Two radio buttons a row, recorded under the mode's label.
+void mode_buttons(const Simulation& sim, std::vector<Action>& out, Rects& r) {
+    const std::vector<SolveMode>& modes = solve_modes();
+    for (size_t i = 0; i < modes.size(); ++i) {
         if (i % 2) ImGui::SameLine(160);
-        const bool pressed = ImGui::RadioButton(labels[i], sim.mode() == modes[i]);
-        note_rect(r, names[i]);
+        const char key = mode_key(modes[i]);
+        const std::string label = key ? std::string(mode_label(modes[i])) + " (" + key + ")" : mode_label(modes[i]);
+        const bool pressed = ImGui::RadioButton(label.c_str(), sim.mode() == modes[i]);
+        note_rect(r, mode_label(modes[i]));
         if (pressed && sim.mode() != modes[i]) {
             Action a;
             a.kind = Action::Kind::SetMode;
@@ -88,7 +94,9 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
             out.push_back(a);
         }
     }
+}
 
+void parameter_sliders(const Simulation& sim, std::vector<Action>& out, Rects& r) {
     SimParams p = sim.params();
     bool changed = false;
     changed |= ImGui::SliderInt("substeps", &p.substeps, 1, 100);
@@ -108,13 +116,14 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
         ImGui::SetTooltip("colors with at least this fraction of all constraints stay colored;\n"
                           "smaller ones join one Jacobi pass");
     ImGui::TextUnformatted("compliance (m/N, 0 = hard)");
-    const char* types[] = {"stretch", "shear", "bending"};
     for (int t = 0; t < kNumConstraintTypes; ++t)
-        changed |= ImGui::SliderFloat(types[t], &p.compliance[t], 0.0f, 1e-2f, "%.1e",
-                                      ImGuiSliderFlags_Logarithmic);
+        changed |= ImGui::SliderFloat(to_string(static_cast<ConstraintType>(t)), &p.compliance[t], 0.0f, 1e-2f,
+                                      "%.1e", ImGuiSliderFlags_Logarithmic);
     changed |= ImGui::DragFloat3("gravity", &p.gravity.x, 0.1f, -50.0f, 50.0f, "%.1f");
     if (changed) emit_params(out, p);
+}
 
+void run_buttons(const UiState& ui, std::vector<Action>& out, Rects& r) {
     // "###pause": one ID whichever label shows, so a click lands on the same widget.
     if (ImGui::Button(ui.paused ? "Resume (p)###pause" : "Pause (p)###pause")) emit(out, Action::Kind::TogglePause);
     note_rect(r, "Pause");
@@ -124,8 +133,9 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
     ImGui::SameLine();
     if (ImGui::Button("Reset (r)")) emit(out, Action::Kind::Reset);
     note_rect(r, "Reset");
+}
 
-    ImGui::Separator();
+void view_toggles(UiState& ui, Rects& r) {
     ImGui::Checkbox("wireframe (w)", &ui.view.wireframe);
     note_rect(r, "wireframe");
     ImGui::SameLine(160);
@@ -147,18 +157,26 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
     ImGui::SameLine();
     ImGui::TextDisabled("RMB orbit, MMB pan, wheel zoom");
     ImGui::TextDisabled("LMB (or Shift+LMB) on cloth drags it");
-    ImGui::End();
 }
 
-void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rects& r) {
-    // Anchored bottom-left, so the Solver panel above may grow (pass view options).
-    ImGui::SetNextWindowPos(ImVec2(8, ImGui::GetIO().DisplaySize.y - 8), ImGuiCond_FirstUseEver, ImVec2(0, 1));
+void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out,
+                  Rects& r) {
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSizeConstraints(ImVec2(330, 0), ImVec2(330, 10000));
-    if (!ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (!ImGui::Begin("Solver", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;
     }
-    ImGui::Text("%s: %d particles", sim.model().name.c_str(), sim.model().num_particles());
+    backend_row(stats, ui, out, r);
+    mode_buttons(sim, out, r);
+    parameter_sliders(sim, out, r);
+    run_buttons(ui, out, r);
+    ImGui::Separator();
+    view_toggles(ui, r);
+    ImGui::End();
+}
+
+void grid_row(UiState& ui, std::vector<Action>& out, Rects& r) {
     SceneDesc& sc = ui.scene;
     int n[2] = {sc.grid.nx, sc.grid.ny};
     ImGui::SetNextItemWidth(140);
@@ -170,11 +188,13 @@ void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out, R
     ImGui::SameLine();
     if (ImGui::Button("Rebuild")) {
         SceneDesc d = sc;
-        d.use_mesh = false;
+        d.mesh_path.clear();
         emit_rebuild(out, d);
     }
     note_rect(r, "Rebuild");
+}
 
+void sphere_row(const Simulation& sim, std::vector<Action>& out, Rects& r) {
     SimParams p = sim.params();
     bool changed = ImGui::Checkbox("sphere", &p.sphere);
     note_rect(r, "sphere");
@@ -183,8 +203,10 @@ void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out, R
     changed |= ImGui::SliderFloat("radius", &p.sphere_radius, 0.1f, 2.0f, "%.2f m");
     note_rect(r, "radius");
     if (changed) emit_params(out, p);
+}
 
-    int pins = sc.pins == Pins::TopCorners ? 1 : 0;
+void pins_row(const UiState& ui, std::vector<Action>& out, Rects& r) {
+    int pins = ui.scene.pins == Pins::TopCorners ? 1 : 0;
     ImGui::TextUnformatted("pins:");
     ImGui::SameLine();
     bool repin = ImGui::RadioButton("none", &pins, 0);
@@ -193,11 +215,13 @@ void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out, R
     repin |= ImGui::RadioButton("top corners", &pins, 1);
     note_rect(r, "pins top corners");
     if (repin) {
-        SceneDesc d = sc;
+        SceneDesc d = ui.scene;
         d.pins = pins ? Pins::TopCorners : Pins::None;
         emit_rebuild(out, d);
     }
+}
 
+void preset_row(std::vector<Action>& out, Rects& r) {
     ImGui::TextUnformatted("presets:");
     ImGui::SameLine();
     if (ImGui::Button("seed 500x500")) {
@@ -214,30 +238,47 @@ void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out, R
         emit_rebuild(out, d);
     }
     note_rect(r, "small fast");
+}
 
+void mesh_row(UiState& ui, std::vector<Action>& out, Rects& r) {
     if (ui.meshes.empty()) {
         ImGui::TextDisabled("no OBJ meshes found in assets/meshes");
-    } else {
-        const int k = std::clamp(ui.mesh_choice, 0, static_cast<int>(ui.meshes.size()) - 1);
-        const std::string shown = std::filesystem::path(ui.meshes[k]).filename().string();
-        ImGui::SetNextItemWidth(170);
-        if (ImGui::BeginCombo("##mesh", shown.c_str())) {
-            for (size_t i = 0; i < ui.meshes.size(); ++i) {
-                std::string name = std::filesystem::path(ui.meshes[i]).filename().string();
-                if (ImGui::Selectable(name.c_str(), static_cast<int>(i) == k)) ui.mesh_choice = static_cast<int>(i);
-            }
-            ImGui::EndCombo();
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("Load mesh")) {
-            SceneDesc d = sc;
-            d.use_mesh = true;
-            d.mesh_path = ui.meshes[k];
-            d.mesh.width = 2.0f;  // wider than the sphere, so it drapes
-            emit_rebuild(out, d);
-        }
-        note_rect(r, "Load mesh");
+        return;
     }
+    const int k = std::clamp(ui.mesh_choice, 0, static_cast<int>(ui.meshes.size()) - 1);
+    const std::string shown = std::filesystem::path(ui.meshes[k]).filename().string();
+    ImGui::SetNextItemWidth(170);
+    if (ImGui::BeginCombo("##mesh", shown.c_str())) {
+        for (size_t i = 0; i < ui.meshes.size(); ++i) {
+            std::string name = std::filesystem::path(ui.meshes[i]).filename().string();
+            if (ImGui::Selectable(name.c_str(), static_cast<int>(i) == k)) ui.mesh_choice = static_cast<int>(i);
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Load mesh")) {
+        SceneDesc d = ui.scene;
+        d.mesh_path = ui.meshes[k];
+        d.mesh_width = 2.0f;  // wider than the sphere, so it drapes
+        emit_rebuild(out, d);
+    }
+    note_rect(r, "Load mesh");
+}
+
+void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rects& r) {
+    // Anchored bottom-left, so the Solver panel above may grow (pass view options).
+    ImGui::SetNextWindowPos(ImVec2(8, ImGui::GetIO().DisplaySize.y - 8), ImGuiCond_FirstUseEver, ImVec2(0, 1));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(330, 0), ImVec2(330, 10000));
+    if (!ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::End();
+        return;
+    }
+    ImGui::Text("%s: %d particles", sim.model().name.c_str(), sim.model().num_particles());
+    grid_row(ui, out, r);
+    sphere_row(sim, out, r);
+    pins_row(ui, out, r);
+    preset_row(out, r);
+    mesh_row(ui, out, r);
     ImGui::End();
 }
 

@@ -1,35 +1,13 @@
-// RGBA8 images for screenshots: PNG read/write (atomic: temp file then rename) and the one
-// comparison policy the golden-image tests use.
+// What the screenshot and UI tests do with images: read PNGs, compare with a golden under the
+// one tolerance policy, and the "not blank" statistics of the window smoke test.
 #pragma once
 
-#include <cstdint>
 #include <string>
-#include <vector>
 
 #include "drape/result.h"
+#include "render/image.h"
 
 namespace drape {
-
-/// An 8-bit RGBA image, rows top to bottom (the PNG order, not GL's).
-struct Image {
-    int width = 0;                 ///< pixels
-    int height = 0;                ///< pixels
-    std::vector<uint8_t> rgba;     ///< width * height * 4 bytes
-
-    /// Pointer to the pixel at (x, y), y counted from the top.
-    const uint8_t* at(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
-};
-
-/// Reverses the row order in place (glReadPixels gives rows bottom-up).
-void flip_rows(Image& img);
-
-/// Checks that `path` can be written (its directory exists and accepts a new file) without
-/// leaving anything behind. Fails with one line naming the path and the cause.
-Status check_writable(const std::string& path);
-
-/// Encodes the image as PNG and writes it to a temporary file next to `path`, then renames it
-/// over `path`: readers never see a half-written file. On failure nothing is left behind.
-Status write_png_atomic(const std::string& path, const Image& img);
 
 /// Reads a PNG (any channel count, converted to RGBA8).
 Result<Image> read_png(const std::string& path);

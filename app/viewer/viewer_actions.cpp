@@ -2,10 +2,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "drape/mesh.h"
 #include "drape/pick.h"
 #include "drape/scene.h"
-#include "render/viewer_app_impl.h"
+#include "viewer/viewer_app_impl.h"
 
 namespace drape {
 
@@ -72,7 +71,7 @@ void ViewerApp::Impl::apply(const Action& a) {
             break;
         case Action::Kind::SetBackend: {
             if (a.backend == sim->solver().info().name) break;
-            Status s = sim->set_backend(a.backend, config.solver_options);
+            Status s = sim->set_backend(a.backend, config.scene.solve.options);
             if (!s.ok()) {
                 stats.error = "backend " + a.backend + ": " + s.error;
             } else {
@@ -98,23 +97,20 @@ void ViewerApp::Impl::apply(const Action& a) {
 }
 
 Status ViewerApp::Impl::rebuild(const SceneDesc& scene) {
+    // The new cloth runs with the running parameters, mode and backend.
+    SceneDesc next_scene = scene;
+    next_scene.params = sim->params();
+    next_scene.solve.mode = sim->mode();
+    next_scene.solve.hybrid_fraction = sim->hybrid_fraction();
+    next_scene.solve.backend = sim->solver().info().name;
+    next_scene.solve.options = config.scene.solve.options;
     std::vector<std::string> warnings;
-    Result<ClothModel> model = Result<ClothModel>::failure("no cloth");
-    if (scene.use_mesh) {
-        MeshOptions mo = scene.mesh;
-        mo.pins = scene.pins;
-        model = load_obj_cloth(scene.mesh_path, mo, &warnings);
-    } else {
-        model = build_grid(scene.grid);
-        if (model) apply_pins(model.value(), scene.pins);
-    }
-    if (!model) return Status::failure(model.error());
-    const std::string backend = sim->solver().info().name;
-    auto next = Simulation::create(model.take(), sim->params(), backend, sim->mode(),
-                                   config.solver_options, sim->hybrid_fraction());
+    Result<ClothModel> cloth = build_cloth(next_scene, &warnings);
+    if (!cloth) return Status::failure(cloth.error());
+    auto next = create_simulation(next_scene, cloth.take());
     if (!next) return Status::failure(next.error());
     sim = next.take();
-    ui.scene = scene;
+    ui.scene = next_scene;
     ui.view.marked = -1;
     left_grabbing = false;
     owed_frames = 0.0;

@@ -1,0 +1,14 @@
+# drape_viewer: the frame loop (ViewerApp), panels, actions, the solver thread and stills, on
+# any platform (platform.h) and the renderer. No GL calls of its own, no window system.
+add_library(drape_viewer STATIC
+  viewer_app.cpp
+  viewer_actions.cpp
+  panels.cpp
+  panels_stats.cpp
+  sim_runner.cpp
+  still.cpp
+)
+target_compile_definitions(drape_viewer PRIVATE DRAPE_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(drape_viewer
+  PUBLIC drape_render drape_platform drape_io Threads::Threads
+  PRIVATE drape_warnings)

@@ -1,0 +1,32 @@
+// One still frame of a Simulation through the viewer's own frame loop (ViewerApp, lockstep and
+// paused) on any platform: what `drape shot` writes.
+#pragma once
+
+#include <memory>
+
+#include "drape/simulation.h"
+#include "platform/platform.h"
+#include "render/image.h"
+#include "viewer/viewer_app.h"
+
+namespace drape {
+
+/// What the still shows besides the scene.
+struct StillView {
+    bool ui = false;           ///< draw the ImGui panels
+    bool wireframe = false;    ///< cloth as wireframe
+    bool pass_colors = false;  ///< cloth painted by solver pass
+};
+
+/// Number of frames rendered (without stepping) before the one read back: ImGui hides
+/// windows that fit their contents on the frame they appear and settles their size on the
+/// next, so the third frame is the first with the final layout.
+constexpr int kSettleFrames = 3;
+
+/// Renders the simulation's current state (paused: nothing is stepped) and reads the last
+/// frame back. The platform's pointer should hover nothing. Fails with one line when the
+/// renderer cannot start.
+Result<Image> render_still(std::unique_ptr<Simulation> sim, Platform& platform, const StillView& view,
+                           const ViewerConfig& config);
+
+}  // namespace drape
