@@ -128,46 +128,43 @@ void print_run(const char* mode, const char* coloring, const RunResult& r) {
     std::fflush(stdout);
 }
 
-void study(const std::string& path, const Options& o) {
-    std::vector<std::string> warnings;
-    Result<ClothModel> loaded = load_obj_cloth(path, MeshOptions{}, &warnings);
-    if (!loaded) {
-        std::fprintf(stderr, "%s\n", loaded.error().c_str());
-        std::exit(2);
-    }
-    const ClothModel& m = loaded.value();
+// The colorings compared: the seed's greedy, largest valence first, the default, Misra-Gries.
+struct Colorings {
+    Coloring natural, valence, best, vizing;
+};
+
+// Builds the four colorings and prints their table (colors, sizes, tail, build time).
+Colorings coloring_table(const ClothModel& m) {
     std::vector<int> ids(m.constraints.size());
     std::iota(ids.begin(), ids.end(), 0);
-    std::printf("\n### %s: %d particles, %d stretch + %d bending constraints, max valence %d\n\n", m.name.c_str(),
-                m.num_particles(), m.count(ConstraintType::Stretch), m.count(ConstraintType::Bending),
-                max_valence(m));
-
+    Colorings c;
     const auto t0 = std::chrono::steady_clock::now();
-    const Coloring natural = greedy_color(m, ids);
+    c.natural = greedy_color(m, ids);
     const auto t1 = std::chrono::steady_clock::now();
-    const Coloring best = color_constraints(m);
+    c.best = color_constraints(m);
     const auto t2 = std::chrono::steady_clock::now();
-    const Coloring vizing = vizing_color(m, ids);
+    c.vizing = vizing_color(m, ids);
     const auto t3 = std::chrono::steady_clock::now();
     // Largest valence first, as color_constraints tries it internally (shown on its own here).
     std::vector<int> deg(m.positions.size(), 0);
-    for (const DistanceConstraint& c : m.constraints) { ++deg[c.a]; ++deg[c.b]; }
+    for (const DistanceConstraint& k : m.constraints) { ++deg[k.a]; ++deg[k.b]; }
     std::vector<int> order = ids;
     std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
         return std::max(deg[m.constraints[x].a], deg[m.constraints[x].b]) >
                std::max(deg[m.constraints[y].a], deg[m.constraints[y].b]);
     });
     const auto t4 = std::chrono::steady_clock::now();
-    const Coloring valence = greedy_color(m, order);
+    c.valence = greedy_color(m, order);
     const auto t5 = std::chrono::steady_clock::now();
     auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     std::printf("| coloring | colors | sizes, largest first | colors < 1%% (constraints) | build ms |\n");
     std::printf("|---|---|---|---|---|\n");
     struct Row { const char* name; const Coloring* c; double ms; };
-    const std::string best_name = "default (" + best.order + ")";
-    for (const Row& row : {Row{"seed greedy (natural)", &natural, ms(t0, t1)}, Row{"largest valence first", &valence, ms(t4, t5)},
-                           Row{best_name.c_str(), &best, ms(t1, t2)},
-                           Row{"misra-gries (vizing_color)", &vizing, ms(t2, t3)}}) {
+    const std::string best_name = "default (" + c.best.order + ")";
+    for (const Row& row : {Row{"seed greedy (natural)", &c.natural, ms(t0, t1)},
+                           Row{"largest valence first", &c.valence, ms(t4, t5)},
+                           Row{best_name.c_str(), &c.best, ms(t1, t2)},
+                           Row{"misra-gries (vizing_color)", &c.vizing, ms(t2, t3)}}) {
         int tc = 0;
         long long tn = 0;
         tail(*row.c, kDefaultHybridFraction, &tc, &tn);
@@ -175,23 +172,28 @@ void study(const std::string& path, const Options& o) {
         std::printf("| %s | %d | %s | %d (%lld) | %.0f |%s\n", row.name, row.c->num_colors, size_summary(*row.c).c_str(),
                     tc, tn, row.ms, check.empty() ? "" : (" INVALID: " + check).c_str());
     }
-
     std::fflush(stdout);
+    return c;
+}
+
+// Every mode with every coloring it can use.
+void mode_table(const ClothModel& m, const Colorings& c, const Options& o) {
     std::printf("\n| mode | coloring | colored passes | Jacobi constraints | CPU ms/frame | wall ms/frame min / median "
                 "| stretch err mean | max | sphere depth |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     const float f = kDefaultHybridFraction;
-    print_run("jacobi", "-", run(m, best, SolveMode::Jacobi, f, o));
-    print_run("seed", "-", run(m, best, SolveMode::SeedSplit, f, o));
-    print_run("coloring", "natural", run(m, natural, SolveMode::Coloring, f, o));
-    print_run("coloring", "valence-first", run(m, valence, SolveMode::Coloring, f, o));
-    print_run("coloring", "default", run(m, best, SolveMode::Coloring, f, o));
-    print_run("coloring", "misra-gries", run(m, vizing, SolveMode::Coloring, f, o));
-    print_run("hybrid", "natural", run(m, natural, SolveMode::Hybrid, f, o));
-    print_run("hybrid", "valence-first", run(m, valence, SolveMode::Hybrid, f, o));
-    print_run("hybrid", "default", run(m, best, SolveMode::Hybrid, f, o));
-    print_run("hybrid", "misra-gries", run(m, vizing, SolveMode::Hybrid, f, o));
+    print_run("jacobi", "-", run(m, c.best, SolveMode::Jacobi, f, o));
+    print_run("seed", "-", run(m, c.best, SolveMode::SeedSplit, f, o));
+    for (SolveMode mode : {SolveMode::Coloring, SolveMode::Hybrid}) {
+        print_run(to_string(mode), "natural", run(m, c.natural, mode, f, o));
+        print_run(to_string(mode), "valence-first", run(m, c.valence, mode, f, o));
+        print_run(to_string(mode), "default", run(m, c.best, mode, f, o));
+        print_run(to_string(mode), "misra-gries", run(m, c.vizing, mode, f, o));
+    }
+}
 
+// Hybrid over a range of thresholds, default coloring.
+void threshold_sweep(const ClothModel& m, const Coloring& best, const Options& o) {
     std::printf("\nhybrid threshold sweep (default coloring):\n\n");
     std::printf("| --hybrid-fraction | colored passes | Jacobi constraints | CPU ms/frame | wall ms/frame min / median "
                 "| stretch err mean | max |\n");
@@ -206,6 +208,22 @@ void study(const std::string& path, const Options& o) {
                         r.cpu_ms, r.ms_min, r.ms);
         std::fflush(stdout);
     }
+}
+
+void study(const std::string& path, const Options& o) {
+    std::vector<std::string> warnings;
+    Result<ClothModel> loaded = load_obj_cloth(path, MeshOptions{}, &warnings);
+    if (!loaded) {
+        std::fprintf(stderr, "%s\n", loaded.error().c_str());
+        std::exit(2);
+    }
+    const ClothModel& m = loaded.value();
+    std::printf("\n### %s: %d particles, %d stretch + %d bending constraints, max valence %d\n\n", m.name.c_str(),
+                m.num_particles(), m.count(ConstraintType::Stretch), m.count(ConstraintType::Bending),
+                max_valence(m));
+    const Colorings c = coloring_table(m);
+    mode_table(m, c, o);
+    threshold_sweep(m, c.best, o);
     std::fflush(stdout);
 }
 

@@ -34,6 +34,13 @@ const Vec3 kLightDir{0.35f, 0.85f, 0.4f};  // towards the light; normalised at u
 constexpr size_t kSoftwareTriangleBudget = 120000;
 
 Vec3 unit(Vec3 v) { return v * (1.0f / length(v)); }
+
+// What every draw of one frame shares.
+struct Frame {
+    Mat4 viewproj;  ///< world to clip
+    Vec3 eye;       ///< camera position
+    Vec3 light;     ///< towards the light, unit
+};
 }  // namespace
 
 struct Renderer::Impl {
@@ -71,6 +78,144 @@ struct Renderer::Impl {
         pass_count = static_cast<GLsizei>(lines.size());
         pass_type = type;
     }
+
+    // The unit sphere (collider and marker), drawn scaled.
+    void make_sphere() {
+        std::vector<float> sv;
+        std::vector<unsigned> si;
+        make_unit_sphere(48, 24, sv, si);
+        glGenVertexArrays(1, &sphere_vao);
+        glBindVertexArray(sphere_vao);
+        glGenBuffers(1, &sphere_vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, sphere_vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(sv.size() * sizeof(float)), sv.data(), GL_STATIC_DRAW);
+        glGenBuffers(1, &sphere_ebo);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, sphere_ebo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(si.size() * sizeof(unsigned)), si.data(),
+                     GL_STATIC_DRAW);
+        set_position_normal_layout();
+        sphere_indices = static_cast<GLsizei>(si.size());
+    }
+
+    // One big ground quad; the shader fades it out long before its edge.
+    void make_ground() {
+        const float g = 60.0f;
+        const float quad[8] = {-g, -g, g, -g, -g, g, g, g};
+        glGenVertexArrays(1, &ground_vao);
+        glBindVertexArray(ground_vao);
+        glGenBuffers(1, &ground_vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, ground_vbo);
+        glBufferData(GL_ARRAY_BUFFER, sizeof(quad), quad, GL_STATIC_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    }
+
+    // Cloth and pass-view buffers (sized in set_cloth).
+    void make_cloth_buffers() {
+        glGenVertexArrays(1, &cloth_vao);
+        glGenBuffers(1, &cloth_vbo);
+        glGenBuffers(1, &cloth_ebo);
+        glGenTextures(1, &cloth_tbo);
+        glGenVertexArrays(1, &pass_vao);
+        glGenBuffers(1, &pass_inst);
+        glBindVertexArray(pass_vao);
+        glBindBuffer(GL_ARRAY_BUFFER, pass_inst);
+        glEnableVertexAttribArray(0);
+        glVertexAttribIPointer(0, 2, GL_INT, sizeof(PassLine), reinterpret_cast<void*>(offsetof(PassLine, a)));
+        glVertexAttribDivisor(0, 1);
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(PassLine),
+                              reinterpret_cast<void*>(offsetof(PassLine, rgb)));
+        glVertexAttribDivisor(1, 1);
+        glBindVertexArray(0);
+    }
+
+    // Uniform locations of the lit program, looked up by begin_lit().
+    GLint u_model = -1, u_front = -1, u_back = -1, u_flat = -1;
+
+    void draw_ground(const Frame& f) {
+        glUseProgram(ground);
+        glUniformMatrix4fv(glGetUniformLocation(ground, "u_viewproj"), 1, GL_FALSE, f.viewproj.m);
+        // Checker squares a tenth of the cloth; the ground fades out a few cloths away.
+        glUniform1f(glGetUniformLocation(ground, "u_cell"), std::max(0.25f, scene_size * 0.1f));
+        glUniform1f(glGetUniformLocation(ground, "u_fade"), std::max(4.0f, scene_size * 3.0f));
+        glUniform3fv(glGetUniformLocation(ground, "u_background"), 1, kBackground);
+        glUniform3f(glGetUniformLocation(ground, "u_light"), f.light.x, f.light.y, f.light.z);
+        glBindVertexArray(ground_vao);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+
+    // The lit program with the frame's camera and light; what follows draws with it.
+    void begin_lit(const Frame& f) {
+        glUseProgram(lit);
+        u_model = glGetUniformLocation(lit, "u_model");
+        u_front = glGetUniformLocation(lit, "u_front");
+        u_back = glGetUniformLocation(lit, "u_back");
+        u_flat = glGetUniformLocation(lit, "u_flat");
+        glUniformMatrix4fv(glGetUniformLocation(lit, "u_viewproj"), 1, GL_FALSE, f.viewproj.m);
+        glUniform3f(glGetUniformLocation(lit, "u_eye"), f.eye.x, f.eye.y, f.eye.z);
+        glUniform3f(glGetUniformLocation(lit, "u_light"), f.light.x, f.light.y, f.light.z);
+        glUniform1i(u_flat, 0);
+    }
+
+    void set_colors(Rgb front, Rgb back) {
+        glUniform3f(u_front, front.r, front.g, front.b);
+        glUniform3f(u_back, back.r, back.g, back.b);
+    }
+
+    void draw_sphere(const SimParams& prm) {
+        // Drawn a little inside the collision radius so the resting cloth never dips into it.
+        Mat4 model = translate_scale(prm.sphere_center, prm.sphere_radius * 0.98f);
+        glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
+        set_colors(kSphereColor, kSphereColor);
+        glBindVertexArray(sphere_vao);
+        glDrawElements(GL_TRIANGLES, sphere_indices, GL_UNSIGNED_INT, nullptr);
+    }
+
+    void draw_cloth(const ViewState& view) {
+        Mat4 identity;
+        glUniformMatrix4fv(u_model, 1, GL_FALSE, identity.m);
+        glBindVertexArray(cloth_vao);
+        if (view.wireframe && !view.pass_view) {
+            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+            glUniform1i(u_flat, 1);
+            glUniform3f(u_front, 0.55f, 0.85f, 1.0f);
+            glDrawElements(GL_TRIANGLES, cloth_indices, GL_UNSIGNED_INT, nullptr);
+            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+            glUniform1i(u_flat, 0);
+            return;
+        }
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.0f, 1.0f);  // lines of the pass view win the depth test
+        if (view.pass_view) set_colors(Rgb{0.32f, 0.32f, 0.34f}, Rgb{0.26f, 0.26f, 0.28f});
+        else set_colors(kClothFront, kClothBack);
+        glDrawElements(GL_TRIANGLES, cloth_indices, GL_UNSIGNED_INT, nullptr);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+
+    void draw_pass_lines(const Frame& f, int type) {
+        if (pass_type != type) build_pass_lines(type);
+        glUseProgram(pass);
+        glUniformMatrix4fv(glGetUniformLocation(pass, "u_viewproj"), 1, GL_FALSE, f.viewproj.m);
+        glUniform3f(glGetUniformLocation(pass, "u_eye"), f.eye.x, f.eye.y, f.eye.z);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_BUFFER, cloth_tbo);
+        glUniform1i(glGetUniformLocation(pass, "u_vertices"), 0);
+        glBindVertexArray(pass_vao);
+        glDrawArraysInstanced(GL_LINES, 0, 2, pass_count);
+        glBindTexture(GL_TEXTURE_BUFFER, 0);
+        glUseProgram(lit);
+    }
+
+    void draw_marker(Vec3 at) {
+        Mat4 model = translate_scale(at, std::max(0.012f, scene_size * 0.015f));
+        glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
+        set_colors(Rgb{1.0f, 0.15f, 0.15f}, Rgb{1.0f, 0.15f, 0.15f});
+        glBindVertexArray(sphere_vao);
+        glDisable(GL_DEPTH_TEST);  // the mark shows through the cloth it holds
+        glDrawElements(GL_TRIANGLES, sphere_indices, GL_UNSIGNED_INT, nullptr);
+        glEnable(GL_DEPTH_TEST);
+    }
 };
 
 Renderer::Renderer() : impl_(new Impl) {}
@@ -101,50 +246,9 @@ Status Renderer::init(GlGetProcAddress loader) {
     if (m.ground) m.pass = build_program(kPassVertexShader, kPassFragmentShader, &err);
     if (!m.pass) return Status::failure(err);
 
-    // Sphere.
-    std::vector<float> sv;
-    std::vector<unsigned> si;
-    make_unit_sphere(48, 24, sv, si);
-    glGenVertexArrays(1, &m.sphere_vao);
-    glBindVertexArray(m.sphere_vao);
-    glGenBuffers(1, &m.sphere_vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, m.sphere_vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(sv.size() * sizeof(float)), sv.data(), GL_STATIC_DRAW);
-    glGenBuffers(1, &m.sphere_ebo);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.sphere_ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(si.size() * sizeof(unsigned)), si.data(),
-                 GL_STATIC_DRAW);
-    set_position_normal_layout();
-    m.sphere_indices = static_cast<GLsizei>(si.size());
-
-    // Ground: one big quad; the shader fades it out long before its edge.
-    const float g = 60.0f;
-    const float quad[8] = {-g, -g, g, -g, -g, g, g, g};
-    glGenVertexArrays(1, &m.ground_vao);
-    glBindVertexArray(m.ground_vao);
-    glGenBuffers(1, &m.ground_vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, m.ground_vbo);
-    glBufferData(GL_ARRAY_BUFFER, sizeof(quad), quad, GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-
-    // Cloth buffers (sized in set_cloth).
-    glGenVertexArrays(1, &m.cloth_vao);
-    glGenBuffers(1, &m.cloth_vbo);
-    glGenBuffers(1, &m.cloth_ebo);
-    glGenTextures(1, &m.cloth_tbo);
-    glGenVertexArrays(1, &m.pass_vao);
-    glGenBuffers(1, &m.pass_inst);
-    glBindVertexArray(m.pass_vao);
-    glBindBuffer(GL_ARRAY_BUFFER, m.pass_inst);
-    glEnableVertexAttribArray(0);
-    glVertexAttribIPointer(0, 2, GL_INT, sizeof(PassLine), reinterpret_cast<void*>(offsetof(PassLine, a)));
-    glVertexAttribDivisor(0, 1);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(PassLine),
-                          reinterpret_cast<void*>(offsetof(PassLine, rgb)));
-    glVertexAttribDivisor(1, 1);
-    glBindVertexArray(0);
+    m.make_sphere();
+    m.make_ground();
+    m.make_cloth_buffers();
 
     if (!ImGui_ImplOpenGL3_Init("#version 330 core"))
         return Status::failure("the ImGui OpenGL3 backend failed to initialise");
@@ -243,7 +347,6 @@ bool Renderer::upload_from_solver(Solver& solver) {
 
 void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int fb_h) {
     Impl& m = *impl_;
-    const SimParams& prm = sim.params();
     glViewport(0, 0, fb_w, fb_h);
     glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -252,89 +355,17 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
     glDisable(GL_BLEND);
 
     const Camera& cam = view.camera;
-    Mat4 vp = cam.projection(static_cast<float>(fb_w) / static_cast<float>(std::max(fb_h, 1))) * cam.view();
-    Vec3 eye = cam.eye(), light = unit(kLightDir);
+    Frame f;
+    f.viewproj = cam.projection(static_cast<float>(fb_w) / static_cast<float>(std::max(fb_h, 1))) * cam.view();
+    f.eye = cam.eye();
+    f.light = unit(kLightDir);
 
-    if (view.show_ground) {
-        glUseProgram(m.ground);
-        glUniformMatrix4fv(glGetUniformLocation(m.ground, "u_viewproj"), 1, GL_FALSE, vp.m);
-        // Checker squares a tenth of the cloth; the ground fades out a few cloths away.
-        glUniform1f(glGetUniformLocation(m.ground, "u_cell"), std::max(0.25f, m.scene_size * 0.1f));
-        glUniform1f(glGetUniformLocation(m.ground, "u_fade"), std::max(4.0f, m.scene_size * 3.0f));
-        glUniform3fv(glGetUniformLocation(m.ground, "u_background"), 1, kBackground);
-        glUniform3f(glGetUniformLocation(m.ground, "u_light"), light.x, light.y, light.z);
-        glBindVertexArray(m.ground_vao);
-        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    }
-
-    glUseProgram(m.lit);
-    const GLint u_model = glGetUniformLocation(m.lit, "u_model");
-    const GLint u_front = glGetUniformLocation(m.lit, "u_front");
-    const GLint u_back = glGetUniformLocation(m.lit, "u_back");
-    const GLint u_flat = glGetUniformLocation(m.lit, "u_flat");
-    glUniformMatrix4fv(glGetUniformLocation(m.lit, "u_viewproj"), 1, GL_FALSE, vp.m);
-    glUniform3f(glGetUniformLocation(m.lit, "u_eye"), eye.x, eye.y, eye.z);
-    glUniform3f(glGetUniformLocation(m.lit, "u_light"), light.x, light.y, light.z);
-    glUniform1i(u_flat, 0);
-
-    if (prm.sphere) {
-        // Drawn a little inside the collision radius so the resting cloth never dips into it.
-        Mat4 model = translate_scale(prm.sphere_center, prm.sphere_radius * 0.98f);
-        glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
-        glUniform3f(u_front, kSphereColor.r, kSphereColor.g, kSphereColor.b);
-        glUniform3f(u_back, kSphereColor.r, kSphereColor.g, kSphereColor.b);
-        glBindVertexArray(m.sphere_vao);
-        glDrawElements(GL_TRIANGLES, m.sphere_indices, GL_UNSIGNED_INT, nullptr);
-    }
-
-    Mat4 identity;
-    glUniformMatrix4fv(u_model, 1, GL_FALSE, identity.m);
-    glBindVertexArray(m.cloth_vao);
-    if (view.wireframe && !view.pass_view) {
-        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        glUniform1i(u_flat, 1);
-        glUniform3f(u_front, 0.55f, 0.85f, 1.0f);
-        glDrawElements(GL_TRIANGLES, m.cloth_indices, GL_UNSIGNED_INT, nullptr);
-        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-        glUniform1i(u_flat, 0);
-    } else {
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(1.0f, 1.0f);  // lines of the pass view win the depth test
-        if (view.pass_view) {
-            glUniform3f(u_front, 0.32f, 0.32f, 0.34f);
-            glUniform3f(u_back, 0.26f, 0.26f, 0.28f);
-        } else {
-            glUniform3f(u_front, kClothFront.r, kClothFront.g, kClothFront.b);
-            glUniform3f(u_back, kClothBack.r, kClothBack.g, kClothBack.b);
-        }
-        glDrawElements(GL_TRIANGLES, m.cloth_indices, GL_UNSIGNED_INT, nullptr);
-        glDisable(GL_POLYGON_OFFSET_FILL);
-    }
-
-    if (view.pass_view) {
-        if (m.pass_type != view.pass_type) m.build_pass_lines(view.pass_type);
-        glUseProgram(m.pass);
-        glUniformMatrix4fv(glGetUniformLocation(m.pass, "u_viewproj"), 1, GL_FALSE, vp.m);
-        glUniform3f(glGetUniformLocation(m.pass, "u_eye"), eye.x, eye.y, eye.z);
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_BUFFER, m.cloth_tbo);
-        glUniform1i(glGetUniformLocation(m.pass, "u_vertices"), 0);
-        glBindVertexArray(m.pass_vao);
-        glDrawArraysInstanced(GL_LINES, 0, 2, m.pass_count);
-        glBindTexture(GL_TEXTURE_BUFFER, 0);
-        glUseProgram(m.lit);
-    }
-
-    if (view.marked >= 0) {
-        Mat4 model = translate_scale(view.marked_at, std::max(0.012f, m.scene_size * 0.015f));
-        glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
-        glUniform3f(u_front, 1.0f, 0.15f, 0.15f);
-        glUniform3f(u_back, 1.0f, 0.15f, 0.15f);
-        glBindVertexArray(m.sphere_vao);
-        glDisable(GL_DEPTH_TEST);  // the mark shows through the cloth it holds
-        glDrawElements(GL_TRIANGLES, m.sphere_indices, GL_UNSIGNED_INT, nullptr);
-        glEnable(GL_DEPTH_TEST);
-    }
+    if (view.show_ground) m.draw_ground(f);
+    m.begin_lit(f);
+    if (sim.params().sphere) m.draw_sphere(sim.params());
+    m.draw_cloth(view);
+    if (view.pass_view) m.draw_pass_lines(f, view.pass_type);
+    if (view.marked >= 0) m.draw_marker(view.marked_at);
     glBindVertexArray(0);
     glUseProgram(0);
 }

@@ -165,33 +165,36 @@ void apply_mesh_pins(ClothModel& m, Pins pins) {
     if (right >= 0) m.inv_mass[right] = 0.0f;
 }
 
-}  // namespace
-
-Result<ClothModel> build_mesh_cloth(const PolygonMesh& mesh, const MeshOptions& opt, std::vector<std::string>* w) {
-    using R = Result<ClothModel>;
-    const int nv_in = static_cast<int>(mesh.vertices.size());
+// "" when every coordinate is finite and every face index names a vertex.
+std::string check_input(const PolygonMesh& mesh) {
+    const int nv = static_cast<int>(mesh.vertices.size());
     for (const Vec3& p : mesh.vertices)
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-            return R::failure("a vertex has a non-finite coordinate");
+            return "a vertex has a non-finite coordinate";
     for (size_t f = 0; f < mesh.faces.size(); ++f)
         for (int v : mesh.faces[f])
-            if (v < 0 || v >= nv_in)
-                return R::failure("face " + std::to_string(f + 1) + " uses vertex " + std::to_string(v + 1) +
-                                  ", but there are " + std::to_string(nv_in) + " vertices");
+            if (v < 0 || v >= nv)
+                return "face " + std::to_string(f + 1) + " uses vertex " + std::to_string(v + 1) + ", but there are " +
+                       std::to_string(nv) + " vertices";
+    return "";
+}
 
-    // Weld: every vertex maps to the first vertex (in file order) at the same position.
-    std::vector<int> rep(nv_in);
-    {
-        std::unordered_map<PosKey, int, PosKeyHash> first;
-        first.reserve(mesh.vertices.size());
-        for (int i = 0; i < nv_in; ++i) {
-            const Vec3& p = mesh.vertices[i];
-            rep[i] = first.emplace(PosKey{float_bits(p.x), float_bits(p.y), float_bits(p.z)}, i).first->second;
-        }
+// Weld: every vertex maps to the first vertex (in file order) at the same position.
+std::vector<int> weld(const std::vector<Vec3>& vertices) {
+    std::vector<int> rep(vertices.size());
+    std::unordered_map<PosKey, int, PosKeyHash> first;
+    first.reserve(vertices.size());
+    for (int i = 0; i < static_cast<int>(vertices.size()); ++i) {
+        const Vec3& p = vertices[i];
+        rep[i] = first.emplace(PosKey{float_bits(p.x), float_bits(p.y), float_bits(p.z)}, i).first->second;
     }
+    return rep;
+}
 
-    // Triangulate, then keep a triangle only if it is proper, new, and adds no third
-    // triangle to any edge (first come, first kept, in file order).
+// Triangulates the welded faces, then keeps a triangle only if it is proper, new, and adds no
+// third triangle to any edge (first come, first kept, in file order).
+std::vector<std::array<int, 3>> usable_triangles(const PolygonMesh& mesh, const std::vector<int>& rep,
+                                                 std::vector<std::string>* w) {
     std::vector<std::array<int, 3>> raw, tris;
     for (const std::vector<int>& f : mesh.faces) {
         std::vector<int> g(f.size());
@@ -199,28 +202,32 @@ Result<ClothModel> build_mesh_cloth(const PolygonMesh& mesh, const MeshOptions& 
         triangulate(g, mesh.vertices, &raw);
     }
     long long n_degenerate = 0, n_duplicate = 0, n_nonmanifold = 0;
-    {
-        std::unordered_map<uint64_t, int> edge_use;
-        std::unordered_set<std::string> seen;
-        for (const auto& t : raw) {
-            if (degenerate(mesh.vertices, t[0], t[1], t[2])) { ++n_degenerate; continue; }
-            std::array<int, 3> s = t;  // the corner set, whatever the winding
-            std::sort(s.begin(), s.end());
-            const std::string key(reinterpret_cast<const char*>(s.data()), sizeof s);
-            if (seen.count(key)) { ++n_duplicate; continue; }
-            const uint64_t e[3] = {edge_key(t[0], t[1]), edge_key(t[1], t[2]), edge_key(t[2], t[0])};
-            if (edge_use[e[0]] >= 2 || edge_use[e[1]] >= 2 || edge_use[e[2]] >= 2) { ++n_nonmanifold; continue; }
-            for (uint64_t k : e) ++edge_use[k];
-            seen.insert(key);
-            tris.push_back(t);
-        }
+    std::unordered_map<uint64_t, int> edge_use;
+    std::unordered_set<std::string> seen;
+    for (const auto& t : raw) {
+        if (degenerate(mesh.vertices, t[0], t[1], t[2])) { ++n_degenerate; continue; }
+        std::array<int, 3> s = t;  // the corner set, whatever the winding
+        std::sort(s.begin(), s.end());
+        const std::string key(reinterpret_cast<const char*>(s.data()), sizeof s);
+        if (seen.count(key)) { ++n_duplicate; continue; }
+        const uint64_t e[3] = {edge_key(t[0], t[1]), edge_key(t[1], t[2]), edge_key(t[2], t[0])};
+        if (edge_use[e[0]] >= 2 || edge_use[e[1]] >= 2 || edge_use[e[2]] >= 2) { ++n_nonmanifold; continue; }
+        for (uint64_t k : e) ++edge_use[k];
+        seen.insert(key);
+        tris.push_back(t);
     }
     warn(w, n_degenerate, "degenerate (zero-area) triangles skipped");
     warn(w, n_duplicate, "duplicate triangles skipped");
     warn(w, n_nonmanifold, "triangles skipped that would give an edge more than two triangles");
-    if (tris.empty()) return R::failure("no usable triangles (all degenerate)");
+    return tris;
+}
 
-    // Keep only the vertices the triangles use, in file order.
+// Keeps only the vertices the triangles use, in file order: their positions, and the
+// triangles renumbered. Fails above `max_particles`.
+Result<std::vector<Vec3>> compact_vertices(const PolygonMesh& mesh, const std::vector<int>& rep,
+                                           long long max_particles, std::vector<std::array<int, 3>>& tris,
+                                           std::vector<std::string>* w) {
+    const int nv_in = static_cast<int>(mesh.vertices.size());
     std::vector<int> remap(nv_in, -1);
     for (const auto& t : tris)
         for (int v : t) remap[v] = 0;
@@ -232,54 +239,60 @@ Result<ClothModel> build_mesh_cloth(const PolygonMesh& mesh, const MeshOptions& 
     }
     long long duplicates = 0;
     for (int i = 0; i < nv_in; ++i) duplicates += rep[i] != i;
-    if (n > opt.max_particles)
-        return R::failure("mesh has " + std::to_string(n) + " vertices, above the limit of " +
-                          std::to_string(opt.max_particles));
+    if (n > max_particles)
+        return Result<std::vector<Vec3>>::failure("mesh has " + std::to_string(n) + " vertices, above the limit of " +
+                                                  std::to_string(max_particles));
     warn(w, duplicates, "duplicate vertices welded (same position)");
     warn(w, unused, "vertices used by no triangle dropped");
-
-    ClothModel m;
-    m.positions.resize(n);
+    std::vector<Vec3> positions(n);
     for (int i = 0; i < nv_in; ++i)
-        if (remap[i] >= 0 && rep[i] == i) m.positions[remap[i]] = mesh.vertices[i];
+        if (remap[i] >= 0 && rep[i] == i) positions[remap[i]] = mesh.vertices[i];
     for (auto& t : tris)
         for (int& v : t) v = remap[v];
-    orient(tris, m.positions, w);
+    return positions;
+}
 
-    // Placement: scale the larger horizontal extent to opt.width, centre in x-z, lowest at height.
+// Placement: scales the larger horizontal extent to opt.width, centres in x-z, lowest at height.
+// False when the scaled coordinates overflow.
+bool place(std::vector<Vec3>& positions, const MeshOptions& opt) {
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for (const Vec3& p : m.positions) {
+    for (const Vec3& p : positions) {
         const double c[3] = {p.x, p.y, p.z};
         for (int k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], c[k]); hi[k] = std::max(hi[k], c[k]); }
     }
     const double extent = std::max(hi[0] - lo[0], hi[2] - lo[2]);
     const double scale = (opt.width > 0.0f && extent > 0.0) ? opt.width / extent : 1.0;
     const double cx = 0.5 * (lo[0] + hi[0]), cz = 0.5 * (lo[2] + hi[2]);
-    for (Vec3& p : m.positions)
+    for (Vec3& p : positions)
         p = Vec3{static_cast<float>((p.x - cx) * scale), static_cast<float>((p.y - lo[1]) * scale + opt.height),
                  static_cast<float>((p.z - cz) * scale)};
-    for (const Vec3& p : m.positions)
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-            return R::failure("coordinates overflow when the mesh is scaled to the scene");
+    for (const Vec3& p : positions)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
+    return true;
+}
 
-    // Mass: a third of each incident triangle's area, normalised to a mean of 1 as for grids.
+// Inverse masses: a third of each incident triangle's area, normalised to a mean mass of 1 as for grids.
+std::vector<float> area_inv_masses(const std::vector<Vec3>& x, const std::vector<std::array<int, 3>>& tris) {
+    const int n = static_cast<int>(x.size());
     std::vector<double> area(n, 0.0);
     double total = 0.0;
     for (const auto& t : tris) {
-        const Vec3 u = m.positions[t[1]] - m.positions[t[0]], v = m.positions[t[2]] - m.positions[t[0]];
+        const Vec3 u = x[t[1]] - x[t[0]], v = x[t[2]] - x[t[0]];
         const double a = 0.5 * length(cross(u, v));
         for (int k : t) area[k] += a / 3.0;
         total += a;
     }
-    m.inv_mass.resize(n);
+    std::vector<float> inv_mass(n);
     for (int i = 0; i < n; ++i) {
         const double mass = area[i] > 0.0 ? area[i] * n / total : 1.0;
-        m.inv_mass[i] = static_cast<float>(1.0 / mass);
+        inv_mass[i] = static_cast<float>(1.0 / mass);
     }
+    return inv_mass;
+}
 
-    m.triangles.reserve(tris.size());
-    for (const auto& t : tris) m.triangles.push_back(Triangle{{t[0], t[1], t[2]}});
-
+// Stretch per unique edge, then bending per interior edge, each in order of first appearance.
+void add_constraints(ClothModel& m, const std::vector<std::array<int, 3>>& tris, const MeshOptions& opt,
+                     std::vector<std::string>* w) {
     std::unordered_map<uint64_t, int> index;
     const std::vector<Edge> edges = build_edges(tris, &index);
     long long short_skipped = 0;
@@ -307,7 +320,28 @@ Result<ClothModel> build_mesh_cloth(const PolygonMesh& mesh, const MeshOptions& 
         }
     }
     warn(w, short_skipped, "constraints shorter than the minimum length skipped");
+}
 
+}  // namespace
+
+Result<ClothModel> build_mesh_cloth(const PolygonMesh& mesh, const MeshOptions& opt, std::vector<std::string>* w) {
+    using R = Result<ClothModel>;
+    const std::string bad = check_input(mesh);
+    if (!bad.empty()) return R::failure(bad);
+    const std::vector<int> rep = weld(mesh.vertices);
+    std::vector<std::array<int, 3>> tris = usable_triangles(mesh, rep, w);
+    if (tris.empty()) return R::failure("no usable triangles (all degenerate)");
+    Result<std::vector<Vec3>> positions = compact_vertices(mesh, rep, opt.max_particles, tris, w);
+    if (!positions) return R::failure(positions.error());
+
+    ClothModel m;
+    m.positions = positions.take();
+    orient(tris, m.positions, w);
+    if (!place(m.positions, opt)) return R::failure("coordinates overflow when the mesh is scaled to the scene");
+    m.inv_mass = area_inv_masses(m.positions, tris);
+    m.triangles.reserve(tris.size());
+    for (const auto& t : tris) m.triangles.push_back(Triangle{{t[0], t[1], t[2]}});
+    add_constraints(m, tris, opt, w);
     apply_mesh_pins(m, opt.pins);
     const std::string problem = validate_model(m);
     if (!problem.empty()) return R::failure(problem);
