@@ -5,9 +5,10 @@ add_library(drape_image STATIC image.cpp)
 target_include_directories(drape_image PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(drape_image PUBLIC drape_solver PRIVATE ${DRAPE_STB_LIB} drape_warnings)
 
-# ImGui's OpenGL3 backend compiled here against glad: the copy prebuilt into libimgui.a
-# loads GL through glX and fails under OSMesa (shared/TOOLCHAIN.md). Our object comes
-# first on the link line, so the archive's member is never pulled in.
+# ImGui's OpenGL3 backend compiled here against glad: the copy prebuilt into Debian's
+# libimgui.a dlopens libGL and loads through glXGetProcAddress, which fails under OSMesa
+# ("Failed to initialize OpenGL loader!"). Our object comes first on the link line, so the
+# archive's member is never pulled in.
 add_library(drape_imgui_gl3 STATIC ${DRAPE_IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
 target_compile_definitions(drape_imgui_gl3 PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
 target_compile_options(drape_imgui_gl3 PRIVATE -include glad/gl.h)
