@@ -19,8 +19,9 @@ constexpr double kMaxOwedFrames = 3.0;   // beyond this, simulated time is dropp
 constexpr double kStretchEverySec = 0.25;  // stretch error costs a pass over all constraints
 
 double ema(double old, double value) { return old <= 0.0 ? value : old * 0.9 + value * 0.1; }
-}  // namespace
 
+// The assets folder: next to the executable (<exe dir>/assets), then <exe dir>/../share/drape,
+// then the source tree's assets/. "" when none exists.
 std::string find_asset_dir() {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -35,6 +36,8 @@ std::string find_asset_dir() {
         if (fs::is_directory(p, ec)) return p.string();
     return "";
 }
+
+}  // namespace
 
 void ViewerApp::Impl::list_meshes() {
     const std::string assets = find_asset_dir();

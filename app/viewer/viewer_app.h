@@ -34,10 +34,6 @@ struct ViewerConfig {
     bool reproducible = false;
 };
 
-/// The assets folder: next to the executable (<exe dir>/assets), then <exe dir>/../share/drape,
-/// then the source tree's assets/. "" when none exists.
-std::string find_asset_dir();
-
 /// The viewer: one instance per window / off-screen buffer.
 class ViewerApp {
 public:
