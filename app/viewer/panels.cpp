@@ -16,6 +16,16 @@ void push_history(std::vector<float>& history, float value) {
         history.erase(history.begin(), history.begin() + static_cast<long>(history.size() - kHistory));
 }
 
+char mode_key(SolveMode m) {
+    switch (m) {
+        case SolveMode::Jacobi: return 'j';
+        case SolveMode::Coloring: return 'c';
+        case SolveMode::Hybrid: return 'h';
+        case SolveMode::SeedSplit: break;
+    }
+    return '\0';
+}
+
 void note_rect(std::map<std::string, std::array<float, 4>>& rects, const std::string& name) {
     const ImVec2 lo = ImGui::GetItemRectMin(), size = ImGui::GetItemRectSize();
     rects[name] = {lo.x, lo.y, size.x, size.y};
@@ -43,17 +53,6 @@ void emit_rebuild(std::vector<Action>& out, const SceneDesc& scene) {
     a.kind = Action::Kind::Rebuild;
     a.scene = scene;
     out.push_back(a);
-}
-
-// Shortcut key of a mode's radio button ('\0': none), as handle_keys binds them.
-char mode_key(SolveMode m) {
-    switch (m) {
-        case SolveMode::Jacobi: return 'j';
-        case SolveMode::Coloring: return 'c';
-        case SolveMode::Hybrid: return 'h';
-        case SolveMode::SeedSplit: break;
-    }
-    return '\0';
 }
 
 void backend_row(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r) {

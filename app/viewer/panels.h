@@ -92,6 +92,9 @@ private:
     std::map<std::string, std::array<float, 4>> rects_;  ///< filled by draw()
 };
 
+/// The key that switches to a mode ('j', 'c', 'h'; '\0' for none), shown on its button.
+char mode_key(SolveMode m);
+
 /// Records the last ImGui item's rectangle under `name` (used while the panels draw).
 void note_rect(std::map<std::string, std::array<float, 4>>& rects, const std::string& name);
 

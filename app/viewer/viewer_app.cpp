@@ -217,11 +217,17 @@ void ViewerApp::Impl::handle_keys(const InputState& in, bool imgui_keyboard) {
             case 'p': a.kind = Action::Kind::TogglePause; break;
             case 'r': a.kind = Action::Kind::Reset; break;
             case ' ': a.kind = Action::Kind::Step; break;
-            case 'j': a.kind = Action::Kind::SetMode; a.mode = SolveMode::Jacobi; break;
-            case 'c': a.kind = Action::Kind::SetMode; a.mode = SolveMode::Coloring; break;
-            case 'h': a.kind = Action::Kind::SetMode; a.mode = SolveMode::Hybrid; break;
             case 'w': ui.view.wireframe = !ui.view.wireframe; continue;
-            default: continue;
+            default: {
+                bool bound = false;  // a mode's key (panels.h mode_key)?
+                for (SolveMode m : solve_modes())
+                    if (mode_key(m) == k) {
+                        a.kind = Action::Kind::SetMode;
+                        a.mode = m;
+                        bound = true;
+                    }
+                if (!bound) continue;
+            }
         }
         actions.push_back(a);
     }
