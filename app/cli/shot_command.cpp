@@ -18,10 +18,15 @@ namespace {
 // Small enough that a software renderer and one CPU core draw it in well under a second.
 constexpr int kDefaultShotGrid = 40;
 
+// Without --size: small enough for a scene shot to take well under a second; with --ui, the
+// window's default size, which the panels are laid out for.
+constexpr const char* kDefaultShotSize = "320x240";
+constexpr const char* kDefaultUiShotSize = "1280x720";
+
 struct ShotOptions {
     SceneOptions scene;
     std::string out;
-    std::string size = "320x240";
+    std::string size;  // "" = the default for the view
     StillView view;
     bool quiet = false;
 };
@@ -50,7 +55,7 @@ Result<std::pair<int, int>> parse_size(const std::string& text) {
 }
 
 int run_shot(const ShotOptions& o) {
-    auto size = parse_size(o.size);
+    auto size = parse_size(!o.size.empty() ? o.size : o.view.ui ? kDefaultUiShotSize : kDefaultShotSize);
     if (!size) return fail(size.error());
     Status writable = check_writable(o.out);
     if (!writable.ok()) return fail(writable.error);
@@ -96,7 +101,10 @@ void register_shot_command(CLI::App& root, int& exit_code) {
     add_scene_options(cmd, opts->scene);
     cmd->add_option("--out", opts->out, "PNG file to write (written to a temp file, then renamed)")
         ->required();
-    cmd->add_option("--size", opts->size, "image size WxH")->capture_default_str();
+    cmd->add_option("--size", opts->size,
+                    std::string("image size WxH (default ") + kDefaultShotSize + ", with --ui " + kDefaultUiShotSize + ")")
+        ->check(CLI::Validator([](std::string& v) { return v.empty() ? std::string("must not be empty") : ""; },
+                               "WxH"));
     cmd->add_flag("--ui", opts->view.ui, "draw the ImGui panels");
     cmd->add_flag("--wireframe", opts->view.wireframe, "draw the cloth as wireframe");
     cmd->add_flag("--pass-view", opts->view.pass_colors, "paint the cloth by solver pass");

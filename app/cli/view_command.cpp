@@ -29,6 +29,7 @@ struct ViewOptions {
     bool wireframe = false;
     bool pass_view = false;
     bool paused = false;
+    bool no_ui = false;      // start with the panels hidden (Tab shows them)
 };
 
 const char* kHeadlessHint = "use the headless commands instead: drape run, drape shot";
@@ -105,6 +106,7 @@ int run_view(const SceneOptions& opts, const ViewOptions& vo) {
     cfg.lockstep = bounded && !vo.realtime;
     cfg.scene = scene.value();
     cfg.backend_note = note;
+    cfg.show_ui = !vo.no_ui;
     ViewerApp app(*platform.value(), sim.take(), cfg);
     Status s = app.init();
     if (!s.ok()) return fail(s.error, kHeadlessHint);
@@ -134,13 +136,14 @@ void register_view_command(CLI::App& root, int& exit_code) {
     auto vo = std::make_shared<ViewOptions>();
     CLI::App* cmd = root.add_subcommand("view", "open the viewer window (the default command)");
     add_scene_options(cmd, *opts);
-    cmd->add_option("--screenshot", vo->screenshot, "with --frames: save the last frame (with the UI) as PNG");
+    cmd->add_option("--screenshot", vo->screenshot, "with --frames: save the last frame as PNG");
     cmd->add_option("--width", vo->width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_option("--height", vo->height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
     cmd->add_flag("--realtime", vo->realtime, "with --frames: pace in real time (default: one sim frame per frame)");
     cmd->add_flag("--wireframe", vo->wireframe, "start in wireframe");
     cmd->add_flag("--pass-view", vo->pass_view, "start painting constraints by solver pass");
     cmd->add_flag("--paused", vo->paused, "start paused");
+    cmd->add_flag("--no-ui", vo->no_ui, "start with the panels hidden (Tab shows them), e.g. for --screenshot");
     cmd->callback([cmd, opts, vo, &exit_code]() {
         if (!vo->screenshot.empty() && opts->frames <= 0) {
             std::cerr << "drape view: --screenshot needs --frames N (N >= 1)\n";

@@ -28,10 +28,15 @@ void on_scroll(GLFWwindow* w, double, double dy) { impl_of(w)->wheel_accum += st
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
     if (mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) return;
+    std::vector<char>& keys = impl_of(w)->keys;
     if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z && action == GLFW_PRESS)
-        impl_of(w)->keys.push_back(static_cast<char>('a' + (key - GLFW_KEY_A)));
+        keys.push_back(static_cast<char>('a' + (key - GLFW_KEY_A)));
     else if (key == GLFW_KEY_SPACE)  // repeat allowed: hold space to step slowly
-        impl_of(w)->keys.push_back(' ');
+        keys.push_back(' ');
+    else if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS)
+        keys.push_back(kKeyEscape);
+    else if (key == GLFW_KEY_TAB && action == GLFW_PRESS)
+        keys.push_back(kKeyTab);
 }
 }  // namespace
 
@@ -60,6 +65,10 @@ Result<std::unique_ptr<GlfwPlatform>> GlfwPlatform::create(int width, int height
     // Installed before ImGui's backend, which then chains to them.
     glfwSetScrollCallback(w, on_scroll);
     glfwSetKeyCallback(w, on_key);
+    // Sizes known before the first poll: the viewer frames its camera at start.
+    InputState& in = p->impl_->input;
+    glfwGetWindowSize(w, &in.window_w, &in.window_h);
+    glfwGetFramebufferSize(w, &in.fb_w, &in.fb_h);
     return R(std::move(p));
 }
 
@@ -96,6 +105,8 @@ bool GlfwPlatform::poll() {
     in.mouse_down[kMouseMiddle] = glfwGetMouseButton(m.window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
     in.shift = glfwGetKey(m.window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
                glfwGetKey(m.window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    in.ctrl = glfwGetKey(m.window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+              glfwGetKey(m.window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
     in.wheel = m.wheel_accum;
     in.keys_pressed = m.keys;
     glfwGetWindowSize(m.window, &in.window_w, &in.window_h);

@@ -17,6 +17,7 @@ void feed_imgui_input(const InputState& in, float dt) {
     for (int i = 0; i < 3; ++i) io.MouseDown[i] = in.mouse_down[i];
     io.MouseWheel = in.wheel;
     io.KeyShift = in.shift;
+    io.KeyCtrl = in.ctrl;
 }
 
 }  // namespace drape

@@ -77,6 +77,7 @@ GlGetProcAddress OsmesaPlatform::gl_loader() const { return OSMesaGetProcAddress
 
 bool OsmesaPlatform::poll() {
     input_ = pending_;
+    pending_.keys_pressed.clear();
     return true;
 }
 

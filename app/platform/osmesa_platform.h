@@ -49,6 +49,13 @@ public:
     /// Queues input for the next poll(): mouse position (window pixels) and buttons. Until the
     /// first call the pointer is off the buffer (hovering nothing).
     void set_mouse(float x, float y, bool left, bool right = false, bool middle = false);
+    /// Queues a key press (InputState::keys_pressed) for the next poll only.
+    void press_key(char key) { pending_.keys_pressed.push_back(key); }
+    /// Sets the modifiers held from the next poll on.
+    void set_modifiers(bool shift, bool ctrl) {
+        pending_.shift = shift;
+        pending_.ctrl = ctrl;
+    }
     /// GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6".
     const std::string& description() const { return description_; }
 

@@ -15,6 +15,10 @@ namespace drape {
 
 /// Mouse buttons in InputState::mouse_down.
 enum MouseButton { kMouseLeft = 0, kMouseRight = 1, kMouseMiddle = 2 };
+/// InputState::keys_pressed entries of keys that have no printable character.
+constexpr char kKeyEscape = '\x1b';
+/// The Tab key.
+constexpr char kKeyTab = '\t';
 
 /// Input as of the last Platform::poll(). Coordinates are window pixels, origin top-left.
 struct InputState {
@@ -23,7 +27,9 @@ struct InputState {
     bool mouse_down[3] = {false, false, false};  ///< left, right, middle held
     float wheel = 0.0f;                         ///< wheel steps since the last poll (+ = away from user)
     bool shift = false;                         ///< a shift key is held
-    /// Shortcut keys pressed since the last poll, as lower-case ASCII ('p', 'r', ' ', ...).
+    bool ctrl = false;                          ///< a control key is held
+    /// Shortcut keys pressed since the last poll, as lower-case ASCII ('p', 'r', ' ', ...),
+    /// kKeyEscape and kKeyTab.
     std::vector<char> keys_pressed;
     int window_w = 1;   ///< window size (the mouse's coordinate space)
     int window_h = 1;   ///< window size
@@ -53,7 +59,7 @@ public:
     /// Input as of the last poll(). Wheel and keys_pressed cover only the last poll.
     virtual const InputState& input() const = 0;
     /// The platform half of an ImGui frame: must set io.DisplaySize, io.DeltaTime,
-    /// io.MousePos, io.MouseDown[0..2], io.MouseWheel and io.KeyShift (the GLFW backend
+    /// io.MousePos, io.MouseDown[0..2], io.MouseWheel, io.KeyShift and io.KeyCtrl (the GLFW backend
     /// does all of it; off-screen, feed_imgui_input() does).
     /// Called once per frame, before ImGui::NewFrame().
     virtual void new_imgui_frame() = 0;
@@ -66,7 +72,7 @@ public:
 };
 
 /// Sets the ImGui IO for one frame from platform input (what the GLFW backend does in a
-/// window): display size, delta time, mouse position / buttons / wheel, shift. For platforms
+/// window): display size, delta time, mouse position / buttons / wheel, shift, ctrl. For platforms
 /// without an ImGui backend; call before ImGui::NewFrame().
 void feed_imgui_input(const InputState& in, float dt);
 

@@ -9,6 +9,9 @@ namespace {
 constexpr float kPitchLimit = 1.5f;  // just short of straight up/down: keeps the up vector valid
 constexpr float kOrbitRadPerPx = 0.006f;
 constexpr float kZoomPerStep = 0.9f;
+constexpr float kMinDistance = 0.05f;  // zoom limits (m)
+constexpr float kMaxDistance = 200.0f;  // the far plane
+constexpr float kFrameFill = 0.92f;     // framing leaves 4% of the free area on each side
 
 Vec3 normalized(Vec3 v) {
     float l = length(v);
@@ -44,6 +47,50 @@ Mat4 translate_scale(Vec3 center, float s) {
     return r;
 }
 
+void Box::add(Vec3 p) {
+    lo = Vec3{std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = Vec3{std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+}
+
+void Camera::frame(const Box& box, float aspect, const ViewRect& area) {
+    if (box.empty()) return;
+    const Vec3 c = (box.lo + box.hi) * 0.5f;
+    target = c;
+    distance = 1.0f;
+    Vec3 fwd, right, up;
+    basis(*this, fwd, right, up);
+    Vec3 corners[8];
+    for (int i = 0; i < 8; ++i)
+        corners[i] = Vec3{i & 1 ? box.hi.x : box.lo.x, i & 2 ? box.hi.y : box.lo.y, i & 4 ? box.hi.z : box.lo.z} - c;
+    const float ty = std::tan(fov_y * 0.5f), tx = ty * aspect;
+    // The free area in normalised device coordinates (y up): centre and half extents, less a margin.
+    const float cx = area.x0 + area.x1 - 1.0f, cy = 1.0f - (area.y0 + area.y1);
+    const float hw = (area.x1 - area.x0) * kFrameFill, hh = (area.y1 - area.y0) * kFrameFill;
+    // The corners' extents in device coordinates seen from distance d along fwd (centred on c).
+    auto extents = [&](float d, float& mx, float& my, float& wx, float& wy) {
+        float x0 = 1e30f, x1 = -1e30f, y0 = 1e30f, y1 = -1e30f;
+        for (const Vec3& p : corners) {
+            const float depth = std::max(d + dot(p, fwd), 1e-3f);
+            const float nx = dot(p, right) / (depth * tx), ny = dot(p, up) / (depth * ty);
+            x0 = std::min(x0, nx); x1 = std::max(x1, nx);
+            y0 = std::min(y0, ny); y1 = std::max(y1, ny);
+        }
+        mx = 0.5f * (x0 + x1); my = 0.5f * (y0 + y1);
+        wx = 0.5f * (x1 - x0); wy = 0.5f * (y1 - y0);
+    };
+    // Farther always shrinks the extents: bisect for the nearest distance that fits.
+    float lo = kMinDistance, hi = kMaxDistance, mx = 0, my = 0, wx = 0, wy = 0;
+    for (int it = 0; it < 48; ++it) {
+        const float d = 0.5f * (lo + hi);
+        extents(d, mx, my, wx, wy);
+        (wx <= hw && wy <= hh ? hi : lo) = d;
+    }
+    distance = hi;
+    extents(distance, mx, my, wx, wy);
+    // Shift the view so the extents' centre lands on the free area's centre.
+    target = c + right * ((mx - cx) * distance * tx) + up * ((my - cy) * distance * ty);
+}
+
 void Camera::orbit(float dx_px, float dy_px) {
     yaw += dx_px * kOrbitRadPerPx;
     pitch = std::clamp(pitch + dy_px * kOrbitRadPerPx, -kPitchLimit, kPitchLimit);
@@ -58,7 +105,7 @@ void Camera::pan(float dx_px, float dy_px, int h_px) {
 }
 
 void Camera::zoom(float steps) {
-    distance = std::clamp(distance * std::pow(kZoomPerStep, steps), 0.05f, 200.0f);
+    distance = std::clamp(distance * std::pow(kZoomPerStep, steps), kMinDistance, kMaxDistance);
 }
 
 Vec3 Camera::eye() const {

@@ -15,6 +15,25 @@ Mat4 operator*(const Mat4& a, const Mat4& b);
 /// Translation then uniform scale: maps p to center + s * p.
 Mat4 translate_scale(Vec3 center, float s);
 
+/// An axis-aligned box (m).
+struct Box {
+    Vec3 lo{1e30f, 1e30f, 1e30f};     ///< smallest corner (empty by default)
+    Vec3 hi{-1e30f, -1e30f, -1e30f};  ///< largest corner
+
+    /// Grows the box to hold `p`.
+    void add(Vec3 p);
+    /// True until something was added.
+    bool empty() const { return lo.x > hi.x; }
+};
+
+/// A part of the window in fractions of its size: x to the right, y down, 0..1.
+struct ViewRect {
+    float x0 = 0.0f;  ///< left
+    float y0 = 0.0f;  ///< top
+    float x1 = 1.0f;  ///< right
+    float y1 = 1.0f;  ///< bottom
+};
+
 /// Orbits a target point: yaw around +y, pitch above the horizon, distance from the target.
 struct Camera {
     Vec3 target{0.0f, 1.0f, 0.0f};  ///< point looked at (m)
@@ -31,6 +50,9 @@ struct Camera {
     void pan(float dx_px, float dy_px, int h_px);
     /// Moves closer (steps > 0) or farther, geometrically.
     void zoom(float steps);
+    /// Keeps yaw and pitch and sets target and distance so that the whole box is seen inside
+    /// `area` of a window of width / height `aspect`, as large as fits (with a small margin).
+    void frame(const Box& box, float aspect, const ViewRect& area);
     /// Eye position (m).
     Vec3 eye() const;
     /// World to view matrix.

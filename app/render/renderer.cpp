@@ -56,7 +56,8 @@ struct Renderer::Impl {
     // Pass view lines.
     GLuint pass_vao = 0, pass_inst = 0;
     GLsizei pass_count = 0;
-    int pass_type = -2;  // filter the buffer was built for; -2 = stale
+    int pass_type = -2;   // type filter the buffer was built for; -2 = stale
+    int pass_index = -1;  // pass filter it was built for
     PassPlan plan_copy;
     // Sphere and ground.
     GLuint sphere_vao = 0, sphere_vbo = 0, sphere_ebo = 0;
@@ -70,13 +71,14 @@ struct Renderer::Impl {
     bool software_gl = false;  // llvmpipe / softpipe: vertex throughput is the limit
     int draw_stride = 1;       // grid vertices skipped per drawn one (1 = full resolution)
 
-    void build_pass_lines(int type) {
-        std::vector<PassLine> lines = pass_lines(plan_copy, type);
+    void build_pass_lines(int type, int index) {
+        std::vector<PassLine> lines = pass_lines(plan_copy, type, index);
         glBindBuffer(GL_ARRAY_BUFFER, pass_inst);
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(PassLine)),
                      lines.data(), GL_STATIC_DRAW);
         pass_count = static_cast<GLsizei>(lines.size());
         pass_type = type;
+        pass_index = index;
     }
 
     // The unit sphere (collider and marker), drawn scaled.
@@ -142,7 +144,12 @@ struct Renderer::Impl {
         glUniform3fv(glGetUniformLocation(ground, "u_background"), 1, kBackground);
         glUniform3f(glGetUniformLocation(ground, "u_light"), f.light.x, f.light.y, f.light.z);
         glBindVertexArray(ground_vao);
+        // Pushed back in depth further than the cloth's own offset (draw_cloth uses
+        // (1, 1)): a cloth lying on the ground, 1 mm above it, must win the depth test.
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(4.0f, 64.0f);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        glDisable(GL_POLYGON_OFFSET_FILL);
     }
 
     // The lit program with the frame's camera and light; what follows draws with it.
@@ -193,8 +200,8 @@ struct Renderer::Impl {
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
 
-    void draw_pass_lines(const Frame& f, int type) {
-        if (pass_type != type) build_pass_lines(type);
+    void draw_pass_lines(const Frame& f, int type, int index) {
+        if (pass_type != type || pass_index != index) build_pass_lines(type, index);
         glUseProgram(pass);
         glUniformMatrix4fv(glGetUniformLocation(pass, "u_viewproj"), 1, GL_FALSE, f.viewproj.m);
         glUniform3f(glGetUniformLocation(pass, "u_eye"), f.eye.x, f.eye.y, f.eye.z);
@@ -207,12 +214,13 @@ struct Renderer::Impl {
         glUseProgram(lit);
     }
 
-    void draw_marker(Vec3 at) {
-        Mat4 model = translate_scale(at, std::max(0.012f, scene_size * 0.015f));
+    // A small ball at `at` that shows through the cloth it marks.
+    void draw_marker(Vec3 at, Rgb color, float scale) {
+        Mat4 model = translate_scale(at, std::max(0.012f, scene_size * 0.015f) * scale);
         glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
-        set_colors(Rgb{1.0f, 0.15f, 0.15f}, Rgb{1.0f, 0.15f, 0.15f});
+        set_colors(color, color);
         glBindVertexArray(sphere_vao);
-        glDisable(GL_DEPTH_TEST);  // the mark shows through the cloth it holds
+        glDisable(GL_DEPTH_TEST);
         glDrawElements(GL_TRIANGLES, sphere_indices, GL_UNSIGNED_INT, nullptr);
         glEnable(GL_DEPTH_TEST);
     }
@@ -364,8 +372,9 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
     m.begin_lit(f);
     if (sim.params().sphere) m.draw_sphere(sim.params());
     m.draw_cloth(view);
-    if (view.pass_view) m.draw_pass_lines(f, view.pass_type);
-    if (view.marked >= 0) m.draw_marker(view.marked_at);
+    if (view.pass_view) m.draw_pass_lines(f, view.pass_type, view.pass_index);
+    for (const Vec3& p : view.pins) m.draw_marker(p, kPinColor, 0.8f);
+    if (view.marked >= 0) m.draw_marker(view.marked_at, kDragColor, 1.0f);
     glBindVertexArray(0);
     glUseProgram(0);
 }

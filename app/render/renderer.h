@@ -20,13 +20,14 @@ namespace drape {
 /// What to draw and from where; edited by the camera controls, the keys and the panels.
 struct ViewState {
     Camera camera;            ///< the view
-    Camera home;              ///< where "reset camera" goes (framed on the current cloth)
     bool wireframe = false;   ///< cloth triangles as lines
     bool pass_view = false;   ///< paint constraints by solver pass instead of shading
     int pass_type = -1;       ///< pass view: -1 all constraints, else one ConstraintType
+    int pass_index = -1;      ///< pass view: -1 every pass, else only this one
     bool show_ground = true;  ///< draw the checkered ground
     int marked = -1;          ///< particle to mark (the dragged one), -1 none
     Vec3 marked_at;           ///< where to draw the mark (m)
+    std::vector<Vec3> pins;   ///< where pinned particles are: each gets a marker
 };
 
 /// An RGB colour, components 0..1.
@@ -41,6 +42,10 @@ constexpr Rgb kClothFront{0.20f, 0.45f, 0.85f};
 constexpr Rgb kClothBack{0.90f, 0.55f, 0.15f};
 /// Sphere colour.
 constexpr Rgb kSphereColor{0.75f, 0.72f, 0.68f};
+/// The dragged particle's marker: red.
+constexpr Rgb kDragColor{1.0f, 0.15f, 0.15f};
+/// Pinned particles' markers: yellow.
+constexpr Rgb kPinColor{1.0f, 0.85f, 0.1f};
 /// Background (clear) colour; the ground fades into it.
 constexpr Rgb kBackgroundColor{0.11f, 0.12f, 0.14f};
 

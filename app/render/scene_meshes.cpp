@@ -85,7 +85,7 @@ std::vector<Triangle> coarse_grid_triangles(const ClothModel& model, size_t budg
     return out;
 }
 
-std::vector<PassLine> pass_lines(const PassPlan& plan, int type) {
+std::vector<PassLine> pass_lines(const PassPlan& plan, int type, int index) {
     std::vector<PassLine> out;
     out.reserve(plan.constraints.size());
     std::vector<Rgb> colors(plan.passes.size());
@@ -94,6 +94,7 @@ std::vector<PassLine> pass_lines(const PassPlan& plan, int type) {
         const DistanceConstraint& c = plan.constraints[k];
         if (type >= 0 && static_cast<int>(c.type) != type) continue;
         int pass = k < plan.pass_of.size() ? plan.pass_of[k] : -1;
+        if (index >= 0 && pass != index) continue;
         Rgb rgb = pass >= 0 ? colors[static_cast<size_t>(pass)] : Rgb{0.5f, 0.5f, 0.5f};
         out.push_back(PassLine{c.a, c.b, {rgb.r, rgb.g, rgb.b}});
     }

@@ -24,7 +24,8 @@ struct PassLine {
     int b = 0;      ///< second particle
     float rgb[3] = {1.0f, 1.0f, 1.0f};  ///< pass colour
 };
-/// Lines for the pass view: every constraint of `type` (-1 = all) coloured by its pass.
-std::vector<PassLine> pass_lines(const PassPlan& plan, int type);
+/// Lines for the pass view: every constraint of `type` (-1 = all) in pass `index` (-1 = all)
+/// coloured by its pass.
+std::vector<PassLine> pass_lines(const PassPlan& plan, int type, int index);
 
 }  // namespace drape

@@ -4,7 +4,10 @@ add_library(drape_viewer STATIC
   viewer_app.cpp
   viewer_actions.cpp
   panels.cpp
+  panels_scene.cpp
   panels_stats.cpp
+  panels_overlay.cpp
+  replay.cpp
   sim_runner.cpp
   still.cpp
 )

@@ -1,10 +1,8 @@
-// Solver and Scene panels (the Stats panel is in panels_stats.cpp).
+// The Solver panel, the helpers the panels share, and Panels::draw (the other windows have a
+// file each: panels_scene.cpp, panels_stats.cpp, panels_overlay.cpp).
 #include "viewer/panels.h"
 
-#include <imgui.h>
-
 #include <algorithm>
-#include <filesystem>
 
 #include "viewer/panels_internal.h"
 
@@ -31,9 +29,15 @@ void note_rect(std::map<std::string, std::array<float, 4>>& rects, const std::st
     rects[name] = {lo.x, lo.y, size.x, size.y};
 }
 
-namespace {
-
-using Rects = std::map<std::string, std::array<float, 4>>;
+ViewRect free_area(int w, int h, bool panels_shown) {
+    using L = PanelLayout;
+    const float left = L::kLeftWidth + 2 * L::kMargin, right = L::kRightWidth + 2 * L::kMargin;
+    const float bottom = L::kBottomHeight + 2 * L::kMargin;
+    const float fw = static_cast<float>(std::max(w, 1)), fh = static_cast<float>(std::max(h, 1));
+    // Below a third of the window left free, framing into the rest would show nothing.
+    if (!panels_shown || fw - left - right < fw / 3.0f || fh - bottom < fh / 2.0f) return ViewRect{};
+    return ViewRect{left / fw, 0.0f, 1.0f - right / fw, 1.0f - bottom / fh};
+}
 
 void emit(std::vector<Action>& out, Action::Kind kind) {
     Action a;
@@ -54,6 +58,10 @@ void emit_rebuild(std::vector<Action>& out, const SceneDesc& scene) {
     a.scene = scene;
     out.push_back(a);
 }
+
+ImU32 to_imgui(Rgb c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
+
+namespace {
 
 void backend_row(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r) {
     const std::string current = stats.backend.name;
@@ -115,10 +123,13 @@ void parameter_sliders(const Simulation& sim, std::vector<Action>& out, Rects& r
         ImGui::SetTooltip("colors with at least this fraction of all constraints stay colored;\n"
                           "smaller ones join one Jacobi pass");
     ImGui::TextUnformatted("compliance (m/N, 0 = hard)");
-    for (int t = 0; t < kNumConstraintTypes; ++t)
-        changed |= ImGui::SliderFloat(to_string(static_cast<ConstraintType>(t)), &p.compliance[t], 0.0f, 1e-2f,
-                                      "%.1e", ImGuiSliderFlags_Logarithmic);
+    for (int t = 0; t < kNumConstraintTypes; ++t) {
+        const char* name = to_string(static_cast<ConstraintType>(t));
+        changed |= ImGui::SliderFloat(name, &p.compliance[t], 0.0f, 1e-2f, "%.1e", ImGuiSliderFlags_Logarithmic);
+        note_rect(r, name);
+    }
     changed |= ImGui::DragFloat3("gravity", &p.gravity.x, 0.1f, -50.0f, 50.0f, "%.1f");
+    note_rect(r, "gravity");
     if (changed) emit_params(out, p);
 }
 
@@ -134,7 +145,7 @@ void run_buttons(const UiState& ui, std::vector<Action>& out, Rects& r) {
     note_rect(r, "Reset");
 }
 
-void view_toggles(UiState& ui, Rects& r) {
+void view_toggles(UiState& ui, std::vector<Action>& out, Rects& r) {
     ImGui::Checkbox("wireframe (w)", &ui.view.wireframe);
     note_rect(r, "wireframe");
     ImGui::SameLine(160);
@@ -143,152 +154,53 @@ void view_toggles(UiState& ui, Rects& r) {
     ImGui::Checkbox("paint by pass", &ui.view.pass_view);
     note_rect(r, "paint by pass");
     if (ui.view.pass_view) {
-        const char* filters[] = {"all constraints", "stretch", "shear", "bending"};
+        const char* filters[] = {"all types", "stretch", "shear", "bending"};
         int f = ui.view.pass_type + 1;
-        ImGui::SetNextItemWidth(160);
-        if (ImGui::Combo("show", &f, filters, 4)) ui.view.pass_type = f - 1;
-        ImGui::TextColored(ImVec4(1.0f, 0.25f, 0.05f, 1.0f), "red-orange");
-        ImGui::SameLine();
-        ImGui::TextUnformatted("= Jacobi pass, hues = colors");
+        ImGui::SameLine(160);
+        ImGui::SetNextItemWidth(-1.0f);
+        if (ImGui::Combo("##type", &f, filters, 4)) ui.view.pass_type = f - 1;
+        note_rect(r, "pass type");
     }
-    if (ImGui::Button("Reset camera")) ui.view.camera = ui.view.home;
-    note_rect(r, "Reset camera");
+    if (ImGui::Button("Frame (f)")) emit(out, Action::Kind::Frame);
+    note_rect(r, "Frame");
     ImGui::SameLine();
+    ImGui::TextDisabled("Tab hides the UI, Esc quits");
     ImGui::TextDisabled("RMB orbit, MMB pan, wheel zoom");
-    ImGui::TextDisabled("LMB (or Shift+LMB) on cloth drags it");
+    ImGui::TextDisabled("LMB on the cloth drags it (Shift: no orbit)");
+    ImGui::TextDisabled("Ctrl+click pins or unpins a particle;");
+    ImGui::TextDisabled("let go of a drag with Ctrl to pin it there");
 }
 
-void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out,
-                  Rects& r) {
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(330, 0), ImVec2(330, 10000));
+}  // namespace
+
+void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r) {
+    ImGui::SetNextWindowPos(ImVec2(PanelLayout::kMargin, PanelLayout::kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(PanelLayout::kLeftWidth, 0), ImVec2(PanelLayout::kLeftWidth, 10000));
     if (!ImGui::Begin("Solver", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;
     }
+    ImGui::PushItemWidth(-kLabelWidth);
     backend_row(stats, ui, out, r);
     mode_buttons(sim, out, r);
     parameter_sliders(sim, out, r);
     run_buttons(ui, out, r);
     ImGui::Separator();
-    view_toggles(ui, r);
+    view_toggles(ui, out, r);
+    ImGui::PopItemWidth();
     ImGui::End();
 }
-
-void grid_row(UiState& ui, std::vector<Action>& out, Rects& r) {
-    SceneDesc& sc = ui.scene;
-    int n[2] = {sc.grid.nx, sc.grid.ny};
-    ImGui::SetNextItemWidth(140);
-    if (ImGui::InputInt2("grid", n)) {
-        sc.grid.nx = std::clamp(n[0], 1, 4000);
-        sc.grid.ny = std::clamp(n[1], 1, 4000);
-    }
-    note_rect(r, "grid");
-    ImGui::SameLine();
-    if (ImGui::Button("Rebuild")) {
-        SceneDesc d = sc;
-        d.mesh_path.clear();
-        emit_rebuild(out, d);
-    }
-    note_rect(r, "Rebuild");
-}
-
-void sphere_row(const Simulation& sim, std::vector<Action>& out, Rects& r) {
-    SimParams p = sim.params();
-    bool changed = ImGui::Checkbox("sphere", &p.sphere);
-    note_rect(r, "sphere");
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(150);
-    changed |= ImGui::SliderFloat("radius", &p.sphere_radius, 0.1f, 2.0f, "%.2f m");
-    note_rect(r, "radius");
-    if (changed) emit_params(out, p);
-}
-
-void pins_row(const UiState& ui, std::vector<Action>& out, Rects& r) {
-    int pins = ui.scene.pins == Pins::TopCorners ? 1 : 0;
-    ImGui::TextUnformatted("pins:");
-    ImGui::SameLine();
-    bool repin = ImGui::RadioButton("none", &pins, 0);
-    note_rect(r, "pins none");
-    ImGui::SameLine();
-    repin |= ImGui::RadioButton("top corners", &pins, 1);
-    note_rect(r, "pins top corners");
-    if (repin) {
-        SceneDesc d = ui.scene;
-        d.pins = pins ? Pins::TopCorners : Pins::None;
-        emit_rebuild(out, d);
-    }
-}
-
-void preset_row(std::vector<Action>& out, Rects& r) {
-    ImGui::TextUnformatted("presets:");
-    ImGui::SameLine();
-    if (ImGui::Button("seed 500x500")) {
-        SceneDesc d;
-        d.grid = GridSpec();  // the seed's scene: 500x500 cells of 1 cm
-        emit_rebuild(out, d);
-    }
-    note_rect(r, "seed 500x500");
-    ImGui::SameLine();
-    if (ImGui::Button("small fast")) {
-        SceneDesc d;
-        d.grid.nx = d.grid.ny = 40;
-        d.grid.spacing = 0.05f;  // 2 m: drapes over the 1 m sphere
-        emit_rebuild(out, d);
-    }
-    note_rect(r, "small fast");
-}
-
-void mesh_row(UiState& ui, std::vector<Action>& out, Rects& r) {
-    if (ui.meshes.empty()) {
-        ImGui::TextDisabled("no OBJ meshes found in assets/meshes");
-        return;
-    }
-    const int k = std::clamp(ui.mesh_choice, 0, static_cast<int>(ui.meshes.size()) - 1);
-    const std::string shown = std::filesystem::path(ui.meshes[k]).filename().string();
-    ImGui::SetNextItemWidth(170);
-    if (ImGui::BeginCombo("##mesh", shown.c_str())) {
-        for (size_t i = 0; i < ui.meshes.size(); ++i) {
-            std::string name = std::filesystem::path(ui.meshes[i]).filename().string();
-            if (ImGui::Selectable(name.c_str(), static_cast<int>(i) == k)) ui.mesh_choice = static_cast<int>(i);
-        }
-        ImGui::EndCombo();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Load mesh")) {
-        SceneDesc d = ui.scene;
-        d.mesh_path = ui.meshes[k];
-        d.mesh_width = 2.0f;  // wider than the sphere, so it drapes
-        emit_rebuild(out, d);
-    }
-    note_rect(r, "Load mesh");
-}
-
-void scene_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rects& r) {
-    // Anchored bottom-left, so the Solver panel above may grow (pass view options).
-    ImGui::SetNextWindowPos(ImVec2(8, ImGui::GetIO().DisplaySize.y - 8), ImGuiCond_FirstUseEver, ImVec2(0, 1));
-    ImGui::SetNextWindowSizeConstraints(ImVec2(330, 0), ImVec2(330, 10000));
-    if (!ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::End();
-        return;
-    }
-    ImGui::Text("%s: %d particles", sim.model().name.c_str(), sim.model().num_particles());
-    grid_row(ui, out, r);
-    sphere_row(sim, out, r);
-    pins_row(ui, out, r);
-    preset_row(out, r);
-    mesh_row(ui, out, r);
-    ImGui::End();
-}
-
-}  // namespace
 
 std::vector<Action> Panels::draw(const Simulation& sim, const Stats& stats, UiState& ui) {
     std::vector<Action> out;
     rects_.clear();
-    solver_panel(sim, stats, ui, out, rects_);
-    scene_panel(sim, ui, out, rects_);
-    stats_panel(sim, stats, ui);
+    if (ui.show_panels) {
+        solver_panel(sim, stats, ui, out, rects_);
+        scene_panel(sim, stats, ui, out, rects_);
+        stats_panel(sim, stats, ui);
+        timeline_panel(stats, ui, out, rects_);
+    }
+    if (ui.view.pass_view) pass_legend(sim, ui, rects_);
     return out;
 }
 

@@ -1,6 +1,7 @@
-// The ImGui panels (Solver, Scene, Stats). They read the simulation and return what the user
-// asked for as Actions; ViewerApp applies them between solver steps. Keeping every UI decision
-// here means a click in the off-screen tests changes the Simulation exactly as in the window.
+// The ImGui panels (Solver, Scene, Stats, the replay timeline) and the pass view's legend. They
+// read the simulation and return what the user asked for as Actions; ViewerApp applies them
+// between solver steps. Keeping every UI decision here means a click in the off-screen tests
+// changes the Simulation exactly as in the window.
 #pragma once
 
 #include <array>
@@ -27,6 +28,8 @@ struct Action {
         SetParams,     ///< `params`
         SetHybrid,     ///< `fraction`
         Rebuild,       ///< new cloth from `scene` (params, mode and backend kept)
+        Frame,         ///< camera frames the cloth and the colliders as they are now
+        Seek,          ///< pause and show recorded `frame` (play continues from it)
     };
     Kind kind = Kind::TogglePause;        ///< what
     SolveMode mode = SolveMode::Hybrid;   ///< for SetMode
@@ -34,6 +37,7 @@ struct Action {
     SimParams params;                     ///< for SetParams
     float fraction = 0.0f;                ///< for SetHybrid
     SceneDesc scene;                      ///< for Rebuild
+    long long frame = 0;                  ///< for Seek
 };
 
 /// Length of the plotted histories (frames).
@@ -58,6 +62,14 @@ struct Stats {
     int draw_stride = 1;            ///< >1: the cloth is drawn over every k-th grid vertex
     int type_counts[kNumConstraintTypes] = {0, 0, 0};  ///< constraints per type (set per cloth)
     std::string error;              ///< last failure (non-finite state, bad rebuild), shown in red
+    /// No wall clock in the picture (shots, goldens): fps and solver times are not measured
+    /// and the panels say "headless" instead of showing numbers.
+    bool headless = false;
+    Vec3 cloth_size;                ///< extent of the cloth as built (m)
+    int replay_frames = 0;          ///< frames kept for the timeline
+    long long replay_first = 0;     ///< oldest kept frame
+    int replay_capacity = 0;        ///< most frames this cloth keeps
+    double replay_mb = 0.0;         ///< memory they hold (MB)
     std::vector<float> fps_history;      ///< last kHistory fps values
     std::vector<float> sim_ms_history;   ///< last kHistory sim ms values
     std::vector<float> stretch_history;  ///< last kHistory mean stretch errors
@@ -68,24 +80,39 @@ struct UiState {
     ViewState view;            ///< camera and display toggles (the panels flip them)
     bool paused = false;       ///< simulation paused
     bool show_panels = true;   ///< draw the panels at all
-    SceneDesc scene;           ///< the current cloth's description (edited, then Rebuild)
+    SceneDesc scene;           ///< what runs now (set by every rebuild)
+    GridSpec next_grid;        ///< the grid "Build grid" makes (edited in the Scene panel)
     std::vector<std::string> backends;  ///< backends selectable here (available_backends())
     std::vector<std::string> meshes;    ///< OBJ files found in the assets' meshes folder
     int mesh_choice = -1;      ///< index into meshes for the next load
 };
 
+/// The window columns the panels take (left: Solver and Scene, right: Stats) and the timeline
+/// bar at the bottom, in pixels: the camera frames the scene in the rest.
+struct PanelLayout {
+    static constexpr float kMargin = 8.0f;        ///< gap to the window edge
+    static constexpr float kLeftWidth = 330.0f;   ///< Solver and Scene panels
+    static constexpr float kRightWidth = 340.0f;  ///< Stats panel
+    static constexpr float kBottomHeight = 62.0f; ///< timeline
+};
+/// The part of a w x h window the panels leave free (the whole window when they are hidden or
+/// the window is too narrow for them to leave anything).
+ViewRect free_area(int w, int h, bool panels_shown);
+
 /// Draws the three panels for the current ImGui frame.
 class Panels {
 public:
-    /// Draws Solver, Scene and Stats; returns the user's requests in the order made.
+    /// Draws Solver, Scene, Stats and the timeline (when ui.show_panels) and the pass legend
+    /// (when the pass view is on); returns the user's requests in the order made.
     /// Display toggles (wireframe, pass view, ...) change `ui` directly.
     std::vector<Action> draw(const Simulation& sim, const Stats& stats, UiState& ui);
     /// Screen rectangles (x, y, w, h in window pixels) of the clickable widgets of the last
     /// draw(), by stable name, for click tests: "Jacobi", "Coloring", "Hybrid", "Seed split",
     /// "backend", "Pause" (also while it reads Resume), "Step", "Reset", "wireframe", "ground",
-    /// "paint by pass", "Reset camera", "grid", "Rebuild", "sphere", "radius", "pins none",
-    /// "pins top corners", "seed 500x500", "small fast", "Load mesh", "substeps",
-    /// "Jacobi scale", "hybrid threshold". Only widgets of expanded panels appear.
+    /// "paint by pass", "pass type", "Frame", "grid", "cell", "Build grid", "sphere", "radius",
+    /// "pins none", "pins top corners", "seed 500x500", "small fast", "mesh", "Load mesh",
+    /// "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear", "bending",
+    /// "gravity", "timeline", "play", "pass". Only widgets of drawn windows appear.
     const std::map<std::string, std::array<float, 4>>& widget_rects() const { return rects_; }
 
 private:

@@ -1,11 +1,38 @@
-// Internal to the panels: the Stats panel lives in its own file.
+// Internal to the panels: each window in its own file, the helpers they share.
 #pragma once
+
+#include <imgui.h>
 
 #include "viewer/panels.h"
 
 namespace drape {
 
-/// Draws the Stats panel (read-only: it asks for nothing).
+/// Widget rectangles by name (Panels::widget_rects).
+using Rects = std::map<std::string, std::array<float, 4>>;
+
+/// Labels of the panels' sliders sit right of them: this much room is kept for the longest
+/// ("hybrid threshold"), so none is cut off.
+constexpr float kLabelWidth = 122.0f;
+
+/// Appends an action of `kind` without arguments.
+void emit(std::vector<Action>& out, Action::Kind kind);
+/// Appends SetParams.
+void emit_params(std::vector<Action>& out, const SimParams& p);
+/// Appends Rebuild.
+void emit_rebuild(std::vector<Action>& out, const SceneDesc& scene);
+/// An ImGui colour from an Rgb.
+ImU32 to_imgui(Rgb c);
+
+/// The Solver panel: backend, mode, parameters, run buttons, view toggles.
+void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
+/// The Scene panel: what runs, a new grid or mesh, the sphere, pins, presets.
+void scene_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
+/// The Stats panel (read-only: it asks for nothing).
 void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui);
+/// The replay timeline bar: play / pause, the frame slider, memory used.
+void timeline_panel(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r);
+/// The pass view's legend: every pass's colour in solve order, the Jacobi tail marked, and
+/// the slider that shows one pass at a time.
+void pass_legend(const Simulation& sim, UiState& ui, Rects& r);
 
 }  // namespace drape

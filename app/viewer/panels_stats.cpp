@@ -1,6 +1,4 @@
 // The Stats panel: timings, sizes, the pass-size histogram and plots over time.
-#include <imgui.h>
-
 #include <algorithm>
 #include <cstdio>
 
@@ -9,8 +7,6 @@
 namespace drape {
 
 namespace {
-
-ImU32 to_imgui(Rgb c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
 
 // One bar per pass, in solve order, coloured as in the pass view; hover names the pass.
 void pass_histogram(const PassPlan& plan) {
@@ -53,14 +49,13 @@ void plot(const char* label, const std::vector<float>& v, const char* fmt) {
                      ImVec2(0, 40));
 }
 
-}  // namespace
 
-void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
-    const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 348, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(340, 0), ImVec2(340, 10000));
-    if (!ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::End();
+// fps, how the simulation keeps up, and the solver's stage times (measured ones only).
+void timing_rows(const Simulation& sim, const Stats& stats, const UiState& ui) {
+    if (stats.headless) {
+        // No wall clock here: show the simulated time, and say that nothing was timed.
+        ImGui::Text("headless: %.2f s simulated (frame %lld)", stats.frame * sim.params().frame_dt, stats.frame);
+        ImGui::TextDisabled("fps and stage times: not measured (headless)");
         return;
     }
     ImGui::Text("%.0f fps (%.1f ms)   sim %.2f ms/frame", stats.fps, stats.frame_ms, stats.sim_ms);
@@ -73,24 +68,36 @@ void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
         ImGui::Text("lockstep (1 sim frame per drawn frame), #%lld", stats.frame);
     else
         ImGui::Text("real time: %.0f frames/s, frame %lld", stats.sim_fps, stats.frame);
-    if (!stats.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.35f, 1.0f), "%s", stats.error.c_str());
-
-    if (ImGui::BeginTable("stages", 2, ImGuiTableFlags_SizingStretchProp)) {
-        for (int s = 0; s < static_cast<int>(Stage::Count); ++s) {
-            if (stats.stages.fused && s > 0) break;
-            ImGui::TableNextRow();
-            ImGui::TableNextColumn();
-            ImGui::TextUnformatted(stats.stages.fused ? "all stages (fused)" : to_string(static_cast<Stage>(s)));
-            ImGui::TableNextColumn();
-            ImGui::Text("%.3f ms", stats.stages.ms[s]);
-        }
+    if (!ImGui::BeginTable("stages", 2, ImGuiTableFlags_SizingStretchProp)) return;
+    for (int s = 0; s < static_cast<int>(Stage::Count); ++s) {
+        if (stats.stages.fused && s > 0) break;
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted("upload");
+        ImGui::TextUnformatted(stats.stages.fused ? "all stages (fused)" : to_string(static_cast<Stage>(s)));
         ImGui::TableNextColumn();
-        ImGui::Text("%.3f ms", stats.upload_ms);
-        ImGui::EndTable();
+        ImGui::Text("%.3f ms", stats.stages.ms[s]);
     }
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted("upload");
+    ImGui::TableNextColumn();
+    ImGui::Text("%.3f ms", stats.upload_ms);
+    ImGui::EndTable();
+}
+
+}  // namespace
+
+void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
+    using L = PanelLayout;
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - L::kMargin - L::kRightWidth, L::kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(L::kRightWidth, 0), ImVec2(L::kRightWidth, 10000));
+    if (!ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::End();
+        return;
+    }
+    timing_rows(sim, stats, ui);
+    if (!stats.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.35f, 1.0f), "%s", stats.error.c_str());
     ImGui::TextDisabled("vertices: %s", stats.vertex_path.c_str());
     if (stats.draw_stride > 1)
         ImGui::TextDisabled("drawn over every %d. vertex (software GL)", stats.draw_stride);
@@ -107,8 +114,10 @@ void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
 
     ImGui::Separator();
     ImGui::Text("stretch error: mean %.2e  max %.2e", stats.stretch.mean, stats.stretch.max);
-    plot("fps", stats.fps_history, "%.0f fps");
-    plot("sim ms", stats.sim_ms_history, "%.2f ms/frame");
+    if (!stats.headless) {
+        plot("fps", stats.fps_history, "%.0f fps");
+        plot("sim ms", stats.sim_ms_history, "%.2f ms/frame");
+    }
     plot("stretch", stats.stretch_history, "mean %.2e");
     ImGui::TextDisabled("GL %s", stats.gl_version.c_str());
     ImGui::End();

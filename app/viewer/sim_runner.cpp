@@ -32,10 +32,11 @@ bool SimRunner::busy() const {
     return busy_;
 }
 
-void SimRunner::start(Simulation& sim, int max_frames, double budget_ms) {
+void SimRunner::start(Simulation& sim, int max_frames, double budget_ms, Replay& replay) {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         sim_ = &sim;
+        replay_ = &replay;
         max_frames_ = max_frames < 1 ? 1 : max_frames;
         budget_ms_ = budget_ms;
         busy_ = true;
@@ -62,24 +63,27 @@ BatchResult SimRunner::take() {
 }
 
 void SimRunner::run_batch() {
-    // Only this thread touches sim_ and result_ while busy_ is set.
+    // Only this thread touches sim_, replay_ and result_ while busy_ is set.
     using clock = std::chrono::steady_clock;
+    auto elapsed_ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     const auto t0 = clock::now();
     BatchResult r;
     for (int i = 0; i < max_frames_; ++i) {
+        const auto t_step = clock::now();
         Status s = sim_->step(1);
+        r.wall_ms += elapsed_ms(t_step, clock::now());
         if (!s.ok()) {
             r.error = s.error;
             break;
         }
+        replay_->record(sim_->frame(), sim_->state());
         ++r.frames;
         const StageTimes st = sim_->solver().stage_times();
         for (int k = 0; k < static_cast<int>(Stage::Count); ++k) r.stages.ms[k] += st.ms[k];
         r.stages.total_ms += st.total_ms;
         r.stages.fused = st.fused;
-        if (std::chrono::duration<double, std::milli>(clock::now() - t0).count() >= budget_ms_) break;
+        if (elapsed_ms(t0, clock::now()) >= budget_ms_) break;
     }
-    r.wall_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
     if (r.frames > 0) {
         for (double& ms : r.stages.ms) ms /= r.frames;
         r.stages.total_ms /= r.frames;

@@ -8,13 +8,14 @@
 #include <thread>
 
 #include "drape/simulation.h"
+#include "viewer/replay.h"
 
 namespace drape {
 
 /// What one finished batch did.
 struct BatchResult {
     int frames = 0;         ///< frames simulated
-    double wall_ms = 0.0;   ///< wall time of the batch
+    double wall_ms = 0.0;   ///< wall time of the steps (recording them not included)
     StageTimes stages;      ///< per-frame averages of the solver's stage times
     std::string error;      ///< step failure (non-finite state), "" when fine
     bool fresh = false;     ///< not yet taken
@@ -35,8 +36,9 @@ public:
     /// True while a batch runs (the Simulation must not be touched then).
     bool busy() const;
     /// Steps `sim` up to `max_frames` frames, stopping after the first frame that ends past
-    /// `budget_ms` of work (at least one frame). Must be idle.
-    void start(Simulation& sim, int max_frames, double budget_ms);
+    /// `budget_ms` of work (at least one frame), recording every frame into `replay`. Must be
+    /// idle; neither is touched by anyone else until it is again.
+    void start(Simulation& sim, int max_frames, double budget_ms, Replay& replay);
     /// Blocks until idle.
     void wait();
     /// The last finished batch (fresh = false afterwards). Only while idle.
@@ -54,6 +56,7 @@ private:
     bool busy_ = false;              ///< a batch is running
     bool quit_ = false;              ///< the worker should exit
     Simulation* sim_ = nullptr;      ///< what the batch steps
+    Replay* replay_ = nullptr;       ///< where the batch records its frames
     int max_frames_ = 0;             ///< batch limit in frames
     double budget_ms_ = 0.0;         ///< batch limit in work time
     BatchResult result_;             ///< last finished batch

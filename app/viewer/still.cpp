@@ -7,12 +7,12 @@ Result<Image> render_still(std::unique_ptr<Simulation> sim, Platform& platform, 
     ViewerConfig cfg = config;
     cfg.lockstep = true;      // no worker thread, no wall-clock pacing
     cfg.reproducible = true;  // no CPU name or solver wall times in the panels
+    cfg.show_ui = view.ui;
     ViewerApp app(platform, std::move(sim), cfg);
     Status started = app.init();
     if (!started.ok()) return Result<Image>::failure(started.error);
     UiState& ui = app.ui();
     ui.paused = true;  // the caller stepped the simulation; rendering must not move it
-    ui.show_panels = view.ui;
     ui.view.wireframe = view.wireframe;
     ui.view.pass_view = view.pass_colors;
     Image image;

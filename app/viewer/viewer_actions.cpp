@@ -19,8 +19,8 @@ void ViewerApp::Impl::apply_pointer(const InputState& in) {
             ui.view.marked_at = ray_point(pointer.grab_ray, grab_t);
         } else {
             left_grabbing = false;
-            // A left drag that misses the cloth orbits, unless Shift asked for a grab only.
-            left_orbiting = in.mouse_down[kMouseLeft] && !in.shift;
+            // A left drag that misses the cloth orbits, unless Shift or Ctrl asked for the cloth only.
+            left_orbiting = in.mouse_down[kMouseLeft] && !in.shift && !in.ctrl;
         }
     }
     if (pointer.drag) {
@@ -32,8 +32,18 @@ void ViewerApp::Impl::apply_pointer(const InputState& in) {
     }
     if (pointer.release) {
         pointer.release = false;
+        if (pointer.pin_on_release && sim->grabbed() >= 0) sim->set_pinned(sim->grabbed(), true);
         sim->release();
         ui.view.marked = -1;
+        refresh_pins();
+    }
+    if (pointer.toggle_pin) {
+        pointer.toggle_pin = false;
+        const PickHit hit = pick(sim->model().triangles, sim->positions(), pointer.pin_ray);
+        if (hit.particle >= 0) {
+            sim->set_pinned(hit.particle, sim->inv_masses()[hit.particle] != 0.0f);
+            refresh_pins();
+        }
     }
 }
 
@@ -58,6 +68,17 @@ void ViewerApp::Impl::apply(const Action& a) {
             owed_frames = 0.0;
             stats.error.clear();
             stats.frame = 0;
+            replay.clear();
+            replay.record(sim->frame(), sim->state());
+            update_replay_stats();
+            refresh_pins();
+            frame_camera(true);
+            break;
+        case Action::Kind::Frame:
+            frame_camera(false);
+            break;
+        case Action::Kind::Seek:
+            seek(a.frame);
             break;
         case Action::Kind::SetMode:
             if (sim->mode() != a.mode) {
@@ -118,7 +139,6 @@ Status ViewerApp::Impl::rebuild(const SceneDesc& scene) {
     stats.frame = 0;
     refresh_backend();
     on_new_cloth();
-    ui.view.camera = ui.view.home;
     upload_vertices(last_time);
     return Status::success();
 }
@@ -127,18 +147,69 @@ void ViewerApp::Impl::on_new_cloth() {
     renderer.set_cloth(sim->model(), sim->plan());
     for (int t = 0; t < kNumConstraintTypes; ++t)  // counted once: a pass over all constraints
         stats.type_counts[t] = sim->model().count(static_cast<ConstraintType>(t));
-    float extent = 0.0f;
-    for (const Vec3& p : sim->model().positions)
-        extent = std::max({extent, std::fabs(p.x), std::fabs(p.z)});
+    Box built;
+    for (const Vec3& p : sim->model().positions) built.add(p);
+    stats.cloth_size = built.empty() ? Vec3{} : built.hi - built.lo;
+    ui.view.pass_index = -1;
+    replay.clear();
+    replay.record(sim->frame(), sim->state());
+    update_replay_stats();
+    refresh_pins();
+    frame_camera(true);
+}
+
+void ViewerApp::Impl::frame_camera(bool start_view) {
     const SimParams& prm = sim->params();
-    if (prm.sphere) extent = std::max(extent, prm.sphere_radius);
-    Camera home;
-    // Looking at the space between the ground and the sphere, from far enough that the
-    // cloth's half-width, the sphere and the ground under it fit the field of view.
-    home.target = Vec3{0.0f, prm.sphere ? std::max(0.3f, prm.sphere_center.y - 0.5f) : 0.5f, 0.0f};
-    home.distance = std::max(3.8f, 2.6f * extent + 1.2f);
-    home.pitch = 0.45f;  // from above the cloth's start height: never edge-on at frame 0
-    ui.view.home = home;
+    Box box;
+    for (const Vec3& p : sim->positions()) box.add(p);
+    if (box.empty()) return;
+    if (prm.sphere) {
+        const Vec3 r{prm.sphere_radius, prm.sphere_radius, prm.sphere_radius};
+        box.add(prm.sphere_center - r);
+        box.add(prm.sphere_center + r);
+    }
+    // The ground under the cloth: where it falls to, or hangs down towards.
+    if (prm.ground) box.lo.y = std::min(box.lo.y, 0.0f);
+    Camera& cam = ui.view.camera;
+    if (start_view) {
+        cam = Camera();
+        cam.pitch = 0.45f;  // from above the cloth's start height: never edge-on at frame 0
+    }
+    const InputState& in = platform.input();
+    const float aspect = static_cast<float>(std::max(in.window_w, 1)) / static_cast<float>(std::max(in.window_h, 1));
+    cam.frame(box, aspect, free_area(in.window_w, in.window_h, ui.show_panels));
+}
+
+void ViewerApp::Impl::refresh_pins() {
+    ui.view.pins.clear();
+    const std::vector<float>& w = sim->inv_masses();
+    if (std::find(w.begin(), w.end(), 0.0f) == w.end()) return;
+    const std::vector<Vec3> x = sim->positions();
+    for (size_t i = 0; i < w.size(); ++i)
+        if (w[i] == 0.0f) ui.view.pins.push_back(x[i]);
+}
+
+void ViewerApp::Impl::seek(long long frame) {
+    const ParticleState* state = replay.find(frame);
+    if (!state) return;
+    Status s = sim->restore(*state, frame);
+    if (!s.ok()) {
+        stats.error = s.error;
+        return;
+    }
+    ui.paused = true;
+    ui.view.marked = -1;
+    left_grabbing = false;
+    owed_frames = 0.0;
+    stats.frame = frame;
+    refresh_pins();
+}
+
+void ViewerApp::Impl::update_replay_stats() {
+    stats.replay_frames = replay.size();
+    stats.replay_first = replay.size() > 0 ? replay.first() : sim->frame();
+    stats.replay_capacity = Replay::capacity(sim->model().num_particles());
+    stats.replay_mb = static_cast<double>(replay.bytes()) / (1024.0 * 1024.0);
 }
 
 void ViewerApp::Impl::refresh_backend() {

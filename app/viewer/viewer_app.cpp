@@ -85,15 +85,17 @@ Status ViewerApp::init() {
 
     m.ui.backends = available_backends();
     m.ui.scene = m.config.scene;
+    m.ui.next_grid = m.config.scene.grid;
+    m.ui.show_panels = m.config.show_ui;
     m.list_meshes();
 
     m.stats.backend_note = m.config.backend_note;
     m.stats.lockstep = m.config.lockstep;
+    m.stats.headless = m.config.reproducible;
     m.stats.frame = m.sim->frame();  // the caller may hand over a simulation that already ran
     m.stats.gl_version = m.config.reproducible ? "3.3 core or later" : m.renderer.gl_version();
     m.refresh_backend();
     m.on_new_cloth();
-    m.ui.view.camera = m.ui.view.home;
     m.last_time = m.platform.time();
     m.window_start = m.last_time;
     m.upload_vertices(m.last_time);
@@ -122,7 +124,7 @@ bool ViewerApp::frame(Image* capture) {
     m.prev_input = in;
     m.draw(in, capture);
     m.platform.present();
-    return true;
+    return !m.quit;
 }
 
 void ViewerApp::Impl::begin_ui(const InputState& in) {
@@ -132,10 +134,8 @@ void ViewerApp::Impl::begin_ui(const InputState& in) {
     const ImGuiIO& io = ImGui::GetIO();
     handle_pointer(in, io.WantCaptureMouse);
     handle_keys(in, io.WantCaptureKeyboard);
-    if (ui.show_panels) {
-        std::vector<Action> acts = panels.draw(*sim, stats, ui);
-        actions.insert(actions.end(), acts.begin(), acts.end());
-    }
+    std::vector<Action> acts = panels.draw(*sim, stats, ui);
+    actions.insert(actions.end(), acts.begin(), acts.end());
 }
 
 void ViewerApp::Impl::update_rates(double now, double dt) {
@@ -181,23 +181,38 @@ void ViewerApp::Impl::handle_pointer(const InputState& in, bool imgui_mouse) {
     Camera& cam = ui.view.camera;
     const float dx = in.mouse_x - prev_input.mouse_x, dy = in.mouse_y - prev_input.mouse_y;
     const bool left = in.mouse_down[kMouseLeft], was_left = prev_input.mouse_down[kMouseLeft];
+    const bool moved = dx != 0.0f || dy != 0.0f;
     auto ray = [&] { return cam.ray(in.mouse_x, in.mouse_y, in.window_w, in.window_h); };
     if (left && !was_left) {
-        if (!imgui_mouse) {
+        if (!imgui_mouse && in.ctrl) {  // a pin toggle, unless it moves: then a drag
+            ctrl_press = true;
+            ctrl_press_ray = ray();
+        } else if (!imgui_mouse) {
             left_grabbing = true;
             pointer.grab = true;
             pointer.grab_ray = ray();
         }
     } else if (left && was_left) {
-        if (left_grabbing && (dx != 0.0f || dy != 0.0f)) {
+        if (ctrl_press && !left_grabbing && moved) {  // the Ctrl press starts dragging
+            left_grabbing = true;
+            pointer.grab = true;
+            pointer.grab_ray = ctrl_press_ray;
+        }
+        if (left_grabbing && moved) {
             pointer.drag = true;
             pointer.drag_ray = ray();
         } else if (left_orbiting) {
             cam.orbit(dx, dy);
         }
     } else if (!left && was_left) {
-        if (left_grabbing) pointer.release = true;
-        left_grabbing = left_orbiting = false;
+        if (left_grabbing) {
+            pointer.release = true;
+            pointer.pin_on_release = in.ctrl;
+        } else if (ctrl_press) {
+            pointer.toggle_pin = true;
+            pointer.pin_ray = ctrl_press_ray;
+        }
+        left_grabbing = left_orbiting = ctrl_press = false;
     }
     const bool right = in.mouse_down[kMouseRight], middle = in.mouse_down[kMouseMiddle];
     if (right && !prev_input.mouse_down[kMouseRight]) right_active = !imgui_mouse;
@@ -217,7 +232,10 @@ void ViewerApp::Impl::handle_keys(const InputState& in, bool imgui_keyboard) {
             case 'p': a.kind = Action::Kind::TogglePause; break;
             case 'r': a.kind = Action::Kind::Reset; break;
             case ' ': a.kind = Action::Kind::Step; break;
+            case 'f': a.kind = Action::Kind::Frame; break;
             case 'w': ui.view.wireframe = !ui.view.wireframe; continue;
+            case kKeyTab: ui.show_panels = !ui.show_panels; continue;
+            case kKeyEscape: quit = true; continue;
             default: {
                 bool bound = false;  // a mode's key (panels.h mode_key)?
                 for (SolveMode m : solve_modes())
@@ -270,6 +288,7 @@ void ViewerApp::Impl::take_batch() {
         ui.paused = true;
     }
     stats.frame = sim->frame();
+    update_replay_stats();
 }
 
 void ViewerApp::Impl::start_batch() {
@@ -285,7 +304,7 @@ void ViewerApp::Impl::start_batch() {
         frames = static_cast<int>(std::floor(owed_frames));
     }
     if (frames < 1) return;
-    runner->start(*sim, frames, config.lockstep ? 1e30 : kBatchBudgetMs);
+    runner->start(*sim, frames, config.lockstep ? 1e30 : kBatchBudgetMs, replay);
 }
 
 }  // namespace drape

@@ -28,9 +28,9 @@ struct ViewerConfig {
     /// used for backend switches).
     SceneDesc scene;
     std::string backend_note;     ///< why this backend was chosen (shown in title and panel)
+    bool show_ui = true;          ///< start with the panels shown (Tab toggles them)
     /// Shots and UI goldens: no machine-specific text (CPU / GPU name, threads, GL version) and
-    /// no wall-clock solver timings (sim ms and stage times stay 0); fps and frame ms then
-    /// come from Platform::time() only, as always.
+    /// no wall-clock numbers: the panels say "headless" and show the simulated time instead.
     bool reproducible = false;
 };
 
@@ -50,7 +50,7 @@ public:
     /// (e.g. no GL 3.3) the message says why; nothing is left half-initialised.
     Status init();
     /// One rendered frame. With `capture`, the frame (UI included) is also read back into it
-    /// before it is presented. Returns false when the window was closed.
+    /// before it is presented. Returns false when the window was closed or Esc pressed.
     bool frame(Image* capture = nullptr);
     /// Waits for the worker thread, then returns the simulation (for final reports).
     Simulation& simulation();

@@ -6,8 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "viewer/panels.h"
 #include "render/renderer.h"
+#include "viewer/panels.h"
+#include "viewer/replay.h"
 #include "viewer/sim_runner.h"
 #include "viewer/viewer_app.h"
 
@@ -15,11 +16,14 @@ namespace drape {
 
 /// Mouse interaction waiting for the solver to be idle (applied in this order).
 struct PendingPointer {
-    bool grab = false;     ///< try to grab along grab_ray
-    Ray grab_ray;          ///< ray of the press
-    bool drag = false;     ///< move the held particle along drag_ray (latest wins)
-    Ray drag_ray;          ///< ray of the latest motion
-    bool release = false;  ///< let go
+    bool grab = false;         ///< try to grab along grab_ray
+    Ray grab_ray;              ///< ray of the press
+    bool drag = false;         ///< move the held particle along drag_ray (latest wins)
+    Ray drag_ray;              ///< ray of the latest motion
+    bool release = false;      ///< let go
+    bool pin_on_release = false;  ///< ... leaving the particle pinned where it is
+    bool toggle_pin = false;   ///< pin or unpin the particle under pin_ray (a Ctrl+click)
+    Ray pin_ray;               ///< ray of that click
 };
 
 /// Everything ViewerApp owns and tracks between frames.
@@ -32,13 +36,17 @@ struct ViewerApp::Impl {
     UiState ui;                          ///< panel state, view toggles, camera
     Stats stats;                         ///< what the Stats panel shows
     std::unique_ptr<SimRunner> runner;   ///< worker thread (or inline in lockstep)
+    Replay replay;                       ///< the timeline's frames (the runner records while busy)
     std::string error;                   ///< first hard failure
+    bool quit = false;                   ///< Esc was pressed
     bool imgui_context = false;          ///< ImGui::CreateContext done
     bool platform_imgui = false;         ///< platform's ImGui side installed
 
     InputState prev_input;               ///< last frame's input (edges, motion deltas)
     bool left_grabbing = false;          ///< left button holds (or is trying to hold) the cloth
     bool left_orbiting = false;          ///< left button missed the cloth: it orbits instead
+    bool ctrl_press = false;             ///< left press with Ctrl: a pin toggle, or a drag once it moves
+    Ray ctrl_press_ray;                  ///< where that press was
     bool right_active = false;           ///< right drag started over the scene: orbit
     bool middle_active = false;          ///< middle drag started over the scene: pan
     float grab_t = 0.0f;                 ///< depth of the held particle along the ray
@@ -86,10 +94,20 @@ struct ViewerApp::Impl {
     void take_batch();
     /// Starts the next batch if any frame is owed (or a single step asked for).
     void start_batch();
-    /// Renderer topology, counts and home camera for a new cloth.
+    /// A new cloth: renderer topology, counts, the timeline restarted, pins, the camera framed.
     void on_new_cloth();
     /// Window title: cloth, mode, backend and why.
     void update_title();
+    /// Frames the cloth as it is now and the colliders (the sphere, the ground under the
+    /// cloth) in the part of the window the panels leave free; from the start orientation
+    /// when `start_view`, else from the current one.
+    void frame_camera(bool start_view);
+    /// Pin markers from the simulation's pinned particles.
+    void refresh_pins();
+    /// Shows recorded frame `frame` (paused); play or a step continues from it.
+    void seek(long long frame);
+    /// The timeline's numbers in stats.
+    void update_replay_stats();
     /// stats.backend from the solver (machine names hidden when reproducible).
     void refresh_backend();
 };

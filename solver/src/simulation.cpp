@@ -84,6 +84,24 @@ void Simulation::reset() {
     frame_ = 0;
 }
 
+ParticleState Simulation::state() const {
+    ParticleState s = solver_->get_state();
+    s.inv_mass = inv_mass_;
+    return s;
+}
+
+Status Simulation::restore(const ParticleState& state, long long frame) {
+    const size_t n = model_.positions.size();
+    if (state.x.size() != n || state.v.size() != n || state.inv_mass.size() != n)
+        return Status::failure("the state has " + std::to_string(state.x.size()) + " particles, the cloth " +
+                               std::to_string(n));
+    grabbed_ = -1;
+    solver_->set_state(state);
+    inv_mass_ = state.inv_mass;
+    frame_ = frame;
+    return Status::success();
+}
+
 void Simulation::rebuild_plan() {
     plan_ = make_plan(model_, coloring_, plan_.mode, hybrid_fraction_);
     solver_->set_plan(plan_);

@@ -180,7 +180,8 @@ TEST(ViewerInput, LeftDragThatMissesTheClothOrbitsUnlessShiftIsHeld) {
     Viewer v = open_viewer();
     ASSERT_TRUE(v.app);
     Camera& cam = v.app->ui().view.camera;
-    cam = v.app->ui().view.home;  // the whole scene in view: the top centre is sky
+    v.platform->script.keys_pressed.push_back('f');  // the whole scene framed: the top centre is outside it
+    v.frame();
     const float yaw = cam.yaw;
     v.mouse(640, 12);
     v.frame();

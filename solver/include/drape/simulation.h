@@ -32,6 +32,13 @@ public:
     Status step(int frames = 1);
     /// Back to the model's initial positions, zero velocity, model masses; drag released.
     void reset();
+    /// The particle state now (positions, velocities, inverse masses with pins but without the
+    /// drag): what restore() takes back, e.g. to replay from a recorded frame.
+    ParticleState state() const;
+    /// Continues from a state() taken at frame `frame` of this cloth: the drag is released,
+    /// the state and its pins set, the frame counter set. Fails (nothing changed) when the
+    /// sizes do not match the cloth.
+    Status restore(const ParticleState& state, long long frame);
 
     /// Current mode.
     SolveMode mode() const { return plan_.mode; }
@@ -48,6 +55,8 @@ public:
 
     /// Pins (inverse mass 0) or unpins (model mass) one particle.
     void set_pinned(int particle, bool pinned);
+    /// Current inverse masses, pins included (0 = pinned), the drag not.
+    const std::vector<float>& inv_masses() const { return inv_mass_; }
     /// Picks the particle under the ray and holds it at the hit depth. False on a miss.
     bool grab(const Ray& ray);
     /// Moves the held particle to the ray's point at the grab depth.
