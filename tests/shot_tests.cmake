@@ -67,6 +67,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/ui_tests.cpp)
     GTest::gtest_main drape_warnings)
   target_compile_definitions(drape_ui_tests PRIVATE
     DRAPE_UI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/ui/golden"
+    DRAPE_UI_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
     DRAPE_UI_OUT_DIR="${CMAKE_BINARY_DIR}/ui")
   gtest_discover_tests(drape_ui_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ui ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe;OMP_WAIT_POLICY=passive")

@@ -158,4 +158,28 @@ TEST(Interaction, ParametersAreValidated) {
     EXPECT_FLOAT_EQ(s->params().jacobi_scale, 0.25f);
 }
 
+TEST(Interaction, RestoringAStateContinuesBitwiseAsTheFirstRun) {
+    for (const char* backend : {"serial", "omp"}) {
+        auto s = test::sim(test::grid(12, 12), backend, SolveMode::Hybrid);
+        s->set_pinned(0, true);
+        ASSERT_TRUE(s->step(10).ok());
+        const ParticleState at10 = s->state();
+        ASSERT_TRUE(s->step(15).ok());
+        const uint64_t first = state_hash(s->positions());
+        s->set_pinned(0, false);  // changed after frame 10: the restore brings the pin back
+        const Vec3 middle = s->positions()[6 * 13 + 6];
+        ASSERT_TRUE(s->grab(down_at(middle.x, middle.z)));
+        ASSERT_TRUE(s->restore(at10, 10).ok());
+        EXPECT_EQ(s->frame(), 10);
+        EXPECT_EQ(s->grabbed(), -1);
+        EXPECT_EQ(s->inv_masses()[0], 0.0f);
+        ASSERT_TRUE(s->step(15).ok());
+        EXPECT_EQ(state_hash(s->positions()), first) << backend;
+        ParticleState wrong = at10;
+        wrong.x.pop_back();
+        EXPECT_FALSE(s->restore(wrong, 3).ok());
+        EXPECT_EQ(s->frame(), 25);  // a refused restore changes nothing
+    }
+}
+
 }  // namespace drape

@@ -112,7 +112,7 @@ public:
     /// "paint by pass", "pass type", "Frame", "grid", "cell", "Build grid", "sphere", "radius",
     /// "pins none", "pins top corners", "seed 500x500", "small fast", "mesh", "Load mesh",
     /// "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear", "bending",
-    /// "gravity", "timeline", "play", "pass". Only widgets of drawn windows appear.
+    /// "gravity", "timeline", "play", "pass strip", "pass". Only widgets of drawn windows appear.
     const std::map<std::string, std::array<float, 4>>& widget_rects() const { return rects_; }
 
 private:

@@ -10,7 +10,7 @@ namespace {
 
 // One cell per pass in solve order, coloured as in the pass view; Jacobi passes marked "J".
 // A click selects a pass; `selected` (-1: none) is outlined and the others dimmed.
-int pass_strip(const PassPlan& plan, int selected) {
+int pass_strip(const PassPlan& plan, int selected, Rects& r) {
     const int n = static_cast<int>(plan.passes.size());
     const float w = ImGui::GetContentRegionAvail().x, h = 16.0f;
     const ImVec2 o = ImGui::GetCursorScreenPos();
@@ -25,6 +25,7 @@ int pass_strip(const PassPlan& plan, int selected) {
         if (i == selected) dl->AddRect(ImVec2(a.x - 1, a.y - 1), ImVec2(b.x + 1, b.y + 1), IM_COL32(255, 255, 255, 255), 0, 0, 2.0f);
     }
     ImGui::InvisibleButton("##strip", ImVec2(w, h));
+    note_rect(r, "pass strip");
     if (ImGui::IsItemClicked() && n > 0) {
         const int i = static_cast<int>((ImGui::GetIO().MousePos.x - o.x) / cw);
         return std::clamp(i, 0, n - 1) == selected ? -1 : std::clamp(i, 0, n - 1);
@@ -83,7 +84,7 @@ void pass_legend(const Simulation& sim, UiState& ui, Rects& r) {
     const int n = static_cast<int>(plan.passes.size());
     int& shown = ui.view.pass_index;
     if (shown >= n) shown = -1;  // a new plan with fewer passes
-    shown = pass_strip(plan, shown);
+    shown = pass_strip(plan, shown, r);
     legend_text(plan, shown);
     // The slider: 0 shows every pass, k the k-th alone (a small shot has no room for it).
     if (display.y >= 360.0f) {

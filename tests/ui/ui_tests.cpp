@@ -1,24 +1,31 @@
 // UI tests: the viewer's own panels, rendered off-screen (OSMesa) and clicked through
 // io.MousePos / io.MouseDown[0] alone (no platform backend), at the widget rectangles the
-// panels record (Panels::widget_rects). Each click must change the
-// Simulation as in the window; the frame afterwards is compared with a golden image.
-// Goldens are only written by scripts/regen_goldens.sh (DRAPE_UI_WRITE_GOLDENS=1).
+// panels record (Panels::widget_rects), and its keys pressed through the platform's input.
+// Each click or key must change the Simulation or the view as in the window; where it changes
+// the picture the frame afterwards is compared with a golden image. Goldens are only written
+// by scripts/regen_goldens.sh (DRAPE_UI_WRITE_GOLDENS=1).
 #include <gtest/gtest.h>
 
 #include <imgui.h>
 #include <imgui_internal.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 
+#include "drape/metrics.h"
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "image_compare.h"
 #include "platform/osmesa_platform.h"
 #include "render/camera.h"
+#include "render/renderer.h"
+#include "viewer/replay.h"
 #include "viewer/viewer_app.h"
 
 namespace drape {
@@ -29,22 +36,35 @@ constexpr int kStartFrame = 30;               // cloth mid-fall: modes differ vi
 
 class UiTest : public ::testing::Test {
 protected:
-    void SetUp() override {
+    // The shot goldens' scene: a 4 m cloth of 40x40 cells over the 1 m sphere, Jacobi, serial.
+    static SceneDesc default_scene() {
+        SceneDesc d;
+        d.grid.nx = d.grid.ny = 40;
+        d.grid.spacing = 0.1f;
+        d.solve.mode = SolveMode::Jacobi;
+        d.solve.backend = "serial";
+        return d;
+    }
+
+    void SetUp() override { open(default_scene(), kStartFrame); }
+
+    // A new viewer (paused, lockstep, reproducible) on `scene` simulated for `frames` frames.
+    void open(const SceneDesc& scene, int frames, bool show_ui = true) {
+        app_.reset();
+        platform_.reset();
         auto p = OsmesaPlatform::create(kWidth, kHeight);
         ASSERT_TRUE(p.ok()) << p.error();
         platform_ = p.take();
-        GridSpec g;
-        g.nx = g.ny = 40;
-        g.spacing = 0.1f;  // as the shot goldens: a 4 m cloth over the 1 m sphere
-        auto model = build_grid(g);
-        ASSERT_TRUE(model.ok()) << model.error();
-        auto sim = Simulation::create(model.take(), SimParams(), "serial", SolveMode::Jacobi);
+        auto cloth = build_cloth(scene);
+        ASSERT_TRUE(cloth.ok()) << cloth.error();
+        auto sim = create_simulation(scene, cloth.take());
         ASSERT_TRUE(sim.ok()) << sim.error();
-        ASSERT_TRUE(sim.value()->step(kStartFrame).ok());
+        ASSERT_TRUE(sim.value()->step(frames).ok());
         ViewerConfig cfg;
         cfg.lockstep = true;
         cfg.reproducible = true;
-        cfg.scene.grid = g;
+        cfg.scene = scene;
+        cfg.show_ui = show_ui;
         app_ = std::make_unique<ViewerApp>(*platform_, sim.take(), cfg);
         Status s = app_->init();
         ASSERT_TRUE(s.ok()) << s.error;
@@ -53,7 +73,10 @@ protected:
         for (int i = 0; i < 3; ++i) frame();  // windows appear, then settle their size
     }
 
-    void TearDown() override { app_.reset(); }
+    void TearDown() override {
+        app_.reset();
+        platform_.reset();
+    }
 
     Simulation& sim() { return app_->simulation(); }
 
@@ -146,8 +169,73 @@ protected:
     }
 
     // Window pixel (origin top-left) where particle `i` is drawn, through the view's camera.
-    ImVec2 screen_of(int i) {
-        const Vec3 x = sim().positions()[i];
+    ImVec2 screen_of(int i) { return project(sim().positions()[i]); }
+
+    // A key press, one frame.
+    void press(char key) {
+        platform_->press_key(key);
+        frame();
+    }
+
+    // A press and release at window pixel p with Ctrl held, as a user's Ctrl+click.
+    void ctrl_click_at(ImVec2 p) {
+        platform_->set_modifiers(false, true);
+        platform_->set_mouse(p.x, p.y, false);
+        frame();
+        platform_->set_mouse(p.x, p.y, true);
+        frame();
+        platform_->set_mouse(p.x, p.y, false);
+        frame();
+        platform_->set_modifiers(false, false);
+        park_mouse();
+        frame();
+    }
+
+    // The part of the window the panels leave free, in pixels.
+    ImRect free_pixels() {
+        const ViewRect f = free_area(kWidth, kHeight, app_->ui().show_panels);
+        return ImRect(f.x0 * kWidth, f.y0 * kHeight, f.x1 * kWidth, f.y1 * kHeight);
+    }
+
+    // Every particle of the cloth, and the sphere's top and sides, project into the free area.
+    void expect_scene_in_view(const char* what) {
+        const ImRect area = free_pixels();
+        const std::vector<Vec3> x = sim().positions();
+        int outside = 0;
+        for (const Vec3& p : x)
+            if (!area.Contains(project(p))) ++outside;
+        EXPECT_EQ(outside, 0) << what << ": " << outside << " of " << x.size() << " particles outside the free area";
+        const SimParams& prm = sim().params();
+        if (!prm.sphere) return;
+        const float r = prm.sphere_radius;
+        for (Vec3 d : {Vec3{0, r, 0}, Vec3{r, 0, 0}, Vec3{-r, 0, 0}, Vec3{0, 0, r}, Vec3{0, 0, -r}})
+            EXPECT_TRUE(area.Contains(project(prm.sphere_center + d))) << what << ": the sphere is cut off";
+    }
+
+    // Pixels of the cloth's front or back colour in the last frame.
+    long long cloth_pixels() {
+        const float front[3] = {kClothFront.r, kClothFront.g, kClothFront.b};
+        const float back[3] = {kClothBack.r, kClothBack.g, kClothBack.b};
+        return image_stats(last_, front).near_color + image_stats(last_, back).near_color;
+    }
+
+    // Every recorded widget, label included, lies inside the window it belongs to.
+    void expect_no_widget_cut_off() {
+        const char* windows[] = {"Solver", "Scene", "Stats", "Timeline", "Passes"};
+        for (const auto& [name, r] : app_->panels().widget_rects()) {
+            const ImRect item(r[0], r[1], r[0] + r[2], r[1] + r[3]);
+            const ImGuiWindow* home = nullptr;
+            for (const char* w : windows) {
+                ImGuiWindow* win = ImGui::FindWindowByName(w);
+                if (win && win->Active && win->Rect().Contains(item.GetCenter())) home = win;
+            }
+            ASSERT_NE(home, nullptr) << "widget '" << name << "' is in no panel";
+            EXPECT_LE(item.Max.x, home->InnerClipRect.Max.x + 0.5f)
+                << "widget '" << name << "' is cut off at the right of panel '" << home->Name << "'";
+        }
+    }
+
+    ImVec2 project(Vec3 x) {
         const Camera& cam = app_->ui().view.camera;
         const Mat4 pv = cam.projection(float(kWidth) / float(kHeight)) * cam.view();
         float clip[4];
@@ -262,6 +350,267 @@ TEST_F(UiTest, PressOnAPanelNeverReachesTheCloth) {
     EXPECT_EQ(app_->ui().view.camera.pitch, before.pitch);
     platform_->set_mouse(p.x + 30.0f, p.y - 30.0f, false);
     frame();
+}
+
+TEST_F(UiTest, StartResetAndFFrameTheClothAndTheSphere) {
+    expect_scene_in_view("start");
+    Camera& cam = app_->ui().view.camera;
+    cam.distance *= 0.25f;  // too close, from the side: most of the cloth is out of view
+    cam.yaw += 1.0f;
+    frame();
+    press('f');
+    expect_scene_in_view("f");
+    EXPECT_GT(cam.yaw, 1.5f) << "f keeps the direction looked from";
+    expect_golden("ui_g40s10_serial_jacobi_f030_framed");
+    cam.distance = 60.0f;
+    frame();
+    click("Reset");
+    expect_scene_in_view("reset");
+}
+
+TEST_F(UiTest, APinnedClothAndAMeshOnTheSphereAreInView) {
+    SceneDesc pinned = default_scene();
+    pinned.pins = Pins::TopCorners;
+    open(pinned, 120);  // hanging from its two corners
+    expect_scene_in_view("pinned cloth");
+    expect_golden("ui_g40s10_serial_jacobi_pins_f120");
+
+    SceneDesc mesh = default_scene();
+    mesh.mesh_path = std::string(DRAPE_UI_ASSET_DIR) + "/meshes/disc.obj";
+    open(mesh, 120);  // draped over the sphere
+    expect_scene_in_view("mesh on the sphere");
+    // Not hidden behind the sphere: from the eye, most particles are in front of it.
+    const Vec3 eye = app_->ui().view.camera.eye();
+    const SimParams& prm = sim().params();
+    int hidden = 0;
+    const std::vector<Vec3> x = sim().positions();
+    for (const Vec3& p : x) {
+        const Vec3 d = p - eye, m = eye - prm.sphere_center;
+        const float a = dot(d, d), b = 2.0f * dot(m, d), c = dot(m, m) - prm.sphere_radius * prm.sphere_radius;
+        const float disc = b * b - 4.0f * a * c;
+        if (disc > 0.0f && (-b - std::sqrt(disc)) / (2.0f * a) < 0.99f) ++hidden;  // the sphere comes first
+    }
+    EXPECT_LT(hidden, static_cast<int>(x.size()) / 2) << hidden << " of " << x.size() << " particles behind the sphere";
+}
+
+TEST_F(UiTest, AClothLyingOnTheGroundStaysVisible) {
+    SceneDesc flat = default_scene();
+    flat.params.sphere = false;
+    open(flat, 120);
+    for (const Vec3& p : sim().positions()) ASSERT_LT(p.y, 0.01f) << "the cloth should lie on the ground";
+    // Before the ground's depth offset the checkerboard won the depth test everywhere.
+    EXPECT_GT(cloth_pixels(), kWidth * kHeight / 20);
+}
+
+TEST_F(UiTest, TabHidesAndShowsThePanelsAndEscQuits) {
+    press(kKeyTab);
+    EXPECT_FALSE(app_->ui().show_panels);
+    EXPECT_TRUE(app_->panels().widget_rects().empty());
+    expect_golden("ui_g40s10_serial_jacobi_f030_no_ui");
+    press(kKeyTab);
+    EXPECT_TRUE(app_->ui().show_panels);
+    EXPECT_TRUE(app_->panels().widget_rects().count("Pause"));
+    platform_->press_key(kKeyEscape);
+    EXPECT_FALSE(app_->frame(&last_)) << "Esc should end the frame loop";
+}
+
+TEST_F(UiTest, StartsWithThePanelsHiddenWhenAsked) {
+    open(default_scene(), kStartFrame, false);  // drape view --no-ui
+    EXPECT_FALSE(app_->ui().show_panels);
+    EXPECT_TRUE(app_->panels().widget_rects().empty());
+    expect_scene_in_view("no panels");
+}
+
+TEST_F(UiTest, NoLabelIsCutOff) {
+    expect_no_widget_cut_off();
+    click("paint by pass");  // the pass type filter and the legend
+    expect_no_widget_cut_off();
+}
+
+TEST_F(UiTest, ScenePanelSetsTheCellSizeAndShowsTheClothInMetres) {
+    const ImRect cell = panel_widget("cell");
+    const float before = app_->ui().next_grid.spacing;
+    click_at(ImRect(cell.Min.x + 4.0f, cell.Min.y, cell.Min.x + 12.0f, cell.Max.y));  // the slider's left end
+    const float spacing = app_->ui().next_grid.spacing;
+    EXPECT_LT(spacing, before * 0.5f);
+    EXPECT_EQ(sim().model().name, "grid 40x40");  // nothing rebuilt until asked
+    click("Build grid");
+    EXPECT_EQ(sim().frame(), 0);
+    EXPECT_EQ(app_->ui().scene.grid.spacing, spacing);
+    float lo = 1e30f, hi = -1e30f;
+    for (const Vec3& p : sim().model().positions) {
+        lo = std::min(lo, p.x);
+        hi = std::max(hi, p.x);
+    }
+    EXPECT_NEAR(hi - lo, 40.0f * spacing, 1e-5f);
+    EXPECT_NEAR(app_->stats().cloth_size.x, 40.0f * spacing, 1e-5f);  // what the panel shows
+    expect_golden("ui_g40_serial_jacobi_f000_small_cells");
+}
+
+TEST_F(UiTest, PassViewExplainsItselfAndShowsOnePassAtATime) {
+    SceneDesc hybrid = default_scene();
+    hybrid.solve.mode = SolveMode::Hybrid;
+    hybrid.solve.hybrid_fraction = 0.082f;  // as the shot goldens: a Jacobi tail, then 7 colors
+    open(hybrid, 60);
+    const std::vector<Pass>& passes = sim().plan().passes;
+    ASSERT_GE(passes.size(), 3u);
+    ASSERT_FALSE(passes[0].independent) << "the Jacobi tail solves first";
+    click("paint by pass");
+    ASSERT_TRUE(app_->ui().view.pass_view);
+    ImGuiWindow* legend = ImGui::FindWindowByName("Passes");
+    ASSERT_TRUE(legend && legend->Active) << "no legend with the pass view";
+    // The strip's first cell: the Jacobi tail alone.
+    const ImRect strip = panel_widget("pass strip");
+    const float cell = strip.GetWidth() / static_cast<float>(passes.size());
+    click_at(ImRect(strip.Min.x, strip.Min.y, strip.Min.x + cell, strip.Max.y));
+    EXPECT_EQ(app_->ui().view.pass_index, 0);
+    expect_golden("ui_g40s10_serial_hybrid082_f060_jacobi_tail");
+    // The slider's right end: the last pass alone; its left end: every pass again.
+    const ImRect slider = panel_widget("pass");
+    click_at(ImRect(slider.Max.x - 6.0f, slider.Min.y, slider.Max.x - 2.0f, slider.Max.y));
+    EXPECT_EQ(app_->ui().view.pass_index, static_cast<int>(passes.size()) - 1);
+    click_at(ImRect(slider.Min.x + 2.0f, slider.Min.y, slider.Min.x + 6.0f, slider.Max.y));
+    EXPECT_EQ(app_->ui().view.pass_index, -1);
+    EXPECT_EQ(sim().frame(), 60);  // paused throughout
+}
+
+TEST_F(UiTest, ScenePanelShowsTheMeshThatRuns) {
+    const UiState& ui = app_->ui();
+    ASSERT_FALSE(ui.meshes.empty());
+    const std::string chosen = ui.meshes[ui.mesh_choice];
+    click("Load mesh");
+    EXPECT_EQ(ui.scene.mesh_path, chosen);
+    EXPECT_EQ(sim().model().name, std::filesystem::path(chosen).filename().string());
+    EXPECT_EQ(sim().frame(), 0);
+    expect_scene_in_view("loaded mesh");
+    expect_golden("ui_disc_serial_jacobi_f000_loaded");
+}
+
+TEST_F(UiTest, CtrlClickPinsAndUnpinsAnyParticle) {
+    const int centre = 20 * 41 + 20;
+    ctrl_click_at(screen_of(centre));
+    const std::vector<float>& w = sim().inv_masses();
+    const int pinned = static_cast<int>(std::find(w.begin(), w.end(), 0.0f) - w.begin());
+    ASSERT_LT(pinned, static_cast<int>(w.size())) << "the Ctrl+click pinned nothing";
+    EXPECT_EQ(std::count(w.begin(), w.end(), 0.0f), 1);
+    EXPECT_EQ(app_->ui().view.pins.size(), 1u);  // its marker
+    const Vec3 at = sim().positions()[pinned];
+    EXPECT_EQ(sim().frame(), kStartFrame);  // a click, not a drag: it did not move
+    click("Pause");
+    for (int i = 0; i < 10; ++i) frame();
+    click("Pause");
+    const Vec3 now = sim().positions()[pinned];
+    EXPECT_TRUE(now.x == at.x && now.y == at.y && now.z == at.z) << "the pinned particle moved";
+    expect_golden("ui_g40s10_serial_jacobi_pinned");
+    ctrl_click_at(screen_of(pinned));
+    EXPECT_GT(sim().inv_masses()[pinned], 0.0f);
+    EXPECT_TRUE(app_->ui().view.pins.empty());
+}
+
+TEST_F(UiTest, ADragLetGoWithCtrlStaysPinnedWhereItWasReleased) {
+    const ImVec2 p = screen_of(20 * 41 + 20);
+    platform_->set_mouse(p.x, p.y, false);
+    frame();
+    platform_->set_mouse(p.x, p.y, true);
+    frame();
+    const int held = sim().grabbed();
+    ASSERT_GE(held, 0);
+    for (int k = 1; k <= 4; ++k) {
+        platform_->set_mouse(p.x, p.y - 20.0f * k, true);
+        frame();
+    }
+    platform_->set_modifiers(false, true);
+    platform_->set_mouse(p.x, p.y - 80.0f, false);
+    frame();
+    platform_->set_modifiers(false, false);
+    park_mouse();
+    EXPECT_EQ(sim().grabbed(), -1);
+    EXPECT_EQ(sim().inv_masses()[held], 0.0f);
+    const Vec3 at = sim().positions()[held];
+    click("Pause");
+    for (int i = 0; i < 10; ++i) frame();
+    const Vec3 now = sim().positions()[held];
+    EXPECT_TRUE(now.x == at.x && now.y == at.y && now.z == at.z) << "the released particle moved";
+    click("Pause");
+    EXPECT_EQ(app_->ui().view.pins.size(), 1u);
+    expect_golden("ui_g40s10_serial_jacobi_drag_pinned");
+}
+
+TEST_F(UiTest, TimelineScrubsBackAndPlayContinuesFromTheFrameShown) {
+    std::map<long long, std::vector<Vec3>> seen;
+    click("play");
+    for (int i = 0; i < 30; ++i) {
+        frame();
+        seen[sim().frame()] = sim().positions();
+    }
+    click("play");
+    const Stats& st = app_->stats();
+    const long long last = sim().frame();
+    EXPECT_EQ(st.replay_first, kStartFrame);  // the handed-over frame, then every one simulated
+    EXPECT_EQ(st.replay_frames, last - kStartFrame + 1);
+    EXPECT_GT(st.replay_mb, 0.0);
+    EXPECT_LE(st.replay_frames, st.replay_capacity);
+    click("timeline");  // the slider's middle
+    const long long shown = sim().frame();
+    EXPECT_GT(shown, kStartFrame);
+    EXPECT_LT(shown, last);
+    EXPECT_TRUE(app_->ui().paused);
+    ASSERT_TRUE(seen.count(shown));
+    EXPECT_EQ(state_hash(sim().positions()), state_hash(seen[shown]));
+    expect_golden("ui_g40s10_serial_jacobi_scrubbed");
+    // Play from there: the frames that follow are the ones first simulated after it.
+    click("play");
+    int compared = 0;
+    for (int i = 0; i < 5; ++i) {
+        frame();
+        if (!seen.count(sim().frame())) continue;
+        EXPECT_EQ(state_hash(sim().positions()), state_hash(seen[sim().frame()])) << "frame " << sim().frame();
+        ++compared;
+    }
+    EXPECT_GE(compared, 3);
+    EXPECT_EQ(st.replay_first, kStartFrame);
+    EXPECT_EQ(st.replay_frames, sim().frame() - kStartFrame + 1);  // the branch after `shown` replaced
+}
+
+TEST_F(UiTest, HeadlessPanelsShowNoWallClockNumbers) {
+    click("Step");
+    const Stats& st = app_->stats();
+    EXPECT_TRUE(st.headless);
+    EXPECT_EQ(st.sim_ms, 0.0);
+    EXPECT_EQ(st.stages.total_ms, 0.0);
+    EXPECT_TRUE(st.sim_ms_history.empty());
+}
+
+TEST(Replay, KeepsTheNewestFramesWithinItsBoundsAndDropsAScrubbedAwayBranch) {
+    ParticleState s;
+    s.x.resize(10);
+    s.v.resize(10);
+    s.inv_mass.assign(10, 1.0f);
+    Replay r;
+    for (int f = 0; f < kReplayMaxFrames + 50; ++f) {
+        s.x[0].x = static_cast<float>(f);
+        r.record(f, s);
+    }
+    EXPECT_EQ(r.size(), kReplayMaxFrames);
+    EXPECT_EQ(r.first(), 50);
+    EXPECT_EQ(r.last(), kReplayMaxFrames + 49);
+    ASSERT_NE(r.find(60), nullptr);
+    EXPECT_EQ(r.find(60)->x[0].x, 60.0f);
+    EXPECT_EQ(r.find(49), nullptr);
+    r.record(100, s);  // continued from frame 99: the frames after it are another branch
+    EXPECT_EQ(r.last(), 100);
+    EXPECT_EQ(r.size(), 51);
+    // A large cloth keeps fewer frames: the memory bound holds.
+    const int big = 1 << 20;
+    ParticleState b;
+    b.x.resize(big);
+    b.v.resize(big);
+    b.inv_mass.assign(big, 1.0f);
+    Replay rb;
+    for (int f = 0; f < 20; ++f) rb.record(f, b);
+    EXPECT_EQ(rb.size(), Replay::capacity(big));
+    EXPECT_LT(rb.size(), 20);
+    EXPECT_LE(rb.bytes(), kReplayMaxBytes);
 }
 
 }  // namespace

@@ -249,6 +249,17 @@ TEST(ViewerInput, ShortcutKeys) {
     EXPECT_EQ(sim.frame(), 1);  // reset, then this frame's step
     key('p');
     EXPECT_TRUE(v.app->ui().paused);
+    Camera& cam = v.app->ui().view.camera;
+    cam.distance = 100.0f;
+    key('f');  // frames the cloth again: a 1 m cloth is seen from a few metres
+    EXPECT_LT(cam.distance, 10.0f);
+    key(kKeyTab);
+    EXPECT_FALSE(v.app->ui().show_panels);
+    key(kKeyTab);
+    EXPECT_TRUE(v.app->ui().show_panels);
+    v.platform->script.keys_pressed.push_back(kKeyEscape);
+    ++v.platform->frames_;
+    EXPECT_FALSE(v.app->frame()) << "Esc should end the frame loop";
 }
 
 /// Clicks the centre of a named panel widget (press in one frame, release in the next).
