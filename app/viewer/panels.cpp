@@ -165,10 +165,12 @@ void view_toggles(UiState& ui, std::vector<Action>& out, Rects& r) {
     note_rect(r, "Frame");
     ImGui::SameLine();
     ImGui::TextDisabled("Tab hides the UI, Esc quits");
-    ImGui::TextDisabled("RMB orbit, MMB pan, wheel zoom");
-    ImGui::TextDisabled("LMB on the cloth drags it (Shift: no orbit)");
-    ImGui::TextDisabled("Ctrl+click pins or unpins a particle;");
-    ImGui::TextDisabled("let go of a drag with Ctrl to pin it there");
+    ImGui::TextDisabled("RMB orbit, MMB pan, wheel zoom  (more: hover)");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("left drag on the cloth: drag it (Shift: never orbit)\n"
+                          "left drag beside it: orbit\n"
+                          "Ctrl+click: pin or unpin a particle\n"
+                          "let go of a drag with Ctrl held: it stays pinned there");
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ void pass_histogram(const PassPlan& plan) {
                           p.independent ? "independent (one color)" : "Jacobi (dependent)");
     }
     const int colored = static_cast<int>(plan.constraints.size()) - jacobi;
-    ImGui::Text("%d passes: %d constraints colored,", n, colored);
+    ImGui::Text("%d pass%s: %d constraints colored,", n, n == 1 ? "" : "es", colored);
     ImGui::TextColored(ImVec4(1.0f, 0.25f, 0.05f, 1.0f), "%d in Jacobi passes", jacobi);
 }
 

@@ -430,9 +430,13 @@ TEST_F(UiTest, NoLabelIsCutOff) {
 TEST_F(UiTest, ScenePanelSetsTheCellSizeAndShowsTheClothInMetres) {
     const ImRect cell = panel_widget("cell");
     const float before = app_->ui().next_grid.spacing;
-    click_at(ImRect(cell.Min.x + 4.0f, cell.Min.y, cell.Min.x + 12.0f, cell.Max.y));  // the slider's left end
+    // Three quarters along the logarithmic 2 mm..20 cm slider: about 6 cm cells.
+    const float label = ImGui::CalcTextSize("cell").x + ImGui::GetStyle().ItemInnerSpacing.x;  // right of the slider
+    const float x = cell.Min.x + 0.75f * (cell.GetWidth() - label);
+    click_at(ImRect(x - 2.0f, cell.Min.y, x + 2.0f, cell.Max.y));
     const float spacing = app_->ui().next_grid.spacing;
-    EXPECT_LT(spacing, before * 0.5f);
+    EXPECT_LT(spacing, before * 0.8f);
+    EXPECT_GT(spacing, before * 0.3f);
     EXPECT_EQ(sim().model().name, "grid 40x40");  // nothing rebuilt until asked
     click("Build grid");
     EXPECT_EQ(sim().frame(), 0);
@@ -516,11 +520,11 @@ TEST_F(UiTest, ADragLetGoWithCtrlStaysPinnedWhereItWasReleased) {
     const int held = sim().grabbed();
     ASSERT_GE(held, 0);
     for (int k = 1; k <= 4; ++k) {
-        platform_->set_mouse(p.x, p.y - 20.0f * k, true);
+        platform_->set_mouse(p.x, p.y - 10.0f * k, true);
         frame();
     }
     platform_->set_modifiers(false, true);
-    platform_->set_mouse(p.x, p.y - 80.0f, false);
+    platform_->set_mouse(p.x, p.y - 40.0f, false);
     frame();
     platform_->set_modifiers(false, false);
     park_mouse();
