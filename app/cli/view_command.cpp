@@ -77,9 +77,9 @@ void print_summary(ViewerApp& app, int rendered, double secs) {
     const Simulation& done = app.simulation();
     const Stats& st = app.stats();
     std::printf("drape view: %d frames rendered in %.2f s (%.1f fps), %lld simulated, sim %.2f ms/frame, "
-                "%s %s, %s, %s\n",
-                rendered, secs, secs > 0 ? rendered / secs : 0.0, done.frame(), st.sim_ms, done.model().name.c_str(),
-                to_string(done.mode()), st.backend.name.c_str(), st.vertex_path.c_str());
+                "replay recording %.3f ms/frame, %s %s, %s, %s\n",
+                rendered, secs, secs > 0 ? rendered / secs : 0.0, done.frame(), st.sim_ms, st.record_ms,
+                done.model().name.c_str(), to_string(done.mode()), st.backend.name.c_str(), st.vertex_path.c_str());
 }
 
 int run_view(const SceneOptions& opts, const ViewOptions& vo) {

@@ -70,6 +70,7 @@ struct Stats {
     long long replay_first = 0;     ///< oldest kept frame
     int replay_capacity = 0;        ///< most frames this cloth keeps
     double replay_mb = 0.0;         ///< memory they hold (MB)
+    double record_ms = 0.0;         ///< recording one simulated frame for the replay (smoothed)
     std::vector<float> fps_history;      ///< last kHistory fps values
     std::vector<float> sim_ms_history;   ///< last kHistory sim ms values
     std::vector<float> stretch_history;  ///< last kHistory mean stretch errors

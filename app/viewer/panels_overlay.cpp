@@ -127,6 +127,10 @@ void timeline_panel(const Stats& stats, const UiState& ui, std::vector<Action>& 
     ImGui::TextDisabled("kept frames %lld-%lld (%d, at most %d): %.1f %s of memory", stats.replay_first, last,
                         stats.replay_frames, stats.replay_capacity, mb ? stats.replay_mb : stats.replay_mb * 1024.0,
                         mb ? "MB" : "KB");
+    if (!stats.headless && stats.record_ms > 0.0) {
+        ImGui::SameLine();
+        ImGui::TextDisabled(", %.2f ms/frame", stats.record_ms);
+    }
     ImGui::End();
 }
 

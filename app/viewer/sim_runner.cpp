@@ -76,7 +76,9 @@ void SimRunner::run_batch() {
             r.error = s.error;
             break;
         }
+        const auto t_record = clock::now();
         replay_->record(sim_->frame(), sim_->state());
+        r.record_ms += elapsed_ms(t_record, clock::now());
         ++r.frames;
         const StageTimes st = sim_->solver().stage_times();
         for (int k = 0; k < static_cast<int>(Stage::Count); ++k) r.stages.ms[k] += st.ms[k];

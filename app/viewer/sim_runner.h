@@ -16,6 +16,7 @@ namespace drape {
 struct BatchResult {
     int frames = 0;         ///< frames simulated
     double wall_ms = 0.0;   ///< wall time of the steps (recording them not included)
+    double record_ms = 0.0; ///< wall time of recording them for the replay
     StageTimes stages;      ///< per-frame averages of the solver's stage times
     std::string error;      ///< step failure (non-finite state), "" when fine
     bool fresh = false;     ///< not yet taken

@@ -62,17 +62,7 @@ void ViewerApp::Impl::apply(const Action& a) {
             if (ui.paused) ++step_requests;
             break;
         case Action::Kind::Reset:
-            sim->reset();
-            ui.view.marked = -1;
-            left_grabbing = false;
-            owed_frames = 0.0;
-            stats.error.clear();
-            stats.frame = 0;
-            replay.clear();
-            replay.record(sim->frame(), sim->state());
-            update_replay_stats();
-            refresh_pins();
-            frame_camera(true);
+            reset();
             break;
         case Action::Kind::Frame:
             frame_camera(false);
@@ -151,6 +141,20 @@ void ViewerApp::Impl::on_new_cloth() {
     for (const Vec3& p : sim->model().positions) built.add(p);
     stats.cloth_size = built.empty() ? Vec3{} : built.hi - built.lo;
     ui.view.pass_index = -1;
+    replay.clear();
+    replay.record(sim->frame(), sim->state());
+    update_replay_stats();
+    refresh_pins();
+    frame_camera(true);
+}
+
+void ViewerApp::Impl::reset() {
+    sim->reset();
+    ui.view.marked = -1;
+    left_grabbing = false;
+    owed_frames = 0.0;
+    stats.error.clear();
+    stats.frame = 0;
     replay.clear();
     replay.record(sim->frame(), sim->state());
     update_replay_stats();

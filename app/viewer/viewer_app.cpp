@@ -279,6 +279,7 @@ void ViewerApp::Impl::take_batch() {
     window_frames += r.frames;
     if (r.frames > 0 && !config.reproducible) {  // wall-clock values: not in reproducible shots
         stats.sim_ms = ema(stats.sim_ms, r.wall_ms / r.frames);
+        stats.record_ms = ema(stats.record_ms, r.record_ms / r.frames);
         stats.stages = r.stages;
         push_history(stats.sim_ms_history, static_cast<float>(r.wall_ms / r.frames));
     }

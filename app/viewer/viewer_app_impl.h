@@ -86,6 +86,8 @@ struct ViewerApp::Impl {
     void apply_actions();
     /// Applies one action.
     void apply(const Action& a);
+    /// Back to the start: the simulation, the timeline, the pins and the camera.
+    void reset();
     /// Replaces the cloth by the scene's (params, mode, backend kept); old one kept on failure.
     Status rebuild(const SceneDesc& scene);
     /// Vertices to the GL buffer (interop or host), stretch error now and then.
