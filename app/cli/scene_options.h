@@ -12,24 +12,24 @@
 
 namespace drape {
 
-/// What the user asked for on the command line.
+/// What the user asked for on the command line. The defaults are the solver's (SceneDesc).
 struct SceneOptions {
-    std::string backend = "auto";  ///< "auto" or a backend_names() entry
-    std::string mode = "hybrid";   ///< a solve_modes() name
-    std::string grid;              ///< "N" or "NXxNY"; empty = the command's default
-    double spacing = 0.01;         ///< grid cell size (m)
-    std::string mesh;              ///< OBJ file instead of a grid
-    std::string pins = "none";     ///< none | corners
-    int frames = 0;                ///< frames to simulate (command-specific default)
-    int substeps = 30;             ///< substeps per frame
-    double dt = 1.0 / 60.0;        ///< frame step (s)
-    int threads = 0;               ///< omp threads, 0 = all cores
-    double jacobi_scale = 0.2;     ///< s
-    double hybrid_fraction = kDefaultHybridFraction;  ///< hybrid threshold, [0, 1]
-    bool no_sphere = false;        ///< drop the sphere
+    std::string backend = SolveSetup().backend;       ///< "auto" or a backend_names() entry
+    std::string mode = to_string(SolveSetup().mode);  ///< a solve_modes() name
+    std::string grid;                                 ///< "N" or "NXxNY"; empty = the command's default
+    double spacing = GridSpec().spacing;              ///< grid cell size (m)
+    std::string mesh;                                 ///< OBJ file instead of a grid
+    std::string pins = "none";                        ///< none | corners
+    int frames = 0;                                   ///< frames to simulate (command-specific default)
+    int substeps = SimParams().substeps;              ///< substeps per frame
+    double dt = SimParams().frame_dt;                 ///< frame step (s)
+    int threads = SolverOptions().threads;            ///< omp threads, 0 = all cores
+    double jacobi_scale = SimParams().jacobi_scale;   ///< s
+    double hybrid_fraction = SolveSetup().hybrid_fraction;  ///< hybrid threshold, [0, 1]
+    bool no_sphere = !SimParams().sphere;             ///< drop the sphere
 
-    /// True when --spacing was left at its default.
-    bool default_spacing() const { return spacing == SceneOptions().spacing; }
+    /// True when --spacing is the default (as the float the grid gets).
+    bool default_spacing() const { return static_cast<float>(spacing) == GridSpec().spacing; }
 };
 
 /// "" for "auto" and every backend_names() entry, else the one-line error naming the choices.
