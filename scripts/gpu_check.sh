@@ -2,7 +2,12 @@
 # One run on a GPU host: build the CUDA backend, run its tests, compute-sanitizer (memcheck,
 # racecheck, synccheck) on them, then the benchmarks. Logs go to $OUT (default /tmp/drape-gpu).
 #
-#   scripts/gpu_check.sh [stage...]     stages: build tests bench cli sanitize fmad (default: all but fmad)
+#   scripts/gpu_check.sh [stage...]     stages: build tests bench cli sanitize viewer fmad
+#                                       (default: all but viewer and fmad)
+#
+# `viewer` runs the viewer in a real window under Xvfb with GLX on the NVIDIA driver, once with
+# CUDA-GL interop and once with the host upload; it needs .gpuapp/bundle.tar.xz
+# (scripts/gpu_bundle.sh) and the GLVND packages in .gl/ unpacked into / first.
 #
 # The host needs nvcc, CMake and ninja. Debian packages it lacks (gtest, CLI11, nlohmann-json,
 # tinyobjloader) are unpacked from .debs/ when present (fetch them with
@@ -97,10 +102,37 @@ if has cli; then
     note "drape bench rc=$? ($(wc -l <"$OUT/cli_bench.jsonl") lines)"
 fi
 
+if has viewer; then
+    GPX=/tmp/drape-gpx
+    if [ -f "$ROOT/.gpuapp/bundle.tar.xz" ]; then
+        mkdir -p "$GPX" && tar -C "$GPX" -xJf "$ROOT/.gpuapp/bundle.tar.xz"
+        cp "$GPX/bin/xkbcomp" /usr/bin/xkbcomp 2>/dev/null || true    # Xvfb calls it by this path
+        mkdir -p /usr/share/X11 && { [ -d /usr/share/X11/xkb ] || cp -r "$GPX/share/xkb" /usr/share/X11/; }
+        NVLIB=$(ls -d /usr/local/nvidia/lib64 /usr/local/nvidia/lib 2>/dev/null | tr '\n' ':')
+        { ldconfig -p | grep -iE 'nvidia|libGLX|libGL\.' ; echo "NVLIB=$NVLIB"; } >"$OUT/viewer_env.txt" 2>&1
+        LIBGL_DRIVERS_PATH="$GPX/dri" LD_LIBRARY_PATH="$GPX/lib:${LD_LIBRARY_PATH:-}" \
+            "$GPX/bin/Xvfb" :7 -screen 0 1280x720x24 -nolisten tcp >"$OUT/xvfb.log" 2>&1 &
+        XPID=$!
+        sleep 2
+        for mode in interop host; do
+            iv=on; [ "$mode" = host ] && iv=off
+            start=$SECONDS
+            DISPLAY=:7 __GLX_VENDOR_LIBRARY_NAME=nvidia DRAPE_GL_INTEROP=$iv \
+                LD_LIBRARY_PATH="${NVLIB}$GPX/lib:${LD_LIBRARY_PATH:-}" \
+                timeout "$(left 90)" "$GPX/bin/drape" view --frames 300 --screenshot "$OUT/view_$mode.png" \
+                >"$OUT/view_$mode.log" 2>&1
+            note "viewer $mode rc=$? ($((SECONDS - start)) s): $(grep -E 'fps|error|GL|interop' "$OUT/view_$mode.log" | head -3 | tr '\n' ' ')"
+        done
+        kill "$XPID" 2>/dev/null
+    else
+        note "skipped viewer: no .gpuapp/bundle.tar.xz"
+    fi
+fi
+
 if has sanitize; then
     # A subset covering every kernel and variant (the full suite is ~3M launches).
     FILTER='*hybrid_launch:*seed_graph:*jacobi_graph_fold:*coloring_persistent_1:*seed_persistent_3:*jacobi_cluster:*seed_cluster:*hybrid_graph_pdl:CudaSolverApi.*:CudaSolver.LargerCloths*'
-    for tool in memcheck:150 racecheck:100 synccheck:80; do
+    for tool in memcheck:150 racecheck:100 synccheck:80 initcheck:80; do
         limit=$(left "${tool#*:}"); tool=${tool%:*}
         [ "$limit" -gt 10 ] || { note "skipped $tool: deadline"; continue; }
         start=$SECONDS

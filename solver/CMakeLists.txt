@@ -24,11 +24,13 @@ target_link_libraries(drape_solver PUBLIC OpenMP::OpenMP_CXX PRIVATE drape_warni
 target_compile_options(drape_solver PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off -fno-math-errno>)
 
 if(DRAPE_CUDA)
-  enable_language(CUDA)
-  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES OR CMAKE_CUDA_ARCHITECTURES STREQUAL "52")
-    # sm_75 PTX runs on any card from Turing on (JIT); native code for Hopper.
+  # Unless the user names targets: sm_75 PTX runs on any card from Turing on (JIT); native
+  # code for Hopper (the cluster kernel needs it). Set before enable_language, which would
+  # otherwise fill in the compiler's own default (sm_75 only with CUDA 13).
+  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
     set(CMAKE_CUDA_ARCHITECTURES "75-virtual;90-real")
   endif()
+  enable_language(CUDA)
   set(CMAKE_CUDA_STANDARD 17)
   set(CMAKE_CUDA_STANDARD_REQUIRED ON)
   find_package(CUDAToolkit REQUIRED)

@@ -4,6 +4,9 @@
 #include <cuda_gl_interop.h>
 #include <cuda_runtime_api.h>
 
+#include <cstdlib>
+#include <cstring>
+
 #include "render/gl_interop.h"
 
 namespace drape {
@@ -17,6 +20,12 @@ GlInterop::~GlInterop() { detach(); }
 
 bool GlInterop::attach(unsigned vbo, std::string* why) {
     detach();
+    // DRAPE_GL_INTEROP=off forces the host-upload path, to compare the two on one machine.
+    const char* env = std::getenv("DRAPE_GL_INTEROP");
+    if (env != nullptr && std::strcmp(env, "off") == 0) {
+        if (why) *why = "DRAPE_GL_INTEROP=off";
+        return false;
+    }
     cudaError_t e = cudaGraphicsGLRegisterBuffer(&impl_->resource, vbo,
                                                  cudaGraphicsRegisterFlagsWriteDiscard);
     if (e != cudaSuccess) {

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Packs what a bare GPU host lacks to run the viewer in a real window: a drape built here for
+# sm_90 (with the viewer), Xvfb + xkbcomp + the xkb data, Mesa's swrast DRI driver (Xvfb's own
+# GLX) and every shared library these need beyond glibc. The client side of GLX runs on the
+# NVIDIA driver there (__GLX_VENDOR_LIBRARY_NAME=nvidia); see gpu_check.sh's `viewer` stage.
+#
+#   scripts/gpu_bundle.sh [build-dir]     -> .gpuapp/bundle.tar.xz (ignored by git)
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD="${1:-$ROOT/build-gpuapp}"
+DRAPE="$BUILD/app/drape"
+[ -x "$DRAPE" ] || { echo "gpu_bundle: $DRAPE missing (build it with -DCMAKE_CUDA_ARCHITECTURES=90)"; exit 2; }
+STAGE="$(mktemp -d)"
+trap 'rm -rf "$STAGE"' EXIT
+mkdir -p "$STAGE/bin" "$STAGE/lib" "$STAGE/dri" "$STAGE/share"
+cp "$DRAPE" /usr/bin/Xvfb /usr/bin/xkbcomp "$STAGE/bin/"
+cp /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so "$STAGE/dri/"
+cp -r /usr/share/X11/xkb "$STAGE/share/"
+# Libraries beyond glibc and the C++ runtime (the host has newer ones of those).
+skip='^(linux-vdso|ld-linux|libc\.|libm\.|libdl\.|libpthread\.|librt\.|libstdc\+\+|libgcc_s)'
+for f in "$STAGE"/bin/* "$STAGE"/dri/*; do
+    ldd "$f" | awk '$3 ~ /^\// {print $1, $3}'
+done | sort -u | while read -r name path; do
+    [[ "$name" =~ $skip ]] || cp -L "$path" "$STAGE/lib/$name"
+done
+# GLVND's Mesa vendor library for Xvfb's own GL, and its EGL/GLX dispatch.
+for l in libGLX_mesa.so.0 libglapi.so.0; do
+    [ -e "/usr/lib/x86_64-linux-gnu/$l" ] && cp -L "/usr/lib/x86_64-linux-gnu/$l" "$STAGE/lib/"
+done
+mkdir -p "$ROOT/.gpuapp"
+tar -C "$STAGE" -cJf "$ROOT/.gpuapp/bundle.tar.xz" .
+ls -la "$ROOT/.gpuapp/bundle.tar.xz"
