@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Packs what a bare GPU host lacks to run the viewer in a real window: a drape built here for
-# sm_90 (with the viewer), Xvfb + xkbcomp + the xkb data, Mesa's swrast DRI driver (Xvfb's own
-# GLX) and every shared library these need beyond glibc. The client side of GLX runs on the
-# NVIDIA driver there (__GLX_VENDOR_LIBRARY_NAME=nvidia); see gpu_check.sh's `viewer` stage.
+# Packs what a bare GPU host lacks, so that a GPU call spends no time building: drape and the
+# CUDA test and bench programs built here for sm_90 (configure with
+# -DCMAKE_CUDA_ARCHITECTURES=90), Xvfb + xkbcomp + the xkb data and Mesa's swrast DRI driver
+# for a real window (Xvfb's own GLX; the client side of GLX runs on the NVIDIA driver there,
+# __GLX_VENDOR_LIBRARY_NAME=nvidia), and every shared library these need beyond glibc.
+# gpu_check.sh uses the bundle when its `build` stage is not asked for.
 #
 #   scripts/gpu_bundle.sh [build-dir]     -> .gpuapp/bundle.tar.xz (ignored by git)
 set -euo pipefail
@@ -12,13 +14,20 @@ DRAPE="$BUILD/app/drape"
 [ -x "$DRAPE" ] || { echo "gpu_bundle: $DRAPE missing (build it with -DCMAKE_CUDA_ARCHITECTURES=90)"; exit 2; }
 STAGE="$(mktemp -d)"
 trap 'rm -rf "$STAGE"' EXIT
-mkdir -p "$STAGE/bin" "$STAGE/lib" "$STAGE/dri" "$STAGE/share"
-cp "$DRAPE" /usr/bin/Xvfb /usr/bin/xkbcomp "$STAGE/bin/"
+for t in tests/drape_cuda_tests tests/drape_cuda_bench; do
+    [ -x "$BUILD/$t" ] || { echo "gpu_bundle: $BUILD/$t missing (configure with -DDRAPE_TESTS=ON)"; exit 2; }
+done
+mkdir -p "$STAGE/bin" "$STAGE/lib" "$STAGE/dri" "$STAGE/share" "$STAGE/build/app" "$STAGE/build/tests"
+cp "$DRAPE" "$STAGE/build/app/"
+cp "$BUILD/tests/drape_cuda_tests" "$BUILD/tests/drape_cuda_bench" "$STAGE/build/tests/"
+git -C "$ROOT" rev-parse HEAD >"$STAGE/build/REVISION"
+git -C "$ROOT" status --short >>"$STAGE/build/REVISION"
+cp /usr/bin/Xvfb /usr/bin/xkbcomp "$STAGE/bin/"
 cp /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so "$STAGE/dri/"
 cp -r /usr/share/X11/xkb "$STAGE/share/"
 # Libraries beyond glibc and the C++ runtime (the host has newer ones of those).
 skip='^(linux-vdso|ld-linux|libc\.|libm\.|libdl\.|libpthread\.|librt\.|libstdc\+\+|libgcc_s)'
-for f in "$STAGE"/bin/* "$STAGE"/dri/*; do
+for f in "$STAGE"/bin/* "$STAGE"/dri/* "$STAGE"/build/app/* "$STAGE"/build/tests/*; do
     ldd "$f" | awk '$3 ~ /^\// {print $1, $3}'
 done | sort -u | while read -r name path; do
     [[ "$name" =~ $skip ]] || cp -L "$path" "$STAGE/lib/$name"
@@ -28,5 +37,5 @@ for l in libGLX_mesa.so.0 libglapi.so.0; do
     [ -e "/usr/lib/x86_64-linux-gnu/$l" ] && cp -L "/usr/lib/x86_64-linux-gnu/$l" "$STAGE/lib/"
 done
 mkdir -p "$ROOT/.gpuapp"
-tar -C "$STAGE" -cJf "$ROOT/.gpuapp/bundle.tar.xz" .
+XZ_OPT="-6 -T2" tar -C "$STAGE" -cJf "$ROOT/.gpuapp/bundle.tar.xz" .
 ls -la "$ROOT/.gpuapp/bundle.tar.xz"

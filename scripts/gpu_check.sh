@@ -20,6 +20,7 @@ BUILD="${BUILD:-/tmp/drape-build-gpu}"
 ARCH="${CUDA_ARCH:-90}"
 JOBS="$(nproc)"
 mkdir -p "$OUT"
+export DRAPE_ASSETS_DIR="$ROOT/assets"  # the mesh tests of a build made elsewhere
 STAGES="${*:-build tests bench cli sanitize}"
 DEADLINE="${DEADLINE:-570}"  # seconds: stages that would start later are skipped (one 600 s call)
 has() {
@@ -29,6 +30,13 @@ has() {
 left() { local l=$((DEADLINE - SECONDS)); [ "$l" -lt "$1" ] && echo "$l" || echo "$1"; }
 status=0
 note() { echo "== $*" | tee -a "$OUT/summary.txt"; }
+
+# Programs built elsewhere (scripts/gpu_bundle.sh): used when `build` is not asked for.
+GPX=/tmp/drape-gpx
+if [ -f "$ROOT/.gpuapp/bundle.tar.xz" ] && [ ! -d "$GPX/build" ]; then
+    mkdir -p "$GPX" && tar -C "$GPX" -xJf "$ROOT/.gpuapp/bundle.tar.xz"
+fi
+[[ " $STAGES " == *" build "* ]] || { BUILD="$GPX/build"; export LD_LIBRARY_PATH="$GPX/lib:${LD_LIBRARY_PATH:-}"; }
 
 PFX=/tmp/drape-pfx
 if compgen -G "$ROOT/.debs/*.deb" >/dev/null; then
@@ -50,18 +58,19 @@ configure_build() {  # dir, extra cmake args...
         ninja -C "$dir" -j "$JOBS" drape_cuda_tests drape_cuda_bench drape >>"$OUT/build.log" 2>&1
 }
 
+if [ -f "$BUILD/REVISION" ]; then note "prebuilt: $(head -1 "$BUILD/REVISION")"; fi
 if has build; then
     start=$SECONDS
     if configure_build "$BUILD"; then
         note "build ok ($((SECONDS - start)) s)"
-        # Resource report of the kernels (registers, spills) for the notes.
-        cuobjdump --dump-resource-usage "$BUILD/solver/libdrape_solver.a" 2>/dev/null |
-            grep -E "Function|REG" | sed 's/_ZN5drape4cuda[^ ]*k_/k_/' >>"$OUT/build.log"
     else
         note "BUILD FAILED"; tail -40 "$OUT/build.log"; exit 1
     fi
 fi
 TESTS="$BUILD/tests/drape_cuda_tests"
+# Resource report of the kernels (registers, spills) for the notes.
+cuobjdump --dump-resource-usage "$TESTS" 2>/dev/null | grep -E "Function|REG" |
+    sed 's/_ZN5drape4cuda[^ ]*k_/k_/' >"$OUT/resources.txt"
 BENCH="$BUILD/tests/drape_cuda_bench"
 
 if has tests; then
@@ -103,9 +112,7 @@ if has cli; then
 fi
 
 if has viewer; then
-    GPX=/tmp/drape-gpx
-    if [ -f "$ROOT/.gpuapp/bundle.tar.xz" ]; then
-        mkdir -p "$GPX" && tar -C "$GPX" -xJf "$ROOT/.gpuapp/bundle.tar.xz"
+    if [ -d "$GPX/bin" ]; then
         cp "$GPX/bin/xkbcomp" /usr/bin/xkbcomp 2>/dev/null || true    # Xvfb calls it by this path
         mkdir -p /usr/share/X11 && { [ -d /usr/share/X11/xkb ] || cp -r "$GPX/share/xkb" /usr/share/X11/; }
         NVLIB=$(ls -d /usr/local/nvidia/lib64 /usr/local/nvidia/lib 2>/dev/null | tr '\n' ':')
@@ -119,7 +126,7 @@ if has viewer; then
             start=$SECONDS
             DISPLAY=:7 __GLX_VENDOR_LIBRARY_NAME=nvidia DRAPE_GL_INTEROP=$iv \
                 LD_LIBRARY_PATH="${NVLIB}$GPX/lib:${LD_LIBRARY_PATH:-}" \
-                timeout "$(left 90)" "$GPX/bin/drape" view --frames 300 --screenshot "$OUT/view_$mode.png" \
+                timeout "$(left 90)" "$GPX/build/app/drape" view --frames 300 --screenshot "$OUT/view_$mode.png" \
                 >"$OUT/view_$mode.log" 2>&1
             note "viewer $mode rc=$? ($((SECONDS - start)) s): $(grep -E 'fps|error|GL|interop' "$OUT/view_$mode.log" | head -3 | tr '\n' ' ')"
         done

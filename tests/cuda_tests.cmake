@@ -3,8 +3,10 @@
 if(DRAPE_CUDA)
   add_executable(drape_cuda_tests
     ${CMAKE_CURRENT_LIST_DIR}/test_cuda_solver.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_api.cpp)
-  target_link_libraries(drape_cuda_tests PRIVATE drape_solver GTest::gtest_main drape_warnings)
+    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_api.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_meshes.cpp)
+  target_link_libraries(drape_cuda_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
+  target_compile_definitions(drape_cuda_tests PRIVATE DRAPE_TEST_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
   gtest_discover_tests(drape_cuda_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(drape_cuda_bench ${CMAKE_CURRENT_LIST_DIR}/test_cuda_bench.cpp)
