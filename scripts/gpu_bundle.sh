@@ -6,9 +6,13 @@
 # __GLX_VENDOR_LIBRARY_NAME=nvidia), and every shared library these need beyond glibc.
 # gpu_check.sh uses the bundle when its `build` stage is not asked for.
 #
-#   scripts/gpu_bundle.sh [build-dir]     -> .gpuapp/bundle.tar.xz (ignored by git)
+#   scripts/gpu_bundle.sh [build-dir]             -> .gpuapp/bundle.tar.xz + programs.tar.gz
+#   scripts/gpu_bundle.sh --programs [build-dir]  -> only .gpuapp/programs.tar.gz (the programs)
+# (.gpuapp/ is ignored by git)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+ONLY_PROGRAMS=0
+if [ "${1:-}" = "--programs" ]; then ONLY_PROGRAMS=1; shift; fi
 BUILD="${1:-$ROOT/build-gpuapp}"
 DRAPE="$BUILD/app/drape"
 [ -x "$DRAPE" ] || { echo "gpu_bundle: $DRAPE missing (build it with -DCMAKE_CUDA_ARCHITECTURES=90)"; exit 2; }
@@ -23,6 +27,10 @@ cp "$BUILD/tests/drape_cuda_tests" "$BUILD/tests/drape_cuda_bench" "$STAGE/build
 git -C "$ROOT" rev-parse HEAD >"$STAGE/build/REVISION"
 git -C "$ROOT" status --short >>"$STAGE/build/REVISION"
 cp /usr/bin/Xvfb /usr/bin/xkbcomp "$STAGE/bin/"
+if [ "$ONLY_PROGRAMS" = 1 ]; then
+    tar -C "$STAGE" -czf "$ROOT/.gpuapp/programs.tar.gz" build && ls -la "$ROOT"/.gpuapp/
+    exit 0
+fi
 cp /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so "$STAGE/dri/"
 cp -r /usr/share/X11/xkb "$STAGE/share/"
 # Libraries beyond glibc and the C++ runtime (the host has newer ones of those).
@@ -37,5 +45,6 @@ for l in libGLX_mesa.so.0 libglapi.so.0; do
     [ -e "/usr/lib/x86_64-linux-gnu/$l" ] && cp -L "/usr/lib/x86_64-linux-gnu/$l" "$STAGE/lib/"
 done
 mkdir -p "$ROOT/.gpuapp"
-XZ_OPT="-6 -T2" tar -C "$STAGE" -cJf "$ROOT/.gpuapp/bundle.tar.xz" .
-ls -la "$ROOT/.gpuapp/bundle.tar.xz"
+tar -C "$STAGE" -czf "$ROOT/.gpuapp/programs.tar.gz" build
+[ "$ONLY_PROGRAMS" = 1 ] || XZ_OPT="-6 -T2" tar -C "$STAGE" -cJf "$ROOT/.gpuapp/bundle.tar.xz" bin lib dri share
+ls -la "$ROOT"/.gpuapp/

@@ -33,8 +33,11 @@ note() { echo "== $*" | tee -a "$OUT/summary.txt"; }
 
 # Programs built elsewhere (scripts/gpu_bundle.sh): used when `build` is not asked for.
 GPX=/tmp/drape-gpx
-if [ -f "$ROOT/.gpuapp/bundle.tar.xz" ] && [ ! -d "$GPX/build" ]; then
+if [ -f "$ROOT/.gpuapp/bundle.tar.xz" ] && [ ! -d "$GPX/lib" ]; then
     mkdir -p "$GPX" && tar -C "$GPX" -xJf "$ROOT/.gpuapp/bundle.tar.xz"
+fi
+if [ -f "$ROOT/.gpuapp/programs.tar.gz" ]; then
+    rm -rf "$GPX/build" && mkdir -p "$GPX" && tar -C "$GPX" -xzf "$ROOT/.gpuapp/programs.tar.gz"
 fi
 [[ " $STAGES " == *" build "* ]] || { BUILD="$GPX/build"; export LD_LIBRARY_PATH="$GPX/lib:${LD_LIBRARY_PATH:-}"; }
 
@@ -90,7 +93,7 @@ if has bench; then
     timeout "$(left 200)" "$BENCH" --grids 500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,graph-pdl,persistent \
         --blocks 0,66,132 --frames 100 --warmup 10 --compare >>"$J" 2>>"$OUT/bench.err"
     timeout "$(left 200)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent --blocks 132 \
-        --frames 20 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
+        --frames 100 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
     note "bench: $(wc -l <"$J") lines"
     python3 - "$J" <<'EOF' | tee -a "$OUT/summary.txt"
 import json, sys
@@ -100,7 +103,7 @@ for line in open(sys.argv[1]):
         print(f"  cmp {r['grid']:>5} {r['mode']:<9} dx10={r['max_abs_dx_10']:.3g} dx60={r['max_abs_dx_60']:.3g} equal={r['hash_equal_60']}")
     else:
         print(f"  {r['grid']:>5} {r['mode']:<9} {r['variant']:<11} b={r['blocks_requested']:<3} "
-              f"{r['ms_per_frame']:.4f} ms/f (step1 {r['ms_per_frame_step1']:.4f}) {r['gsolves_per_s']:.1f} G/s "
+              f"{r['ms_per_frame']:.4f} ms/f (dev med {r.get('device_ms_median', 0):.4f}, step1 {r['ms_per_frame_step1']:.4f}) {r['gsolves_per_s']:.1f} G/s "
               f"passes={r['passes']} stretch={r['stretch_mean']:.2e} {r['hash']}")
 EOF
 fi

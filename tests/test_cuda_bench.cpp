@@ -80,13 +80,18 @@ void bench_variant(Simulation& sim, const Options& o, const std::string& variant
                            o.frames;
     const StageTimes batch_times = s.stage_times();
     // One frame per call, as an interactive front end steps (one sync per frame).
-    std::vector<double> single;
+    std::vector<double> single, device;
     StageTimes stage_sum;
     for (int f = 0; f < o.frames; ++f) {
         s.step(1);
         const StageTimes t = s.stage_times();
         single.push_back(t.total_ms);
-        for (int k = 0; k < static_cast<int>(Stage::Count); ++k) stage_sum.ms[k] += t.ms[k] / o.frames;
+        double dev = 0.0;  // the frame's GPU time between CUDA events (all stages)
+        for (int k = 0; k < static_cast<int>(Stage::Count); ++k) {
+            stage_sum.ms[k] += t.ms[k] / o.frames;
+            dev += t.ms[k];
+        }
+        device.push_back(dev);
     }
     const bool ok = s.finite();
     const std::vector<Vec3> x = sim.positions();
@@ -99,13 +104,13 @@ void bench_variant(Simulation& sim, const Options& o, const std::string& variant
         "{\"bench\":\"cuda\",\"device\":\"%s\",\"grid\":%d,\"particles\":%d,\"constraints\":%d,\"mode\":\"%s\","
         "\"variant\":\"%s\",\"blocks_requested\":%d,\"colors\":%d,\"passes\":%zu,\"jacobi_passes\":%d,"
         "\"substeps\":%d,\"frames\":%d,\"ms_per_frame\":%.5f,\"ms_per_frame_step1\":%.5f,\"fps\":%.1f,"
-        "\"gsolves_per_s\":%.2f,\"device_ms_per_frame\":%.5f,\"fused\":%s,"
+        "\"gsolves_per_s\":%.2f,\"device_ms_per_frame\":%.5f,\"device_ms_median\":%.5f,\"fused\":%s,"
         "\"stage_ms\":{\"integrate\":%.5f,\"colored\":%.5f,\"jacobi\":%.5f,\"velocity\":%.5f,\"normals\":%.5f},"
         "\"stretch_mean\":%.6g,\"stretch_max\":%.6g,\"finite\":%s,\"hash\":\"%s\"}\n",
         s.info().device.c_str(), grid, sim.model().num_particles(), sim.model().num_constraints(),
         to_string(sim.mode()), variant.c_str(), blocks, plan.num_colors, plan.passes.size(), jacobi_passes,
         sim.params().substeps, o.frames, batched, median(single), 1000.0 / batched, solves / batched / 1e6,
-        batch_times.ms[0] / o.frames, batch_times.fused ? "true" : "false", stage_sum.ms[0], stage_sum.ms[1],
+        batch_times.ms[0] / o.frames, median(device), batch_times.fused ? "true" : "false", stage_sum.ms[0], stage_sum.ms[1],
         stage_sum.ms[2], stage_sum.ms[3], stage_sum.ms[4], se.mean, se.max, ok ? "true" : "false",
         hash_hex(state_hash(x)).c_str());
     std::fflush(stdout);
