@@ -88,12 +88,20 @@ fi
 
 if has bench; then
     J="$OUT/bench.jsonl"
-    timeout "$(left 150)" "$BENCH" --grids 100 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,graph-pdl,persistent,cluster \
-        --blocks 1,2,4,8,16,33,66,132 --frames 200 --warmup 20 --compare >>"$J" 2>>"$OUT/bench.err"
-    timeout "$(left 200)" "$BENCH" --grids 500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,graph-pdl,persistent \
-        --blocks 0,66,132 --frames 100 --warmup 10 --compare >>"$J" 2>>"$OUT/bench.err"
-    timeout "$(left 200)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent --blocks 132 \
+    timeout "$(left 120)" "$BENCH" --grids 100,500 --modes hybrid,coloring,jacobi,seed --variants launch,graph \
+        --frames 200 --warmup 20 --compare >>"$J" 2>>"$OUT/bench.err"
+    timeout "$(left 120)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph \
         --frames 100 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
+    # The variants removed before any GPU run (persistent kernels, thread-block clusters,
+    # programmatic dependent launches), from a build of the last revision that had them
+    # (.gpuapp/full, see gpu_bundle.sh): do any of them earn their place back?
+    FULL="$ROOT/.gpuapp/full/drape_cuda_bench"
+    if [ -x "$FULL" ]; then
+        timeout "$(left 90)" "$FULL" --grids 100 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent,cluster \
+            --blocks 1,8,33,132 --frames 200 --warmup 20 >>"$J" 2>>"$OUT/bench.err"
+        timeout "$(left 90)" "$FULL" --grids 500 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent \
+            --blocks 0,132,264 --frames 100 --warmup 10 >>"$J" 2>>"$OUT/bench.err"
+    fi
     note "bench: $(wc -l <"$J") lines"
     python3 - "$J" <<'EOF' | tee -a "$OUT/summary.txt"
 import json, sys
@@ -102,7 +110,7 @@ for line in open(sys.argv[1]):
     if "compare" in r:
         print(f"  cmp {r['grid']:>5} {r['mode']:<9} dx10={r['max_abs_dx_10']:.3g} dx60={r['max_abs_dx_60']:.3g} equal={r['hash_equal_60']}")
     else:
-        print(f"  {r['grid']:>5} {r['mode']:<9} {r['variant']:<11} b={r['blocks_requested']:<3} "
+        print(f"  {r['grid']:>5} {r['mode']:<9} {r['variant']:<11} b={r.get('blocks_requested', '-'):<3} "
               f"{r['ms_per_frame']:.4f} ms/f (dev med {r.get('device_ms_median', 0):.4f}, step1 {r['ms_per_frame_step1']:.4f}) {r['gsolves_per_s']:.1f} G/s "
               f"passes={r['passes']} stretch={r['stretch_mean']:.2e} {r['hash']}")
 EOF
@@ -141,7 +149,7 @@ fi
 
 if has sanitize; then
     # A subset covering every kernel and variant (the full suite is ~3M launches).
-    FILTER='*hybrid_launch:*seed_graph:*jacobi_graph_fold:*coloring_persistent_1:*seed_persistent_3:*jacobi_cluster:*seed_cluster:*hybrid_graph_pdl:CudaSolverApi.*:CudaSolver.LargerCloths*'
+    FILTER='*hybrid_launch:*seed_graph:*jacobi_graph:*coloring_launch:CudaSolverApi.*:CudaSolver.LargerCloths*'
     for tool in memcheck:150 racecheck:100 synccheck:80 initcheck:80; do
         limit=$(left "${tool#*:}"); tool=${tool%:*}
         [ "$limit" -gt 10 ] || { note "skipped $tool: deadline"; continue; }

@@ -25,7 +25,7 @@ target_compile_options(drape_solver PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contr
 
 if(DRAPE_CUDA)
   # Unless the user names targets: sm_75 PTX runs on any card from Turing on (JIT); native
-  # code for Hopper (the cluster kernel needs it). Set before enable_language, which would
+  # code for Hopper. Set before enable_language, which would
   # otherwise fill in the compiler's own default (sm_75 only with CUDA 13).
   if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
     set(CMAKE_CUDA_ARCHITECTURES "75-virtual;90-real")

@@ -89,7 +89,7 @@ TEST(CudaSolverApi, StateRoundTripAndSizeCheck) {
 
 TEST(CudaSolverApi, PinnedAndDraggedParticlesHoldTheirPlace) {
     DRAPE_REQUIRE_CUDA();
-    select_variant("graph-fold");
+    select_variant("graph");
     const ClothModel model = contact_scene(16);
     auto sim = make_sim(model, "cuda", SolveMode::Coloring);
     ASSERT_TRUE(sim);
@@ -166,7 +166,7 @@ TEST(CudaSolverApi, WriteVerticesToDeviceInterleavesPositionsAndNormals) {
 TEST(CudaSolverApi, StageTimesSayWhetherFused) {
     DRAPE_REQUIRE_CUDA();
     const ClothModel model = contact_scene(10);
-    for (const char* v : {"launch", "graph", "graph-fold", "graph-pdl", "persistent:1", "cluster"}) {
+    for (const char* v : {"launch", "graph"}) {
         select_variant(v);
         auto sim = make_sim(model, "cuda", SolveMode::SeedSplit);
         ASSERT_TRUE(sim);
@@ -183,16 +183,17 @@ TEST(CudaSolverApi, StageTimesSayWhetherFused) {
         if (launch) {
             EXPECT_GT(t.ms[static_cast<int>(Stage::SolveJacobi)], 0.0);   // seed split has a Jacobi pass
             EXPECT_GT(t.ms[static_cast<int>(Stage::SolveColored)], 0.0);  // and colored stretch passes
-            EXPECT_GT(t.ms[static_cast<int>(Stage::Velocity)], 0.0);
-        } else {
-            EXPECT_EQ(t.ms[static_cast<int>(Stage::Velocity)], 0.0);
+            EXPECT_GT(t.ms[static_cast<int>(Stage::Integrate)], 0.0);
+            EXPECT_GT(t.ms[static_cast<int>(Stage::Normals)], 0.0);
         }
+        // The velocity update is folded into the next integrate and the frame's normals.
+        EXPECT_EQ(t.ms[static_cast<int>(Stage::Velocity)], 0.0) << v;
     }
 }
 
 TEST(CudaSolverApi, ParamsChangeTakesEffect) {
     DRAPE_REQUIRE_CUDA();
-    select_variant("graph-fold");
+    select_variant("graph");
     const ClothModel model = contact_scene(10);
     SimParams p;
     p.sphere = false;

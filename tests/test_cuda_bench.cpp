@@ -3,8 +3,8 @@
 // backend (bitwise equal to serial) after 10 and 60 frames. Not a test: a tool for
 // scripts/gpu_check.sh, which runs it on a GPU host.
 //
-//   drape_cuda_bench --grids 100,500 --modes hybrid,coloring --variants graph-fold,persistent
-//                    [--frames 100] [--warmup 10] [--blocks 1,8,32] [--compare]
+//   drape_cuda_bench --grids 100,500 --modes hybrid,coloring --variants launch,graph
+//                    [--frames 100] [--warmup 10] [--compare]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -45,7 +45,6 @@ struct Options {
     std::vector<int> grids{100, 500};
     std::vector<std::string> modes{"hybrid"};
     std::vector<std::string> variants{"auto"};
-    std::vector<int> blocks{0};
     int frames = 100;
     int warmup = 10;
     bool compare = false;
@@ -62,9 +61,8 @@ bool parse_ints(const std::string& s, std::vector<int>& out, int lo) {
     return !out.empty();
 }
 
-void bench_variant(Simulation& sim, const Options& o, const std::string& variant, int blocks, int grid) {
+void bench_variant(Simulation& sim, const Options& o, const std::string& variant, int grid) {
     setenv("DRAPE_CUDA_VARIANT", variant.c_str(), 1);
-    setenv("DRAPE_CUDA_BLOCKS", std::to_string(blocks).c_str(), 1);
     Status st = sim.set_backend("cuda");
     if (!st.ok()) {
         std::fprintf(stderr, "drape_cuda_bench: %s\n", st.error.c_str());
@@ -102,13 +100,13 @@ void bench_variant(Simulation& sim, const Options& o, const std::string& variant
     const double solves = static_cast<double>(sim.model().num_constraints()) * sim.params().substeps;
     std::printf(
         "{\"bench\":\"cuda\",\"device\":\"%s\",\"grid\":%d,\"particles\":%d,\"constraints\":%d,\"mode\":\"%s\","
-        "\"variant\":\"%s\",\"blocks_requested\":%d,\"colors\":%d,\"passes\":%zu,\"jacobi_passes\":%d,"
+        "\"variant\":\"%s\",\"colors\":%d,\"passes\":%zu,\"jacobi_passes\":%d,"
         "\"substeps\":%d,\"frames\":%d,\"ms_per_frame\":%.5f,\"ms_per_frame_step1\":%.5f,\"fps\":%.1f,"
         "\"gsolves_per_s\":%.2f,\"device_ms_per_frame\":%.5f,\"device_ms_median\":%.5f,\"fused\":%s,"
         "\"stage_ms\":{\"integrate\":%.5f,\"colored\":%.5f,\"jacobi\":%.5f,\"velocity\":%.5f,\"normals\":%.5f},"
         "\"stretch_mean\":%.6g,\"stretch_max\":%.6g,\"finite\":%s,\"hash\":\"%s\"}\n",
         s.info().device.c_str(), grid, sim.model().num_particles(), sim.model().num_constraints(),
-        to_string(sim.mode()), variant.c_str(), blocks, plan.num_colors, plan.passes.size(), jacobi_passes,
+        to_string(sim.mode()), variant.c_str(), plan.num_colors, plan.passes.size(), jacobi_passes,
         sim.params().substeps, o.frames, batched, median(single), 1000.0 / batched, solves / batched / 1e6,
         batch_times.ms[0] / o.frames, median(device), batch_times.fused ? "true" : "false", stage_sum.ms[0], stage_sum.ms[1],
         stage_sum.ms[2], stage_sum.ms[3], stage_sum.ms[4], se.mean, se.max, ok ? "true" : "false",
@@ -152,8 +150,6 @@ int main(int argc, char** argv) {
                 if (!parse_mode(m)) return usage(parse_mode(m).error().c_str());
         } else if (a == "--variants") {
             o.variants = split(value());
-        } else if (a == "--blocks") {
-            if (!parse_ints(value(), o.blocks, 0)) return usage("--blocks wants counts >= 0, e.g. 1,8,32");
         } else if (a == "--frames") {
             std::vector<int> v;
             if (!parse_ints(value(), v, 1) || v.size() != 1) return usage("--frames wants one count >= 1");
@@ -175,15 +171,11 @@ int main(int argc, char** argv) {
         Result<ClothModel> model = build_grid(g);
         if (!model.ok()) return usage(model.error().c_str());
         setenv("DRAPE_CUDA_VARIANT", "auto", 1);
-        setenv("DRAPE_CUDA_BLOCKS", "0", 1);
         auto sim = Simulation::create(model.take(), SimParams{}, "cuda", parse_mode(o.modes[0]).value());
         if (!sim.ok()) return usage(sim.error().c_str());
         for (const std::string& m : o.modes) {
             sim.value()->set_mode(parse_mode(m).value());
-            for (const std::string& v : o.variants) {
-                const bool sweep = v == "persistent";
-                for (int b : sweep ? o.blocks : std::vector<int>{0}) bench_variant(*sim.value(), o, v, b, grid);
-            }
+            for (const std::string& v : o.variants) bench_variant(*sim.value(), o, v, grid);
             if (o.compare) compare_with_omp(*sim.value(), grid);
         }
     }

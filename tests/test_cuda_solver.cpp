@@ -27,15 +27,14 @@ bool have_device(std::string* why) {
 namespace {
 
 const SolveMode kModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
-const char* const kVariants[] = {"launch",       "graph",        "graph-fold", "graph-pdl",
-                                 "persistent:1", "persistent:3", "cluster",    "auto"};
+const char* const kVariants[] = {"launch", "graph", "auto"};
 
 using Combo = std::tuple<SolveMode, const char*>;
 
 std::string combo_name(const testing::TestParamInfo<Combo>& info) {
     std::string s = std::string(to_string(std::get<0>(info.param))) + "_" + std::get<1>(info.param);
     for (char& c : s)
-        if (c == '-' || c == ':') c = '_';
+        if (c == '-') c = '_';
     return s;
 }
 
@@ -135,7 +134,7 @@ TEST(CudaSolver, ModeSwitchMidRunMatchesSerial) {
 // Moving the state between backends (serial -> cuda -> serial) loses nothing.
 TEST(CudaSolver, BackendSwitchMovesState) {
     DRAPE_REQUIRE_CUDA();
-    select_variant("graph-fold");
+    select_variant("graph");
     const ClothModel model = contact_scene(16);
     auto moved = make_sim(model, "serial", SolveMode::Hybrid);
     auto ref = make_sim(model, "serial", SolveMode::Hybrid);
@@ -154,24 +153,25 @@ TEST(CudaSolver, BackendSwitchMovesState) {
     EXPECT_LT(max_abs_diff(moved->positions(), ref->positions()), 1e-3);
 }
 
-// Cloths large enough for the cooperative grid with many blocks and grid-stride loops, and
-// for a cluster of 10-15 blocks with 1024- and 4096-particle slices.
-TEST(CudaSolver, LargerClothsMatchSerialInPersistentAndCluster) {
+// Cloths whose passes span many blocks (tens of thousands of constraints a color).
+TEST(CudaSolver, LargerClothsMatchSerial) {
     DRAPE_REQUIRE_CUDA();
     for (int n : {120, 200}) {
         const ClothModel model = contact_scene(n);
-        auto cpu = make_sim(model, "serial", SolveMode::SeedSplit);
-        ASSERT_TRUE(cpu);
-        ASSERT_TRUE(cpu->step(2).ok());
-        for (const char* variant : {"persistent:0", "cluster"}) {
-            select_variant(variant);  // persistent:0 = blocks chosen by size: several here
-            auto gpu = make_sim(model, "cuda", SolveMode::SeedSplit);
-            ASSERT_TRUE(gpu);
-            ASSERT_TRUE(gpu->step(2).ok());
+        for (SolveMode mode : {SolveMode::SeedSplit, SolveMode::Hybrid}) {
+            auto cpu = make_sim(model, "serial", mode);
+            ASSERT_TRUE(cpu);
+            ASSERT_TRUE(cpu->step(2).ok());
+            for (const char* variant : {"launch", "graph"}) {
+                select_variant(variant);
+                auto gpu = make_sim(model, "cuda", mode);
+                ASSERT_TRUE(gpu);
+                ASSERT_TRUE(gpu->step(2).ok());
 #if !defined(DRAPE_CUDA_FMAD)
-            EXPECT_EQ(state_hash(gpu->positions()), state_hash(cpu->positions())) << n << " " << variant;
+                EXPECT_EQ(state_hash(gpu->positions()), state_hash(cpu->positions())) << n << " " << variant;
 #endif
-            EXPECT_LT(max_abs_diff(gpu->positions(), cpu->positions()), 1e-4) << n << " " << variant;
+                EXPECT_LT(max_abs_diff(gpu->positions(), cpu->positions()), 1e-4) << n << " " << variant;
+            }
         }
     }
 }

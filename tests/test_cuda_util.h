@@ -25,19 +25,8 @@ bool have_device(std::string* why);
             GTEST_SKIP() << "no usable CUDA device, CUDA test skipped: " << why_;             \
     } while (0)
 
-/// Selects the CUDA variant for solvers created afterwards: "launch", "graph", "graph-fold",
-/// "auto", or "persistent:B" (B blocks; 1 = one block with __syncthreads, more = cooperative).
-inline void select_variant(const std::string& spec) {
-    std::string name = spec;
-    std::string blocks = "0";
-    const size_t colon = spec.find(':');
-    if (colon != std::string::npos) {
-        name = spec.substr(0, colon);
-        blocks = spec.substr(colon + 1);
-    }
-    setenv("DRAPE_CUDA_VARIANT", name.c_str(), 1);
-    setenv("DRAPE_CUDA_BLOCKS", blocks.c_str(), 1);
-}
+/// Selects how solvers created afterwards issue frames: "launch", "graph" or "auto".
+inline void select_variant(const std::string& name) { setenv("DRAPE_CUDA_VARIANT", name.c_str(), 1); }
 
 /// A grid cloth falling onto the sphere and the ground: contact on most particles by frame 40.
 inline ClothModel contact_scene(int n, Pins pins = Pins::None) {

@@ -1,7 +1,6 @@
-// Factory entry points of the CUDA backend (cuda_backend.h). The variant of the solver can be
-// forced for benchmarks with DRAPE_CUDA_VARIANT (launch, graph, graph-fold, graph-pdl,
-// persistent, cluster, auto)
-// and the persistent grid with DRAPE_CUDA_BLOCKS; both are read when a solver is created.
+// Factory entry points of the CUDA backend (cuda_backend.h). How frames are issued can be
+// forced for benchmarks and tests with DRAPE_CUDA_VARIANT (launch, graph, auto), read when a
+// solver is created.
 #include "cuda/cuda_backend.h"
 
 #include <cuda_runtime.h>
@@ -75,21 +74,11 @@ std::unique_ptr<Solver> make_cuda_solver(const SolverOptions& options, std::stri
 
     cuda::Variant variant = cuda::Variant::Auto;
     if (const char* env = std::getenv("DRAPE_CUDA_VARIANT")) {
-        if (!cuda::parse_variant(env, &variant)) {
-            return fail(std::string("DRAPE_CUDA_VARIANT='") + env +
-                        "' is not one of launch, graph, graph-fold, graph-pdl, persistent, cluster, auto");
-        }
-    }
-    int blocks = 0;
-    if (const char* env = std::getenv("DRAPE_CUDA_BLOCKS")) {
-        char* end = nullptr;
-        long b = std::strtol(env, &end, 10);
-        if (end == env || *end != '\0' || b < 0 || b > 1 << 20)
-            return fail(std::string("DRAPE_CUDA_BLOCKS='") + env + "' is not a block count (0 = by size)");
-        blocks = static_cast<int>(b);
+        if (!cuda::parse_variant(env, &variant))
+            return fail(std::string("DRAPE_CUDA_VARIANT='") + env + "' is not one of launch, graph, auto");
     }
     try {
-        return std::make_unique<cuda::CudaSolver>(options.device, variant, blocks);
+        return std::make_unique<cuda::CudaSolver>(options.device, variant);
     } catch (const std::exception& e) {
         return fail(e.what());
     }

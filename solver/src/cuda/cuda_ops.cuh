@@ -1,8 +1,8 @@
-// Per-item device functions of a substep, shared by the per-stage, persistent and cluster
-// kernels so all of them run exactly the same arithmetic (the formulas themselves are in
-// common/constraint_math.h). Particles are reached through pointers the caller computes
-// (global memory, or another block's shared memory in the cluster kernel). Positions are read
-// with plain loads, never the non-coherent path: other blocks write them between barriers.
+// Per-item device functions of a substep, one per kind of work item (a particle to integrate,
+// a constraint to solve, a particle to gather for, a vertex normal). The kernels only map
+// threads to items; the formulas themselves are in common/constraint_math.h, shared with the
+// CPU backends. Positions are read with plain loads, never the non-coherent path: other
+// threads of the same launch write particles that a later launch reads.
 #pragma once
 
 #include "cuda/cuda_kernels.h"
@@ -84,7 +84,7 @@ __device__ __forceinline__ Vec3 vertex_normal(const DeviceView& d, int i, Pos po
     return finish_normal(n);
 }
 
-// Global-memory forms used by the per-stage and persistent kernels.
+// Global-memory forms used by the kernels.
 
 /// Integrate particle i in global memory.
 __device__ __forceinline__ void integrate_item(const DeviceView& d, const SubstepConsts& c, int i, bool fold) {

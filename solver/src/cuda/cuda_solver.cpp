@@ -1,6 +1,6 @@
-// CudaSolver: state on the device, a frame issued as separate launches, a CUDA graph or one
-// persistent kernel (see Variant). Every variant runs the same per-item device functions in
-// the same order, so all of them give the same bits.
+// CudaSolver: state on the device, a frame issued as separate launches or as one CUDA graph
+// (see Variant). Both enqueue the same kernels in the same order (enqueue_frame), so both
+// give the same bits.
 #include "cuda/cuda_solver.h"
 
 #include "common/host_normals.h"
@@ -16,18 +16,13 @@ const char* to_string(Variant v) {
     switch (v) {
         case Variant::Launch: return "launch";
         case Variant::Graph: return "graph";
-        case Variant::GraphFold: return "graph-fold";
-        case Variant::GraphPdl: return "graph-pdl";
-        case Variant::Persistent: return "persistent";
-        case Variant::Cluster: return "cluster";
         case Variant::Auto: return "auto";
     }
     return "?";
 }
 
 bool parse_variant(const std::string& name, Variant* out) {
-    for (Variant v : {Variant::Launch, Variant::Graph, Variant::GraphFold, Variant::GraphPdl, Variant::Persistent,
-                      Variant::Cluster, Variant::Auto}) {
+    for (Variant v : {Variant::Launch, Variant::Graph, Variant::Auto}) {
         if (name == to_string(v)) {
             *out = v;
             return true;
@@ -36,13 +31,12 @@ bool parse_variant(const std::string& name, Variant* out) {
     return false;
 }
 
-CudaSolver::CudaSolver(int device, Variant variant, int persistent_blocks)
-    : binding_(device), requested_(variant), blocks_request_(persistent_blocks) {
+CudaSolver::CudaSolver(int device, Variant variant)
+    : binding_(device), requested_(variant), active_(variant == Variant::Auto ? Variant::Graph : variant) {
     cudaDeviceProp prop{};
     CUDA_CHECK(cudaGetDeviceProperties(&prop, device));
     device_name_ = prop.name;
     sms_ = prop.multiProcessorCount;
-    major_ = prop.major;
     flag_.resize(1);
 }
 
@@ -131,53 +125,16 @@ void CudaSolver::set_plan(const PassPlan& plan) {
         adj_entries_.back().upload(csr.entries);
     }
     bool any_jacobi = false;
-    std::vector<DevicePass> dp;
     for (const Pass& p : passes_) {
         if (p.begin < 0 || p.end > nc_ || p.begin > p.end)
             throw std::invalid_argument("cuda solver: pass range outside the plan");
-        DevicePass q;
-        q.begin = p.begin;
-        q.end = p.end;
-        q.independent = p.independent ? 1 : 0;
         if (!p.independent) {
             if (p.adjacency < 0 || p.adjacency >= static_cast<int>(adj_offsets_.size()))
                 throw std::invalid_argument("cuda solver: Jacobi pass without adjacency");
-            q.offsets = adj_offsets_[p.adjacency].get();
-            q.entries = adj_entries_[p.adjacency].get();
             any_jacobi = true;
         }
-        dp.push_back(q);
     }
     g_.resize(any_jacobi ? static_cast<size_t>(nc_) : 0);
-    device_passes_.upload(dp);
-    resolve_variant();
-}
-
-void CudaSolver::resolve_variant() {
-    active_ = requested_;
-    std::string why;
-    const bool cluster_ok = np_ > 0 && cluster_config(binding_.device, np_, &cluster_, &why);
-    // Asked for where it cannot run (pre-Hopper, cloth too large): the persistent kernel is
-    // the nearest thing; info() names the variant actually used.
-    if (active_ == Variant::Cluster && !cluster_ok) active_ = Variant::Persistent;
-    if (active_ == Variant::GraphPdl && major_ < 9) active_ = Variant::GraphFold;
-    if (active_ == Variant::Auto) {
-        if (cluster_ok) active_ = Variant::Cluster;
-        else active_ = np_ <= kAutoPersistentMaxParticles ? Variant::Persistent : Variant::GraphFold;
-    }
-    persistent_blocks_ = 1;
-    if (active_ == Variant::Persistent) {
-        int max_blocks = persistent_max_blocks(binding_.device);
-        int want = blocks_request_;
-        if (want <= 0) {
-            // Enough threads for a few items each: barriers get dearer with every block.
-            int work = np_;
-            for (const Pass& p : passes_) work = std::max(work, p.size());
-            const int per_block = kPersistentBlock * 4;
-            want = (work + per_block - 1) / per_block;
-        }
-        persistent_blocks_ = std::max(1, std::min(want, max_blocks));
-    }
 }
 
 void CudaSolver::set_params(const SimParams& params) {
@@ -187,10 +144,13 @@ void CudaSolver::set_params(const SimParams& params) {
     graph_.reset();
 }
 
-void CudaSolver::enqueue_frame(bool fold, bool timed, bool pdl) {
+// One frame: per substep integrate (finishing the previous substep's velocity first), then
+// the plan's passes; the frame's last velocity is finished with the normals, so every frame
+// ends with a complete state. With `timed`, CUDA events mark the stage boundaries.
+void CudaSolver::enqueue_frame(bool timed) {
     const DeviceView d = view();
     cudaStream_t st = stream_.get();
-    size_t next = 0;
+    size_t next = event_stage_.size();  // timed frames append after this step's earlier ones
     Stage current = Stage::Count;
     auto mark = [&](Stage s) {
         if (!timed || s == current) return;
@@ -200,34 +160,28 @@ void CudaSolver::enqueue_frame(bool fold, bool timed, bool pdl) {
         event_stage_[next++] = s;
         current = s;
     };
-    // Timed frames append after the events already recorded in this step.
-    if (timed) next = event_stage_.empty() ? 0 : event_stage_.size();
     for (int s = 0; s < params_.substeps; ++s) {
         mark(Stage::Integrate);
-        launch_integrate(d, consts_, fold && s > 0, st, pdl);
+        launch_integrate(d, consts_, s > 0, st);
         for (const Pass& p : passes_) {
             if (p.independent) {
                 mark(Stage::SolveColored);
-                launch_independent(d, consts_, p.begin, p.end, st, pdl);
+                launch_independent(d, consts_, p.begin, p.end, st);
             } else {
                 mark(Stage::SolveJacobi);
                 launch_jacobi(d, consts_, p.begin, p.end, adj_offsets_[p.adjacency].get(),
-                              adj_entries_[p.adjacency].get(), st, pdl);
+                              adj_entries_[p.adjacency].get(), st);
             }
-        }
-        if (!fold) {
-            mark(Stage::Velocity);
-            launch_velocity(d, consts_, st, pdl);
         }
     }
     mark(Stage::Normals);
-    launch_normals(d, consts_, fold, st, pdl);  // folded: the frame's last velocity is finished here
-    mark(Stage::Count);                    // end marker
+    launch_normals(d, consts_, true, st);
+    mark(Stage::Count);  // end marker
 }
 
 void CudaSolver::step_launch(int frames) {
     event_stage_.clear();
-    for (int f = 0; f < frames; ++f) enqueue_frame(false, true, false);
+    for (int f = 0; f < frames; ++f) enqueue_frame(true);
     CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
     for (size_t k = 0; k + 1 < event_stage_.size(); ++k) {
         if (event_stage_[k] == Stage::Count) continue;  // a frame's end marker
@@ -239,13 +193,11 @@ void CudaSolver::step_launch(int frames) {
 }
 
 void CudaSolver::step_graph(int frames) {
-    const bool fold = active_ == Variant::GraphFold || active_ == Variant::GraphPdl;
-    const bool pdl = active_ == Variant::GraphPdl;
     cudaStream_t st = stream_.get();
-    if (!graph_.ready() || graph_variant_ != active_) {
+    if (!graph_.ready()) {
         CUDA_CHECK(cudaStreamBeginCapture(st, cudaStreamCaptureModeThreadLocal));
         try {
-            enqueue_frame(fold, false, pdl);
+            enqueue_frame(false);
         } catch (...) {
             cudaGraph_t broken = nullptr;
             log_error(cudaStreamEndCapture(st, &broken), "cudaStreamEndCapture");
@@ -255,29 +207,9 @@ void CudaSolver::step_graph(int frames) {
         cudaGraph_t graph = nullptr;
         CUDA_CHECK(cudaStreamEndCapture(st, &graph));
         graph_.instantiate(graph);
-        graph_variant_ = active_;
     }
     CUDA_CHECK(cudaEventRecord(start_.get(), st));
     for (int f = 0; f < frames; ++f) CUDA_CHECK(cudaGraphLaunch(graph_.get(), st));
-    CUDA_CHECK(cudaEventRecord(stop_.get(), st));
-    CUDA_CHECK(cudaEventSynchronize(stop_.get()));
-}
-
-// Persistent and cluster variants: one launch runs all frames; only the launcher differs.
-void CudaSolver::step_resident(int frames) {
-    PersistentArgs a;
-    a.d = view();
-    a.c = consts_;
-    a.passes = device_passes_.get();
-    a.num_passes = static_cast<int>(passes_.size());
-    a.substeps = params_.substeps;
-    a.frames = frames;
-    cudaStream_t st = stream_.get();
-    CUDA_CHECK(cudaEventRecord(start_.get(), st));
-    if (active_ == Variant::Cluster)
-        launch_cluster(a, cluster_, st);
-    else
-        launch_persistent(a, persistent_blocks_, st);
     CUDA_CHECK(cudaEventRecord(stop_.get(), st));
     CUDA_CHECK(cudaEventSynchronize(stop_.get()));
 }
@@ -291,8 +223,7 @@ void CudaSolver::step(int frames) {
     if (active_ == Variant::Launch) {
         step_launch(frames);
     } else {
-        if (active_ == Variant::Persistent || active_ == Variant::Cluster) step_resident(frames);
-        else step_graph(frames);
+        step_graph(frames);
         float ms = 0.0f;
         CUDA_CHECK(cudaEventElapsedTime(&ms, start_.get(), stop_.get()));
         times_.ms[static_cast<int>(Stage::Integrate)] = ms;

@@ -13,23 +13,17 @@
 namespace drape {
 namespace cuda {
 
-/// How a frame is issued to the GPU (docs/CUDA_NOTES.md has each one's measurements).
+/// How a frame is issued to the GPU (docs/CUDA_NOTES.md has the measurements). Both run the
+/// same launches in the same order, so both give the same bits.
 enum class Variant {
-    Launch,      ///< one launch per stage, velocity its own kernel; per-stage CUDA event timings
-    Graph,       ///< the same launches captured once per plan as a CUDA graph of one frame
-    GraphFold,   ///< graph, with the velocity update folded into the next substep's integrate
-    GraphPdl,    ///< graph-fold with programmatic dependent launches (sm_90): launch gaps overlap
-    Persistent,  ///< whole frames in one (cooperative) persistent kernel with barriers
-    Cluster,     ///< whole frames in one thread-block cluster, particles in shared memory (sm_90)
-    Auto,        ///< chosen by cloth size at load()
+    Launch,  ///< every stage launched from the host, CUDA events between stages (per-stage times)
+    Graph,   ///< the same launches captured once per plan and parameters, one graph launch a frame
+    Auto,    ///< chosen at load(): Graph
 };
-/// "launch", "graph", "graph-fold", "graph-pdl", "persistent", "cluster", "auto".
+/// "launch", "graph", "auto".
 const char* to_string(Variant v);
 /// Parses a variant name; false when unknown.
 bool parse_variant(const std::string& name, Variant* out);
-
-/// Size limit (particles) up to which Auto picks the persistent kernel.
-constexpr int kAutoPersistentMaxParticles = 65536;
 
 /// Makes `device` current on construction (first member, so the stream and events that
 /// follow are created on it).
@@ -42,8 +36,8 @@ struct DeviceBinding {
 /// drape::Solver on one CUDA device.
 class CudaSolver final : public Solver {
 public:
-    /// Binds `device`; `variant` (Auto = by size) and persistent grid size (0 = by size).
-    CudaSolver(int device, Variant variant, int persistent_blocks);
+    /// Binds `device` and chooses how frames are issued (Auto resolved at load()).
+    CudaSolver(int device, Variant variant);
     ~CudaSolver() override = default;
 
     BackendInfo info() const override;
@@ -62,28 +56,21 @@ public:
 
     /// The variant in use (Auto resolved).
     Variant variant() const { return active_; }
-    /// Blocks of the persistent kernel (when that variant is active).
-    int persistent_blocks() const { return persistent_blocks_; }
 
 private:
     void load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params);
     void bind() const;
     void require_loaded(const char* what) const;
-    void resolve_variant();
-    void enqueue_frame(bool fold, bool timed, bool pdl);
+    void enqueue_frame(bool timed);
     void step_launch(int frames);
     void step_graph(int frames);
-    void step_resident(int frames);  // persistent and cluster variants: one launch for all frames
     DeviceView view() const;
 
     DeviceBinding binding_;
     std::string device_name_;
     int sms_ = 0;
     Variant requested_ = Variant::Auto;
-    Variant active_ = Variant::Launch;
-    int blocks_request_ = 0;
-    int persistent_blocks_ = 1;
-    ClusterConfig cluster_;
+    Variant active_ = Variant::Graph;
 
     bool loaded_ = false;
     int np_ = 0;
@@ -100,12 +87,9 @@ private:
     std::vector<Triangle> host_tris_;  // for normals of state set from the host
     DeviceBuffer<int32_t> vt_offsets_, vt_entries_;
     std::vector<DeviceBuffer<int32_t>> adj_offsets_, adj_entries_;
-    DeviceBuffer<DevicePass> device_passes_;
     mutable DeviceBuffer<int> flag_;
 
-    GraphExec graph_;
-    Variant graph_variant_ = Variant::Auto;  // what the captured graph was built for
-    int major_ = 0;                          // compute capability
+    GraphExec graph_;  // one frame, captured at the first step after load / set_plan / set_params
     Event start_, stop_;
     std::vector<Event> events_;                 // stage boundaries (Launch variant)
     std::vector<Stage> event_stage_;            // stage that starts at each event
