@@ -2,7 +2,12 @@
 # One run on a GPU host: build the CUDA backend, run its tests, compute-sanitizer (memcheck,
 # racecheck, synccheck) on them, then the benchmarks. Logs go to $OUT (default /tmp/drape-gpu).
 #
-#   scripts/gpu_check.sh [stage...]     stages: build tests bench cli sanitize fmad (default: all but fmad)
+#   scripts/gpu_check.sh [stage...]     stages: build tests bench cli sanitize viewer fmad
+#                                       (default: all but viewer and fmad)
+#
+# `viewer` runs the viewer in a real window under Xvfb with GLX on the NVIDIA driver, once with
+# CUDA-GL interop and once with the host upload; it needs .gpuapp/bundle.tar.xz
+# (scripts/gpu_bundle.sh) and the GLVND packages in .gl/ unpacked into / first.
 #
 # The host needs nvcc, CMake and ninja. Debian packages it lacks (gtest, CLI11, nlohmann-json,
 # tinyobjloader) are unpacked from .debs/ when present (fetch them with
@@ -15,6 +20,7 @@ BUILD="${BUILD:-/tmp/drape-build-gpu}"
 ARCH="${CUDA_ARCH:-90}"
 JOBS="$(nproc)"
 mkdir -p "$OUT"
+export DRAPE_ASSETS_DIR="$ROOT/assets"  # the mesh tests of a build made elsewhere
 STAGES="${*:-build tests bench cli sanitize}"
 DEADLINE="${DEADLINE:-570}"  # seconds: stages that would start later are skipped (one 600 s call)
 has() {
@@ -24,6 +30,16 @@ has() {
 left() { local l=$((DEADLINE - SECONDS)); [ "$l" -lt "$1" ] && echo "$l" || echo "$1"; }
 status=0
 note() { echo "== $*" | tee -a "$OUT/summary.txt"; }
+
+# Programs built elsewhere (scripts/gpu_bundle.sh): used when `build` is not asked for.
+GPX=/tmp/drape-gpx
+if [ -f "$ROOT/.gpuapp/bundle.tar.xz" ] && [ ! -d "$GPX/lib" ]; then
+    mkdir -p "$GPX" && tar -C "$GPX" -xJf "$ROOT/.gpuapp/bundle.tar.xz"
+fi
+if [ -f "$ROOT/.gpuapp/programs.tar.gz" ]; then
+    rm -rf "$GPX/build" && mkdir -p "$GPX" && tar -C "$GPX" -xzf "$ROOT/.gpuapp/programs.tar.gz"
+fi
+[[ " $STAGES " == *" build "* ]] || { BUILD="$GPX/build"; export LD_LIBRARY_PATH="$GPX/lib:${LD_LIBRARY_PATH:-}"; }
 
 PFX=/tmp/drape-pfx
 if compgen -G "$ROOT/.debs/*.deb" >/dev/null; then
@@ -45,18 +61,19 @@ configure_build() {  # dir, extra cmake args...
         ninja -C "$dir" -j "$JOBS" drape_cuda_tests drape_cuda_bench drape >>"$OUT/build.log" 2>&1
 }
 
+if [ -f "$BUILD/REVISION" ]; then note "prebuilt: $(head -1 "$BUILD/REVISION")"; fi
 if has build; then
     start=$SECONDS
     if configure_build "$BUILD"; then
         note "build ok ($((SECONDS - start)) s)"
-        # Resource report of the kernels (registers, spills) for the notes.
-        cuobjdump --dump-resource-usage "$BUILD/solver/libdrape_solver.a" 2>/dev/null |
-            grep -E "Function|REG" | sed 's/_ZN5drape4cuda[^ ]*k_/k_/' >>"$OUT/build.log"
     else
         note "BUILD FAILED"; tail -40 "$OUT/build.log"; exit 1
     fi
 fi
 TESTS="$BUILD/tests/drape_cuda_tests"
+# Resource report of the kernels (registers, spills) for the notes.
+cuobjdump --dump-resource-usage "$TESTS" 2>/dev/null | grep -E "Function|REG" |
+    sed 's/_ZN5drape4cuda[^ ]*k_/k_/' >"$OUT/resources.txt"
 BENCH="$BUILD/tests/drape_cuda_bench"
 
 if has tests; then
@@ -71,12 +88,20 @@ fi
 
 if has bench; then
     J="$OUT/bench.jsonl"
-    timeout "$(left 150)" "$BENCH" --grids 100 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,graph-pdl,persistent,cluster \
-        --blocks 1,2,4,8,16,33,66,132 --frames 200 --warmup 20 --compare >>"$J" 2>>"$OUT/bench.err"
-    timeout "$(left 200)" "$BENCH" --grids 500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-fold,graph-pdl,persistent \
-        --blocks 0,66,132 --frames 100 --warmup 10 --compare >>"$J" 2>>"$OUT/bench.err"
-    timeout "$(left 200)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent --blocks 132 \
-        --frames 20 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
+    timeout "$(left 120)" "$BENCH" --grids 100,500 --modes hybrid,coloring,jacobi,seed --variants launch,graph \
+        --frames 200 --warmup 20 --compare >>"$J" 2>>"$OUT/bench.err"
+    timeout "$(left 120)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph \
+        --frames 100 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
+    # The variants removed before any GPU run (persistent kernels, thread-block clusters,
+    # programmatic dependent launches), from a build of the last revision that had them
+    # (.gpuapp/full, see gpu_bundle.sh): do any of them earn their place back?
+    FULL="$ROOT/.gpuapp/full/drape_cuda_bench"
+    if [ -x "$FULL" ]; then
+        timeout "$(left 90)" "$FULL" --grids 100 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent,cluster \
+            --blocks 1,8,33,132 --frames 200 --warmup 20 >>"$J" 2>>"$OUT/bench.err"
+        timeout "$(left 90)" "$FULL" --grids 500 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent \
+            --blocks 0,132,264 --frames 100 --warmup 10 >>"$J" 2>>"$OUT/bench.err"
+    fi
     note "bench: $(wc -l <"$J") lines"
     python3 - "$J" <<'EOF' | tee -a "$OUT/summary.txt"
 import json, sys
@@ -85,8 +110,8 @@ for line in open(sys.argv[1]):
     if "compare" in r:
         print(f"  cmp {r['grid']:>5} {r['mode']:<9} dx10={r['max_abs_dx_10']:.3g} dx60={r['max_abs_dx_60']:.3g} equal={r['hash_equal_60']}")
     else:
-        print(f"  {r['grid']:>5} {r['mode']:<9} {r['variant']:<11} b={r['blocks_requested']:<3} "
-              f"{r['ms_per_frame']:.4f} ms/f (step1 {r['ms_per_frame_step1']:.4f}) {r['gsolves_per_s']:.1f} G/s "
+        print(f"  {r['grid']:>5} {r['mode']:<9} {r['variant']:<11} b={r.get('blocks_requested', '-'):<3} "
+              f"{r['ms_per_frame']:.4f} ms/f (dev med {r.get('device_ms_median', 0):.4f}, step1 {r['ms_per_frame_step1']:.4f}) {r['gsolves_per_s']:.1f} G/s "
               f"passes={r['passes']} stretch={r['stretch_mean']:.2e} {r['hash']}")
 EOF
 fi
@@ -97,10 +122,35 @@ if has cli; then
     note "drape bench rc=$? ($(wc -l <"$OUT/cli_bench.jsonl") lines)"
 fi
 
+if has viewer; then
+    if [ -d "$GPX/bin" ]; then
+        cp "$GPX/bin/xkbcomp" /usr/bin/xkbcomp 2>/dev/null || true    # Xvfb calls it by this path
+        mkdir -p /usr/share/X11 && { [ -d /usr/share/X11/xkb ] || cp -r "$GPX/share/xkb" /usr/share/X11/; }
+        NVLIB=$(ls -d /usr/local/nvidia/lib64 /usr/local/nvidia/lib 2>/dev/null | tr '\n' ':')
+        { ldconfig -p | grep -iE 'nvidia|libGLX|libGL\.' ; echo "NVLIB=$NVLIB"; } >"$OUT/viewer_env.txt" 2>&1
+        LIBGL_DRIVERS_PATH="$GPX/dri" LD_LIBRARY_PATH="$GPX/lib:${LD_LIBRARY_PATH:-}" \
+            "$GPX/bin/Xvfb" :7 -screen 0 1280x720x24 -nolisten tcp >"$OUT/xvfb.log" 2>&1 &
+        XPID=$!
+        sleep 2
+        for mode in interop host; do
+            iv=on; [ "$mode" = host ] && iv=off
+            start=$SECONDS
+            DISPLAY=:7 __GLX_VENDOR_LIBRARY_NAME=nvidia DRAPE_GL_INTEROP=$iv \
+                LD_LIBRARY_PATH="${NVLIB}$GPX/lib:${LD_LIBRARY_PATH:-}" \
+                timeout "$(left 90)" "$GPX/build/app/drape" view --frames 300 --screenshot "$OUT/view_$mode.png" \
+                >"$OUT/view_$mode.log" 2>&1
+            note "viewer $mode rc=$? ($((SECONDS - start)) s): $(grep -E 'fps|error|GL|interop' "$OUT/view_$mode.log" | head -3 | tr '\n' ' ')"
+        done
+        kill "$XPID" 2>/dev/null
+    else
+        note "skipped viewer: no .gpuapp/bundle.tar.xz"
+    fi
+fi
+
 if has sanitize; then
     # A subset covering every kernel and variant (the full suite is ~3M launches).
-    FILTER='*hybrid_launch:*seed_graph:*jacobi_graph_fold:*coloring_persistent_1:*seed_persistent_3:*jacobi_cluster:*seed_cluster:*hybrid_graph_pdl:CudaSolverApi.*:CudaSolver.LargerCloths*'
-    for tool in memcheck:150 racecheck:100 synccheck:80; do
+    FILTER='*hybrid_launch:*seed_graph:*jacobi_graph:*coloring_launch:CudaSolverApi.*:CudaSolver.LargerCloths*'
+    for tool in memcheck:150 racecheck:100 synccheck:80 initcheck:80; do
         limit=$(left "${tool#*:}"); tool=${tool%:*}
         [ "$limit" -gt 10 ] || { note "skipped $tool: deadline"; continue; }
         start=$SECONDS
