@@ -2,7 +2,7 @@
 # One run on a GPU host: build the CUDA backend, run its tests, compute-sanitizer (memcheck,
 # racecheck, synccheck) on them, then the benchmarks. Logs go to $OUT (default /tmp/drape-gpu).
 #
-#   scripts/gpu_check.sh [stage...]     stages: build tests bench cli sanitize viewer fmad
+#   scripts/gpu_check.sh [stage...]     stages: build tests bench ncu cli viewer sanitize fmad
 #                                       (default: all but viewer and fmad)
 #
 # `viewer` runs the viewer in a real window under Xvfb with GLX on the NVIDIA driver, once with
@@ -21,7 +21,7 @@ ARCH="${CUDA_ARCH:-90}"
 JOBS="$(nproc)"
 mkdir -p "$OUT"
 export DRAPE_ASSETS_DIR="$ROOT/assets"  # the mesh tests of a build made elsewhere
-STAGES="${*:-build tests bench cli sanitize}"
+STAGES="${*:-build tests bench ncu cli sanitize}"
 DEADLINE="${DEADLINE:-570}"  # seconds: stages that would start later are skipped (one 600 s call)
 has() {
     [[ " $STAGES " == *" $1 "* ]] || return 1
@@ -88,20 +88,13 @@ fi
 
 if has bench; then
     J="$OUT/bench.jsonl"
-    timeout "$(left 120)" "$BENCH" --grids 100,500 --modes hybrid,coloring,jacobi,seed --variants launch,graph \
+    timeout "$(left 120)" "$BENCH" --grids 100,500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-pdl \
         --frames 200 --warmup 20 --compare >>"$J" 2>>"$OUT/bench.err"
-    timeout "$(left 120)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph \
+    # Where overlapped launches stop paying (auto's kAutoPdlMaxParticles).
+    timeout "$(left 60)" "$BENCH" --grids 150,200,250,300,400 --modes hybrid --variants graph,graph-pdl \
+        --frames 200 --warmup 20 >>"$J" 2>>"$OUT/bench.err"
+    timeout "$(left 90)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph,graph-pdl \
         --frames 100 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
-    # The variants removed before any GPU run (persistent kernels, thread-block clusters,
-    # programmatic dependent launches), from a build of the last revision that had them
-    # (.gpuapp/full, see gpu_bundle.sh): do any of them earn their place back?
-    FULL="$ROOT/.gpuapp/full/drape_cuda_bench"
-    if [ -x "$FULL" ]; then
-        timeout "$(left 90)" "$FULL" --grids 100 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent,cluster \
-            --blocks 1,8,33,132 --frames 200 --warmup 20 >>"$J" 2>>"$OUT/bench.err"
-        timeout "$(left 90)" "$FULL" --grids 500 --modes hybrid,jacobi --variants graph-fold,graph-pdl,persistent \
-            --blocks 0,132,264 --frames 100 --warmup 10 >>"$J" 2>>"$OUT/bench.err"
-    fi
     note "bench: $(wc -l <"$J") lines"
     python3 - "$J" <<'EOF' | tee -a "$OUT/summary.txt"
 import json, sys
@@ -114,6 +107,20 @@ for line in open(sys.argv[1]):
               f"{r['ms_per_frame']:.4f} ms/f (dev med {r.get('device_ms_median', 0):.4f}, step1 {r['ms_per_frame_step1']:.4f}) {r['gsolves_per_s']:.1f} G/s "
               f"passes={r['passes']} stretch={r['stretch_mean']:.2e} {r['hash']}")
 EOF
+fi
+
+if has ncu; then
+    # Where the time of a 500x500 frame goes: one colored pass, one integrate, one Jacobi pair.
+    for k in k_independent k_integrate k_jacobi_correction k_jacobi_gather; do
+        mode=hybrid skip=400; case $k in k_jacobi*) mode=jacobi skip=60 ;; k_integrate) skip=60 ;; esac
+        timeout "$(left 60)" ncu --clock-control none --kernel-name "$k" --launch-skip $skip --launch-count 1 \
+            --section SpeedOfLight --section MemoryWorkloadAnalysis --section LaunchStats --section Occupancy \
+            --section WarpStateStats "$BENCH" --grids 500 --modes $mode --variants launch --frames 2 --warmup 1 \
+            >>"$OUT/ncu.txt" 2>&1
+    done
+    note "ncu: $(grep -cE 'Duration' "$OUT/ncu.txt") kernels profiled"
+    grep -E '^  k_|Duration|Memory Throughput|DRAM Throughput|L2 Cache Throughput|Compute \(SM\) Throughput|Achieved Occupancy' \
+        "$OUT/ncu.txt" | tee -a "$OUT/summary.txt"
 fi
 
 if has cli; then
@@ -132,12 +139,14 @@ if has viewer; then
             "$GPX/bin/Xvfb" :7 -screen 0 1280x720x24 -nolisten tcp >"$OUT/xvfb.log" 2>&1 &
         XPID=$!
         sleep 2
-        for mode in interop host; do
-            iv=on; [ "$mode" = host ] && iv=off
+        for mode in interop host mesa; do
+            vendor=nvidia iv=on
+            [ "$mode" = host ] && iv=off
+            [ "$mode" = mesa ] && vendor=mesa
             start=$SECONDS
-            DISPLAY=:7 __GLX_VENDOR_LIBRARY_NAME=nvidia DRAPE_GL_INTEROP=$iv \
+            DISPLAY=:7 __GLX_VENDOR_LIBRARY_NAME=$vendor DRAPE_GL_INTEROP=$iv LIBGL_DRIVERS_PATH="$GPX/dri" \
                 LD_LIBRARY_PATH="${NVLIB}$GPX/lib:${LD_LIBRARY_PATH:-}" \
-                timeout "$(left 90)" "$GPX/build/app/drape" view --frames 300 --screenshot "$OUT/view_$mode.png" \
+                timeout "$(left 90)" "$GPX/build/app/drape" view --frames 200 --screenshot "$OUT/view_$mode.png" \
                 >"$OUT/view_$mode.log" 2>&1
             note "viewer $mode rc=$? ($((SECONDS - start)) s): $(grep -E 'fps|error|GL|interop' "$OUT/view_$mode.log" | head -3 | tr '\n' ' ')"
         done
@@ -149,12 +158,15 @@ fi
 
 if has sanitize; then
     # A subset covering every kernel and variant (the full suite is ~3M launches).
-    FILTER='*hybrid_launch:*seed_graph:*jacobi_graph:*coloring_launch:CudaSolverApi.*:CudaSolver.LargerCloths*'
-    for tool in memcheck:150 racecheck:100 synccheck:80 initcheck:80; do
+    FILTER='*hybrid_launch:*seed_graph:*jacobi_graph_pdl:*coloring_launch:CudaSolverApi.*:CudaSolver.LargerCloths*'
+    # racecheck is slow: kernels of every kind, on small cloths.
+    RFILTER='*MatchesSerial*/seed_launch:*MatchesSerial*/jacobi_graph_pdl:CudaSolverApi.WriteVertices*:CudaSolverApi.Finite*'
+    for tool in memcheck:100 synccheck:60 initcheck:60 racecheck:100; do
         limit=$(left "${tool#*:}"); tool=${tool%:*}
         [ "$limit" -gt 10 ] || { note "skipped $tool: deadline"; continue; }
         start=$SECONDS
-        timeout "$limit" compute-sanitizer --tool "$tool" --error-exitcode 99 "$TESTS" --gtest_filter="$FILTER" \
+        f="$FILTER"; [ "$tool" = racecheck ] && f="$RFILTER"
+        timeout "$limit" compute-sanitizer --tool "$tool" --error-exitcode 99 "$TESTS" --gtest_filter="$f" \
             >>"$OUT/sanitizer.log" 2>&1
         rc=$?
         note "compute-sanitizer $tool rc=$rc ($((SECONDS - start)) s): $(grep -E 'ERROR SUMMARY|RACECHECK SUMMARY' "$OUT/sanitizer.log" | tail -1)"
@@ -174,4 +186,8 @@ if has fmad; then
         note "fmad build failed"
     fi
 fi
+# The device tool returns at most 8 files: everything but the summary, the bench lines and the
+# screenshots goes into one archive.
+( cd "$OUT" && ls | grep -vE '^(summary\.txt|bench\.jsonl|view_.*\.png|logs\.tgz)$' >/tmp/drape-logs.lst &&
+  tar czf logs.tgz -T /tmp/drape-logs.lst && xargs rm -f </tmp/drape-logs.lst ) 2>/dev/null
 exit $status

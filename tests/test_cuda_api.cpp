@@ -93,11 +93,18 @@ TEST(CudaSolverApi, PinnedAndDraggedParticlesHoldTheirPlace) {
     const ClothModel model = contact_scene(16);
     auto sim = make_sim(model, "cuda", SolveMode::Coloring);
     ASSERT_TRUE(sim);
+    auto ref = make_sim(model, "serial", SolveMode::Coloring);
+    ASSERT_TRUE(ref);
     const int pinned = 5;
-    sim->set_pinned(pinned, true);
-    const Vec3 target{0.3f, 2.5f, -0.1f};
-    sim->solver().set_particle(7, target, 0.0f);
-    ASSERT_TRUE(sim->step(20).ok());
+    // Held a little above where it starts: a hand that moves a particle metres in one frame
+    // flings the cloth (the same on every backend), which is not what this test is about.
+    const Vec3 target = model.positions[7] + Vec3{0.02f, 0.05f, 0.0f};
+    for (Simulation* s : {sim.get(), ref.get()}) {
+        s->set_pinned(pinned, true);
+        s->solver().set_particle(7, target, 0.0f);
+        ASSERT_TRUE(s->step(20).ok());
+    }
+    EXPECT_EQ(state_hash(sim->positions()), state_hash(ref->positions()));
     const std::vector<Vec3> x = sim->positions();
     EXPECT_EQ(x[pinned].x, model.positions[pinned].x);
     EXPECT_EQ(x[pinned].y, model.positions[pinned].y);
@@ -166,7 +173,7 @@ TEST(CudaSolverApi, WriteVerticesToDeviceInterleavesPositionsAndNormals) {
 TEST(CudaSolverApi, StageTimesSayWhetherFused) {
     DRAPE_REQUIRE_CUDA();
     const ClothModel model = contact_scene(10);
-    for (const char* v : {"launch", "graph"}) {
+    for (const char* v : {"launch", "graph", "graph-pdl"}) {
         select_variant(v);
         auto sim = make_sim(model, "cuda", SolveMode::SeedSplit);
         ASSERT_TRUE(sim);

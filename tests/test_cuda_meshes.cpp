@@ -51,7 +51,7 @@ TEST(CudaMeshes, EveryAssetMeshEveryModeMatchesSerial) {
     DRAPE_REQUIRE_CUDA();
     const std::vector<std::string> files = all_meshes();
     ASSERT_GE(files.size(), 4u) << "no meshes under " << assets_dir();
-    const char* const variants[] = {"launch", "graph"};
+    const char* const variants[] = {"launch", "graph", "graph-pdl"};
     for (const std::string& file : files) {
         MeshOptions mo;
         mo.pins = Pins::TopCorners;
@@ -104,7 +104,7 @@ void interact(Simulation& s) {
 
 TEST(CudaMeshes, PinsDragsAndSwitchesMatchSerial) {
     DRAPE_REQUIRE_CUDA();
-    for (const char* variant : {"launch", "graph"}) {
+    for (const char* variant : {"launch", "graph", "graph-pdl", "auto"}) {
         select_variant(variant);
         const ClothModel model = contact_scene(30);
         auto gpu = make_sim(model, "cuda", SolveMode::Coloring);

@@ -27,7 +27,7 @@ bool have_device(std::string* why) {
 namespace {
 
 const SolveMode kModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
-const char* const kVariants[] = {"launch", "graph", "auto"};
+const char* const kVariants[] = {"launch", "graph", "graph-pdl", "auto"};
 
 using Combo = std::tuple<SolveMode, const char*>;
 
@@ -162,7 +162,7 @@ TEST(CudaSolver, LargerClothsMatchSerial) {
             auto cpu = make_sim(model, "serial", mode);
             ASSERT_TRUE(cpu);
             ASSERT_TRUE(cpu->step(2).ok());
-            for (const char* variant : {"launch", "graph"}) {
+            for (const char* variant : {"launch", "graph", "graph-pdl"}) {
                 select_variant(variant);
                 auto gpu = make_sim(model, "cuda", mode);
                 ASSERT_TRUE(gpu);

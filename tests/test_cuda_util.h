@@ -25,7 +25,7 @@ bool have_device(std::string* why);
             GTEST_SKIP() << "no usable CUDA device, CUDA test skipped: " << why_;             \
     } while (0)
 
-/// Selects how solvers created afterwards issue frames: "launch", "graph" or "auto".
+/// Selects how solvers created afterwards issue frames: "launch", "graph", "graph-pdl" or "auto".
 inline void select_variant(const std::string& name) { setenv("DRAPE_CUDA_VARIANT", name.c_str(), 1); }
 
 /// A grid cloth falling onto the sphere and the ground: contact on most particles by frame 40.

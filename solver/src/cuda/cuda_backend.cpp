@@ -1,5 +1,5 @@
 // Factory entry points of the CUDA backend (cuda_backend.h). How frames are issued can be
-// forced for benchmarks and tests with DRAPE_CUDA_VARIANT (launch, graph, auto), read when a
+// forced for benchmarks and tests with DRAPE_CUDA_VARIANT (launch, graph, graph-pdl, auto), read when a
 // solver is created.
 #include "cuda/cuda_backend.h"
 
@@ -75,7 +75,7 @@ std::unique_ptr<Solver> make_cuda_solver(const SolverOptions& options, std::stri
     cuda::Variant variant = cuda::Variant::Auto;
     if (const char* env = std::getenv("DRAPE_CUDA_VARIANT")) {
         if (!cuda::parse_variant(env, &variant))
-            return fail(std::string("DRAPE_CUDA_VARIANT='") + env + "' is not one of launch, graph, auto");
+            return fail(std::string("DRAPE_CUDA_VARIANT='") + env + "' is not one of launch, graph, graph-pdl, auto");
     }
     try {
         return std::make_unique<cuda::CudaSolver>(options.device, variant);

@@ -9,28 +9,73 @@ namespace {
 
 int blocks_for(int n) { return (n + kBlock - 1) / kBlock; }
 
+// Programmatic dependent launch (sm_90): a kernel lets the next one start launching at once,
+// reads what no earlier kernel writes (constraints), then waits for the previous grid to
+// finish before touching particles. Both are no-ops in a launch without the attribute.
+__device__ __forceinline__ void pdl_launch_dependents() {
+#if defined(__CUDA_ARCH__) && __CUDA_ARCH__ >= 900
+    asm volatile("griddepcontrol.launch_dependents;" ::: "memory");
+#endif
+}
+__device__ __forceinline__ void pdl_wait() {
+#if defined(__CUDA_ARCH__) && __CUDA_ARCH__ >= 900
+    asm volatile("griddepcontrol.wait;" ::: "memory");
+#endif
+}
+
+// Launches `kernel` on `blocks` x kBlock threads, as a programmatic dependent launch if `pdl`.
+template <class... Params, class... Args>
+void launch(void (*kernel)(Params...), int blocks, bool pdl, cudaStream_t stream, const char* name,
+            Args... args) {
+    cudaLaunchConfig_t cfg{};
+    cfg.gridDim = dim3(blocks);
+    cfg.blockDim = dim3(kBlock);
+    cfg.stream = stream;
+    cudaLaunchAttribute attr{};
+    attr.id = cudaLaunchAttributeProgrammaticStreamSerialization;
+    attr.val.programmaticStreamSerializationAllowed = 1;
+    cfg.attrs = pdl ? &attr : nullptr;
+    cfg.numAttrs = pdl ? 1 : 0;
+    check(cudaLaunchKernelEx(&cfg, kernel, args...), name, __FILE__, __LINE__);
+    check(cudaGetLastError(), name, __FILE__, __LINE__);
+}
+
 __global__ void __launch_bounds__(kBlock) k_integrate(DeviceView d, SubstepConsts c, int fold) {
+    pdl_launch_dependents();
+    pdl_wait();
     int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < d.num_particles) integrate_item(d, c, i, fold != 0);
 }
 
 __global__ void __launch_bounds__(kBlock) k_independent(DeviceView d, SubstepConsts c, int begin, int end) {
+    pdl_launch_dependents();
     int k = begin + blockIdx.x * blockDim.x + threadIdx.x;
-    if (k < end) independent_item(d, c, k);
+    DistanceConstraint con{};
+    if (k < end) con = load_constraint(d.cons, k);
+    pdl_wait();
+    if (k < end) independent_at(c, con, d.x + con.a, d.x + con.b);
 }
 
 __global__ void __launch_bounds__(kBlock) k_jacobi_correction(DeviceView d, SubstepConsts c, int begin, int end) {
+    pdl_launch_dependents();
     int k = begin + blockIdx.x * blockDim.x + threadIdx.x;
-    if (k < end) jacobi_correction_item(d, c, k);
+    DistanceConstraint con{};
+    if (k < end) con = load_constraint(d.cons, k);
+    pdl_wait();
+    if (k < end) d.g[k] = jacobi_correction_at(c, con, d.x + con.a, d.x + con.b);
 }
 
 __global__ void __launch_bounds__(kBlock) k_jacobi_gather(DeviceView d, SubstepConsts c, const int32_t* offsets,
                                                           const int32_t* entries) {
+    pdl_launch_dependents();
+    pdl_wait();
     int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < d.num_particles) jacobi_gather_item(d, c, offsets, entries, i);
 }
 
 __global__ void __launch_bounds__(kBlock) k_normals(DeviceView d, SubstepConsts c, int velocity) {
+    pdl_launch_dependents();
+    pdl_wait();
     int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < d.num_particles) normal_item(d, c, i, velocity != 0);
 }
@@ -60,31 +105,27 @@ __global__ void __launch_bounds__(kBlock) k_finite(DeviceView d, int* flag) {
 
 }  // namespace
 
-void launch_integrate(const DeviceView& d, const SubstepConsts& c, bool fold_velocity, cudaStream_t stream) {
+void launch_integrate(const DeviceView& d, const SubstepConsts& c, bool fold_velocity, cudaStream_t stream, bool pdl) {
     if (d.num_particles == 0) return;
-    k_integrate<<<blocks_for(d.num_particles), kBlock, 0, stream>>>(d, c, fold_velocity ? 1 : 0);
-    CUDA_CHECK_LAUNCH("k_integrate");
+    launch(k_integrate, blocks_for(d.num_particles), pdl, stream, "k_integrate", d, c, fold_velocity ? 1 : 0);
 }
 
-void launch_independent(const DeviceView& d, const SubstepConsts& c, int begin, int end, cudaStream_t stream) {
+void launch_independent(const DeviceView& d, const SubstepConsts& c, int begin, int end, cudaStream_t stream,
+                        bool pdl) {
     if (end <= begin) return;
-    k_independent<<<blocks_for(end - begin), kBlock, 0, stream>>>(d, c, begin, end);
-    CUDA_CHECK_LAUNCH("k_independent");
+    launch(k_independent, blocks_for(end - begin), pdl, stream, "k_independent", d, c, begin, end);
 }
 
 void launch_jacobi(const DeviceView& d, const SubstepConsts& c, int begin, int end, const int32_t* offsets,
-                   const int32_t* entries, cudaStream_t stream) {
+                   const int32_t* entries, cudaStream_t stream, bool pdl) {
     if (end <= begin || d.num_particles == 0) return;
-    k_jacobi_correction<<<blocks_for(end - begin), kBlock, 0, stream>>>(d, c, begin, end);
-    CUDA_CHECK_LAUNCH("k_jacobi_correction");
-    k_jacobi_gather<<<blocks_for(d.num_particles), kBlock, 0, stream>>>(d, c, offsets, entries);
-    CUDA_CHECK_LAUNCH("k_jacobi_gather");
+    launch(k_jacobi_correction, blocks_for(end - begin), pdl, stream, "k_jacobi_correction", d, c, begin, end);
+    launch(k_jacobi_gather, blocks_for(d.num_particles), pdl, stream, "k_jacobi_gather", d, c, offsets, entries);
 }
 
-void launch_normals(const DeviceView& d, const SubstepConsts& c, bool velocity, cudaStream_t stream) {
+void launch_normals(const DeviceView& d, const SubstepConsts& c, bool velocity, cudaStream_t stream, bool pdl) {
     if (d.num_particles == 0) return;
-    k_normals<<<blocks_for(d.num_particles), kBlock, 0, stream>>>(d, c, velocity ? 1 : 0);
-    CUDA_CHECK_LAUNCH("k_normals");
+    launch(k_normals, blocks_for(d.num_particles), pdl, stream, "k_normals", d, c, velocity ? 1 : 0);
 }
 
 void launch_write_vertices(const DeviceView& d, float* out, cudaStream_t stream) {

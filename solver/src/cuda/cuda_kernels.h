@@ -1,5 +1,7 @@
 // Kernel launchers of the CUDA backend (host-callable, defined in cuda_kernels.cu). Every
-// launcher enqueues on `stream` and checks the launch; none synchronises.
+// launcher enqueues on `stream` and checks the launch; none synchronises. `pdl` makes the
+// launch a programmatic dependent launch (sm_90): it may start while the previous kernel
+// drains, loads its constraints, and waits for that kernel before touching particles.
 #pragma once
 
 #include <cuda_runtime.h>
@@ -32,14 +34,17 @@ constexpr int kBlock = 256;
 
 /// Integrate + collide every particle. With `fold_velocity` the previous substep's velocity
 /// v = (x - prev) / dt is computed first (the velocity kernel folded into this one).
-void launch_integrate(const DeviceView& d, const SubstepConsts& c, bool fold_velocity, cudaStream_t stream);
+void launch_integrate(const DeviceView& d, const SubstepConsts& c, bool fold_velocity, cudaStream_t stream,
+                      bool pdl = false);
 /// One independent pass over plan constraints [begin, end): each thread moves its two particles.
-void launch_independent(const DeviceView& d, const SubstepConsts& c, int begin, int end, cudaStream_t stream);
+void launch_independent(const DeviceView& d, const SubstepConsts& c, int begin, int end, cudaStream_t stream,
+                        bool pdl = false);
 /// One Jacobi pass: corrections of [begin, end) into d.g, then a per-particle gather over the CSR.
 void launch_jacobi(const DeviceView& d, const SubstepConsts& c, int begin, int end, const int32_t* offsets,
-                   const int32_t* entries, cudaStream_t stream);
+                   const int32_t* entries, cudaStream_t stream, bool pdl = false);
 /// Vertex normals by gathering over each vertex's triangles; with `velocity` also v = (x - prev) / dt.
-void launch_normals(const DeviceView& d, const SubstepConsts& c, bool velocity, cudaStream_t stream);
+void launch_normals(const DeviceView& d, const SubstepConsts& c, bool velocity, cudaStream_t stream,
+                    bool pdl = false);
 /// Writes x y z nx ny nz floats per vertex to `out` (device memory).
 void launch_write_vertices(const DeviceView& d, float* out, cudaStream_t stream);
 /// Sets *flag (device int, zeroed first) to 1 when any position or velocity is not finite.

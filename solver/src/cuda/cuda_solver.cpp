@@ -16,13 +16,14 @@ const char* to_string(Variant v) {
     switch (v) {
         case Variant::Launch: return "launch";
         case Variant::Graph: return "graph";
+        case Variant::GraphPdl: return "graph-pdl";
         case Variant::Auto: return "auto";
     }
     return "?";
 }
 
 bool parse_variant(const std::string& name, Variant* out) {
-    for (Variant v : {Variant::Launch, Variant::Graph, Variant::Auto}) {
+    for (Variant v : {Variant::Launch, Variant::Graph, Variant::GraphPdl, Variant::Auto}) {
         if (name == to_string(v)) {
             *out = v;
             return true;
@@ -31,13 +32,21 @@ bool parse_variant(const std::string& name, Variant* out) {
     return false;
 }
 
-CudaSolver::CudaSolver(int device, Variant variant)
-    : binding_(device), requested_(variant), active_(variant == Variant::Auto ? Variant::Graph : variant) {
+CudaSolver::CudaSolver(int device, Variant variant) : binding_(device), requested_(variant) {
     cudaDeviceProp prop{};
     CUDA_CHECK(cudaGetDeviceProperties(&prop, device));
     device_name_ = prop.name;
     sms_ = prop.multiProcessorCount;
+    major_ = prop.major;
     flag_.resize(1);
+    resolve_variant();
+}
+
+// Auto by size; overlapped launches need sm_90 (elsewhere the plain graph, and info() says so).
+void CudaSolver::resolve_variant() {
+    active_ = requested_;
+    if (active_ == Variant::Auto) active_ = np_ <= kAutoPdlMaxParticles ? Variant::GraphPdl : Variant::Graph;
+    if (active_ == Variant::GraphPdl && major_ < 9) active_ = Variant::Graph;
 }
 
 void CudaSolver::bind() const { CUDA_CHECK(cudaSetDevice(binding_.device)); }
@@ -135,6 +144,7 @@ void CudaSolver::set_plan(const PassPlan& plan) {
         }
     }
     g_.resize(any_jacobi ? static_cast<size_t>(nc_) : 0);
+    resolve_variant();
 }
 
 void CudaSolver::set_params(const SimParams& params) {
@@ -147,7 +157,7 @@ void CudaSolver::set_params(const SimParams& params) {
 // One frame: per substep integrate (finishing the previous substep's velocity first), then
 // the plan's passes; the frame's last velocity is finished with the normals, so every frame
 // ends with a complete state. With `timed`, CUDA events mark the stage boundaries.
-void CudaSolver::enqueue_frame(bool timed) {
+void CudaSolver::enqueue_frame(bool timed, bool pdl) {
     const DeviceView d = view();
     cudaStream_t st = stream_.get();
     size_t next = event_stage_.size();  // timed frames append after this step's earlier ones
@@ -162,26 +172,26 @@ void CudaSolver::enqueue_frame(bool timed) {
     };
     for (int s = 0; s < params_.substeps; ++s) {
         mark(Stage::Integrate);
-        launch_integrate(d, consts_, s > 0, st);
+        launch_integrate(d, consts_, s > 0, st, pdl);
         for (const Pass& p : passes_) {
             if (p.independent) {
                 mark(Stage::SolveColored);
-                launch_independent(d, consts_, p.begin, p.end, st);
+                launch_independent(d, consts_, p.begin, p.end, st, pdl);
             } else {
                 mark(Stage::SolveJacobi);
                 launch_jacobi(d, consts_, p.begin, p.end, adj_offsets_[p.adjacency].get(),
-                              adj_entries_[p.adjacency].get(), st);
+                              adj_entries_[p.adjacency].get(), st, pdl);
             }
         }
     }
     mark(Stage::Normals);
-    launch_normals(d, consts_, true, st);
+    launch_normals(d, consts_, true, st, pdl);
     mark(Stage::Count);  // end marker
 }
 
 void CudaSolver::step_launch(int frames) {
     event_stage_.clear();
-    for (int f = 0; f < frames; ++f) enqueue_frame(true);
+    for (int f = 0; f < frames; ++f) enqueue_frame(true, false);
     CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
     for (size_t k = 0; k + 1 < event_stage_.size(); ++k) {
         if (event_stage_[k] == Stage::Count) continue;  // a frame's end marker
@@ -197,7 +207,7 @@ void CudaSolver::step_graph(int frames) {
     if (!graph_.ready()) {
         CUDA_CHECK(cudaStreamBeginCapture(st, cudaStreamCaptureModeThreadLocal));
         try {
-            enqueue_frame(false);
+            enqueue_frame(false, active_ == Variant::GraphPdl);
         } catch (...) {
             cudaGraph_t broken = nullptr;
             log_error(cudaStreamEndCapture(st, &broken), "cudaStreamEndCapture");

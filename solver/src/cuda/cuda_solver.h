@@ -13,17 +13,21 @@
 namespace drape {
 namespace cuda {
 
-/// How a frame is issued to the GPU (docs/CUDA_NOTES.md has the measurements). Both run the
-/// same launches in the same order, so both give the same bits.
+/// How a frame is issued to the GPU (docs/CUDA_NOTES.md has the measurements). All run the
+/// same launches in the same order, so all give the same bits.
 enum class Variant {
-    Launch,  ///< every stage launched from the host, CUDA events between stages (per-stage times)
-    Graph,   ///< the same launches captured once per plan and parameters, one graph launch a frame
-    Auto,    ///< chosen at load(): Graph
+    Launch,    ///< every stage launched from the host, CUDA events between stages (per-stage times)
+    Graph,     ///< the same launches captured once per plan and parameters, one graph launch a frame
+    GraphPdl,  ///< the graph with programmatic dependent launches (sm_90): launch gaps overlap
+    Auto,      ///< chosen at load(): GraphPdl up to kAutoPdlMaxParticles on sm_90, else Graph
 };
-/// "launch", "graph", "auto".
+/// "launch", "graph", "graph-pdl", "auto".
 const char* to_string(Variant v);
 /// Parses a variant name; false when unknown.
 bool parse_variant(const std::string& name, Variant* out);
+
+/// Cloth size (particles) up to which Auto overlaps launches (measured crossover, CUDA_NOTES).
+constexpr int kAutoPdlMaxParticles = 65536;
 
 /// Makes `device` current on construction (first member, so the stream and events that
 /// follow are created on it).
@@ -61,7 +65,8 @@ private:
     void load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params);
     void bind() const;
     void require_loaded(const char* what) const;
-    void enqueue_frame(bool timed);
+    void resolve_variant();
+    void enqueue_frame(bool timed, bool pdl);
     void step_launch(int frames);
     void step_graph(int frames);
     DeviceView view() const;
@@ -90,6 +95,7 @@ private:
     mutable DeviceBuffer<int> flag_;
 
     GraphExec graph_;  // one frame, captured at the first step after load / set_plan / set_params
+    int major_ = 0;    // compute capability
     Event start_, stop_;
     std::vector<Event> events_;                 // stage boundaries (Launch variant)
     std::vector<Stage> event_stage_;            // stage that starts at each event
