@@ -188,6 +188,6 @@ if has fmad; then
 fi
 # The device tool returns at most 8 files: everything but the summary, the bench lines and the
 # screenshots goes into one archive.
-( cd "$OUT" && ls | grep -vE '^(summary\.txt|bench\.jsonl|view_.*\.png|logs\.tgz)$' >/tmp/drape-logs.lst &&
-  tar czf logs.tgz -T /tmp/drape-logs.lst && xargs rm -f </tmp/drape-logs.lst ) 2>/dev/null
+( cd "$OUT" && ls | grep -vE '^(summary\.txt|bench\.jsonl|view_.*\.png|logs.*\.tgz)$' >/tmp/drape-logs.lst &&
+  tar czf "logs_$(echo $STAGES | tr ' ' '_').tgz" -T /tmp/drape-logs.lst && xargs rm -f </tmp/drape-logs.lst ) 2>/dev/null
 exit $status
