@@ -26,7 +26,8 @@ const char* to_string(Variant v);
 /// Parses a variant name; false when unknown.
 bool parse_variant(const std::string& name, Variant* out);
 
-/// Cloth size (particles) up to which Auto overlaps launches (measured crossover, CUDA_NOTES).
+/// Cloth size (particles) up to which Auto overlaps launches: graph-pdl was 13 % faster at
+/// 10,201 particles and 4 % slower at 251,001 on an H100 (docs/CUDA_NOTES.md); between them.
 constexpr int kAutoPdlMaxParticles = 65536;
 
 /// Makes `device` current on construction (first member, so the stream and events that
