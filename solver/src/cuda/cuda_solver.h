@@ -26,9 +26,10 @@ const char* to_string(Variant v);
 /// Parses a variant name; false when unknown.
 bool parse_variant(const std::string& name, Variant* out);
 
-/// Cloth size (particles) up to which Auto overlaps launches: graph-pdl was 13 % faster at
-/// 10,201 particles and 4 % slower at 251,001 on an H100 (docs/CUDA_NOTES.md); between them.
-constexpr int kAutoPdlMaxParticles = 65536;
+/// Cloth size (particles) up to which Auto overlaps launches. Measured on an H100 (hybrid,
+/// docs/CUDA_NOTES.md): graph-pdl 12 % faster at 10,201 particles, 2 % at 22,801, 31 % slower
+/// at 40,401 and 11 % slower at 160,801; within +-6 % at 90,601, 251,001 and 4,004,001.
+constexpr int kAutoPdlMaxParticles = 25000;
 
 /// Makes `device` current on construction (first member, so the stream and events that
 /// follow are created on it).
