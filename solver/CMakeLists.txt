@@ -13,11 +13,15 @@ add_library(drape_solver STATIC
   src/common/host_cloth.cpp
   src/serial/serial_solver.cpp
   src/omp/omp_solver.cpp
+  src/omp/thread_governor.cpp
+  src/cpu/cpu_kernels.cpp
 )
 target_include_directories(drape_solver
   PUBLIC include
   PRIVATE src)
-target_link_libraries(drape_solver PUBLIC OpenMP::OpenMP_CXX PRIVATE drape_warnings)
+# Google Highway: portable SIMD with runtime dispatch for the CPU kernels (cpu/cpu_kernels.cpp).
+find_package(hwy REQUIRED)
+target_link_libraries(drape_solver PUBLIC OpenMP::OpenMP_CXX PRIVATE hwy::hwy drape_warnings)
 # Bitwise determinism across backends needs the same float operations everywhere: no
 # fused multiply-add contraction on the CPU (the default x86-64 target has none anyway).
 # -fno-math-errno: sqrtf becomes one instruction (no errno branch); results are unchanged.

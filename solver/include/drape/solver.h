@@ -81,8 +81,11 @@ struct BackendInfo {
 
 /// Options for creating a solver.
 struct SolverOptions {
-    int threads = 0;  ///< omp: threads to use, 0 = all cores
-    int device = 0;   ///< cuda: device ordinal
+    /// omp: threads to use; 0 = automatic: up to all cores, fewer while measured frames say
+    /// fewer are faster (a busy machine).
+    int threads = 0;
+    int device = 0;          ///< cuda: device ordinal
+    bool reference = false;  ///< serial: the plain scalar loops instead of the vector kernels
 };
 
 /// A solver backend: owns the particle state of one cloth and advances it.

@@ -41,6 +41,26 @@ constexpr int kRecolorRounds = 4;
 /// exactly s, so grids give bitwise the seed's update.
 constexpr int kJacobiFullValence = 12;
 
+/// omp: consecutive independent or Jacobi passes smaller than this (constraints) run on one
+/// thread as one stretch between two barriers. A barrier costs about as much as solving a few
+/// hundred constraints with spinning waits and tens of microseconds with sleeping ones, so a
+/// tail of tiny passes (a fan's centre needs one color per constraint) paid a wake-up each
+/// (docs/BENCHMARKS.md, "CPU kernels").
+constexpr int kSerialPassMax = 1024;
+
+/// omp with automatic threads: frames between two probe frames at another thread count,
+/// first and at most. A probe is a frame at a count that is usually slower; the interval
+/// doubles after each losing probe, so on a steady machine probes cost under 2 % of frames,
+/// and load that arrives is noticed within the cap (about a second at 60 frames/s).
+constexpr int kGovernorMinInterval = 4;
+constexpr int kGovernorMaxInterval = 64;  ///< see kGovernorMinInterval
+/// A probe must beat the current count's recent median frame time by this fraction (twice in
+/// a row) to replace it: frame times on a shared machine scatter by a few percent.
+constexpr double kGovernorMargin = 0.05;
+/// The current count's recent median rising by this factor over its best means the machine
+/// changed: probing restarts at the shortest interval.
+constexpr double kGovernorSlowdown = 1.3;
+
 /// Ray picks ignore hits closer than this along the ray (m), e.g. the camera plane.
 constexpr float kPickMinDistance = 1e-4f;
 

@@ -22,11 +22,28 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
 void HostCloth::set_plan(const PassPlan& new_plan) {
     plan = new_plan;
     g.assign(plan.constraints.size(), Vec3{});
+    const size_t m = plan.constraints.size();
+    con_a.resize(m);
+    con_b.resize(m);
+    con_rest.resize(m);
+    for (size_t k = 0; k < m; ++k) {
+        con_a[k] = plan.constraints[k].a;
+        con_b[k] = plan.constraints[k].b;
+        con_rest[k] = plan.constraints[k].rest;
+    }
+    fill_alpha();
 }
 
 void HostCloth::set_params(const SimParams& new_params) {
     params = new_params;
     consts = make_substep_consts(params);
+    fill_alpha();
+}
+
+void HostCloth::fill_alpha() {
+    con_alpha.resize(plan.constraints.size());
+    for (size_t k = 0; k < con_alpha.size(); ++k)
+        con_alpha[k] = consts.alpha[static_cast<int>(plan.constraints[k].type)];
 }
 
 ParticleState HostCloth::get_state() const { return ParticleState{x, v, w}; }
@@ -39,6 +56,20 @@ void HostCloth::set_state(const ParticleState& s) {
     w = s.inv_mass;
     prev = x;
     compute_normals();  // a renderer may draw before the next step
+}
+
+void HostCloth::pack_xw() {
+    xw.resize(4 * x.size());
+    for (size_t i = 0; i < x.size(); ++i) {
+        xw[4 * i] = x[i].x;
+        xw[4 * i + 1] = x[i].y;
+        xw[4 * i + 2] = x[i].z;
+        xw[4 * i + 3] = w[i];
+    }
+}
+
+void HostCloth::unpack_xw(int begin, int end) {
+    for (int i = begin; i < end; ++i) x[i] = cpu::xw_position(xw.data(), i);
 }
 
 void HostCloth::compute_normals() { host_vertex_normals(triangles, x, normals); }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/constraint_math.h"
+#include "cpu/cpu_kernels.h"
 #include "drape/plan.h"
 #include "drape/solver.h"
 
@@ -17,6 +18,7 @@ struct HostCloth {
     std::vector<Vec3> v;        ///< velocities
     std::vector<Vec3> prev;     ///< positions at the start of the substep
     std::vector<float> w;       ///< inverse masses (current)
+    std::vector<float> xw;      ///< kernels' working copy: x y z w per particle (cpu_kernels.h)
     std::vector<Vec3> normals;  ///< vertex normals of the last frame
     std::vector<Vec3> face_n;   ///< scratch: per-triangle normals
     std::vector<Vec3> g;        ///< scratch: per-constraint Jacobi corrections (plan order)
@@ -25,9 +27,22 @@ struct HostCloth {
     PassPlan plan;              ///< constraints in plan order, passes, Jacobi adjacency
     SimParams params;           ///< current parameters
     SubstepConsts consts;       ///< derived from params
+    // plan.constraints as structure of arrays (vector loads in cpu_kernels.h); alpha per
+    // constraint from its type's compliance.
+    std::vector<int32_t> con_a, con_b;  ///< particles
+    std::vector<float> con_rest;        ///< rest lengths
+    std::vector<float> con_alpha;       ///< consts.alpha of each constraint's type
 
     /// Number of particles.
     int n() const { return static_cast<int>(x.size()); }
+    /// The particle arrays for the kernels (positions in xw: call pack_xw() first).
+    cpu::ParticleArrays particles() { return {xw.data(), v.data(), prev.data(), w.data()}; }
+    /// xw = x and w interleaved, for the kernels (at the start of a step).
+    void pack_xw();
+    /// x = the positions in xw, particles [begin, end) (after the kernels' substeps).
+    void unpack_xw(int begin, int end);
+    /// The plan's constraints for the kernels.
+    cpu::ConstraintArrays constraints() const { return {con_a.data(), con_b.data(), con_rest.data(), con_alpha.data()}; }
     /// Takes the model's topology and initial state.
     void load(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params);
     /// Replaces the plan.
@@ -42,6 +57,8 @@ struct HostCloth {
     void set_particle(int i, Vec3 pos, float inv_mass);
     /// No NaN or infinity in x or v.
     bool finite() const;
+    /// Refills con_alpha from consts and the plan's constraint types.
+    void fill_alpha();
     /// Vertex normals from the current positions: face normals scattered in triangle order
     /// (the order the omp backend gathers in, so both give the same bits).
     void compute_normals();

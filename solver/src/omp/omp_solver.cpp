@@ -1,99 +1,168 @@
-// OpenMP backend. One parallel region per step() call (entering a region costs microseconds,
-// which at 30 substeps x ~14 stages would dominate small cloths); every stage is an `omp for`
-// with static scheduling and its implicit barrier. Results are bitwise equal to the serial
-// backend for any thread count: independent passes write disjoint particles, Jacobi passes and
-// normals gather per particle in the fixed ascending order the serial scatter adds in.
+// OpenMP backend: the serial backend's vector kernels, each thread on its share of a range.
+// One parallel region per frame (entering one costs microseconds, which at 30 substeps x ~14
+// stages would dominate small cloths); stages are separated by barriers, as few as the
+// dependencies allow: integrate (with the previous substep's velocity folded in), each big
+// pass, and one per run of small passes, which thread 0 solves alone (a wake-up per tiny
+// pass cost far more than the pass). Results are bitwise equal to the serial backend for any
+// thread count: independent passes write disjoint particles, Jacobi passes and normals
+// gather per particle in the fixed ascending order the serial scatter adds in. With
+// threads = 0 the count is chosen per frame by measurement (thread_governor.h).
 #include "omp/omp_solver.h"
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "common/cpu_info.h"
 #include "common/host_cloth.h"
+#include "cpu/cpu_kernels.h"
+#include "drape/tunables.h"
+#include "omp/thread_governor.h"
 
 namespace drape {
 namespace {
 
+// Passes [first, last) of the plan; `alone`: solved by one thread, in order.
+struct Segment {
+    int first = 0;
+    int last = 0;
+    bool alone = false;
+};
+
+// Consecutive passes under kSerialPassMax constraints become one `alone` segment.
+std::vector<Segment> make_segments(const std::vector<Pass>& passes) {
+    std::vector<Segment> out;
+    for (int p = 0; p < static_cast<int>(passes.size()); ++p) {
+        const bool small = passes[p].size() < kSerialPassMax;
+        if (small && !out.empty() && out.back().alone) out.back().last = p + 1;
+        else out.push_back(Segment{p, p + 1, small});
+    }
+    return out;
+}
+
+// Share `t` of `count` threads of [begin, end), cut at multiples of `align` from begin.
+struct Range {
+    int begin, end;
+};
+Range share(int begin, int end, int t, int count, int align) {
+    const int per = ((end - begin + count - 1) / count + align - 1) / align * align;
+    const int lo = std::min(end, begin + t * per);
+    return {lo, std::min(end, lo + per)};
+}
+
 class OmpSolver final : public HostSolver {
 public:
-    explicit OmpSolver(int threads) : threads_(threads > 0 ? threads : omp_get_max_threads()) {}
+    explicit OmpSolver(int threads)
+        : fixed_(threads > 0), governor_(threads > 0 ? threads : omp_get_max_threads()) {}
 
-    BackendInfo info() const override { return BackendInfo{"omp", cpu_model_name(), threads_}; }
+    BackendInfo info() const override { return BackendInfo{"omp", cpu_model_name(), governor_.current()}; }
+
+    void load(const ClothModel& m, const PassPlan& p, const SimParams& s) override {
+        HostSolver::load(m, p, s);
+        segments_ = make_segments(cloth_.plan.passes);
+        governor_.reset();
+    }
+    void set_plan(const PassPlan& p) override {
+        HostSolver::set_plan(p);
+        segments_ = make_segments(cloth_.plan.passes);
+        governor_.reset();
+    }
+    void set_params(const SimParams& s) override {
+        HostSolver::set_params(s);
+        governor_.reset();
+    }
 
     void step(int frames) override {
         times_ = StageTimes{};
         const auto start = std::chrono::steady_clock::now();
-        const int n = cloth_.n();
-        const int substeps = cloth_.params.substeps;
-        const SubstepConsts& k = cloth_.consts;
-        Vec3* x = cloth_.x.data();
-        Vec3* v = cloth_.v.data();
-        Vec3* prev = cloth_.prev.data();
-        const float* w = cloth_.w.data();
-        const DistanceConstraint* cons = cloth_.plan.constraints.data();
-        Vec3* g = cloth_.g.data();
-        const std::vector<Pass>& passes = cloth_.plan.passes;
-        const int num_tris = static_cast<int>(cloth_.triangles.size());
         StageClock clock;
-
-#pragma omp parallel num_threads(threads_)
-        {
-            const bool master = omp_get_thread_num() == 0;
-            for (int f = 0; f < frames; ++f) {
-                for (int s = 0; s < substeps; ++s) {
-#pragma omp for schedule(static)
-                    for (int i = 0; i < n; ++i) integrate_particle(k, w[i], x[i], v[i], prev[i]);
-                    if (master) clock.mark(times_, Stage::Integrate);
-
-                    for (const Pass& pass : passes) {
-                        if (pass.independent) {
-#pragma omp for schedule(static)
-                            for (int c = pass.begin; c < pass.end; ++c) {
-                                const DistanceConstraint con = cons[c];
-                                const float wa = w[con.a], wb = w[con.b];
-                                const Vec3 gc = distance_correction(x[con.a], x[con.b], wa, wb, con.rest,
-                                                                    k.alpha[static_cast<int>(con.type)]);
-                                x[con.a] += wa * gc;
-                                x[con.b] -= wb * gc;
-                            }
-                            if (master) clock.mark(times_, Stage::SolveColored);
-                        } else {
-#pragma omp for schedule(static)
-                            for (int c = pass.begin; c < pass.end; ++c) {
-                                const DistanceConstraint con = cons[c];
-                                g[c] = distance_correction(x[con.a], x[con.b], w[con.a], w[con.b], con.rest,
-                                                           k.alpha[static_cast<int>(con.type)]);
-                            }
-                            const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
-                            const int32_t* off = adj.offsets.data();
-                            const int32_t* ent = adj.entries.data();
-#pragma omp for schedule(static)
-                            for (int i = 0; i < n; ++i)
-                                x[i] += jacobi_particle_scale(k.jacobi_scale, off[i + 1] - off[i]) *
-                                        gather_jacobi(ent, off[i], off[i + 1], g, w[i]);
-                            if (master) clock.mark(times_, Stage::SolveJacobi);
-                        }
-                    }
-
-#pragma omp for schedule(static)
-                    for (int i = 0; i < n; ++i) v[i] = substep_velocity(k, x[i], prev[i]);
-                    if (master) clock.mark(times_, Stage::Velocity);
-                }
-                compute_normals(num_tris, n);
-                if (master) clock.mark(times_, Stage::Normals);
-            }
+        cloth_.pack_xw();
+        for (int f = 0; f < frames; ++f) {
+            const int threads = fixed_ ? governor_.max_threads() : governor_.next();
+            const auto t0 = std::chrono::steady_clock::now();
+            run_frame(threads, f > 0, f + 1 == frames, clock);
+            const auto t1 = std::chrono::steady_clock::now();
+            if (!fixed_) governor_.record(threads, std::chrono::duration<double, std::milli>(t1 - t0).count());
         }
         times_.total_ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     }
 
 private:
+    // One frame on `threads` threads. `fold_first`: the first integrate also computes the
+    // previous substep's velocity (false after set_state and friends, whose v is final).
+    void run_frame(int threads, bool fold_first, bool last, StageClock& clock) {
+        const int n = cloth_.n();
+        const int substeps = cloth_.params.substeps;
+        const int lanes = cpu::simd_lanes();
+#pragma omp parallel num_threads(threads)
+        {
+            const int t = omp_get_thread_num(), count = omp_get_num_threads();
+            const bool master = t == 0;
+            const cpu::ParticleArrays p = cloth_.particles();
+            const Range mine = share(0, n, t, count, lanes);
+            for (int s = 0; s < substeps; ++s) {
+                cpu::integrate(cloth_.consts, p, mine.begin, mine.end, fold_first || s > 0);
+#pragma omp barrier
+                if (master) clock.mark(times_, Stage::Integrate);
+                for (const Segment& seg : segments_) {
+                    if (seg.alone) {
+                        if (master)
+                            for (int q = seg.first; q < seg.last; ++q) solve_alone(cloth_.plan.passes[q], clock);
+                    } else {
+                        solve_shared(cloth_.plan.passes[seg.first], t, count, lanes, mine);
+                    }
+#pragma omp barrier
+                    if (master && !seg.alone)
+                        clock.mark(times_, cloth_.plan.passes[seg.first].independent ? Stage::SolveColored
+                                                                                     : Stage::SolveJacobi);
+                }
+            }
+            cloth_.unpack_xw(mine.begin, mine.end);
+#pragma omp barrier
+            compute_normals(n);
+            if (master) clock.mark(times_, Stage::Normals);
+            if (last) cpu::velocity(cloth_.consts, p, mine.begin, mine.end);
+        }
+        if (last) clock.mark(times_, Stage::Velocity);
+    }
+
+    // A pass on one thread (the others wait at the barrier after its segment).
+    void solve_alone(const Pass& pass, StageClock& clock) {
+        const cpu::ParticleArrays p = cloth_.particles();
+        if (pass.independent) {
+            cpu::solve_colored(cloth_.constraints(), p.xw, pass.begin, pass.end);
+            clock.mark(times_, Stage::SolveColored);
+        } else {
+            cpu::jacobi_corrections(cloth_.constraints(), p.xw, cloth_.g.data(), pass.begin, pass.end);
+            cpu::jacobi_apply(cloth_.consts, cloth_.plan.adjacency[pass.adjacency], cloth_.g.data(), p.w, p.xw, 0,
+                              cloth_.n());
+            clock.mark(times_, Stage::SolveJacobi);
+        }
+    }
+
+    // A pass shared by all threads (`mine`: this thread's particles); the caller's barrier
+    // ends it.
+    void solve_shared(const Pass& pass, int t, int count, int lanes, Range mine) {
+        const cpu::ParticleArrays p = cloth_.particles();
+        const Range r = share(pass.begin, pass.end, t, count, lanes);
+        if (pass.independent) {
+            cpu::solve_colored(cloth_.constraints(), p.xw, r.begin, r.end);
+            return;
+        }
+        cpu::jacobi_corrections(cloth_.constraints(), p.xw, cloth_.g.data(), r.begin, r.end);
+#pragma omp barrier
+        cpu::jacobi_apply(cloth_.consts, cloth_.plan.adjacency[pass.adjacency], cloth_.g.data(), p.w, p.xw,
+                          mine.begin, mine.end);
+    }
+
     // Called inside the parallel region: face normals, then each vertex gathers its faces.
-    void compute_normals(int num_tris, int n) {
+    void compute_normals(int n) {
         const Vec3* x = cloth_.x.data();
         Vec3* fn = cloth_.face_n.data();
         const Triangle* tris = cloth_.triangles.data();
+        const int num_tris = static_cast<int>(cloth_.triangles.size());
 #pragma omp for schedule(static)
         for (int t = 0; t < num_tris; ++t) fn[t] = face_normal(x[tris[t].v[0]], x[tris[t].v[1]], x[tris[t].v[2]]);
         const int32_t* off = cloth_.vertex_tris.offsets.data();
@@ -107,7 +176,9 @@ private:
         }
     }
 
-    int threads_;
+    bool fixed_;
+    ThreadGovernor governor_;
+    std::vector<Segment> segments_;
 };
 
 }  // namespace

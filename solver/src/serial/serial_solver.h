@@ -1,4 +1,5 @@
-// The serial backend: the reference implementation, written for clarity.
+// The serial backend: the reference loops, written for clarity, and the same substep through
+// the vector kernels (the default).
 #pragma once
 
 #include <memory>
@@ -7,7 +8,8 @@
 
 namespace drape {
 
-/// Creates the single-threaded reference solver.
-std::unique_ptr<Solver> make_serial_solver();
+/// Creates the single-threaded solver: the plain reference loops with `reference`, else the
+/// vector kernels (same bits).
+std::unique_ptr<Solver> make_serial_solver(bool reference);
 
 }  // namespace drape

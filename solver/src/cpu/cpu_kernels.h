@@ -1,0 +1,77 @@
+// The hot loops of the CPU backends over a range of particles or constraints, vectorised with
+// Google Highway (runtime dispatch: one binary picks AVX-512, AVX2, SSE4, NEON or plain C++ on
+// the machine it runs on). Each lane does exactly the float operations of the formula in
+// common/constraint_math.h, in the same order (IEEE sqrt and division, no fused multiply-add),
+// so every target gives the bits of the scalar formula; tests/test_cpu_kernels.cpp checks
+// that on every target the machine supports. Ranges that do not fill a vector end with the
+// scalar formula itself.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/constraint_math.h"
+
+namespace drape::cpu {
+
+/// Per-particle arrays of a cloth (one entry per particle). Positions and inverse masses
+/// live together as x y z w quadruples while a step runs, so one 16-byte load or store moves
+/// all a constraint needs of a particle.
+struct ParticleArrays {
+    float* xw = nullptr;       ///< 4 floats per particle: position, then inverse mass
+    Vec3* v = nullptr;         ///< velocities
+    Vec3* prev = nullptr;      ///< positions at the start of the substep
+    const float* w = nullptr;  ///< inverse masses (the same values as in xw)
+};
+
+/// Position of particle i in an xw array.
+inline Vec3 xw_position(const float* xw, int i) { return Vec3{xw[4 * i], xw[4 * i + 1], xw[4 * i + 2]}; }
+/// Sets the position of particle i in an xw array.
+inline void set_xw_position(float* xw, int i, Vec3 x) {
+    xw[4 * i] = x.x;
+    xw[4 * i + 1] = x.y;
+    xw[4 * i + 2] = x.z;
+}
+
+/// Constraints in plan order as structure of arrays, for vector loads.
+struct ConstraintArrays {
+    const int32_t* a = nullptr;     ///< first particle
+    const int32_t* b = nullptr;     ///< second particle
+    const float* rest = nullptr;    ///< rest length
+    const float* alpha = nullptr;   ///< compliance / dt^2 of the constraint's type
+};
+
+/// Particles [begin, end): with `fold_velocity`, first v = substep_velocity(x, prev) (the
+/// previous substep's velocity update, folded in to save a pass); then integrate_particle.
+void integrate(const SubstepConsts& c, const ParticleArrays& p, int begin, int end, bool fold_velocity);
+
+/// Particles [begin, end): v = substep_velocity(x, prev).
+void velocity(const SubstepConsts& c, const ParticleArrays& p, int begin, int end);
+
+/// Constraints [begin, end) of one independent pass (no two share a particle): each moves its
+/// particles by +-w * distance_correction, as the serial loop does one after the other.
+void solve_colored(const ConstraintArrays& k, float* xw, int begin, int end);
+
+/// Constraints [begin, end) of a Jacobi pass: g[c] = distance_correction from the same x.
+void jacobi_corrections(const ConstraintArrays& k, const float* xw, Vec3* g, int begin, int end);
+
+/// Particles [begin, end) of a Jacobi pass: x += jacobi_particle_scale * gather_jacobi (the
+/// shared per-particle formulas, scalar).
+void jacobi_apply(const SubstepConsts& c, const Csr& adjacency, const Vec3* g, const float* w, float* xw,
+                  int begin, int end);
+
+/// Floats per vector on the target chosen here (ranges split at multiples of it keep every
+/// lane busy).
+int simd_lanes();
+
+/// Name of the SIMD target the kernels run on here ("AVX3", "AVX2", "NEON", ...).
+std::string simd_target();
+
+/// Every target compiled in that this CPU can run, as Highway target bits (for tests).
+std::vector<int64_t> simd_targets_here();
+
+/// Runs the kernels on `target` only (one of simd_targets_here()); 0 restores the best.
+void force_simd_target(int64_t target);
+
+}  // namespace drape::cpu
