@@ -21,6 +21,7 @@ add_test(NAME cli_tests
 
 # Fragments owned by the other parts of the project.
 include(${CMAKE_CURRENT_SOURCE_DIR}/mesh_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cpu_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cuda_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/viewer_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/shot_tests.cmake OPTIONAL)

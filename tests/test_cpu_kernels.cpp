@@ -1,0 +1,234 @@
+// The vector kernels against the scalar formulas of constraint_math.h, bit for bit, on every
+// SIMD target this CPU can run (AVX-512, AVX2, SSE4, ..., the 1-lane fallback), with the
+// awkward cases in every lane position: pinned particles, two pinned ends, coincident
+// particles, sphere and ground contact, range ends that do not fill a vector.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cpu/cpu_kernels.h"
+#include "drape/params.h"
+
+namespace drape {
+namespace {
+
+bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+// Runs `body` once per target with the kernels forced to it, then restores the default.
+template <class F>
+void for_each_target(F body) {
+    const std::vector<int64_t> targets = cpu::simd_targets_here();
+    ASSERT_FALSE(targets.empty());
+    for (int64_t t : targets) {
+        cpu::force_simd_target(t);
+        SCOPED_TRACE(cpu::simd_target() + " (" + std::to_string(cpu::simd_lanes()) + " lanes)");
+        body();
+    }
+    cpu::force_simd_target(0);
+}
+
+struct Particles {
+    std::vector<Vec3> x, v, prev;
+    std::vector<float> w, xw;
+    void pack() {
+        xw.resize(4 * x.size());
+        for (size_t i = 0; i < x.size(); ++i) {
+            xw[4 * i] = x[i].x;
+            xw[4 * i + 1] = x[i].y;
+            xw[4 * i + 2] = x[i].z;
+            xw[4 * i + 3] = w[i];
+        }
+    }
+    std::vector<Vec3> unpacked() const {
+        std::vector<Vec3> out(x.size());
+        for (size_t i = 0; i < x.size(); ++i) out[i] = cpu::xw_position(xw.data(), static_cast<int>(i));
+        return out;
+    }
+    cpu::ParticleArrays arrays() { return {xw.data(), v.data(), prev.data(), w.data()}; }
+};
+
+// Particles around the default sphere and the ground: some inside the sphere, some below the
+// ground, some at its centre, some pinned.
+Particles scene_particles(int n, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    const SimParams p;
+    Particles s;
+    for (int i = 0; i < n; ++i) {
+        Vec3 x{u(rng), p.sphere_center.y + u(rng) * 0.7f, u(rng)};
+        if (i % 7 == 3) x = Vec3{u(rng), 0.001f * u(rng), u(rng)};  // at the ground
+        if (i % 11 == 5) x = p.sphere_center;                       // at the centre
+        s.x.push_back(x);
+        s.prev.push_back(Vec3{x.x + 0.01f * u(rng), x.y + 0.01f * u(rng), x.z});
+        s.v.push_back(Vec3{u(rng), 3.0f * u(rng), u(rng)});
+        s.w.push_back(i % 5 == 0 ? 0.0f : 1.0f + u(rng) * 0.5f);
+    }
+    s.pack();
+    return s;
+}
+
+TEST(CpuKernels, IntegrateAndVelocityMatchTheFormulas) {
+    SimParams params;
+    params.friction = 0.3f;
+    const SubstepConsts c = make_substep_consts(params);
+    for (bool fold : {false, true}) {
+        for_each_target([&] {
+            // Ranges that start and end off a vector boundary.
+            for (int begin : {0, 3}) {
+                Particles ref = scene_particles(203, 7), got = ref;
+                const int end = 203 - begin;
+                for (int i = begin; i < end; ++i) {
+                    if (fold) ref.v[i] = substep_velocity(c, ref.x[i], ref.prev[i]);
+                    integrate_particle(c, ref.w[i], ref.x[i], ref.v[i], ref.prev[i]);
+                }
+                cpu::integrate(c, got.arrays(), begin, end, fold);
+                EXPECT_TRUE(same_bits(got.unpacked(), ref.x)) << "x, fold " << fold << " begin " << begin;
+                EXPECT_TRUE(same_bits(got.v, ref.v)) << "v, fold " << fold << " begin " << begin;
+                EXPECT_TRUE(same_bits(got.prev, ref.prev)) << "prev, fold " << fold << " begin " << begin;
+                for (int i = begin; i < end; ++i) ref.v[i] = substep_velocity(c, ref.x[i], ref.prev[i]);
+                cpu::velocity(c, got.arrays(), begin, end);
+                EXPECT_TRUE(same_bits(got.v, ref.v)) << "velocity, begin " << begin;
+            }
+        });
+    }
+}
+
+TEST(CpuKernels, TheSceneCoversEveryBranch) {
+    // The scene above must reach every case the kernels select between, or the bitwise
+    // comparisons would prove less than they claim.
+    SimParams params;
+    const SubstepConsts c = make_substep_consts(params);
+    Particles s = scene_particles(203, 7);
+    int pinned = 0, sphere = 0, ground = 0;
+    for (size_t i = 0; i < s.x.size(); ++i) {
+        if (s.w[i] == 0.0f) { ++pinned; continue; }
+        Vec3 v = s.v[i] + c.gravity_dt;
+        Vec3 x = s.x[i] + v * c.dt;
+        if (length(x - c.sphere_center) < c.sphere_reach) ++sphere;
+        if (x.y < c.ground_y) ++ground;
+    }
+    EXPECT_GT(pinned, 0);
+    EXPECT_GT(sphere, 0);
+    EXPECT_GT(ground, 0);
+}
+
+// Constraints of one "color" (every particle used at most once) over `s`, with coincident
+// pairs (zero length) and pairs of pinned particles (w_a + w_b + alpha = 0 with alpha 0).
+struct ConstraintSet {
+    std::vector<int32_t> a, b;
+    std::vector<float> rest, alpha;
+    cpu::ConstraintArrays arrays() const { return {a.data(), b.data(), rest.data(), alpha.data()}; }
+};
+
+ConstraintSet color_of(Particles& s, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::vector<int32_t> ids(s.x.size());
+    for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int32_t>(i);
+    std::shuffle(ids.begin(), ids.end(), rng);
+    ConstraintSet k;
+    for (size_t i = 0; i + 1 < ids.size(); i += 2) {
+        const int32_t a = ids[i], b = ids[i + 1];
+        const size_t c = k.a.size();
+        if (c % 9 == 4) s.x[b] = s.x[a];  // coincident: skipped
+        if (c % 13 == 6) s.w[a] = s.w[b] = 0.0f;  // both pinned
+        k.a.push_back(a);
+        k.b.push_back(b);
+        k.rest.push_back(0.1f + 0.01f * static_cast<float>(c % 17));
+        k.alpha.push_back(c % 13 == 6 ? 0.0f : (c % 3 == 0 ? 0.0f : 1e-3f * static_cast<float>(c % 5)));
+    }
+    s.pack();
+    return k;
+}
+
+TEST(CpuKernels, ColoredPassMatchesTheSerialLoop) {
+    for_each_target([&] {
+        for (int begin : {0, 5}) {
+            Particles ref = scene_particles(401, 11);
+            const ConstraintSet k = color_of(ref, 3);
+            Particles got = ref;
+            const int end = static_cast<int>(k.a.size()) - begin;
+            for (int c = begin; c < end; ++c) {
+                const int a = k.a[c], b = k.b[c];
+                const Vec3 g = distance_correction(ref.x[a], ref.x[b], ref.w[a], ref.w[b], k.rest[c], k.alpha[c]);
+                ref.x[a] += ref.w[a] * g;
+                ref.x[b] -= ref.w[b] * g;
+            }
+            cpu::solve_colored(k.arrays(), got.xw.data(), begin, end);
+            EXPECT_TRUE(same_bits(got.unpacked(), ref.x)) << "begin " << begin;
+            for (size_t i = 0; i < ref.w.size(); ++i) EXPECT_EQ(got.xw[4 * i + 3], ref.w[i]);  // w untouched
+        }
+    });
+}
+
+TEST(CpuKernels, JacobiCorrectionsAndGatherMatchTheFormulas) {
+    for_each_target([&] {
+        Particles s = scene_particles(300, 5);
+        // Shared particles are allowed in a Jacobi pass: constraints over random pairs.
+        std::mt19937 rng(9);
+        std::uniform_int_distribution<int> pick(0, 299);
+        ConstraintSet k;
+        for (int c = 0; c < 517; ++c) {
+            int a = pick(rng), b = pick(rng);
+            if (a == b) b = (b + 1) % 300;
+            k.a.push_back(a);
+            k.b.push_back(b);
+            k.rest.push_back(0.2f);
+            k.alpha.push_back(c % 2 ? 0.0f : 1e-4f);
+        }
+        s.pack();
+        std::vector<Vec3> ref(k.a.size()), got(k.a.size());
+        for (size_t c = 0; c < k.a.size(); ++c)
+            ref[c] = distance_correction(s.x[k.a[c]], s.x[k.b[c]], s.w[k.a[c]], s.w[k.b[c]], k.rest[c], k.alpha[c]);
+        cpu::jacobi_corrections(k.arrays(), s.xw.data(), got.data(), 0, static_cast<int>(k.a.size()));
+        EXPECT_TRUE(same_bits(got, ref));
+
+        // The gather, against the serial backend's scatter in constraint order.
+        Csr adj;
+        adj.offsets.assign(301, 0);
+        for (size_t c = 0; c < k.a.size(); ++c) {
+            ++adj.offsets[k.a[c] + 1];
+            ++adj.offsets[k.b[c] + 1];
+        }
+        for (int i = 0; i < 300; ++i) adj.offsets[i + 1] += adj.offsets[i];
+        adj.entries.resize(adj.offsets[300]);
+        std::vector<int32_t> fill(adj.offsets.begin(), adj.offsets.end() - 1);
+        for (size_t c = 0; c < k.a.size(); ++c) {
+            adj.entries[fill[k.a[c]]++] = static_cast<int32_t>(2 * c);
+            adj.entries[fill[k.b[c]]++] = static_cast<int32_t>(2 * c + 1);
+        }
+        std::vector<Vec3> sum(300), x = s.x;
+        for (size_t c = 0; c < k.a.size(); ++c) {
+            sum[k.a[c]] += s.w[k.a[c]] * ref[c];
+            sum[k.b[c]] -= s.w[k.b[c]] * ref[c];
+        }
+        const SubstepConsts consts = make_substep_consts(SimParams{});
+        for (int i = 0; i < 300; ++i)
+            x[i] += jacobi_particle_scale(consts.jacobi_scale, adj.offsets[i + 1] - adj.offsets[i]) * sum[i];
+        cpu::jacobi_apply(consts, adj, got.data(), s.w.data(), s.xw.data(), 0, 300);
+        EXPECT_TRUE(same_bits(s.unpacked(), x));
+    });
+}
+
+TEST(CpuKernels, EveryTargetIsReportedAndUsable) {
+    const std::vector<int64_t> targets = cpu::simd_targets_here();
+    for (int64_t t : targets) {
+        cpu::force_simd_target(t);
+        EXPECT_GE(cpu::simd_lanes(), 1);
+        EXPECT_FALSE(cpu::simd_target().empty());
+    }
+    cpu::force_simd_target(0);
+    // Forcing the last (the plainest) and restoring gives the best target back.
+    const int best = cpu::simd_lanes();
+    cpu::force_simd_target(targets.back());
+    cpu::force_simd_target(0);
+    EXPECT_EQ(cpu::simd_lanes(), best);
+}
+
+}  // namespace
+}  // namespace drape
