@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 pkgs=(build-essential cmake ninja-build pkg-config python3 python3-venv
-      libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libgtest-dev
+      libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libgtest-dev libhwy-dev
       libglfw3-dev libosmesa6-dev libgl1-mesa-dri libimgui-dev libstb-dev
       xvfb xauth imagemagick)
 missing=()

@@ -35,22 +35,26 @@ void for_each_target(F body) {
 
 struct Particles {
     std::vector<Vec3> x, v, prev;
-    std::vector<float> w, xw;
+    std::vector<float> w, xw, v4, p4;
     void pack() {
-        xw.resize(4 * x.size());
+        xw.assign(4 * x.size(), 0.0f);
+        v4.assign(4 * x.size(), 0.0f);
+        p4.assign(4 * x.size(), 0.0f);
         for (size_t i = 0; i < x.size(); ++i) {
-            xw[4 * i] = x[i].x;
-            xw[4 * i + 1] = x[i].y;
-            xw[4 * i + 2] = x[i].z;
+            const int k = static_cast<int>(i);
+            cpu::set3(xw.data(), k, x[i]);
             xw[4 * i + 3] = w[i];
+            cpu::set3(v4.data(), k, v[i]);
+            cpu::set3(p4.data(), k, prev[i]);
         }
     }
-    std::vector<Vec3> unpacked() const {
-        std::vector<Vec3> out(x.size());
-        for (size_t i = 0; i < x.size(); ++i) out[i] = cpu::xw_position(xw.data(), static_cast<int>(i));
+    static std::vector<Vec3> unpack(const std::vector<float>& a) {
+        std::vector<Vec3> out(a.size() / 4);
+        for (size_t i = 0; i < out.size(); ++i) out[i] = cpu::get3(a.data(), static_cast<int>(i));
         return out;
     }
-    cpu::ParticleArrays arrays() { return {xw.data(), v.data(), prev.data(), w.data()}; }
+    std::vector<Vec3> unpacked() const { return unpack(xw); }
+    cpu::ParticleArrays arrays() { return {xw.data(), v4.data(), p4.data(), w.data()}; }
 };
 
 // Particles around the default sphere and the ground: some inside the sphere, some below the
@@ -89,11 +93,11 @@ TEST(CpuKernels, IntegrateAndVelocityMatchTheFormulas) {
                 }
                 cpu::integrate(c, got.arrays(), begin, end, fold);
                 EXPECT_TRUE(same_bits(got.unpacked(), ref.x)) << "x, fold " << fold << " begin " << begin;
-                EXPECT_TRUE(same_bits(got.v, ref.v)) << "v, fold " << fold << " begin " << begin;
-                EXPECT_TRUE(same_bits(got.prev, ref.prev)) << "prev, fold " << fold << " begin " << begin;
+                EXPECT_TRUE(same_bits(Particles::unpack(got.v4), ref.v)) << "v, fold " << fold << " begin " << begin;
+                EXPECT_TRUE(same_bits(Particles::unpack(got.p4), ref.prev)) << "prev, fold " << fold << " begin " << begin;
                 for (int i = begin; i < end; ++i) ref.v[i] = substep_velocity(c, ref.x[i], ref.prev[i]);
                 cpu::velocity(c, got.arrays(), begin, end);
-                EXPECT_TRUE(same_bits(got.v, ref.v)) << "velocity, begin " << begin;
+                EXPECT_TRUE(same_bits(Particles::unpack(got.v4), ref.v)) << "velocity, begin " << begin;
             }
         });
     }

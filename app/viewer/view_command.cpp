@@ -2,7 +2,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "cli/commands.h"
 #include "cli/scene_options.h"
@@ -33,14 +32,11 @@ struct ViewOptions {
 
 const char* kHeadlessHint = "use the headless commands instead: drape run, drape shot";
 
-/// OpenMP threads when --threads is not given: one core is left to the render thread (and
-/// llvmpipe), because OpenMP's barriers stall badly when a thread loses its core: 100x100
-/// hybrid in the window took 835 ms/frame with 2 threads, 43 ms with 1 on 2 cores
-/// (docs/BENCHMARKS.md, "Viewer").
-int default_viewer_threads() {
-    const unsigned hw = std::thread::hardware_concurrency();
-    return hw > 1 ? static_cast<int>(hw) - 1 : 1;
-}
+/// OpenMP threads when --threads is not given: 0, the solver's automatic count, which drops
+/// threads while measured frames say fewer are faster (a render thread or another process
+/// taking a core stalls OpenMP's barriers: 835 ms/frame with 2 fixed threads against 43 with
+/// 1 on 2 cores, docs/BENCHMARKS.md, "Viewer").
+int default_viewer_threads() { return 0; }
 
 int run_view(SceneOptions opts, const ViewOptions& vo) {
     // The default cloth depends on where it will run.

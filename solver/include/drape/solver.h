@@ -27,8 +27,16 @@
 // particles' state. The per-constraint and per-particle formulas live once, in
 // src/common/constraint_math.h, which every backend includes (CUDA as __device__ code).
 //
-// Backends are siblings behind this interface: `serial` is the reference, written for
-// clarity; `omp` spreads the same loops over all cores; `cuda` runs them on the GPU.
+// Backends are siblings behind this interface. `serial` holds the reference: each stage as
+// the plain loop above, one particle or constraint at a time, written for clarity
+// (SolverOptions::reference). By default it runs the same substeps through the CPU vector
+// kernels (src/cpu/cpu_kernels.h: Google Highway, the SIMD target picked at run time, 16 or
+// 8 constraints of one color per instruction), with each substep's velocity update folded
+// into the next integrate; those do every float operation of the scalar formulas in the same
+// order, so they give the reference's bits (tested on every target). `omp` runs the kernels
+// on each thread's share, with as few barriers as the passes allow, and by default picks its
+// thread count frame by frame from measured times, so a busy machine does not stall it.
+// `cuda` runs the same formulas on the GPU.
 // create_solver() returns a solver or an error message (e.g. no CUDA device), never throws
 // for an unavailable backend. The solver knows nothing of windows or GL: where a renderer
 // wants vertices on the GPU it hands the solver a device pointer to write to.

@@ -58,18 +58,29 @@ void HostCloth::set_state(const ParticleState& s) {
     compute_normals();  // a renderer may draw before the next step
 }
 
-void HostCloth::pack_xw() {
-    xw.resize(4 * x.size());
-    for (size_t i = 0; i < x.size(); ++i) {
-        xw[4 * i] = x[i].x;
-        xw[4 * i + 1] = x[i].y;
-        xw[4 * i + 2] = x[i].z;
+void HostCloth::pack() {
+    const size_t m = x.size();
+    xw.resize(4 * m);
+    v4.resize(4 * m);
+    p4.assign(4 * m, 0.0f);
+    for (size_t i = 0; i < m; ++i) {
+        const int k = static_cast<int>(i);
+        cpu::set3(xw.data(), k, x[i]);
         xw[4 * i + 3] = w[i];
+        cpu::set3(v4.data(), k, v[i]);
+        v4[4 * i + 3] = 0.0f;
     }
 }
 
-void HostCloth::unpack_xw(int begin, int end) {
-    for (int i = begin; i < end; ++i) x[i] = cpu::xw_position(xw.data(), i);
+void HostCloth::unpack_x(int begin, int end) {
+    for (int i = begin; i < end; ++i) x[i] = cpu::get3(xw.data(), i);
+}
+
+void HostCloth::unpack_v(int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+        v[i] = cpu::get3(v4.data(), i);
+        prev[i] = cpu::get3(p4.data(), i);
+    }
 }
 
 void HostCloth::compute_normals() { host_vertex_normals(triangles, x, normals); }

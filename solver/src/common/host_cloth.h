@@ -18,7 +18,7 @@ struct HostCloth {
     std::vector<Vec3> v;        ///< velocities
     std::vector<Vec3> prev;     ///< positions at the start of the substep
     std::vector<float> w;       ///< inverse masses (current)
-    std::vector<float> xw;      ///< kernels' working copy: x y z w per particle (cpu_kernels.h)
+    std::vector<float> xw, v4, p4;  ///< kernels' working copies of x and w, v, prev (cpu_kernels.h)
     std::vector<Vec3> normals;  ///< vertex normals of the last frame
     std::vector<Vec3> face_n;   ///< scratch: per-triangle normals
     std::vector<Vec3> g;        ///< scratch: per-constraint Jacobi corrections (plan order)
@@ -35,12 +35,15 @@ struct HostCloth {
 
     /// Number of particles.
     int n() const { return static_cast<int>(x.size()); }
-    /// The particle arrays for the kernels (positions in xw: call pack_xw() first).
-    cpu::ParticleArrays particles() { return {xw.data(), v.data(), prev.data(), w.data()}; }
-    /// xw = x and w interleaved, for the kernels (at the start of a step).
-    void pack_xw();
-    /// x = the positions in xw, particles [begin, end) (after the kernels' substeps).
-    void unpack_xw(int begin, int end);
+    /// The kernels' working arrays (call pack() first).
+    cpu::ParticleArrays particles() { return {xw.data(), v4.data(), p4.data(), w.data()}; }
+    /// xw = x and w, v4 = v, for the kernels (at the start of a step; p4 is written by the
+    /// first integrate).
+    void pack();
+    /// x = the positions in xw, particles [begin, end) (after a frame of kernel substeps).
+    void unpack_x(int begin, int end);
+    /// v = v4, particles [begin, end) (after the last velocity update of a step); prev = x.
+    void unpack_v(int begin, int end);
     /// The plan's constraints for the kernels.
     cpu::ConstraintArrays constraints() const { return {con_a.data(), con_b.data(), con_rest.data(), con_alpha.data()}; }
     /// Takes the model's topology and initial state.

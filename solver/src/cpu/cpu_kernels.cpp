@@ -48,13 +48,8 @@ HWY_INLINE V3 select(hn::Mask<DF> m, const V3& yes, const V3& no) {
 HWY_INLINE VF length(const V3& d) {
     return hn::Sqrt(hn::Add(hn::Add(hn::Mul(d.x, d.x), hn::Mul(d.y, d.y)), hn::Mul(d.z, d.z)));
 }
-HWY_INLINE V3 load3(DF d, const Vec3* p) {
-    V3 r;
-    hn::LoadInterleaved3(d, &p->x, r.x, r.y, r.z);
-    return r;
-}
 HWY_INLINE void store3(DF d, const V3& v, Vec3* p) { hn::StoreInterleaved3(v.x, v.y, v.z, d, &p->x); }
-HWY_INLINE V3 set3(DF d, Vec3 v) { return {hn::Set(d, v.x), hn::Set(d, v.y), hn::Set(d, v.z)}; }
+HWY_INLINE V3 splat3(DF d, Vec3 v) { return {hn::Set(d, v.x), hn::Set(d, v.y), hn::Set(d, v.z)}; }
 
 #if DRAPE_BLOCKS
 // Block k of the result holds the x y z w of particle idx[4 k].
@@ -114,12 +109,12 @@ HWY_INLINE V3 blend(const V3& x, VF one_minus_f, const V3& prev, VF f) {
 // integrate_particle for a vector of particles; x0 is the start position (prev).
 HWY_INLINE void integrate_lanes(DF d, const SubstepConsts& c, VF w, V3& x, V3& v) {
     const V3 x0 = x;
-    const V3 nv = add(v, set3(d, c.gravity_dt));
+    const V3 nv = add(v, splat3(d, c.gravity_dt));
     V3 nx = add(x0, mul(nv, hn::Set(d, c.dt)));
     const VF f = hn::Set(d, c.friction);
     const VF omf = hn::Set(d, 1.0f - c.friction);
     if (c.sphere) {
-        const V3 center = set3(d, c.sphere_center);
+        const V3 center = splat3(d, c.sphere_center);
         const VF reach = hn::Set(d, c.sphere_reach);
         const auto hit = hn::Lt(length(sub(nx, center)), reach);
         const V3 b = blend(nx, omf, x0, f);
@@ -141,41 +136,61 @@ HWY_INLINE void integrate_lanes(DF d, const SubstepConsts& c, VF w, V3& x, V3& v
     v = select(moves, nv, v);
 }
 
+// One particle with the formulas (ends of ranges, 1-lane targets).
+HWY_INLINE void integrate_one(const SubstepConsts& c, const ParticleArrays& p, int i, bool fold_velocity) {
+    Vec3 x = get3(p.xw, i), v = get3(p.v4, i), prev = get3(p.p4, i);
+    if (fold_velocity) v = substep_velocity(c, x, prev);
+    integrate_particle(c, p.w[i], x, v, prev);
+    set3(p.xw, i, x);
+    set3(p.v4, i, v);
+    set3(p.p4, i, prev);
+}
+
 void Integrate(const SubstepConsts& c, const ParticleArrays& p, int begin, int end, bool fold_velocity) {
+    int i = begin;
+#if DRAPE_BLOCKS
+    // n particles = 4 vectors of each array. The transposes put particle i + j n/4 + k in lane
+    // 4 k + j of every component vector: a permutation, undone by the same transposes.
     const DF d;
     const int n = static_cast<int>(hn::Lanes(d));
     const VF inv_dt = hn::Set(d, c.inv_dt);
-    int i = begin;
     for (; i + n <= end; i += n) {
-        V3 x;
-        VF w;
-        hn::LoadInterleaved4(d, p.xw + 4 * i, x.x, x.y, x.z, w);
-        V3 v = fold_velocity ? mul(sub(x, load3(d, p.prev + i)), inv_dt) : load3(d, p.v + i);
-        store3(d, x, p.prev + i);
-        integrate_lanes(d, c, w, x, v);
-        hn::StoreInterleaved4(x.x, x.y, x.z, w, d, p.xw + 4 * i);
-        store3(d, v, p.v + i);
+        float* xw = p.xw + 4 * i;
+        float* v4 = p.v4 + 4 * i;
+        float* p4 = p.p4 + 4 * i;
+        VF r[4], u[4];
+        for (int j = 0; j < 4; ++j) {
+            r[j] = hn::LoadU(d, xw + j * n);
+            // substep_velocity per float (the 4th is scratch): (x - prev) * inv_dt.
+            u[j] = fold_velocity ? hn::Mul(hn::Sub(r[j], hn::LoadU(d, p4 + j * n)), inv_dt) : hn::LoadU(d, v4 + j * n);
+            hn::StoreU(r[j], d, p4 + j * n);  // prev = x
+        }
+        transpose4(d, r[0], r[1], r[2], r[3]);
+        transpose4(d, u[0], u[1], u[2], u[3]);
+        V3 x{r[0], r[1], r[2]}, v{u[0], u[1], u[2]};
+        integrate_lanes(d, c, r[3], x, v);
+        r[0] = x.x, r[1] = x.y, r[2] = x.z;
+        u[0] = v.x, u[1] = v.y, u[2] = v.z;
+        transpose4(d, r[0], r[1], r[2], r[3]);
+        transpose4(d, u[0], u[1], u[2], u[3]);
+        for (int j = 0; j < 4; ++j) {
+            hn::StoreU(r[j], d, xw + j * n);
+            hn::StoreU(u[j], d, v4 + j * n);
+        }
     }
-    for (; i < end; ++i) {
-        Vec3 x = xw_position(p.xw, i);
-        if (fold_velocity) p.v[i] = substep_velocity(c, x, p.prev[i]);
-        integrate_particle(c, p.w[i], x, p.v[i], p.prev[i]);
-        set_xw_position(p.xw, i, x);
-    }
+#endif
+    for (; i < end; ++i) integrate_one(c, p, i, fold_velocity);
 }
 
 void Velocity(const SubstepConsts& c, const ParticleArrays& p, int begin, int end) {
-    const DF d;
+    // Per float, (x - prev) * inv_dt: no lane crosses a particle.
+    const hn::ScalableTag<float> d;
     const int n = static_cast<int>(hn::Lanes(d));
-    const VF inv_dt = hn::Set(d, c.inv_dt);
-    int i = begin;
-    for (; i + n <= end; i += n) {
-        V3 x;
-        VF w;
-        hn::LoadInterleaved4(d, p.xw + 4 * i, x.x, x.y, x.z, w);
-        store3(d, mul(sub(x, load3(d, p.prev + i)), inv_dt), p.v + i);
-    }
-    for (; i < end; ++i) p.v[i] = substep_velocity(c, xw_position(p.xw, i), p.prev[i]);
+    const auto inv_dt = hn::Set(d, c.inv_dt);
+    int f = 4 * begin;
+    for (; f + n <= 4 * end; f += n)
+        hn::StoreU(hn::Mul(hn::Sub(hn::LoadU(d, p.xw + f), hn::LoadU(d, p.p4 + f)), inv_dt), d, p.v4 + f);
+    for (int i = f / 4; i < end; ++i) set3(p.v4, i, substep_velocity(c, get3(p.xw, i), get3(p.p4, i)));
 }
 
 // distance_correction for a vector of constraints: g = d * (dlambda / len), 0 where skipped.
@@ -192,7 +207,7 @@ HWY_INLINE V3 correction_lanes(DF d, const V3& xa, const V3& xb, VF wa, VF wb, V
 // One constraint with the formula itself (ends of ranges, 1-lane targets).
 HWY_INLINE Vec3 correction_one(const ConstraintArrays& k, const float* xw, int c) {
     const int32_t a = k.a[c], b = k.b[c];
-    return distance_correction(xw_position(xw, a), xw_position(xw, b), xw[4 * a + 3], xw[4 * b + 3], k.rest[c],
+    return distance_correction(get3(xw, a), get3(xw, b), xw[4 * a + 3], xw[4 * b + 3], k.rest[c],
                                k.alpha[c]);
 }
 
@@ -217,11 +232,11 @@ void SolveColored(const ConstraintArrays& k, float* xw, int begin, int end) {
         const int32_t a = k.a[c], b = k.b[c];
         const Vec3 g = correction_one(k, xw, c);
         const float wa = xw[4 * a + 3], wb = xw[4 * b + 3];
-        Vec3 xa = xw_position(xw, a), xb = xw_position(xw, b);
+        Vec3 xa = get3(xw, a), xb = get3(xw, b);
         xa += wa * g;
         xb -= wb * g;
-        set_xw_position(xw, a, xa);
-        set_xw_position(xw, b, xb);
+        set3(xw, a, xa);
+        set3(xw, b, xb);
     }
 }
 
@@ -277,9 +292,9 @@ void jacobi_apply(const SubstepConsts& c, const Csr& adjacency, const Vec3* g, c
     const int32_t* off = adjacency.offsets.data();
     const int32_t* ent = adjacency.entries.data();
     for (int i = begin; i < end; ++i) {
-        Vec3 x = xw_position(xw, i);
+        Vec3 x = get3(xw, i);
         x += jacobi_particle_scale(c.jacobi_scale, off[i + 1] - off[i]) * gather_jacobi(ent, off[i], off[i + 1], g, w[i]);
-        set_xw_position(xw, i, x);
+        set3(xw, i, x);
     }
 }
 

@@ -15,23 +15,24 @@
 
 namespace drape::cpu {
 
-/// Per-particle arrays of a cloth (one entry per particle). Positions and inverse masses
-/// live together as x y z w quadruples while a step runs, so one 16-byte load or store moves
-/// all a constraint needs of a particle.
+/// Per-particle arrays of a cloth while a step runs: 4 floats per particle each, so one
+/// 16-byte load or store moves all a constraint needs of a particle, and a vector of them
+/// turns into one vector per component with in-block transposes. Positions carry the inverse
+/// mass as their 4th float; the 4th float of v4 and p4 is scratch.
 struct ParticleArrays {
-    float* xw = nullptr;       ///< 4 floats per particle: position, then inverse mass
-    Vec3* v = nullptr;         ///< velocities
-    Vec3* prev = nullptr;      ///< positions at the start of the substep
+    float* xw = nullptr;       ///< position, inverse mass
+    float* v4 = nullptr;       ///< velocity, scratch
+    float* p4 = nullptr;       ///< position at the start of the substep, scratch
     const float* w = nullptr;  ///< inverse masses (the same values as in xw)
 };
 
-/// Position of particle i in an xw array.
-inline Vec3 xw_position(const float* xw, int i) { return Vec3{xw[4 * i], xw[4 * i + 1], xw[4 * i + 2]}; }
-/// Sets the position of particle i in an xw array.
-inline void set_xw_position(float* xw, int i, Vec3 x) {
-    xw[4 * i] = x.x;
-    xw[4 * i + 1] = x.y;
-    xw[4 * i + 2] = x.z;
+/// First three floats of particle i in a 4-float array.
+inline Vec3 get3(const float* a, int i) { return Vec3{a[4 * i], a[4 * i + 1], a[4 * i + 2]}; }
+/// Sets the first three floats of particle i in a 4-float array.
+inline void set3(float* a, int i, Vec3 x) {
+    a[4 * i] = x.x;
+    a[4 * i + 1] = x.y;
+    a[4 * i + 2] = x.z;
 }
 
 /// Constraints in plan order as structure of arrays, for vector loads.

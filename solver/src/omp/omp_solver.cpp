@@ -77,7 +77,7 @@ public:
         times_ = StageTimes{};
         const auto start = std::chrono::steady_clock::now();
         StageClock clock;
-        cloth_.pack_xw();
+        cloth_.pack();
         for (int f = 0; f < frames; ++f) {
             const int threads = fixed_ ? governor_.max_threads() : governor_.next();
             const auto t0 = std::chrono::steady_clock::now();
@@ -119,11 +119,14 @@ private:
                                                                                      : Stage::SolveJacobi);
                 }
             }
-            cloth_.unpack_xw(mine.begin, mine.end);
+            cloth_.unpack_x(mine.begin, mine.end);
 #pragma omp barrier
             compute_normals(n);
             if (master) clock.mark(times_, Stage::Normals);
-            if (last) cpu::velocity(cloth_.consts, p, mine.begin, mine.end);
+            if (last && substeps > 0) {
+                cpu::velocity(cloth_.consts, p, mine.begin, mine.end);
+                cloth_.unpack_v(mine.begin, mine.end);
+            }
         }
         if (last) clock.mark(times_, Stage::Velocity);
     }

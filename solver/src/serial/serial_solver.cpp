@@ -97,7 +97,7 @@ private:
     // of substep s + 1 (from the same x and prev), and once more after the last one.
     void step_kernels(int frames, StageClock& clock) {
         const int n = cloth_.n();
-        cloth_.pack_xw();
+        cloth_.pack();
         const cpu::ParticleArrays p = cloth_.particles();
         const cpu::ConstraintArrays k = cloth_.constraints();
         const SubstepConsts& c = cloth_.consts;
@@ -117,11 +117,14 @@ private:
                     }
                 }
             }
-            cloth_.unpack_xw(0, n);
+            cloth_.unpack_x(0, n);
             cloth_.compute_normals();
             clock.mark(times_, Stage::Normals);
         }
-        if (frames > 0 && cloth_.params.substeps > 0) cpu::velocity(c, p, 0, n);
+        if (frames > 0 && cloth_.params.substeps > 0) {
+            cpu::velocity(c, p, 0, n);
+            cloth_.unpack_v(0, n);
+        }
         clock.mark(times_, Stage::Velocity);
     }
 
