@@ -131,7 +131,10 @@ std::vector<int> govern(ThreadGovernor& g, int frames, F ms) {
 
 TEST(ThreadGovernor, StaysWithAllThreadsWhenTheyAreFastest) {
     ThreadGovernor g(4);
-    const std::vector<int> used = govern(g, 2000, [](int t) { return 10.0 / t; });
+    EXPECT_EQ(g.next(), 1);  // starts at one thread
+    std::vector<int> used = govern(g, 60, [](int t) { return 10.0 / t; });
+    EXPECT_EQ(g.current(), 4);  // up within a second of frames
+    used = govern(g, 2000, [](int t) { return 10.0 / t; });
     EXPECT_EQ(g.current(), 4);
     int probes = 0;
     for (int t : used) probes += t != 4;
@@ -142,7 +145,12 @@ TEST(ThreadGovernor, StaysWithAllThreadsWhenTheyAreFastest) {
 
 TEST(ThreadGovernor, DropsToOneThreadOnABusyMachine) {
     ThreadGovernor g(2);
-    govern(g, 20, [](int t) { return t == 2 ? 3.0 : 5.0; });  // idle: 2 threads win
+    const std::vector<int> start = govern(g, 60, [](int t) { return t == 2 ? 15.0 : 5.0; });  // busy from the start
+    EXPECT_EQ(g.current(), 1);
+    int slow = 0;
+    for (int t : start) slow += t == 2;
+    EXPECT_LE(slow, 4);  // a few losing probes, backing off
+    govern(g, 3 * kGovernorMaxInterval, [](int t) { return t == 2 ? 3.0 : 5.0; });  // idle: 2 threads win
     EXPECT_EQ(g.current(), 2);
     // Another process takes a core: 2 threads now take 3x as long as 1.
     govern(g, 40, [](int t) { return t == 2 ? 15.0 : 5.0; });
@@ -161,9 +169,11 @@ TEST(ThreadGovernor, FindsTheCountBetweenOneAndAll) {
 
 TEST(ThreadGovernor, OneNoisyProbeDoesNotSwitch) {
     ThreadGovernor g(2);
-    int frame = 0;
-    // The 1-thread probe is lucky once (an outlier), then slow as usual.
-    govern(g, 200, [&](int t) { return t == 2 ? 4.0 : (frame++ == 0 ? 1.0 : 8.0); });
+    govern(g, 60, [](int t) { return t == 2 ? 4.0 : 8.0; });
+    ASSERT_EQ(g.current(), 2);
+    int probe = 0;
+    // The next 1-thread probe is lucky once (an outlier), then slow as usual.
+    govern(g, 200, [&](int t) { return t == 2 ? 4.0 : (probe++ == 0 ? 1.0 : 8.0); });
     EXPECT_EQ(g.current(), 2);
 }
 

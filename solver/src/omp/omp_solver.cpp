@@ -56,7 +56,9 @@ public:
     explicit OmpSolver(int threads)
         : fixed_(threads > 0), governor_(threads > 0 ? threads : omp_get_max_threads()) {}
 
-    BackendInfo info() const override { return BackendInfo{"omp", cpu_model_name(), governor_.current()}; }
+    BackendInfo info() const override {
+        return BackendInfo{"omp", cpu_model_name(), fixed_ ? governor_.max_threads() : governor_.current()};
+    }
 
     void load(const ClothModel& m, const PassPlan& p, const SimParams& s) override {
         HostSolver::load(m, p, s);

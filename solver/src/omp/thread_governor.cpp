@@ -6,8 +6,11 @@
 
 namespace drape {
 
+// Starts at one thread: a probe frame at the wrong count costs most on a busy machine (a
+// frame of stalled barriers can take 20 frames' time), and there 1 is usually right; on an
+// idle one the first probes move up within a few frames.
 ThreadGovernor::ThreadGovernor(int max_threads)
-    : max_(std::max(1, max_threads)), cur_(max_), interval_(kGovernorMinInterval) {}
+    : max_(std::max(1, max_threads)), cur_(1), interval_(kGovernorMinInterval) {}
 
 void ThreadGovernor::reset() {
     recent_count_ = 0;
@@ -26,10 +29,10 @@ double ThreadGovernor::recent_median() const {
 }
 
 int ThreadGovernor::probe_candidate() {
-    const int options[3] = {cur_ - 1, cur_ + 1, 1};
-    for (int tries = 0; tries < 3; ++tries) {
+    const int options[4] = {cur_ + 1, max_, cur_ - 1, 1};
+    for (int tries = 0; tries < 4; ++tries) {
         const int t = options[next_candidate_];
-        next_candidate_ = (next_candidate_ + 1) % 3;
+        next_candidate_ = (next_candidate_ + 1) % 4;
         if (t >= 1 && t <= max_ && t != cur_) return t;
     }
     return 0;

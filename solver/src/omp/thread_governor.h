@@ -9,14 +9,14 @@
 
 namespace drape {
 
-/// Chooses a thread count in [1, max] frame by frame: runs the current count, and every
-/// `interval` frames one probe frame with a neighbouring count (one fewer, one more, or 1).
+/// Chooses a thread count in [1, max] frame by frame: starts at 1, runs the current count, and
+/// every `interval` frames one probe frame with another count (one more, all, one fewer, 1).
 /// A probe that beats the current count's recent median by a margin twice in a row becomes
 /// the current count; a losing probe doubles the interval (up to a cap), so a machine whose
 /// best count does not change pays for a probe rarely.
 class ThreadGovernor {
 public:
-    /// Starts at `max_threads` (>= 1).
+    /// At most `max_threads` (>= 1).
     explicit ThreadGovernor(int max_threads);
     /// Threads for the next frame.
     int next();
