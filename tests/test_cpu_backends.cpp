@@ -117,27 +117,29 @@ TEST(CpuBackends, AutomaticThreadsReportAUsableCount) {
     EXPECT_EQ(fixed.value()->info().threads, 3);
 }
 
-// The governor on scripted frame times: `ms(threads)` is what a frame at that count takes.
+// The governor on scripted times: `ms(threads)` is what a substep at that count takes. Returns
+// the counts probed, frame by frame (0: no probe).
 template <class F>
 std::vector<int> govern(ThreadGovernor& g, int frames, F ms) {
-    std::vector<int> used;
+    std::vector<int> probes;
     for (int f = 0; f < frames; ++f) {
-        const int t = g.next();
-        used.push_back(t);
-        g.record(t, ms(t));
+        const ThreadGovernor::Choice c = g.next();
+        probes.push_back(c.probe);
+        if (c.probe > 0) g.record_probe(c.probe, ms(c.probe));
+        else g.record(c.threads, ms(c.threads));
     }
-    return used;
+    return probes;
 }
 
 TEST(ThreadGovernor, StaysWithAllThreadsWhenTheyAreFastest) {
     ThreadGovernor g(4);
-    EXPECT_EQ(g.next(), 1);  // starts at one thread
-    std::vector<int> used = govern(g, 60, [](int t) { return 10.0 / t; });
+    EXPECT_EQ(g.next().threads, 1);  // starts at one thread
+    govern(g, 60, [](int t) { return 10.0 / t; });
     EXPECT_EQ(g.current(), 4);  // up within a second of frames
-    used = govern(g, 2000, [](int t) { return 10.0 / t; });
+    const std::vector<int> tried = govern(g, 2000, [](int t) { return 10.0 / t; });
     EXPECT_EQ(g.current(), 4);
     int probes = 0;
-    for (int t : used) probes += t != 4;
+    for (int t : tried) probes += t != 0;
     // Losing probes back off to one per kGovernorMaxInterval frames.
     EXPECT_LE(probes, 2000 / kGovernorMaxInterval + 16);
     EXPECT_GT(probes, 0);  // but it keeps looking
@@ -150,6 +152,7 @@ TEST(ThreadGovernor, DropsToOneThreadOnABusyMachine) {
     int slow = 0;
     for (int t : start) slow += t == 2;
     EXPECT_LE(slow, 4);  // a few losing probes, backing off
+    EXPECT_GT(slow, 0);
     govern(g, 3 * kGovernorMaxInterval, [](int t) { return t == 2 ? 3.0 : 5.0; });  // idle: 2 threads win
     EXPECT_EQ(g.current(), 2);
     // Another process takes a core: 2 threads now take 3x as long as 1.
@@ -179,7 +182,8 @@ TEST(ThreadGovernor, OneNoisyProbeDoesNotSwitch) {
 
 TEST(ThreadGovernor, OneCoreNeverProbes) {
     ThreadGovernor g(1);
-    for (int t : govern(g, 100, [](int) { return 1.0; })) EXPECT_EQ(t, 1);
+    for (int t : govern(g, 100, [](int) { return 1.0; })) EXPECT_EQ(t, 0);
+    EXPECT_EQ(g.next().threads, 1);
 }
 
 }  // namespace

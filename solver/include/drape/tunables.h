@@ -48,14 +48,18 @@ constexpr int kJacobiFullValence = 12;
 /// (docs/BENCHMARKS.md, "CPU kernels").
 constexpr int kSerialPassMax = 1024;
 
-/// omp with automatic threads: frames between two probe frames at another thread count,
-/// first and at most. A probe is a frame at a count that is usually slower; the interval
-/// doubles after each losing probe, so on a steady machine probes cost under 2 % of frames,
-/// and load that arrives is noticed within the cap (about a second at 60 frames/s).
+/// omp with automatic threads: frames between two probes of another thread count, first and
+/// at most. A probe runs part of a frame at a count that is usually slower; the interval
+/// doubles after each losing probe, so on a steady machine probes cost well under 1 % of the
+/// time, and a change of load is noticed within the cap (about a second at 60 frames/s).
 constexpr int kGovernorMinInterval = 4;
 constexpr int kGovernorMaxInterval = 64;  ///< see kGovernorMinInterval
-/// A probe must beat the current count's recent median frame time by this fraction (twice in
-/// a row) to replace it: frame times on a shared machine scatter by a few percent.
+/// Substeps of a probe frame run at the probed count (the rest at the current one): enough
+/// to time (5 of the default 30), few enough that a probe at a count that stalls on a busy
+/// machine costs a fraction of a frame.
+constexpr int kGovernorProbeSubsteps = 5;
+/// A probe must beat the current count's recent median time per substep by this fraction
+/// (twice in a row) to replace it: frame times on a shared machine scatter by a few percent.
 constexpr double kGovernorMargin = 0.05;
 /// The current count's recent median rising by this factor over its best means the machine
 /// changed: probing restarts at the shortest interval.

@@ -80,23 +80,42 @@ public:
         const auto start = std::chrono::steady_clock::now();
         StageClock clock;
         cloth_.pack();
+        const int substeps = cloth_.params.substeps;
         for (int f = 0; f < frames; ++f) {
-            const int threads = fixed_ ? governor_.max_threads() : governor_.next();
+            const bool fold = f > 0, last = f + 1 == frames;
+            if (fixed_) {
+                run(governor_.max_threads(), 0, substeps, fold, last, clock);
+                continue;
+            }
+            const ThreadGovernor::Choice choice = governor_.next();
+            // A probe runs the frame's first substeps only: at a bad count it is slow.
+            const int probed = choice.probe > 0 ? std::min(substeps, kGovernorProbeSubsteps) : 0;
             const auto t0 = std::chrono::steady_clock::now();
-            run_frame(threads, f > 0, f + 1 == frames, clock);
-            const auto t1 = std::chrono::steady_clock::now();
-            if (!fixed_) governor_.record(threads, std::chrono::duration<double, std::milli>(t1 - t0).count());
+            if (probed > 0) {
+                run(choice.probe, 0, probed, fold, last, clock);
+                const auto t1 = std::chrono::steady_clock::now();
+                governor_.record_probe(choice.probe, ms(t0, t1) / probed);
+            }
+            if (probed < substeps) {
+                run(choice.threads, probed, substeps, fold, last, clock);
+                if (probed == 0) governor_.record(choice.threads, ms(t0, std::chrono::steady_clock::now()) / substeps);
+            }
         }
-        times_.total_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        times_.total_ms = ms(start, std::chrono::steady_clock::now());
     }
 
 private:
-    // One frame on `threads` threads. `fold_first`: the first integrate also computes the
-    // previous substep's velocity (false after set_state and friends, whose v is final).
-    void run_frame(int threads, bool fold_first, bool last, StageClock& clock) {
+    static double ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+        return std::chrono::duration<double, std::milli>(b - a).count();
+    }
+
+    // Substeps [first, end) of a frame on `threads` threads; the frame's normals (and, if
+    // `last`, the step's velocities) when `end` is the last substep. `fold_first`: substep 0
+    // also computes the previous substep's velocity (false after set_state and friends, whose
+    // v is final).
+    void run(int threads, int first, int end, bool fold_first, bool last, StageClock& clock) {
         const int n = cloth_.n();
-        const int substeps = cloth_.params.substeps;
+        const bool finish = end == cloth_.params.substeps;
         const int lanes = cpu::simd_lanes();
 #pragma omp parallel num_threads(threads)
         {
@@ -104,7 +123,7 @@ private:
             const bool master = t == 0;
             const cpu::ParticleArrays p = cloth_.particles();
             const Range mine = share(0, n, t, count, lanes);
-            for (int s = 0; s < substeps; ++s) {
+            for (int s = first; s < end; ++s) {
                 cpu::integrate(cloth_.consts, p, mine.begin, mine.end, fold_first || s > 0);
 #pragma omp barrier
                 if (master) clock.mark(times_, Stage::Integrate);
@@ -121,16 +140,18 @@ private:
                                                                                      : Stage::SolveJacobi);
                 }
             }
-            cloth_.unpack_x(mine.begin, mine.end);
+            if (finish) {
+                cloth_.unpack_x(mine.begin, mine.end);
 #pragma omp barrier
-            compute_normals(n);
-            if (master) clock.mark(times_, Stage::Normals);
-            if (last && substeps > 0) {
-                cpu::velocity(cloth_.consts, p, mine.begin, mine.end);
-                cloth_.unpack_v(mine.begin, mine.end);
+                compute_normals(n);
+                if (master) clock.mark(times_, Stage::Normals);
+                if (last && end > 0) {
+                    cpu::velocity(cloth_.consts, p, mine.begin, mine.end);
+                    cloth_.unpack_v(mine.begin, mine.end);
+                }
             }
         }
-        if (last) clock.mark(times_, Stage::Velocity);
+        if (finish && last) clock.mark(times_, Stage::Velocity);
     }
 
     // A pass on one thread (the others wait at the barrier after its segment).

@@ -38,30 +38,31 @@ int ThreadGovernor::probe_candidate() {
     return 0;
 }
 
-int ThreadGovernor::next() {
-    if (max_ == 1) return 1;
+ThreadGovernor::Choice ThreadGovernor::next() {
+    if (max_ == 1) return Choice{1, 0};
     if (probe_ == 0 && recent_count_ == static_cast<int>(recent_.size()) && since_probe_ >= interval_)
         probe_ = probe_candidate();
-    return probe_ != 0 ? probe_ : cur_;
+    return Choice{cur_, probe_};
+}
+
+void ThreadGovernor::record_probe(int probe, double ms_per_substep) {
+    if (probe_ == 0 || probe != probe_) return;
+    const bool wins = ms_per_substep < recent_median() * (1.0 - kGovernorMargin);
+    if (wins && ++probe_wins_ >= 2) {  // confirmed: switch, and measure the new count afresh
+        cur_ = probe_;
+        reset();
+        return;
+    }
+    if (!wins) {
+        probe_ = 0;
+        probe_wins_ = 0;
+        interval_ = std::min(2 * interval_, kGovernorMaxInterval);
+    }
+    since_probe_ = 0;  // a first win keeps probe_ set: the next frame confirms it
 }
 
 void ThreadGovernor::record(int threads, double ms) {
     if (max_ == 1) return;
-    if (probe_ != 0 && threads == probe_) {
-        const bool wins = ms < recent_median() * (1.0 - kGovernorMargin);
-        if (wins && ++probe_wins_ >= 2) {  // confirmed: switch, and measure the new count afresh
-            cur_ = probe_;
-            reset();
-            return;
-        }
-        if (!wins) {
-            probe_ = 0;
-            probe_wins_ = 0;
-            interval_ = std::min(2 * interval_, kGovernorMaxInterval);
-        }
-        since_probe_ = 0;  // a first win keeps probe_ set: the next frame confirms it
-        return;
-    }
     if (threads != cur_) return;
     recent_[recent_pos_] = ms;
     recent_pos_ = (recent_pos_ + 1) % static_cast<int>(recent_.size());

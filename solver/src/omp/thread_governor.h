@@ -10,18 +10,27 @@
 namespace drape {
 
 /// Chooses a thread count in [1, max] frame by frame: starts at 1, runs the current count, and
-/// every `interval` frames one probe frame with another count (one more, all, one fewer, 1).
-/// A probe that beats the current count's recent median by a margin twice in a row becomes
-/// the current count; a losing probe doubles the interval (up to a cap), so a machine whose
-/// best count does not change pays for a probe rarely.
+/// every `interval` frames runs the first few substeps of a frame with another count (one
+/// more, all, one fewer, 1). A probe whose time per substep beats the current count's recent
+/// median by a margin twice in a row becomes the current count; a losing probe doubles the
+/// interval (up to a cap), so a machine whose best count does not change pays rarely, and
+/// then for a few substeps (a probe at a bad count on a busy machine can be 10x slower).
 class ThreadGovernor {
 public:
+    /// What the next frame runs: `probe` threads for its first substeps when `probe` > 0,
+    /// `threads` for the rest.
+    struct Choice {
+        int threads = 1;  ///< the current count
+        int probe = 0;    ///< a count to try, or 0
+    };
     /// At most `max_threads` (>= 1).
     explicit ThreadGovernor(int max_threads);
-    /// Threads for the next frame.
-    int next();
-    /// Wall time in ms of a frame that ran with `threads` (what next() returned).
-    void record(int threads, double ms);
+    /// The next frame's counts.
+    Choice next();
+    /// Wall ms per substep of a whole frame run with the current count `threads`.
+    void record(int threads, double ms_per_substep);
+    /// Wall ms per substep of the probe part of a frame, run with `probe` threads.
+    void record_probe(int probe, double ms_per_substep);
     /// The work per frame changed (plan, parameters, model): forget every time measured.
     void reset();
     /// The count used when not probing.
@@ -40,7 +49,7 @@ private:
     int probe_ = 0;          // count being probed (0: none pending)
     int probe_wins_ = 0;     // consecutive wins of probe_
     int next_candidate_ = 0;  // rotates over the neighbours
-    std::array<double, 3> recent_{};  // last frame times at cur_ (ring)
+    std::array<double, 3> recent_{};  // last times per substep at cur_ (ring)
     int recent_count_ = 0;
     int recent_pos_ = 0;
     double baseline_ = 0.0;  // best recent median at cur_ since it was chosen
