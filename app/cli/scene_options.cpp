@@ -24,7 +24,7 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o, bool with_frames) {
     if (with_frames) cmd->add_option("--frames", o.frames, "frames to simulate")->capture_default_str();
     cmd->add_option("--substeps", o.substeps, "substeps per frame")->capture_default_str();
     cmd->add_option("--dt", o.dt, "frame step in seconds, split into the substeps")->capture_default_str();
-    cmd->add_option("--threads", o.threads, "omp threads (0 = all cores)")->capture_default_str();
+    cmd->add_option("--threads", o.threads, "omp threads (0 = automatic: up to all cores, fewer while measured faster)")->capture_default_str();
     cmd->add_option("--jacobi-scale", o.jacobi_scale, "Jacobi scale s in (0, 1]")->capture_default_str();
     cmd->add_option("--hybrid-fraction", o.hybrid_fraction,
                     "hybrid: colors holding at least this fraction of all constraints stay colored")
