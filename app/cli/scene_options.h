@@ -27,7 +27,7 @@ struct SceneOptions {
     int frames = 0;                ///< frames to simulate (command-specific default)
     int substeps = 30;             ///< substeps per frame
     double dt = 1.0 / 60.0;        ///< frame step (s)
-    int threads = 0;               ///< omp threads, 0 = automatic (measured)
+    int threads = 0;               ///< omp threads, 0 = all cores
     double jacobi_scale = 0.2;     ///< s
     double hybrid_fraction = kDefaultHybridFraction;  ///< hybrid threshold, [0, 1]
     bool no_sphere = false;        ///< drop the sphere
