@@ -22,11 +22,28 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
 void HostCloth::set_plan(const PassPlan& new_plan) {
     plan = new_plan;
     g.assign(plan.constraints.size(), Vec3{});
+    const size_t m = plan.constraints.size();
+    con_a.resize(m);
+    con_b.resize(m);
+    con_rest.resize(m);
+    for (size_t k = 0; k < m; ++k) {
+        con_a[k] = plan.constraints[k].a;
+        con_b[k] = plan.constraints[k].b;
+        con_rest[k] = plan.constraints[k].rest;
+    }
+    fill_alpha();
 }
 
 void HostCloth::set_params(const SimParams& new_params) {
     params = new_params;
     consts = make_substep_consts(params);
+    fill_alpha();
+}
+
+void HostCloth::fill_alpha() {
+    con_alpha.resize(plan.constraints.size());
+    for (size_t k = 0; k < con_alpha.size(); ++k)
+        con_alpha[k] = consts.alpha[static_cast<int>(plan.constraints[k].type)];
 }
 
 ParticleState HostCloth::get_state() const { return ParticleState{x, v, w}; }
@@ -39,6 +56,31 @@ void HostCloth::set_state(const ParticleState& s) {
     w = s.inv_mass;
     prev = x;
     compute_normals();  // a renderer may draw before the next step
+}
+
+void HostCloth::pack() {
+    const size_t m = x.size();
+    xw.resize(4 * m);
+    v4.resize(4 * m);
+    p4.assign(4 * m, 0.0f);
+    for (size_t i = 0; i < m; ++i) {
+        const int k = static_cast<int>(i);
+        cpu::set3(xw.data(), k, x[i]);
+        xw[4 * i + 3] = w[i];
+        cpu::set3(v4.data(), k, v[i]);
+        v4[4 * i + 3] = 0.0f;
+    }
+}
+
+void HostCloth::unpack_x(int begin, int end) {
+    for (int i = begin; i < end; ++i) x[i] = cpu::get3(xw.data(), i);
+}
+
+void HostCloth::unpack_v(int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+        v[i] = cpu::get3(v4.data(), i);
+        prev[i] = cpu::get3(p4.data(), i);
+    }
 }
 
 void HostCloth::compute_normals() { host_vertex_normals(triangles, x, normals); }
