@@ -5,6 +5,7 @@ set(DRAPE_MESH_ASSETS ${CMAKE_CURRENT_LIST_DIR}/../assets/meshes)
 add_executable(drape_mesh_tests
   ${CMAKE_CURRENT_LIST_DIR}/test_mesh_loader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_mesh_bad_input.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_obj_text_bad_input.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_mesh_assets.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_mesh_coloring.cpp)
 target_compile_definitions(drape_mesh_tests PRIVATE DRAPE_ASSET_DIR="${DRAPE_MESH_ASSETS}")

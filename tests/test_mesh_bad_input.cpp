@@ -1,4 +1,5 @@
 // Bad OBJ input: every case fails with a clear message (never a crash, never a silent 0).
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -56,6 +57,64 @@ TEST(MeshBadInput, UnreadableFile) {
     EXPECT_NE(r.error().find("cannot be opened"), std::string::npos) << r.error();
 }
 
+// Expects load_obj_cloth(path) to fail with a one-line message containing `needle`.
+void expect_path_failure(const std::string& path, const std::string& needle, MeshOptions opt = {}) {
+    Result<ClothModel> r = load_obj_cloth(path, opt);
+    ASSERT_FALSE(r.ok()) << "accepted: " << path;
+    EXPECT_NE(r.error().find(needle), std::string::npos) << "message: " << r.error();
+    EXPECT_EQ(r.error().find('\n'), std::string::npos) << "message is not one line: " << r.error();
+}
+
+TEST(MeshBadInput, PipeIsRefusedWithoutBlocking) {
+    // Opening a FIFO for reading blocks until a writer comes: it must be refused before that.
+    ScratchDir dir;
+    const std::string path = dir.path("pipe.obj");
+    ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+    expect_path_failure(path, "is a pipe (FIFO), not a regular file");
+}
+
+TEST(MeshBadInput, DevicesAreRefused) {
+    expect_path_failure("/dev/zero", "is a device, not a regular file");  // would never end
+    expect_path_failure("/dev/null", "is a device, not a regular file");
+}
+
+TEST(MeshBadInput, SymbolicLinks) {
+    ScratchDir dir;
+    std::filesystem::create_symlink(dir.path("b.obj"), dir.path("a.obj"));
+    std::filesystem::create_symlink(dir.path("a.obj"), dir.path("b.obj"));
+    expect_path_failure(dir.path("a.obj"), "symbolic link loop");
+    std::filesystem::create_symlink(dir.path("gone.obj"), dir.path("dangling.obj"));
+    expect_path_failure(dir.path("dangling.obj"), "a symbolic link to a file that does not exist");
+    // A link to a good file is that file.
+    const std::string target = dir.write("ok.obj", std::string(kSquare) + "f 1 2 3\n");
+    std::filesystem::create_symlink(target, dir.path("link.obj"));
+    Result<ClothModel> r = load_obj_cloth(dir.path("link.obj"), MeshOptions{});
+    ASSERT_TRUE(r.ok()) << r.error();
+    EXPECT_EQ(r.value().num_particles(), 3);
+}
+
+TEST(MeshBadInput, PathThroughAFile) {
+    ScratchDir dir;
+    const std::string file = dir.write("plain.obj", std::string(kSquare) + "f 1 2 3\n");
+    expect_path_failure(file + "/inner.obj", "a part of the path is not a folder");
+}
+
+TEST(MeshBadInput, FileAboveTheByteLimitOfTheParticleLimit) {
+    // The byte limit is max_particles * kObjBytesPerParticle: 3 * 256 = 768 bytes here.
+    MeshOptions opt;
+    opt.max_particles = 3;
+    const long long limit = 3 * kObjBytesPerParticle;
+    const std::string body = std::string(kSquare) + "f 1 2 3\n";
+    ScratchDir dir;
+    const std::string at_limit = body + "#" + std::string(limit - body.size() - 2, 'x') + "\n";
+    ASSERT_EQ(static_cast<long long>(at_limit.size()), limit);
+    Result<ClothModel> r = load_obj_cloth(dir.write("at.obj", at_limit), opt);
+    EXPECT_TRUE(r.ok()) << r.error();
+    expect_path_failure(dir.write("over.obj", at_limit + "\n"), "the file has 769 bytes, above the limit of 768 bytes",
+                        opt);
+    EXPECT_EQ(kMaxParticles * kObjBytesPerParticle, 1LL << 32);  // 4 GiB at the particle limit
+}
+
 TEST(MeshBadInput, EmptyFile) {
     expect_failure("", "empty");
     expect_failure("   \n\t\n# only a comment\n\n", "empty");
@@ -77,7 +136,7 @@ TEST(MeshBadInput, NonFiniteCoordinates) {
     expect_failure("v 0 0 0\nv nan 0 0\nv 0 0 1\n" + faces, "line 2");
     expect_failure("v 0 0 0\nv 1 0 0\nv 0 -inf 1\n" + faces, "not a finite number");
     expect_failure("v 0 0 0\nv 1 0 0\nv 0 0 Infinity\n" + faces, "not a finite number");
-    expect_failure("v 0 0 0\nv 1e39 0 0\nv 0 0 1\n" + faces, "not a finite number");  // overflows float
+    expect_failure("v 0 0 0\nv 1e39 0 0\nv 0 0 1\n" + faces, "too large");  // overflows float
     expect_failure("v 0 0 0\nv 1 0 0\nv 0 x 1\n" + faces, "not a finite number");
     expect_failure("v 0 0 0\nv 1 0 0\nv 0 1\n" + faces, "three coordinates");
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "drape/coloring.h"
@@ -22,7 +23,8 @@ struct MeshOptions {
     /// y) if the mesh stands up, else, for a mesh lying flat, the edge with the smallest z (as
     /// for grids); of those, the ones with the smallest and the largest x.
     Pins pins = Pins::None;
-    /// Largest vertex count accepted (after welding); only tests lower it.
+    /// Largest vertex count accepted (after welding); times kObjBytesPerParticle, the largest
+    /// file read. Only tests lower it.
     long long max_particles = kMaxParticles;
 };
 
@@ -35,14 +37,25 @@ struct PolygonMesh {
 /// Loads, welds, triangulates and validates an OBJ file and builds its constraints. Warnings
 /// (degenerate or duplicate faces, non-manifold edges: skipped or repaired) go to `warnings`.
 /// Fails with a clear message for a missing/empty/unreadable file, no triangles, non-finite
-/// coordinates, out-of-range indices or more than kMaxParticles vertices.
+/// coordinates, out-of-range indices, more than options.max_particles vertices or a file larger
+/// than options.max_particles * kObjBytesPerParticle bytes. Out of memory throws std::bad_alloc.
 Result<ClothModel> load_obj_cloth(const std::string& path, const MeshOptions& options,
                                   std::vector<std::string>* warnings = nullptr);
 
-/// Reads an OBJ file into a polygon soup (tinyobjloader), checking what the loader does not:
-/// every coordinate a finite float (the raw text is scanned, since the loader reads "nan" as 0)
-/// and every face index in range. Fails with a message naming the file and the line.
-Result<PolygonMesh> read_obj(const std::string& path, std::vector<std::string>* warnings = nullptr);
+/// Reads an OBJ file into a polygon soup (parse_obj). Only a regular file is read (a pipe, a
+/// device or a directory is refused before it is opened), and at most `max_bytes` of it.
+/// Fails with a message naming the file and why (missing, a symbolic link loop, unreadable...).
+Result<PolygonMesh> read_obj(const std::string& path, std::vector<std::string>* warnings = nullptr,
+                             long long max_bytes = kMaxParticles * kObjBytesPerParticle);
+
+/// Parses OBJ text (tinyobjloader), checking first what the loader does not: no NUL byte,
+/// every coordinate a finite float (the loader reads "nan" as 0), every face corner a well
+/// formed index naming an existing vertex (the loader wraps 99999999999), at most 255 corners.
+/// Lines end at LF, CRLF or CR; '#' starts a comment anywhere; a UTF-8 byte-order mark is
+/// skipped; faces of 1 or 2 corners are skipped with a warning. Messages start with `name`,
+/// name the line and quote what they echo from the text (printable, cut short).
+Result<PolygonMesh> parse_obj(std::string_view text, const std::string& name,
+                              std::vector<std::string>* warnings = nullptr);
 
 /// The cloth of a polygon soup: welds equal positions, drops unused vertices, triangulates
 /// (quads along the shorter diagonal, larger polygons as fans), skips degenerate and duplicate

@@ -9,6 +9,12 @@ namespace drape {
 /// refused up front so a typo never tries to allocate terabytes.
 constexpr long long kMaxParticles = 1LL << 24;
 
+/// Largest OBJ file read, per particle of the limit (kMaxParticles: 4 GiB). A vertex written
+/// with full float precision, its normal and texture coordinate lines and its share of about
+/// two triangles with v/vt/vn corners take ~210 bytes; a file larger than the limit allows
+/// cannot become an accepted cloth, and the reader stops before reading it (or /dev/zero) whole.
+constexpr long long kObjBytesPerParticle = 256;
+
 /// Shortest substep accepted (s). Float32 positions of metre-scale coordinates round away a
 /// move below ~1e-7 m: with g dt^2 under that (dt < ~1e-4 s) a resting particle never starts
 /// to fall (v = (x - p) / dt resets it to 0), and dt^2 underflows for absurd steps.

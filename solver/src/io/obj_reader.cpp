@@ -1,146 +1,114 @@
-// Reading OBJ files: tinyobjloader parses; this file adds the checks it leaves out.
+// Reading OBJ files: the file is read with limits, its text checked and cleaned (obj_text.cpp),
+// and tinyobjloader parses what is left.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
-#include <cfloat>
-#include <charconv>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
+#include <streambuf>
 #include <string>
 #include <system_error>
 
 #include <tiny_obj_loader.h>
 
 #include "drape/mesh.h"
+#include "io/obj_text.h"
+#include "io/printable.h"
 
 namespace drape {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Largest polygon tinyobjloader reads intact (its per-face corner count is an unsigned char).
-constexpr int kMaxFaceCorners = 255;
-
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-// Parses one token as a finite float (locale-independent). The loader itself would turn
-// "nan", "inf", "1e999" or junk into 0 or inf without telling anyone.
-bool finite_float_token(const char* begin, const char* end) {
-    if (begin < end && *begin == '+') ++begin;  // from_chars rejects a leading '+'
-    double value = 0.0;
-    auto [ptr, ec] = std::from_chars(begin, end, value);
-    if (ec != std::errc() || ptr != end) return false;
-    return std::isfinite(value) && std::fabs(value) <= static_cast<double>(FLT_MAX);
-}
-
-// Scans the raw text: every "v" line must hold at least three finite numbers, and no "f" line
-// more corners than the loader keeps. Returns "" or the message naming the first bad line. Also reports whether the text holds anything but blanks
-// and comments, and how many vertex lines it has.
-std::string scan_vertices(const std::string& text, bool* has_content, long long* vertex_lines) {
-    *has_content = false;
-    *vertex_lines = 0;
-    long long line_no = 0;
-    size_t pos = 0;
-    while (pos < text.size()) {
-        size_t eol = text.find('\n', pos);
-        if (eol == std::string::npos) eol = text.size();
-        ++line_no;
-        const char* p = text.data() + pos;
-        const char* end = text.data() + eol;
-        pos = eol + 1;
-        while (p < end && is_space(*p)) ++p;
-        if (p == end || *p == '#') continue;
-        *has_content = true;
-        if (end - p >= 2 && p[0] == 'f' && is_space(p[1])) {
-            // tinyobjloader stores a face's corner count in one byte: a larger polygon would
-            // silently lose corners.
-            int corners = 0;
-            for (const char* q = p + 1; q < end && *q != '#';) {
-                while (q < end && is_space(*q)) ++q;
-                if (q == end || *q == '#') break;
-                ++corners;
-                while (q < end && !is_space(*q) && *q != '#') ++q;
-            }
-            if (corners > kMaxFaceCorners)
-                return "line " + std::to_string(line_no) + ": a face with " + std::to_string(corners) +
-                       " corners (at most " + std::to_string(kMaxFaceCorners) + ")";
-            continue;
+// Why a path cannot be read, in words for the common cases.
+std::string open_error(int err, const std::string& path) {
+    switch (err) {
+        case ENOENT: {
+            struct stat ls;
+            if (::lstat(path.c_str(), &ls) == 0 && S_ISLNK(ls.st_mode))
+                return "a symbolic link to a file that does not exist";
+            return "no such file";
         }
-        if (!(end - p >= 2 && p[0] == 'v' && is_space(p[1]))) continue;
-        ++*vertex_lines;
-        p += 2;
-        for (int k = 0; k < 3; ++k) {
-            while (p < end && is_space(*p)) ++p;
-            const char* tok = p;
-            while (p < end && !is_space(*p) && *p != '#') ++p;
-            if (tok == p)
-                return "line " + std::to_string(line_no) + ": a vertex needs three coordinates";
-            if (!finite_float_token(tok, p))
-                return "line " + std::to_string(line_no) + ": coordinate '" + std::string(tok, p) +
-                       "' is not a finite number";
-        }
+        case ELOOP: return "too many levels of symbolic links (a symbolic link loop?)";
+        case ENOTDIR: return "a part of the path is not a folder";
+        case EACCES: case EPERM: return "cannot be opened for reading (permission denied)";
+        case ENAMETOOLONG: return "the path is too long";
+        default: return "cannot be opened: " + std::generic_category().message(err);
     }
-    return "";
 }
 
-// tinyobjloader's warnings come as newline-separated text; index problems are errors here and
-// are reported by our own check, so only the rest is passed on.
-void forward_warnings(const std::string& warn, const std::string& path, std::vector<std::string>* out) {
+std::string not_regular(mode_t mode) {
+    if (S_ISDIR(mode)) return "is a directory, not an OBJ file";
+    if (S_ISFIFO(mode)) return "is a pipe (FIFO), not a regular file";
+    if (S_ISCHR(mode) || S_ISBLK(mode)) return "is a device, not a regular file";
+    if (S_ISSOCK(mode)) return "is a socket, not a regular file";
+    return "is not a regular file";
+}
+
+// Reads a whole regular file of at most max_bytes bytes into *out, or says why not. Pipes and
+// devices are refused before they are opened (a FIFO would block, /dev/zero never ends); the
+// opened file is checked again, and never more than max_bytes + 1 bytes are read.
+std::string read_regular_file(const std::string& path, long long max_bytes, std::string* out) {
+    const std::string limit = "above the limit of " + std::to_string(max_bytes) + " bytes";
+    struct stat st;
+    if (::stat(path.c_str(), &st) != 0) return open_error(errno, path);
+    if (!S_ISREG(st.st_mode)) return not_regular(st.st_mode);
+    if (st.st_size > max_bytes) return "the file has " + std::to_string(st.st_size) + " bytes, " + limit;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) return open_error(errno, path);
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) return "is not a regular file";
+    out->clear();
+    out->reserve(static_cast<size_t>(std::min<long long>(st.st_size, max_bytes)));  // may throw bad_alloc
+    char buf[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return "read error: " + std::generic_category().message(errno);
+        if (n == 0) return "";
+        if (static_cast<long long>(out->size()) + n > max_bytes) return "the file grew " + limit + " while read";
+        out->append(buf, static_cast<size_t>(n));
+    }
+}
+
+// An input stream over a string without copying it (tinyobjloader reads an std::istream).
+class ViewBuffer : public std::streambuf {
+public:
+    explicit ViewBuffer(const std::string& s) {
+        char* p = const_cast<char*>(s.data());  // only read: no put area is set
+        setg(p, p, p + s.size());
+    }
+};
+
+// tinyobjloader's warnings come as newline-separated text: passed on, made printable.
+void forward_warnings(const std::string& warn, const std::string& name, std::vector<std::string>* out) {
     if (!out) return;
     std::istringstream lines(warn);
     std::string line;
-    while (std::getline(lines, line)) {
-        if (line.empty() || line.find("Vertex indices out of bounds") != std::string::npos) continue;
-        out->push_back(path + ": " + line);
-    }
+    while (std::getline(lines, line))
+        if (line.find_first_not_of(" .") != std::string::npos) out->push_back(name + ": " + printable(line, 200));
 }
 
-}  // namespace
-
-Result<PolygonMesh> read_obj(const std::string& path, std::vector<std::string>* warnings) {
+// The polygon soup of tinyobjloader's result, every index checked once more.
+Result<PolygonMesh> to_polygons(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes,
+                                const ObjText& clean, const std::string& name) {
     using R = Result<PolygonMesh>;
-    std::error_code ec;
-    const fs::file_status st = fs::status(path, ec);
-    if (ec || !fs::exists(st)) return R::failure(path + ": no such file");
-    if (fs::is_directory(st)) return R::failure(path + ": is a directory, not an OBJ file");
-
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return R::failure(path + ": cannot be opened for reading");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) return R::failure(path + ": read error");
-    const std::string text = buffer.str();
-
-    bool has_content = false;
-    long long vertex_lines = 0;
-    const std::string bad = scan_vertices(text, &has_content, &vertex_lines);
-    if (!has_content) return R::failure(path + ": file is empty");
-    if (!bad.empty()) return R::failure(path + ": " + bad);
-
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> materials;
-    std::string warn, err;
-    std::istringstream stream(text);
-    // No material reader: a cloth needs no .mtl; polygons are kept so we triangulate them.
-    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, nullptr,
-                                     /*triangulate=*/false);
-    if (!ok) {
-        std::string first = err.substr(0, err.find('\n'));
-        return R::failure(path + ": " + (first.empty() ? std::string("not a valid OBJ file") : first));
-    }
-    forward_warnings(warn, path, warnings);
-
     PolygonMesh mesh;
     const size_t nv = attrib.vertices.size() / 3;
-    if (static_cast<long long>(nv) != vertex_lines)
-        return R::failure(path + ": read " + std::to_string(nv) + " vertices but found " +
-                          std::to_string(vertex_lines) + " vertex lines");
+    if (static_cast<long long>(nv) != clean.vertices)
+        return R::failure(name + ": read " + std::to_string(nv) + " vertices but found " +
+                          std::to_string(clean.vertices) + " vertex lines");
     mesh.vertices.resize(nv);
     for (size_t i = 0; i < nv; ++i)
         mesh.vertices[i] = Vec3{attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]};
-
     long long face_no = 0;
     for (const tinyobj::shape_t& shape : shapes) {
         size_t offset = 0;
@@ -150,28 +118,73 @@ Result<PolygonMesh> read_obj(const std::string& path, std::vector<std::string>* 
             for (size_t k = 0; k < count; ++k) {
                 const int idx = shape.mesh.indices[offset + k].vertex_index;
                 if (idx < 0 || static_cast<size_t>(idx) >= nv)
-                    return R::failure(path + ": face " + std::to_string(face_no) + " uses vertex " +
-                                      std::to_string(static_cast<long long>(idx) + 1) + ", but the file has " +
+                    return R::failure(name + ": face " + std::to_string(face_no) + " of the cleaned text uses vertex " +
+                                      std::to_string(static_cast<long long>(idx) + 1) + ", but there are " +
                                       std::to_string(nv) + " vertices");
                 face[k] = idx;
             }
             offset += count;
-            if (count >= 3) mesh.faces.push_back(std::move(face));
+            mesh.faces.push_back(std::move(face));
         }
     }
-    if (mesh.faces.empty()) return R::failure(path + ": no triangles or polygons (no 'f' lines with 3+ vertices)");
+    if (static_cast<long long>(mesh.faces.size()) != clean.faces)
+        return R::failure(name + ": read " + std::to_string(mesh.faces.size()) + " faces but found " +
+                          std::to_string(clean.faces) + " face lines");
     return mesh;
+}
+
+}  // namespace
+
+Result<PolygonMesh> parse_obj(std::string_view raw, const std::string& name, std::vector<std::string>* warnings) {
+    using R = Result<PolygonMesh>;
+    ObjText clean;
+    const std::string bad = clean_obj_text(raw, &clean);
+    if (!bad.empty()) return R::failure(name + ": " + bad);
+    if (!clean.has_content) return R::failure(name + ": file is empty");
+    if (clean.short_faces > 0 && warnings)
+        warnings->push_back(name + ": " + std::to_string(clean.short_faces) +
+                            (clean.short_faces == 1 ? " face" : " faces") +
+                            " with fewer than 3 corners skipped (the first on line " +
+                            std::to_string(clean.first_short_line) + ")");
+    if (clean.faces == 0) return R::failure(name + ": no triangles or polygons (no 'f' lines with 3+ vertices)");
+
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warn, err;
+    ViewBuffer buffer(clean.text);
+    std::istream stream(&buffer);
+    // No material reader: a cloth needs no .mtl; polygons are kept so we triangulate them.
+    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream, nullptr,
+                                     /*triangulate=*/false);
+    if (!ok) {
+        const std::string first = err.substr(0, err.find('\n'));
+        return R::failure(name + ": " + (first.empty() ? std::string("not a valid OBJ file") : printable(first, 200)));
+    }
+    forward_warnings(warn, name, warnings);
+    return to_polygons(attrib, shapes, clean, name);
+}
+
+Result<PolygonMesh> read_obj(const std::string& path, std::vector<std::string>* warnings, long long max_bytes) {
+    const std::string name = printable(path);
+    std::string raw;
+    const std::string why = read_regular_file(path, max_bytes, &raw);
+    if (!why.empty()) return Result<PolygonMesh>::failure(name + ": " + why);
+    return parse_obj(raw, name, warnings);
 }
 
 Result<ClothModel> load_obj_cloth(const std::string& path, const MeshOptions& options,
                                   std::vector<std::string>* warnings) {
-    Result<PolygonMesh> mesh = read_obj(path, warnings);
+    const long long max_bytes =
+        std::min(options.max_particles, kMaxParticles * 1024) * kObjBytesPerParticle;  // no overflow
+    Result<PolygonMesh> mesh = read_obj(path, warnings, max_bytes);
     if (!mesh) return Result<ClothModel>::failure(mesh.error());
     std::vector<std::string> local;
     Result<ClothModel> model = build_mesh_cloth(mesh.value(), options, &local);
+    const std::string name = printable(path);
     for (const std::string& w : local)
-        if (warnings) warnings->push_back(path + ": " + w);
-    if (!model) return Result<ClothModel>::failure(path + ": " + model.error());
+        if (warnings) warnings->push_back(name + ": " + w);
+    if (!model) return Result<ClothModel>::failure(name + ": " + model.error());
     model.value().name = fs::path(path).filename().string();
     return model;
 }
