@@ -151,7 +151,29 @@ bool Simulation::grab(const Ray& ray) {
 
 void Simulation::drag(const Ray& ray) {
     if (grabbed_ < 0 || !finite_ray(ray)) return;
-    grab_target_ = ray_point(ray, grab_depth_ / length(ray.dir));
+    Vec3 x = ray_point(ray, grab_depth_ / length(ray.dir));
+    // Bounded to the scene: the box of the rest shape, the sphere and the ground, grown by its
+    // largest side (at least 1 m) all round, and outside the obstacles, which a held particle
+    // does not collide with. A target far away (a ray from 1e30 m) squares past float range.
+    Vec3 lo = model_.positions[0], hi = lo;
+    auto include = [&](Vec3 p) {
+        lo = Vec3{std::fmin(lo.x, p.x), std::fmin(lo.y, p.y), std::fmin(lo.z, p.z)};
+        hi = Vec3{std::fmax(hi.x, p.x), std::fmax(hi.y, p.y), std::fmax(hi.z, p.z)};
+    };
+    for (const Vec3& p : model_.positions) include(p);
+    const Vec3 c = params_.sphere_center, r{params_.sphere_radius, params_.sphere_radius, params_.sphere_radius};
+    if (params_.sphere) { include(c - r); include(c + r); }
+    if (params_.ground) include(Vec3{lo.x, 0.0f, lo.z});
+    const float m = std::fmax(std::fmax(hi.x - lo.x, 1.0f), std::fmax(hi.y - lo.y, hi.z - lo.z));
+    if (std::isnan(x.x) || std::isnan(x.y) || std::isnan(x.z)) return;
+    x = Vec3{std::fmin(std::fmax(x.x, lo.x - m), hi.x + m), std::fmin(std::fmax(x.y, lo.y - m), hi.y + m),
+             std::fmin(std::fmax(x.z, lo.z - m), hi.z + m)};
+    if (params_.sphere) {  // the order integrate_particle resolves collisions in
+        const float reach = params_.sphere_radius + params_.thickness, len = length(x - c);
+        if (len < reach) x = len > kMinConstraintLength ? c + (x - c) * (reach / len) : c + Vec3{0.0f, reach, 0.0f};
+    }
+    if (params_.ground) x.y = std::fmax(x.y, params_.thickness);
+    grab_target_ = x;
     solver_->set_particle(grabbed_, grab_target_, 0.0f);
 }
 
