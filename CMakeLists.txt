@@ -28,6 +28,21 @@ option(DRAPE_VIEWER "Build the OpenGL viewer and the OSMesa screenshot path" ${_
 option(DRAPE_TESTS "Build the tests" ON)
 message(STATUS "drape: CUDA=${DRAPE_CUDA} VIEWER=${DRAPE_VIEWER} TESTS=${DRAPE_TESTS}")
 
+# Sanitizer and fuzzing builds (scripts/test.sh; docs/SANITIZERS.md): with clang,
+# -DDRAPE_SANITIZE=address,undefined or =thread instruments everything; DRAPE_FUZZ adds the
+# libFuzzer targets in tests/fuzz (coverage instrumentation everywhere, so the suite is slower).
+set(DRAPE_SANITIZE "" CACHE STRING "Build with -fsanitize=<list>, e.g. address,undefined or thread")
+option(DRAPE_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(DRAPE_SANITIZE)
+  add_compile_options($<$<COMPILE_LANGUAGE:C,CXX>:-fsanitize=${DRAPE_SANITIZE}>
+                      $<$<COMPILE_LANGUAGE:C,CXX>:-fno-sanitize-recover=all>
+                      $<$<COMPILE_LANGUAGE:C,CXX>:-fno-omit-frame-pointer> $<$<COMPILE_LANGUAGE:C,CXX>:-g>)
+  add_link_options(-fsanitize=${DRAPE_SANITIZE})
+endif()
+if(DRAPE_FUZZ)
+  add_compile_options($<$<COMPILE_LANGUAGE:C,CXX>:-fsanitize=fuzzer-no-link>)
+endif()
+
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 
@@ -41,4 +56,7 @@ add_subdirectory(app)
 if(DRAPE_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DRAPE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
