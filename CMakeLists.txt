@@ -30,7 +30,7 @@ message(STATUS "drape: CUDA=${DRAPE_CUDA} VIEWER=${DRAPE_VIEWER} TESTS=${DRAPE_T
 
 # Sanitizer and fuzzing builds (scripts/test.sh; docs/SANITIZERS.md): with clang,
 # -DDRAPE_SANITIZE=address,undefined or =thread instruments everything; DRAPE_FUZZ adds the
-# libFuzzer targets in tests/fuzz (coverage instrumentation everywhere, so the suite is slower).
+# libFuzzer targets of tests/fuzz (coverage instrumentation everywhere: the suite runs slower).
 set(DRAPE_SANITIZE "" CACHE STRING "Build with -fsanitize=<list>, e.g. address,undefined or thread")
 option(DRAPE_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if(DRAPE_SANITIZE)
@@ -56,7 +56,4 @@ add_subdirectory(app)
 if(DRAPE_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(DRAPE_FUZZ)
-  add_subdirectory(tests/fuzz)
 endif()
