@@ -9,6 +9,9 @@ pkgs=(build-essential cmake ninja-build pkg-config python3 python3-venv
       libcli11-dev nlohmann-json3-dev libtinyobjloader-dev libgtest-dev
       libglfw3-dev libosmesa6-dev libgl1-mesa-dri libimgui-dev libstb-dev
       xvfb xauth imagemagick)
+# Sanitizer and fuzzing builds (scripts/sanitize.sh): clang, its sanitizer and libFuzzer
+# runtimes, LLVM's OpenMP (with Archer, for ThreadSanitizer) and llvm-symbolizer.
+pkgs+=(clang libclang-rt-14-dev libomp-14-dev llvm-14)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -14,3 +14,6 @@ export MESA_SHADER_CACHE_DISABLE=true
 # (docs/BENCHMARKS.md, Screenshots: 43 s vs 0.9 s for one shot). Sleep-waiting costs nothing here.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
+# Sanitizer and fuzzing stages: ASan + UBSan, fuzz targets, TSan (docs/SANITIZERS.md).
+# DRAPE_SANITIZERS=0 skips them.
+[ "${DRAPE_SANITIZERS:-1}" = 0 ] || scripts/sanitize.sh

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Sanitizer and fuzzing stages of CI (run by scripts/test.sh after the main suite; see
+# docs/SANITIZERS.md). Builds with Debian's clang; any sanitizer report fails the stage.
+#   scripts/sanitize.sh [asan] [tsan] [fuzz]    (default: all three, in that order)
+#   asan  build-asan: AddressSanitizer + UndefinedBehaviorSanitizer (+ libFuzzer coverage),
+#         the suite minus the tests listed in ASAN_SKIP below
+#   fuzz  build-asan: each libFuzzer target for FUZZ_RUNS inputs from its seed corpus
+#   tsan  build-tsan: ThreadSanitizer with Archer over the OpenMP tests (TSAN_TESTS)
+# DRAPE_SAN_CMAKE_ARGS adds cmake arguments (e.g. a compiler launcher).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+stages=("$@")
+[ ${#stages[@]} -gt 0 ] || stages=(asan fuzz tsan)
+
+# The ASan suite skips only tests that repeat code a kept test runs, at a larger scale (the
+# full suite takes ~2.5x the plain build's time under ASan): determinism across thread counts
+# (the OpenMP paths run under TSan below, and in every other omp test), the viewer's 300-frame
+# runs in each mode (viewer.input and shot.smoke_view drive the same window loop), and the
+# 180-frame goldens (the 0- and 60-frame goldens render with the same code).
+ASAN_SKIP='^(Determinism\.SameHashAcrossRunsAndThreadCounts|MeshDeterminism\.SameStateOnAnyThreadCount|viewer\.run_.*|shot\..*_f180)$'
+# TSan: the core tests that step the omp backend (with 2+ threads; under TSan a step is ~20x
+# slower, so the larger determinism and convergence runs are left to the plain suite).
+TSAN_TESTS='^(Interaction\..*|DragBadInput\..*|Determinism\.(NormalsAgreeBitwiseAcrossBackends|HashChangesWhenTheStateDoes)|sanitizer\..*)$'
+# Inputs per fuzz target in CI (a few seconds each); by hand: docs/SANITIZERS.md.
+FUZZ_RUNS=${FUZZ_RUNS:-50000}
+
+jobs=$(nproc)
+sup=$PWD/tests/sanitizers
+export MESA_SHADER_CACHE_DISABLE=true OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1
+export LSAN_OPTIONS=suppressions=$sup/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export TSAN_OPTIONS="suppressions=$sup/tsan.supp halt_on_error=1 second_deadlock_stack=1"
+symbolizer=$(command -v llvm-symbolizer || command -v llvm-symbolizer-14 || echo /usr/lib/llvm-14/bin/llvm-symbolizer)
+[ -x "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH=$symbolizer TSAN_SYMBOLIZER_PATH=$symbolizer
+
+configure() {  # configure DIR ARGS...
+  local dir=$1; shift
+  CC=clang CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDRAPE_TESTS=ON \
+    -DDRAPE_CUDA=OFF -DPython3_EXECUTABLE="$PWD/.venv/bin/python" "$@" ${DRAPE_SAN_CMAKE_ARGS:-} >/dev/null
+}
+
+for stage in "${stages[@]}"; do
+  case $stage in
+    asan)
+      echo "sanitize: ASan + UBSan suite"
+      configure build-asan -DDRAPE_SANITIZE=address,undefined -DDRAPE_FUZZ=ON
+      cmake --build build-asan -j"$jobs"
+      ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -E "$ASAN_SKIP"
+      ;;
+    fuzz)
+      echo "sanitize: fuzz targets, $FUZZ_RUNS inputs each"
+      [ -d build-asan ] || { configure build-asan -DDRAPE_SANITIZE=address,undefined -DDRAPE_FUZZ=ON; }
+      cmake --build build-asan -j"$jobs"
+      for corpus in tests/fuzz/corpus/*/; do
+        name=$(basename "$corpus")
+        work=$(mktemp -d)
+        dict=(); [ -f tests/fuzz/"$name".dict ] && dict=(-dict=tests/fuzz/"$name".dict)
+        # A fixed seed: CI explores the same inputs on the same code (a failure reproduces).
+        build-asan/tests/"$name" -runs="$FUZZ_RUNS" -seed=1 -max_len=4096 -rss_limit_mb=2048 \
+          "${dict[@]}" -artifact_prefix="$work/" "$work" "$corpus" 2>"$work/log" ||
+          { tail -n 60 "$work/log"; echo "sanitize: $name failed; the input is in $work"; exit 1; }
+        grep -E '^Done [0-9]+ runs' "$work/log"
+        rm -rf "$work"
+      done
+      ;;
+    tsan)
+      echo "sanitize: TSan over the OpenMP tests"
+      configure build-tsan -DDRAPE_SANITIZE=thread -DDRAPE_VIEWER=OFF
+      cmake --build build-tsan -j"$jobs" --target drape_tests sanitizer_canaries
+      ctest --test-dir build-tsan --output-on-failure -j"$jobs" --timeout 900 -R "$TSAN_TESTS"
+      ;;
+    *) echo "sanitize: unknown stage '$stage' (asan, tsan, fuzz)" >&2; exit 2 ;;
+  esac
+done
+echo "sanitize: ok"
