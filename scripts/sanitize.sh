@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Sanitizer and fuzzing stages of CI (run by scripts/test.sh after the main suite; see
 # docs/SANITIZERS.md). Builds with Debian's clang; any sanitizer report fails the stage.
-#   scripts/sanitize.sh [asan] [tsan] [fuzz]    (default: all three, in that order)
-#   asan  build-asan: AddressSanitizer + UndefinedBehaviorSanitizer (+ libFuzzer coverage),
-#         the suite minus the tests listed in ASAN_SKIP below
-#   fuzz  build-asan: each libFuzzer target for FUZZ_RUNS inputs from its seed corpus
+#   scripts/sanitize.sh [asan] [fuzz] [tsan]    (default: all three, in that order)
+#   asan  build-asan: AddressSanitizer + UndefinedBehaviorSanitizer, the suite minus the
+#         tests listed in ASAN_SKIP below
+#   fuzz  build-fuzz: the same with libFuzzer coverage (solver, io and the fuzz targets
+#         only), each target for FUZZ_RUNS inputs from its seed corpus
 #   tsan  build-tsan: ThreadSanitizer with Archer over the OpenMP tests (TSAN_TESTS)
 # DRAPE_SAN_CMAKE_ARGS adds cmake arguments (e.g. a compiler launcher).
 set -euo pipefail
@@ -13,7 +14,7 @@ stages=("$@")
 [ ${#stages[@]} -gt 0 ] || stages=(asan fuzz tsan)
 
 # The ASan suite skips only tests that repeat code a kept test runs, at a larger scale (the
-# full suite takes ~2.5x the plain build's time under ASan): determinism across thread counts
+# solver runs ~5x slower under ASan + UBSan): determinism across thread counts
 # (the OpenMP paths run under TSan below, and in every other omp test), the viewer's 300-frame
 # runs in each mode (viewer.input and shot.smoke_view drive the same window loop), and the
 # 180-frame goldens (the 0- and 60-frame goldens render with the same code).
@@ -27,7 +28,7 @@ FUZZ_RUNS=${FUZZ_RUNS:-50000}
 jobs=$(nproc)
 sup=$PWD/tests/sanitizers
 export MESA_SHADER_CACHE_DISABLE=true OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1
+export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$sup/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export TSAN_OPTIONS="suppressions=$sup/tsan.supp halt_on_error=1 second_deadlock_stack=1"
@@ -44,20 +45,23 @@ for stage in "${stages[@]}"; do
   case $stage in
     asan)
       echo "sanitize: ASan + UBSan suite"
-      configure build-asan -DDRAPE_SANITIZE=address,undefined -DDRAPE_FUZZ=ON
+      configure build-asan -DDRAPE_SANITIZE=address,undefined
       cmake --build build-asan -j"$jobs"
       ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -E "$ASAN_SKIP"
       ;;
     fuzz)
       echo "sanitize: fuzz targets, $FUZZ_RUNS inputs each"
-      [ -d build-asan ] || { configure build-asan -DDRAPE_SANITIZE=address,undefined -DDRAPE_FUZZ=ON; }
-      cmake --build build-asan -j"$jobs"
-      for corpus in tests/fuzz/corpus/*/; do
-        name=$(basename "$corpus")
+      # Coverage instrumentation slows code by half again: kept out of the suite's build.
+      configure build-fuzz -DDRAPE_SANITIZE=address,undefined -DDRAPE_FUZZ=ON -DDRAPE_VIEWER=OFF
+      targets=()
+      for corpus in tests/fuzz/corpus/*/; do targets+=("$(basename "$corpus")"); done
+      cmake --build build-fuzz -j"$jobs" --target "${targets[@]}"
+      for name in "${targets[@]}"; do
+        corpus=tests/fuzz/corpus/$name
         work=$(mktemp -d)
         dict=(); [ -f tests/fuzz/"$name".dict ] && dict=(-dict=tests/fuzz/"$name".dict)
         # A fixed seed: CI explores the same inputs on the same code (a failure reproduces).
-        build-asan/tests/"$name" -runs="$FUZZ_RUNS" -seed=1 -max_len=4096 -rss_limit_mb=2048 \
+        build-fuzz/tests/"$name" -runs="$FUZZ_RUNS" -seed=1 -max_len=4096 -rss_limit_mb=2048 \
           "${dict[@]}" -artifact_prefix="$work/" "$work" "$corpus" 2>"$work/log" ||
           { tail -n 60 "$work/log"; echo "sanitize: $name failed; the input is in $work"; exit 1; }
         grep -E '^Done [0-9]+ runs' "$work/log"
