@@ -123,6 +123,45 @@ std::string check_corner(std::string_view tok, const FaceContext& f, long long* 
     return "";
 }
 
+// A "v" line: three checked coordinates, written to out->text as the file spelled them.
+std::string clean_vertex(long long line, const std::vector<std::string_view>& tokens, ObjText* out) {
+    if (tokens.size() < 4) return at_line(line) + "a vertex needs three coordinates";
+    for (size_t k = 1; k <= 3; ++k) {
+        const std::string why = check_coordinate(tokens[k]);
+        if (!why.empty()) return at_line(line) + why;
+    }
+    out->text += 'v';
+    for (size_t k = 1; k <= 3; ++k) {
+        out->text += ' ';
+        out->text += tokens[k];
+    }
+    out->text += '\n';
+    return "";
+}
+
+// An "f" line: every corner checked; kept (vertex indices only) if it has 3+ corners.
+std::string clean_face(const FaceContext& face, const std::vector<std::string_view>& tokens, ObjText* out) {
+    const size_t corners = tokens.size() - 1;
+    if (corners > kMaxFaceCorners)
+        return at_line(face.line) + "a face with " + std::to_string(corners) + " corners (at most " +
+               std::to_string(kMaxFaceCorners) + ")";
+    std::string cleaned = "f";
+    for (size_t k = 1; k < tokens.size(); ++k) {
+        long long v = 0;
+        const std::string why = check_corner(tokens[k], face, &v);
+        if (!why.empty()) return why;
+        cleaned += ' ' + std::to_string(v);
+    }
+    if (corners < 3) {
+        if (out->short_faces++ == 0) out->first_short_line = face.line;
+        return "";
+    }
+    out->text += cleaned;
+    out->text += '\n';
+    ++out->faces;
+    return "";
+}
+
 }  // namespace
 
 std::string clean_obj_text(std::string_view raw, ObjText* out) {
@@ -152,46 +191,11 @@ std::string clean_obj_text(std::string_view raw, ObjText* out) {
         if (tokens.empty()) return;
         out->has_content = true;
         if (tokens[0] == "v") {
-            if (tokens.size() < 4) {
-                error = at_line(line) + "a vertex needs three coordinates";
-                return;
-            }
-            out->text += 'v';
-            for (size_t k = 1; k <= 3; ++k) {
-                const std::string why = check_coordinate(tokens[k]);
-                if (!why.empty()) {
-                    error = at_line(line) + why;
-                    return;
-                }
-                out->text += ' ';
-                out->text += tokens[k];
-            }
-            out->text += '\n';
+            error = clean_vertex(line, tokens, out);
             ++before;
-            return;
-        }
-        if (tokens[0] != "f") return;  // normals, texture coordinates, groups, materials: unused
-        const size_t corners = tokens.size() - 1;
-        if (corners > kMaxFaceCorners) {
-            error = at_line(line) + "a face with " + std::to_string(corners) + " corners (at most " +
-                    std::to_string(kMaxFaceCorners) + ")";
-            return;
-        }
-        const FaceContext face{line, out->faces + out->short_faces + 1, before, total};
-        std::string cleaned = "f";
-        for (size_t k = 1; k < tokens.size(); ++k) {
-            long long v = 0;
-            error = check_corner(tokens[k], face, &v);
-            if (!error.empty()) return;
-            cleaned += ' ' + std::to_string(v);
-        }
-        if (corners < 3) {
-            if (out->short_faces++ == 0) out->first_short_line = line;
-            return;
-        }
-        out->text += cleaned;
-        out->text += '\n';
-        ++out->faces;
+        } else if (tokens[0] == "f") {
+            error = clean_face(FaceContext{line, out->faces + out->short_faces + 1, before, total}, tokens, out);
+        }  // normals, texture coordinates, groups, materials: unused
     });
     out->vertices = total;
     return error;
