@@ -13,22 +13,28 @@ add_library(drape_solver STATIC
   src/common/host_cloth.cpp
   src/serial/serial_solver.cpp
   src/omp/omp_solver.cpp
+  src/omp/thread_governor.cpp
+  src/cpu/cpu_kernels.cpp
 )
 target_include_directories(drape_solver
   PUBLIC include
   PRIVATE src)
-target_link_libraries(drape_solver PUBLIC OpenMP::OpenMP_CXX PRIVATE drape_warnings)
+# Google Highway: portable SIMD with runtime dispatch for the CPU kernels (cpu/cpu_kernels.cpp).
+find_package(hwy REQUIRED)
+target_link_libraries(drape_solver PUBLIC OpenMP::OpenMP_CXX PRIVATE hwy::hwy drape_warnings)
 # Bitwise determinism across backends needs the same float operations everywhere: no
 # fused multiply-add contraction on the CPU (the default x86-64 target has none anyway).
 # -fno-math-errno: sqrtf becomes one instruction (no errno branch); results are unchanged.
 target_compile_options(drape_solver PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off -fno-math-errno>)
 
 if(DRAPE_CUDA)
-  enable_language(CUDA)
-  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES OR CMAKE_CUDA_ARCHITECTURES STREQUAL "52")
-    # sm_75 PTX runs on any card from Turing on (JIT); native code for Hopper.
+  # Unless the user names targets: sm_75 PTX runs on any card from Turing on (JIT); native
+  # code for Hopper. Set before enable_language, which would
+  # otherwise fill in the compiler's own default (sm_75 only with CUDA 13).
+  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
     set(CMAKE_CUDA_ARCHITECTURES "75-virtual;90-real")
   endif()
+  enable_language(CUDA)
   set(CMAKE_CUDA_STANDARD 17)
   set(CMAKE_CUDA_STANDARD_REQUIRED ON)
   find_package(CUDAToolkit REQUIRED)

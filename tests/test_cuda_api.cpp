@@ -89,15 +89,22 @@ TEST(CudaSolverApi, StateRoundTripAndSizeCheck) {
 
 TEST(CudaSolverApi, PinnedAndDraggedParticlesHoldTheirPlace) {
     DRAPE_REQUIRE_CUDA();
-    select_variant("graph-fold");
+    select_variant("graph");
     const ClothModel model = contact_scene(16);
     auto sim = make_sim(model, "cuda", SolveMode::Coloring);
     ASSERT_TRUE(sim);
+    auto ref = make_sim(model, "serial", SolveMode::Coloring);
+    ASSERT_TRUE(ref);
     const int pinned = 5;
-    sim->set_pinned(pinned, true);
-    const Vec3 target{0.3f, 2.5f, -0.1f};
-    sim->solver().set_particle(7, target, 0.0f);
-    ASSERT_TRUE(sim->step(20).ok());
+    // Held a little above where it starts: a hand that moves a particle metres in one frame
+    // flings the cloth (the same on every backend), which is not what this test is about.
+    const Vec3 target = model.positions[7] + Vec3{0.02f, 0.05f, 0.0f};
+    for (Simulation* s : {sim.get(), ref.get()}) {
+        s->set_pinned(pinned, true);
+        s->solver().set_particle(7, target, 0.0f);
+        ASSERT_TRUE(s->step(20).ok());
+    }
+    EXPECT_EQ(state_hash(sim->positions()), state_hash(ref->positions()));
     const std::vector<Vec3> x = sim->positions();
     EXPECT_EQ(x[pinned].x, model.positions[pinned].x);
     EXPECT_EQ(x[pinned].y, model.positions[pinned].y);
@@ -166,7 +173,7 @@ TEST(CudaSolverApi, WriteVerticesToDeviceInterleavesPositionsAndNormals) {
 TEST(CudaSolverApi, StageTimesSayWhetherFused) {
     DRAPE_REQUIRE_CUDA();
     const ClothModel model = contact_scene(10);
-    for (const char* v : {"launch", "graph", "graph-fold", "graph-pdl", "persistent:1", "cluster"}) {
+    for (const char* v : {"launch", "graph", "graph-pdl"}) {
         select_variant(v);
         auto sim = make_sim(model, "cuda", SolveMode::SeedSplit);
         ASSERT_TRUE(sim);
@@ -183,16 +190,17 @@ TEST(CudaSolverApi, StageTimesSayWhetherFused) {
         if (launch) {
             EXPECT_GT(t.ms[static_cast<int>(Stage::SolveJacobi)], 0.0);   // seed split has a Jacobi pass
             EXPECT_GT(t.ms[static_cast<int>(Stage::SolveColored)], 0.0);  // and colored stretch passes
-            EXPECT_GT(t.ms[static_cast<int>(Stage::Velocity)], 0.0);
-        } else {
-            EXPECT_EQ(t.ms[static_cast<int>(Stage::Velocity)], 0.0);
+            EXPECT_GT(t.ms[static_cast<int>(Stage::Integrate)], 0.0);
+            EXPECT_GT(t.ms[static_cast<int>(Stage::Normals)], 0.0);
         }
+        // The velocity update is folded into the next integrate and the frame's normals.
+        EXPECT_EQ(t.ms[static_cast<int>(Stage::Velocity)], 0.0) << v;
     }
 }
 
 TEST(CudaSolverApi, ParamsChangeTakesEffect) {
     DRAPE_REQUIRE_CUDA();
-    select_variant("graph-fold");
+    select_variant("graph");
     const ClothModel model = contact_scene(10);
     SimParams p;
     p.sphere = false;

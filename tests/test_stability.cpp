@@ -29,9 +29,10 @@ ClothModel stress_mesh(const std::string& name) {
 }
 
 std::unique_ptr<Simulation> make_sim(const ClothModel& m, const std::string& backend, SolveMode mode,
-                                     SimParams p = SimParams{}) {
+                                     SimParams p = SimParams{}, bool reference = false) {
     SolverOptions o;
     o.threads = 2;
+    o.reference = reference;
     auto r = Simulation::create(m, p, backend, mode, o);
     EXPECT_TRUE(r.ok()) << r.error();
     return r.ok() ? r.take() : nullptr;
@@ -53,28 +54,38 @@ void expect_in_scene(const std::vector<Vec3>& x, const SimParams& p, const std::
 class StressMesh : public ::testing::TestWithParam<const char*> {};
 
 // 300 frames (5 s: the fall, the contact that broke the seed's Jacobi, and the settling).
+// The serial backend's vector kernels and omp agree bitwise all along, and with the plain
+// scalar reference over the first 60 frames (through the contact).
 TEST_P(StressMesh, EveryModeOnEveryCpuBackendDrapesIt) {
     const ClothModel m = stress_mesh(GetParam());
     ASSERT_GT(m.num_particles(), 0);
     for (SolveMode mode : kModes) {
-        uint64_t hash[2] = {0, 0};
+        const std::string what = std::string(GetParam()) + " " + to_string(mode);
+        auto reference = make_sim(m, "serial", mode, SimParams{}, true);
+        ASSERT_TRUE(reference);
+        ASSERT_TRUE(reference->step(60).ok()) << what;
+        uint64_t at60[2] = {0, 0}, at300[2] = {0, 0};
         for (int b = 0; b < 2; ++b) {
             const std::string backend = b == 0 ? "serial" : "omp";
-            const std::string what = std::string(GetParam()) + " " + to_string(mode) + " " + backend;
             auto sim = make_sim(m, backend, mode);
             ASSERT_TRUE(sim);
-            const Status st = sim->step(300);
-            ASSERT_TRUE(st.ok()) << what << ": " << st.error;
+            Status st = sim->step(60);
+            ASSERT_TRUE(st.ok()) << what << " " << backend << ": " << st.error;
+            at60[b] = state_hash(sim->positions());
+            st = sim->step(240);
+            ASSERT_TRUE(st.ok()) << what << " " << backend << ": " << st.error;
             const std::vector<Vec3> x = sim->positions();
-            expect_in_scene(x, sim->params(), what);
-            hash[b] = state_hash(x);
+            expect_in_scene(x, sim->params(), what + " " + backend);
+            at300[b] = state_hash(x);
             if (b == 0) {
                 const StretchError e = stretch_error(m, x);
                 std::printf("[ stretch  ] %-12s %-8s mean %.3e max %.3e\n", GetParam(), to_string(mode), e.mean, e.max);
                 RecordProperty(std::string("stretch_mean_") + to_string(mode), std::to_string(e.mean));
             }
         }
-        EXPECT_EQ(hash[0], hash[1]) << GetParam() << " " << to_string(mode) << ": omp differs from serial";
+        EXPECT_EQ(at60[0], state_hash(reference->positions())) << what << ": kernels differ from the reference";
+        EXPECT_EQ(at60[0], at60[1]) << what << ": omp differs from serial";
+        EXPECT_EQ(at300[0], at300[1]) << what << ": omp differs from serial";
     }
 }
 
@@ -143,8 +154,9 @@ TEST(Plans, HubConstraintsAreSolvedByJacobi) {
 }
 
 // A 1 m cloth (20 x 20 cells of 5 cm) draped for 30 frames, one particle grabbed and moved
-// `jump` metres sideways in one frame, held there 30 frames, released for 30. The seed's
-// Jacobi turned NaN within 4 frames of a 1.4 m jump.
+// `jump` metres sideways in one frame (at most to the scene's edge, 2.7 m from the centre),
+// held there 30 frames, released for 30. The seed's Jacobi turned NaN within 4 frames of a
+// 1.4 m jump.
 void drag_jump(const std::string& backend, SolveMode mode, float jump) {
     GridSpec g;
     g.nx = g.ny = 20;
@@ -157,15 +169,19 @@ void drag_jump(const std::string& backend, SolveMode mode, float jump) {
     ASSERT_TRUE(sim->step(30).ok()) << what;
     Ray r{sim->positions()[220] + Vec3{0.0f, 1.0f, 0.0f}, Vec3{0.0f, -1.0f, 0.0f}};  // the centre
     ASSERT_TRUE(sim->grab(r)) << what;
-    r.origin.x += jump;
-    sim->drag(r);
     const int held = sim->grabbed();
+    const Vec3 from = sim->positions()[held];
+    r.origin.x += jump;
+    sim->drag(r);  // bounded to the scene (Simulation::drag): 100 m lands at its edge
+    const Vec3 target = sim->positions()[held];
+    EXPECT_GE(target.x - from.x, 0.99f * std::fmin(jump, 2.0f)) << what;
     for (int f = 0; f < 30; ++f) {
         const Status st = sim->step(1);
         ASSERT_TRUE(st.ok()) << what << ": " << st.error;
     }
     const Vec3 at = sim->positions()[held];
-    EXPECT_NEAR(at.x, r.origin.x, 1e-3f * (1.0f + jump)) << what;  // held where it was dragged
+    EXPECT_EQ(at.x, target.x) << what;  // held where it was dragged
+    EXPECT_EQ(at.y, target.y) << what;
     sim->release();
     for (int f = 0; f < 30; ++f) {
         const Status st = sim->step(1);

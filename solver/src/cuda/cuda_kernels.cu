@@ -10,8 +10,8 @@ namespace {
 int blocks_for(int n) { return (n + kBlock - 1) / kBlock; }
 
 // Programmatic dependent launch (sm_90): a kernel lets the next one start launching at once,
-// reads what no earlier kernel writes (constraints, CSR offsets), then waits for the previous
-// grid to finish before touching particles. Both are no-ops in a launch without the attribute.
+// reads what no earlier kernel writes (constraints), then waits for the previous grid to
+// finish before touching particles. Both are no-ops in a launch without the attribute.
 __device__ __forceinline__ void pdl_launch_dependents() {
 #if defined(__CUDA_ARCH__) && __CUDA_ARCH__ >= 900
     asm volatile("griddepcontrol.launch_dependents;" ::: "memory");

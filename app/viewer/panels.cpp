@@ -1,0 +1,209 @@
+// The Solver panel, the helpers the panels share, and Panels::draw (the other windows have a
+// file each: panels_scene.cpp, panels_stats.cpp, panels_overlay.cpp).
+#include "viewer/panels.h"
+
+#include <algorithm>
+
+#include "viewer/panels_internal.h"
+
+namespace drape {
+
+void push_history(std::vector<float>& history, float value) {
+    history.push_back(value);
+    if (history.size() > static_cast<size_t>(kHistory))
+        history.erase(history.begin(), history.begin() + static_cast<long>(history.size() - kHistory));
+}
+
+char mode_key(SolveMode m) {
+    switch (m) {
+        case SolveMode::Jacobi: return 'j';
+        case SolveMode::Coloring: return 'c';
+        case SolveMode::Hybrid: return 'h';
+        case SolveMode::SeedSplit: break;
+    }
+    return '\0';
+}
+
+void note_rect(std::map<std::string, std::array<float, 4>>& rects, const std::string& name) {
+    const ImVec2 lo = ImGui::GetItemRectMin(), size = ImGui::GetItemRectSize();
+    rects[name] = {lo.x, lo.y, size.x, size.y};
+}
+
+ViewRect free_area(int w, int h, bool panels_shown) {
+    using L = PanelLayout;
+    const float left = L::kLeftWidth + 2 * L::kMargin, right = L::kRightWidth + 2 * L::kMargin;
+    const float bottom = L::kBottomHeight + 2 * L::kMargin;
+    const float fw = static_cast<float>(std::max(w, 1)), fh = static_cast<float>(std::max(h, 1));
+    // Below a third of the window left free, framing into the rest would show nothing.
+    if (!panels_shown || fw - left - right < fw / 3.0f || fh - bottom < fh / 2.0f) return ViewRect{};
+    return ViewRect{left / fw, 0.0f, 1.0f - right / fw, 1.0f - bottom / fh};
+}
+
+void emit(std::vector<Action>& out, Action::Kind kind) {
+    Action a;
+    a.kind = kind;
+    out.push_back(a);
+}
+
+void emit_params(std::vector<Action>& out, const SimParams& p) {
+    Action a;
+    a.kind = Action::Kind::SetParams;
+    a.params = p;
+    out.push_back(a);
+}
+
+void emit_rebuild(std::vector<Action>& out, const SceneDesc& scene) {
+    Action a;
+    a.kind = Action::Kind::Rebuild;
+    a.scene = scene;
+    out.push_back(a);
+}
+
+ImU32 to_imgui(Rgb c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
+
+namespace {
+
+void backend_row(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r) {
+    const std::string current = stats.backend.name;
+    ImGui::Text("%s on %s", current.c_str(), stats.backend.device.c_str());
+    if (!stats.backend_note.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("%s", stats.backend_note.c_str());
+        ImGui::PopStyleColor();
+    }
+    const bool backend_open = ImGui::BeginCombo("backend", current.c_str());
+    note_rect(r, "backend");
+    if (!backend_open) return;
+    for (const std::string& b : ui.backends) {
+        if (ImGui::Selectable(b.c_str(), b == current) && b != current) {
+            Action a;
+            a.kind = Action::Kind::SetBackend;
+            a.backend = b;
+            out.push_back(a);
+        }
+    }
+    ImGui::EndCombo();
+}
+
+// Two radio buttons a row, recorded under the mode's label.
+void mode_buttons(const Simulation& sim, std::vector<Action>& out, Rects& r) {
+    const std::vector<SolveMode>& modes = solve_modes();
+    for (size_t i = 0; i < modes.size(); ++i) {
+        if (i % 2) ImGui::SameLine(160);
+        const char key = mode_key(modes[i]);
+        const std::string label = key ? std::string(mode_label(modes[i])) + " (" + key + ")" : mode_label(modes[i]);
+        const bool pressed = ImGui::RadioButton(label.c_str(), sim.mode() == modes[i]);
+        note_rect(r, mode_label(modes[i]));
+        if (pressed && sim.mode() != modes[i]) {
+            Action a;
+            a.kind = Action::Kind::SetMode;
+            a.mode = modes[i];
+            out.push_back(a);
+        }
+    }
+}
+
+void parameter_sliders(const Simulation& sim, std::vector<Action>& out, Rects& r) {
+    SimParams p = sim.params();
+    bool changed = false;
+    changed |= ImGui::SliderInt("substeps", &p.substeps, 1, 100);
+    note_rect(r, "substeps");
+    changed |= ImGui::SliderFloat("Jacobi scale", &p.jacobi_scale, 0.05f, kMaxJacobiScale, "%.2f");
+    note_rect(r, "Jacobi scale");
+    float frac = sim.hybrid_fraction();
+    ImGui::SliderFloat("hybrid threshold", &frac, 0.0f, 0.2f, "%.3f");
+    note_rect(r, "hybrid threshold");
+    if (ImGui::IsItemDeactivatedAfterEdit()) {  // replanning per slider tick would stall
+        Action a;
+        a.kind = Action::Kind::SetHybrid;
+        a.fraction = frac;
+        out.push_back(a);
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("colors with at least this fraction of all constraints stay colored;\n"
+                          "smaller ones join one Jacobi pass");
+    ImGui::TextUnformatted("compliance (m/N, 0 = hard)");
+    for (int t = 0; t < kNumConstraintTypes; ++t) {
+        const char* name = to_string(static_cast<ConstraintType>(t));
+        changed |= ImGui::SliderFloat(name, &p.compliance[t], 0.0f, 1e-2f, "%.1e", ImGuiSliderFlags_Logarithmic);
+        note_rect(r, name);
+    }
+    changed |= ImGui::DragFloat3("gravity", &p.gravity.x, 0.1f, -50.0f, 50.0f, "%.1f");
+    note_rect(r, "gravity");
+    if (changed) emit_params(out, p);
+}
+
+void run_buttons(const UiState& ui, std::vector<Action>& out, Rects& r) {
+    // "###pause": one ID whichever label shows, so a click lands on the same widget.
+    if (ImGui::Button(ui.paused ? "Resume (p)###pause" : "Pause (p)###pause")) emit(out, Action::Kind::TogglePause);
+    note_rect(r, "Pause");
+    ImGui::SameLine();
+    if (ImGui::Button("Step (space)")) emit(out, Action::Kind::Step);
+    note_rect(r, "Step");
+    ImGui::SameLine();
+    if (ImGui::Button("Reset (r)")) emit(out, Action::Kind::Reset);
+    note_rect(r, "Reset");
+}
+
+void view_toggles(UiState& ui, std::vector<Action>& out, Rects& r) {
+    ImGui::Checkbox("wireframe (w)", &ui.view.wireframe);
+    note_rect(r, "wireframe");
+    ImGui::SameLine(160);
+    ImGui::Checkbox("ground", &ui.view.show_ground);
+    note_rect(r, "ground");
+    ImGui::Checkbox("paint by pass", &ui.view.pass_view);
+    note_rect(r, "paint by pass");
+    if (ui.view.pass_view) {
+        const char* filters[] = {"all types", "stretch", "shear", "bending"};
+        int f = ui.view.pass_type + 1;
+        ImGui::SameLine(160);
+        ImGui::SetNextItemWidth(-1.0f);
+        if (ImGui::Combo("##type", &f, filters, 4)) ui.view.pass_type = f - 1;
+        note_rect(r, "pass type");
+    }
+    if (ImGui::Button("Frame (f)")) emit(out, Action::Kind::Frame);
+    note_rect(r, "Frame");
+    ImGui::SameLine();
+    ImGui::TextDisabled("Tab hides the UI, Esc quits");
+    ImGui::TextDisabled("RMB orbit, MMB pan, wheel zoom  (more: hover)");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("left drag on the cloth: drag it (Shift: never orbit)\n"
+                          "left drag beside it: orbit\n"
+                          "Ctrl+click: pin or unpin a particle\n"
+                          "let go of a drag with Ctrl held: it stays pinned there");
+}
+
+}  // namespace
+
+void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r) {
+    ImGui::SetNextWindowPos(ImVec2(PanelLayout::kMargin, PanelLayout::kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(PanelLayout::kLeftWidth, 0), ImVec2(PanelLayout::kLeftWidth, 10000));
+    if (!ImGui::Begin("Solver", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::End();
+        return;
+    }
+    ImGui::PushItemWidth(-kLabelWidth);
+    backend_row(stats, ui, out, r);
+    mode_buttons(sim, out, r);
+    parameter_sliders(sim, out, r);
+    run_buttons(ui, out, r);
+    ImGui::Separator();
+    view_toggles(ui, out, r);
+    ImGui::PopItemWidth();
+    ImGui::End();
+}
+
+std::vector<Action> Panels::draw(const Simulation& sim, const Stats& stats, UiState& ui) {
+    std::vector<Action> out;
+    rects_.clear();
+    if (ui.show_panels) {
+        solver_panel(sim, stats, ui, out, rects_);
+        scene_panel(sim, stats, ui, out, rects_);
+        stats_panel(sim, stats, ui);
+        timeline_panel(stats, ui, out, rects_);
+    }
+    if (ui.view.pass_view) pass_legend(sim, ui, rects_);
+    return out;
+}
+
+}  // namespace drape

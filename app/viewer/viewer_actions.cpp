@@ -1,0 +1,234 @@
+// Applying what the panels, keys and mouse asked for. Runs only while the solver is idle.
+#include <algorithm>
+#include <cmath>
+
+#include "drape/pick.h"
+#include "drape/scene.h"
+#include "viewer/viewer_app_impl.h"
+
+namespace drape {
+
+void ViewerApp::Impl::apply_pointer(const InputState& in) {
+    if (pointer.grab) {
+        pointer.grab = false;
+        const std::vector<Vec3> x = sim->positions();
+        const PickHit hit = pick(sim->model().triangles, x, pointer.grab_ray);
+        if (sim->grab(pointer.grab_ray)) {
+            grab_t = hit.t;
+            ui.view.marked = sim->grabbed();
+            ui.view.marked_at = ray_point(pointer.grab_ray, grab_t);
+        } else {
+            left_grabbing = false;
+            // A left drag that misses the cloth orbits, unless Shift or Ctrl asked for the cloth only.
+            left_orbiting = in.mouse_down[kMouseLeft] && !in.shift && !in.ctrl;
+        }
+    }
+    if (pointer.drag) {
+        pointer.drag = false;
+        if (sim->grabbed() >= 0) {
+            sim->drag(pointer.drag_ray);
+            ui.view.marked_at = ray_point(pointer.drag_ray, grab_t);
+        }
+    }
+    if (pointer.release) {
+        pointer.release = false;
+        if (pointer.pin_on_release && sim->grabbed() >= 0) sim->set_pinned(sim->grabbed(), true);
+        sim->release();
+        ui.view.marked = -1;
+        refresh_pins();
+    }
+    if (pointer.toggle_pin) {
+        pointer.toggle_pin = false;
+        const PickHit hit = pick(sim->model().triangles, sim->positions(), pointer.pin_ray);
+        if (hit.particle >= 0) {
+            sim->set_pinned(hit.particle, sim->inv_masses()[hit.particle] != 0.0f);
+            refresh_pins();
+        }
+    }
+}
+
+void ViewerApp::Impl::apply_actions() {
+    std::vector<Action> todo;
+    todo.swap(actions);
+    for (const Action& a : todo) apply(a);
+}
+
+void ViewerApp::Impl::apply(const Action& a) {
+    switch (a.kind) {
+        case Action::Kind::TogglePause:
+            ui.paused = !ui.paused;
+            break;
+        case Action::Kind::Step:
+            if (ui.paused) ++step_requests;
+            break;
+        case Action::Kind::Reset:
+            reset();
+            break;
+        case Action::Kind::Frame:
+            frame_camera(false);
+            break;
+        case Action::Kind::Seek:
+            seek(a.frame);
+            break;
+        case Action::Kind::SetMode:
+            if (sim->mode() != a.mode) {
+                sim->set_mode(a.mode);
+                renderer.set_cloth(sim->model(), sim->plan());
+            }
+            break;
+        case Action::Kind::SetHybrid:
+            sim->set_hybrid_fraction(a.fraction);
+            renderer.set_cloth(sim->model(), sim->plan());
+            break;
+        case Action::Kind::SetBackend: {
+            if (a.backend == sim->solver().info().name) break;
+            Status s = sim->set_backend(a.backend, config.scene.solve.options);
+            if (!s.ok()) {
+                stats.error = "backend " + a.backend + ": " + s.error;
+            } else {
+                stats.backend_note = "chosen in the Solver panel";
+                stats.error.clear();
+            }
+            refresh_backend();
+            renderer.set_cloth(sim->model(), sim->plan());  // the interop buffer re-registers
+            break;
+        }
+        case Action::Kind::SetParams: {
+            Status s = sim->set_params(a.params);
+            if (!s.ok()) stats.error = s.error;
+            break;
+        }
+        case Action::Kind::Rebuild: {
+            Status s = rebuild(a.scene);
+            if (!s.ok()) stats.error = s.error;
+            break;
+        }
+    }
+    update_title();
+}
+
+Status ViewerApp::Impl::rebuild(const SceneDesc& scene) {
+    // The new cloth runs with the running parameters, mode and backend.
+    SceneDesc next_scene = scene;
+    next_scene.params = sim->params();
+    next_scene.solve.mode = sim->mode();
+    next_scene.solve.hybrid_fraction = sim->hybrid_fraction();
+    next_scene.solve.backend = sim->solver().info().name;
+    next_scene.solve.options = config.scene.solve.options;
+    std::vector<std::string> warnings;
+    Result<ClothModel> cloth = build_cloth(next_scene, &warnings);
+    if (!cloth) return Status::failure(cloth.error());
+    auto next = create_simulation(next_scene, cloth.take());
+    if (!next) return Status::failure(next.error());
+    sim = next.take();
+    ui.scene = next_scene;
+    ui.view.marked = -1;
+    left_grabbing = false;
+    owed_frames = 0.0;
+    stats.error = warnings.empty() ? "" : "mesh: " + warnings.front();
+    stats.frame = 0;
+    refresh_backend();
+    on_new_cloth();
+    upload_vertices(last_time);
+    return Status::success();
+}
+
+void ViewerApp::Impl::on_new_cloth() {
+    renderer.set_cloth(sim->model(), sim->plan());
+    for (int t = 0; t < kNumConstraintTypes; ++t)  // counted once: a pass over all constraints
+        stats.type_counts[t] = sim->model().count(static_cast<ConstraintType>(t));
+    Box built;
+    for (const Vec3& p : sim->model().positions) built.add(p);
+    stats.cloth_size = built.empty() ? Vec3{} : built.hi - built.lo;
+    ui.view.pass_index = -1;
+    replay.clear();
+    replay.record(sim->frame(), sim->state());
+    update_replay_stats();
+    refresh_pins();
+    frame_camera(true);
+}
+
+void ViewerApp::Impl::reset() {
+    sim->reset();
+    ui.view.marked = -1;
+    left_grabbing = false;
+    owed_frames = 0.0;
+    stats.error.clear();
+    stats.frame = 0;
+    replay.clear();
+    replay.record(sim->frame(), sim->state());
+    update_replay_stats();
+    refresh_pins();
+    frame_camera(true);
+}
+
+void ViewerApp::Impl::frame_camera(bool start_view) {
+    const SimParams& prm = sim->params();
+    Box box;
+    for (const Vec3& p : sim->positions()) box.add(p);
+    if (box.empty()) return;
+    if (prm.sphere) {
+        const Vec3 r{prm.sphere_radius, prm.sphere_radius, prm.sphere_radius};
+        box.add(prm.sphere_center - r);
+        box.add(prm.sphere_center + r);
+    }
+    // The ground under the cloth: where it falls to, or hangs down towards.
+    if (prm.ground) box.lo.y = std::min(box.lo.y, 0.0f);
+    Camera& cam = ui.view.camera;
+    if (start_view) {
+        cam = Camera();
+        cam.pitch = 0.45f;  // from above the cloth's start height: never edge-on at frame 0
+    }
+    const InputState& in = platform.input();
+    const float aspect = static_cast<float>(std::max(in.window_w, 1)) / static_cast<float>(std::max(in.window_h, 1));
+    cam.frame(box, aspect, free_area(in.window_w, in.window_h, ui.show_panels));
+}
+
+void ViewerApp::Impl::refresh_pins() {
+    ui.view.pins.clear();
+    const std::vector<float>& w = sim->inv_masses();
+    if (std::find(w.begin(), w.end(), 0.0f) == w.end()) return;
+    const std::vector<Vec3> x = sim->positions();
+    for (size_t i = 0; i < w.size(); ++i)
+        if (w[i] == 0.0f) ui.view.pins.push_back(x[i]);
+}
+
+void ViewerApp::Impl::seek(long long frame) {
+    const ParticleState* state = replay.find(frame);
+    if (!state) return;
+    Status s = sim->restore(*state, frame);
+    if (!s.ok()) {
+        stats.error = s.error;
+        return;
+    }
+    ui.paused = true;
+    ui.view.marked = -1;
+    left_grabbing = false;
+    owed_frames = 0.0;
+    stats.frame = frame;
+    refresh_pins();
+}
+
+void ViewerApp::Impl::update_replay_stats() {
+    stats.replay_frames = replay.size();
+    stats.replay_first = replay.size() > 0 ? replay.first() : sim->frame();
+    stats.replay_capacity = Replay::capacity(sim->model().num_particles());
+    stats.replay_mb = static_cast<double>(replay.bytes()) / (1024.0 * 1024.0);
+}
+
+void ViewerApp::Impl::refresh_backend() {
+    stats.backend = sim->solver().info();
+    if (config.reproducible) {  // goldens must not name this machine's CPU or GPU
+        stats.backend.device = "this machine";
+        stats.backend.threads = 0;
+    }
+}
+
+void ViewerApp::Impl::update_title() {
+    std::string t = "drape - " + sim->model().name + " - " + std::string(to_string(sim->mode())) + " - " +
+                    stats.backend.name;
+    if (!stats.backend_note.empty()) t += " (" + stats.backend_note + ")";
+    platform.set_title(t);
+}
+
+}  // namespace drape
