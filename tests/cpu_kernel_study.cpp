@@ -123,8 +123,8 @@ int run(int n, int repeats) {
         });
         const double gather = best_ms(repeats, [&] {
             cpu::jacobi_rates(jac.consts, jac.plan.adjacency[0], jac.g.data(), jac.rate.data(), 0, jac.n());
-            cpu::jacobi_apply(jac.plan.adjacency[0], jac.g.data(), jac.plan.constraints.data(), jac.rate.data(), pj.w,
-                              pj.xw, 0, jac.n());
+            cpu::jacobi_fractions(jac.constraints(), jac.rate.data(), jac.g.data(), jp.begin, jp.end);
+            cpu::jacobi_apply(jac.plan.adjacency[0], jac.g.data(), pj.w, pj.xw, 0, jac.n());
         });
         std::printf("%-10s %2d ln  colored %5.2f ns/solve  integrate %5.2f ns/particle  jacobi %5.2f + %5.2f ns/solve\n",
                     cpu::simd_target().c_str(), cpu::simd_lanes(), colored * 1e6 / solves, integ * 1e6 / particles,

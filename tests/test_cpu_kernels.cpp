@@ -187,7 +187,6 @@ TEST(CpuKernels, JacobiTermsRatesAndGatherMatchTheFormulas) {
         std::mt19937 rng(9);
         std::uniform_int_distribution<int> pick(0, 299);
         ConstraintSet k;
-        std::vector<DistanceConstraint> cons;
         for (int c = 0; c < 517; ++c) {
             int a = pick(rng), b = pick(rng);
             if (a == b) b = (b + 1) % 300;
@@ -196,7 +195,6 @@ TEST(CpuKernels, JacobiTermsRatesAndGatherMatchTheFormulas) {
             k.b.push_back(b);
             k.rest.push_back(0.2f);
             k.alpha.push_back(c % 2 ? 0.0f : 1e-4f);
-            cons.push_back(DistanceConstraint{a, b, 0.2f, ConstraintType::Stretch});
         }
         s.pack();
         const int m = static_cast<int>(k.a.size());
@@ -232,12 +230,14 @@ TEST(CpuKernels, JacobiTermsRatesAndGatherMatchTheFormulas) {
         EXPECT_EQ(std::memcmp(rate.data(), rate_ref.data(), sizeof(float) * 300), 0);
         std::vector<Vec3> move(300), x = s.x;
         for (int c = 0; c < m; ++c) {
-            const float f = jacobi_fraction(rate_ref[k.a[c]], rate_ref[k.b[c]]);
-            jacobi_add(move[k.a[c]], ref[c], s.w[k.a[c]], f, false);
-            jacobi_add(move[k.b[c]], ref[c], s.w[k.b[c]], f, true);
+            jacobi_scale_term(ref[c], jacobi_fraction(rate_ref[k.a[c]], rate_ref[k.b[c]]));
+            jacobi_add(move[k.a[c]], ref[c], s.w[k.a[c]], false);
+            jacobi_add(move[k.b[c]], ref[c], s.w[k.b[c]], true);
         }
         for (int i = 0; i < 300; ++i) x[i] += move[i];
-        cpu::jacobi_apply(adj, got.data(), cons.data(), rate.data(), s.w.data(), s.xw.data(), 0, 300);
+        cpu::jacobi_fractions(k.arrays(), rate.data(), got.data(), 0, m);
+        EXPECT_EQ(std::memcmp(got.data(), ref.data(), m * sizeof(JacobiTerm)), 0);
+        cpu::jacobi_apply(adj, got.data(), s.w.data(), s.xw.data(), 0, 300);
         EXPECT_TRUE(same_bits(s.unpacked(), x));
     });
 }

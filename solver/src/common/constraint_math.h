@@ -116,9 +116,10 @@ DRAPE_HD Vec3 finish_normal(Vec3 n) {
 // direction n_c and multiplier step dlambda_c (jacobi_term). Each particle i bounds how much
 // its constraints can overlap, b_i = (tr G_i^4)^(1/4) >= lambda_max(G_i), G_i = sum n_c n_c^T
 // over its constraints in the pass, and takes the rate r_i = omega / b_i (jacobi_rate). Both
-// ends of c then move by the same fraction s_c = min(r_a, r_b) of their XPBD correction:
+// ends of c then move by the same fraction s_c = min(r_a, r_b) of their XPBD correction
+// (jacobi_scale_term folds it into dlambda_c, then gather_jacobi sums per particle):
 //
-//     dx_a += s_c w_a dlambda_c n_c,   dx_b -= s_c w_b dlambda_c n_c   (gather_jacobi).
+//     dx_a += s_c w_a dlambda_c n_c,   dx_b -= s_c w_b dlambda_c n_c.
 //
 // Equal fractions at both ends keep linear momentum (m_a dx_a + m_b dx_b = 0); a per-particle
 // scale does not, and a cloth resting on the ground crawls away (docs/BENCHMARKS.md).
@@ -187,25 +188,25 @@ DRAPE_HD float gather_jacobi_rate(const int32_t* entries, int begin, int end, co
     return jacobi_rate(s, omega);
 }
 
-/// Adds one constraint's move of a particle (inverse mass w) to `d`: the fraction s of its
-/// XPBD correction, negated when the particle is the constraint's b.
-DRAPE_HD void jacobi_add(Vec3& d, const JacobiTerm& t, float w, float s, bool b_side) {
-    Vec3 c = t.n * (w * (s * t.dlambda));
-    if (b_side) d -= c; else d += c;
-}
-
 /// The smaller of two rates: the fraction both ends of a constraint move by.
 DRAPE_HD float jacobi_fraction(float ra, float rb) { return ra < rb ? ra : rb; }
 
-/// Move of particle i (inverse mass w, rate rate[i]) over its CSR row, in entry order.
-DRAPE_HD Vec3 gather_jacobi(const int32_t* entries, int begin, int end, const JacobiTerm* terms,
-                            const DistanceConstraint* cons, const float* rate, int i, float w) {
+/// Scales a term's multiplier step by its fraction (before the gather).
+DRAPE_HD void jacobi_scale_term(JacobiTerm& t, float fraction) { t.dlambda = fraction * t.dlambda; }
+
+/// Adds one scaled term's move of a particle (inverse mass w) to `d`, negated when the
+/// particle is the constraint's b.
+DRAPE_HD void jacobi_add(Vec3& d, const JacobiTerm& t, float w, bool b_side) {
+    Vec3 c = t.n * (w * t.dlambda);
+    if (b_side) d -= c; else d += c;
+}
+
+/// Move of one particle (inverse mass w) over its CSR row of scaled terms, in entry order.
+DRAPE_HD Vec3 gather_jacobi(const int32_t* entries, int begin, int end, const JacobiTerm* terms, float w) {
     Vec3 d{0.0f, 0.0f, 0.0f};
     for (int k = begin; k < end; ++k) {
         const int e = entries[k];
-        const bool b_side = (e & 1) != 0;
-        const DistanceConstraint& c = cons[e >> 1];
-        jacobi_add(d, terms[e >> 1], w, jacobi_fraction(rate[i], rate[b_side ? c.a : c.b]), b_side);
+        jacobi_add(d, terms[e >> 1], w, (e & 1) != 0);
     }
     return d;
 }

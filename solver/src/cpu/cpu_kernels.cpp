@@ -141,11 +141,17 @@ HWY_INLINE void surfaces_lanes(DF d, const SubstepConsts& c, VF w, V3& x) {
     const auto moves = hn::Not(hn::Eq(w, hn::Zero(d)));
     if (c.sphere) {
         const V3 center = splat3(d, c.sphere_center);
-        const VF radius = hn::Set(d, c.sphere_radius);
         const V3 dd = sub(x, center);
-        const VF len = length(dd);
-        const auto inside = hn::And(hn::Lt(len, radius), hn::Gt(len, hn::Set(d, kMinConstraintLength)));
-        x = select(hn::And(moves, inside), add(center, mul(dd, hn::Div(radius, len))), x);
+        const VF d2 = hn::Add(hn::Add(hn::Mul(dd.x, dd.x), hn::Mul(dd.y, dd.y)), hn::Mul(dd.z, dd.z));
+        // Almost always every lane is well outside: skip the square root and the division.
+        // (The margin keeps every lane the exact test below could take.)
+        const float r_margin = 1.001f * c.sphere_radius;
+        if (!hn::AllFalse(d, hn::And(moves, hn::Lt(d2, hn::Set(d, r_margin * r_margin))))) {
+            const VF radius = hn::Set(d, c.sphere_radius);
+            const VF len = hn::Sqrt(d2);  // length(dd)
+            const auto inside = hn::And(hn::Lt(len, radius), hn::Gt(len, hn::Set(d, kMinConstraintLength)));
+            x = select(hn::And(moves, inside), add(center, mul(dd, hn::Div(radius, len))), x);
+        }
     }
     if (c.ground) {
         const auto low = hn::And(moves, hn::Lt(x.y, hn::Zero(d)));
@@ -320,6 +326,56 @@ void JacobiTerms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int 
     }
 }
 
+// gather_jacobi_rate for a vector of particles, one per lane: row entry k of every lane in
+// step k (lanes whose row has ended keep their sums), the six Gram sums and the bound in the
+// scalar formula's order. Rows are short and random: gathers instead of a scalar loop per
+// particle, whose six dependent sums were the cost (docs/BENCHMARKS.md, "Stability").
+void JacobiRates(const SubstepConsts& c, const int32_t* off, const int32_t* ent, const JacobiTerm* g, float* rate,
+                 int begin, int end) {
+    int i = begin;
+#if DRAPE_BLOCKS
+    const DF d;
+    const DI di;
+    const int n = static_cast<int>(hn::Lanes(d));
+    const float* gf = reinterpret_cast<const float*>(g);
+    for (; i + n <= end; i += n) {
+        const VI row = hn::LoadU(di, off + i);
+        const VI len = hn::Sub(hn::LoadU(di, off + i + 1), row);
+        const int longest = hn::GetLane(hn::MaxOfLanes(di, len));
+        VF s[6];
+        for (VF& v : s) v = hn::Zero(d);
+        for (int k = 0; k < longest; ++k) {
+            const auto on_i = hn::Lt(hn::Set(di, k), len);
+            const auto on = hn::RebindMask(d, on_i);
+            // Lanes past their row read entry 0 (a valid term) and keep their sums.
+            const VI e = hn::GatherIndex(di, ent, hn::IfThenElseZero(on_i, hn::Add(row, hn::Set(di, k))));
+            const VI base = hn::ShiftLeft<2>(hn::ShiftRight<1>(e));  // 4 floats per term
+            const VF nx = hn::GatherIndex(d, gf, base);
+            const VF ny = hn::GatherIndex(d, gf, hn::Add(base, hn::Set(di, 1)));
+            const VF nz = hn::GatherIndex(d, gf, hn::Add(base, hn::Set(di, 2)));
+            const VF prod[6] = {hn::Mul(nx, nx), hn::Mul(ny, ny), hn::Mul(nz, nz),
+                                hn::Mul(nx, ny), hn::Mul(nx, nz), hn::Mul(ny, nz)};
+            for (int j = 0; j < 6; ++j) s[j] = hn::IfThenElse(on, hn::Add(s[j], prod[j]), s[j]);
+        }
+        // jacobi_rate: G^2, tr G^4, its fourth root, omega / bound.
+        const VF a = s[0], b = s[1], cc = s[2], xy = s[3], xz = s[4], yz = s[5];
+        const VF q0 = hn::Add(hn::Add(hn::Mul(a, a), hn::Mul(xy, xy)), hn::Mul(xz, xz));
+        const VF q1 = hn::Add(hn::Add(hn::Mul(xy, xy), hn::Mul(b, b)), hn::Mul(yz, yz));
+        const VF q2 = hn::Add(hn::Add(hn::Mul(xz, xz), hn::Mul(yz, yz)), hn::Mul(cc, cc));
+        const VF q3 = hn::Add(hn::Add(hn::Mul(a, xy), hn::Mul(xy, b)), hn::Mul(xz, yz));
+        const VF q4 = hn::Add(hn::Add(hn::Mul(a, xz), hn::Mul(xy, yz)), hn::Mul(xz, cc));
+        const VF q5 = hn::Add(hn::Add(hn::Mul(xy, xz), hn::Mul(b, yz)), hn::Mul(yz, cc));
+        const VF off_diag = hn::Add(hn::Add(hn::Mul(q3, q3), hn::Mul(q4, q4)), hn::Mul(q5, q5));
+        const VF tr4 = hn::Add(hn::Add(hn::Add(hn::Mul(q0, q0), hn::Mul(q1, q1)), hn::Mul(q2, q2)),
+                               hn::Mul(hn::Set(d, 2.0f), off_diag));
+        const VF bound = hn::Sqrt(hn::Sqrt(tr4));
+        const auto some = hn::Gt(bound, hn::Zero(d));
+        hn::StoreU(hn::IfThenElseZero(some, hn::Div(hn::Set(d, c.jacobi_scale), bound)), d, rate + i);
+    }
+#endif
+    for (; i < end; ++i) rate[i] = gather_jacobi_rate(ent, off[i], off[i + 1], g, c.jacobi_scale);
+}
+
 int Lanes() { return static_cast<int>(hn::Lanes(DF())); }
 
 }  // namespace HWY_NAMESPACE
@@ -333,6 +389,7 @@ HWY_EXPORT(Integrate);
 HWY_EXPORT(Velocity);
 HWY_EXPORT(SolveColored);
 HWY_EXPORT(JacobiTerms);
+HWY_EXPORT(JacobiRates);
 HWY_EXPORT(Lanes);
 
 void integrate(const SubstepConsts& c, const ParticleArrays& p, int begin, int end, bool fold_velocity) {
@@ -353,18 +410,25 @@ void jacobi_terms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int
 
 void jacobi_rates(const SubstepConsts& c, const Csr& adjacency, const JacobiTerm* g, float* rate, int begin,
                   int end) {
-    const int32_t* off = adjacency.offsets.data();
-    const int32_t* ent = adjacency.entries.data();
-    for (int i = begin; i < end; ++i) rate[i] = gather_jacobi_rate(ent, off[i], off[i + 1], g, c.jacobi_scale);
+    if (adjacency.entries.empty()) {  // no terms: no directions, rate 0 (and no entry 0 to read)
+        for (int i = begin; i < end; ++i) rate[i] = 0.0f;
+        return;
+    }
+    HWY_DYNAMIC_DISPATCH(JacobiRates)(c, adjacency.offsets.data(), adjacency.entries.data(), g, rate, begin, end);
 }
 
-void jacobi_apply(const Csr& adjacency, const JacobiTerm* g, const DistanceConstraint* cons, const float* rate,
-                  const float* w, float* xw, int begin, int end) {
+void jacobi_fractions(const ConstraintArrays& k, const float* rate, JacobiTerm* g, int begin, int end) {
+    for (int c = begin; c < end; ++c) jacobi_scale_term(g[c], jacobi_fraction(rate[k.a[c]], rate[k.b[c]]));
+}
+
+void jacobi_apply(const Csr& adjacency, const JacobiTerm* g, const float* w, float* xw, int begin, int end) {
+    // Scalar: a vector version with gathers measured slower (2.75 against 2.16 ns per
+    // constraint on a 200x200 grid, AVX-512).
     const int32_t* off = adjacency.offsets.data();
     const int32_t* ent = adjacency.entries.data();
     for (int i = begin; i < end; ++i) {
         Vec3 x = get3(xw, i);
-        x += gather_jacobi(ent, off[i], off[i + 1], g, cons, rate, i, w[i]);
+        x += gather_jacobi(ent, off[i], off[i + 1], g, w[i]);
         set3(xw, i, x);
     }
 }

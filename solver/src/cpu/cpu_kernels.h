@@ -57,14 +57,17 @@ void solve_colored(const ConstraintArrays& k, float* xw, int begin, int end);
 /// Constraints [begin, end) of a Jacobi pass: g[c] = jacobi_term from the same x.
 void jacobi_terms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int begin, int end);
 
-/// Particles [begin, end) of a Jacobi pass: rate[i] = gather_jacobi_rate (scalar).
+/// Particles [begin, end) of a Jacobi pass: rate[i] = gather_jacobi_rate.
 void jacobi_rates(const SubstepConsts& c, const Csr& adjacency, const JacobiTerm* g, float* rate, int begin,
                   int end);
 
+/// Constraints [begin, end) of a Jacobi pass: jacobi_scale_term by jacobi_fraction of the
+/// rates of the constraint's particles.
+void jacobi_fractions(const ConstraintArrays& k, const float* rate, JacobiTerm* g, int begin, int end);
+
 /// Particles [begin, end) of a Jacobi pass: x += gather_jacobi (the shared per-particle
-/// formula, scalar; `cons` the plan's constraints, for each term's other particle).
-void jacobi_apply(const Csr& adjacency, const JacobiTerm* g, const DistanceConstraint* cons, const float* rate,
-                  const float* w, float* xw, int begin, int end);
+/// formula, scalar).
+void jacobi_apply(const Csr& adjacency, const JacobiTerm* g, const float* w, float* xw, int begin, int end);
 
 /// Floats per vector on the target chosen here (ranges split at multiples of it keep every
 /// lane busy).

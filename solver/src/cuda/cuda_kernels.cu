@@ -80,6 +80,13 @@ __global__ void __launch_bounds__(kBlock) k_jacobi_rate(DeviceView d, SubstepCon
     if (i < d.num_particles) jacobi_rate_item(d, c, offsets, entries, i);
 }
 
+__global__ void __launch_bounds__(kBlock) k_jacobi_fraction(DeviceView d, int begin, int end) {
+    pdl_launch_dependents();
+    pdl_wait();
+    int k = begin + blockIdx.x * blockDim.x + threadIdx.x;
+    if (k < end) jacobi_fraction_item(d, k);
+}
+
 __global__ void __launch_bounds__(kBlock) k_jacobi_gather(DeviceView d, const int32_t* offsets, const int32_t* entries) {
     pdl_launch_dependents();
     pdl_wait();
@@ -140,6 +147,7 @@ void launch_jacobi(const DeviceView& d, const SubstepConsts& c, int begin, int e
     if (end <= begin || d.num_particles == 0) return;
     launch(k_jacobi_correction, blocks_for(end - begin), pdl, stream, "k_jacobi_correction", d, c, begin, end);
     launch(k_jacobi_rate, blocks_for(d.num_particles), pdl, stream, "k_jacobi_rate", d, c, offsets, entries);
+    launch(k_jacobi_fraction, blocks_for(end - begin), pdl, stream, "k_jacobi_fraction", d, begin, end);
     launch(k_jacobi_gather, blocks_for(d.num_particles), pdl, stream, "k_jacobi_gather", d, offsets, entries);
 }
 

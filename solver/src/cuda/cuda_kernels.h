@@ -43,8 +43,8 @@ void launch_velocity(const DeviceView& d, const SubstepConsts& c, cudaStream_t s
 /// One independent pass over plan constraints [begin, end): each thread moves its two particles.
 void launch_independent(const DeviceView& d, const SubstepConsts& c, int begin, int end, cudaStream_t stream,
                         bool pdl = false);
-/// One Jacobi pass: terms of [begin, end) into d.g, per-particle rates into d.rate, then a
-/// per-particle gather over the CSR.
+/// One Jacobi pass: terms of [begin, end) into d.g, per-particle rates into d.rate, each
+/// term scaled by its fraction, then a per-particle gather over the CSR.
 void launch_jacobi(const DeviceView& d, const SubstepConsts& c, int begin, int end, const int32_t* offsets,
                    const int32_t* entries, cudaStream_t stream, bool pdl = false);
 /// Vertex normals by gathering over each vertex's triangles.

@@ -71,14 +71,18 @@ __device__ __forceinline__ void jacobi_rate_at(const SubstepConsts& c, const int
     rate[i] = gather_jacobi_rate(entries, offsets[i], offsets[i + 1], g, c.jacobi_scale);
 }
 
-/// Jacobi gather for particle i: its terms in ascending entry order, each scaled by the
-/// smaller rate of its two particles. Every particle is updated, touched or not (x + 0),
-/// exactly as the serial backend does: that turns a -0 coordinate into +0, and bitwise
-/// equality needs the same.
-__device__ __forceinline__ void jacobi_gather_at(const DeviceView& d, const int32_t* offsets, const int32_t* entries,
+/// Jacobi fraction of one constraint folded into its term (jacobi_scale_term).
+__device__ __forceinline__ void jacobi_fraction_at(const DistanceConstraint& con, const float* rate, JacobiTerm* g) {
+    jacobi_scale_term(*g, jacobi_fraction(rate[con.a], rate[con.b]));
+}
+
+/// Jacobi gather for particle i: its scaled terms in ascending entry order. Every particle is
+/// updated, touched or not (x + 0), exactly as the serial backend does: that turns a -0
+/// coordinate into +0, and bitwise equality needs the same.
+__device__ __forceinline__ void jacobi_gather_at(const int32_t* offsets, const int32_t* entries, const JacobiTerm* g,
                                                  int i, float4* x) {
     float4 xi = *x;
-    Vec3 move = gather_jacobi(entries, offsets[i], offsets[i + 1], d.g, d.cons, d.rate, i, xi.w);
+    Vec3 move = gather_jacobi(entries, offsets[i], offsets[i + 1], g, xi.w);
     *x = with_w(xyz(xi) + move, xi.w);
 }
 
@@ -119,10 +123,14 @@ __device__ __forceinline__ void jacobi_rate_item(const DeviceView& d, const Subs
                                                  const int32_t* entries, int i) {
     jacobi_rate_at(c, offsets, entries, d.g, i, d.rate);
 }
+/// Jacobi fraction of plan constraint k folded into d.g[k].
+__device__ __forceinline__ void jacobi_fraction_item(const DeviceView& d, int k) {
+    jacobi_fraction_at(load_constraint(d.cons, k), d.rate, d.g + k);
+}
 /// Jacobi gather of particle i in global memory.
 __device__ __forceinline__ void jacobi_gather_item(const DeviceView& d, const int32_t* offsets,
                                                    const int32_t* entries, int i) {
-    jacobi_gather_at(d, offsets, entries, i, d.x + i);
+    jacobi_gather_at(offsets, entries, d.g, i, d.x + i);
 }
 /// Normal of particle i in global memory (after every particle's last finish_substep).
 __device__ __forceinline__ void normal_item(const DeviceView& d, int i) {

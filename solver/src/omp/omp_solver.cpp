@@ -161,8 +161,8 @@ private:
             const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
             cpu::jacobi_terms(cloth_.constraints(), p.xw, cloth_.g.data(), pass.begin, pass.end);
             cpu::jacobi_rates(cloth_.consts, adj, cloth_.g.data(), cloth_.rate.data(), 0, cloth_.n());
-            cpu::jacobi_apply(adj, cloth_.g.data(), cloth_.plan.constraints.data(), cloth_.rate.data(), p.w, p.xw, 0,
-                              cloth_.n());
+            cpu::jacobi_fractions(cloth_.constraints(), cloth_.rate.data(), cloth_.g.data(), pass.begin, pass.end);
+            cpu::jacobi_apply(adj, cloth_.g.data(), p.w, p.xw, 0, cloth_.n());
             clock.mark(times_, Stage::SolveJacobi);
         }
     }
@@ -181,8 +181,9 @@ private:
 #pragma omp barrier
         cpu::jacobi_rates(cloth_.consts, adj, cloth_.g.data(), cloth_.rate.data(), mine.begin, mine.end);
 #pragma omp barrier
-        cpu::jacobi_apply(adj, cloth_.g.data(), cloth_.plan.constraints.data(), cloth_.rate.data(), p.w, p.xw,
-                          mine.begin, mine.end);
+        cpu::jacobi_fractions(cloth_.constraints(), cloth_.rate.data(), cloth_.g.data(), r.begin, r.end);
+#pragma omp barrier
+        cpu::jacobi_apply(adj, cloth_.g.data(), p.w, p.xw, mine.begin, mine.end);
     }
 
     // Called inside the parallel region: face normals, then each vertex gathers its faces.

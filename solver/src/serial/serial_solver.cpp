@@ -91,9 +91,9 @@ private:
         d_.assign(n, Vec3{});
         for (int k = pass.begin; k < pass.end; ++k) {
             const DistanceConstraint& con = cloth_.plan.constraints[k];
-            const float s = jacobi_fraction(cloth_.rate[con.a], cloth_.rate[con.b]);
-            jacobi_add(d_[con.a], cloth_.g[k], cloth_.w[con.a], s, false);
-            jacobi_add(d_[con.b], cloth_.g[k], cloth_.w[con.b], s, true);
+            jacobi_scale_term(cloth_.g[k], jacobi_fraction(cloth_.rate[con.a], cloth_.rate[con.b]));
+            jacobi_add(d_[con.a], cloth_.g[k], cloth_.w[con.a], false);
+            jacobi_add(d_[con.b], cloth_.g[k], cloth_.w[con.b], true);
         }
         for (int i = 0; i < n; ++i) cloth_.x[i] += d_[i];
     }
@@ -111,7 +111,6 @@ private:
         const cpu::ParticleArrays p = cloth_.particles();
         const cpu::ConstraintArrays k = cloth_.constraints();
         const SubstepConsts& c = cloth_.consts;
-        const DistanceConstraint* cons = cloth_.plan.constraints.data();
         JacobiTerm* g = cloth_.g.data();
         for (int f = 0; f < frames; ++f) {
             for (int s = 0; s < cloth_.params.substeps; ++s) {
@@ -125,7 +124,8 @@ private:
                         const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
                         cpu::jacobi_terms(k, p.xw, g, pass.begin, pass.end);
                         cpu::jacobi_rates(c, adj, g, cloth_.rate.data(), 0, n);
-                        cpu::jacobi_apply(adj, g, cons, cloth_.rate.data(), p.w, p.xw, 0, n);
+                        cpu::jacobi_fractions(k, cloth_.rate.data(), g, pass.begin, pass.end);
+                        cpu::jacobi_apply(adj, g, p.w, p.xw, 0, n);
                         clock.mark(times_, Stage::SolveJacobi);
                     }
                 }
