@@ -19,8 +19,9 @@ if(DRAPE_STRESS_PYTHON)
     COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/stress_meshes_test.sh ${DRAPE_STRESS_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/..)
 endif()
 
-# A cloth larger than the memory limit gets one line naming its size, never a crash.
-if(TARGET drape)
+# A cloth larger than the memory limit gets one line naming its size, never a crash. Not in
+# sanitizer builds: AddressSanitizer's shadow memory alone exceeds any `ulimit -v` that bites.
+if(TARGET drape AND NOT DRAPE_SANITIZE)
   add_test(NAME out_of_memory_cli
     COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape> bash ${CMAKE_CURRENT_LIST_DIR}/oom_test.sh)
   set_tests_properties(out_of_memory_cli PROPERTIES LABELS stability SKIP_RETURN_CODE 77)

@@ -36,7 +36,7 @@ const char* const kMeshes[] = {"zipped_disc", "slivers", "needle_fan", "mixed_sc
 
 struct Tally {
     long long substeps = 0, steps = 0, drags = 0, pins = 0, param_changes = 0, refused = 0, switches = 0,
-              scenes = 0;
+              scenes = 0, flown = 0;
     double max_speed = 0.0, max_energy_gain = -1.0;
 };
 
@@ -220,11 +220,21 @@ private:
         return e;
     }
 
+    // True when a particle is beyond 32 m: there float32 positions space 4 um apart, and a
+    // velocity taken as (x - p) / dt no longer resolves gravity's g dt^2 = 3.1 um per substep
+    // (a cloth flung upwards keeps rising at constant speed: its energy "grows").
+    bool flown() const {
+        for (const Vec3& x : sim_->positions())
+            if (std::fabs(x.x) > 32.0f || std::fabs(x.y) > 32.0f || std::fabs(x.z) > 32.0f) return true;
+        return false;
+    }
+
     // Let go: default parameters, no drag. After 1 s (the cloth's own recoil from what the
     // script did to it), its energy may not grow in the next 3 s: contact and the solve
     // dissipate. A solve that feeds energy in grows it without end; what a swinging, hanging
     // cloth shows is the PBD velocity estimate's jitter, measured within +-4 %, so 10 % is
-    // the limit.
+    // the limit. A cloth the script flung out of the range float32 resolves is only checked
+    // for being finite.
     void settle() {
         trace("settle");
         sim_->release();
@@ -243,6 +253,10 @@ private:
             trace("settle energy %.6g", energy());
         }
         t_.substeps += 240LL * p.substeps;
+        if (flown()) {
+            ++t_.flown;
+            return;
+        }
         const double gain = (top - e1) / (std::fabs(e1) + 1.0);
         t_.max_energy_gain = std::fmax(t_.max_energy_gain, gain);
         EXPECT_LE(gain, 0.1) << "energy grew at rest: " << sim_->model().name << ", " << to_string(sim_->mode())
@@ -270,9 +284,10 @@ TEST_P(SoakRun, RandomScript) {
     soak.run(budget);
     const Tally& t = soak.tally();
     std::printf("[ soak     ] %-8s %-6s %lld substeps, %lld steps, %lld drags, %lld pins, %lld param changes "
-                "(%lld refused), %lld switches, %lld scenes; max speed %.3g m/s, largest energy gain at rest %+.3f\n",
+                "(%lld refused), %lld switches, %lld scenes (%lld flung out of range); max speed %.3g m/s, "
+                "largest energy gain at rest %+.3f\n",
                 to_string(mode), backend, t.substeps, t.steps, t.drags, t.pins, t.param_changes, t.refused,
-                t.switches, t.scenes, t.max_speed, t.max_energy_gain);
+                t.switches, t.scenes, t.flown, t.max_speed, t.max_energy_gain);
     EXPECT_GE(t.substeps, budget);
     EXPECT_GT(t.drags, 0);
 }
