@@ -192,9 +192,12 @@ TEST(CudaSolverApi, StageTimesSayWhetherFused) {
             EXPECT_GT(t.ms[static_cast<int>(Stage::SolveColored)], 0.0);  // and colored stretch passes
             EXPECT_GT(t.ms[static_cast<int>(Stage::Integrate)], 0.0);
             EXPECT_GT(t.ms[static_cast<int>(Stage::Normals)], 0.0);
+            // Folded into the next integrate, except the frame's last, a stage of its own.
+            EXPECT_GT(t.ms[static_cast<int>(Stage::Velocity)], 0.0);
+        } else {
+            // A graph is timed as a whole, reported under the first stage.
+            for (int k = 1; k < static_cast<int>(Stage::Count); ++k) EXPECT_EQ(t.ms[k], 0.0) << v << " " << k;
         }
-        // The velocity update is folded into the next integrate and the frame's normals.
-        EXPECT_EQ(t.ms[static_cast<int>(Stage::Velocity)], 0.0) << v;
     }
 }
 
