@@ -180,66 +180,158 @@ TEST(CpuKernels, ColoredPassMatchesTheSerialLoop) {
     });
 }
 
-TEST(CpuKernels, JacobiTermsRatesAndGatherMatchTheFormulas) {
-    for_each_target([&] {
-        Particles s = scene_particles(300, 5);
-        // Shared particles are allowed in a Jacobi pass: constraints over random pairs.
-        std::mt19937 rng(9);
-        std::uniform_int_distribution<int> pick(0, 299);
-        ConstraintSet k;
-        for (int c = 0; c < 517; ++c) {
-            int a = pick(rng), b = pick(rng);
-            if (a == b) b = (b + 1) % 300;
-            if (c % 37 == 5) s.x[b] = s.x[a];  // coincident: a zero term
-            k.a.push_back(a);
-            k.b.push_back(b);
-            k.rest.push_back(0.2f);
-            k.alpha.push_back(c % 2 ? 0.0f : 1e-4f);
-        }
-        s.pack();
-        const int m = static_cast<int>(k.a.size());
-        std::vector<JacobiTerm> ref(m), got(m);
-        for (int c = 0; c < m; ++c)
-            ref[c] = jacobi_term(s.x[k.a[c]], s.x[k.b[c]], s.w[k.a[c]], s.w[k.b[c]], k.rest[c], k.alpha[c]);
-        cpu::jacobi_terms(k.arrays(), s.xw.data(), got.data(), 0, m);
-        EXPECT_EQ(std::memcmp(got.data(), ref.data(), m * sizeof(JacobiTerm)), 0);
+// The adjacency of a Jacobi pass over constraints 0..m-1: entries 2c + side, ascending.
+Csr adjacency_of(const ConstraintSet& k, int n) {
+    const int m = static_cast<int>(k.a.size());
+    Csr adj;
+    adj.offsets.assign(n + 1, 0);
+    for (int c = 0; c < m; ++c) {
+        ++adj.offsets[k.a[c] + 1];
+        ++adj.offsets[k.b[c] + 1];
+    }
+    for (int i = 0; i < n; ++i) adj.offsets[i + 1] += adj.offsets[i];
+    adj.entries.resize(adj.offsets[n]);
+    std::vector<int32_t> fill(adj.offsets.begin(), adj.offsets.end() - 1);
+    for (int c = 0; c < m; ++c) {
+        adj.entries[fill[k.a[c]]++] = 2 * c;
+        adj.entries[fill[k.b[c]]++] = 2 * c + 1;
+    }
+    return adj;
+}
 
-        // Rates and the gather, against the serial backend's scatter in constraint order.
-        Csr adj;
-        adj.offsets.assign(301, 0);
-        for (int c = 0; c < m; ++c) {
-            ++adj.offsets[k.a[c] + 1];
-            ++adj.offsets[k.b[c] + 1];
+// Constraints over random pairs (shared particles are allowed in a Jacobi pass): rows of
+// very different lengths, so most blocks keep the rows one by one.
+ConstraintSet random_pairs(Particles& s, int m, unsigned seed) {
+    const int n = static_cast<int>(s.x.size());
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> pick(0, n - 1);
+    ConstraintSet k;
+    for (int c = 0; c < m; ++c) {
+        int a = pick(rng), b = pick(rng);
+        if (a == b) b = (b + 1) % n;
+        if (c % 37 == 5) s.x[b] = s.x[a];  // coincident: a zero term
+        k.a.push_back(a);
+        k.b.push_back(b);
+        k.rest.push_back(0.2f);
+        k.alpha.push_back(c % 2 ? 0.0f : 1e-4f);
+    }
+    s.pack();
+    return k;
+}
+
+// A cloth-like lattice (w x h particles; right, down, both diagonals and the bending
+// neighbours two over), in a shuffled order, plus a hub joined to `hub` particles: blocks of
+// even rows (regrouped) next to the hub's (one by one).
+ConstraintSet lattice(Particles& s, int w, int h, int hub, unsigned seed) {
+    ConstraintSet k;
+    auto add = [&](int a, int b) {
+        const size_t c = k.a.size();
+        if (c % 41 == 7) s.x[b] = s.x[a];  // coincident
+        k.a.push_back(a);
+        k.b.push_back(b);
+        k.rest.push_back(0.05f + 0.001f * static_cast<float>(c % 7));
+        k.alpha.push_back(c % 3 ? 0.0f : 2e-4f);
+    };
+    std::vector<std::pair<int, int>> pairs;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int i = y * w + x;
+            if (x + 1 < w) pairs.push_back({i, i + 1});
+            if (y + 1 < h) pairs.push_back({i, i + w});
+            if (x + 1 < w && y + 1 < h) pairs.push_back({i, i + w + 1});
+            if (x > 0 && y + 1 < h) pairs.push_back({i + w - 1, i});
+            if (x + 2 < w) pairs.push_back({i + 2, i});
+            if (y + 2 < h) pairs.push_back({i, i + 2 * w});
         }
-        for (int i = 0; i < 300; ++i) adj.offsets[i + 1] += adj.offsets[i];
-        adj.entries.resize(adj.offsets[300]);
-        std::vector<int32_t> fill(adj.offsets.begin(), adj.offsets.end() - 1);
-        for (int c = 0; c < m; ++c) {
-            adj.entries[fill[k.a[c]]++] = 2 * c;
-            adj.entries[fill[k.b[c]]++] = 2 * c + 1;
+    std::shuffle(pairs.begin(), pairs.end(), std::mt19937(seed));
+    for (auto [a, b] : pairs) add(a, b);
+    for (int j = 1; j <= hub; ++j) add(w * h / 2, (w * h / 2 + 7 * j) % (w * h));
+    s.pack();
+    return k;
+}
+
+// The four kernels of a Jacobi pass against the serial backend's scatter in constraint order,
+// over particle ranges cut at `cut` (off a vector boundary: the ends are done one by one).
+void check_jacobi(Particles& s, const ConstraintSet& k, int cut) {
+    const int n = static_cast<int>(s.x.size());
+    const int m = static_cast<int>(k.a.size());
+    std::vector<JacobiTerm> ref(m), got(m);
+    for (int c = 0; c < m; ++c)
+        ref[c] = jacobi_term(s.x[k.a[c]], s.x[k.b[c]], s.w[k.a[c]], s.w[k.b[c]], k.rest[c], k.alpha[c]);
+    cpu::jacobi_terms(k.arrays(), s.xw.data(), got.data(), 0, m);
+    EXPECT_EQ(std::memcmp(got.data(), ref.data(), m * sizeof(JacobiTerm)), 0);
+
+    const Csr adj = adjacency_of(k, n);
+    const cpu::JacobiRows rows = cpu::make_jacobi_rows(adj);
+    const SubstepConsts consts = make_substep_consts(SimParams{});
+    std::vector<JacobiGram> grams(n);
+    for (int c = 0; c < m; ++c) {
+        gram_add(grams[k.a[c]], ref[c].n);
+        gram_add(grams[k.b[c]], ref[c].n);
+    }
+    std::vector<float> rate_ref(n), rate(n);
+    for (int i = 0; i < n; ++i) rate_ref[i] = jacobi_rate(grams[i], consts.jacobi_scale);
+    cpu::jacobi_rates(consts, rows, got.data(), rate.data(), 0, cut);
+    cpu::jacobi_rates(consts, rows, got.data(), rate.data(), cut, n);
+    EXPECT_EQ(std::memcmp(rate.data(), rate_ref.data(), sizeof(float) * n), 0);
+    std::vector<Vec3> move(n), x = s.x;
+    for (int c = 0; c < m; ++c) {
+        jacobi_scale_term(ref[c], jacobi_fraction(rate_ref[k.a[c]], rate_ref[k.b[c]]));
+        jacobi_add(move[k.a[c]], ref[c], s.w[k.a[c]], false);
+        jacobi_add(move[k.b[c]], ref[c], s.w[k.b[c]], true);
+    }
+    for (int i = 0; i < n; ++i) x[i] += move[i];
+    cpu::jacobi_fractions(k.arrays(), rate.data(), got.data(), 0, m);
+    EXPECT_EQ(std::memcmp(got.data(), ref.data(), m * sizeof(JacobiTerm)), 0);
+    cpu::jacobi_apply(rows, got.data(), s.w.data(), s.xw.data(), 0, cut);
+    cpu::jacobi_apply(rows, got.data(), s.w.data(), s.xw.data(), cut, n);
+    EXPECT_TRUE(same_bits(s.unpacked(), x));
+}
+
+TEST(CpuKernels, JacobiPassMatchesTheFormulas) {
+    for_each_target([&] {
+        {
+            SCOPED_TRACE("random pairs");
+            Particles s = scene_particles(300, 5);
+            const ConstraintSet k = random_pairs(s, 517, 9);
+            check_jacobi(s, k, 300);
         }
-        const SubstepConsts consts = make_substep_consts(SimParams{});
-        std::vector<JacobiGram> grams(300);
-        for (int c = 0; c < m; ++c) {
-            gram_add(grams[k.a[c]], ref[c].n);
-            gram_add(grams[k.b[c]], ref[c].n);
+        for (int cut : {0, 37, 160}) {
+            SCOPED_TRACE("lattice, cut at " + std::to_string(cut));
+            Particles s = scene_particles(23 * 17, 6);
+            const ConstraintSet k = lattice(s, 23, 17, 60, 4);
+            check_jacobi(s, k, cut);
         }
-        std::vector<float> rate_ref(300), rate(300);
-        for (int i = 0; i < 300; ++i) rate_ref[i] = jacobi_rate(grams[i], consts.jacobi_scale);
-        cpu::jacobi_rates(consts, adj, got.data(), rate.data(), 0, 300);
-        EXPECT_EQ(std::memcmp(rate.data(), rate_ref.data(), sizeof(float) * 300), 0);
-        std::vector<Vec3> move(300), x = s.x;
-        for (int c = 0; c < m; ++c) {
-            jacobi_scale_term(ref[c], jacobi_fraction(rate_ref[k.a[c]], rate_ref[k.b[c]]));
-            jacobi_add(move[k.a[c]], ref[c], s.w[k.a[c]], false);
-            jacobi_add(move[k.b[c]], ref[c], s.w[k.b[c]], true);
-        }
-        for (int i = 0; i < 300; ++i) x[i] += move[i];
-        cpu::jacobi_fractions(k.arrays(), rate.data(), got.data(), 0, m);
-        EXPECT_EQ(std::memcmp(got.data(), ref.data(), m * sizeof(JacobiTerm)), 0);
-        cpu::jacobi_apply(adj, got.data(), s.w.data(), s.xw.data(), 0, 300);
-        EXPECT_TRUE(same_bits(s.unpacked(), x));
     });
+}
+
+TEST(CpuKernels, JacobiRowsRegroupEvenBlocksOnly) {
+    // The lattice test above must reach both kinds of block, or it would prove less than it
+    // claims; and a regrouped block holds each row's entries in order.
+    Particles s = scene_particles(23 * 17, 6);
+    const ConstraintSet k = lattice(s, 23, 17, 60, 4);
+    const Csr adj = adjacency_of(k, 23 * 17);
+    const cpu::JacobiRows rows = cpu::make_jacobi_rows(adj);
+    int regrouped = 0, kept = 0;
+    for (size_t b = 0; b < rows.start.size(); ++b) {
+        if (rows.start[b] < 0) {
+            ++kept;
+            continue;
+        }
+        ++regrouped;
+        for (int j = 0; j < cpu::kJacobiBlock; ++j) {
+            const int i = static_cast<int>(b) * cpu::kJacobiBlock + j;
+            if (i >= 23 * 17) break;
+            for (int e = adj.offsets[i]; e < adj.offsets[i + 1]; ++e)
+                EXPECT_EQ(rows.slots[rows.start[b] + (e - adj.offsets[i]) * cpu::kJacobiBlock + j], adj.entries[e]);
+        }
+    }
+    EXPECT_GT(regrouped, 10);
+    EXPECT_GE(kept, 1);  // the hub's block
+    // Random pairs: rows of 0 to 10 entries, padding over the limit in most blocks.
+    Particles r = scene_particles(300, 5);
+    const cpu::JacobiRows loose = cpu::make_jacobi_rows(adjacency_of(random_pairs(r, 517, 9), 300));
+    EXPECT_GT(std::count(loose.start.begin(), loose.start.end(), -1), 0);
 }
 
 TEST(CpuKernels, EveryTargetIsReportedAndUsable) {

@@ -83,6 +83,13 @@ constexpr int kMaxGaussSeidelValence = 24;
 /// (docs/BENCHMARKS.md, "CPU kernels").
 constexpr int kSerialPassMax = 1024;
 
+/// CPU Jacobi passes: a block of 16 particles is gathered 16 lanes at a time, one vector step
+/// per entry of its longest row, unless that would do more than this many slots per real
+/// entry (a hub next to short rows, or the sparse rows of a hybrid pass): then its rows are
+/// gathered one by one, which costs about that many slots' time per entry
+/// (docs/BENCHMARKS.md, "CPU kernels").
+constexpr int kJacobiBlockPadding = 2;
+
 /// omp with automatic threads: frames between two probes of another thread count, first and
 /// at most. A probe runs part of a frame at a count that is usually slower; the interval
 /// doubles after each losing probe, so on a steady machine probes cost well under 1 % of the

@@ -15,6 +15,8 @@
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "cpu/cpu_kernels.cpp"
+#include <algorithm>
+
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 #include "hwy/highway.h"
 
@@ -52,15 +54,16 @@ HWY_INLINE void store3(DF d, const V3& v, Vec3* p) { hn::StoreInterleaved3(v.x, 
 HWY_INLINE V3 splat3(DF d, Vec3 v) { return {hn::Set(d, v.x), hn::Set(d, v.y), hn::Set(d, v.z)}; }
 
 #if DRAPE_BLOCKS
-// Block k of the result holds the x y z w of particle idx[4 k].
-template <class D>
+// Block k of the result holds the 4 floats of item idx[4 k] >> kShift (a particle's x y z w,
+// or with kShift = 1 the JacobiTerm of a CSR entry).
+template <int kShift = 0, class D>
 HWY_INLINE hn::Vec<D> load_blocks(D d, const float* xw, const int32_t* idx) {
     if constexpr (hn::MaxLanes(d) <= 4) {
-        return hn::LoadU(d, xw + 4 * idx[0]);
+        return hn::LoadU(d, xw + 4 * (idx[0] >> kShift));
     } else {
         const hn::Half<D> dh;
         constexpr size_t kHalfBlocks = hn::MaxLanes(dh) / 4;
-        return hn::Combine(d, load_blocks(dh, xw, idx + 4 * kHalfBlocks), load_blocks(dh, xw, idx));
+        return hn::Combine(d, load_blocks<kShift>(dh, xw, idx + 4 * kHalfBlocks), load_blocks<kShift>(dh, xw, idx));
     }
 }
 template <class D>
@@ -91,6 +94,15 @@ HWY_INLINE void load_particles(DF d, const float* xw, const int32_t* idx, V3& x,
     x.z = load_blocks(d, xw, idx + 2);
     w = load_blocks(d, xw, idx + 3);
     transpose4(d, x.x, x.y, x.z, w);
+}
+// Lane i of the results is the term of CSR entry e[i] (n, dlambda).
+HWY_INLINE void load_terms(DF d, const JacobiTerm* g, const int32_t* e, V3& n, VF& dlambda) {
+    const float* gf = reinterpret_cast<const float*>(g);
+    n.x = load_blocks<1>(d, gf, e);
+    n.y = load_blocks<1>(d, gf, e + 1);
+    n.z = load_blocks<1>(d, gf, e + 2);
+    dlambda = load_blocks<1>(d, gf, e + 3);
+    transpose4(d, n.x, n.y, n.z, dlambda);
 }
 HWY_INLINE void store_particles(DF d, V3 x, VF w, float* xw, const int32_t* idx) {
     transpose4(d, x.x, x.y, x.z, w);
@@ -326,54 +338,149 @@ void JacobiTerms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int 
     }
 }
 
-// gather_jacobi_rate for a vector of particles, one per lane: row entry k of every lane in
-// step k (lanes whose row has ended keep their sums), the six Gram sums and the bound in the
-// scalar formula's order. Rows are short and random: gathers instead of a scalar loop per
-// particle, whose six dependent sums were the cost (docs/BENCHMARKS.md, "Stability").
-void JacobiRates(const SubstepConsts& c, const int32_t* off, const int32_t* ent, const JacobiTerm* g, float* rate,
-                 int begin, int end) {
+// jacobi_rate on the six Gram sums of a vector of particles, in the formula's order.
+HWY_INLINE VF rate_lanes(DF d, const VF* s, float omega) {
+    const VF a = s[0], b = s[1], cc = s[2], xy = s[3], xz = s[4], yz = s[5];
+    const VF q0 = hn::Add(hn::Add(hn::Mul(a, a), hn::Mul(xy, xy)), hn::Mul(xz, xz));
+    const VF q1 = hn::Add(hn::Add(hn::Mul(xy, xy), hn::Mul(b, b)), hn::Mul(yz, yz));
+    const VF q2 = hn::Add(hn::Add(hn::Mul(xz, xz), hn::Mul(yz, yz)), hn::Mul(cc, cc));
+    const VF q3 = hn::Add(hn::Add(hn::Mul(a, xy), hn::Mul(xy, b)), hn::Mul(xz, yz));
+    const VF q4 = hn::Add(hn::Add(hn::Mul(a, xz), hn::Mul(xy, yz)), hn::Mul(xz, cc));
+    const VF q5 = hn::Add(hn::Add(hn::Mul(xy, xz), hn::Mul(b, yz)), hn::Mul(yz, cc));
+    const VF off_diag = hn::Add(hn::Add(hn::Mul(q3, q3), hn::Mul(q4, q4)), hn::Mul(q5, q5));
+    const VF tr4 = hn::Add(hn::Add(hn::Add(hn::Mul(q0, q0), hn::Mul(q1, q1)), hn::Mul(q2, q2)),
+                           hn::Mul(hn::Set(d, 2.0f), off_diag));
+    const VF bound = hn::Sqrt(hn::Sqrt(tr4));
+    return hn::IfThenElseZero(hn::Gt(bound, hn::Zero(d)), hn::Div(hn::Set(d, omega), bound));
+}
+
+// The CSR rows and their blocks (JacobiRows) as the kernels read them.
+struct Rows {
+    const int32_t* off;
+    const int32_t* ent;
+    const int32_t* start;
+    const int32_t* slots;
+};
+
+// A vector pass over particles [begin, end) of Jacobi rows: `lanes(i, s, len, steps)` for
+// each vector of particles i.. whose block is regrouped (s: its slots, entry k of lane j at
+// s[k * kJacobiBlock + j]; len: the row lengths), `one(i)` for every other particle.
+template <class Lanes, class One>
+HWY_INLINE void for_rows(const Rows& r, int begin, int end, Lanes lanes, One one) {
     int i = begin;
+#if DRAPE_BLOCKS
+    const DI di;
+    const int n = static_cast<int>(hn::Lanes(di));
+    if (n <= kJacobiBlock) {
+        for (; i < end && i % n != 0; ++i) one(i);
+        for (; i + n <= end; i += n) {
+            const int32_t st = r.start[i / kJacobiBlock];
+            if (st < 0) {
+                for (int j = i; j < i + n; ++j) one(j);
+                continue;
+            }
+            const VI len = hn::Sub(hn::LoadU(di, r.off + i + 1), hn::LoadU(di, r.off + i));
+            lanes(i, r.slots + st + i % kJacobiBlock, len, hn::GetLane(hn::MaxOfLanes(di, len)));
+        }
+    }
+#endif
+    for (; i < end; ++i) one(i);
+}
+
+// gather_jacobi_rate for a vector of particles, one per lane: row entry k of every lane in
+// step k, the six Gram sums in the formula's order. Lanes past their row's end see n = 0,
+// which leaves a sum unchanged (a sum that starts at +0 is never -0).
+void JacobiRates(const SubstepConsts& c, const int32_t* off, const int32_t* ent, const int32_t* start,
+                 const int32_t* slots, const JacobiTerm* g, float* rate, int begin, int end) {
+    const Rows r{off, ent, start, slots};
+    for_rows(
+        r, begin, end,
+        [&](int i, const int32_t* s, VI len, int steps) {
+#if DRAPE_BLOCKS
+            const DF d;
+            const DI di;
+            VF sum[6];
+            for (VF& v : sum) v = hn::Zero(d);
+            for (int k = 0; k < steps; ++k) {
+                const auto on = hn::RebindMask(d, hn::Lt(hn::Set(di, k), len));
+                V3 n;
+                VF dlambda;
+                load_terms(d, g, s + k * kJacobiBlock, n, dlambda);
+                n = {hn::IfThenElseZero(on, n.x), hn::IfThenElseZero(on, n.y), hn::IfThenElseZero(on, n.z)};
+                sum[0] = hn::Add(sum[0], hn::Mul(n.x, n.x));
+                sum[1] = hn::Add(sum[1], hn::Mul(n.y, n.y));
+                sum[2] = hn::Add(sum[2], hn::Mul(n.z, n.z));
+                sum[3] = hn::Add(sum[3], hn::Mul(n.x, n.y));
+                sum[4] = hn::Add(sum[4], hn::Mul(n.x, n.z));
+                sum[5] = hn::Add(sum[5], hn::Mul(n.y, n.z));
+            }
+            hn::StoreU(rate_lanes(d, sum, c.jacobi_scale), d, rate + i);
+#else
+            (void)i, (void)s, (void)len, (void)steps;
+#endif
+        },
+        [&](int i) { rate[i] = gather_jacobi_rate(r.ent, r.off[i], r.off[i + 1], g, c.jacobi_scale); });
+}
+
+// jacobi_scale_term(g[c], jacobi_fraction(rate[a], rate[b])) for a vector of constraints.
+void JacobiFractions(const ConstraintArrays& k, const float* rate, JacobiTerm* g, int begin, int end) {
+    int c = begin;
 #if DRAPE_BLOCKS
     const DF d;
     const DI di;
     const int n = static_cast<int>(hn::Lanes(d));
-    const float* gf = reinterpret_cast<const float*>(g);
-    for (; i + n <= end; i += n) {
-        const VI row = hn::LoadU(di, off + i);
-        const VI len = hn::Sub(hn::LoadU(di, off + i + 1), row);
-        const int longest = hn::GetLane(hn::MaxOfLanes(di, len));
-        VF s[6];
-        for (VF& v : s) v = hn::Zero(d);
-        for (int k = 0; k < longest; ++k) {
-            const auto on_i = hn::Lt(hn::Set(di, k), len);
-            const auto on = hn::RebindMask(d, on_i);
-            // Lanes past their row read entry 0 (a valid term) and keep their sums.
-            const VI e = hn::GatherIndex(di, ent, hn::IfThenElseZero(on_i, hn::Add(row, hn::Set(di, k))));
-            const VI base = hn::ShiftLeft<2>(hn::ShiftRight<1>(e));  // 4 floats per term
-            const VF nx = hn::GatherIndex(d, gf, base);
-            const VF ny = hn::GatherIndex(d, gf, hn::Add(base, hn::Set(di, 1)));
-            const VF nz = hn::GatherIndex(d, gf, hn::Add(base, hn::Set(di, 2)));
-            const VF prod[6] = {hn::Mul(nx, nx), hn::Mul(ny, ny), hn::Mul(nz, nz),
-                                hn::Mul(nx, ny), hn::Mul(nx, nz), hn::Mul(ny, nz)};
-            for (int j = 0; j < 6; ++j) s[j] = hn::IfThenElse(on, hn::Add(s[j], prod[j]), s[j]);
-        }
-        // jacobi_rate: G^2, tr G^4, its fourth root, omega / bound.
-        const VF a = s[0], b = s[1], cc = s[2], xy = s[3], xz = s[4], yz = s[5];
-        const VF q0 = hn::Add(hn::Add(hn::Mul(a, a), hn::Mul(xy, xy)), hn::Mul(xz, xz));
-        const VF q1 = hn::Add(hn::Add(hn::Mul(xy, xy), hn::Mul(b, b)), hn::Mul(yz, yz));
-        const VF q2 = hn::Add(hn::Add(hn::Mul(xz, xz), hn::Mul(yz, yz)), hn::Mul(cc, cc));
-        const VF q3 = hn::Add(hn::Add(hn::Mul(a, xy), hn::Mul(xy, b)), hn::Mul(xz, yz));
-        const VF q4 = hn::Add(hn::Add(hn::Mul(a, xz), hn::Mul(xy, yz)), hn::Mul(xz, cc));
-        const VF q5 = hn::Add(hn::Add(hn::Mul(xy, xz), hn::Mul(b, yz)), hn::Mul(yz, cc));
-        const VF off_diag = hn::Add(hn::Add(hn::Mul(q3, q3), hn::Mul(q4, q4)), hn::Mul(q5, q5));
-        const VF tr4 = hn::Add(hn::Add(hn::Add(hn::Mul(q0, q0), hn::Mul(q1, q1)), hn::Mul(q2, q2)),
-                               hn::Mul(hn::Set(d, 2.0f), off_diag));
-        const VF bound = hn::Sqrt(hn::Sqrt(tr4));
-        const auto some = hn::Gt(bound, hn::Zero(d));
-        hn::StoreU(hn::IfThenElseZero(some, hn::Div(hn::Set(d, c.jacobi_scale), bound)), d, rate + i);
+    float* gf = reinterpret_cast<float*>(g);
+    for (; c + n <= end; c += n) {
+        const VF ra = hn::GatherIndex(d, rate, hn::LoadU(di, k.a + c));
+        const VF rb = hn::GatherIndex(d, rate, hn::LoadU(di, k.b + c));
+        const VF fraction = hn::IfThenElse(hn::Lt(ra, rb), ra, rb);  // ra < rb ? ra : rb
+        VF nx, ny, nz, dlambda;
+        hn::LoadInterleaved4(d, gf + 4 * c, nx, ny, nz, dlambda);
+        hn::StoreInterleaved4(nx, ny, nz, hn::Mul(fraction, dlambda), d, gf + 4 * c);
     }
 #endif
-    for (; i < end; ++i) rate[i] = gather_jacobi_rate(ent, off[i], off[i + 1], g, c.jacobi_scale);
+    for (; c < end; ++c) jacobi_scale_term(g[c], jacobi_fraction(rate[k.a[c]], rate[k.b[c]]));
+}
+
+// x += gather_jacobi for a vector of particles: per lane d = 0, then d += n (w dlambda) or
+// d -= it (as d + its negation, the same IEEE operation) in row order. Lanes past their row's
+// end add 0 (d starts at +0 and is never -0).
+void JacobiApply(const int32_t* off, const int32_t* ent, const int32_t* start, const int32_t* slots,
+                 const JacobiTerm* g, const float* w, float* xw, int begin, int end) {
+    const Rows r{off, ent, start, slots};
+    for_rows(
+        r, begin, end,
+        [&](int i, const int32_t* s, VI len, int steps) {
+#if DRAPE_BLOCKS
+            const DF d;
+            const DI di;
+            const VF wi = hn::LoadU(d, w + i);
+            V3 sum{hn::Zero(d), hn::Zero(d), hn::Zero(d)};
+            for (int k = 0; k < steps; ++k) {
+                const VI e = hn::LoadU(di, s + k * kJacobiBlock);
+                const auto on = hn::RebindMask(d, hn::Lt(hn::Set(di, k), len));
+                const VF sign = hn::BitCast(d, hn::ShiftLeft<31>(e));  // side b: negate
+                V3 n;
+                VF dlambda;
+                load_terms(d, g, s + k * kJacobiBlock, n, dlambda);
+                const VF scale = hn::Mul(hn::IfThenElseZero(on, wi), hn::IfThenElseZero(on, dlambda));
+                const V3 m = mul(V3{hn::IfThenElseZero(on, n.x), hn::IfThenElseZero(on, n.y),
+                                    hn::IfThenElseZero(on, n.z)},
+                                 scale);
+                sum = add(sum, V3{hn::Xor(m.x, sign), hn::Xor(m.y, sign), hn::Xor(m.z, sign)});
+            }
+            VF x, y, z, wq;
+            hn::LoadInterleaved4(d, xw + 4 * i, x, y, z, wq);
+            hn::StoreInterleaved4(hn::Add(x, sum.x), hn::Add(y, sum.y), hn::Add(z, sum.z), wq, d, xw + 4 * i);
+#else
+            (void)i, (void)s, (void)len, (void)steps;
+#endif
+        },
+        [&](int i) {
+            Vec3 x = get3(xw, i);
+            x += gather_jacobi(r.ent, r.off[i], r.off[i + 1], g, w[i]);
+            set3(xw, i, x);
+        });
 }
 
 int Lanes() { return static_cast<int>(hn::Lanes(DF())); }
@@ -390,6 +497,8 @@ HWY_EXPORT(Velocity);
 HWY_EXPORT(SolveColored);
 HWY_EXPORT(JacobiTerms);
 HWY_EXPORT(JacobiRates);
+HWY_EXPORT(JacobiFractions);
+HWY_EXPORT(JacobiApply);
 HWY_EXPORT(Lanes);
 
 void integrate(const SubstepConsts& c, const ParticleArrays& p, int begin, int end, bool fold_velocity) {
@@ -408,29 +517,42 @@ void jacobi_terms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int
     HWY_DYNAMIC_DISPATCH(JacobiTerms)(k, xw, g, begin, end);
 }
 
-void jacobi_rates(const SubstepConsts& c, const Csr& adjacency, const JacobiTerm* g, float* rate, int begin,
-                  int end) {
-    if (adjacency.entries.empty()) {  // no terms: no directions, rate 0 (and no entry 0 to read)
-        for (int i = begin; i < end; ++i) rate[i] = 0.0f;
-        return;
+JacobiRows make_jacobi_rows(const Csr& adjacency) {
+    JacobiRows rows;
+    rows.csr = &adjacency;
+    const std::vector<int32_t>& off = adjacency.offsets;
+    const int n = off.empty() ? 0 : static_cast<int>(off.size()) - 1;
+    const int32_t pad = adjacency.entries.empty() ? 0 : adjacency.entries[0];
+    rows.start.assign((n + kJacobiBlock - 1) / kJacobiBlock, -1);
+    for (int b = 0; b < static_cast<int>(rows.start.size()); ++b) {
+        const int lo = b * kJacobiBlock, hi = std::min(n, lo + kJacobiBlock);
+        int longest = 0;
+        for (int i = lo; i < hi; ++i) longest = std::max(longest, off[i + 1] - off[i]);
+        if (static_cast<long long>(longest) * kJacobiBlock > kJacobiBlockPadding * (off[hi] - off[lo])) continue;
+        rows.start[b] = static_cast<int32_t>(rows.slots.size());
+        for (int k = 0; k < longest; ++k)
+            for (int j = 0; j < kJacobiBlock; ++j) {
+                const int i = lo + j;
+                rows.slots.push_back(i < hi && k < off[i + 1] - off[i] ? adjacency.entries[off[i] + k] : pad);
+            }
     }
-    HWY_DYNAMIC_DISPATCH(JacobiRates)(c, adjacency.offsets.data(), adjacency.entries.data(), g, rate, begin, end);
+    return rows;
+}
+
+// Every slot and entry read is one of the pass's entries (rows without any read none).
+void jacobi_rates(const SubstepConsts& c, const JacobiRows& rows, const JacobiTerm* g, float* rate, int begin,
+                  int end) {
+    HWY_DYNAMIC_DISPATCH(JacobiRates)(c, rows.csr->offsets.data(), rows.csr->entries.data(), rows.start.data(),
+                                      rows.slots.data(), g, rate, begin, end);
 }
 
 void jacobi_fractions(const ConstraintArrays& k, const float* rate, JacobiTerm* g, int begin, int end) {
-    for (int c = begin; c < end; ++c) jacobi_scale_term(g[c], jacobi_fraction(rate[k.a[c]], rate[k.b[c]]));
+    HWY_DYNAMIC_DISPATCH(JacobiFractions)(k, rate, g, begin, end);
 }
 
-void jacobi_apply(const Csr& adjacency, const JacobiTerm* g, const float* w, float* xw, int begin, int end) {
-    // Scalar: a vector version with gathers measured slower (2.75 against 2.16 ns per
-    // constraint on a 200x200 grid, AVX-512).
-    const int32_t* off = adjacency.offsets.data();
-    const int32_t* ent = adjacency.entries.data();
-    for (int i = begin; i < end; ++i) {
-        Vec3 x = get3(xw, i);
-        x += gather_jacobi(ent, off[i], off[i + 1], g, w[i]);
-        set3(xw, i, x);
-    }
+void jacobi_apply(const JacobiRows& rows, const JacobiTerm* g, const float* w, float* xw, int begin, int end) {
+    HWY_DYNAMIC_DISPATCH(JacobiApply)(rows.csr->offsets.data(), rows.csr->entries.data(), rows.start.data(),
+                                      rows.slots.data(), g, w, xw, begin, end);
 }
 
 int simd_lanes() { return HWY_DYNAMIC_DISPATCH(Lanes)(); }

@@ -57,17 +57,34 @@ void solve_colored(const ConstraintArrays& k, float* xw, int begin, int end);
 /// Constraints [begin, end) of a Jacobi pass: g[c] = jacobi_term from the same x.
 void jacobi_terms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int begin, int end);
 
+/// Particles per block of JacobiRows (every vector width here divides it).
+constexpr int kJacobiBlock = 16;
+
+/// A Jacobi pass's adjacency (its CSR rows, one per particle) and the same rows regrouped for
+/// vectors: blocks of kJacobiBlock consecutive particles, each holding row entry k of all its
+/// particles side by side for k = 0, 1, ... up to its longest row, so that one vector step
+/// reads entry k of every lane from consecutive ints. Slots past a row's end hold a valid
+/// entry that the kernels mask. A block that would be mostly such padding (tunables.h
+/// kJacobiBlockPadding: a hub next to short rows) keeps its particles on the scalar rows.
+struct JacobiRows {
+    const Csr* csr = nullptr;     ///< the plan's adjacency of the pass
+    std::vector<int32_t> start;   ///< per block: its first slot, or -1 (rows done one by one)
+    std::vector<int32_t> slots;   ///< CSR entries, kJacobiBlock per step
+};
+
+/// The rows of `adjacency` (which must outlive the result) regrouped.
+JacobiRows make_jacobi_rows(const Csr& adjacency);
+
 /// Particles [begin, end) of a Jacobi pass: rate[i] = gather_jacobi_rate.
-void jacobi_rates(const SubstepConsts& c, const Csr& adjacency, const JacobiTerm* g, float* rate, int begin,
+void jacobi_rates(const SubstepConsts& c, const JacobiRows& rows, const JacobiTerm* g, float* rate, int begin,
                   int end);
 
 /// Constraints [begin, end) of a Jacobi pass: jacobi_scale_term by jacobi_fraction of the
 /// rates of the constraint's particles.
 void jacobi_fractions(const ConstraintArrays& k, const float* rate, JacobiTerm* g, int begin, int end);
 
-/// Particles [begin, end) of a Jacobi pass: x += gather_jacobi (the shared per-particle
-/// formula, scalar).
-void jacobi_apply(const Csr& adjacency, const JacobiTerm* g, const float* w, float* xw, int begin, int end);
+/// Particles [begin, end) of a Jacobi pass: x += gather_jacobi.
+void jacobi_apply(const JacobiRows& rows, const JacobiTerm* g, const float* w, float* xw, int begin, int end);
 
 /// Floats per vector on the target chosen here (ranges split at multiples of it keep every
 /// lane busy).

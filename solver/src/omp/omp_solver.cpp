@@ -62,13 +62,11 @@ public:
 
     void load(const ClothModel& m, const PassPlan& p, const SimParams& s) override {
         HostSolver::load(m, p, s);
-        segments_ = make_segments(cloth_.plan.passes);
-        governor_.reset();
+        replan();
     }
     void set_plan(const PassPlan& p) override {
         HostSolver::set_plan(p);
-        segments_ = make_segments(cloth_.plan.passes);
-        governor_.reset();
+        replan();
     }
     void set_params(const SimParams& s) override {
         HostSolver::set_params(s);
@@ -105,6 +103,13 @@ public:
     }
 
 private:
+    void replan() {
+        segments_ = make_segments(cloth_.plan.passes);
+        rows_.clear();
+        for (const Csr& adj : cloth_.plan.adjacency) rows_.push_back(cpu::make_jacobi_rows(adj));
+        governor_.reset();
+    }
+
     static double ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
         return std::chrono::duration<double, std::milli>(b - a).count();
     }
@@ -158,11 +163,11 @@ private:
             cpu::solve_colored(cloth_.constraints(), p.xw, pass.begin, pass.end);
             clock.mark(times_, Stage::SolveColored);
         } else {
-            const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
+            const cpu::JacobiRows& rows = rows_[pass.adjacency];
             cpu::jacobi_terms(cloth_.constraints(), p.xw, cloth_.g.data(), pass.begin, pass.end);
-            cpu::jacobi_rates(cloth_.consts, adj, cloth_.g.data(), cloth_.rate.data(), 0, cloth_.n());
+            cpu::jacobi_rates(cloth_.consts, rows, cloth_.g.data(), cloth_.rate.data(), 0, cloth_.n());
             cpu::jacobi_fractions(cloth_.constraints(), cloth_.rate.data(), cloth_.g.data(), pass.begin, pass.end);
-            cpu::jacobi_apply(adj, cloth_.g.data(), p.w, p.xw, 0, cloth_.n());
+            cpu::jacobi_apply(rows, cloth_.g.data(), p.w, p.xw, 0, cloth_.n());
             clock.mark(times_, Stage::SolveJacobi);
         }
     }
@@ -176,14 +181,14 @@ private:
             cpu::solve_colored(cloth_.constraints(), p.xw, r.begin, r.end);
             return;
         }
-        const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
+        const cpu::JacobiRows& rows = rows_[pass.adjacency];
         cpu::jacobi_terms(cloth_.constraints(), p.xw, cloth_.g.data(), r.begin, r.end);
 #pragma omp barrier
-        cpu::jacobi_rates(cloth_.consts, adj, cloth_.g.data(), cloth_.rate.data(), mine.begin, mine.end);
+        cpu::jacobi_rates(cloth_.consts, rows, cloth_.g.data(), cloth_.rate.data(), mine.begin, mine.end);
 #pragma omp barrier
         cpu::jacobi_fractions(cloth_.constraints(), cloth_.rate.data(), cloth_.g.data(), r.begin, r.end);
 #pragma omp barrier
-        cpu::jacobi_apply(adj, cloth_.g.data(), p.w, p.xw, mine.begin, mine.end);
+        cpu::jacobi_apply(rows, cloth_.g.data(), p.w, p.xw, mine.begin, mine.end);
     }
 
     // Called inside the parallel region: face normals, then each vertex gathers its faces.
@@ -208,6 +213,7 @@ private:
     bool fixed_;
     ThreadGovernor governor_;
     std::vector<Segment> segments_;
+    std::vector<cpu::JacobiRows> rows_;  // per Jacobi adjacency of the plan
 };
 
 }  // namespace

@@ -25,6 +25,15 @@ public:
 
     BackendInfo info() const override { return BackendInfo{"serial", cpu_model_name(), 1}; }
 
+    void load(const ClothModel& m, const PassPlan& p, const SimParams& s) override {
+        HostSolver::load(m, p, s);
+        regroup();
+    }
+    void set_plan(const PassPlan& p) override {
+        HostSolver::set_plan(p);
+        regroup();
+    }
+
     void step(int frames) override {
         times_ = StageTimes{};
         const auto start = std::chrono::steady_clock::now();
@@ -36,6 +45,11 @@ public:
     }
 
 private:
+    void regroup() {
+        rows_.clear();
+        for (const Csr& adj : cloth_.plan.adjacency) rows_.push_back(cpu::make_jacobi_rows(adj));
+    }
+
     void step_reference(int frames, StageClock& clock) {
         for (int f = 0; f < frames; ++f) {
             for (int s = 0; s < cloth_.params.substeps; ++s) {
@@ -121,11 +135,11 @@ private:
                         cpu::solve_colored(k, p.xw, pass.begin, pass.end);
                         clock.mark(times_, Stage::SolveColored);
                     } else {
-                        const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
+                        const cpu::JacobiRows& rows = rows_[pass.adjacency];
                         cpu::jacobi_terms(k, p.xw, g, pass.begin, pass.end);
-                        cpu::jacobi_rates(c, adj, g, cloth_.rate.data(), 0, n);
+                        cpu::jacobi_rates(c, rows, g, cloth_.rate.data(), 0, n);
                         cpu::jacobi_fractions(k, cloth_.rate.data(), g, pass.begin, pass.end);
-                        cpu::jacobi_apply(adj, g, p.w, p.xw, 0, n);
+                        cpu::jacobi_apply(rows, g, p.w, p.xw, 0, n);
                         clock.mark(times_, Stage::SolveJacobi);
                     }
                 }
@@ -140,6 +154,7 @@ private:
     }
 
     bool reference_;
+    std::vector<cpu::JacobiRows> rows_;  // per Jacobi adjacency of the plan (kernels)
     std::vector<JacobiGram> grams_;  // per-particle Jacobi direction sums (reference)
     std::vector<Vec3> d_;            // per-particle Jacobi moves (reference)
 };
