@@ -4,7 +4,7 @@
 // on vectors already in registers): the compute limit of the colored loop here.
 //   drape_cpu_study [grid N = 100] [repeats = 15]
 // Prints one line per target: ns per constraint solve (colored pass), per particle
-// (integrate) and per Jacobi constraint (each of the pass's four kernels). Best of `repeats`.
+// (integrate) and per Jacobi constraint (each of the pass's two kernels). Best of `repeats`.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "cpu_kernel_study.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
@@ -88,7 +88,7 @@ HostCloth cloth(int n, SolveMode mode) {
 int run(int n, int repeats) {
     HostCloth col = cloth(n, SolveMode::Coloring);
     HostCloth jac = cloth(n, SolveMode::Jacobi);
-    const cpu::JacobiRows rows = cpu::make_jacobi_rows(jac.plan.adjacency[0]);
+    cpu::JacobiRows rows = cpu::make_jacobi_rows(jac.plan.adjacency[0], jac.plan.constraints);
     const double solves = static_cast<double>(col.plan.constraints.size());
     const double particles = col.n();
     std::printf("grid %dx%d: %d particles, %.0f constraints, %zu colored passes\n", n, n, col.n(), solves,
@@ -118,24 +118,15 @@ int run(int n, int repeats) {
         });
         const double integ = best_ms(repeats, [&] { cpu::integrate(col.consts, p, 0, col.n(), true); });
         const cpu::ParticleArrays pj = jac.particles();
-        const Pass& jp = jac.plan.passes[0];
-        const double corr = best_ms(repeats, [&] {
-            cpu::jacobi_terms(jac.constraints(), pj.xw, jac.g.data(), jp.begin, jp.end);
-        });
         const double rates = best_ms(repeats, [&] {
-            cpu::jacobi_rates(jac.consts, rows, jac.g.data(), jac.rate.data(), 0, jac.n());
+            cpu::jacobi_terms_rates(jac.consts, rows, pj.xw, jac.rate.data(), 0, jac.n());
         });
-        // Fresh terms each time (repeated fractions alone would shrink them into denormals).
-        const double fractions = best_ms(repeats, [&] {
-            cpu::jacobi_terms(jac.constraints(), pj.xw, jac.g.data(), jp.begin, jp.end);
-            cpu::jacobi_fractions(jac.constraints(), jac.rate.data(), jac.g.data(), jp.begin, jp.end);
-        }) - corr;
-        const double apply = best_ms(repeats, [&] { cpu::jacobi_apply(rows, jac.g.data(), pj.w, pj.xw, 0, jac.n()); });
-        std::printf("%-10s %2d ln  colored %5.2f ns/solve  integrate %5.2f ns/particle  jacobi terms %5.2f + rates "
-                    "%5.2f + fractions %5.2f + apply %5.2f = %5.2f ns/solve\n",
+        const double apply = best_ms(repeats, [&] { cpu::jacobi_apply(rows, jac.rate.data(), pj.w, pj.xw, 0, jac.n()); });
+        const double pass = best_ms(repeats, [&] { cpu::jacobi_pass(jac.consts, rows, jac.rate.data(), pj.w, pj.xw, jac.n()); });
+        std::printf("%-10s %2d ln  colored %5.2f ns/solve  integrate %5.2f ns/particle  jacobi terms+rates %5.2f + "
+                    "apply %5.2f = %5.2f, one sweep %5.2f ns/solve\n",
                     cpu::simd_target().c_str(), cpu::simd_lanes(), colored * 1e6 / solves, integ * 1e6 / particles,
-                    corr * 1e6 / solves, rates * 1e6 / solves, fractions * 1e6 / solves, apply * 1e6 / solves,
-                    (corr + rates + fractions + apply) * 1e6 / solves);
+                    rates * 1e6 / solves, apply * 1e6 / solves, (rates + apply) * 1e6 / solves, pass * 1e6 / solves);
         float sink = 0.0f;
         double done = 0.0;
         const double floor_ms = best_ms(repeats, [&] { done = HWY_DYNAMIC_DISPATCH(study::Floor)(1 << 14, &sink); });

@@ -180,58 +180,70 @@ TEST(CpuKernels, ColoredPassMatchesTheSerialLoop) {
     });
 }
 
+// A Jacobi pass over `cons` (all of them, plan order), with compliances that give each type
+// its own alpha (0 for stretch, so two pinned ends skip).
+struct JacobiScene {
+    std::vector<DistanceConstraint> cons;
+    SubstepConsts consts;
+};
+
+SubstepConsts jacobi_consts() {
+    SimParams p;
+    p.compliance[1] = 1e-7f;
+    p.compliance[2] = 4e-7f;
+    return make_substep_consts(p);
+}
+
+void add_constraint(JacobiScene& j, Particles& s, int a, int b) {
+    const int c = static_cast<int>(j.cons.size());
+    if (c % 37 == 5) s.x[b] = s.x[a];  // coincident: a zero term
+    DistanceConstraint con;
+    con.a = a;
+    con.b = b;
+    con.rest = 0.05f + 0.01f * static_cast<float>(c % 7);
+    con.type = static_cast<ConstraintType>(c % kNumConstraintTypes);
+    j.cons.push_back(con);
+}
+
 // The adjacency of a Jacobi pass over constraints 0..m-1: entries 2c + side, ascending.
-Csr adjacency_of(const ConstraintSet& k, int n) {
-    const int m = static_cast<int>(k.a.size());
+Csr adjacency_of(const std::vector<DistanceConstraint>& cons, int n) {
     Csr adj;
     adj.offsets.assign(n + 1, 0);
-    for (int c = 0; c < m; ++c) {
-        ++adj.offsets[k.a[c] + 1];
-        ++adj.offsets[k.b[c] + 1];
+    for (const DistanceConstraint& con : cons) {
+        ++adj.offsets[con.a + 1];
+        ++adj.offsets[con.b + 1];
     }
     for (int i = 0; i < n; ++i) adj.offsets[i + 1] += adj.offsets[i];
     adj.entries.resize(adj.offsets[n]);
     std::vector<int32_t> fill(adj.offsets.begin(), adj.offsets.end() - 1);
-    for (int c = 0; c < m; ++c) {
-        adj.entries[fill[k.a[c]]++] = 2 * c;
-        adj.entries[fill[k.b[c]]++] = 2 * c + 1;
+    for (size_t c = 0; c < cons.size(); ++c) {
+        adj.entries[fill[cons[c].a]++] = static_cast<int32_t>(2 * c);
+        adj.entries[fill[cons[c].b]++] = static_cast<int32_t>(2 * c + 1);
     }
     return adj;
 }
 
-// Constraints over random pairs (shared particles are allowed in a Jacobi pass): rows of
-// very different lengths, so most blocks keep the rows one by one.
-ConstraintSet random_pairs(Particles& s, int m, unsigned seed) {
+// Constraints over random pairs (shared particles are allowed in a Jacobi pass): rows of 0
+// to ~10 entries, so most blocks keep their rows one after the other; pinned pairs of every
+// type among them.
+JacobiScene random_pairs(Particles& s, int m, unsigned seed) {
     const int n = static_cast<int>(s.x.size());
     std::mt19937 rng(seed);
     std::uniform_int_distribution<int> pick(0, n - 1);
-    ConstraintSet k;
+    JacobiScene j{{}, jacobi_consts()};
     for (int c = 0; c < m; ++c) {
         int a = pick(rng), b = pick(rng);
         if (a == b) b = (b + 1) % n;
-        if (c % 37 == 5) s.x[b] = s.x[a];  // coincident: a zero term
-        k.a.push_back(a);
-        k.b.push_back(b);
-        k.rest.push_back(0.2f);
-        k.alpha.push_back(c % 2 ? 0.0f : 1e-4f);
+        add_constraint(j, s, a, b);
     }
     s.pack();
-    return k;
+    return j;
 }
 
 // A cloth-like lattice (w x h particles; right, down, both diagonals and the bending
-// neighbours two over), in a shuffled order, plus a hub joined to `hub` particles: blocks of
-// even rows (regrouped) next to the hub's (one by one).
-ConstraintSet lattice(Particles& s, int w, int h, int hub, unsigned seed) {
-    ConstraintSet k;
-    auto add = [&](int a, int b) {
-        const size_t c = k.a.size();
-        if (c % 41 == 7) s.x[b] = s.x[a];  // coincident
-        k.a.push_back(a);
-        k.b.push_back(b);
-        k.rest.push_back(0.05f + 0.001f * static_cast<float>(c % 7));
-        k.alpha.push_back(c % 3 ? 0.0f : 2e-4f);
-    };
+// neighbours two over) in a shuffled order, plus pinned pairs and a hub joined to `hub`
+// particles: wide blocks next to the hub's (rows in turn).
+JacobiScene lattice(Particles& s, int w, int h, int hub, unsigned seed) {
     std::vector<std::pair<int, int>> pairs;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
@@ -243,95 +255,167 @@ ConstraintSet lattice(Particles& s, int w, int h, int hub, unsigned seed) {
             if (x + 2 < w) pairs.push_back({i + 2, i});
             if (y + 2 < h) pairs.push_back({i, i + 2 * w});
         }
+    for (int i = 0; i + 5 < w * h; i += 35) pairs.push_back({i, i + 5});  // both pinned (i % 5 == 0)
     std::shuffle(pairs.begin(), pairs.end(), std::mt19937(seed));
-    for (auto [a, b] : pairs) add(a, b);
-    for (int j = 1; j <= hub; ++j) add(w * h / 2, (w * h / 2 + 7 * j) % (w * h));
+    JacobiScene j{{}, jacobi_consts()};
+    for (auto [a, b] : pairs) add_constraint(j, s, a, b);
+    for (int k = 1; k <= hub; ++k) add_constraint(j, s, w * h / 2, (w * h / 2 + 7 * k) % (w * h));
     s.pack();
-    return k;
+    return j;
 }
 
-// The four kernels of a Jacobi pass against the serial backend's scatter in constraint order,
-// over particle ranges cut at `cut` (off a vector boundary: the ends are done one by one).
-void check_jacobi(Particles& s, const ConstraintSet& k, int cut) {
-    const int n = static_cast<int>(s.x.size());
-    const int m = static_cast<int>(k.a.size());
-    std::vector<JacobiTerm> ref(m), got(m);
-    for (int c = 0; c < m; ++c)
-        ref[c] = jacobi_term(s.x[k.a[c]], s.x[k.b[c]], s.w[k.a[c]], s.w[k.b[c]], k.rest[c], k.alpha[c]);
-    cpu::jacobi_terms(k.arrays(), s.xw.data(), got.data(), 0, m);
-    EXPECT_EQ(std::memcmp(got.data(), ref.data(), m * sizeof(JacobiTerm)), 0);
+// Where JacobiRows keeps entry k of particle i's row (cpu_kernels.h): its slot, and the first
+// float of its term with the distance between the term's floats.
+struct SlotAt {
+    int slot, term, comp;
+};
+SlotAt slot_at(const cpu::JacobiRows& r, const Csr& adj, int i, int k) {
+    const int b = i / cpu::kJacobiBlock, lo = b * cpu::kJacobiBlock, st = r.start[b];
+    if (r.wide[b]) {
+        const int s = st + k * cpu::kJacobiBlock + (i - lo);
+        return {s, 4 * (st + k * cpu::kJacobiBlock) + (i - lo), cpu::kJacobiBlock};
+    }
+    const int s = st + adj.offsets[i] - adj.offsets[lo] + k;
+    return {s, 4 * s, 1};
+}
 
-    const Csr adj = adjacency_of(k, n);
-    const cpu::JacobiRows rows = cpu::make_jacobi_rows(adj);
-    const SubstepConsts consts = make_substep_consts(SimParams{});
+// The two kernels of a Jacobi pass against the serial backend's scatter in constraint order,
+// over particle ranges cut at `cut` (off a vector boundary: the ends go one particle at a
+// time): every slot's term, the rates, the positions, bit for bit; and jacobi_pass.
+void check_jacobi(Particles& s, const JacobiScene& j, int cut) {
+    const int n = static_cast<int>(s.x.size());
+    const int m = static_cast<int>(j.cons.size());
+    std::vector<JacobiTerm> ref(m);
     std::vector<JacobiGram> grams(n);
     for (int c = 0; c < m; ++c) {
-        gram_add(grams[k.a[c]], ref[c].n);
-        gram_add(grams[k.b[c]], ref[c].n);
+        const DistanceConstraint& con = j.cons[c];
+        ref[c] = jacobi_term(s.x[con.a], s.x[con.b], s.w[con.a], s.w[con.b], con.rest,
+                             j.consts.alpha[static_cast<int>(con.type)]);
+        gram_add(grams[con.a], ref[c].n);
+        gram_add(grams[con.b], ref[c].n);
     }
-    std::vector<float> rate_ref(n), rate(n);
-    for (int i = 0; i < n; ++i) rate_ref[i] = jacobi_rate(grams[i], consts.jacobi_scale);
-    cpu::jacobi_rates(consts, rows, got.data(), rate.data(), 0, cut);
-    cpu::jacobi_rates(consts, rows, got.data(), rate.data(), cut, n);
+    std::vector<float> rate_ref(n), rate(n, -1.0f);
+    for (int i = 0; i < n; ++i) rate_ref[i] = jacobi_rate(grams[i], j.consts.jacobi_scale);
+    const Csr adj = adjacency_of(j.cons, n);
+    cpu::JacobiRows rows = cpu::make_jacobi_rows(adj, j.cons);
+    Particles one_sweep = s;
+    std::vector<float> rate_one(n, -1.0f);
+    cpu::jacobi_pass(j.consts, rows, rate_one.data(), one_sweep.w.data(), one_sweep.xw.data(), n);
+    cpu::jacobi_terms_rates(j.consts, rows, s.xw.data(), rate.data(), 0, cut);
+    cpu::jacobi_terms_rates(j.consts, rows, s.xw.data(), rate.data(), cut, n);
     EXPECT_EQ(std::memcmp(rate.data(), rate_ref.data(), sizeof(float) * n), 0);
+    // Each slot holds the term seen from its particle (n pointing away from the other one):
+    // at side a the constraint's own term.
+    int wrong_terms = 0;
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < adj.offsets[i + 1] - adj.offsets[i]; ++k) {
+            const SlotAt at = slot_at(rows, adj, i, k);
+            const int e = adj.entries[adj.offsets[i] + k];
+            const DistanceConstraint& con = j.cons[e >> 1];
+            const int other = (e & 1) ? con.a : con.b;
+            const JacobiTerm t = jacobi_term(s.x[i], s.x[other], s.w[i], s.w[other], con.rest,
+                                             j.consts.alpha[static_cast<int>(con.type)]);
+            if (!(e & 1)) wrong_terms += std::memcmp(&t, &ref[e >> 1], sizeof(JacobiTerm)) != 0;
+            const float want[4] = {t.n.x, t.n.y, t.n.z, t.dlambda};
+            for (int q = 0; q < 4; ++q)
+                wrong_terms += std::memcmp(&rows.terms[at.term + q * at.comp], &want[q], sizeof(float)) != 0;
+        }
+    EXPECT_EQ(wrong_terms, 0);
+
     std::vector<Vec3> move(n), x = s.x;
     for (int c = 0; c < m; ++c) {
-        jacobi_scale_term(ref[c], jacobi_fraction(rate_ref[k.a[c]], rate_ref[k.b[c]]));
-        jacobi_add(move[k.a[c]], ref[c], s.w[k.a[c]], false);
-        jacobi_add(move[k.b[c]], ref[c], s.w[k.b[c]], true);
+        const DistanceConstraint& con = j.cons[c];
+        jacobi_scale_term(ref[c], jacobi_fraction(rate_ref[con.a], rate_ref[con.b]));
+        jacobi_add(move[con.a], ref[c], s.w[con.a], false);
+        jacobi_add(move[con.b], ref[c], s.w[con.b], true);
     }
     for (int i = 0; i < n; ++i) x[i] += move[i];
-    cpu::jacobi_fractions(k.arrays(), rate.data(), got.data(), 0, m);
-    EXPECT_EQ(std::memcmp(got.data(), ref.data(), m * sizeof(JacobiTerm)), 0);
-    cpu::jacobi_apply(rows, got.data(), s.w.data(), s.xw.data(), 0, cut);
-    cpu::jacobi_apply(rows, got.data(), s.w.data(), s.xw.data(), cut, n);
+    cpu::jacobi_apply(rows, rate.data(), s.w.data(), s.xw.data(), 0, cut);
+    cpu::jacobi_apply(rows, rate.data(), s.w.data(), s.xw.data(), cut, n);
     EXPECT_TRUE(same_bits(s.unpacked(), x));
+    for (int i = 0; i < n; ++i) EXPECT_EQ(s.xw[4 * i + 3], s.w[i]);  // w untouched
+    // The whole pass in one sweep through the ring of terms.
+    EXPECT_EQ(std::memcmp(rate_one.data(), rate_ref.data(), sizeof(float) * n), 0);
+    EXPECT_TRUE(same_bits(one_sweep.unpacked(), x)) << "one sweep, reach " << rows.reach << ", ring " << rows.ring;
 }
 
 TEST(CpuKernels, JacobiPassMatchesTheFormulas) {
     for_each_target([&] {
-        {
-            SCOPED_TRACE("random pairs");
+        for (int cut : {300, 37}) {
+            SCOPED_TRACE("random pairs, cut at " + std::to_string(cut));
             Particles s = scene_particles(300, 5);
-            const ConstraintSet k = random_pairs(s, 517, 9);
-            check_jacobi(s, k, 300);
+            check_jacobi(s, random_pairs(s, 517, 9), cut);
         }
         for (int cut : {0, 37, 160}) {
             SCOPED_TRACE("lattice, cut at " + std::to_string(cut));
             Particles s = scene_particles(23 * 17, 6);
-            const ConstraintSet k = lattice(s, 23, 17, 60, 4);
-            check_jacobi(s, k, cut);
+            check_jacobi(s, lattice(s, 23, 17, 60, 4), cut);
+        }
+        {
+            SCOPED_TRACE("lattice without a hub (jacobi_pass's ring shorter than the rows)");
+            Particles s = scene_particles(40 * 30, 8);
+            check_jacobi(s, lattice(s, 40, 30, 0, 2), 100);
         }
     });
 }
 
-TEST(CpuKernels, JacobiRowsRegroupEvenBlocksOnly) {
-    // The lattice test above must reach both kinds of block, or it would prove less than it
-    // claims; and a regrouped block holds each row's entries in order.
+TEST(CpuKernels, JacobiScenesCoverEveryCase) {
+    // The scenes above must reach both kinds of block, both kinds of skipped term, every type
+    // and empty rows, or the bitwise comparisons would prove less than they claim; and the
+    // slots hold what cpu_kernels.h says.
     Particles s = scene_particles(23 * 17, 6);
-    const ConstraintSet k = lattice(s, 23, 17, 60, 4);
-    const Csr adj = adjacency_of(k, 23 * 17);
-    const cpu::JacobiRows rows = cpu::make_jacobi_rows(adj);
-    int regrouped = 0, kept = 0;
-    for (size_t b = 0; b < rows.start.size(); ++b) {
-        if (rows.start[b] < 0) {
-            ++kept;
-            continue;
-        }
-        ++regrouped;
-        for (int j = 0; j < cpu::kJacobiBlock; ++j) {
-            const int i = static_cast<int>(b) * cpu::kJacobiBlock + j;
-            if (i >= 23 * 17) break;
-            for (int e = adj.offsets[i]; e < adj.offsets[i + 1]; ++e)
-                EXPECT_EQ(rows.slots[rows.start[b] + (e - adj.offsets[i]) * cpu::kJacobiBlock + j], adj.entries[e]);
+    const JacobiScene j = lattice(s, 23, 17, 60, 4);
+    Particles r = scene_particles(300, 5);
+    const JacobiScene loose = random_pairs(r, 517, 9);
+    int coincident = 0, pinned_pair = 0, types[kNumConstraintTypes] = {};
+    for (const JacobiScene* scene : {&j, &loose}) {
+        const Particles& p = scene == &j ? s : r;
+        for (const DistanceConstraint& con : scene->cons) {
+            coincident += length(p.x[con.a] - p.x[con.b]) < kMinConstraintLength;
+            pinned_pair += p.w[con.a] == 0.0f && p.w[con.b] == 0.0f && con.type == ConstraintType::Stretch;
+            ++types[static_cast<int>(con.type)];
         }
     }
-    EXPECT_GT(regrouped, 10);
+    EXPECT_GT(coincident, 2);
+    EXPECT_GT(pinned_pair, 2);
+    for (int t : types) EXPECT_GT(t, 10);
+
+    const int n = 23 * 17;
+    const Csr adj = adjacency_of(j.cons, n);
+    const cpu::JacobiRows rows = cpu::make_jacobi_rows(adj, j.cons);
+    int wide = 0, kept = 0, padding = 0;
+    for (size_t b = 0; b < rows.start.size(); ++b) (rows.wide[b] ? wide : kept) += 1;
+    for (int i = 0; i < n; ++i) {
+        const int len = adj.offsets[i + 1] - adj.offsets[i];
+        for (int k = 0; k < len; ++k) {
+            const int e = adj.entries[adj.offsets[i] + k];
+            const DistanceConstraint& con = j.cons[e >> 1];
+            const int other = (e & 1) ? con.a : con.b;
+            const int at = slot_at(rows, adj, i, k).slot;
+            EXPECT_EQ(rows.slots[at], other * 8 + static_cast<int>(con.type) * 2 + (e & 1));
+            EXPECT_EQ(rows.rest[at], con.rest);
+        }
+        const int b = i / cpu::kJacobiBlock, lo = b * cpu::kJacobiBlock;
+        if (!rows.wide[b]) continue;
+        int longest = 0;
+        for (int q = lo; q < std::min(n, lo + cpu::kJacobiBlock); ++q)
+            longest = std::max(longest, adj.offsets[q + 1] - adj.offsets[q]);
+        for (int k = len; k < longest; ++k, ++padding)
+            EXPECT_EQ(rows.slots[rows.start[b] + k * cpu::kJacobiBlock + (i - lo)], i * 8);
+    }
+    EXPECT_GT(wide, 10);
     EXPECT_GE(kept, 1);  // the hub's block
-    // Random pairs: rows of 0 to 10 entries, padding over the limit in most blocks.
-    Particles r = scene_particles(300, 5);
-    const cpu::JacobiRows loose = cpu::make_jacobi_rows(adjacency_of(random_pairs(r, 517, 9), 300));
-    EXPECT_GT(std::count(loose.start.begin(), loose.start.end(), -1), 0);
+    EXPECT_GT(padding, 0);
+    const cpu::JacobiRows loose_rows = cpu::make_jacobi_rows(adjacency_of(loose.cons, 300), loose.cons);
+    EXPECT_GT(std::count(loose_rows.wide.begin(), loose_rows.wide.end(), 0), 0);
+    Particles q = scene_particles(40 * 30, 8);
+    const JacobiScene plain = lattice(q, 40, 30, 0, 2);
+    const cpu::JacobiRows ring_rows = cpu::make_jacobi_rows(adjacency_of(plain.cons, 40 * 30), plain.cons);
+    EXPECT_LT(static_cast<size_t>(ring_rows.ring), ring_rows.slots.size() / 2);
+    const Csr loose_adj = adjacency_of(loose.cons, 300);
+    int empty = 0;
+    for (int i = 0; i < 300; ++i) empty += loose_adj.offsets[i + 1] == loose_adj.offsets[i];
+    EXPECT_GT(empty, 0);
 }
 
 TEST(CpuKernels, EveryTargetIsReportedAndUsable) {

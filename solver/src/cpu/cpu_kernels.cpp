@@ -16,6 +16,7 @@
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "cpu/cpu_kernels.cpp"
 #include <algorithm>
+#include <cstdlib>
 
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 #include "hwy/highway.h"
@@ -54,8 +55,8 @@ HWY_INLINE void store3(DF d, const V3& v, Vec3* p) { hn::StoreInterleaved3(v.x, 
 HWY_INLINE V3 splat3(DF d, Vec3 v) { return {hn::Set(d, v.x), hn::Set(d, v.y), hn::Set(d, v.z)}; }
 
 #if DRAPE_BLOCKS
-// Block k of the result holds the 4 floats of item idx[4 k] >> kShift (a particle's x y z w,
-// or with kShift = 1 the JacobiTerm of a CSR entry).
+// Block k of the result holds the 4 floats of item idx[4 k] >> kShift (a particle's x y z w;
+// kShift = 3: the particle of a JacobiRows slot code).
 template <int kShift = 0, class D>
 HWY_INLINE hn::Vec<D> load_blocks(D d, const float* xw, const int32_t* idx) {
     if constexpr (hn::MaxLanes(d) <= 4) {
@@ -94,15 +95,6 @@ HWY_INLINE void load_particles(DF d, const float* xw, const int32_t* idx, V3& x,
     x.z = load_blocks(d, xw, idx + 2);
     w = load_blocks(d, xw, idx + 3);
     transpose4(d, x.x, x.y, x.z, w);
-}
-// Lane i of the results is the term of CSR entry e[i] (n, dlambda).
-HWY_INLINE void load_terms(DF d, const JacobiTerm* g, const int32_t* e, V3& n, VF& dlambda) {
-    const float* gf = reinterpret_cast<const float*>(g);
-    n.x = load_blocks<1>(d, gf, e);
-    n.y = load_blocks<1>(d, gf, e + 1);
-    n.z = load_blocks<1>(d, gf, e + 2);
-    dlambda = load_blocks<1>(d, gf, e + 3);
-    transpose4(d, n.x, n.y, n.z, dlambda);
 }
 HWY_INLINE void store_particles(DF d, V3 x, VF w, float* xw, const int32_t* idx) {
     transpose4(d, x.x, x.y, x.z, w);
@@ -309,35 +301,6 @@ void SolveColored(const ConstraintArrays& k, float* xw, int begin, int end) {
     }
 }
 
-// jacobi_term for a vector of constraints: n = d * (1 / len), dlambda = -(len - rest) / wsum,
-// both 0 where skipped; stored as the 16-byte JacobiTerm (n.x n.y n.z dlambda).
-void JacobiTerms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int begin, int end) {
-    int c = begin;
-#if DRAPE_BLOCKS
-    const DF d;
-    const int n = static_cast<int>(hn::Lanes(d));
-    for (; c + n <= end; c += n) {
-        V3 xa, xb;
-        VF wa, wb;
-        load_particles(d, xw, k.a + c, xa, wa);
-        load_particles(d, xw, k.b + c, xb, wb);
-        const V3 dd = sub(xa, xb);
-        const VF len = length(dd);
-        const VF wsum = hn::Add(hn::Add(wa, wb), hn::LoadU(d, k.alpha + c));
-        const auto skip = hn::Or(hn::Lt(len, hn::Set(d, kMinConstraintLength)), hn::Eq(wsum, hn::Zero(d)));
-        const V3 nn = mul(dd, hn::Div(hn::Set(d, 1.0f), len));
-        const VF dlambda = hn::Div(hn::Neg(hn::Sub(len, hn::LoadU(d, k.rest + c))), wsum);
-        hn::StoreInterleaved4(hn::IfThenZeroElse(skip, nn.x), hn::IfThenZeroElse(skip, nn.y),
-                              hn::IfThenZeroElse(skip, nn.z), hn::IfThenZeroElse(skip, dlambda), d,
-                              reinterpret_cast<float*>(g + c));
-    }
-#endif
-    for (; c < end; ++c) {
-        const int32_t a = k.a[c], b = k.b[c];
-        g[c] = jacobi_term(get3(xw, a), get3(xw, b), xw[4 * a + 3], xw[4 * b + 3], k.rest[c], k.alpha[c]);
-    }
-}
-
 // jacobi_rate on the six Gram sums of a vector of particles, in the formula's order.
 HWY_INLINE VF rate_lanes(DF d, const VF* s, float omega) {
     const VF a = s[0], b = s[1], cc = s[2], xy = s[3], xz = s[4], yz = s[5];
@@ -354,59 +317,138 @@ HWY_INLINE VF rate_lanes(DF d, const VF* s, float omega) {
     return hn::IfThenElseZero(hn::Gt(bound, hn::Zero(d)), hn::Div(hn::Set(d, omega), bound));
 }
 
-// The CSR rows and their blocks (JacobiRows) as the kernels read them.
-struct Rows {
-    const int32_t* off;
-    const int32_t* ent;
-    const int32_t* start;
-    const int32_t* slots;
+// Where particle i's row lives in JacobiRows: entry k is slot `slot + k * step`; float q of
+// the term of slot s is at terms[term(s) + q * comp], the slot taken modulo the ring (`mask`:
+// its size - 1, or -1 for the whole array).
+struct RowAt {
+    int slot, step, lane, comp, len, mask;
+    int term(int s) const { return lane < 0 ? 4 * (s & mask) : 4 * ((s - lane) & mask) + lane; }
 };
+HWY_INLINE RowAt row_at(const JacobiRows& r, int i, int mask) {
+    const int b = i / kJacobiBlock, lo = b * kJacobiBlock, st = r.start[b];
+    const int32_t* off = r.csr->offsets.data();
+    const int len = off[i + 1] - off[i];
+    if (r.wide[b]) return {st + i - lo, kJacobiBlock, i - lo, kJacobiBlock, len, mask};
+    return {st + off[i] - off[lo], 1, -1, 1, len, mask};
+}
 
-// A vector pass over particles [begin, end) of Jacobi rows: `lanes(i, s, len, steps)` for
-// each vector of particles i.. whose block is regrouped (s: its slots, entry k of lane j at
-// s[k * kJacobiBlock + j]; len: the row lengths), `one(i)` for every other particle.
+// A vector pass over particles [begin, end): `lanes(i, base, len, steps)` for each vector of
+// particles i.. of a wide block (base: slot of entry 0 of lane 0; len: the row lengths;
+// steps: the longest), `one(i)` for every other particle.
 template <class Lanes, class One>
-HWY_INLINE void for_rows(const Rows& r, int begin, int end, Lanes lanes, One one) {
+HWY_INLINE void for_rows(const JacobiRows& r, int begin, int end, Lanes lanes, One one) {
     int i = begin;
 #if DRAPE_BLOCKS
     const DI di;
     const int n = static_cast<int>(hn::Lanes(di));
+    const int32_t* off = r.csr->offsets.data();
     if (n <= kJacobiBlock) {
         for (; i < end && i % n != 0; ++i) one(i);
         for (; i + n <= end; i += n) {
-            const int32_t st = r.start[i / kJacobiBlock];
-            if (st < 0) {
+            const int b = i / kJacobiBlock;
+            if (!r.wide[b]) {
                 for (int j = i; j < i + n; ++j) one(j);
                 continue;
             }
-            const VI len = hn::Sub(hn::LoadU(di, r.off + i + 1), hn::LoadU(di, r.off + i));
-            lanes(i, r.slots + st + i % kJacobiBlock, len, hn::GetLane(hn::MaxOfLanes(di, len)));
+            const VI len = hn::Sub(hn::LoadU(di, off + i + 1), hn::LoadU(di, off + i));
+            lanes(i, r.start[b] + i % kJacobiBlock, len, hn::GetLane(hn::MaxOfLanes(di, len)));
         }
     }
 #endif
     for (; i < end; ++i) one(i);
 }
 
-// gather_jacobi_rate for a vector of particles, one per lane: row entry k of every lane in
-// step k, the six Gram sums in the formula's order. Lanes past their row's end see n = 0,
-// which leaves a sum unchanged (a sum that starts at +0 is never -0).
-void JacobiRates(const SubstepConsts& c, const int32_t* off, const int32_t* ent, const int32_t* start,
-                 const int32_t* slots, const JacobiTerm* g, float* rate, int begin, int end) {
-    const Rows r{off, ent, start, slots};
+// jacobi_term of each entry of particle i's row (a/b and w_a/w_b from the slot's side),
+// stored at the entry's slot; rate[i] = jacobi_rate of their Gram sum in row order.
+HWY_INLINE void terms_rates_one(const SubstepConsts& c, JacobiRows& r, const float* xw, float* rate, int i,
+                                int mask) {
+    const RowAt at = row_at(r, i, mask);
+    const Vec3 xi = get3(xw, i);
+    const float wi = xw[4 * i + 3];
+    JacobiGram s;
+    for (int k = 0; k < at.len; ++k) {
+        const int slot = at.slot + k * at.step;
+        const int32_t e = r.slots[slot];
+        const int p = e >> 3;
+        const float alpha = c.alpha[(e >> 1) & 3], rest = r.rest[slot];
+        const Vec3 xp = get3(xw, p);
+        const float wp = xw[4 * p + 3];
+        const JacobiTerm t = jacobi_term(xi, xp, wi, wp, rest, alpha);
+        float* q = r.terms.data() + at.term(slot);
+        q[0] = t.n.x, q[at.comp] = t.n.y, q[2 * at.comp] = t.n.z, q[3 * at.comp] = t.dlambda;
+        gram_add(s, t.n);
+    }
+    rate[i] = jacobi_rate(s, c.jacobi_scale);
+}
+
+// x_i += gather_jacobi over particle i's row, each term scaled by jacobi_fraction first.
+HWY_INLINE void apply_one(const JacobiRows& r, const float* rate, const float* w, float* xw, int i, int mask) {
+    const RowAt at = row_at(r, i, mask);
+    Vec3 d{0.0f, 0.0f, 0.0f};
+    for (int k = 0; k < at.len; ++k) {
+        const int slot = at.slot + k * at.step;
+        const int32_t e = r.slots[slot];
+        const float* q = r.terms.data() + at.term(slot);
+        JacobiTerm t;
+        t.n = Vec3{q[0], q[at.comp], q[2 * at.comp]};
+        t.dlambda = q[3 * at.comp];
+        const bool b_side = (e & 1) != 0;
+        const float rp = rate[e >> 3];
+        jacobi_scale_term(t, b_side ? jacobi_fraction(rp, rate[i]) : jacobi_fraction(rate[i], rp));
+        jacobi_add(d, t, w[i], false);  // the term points away from the other particle
+    }
+    Vec3 x = get3(xw, i);
+    x += d;
+    set3(xw, i, x);
+}
+
+// terms_rates_one for a vector of particles, one per lane: entry k of every lane in step k,
+// its term written at the slot's place in the step (n.x, n.y, n.z, dlambda, kJacobiBlock
+// floats apart). Padding slots name the lane's own particle: a zero-length constraint, whose
+// zero term leaves every sum unchanged (a sum that starts at +0 is never -0).
+void JacobiTermsRates(const SubstepConsts& c, JacobiRows& r, const float* xw, float* rate, int begin, int end,
+                      int mask) {
     for_rows(
         r, begin, end,
-        [&](int i, const int32_t* s, VI len, int steps) {
+        [&](int i, int base, VI len, int steps) {
 #if DRAPE_BLOCKS
+            (void)len;
             const DF d;
             const DI di;
+            V3 o;
+            VF ow;
+            hn::LoadInterleaved4(d, xw + 4 * i, o.x, o.y, o.z, ow);
+            alignas(16) const float table[4] = {c.alpha[0], c.alpha[1], c.alpha[2], 0.0f};
+            const VF alphas = hn::LoadDup128(d, table);
+            const int j0 = i % kJacobiBlock;
             VF sum[6];
             for (VF& v : sum) v = hn::Zero(d);
             for (int k = 0; k < steps; ++k) {
-                const auto on = hn::RebindMask(d, hn::Lt(hn::Set(di, k), len));
-                V3 n;
-                VF dlambda;
-                load_terms(d, g, s + k * kJacobiBlock, n, dlambda);
-                n = {hn::IfThenElseZero(on, n.x), hn::IfThenElseZero(on, n.y), hn::IfThenElseZero(on, n.z)};
+                const int s = base + k * kJacobiBlock;
+                const int32_t* e = r.slots.data() + s;
+                const VI ev = hn::LoadU(di, e);
+                V3 p;
+                VF pw;
+                p.x = load_blocks<3>(d, xw, e);
+                p.y = load_blocks<3>(d, xw, e + 1);
+                p.z = load_blocks<3>(d, xw, e + 2);
+                pw = load_blocks<3>(d, xw, e + 3);
+                transpose4(d, p.x, p.y, p.z, pw);
+                const V3 dd = sub(o, p);
+                const VF alpha =
+                    hn::TableLookupLanes(alphas, hn::IndicesFromVec(d, hn::And(hn::ShiftRight<1>(ev), hn::Set(di, 3))));
+                const VF l = length(dd);
+                const VF wsum = hn::Add(hn::Add(ow, pw), alpha);
+                const auto skip = hn::Or(hn::Lt(l, hn::Set(d, kMinConstraintLength)), hn::Eq(wsum, hn::Zero(d)));
+                const V3 nn = mul(dd, hn::Div(hn::Set(d, 1.0f), l));
+                const V3 n{hn::IfThenZeroElse(skip, nn.x), hn::IfThenZeroElse(skip, nn.y), hn::IfThenZeroElse(skip, nn.z)};
+                const VF dlambda =
+                    hn::IfThenZeroElse(skip, hn::Div(hn::Neg(hn::Sub(l, hn::LoadU(d, r.rest.data() + s))), wsum));
+                float* q = r.terms.data() + 4 * ((s - j0) & mask) + j0;
+                hn::StoreU(n.x, d, q);
+                hn::StoreU(n.y, d, q + kJacobiBlock);
+                hn::StoreU(n.z, d, q + 2 * kJacobiBlock);
+                hn::StoreU(dlambda, d, q + 3 * kJacobiBlock);
                 sum[0] = hn::Add(sum[0], hn::Mul(n.x, n.x));
                 sum[1] = hn::Add(sum[1], hn::Mul(n.y, n.y));
                 sum[2] = hn::Add(sum[2], hn::Mul(n.z, n.z));
@@ -416,71 +458,61 @@ void JacobiRates(const SubstepConsts& c, const int32_t* off, const int32_t* ent,
             }
             hn::StoreU(rate_lanes(d, sum, c.jacobi_scale), d, rate + i);
 #else
-            (void)i, (void)s, (void)len, (void)steps;
+            (void)c, (void)i, (void)base, (void)len, (void)steps;
 #endif
         },
-        [&](int i) { rate[i] = gather_jacobi_rate(r.ent, r.off[i], r.off[i + 1], g, c.jacobi_scale); });
+        [&](int i) { terms_rates_one(c, r, xw, rate, i, mask); });
 }
 
-// jacobi_scale_term(g[c], jacobi_fraction(rate[a], rate[b])) for a vector of constraints.
-void JacobiFractions(const ConstraintArrays& k, const float* rate, JacobiTerm* g, int begin, int end) {
-    int c = begin;
-#if DRAPE_BLOCKS
-    const DF d;
-    const DI di;
-    const int n = static_cast<int>(hn::Lanes(d));
-    float* gf = reinterpret_cast<float*>(g);
-    for (; c + n <= end; c += n) {
-        const VF ra = hn::GatherIndex(d, rate, hn::LoadU(di, k.a + c));
-        const VF rb = hn::GatherIndex(d, rate, hn::LoadU(di, k.b + c));
-        const VF fraction = hn::IfThenElse(hn::Lt(ra, rb), ra, rb);  // ra < rb ? ra : rb
-        VF nx, ny, nz, dlambda;
-        hn::LoadInterleaved4(d, gf + 4 * c, nx, ny, nz, dlambda);
-        hn::StoreInterleaved4(nx, ny, nz, hn::Mul(fraction, dlambda), d, gf + 4 * c);
-    }
-#endif
-    for (; c < end; ++c) jacobi_scale_term(g[c], jacobi_fraction(rate[k.a[c]], rate[k.b[c]]));
-}
-
-// x += gather_jacobi for a vector of particles: per lane d = 0, then d += n (w dlambda) or
-// d -= it (as d + its negation, the same IEEE operation) in row order. Lanes past their row's
-// end add 0 (d starts at +0 and is never -0).
-void JacobiApply(const int32_t* off, const int32_t* ent, const int32_t* start, const int32_t* slots,
-                 const JacobiTerm* g, const float* w, float* xw, int begin, int end) {
-    const Rows r{off, ent, start, slots};
+// apply_one for a vector of particles: per lane d = 0, then d += n (w (f dlambda)) or d -= it
+// (as d + its negation, the same IEEE operation) in row order, f = jacobi_fraction of the two
+// rates in a, b order. Padding slots hold zero terms and add +0.
+void JacobiApply(const JacobiRows& r, const float* rate, const float* w, float* xw, int begin, int end, int mask) {
     for_rows(
         r, begin, end,
-        [&](int i, const int32_t* s, VI len, int steps) {
+        [&](int i, int base, VI len, int steps) {
 #if DRAPE_BLOCKS
+            (void)len;
             const DF d;
             const DI di;
-            const VF wi = hn::LoadU(d, w + i);
+            const VF ri = hn::LoadU(d, rate + i), wi = hn::LoadU(d, w + i);
+            const int j0 = i % kJacobiBlock;
             V3 sum{hn::Zero(d), hn::Zero(d), hn::Zero(d)};
             for (int k = 0; k < steps; ++k) {
-                const VI e = hn::LoadU(di, s + k * kJacobiBlock);
-                const auto on = hn::RebindMask(d, hn::Lt(hn::Set(di, k), len));
-                const VF sign = hn::BitCast(d, hn::ShiftLeft<31>(e));  // side b: negate
-                V3 n;
-                VF dlambda;
-                load_terms(d, g, s + k * kJacobiBlock, n, dlambda);
-                const VF scale = hn::Mul(hn::IfThenElseZero(on, wi), hn::IfThenElseZero(on, dlambda));
-                const V3 m = mul(V3{hn::IfThenElseZero(on, n.x), hn::IfThenElseZero(on, n.y),
-                                    hn::IfThenElseZero(on, n.z)},
-                                 scale);
-                sum = add(sum, V3{hn::Xor(m.x, sign), hn::Xor(m.y, sign), hn::Xor(m.z, sign)});
+                const int s = base + k * kJacobiBlock;
+                const VI e = hn::LoadU(di, r.slots.data() + s);
+                const VF rp = hn::GatherIndex(d, rate, hn::ShiftRight<3>(e));
+                const auto b_side = hn::RebindMask(d, hn::Ne(hn::And(e, hn::Set(di, 1)), hn::Zero(di)));
+                const VF ra = hn::IfThenElse(b_side, rp, ri), rb = hn::IfThenElse(b_side, ri, rp);
+                const VF f = hn::IfThenElse(hn::Lt(ra, rb), ra, rb);  // ra < rb ? ra : rb
+                const float* q = r.terms.data() + 4 * ((s - j0) & mask) + j0;
+                const V3 n{hn::LoadU(d, q), hn::LoadU(d, q + kJacobiBlock), hn::LoadU(d, q + 2 * kJacobiBlock)};
+                const VF scale = hn::Mul(wi, hn::Mul(f, hn::LoadU(d, q + 3 * kJacobiBlock)));
+                const V3 m = mul(n, scale);
+                sum = add(sum, m);
             }
             VF x, y, z, wq;
             hn::LoadInterleaved4(d, xw + 4 * i, x, y, z, wq);
             hn::StoreInterleaved4(hn::Add(x, sum.x), hn::Add(y, sum.y), hn::Add(z, sum.z), wq, d, xw + 4 * i);
 #else
-            (void)i, (void)s, (void)len, (void)steps;
+            (void)i, (void)base, (void)len, (void)steps;
 #endif
         },
-        [&](int i) {
-            Vec3 x = get3(xw, i);
-            x += gather_jacobi(r.ent, r.off[i], r.off[i + 1], g, w[i]);
-            set3(xw, i, x);
-        });
+        [&](int i) { apply_one(r, rate, w, xw, i, mask); });
+}
+
+// A whole pass on one thread in one sweep: the terms and rates of block b, then the move of
+// block b - reach, whose partners' rates are all known by then and whose positions no later
+// block's terms read (their partners are in blocks above b - reach). The terms live in a
+// ring of the last reach + 1 blocks' slots, which stays in cache.
+void JacobiPass(const SubstepConsts& c, JacobiRows& r, float* rate, const float* w, float* xw, int n) {
+    const int blocks = static_cast<int>(r.start.size());
+    const int lag = r.reach, mask = r.ring - 1;
+    for (int b = 0; b < blocks + lag; ++b) {
+        if (b < blocks) JacobiTermsRates(c, r, xw, rate, b * kJacobiBlock, std::min(n, (b + 1) * kJacobiBlock), mask);
+        const int m = b - lag;
+        if (m >= 0) JacobiApply(r, rate, w, xw, m * kJacobiBlock, std::min(n, (m + 1) * kJacobiBlock), mask);
+    }
 }
 
 int Lanes() { return static_cast<int>(hn::Lanes(DF())); }
@@ -495,10 +527,9 @@ namespace drape::cpu {
 HWY_EXPORT(Integrate);
 HWY_EXPORT(Velocity);
 HWY_EXPORT(SolveColored);
-HWY_EXPORT(JacobiTerms);
-HWY_EXPORT(JacobiRates);
-HWY_EXPORT(JacobiFractions);
+HWY_EXPORT(JacobiTermsRates);
 HWY_EXPORT(JacobiApply);
+HWY_EXPORT(JacobiPass);
 HWY_EXPORT(Lanes);
 
 void integrate(const SubstepConsts& c, const ParticleArrays& p, int begin, int end, bool fold_velocity) {
@@ -513,46 +544,79 @@ void solve_colored(const ConstraintArrays& k, float* xw, int begin, int end) {
     HWY_DYNAMIC_DISPATCH(SolveColored)(k, xw, begin, end);
 }
 
-void jacobi_terms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int begin, int end) {
-    HWY_DYNAMIC_DISPATCH(JacobiTerms)(k, xw, g, begin, end);
+namespace {
+// Slot code of row entry e (2 c + side) of particle i: the other particle, c's type, the side.
+int32_t slot_code(const DistanceConstraint& con, int32_t e) {
+    const int32_t side = e & 1;
+    return (side ? con.a : con.b) * 8 + static_cast<int32_t>(con.type) * 2 + side;
 }
+}  // namespace
 
-JacobiRows make_jacobi_rows(const Csr& adjacency) {
+JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceConstraint>& constraints) {
+    static_assert(kMaxParticles * 8 <= INT32_MAX && kNumConstraintTypes <= 4, "slot code must fit");
     JacobiRows rows;
     rows.csr = &adjacency;
     const std::vector<int32_t>& off = adjacency.offsets;
+    const std::vector<int32_t>& ent = adjacency.entries;
     const int n = off.empty() ? 0 : static_cast<int>(off.size()) - 1;
-    const int32_t pad = adjacency.entries.empty() ? 0 : adjacency.entries[0];
-    rows.start.assign((n + kJacobiBlock - 1) / kJacobiBlock, -1);
-    for (int b = 0; b < static_cast<int>(rows.start.size()); ++b) {
+    const int blocks = (n + kJacobiBlock - 1) / kJacobiBlock;
+    rows.start.resize(blocks);
+    rows.wide.resize(blocks);
+    auto add = [&](int32_t code, float rest) {
+        rows.slots.push_back(code);
+        rows.rest.push_back(rest);
+    };
+    for (int b = 0; b < blocks; ++b) {
         const int lo = b * kJacobiBlock, hi = std::min(n, lo + kJacobiBlock);
         int longest = 0;
         for (int i = lo; i < hi; ++i) longest = std::max(longest, off[i + 1] - off[i]);
-        if (static_cast<long long>(longest) * kJacobiBlock > kJacobiBlockPadding * (off[hi] - off[lo])) continue;
         rows.start[b] = static_cast<int32_t>(rows.slots.size());
+        rows.wide[b] = static_cast<long long>(longest) * kJacobiBlock <= kJacobiBlockPadding * (off[hi] - off[lo]);
+        if (!rows.wide[b]) {
+            for (int e = off[lo]; e < off[hi]; ++e) add(slot_code(constraints[ent[e] >> 1], ent[e]), constraints[ent[e] >> 1].rest);
+            while (rows.slots.size() % kJacobiBlock) add(lo * 8, 0.0f);  // the next block's steps stay whole
+            continue;
+        }
         for (int k = 0; k < longest; ++k)
             for (int j = 0; j < kJacobiBlock; ++j) {
-                const int i = lo + j;
-                rows.slots.push_back(i < hi && k < off[i + 1] - off[i] ? adjacency.entries[off[i] + k] : pad);
+                const int i = std::min(lo + j, hi - 1);
+                if (lo + j < hi && k < off[i + 1] - off[i]) {
+                    const int32_t e = ent[off[i] + k];
+                    add(slot_code(constraints[e >> 1], e), constraints[e >> 1].rest);
+                } else {
+                    add(i * 8, 0.0f);  // the particle itself: a zero term
+                }
             }
     }
+    for (int i = 0; i < n; ++i)
+        for (int e = off[i]; e < off[i + 1]; ++e) {
+            const DistanceConstraint& con = constraints[ent[e] >> 1];
+            const int other = (ent[e] & 1) ? con.a : con.b;
+            rows.reach = std::max(rows.reach, std::abs(other / kJacobiBlock - i / kJacobiBlock));
+        }
+    // The ring of jacobi_pass: a power of two of slots >= those of any reach + 1 blocks.
+    const int total = static_cast<int>(rows.slots.size());
+    int window = 0;
+    for (int b = 0; b < blocks; ++b) {
+        const int last = std::min(blocks, b + rows.reach + 1);
+        window = std::max(window, (last < blocks ? rows.start[last] : total) - rows.start[b]);
+    }
+    rows.ring = kJacobiBlock;
+    while (rows.ring < window) rows.ring *= 2;
+    rows.terms.assign(4 * static_cast<size_t>(std::max(total, rows.ring)), 0.0f);
     return rows;
 }
 
-// Every slot and entry read is one of the pass's entries (rows without any read none).
-void jacobi_rates(const SubstepConsts& c, const JacobiRows& rows, const JacobiTerm* g, float* rate, int begin,
-                  int end) {
-    HWY_DYNAMIC_DISPATCH(JacobiRates)(c, rows.csr->offsets.data(), rows.csr->entries.data(), rows.start.data(),
-                                      rows.slots.data(), g, rate, begin, end);
+void jacobi_terms_rates(const SubstepConsts& c, JacobiRows& rows, const float* xw, float* rate, int begin, int end) {
+    HWY_DYNAMIC_DISPATCH(JacobiTermsRates)(c, rows, xw, rate, begin, end, -1);
 }
 
-void jacobi_fractions(const ConstraintArrays& k, const float* rate, JacobiTerm* g, int begin, int end) {
-    HWY_DYNAMIC_DISPATCH(JacobiFractions)(k, rate, g, begin, end);
+void jacobi_apply(const JacobiRows& rows, const float* rate, const float* w, float* xw, int begin, int end) {
+    HWY_DYNAMIC_DISPATCH(JacobiApply)(rows, rate, w, xw, begin, end, -1);
 }
 
-void jacobi_apply(const JacobiRows& rows, const JacobiTerm* g, const float* w, float* xw, int begin, int end) {
-    HWY_DYNAMIC_DISPATCH(JacobiApply)(rows.csr->offsets.data(), rows.csr->entries.data(), rows.start.data(),
-                                      rows.slots.data(), g, w, xw, begin, end);
+void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const float* w, float* xw, int n) {
+    HWY_DYNAMIC_DISPATCH(JacobiPass)(c, rows, rate, w, xw, n);
 }
 
 int simd_lanes() { return HWY_DYNAMIC_DISPATCH(Lanes)(); }

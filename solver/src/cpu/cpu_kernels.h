@@ -54,37 +54,47 @@ void velocity(const SubstepConsts& c, const ParticleArrays& p, int begin, int en
 /// particles by +-w * distance_correction, as the serial loop does one after the other.
 void solve_colored(const ConstraintArrays& k, float* xw, int begin, int end);
 
-/// Constraints [begin, end) of a Jacobi pass: g[c] = jacobi_term from the same x.
-void jacobi_terms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int begin, int end);
-
 /// Particles per block of JacobiRows (every vector width here divides it).
 constexpr int kJacobiBlock = 16;
 
-/// A Jacobi pass's adjacency (its CSR rows, one per particle) and the same rows regrouped for
-/// vectors: blocks of kJacobiBlock consecutive particles, each holding row entry k of all its
-/// particles side by side for k = 0, 1, ... up to its longest row, so that one vector step
-/// reads entry k of every lane from consecutive ints. Slots past a row's end hold a valid
-/// entry that the kernels mask. A block that would be mostly such padding (tunables.h
-/// kJacobiBlockPadding: a hub next to short rows) keeps its particles on the scalar rows.
+/// A Jacobi pass's rows (one per particle: its constraints in the pass, ascending) laid out
+/// for two sweeps over particles. Each row entry has a slot: a code (the constraint's other
+/// particle * 8 + its type * 2 + the particle's side, 1 for b), the rest length, and room for
+/// the constraint's JacobiTerm as the first sweep computes it at this end. Particles go in
+/// blocks of kJacobiBlock. A wide block holds entry k of all its rows side by side (slot
+/// start + k kJacobiBlock + lane; term floats n.x n.y n.z dlambda kJacobiBlock apart, after
+/// the step's 4 kJacobiBlock floats begin at 4 (start + k kJacobiBlock)), so that one vector
+/// step reads entry k of every lane from consecutive memory; rows shorter than the block's
+/// longest are padded with slots naming the particle itself (a zero term). A block that would
+/// be mostly padding (tunables.h kJacobiBlockPadding: a hub next to short rows, the sparse
+/// rows of a hybrid pass) keeps its rows one after the other (slot start + row offset,
+/// 4 floats per term) and is done one particle at a time.
 struct JacobiRows {
-    const Csr* csr = nullptr;     ///< the plan's adjacency of the pass
-    std::vector<int32_t> start;   ///< per block: its first slot, or -1 (rows done one by one)
-    std::vector<int32_t> slots;   ///< CSR entries, kJacobiBlock per step
+    const Csr* csr = nullptr;    ///< the plan's adjacency of the pass (its row lengths)
+    std::vector<int32_t> start;  ///< per block: its first slot
+    std::vector<uint8_t> wide;   ///< per block: 1 = entries side by side, 0 = rows in turn
+    std::vector<int32_t> slots;  ///< slot codes
+    std::vector<float> rest;     ///< per slot: rest length
+    std::vector<float> terms;    ///< scratch: 4 floats per slot (written by jacobi_terms_rates)
+    int reach = 0;               ///< most blocks between a particle's and a partner's
+    int ring = 0;                ///< slots of jacobi_pass's ring of terms (a power of two)
 };
 
-/// The rows of `adjacency` (which must outlive the result) regrouped.
-JacobiRows make_jacobi_rows(const Csr& adjacency);
+/// The rows of `adjacency` (which must outlive the result) over `constraints` (plan order).
+JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceConstraint>& constraints);
 
-/// Particles [begin, end) of a Jacobi pass: rate[i] = gather_jacobi_rate.
-void jacobi_rates(const SubstepConsts& c, const JacobiRows& rows, const JacobiTerm* g, float* rate, int begin,
-                  int end);
+/// Particles [begin, end) of a Jacobi pass: the jacobi_term of each of their constraints from
+/// the same x (computed at both ends, the same bits), kept in `rows`, and rate[i] =
+/// jacobi_rate of its Gram sum in row order.
+void jacobi_terms_rates(const SubstepConsts& c, JacobiRows& rows, const float* xw, float* rate, int begin, int end);
 
-/// Constraints [begin, end) of a Jacobi pass: jacobi_scale_term by jacobi_fraction of the
-/// rates of the constraint's particles.
-void jacobi_fractions(const ConstraintArrays& k, const float* rate, JacobiTerm* g, int begin, int end);
+/// Particles [begin, end) of a Jacobi pass, after jacobi_terms_rates of all particles: x +=
+/// gather_jacobi of the terms, each scaled by jacobi_fraction of its particles' rates.
+void jacobi_apply(const JacobiRows& rows, const float* rate, const float* w, float* xw, int begin, int end);
 
-/// Particles [begin, end) of a Jacobi pass: x += gather_jacobi.
-void jacobi_apply(const JacobiRows& rows, const JacobiTerm* g, const float* w, float* xw, int begin, int end);
+/// A whole Jacobi pass over particles [0, n) on one thread: jacobi_terms_rates, then
+/// jacobi_apply, interleaved block by block (the same bits).
+void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const float* w, float* xw, int n);
 
 /// Floats per vector on the target chosen here (ranges split at multiples of it keep every
 /// lane busy).

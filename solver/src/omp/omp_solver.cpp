@@ -106,7 +106,7 @@ private:
     void replan() {
         segments_ = make_segments(cloth_.plan.passes);
         rows_.clear();
-        for (const Csr& adj : cloth_.plan.adjacency) rows_.push_back(cpu::make_jacobi_rows(adj));
+        for (const Csr& adj : cloth_.plan.adjacency) rows_.push_back(cpu::make_jacobi_rows(adj, cloth_.plan.constraints));
         governor_.reset();
     }
 
@@ -163,11 +163,9 @@ private:
             cpu::solve_colored(cloth_.constraints(), p.xw, pass.begin, pass.end);
             clock.mark(times_, Stage::SolveColored);
         } else {
-            const cpu::JacobiRows& rows = rows_[pass.adjacency];
-            cpu::jacobi_terms(cloth_.constraints(), p.xw, cloth_.g.data(), pass.begin, pass.end);
-            cpu::jacobi_rates(cloth_.consts, rows, cloth_.g.data(), cloth_.rate.data(), 0, cloth_.n());
-            cpu::jacobi_fractions(cloth_.constraints(), cloth_.rate.data(), cloth_.g.data(), pass.begin, pass.end);
-            cpu::jacobi_apply(rows, cloth_.g.data(), p.w, p.xw, 0, cloth_.n());
+            cpu::JacobiRows& rows = rows_[pass.adjacency];
+            cpu::jacobi_terms_rates(cloth_.consts, rows, p.xw, cloth_.rate.data(), 0, cloth_.n());
+            cpu::jacobi_apply(rows, cloth_.rate.data(), p.w, p.xw, 0, cloth_.n());
             clock.mark(times_, Stage::SolveJacobi);
         }
     }
@@ -181,14 +179,10 @@ private:
             cpu::solve_colored(cloth_.constraints(), p.xw, r.begin, r.end);
             return;
         }
-        const cpu::JacobiRows& rows = rows_[pass.adjacency];
-        cpu::jacobi_terms(cloth_.constraints(), p.xw, cloth_.g.data(), r.begin, r.end);
+        cpu::JacobiRows& rows = rows_[pass.adjacency];
+        cpu::jacobi_terms_rates(cloth_.consts, rows, p.xw, cloth_.rate.data(), mine.begin, mine.end);
 #pragma omp barrier
-        cpu::jacobi_rates(cloth_.consts, rows, cloth_.g.data(), cloth_.rate.data(), mine.begin, mine.end);
-#pragma omp barrier
-        cpu::jacobi_fractions(cloth_.constraints(), cloth_.rate.data(), cloth_.g.data(), r.begin, r.end);
-#pragma omp barrier
-        cpu::jacobi_apply(rows, cloth_.g.data(), p.w, p.xw, mine.begin, mine.end);
+        cpu::jacobi_apply(rows, cloth_.rate.data(), p.w, p.xw, mine.begin, mine.end);
     }
 
     // Called inside the parallel region: face normals, then each vertex gathers its faces.

@@ -47,7 +47,7 @@ public:
 private:
     void regroup() {
         rows_.clear();
-        for (const Csr& adj : cloth_.plan.adjacency) rows_.push_back(cpu::make_jacobi_rows(adj));
+        for (const Csr& adj : cloth_.plan.adjacency) rows_.push_back(cpu::make_jacobi_rows(adj, cloth_.plan.constraints));
     }
 
     void step_reference(int frames, StageClock& clock) {
@@ -125,7 +125,6 @@ private:
         const cpu::ParticleArrays p = cloth_.particles();
         const cpu::ConstraintArrays k = cloth_.constraints();
         const SubstepConsts& c = cloth_.consts;
-        JacobiTerm* g = cloth_.g.data();
         for (int f = 0; f < frames; ++f) {
             for (int s = 0; s < cloth_.params.substeps; ++s) {
                 cpu::integrate(c, p, 0, n, s > 0);
@@ -135,11 +134,8 @@ private:
                         cpu::solve_colored(k, p.xw, pass.begin, pass.end);
                         clock.mark(times_, Stage::SolveColored);
                     } else {
-                        const cpu::JacobiRows& rows = rows_[pass.adjacency];
-                        cpu::jacobi_terms(k, p.xw, g, pass.begin, pass.end);
-                        cpu::jacobi_rates(c, rows, g, cloth_.rate.data(), 0, n);
-                        cpu::jacobi_fractions(k, cloth_.rate.data(), g, pass.begin, pass.end);
-                        cpu::jacobi_apply(rows, g, p.w, p.xw, 0, n);
+                        cpu::JacobiRows& rows = rows_[pass.adjacency];
+                        cpu::jacobi_pass(c, rows, cloth_.rate.data(), p.w, p.xw, n);
                         clock.mark(times_, Stage::SolveJacobi);
                     }
                 }
