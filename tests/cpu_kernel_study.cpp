@@ -4,7 +4,7 @@
 // on vectors already in registers): the compute limit of the colored loop here.
 //   drape_cpu_study [grid N = 100] [repeats = 15]
 // Prints one line per target: ns per constraint solve (colored pass), per particle
-// (integrate) and per Jacobi constraint (each of the pass's two kernels). Best of `repeats`.
+// (integrate) and per Jacobi constraint (jacobi_pass). Best of `repeats`.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "cpu_kernel_study.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
@@ -118,15 +118,10 @@ int run(int n, int repeats) {
         });
         const double integ = best_ms(repeats, [&] { cpu::integrate(col.consts, p, 0, col.n(), true); });
         const cpu::ParticleArrays pj = jac.particles();
-        const double rates = best_ms(repeats, [&] {
-            cpu::jacobi_terms_rates(jac.consts, rows, pj.xw, jac.rate.data(), 0, jac.n());
-        });
-        const double apply = best_ms(repeats, [&] { cpu::jacobi_apply(rows, jac.rate.data(), pj.w, pj.xw, 0, jac.n()); });
-        const double pass = best_ms(repeats, [&] { cpu::jacobi_pass(jac.consts, rows, jac.rate.data(), pj.w, pj.xw, jac.n()); });
-        std::printf("%-10s %2d ln  colored %5.2f ns/solve  integrate %5.2f ns/particle  jacobi terms+rates %5.2f + "
-                    "apply %5.2f = %5.2f, one sweep %5.2f ns/solve\n",
+        const double pass = best_ms(repeats, [&] { cpu::jacobi_pass(jac.consts, rows, jac.rate.data(), pj.w, pj.xw); });
+        std::printf("%-10s %2d ln  colored %5.2f ns/solve  integrate %5.2f ns/particle  jacobi %5.2f ns/solve\n",
                     cpu::simd_target().c_str(), cpu::simd_lanes(), colored * 1e6 / solves, integ * 1e6 / particles,
-                    rates * 1e6 / solves, apply * 1e6 / solves, (rates + apply) * 1e6 / solves, pass * 1e6 / solves);
+                    pass * 1e6 / solves);
         float sink = 0.0f;
         double done = 0.0;
         const double floor_ms = best_ms(repeats, [&] { done = HWY_DYNAMIC_DISPATCH(study::Floor)(1 << 14, &sink); });

@@ -279,33 +279,75 @@ SlotAt slot_at(const cpu::JacobiRows& r, const Csr& adj, int i, int k) {
     return {s, 4 * s, 1};
 }
 
-// The two kernels of a Jacobi pass against the serial backend's scatter in constraint order,
-// over particle ranges cut at `cut` (off a vector boundary: the ends go one particle at a
-// time): every slot's term, the rates, the positions, bit for bit; and jacobi_pass.
-void check_jacobi(Particles& s, const JacobiScene& j, int cut) {
-    const int n = static_cast<int>(s.x.size());
+// jacobi_strips of every range, then jacobi_sweep of each in `order` (as threads would, each
+// with a ring of its own), on `s`.
+void run_threads(const JacobiScene& j, cpu::JacobiRows& rows, Particles& s, std::vector<float>& rate,
+                 const std::vector<int>& cuts, bool reverse) {
+    const int ranges = static_cast<int>(cuts.size()) - 1;
+    for (int t = 0; t < ranges; ++t) cpu::jacobi_strips(j.consts, rows, s.xw.data(), rate.data(), cuts[t], cuts[t + 1]);
+    std::vector<float> ring(4 * static_cast<size_t>(rows.ring));
+    for (int q = 0; q < ranges; ++q) {
+        const int t = reverse ? ranges - 1 - q : q;
+        std::fill(ring.begin(), ring.end(), 1e30f);  // nothing left over from another range
+        cpu::jacobi_sweep(j.consts, rows, ring.data(), rate.data(), s.w.data(), s.xw.data(), cuts[t], cuts[t + 1]);
+    }
+}
+
+// A Jacobi pass against the serial backend's scatter in constraint order, bit for bit: the
+// rates and positions of jacobi_pass and of the threads' split over several block ranges,
+// and (ranges of one block each: every block a strip) every slot's term.
+void check_jacobi(const Particles& start, const JacobiScene& j) {
+    const int n = static_cast<int>(start.x.size());
     const int m = static_cast<int>(j.cons.size());
     std::vector<JacobiTerm> ref(m);
     std::vector<JacobiGram> grams(n);
     for (int c = 0; c < m; ++c) {
         const DistanceConstraint& con = j.cons[c];
-        ref[c] = jacobi_term(s.x[con.a], s.x[con.b], s.w[con.a], s.w[con.b], con.rest,
+        ref[c] = jacobi_term(start.x[con.a], start.x[con.b], start.w[con.a], start.w[con.b], con.rest,
                              j.consts.alpha[static_cast<int>(con.type)]);
         gram_add(grams[con.a], ref[c].n);
         gram_add(grams[con.b], ref[c].n);
     }
-    std::vector<float> rate_ref(n), rate(n, -1.0f);
+    std::vector<float> rate_ref(n);
     for (int i = 0; i < n; ++i) rate_ref[i] = jacobi_rate(grams[i], j.consts.jacobi_scale);
+    std::vector<Vec3> move(n), x = start.x;
+    for (int c = 0; c < m; ++c) {
+        const DistanceConstraint& con = j.cons[c];
+        JacobiTerm t = ref[c];
+        jacobi_scale_term(t, jacobi_fraction(rate_ref[con.a], rate_ref[con.b]));
+        jacobi_add(move[con.a], t, start.w[con.a], false);
+        jacobi_add(move[con.b], t, start.w[con.b], true);
+    }
+    for (int i = 0; i < n; ++i) x[i] += move[i];
+
     const Csr adj = adjacency_of(j.cons, n);
     cpu::JacobiRows rows = cpu::make_jacobi_rows(adj, j.cons);
-    Particles one_sweep = s;
-    std::vector<float> rate_one(n, -1.0f);
-    cpu::jacobi_pass(j.consts, rows, rate_one.data(), one_sweep.w.data(), one_sweep.xw.data(), n);
-    cpu::jacobi_terms_rates(j.consts, rows, s.xw.data(), rate.data(), 0, cut);
-    cpu::jacobi_terms_rates(j.consts, rows, s.xw.data(), rate.data(), cut, n);
-    EXPECT_EQ(std::memcmp(rate.data(), rate_ref.data(), sizeof(float) * n), 0);
-    // Each slot holds the term seen from its particle (n pointing away from the other one):
-    // at side a the constraint's own term.
+    const int blocks = static_cast<int>(rows.start.size());
+    auto expect_ref = [&](const Particles& got, const std::vector<float>& rate, const std::string& what) {
+        EXPECT_EQ(std::memcmp(rate.data(), rate_ref.data(), sizeof(float) * n), 0) << what << ": rates";
+        EXPECT_TRUE(same_bits(got.unpacked(), x)) << what << ": positions (reach " << rows.reach << ")";
+        for (int i = 0; i < n; ++i) ASSERT_EQ(got.xw[4 * i + 3], got.w[i]) << what;  // w untouched
+    };
+    {
+        Particles s = start;
+        std::vector<float> rate(n, -1.0f);
+        cpu::jacobi_pass(j.consts, rows, rate.data(), s.w.data(), s.xw.data());
+        expect_ref(s, rate, "one sweep");
+    }
+    std::vector<int> every(blocks + 1);
+    for (int b = 0; b <= blocks; ++b) every[b] = b;
+    const std::vector<std::vector<int>> splits = {
+        {0, blocks}, {0, blocks / 2, blocks}, {0, 1, blocks / 3, blocks}, every};
+    for (const std::vector<int>& cuts : splits)
+        for (bool reverse : {false, true}) {
+            Particles s = start;
+            std::vector<float> rate(n, -1.0f);
+            run_threads(j, rows, s, rate, cuts, reverse);
+            expect_ref(s, rate, std::to_string(cuts.size() - 1) + " ranges" + (reverse ? ", reversed" : ""));
+        }
+    if (rows.reach == 0) return;  // then no block is a strip
+    // The terms of the last split (all strips) as they stand in rows.terms: each seen from
+    // its slot's particle, at side a the constraint's own term.
     int wrong_terms = 0;
     for (int i = 0; i < n; ++i)
         for (int k = 0; k < adj.offsets[i + 1] - adj.offsets[i]; ++k) {
@@ -313,7 +355,7 @@ void check_jacobi(Particles& s, const JacobiScene& j, int cut) {
             const int e = adj.entries[adj.offsets[i] + k];
             const DistanceConstraint& con = j.cons[e >> 1];
             const int other = (e & 1) ? con.a : con.b;
-            const JacobiTerm t = jacobi_term(s.x[i], s.x[other], s.w[i], s.w[other], con.rest,
+            const JacobiTerm t = jacobi_term(start.x[i], start.x[other], start.w[i], start.w[other], con.rest,
                                              j.consts.alpha[static_cast<int>(con.type)]);
             if (!(e & 1)) wrong_terms += std::memcmp(&t, &ref[e >> 1], sizeof(JacobiTerm)) != 0;
             const float want[4] = {t.n.x, t.n.y, t.n.z, t.dlambda};
@@ -321,40 +363,27 @@ void check_jacobi(Particles& s, const JacobiScene& j, int cut) {
                 wrong_terms += std::memcmp(&rows.terms[at.term + q * at.comp], &want[q], sizeof(float)) != 0;
         }
     EXPECT_EQ(wrong_terms, 0);
-
-    std::vector<Vec3> move(n), x = s.x;
-    for (int c = 0; c < m; ++c) {
-        const DistanceConstraint& con = j.cons[c];
-        jacobi_scale_term(ref[c], jacobi_fraction(rate_ref[con.a], rate_ref[con.b]));
-        jacobi_add(move[con.a], ref[c], s.w[con.a], false);
-        jacobi_add(move[con.b], ref[c], s.w[con.b], true);
-    }
-    for (int i = 0; i < n; ++i) x[i] += move[i];
-    cpu::jacobi_apply(rows, rate.data(), s.w.data(), s.xw.data(), 0, cut);
-    cpu::jacobi_apply(rows, rate.data(), s.w.data(), s.xw.data(), cut, n);
-    EXPECT_TRUE(same_bits(s.unpacked(), x));
-    for (int i = 0; i < n; ++i) EXPECT_EQ(s.xw[4 * i + 3], s.w[i]);  // w untouched
-    // The whole pass in one sweep through the ring of terms.
-    EXPECT_EQ(std::memcmp(rate_one.data(), rate_ref.data(), sizeof(float) * n), 0);
-    EXPECT_TRUE(same_bits(one_sweep.unpacked(), x)) << "one sweep, reach " << rows.reach << ", ring " << rows.ring;
 }
 
 TEST(CpuKernels, JacobiPassMatchesTheFormulas) {
     for_each_target([&] {
-        for (int cut : {300, 37}) {
-            SCOPED_TRACE("random pairs, cut at " + std::to_string(cut));
+        {
+            SCOPED_TRACE("random pairs");
             Particles s = scene_particles(300, 5);
-            check_jacobi(s, random_pairs(s, 517, 9), cut);
-        }
-        for (int cut : {0, 37, 160}) {
-            SCOPED_TRACE("lattice, cut at " + std::to_string(cut));
-            Particles s = scene_particles(23 * 17, 6);
-            check_jacobi(s, lattice(s, 23, 17, 60, 4), cut);
+            const JacobiScene j = random_pairs(s, 517, 9);
+            check_jacobi(s, j);
         }
         {
-            SCOPED_TRACE("lattice without a hub (jacobi_pass's ring shorter than the rows)");
+            SCOPED_TRACE("lattice with a hub");
+            Particles s = scene_particles(23 * 17, 6);
+            const JacobiScene j = lattice(s, 23, 17, 60, 4);
+            check_jacobi(s, j);
+        }
+        {
+            SCOPED_TRACE("lattice without a hub (reach 5 of 75 blocks: strips, rings)");
             Particles s = scene_particles(40 * 30, 8);
-            check_jacobi(s, lattice(s, 40, 30, 0, 2), 100);
+            const JacobiScene j = lattice(s, 40, 30, 0, 2);
+            check_jacobi(s, j);
         }
     });
 }
@@ -412,6 +441,8 @@ TEST(CpuKernels, JacobiScenesCoverEveryCase) {
     const JacobiScene plain = lattice(q, 40, 30, 0, 2);
     const cpu::JacobiRows ring_rows = cpu::make_jacobi_rows(adjacency_of(plain.cons, 40 * 30), plain.cons);
     EXPECT_LT(static_cast<size_t>(ring_rows.ring), ring_rows.slots.size() / 2);
+    EXPECT_GT(ring_rows.reach, 0);
+    EXPECT_LT(3 * ring_rows.reach, static_cast<int>(ring_rows.start.size()));  // each range of 3 has an inside
     const Csr loose_adj = adjacency_of(loose.cons, 300);
     int empty = 0;
     for (int i = 0; i < 300; ++i) empty += loose_adj.offsets[i + 1] == loose_adj.offsets[i];

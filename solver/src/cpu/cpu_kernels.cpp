@@ -317,9 +317,16 @@ HWY_INLINE VF rate_lanes(DF d, const VF* s, float omega) {
     return hn::IfThenElseZero(hn::Gt(bound, hn::Zero(d)), hn::Div(hn::Set(d, omega), bound));
 }
 
-// Where particle i's row lives in JacobiRows: entry k is slot `slot + k * step`; float q of
-// the term of slot s is at terms[term(s) + q * comp], the slot taken modulo the ring (`mask`:
-// its size - 1, or -1 for the whole array).
+// Where the terms of a sweep go: float q of slot s's term at p[4 (s & mask) + q] (rows in
+// turn) or p[4 ((s - lane) & mask) + lane + q kJacobiBlock] (wide blocks); mask = the ring's
+// size - 1, or -1 for JacobiRows::terms itself.
+struct Terms {
+    float* p;
+    int mask;
+};
+
+// Where particle i's row lives in JacobiRows: entry k is slot `slot + k * step`, float q of
+// its term at term(s) + q * comp.
 struct RowAt {
     int slot, step, lane, comp, len, mask;
     int term(int s) const { return lane < 0 ? 4 * (s & mask) : 4 * ((s - lane) & mask) + lane; }
@@ -360,9 +367,9 @@ HWY_INLINE void for_rows(const JacobiRows& r, int begin, int end, Lanes lanes, O
 
 // jacobi_term of each entry of particle i's row (a/b and w_a/w_b from the slot's side),
 // stored at the entry's slot; rate[i] = jacobi_rate of their Gram sum in row order.
-HWY_INLINE void terms_rates_one(const SubstepConsts& c, JacobiRows& r, const float* xw, float* rate, int i,
-                                int mask) {
-    const RowAt at = row_at(r, i, mask);
+HWY_INLINE void terms_rates_one(const SubstepConsts& c, const JacobiRows& r, Terms out, const float* xw, float* rate,
+                                int i) {
+    const RowAt at = row_at(r, i, out.mask);
     const Vec3 xi = get3(xw, i);
     const float wi = xw[4 * i + 3];
     JacobiGram s;
@@ -374,7 +381,7 @@ HWY_INLINE void terms_rates_one(const SubstepConsts& c, JacobiRows& r, const flo
         const Vec3 xp = get3(xw, p);
         const float wp = xw[4 * p + 3];
         const JacobiTerm t = jacobi_term(xi, xp, wi, wp, rest, alpha);
-        float* q = r.terms.data() + at.term(slot);
+        float* q = out.p + at.term(slot);
         q[0] = t.n.x, q[at.comp] = t.n.y, q[2 * at.comp] = t.n.z, q[3 * at.comp] = t.dlambda;
         gram_add(s, t.n);
     }
@@ -382,13 +389,13 @@ HWY_INLINE void terms_rates_one(const SubstepConsts& c, JacobiRows& r, const flo
 }
 
 // x_i += gather_jacobi over particle i's row, each term scaled by jacobi_fraction first.
-HWY_INLINE void apply_one(const JacobiRows& r, const float* rate, const float* w, float* xw, int i, int mask) {
-    const RowAt at = row_at(r, i, mask);
+HWY_INLINE void apply_one(const JacobiRows& r, Terms in, const float* rate, const float* w, float* xw, int i) {
+    const RowAt at = row_at(r, i, in.mask);
     Vec3 d{0.0f, 0.0f, 0.0f};
     for (int k = 0; k < at.len; ++k) {
         const int slot = at.slot + k * at.step;
         const int32_t e = r.slots[slot];
-        const float* q = r.terms.data() + at.term(slot);
+        const float* q = in.p + at.term(slot);
         JacobiTerm t;
         t.n = Vec3{q[0], q[at.comp], q[2 * at.comp]};
         t.dlambda = q[3 * at.comp];
@@ -406,8 +413,8 @@ HWY_INLINE void apply_one(const JacobiRows& r, const float* rate, const float* w
 // its term written at the slot's place in the step (n.x, n.y, n.z, dlambda, kJacobiBlock
 // floats apart). Padding slots name the lane's own particle: a zero-length constraint, whose
 // zero term leaves every sum unchanged (a sum that starts at +0 is never -0).
-void JacobiTermsRates(const SubstepConsts& c, JacobiRows& r, const float* xw, float* rate, int begin, int end,
-                      int mask) {
+HWY_INLINE void terms_rates(const SubstepConsts& c, const JacobiRows& r, Terms out, const float* xw, float* rate,
+                            int begin, int end) {
     for_rows(
         r, begin, end,
         [&](int i, int base, VI len, int steps) {
@@ -444,7 +451,7 @@ void JacobiTermsRates(const SubstepConsts& c, JacobiRows& r, const float* xw, fl
                 const V3 n{hn::IfThenZeroElse(skip, nn.x), hn::IfThenZeroElse(skip, nn.y), hn::IfThenZeroElse(skip, nn.z)};
                 const VF dlambda =
                     hn::IfThenZeroElse(skip, hn::Div(hn::Neg(hn::Sub(l, hn::LoadU(d, r.rest.data() + s))), wsum));
-                float* q = r.terms.data() + 4 * ((s - j0) & mask) + j0;
+                float* q = out.p + 4 * ((s - j0) & out.mask) + j0;
                 hn::StoreU(n.x, d, q);
                 hn::StoreU(n.y, d, q + kJacobiBlock);
                 hn::StoreU(n.z, d, q + 2 * kJacobiBlock);
@@ -461,13 +468,13 @@ void JacobiTermsRates(const SubstepConsts& c, JacobiRows& r, const float* xw, fl
             (void)c, (void)i, (void)base, (void)len, (void)steps;
 #endif
         },
-        [&](int i) { terms_rates_one(c, r, xw, rate, i, mask); });
+        [&](int i) { terms_rates_one(c, r, out, xw, rate, i); });
 }
 
 // apply_one for a vector of particles: per lane d = 0, then d += n (w (f dlambda)) or d -= it
 // (as d + its negation, the same IEEE operation) in row order, f = jacobi_fraction of the two
 // rates in a, b order. Padding slots hold zero terms and add +0.
-void JacobiApply(const JacobiRows& r, const float* rate, const float* w, float* xw, int begin, int end, int mask) {
+HWY_INLINE void apply(const JacobiRows& r, Terms in, const float* rate, const float* w, float* xw, int begin, int end) {
     for_rows(
         r, begin, end,
         [&](int i, int base, VI len, int steps) {
@@ -485,7 +492,7 @@ void JacobiApply(const JacobiRows& r, const float* rate, const float* w, float* 
                 const auto b_side = hn::RebindMask(d, hn::Ne(hn::And(e, hn::Set(di, 1)), hn::Zero(di)));
                 const VF ra = hn::IfThenElse(b_side, rp, ri), rb = hn::IfThenElse(b_side, ri, rp);
                 const VF f = hn::IfThenElse(hn::Lt(ra, rb), ra, rb);  // ra < rb ? ra : rb
-                const float* q = r.terms.data() + 4 * ((s - j0) & mask) + j0;
+                const float* q = in.p + 4 * ((s - j0) & in.mask) + j0;
                 const V3 n{hn::LoadU(d, q), hn::LoadU(d, q + kJacobiBlock), hn::LoadU(d, q + 2 * kJacobiBlock)};
                 const VF scale = hn::Mul(wi, hn::Mul(f, hn::LoadU(d, q + 3 * kJacobiBlock)));
                 const V3 m = mul(n, scale);
@@ -498,21 +505,45 @@ void JacobiApply(const JacobiRows& r, const float* rate, const float* w, float* 
             (void)i, (void)base, (void)len, (void)steps;
 #endif
         },
-        [&](int i) { apply_one(r, rate, w, xw, i, mask); });
+        [&](int i) { apply_one(r, in, rate, w, xw, i); });
 }
 
-// A whole pass on one thread in one sweep: the terms and rates of block b, then the move of
-// block b - reach, whose partners' rates are all known by then and whose positions no later
-// block's terms read (their partners are in blocks above b - reach). The terms live in a
-// ring of the last reach + 1 blocks' slots, which stays in cache.
-void JacobiPass(const SubstepConsts& c, JacobiRows& r, float* rate, const float* w, float* xw, int n) {
-    const int blocks = static_cast<int>(r.start.size());
-    const int lag = r.reach, mask = r.ring - 1;
-    for (int b = 0; b < blocks + lag; ++b) {
-        if (b < blocks) JacobiTermsRates(c, r, xw, rate, b * kJacobiBlock, std::min(n, (b + 1) * kJacobiBlock), mask);
-        const int m = b - lag;
-        if (m >= 0) JacobiApply(r, rate, w, xw, m * kJacobiBlock, std::min(n, (m + 1) * kJacobiBlock), mask);
+// Particles of block b: [b kJacobiBlock, block_end).
+HWY_INLINE int block_end(const JacobiRows& r, int b) {
+    return std::min(static_cast<int>(r.csr->offsets.size()) - 1, (b + 1) * kJacobiBlock);
+}
+// The first and last `reach` blocks of [first, last): those whose partners may lie in
+// another thread's blocks.
+HWY_INLINE bool in_strip(const JacobiRows& r, int b, int first, int last) {
+    return b < first + r.reach || b >= last - r.reach;
+}
+
+void JacobiStrips(const SubstepConsts& c, JacobiRows& r, const float* xw, float* rate, int first, int last) {
+    const Terms full{r.terms.data(), -1};
+    for (int b = first; b < last; ++b)
+        if (in_strip(r, b, first, last)) terms_rates(c, r, full, xw, rate, b * kJacobiBlock, block_end(r, b));
+}
+
+// Blocks [first, last) in one sweep: the terms and rates of block b, then the move of block
+// b - reach, whose partners' rates are all known by then and whose positions no later
+// block's terms read (their partners lie above b - reach). The terms go to a ring of the
+// last reach + 1 blocks' slots, which stays in cache; with `strips`, those of the strip
+// blocks were made before (JacobiStrips) and are in JacobiRows::terms.
+void JacobiSweep(const SubstepConsts& c, JacobiRows& r, float* ring, float* rate, const float* w, float* xw,
+                 int first, int last, bool strips) {
+    const Terms full{r.terms.data(), -1}, cyc{ring, r.ring - 1};
+    for (int b = first; b < last + r.reach; ++b) {
+        if (b < last && !(strips && in_strip(r, b, first, last)))
+            terms_rates(c, r, cyc, xw, rate, b * kJacobiBlock, block_end(r, b));
+        const int m = b - r.reach;
+        if (m >= first)
+            apply(r, strips && in_strip(r, m, first, last) ? full : cyc, rate, w, xw, m * kJacobiBlock,
+                  block_end(r, m));
     }
+}
+
+void JacobiPass(const SubstepConsts& c, JacobiRows& r, float* rate, const float* w, float* xw) {
+    JacobiSweep(c, r, r.terms.data(), rate, w, xw, 0, static_cast<int>(r.start.size()), false);
 }
 
 int Lanes() { return static_cast<int>(hn::Lanes(DF())); }
@@ -527,8 +558,8 @@ namespace drape::cpu {
 HWY_EXPORT(Integrate);
 HWY_EXPORT(Velocity);
 HWY_EXPORT(SolveColored);
-HWY_EXPORT(JacobiTermsRates);
-HWY_EXPORT(JacobiApply);
+HWY_EXPORT(JacobiStrips);
+HWY_EXPORT(JacobiSweep);
 HWY_EXPORT(JacobiPass);
 HWY_EXPORT(Lanes);
 
@@ -607,16 +638,17 @@ JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceCons
     return rows;
 }
 
-void jacobi_terms_rates(const SubstepConsts& c, JacobiRows& rows, const float* xw, float* rate, int begin, int end) {
-    HWY_DYNAMIC_DISPATCH(JacobiTermsRates)(c, rows, xw, rate, begin, end, -1);
+void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const float* w, float* xw) {
+    HWY_DYNAMIC_DISPATCH(JacobiPass)(c, rows, rate, w, xw);
 }
 
-void jacobi_apply(const JacobiRows& rows, const float* rate, const float* w, float* xw, int begin, int end) {
-    HWY_DYNAMIC_DISPATCH(JacobiApply)(rows, rate, w, xw, begin, end, -1);
+void jacobi_strips(const SubstepConsts& c, JacobiRows& rows, const float* xw, float* rate, int first, int last) {
+    HWY_DYNAMIC_DISPATCH(JacobiStrips)(c, rows, xw, rate, first, last);
 }
 
-void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const float* w, float* xw, int n) {
-    HWY_DYNAMIC_DISPATCH(JacobiPass)(c, rows, rate, w, xw, n);
+void jacobi_sweep(const SubstepConsts& c, JacobiRows& rows, float* ring, float* rate, const float* w, float* xw,
+                  int first, int last) {
+    HWY_DYNAMIC_DISPATCH(JacobiSweep)(c, rows, ring, rate, w, xw, first, last, true);
 }
 
 int simd_lanes() { return HWY_DYNAMIC_DISPATCH(Lanes)(); }

@@ -77,24 +77,36 @@ struct JacobiRows {
     std::vector<float> rest;     ///< per slot: rest length
     std::vector<float> terms;    ///< scratch: 4 floats per slot (written by jacobi_terms_rates)
     int reach = 0;               ///< most blocks between a particle's and a partner's
-    int ring = 0;                ///< slots of jacobi_pass's ring of terms (a power of two)
+    int ring = 0;                ///< slots of a sweep's ring of terms: a power of two >= those
+                                 ///< of any reach + 1 blocks
 };
 
 /// The rows of `adjacency` (which must outlive the result) over `constraints` (plan order).
 JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceConstraint>& constraints);
 
-/// Particles [begin, end) of a Jacobi pass: the jacobi_term of each of their constraints from
-/// the same x (computed at both ends, the same bits), kept in `rows`, and rate[i] =
-/// jacobi_rate of its Gram sum in row order.
-void jacobi_terms_rates(const SubstepConsts& c, JacobiRows& rows, const float* xw, float* rate, int begin, int end);
+// A Jacobi pass over the rows: each slot gets its constraint's jacobi_term seen from the
+// slot's particle (jacobi_term(x_i, x_other, w_i, w_other): n points away from the other
+// particle; at side a that is the constraint's own term, at side b its negation), each
+// particle rate[i] = jacobi_rate of its Gram sum in row order, then each particle
+// x += gather_jacobi of its terms scaled by jacobi_fraction(rate[a], rate[b]). Negated terms
+// give the same bits: -n differs from n only in the sign of zero components, whose products
+// the Gram and move sums (which start at +0 and so are never -0) add without effect, and
+// d + (-c) is how IEEE defines d - c.
 
-/// Particles [begin, end) of a Jacobi pass, after jacobi_terms_rates of all particles: x +=
-/// gather_jacobi of the terms, each scaled by jacobi_fraction of its particles' rates.
-void jacobi_apply(const JacobiRows& rows, const float* rate, const float* w, float* xw, int begin, int end);
+/// A whole Jacobi pass on one thread, in one sweep over the blocks (the move of a block
+/// follows the terms of the blocks up to `reach` after it; the terms in a ring of
+/// JacobiRows::terms).
+void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const float* w, float* xw);
 
-/// A whole Jacobi pass over particles [0, n) on one thread: jacobi_terms_rates, then
-/// jacobi_apply, interleaved block by block (the same bits).
-void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const float* w, float* xw, int n);
+/// Threads' share of a pass, part 1: the terms and rates of the first and last `reach`
+/// blocks of [first, last) (blocks whose partners may be another thread's), into
+/// JacobiRows::terms. Every thread's part 1 must end before any part 2 starts.
+void jacobi_strips(const SubstepConsts& c, JacobiRows& rows, const float* xw, float* rate, int first, int last);
+
+/// Part 2: blocks [first, last) as jacobi_pass does them, the strips' terms from part 1, the
+/// others in `ring` (4 rows.ring floats, this thread's own).
+void jacobi_sweep(const SubstepConsts& c, JacobiRows& rows, float* ring, float* rate, const float* w, float* xw,
+                  int first, int last);
 
 /// Floats per vector on the target chosen here (ranges split at multiples of it keep every
 /// lane busy).

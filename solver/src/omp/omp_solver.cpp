@@ -106,7 +106,12 @@ private:
     void replan() {
         segments_ = make_segments(cloth_.plan.passes);
         rows_.clear();
-        for (const Csr& adj : cloth_.plan.adjacency) rows_.push_back(cpu::make_jacobi_rows(adj, cloth_.plan.constraints));
+        ring_floats_ = 0;
+        for (const Csr& adj : cloth_.plan.adjacency) {
+            rows_.push_back(cpu::make_jacobi_rows(adj, cloth_.plan.constraints));
+            ring_floats_ = std::max(ring_floats_, 4 * static_cast<size_t>(rows_.back().ring));
+        }
+        rings_.assign(ring_floats_ * governor_.max_threads(), 0.0f);
         governor_.reset();
     }
 
@@ -136,7 +141,7 @@ private:
                         if (master)
                             for (int q = seg.first; q < seg.last; ++q) solve_alone(cloth_.plan.passes[q], clock);
                     } else {
-                        solve_shared(cloth_.plan.passes[seg.first], t, count, lanes, mine);
+                        solve_shared(cloth_.plan.passes[seg.first], t, count, lanes);
                     }
 #pragma omp barrier
                     if (master && !seg.alone)
@@ -163,16 +168,15 @@ private:
             cpu::solve_colored(cloth_.constraints(), p.xw, pass.begin, pass.end);
             clock.mark(times_, Stage::SolveColored);
         } else {
-            cpu::JacobiRows& rows = rows_[pass.adjacency];
-            cpu::jacobi_terms_rates(cloth_.consts, rows, p.xw, cloth_.rate.data(), 0, cloth_.n());
-            cpu::jacobi_apply(rows, cloth_.rate.data(), p.w, p.xw, 0, cloth_.n());
+            cpu::jacobi_pass(cloth_.consts, rows_[pass.adjacency], cloth_.rate.data(), p.w, p.xw);
             clock.mark(times_, Stage::SolveJacobi);
         }
     }
 
-    // A pass shared by all threads (`mine`: this thread's particles); the caller's barrier
-    // ends it.
-    void solve_shared(const Pass& pass, int t, int count, int lanes, Range mine) {
+    // A pass shared by all threads (thread t of count); the caller's barrier ends it. A Jacobi
+    // pass splits its particles into ranges of whole blocks: first every thread's strips
+    // (blocks whose partners may be another thread's), then each range in one sweep.
+    void solve_shared(const Pass& pass, int t, int count, int lanes) {
         const cpu::ParticleArrays p = cloth_.particles();
         const Range r = share(pass.begin, pass.end, t, count, lanes);
         if (pass.independent) {
@@ -180,9 +184,15 @@ private:
             return;
         }
         cpu::JacobiRows& rows = rows_[pass.adjacency];
-        cpu::jacobi_terms_rates(cloth_.consts, rows, p.xw, cloth_.rate.data(), mine.begin, mine.end);
+        if (count == 1) {
+            cpu::jacobi_pass(cloth_.consts, rows, cloth_.rate.data(), p.w, p.xw);
+            return;
+        }
+        const Range blocks = share(0, static_cast<int>(rows.start.size()), t, count, 1);
+        cpu::jacobi_strips(cloth_.consts, rows, p.xw, cloth_.rate.data(), blocks.begin, blocks.end);
 #pragma omp barrier
-        cpu::jacobi_apply(rows, cloth_.rate.data(), p.w, p.xw, mine.begin, mine.end);
+        cpu::jacobi_sweep(cloth_.consts, rows, rings_.data() + t * ring_floats_, cloth_.rate.data(), p.w, p.xw,
+                          blocks.begin, blocks.end);
     }
 
     // Called inside the parallel region: face normals, then each vertex gathers its faces.
@@ -208,6 +218,8 @@ private:
     ThreadGovernor governor_;
     std::vector<Segment> segments_;
     std::vector<cpu::JacobiRows> rows_;  // per Jacobi adjacency of the plan
+    std::vector<float> rings_;           // per thread: ring_floats_ floats of Jacobi terms
+    size_t ring_floats_ = 0;
 };
 
 }  // namespace

@@ -135,7 +135,7 @@ private:
                         clock.mark(times_, Stage::SolveColored);
                     } else {
                         cpu::JacobiRows& rows = rows_[pass.adjacency];
-                        cpu::jacobi_pass(c, rows, cloth_.rate.data(), p.w, p.xw, n);
+                        cpu::jacobi_pass(c, rows, cloth_.rate.data(), p.w, p.xw);
                         clock.mark(times_, Stage::SolveJacobi);
                     }
                 }
