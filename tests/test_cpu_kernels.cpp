@@ -224,8 +224,8 @@ Csr adjacency_of(const std::vector<DistanceConstraint>& cons, int n) {
 }
 
 // Constraints over random pairs (shared particles are allowed in a Jacobi pass): rows of 0
-// to ~10 entries, so most blocks keep their rows one after the other; pinned pairs of every
-// type among them.
+// to ~10 entries (wide blocks with much padding, empty rows), partners anywhere; pinned
+// pairs of every type among them.
 JacobiScene random_pairs(Particles& s, int m, unsigned seed) {
     const int n = static_cast<int>(s.x.size());
     std::mt19937 rng(seed);
@@ -264,33 +264,35 @@ JacobiScene lattice(Particles& s, int w, int h, int hub, unsigned seed) {
     return j;
 }
 
-// Where JacobiRows keeps entry k of particle i's row (cpu_kernels.h): its slot, and the first
-// float of its term with the distance between the term's floats.
+// Where JacobiRows keeps entry k of particle i's row (cpu_kernels.h): its slot, and in a ring
+// of terms the first float of its term with the distance between the term's floats.
 struct SlotAt {
     int slot, term, comp;
 };
 SlotAt slot_at(const cpu::JacobiRows& r, const Csr& adj, int i, int k) {
-    const int b = i / cpu::kJacobiBlock, lo = b * cpu::kJacobiBlock, st = r.start[b];
+    const int b = i / cpu::kJacobiBlock, lo = b * cpu::kJacobiBlock, st = r.start[b], mask = r.ring - 1;
     if (r.wide[b]) {
         const int s = st + k * cpu::kJacobiBlock + (i - lo);
-        return {s, 4 * (st + k * cpu::kJacobiBlock) + (i - lo), cpu::kJacobiBlock};
+        return {s, 4 * ((st + k * cpu::kJacobiBlock) & mask) + (i - lo), cpu::kJacobiBlock};
     }
     const int s = st + adj.offsets[i] - adj.offsets[lo] + k;
-    return {s, 4 * s, 1};
+    return {s, 4 * (s & mask), 1};
 }
 
-// jacobi_strips of every range, then jacobi_sweep of each in `order` (as threads would, each
-// with a ring of its own), on `s`.
-void run_threads(const JacobiScene& j, cpu::JacobiRows& rows, Particles& s, std::vector<float>& rate,
-                 const std::vector<int>& cuts, bool reverse) {
+// jacobi_strips of every range, then jacobi_sweep of each, first to last or last to first
+// (as threads would, each with its own scratch, returned), on `s`.
+std::vector<std::vector<float>> run_threads(const JacobiScene& j, const cpu::JacobiRows& rows, Particles& s,
+                                            std::vector<float>& rate, const std::vector<int>& cuts, bool reverse) {
     const int ranges = static_cast<int>(cuts.size()) - 1;
-    for (int t = 0; t < ranges; ++t) cpu::jacobi_strips(j.consts, rows, s.xw.data(), rate.data(), cuts[t], cuts[t + 1]);
-    std::vector<float> ring(4 * static_cast<size_t>(rows.ring));
+    std::vector<std::vector<float>> scratch(ranges, std::vector<float>(cpu::jacobi_scratch_floats(rows), 1e30f));
+    for (int t = 0; t < ranges; ++t)
+        cpu::jacobi_strips(j.consts, rows, scratch[t].data(), s.xw.data(), rate.data(), cuts[t], cuts[t + 1]);
     for (int q = 0; q < ranges; ++q) {
         const int t = reverse ? ranges - 1 - q : q;
-        std::fill(ring.begin(), ring.end(), 1e30f);  // nothing left over from another range
-        cpu::jacobi_sweep(j.consts, rows, ring.data(), rate.data(), s.w.data(), s.xw.data(), cuts[t], cuts[t + 1]);
+        cpu::jacobi_sweep(j.consts, rows, scratch[t].data(), rate.data(), s.w.data(), s.xw.data(), cuts[t],
+                          cuts[t + 1]);
     }
+    return scratch;
 }
 
 // A Jacobi pass against the serial backend's scatter in constraint order, bit for bit: the
@@ -338,16 +340,18 @@ void check_jacobi(const Particles& start, const JacobiScene& j) {
     for (int b = 0; b <= blocks; ++b) every[b] = b;
     const std::vector<std::vector<int>> splits = {
         {0, blocks}, {0, blocks / 2, blocks}, {0, 1, blocks / 3, blocks}, every};
+    std::vector<std::vector<float>> scratch;
     for (const std::vector<int>& cuts : splits)
         for (bool reverse : {false, true}) {
             Particles s = start;
             std::vector<float> rate(n, -1.0f);
-            run_threads(j, rows, s, rate, cuts, reverse);
+            scratch = run_threads(j, rows, s, rate, cuts, reverse);
             expect_ref(s, rate, std::to_string(cuts.size() - 1) + " ranges" + (reverse ? ", reversed" : ""));
         }
     if (rows.reach == 0) return;  // then no block is a strip
-    // The terms of the last split (all strips) as they stand in rows.terms: each seen from
-    // its slot's particle, at side a the constraint's own term.
+    // The terms of the last split (one block per range, each a strip: the head part of its
+    // range's scratch): each seen from its slot's particle, at side a the constraint's own
+    // term.
     int wrong_terms = 0;
     for (int i = 0; i < n; ++i)
         for (int k = 0; k < adj.offsets[i + 1] - adj.offsets[i]; ++k) {
@@ -359,8 +363,9 @@ void check_jacobi(const Particles& start, const JacobiScene& j) {
                                              j.consts.alpha[static_cast<int>(con.type)]);
             if (!(e & 1)) wrong_terms += std::memcmp(&t, &ref[e >> 1], sizeof(JacobiTerm)) != 0;
             const float want[4] = {t.n.x, t.n.y, t.n.z, t.dlambda};
+            const float* head = scratch[i / cpu::kJacobiBlock].data() + 4 * static_cast<size_t>(rows.ring);
             for (int q = 0; q < 4; ++q)
-                wrong_terms += std::memcmp(&rows.terms[at.term + q * at.comp], &want[q], sizeof(float)) != 0;
+                wrong_terms += std::memcmp(&head[at.term + q * at.comp], &want[q], sizeof(float)) != 0;
         }
     EXPECT_EQ(wrong_terms, 0);
 }
@@ -435,8 +440,6 @@ TEST(CpuKernels, JacobiScenesCoverEveryCase) {
     EXPECT_GT(wide, 10);
     EXPECT_GE(kept, 1);  // the hub's block
     EXPECT_GT(padding, 0);
-    const cpu::JacobiRows loose_rows = cpu::make_jacobi_rows(adjacency_of(loose.cons, 300), loose.cons);
-    EXPECT_GT(std::count(loose_rows.wide.begin(), loose_rows.wide.end(), 0), 0);
     Particles q = scene_particles(40 * 30, 8);
     const JacobiScene plain = lattice(q, 40, 30, 0, 2);
     const cpu::JacobiRows ring_rows = cpu::make_jacobi_rows(adjacency_of(plain.cons, 40 * 30), plain.cons);

@@ -11,7 +11,8 @@ constexpr long long kMaxParticles = 1LL << 24;
 
 /// Memory a CPU simulation holds per constraint (bytes), for the message when a cloth does
 /// not fit: model, plan, adjacency and solver copies, measured 0.8-0.9 GB at 1000x1000 (6M
-/// constraints). Only an estimate in a message; allocations themselves decide.
+/// constraints; 1.0 GB in jacobi mode). Only an estimate in a message; allocations themselves
+/// decide.
 constexpr long long kBytesPerConstraint = 140;
 
 /// Shortest substep accepted (s). A resting particle starts to fall only if g dt^2 is more
@@ -83,12 +84,13 @@ constexpr int kMaxGaussSeidelValence = 24;
 /// (docs/BENCHMARKS.md, "CPU kernels").
 constexpr int kSerialPassMax = 1024;
 
-/// CPU Jacobi passes: a block of 16 particles is gathered 16 lanes at a time, one vector step
-/// per entry of its longest row, unless that would do more than this many slots per real
-/// entry (a hub next to short rows, or the sparse rows of a hybrid pass): then its rows are
-/// gathered one by one, which costs about that many slots' time per entry
-/// (docs/BENCHMARKS.md, "CPU kernels").
-constexpr int kJacobiBlockPadding = 2;
+/// CPU Jacobi passes: a block of 16 particles takes its rows 16 lanes at a time, one vector
+/// step per entry of its longest row, unless that would do more than this many slots per real
+/// entry (a hub next to short rows, the sparse rows of a hybrid pass): then its rows go one
+/// particle at a time. A vector slot costs ~1.7 ns and an entry done alone ~9 ns (both
+/// kernels, AVX-512), so padding pays up to ~5 slots per entry (docs/BENCHMARKS.md, "CPU
+/// kernels").
+constexpr int kJacobiBlockPadding = 4;
 
 /// omp with automatic threads: frames between two probes of another thread count, first and
 /// at most. A probe runs part of a frame at a count that is usually slower; the interval

@@ -23,7 +23,6 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
 
 void HostCloth::set_plan(const PassPlan& new_plan) {
     plan = new_plan;
-    g.assign(plan.constraints.size(), JacobiTerm{});
     const size_t m = plan.constraints.size();
     con_a.resize(m);
     con_b.resize(m);

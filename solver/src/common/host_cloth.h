@@ -21,7 +21,6 @@ struct HostCloth {
     std::vector<float> xw, v4, p4;  ///< kernels' working copies of x and w, v, prev (cpu_kernels.h)
     std::vector<Vec3> normals;  ///< vertex normals of the last frame
     std::vector<Vec3> face_n;   ///< scratch: per-triangle normals
-    std::vector<JacobiTerm> g;  ///< scratch: per-constraint Jacobi terms (plan order)
     std::vector<float> rate;    ///< scratch: per-particle Jacobi rates
     std::vector<Triangle> triangles;  ///< for normals
     Csr vertex_tris;            ///< triangles per vertex, ascending (normals by gathering)

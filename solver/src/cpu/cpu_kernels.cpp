@@ -512,33 +512,40 @@ HWY_INLINE void apply(const JacobiRows& r, Terms in, const float* rate, const fl
 HWY_INLINE int block_end(const JacobiRows& r, int b) {
     return std::min(static_cast<int>(r.csr->offsets.size()) - 1, (b + 1) * kJacobiBlock);
 }
-// The first and last `reach` blocks of [first, last): those whose partners may lie in
-// another thread's blocks.
+// Where the terms of block b of [first, last) go in a thread's scratch (JacobiRows::ring
+// slots each: the sweep's ring, then the first `reach` blocks, then the last, whose partners
+// may be another thread's and whose terms are made before the sweep), or with `strips`
+// false, all in the ring.
+HWY_INLINE Terms terms_of(const JacobiRows& r, float* scratch, int b, int first, int last, bool strips) {
+    const int part = !strips ? 0 : b < first + r.reach ? 1 : b >= last - r.reach ? 2 : 0;
+    return {scratch + part * 4 * static_cast<size_t>(r.ring), r.ring - 1};
+}
 HWY_INLINE bool in_strip(const JacobiRows& r, int b, int first, int last) {
     return b < first + r.reach || b >= last - r.reach;
 }
 
-void JacobiStrips(const SubstepConsts& c, JacobiRows& r, const float* xw, float* rate, int first, int last) {
-    const Terms full{r.terms.data(), -1};
+void JacobiStrips(const SubstepConsts& c, const JacobiRows& r, float* scratch, const float* xw, float* rate,
+                  int first, int last) {
     for (int b = first; b < last; ++b)
-        if (in_strip(r, b, first, last)) terms_rates(c, r, full, xw, rate, b * kJacobiBlock, block_end(r, b));
+        if (in_strip(r, b, first, last))
+            terms_rates(c, r, terms_of(r, scratch, b, first, last, true), xw, rate, b * kJacobiBlock,
+                        block_end(r, b));
 }
 
 // Blocks [first, last) in one sweep: the terms and rates of block b, then the move of block
 // b - reach, whose partners' rates are all known by then and whose positions no later
 // block's terms read (their partners lie above b - reach). The terms go to a ring of the
-// last reach + 1 blocks' slots, which stays in cache; with `strips`, those of the strip
-// blocks were made before (JacobiStrips) and are in JacobiRows::terms.
-void JacobiSweep(const SubstepConsts& c, JacobiRows& r, float* ring, float* rate, const float* w, float* xw,
-                 int first, int last, bool strips) {
-    const Terms full{r.terms.data(), -1}, cyc{ring, r.ring - 1};
+// last reach + 1 blocks' slots, which stays in cache; with `strips`, those of the strips
+// were made before (JacobiStrips).
+void JacobiSweep(const SubstepConsts& c, const JacobiRows& r, float* scratch, float* rate, const float* w,
+                 float* xw, int first, int last, bool strips) {
     for (int b = first; b < last + r.reach; ++b) {
         if (b < last && !(strips && in_strip(r, b, first, last)))
-            terms_rates(c, r, cyc, xw, rate, b * kJacobiBlock, block_end(r, b));
+            terms_rates(c, r, terms_of(r, scratch, b, first, last, false), xw, rate, b * kJacobiBlock,
+                        block_end(r, b));
         const int m = b - r.reach;
         if (m >= first)
-            apply(r, strips && in_strip(r, m, first, last) ? full : cyc, rate, w, xw, m * kJacobiBlock,
-                  block_end(r, m));
+            apply(r, terms_of(r, scratch, m, first, last, strips), rate, w, xw, m * kJacobiBlock, block_end(r, m));
     }
 }
 
@@ -634,7 +641,7 @@ JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceCons
     }
     rows.ring = kJacobiBlock;
     while (rows.ring < window) rows.ring *= 2;
-    rows.terms.assign(4 * static_cast<size_t>(std::max(total, rows.ring)), 0.0f);
+    rows.terms.assign(4 * static_cast<size_t>(rows.ring), 0.0f);
     return rows;
 }
 
@@ -642,13 +649,14 @@ void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const fl
     HWY_DYNAMIC_DISPATCH(JacobiPass)(c, rows, rate, w, xw);
 }
 
-void jacobi_strips(const SubstepConsts& c, JacobiRows& rows, const float* xw, float* rate, int first, int last) {
-    HWY_DYNAMIC_DISPATCH(JacobiStrips)(c, rows, xw, rate, first, last);
+void jacobi_strips(const SubstepConsts& c, const JacobiRows& rows, float* scratch, const float* xw, float* rate,
+                   int first, int last) {
+    HWY_DYNAMIC_DISPATCH(JacobiStrips)(c, rows, scratch, xw, rate, first, last);
 }
 
-void jacobi_sweep(const SubstepConsts& c, JacobiRows& rows, float* ring, float* rate, const float* w, float* xw,
-                  int first, int last) {
-    HWY_DYNAMIC_DISPATCH(JacobiSweep)(c, rows, ring, rate, w, xw, first, last, true);
+void jacobi_sweep(const SubstepConsts& c, const JacobiRows& rows, float* scratch, float* rate, const float* w,
+                  float* xw, int first, int last) {
+    HWY_DYNAMIC_DISPATCH(JacobiSweep)(c, rows, scratch, rate, w, xw, first, last, true);
 }
 
 int simd_lanes() { return HWY_DYNAMIC_DISPATCH(Lanes)(); }

@@ -58,24 +58,25 @@ void solve_colored(const ConstraintArrays& k, float* xw, int begin, int end);
 constexpr int kJacobiBlock = 16;
 
 /// A Jacobi pass's rows (one per particle: its constraints in the pass, ascending) laid out
-/// for two sweeps over particles. Each row entry has a slot: a code (the constraint's other
-/// particle * 8 + its type * 2 + the particle's side, 1 for b), the rest length, and room for
-/// the constraint's JacobiTerm as the first sweep computes it at this end. Particles go in
-/// blocks of kJacobiBlock. A wide block holds entry k of all its rows side by side (slot
-/// start + k kJacobiBlock + lane; term floats n.x n.y n.z dlambda kJacobiBlock apart, after
-/// the step's 4 kJacobiBlock floats begin at 4 (start + k kJacobiBlock)), so that one vector
-/// step reads entry k of every lane from consecutive memory; rows shorter than the block's
-/// longest are padded with slots naming the particle itself (a zero term). A block that would
-/// be mostly padding (tunables.h kJacobiBlockPadding: a hub next to short rows, the sparse
-/// rows of a hybrid pass) keeps its rows one after the other (slot start + row offset,
-/// 4 floats per term) and is done one particle at a time.
+/// for sweeps over particles. Each row entry has a slot: a code (the constraint's other
+/// particle * 8 + its type * 2 + the particle's side, 1 for b) and the rest length; the
+/// sweeps put the constraint's term as seen from this end at the slot's place in a ring of
+/// `ring` slots (slot s at s mod ring). Particles go in blocks of kJacobiBlock, each starting
+/// at a multiple of kJacobiBlock slots. A wide block holds entry k of all its rows side by
+/// side (slot start + k kJacobiBlock + lane; the step's terms as n.x, n.y, n.z and dlambda
+/// of its lanes, kJacobiBlock floats each), so one vector step reads entry k of every lane
+/// from consecutive memory; rows shorter than the block's longest are padded with slots
+/// naming the particle itself (a zero term). A block that would be mostly padding
+/// (tunables.h kJacobiBlockPadding: a hub next to short rows, the sparse rows of a hybrid
+/// pass) keeps its rows one after the other (slot start + row offset, 4 floats per term) and
+/// is done one particle at a time.
 struct JacobiRows {
     const Csr* csr = nullptr;    ///< the plan's adjacency of the pass (its row lengths)
     std::vector<int32_t> start;  ///< per block: its first slot
     std::vector<uint8_t> wide;   ///< per block: 1 = entries side by side, 0 = rows in turn
     std::vector<int32_t> slots;  ///< slot codes
     std::vector<float> rest;     ///< per slot: rest length
-    std::vector<float> terms;    ///< scratch: 4 floats per slot (written by jacobi_terms_rates)
+    std::vector<float> terms;    ///< scratch of jacobi_pass: its ring of terms
     int reach = 0;               ///< most blocks between a particle's and a partner's
     int ring = 0;                ///< slots of a sweep's ring of terms: a power of two >= those
                                  ///< of any reach + 1 blocks
@@ -94,19 +95,23 @@ JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceCons
 // d + (-c) is how IEEE defines d - c.
 
 /// A whole Jacobi pass on one thread, in one sweep over the blocks (the move of a block
-/// follows the terms of the blocks up to `reach` after it; the terms in a ring of
-/// JacobiRows::terms).
+/// follows the terms of the blocks up to `reach` after it; the terms in JacobiRows::terms, a
+/// ring).
 void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const float* w, float* xw);
 
-/// Threads' share of a pass, part 1: the terms and rates of the first and last `reach`
-/// blocks of [first, last) (blocks whose partners may be another thread's), into
-/// JacobiRows::terms. Every thread's part 1 must end before any part 2 starts.
-void jacobi_strips(const SubstepConsts& c, JacobiRows& rows, const float* xw, float* rate, int first, int last);
+/// Floats of a thread's scratch for jacobi_strips and jacobi_sweep.
+inline size_t jacobi_scratch_floats(const JacobiRows& rows) { return 12 * static_cast<size_t>(rows.ring); }
 
-/// Part 2: blocks [first, last) as jacobi_pass does them, the strips' terms from part 1, the
-/// others in `ring` (4 rows.ring floats, this thread's own).
-void jacobi_sweep(const SubstepConsts& c, JacobiRows& rows, float* ring, float* rate, const float* w, float* xw,
-                  int first, int last);
+/// A thread's share of a pass, blocks [first, last), part 1: the terms and rates of its first
+/// and last `reach` blocks (whose partners may be another thread's), into `scratch` (the
+/// thread's own, jacobi_scratch_floats). Every thread's part 1 must end before any part 2.
+void jacobi_strips(const SubstepConsts& c, const JacobiRows& rows, float* scratch, const float* xw, float* rate,
+                   int first, int last);
+
+/// Part 2: blocks [first, last) as jacobi_pass does them, with the same `scratch` (the
+/// strips' terms from part 1, a ring for the others).
+void jacobi_sweep(const SubstepConsts& c, const JacobiRows& rows, float* scratch, float* rate, const float* w,
+                  float* xw, int first, int last);
 
 /// Floats per vector on the target chosen here (ranges split at multiples of it keep every
 /// lane busy).

@@ -106,12 +106,12 @@ private:
     void replan() {
         segments_ = make_segments(cloth_.plan.passes);
         rows_.clear();
-        ring_floats_ = 0;
+        scratch_floats_ = 0;
         for (const Csr& adj : cloth_.plan.adjacency) {
             rows_.push_back(cpu::make_jacobi_rows(adj, cloth_.plan.constraints));
-            ring_floats_ = std::max(ring_floats_, 4 * static_cast<size_t>(rows_.back().ring));
+            scratch_floats_ = std::max(scratch_floats_, cpu::jacobi_scratch_floats(rows_.back()));
         }
-        rings_.assign(ring_floats_ * governor_.max_threads(), 0.0f);
+        scratch_.assign(scratch_floats_ * governor_.max_threads(), 0.0f);
         governor_.reset();
     }
 
@@ -189,10 +189,10 @@ private:
             return;
         }
         const Range blocks = share(0, static_cast<int>(rows.start.size()), t, count, 1);
-        cpu::jacobi_strips(cloth_.consts, rows, p.xw, cloth_.rate.data(), blocks.begin, blocks.end);
+        float* scratch = scratch_.data() + t * scratch_floats_;
+        cpu::jacobi_strips(cloth_.consts, rows, scratch, p.xw, cloth_.rate.data(), blocks.begin, blocks.end);
 #pragma omp barrier
-        cpu::jacobi_sweep(cloth_.consts, rows, rings_.data() + t * ring_floats_, cloth_.rate.data(), p.w, p.xw,
-                          blocks.begin, blocks.end);
+        cpu::jacobi_sweep(cloth_.consts, rows, scratch, cloth_.rate.data(), p.w, p.xw, blocks.begin, blocks.end);
     }
 
     // Called inside the parallel region: face normals, then each vertex gathers its faces.
@@ -218,8 +218,8 @@ private:
     ThreadGovernor governor_;
     std::vector<Segment> segments_;
     std::vector<cpu::JacobiRows> rows_;  // per Jacobi adjacency of the plan
-    std::vector<float> rings_;           // per thread: ring_floats_ floats of Jacobi terms
-    size_t ring_floats_ = 0;
+    std::vector<float> scratch_;         // per thread: scratch_floats_ floats of Jacobi terms
+    size_t scratch_floats_ = 0;
 };
 
 }  // namespace

@@ -94,20 +94,21 @@ private:
         const SubstepConsts& c = cloth_.consts;
         const int n = cloth_.n();
         grams_.assign(n, JacobiGram{});
+        terms_.resize(cloth_.plan.constraints.size());
         for (int k = pass.begin; k < pass.end; ++k) {
             const DistanceConstraint& con = cloth_.plan.constraints[k];
-            cloth_.g[k] = jacobi_term(cloth_.x[con.a], cloth_.x[con.b], cloth_.w[con.a], cloth_.w[con.b], con.rest,
+            terms_[k] = jacobi_term(cloth_.x[con.a], cloth_.x[con.b], cloth_.w[con.a], cloth_.w[con.b], con.rest,
                                       c.alpha[static_cast<int>(con.type)]);
-            gram_add(grams_[con.a], cloth_.g[k].n);
-            gram_add(grams_[con.b], cloth_.g[k].n);
+            gram_add(grams_[con.a], terms_[k].n);
+            gram_add(grams_[con.b], terms_[k].n);
         }
         for (int i = 0; i < n; ++i) cloth_.rate[i] = jacobi_rate(grams_[i], c.jacobi_scale);
         d_.assign(n, Vec3{});
         for (int k = pass.begin; k < pass.end; ++k) {
             const DistanceConstraint& con = cloth_.plan.constraints[k];
-            jacobi_scale_term(cloth_.g[k], jacobi_fraction(cloth_.rate[con.a], cloth_.rate[con.b]));
-            jacobi_add(d_[con.a], cloth_.g[k], cloth_.w[con.a], false);
-            jacobi_add(d_[con.b], cloth_.g[k], cloth_.w[con.b], true);
+            jacobi_scale_term(terms_[k], jacobi_fraction(cloth_.rate[con.a], cloth_.rate[con.b]));
+            jacobi_add(d_[con.a], terms_[k], cloth_.w[con.a], false);
+            jacobi_add(d_[con.b], terms_[k], cloth_.w[con.b], true);
         }
         for (int i = 0; i < n; ++i) cloth_.x[i] += d_[i];
     }
@@ -151,6 +152,7 @@ private:
 
     bool reference_;
     std::vector<cpu::JacobiRows> rows_;  // per Jacobi adjacency of the plan (kernels)
+    std::vector<JacobiTerm> terms_;  // per-constraint Jacobi terms (reference)
     std::vector<JacobiGram> grams_;  // per-particle Jacobi direction sums (reference)
     std::vector<Vec3> d_;            // per-particle Jacobi moves (reference)
 };
