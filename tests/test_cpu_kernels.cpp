@@ -426,7 +426,7 @@ TEST(CpuKernels, JacobiScenesCoverEveryCase) {
             const DistanceConstraint& con = j.cons[e >> 1];
             const int other = (e & 1) ? con.a : con.b;
             const int at = slot_at(rows, adj, i, k).slot;
-            EXPECT_EQ(rows.slots[at], other * 8 + static_cast<int>(con.type) * 2 + (e & 1));
+            EXPECT_EQ(rows.slots[at], other * 16 + static_cast<int>(con.type) * 2 + (e & 1));
             EXPECT_EQ(rows.rest[at], con.rest);
         }
         const int b = i / cpu::kJacobiBlock, lo = b * cpu::kJacobiBlock;
@@ -435,7 +435,7 @@ TEST(CpuKernels, JacobiScenesCoverEveryCase) {
         for (int q = lo; q < std::min(n, lo + cpu::kJacobiBlock); ++q)
             longest = std::max(longest, adj.offsets[q + 1] - adj.offsets[q]);
         for (int k = len; k < longest; ++k, ++padding)
-            EXPECT_EQ(rows.slots[rows.start[b] + k * cpu::kJacobiBlock + (i - lo)], i * 8);
+            EXPECT_EQ(rows.slots[rows.start[b] + k * cpu::kJacobiBlock + (i - lo)], i * 16);
     }
     EXPECT_GT(wide, 10);
     EXPECT_GE(kept, 1);  // the hub's block

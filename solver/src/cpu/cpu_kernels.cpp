@@ -55,16 +55,18 @@ HWY_INLINE void store3(DF d, const V3& v, Vec3* p) { hn::StoreInterleaved3(v.x, 
 HWY_INLINE V3 splat3(DF d, Vec3 v) { return {hn::Set(d, v.x), hn::Set(d, v.y), hn::Set(d, v.z)}; }
 
 #if DRAPE_BLOCKS
-// Block k of the result holds the 4 floats of item idx[4 k] >> kShift (a particle's x y z w;
-// kShift = 3: the particle of a JacobiRows slot code).
-template <int kShift = 0, class D>
+// Block k of the result holds the 4 floats of particle idx[4 k], or with kCode of the
+// particle of JacobiRows slot code idx[4 k] (its byte offset in a 16-byte-per-particle array
+// with the low 4 bits cleared).
+template <bool kCode = false, class D>
 HWY_INLINE hn::Vec<D> load_blocks(D d, const float* xw, const int32_t* idx) {
     if constexpr (hn::MaxLanes(d) <= 4) {
-        return hn::LoadU(d, xw + 4 * (idx[0] >> kShift));
+        if constexpr (kCode) return hn::LoadU(d, reinterpret_cast<const float*>(reinterpret_cast<const char*>(xw) + (idx[0] & ~15)));
+        return hn::LoadU(d, xw + 4 * idx[0]);
     } else {
         const hn::Half<D> dh;
         constexpr size_t kHalfBlocks = hn::MaxLanes(dh) / 4;
-        return hn::Combine(d, load_blocks<kShift>(dh, xw, idx + 4 * kHalfBlocks), load_blocks<kShift>(dh, xw, idx));
+        return hn::Combine(d, load_blocks<kCode>(dh, xw, idx + 4 * kHalfBlocks), load_blocks<kCode>(dh, xw, idx));
     }
 }
 template <class D>
@@ -376,7 +378,7 @@ HWY_INLINE void terms_rates_one(const SubstepConsts& c, const JacobiRows& r, Ter
     for (int k = 0; k < at.len; ++k) {
         const int slot = at.slot + k * at.step;
         const int32_t e = r.slots[slot];
-        const int p = e >> 3;
+        const int p = e >> 4;
         const float alpha = c.alpha[(e >> 1) & 3], rest = r.rest[slot];
         const Vec3 xp = get3(xw, p);
         const float wp = xw[4 * p + 3];
@@ -400,7 +402,7 @@ HWY_INLINE void apply_one(const JacobiRows& r, Terms in, const float* rate, cons
         t.n = Vec3{q[0], q[at.comp], q[2 * at.comp]};
         t.dlambda = q[3 * at.comp];
         const bool b_side = (e & 1) != 0;
-        const float rp = rate[e >> 3];
+        const float rp = rate[e >> 4];
         jacobi_scale_term(t, b_side ? jacobi_fraction(rp, rate[i]) : jacobi_fraction(rate[i], rp));
         jacobi_add(d, t, w[i], false);  // the term points away from the other particle
     }
@@ -436,10 +438,10 @@ HWY_INLINE void terms_rates(const SubstepConsts& c, const JacobiRows& r, Terms o
                 const VI ev = hn::LoadU(di, e);
                 V3 p;
                 VF pw;
-                p.x = load_blocks<3>(d, xw, e);
-                p.y = load_blocks<3>(d, xw, e + 1);
-                p.z = load_blocks<3>(d, xw, e + 2);
-                pw = load_blocks<3>(d, xw, e + 3);
+                p.x = load_blocks<true>(d, xw, e);
+                p.y = load_blocks<true>(d, xw, e + 1);
+                p.z = load_blocks<true>(d, xw, e + 2);
+                pw = load_blocks<true>(d, xw, e + 3);
                 transpose4(d, p.x, p.y, p.z, pw);
                 const V3 dd = sub(o, p);
                 const VF alpha =
@@ -447,10 +449,12 @@ HWY_INLINE void terms_rates(const SubstepConsts& c, const JacobiRows& r, Terms o
                 const VF l = length(dd);
                 const VF wsum = hn::Add(hn::Add(ow, pw), alpha);
                 const auto skip = hn::Or(hn::Lt(l, hn::Set(d, kMinConstraintLength)), hn::Eq(wsum, hn::Zero(d)));
-                const V3 nn = mul(dd, hn::Div(hn::Set(d, 1.0f), l));
-                const V3 n{hn::IfThenZeroElse(skip, nn.x), hn::IfThenZeroElse(skip, nn.y), hn::IfThenZeroElse(skip, nn.z)};
-                const VF dlambda =
-                    hn::IfThenZeroElse(skip, hn::Div(hn::Neg(hn::Sub(l, hn::LoadU(d, r.rest.data() + s))), wsum));
+                V3 n = mul(dd, hn::Div(hn::Set(d, 1.0f), l));
+                VF dlambda = hn::Div(hn::Neg(hn::Sub(l, hn::LoadU(d, r.rest.data() + s))), wsum);
+                if (!hn::AllFalse(d, skip)) {  // rare: coincident particles, two pinned ends
+                    n = {hn::IfThenZeroElse(skip, n.x), hn::IfThenZeroElse(skip, n.y), hn::IfThenZeroElse(skip, n.z)};
+                    dlambda = hn::IfThenZeroElse(skip, dlambda);
+                }
                 float* q = out.p + 4 * ((s - j0) & out.mask) + j0;
                 hn::StoreU(n.x, d, q);
                 hn::StoreU(n.y, d, q + kJacobiBlock);
@@ -488,7 +492,7 @@ HWY_INLINE void apply(const JacobiRows& r, Terms in, const float* rate, const fl
             for (int k = 0; k < steps; ++k) {
                 const int s = base + k * kJacobiBlock;
                 const VI e = hn::LoadU(di, r.slots.data() + s);
-                const VF rp = hn::GatherIndex(d, rate, hn::ShiftRight<3>(e));
+                const VF rp = hn::GatherIndex(d, rate, hn::ShiftRight<4>(e));
                 const auto b_side = hn::RebindMask(d, hn::Ne(hn::And(e, hn::Set(di, 1)), hn::Zero(di)));
                 const VF ra = hn::IfThenElse(b_side, rp, ri), rb = hn::IfThenElse(b_side, ri, rp);
                 const VF f = hn::IfThenElse(hn::Lt(ra, rb), ra, rb);  // ra < rb ? ra : rb
@@ -586,12 +590,12 @@ namespace {
 // Slot code of row entry e (2 c + side) of particle i: the other particle, c's type, the side.
 int32_t slot_code(const DistanceConstraint& con, int32_t e) {
     const int32_t side = e & 1;
-    return (side ? con.a : con.b) * 8 + static_cast<int32_t>(con.type) * 2 + side;
+    return (side ? con.a : con.b) * 16 + static_cast<int32_t>(con.type) * 2 + side;
 }
 }  // namespace
 
 JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceConstraint>& constraints) {
-    static_assert(kMaxParticles * 8 <= INT32_MAX && kNumConstraintTypes <= 4, "slot code must fit");
+    static_assert(kMaxParticles * 16 <= INT32_MAX && kNumConstraintTypes <= 4, "slot code must fit");
     JacobiRows rows;
     rows.csr = &adjacency;
     const std::vector<int32_t>& off = adjacency.offsets;
@@ -612,7 +616,7 @@ JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceCons
         rows.wide[b] = static_cast<long long>(longest) * kJacobiBlock <= kJacobiBlockPadding * (off[hi] - off[lo]);
         if (!rows.wide[b]) {
             for (int e = off[lo]; e < off[hi]; ++e) add(slot_code(constraints[ent[e] >> 1], ent[e]), constraints[ent[e] >> 1].rest);
-            while (rows.slots.size() % kJacobiBlock) add(lo * 8, 0.0f);  // the next block's steps stay whole
+            while (rows.slots.size() % kJacobiBlock) add(lo * 16, 0.0f);  // the next block's steps stay whole
             continue;
         }
         for (int k = 0; k < longest; ++k)
@@ -622,7 +626,7 @@ JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceCons
                     const int32_t e = ent[off[i] + k];
                     add(slot_code(constraints[e >> 1], e), constraints[e >> 1].rest);
                 } else {
-                    add(i * 8, 0.0f);  // the particle itself: a zero term
+                    add(i * 16, 0.0f);  // the particle itself: a zero term
                 }
             }
     }

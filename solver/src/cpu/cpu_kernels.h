@@ -59,7 +59,7 @@ constexpr int kJacobiBlock = 16;
 
 /// A Jacobi pass's rows (one per particle: its constraints in the pass, ascending) laid out
 /// for sweeps over particles. Each row entry has a slot: a code (the constraint's other
-/// particle * 8 + its type * 2 + the particle's side, 1 for b) and the rest length; the
+/// particle * 16 + its type * 2 + the particle's side, 1 for b) and the rest length; the
 /// sweeps put the constraint's term as seen from this end at the slot's place in a ring of
 /// `ring` slots (slot s at s mod ring). Particles go in blocks of kJacobiBlock, each starting
 /// at a multiple of kJacobiBlock slots. A wide block holds entry k of all its rows side by
