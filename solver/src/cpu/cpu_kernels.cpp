@@ -430,18 +430,24 @@ HWY_INLINE void terms_rates(const SubstepConsts& c, const JacobiRows& r, Terms o
             alignas(16) const float table[4] = {c.alpha[0], c.alpha[1], c.alpha[2], 0.0f};
             const VF alphas = hn::LoadDup128(d, table);
             const int j0 = i % kJacobiBlock;
+            // Locals, so the stores below cannot make the compiler reload them.
+            const int32_t* const codes = r.slots.data();
+            const float* const rests = r.rest.data();
+            float* const terms = out.p;
+            const int mask = out.mask;
+            const float* const x = xw;
             VF sum[6];
             for (VF& v : sum) v = hn::Zero(d);
             for (int k = 0; k < steps; ++k) {
                 const int s = base + k * kJacobiBlock;
-                const int32_t* e = r.slots.data() + s;
+                const int32_t* e = codes + s;
                 const VI ev = hn::LoadU(di, e);
                 V3 p;
                 VF pw;
-                p.x = load_blocks<true>(d, xw, e);
-                p.y = load_blocks<true>(d, xw, e + 1);
-                p.z = load_blocks<true>(d, xw, e + 2);
-                pw = load_blocks<true>(d, xw, e + 3);
+                p.x = load_blocks<true>(d, x, e);
+                p.y = load_blocks<true>(d, x, e + 1);
+                p.z = load_blocks<true>(d, x, e + 2);
+                pw = load_blocks<true>(d, x, e + 3);
                 transpose4(d, p.x, p.y, p.z, pw);
                 const V3 dd = sub(o, p);
                 const VF alpha =
@@ -450,12 +456,12 @@ HWY_INLINE void terms_rates(const SubstepConsts& c, const JacobiRows& r, Terms o
                 const VF wsum = hn::Add(hn::Add(ow, pw), alpha);
                 const auto skip = hn::Or(hn::Lt(l, hn::Set(d, kMinConstraintLength)), hn::Eq(wsum, hn::Zero(d)));
                 V3 n = mul(dd, hn::Div(hn::Set(d, 1.0f), l));
-                VF dlambda = hn::Div(hn::Neg(hn::Sub(l, hn::LoadU(d, r.rest.data() + s))), wsum);
+                VF dlambda = hn::Div(hn::Neg(hn::Sub(l, hn::LoadU(d, rests + s))), wsum);
                 if (!hn::AllFalse(d, skip)) {  // rare: coincident particles, two pinned ends
                     n = {hn::IfThenZeroElse(skip, n.x), hn::IfThenZeroElse(skip, n.y), hn::IfThenZeroElse(skip, n.z)};
                     dlambda = hn::IfThenZeroElse(skip, dlambda);
                 }
-                float* q = out.p + 4 * ((s - j0) & out.mask) + j0;
+                float* q = terms + 4 * ((s - j0) & mask) + j0;
                 hn::StoreU(n.x, d, q);
                 hn::StoreU(n.y, d, q + kJacobiBlock);
                 hn::StoreU(n.z, d, q + 2 * kJacobiBlock);
