@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "common/host_cloth.h"
 #include "cpu/cpu_kernels.h"
@@ -107,8 +108,32 @@ int run(int n, int repeats) {
     const double ref_int = best_ms(repeats, [&] {
         for (int i = 0; i < col.n(); ++i) integrate_particle(col.consts, col.w[i], col.x[i], col.v[i], col.prev[i]);
     });
-    std::printf("%-10s %5s  colored %5.2f ns/solve  integrate %5.2f ns/particle\n", "reference", "", ref * 1e6 / solves,
-                ref_int * 1e6 / particles);
+    // The serial backend's reference Jacobi pass: terms and Gram sums scattered in constraint
+    // order, rates, then the scaled corrections scattered.
+    std::vector<JacobiTerm> terms(jac.plan.constraints.size());
+    std::vector<JacobiGram> grams(jac.n());
+    std::vector<Vec3> moves(jac.n());
+    const double ref_jac = best_ms(repeats, [&] {
+        grams.assign(jac.n(), JacobiGram{});
+        for (size_t k = 0; k < terms.size(); ++k) {
+            const DistanceConstraint& con = jac.plan.constraints[k];
+            terms[k] = jacobi_term(jac.x[con.a], jac.x[con.b], jac.w[con.a], jac.w[con.b], con.rest,
+                                   jac.consts.alpha[static_cast<int>(con.type)]);
+            gram_add(grams[con.a], terms[k].n);
+            gram_add(grams[con.b], terms[k].n);
+        }
+        for (int i = 0; i < jac.n(); ++i) jac.rate[i] = jacobi_rate(grams[i], jac.consts.jacobi_scale);
+        moves.assign(jac.n(), Vec3{});
+        for (size_t k = 0; k < terms.size(); ++k) {
+            const DistanceConstraint& con = jac.plan.constraints[k];
+            jacobi_scale_term(terms[k], jacobi_fraction(jac.rate[con.a], jac.rate[con.b]));
+            jacobi_add(moves[con.a], terms[k], jac.w[con.a], false);
+            jacobi_add(moves[con.b], terms[k], jac.w[con.b], true);
+        }
+        for (int i = 0; i < jac.n(); ++i) jac.x[i] += moves[i];
+    });
+    std::printf("%-10s %5s  colored %5.2f ns/solve  integrate %5.2f ns/particle  jacobi %5.2f ns/solve\n", "reference",
+                "", ref * 1e6 / solves, ref_int * 1e6 / particles, ref_jac * 1e6 / solves);
     for (int64_t t : cpu::simd_targets_here()) {
         cpu::force_simd_target(t);
         const cpu::ParticleArrays p = col.particles();
