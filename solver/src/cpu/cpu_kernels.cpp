@@ -321,7 +321,7 @@ HWY_INLINE VF rate_lanes(DF d, const VF* s, float omega) {
 
 // Where the terms of a sweep go: float q of slot s's term at p[4 (s & mask) + q] (rows in
 // turn) or p[4 ((s - lane) & mask) + lane + q kJacobiBlock] (wide blocks); mask = the ring's
-// size - 1, or -1 for JacobiRows::terms itself.
+// size - 1.
 struct Terms {
     float* p;
     int mask;
@@ -341,9 +341,9 @@ HWY_INLINE RowAt row_at(const JacobiRows& r, int i, int mask) {
     return {st + off[i] - off[lo], 1, -1, 1, len, mask};
 }
 
-// A vector pass over particles [begin, end): `lanes(i, base, len, steps)` for each vector of
-// particles i.. of a wide block (base: slot of entry 0 of lane 0; len: the row lengths;
-// steps: the longest), `one(i)` for every other particle.
+// A vector pass over particles [begin, end): `lanes(i, base, steps)` for each vector of
+// particles i.. of a wide block (base: slot of entry 0 of lane 0; steps: the longest of their
+// rows), `one(i)` for every other particle.
 template <class Lanes, class One>
 HWY_INLINE void for_rows(const JacobiRows& r, int begin, int end, Lanes lanes, One one) {
     int i = begin;
@@ -360,15 +360,15 @@ HWY_INLINE void for_rows(const JacobiRows& r, int begin, int end, Lanes lanes, O
                 continue;
             }
             const VI len = hn::Sub(hn::LoadU(di, off + i + 1), hn::LoadU(di, off + i));
-            lanes(i, r.start[b] + i % kJacobiBlock, len, hn::GetLane(hn::MaxOfLanes(di, len)));
+            lanes(i, r.start[b] + i % kJacobiBlock, hn::GetLane(hn::MaxOfLanes(di, len)));
         }
     }
 #endif
     for (; i < end; ++i) one(i);
 }
 
-// jacobi_term of each entry of particle i's row (a/b and w_a/w_b from the slot's side),
-// stored at the entry's slot; rate[i] = jacobi_rate of their Gram sum in row order.
+// The term of each entry of particle i's row seen from i, jacobi_term(x_i, x_other, w_i,
+// w_other), stored at the entry's slot; rate[i] = jacobi_rate of their Gram sum in row order.
 HWY_INLINE void terms_rates_one(const SubstepConsts& c, const JacobiRows& r, Terms out, const float* xw, float* rate,
                                 int i) {
     const RowAt at = row_at(r, i, out.mask);
@@ -390,7 +390,8 @@ HWY_INLINE void terms_rates_one(const SubstepConsts& c, const JacobiRows& r, Ter
     rate[i] = jacobi_rate(s, c.jacobi_scale);
 }
 
-// x_i += gather_jacobi over particle i's row, each term scaled by jacobi_fraction first.
+// x_i += the sum of particle i's terms (seen from i: each added) scaled by jacobi_fraction of
+// the two rates in a, b order: gather_jacobi's bits (cpu_kernels.h).
 HWY_INLINE void apply_one(const JacobiRows& r, Terms in, const float* rate, const float* w, float* xw, int i) {
     const RowAt at = row_at(r, i, in.mask);
     Vec3 d{0.0f, 0.0f, 0.0f};
@@ -419,9 +420,8 @@ HWY_INLINE void terms_rates(const SubstepConsts& c, const JacobiRows& r, Terms o
                             int begin, int end) {
     for_rows(
         r, begin, end,
-        [&](int i, int base, VI len, int steps) {
+        [&](int i, int base, int steps) {
 #if DRAPE_BLOCKS
-            (void)len;
             const DF d;
             const DI di;
             V3 o;
@@ -475,21 +475,20 @@ HWY_INLINE void terms_rates(const SubstepConsts& c, const JacobiRows& r, Terms o
             }
             hn::StoreU(rate_lanes(d, sum, c.jacobi_scale), d, rate + i);
 #else
-            (void)c, (void)i, (void)base, (void)len, (void)steps;
+            (void)c, (void)i, (void)base, (void)steps;
 #endif
         },
         [&](int i) { terms_rates_one(c, r, out, xw, rate, i); });
 }
 
-// apply_one for a vector of particles: per lane d = 0, then d += n (w (f dlambda)) or d -= it
-// (as d + its negation, the same IEEE operation) in row order, f = jacobi_fraction of the two
-// rates in a, b order. Padding slots hold zero terms and add +0.
+// apply_one for a vector of particles: per lane d = 0, then d += n (w (f dlambda)) in row
+// order, f = jacobi_fraction of the two rates in a, b order. Padding slots hold zero terms and
+// add +0.
 HWY_INLINE void apply(const JacobiRows& r, Terms in, const float* rate, const float* w, float* xw, int begin, int end) {
     for_rows(
         r, begin, end,
-        [&](int i, int base, VI len, int steps) {
+        [&](int i, int base, int steps) {
 #if DRAPE_BLOCKS
-            (void)len;
             const DF d;
             const DI di;
             const VF ri = hn::LoadU(d, rate + i), wi = hn::LoadU(d, w + i);
@@ -512,7 +511,7 @@ HWY_INLINE void apply(const JacobiRows& r, Terms in, const float* rate, const fl
             hn::LoadInterleaved4(d, xw + 4 * i, x, y, z, wq);
             hn::StoreInterleaved4(hn::Add(x, sum.x), hn::Add(y, sum.y), hn::Add(z, sum.z), wq, d, xw + 4 * i);
 #else
-            (void)i, (void)base, (void)len, (void)steps;
+            (void)i, (void)base, (void)steps;
 #endif
         },
         [&](int i) { apply_one(r, in, rate, w, xw, i); });
