@@ -11,6 +11,9 @@ add_library(drape_solver STATIC
   src/factory.cpp
   src/cpu_info.cpp
   src/common/host_cloth.cpp
+  src/common/host_contacts.cpp
+  src/collision.cpp
+  src/collider_mesh.cpp
   src/serial/serial_solver.cpp
   src/omp/omp_solver.cpp
 )

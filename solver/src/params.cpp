@@ -27,6 +27,15 @@ std::string validate_params(const SimParams& p) {
     if (!fin(p.sphere_radius) || p.sphere_radius < 0.0f) return "the sphere radius must be finite and >= 0";
     if (!fin(p.thickness) || p.thickness < 0.0f) return "the thickness must be finite and >= 0";
     if (!fin(p.friction) || p.friction < 0.0f || p.friction > 1.0f) return "friction must be in [0, 1]";
+    // Contacts (the radius against the cloth's size is checked where the cloth is known).
+    if (!fin(p.collision_radius) || p.collision_radius < 0.0f)
+        return "the collision radius must be finite and > 0 (0 = from the cloth's spacing)";
+    if (p.colliders.size() > static_cast<size_t>(kMaxColliders))
+        return "at most " + std::to_string(kMaxColliders) + " colliders";
+    for (size_t k = 0; k < p.colliders.size(); ++k) {
+        const std::string e = validate_collider(p.colliders[k]);
+        if (!e.empty()) return "collider " + std::to_string(k + 1) + ": " + e;
+    }
     return "";
 }
 

@@ -2,6 +2,9 @@
 // Compile-time tunables with their reasons live in tunables.h.
 #pragma once
 
+#include <vector>
+
+#include "drape/collision.h"
 #include "drape/math.h"
 #include "drape/model.h"
 
@@ -21,6 +24,11 @@ struct SimParams {
     bool ground = true;                ///< collide with the plane y = 0
     float thickness = 0.001f;          ///< collision thickness (m)
     float friction = 0.01f;            ///< blend toward the previous position on contact, 0..1
+
+    // Contacts after the constraint passes (collision.h): self-collision and colliders.
+    bool self_collision = false;       ///< keep particles 2 collision radii apart (off until measured)
+    float collision_radius = 0.0f;     ///< particle radius (m); 0 = half the cloth's mean edge length
+    std::vector<Collider> colliders;   ///< spheres, boxes, capsules, meshes; thickness and friction above
 
     /// Substep length (s).
     float sdt() const { return frame_dt / static_cast<float>(substeps); }

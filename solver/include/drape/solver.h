@@ -8,6 +8,7 @@
 //     integrate   v += g dt; p = x; x += v dt      (pinned particles, w = 0, stay put)
 //     collide     sphere and ground: blend toward p by the friction, then project out
 //     solve       the passes of the PassPlan, in order
+//     contacts    when on: self-collision (spatial hash, collision.h) and the colliders
 //     velocity    v = (x - p) / dt
 //
 // followed by vertex normals for rendering. XPBD with one iteration per substep: the
@@ -52,15 +53,16 @@ enum class Stage {
     SolveJacobi = 2,   ///< all dependent passes
     Velocity = 3,      ///< v = (x - p) / dt
     Normals = 4,       ///< vertex normals, once per frame
-    Count = 5,
+    Collision = 5,     ///< self-collision and colliders, after the passes (before velocity)
+    Count = 6,
 };
-/// Name of a stage ("integrate", "colored", "jacobi", "velocity", "normals").
+/// Name of a stage ("integrate", "colored", "jacobi", "velocity", "normals", "collision").
 const char* to_string(Stage s);
 
 /// Milliseconds spent per stage over the last step() call (0 where a backend fuses stages:
 /// then the fused time is reported under the first of them and `fused` says so).
 struct StageTimes {
-    double ms[static_cast<int>(Stage::Count)] = {0, 0, 0, 0, 0};  ///< per stage
+    double ms[static_cast<int>(Stage::Count)] = {};  ///< per stage
     double total_ms = 0.0;  ///< wall time of the whole step() call
     bool fused = false;     ///< stages were not timed separately
 };

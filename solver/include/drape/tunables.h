@@ -44,4 +44,42 @@ constexpr int kJacobiFullValence = 12;
 /// Ray picks ignore hits closer than this along the ray (m), e.g. the camera plane.
 constexpr float kPickMinDistance = 1e-4f;
 
+// --- Contacts: self-collision and colliders ---
+
+/// Self-collision: neighbours kept per particle in its contact list. In a pile of four layers
+/// at the default radius a particle has about 12-20 candidates within the query distance;
+/// 32 leaves room for crumpled folds. A particle with more keeps the first 32 in the fixed
+/// query order on every backend (so results stay bitwise equal) and the overflow is counted.
+constexpr int kSelfMaxNeighbours = 32;
+
+/// Self-collision: same-cell candidates examined per particle and list rebuild. Bounds the
+/// work when a radius close to the cloth's size puts thousands of particles in one cell
+/// (nearly all then excluded as rest neighbours), which would otherwise cost O(n^2).
+constexpr int kSelfMaxCandidates = 1024;
+
+/// Self-collision: the contact lists hold pairs within (1 + margin) contact distances and are
+/// rebuilt once any particle has moved more than half the margin since the last build, so no
+/// pair that comes into contact is missed. Chosen by measurement (docs/BENCHMARKS.md,
+/// Self-collision): larger margins rebuild less often but give longer lists.
+constexpr float kSelfMargin = 0.5f;
+
+/// Self-collision: pairs closer than this many contact distances in the model's initial
+/// positions are never pushed apart (they are the cloth's own neighbours). Just above 1 so
+/// grid neighbours at exactly one spacing (2 radii by default) are excluded despite rounding.
+constexpr float kSelfRestExclusion = 1.01f;
+
+/// Most colliders in one scene: every particle tests every collider each substep.
+constexpr int kMaxColliders = 64;
+
+/// Largest collider SDF accepted (bytes, host; the GPU holds a second copy). 256 MiB is a
+/// 400^3 grid: 2.5 mm cells over a 1 m object. Finer grids are refused with their size.
+constexpr long long kMaxSdfBytes = 256LL << 20;
+
+/// Default SDF resolution: nodes across the mesh's largest extent (1.6 cm on a 1 m table).
+constexpr int kSdfDefaultCells = 64;
+
+/// SDF grid padding around the mesh (cells): particles farther out than this see no contact,
+/// so the cloth's thickness is effectively capped at this many cells.
+constexpr int kSdfPadCells = 3;
+
 }  // namespace drape

@@ -16,6 +16,7 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
     face_n.assign(triangles.size(), Vec3{});
     compute_normals();
     set_plan(new_plan);
+    contacts.load(model, new_params);
     set_params(new_params);
 }
 
@@ -27,6 +28,7 @@ void HostCloth::set_plan(const PassPlan& new_plan) {
 void HostCloth::set_params(const SimParams& new_params) {
     params = new_params;
     consts = make_substep_consts(params);
+    contacts.set_params(params);
 }
 
 ParticleState HostCloth::get_state() const { return ParticleState{x, v, w}; }
@@ -38,6 +40,7 @@ void HostCloth::set_state(const ParticleState& s) {
     v = s.v;
     w = s.inv_mass;
     prev = x;
+    contacts.invalidate();
     compute_normals();  // a renderer may draw before the next step
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/constraint_math.h"
+#include "common/host_contacts.h"
 #include "drape/plan.h"
 #include "drape/solver.h"
 
@@ -25,6 +26,7 @@ struct HostCloth {
     PassPlan plan;              ///< constraints in plan order, passes, Jacobi adjacency
     SimParams params;           ///< current parameters
     SubstepConsts consts;       ///< derived from params
+    HostContacts contacts;      ///< self-collision and colliders, after the passes
 
     /// Number of particles.
     int n() const { return static_cast<int>(x.size()); }

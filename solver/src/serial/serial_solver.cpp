@@ -33,6 +33,8 @@ public:
                         clock.mark(times_, Stage::SolveJacobi);
                     }
                 }
+                cloth_.contacts.apply(cloth_.x.data(), cloth_.prev.data(), cloth_.w.data(), cloth_.n());
+                clock.mark(times_, Stage::Collision);
                 update_velocities();
                 clock.mark(times_, Stage::Velocity);
             }

@@ -1,0 +1,137 @@
+// Contacts beyond the seed's sphere and ground: colliders (spheres, boxes, capsules, static
+// triangle meshes through a signed distance field) and what the tests and reports measure of
+// self-collision. The switches and the collider list live in SimParams (params.h); every
+// backend applies them after the constraint passes of each substep.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "drape/math.h"
+#include "drape/model.h"
+#include "drape/result.h"
+
+namespace drape {
+
+/// The shape of a collider.
+enum class ColliderType : int32_t {
+    Sphere = 0,   ///< centre and radius
+    Box = 1,      ///< centre, half extents and a rotation
+    Capsule = 2,  ///< segment a-b and a radius
+    Mesh = 3,     ///< a closed triangle mesh, queried through its signed distance field
+};
+/// Lower-case name ("sphere", "box", "capsule", "mesh").
+const char* to_string(ColliderType t);
+
+/// A signed distance field sampled on a regular grid: negative inside. Nodes are at
+/// origin + (i, j, k) * cell; values are stored with x fastest, then y, then z.
+struct SdfGrid {
+    Vec3 origin;              ///< position of node (0, 0, 0) in the mesh's frame (m)
+    float cell = 0.0f;        ///< node spacing (m)
+    int nx = 0;               ///< nodes along x (>= 2)
+    int ny = 0;               ///< nodes along y (>= 2)
+    int nz = 0;               ///< nodes along z (>= 2)
+    std::vector<float> values;  ///< nx * ny * nz signed distances (m)
+
+    /// Bytes the values take.
+    long long bytes() const { return static_cast<long long>(values.size()) * 4; }
+};
+
+/// A static collider mesh: the closed surface (for drawing and exact checks) and its SDF.
+struct ColliderMesh {
+    std::vector<Vec3> vertices;       ///< welded positions in the mesh's frame (m)
+    std::vector<Triangle> triangles;  ///< outward-facing where the input was consistently oriented
+    Vec3 min;                         ///< bounds of the vertices
+    Vec3 max;                         ///< bounds of the vertices
+    SdfGrid sdf;                      ///< sampled signed distance
+    std::string name;                 ///< e.g. the file name
+};
+
+/// One collider of a scene. Only the fields of its type are read.
+struct Collider {
+    ColliderType type = ColliderType::Sphere;  ///< which shape
+    Vec3 center;                     ///< sphere, box: centre; mesh: where the mesh's origin goes (m)
+    Vec3 rotation_deg;               ///< box, mesh: rotations about x, then y, then z (degrees)
+    Vec3 half_extents{0.5f, 0.5f, 0.5f};  ///< box: half sizes along its own axes (m)
+    float radius = 0.5f;             ///< sphere, capsule (m)
+    Vec3 a;                          ///< capsule: one end of the segment (m)
+    Vec3 b{0.0f, 1.0f, 0.0f};        ///< capsule: the other end (m)
+    std::shared_ptr<const ColliderMesh> mesh;  ///< mesh: surface and SDF (shared, never changed)
+};
+
+/// A sphere collider.
+Collider sphere_collider(Vec3 center, float radius);
+/// A box collider (rotation in degrees about x, then y, then z).
+Collider box_collider(Vec3 center, Vec3 half_extents, Vec3 rotation_deg = Vec3{});
+/// A capsule collider: the points within `radius` of the segment a-b.
+Collider capsule_collider(Vec3 a, Vec3 b, float radius);
+/// A mesh collider placed at `translation` with a rotation (degrees about x, then y, then z).
+Collider mesh_collider(std::shared_ptr<const ColliderMesh> mesh, Vec3 translation = Vec3{},
+                       Vec3 rotation_deg = Vec3{});
+
+/// Checks one collider: finite fields, positive sizes, a mesh with an SDF. "" when usable.
+std::string validate_collider(const Collider& c);
+
+/// How a collider mesh is built from a polygon soup.
+struct ColliderMeshOptions {
+    float scale = 1.0f;     ///< uniform scale applied to the file's coordinates
+    /// SDF node spacing (m); <= 0: the largest extent / kSdfDefaultCells.
+    float cell = 0.0f;
+    /// Largest SDF accepted (bytes); only tests lower it.
+    long long max_sdf_bytes = 0;  // 0 = kMaxSdfBytes
+};
+
+/// Builds a collider mesh from polygons (vertex indices into `vertices`): welds equal
+/// positions, fans polygons into triangles, drops faces that repeat a vertex (a warning),
+/// skips zero-area triangles in the distance (a warning) and samples the SDF. Refuses, with
+/// a message, non-finite coordinates, no faces, a surface that is not closed (an edge not
+/// shared by exactly two faces) and an SDF above the size limit (naming its size).
+Result<ColliderMesh> build_collider_mesh(const std::vector<Vec3>& vertices,
+                                         const std::vector<std::vector<int>>& faces,
+                                         const ColliderMeshOptions& options = {},
+                                         std::vector<std::string>* warnings = nullptr);
+
+/// Exact signed distance from a point to a collider mesh's surface (negative inside):
+/// nearest triangle through a bounding-volume hierarchy, inside by the parity of ray
+/// crossings. Slow next to the SDF; for tests, checks and the SDF build itself.
+class MeshDistance {
+public:
+    /// Indexes the mesh (kept by reference: it must outlive this object).
+    explicit MeshDistance(const ColliderMesh& mesh);
+    ~MeshDistance();
+    /// Not copyable.
+    MeshDistance(const MeshDistance&) = delete;
+    /// Not copyable.
+    MeshDistance& operator=(const MeshDistance&) = delete;
+    /// Signed distance of `p` (mesh frame).
+    float signed_distance(Vec3 p) const;
+    /// Unsigned distance to the nearest triangle.
+    float distance(Vec3 p) const;
+    /// True when `p` is inside the closed surface.
+    bool inside(Vec3 p) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// Signed distance of a world point to a collider (negative inside; for a mesh, through its
+/// SDF as the solver sees it; +infinity-like far from a mesh's SDF box).
+float collider_distance(const Collider& c, Vec3 p);
+
+/// Self-collision radius used for `model`: `radius` if > 0, else half the mean rest length
+/// of its stretch constraints (all constraints if it has none; 0.005 m if none at all).
+float effective_collision_radius(const ClothModel& model, float radius);
+/// The cloth's size: the largest extent of its initial positions' bounding box (m).
+float cloth_extent(const ClothModel& model);
+/// "" or why `radius` cannot be used with `model` (not finite, <= 0, larger than the cloth).
+std::string validate_collision_radius(const ClothModel& model, float radius);
+
+/// Interpenetration measure: pairs of particles closer than `distance` that were farther
+/// apart than the self-collision contact distance (2 `radius`, with its rest exclusion) in the
+/// model's initial positions, i.e. the pairs self-collision is meant to keep apart.
+long long count_close_pairs(const ClothModel& model, const std::vector<Vec3>& x, float radius, float distance);
+
+}  // namespace drape

@@ -1,0 +1,119 @@
+#include "common/host_contacts.h"
+
+#include <omp.h>
+
+#include <algorithm>
+
+namespace drape {
+
+void HostContacts::load(const ClothModel& model, const SimParams& params) {
+    rest_ = model.positions;
+    model_radius_ = effective_collision_radius(model, 0.0f);
+    rebuilds_ = 0;
+    set_params(params);
+}
+
+void HostContacts::set_params(const SimParams& params) {
+    const int n = static_cast<int>(rest_.size());
+    radius_ = params.collision_radius > 0.0f ? params.collision_radius : model_radius_;
+    self_on_ = params.self_collision && n > 1;
+    self_ = make_self_consts(radius_, params.friction, n);
+    set_ = make_collider_set(params.colliders);
+    reach_ = params.thickness;
+    friction_ = params.friction;
+    force_ = true;
+    if (self_on_) {  // scratch sized once here, never inside the parallel region
+        built_.resize(n);
+        cells_.resize(3 * static_cast<size_t>(n));
+        bucket_of_.resize(n);
+        bucket_start_.assign(static_cast<size_t>(self_.table) + 1, 0);
+        bucket_entries_.resize(n);
+        list_.resize(static_cast<size_t>(n) * kSelfMaxNeighbours);
+        list_count_.assign(n, 0);
+        out_.resize(n);
+    }
+}
+
+SelfCollisionStats HostContacts::stats() const {
+    SelfCollisionStats s;
+    s.rebuilds = rebuilds_;
+    for (int32_t c : list_count_) {
+        s.overflows += c > kSelfMaxNeighbours ? 1 : 0;
+        s.listed += std::min(c, kSelfMaxNeighbours);
+    }
+    return s;
+}
+
+void HostContacts::apply(Vec3* x, const Vec3* prev, const float* w, int n) {
+    if (self_on_) self_collide(x, prev, w, n);
+    if (!set_.items.empty()) {
+        ColliderView v;
+        v.items = set_.items.data();
+        v.count = static_cast<int>(set_.items.size());
+        v.sdf = set_.sdf.data();
+        v.reach = reach_;
+        v.friction = friction_;
+#pragma omp for schedule(static)
+        for (int i = 0; i < n; ++i) collide_particle(v, w[i], prev[i], x[i]);
+    }
+}
+
+void HostContacts::self_collide(Vec3* x, const Vec3* prev, const float* w, int n) {
+    // Has any particle left its margin? Each thread ORs its share into its own slot.
+#pragma omp single
+    thread_flag_.assign(static_cast<size_t>(omp_get_num_threads()), 0);
+    int far = 0;
+#pragma omp for schedule(static) nowait
+    for (int i = 0; i < n; ++i) far |= moved_beyond_margin(x[i], built_[i], self_) ? 1 : 0;
+    thread_flag_[static_cast<size_t>(omp_get_thread_num())] = far;
+#pragma omp barrier
+    bool again = force_;
+    for (int f : thread_flag_) again = again || f != 0;
+    if (again) rebuild(x, n);
+
+    const float* xf = &x[0].x;
+    const float* pf = &prev[0].x;
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i)
+        out_[i] = self_contact_position(i, self_, xf, pf, 3, w, 1, &list_[static_cast<size_t>(i) * kSelfMaxNeighbours],
+                                        list_count_[i]);
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) x[i] = out_[i];
+}
+
+// Called by every thread of the team (or one thread outside a region).
+void HostContacts::rebuild(const Vec3* x, int n) {
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+        const Cell c = cell_of(x[i], self_.inv_cell);
+        cells_[3 * static_cast<size_t>(i)] = c.x;
+        cells_[3 * static_cast<size_t>(i) + 1] = c.y;
+        cells_[3 * static_cast<size_t>(i) + 2] = c.z;
+        bucket_of_[i] = cell_bucket(c.x, c.y, c.z, self_.table);
+        built_[i] = x[i];
+    }
+#pragma omp single
+    {
+        fill_buckets(n);
+        force_ = false;
+        ++rebuilds_;
+    }
+    const float* xf = &x[0].x;
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i)
+        list_count_[i] = self_query(i, self_, xf, 3, rest_.data(), cells_.data(), bucket_start_.data(),
+                                    bucket_entries_.data(), &list_[static_cast<size_t>(i) * kSelfMaxNeighbours]);
+}
+
+// Counting sort of the particles by bucket: counts, exclusive prefix sums, then one ordered
+// pass, so each bucket lists its particles in ascending order (the order the GPU sorts to).
+void HostContacts::fill_buckets(int n) {
+    std::fill(bucket_start_.begin(), bucket_start_.end(), 0);
+    for (int i = 0; i < n; ++i) ++bucket_start_[bucket_of_[i] + 1];
+    for (size_t b = 1; b < bucket_start_.size(); ++b) bucket_start_[b] += bucket_start_[b - 1];
+    // bucket_start_[b] is now where bucket b begins; advance a cursor per bucket.
+    cursor_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
+    for (int i = 0; i < n; ++i) bucket_entries_[cursor_[bucket_of_[i]]++] = i;
+}
+
+}  // namespace drape
