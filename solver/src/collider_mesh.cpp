@@ -77,10 +77,8 @@ struct Box3 {
     }
 };
 
-}  // namespace
-
 // A median-split BVH over the mesh's triangles with area (zero-area ones are left out).
-struct MeshDistance::Impl {
+struct TriangleBvh {
     struct Node {
         Box3 box;
         int left = -1, right = -1;  // children, or -1 for a leaf
@@ -89,7 +87,7 @@ struct MeshDistance::Impl {
     std::vector<std::array<D3, 3>> tri_;
     std::vector<Node> nodes_;
 
-    explicit Impl(const ColliderMesh& m) {
+    explicit TriangleBvh(const ColliderMesh& m) {
         for (const Triangle& t : m.triangles) {
             const std::array<D3, 3> p{d3(m.vertices[t.v[0]]), d3(m.vertices[t.v[1]]), d3(m.vertices[t.v[2]])};
             const D3 n = cross(p[1] - p[0], p[2] - p[0]);
@@ -195,6 +193,12 @@ struct MeshDistance::Impl {
     }
 };
 
+}  // namespace
+
+struct MeshDistance::Impl : TriangleBvh {
+    using TriangleBvh::TriangleBvh;
+};
+
 MeshDistance::MeshDistance(const ColliderMesh& mesh) : impl_(std::make_unique<Impl>(mesh)) {}
 MeshDistance::~MeshDistance() = default;
 float MeshDistance::distance(Vec3 p) const { return static_cast<float>(std::sqrt(impl_->distance2(d3(p)))); }
@@ -283,6 +287,33 @@ std::string weld_and_fan(const std::vector<Vec3>& vertices, const std::vector<st
     return "";
 }
 
+
+// Unsigned distance at every node, then the sign row by row along x: two neighbouring nodes
+// whose empty balls (radius = their distance) overlap have no surface between them and share
+// a sign; only where they do not (near the surface) is the sign found by casting rays.
+void sample_sdf(ColliderMesh& m) {
+    SdfGrid& g = m.sdf;
+    const TriangleBvh bvh(m);
+    auto node = [&](int i, int j, int k) {
+        return D3{g.origin.x + static_cast<double>(i) * g.cell, g.origin.y + static_cast<double>(j) * g.cell,
+                  g.origin.z + static_cast<double>(k) * g.cell};
+    };
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int k = 0; k < g.nz; ++k)
+        for (int j = 0; j < g.ny; ++j) {
+            float* row = &g.values[static_cast<size_t>(g.nx) * (j + static_cast<size_t>(g.ny) * k)];
+            double prev_d = -1.0;
+            bool prev_in = false;
+            for (int i = 0; i < g.nx; ++i) {
+                const D3 p = node(i, j, k);
+                const double d = std::sqrt(bvh.distance2(p));
+                const bool in = prev_d + d > 1.001 * g.cell ? prev_in : bvh.inside(p);
+                row[i] = static_cast<float>(in ? -d : d);
+                prev_d = d;
+                prev_in = in;
+            }
+        }
+}
 }  // namespace
 
 Result<ColliderMesh> build_collider_mesh(const std::vector<Vec3>& vertices, const std::vector<std::vector<int>>& faces,
@@ -334,15 +365,7 @@ Result<ColliderMesh> build_collider_mesh(const std::vector<Vec3>& vertices, cons
     g.ny = static_cast<int>(nd[1]);
     g.nz = static_cast<int>(nd[2]);
     g.values.assign(static_cast<size_t>(g.nx) * g.ny * static_cast<size_t>(g.nz), 0.0f);
-    const MeshDistance exact(m);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int k = 0; k < g.nz; ++k)
-        for (int j = 0; j < g.ny; ++j)
-            for (int i = 0; i < g.nx; ++i) {
-                const Vec3 p{g.origin.x + static_cast<float>(i) * cell, g.origin.y + static_cast<float>(j) * cell,
-                             g.origin.z + static_cast<float>(k) * cell};
-                g.values[i + static_cast<size_t>(g.nx) * (j + static_cast<size_t>(g.ny) * k)] = exact.signed_distance(p);
-            }
+    sample_sdf(m);
     return m;
 }
 

@@ -132,6 +132,7 @@ ColliderSet make_collider_set(const std::vector<Collider>& colliders) {
             it.sdf_origin = g.origin;
             it.sdf_inv_cell = 1.0f / g.cell;
             it.sdf_offset = static_cast<int64_t>(set.sdf.size());
+            it.extra_reach = kSdfEdgeAllowance * g.cell;
             set.sdf.insert(set.sdf.end(), g.values.begin(), g.values.end());
             set.meshes.push_back(c.mesh.get());
         } else {

@@ -4,6 +4,7 @@
 #include <exception>
 #include <string>
 
+#include "drape/collision.h"
 #include "drape/tunables.h"
 
 namespace drape {
@@ -40,6 +41,7 @@ SimResult Simulation::create(ClothModel model, const SimParams& params, const st
                              SolveMode mode, const SolverOptions& options, float hybrid_fraction) {
     std::string err = validate_model(model);
     if (err.empty()) err = validate_params(params);
+    if (err.empty() && params.collision_radius > 0.0f) err = validate_collision_radius(model, params.collision_radius);
     if (!err.empty()) return SimResult::failure(err);
     if (hybrid_fraction < 0.0f) hybrid_fraction = kDefaultHybridFraction;
     if (!(hybrid_fraction <= 1.0f)) return SimResult::failure("the hybrid fraction must be in [0, 1]");
@@ -117,6 +119,7 @@ Status Simulation::set_backend(const std::string& backend, const SolverOptions& 
 
 Status Simulation::set_params(const SimParams& params) {
     std::string err = validate_params(params);
+    if (err.empty() && params.collision_radius > 0.0f) err = validate_collision_radius(model_, params.collision_radius);
     if (!err.empty()) return Status::failure(err);
     params_ = params;
     solver_->set_params(params_);

@@ -75,8 +75,15 @@ constexpr int kMaxColliders = 64;
 /// 400^3 grid: 2.5 mm cells over a 1 m object. Finer grids are refused with their size.
 constexpr long long kMaxSdfBytes = 256LL << 20;
 
-/// Default SDF resolution: nodes across the mesh's largest extent (1.6 cm on a 1 m table).
-constexpr int kSdfDefaultCells = 64;
+/// Default SDF resolution: cells across the mesh's largest extent (1.04 cm on a 1 m table;
+/// 2 MiB of SDF for the table asset).
+constexpr int kSdfDefaultCells = 96;
+
+/// Mesh colliders hold the cloth this many SDF cells farther out than the thickness. The
+/// trilinear field cuts the corner at sharp convex edges: the cloth rested up to 0.24-0.26
+/// cells inside the true table edge at 32 and 64 cells (docs/BENCHMARKS.md, Self-collision),
+/// and flat faces are exact, so the allowance is the visible gap there.
+constexpr float kSdfEdgeAllowance = 0.3f;
 
 /// SDF grid padding around the mesh (cells): particles farther out than this see no contact,
 /// so the cloth's thickness is effectively capped at this many cells.

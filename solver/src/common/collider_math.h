@@ -34,6 +34,7 @@ struct ColliderItem {
     Vec3 sdf_origin;       ///< mesh: node (0, 0, 0) in the mesh frame
     float sdf_inv_cell = 0.0f;  ///< mesh: 1 / node spacing
     int64_t sdf_offset = 0;     ///< mesh: first value in the concatenated SDF array
+    float extra_reach = 0.0f;   ///< mesh: kSdfEdgeAllowance cells added to the reach
 };
 
 /// Everything the collider pass reads (host or device pointers).
@@ -144,18 +145,19 @@ DRAPE_HD float collider_eval(const ColliderItem& c, const float* sdf, Vec3 x, Ve
 }
 
 /// Resolves particle x against every collider in list order: on contact (closer than the
-/// reach) it blends toward `prev` by the friction, then moves out along the normal to the
-/// reach. Pinned particles (w = 0) neither move nor collide.
+/// reach, plus a mesh's edge allowance) it blends toward `prev` by the friction, then moves
+/// out along the normal to the reach. Pinned particles (w = 0) neither move nor collide.
 DRAPE_HD void collide_particle(const ColliderView& view, float w, Vec3 prev, Vec3& x) {
     if (w == 0.0f) return;
     for (int k = 0; k < view.count; ++k) {
         const ColliderItem& c = view.items[k];
+        const float reach = view.reach + c.extra_reach;
         Vec3 n;
         float phi = collider_eval(c, view.sdf, x, &n);
-        if (!(phi < view.reach)) continue;
+        if (!(phi < reach)) continue;
         x = x * (1.0f - view.friction) + prev * view.friction;
         phi = collider_eval(c, view.sdf, x, &n);
-        if (phi < view.reach) x += n * (view.reach - phi);
+        if (phi < reach) x += n * (reach - phi);
     }
 }
 

@@ -1,0 +1,223 @@
+// drape_collision_study: the measurements behind docs/BENCHMARKS.md (## Self-collision).
+// Not a test. Prints one JSON object per line.
+//
+//   drape_collision_study penetration [--frames 300] [--grid 40] [--backend omp]
+//       interpenetration (pairs closer than one radius) after settling, self-collision off vs on,
+//       for the pile, two-cloth and sphere scenes; rebuilds and the collision stage's time
+//   drape_collision_study cost [--grids 50,100,200,400] [--reps 20] [--threads 0]
+//       cost of one substep's hash build + list query and of the contact solve alone, on a
+//       settled pile, serial and omp
+//   drape_collision_study sdf [--cells 32,64,128] [--queries 200000]
+//       mesh collider: SDF build time and memory, SDF query vs exact (BVH) query per point
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "collision_scenes.h"
+#include "common/host_contacts.h"
+#include "drape/collider_io.h"
+#include "drape/collision.h"
+#include "drape/metrics.h"
+#include "drape/simulation.h"
+
+namespace {
+
+using namespace drape;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+std::vector<int> ints(const std::string& s) {
+    std::vector<int> out;
+    std::stringstream ss(s);
+    std::string t;
+    while (std::getline(ss, t, ',')) out.push_back(std::atoi(t.c_str()));
+    return out;
+}
+
+struct Scene {
+    std::string name;
+    ClothModel model;
+    SimParams params;
+};
+
+std::vector<Scene> scenes(int n) {
+    std::vector<Scene> out;
+    SimParams ground;
+    ground.sphere = false;
+    out.push_back({"pile", scenes::standing_cloth(n, 1.0f / static_cast<float>(n), 0.05f), scenes::pile_params(false)});
+    out.push_back({"two_cloths", scenes::two_cloths(n, 1.0f / static_cast<float>(n), 0.3f, 0.6f), ground});
+    out.push_back({"sphere", scenes::sphere_drape(n, 2.4f), SimParams{}});
+    return out;
+}
+
+int penetration(int frames, int n, const std::string& backend) {
+    for (const Scene& sc : scenes(n)) {
+        for (bool on : {false, true}) {
+            SimParams p = sc.params;
+            p.self_collision = on;
+            auto r = Simulation::create(sc.model, p, backend, SolveMode::Hybrid);
+            if (!r.ok()) { std::fprintf(stderr, "%s\n", r.error().c_str()); return 2; }
+            Simulation& sim = *r.value();
+            double collision_ms = 0.0, total_ms = 0.0;
+            for (int f = 0; f < frames; ++f) {
+                const Status st = sim.step(1);
+                if (!st.ok()) { std::fprintf(stderr, "%s\n", st.error.c_str()); return 1; }
+                collision_ms += sim.solver().stage_times().ms[static_cast<int>(Stage::Collision)];
+                total_ms += sim.solver().stage_times().total_ms;
+            }
+            const std::vector<Vec3> x = sim.positions();
+            const float radius = effective_collision_radius(sim.model(), p.collision_radius);
+            const long long within_r = count_close_pairs(sim.model(), x, radius, radius);
+            const long long within_d = count_close_pairs(sim.model(), x, radius, 2.0f * radius * 0.9f);
+            const StretchError se = stretch_error(sim.model(), x);
+            std::printf("{\"study\":\"penetration\",\"scene\":\"%s\",\"particles\":%d,\"frames\":%d,\"backend\":\"%s\","
+                        "\"self_collision\":%s,\"radius\":%g,\"pairs_closer_than_r\":%lld,"
+                        "\"pairs_closer_than_0.9D\":%lld,\"stretch_mean\":%.4g,\"ms_per_frame\":%.3f,"
+                        "\"collision_ms_per_frame\":%.3f}\n",
+                        sc.name.c_str(), sim.model().num_particles(), frames, backend.c_str(), on ? "true" : "false",
+                        static_cast<double>(radius), within_r, within_d, se.mean, total_ms / frames,
+                        collision_ms / frames);
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
+
+// Times HostContacts on a settled pile: forced rebuild + solve against solve alone.
+int cost(const std::vector<int>& grids, int reps, int threads) {
+    for (int n : grids) {
+        const SimParams p = scenes::pile_params(true);
+        auto r = Simulation::create(scenes::standing_cloth(n, 1.0f / static_cast<float>(n), 0.05f), p, "omp",
+                                    SolveMode::Hybrid);
+        if (!r.ok()) { std::fprintf(stderr, "%s\n", r.error().c_str()); return 2; }
+        r.value()->step(120);
+        const ParticleState st = r.value()->solver().get_state();
+        HostContacts c;
+        c.load(r.value()->model(), p);
+        for (const char* backend : {"serial", "omp"}) {
+            const bool par = std::string(backend) == "omp";
+            const int t = par ? (threads > 0 ? threads : omp_get_max_threads()) : 1;
+            std::vector<Vec3> x = st.x;
+            const std::vector<Vec3> prev = st.x;
+            const int np = static_cast<int>(x.size());
+            auto run = [&](bool rebuild) {
+                std::vector<double> samples;
+                for (int k = 0; k < reps; ++k) {
+                    x = st.x;
+                    if (rebuild) c.invalidate();
+                    const auto t0 = Clock::now();
+                    if (par) {
+#pragma omp parallel num_threads(t)
+                        c.apply(x.data(), prev.data(), st.inv_mass.data(), np);
+                    } else {
+                        c.apply(x.data(), prev.data(), st.inv_mass.data(), np);
+                    }
+                    samples.push_back(ms_since(t0));
+                }
+                std::sort(samples.begin(), samples.end());
+                return samples[samples.size() / 2];
+            };
+            run(true);  // warm-up, and lists for the solve-only runs
+            const double with_build = run(true);
+            const double solve_only = run(false);
+            const SelfCollisionStats s = c.stats();
+            std::printf("{\"study\":\"cost\",\"particles\":%d,\"backend\":\"%s\",\"threads\":%d,"
+                        "\"build_query_ms\":%.4f,\"solve_ms\":%.4f,\"rebuild_substep_ms\":%.4f,"
+                        "\"listed_per_particle\":%.2f,\"overflows\":%lld}\n",
+                        np, backend, t, with_build - solve_only, solve_only, with_build,
+                        static_cast<double>(s.listed) / np, s.overflows);
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
+
+int sdf(const std::string& path, const std::vector<int>& cells, int queries) {
+    for (int k : cells) {
+        ColliderMeshOptions o;
+        const auto t0 = Clock::now();
+        Result<PolygonMesh> poly = read_obj(path);
+        if (!poly.ok()) { std::fprintf(stderr, "%s\n", poly.error().c_str()); return 2; }
+        Result<ColliderMesh> probe = build_collider_mesh(poly.value().vertices, poly.value().faces, o);
+        if (!probe.ok()) { std::fprintf(stderr, "%s\n", probe.error().c_str()); return 2; }
+        const Vec3 ext = probe.value().max - probe.value().min;
+        o.cell = std::max(ext.x, std::max(ext.y, ext.z)) / static_cast<float>(k);
+        const auto t1 = Clock::now();
+        Result<ColliderMesh> m = build_collider_mesh(poly.value().vertices, poly.value().faces, o);
+        const double build_ms = ms_since(t1);
+        (void)t0;
+        const ColliderMesh& mesh = m.value();
+        auto shared = std::make_shared<const ColliderMesh>(mesh);
+        const Collider col = mesh_collider(shared);
+        const MeshDistance exact(mesh);
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<float> ux(mesh.min.x, mesh.max.x), uy(mesh.min.y, mesh.max.y),
+            uz(mesh.min.z, mesh.max.z);
+        std::vector<Vec3> pts(queries);
+        for (Vec3& p : pts) p = Vec3{ux(rng), uy(rng), uz(rng)};
+        const ColliderSet set = make_collider_set({col});
+        double sink = 0.0, err = 0.0;
+        auto t2 = Clock::now();
+        std::vector<float> approx(pts.size());
+        for (size_t i = 0; i < pts.size(); ++i) {
+            Vec3 nrm;
+            approx[i] = collider_eval(set.items[0], set.sdf.data(), pts[i], &nrm);
+            sink += approx[i];
+        }
+        const double sdf_ns = ms_since(t2) * 1e6 / queries;
+        t2 = Clock::now();
+        for (size_t i = 0; i < pts.size(); ++i) {
+            const float e = exact.signed_distance(pts[i]);
+            err = std::max(err, static_cast<double>(std::fabs(e - approx[i])));
+            sink += e;
+        }
+        const double exact_ns = ms_since(t2) * 1e6 / queries;
+        std::printf("{\"study\":\"sdf\",\"mesh\":\"%s\",\"triangles\":%zu,\"cells_across\":%d,\"nodes\":\"%dx%dx%d\","
+                    "\"mib\":%.2f,\"build_ms\":%.1f,\"sdf_query_ns\":%.1f,\"exact_query_ns\":%.1f,"
+                    "\"max_abs_error_m\":%.5f,\"cell_m\":%.5f,\"sink\":%.1f}\n",
+                    path.c_str(), mesh.triangles.size(), k, mesh.sdf.nx, mesh.sdf.ny, mesh.sdf.nz,
+                    mesh.sdf.bytes() / 1048576.0, build_ms, sdf_ns, exact_ns, err,
+                    static_cast<double>(mesh.sdf.cell), sink);
+        std::fflush(stdout);
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: drape_collision_study penetration|cost|sdf [options]\n");
+        return 2;
+    }
+    const std::string what = argv[1];
+    int frames = 300, grid = 40, reps = 20, threads = 0, queries = 200000;
+    std::string backend = "omp", mesh = "assets/colliders/table.obj";
+    std::vector<int> grids{50, 100, 200, 400}, cells{32, 64, 128};
+    for (int i = 2; i + 1 < argc; i += 2) {
+        const std::string a = argv[i], v = argv[i + 1];
+        if (a == "--frames") frames = std::atoi(v.c_str());
+        else if (a == "--grid") grid = std::atoi(v.c_str());
+        else if (a == "--backend") backend = v;
+        else if (a == "--grids") grids = ints(v);
+        else if (a == "--reps") reps = std::atoi(v.c_str());
+        else if (a == "--threads") threads = std::atoi(v.c_str());
+        else if (a == "--mesh") mesh = v;
+        else if (a == "--cells") cells = ints(v);
+        else if (a == "--queries") queries = std::atoi(v.c_str());
+        else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
+    }
+    if (what == "penetration") return penetration(frames, grid, backend);
+    if (what == "cost") return cost(grids, std::max(1, reps), threads);
+    if (what == "sdf") return sdf(mesh, cells, std::max(1, queries));
+    std::fprintf(stderr, "unknown study '%s'\n", what.c_str());
+    return 2;
+}

@@ -1,0 +1,15 @@
+# Self-collision and collider tests, and the study behind docs/BENCHMARKS.md (## Self-collision).
+# Included from tests/CMakeLists.txt after find_package(GTest) and include(GoogleTest).
+add_executable(drape_collision_tests
+  ${CMAKE_CURRENT_LIST_DIR}/test_self_collision.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_colliders.cpp)
+target_compile_definitions(drape_collision_tests PRIVATE
+  DRAPE_COLLIDER_DIR="${CMAKE_CURRENT_LIST_DIR}/../assets/colliders")
+target_link_libraries(drape_collision_tests PRIVATE drape_io GTest::gtest_main drape_warnings)
+gtest_discover_tests(drape_collision_tests DISCOVERY_TIMEOUT 60)
+
+# Not a test: interpenetration off vs on, hash cost per substep, SDF vs exact queries. It
+# times the CPU contact stage directly, so it sees the solver's internal headers.
+add_executable(drape_collision_study ${CMAKE_CURRENT_LIST_DIR}/collision_study.cpp)
+target_include_directories(drape_collision_study PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
+target_link_libraries(drape_collision_study PRIVATE drape_io drape_warnings)
