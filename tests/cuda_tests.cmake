@@ -3,8 +3,11 @@
 if(DRAPE_CUDA)
   add_executable(drape_cuda_tests
     ${CMAKE_CURRENT_LIST_DIR}/test_cuda_solver.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_api.cpp)
-  target_link_libraries(drape_cuda_tests PRIVATE drape_solver GTest::gtest_main drape_warnings)
+    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_api.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_collision.cpp)
+  target_link_libraries(drape_cuda_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
+  target_compile_definitions(drape_cuda_tests PRIVATE
+    DRAPE_COLLIDER_DIR="${CMAKE_CURRENT_LIST_DIR}/../assets/colliders")
   gtest_discover_tests(drape_cuda_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(drape_cuda_bench ${CMAKE_CURRENT_LIST_DIR}/test_cuda_bench.cpp)

@@ -5,6 +5,10 @@
 //
 //   drape_cuda_bench --grids 100,500 --modes hybrid,coloring --variants graph-fold,persistent
 //                    [--frames 100] [--warmup 10] [--blocks 1,8,32] [--compare]
+//                    [--self-collision] [--collision-radius R]
+//
+// --self-collision turns on the contact stage (timed as "collision" by the launch variant;
+// the persistent and cluster variants then fall back to graph-fold, as "device" says).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -49,6 +53,8 @@ struct Options {
     int frames = 100;
     int warmup = 10;
     bool compare = false;
+    bool self_collision = false;
+    float collision_radius = 0.0f;  // 0 = half the grid spacing
 };
 
 bool parse_ints(const std::string& s, std::vector<int>& out, int lo) {
@@ -100,13 +106,15 @@ void bench_variant(Simulation& sim, const Options& o, const std::string& variant
         "\"variant\":\"%s\",\"blocks_requested\":%d,\"colors\":%d,\"passes\":%zu,\"jacobi_passes\":%d,"
         "\"substeps\":%d,\"frames\":%d,\"ms_per_frame\":%.5f,\"ms_per_frame_step1\":%.5f,\"fps\":%.1f,"
         "\"gsolves_per_s\":%.2f,\"device_ms_per_frame\":%.5f,\"fused\":%s,"
-        "\"stage_ms\":{\"integrate\":%.5f,\"colored\":%.5f,\"jacobi\":%.5f,\"velocity\":%.5f,\"normals\":%.5f},"
+        "\"stage_ms\":{\"integrate\":%.5f,\"colored\":%.5f,\"jacobi\":%.5f,\"velocity\":%.5f,\"normals\":%.5f,"
+        "\"collision\":%.5f},\"self_collision\":%s,"
         "\"stretch_mean\":%.6g,\"stretch_max\":%.6g,\"finite\":%s,\"hash\":\"%s\"}\n",
         s.info().device.c_str(), grid, sim.model().num_particles(), sim.model().num_constraints(),
         to_string(sim.mode()), variant.c_str(), blocks, plan.num_colors, plan.passes.size(), jacobi_passes,
         sim.params().substeps, o.frames, batched, median(single), 1000.0 / batched, solves / batched / 1e6,
         batch_times.ms[0] / o.frames, batch_times.fused ? "true" : "false", stage_sum.ms[0], stage_sum.ms[1],
-        stage_sum.ms[2], stage_sum.ms[3], stage_sum.ms[4], se.mean, se.max, ok ? "true" : "false",
+        stage_sum.ms[2], stage_sum.ms[3], stage_sum.ms[4], stage_sum.ms[5], sim.params().self_collision ? "true" : "false",
+        se.mean, se.max, ok ? "true" : "false",
         hash_hex(state_hash(x)).c_str());
     std::fflush(stdout);
 }
@@ -159,6 +167,14 @@ int main(int argc, char** argv) {
             o.warmup = v[0];
         } else if (a == "--compare") {
             o.compare = true;
+        } else if (a == "--self-collision") {
+            o.self_collision = true;
+        } else if (a == "--collision-radius") {
+            const std::string v = value();
+            char* end = nullptr;
+            o.collision_radius = std::strtof(v.c_str(), &end);
+            if (v.empty() || *end != '\0' || !(o.collision_radius > 0.0f))
+                return usage("--collision-radius wants a radius > 0 (m)");
         } else {
             return usage(("unknown argument '" + a + "'").c_str());
         }
@@ -171,7 +187,10 @@ int main(int argc, char** argv) {
         if (!model.ok()) return usage(model.error().c_str());
         setenv("DRAPE_CUDA_VARIANT", "auto", 1);
         setenv("DRAPE_CUDA_BLOCKS", "0", 1);
-        auto sim = Simulation::create(model.take(), SimParams{}, "cuda", parse_mode(o.modes[0]).value());
+        SimParams params;
+        params.self_collision = o.self_collision;
+        params.collision_radius = o.collision_radius;
+        auto sim = Simulation::create(model.take(), params, "cuda", parse_mode(o.modes[0]).value());
         if (!sim.ok()) return usage(sim.error().c_str());
         for (const std::string& m : o.modes) {
             sim.value()->set_mode(parse_mode(m).value());

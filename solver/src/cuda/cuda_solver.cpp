@@ -55,7 +55,7 @@ void CudaSolver::require_loaded(const char* what) const {
 BackendInfo CudaSolver::info() const {
     BackendInfo i;
     i.name = "cuda";
-    i.device = device_name_ + " (" + to_string(active_) + ")";
+    i.device = device_name_ + " (" + to_string(active_) + variant_note_ + ")";
     i.threads = sms_;
     return i;
 }
@@ -110,6 +110,7 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     if (np_ > 0) CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));
     params_ = params;
     consts_ = make_substep_consts(params);
+    contacts_.load(model, params);
     set_plan(plan);
 }
 
@@ -165,6 +166,13 @@ void CudaSolver::resolve_variant() {
         if (cluster_ok) active_ = Variant::Cluster;
         else active_ = np_ <= kAutoPersistentMaxParticles ? Variant::Persistent : Variant::GraphFold;
     }
+    // The resident kernels have no contact stage: with self-collision or colliders on, the
+    // captured graph (same per-item functions, so the same bits) runs instead.
+    variant_note_.clear();
+    if (contacts_.active() && (active_ == Variant::Persistent || active_ == Variant::Cluster)) {
+        variant_note_ = std::string(", ") + to_string(active_) + " has no contact stage";
+        active_ = Variant::GraphFold;
+    }
     persistent_blocks_ = 1;
     if (active_ == Variant::Persistent) {
         int max_blocks = persistent_max_blocks(binding_.device);
@@ -185,6 +193,8 @@ void CudaSolver::set_params(const SimParams& params) {
     params_ = params;
     consts_ = make_substep_consts(params);
     graph_.reset();
+    contacts_.set_params(params);
+    resolve_variant();
 }
 
 void CudaSolver::enqueue_frame(bool fold, bool timed, bool pdl) {
@@ -214,6 +224,10 @@ void CudaSolver::enqueue_frame(bool fold, bool timed, bool pdl) {
                 launch_jacobi(d, consts_, p.begin, p.end, adj_offsets_[p.adjacency].get(),
                               adj_entries_[p.adjacency].get(), st, pdl);
             }
+        }
+        if (contacts_.active()) {
+            mark(Stage::Collision);
+            contacts_.enqueue(d, st);
         }
         if (!fold) {
             mark(Stage::Velocity);
@@ -333,6 +347,7 @@ void CudaSolver::set_state(const ParticleState& state) {
     }
     x_.upload(x);
     v_.upload(v);
+    contacts_.invalidate();
     // A renderer may draw before the next step: normals of the new positions (host formula,
     // same order and bits as the normals kernel's gather).
     std::vector<Vec3> n_host;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cuda/cuda_kernels.h"
+#include "cuda/cuda_self_collision.h"
 #include "cuda/cuda_util.h"
 #include "drape/solver.h"
 
@@ -64,6 +65,8 @@ public:
     Variant variant() const { return active_; }
     /// Blocks of the persistent kernel (when that variant is active).
     int persistent_blocks() const { return persistent_blocks_; }
+    /// Self-collision list rebuilds since load() (synchronises).
+    long long contact_rebuilds() const { return contacts_.rebuilds(); }
 
 private:
     void load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params);
@@ -110,6 +113,8 @@ private:
     std::vector<Event> events_;                 // stage boundaries (Launch variant)
     std::vector<Stage> event_stage_;            // stage that starts at each event
     StageTimes times_;
+    CudaContacts contacts_;                     // self-collision and colliders
+    std::string variant_note_;                  // why the variant differs from the request
 };
 
 }  // namespace cuda

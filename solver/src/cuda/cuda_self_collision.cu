@@ -1,0 +1,284 @@
+// Self-collision and colliders on the GPU. A substep runs:
+//   k_moved        any particle beyond half the margin (or a forced rebuild)? -> flag
+//   k_cells        (flag) cell, bucket and bucket count of every particle (integer atomics)
+//   k_scan_*       (flag) exclusive prefix sums of the bucket counts (integer, deterministic)
+//   k_fill         (flag) particles into their buckets (slots by atomics: any order)
+//   k_sort_buckets (flag) each bucket sorted ascending: the order the CPU's ordered fill gives
+//   k_query        (flag) each particle's contact list (self_query, as on the CPU)
+//   k_self_solve   each particle's new position from its contacts (gathered)
+//   k_self_apply   positions replaced; the flag cleared
+//   k_colliders    every particle against the colliders
+// The per-item arithmetic is the CPU's (common/*_math.h), so the bits are the serial backend's.
+#include "cuda/cuda_self_collision.h"
+
+#include <algorithm>
+
+#include "cuda/cuda_ops.cuh"
+
+namespace drape {
+namespace cuda {
+namespace {
+
+constexpr int kScanBlock = 1024;
+
+int blocks_of(int n, int per) { return (n + per - 1) / per; }
+
+__device__ __forceinline__ const float* floats(const float4* p) { return reinterpret_cast<const float*>(p); }
+
+__global__ void __launch_bounds__(kBlock) k_moved(DeviceView d, SelfConsts s, const float4* built, int* flags) {
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    int far = 0;
+    if (i < d.num_particles) far = moved_beyond_margin(xyz(d.x[i]), xyz(built[i]), s) ? 1 : 0;
+    if (i == 0 && flags[1] != 0) far = 1;
+    if (__syncthreads_or(far) && threadIdx.x == 0) flags[0] = 1;  // every writer stores 1
+}
+
+__global__ void __launch_bounds__(kBlock) k_cells(DeviceView d, SelfConsts s, int32_t* cells, int32_t* bucket_of,
+                                                  float4* built, int32_t* counts, const int* flags) {
+    if (flags[0] == 0) return;
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= d.num_particles) return;
+    const float4 x = d.x[i];
+    const Cell c = cell_of(xyz(x), s.inv_cell);
+    cells[3 * i] = c.x;
+    cells[3 * i + 1] = c.y;
+    cells[3 * i + 2] = c.z;
+    const uint32_t b = cell_bucket(c.x, c.y, c.z, s.table);
+    bucket_of[i] = static_cast<int32_t>(b);
+    built[i] = x;
+    atomicAdd(&counts[b], 1);
+}
+
+// Inclusive scan of one value per thread over a block of kScanBlock threads; returns the
+// thread's inclusive sum and the block's total in *total.
+__device__ int block_inclusive_scan(int v, int* total) {
+    __shared__ int warp_sums[kScanBlock / 32];
+    const int lane = threadIdx.x & 31, warp = threadIdx.x >> 5;
+    int x = v;
+    for (int o = 1; o < 32; o <<= 1) {
+        const int y = __shfl_up_sync(0xffffffffu, x, o);
+        if (lane >= o) x += y;
+    }
+    if (lane == 31) warp_sums[warp] = x;
+    __syncthreads();
+    if (warp == 0) {
+        int w = warp_sums[lane];
+        for (int o = 1; o < 32; o <<= 1) {
+            const int y = __shfl_up_sync(0xffffffffu, w, o);
+            if (lane >= o) w += y;
+        }
+        warp_sums[lane] = w;
+    }
+    __syncthreads();
+    if (warp > 0) x += warp_sums[warp - 1];
+    *total = warp_sums[31];
+    __syncthreads();  // warp_sums is reused by the next call
+    return x;
+}
+
+__global__ void __launch_bounds__(kScanBlock) k_scan_blocks(const int32_t* counts, int32_t* starts, int32_t* block_sums,
+                                                            int n, const int* flags) {
+    if (flags[0] == 0) return;
+    const int i = blockIdx.x * kScanBlock + threadIdx.x;
+    const int v = i < n ? counts[i] : 0;
+    int total = 0;
+    const int inc = block_inclusive_scan(v, &total);
+    if (i < n) starts[i] = inc - v;
+    if (threadIdx.x == 0) block_sums[blockIdx.x] = total;
+}
+
+// One block turns the block totals into exclusive offsets, a chunk at a time.
+__global__ void __launch_bounds__(kScanBlock) k_scan_sums(int32_t* block_sums, int n, const int* flags) {
+    if (flags[0] == 0) return;
+    int carry = 0;
+    for (int base = 0; base < n; base += kScanBlock) {
+        const int i = base + threadIdx.x;
+        const int v = i < n ? block_sums[i] : 0;
+        int total = 0;
+        const int inc = block_inclusive_scan(v, &total);
+        if (i < n) block_sums[i] = carry + inc - v;
+        carry += total;
+    }
+}
+
+__global__ void __launch_bounds__(kScanBlock) k_scan_add(int32_t* starts, int32_t* cursor, int32_t* counts,
+                                                         const int32_t* block_sums, int n, const int* flags) {
+    if (flags[0] == 0) return;
+    const int i = blockIdx.x * kScanBlock + threadIdx.x;
+    if (i >= n) return;
+    const int32_t st = starts[i] + block_sums[blockIdx.x];
+    starts[i] = st;
+    cursor[i] = st;
+    counts[i] = 0;  // ready for the next rebuild
+}
+
+__global__ void __launch_bounds__(kBlock) k_fill(int np, const int32_t* bucket_of, int32_t* cursor, int32_t* entries,
+                                                 const int* flags) {
+    if (flags[0] == 0) return;
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < np) entries[atomicAdd(&cursor[bucket_of[i]], 1)] = i;
+}
+
+__global__ void __launch_bounds__(kBlock) k_sort_buckets(int table, const int32_t* starts, int32_t* entries,
+                                                         const int* flags) {
+    if (flags[0] == 0) return;
+    const int b = blockIdx.x * blockDim.x + threadIdx.x;
+    if (b >= table) return;
+    const int begin = starts[b], end = starts[b + 1];
+    for (int k = begin + 1; k < end; ++k) {  // insertion sort: buckets hold a few particles
+        const int32_t v = entries[k];
+        int m = k - 1;
+        while (m >= begin && entries[m] > v) {
+            entries[m + 1] = entries[m];
+            --m;
+        }
+        entries[m + 1] = v;
+    }
+}
+
+__global__ void __launch_bounds__(kBlock) k_query(DeviceView d, SelfConsts s, const Vec3* rest, const int32_t* cells,
+                                                  const int32_t* starts, const int32_t* entries, int32_t* list,
+                                                  int32_t* list_count, int* flags) {
+    if (flags[0] == 0) return;
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i == 0) {
+        flags[1] = 0;
+        flags[2] += 1;
+    }
+    if (i >= d.num_particles) return;
+    list_count[i] = self_query(i, s, floats(d.x), 4, rest, cells, starts, entries,
+                               list + static_cast<int64_t>(i) * kSelfMaxNeighbours);
+}
+
+__global__ void __launch_bounds__(kBlock) k_self_solve(DeviceView d, SelfConsts s, const int32_t* list,
+                                                       const int32_t* list_count, float4* out) {
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= d.num_particles) return;
+    const Vec3 p = self_contact_position(i, s, floats(d.x), floats(d.prev), 4, floats(d.x) + 3, 4,
+                                         list + static_cast<int64_t>(i) * kSelfMaxNeighbours, list_count[i]);
+    out[i] = with_w(p, d.x[i].w);
+}
+
+__global__ void __launch_bounds__(kBlock) k_self_apply(DeviceView d, const float4* out, int* flags) {
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i == 0) flags[0] = 0;
+    if (i < d.num_particles) d.x[i] = out[i];
+}
+
+__global__ void __launch_bounds__(kBlock) k_colliders(DeviceView d, ColliderView v) {
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= d.num_particles) return;
+    const float4 xi = d.x[i];
+    Vec3 p = xyz(xi);
+    collide_particle(v, xi.w, xyz(d.prev[i]), p);
+    d.x[i] = with_w(p, xi.w);
+}
+
+}  // namespace
+
+void CudaContacts::load(const ClothModel& model, const SimParams& params) {
+    np_ = model.num_particles();
+    model_radius_ = effective_collision_radius(model, 0.0f);
+    rest_.upload(model.positions);
+    flags_.resize(3);
+    CUDA_CHECK(cudaMemset(flags_.get(), 0, 3 * sizeof(int)));
+    meshes_.clear();
+    set_params(params);
+}
+
+void CudaContacts::set_params(const SimParams& params) {
+    const float radius = params.collision_radius > 0.0f ? params.collision_radius : model_radius_;
+    self_on_ = params.self_collision && np_ > 1;
+    self_ = make_self_consts(radius, params.friction, np_);
+    if (self_on_) {
+        const size_t n = static_cast<size_t>(np_), table = self_.table;
+        built_.resize(n);
+        out_.resize(n);
+        cells_.resize(3 * n);
+        bucket_of_.resize(n);
+        counts_.resize(table);
+        starts_.resize(table + 1);
+        cursor_.resize(table);
+        entries_.resize(n);
+        list_.resize(n * kSelfMaxNeighbours);
+        list_count_.resize(n);
+        scan_blocks_ = blocks_of(static_cast<int>(table), kScanBlock);
+        block_sums_.resize(static_cast<size_t>(scan_blocks_));
+        CUDA_CHECK(cudaMemset(counts_.get(), 0, table * sizeof(int32_t)));
+        CUDA_CHECK(cudaMemset(list_count_.get(), 0, n * sizeof(int32_t)));
+        CUDA_CHECK(cudaMemcpy(starts_.get() + table, &np_, sizeof(int32_t), cudaMemcpyHostToDevice));
+    }
+    invalidate();
+
+    const ColliderSet set = make_collider_set(params.colliders);
+    num_colliders_ = static_cast<int>(set.items.size());
+    reach_ = params.thickness;
+    friction_ = params.friction;
+    items_.upload(set.items);
+    std::vector<std::shared_ptr<const ColliderMesh>> meshes;
+    for (const Collider& c : params.colliders)
+        if (c.type == ColliderType::Mesh) meshes.push_back(c.mesh);
+    if (meshes != meshes_) {  // SDFs are large: upload only when the meshes change
+        sdf_.upload(set.sdf);
+        meshes_ = meshes;
+    }
+}
+
+void CudaContacts::invalidate() {
+    if (flags_.size() < 3) return;
+    const int one = 1;
+    CUDA_CHECK(cudaMemcpy(flags_.get() + 1, &one, sizeof(int), cudaMemcpyHostToDevice));
+}
+
+long long CudaContacts::rebuilds() const {
+    if (flags_.size() < 3) return 0;
+    int f[3] = {0, 0, 0};
+    CUDA_CHECK(cudaMemcpy(f, flags_.get(), sizeof f, cudaMemcpyDeviceToHost));
+    return f[2];
+}
+
+void CudaContacts::enqueue(const DeviceView& d, cudaStream_t st) const {
+    const int np = d.num_particles;
+    if (np == 0) return;
+    const int pb = blocks_of(np, kBlock);
+    if (self_on_) {
+        const int table = static_cast<int>(self_.table);
+        int* flags = flags_.get();
+        k_moved<<<pb, kBlock, 0, st>>>(d, self_, built_.get(), flags);
+        CUDA_CHECK_LAUNCH("k_moved");
+        k_cells<<<pb, kBlock, 0, st>>>(d, self_, cells_.get(), bucket_of_.get(), built_.get(), counts_.get(), flags);
+        CUDA_CHECK_LAUNCH("k_cells");
+        k_scan_blocks<<<scan_blocks_, kScanBlock, 0, st>>>(counts_.get(), starts_.get(), block_sums_.get(), table,
+                                                            flags);
+        CUDA_CHECK_LAUNCH("k_scan_blocks");
+        k_scan_sums<<<1, kScanBlock, 0, st>>>(block_sums_.get(), scan_blocks_, flags);
+        CUDA_CHECK_LAUNCH("k_scan_sums");
+        k_scan_add<<<scan_blocks_, kScanBlock, 0, st>>>(starts_.get(), cursor_.get(), counts_.get(), block_sums_.get(),
+                                                         table, flags);
+        CUDA_CHECK_LAUNCH("k_scan_add");
+        k_fill<<<pb, kBlock, 0, st>>>(np, bucket_of_.get(), cursor_.get(), entries_.get(), flags);
+        CUDA_CHECK_LAUNCH("k_fill");
+        k_sort_buckets<<<blocks_of(table, kBlock), kBlock, 0, st>>>(table, starts_.get(), entries_.get(), flags);
+        CUDA_CHECK_LAUNCH("k_sort_buckets");
+        k_query<<<pb, kBlock, 0, st>>>(d, self_, rest_.get(), cells_.get(), starts_.get(), entries_.get(), list_.get(),
+                                       list_count_.get(), flags);
+        CUDA_CHECK_LAUNCH("k_query");
+        k_self_solve<<<pb, kBlock, 0, st>>>(d, self_, list_.get(), list_count_.get(), out_.get());
+        CUDA_CHECK_LAUNCH("k_self_solve");
+        k_self_apply<<<pb, kBlock, 0, st>>>(d, out_.get(), flags);
+        CUDA_CHECK_LAUNCH("k_self_apply");
+    }
+    if (num_colliders_ > 0) {
+        ColliderView v;
+        v.items = items_.get();
+        v.count = num_colliders_;
+        v.sdf = sdf_.get();
+        v.reach = reach_;
+        v.friction = friction_;
+        k_colliders<<<pb, kBlock, 0, st>>>(d, v);
+        CUDA_CHECK_LAUNCH("k_colliders");
+    }
+}
+
+}  // namespace cuda
+}  // namespace drape

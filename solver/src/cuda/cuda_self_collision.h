@@ -1,0 +1,58 @@
+// Contacts of the CUDA backend after the constraint passes of each substep: self-collision
+// through the spatial hash and the colliders, with the same per-item functions as the CPU
+// backends (common/self_collision_math.h, common/collider_math.h), so the GPU gives the
+// serial backend's bits. The rebuild decision stays on the device (a flag every hash kernel
+// reads), so a frame needs no host round trip and can be captured in a CUDA graph.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "common/collider_math.h"
+#include "common/self_collision_math.h"
+#include "cuda/cuda_kernels.h"
+#include "cuda/cuda_util.h"
+#include "drape/model.h"
+#include "drape/params.h"
+
+namespace drape {
+namespace cuda {
+
+/// Self-collision and collider state of one cloth on the device.
+class CudaContacts {
+public:
+    /// Uploads the rest shape (the model's initial positions) and applies the parameters.
+    void load(const ClothModel& model, const SimParams& params);
+    /// New switch, radius, friction or colliders (mesh SDFs re-uploaded only when they change).
+    void set_params(const SimParams& params);
+    /// The particle state was replaced: rebuild the lists in the next substep.
+    void invalidate();
+    /// True when enqueue() launches anything.
+    bool active() const { return self_on_ || num_colliders_ > 0; }
+    /// Enqueues one substep's contacts on `stream` (no synchronisation).
+    void enqueue(const DeviceView& d, cudaStream_t stream) const;
+    /// Hash and list rebuilds since load() (synchronises; for tests and benchmarks).
+    long long rebuilds() const;
+
+private:
+    int np_ = 0;
+    float model_radius_ = 0.0f;
+    bool self_on_ = false;
+    SelfConsts self_;
+    int scan_blocks_ = 0;
+
+    DeviceBuffer<Vec3> rest_;
+    DeviceBuffer<float4> built_, out_;
+    DeviceBuffer<int32_t> cells_, bucket_of_, counts_, starts_, cursor_, entries_, list_, list_count_, block_sums_;
+    mutable DeviceBuffer<int> flags_;  // [0] rebuild this substep, [1] forced, [2] rebuild count
+
+    int num_colliders_ = 0;
+    float reach_ = 0.0f;
+    float friction_ = 0.0f;
+    DeviceBuffer<ColliderItem> items_;
+    DeviceBuffer<float> sdf_;
+    std::vector<std::shared_ptr<const ColliderMesh>> meshes_;  // what sdf_ holds (kept alive)
+};
+
+}  // namespace cuda
+}  // namespace drape
