@@ -40,6 +40,15 @@ inline SimParams pile_params(bool self_collision) {
     return p;
 }
 
+/// The same soft cloth on the sphere, with friction 0.3: at the seed's 0.01 the cloth slides
+/// off the sphere within 200 frames and lies flat, so nothing would settle on it.
+inline SimParams sphere_params(bool self_collision) {
+    SimParams p = pile_params(self_collision);
+    p.sphere = true;
+    p.friction = 0.3f;
+    return p;
+}
+
 /// Appends cloth b to cloth a (indices shifted): one model of two separate cloths.
 inline ClothModel merge(ClothModel a, const ClothModel& b) {
     const int off = a.num_particles();

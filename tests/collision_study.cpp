@@ -10,6 +10,7 @@
 //   drape_collision_study sdf [--cells 32,64,128] [--queries 200000]
 //       mesh collider: SDF build time and memory, SDF query vs exact (BVH) query per point
 #include <omp.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -34,6 +35,13 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
+// CPU time of the calling thread (ms): on a shared machine, what the work cost while it ran.
+double thread_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 std::vector<int> ints(const std::string& s) {
     std::vector<int> out;
     std::stringstream ss(s);
@@ -54,7 +62,7 @@ std::vector<Scene> scenes(int n) {
     ground.sphere = false;
     out.push_back({"pile", scenes::standing_cloth(n, 1.0f / static_cast<float>(n), 0.05f), scenes::pile_params(false)});
     out.push_back({"two_cloths", scenes::two_cloths(n, 1.0f / static_cast<float>(n), 0.3f, 0.6f), ground});
-    out.push_back({"sphere", scenes::sphere_drape(n, 2.4f), SimParams{}});
+    out.push_back({"sphere", scenes::sphere_drape(n, 3.0f), scenes::sphere_params(false)});
     return out;
 }
 
@@ -78,12 +86,13 @@ int penetration(int frames, int n, const std::string& backend) {
             const long long within_r = count_close_pairs(sim.model(), x, radius, radius);
             const long long within_d = count_close_pairs(sim.model(), x, radius, 2.0f * radius * 0.9f);
             const StretchError se = stretch_error(sim.model(), x);
+            const PositionStats ps = position_stats(x, p);
             std::printf("{\"study\":\"penetration\",\"scene\":\"%s\",\"particles\":%d,\"frames\":%d,\"backend\":\"%s\","
                         "\"self_collision\":%s,\"radius\":%g,\"pairs_closer_than_r\":%lld,"
-                        "\"pairs_closer_than_0.9D\":%lld,\"stretch_mean\":%.4g,\"ms_per_frame\":%.3f,"
+                        "\"pairs_closer_than_0.9D\":%lld,\"stretch_mean\":%.4g,\"mean_y\":%.4f,\"ms_per_frame\":%.3f,"
                         "\"collision_ms_per_frame\":%.3f}\n",
                         sc.name.c_str(), sim.model().num_particles(), frames, backend.c_str(), on ? "true" : "false",
-                        static_cast<double>(radius), within_r, within_d, se.mean, total_ms / frames,
+                        static_cast<double>(radius), within_r, within_d, se.mean, ps.mean_y, total_ms / frames,
                         collision_ms / frames);
             std::fflush(stdout);
         }
@@ -108,32 +117,40 @@ int cost(const std::vector<int>& grids, int reps, int threads) {
             std::vector<Vec3> x = st.x;
             const std::vector<Vec3> prev = st.x;
             const int np = static_cast<int>(x.size());
-            auto run = [&](bool rebuild) {
-                std::vector<double> samples;
+            // Median wall time per call; serial also the thread's CPU time (robust to a busy machine).
+            auto run = [&](bool rebuild, double* cpu) {
+                std::vector<double> samples, cpus;
                 for (int k = 0; k < reps; ++k) {
                     x = st.x;
                     if (rebuild) c.invalidate();
                     const auto t0 = Clock::now();
+                    const double c0 = thread_cpu_ms();
                     if (par) {
 #pragma omp parallel num_threads(t)
                         c.apply(x.data(), prev.data(), st.inv_mass.data(), np);
                     } else {
                         c.apply(x.data(), prev.data(), st.inv_mass.data(), np);
                     }
+                    cpus.push_back(thread_cpu_ms() - c0);
                     samples.push_back(ms_since(t0));
                 }
                 std::sort(samples.begin(), samples.end());
+                std::sort(cpus.begin(), cpus.end());
+                *cpu = cpus[cpus.size() / 2];
                 return samples[samples.size() / 2];
             };
-            run(true);  // warm-up, and lists for the solve-only runs
-            const double with_build = run(true);
-            const double solve_only = run(false);
+            double cpu_build = 0.0, cpu_solve = 0.0;
+            run(true, &cpu_build);  // warm-up, and lists for the solve-only runs
+            const double with_build = run(true, &cpu_build);
+            const double solve_only = run(false, &cpu_solve);
             const SelfCollisionStats s = c.stats();
             std::printf("{\"study\":\"cost\",\"particles\":%d,\"backend\":\"%s\",\"threads\":%d,"
                         "\"build_query_ms\":%.4f,\"solve_ms\":%.4f,\"rebuild_substep_ms\":%.4f,"
-                        "\"listed_per_particle\":%.2f,\"overflows\":%lld}\n",
+                        "\"listed_per_particle\":%.2f,\"overflows\":%lld%s}\n",
                         np, backend, t, with_build - solve_only, solve_only, with_build,
-                        static_cast<double>(s.listed) / np, s.overflows);
+                        static_cast<double>(s.listed) / np, s.overflows,
+                        par ? "" : (",\"cpu_build_query_ms\":" + std::to_string(cpu_build - cpu_solve) +
+                                    ",\"cpu_solve_ms\":" + std::to_string(cpu_solve)).c_str());
             std::fflush(stdout);
         }
     }

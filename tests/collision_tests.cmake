@@ -13,3 +13,10 @@ gtest_discover_tests(drape_collision_tests DISCOVERY_TIMEOUT 60)
 add_executable(drape_collision_study ${CMAKE_CURRENT_LIST_DIR}/collision_study.cpp)
 target_include_directories(drape_collision_study PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 target_link_libraries(drape_collision_study PRIVATE drape_io drape_warnings)
+
+# The committed collider meshes are byte for byte what scripts/gen_colliders.py makes.
+find_program(DRAPE_COLLIDER_PYTHON NAMES python3 python)
+if(DRAPE_COLLIDER_PYTHON)
+  add_test(NAME collider_assets_reproducible
+    COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/collider_assets_test.sh ${DRAPE_COLLIDER_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/..)
+endif()

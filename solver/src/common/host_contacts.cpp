@@ -28,6 +28,8 @@ void HostContacts::set_params(const SimParams& params) {
         bucket_of_.resize(n);
         bucket_start_.assign(static_cast<size_t>(self_.table) + 1, 0);
         bucket_entries_.resize(n);
+        entry_cells_.resize(3 * static_cast<size_t>(n));
+        entry_x_.resize(n);
         list_.resize(static_cast<size_t>(n) * kSelfMaxNeighbours);
         list_count_.assign(n, 0);
         out_.resize(n);
@@ -59,17 +61,21 @@ void HostContacts::apply(Vec3* x, const Vec3* prev, const float* w, int n) {
 }
 
 void HostContacts::self_collide(Vec3* x, const Vec3* prev, const float* w, int n) {
-    // Has any particle left its margin? Each thread ORs its share into its own slot.
+    // Have the particles moved apart by more than the margin? Each thread boxes its share.
 #pragma omp single
-    thread_flag_.assign(static_cast<size_t>(omp_get_num_threads()), 0);
-    int far = 0;
+    thread_box_.assign(static_cast<size_t>(omp_get_num_threads()), DisplacementBox{});
+    DisplacementBox mine;
 #pragma omp for schedule(static) nowait
-    for (int i = 0; i < n; ++i) far |= moved_beyond_margin(x[i], built_[i], self_) ? 1 : 0;
-    thread_flag_[static_cast<size_t>(omp_get_thread_num())] = far;
+    for (int i = 0; i < n; ++i) grow_box(mine, x[i], built_[i]);
+    thread_box_[static_cast<size_t>(omp_get_thread_num())] = mine;
 #pragma omp barrier
-    bool again = force_;
-    for (int f : thread_flag_) again = again || f != 0;
-    if (again) rebuild(x, n);
+    DisplacementBox all;
+    for (const DisplacementBox& b : thread_box_)
+        for (int a = 0; a < 3; ++a) {
+            all.k[a] = std::min(all.k[a], b.k[a]);
+            all.k[3 + a] = std::max(all.k[3 + a], b.k[3 + a]);
+        }
+    if (force_ || lists_stale(all.k, self_)) rebuild(x, n);
 
     const float* xf = &x[0].x;
     const float* pf = &prev[0].x;
@@ -98,11 +104,24 @@ void HostContacts::rebuild(const Vec3* x, int n) {
         force_ = false;
         ++rebuilds_;
     }
-    const float* xf = &x[0].x;
 #pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i)
-        list_count_[i] = self_query(i, self_, xf, 3, rest_.data(), cells_.data(), bucket_start_.data(),
-                                    bucket_entries_.data(), &list_[static_cast<size_t>(i) * kSelfMaxNeighbours]);
+    for (int k = 0; k < n; ++k) {  // copies next to the entries: a bucket is one sweep
+        const int j = bucket_entries_[k];
+        for (int a = 0; a < 3; ++a) entry_cells_[3 * static_cast<size_t>(k) + a] = cells_[3 * static_cast<size_t>(j) + a];
+        entry_x_[k] = x[j];
+    }
+    BucketView bv;
+    bv.start = bucket_start_.data();
+    bv.entries = bucket_entries_.data();
+    bv.cells = entry_cells_.data();
+    bv.x = &entry_x_[0].x;
+    bv.stride = 3;
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+        const int32_t* c = &cells_[3 * static_cast<size_t>(i)];
+        list_count_[i] = self_query(i, x[i], Cell{c[0], c[1], c[2]}, self_, rest_.data(), bv,
+                                    &list_[static_cast<size_t>(i) * kSelfMaxNeighbours]);
+    }
 }
 
 // Counting sort of the particles by bucket: counts, exclusive prefix sums, then one ordered

@@ -65,10 +65,12 @@ private:
     std::vector<int32_t> bucket_start_;  // table + 1
     std::vector<int32_t> bucket_entries_;  // particles by bucket, ascending within
     std::vector<int32_t> cursor_;        // fill position per bucket
+    std::vector<int32_t> entry_cells_;   // 3 per entry: cell of the entry's particle
+    std::vector<Vec3> entry_x_;          // position of the entry's particle
     std::vector<int32_t> list_;          // kSelfMaxNeighbours per particle
     std::vector<int32_t> list_count_;    // per particle (may exceed the capacity)
     std::vector<Vec3> out_;              // gathered positions
-    std::vector<int> thread_flag_;       // per thread: some particle moved beyond the margin
+    std::vector<DisplacementBox> thread_box_;  // per thread: displacements since the rebuild
 };
 
 }  // namespace drape

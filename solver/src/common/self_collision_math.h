@@ -4,11 +4,11 @@
 // initial positions (the cloth's own neighbours).
 //
 // Neighbour search is a dense spatial hash: cells of the query distance D (1 + margin), each
-// particle's cell hashed into a table of 2n buckets, the buckets filled by a counting sort
+// particle's cell hashed into a table of 2n to 4n buckets, the buckets filled by a counting sort
 // (prefix sums), particles ascending within a bucket. From it every particle collects a list
 // of up to kSelfMaxNeighbours partners within the query distance, scanning the 27 cells
-// around its own in a fixed order; the lists are rebuilt only once some particle has moved
-// more than half the margin. Each substep every particle then *gathers* its contacts from the
+// around its own in a fixed order; the lists are rebuilt only once the particles have moved
+// apart by more than the margin (lists_stale). Each substep every particle then *gathers* its contacts from the
 // same positions (Jacobi: no particle writes another's position, no float atomics) and moves
 // by their mean. Positions are read through (base, stride) so CPU arrays of Vec3 and GPU
 // arrays of float4 go through the same code.
@@ -28,9 +28,9 @@ struct SelfConsts {
     float query2 = 0.0f;        ///< (D (1 + margin))^2: pairs kept in the lists
     float inv_cell = 0.0f;      ///< 1 / cell size, cell = D (1 + margin)
     float exclude2 = 0.0f;      ///< (kSelfRestExclusion D)^2: rest pairs closer are never pushed
-    float half_margin2 = 0.0f;  ///< (D margin / 2)^2: moving farther triggers a rebuild
+    float margin2 = 0.0f;       ///< (D margin)^2: displacements spreading wider trigger a rebuild
     float friction = 0.0f;      ///< share of the relative displacement removed on contact
-    uint32_t table = 1;         ///< hash buckets
+    uint32_t table = 1;         ///< hash buckets (a power of two, >= 2 particles)
 };
 
 /// Derives the constants from the radius, the friction and the particle count.
@@ -43,10 +43,11 @@ inline SelfConsts make_self_consts(float radius, float friction, int num_particl
     s.inv_cell = 1.0f / query;
     const float ex = kSelfRestExclusion * s.contact;
     s.exclude2 = ex * ex;
-    const float hm = 0.5f * kSelfMargin * s.contact;
-    s.half_margin2 = hm * hm;
+    const float m = kSelfMargin * s.contact;
+    s.margin2 = m * m;
     s.friction = friction;
-    s.table = static_cast<uint32_t>(num_particles > 0 ? 2 * num_particles : 1);
+    s.table = 1;
+    while (s.table < 2u * static_cast<uint32_t>(num_particles > 0 ? num_particles : 1)) s.table <<= 1;
     return s;
 }
 
@@ -69,11 +70,16 @@ DRAPE_HD Cell cell_of(Vec3 p, float inv_cell) {
     return Cell{cell_coord(p.x, inv_cell), cell_coord(p.y, inv_cell), cell_coord(p.z, inv_cell)};
 }
 
-/// Bucket of a cell (unsigned arithmetic: wrap-around is defined).
+/// Bucket of a cell: the coordinates mixed (unsigned arithmetic: wrap-around is defined),
+/// then the low bits (the table is a power of two). The mix matters: the plain xor of scaled
+/// coordinates sent 38 of the 89 entries a particle scanned in a settled pile to other cells.
 DRAPE_HD uint32_t cell_bucket(int32_t cx, int32_t cy, int32_t cz, uint32_t table) {
-    const uint32_t h = (static_cast<uint32_t>(cx) * 92837111u) ^ (static_cast<uint32_t>(cy) * 689287499u) ^
-                       (static_cast<uint32_t>(cz) * 283923481u);
-    return h % table;
+    uint32_t h = static_cast<uint32_t>(cx) * 0x8da6b343u + static_cast<uint32_t>(cy) * 0xd8163841u +
+                 static_cast<uint32_t>(cz) * 0xcb1ab31fu;
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    return h & (table - 1u);
 }
 
 /// xyz of element j of an array of `stride` floats per element.
@@ -82,24 +88,80 @@ DRAPE_HD Vec3 load3(const float* base, int stride, int j) {
     return Vec3{p[0], p[1], p[2]};
 }
 
-/// True when the hash must be rebuilt for this particle: it moved more than half the margin.
-DRAPE_HD bool moved_beyond_margin(Vec3 x, Vec3 built, const SelfConsts& s) {
-    const Vec3 d = x - built;
-    return dot(d, d) > s.half_margin2;
+// When to rebuild. Since the last rebuild every particle i has moved by some d_i, and a pair's
+// distance has changed by at most |d_i - d_j|, which is at most the diagonal of the bounding
+// box of all the d_i. The lists hold every pair that was within D (1 + margin), so while that
+// diagonal stays within D margin no pair can have come closer than D unlisted. A cloth that
+// falls or slides as a whole (every d_i alike) keeps its lists. The box is a min/max over
+// ordered integer keys of the floats: exact and the same in any order (also for -0 and +0).
+
+/// A float as an int that orders like the float.
+DRAPE_HD int32_t ordered_key(float f) {
+#if defined(__CUDA_ARCH__)
+    const int32_t i = __float_as_int(f);
+#else
+    int32_t i;
+    static_assert(sizeof i == sizeof f, "32-bit float");
+    __builtin_memcpy(&i, &f, sizeof i);
+#endif
+    return i >= 0 ? i : i ^ 0x7fffffff;
 }
+
+/// The float of an ordered key.
+DRAPE_HD float from_ordered_key(int32_t k) {
+    const int32_t i = k >= 0 ? k : k ^ 0x7fffffff;
+#if defined(__CUDA_ARCH__)
+    return __int_as_float(i);
+#else
+    float f;
+    __builtin_memcpy(&f, &i, sizeof f);
+    return f;
+#endif
+}
+
+/// Displacement box as ordered keys: min x, y, z, then max x, y, z.
+struct DisplacementBox {
+    int32_t k[6] = {0x7fffffff, 0x7fffffff, 0x7fffffff, -0x7fffffff - 1, -0x7fffffff - 1, -0x7fffffff - 1};
+};
+
+/// Grows the box by one particle's displacement since the rebuild.
+DRAPE_HD void grow_box(DisplacementBox& b, Vec3 x, Vec3 built) {
+    const Vec3 d = x - built;
+    const int32_t v[3] = {ordered_key(d.x), ordered_key(d.y), ordered_key(d.z)};
+    for (int a = 0; a < 3; ++a) {
+        b.k[a] = v[a] < b.k[a] ? v[a] : b.k[a];
+        b.k[3 + a] = v[a] > b.k[3 + a] ? v[a] : b.k[3 + a];
+    }
+}
+
+/// True when the box's diagonal exceeds the margin: the lists may miss a contact.
+DRAPE_HD bool lists_stale(const int32_t k[6], const SelfConsts& s) {
+    const float ex = from_ordered_key(k[3]) - from_ordered_key(k[0]);
+    const float ey = from_ordered_key(k[4]) - from_ordered_key(k[1]);
+    const float ez = from_ordered_key(k[5]) - from_ordered_key(k[2]);
+    return ex * ex + ey * ey + ez * ez > s.margin2;
+}
+
+/// The buckets after a rebuild: particles by bucket (ascending within one), and next to each
+/// entry a copy of that particle's cell and position, so a bucket is scanned in one sweep.
+struct BucketView {
+    const int32_t* start = nullptr;    ///< table + 1 offsets
+    const int32_t* entries = nullptr;  ///< particle of each entry
+    const int32_t* cells = nullptr;    ///< 3 ints per entry: the particle's cell
+    const float* x = nullptr;          ///< the particle's position at the rebuild
+    int stride = 3;                    ///< floats per entry in x
+};
 
 /// Builds particle i's contact list: up to kSelfMaxNeighbours partners j within the query
 /// distance that were not rest neighbours, found by scanning the 27 cells around i's cell
 /// (z, then y, then x, each from -1 to +1) and each bucket in ascending particle order. A
-/// bucket entry counts only for the cell it really lies in (`cells`, 3 ints per particle),
-/// so two cells hashed to one bucket never list a partner twice. Returns the number found,
-/// which exceeds kSelfMaxNeighbours when the list overflowed (those beyond are dropped).
-DRAPE_HD int self_query(int i, const SelfConsts& s, const float* x, int stride, const Vec3* rest,
-                        const int32_t* cells, const int32_t* bucket_start, const int32_t* bucket_entries,
+/// bucket entry counts only for the cell it really lies in, so two cells hashed to one
+/// bucket never list a partner twice. Returns the number found, which exceeds
+/// kSelfMaxNeighbours when the list overflowed (those beyond are dropped).
+DRAPE_HD int self_query(int i, Vec3 xi, Cell ci, const SelfConsts& s, const Vec3* rest, const BucketView& bv,
                         int32_t* out) {
-    const Vec3 xi = load3(x, stride, i);
     const Vec3 ri = rest[i];
-    const int32_t cx = cells[3 * i], cy = cells[3 * i + 1], cz = cells[3 * i + 2];
+    const int32_t cx = ci.x, cy = ci.y, cz = ci.z;
     int found = 0;
     int examined = 0;
     for (int dz = -1; dz <= 1; ++dz) {
@@ -107,12 +169,14 @@ DRAPE_HD int self_query(int i, const SelfConsts& s, const float* x, int stride, 
             for (int dx = -1; dx <= 1; ++dx) {
                 const int32_t qx = cx + dx, qy = cy + dy, qz = cz + dz;
                 const uint32_t b = cell_bucket(qx, qy, qz, s.table);
-                const int end = bucket_start[b + 1];
-                for (int k = bucket_start[b]; k < end; ++k) {
-                    const int j = bucket_entries[k];
-                    if (j == i || cells[3 * j] != qx || cells[3 * j + 1] != qy || cells[3 * j + 2] != qz) continue;
+                const int end = bv.start[b + 1];
+                for (int k = bv.start[b]; k < end; ++k) {
+                    const int32_t* c = bv.cells + 3 * static_cast<int64_t>(k);
+                    if (c[0] != qx || c[1] != qy || c[2] != qz) continue;
+                    const int j = bv.entries[k];
+                    if (j == i) continue;
                     if (++examined > kSelfMaxCandidates) return found;
-                    const Vec3 d = xi - load3(x, stride, j);
+                    const Vec3 d = xi - load3(bv.x, bv.stride, k);
                     if (!(dot(d, d) < s.query2)) continue;
                     const Vec3 dr = ri - rest[j];
                     if (dot(dr, dr) < s.exclude2) continue;

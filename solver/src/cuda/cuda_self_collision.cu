@@ -1,13 +1,17 @@
 // Self-collision and colliders on the GPU. A substep runs:
-//   k_moved        any particle beyond half the margin (or a forced rebuild)? -> flag
-//   k_cells        (flag) cell, bucket and bucket count of every particle (integer atomics)
-//   k_scan_*       (flag) exclusive prefix sums of the bucket counts (integer, deterministic)
-//   k_fill         (flag) particles into their buckets (slots by atomics: any order)
-//   k_sort_buckets (flag) each bucket sorted ascending: the order the CPU's ordered fill gives
-//   k_query        (flag) each particle's contact list (self_query, as on the CPU)
+//   k_moved        the box of displacements since the last rebuild (integer atomics on
+//                  ordered keys: min and max are exact in any order)
+//   k_cells        (stale) cell, bucket and bucket count of every particle (integer atomics)
+//   k_scan_*       (stale) exclusive prefix sums of the bucket counts (integer, deterministic)
+//   k_fill         (stale) particles into their buckets (slots by atomics: any order)
+//   k_sort_buckets (stale) each bucket sorted ascending: the order the CPU's ordered fill gives
+//   k_entry_copies (stale) each entry's cell and position copied next to it
+//   k_query        (stale) each particle's contact list (self_query, as on the CPU)
 //   k_self_solve   each particle's new position from its contacts (gathered)
-//   k_self_apply   positions replaced; the flag cleared
+//   k_self_apply   positions replaced; the box and the forced flag reset
 //   k_colliders    every particle against the colliders
+// "(stale)": the kernel runs only when the lists are stale (lists_stale on the box) or a
+// rebuild is forced; every such kernel reads the same box, so all of them agree.
 // The per-item arithmetic is the CPU's (common/*_math.h), so the bits are the serial backend's.
 #include "cuda/cuda_self_collision.h"
 
@@ -25,17 +29,39 @@ int blocks_of(int n, int per) { return (n + per - 1) / per; }
 
 __device__ __forceinline__ const float* floats(const float4* p) { return reinterpret_cast<const float*>(p); }
 
-__global__ void __launch_bounds__(kBlock) k_moved(DeviceView d, SelfConsts s, const float4* built, int* flags) {
+// flags: [0] forced, [1] rebuilds so far; box: DisplacementBox keys.
+__device__ __forceinline__ bool stale(const int* flags, const int32_t* box, const SelfConsts& s) {
+    return flags[0] != 0 || lists_stale(box, s);
+}
+
+__global__ void __launch_bounds__(kBlock) k_moved(DeviceView d, const float4* built, int32_t* box) {
+    __shared__ int32_t part[6][kBlock / 32];
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    int far = 0;
-    if (i < d.num_particles) far = moved_beyond_margin(xyz(d.x[i]), xyz(built[i]), s) ? 1 : 0;
-    if (i == 0 && flags[1] != 0) far = 1;
-    if (__syncthreads_or(far) && threadIdx.x == 0) flags[0] = 1;  // every writer stores 1
+    DisplacementBox b;
+    if (i < d.num_particles) grow_box(b, xyz(d.x[i]), xyz(built[i]));
+    const int lane = threadIdx.x & 31, warp = threadIdx.x >> 5;
+    for (int a = 0; a < 6; ++a) {
+        int32_t v = b.k[a];
+        for (int o = 16; o > 0; o >>= 1) {
+            const int32_t u = __shfl_down_sync(0xffffffffu, v, o);
+            v = a < 3 ? min(v, u) : max(v, u);
+        }
+        if (lane == 0) part[a][warp] = v;
+    }
+    __syncthreads();
+    if (threadIdx.x < 6) {
+        const int a = threadIdx.x;
+        int32_t v = part[a][0];
+        for (int w = 1; w < kBlock / 32; ++w) v = a < 3 ? min(v, part[a][w]) : max(v, part[a][w]);
+        if (a < 3) atomicMin(&box[a], v);
+        else atomicMax(&box[a], v);
+    }
 }
 
 __global__ void __launch_bounds__(kBlock) k_cells(DeviceView d, SelfConsts s, int32_t* cells, int32_t* bucket_of,
-                                                  float4* built, int32_t* counts, const int* flags) {
-    if (flags[0] == 0) return;
+                                                  float4* built, int32_t* counts, const int* flags,
+                                                  const int32_t* box) {
+    if (!stale(flags, box, s)) return;
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i >= d.num_particles) return;
     const float4 x = d.x[i];
@@ -77,8 +103,9 @@ __device__ int block_inclusive_scan(int v, int* total) {
 }
 
 __global__ void __launch_bounds__(kScanBlock) k_scan_blocks(const int32_t* counts, int32_t* starts, int32_t* block_sums,
-                                                            int n, const int* flags) {
-    if (flags[0] == 0) return;
+                                                            int n, const int* flags, const int32_t* box,
+                                                            SelfConsts s) {
+    if (!stale(flags, box, s)) return;
     const int i = blockIdx.x * kScanBlock + threadIdx.x;
     const int v = i < n ? counts[i] : 0;
     int total = 0;
@@ -88,8 +115,9 @@ __global__ void __launch_bounds__(kScanBlock) k_scan_blocks(const int32_t* count
 }
 
 // One block turns the block totals into exclusive offsets, a chunk at a time.
-__global__ void __launch_bounds__(kScanBlock) k_scan_sums(int32_t* block_sums, int n, const int* flags) {
-    if (flags[0] == 0) return;
+__global__ void __launch_bounds__(kScanBlock) k_scan_sums(int32_t* block_sums, int n, const int* flags,
+                                                          const int32_t* box, SelfConsts s) {
+    if (!stale(flags, box, s)) return;
     int carry = 0;
     for (int base = 0; base < n; base += kScanBlock) {
         const int i = base + threadIdx.x;
@@ -102,8 +130,9 @@ __global__ void __launch_bounds__(kScanBlock) k_scan_sums(int32_t* block_sums, i
 }
 
 __global__ void __launch_bounds__(kScanBlock) k_scan_add(int32_t* starts, int32_t* cursor, int32_t* counts,
-                                                         const int32_t* block_sums, int n, const int* flags) {
-    if (flags[0] == 0) return;
+                                                         const int32_t* block_sums, int n, const int* flags,
+                                                         const int32_t* box, SelfConsts s) {
+    if (!stale(flags, box, s)) return;
     const int i = blockIdx.x * kScanBlock + threadIdx.x;
     if (i >= n) return;
     const int32_t st = starts[i] + block_sums[blockIdx.x];
@@ -113,15 +142,15 @@ __global__ void __launch_bounds__(kScanBlock) k_scan_add(int32_t* starts, int32_
 }
 
 __global__ void __launch_bounds__(kBlock) k_fill(int np, const int32_t* bucket_of, int32_t* cursor, int32_t* entries,
-                                                 const int* flags) {
-    if (flags[0] == 0) return;
+                                                 const int* flags, const int32_t* box, SelfConsts s) {
+    if (!stale(flags, box, s)) return;
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < np) entries[atomicAdd(&cursor[bucket_of[i]], 1)] = i;
 }
 
 __global__ void __launch_bounds__(kBlock) k_sort_buckets(int table, const int32_t* starts, int32_t* entries,
-                                                         const int* flags) {
-    if (flags[0] == 0) return;
+                                                         const int* flags, const int32_t* box, SelfConsts s) {
+    if (!stale(flags, box, s)) return;
     const int b = blockIdx.x * blockDim.x + threadIdx.x;
     if (b >= table) return;
     const int begin = starts[b], end = starts[b + 1];
@@ -136,17 +165,26 @@ __global__ void __launch_bounds__(kBlock) k_sort_buckets(int table, const int32_
     }
 }
 
+// Copies of each entry's cell and position next to it (the CPU's rebuild makes the same).
+__global__ void __launch_bounds__(kBlock) k_entry_copies(int np, const int32_t* entries, const int32_t* cells,
+                                                         const float4* built, int32_t* entry_cells, float4* entry_x,
+                                                         const int* flags, const int32_t* box, SelfConsts s) {
+    if (!stale(flags, box, s)) return;
+    const int k = blockIdx.x * blockDim.x + threadIdx.x;
+    if (k >= np) return;
+    const int j = entries[k];
+    for (int a = 0; a < 3; ++a) entry_cells[3 * k + a] = cells[3 * j + a];
+    entry_x[k] = built[j];
+}
+
 __global__ void __launch_bounds__(kBlock) k_query(DeviceView d, SelfConsts s, const Vec3* rest, const int32_t* cells,
-                                                  const int32_t* starts, const int32_t* entries, int32_t* list,
-                                                  int32_t* list_count, int* flags) {
-    if (flags[0] == 0) return;
+                                                  BucketView bv, int32_t* list, int32_t* list_count, int* flags,
+                                                  const int32_t* box) {
+    if (!stale(flags, box, s)) return;
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i == 0) {
-        flags[1] = 0;
-        flags[2] += 1;
-    }
+    if (i == 0) flags[1] += 1;
     if (i >= d.num_particles) return;
-    list_count[i] = self_query(i, s, floats(d.x), 4, rest, cells, starts, entries,
+    list_count[i] = self_query(i, xyz(d.x[i]), Cell{cells[3 * i], cells[3 * i + 1], cells[3 * i + 2]}, s, rest, bv,
                                list + static_cast<int64_t>(i) * kSelfMaxNeighbours);
 }
 
@@ -159,9 +197,15 @@ __global__ void __launch_bounds__(kBlock) k_self_solve(DeviceView d, SelfConsts 
     out[i] = with_w(p, d.x[i].w);
 }
 
-__global__ void __launch_bounds__(kBlock) k_self_apply(DeviceView d, const float4* out, int* flags) {
+// Positions replaced; after every reader of this substep's decision: the forced flag and the
+// box reset for the next substep.
+__global__ void __launch_bounds__(kBlock) k_self_apply(DeviceView d, const float4* out, int* flags, int32_t* box) {
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i == 0) flags[0] = 0;
+    if (i == 0) {
+        flags[0] = 0;
+        const DisplacementBox empty;
+        for (int a = 0; a < 6; ++a) box[a] = empty.k[a];
+    }
     if (i < d.num_particles) d.x[i] = out[i];
 }
 
@@ -180,8 +224,10 @@ void CudaContacts::load(const ClothModel& model, const SimParams& params) {
     np_ = model.num_particles();
     model_radius_ = effective_collision_radius(model, 0.0f);
     rest_.upload(model.positions);
-    flags_.resize(3);
-    CUDA_CHECK(cudaMemset(flags_.get(), 0, 3 * sizeof(int)));
+    flags_.resize(2);
+    CUDA_CHECK(cudaMemset(flags_.get(), 0, 2 * sizeof(int)));
+    const DisplacementBox empty;
+    box_.upload(std::vector<int32_t>(empty.k, empty.k + 6));
     meshes_.clear();
     set_params(params);
 }
@@ -200,6 +246,8 @@ void CudaContacts::set_params(const SimParams& params) {
         starts_.resize(table + 1);
         cursor_.resize(table);
         entries_.resize(n);
+        entry_cells_.resize(3 * n);
+        entry_x_.resize(n);
         list_.resize(n * kSelfMaxNeighbours);
         list_count_.resize(n);
         scan_blocks_ = blocks_of(static_cast<int>(table), kScanBlock);
@@ -225,16 +273,16 @@ void CudaContacts::set_params(const SimParams& params) {
 }
 
 void CudaContacts::invalidate() {
-    if (flags_.size() < 3) return;
+    if (flags_.size() < 2) return;
     const int one = 1;
-    CUDA_CHECK(cudaMemcpy(flags_.get() + 1, &one, sizeof(int), cudaMemcpyHostToDevice));
+    CUDA_CHECK(cudaMemcpy(flags_.get(), &one, sizeof(int), cudaMemcpyHostToDevice));
 }
 
 long long CudaContacts::rebuilds() const {
-    if (flags_.size() < 3) return 0;
-    int f[3] = {0, 0, 0};
+    if (flags_.size() < 2) return 0;
+    int f[2] = {0, 0};
     CUDA_CHECK(cudaMemcpy(f, flags_.get(), sizeof f, cudaMemcpyDeviceToHost));
-    return f[2];
+    return f[1];
 }
 
 void CudaContacts::enqueue(const DeviceView& d, cudaStream_t st) const {
@@ -244,28 +292,38 @@ void CudaContacts::enqueue(const DeviceView& d, cudaStream_t st) const {
     if (self_on_) {
         const int table = static_cast<int>(self_.table);
         int* flags = flags_.get();
-        k_moved<<<pb, kBlock, 0, st>>>(d, self_, built_.get(), flags);
+        int32_t* box = box_.get();
+        const SelfConsts& s = self_;
+        k_moved<<<pb, kBlock, 0, st>>>(d, built_.get(), box);
         CUDA_CHECK_LAUNCH("k_moved");
-        k_cells<<<pb, kBlock, 0, st>>>(d, self_, cells_.get(), bucket_of_.get(), built_.get(), counts_.get(), flags);
+        k_cells<<<pb, kBlock, 0, st>>>(d, s, cells_.get(), bucket_of_.get(), built_.get(), counts_.get(), flags, box);
         CUDA_CHECK_LAUNCH("k_cells");
         k_scan_blocks<<<scan_blocks_, kScanBlock, 0, st>>>(counts_.get(), starts_.get(), block_sums_.get(), table,
-                                                            flags);
+                                                            flags, box, s);
         CUDA_CHECK_LAUNCH("k_scan_blocks");
-        k_scan_sums<<<1, kScanBlock, 0, st>>>(block_sums_.get(), scan_blocks_, flags);
+        k_scan_sums<<<1, kScanBlock, 0, st>>>(block_sums_.get(), scan_blocks_, flags, box, s);
         CUDA_CHECK_LAUNCH("k_scan_sums");
         k_scan_add<<<scan_blocks_, kScanBlock, 0, st>>>(starts_.get(), cursor_.get(), counts_.get(), block_sums_.get(),
-                                                         table, flags);
+                                                         table, flags, box, s);
         CUDA_CHECK_LAUNCH("k_scan_add");
-        k_fill<<<pb, kBlock, 0, st>>>(np, bucket_of_.get(), cursor_.get(), entries_.get(), flags);
+        k_fill<<<pb, kBlock, 0, st>>>(np, bucket_of_.get(), cursor_.get(), entries_.get(), flags, box, s);
         CUDA_CHECK_LAUNCH("k_fill");
-        k_sort_buckets<<<blocks_of(table, kBlock), kBlock, 0, st>>>(table, starts_.get(), entries_.get(), flags);
+        k_sort_buckets<<<blocks_of(table, kBlock), kBlock, 0, st>>>(table, starts_.get(), entries_.get(), flags, box, s);
         CUDA_CHECK_LAUNCH("k_sort_buckets");
-        k_query<<<pb, kBlock, 0, st>>>(d, self_, rest_.get(), cells_.get(), starts_.get(), entries_.get(), list_.get(),
-                                       list_count_.get(), flags);
+        k_entry_copies<<<pb, kBlock, 0, st>>>(np, entries_.get(), cells_.get(), built_.get(), entry_cells_.get(),
+                                              entry_x_.get(), flags, box, s);
+        CUDA_CHECK_LAUNCH("k_entry_copies");
+        BucketView bv;
+        bv.start = starts_.get();
+        bv.entries = entries_.get();
+        bv.cells = entry_cells_.get();
+        bv.x = reinterpret_cast<const float*>(entry_x_.get());
+        bv.stride = 4;
+        k_query<<<pb, kBlock, 0, st>>>(d, s, rest_.get(), cells_.get(), bv, list_.get(), list_count_.get(), flags, box);
         CUDA_CHECK_LAUNCH("k_query");
-        k_self_solve<<<pb, kBlock, 0, st>>>(d, self_, list_.get(), list_count_.get(), out_.get());
+        k_self_solve<<<pb, kBlock, 0, st>>>(d, s, list_.get(), list_count_.get(), out_.get());
         CUDA_CHECK_LAUNCH("k_self_solve");
-        k_self_apply<<<pb, kBlock, 0, st>>>(d, out_.get(), flags);
+        k_self_apply<<<pb, kBlock, 0, st>>>(d, out_.get(), flags, box);
         CUDA_CHECK_LAUNCH("k_self_apply");
     }
     if (num_colliders_ > 0) {

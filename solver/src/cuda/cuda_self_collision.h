@@ -44,7 +44,10 @@ private:
     DeviceBuffer<Vec3> rest_;
     DeviceBuffer<float4> built_, out_;
     DeviceBuffer<int32_t> cells_, bucket_of_, counts_, starts_, cursor_, entries_, list_, list_count_, block_sums_;
-    mutable DeviceBuffer<int> flags_;  // [0] rebuild this substep, [1] forced, [2] rebuild count
+    DeviceBuffer<int32_t> entry_cells_;
+    DeviceBuffer<float4> entry_x_;
+    DeviceBuffer<int32_t> box_;        // DisplacementBox keys since the last rebuild
+    mutable DeviceBuffer<int> flags_;  // [0] rebuild forced, [1] rebuilds so far
 
     int num_colliders_ = 0;
     float reach_ = 0.0f;
