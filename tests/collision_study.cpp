@@ -75,12 +75,14 @@ int penetration(int frames, int n, const std::string& backend) {
             if (!r.ok()) { std::fprintf(stderr, "%s\n", r.error().c_str()); return 2; }
             Simulation& sim = *r.value();
             double collision_ms = 0.0, total_ms = 0.0;
+            const double cpu0 = thread_cpu_ms();
             for (int f = 0; f < frames; ++f) {
                 const Status st = sim.step(1);
                 if (!st.ok()) { std::fprintf(stderr, "%s\n", st.error.c_str()); return 1; }
                 collision_ms += sim.solver().stage_times().ms[static_cast<int>(Stage::Collision)];
                 total_ms += sim.solver().stage_times().total_ms;
             }
+            const double cpu_ms = (thread_cpu_ms() - cpu0) / frames;
             const std::vector<Vec3> x = sim.positions();
             const float radius = effective_collision_radius(sim.model(), p.collision_radius);
             const long long within_r = count_close_pairs(sim.model(), x, radius, radius);
@@ -90,10 +92,10 @@ int penetration(int frames, int n, const std::string& backend) {
             std::printf("{\"study\":\"penetration\",\"scene\":\"%s\",\"particles\":%d,\"frames\":%d,\"backend\":\"%s\","
                         "\"self_collision\":%s,\"radius\":%g,\"pairs_closer_than_r\":%lld,"
                         "\"pairs_closer_than_0.9D\":%lld,\"stretch_mean\":%.4g,\"mean_y\":%.4f,\"ms_per_frame\":%.3f,"
-                        "\"collision_ms_per_frame\":%.3f}\n",
+                        "\"collision_ms_per_frame\":%.3f,\"serial_cpu_ms_per_frame\":%.3f}\n",
                         sc.name.c_str(), sim.model().num_particles(), frames, backend.c_str(), on ? "true" : "false",
                         static_cast<double>(radius), within_r, within_d, se.mean, ps.mean_y, total_ms / frames,
-                        collision_ms / frames);
+                        collision_ms / frames, backend == "serial" ? cpu_ms : 0.0);
             std::fflush(stdout);
         }
     }

@@ -78,6 +78,8 @@ void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
     if (ImGui::BeginTable("stages", 2, ImGuiTableFlags_SizingStretchProp)) {
         for (int s = 0; s < static_cast<int>(Stage::Count); ++s) {
             if (stats.stages.fused && s > 0) break;
+            const bool contacts = sim.params().self_collision || !sim.params().colliders.empty();
+            if (static_cast<Stage>(s) == Stage::Collision && !contacts) continue;  // no such stage then
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(stats.stages.fused ? "all stages (fused)" : to_string(static_cast<Stage>(s)));
