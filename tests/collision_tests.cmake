@@ -6,6 +6,8 @@ add_executable(drape_collision_tests
 target_compile_definitions(drape_collision_tests PRIVATE
   DRAPE_COLLIDER_DIR="${CMAKE_CURRENT_LIST_DIR}/../assets/colliders")
 target_link_libraries(drape_collision_tests PRIVATE drape_io GTest::gtest_main drape_warnings)
+# Some tests check the contact stage itself (when lists are rebuilt), an internal header.
+target_include_directories(drape_collision_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 gtest_discover_tests(drape_collision_tests DISCOVERY_TIMEOUT 60)
 
 # Not a test: interpenetration off vs on, hash cost per substep, SDF vs exact queries. It

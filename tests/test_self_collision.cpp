@@ -161,3 +161,55 @@ TEST(SelfCollision, CountsOnlyPairsThatWereApartAtRest) {
 
 }  // namespace
 }  // namespace drape
+
+// The contact stage itself (solver/src/common): when the lists are rebuilt.
+#include "common/host_contacts.h"
+
+namespace drape {
+namespace {
+
+TEST(SelfCollisionLists, KeptWhileTheClothMovesAsAWholeRebuiltWhenItSpreads) {
+    const ClothModel m = test::grid(10, 10);
+    SimParams p;
+    p.self_collision = true;
+    HostContacts c;
+    c.load(m, p);
+    std::vector<Vec3> x = m.positions;
+    const std::vector<Vec3> prev = x;
+    for (int s = 0; s < 100; ++s) {  // 1 m down and sideways, all particles alike
+        for (Vec3& q : x) q += Vec3{0.002f, -0.01f, 0.0f};
+        c.apply(x.data(), prev.data(), m.inv_mass.data(), m.num_particles());
+    }
+    EXPECT_EQ(c.stats().rebuilds, 1);  // the first substep only
+    const float margin = kSelfMargin * 2.0f * c.radius();
+    x[5].y += 0.9f * margin;  // one particle: the displacements now spread 0.9 margins
+    c.apply(x.data(), prev.data(), m.inv_mass.data(), m.num_particles());
+    EXPECT_EQ(c.stats().rebuilds, 1);
+    x[5].y += 0.2f * margin;  // 1.1 margins: a pair may have closed in unlisted
+    c.apply(x.data(), prev.data(), m.inv_mass.data(), m.num_particles());
+    EXPECT_EQ(c.stats().rebuilds, 2);
+    c.invalidate();
+    c.apply(x.data(), prev.data(), m.inv_mass.data(), m.num_particles());
+    EXPECT_EQ(c.stats().rebuilds, 3);
+}
+
+TEST(SelfCollisionLists, OrderedKeysOrderLikeTheFloats) {
+    const float v[] = {-INFINITY, -3.5f, -1e-30f, -0.0f, 0.0f, 1e-30f, 2.0f, 7e30f, INFINITY};
+    for (size_t i = 0; i + 1 < sizeof v / sizeof v[0]; ++i) {
+        EXPECT_LT(ordered_key(v[i]), ordered_key(v[i + 1])) << v[i] << " " << v[i + 1];
+        EXPECT_EQ(std::signbit(from_ordered_key(ordered_key(v[i]))), std::signbit(v[i]));
+        EXPECT_EQ(from_ordered_key(ordered_key(v[i])), v[i]);
+    }
+}
+
+TEST(SelfCollisionLists, BucketsStayInTheTable) {
+    const SelfConsts s = make_self_consts(0.005f, 0.0f, 1000);
+    EXPECT_EQ(s.table, 2048u);
+    for (int32_t c : {-1000000000, -7, -1, 0, 1, 3, 1000000000})
+        EXPECT_LT(cell_bucket(c, -c, c / 2, s.table), s.table);
+    EXPECT_EQ(cell_coord(1e30f, s.inv_cell), 1000000000);  // clamped, no overflow
+    EXPECT_EQ(cell_coord(-1e30f, s.inv_cell), -1000000000);
+}
+
+}  // namespace
+}  // namespace drape
