@@ -36,7 +36,8 @@ public:
     /// True when apply() does anything.
     bool active() const { return self_on_ || !set_.items.empty(); }
     /// Runs the contacts on positions x (prev: the substep's start, w: inverse masses). Call
-    /// from every thread of an OpenMP team, or from outside any parallel region.
+    /// from every thread of an OpenMP team, or from outside any parallel region (never from
+    /// one thread inside a region: its work-sharing would wait for the others).
     void apply(Vec3* x, const Vec3* prev, const float* w, int n);
     /// Counters (lists as of the last rebuild).
     SelfCollisionStats stats() const;
