@@ -1,7 +1,6 @@
 // Self-collision and colliders on the CUDA backend against the serial reference: bitwise-equal
-// positions, velocities and normals in every way of issuing a frame (the resident variants
-// fall back to the graph and say so), with the switch toggled mid-run, and with lists that
-// overflow. Skips without a device.
+// positions, velocities and normals in both ways of issuing a frame, with the switch toggled
+// mid-run (the graph is captured again), and with lists that overflow. Skips without a device.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -18,7 +17,7 @@ namespace drape {
 namespace cuda_test {
 namespace {
 
-const char* const kVariants[] = {"launch", "graph", "graph-fold", "graph-pdl", "persistent:3", "cluster", "auto"};
+const char* const kVariants[] = {"launch", "graph", "auto"};
 
 // A soft pile with every kind of collider: a tilted box, a capsule, a sphere and the table.
 SimParams contact_params() {
@@ -28,7 +27,7 @@ SimParams contact_params() {
     p.colliders.push_back(sphere_collider(Vec3{0.35f, 0.0f, 0.2f}, 0.15f));
     ColliderMeshOptions o;
     o.scale = 0.5f;
-    auto table = load_obj_collider(std::string(DRAPE_COLLIDER_DIR) + "/table.obj", o);
+    auto table = load_obj_collider(assets_dir() + "/colliders/table.obj", o);
     EXPECT_TRUE(table.ok()) << table.error();
     if (table.ok())
         p.colliders.push_back(mesh_collider(std::make_shared<const ColliderMesh>(table.take()), Vec3{0.0f, 0.0f, 0.3f}));
@@ -57,11 +56,9 @@ TEST_P(CudaContactVariants, MatchesSerialBitwise) {
     auto gpu = make_sim(model, "cuda", SolveMode::Hybrid, p);
     auto cpu = make_sim(model, "serial", SolveMode::Hybrid, p);
     ASSERT_TRUE(gpu && cpu);
-    const std::string device = gpu->solver().info().device;
     const std::string v = GetParam();
-    if (v.rfind("persistent", 0) == 0 || v == "cluster" || v == "auto") {
-        EXPECT_NE(device.find("graph-fold"), std::string::npos) << device;  // fell back
-    }
+    const std::string expect = v == "auto" ? "(graph)" : "(" + v + ")";  // auto issues the graph
+    EXPECT_NE(gpu->solver().info().device.find(expect), std::string::npos) << gpu->solver().info().device;
     for (int checkpoint : {10, 40}) {
         ASSERT_TRUE(gpu->step(checkpoint - static_cast<int>(gpu->frame())).ok());
         ASSERT_TRUE(cpu->step(checkpoint - static_cast<int>(cpu->frame())).ok());
@@ -72,33 +69,35 @@ TEST_P(CudaContactVariants, MatchesSerialBitwise) {
 std::string variant_name(const testing::TestParamInfo<const char*>& p) {
     std::string s = p.param;
     for (char& c : s)
-        if (c == '-' || c == ':') c = '_';
+        if (c == '-') c = '_';
     return s;
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, CudaContactVariants, testing::ValuesIn(kVariants), variant_name);
 
-TEST(CudaContactsSwitch, TogglingMidRunStaysEqualAndTheResidentVariantReturns) {
+class CudaContactsSwitch : public testing::TestWithParam<const char*> {};
+
+TEST_P(CudaContactsSwitch, TogglingMidRunStaysEqual) {
     DRAPE_REQUIRE_CUDA();
-    select_variant("persistent:3");
+    select_variant(GetParam());
     const ClothModel model = scenes::standing_cloth(16, 0.06f, 0.05f);
     SimParams p = scenes::pile_params(false);
     auto gpu = make_sim(model, "cuda", SolveMode::Coloring, p);
     auto cpu = make_sim(model, "serial", SolveMode::Coloring, p);
     ASSERT_TRUE(gpu && cpu);
-    EXPECT_NE(gpu->solver().info().device.find("(persistent)"), std::string::npos);
     for (bool on : {true, false, true}) {
         p.self_collision = on;
         ASSERT_TRUE(gpu->set_params(p).ok());
         ASSERT_TRUE(cpu->set_params(p).ok());
-        EXPECT_EQ(gpu->solver().info().device.find("(persistent)") != std::string::npos, !on);
         ASSERT_TRUE(gpu->step(15).ok());
         ASSERT_TRUE(cpu->step(15).ok());
-        EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << "self-collision " << on;
+        EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << GetParam() << ", self-collision " << on;
     }
 }
 
-TEST(CudaContactsSwitch, OverflowingListsMatchSerial) {
+INSTANTIATE_TEST_SUITE_P(Variants, CudaContactsSwitch, testing::Values("launch", "graph"), variant_name);
+
+TEST(CudaContactLists, OverflowingListsMatchSerial) {
     DRAPE_REQUIRE_CUDA();
     select_variant("graph");
     ClothModel m;

@@ -1,7 +1,7 @@
 // The scene renderer: cloth (two-sided, smooth-shaded, or wireframe, or painted by solver
 // pass), sphere, checkered ground, the dragged particle, and the ImGui draw data. It draws
-// into whatever GL 3.3 core context is current; the platform layer (app/platform/) made it.
-// No GLFW, no OSMesa in here: the window and the screenshot tests share this code.
+// into whatever GL 3.3 core context is current and makes none: a platform (app/platform/)
+// did. No GLFW, no OSMesa in here: the window and the screenshot tests share this code.
 #pragma once
 
 #include <memory>
@@ -11,21 +11,23 @@
 #include "drape/plan.h"
 #include "drape/result.h"
 #include "drape/simulation.h"
-#include "platform/platform.h"
 #include "render/camera.h"
+#include "render/gl_loader.h"
+#include "render/image.h"
 
 namespace drape {
 
 /// What to draw and from where; edited by the camera controls, the keys and the panels.
 struct ViewState {
     Camera camera;            ///< the view
-    Camera home;              ///< where "reset camera" goes (framed on the current cloth)
     bool wireframe = false;   ///< cloth triangles as lines
     bool pass_view = false;   ///< paint constraints by solver pass instead of shading
     int pass_type = -1;       ///< pass view: -1 all constraints, else one ConstraintType
+    int pass_index = -1;      ///< pass view: -1 every pass, else only this one
     bool show_ground = true;  ///< draw the checkered ground
     int marked = -1;          ///< particle to mark (the dragged one), -1 none
     Vec3 marked_at;           ///< where to draw the mark (m)
+    std::vector<Vec3> pins;   ///< where pinned particles are: each gets a marker
 };
 
 /// An RGB colour, components 0..1.
@@ -40,6 +42,10 @@ constexpr Rgb kClothFront{0.20f, 0.45f, 0.85f};
 constexpr Rgb kClothBack{0.90f, 0.55f, 0.15f};
 /// Sphere colour.
 constexpr Rgb kSphereColor{0.75f, 0.72f, 0.68f};
+/// The dragged particle's marker: red.
+constexpr Rgb kDragColor{1.0f, 0.15f, 0.15f};
+/// Pinned particles' markers: yellow.
+constexpr Rgb kPinColor{1.0f, 0.85f, 0.1f};
 /// Background (clear) colour; the ground fades into it.
 constexpr Rgb kBackgroundColor{0.11f, 0.12f, 0.14f};
 
@@ -90,9 +96,9 @@ public:
     void new_imgui_frame();
     /// Draws ImGui's current draw data (after ImGui::Render()).
     void draw_imgui();
-    /// Reads the framebuffer (bottom-up rows flipped) and writes it as PNG. Call after
-    /// drawing, before the platform presents.
-    Status save_png(const std::string& path, int fb_w, int fb_h) const;
+    /// Reads the default framebuffer (rows flipped top-down, alpha 255). Call after drawing,
+    /// before the platform presents.
+    Image read_pixels(int fb_w, int fb_h) const;
 
 private:
     /// State and GL / CUDA objects, defined in the .cpp.
