@@ -2,6 +2,7 @@
 add_library(drape_solver STATIC
   src/model.cpp
   src/grid.cpp
+  src/cloth_shapes.cpp
   src/params.cpp
   src/coloring.cpp
   src/plan.cpp

@@ -56,6 +56,10 @@ int bench_one(const BenchOptions& o, SceneOptions so) {
     const std::string what = so.backend + "/" + so.mode + "/" + (o.use_meshes() ? so.mesh : so.grid);
     Result<SceneDesc> scene = scene_from_options(so, kBenchDefaultGrid);
     Result<ClothModel> cloth = scene ? build_cloth(scene.value()) : Result<ClothModel>::failure(scene.error());
+    if (cloth) {
+        Status colliders = load_colliders(scene.value());
+        if (!colliders.ok()) cloth = Result<ClothModel>::failure(colliders.error);
+    }
     std::string note;
     auto sim = cloth ? create_simulation(scene.value(), cloth.take(), &note)
                      : Result<std::unique_ptr<Simulation>>::failure(cloth.error());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "drape/collision.h"
 #include "drape/metrics.h"
 
 namespace drape {
@@ -24,6 +25,18 @@ double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Particles inside a collider (closer than no distance at all; the thickness not counted).
+long long inside_colliders(const std::vector<Collider>& colliders, const std::vector<Vec3>& x) {
+    long long n = 0;
+    for (const Vec3& p : x)
+        for (const Collider& c : colliders)
+            if (collider_distance(c, p) < 0.0f) {
+                ++n;
+                break;
+            }
+    return n;
 }
 
 }  // namespace
@@ -78,6 +91,14 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
         {"finite", ps.finite},
         {"state_hash", hash_hex(state_hash(x))},
     };
+    // What contacts left: pairs closer than one radius that were not neighbours at rest (self-
+    // collision keeps them 2 radii apart), and particles inside a collider.
+    const float radius = effective_collision_radius(sim.model(), sim.params().collision_radius);
+    r["self_collision"] = sim.params().self_collision;
+    r["collision_radius"] = radius;
+    r["close_pairs"] = count_close_pairs(sim.model(), x, radius, radius);
+    r["colliders"] = sim.params().colliders.size();
+    r["inside_colliders"] = inside_colliders(sim.params().colliders, x);
     if (!note.empty()) r["note"] = note;
     return r;
 }
@@ -95,7 +116,10 @@ std::string format_report(const nlohmann::json& r) {
       << "  stretch error mean " << r["stretch_error_mean"].get<double>() << ", max "
       << r["stretch_error_max"].get<double>() << "\n"
       << "  min y " << r["min_y"].get<double>() << ", mean y " << r["mean_y"].get<double>() << ", hash "
-      << r["state_hash"].get<std::string>() << "\n";
+      << r["state_hash"].get<std::string>() << "\n"
+      << "  self-collision " << (r["self_collision"].get<bool>() ? "on" : "off") << " (radius "
+      << r["collision_radius"].get<double>() << " m), " << r["close_pairs"] << " pairs closer than the radius; "
+      << r["colliders"] << " colliders, " << r["inside_colliders"] << " particles inside them\n";
     return o.str();
 }
 

@@ -23,6 +23,8 @@ int run(const SceneOptions& opts, bool json_out) {
     std::vector<std::string> warnings;
     Result<ClothModel> cloth = build_cloth(scene.value(), &warnings);
     if (!cloth) return fail(cloth.error(), 2);
+    Status colliders = load_colliders(scene.value(), &warnings);
+    if (!colliders.ok()) return fail(colliders.error, 2);
     for (const std::string& w : warnings) std::cerr << "drape run: warning: " << w << "\n";
     std::string note;
     auto sim = create_simulation(scene.value(), cloth.take(), &note);

@@ -1,5 +1,6 @@
 #include "cli/scene_options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -55,6 +56,68 @@ std::string check_numbers(const SceneOptions& o) {
     return "";
 }
 
+bool all_finite(const std::vector<float>& v) {
+    for (float f : v)
+        if (!std::isfinite(f)) return false;
+    return true;
+}
+
+// Contacts and the cloth's start: ranges the solver would refuse later, named by option.
+std::string check_contacts(const SceneOptions& o) {
+    if (o.compliance.size() != static_cast<size_t>(kNumConstraintTypes) || !all_finite(o.compliance) ||
+        *std::min_element(o.compliance.begin(), o.compliance.end()) < 0.0f)
+        return "--compliance wants 3 finite numbers >= 0: STRETCH,SHEAR,BENDING (m/N)";
+    if (!std::isfinite(o.friction) || o.friction < 0.0 || o.friction > 1.0)
+        return "--friction must be a finite number in [0, 1]";
+    if (!std::isfinite(o.thickness) || o.thickness < 0.0 || o.thickness > 1.0)
+        return "--thickness must be a finite number in [0, 1] m";
+    if (o.collision_radius && (!std::isfinite(*o.collision_radius) || !(*o.collision_radius > 0.0)))
+        return "--collision-radius must be a finite number > 0 (m)";
+    for (const std::string& f : o.colliders)
+        if (f.empty()) return "--collider wants an OBJ file";
+    for (const std::vector<float>& b : o.boxes)
+        if ((b.size() != 6 && b.size() != 9) || !all_finite(b))
+            return "--box wants 6 or 9 finite numbers: CX,CY,CZ,HX,HY,HZ[,RX,RY,RZ] (m, degrees)";
+    for (const std::vector<float>& c : o.capsules)
+        if (c.size() != 7 || !all_finite(c)) return "--capsule wants 7 finite numbers: AX,AY,AZ,BX,BY,BZ,R (m)";
+    if (o.colliders.size() + o.boxes.size() + o.capsules.size() > static_cast<size_t>(kMaxColliders))
+        return "at most " + std::to_string(kMaxColliders) + " colliders (--collider, --box, --capsule)";
+    if (o.folds < 0 || o.folds > kMaxFolds) return "--folds must be in 0.." + std::to_string(kMaxFolds);
+    if (!std::isfinite(o.fold_gap) || !(o.fold_gap > 0.0) || o.fold_gap > 10.0)
+        return "--fold-gap must be a finite number in (0, 10] m";
+    if (o.copies < 1 || o.copies > kMaxCopies) return "--copies must be in 1.." + std::to_string(kMaxCopies);
+    if (o.copy_offset.size() != 3 || !all_finite(o.copy_offset)) return "--copy-offset wants 3 finite numbers: X,Y,Z (m)";
+    if (!std::isfinite(o.copy_turn)) return "--copy-turn must be a finite number (degrees)";
+    return "";
+}
+
+// Self-collision, the colliders (meshes by file: load_colliders reads them), fold and copies.
+void contacts_from_options(const SceneOptions& o, SceneDesc& s) {
+    SimParams& p = s.params;
+    for (int t = 0; t < kNumConstraintTypes; ++t) p.compliance[t] = o.compliance[static_cast<size_t>(t)];
+    p.friction = static_cast<float>(o.friction);
+    p.thickness = static_cast<float>(o.thickness);
+    p.self_collision = o.self_collision;
+    p.collision_radius = o.collision_radius ? static_cast<float>(*o.collision_radius) : 0.0f;
+    for (const std::string& f : o.colliders) {
+        Collider c;
+        c.type = ColliderType::Mesh;
+        c.mesh_file = f;
+        p.colliders.push_back(c);
+    }
+    for (const std::vector<float>& b : o.boxes) {
+        const Vec3 rot = b.size() == 9 ? Vec3{b[6], b[7], b[8]} : Vec3{};
+        p.colliders.push_back(box_collider(Vec3{b[0], b[1], b[2]}, Vec3{b[3], b[4], b[5]}, rot));
+    }
+    for (const std::vector<float>& c : o.capsules)
+        p.colliders.push_back(capsule_collider(Vec3{c[0], c[1], c[2]}, Vec3{c[3], c[4], c[5]}, c[6]));
+    s.fold.folds = o.folds;
+    s.fold.gap = static_cast<float>(o.fold_gap);
+    s.copies.count = o.copies;
+    s.copies.offset = Vec3{o.copy_offset[0], o.copy_offset[1], o.copy_offset[2]};
+    s.copies.turn_deg = static_cast<float>(o.copy_turn);
+}
+
 }  // namespace
 
 std::string check_backend_option(const std::string& name) {
@@ -83,6 +146,33 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
                     "hybrid: colors holding at least this fraction of all constraints stay colored")
         ->capture_default_str();
     cmd->add_flag("--no-sphere", o.no_sphere, "remove the sphere");
+    cmd->add_option("--compliance", o.compliance, "XPBD compliance STRETCH,SHEAR,BENDING in m/N (0 = hard)")
+        ->delimiter(',')
+        ->capture_default_str();
+    cmd->add_option("--friction", o.friction, "contact friction in [0, 1] (sphere, ground, colliders, self)")
+        ->capture_default_str();
+    cmd->add_option("--thickness", o.thickness, "contact thickness in m (sphere, ground, colliders)")
+        ->capture_default_str();
+    cmd->add_flag("--self-collision", o.self_collision, "keep the cloth from passing through itself");
+    cmd->add_option("--collision-radius", o.collision_radius,
+                    "self-collision particle radius in m (default: half the cloth's mean edge)");
+    cmd->add_option("--collider", o.colliders, "a closed OBJ mesh as a collider, at its file's coordinates (repeatable)");
+    cmd->add_option("--box", o.boxes, "box collider CX,CY,CZ,HX,HY,HZ[,RX,RY,RZ]: centre, half sizes (m), rotation "
+                                      "about x, y, z (degrees) (repeatable)")
+        ->delimiter(',');
+    cmd->add_option("--capsule", o.capsules, "capsule collider AX,AY,AZ,BX,BY,BZ,R: segment ends and radius (m) "
+                                             "(repeatable)")
+        ->delimiter(',');
+    cmd->add_option("--folds", o.folds, "start folded like an accordion along x with this many folds")
+        ->capture_default_str();
+    cmd->add_option("--fold-gap", o.fold_gap, "distance between the folded layers in m")->capture_default_str();
+    cmd->add_option("--copies", o.copies, "cloths in the scene, each moved by --copy-offset and turned by --copy-turn")
+        ->capture_default_str();
+    cmd->add_option("--copy-offset", o.copy_offset, "X,Y,Z from one copy to the next (m)")
+        ->delimiter(',')
+        ->capture_default_str();
+    cmd->add_option("--copy-turn", o.copy_turn, "degrees about the vertical from one copy to the next")
+        ->capture_default_str();
 }
 
 Result<GridSpec> parse_grid(const std::string& text, int default_n) {
@@ -106,6 +196,7 @@ Result<GridSpec> parse_grid(const std::string& text, int default_n) {
 Result<SceneDesc> scene_from_options(const SceneOptions& o, int default_grid) {
     using R = Result<SceneDesc>;
     std::string err = check_numbers(o);
+    if (err.empty()) err = check_contacts(o);
     if (!err.empty()) return R::failure(err);
     Result<SolveMode> mode = parse_mode(o.mode);
     if (!mode) return R::failure(mode.error());
@@ -121,7 +212,12 @@ Result<SceneDesc> scene_from_options(const SceneOptions& o, int default_grid) {
     s.params.substeps = o.substeps;
     s.params.jacobi_scale = static_cast<float>(o.jacobi_scale);
     s.params.sphere = !o.no_sphere;
-    err = validate_params(s.params);
+    contacts_from_options(o, s);
+    SimParams unread = s.params;  // the mesh colliders are checked as load_colliders reads them
+    unread.colliders.erase(std::remove_if(unread.colliders.begin(), unread.colliders.end(),
+                                          [](const Collider& c) { return c.type == ColliderType::Mesh; }),
+                           unread.colliders.end());
+    err = validate_params(unread);
     if (!err.empty()) return R::failure(err);
     s.solve.mode = mode.value();
     s.solve.hybrid_fraction = static_cast<float>(o.hybrid_fraction);

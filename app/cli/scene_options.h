@@ -2,7 +2,9 @@
 // agree everywhere, and the one parser that turns them into the solver's SceneDesc.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -11,6 +13,12 @@
 #include "drape/tunables.h"
 
 namespace drape {
+
+/// SimParams' compliance per constraint type, as a list.
+inline std::vector<float> default_compliance() {
+    const SimParams p;
+    return std::vector<float>(p.compliance, p.compliance + kNumConstraintTypes);
+}
 
 /// What the user asked for on the command line. The defaults are the solver's (SceneDesc).
 struct SceneOptions {
@@ -27,6 +35,19 @@ struct SceneOptions {
     double jacobi_scale = SimParams().jacobi_scale;   ///< s
     double hybrid_fraction = SolveSetup().hybrid_fraction;  ///< hybrid threshold, [0, 1]
     bool no_sphere = !SimParams().sphere;             ///< drop the sphere
+    std::vector<float> compliance = default_compliance();  ///< m/N per ConstraintType
+    double friction = SimParams().friction;           ///< contact friction, [0, 1]
+    double thickness = SimParams().thickness;         ///< contact thickness (m)
+    bool self_collision = SimParams().self_collision;  ///< keep the cloth from passing through itself
+    std::optional<double> collision_radius;           ///< particle radius (m); absent: from the cloth
+    std::vector<std::string> colliders;               ///< OBJ collider meshes, at their file's coordinates
+    std::vector<std::vector<float>> boxes;            ///< box colliders: CX,CY,CZ,HX,HY,HZ[,RX,RY,RZ]
+    std::vector<std::vector<float>> capsules;         ///< capsule colliders: AX,AY,AZ,BX,BY,BZ,R
+    int folds = FoldSpec().folds;                     ///< folded start: folds (0 = flat)
+    double fold_gap = FoldSpec().gap;                 ///< folded start: distance between layers (m)
+    int copies = CopySpec().count;                    ///< cloths in the scene
+    std::vector<float> copy_offset = {CopySpec().offset.x, CopySpec().offset.y, CopySpec().offset.z};  ///< m
+    double copy_turn = CopySpec().turn_deg;           ///< degrees about the vertical per copy
 
     /// True when --spacing is the default (as the float the grid gets).
     bool default_spacing() const { return static_cast<float>(spacing) == GridSpec().spacing; }
@@ -43,7 +64,8 @@ Result<GridSpec> parse_grid(const std::string& text, int default_n);
 
 /// The scene the options describe, every value checked: fails with one line naming the option
 /// (the caller prints it and exits 2). `default_grid` is used when --grid and --mesh are absent.
-/// Builds nothing: build_cloth(scene) reads a mesh, create_simulation starts the solver.
+/// Reads nothing: build_cloth(scene) reads a mesh, load_colliders(scene) the collider meshes,
+/// create_simulation starts the solver.
 Result<SceneDesc> scene_from_options(const SceneOptions& opts, int default_grid);
 
 }  // namespace drape

@@ -63,6 +63,8 @@ int run_shot(const ShotOptions& o) {
     if (!scene) return fail(scene.error());
     Result<ClothModel> cloth = build_cloth(scene.value());
     if (!cloth) return fail(cloth.error());
+    Status colliders = load_colliders(scene.value());
+    if (!colliders.ok()) return fail(colliders.error);
     // The context before the simulation: a machine without OSMesa fails in milliseconds.
     auto platform = OsmesaPlatform::create(size.value().first, size.value().second);
     if (!platform) return fail(platform.error());

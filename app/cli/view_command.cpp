@@ -93,6 +93,8 @@ int run_view(const SceneOptions& opts, const ViewOptions& vo) {
     std::vector<std::string> warnings;
     Result<ClothModel> cloth = build_cloth(scene.value(), &warnings);
     if (!cloth) return fail(cloth.error());
+    Status colliders = load_colliders(scene.value(), &warnings);
+    if (!colliders.ok()) return fail(colliders.error);
     for (const std::string& w : warnings) std::cerr << "drape view: warning: " << w << "\n";
     std::string note;
     auto sim = create_simulation(scene.value(), cloth.take(), &note);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "render/collider_meshes.h"
 #include "render/gl_interop.h"
 #include "render/scene_meshes.h"
 #include "render/shaders.h"
@@ -63,6 +64,10 @@ struct Renderer::Impl {
     GLuint sphere_vao = 0, sphere_vbo = 0, sphere_ebo = 0;
     GLsizei sphere_indices = 0;
     GLuint ground_vao = 0, ground_vbo = 0;
+    // Colliders: one mesh of all their surfaces, remade when the list changes.
+    GLuint coll_vao = 0, coll_vbo = 0, coll_ebo = 0;
+    GLsizei coll_indices = 0;
+    std::vector<Collider> coll_drawn;
     float scene_size = 1.0f;  // cloth extent (m): scales the checker and the marker
     // Vertex path.
     GlInterop interop;
@@ -110,6 +115,40 @@ struct Renderer::Impl {
         glBufferData(GL_ARRAY_BUFFER, sizeof(quad), quad, GL_STATIC_DRAW);
         glEnableVertexAttribArray(0);
         glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    }
+
+    // The colliders' surfaces, remade only when a collider changed shape or place.
+    void sync_colliders(const std::vector<Collider>& list) {
+        bool same = list.size() == coll_drawn.size();
+        for (size_t k = 0; same && k < list.size(); ++k) same = same_surface(list[k], coll_drawn[k]);
+        if (same) return;
+        coll_drawn = list;
+        std::vector<float> v;
+        std::vector<unsigned> idx;
+        for (const Collider& c : list) append_collider_surface(c, v, idx);
+        glBindVertexArray(coll_vao);
+        glBindBuffer(GL_ARRAY_BUFFER, coll_vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_DYNAMIC_DRAW);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coll_ebo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(unsigned)), idx.data(),
+                     GL_DYNAMIC_DRAW);
+        set_position_normal_layout();
+        glBindVertexArray(0);
+        coll_indices = static_cast<GLsizei>(idx.size());
+    }
+
+    void draw_colliders(const std::vector<Collider>& list) {
+        sync_colliders(list);
+        if (coll_indices == 0) return;
+        Mat4 identity;
+        glUniformMatrix4fv(u_model, 1, GL_FALSE, identity.m);
+        set_colors(kColliderColor, kColliderColor);
+        glBindVertexArray(coll_vao);
+        // Pushed back a little: cloth resting on a face (its thickness, 1 mm, above it) wins.
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(2.0f, 16.0f);
+        glDrawElements(GL_TRIANGLES, coll_indices, GL_UNSIGNED_INT, nullptr);
+        glDisable(GL_POLYGON_OFFSET_FILL);
     }
 
     // Cloth and pass-view buffers (sized in set_cloth).
@@ -257,6 +296,9 @@ Status Renderer::init(GlGetProcAddress loader) {
     m.make_sphere();
     m.make_ground();
     m.make_cloth_buffers();
+    glGenVertexArrays(1, &m.coll_vao);
+    glGenBuffers(1, &m.coll_vbo);
+    glGenBuffers(1, &m.coll_ebo);
 
     if (!ImGui_ImplOpenGL3_Init("#version 330 core"))
         return Status::failure("the ImGui OpenGL3 backend failed to initialise");
@@ -273,10 +315,13 @@ void Renderer::shutdown() {
     }
     if (!m.ready) return;
     m.interop.detach();
-    GLuint bufs[] = {m.cloth_vbo, m.cloth_ebo, m.pass_inst, m.sphere_vbo, m.sphere_ebo, m.ground_vbo};
-    glDeleteBuffers(6, bufs);
-    GLuint vaos[] = {m.cloth_vao, m.pass_vao, m.sphere_vao, m.ground_vao};
-    glDeleteVertexArrays(4, vaos);
+    GLuint bufs[] = {m.cloth_vbo, m.cloth_ebo, m.pass_inst, m.sphere_vbo, m.sphere_ebo, m.ground_vbo,
+                     m.coll_vbo, m.coll_ebo};
+    glDeleteBuffers(8, bufs);
+    GLuint vaos[] = {m.cloth_vao, m.pass_vao, m.sphere_vao, m.ground_vao, m.coll_vao};
+    glDeleteVertexArrays(5, vaos);
+    m.coll_drawn.clear();
+    m.coll_indices = 0;
     glDeleteTextures(1, &m.cloth_tbo);
     glDeleteProgram(m.lit);
     glDeleteProgram(m.ground);
@@ -371,6 +416,7 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
     if (view.show_ground) m.draw_ground(f);
     m.begin_lit(f);
     if (sim.params().sphere) m.draw_sphere(sim.params());
+    m.draw_colliders(sim.params().colliders);
     m.draw_cloth(view);
     if (view.pass_view) m.draw_pass_lines(f, view.pass_type, view.pass_index);
     for (const Vec3& p : view.pins) m.draw_marker(p, kPinColor, 0.8f);

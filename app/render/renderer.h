@@ -1,5 +1,5 @@
 // The scene renderer: cloth (two-sided, smooth-shaded, or wireframe, or painted by solver
-// pass), sphere, checkered ground, the dragged particle, and the ImGui draw data. It draws
+// pass), sphere, colliders, checkered ground, the dragged particle, and the ImGui draw data. It draws
 // into whatever GL 3.3 core context is current and makes none: a platform (app/platform/)
 // did. No GLFW, no OSMesa in here: the window and the screenshot tests share this code.
 #pragma once
@@ -42,6 +42,8 @@ constexpr Rgb kClothFront{0.20f, 0.45f, 0.85f};
 constexpr Rgb kClothBack{0.90f, 0.55f, 0.15f};
 /// Sphere colour.
 constexpr Rgb kSphereColor{0.75f, 0.72f, 0.68f};
+/// Colliders' colour (SimParams::colliders): a wood tone, apart from the sphere's grey.
+constexpr Rgb kColliderColor{0.70f, 0.58f, 0.44f};
 /// The dragged particle's marker: red.
 constexpr Rgb kDragColor{1.0f, 0.15f, 0.15f};
 /// Pinned particles' markers: yellow.
@@ -89,7 +91,7 @@ public:
     /// 1, or k when a large grid cloth is drawn over every k-th vertex (software GL only).
     int draw_stride() const;
 
-    /// Draws the 3D scene for `sim`'s parameters (sphere) into a fb_w x fb_h framebuffer.
+    /// Draws the 3D scene for `sim`'s parameters (sphere, colliders) into a fb_w x fb_h framebuffer.
     void draw(const Simulation& sim, const ViewState& view, int fb_w, int fb_h);
     /// The renderer half of an ImGui frame (builds the font atlas on first use). Call before
     /// ImGui::NewFrame().

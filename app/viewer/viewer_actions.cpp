@@ -4,6 +4,7 @@
 
 #include "drape/pick.h"
 #include "drape/scene.h"
+#include "render/collider_meshes.h"
 #include "viewer/viewer_app_impl.h"
 
 namespace drape {
@@ -171,6 +172,12 @@ void ViewerApp::Impl::frame_camera(bool start_view) {
         const Vec3 r{prm.sphere_radius, prm.sphere_radius, prm.sphere_radius};
         box.add(prm.sphere_center - r);
         box.add(prm.sphere_center + r);
+    }
+    for (const Collider& c : prm.colliders) {
+        const Box b = collider_bounds(c);
+        if (b.empty()) continue;
+        box.add(b.lo);
+        box.add(b.hi);
     }
     // The ground under the cloth: where it falls to, or hangs down towards.
     if (prm.ground) box.lo.y = std::min(box.lo.y, 0.0f);

@@ -101,7 +101,9 @@ std::string validate_collider(const Collider& c) {
             if (!fin(c.radius) || !(c.radius > 0.0f)) return "the capsule radius must be finite and > 0";
             return "";
         case ColliderType::Mesh:
-            if (!c.mesh) return "a mesh collider needs a mesh";
+            if (!c.mesh)
+                return c.mesh_file.empty() ? "a mesh collider needs a mesh"
+                                           : "the mesh collider " + c.mesh_file + " has not been read (load_colliders)";
             if (!fin3(c.center) || !fin3(c.rotation_deg)) return "the mesh placement must be finite";
             if (c.mesh->sdf.nx < 2 || c.mesh->sdf.ny < 2 || c.mesh->sdf.nz < 2 ||
                 c.mesh->sdf.values.size() !=
@@ -111,6 +113,8 @@ std::string validate_collider(const Collider& c) {
     }
     return "unknown collider type";
 }
+
+void collider_axes(const Collider& c, Vec3 axes[3]) { rotation_axes(c.rotation_deg, &axes[0], &axes[1], &axes[2]); }
 
 ColliderSet make_collider_set(const std::vector<Collider>& colliders) {
     ColliderSet set;

@@ -36,6 +36,10 @@ std::string validate_model(const ClothModel& m) {
         if (!std::isfinite(m.inv_mass[i]) || m.inv_mass[i] < 0.0f)
             return "particle " + std::to_string(i) + " has an invalid inverse mass";
     }
+    if (!m.start.empty() && m.start.size() != m.positions.size())
+        return "start and rest positions differ in count";
+    for (size_t i = 0; i < m.start.size(); ++i)
+        if (!finite3(m.start[i])) return "particle " + std::to_string(i) + " has a non-finite start position";
     for (size_t k = 0; k < m.constraints.size(); ++k) {
         const DistanceConstraint& c = m.constraints[k];
         if (c.a < 0 || c.a >= n || c.b < 0 || c.b >= n || c.a == c.b)

@@ -59,6 +59,8 @@ struct Collider {
     Vec3 a;                          ///< capsule: one end of the segment (m)
     Vec3 b{0.0f, 1.0f, 0.0f};        ///< capsule: the other end (m)
     std::shared_ptr<const ColliderMesh> mesh;  ///< mesh: surface and SDF (shared, never changed)
+    std::string mesh_file;           ///< mesh: the OBJ file it comes from (load_colliders reads it)
+    float mesh_scale = 1.0f;         ///< mesh: uniform scale of the file's coordinates
 };
 
 /// A sphere collider.
@@ -73,6 +75,10 @@ Collider mesh_collider(std::shared_ptr<const ColliderMesh> mesh, Vec3 translatio
 
 /// Checks one collider: finite fields, positive sizes, a mesh with an SDF. "" when usable.
 std::string validate_collider(const Collider& c);
+
+/// The collider's own x, y and z axes in world space (its rotation, as the solver applies it):
+/// a local point l of a box or mesh is at center + axes[0] l.x + axes[1] l.y + axes[2] l.z.
+void collider_axes(const Collider& c, Vec3 axes[3]);
 
 /// How a collider mesh is built from a polygon soup.
 struct ColliderMeshOptions {
@@ -124,14 +130,14 @@ float collider_distance(const Collider& c, Vec3 p);
 /// Self-collision radius used for `model`: `radius` if > 0, else half the mean rest length
 /// of its stretch constraints (all constraints if it has none; 0.005 m if none at all).
 float effective_collision_radius(const ClothModel& model, float radius);
-/// The cloth's size: the largest extent of its initial positions' bounding box (m).
+/// The cloth's size: the largest extent of its rest positions' bounding box (m).
 float cloth_extent(const ClothModel& model);
 /// "" or why `radius` cannot be used with `model` (not finite, <= 0, larger than the cloth).
 std::string validate_collision_radius(const ClothModel& model, float radius);
 
 /// Interpenetration measure: pairs of particles closer than `distance` that were farther
 /// apart than the self-collision contact distance (2 `radius`, with its rest exclusion) in the
-/// model's initial positions, i.e. the pairs self-collision is meant to keep apart.
+/// model's rest positions, i.e. the pairs self-collision is meant to keep apart.
 long long count_close_pairs(const ClothModel& model, const std::vector<Vec3>& x, float radius, float distance);
 
 }  // namespace drape

@@ -37,7 +37,13 @@ struct Triangle {
 
 /// Particles (structure of arrays), constraints and triangles of one cloth.
 struct ClothModel {
-    std::vector<Vec3> positions;                 ///< initial positions (m)
+    /// Rest positions (m): the shape the builders took the rest lengths from and the one
+    /// self-collision measures "already close" in; also where the particles start unless
+    /// `start` says otherwise.
+    std::vector<Vec3> positions;
+    /// Where the particles start (m) when that is not the rest shape (a folded cloth); empty:
+    /// they start at `positions`.
+    std::vector<Vec3> start;
     std::vector<float> inv_mass;                 ///< inverse masses; 0 = pinned
     std::vector<DistanceConstraint> constraints;  ///< in builder order (solvers reorder by pass)
     std::vector<Triangle> triangles;             ///< surface for rendering and ray picks
@@ -49,6 +55,8 @@ struct ClothModel {
     int num_constraints() const { return static_cast<int>(constraints.size()); }
     /// Count of constraints of one type.
     int count(ConstraintType t) const;
+    /// Where the particles start: `start`, or the rest positions when it is empty.
+    const std::vector<Vec3>& start_positions() const { return start.empty() ? positions : start; }
 };
 
 /// Checks indices, finiteness and sizes; returns an error message or "" when the model is usable.

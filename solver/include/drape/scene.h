@@ -41,6 +41,32 @@ Result<ClothModel> build_grid(const GridSpec& spec);
 /// Sets inverse mass 0 on the chosen particles (grid corners, or for meshes the highest vertices).
 void apply_pins(ClothModel& model, Pins pins);
 
+/// A cloth that starts folded like an accordion along x, from its flat rest shape: the rest
+/// lengths and what self-collision counts as close at rest stay those of the flat cloth.
+struct FoldSpec {
+    int folds = 0;      ///< 0: starts flat; n: n folds, n + 1 layers stacked upward
+    float gap = 0.1f;   ///< distance between neighbouring layers (m)
+};
+
+/// Sets `model.start` to the cloth folded by `spec` (0 folds: nothing changes). The cloth
+/// must lie flat in the x-z plane (as grids and loaded meshes do). Each fold is a half turn of
+/// straight pieces as long as the cloth's mean edge, so a grid's stretch and shear constraints
+/// keep their rest lengths there; its bending constraints across the fold are the only ones
+/// bent. Fails, with a message, for a cloth that is not flat or too narrow for the folds.
+Status fold_cloth(ClothModel& model, const FoldSpec& spec);
+
+/// Several copies of the cloth in one scene (two cloths falling on each other).
+struct CopySpec {
+    int count = 1;                  ///< number of cloths (1: the cloth alone)
+    Vec3 offset{0.0f, 0.3f, 0.0f};  ///< from one copy to the next (m)
+    float turn_deg = 45.0f;         ///< turn about the vertical from one copy to the next (degrees)
+};
+
+/// Appends count - 1 copies of the cloth: copy k moved by k * offset and turned k * turn_deg
+/// about the vertical through the cloth's centre (rest and start positions alike, masses and
+/// pins copied). Fails above kMaxParticles.
+Status copy_cloth(ClothModel& model, const CopySpec& spec);
+
 /// How a scene is solved: the solve mode, its hybrid threshold and the backend.
 struct SolveSetup {
     SolveMode mode = SolveMode::Hybrid;                ///< jacobi, coloring, hybrid or seed
@@ -50,21 +76,28 @@ struct SolveSetup {
 };
 
 /// Everything a simulation is made from. A new kind of input is one field here: the cloth's
-/// source, its pins, the parameters (the colliders live in SimParams, where the solver reads
-/// them: today the sphere and the ground) and the solve setup.
+/// source, its pins, how it starts, the parameters (the colliders and the self-collision switch
+/// live in SimParams, where the solver reads them) and the solve setup.
 struct SceneDesc {
     GridSpec grid;             ///< the cloth when mesh_path is empty (cells, spacing, height)
     std::string mesh_path;     ///< an OBJ file instead of the grid
     float mesh_width = 1.0f;   ///< the mesh is scaled to this width (m), see MeshOptions
     Pins pins = Pins::None;    ///< which particles start pinned
-    SimParams params;          ///< step, substeps, compliance, colliders
+    FoldSpec fold;             ///< folded start (rest shape flat)
+    CopySpec copies;           ///< more than one cloth
+    SimParams params;          ///< step, substeps, compliance, self-collision, colliders
     SolveSetup solve;          ///< mode, hybrid threshold, backend
 };
 
-/// The cloth of a scene: the grid, or the mesh read from mesh_path, with its pins. Mesh repairs
-/// go to `warnings`. Fails with one line (bad grid size, unreadable or unusable mesh).
-/// Defined in drape_io (it reads files).
+/// The cloth of a scene: the grid, or the mesh read from mesh_path, with its pins, folded and
+/// copied as asked. Mesh repairs go to `warnings`. Fails with one line (bad grid size,
+/// unreadable or unusable mesh, folds that do not fit). Defined in drape_io (it reads files).
 Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>* warnings = nullptr);
+
+/// Reads every mesh collider of the scene that has a file (Collider::mesh_file) but no mesh
+/// yet, so the scene can be built again without reading it twice. Repairs go to `warnings`.
+/// Fails with one line naming the collider and the file. Defined in drape_io.
+Status load_colliders(SceneDesc& scene, std::vector<std::string>* warnings = nullptr);
 
 /// The simulation of a scene on `cloth` (from build_cloth). Backend "auto" becomes
 /// auto_backend(); if that picked cuda and it fails to start, it falls back to omp. `note`

@@ -30,7 +30,7 @@ public:
     /// Advances frames one at a time (the dragged particle is held each frame). Fails, naming
     /// the frame, as soon as the state is no longer finite (the caller stops or resets).
     Status step(int frames = 1);
-    /// Back to the model's initial positions, zero velocity, model masses; drag released.
+    /// Back to the model's start positions, zero velocity, model masses; drag released.
     void reset();
     /// The particle state now (positions, velocities, inverse masses with pins but without the
     /// drag): what restore() takes back, e.g. to replay from a recorded frame.

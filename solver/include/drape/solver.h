@@ -94,7 +94,7 @@ public:
 
     /// Name, device and thread count.
     virtual BackendInfo info() const = 0;
-    /// Takes the topology and plan, sets x to the model's positions, v to 0, masses to the model's.
+    /// Takes the topology and plan, sets x to the model's start positions, v to 0, masses to the model's.
     virtual void load(const ClothModel& model, const PassPlan& plan, const SimParams& params) = 0;
     /// Replaces the pass plan (same model); the particle state is kept.
     virtual void set_plan(const PassPlan& plan) = 0;

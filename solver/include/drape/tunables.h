@@ -63,7 +63,7 @@ constexpr int kSelfMaxCandidates = 1024;
 /// Self-collision): larger margins rebuild less often but give longer lists.
 constexpr float kSelfMargin = 0.5f;
 
-/// Self-collision: pairs closer than this many contact distances in the model's initial
+/// Self-collision: pairs closer than this many contact distances in the model's rest
 /// positions are never pushed apart (they are the cloth's own neighbours). Just above 1 so
 /// grid neighbours at exactly one spacing (2 radii by default) are excluded despite rounding.
 constexpr float kSelfRestExclusion = 1.01f;
@@ -84,6 +84,14 @@ constexpr int kSdfDefaultCells = 96;
 /// cells inside the true table edge at 32 and 64 cells (docs/BENCHMARKS.md, Self-collision),
 /// and flat faces are exact, so the allowance is the visible gap there.
 constexpr float kSdfEdgeAllowance = 0.3f;
+
+/// Most folds of a folded start (FoldSpec): each adds a layer and a half turn of cloth; past
+/// a few dozen the panels are narrower than the turns on any cloth the viewer can show.
+constexpr int kMaxFolds = 32;
+
+/// Most copies of a cloth in one scene (CopySpec): a bound for bad input, not a cost limit
+/// (the particle limit applies to the total as well).
+constexpr int kMaxCopies = 64;
 
 /// SDF grid padding around the mesh (cells): particles farther out than this see no contact,
 /// so the cloth's thickness is effectively capped at this many cells.

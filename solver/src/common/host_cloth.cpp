@@ -7,7 +7,7 @@
 namespace drape {
 
 void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params) {
-    x = model.positions;
+    x = model.start_positions();
     v.assign(x.size(), Vec3{});
     prev = x;
     w = model.inv_mass;

@@ -97,7 +97,7 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     loaded_ = true;
 
     ParticleState s;
-    s.x = model.positions;
+    s.x = model.start_positions();
     s.v.assign(np_, Vec3{0.0f, 0.0f, 0.0f});
     s.inv_mass = model.inv_mass;
     set_state(s);  // also the normals of the initial positions, as in the CPU backends

@@ -1,0 +1,23 @@
+// Surfaces of the colliders (spheres, boxes, capsules, meshes) in world space, made from the
+// solver's Collider structs for drawing and framing: no GL here.
+#pragma once
+
+#include <vector>
+
+#include "drape/collision.h"
+#include "render/camera.h"
+
+namespace drape {
+
+/// Appends the collider's surface: `verts` gets x y z nx ny nz per vertex (world space, outward
+/// normals; flat per face for boxes and meshes, smooth for spheres and capsules), `indices`
+/// its triangles (indices into all of `verts`, counter-clockwise seen from outside).
+void append_collider_surface(const Collider& c, std::vector<float>& verts, std::vector<unsigned>& indices);
+
+/// The bounding box of the surface append_collider_surface draws.
+Box collider_bounds(const Collider& c);
+
+/// True when the two colliders have the same shape and place (what drawing depends on).
+bool same_surface(const Collider& a, const Collider& b);
+
+}  // namespace drape
