@@ -7,7 +7,7 @@
 # Needs a build with the viewer (DRAPE_VIEWER=ON) and OSMesa; renders on llvmpipe, as the tests do.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build}
+build=$(cd "${1:-$root/build}" && pwd)
 drape=$build/app/drape
 ui_tests=$build/tests/drape_ui_tests
 [ -x "$drape" ] || { echo "regen_goldens: $drape not built (ninja -C $build drape)" >&2; exit 2; }
@@ -23,6 +23,7 @@ export GALLIUM_DRIVER=llvmpipe MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=2 O
 
 golden=$root/tests/shots/golden
 mkdir -p "$golden"
+cd "$root"  # cases name files from the source root, as the tests run them
 n=0
 while read -r name args; do
   case $name in ''|'#'*) continue ;; esac

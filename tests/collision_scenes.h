@@ -91,5 +91,19 @@ inline ClothModel sphere_drape(int n, float side) {
     return build_grid(g).take();
 }
 
+/// The folded scene of the shot goldens: a 1 m cloth (40 x 40 cells) folded twice, 8 cm
+/// between its three layers, soft in bending so it stays folded, dropped onto the ground.
+inline SceneDesc folded_scene(bool self_collision, int n = 40) {
+    SceneDesc d;
+    d.grid.nx = d.grid.ny = n;
+    d.grid.spacing = 1.0f / static_cast<float>(n);
+    d.fold.folds = 2;
+    d.fold.gap = 0.08f;
+    d.params.sphere = false;
+    d.params.compliance[static_cast<int>(ConstraintType::Bending)] = 1e-2f;
+    d.params.self_collision = self_collision;
+    return d;
+}
+
 }  // namespace scenes
 }  // namespace drape

@@ -2,7 +2,8 @@
 # Included from tests/CMakeLists.txt after find_package(GTest) and include(GoogleTest).
 add_executable(drape_collision_tests
   ${CMAKE_CURRENT_LIST_DIR}/test_self_collision.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_colliders.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_colliders.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_scene_shapes.cpp)
 target_compile_definitions(drape_collision_tests PRIVATE
   DRAPE_COLLIDER_DIR="${CMAKE_CURRENT_LIST_DIR}/../assets/colliders")
 target_link_libraries(drape_collision_tests PRIVATE drape_io GTest::gtest_main drape_warnings)

@@ -28,7 +28,8 @@ target_link_libraries(drape_test_image PUBLIC drape_image PRIVATE ${DRAPE_STB_LI
 add_executable(drape_image_tool ${DRAPE_SHOT_DIR}/image_tool.cpp)
 target_link_libraries(drape_image_tool PRIVATE drape_test_image drape_warnings)
 
-# One test per golden case (tests/shots/cases.txt), so ctest -j runs them side by side.
+# One test per golden case (tests/shots/cases.txt), so ctest -j runs them side by side; run
+# from the source root, so a case names files (colliders) as a user would there.
 file(STRINGS ${DRAPE_SHOT_DIR}/cases.txt _drape_cases REGEX "^[a-z]")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DRAPE_SHOT_DIR}/cases.txt)
 foreach(_line IN LISTS _drape_cases)
@@ -38,7 +39,8 @@ foreach(_line IN LISTS _drape_cases)
     COMMAND ${CMAKE_COMMAND} -E env ${DRAPE_SHOT_ENV}
             DRAPE_BIN=$<TARGET_FILE:drape> IMAGE_TOOL=$<TARGET_FILE:drape_image_tool>
             GOLDEN_DIR=${DRAPE_SHOT_DIR}/golden OUT_DIR=${DRAPE_SHOT_OUT}
-            bash ${DRAPE_SHOT_DIR}/run_shot.sh ${_name} ${_args})
+            bash ${DRAPE_SHOT_DIR}/run_shot.sh ${_name} ${_args}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(shot.${_name} PROPERTIES LABELS shot TIMEOUT 120)
 endforeach()
 

@@ -97,6 +97,27 @@ TEST_P(CudaContactsSwitch, TogglingMidRunStaysEqual) {
 
 INSTANTIATE_TEST_SUITE_P(Variants, CudaContactsSwitch, testing::Values("launch", "graph"), variant_name);
 
+// A folded start (flat rest shape, start positions of their own) and a copied cloth: the
+// device starts from the same positions and keeps the same rest shape as serial.
+TEST_P(CudaContactsSwitch, FoldedAndCopiedClothsMatchSerial) {
+    DRAPE_REQUIRE_CUDA();
+    select_variant(GetParam());
+    SceneDesc d = scenes::folded_scene(true, 24);
+    d.copies.count = 2;
+    Result<ClothModel> model = build_cloth(d);
+    ASSERT_TRUE(model.ok()) << model.error();
+    auto gpu = make_sim(model.value(), "cuda", SolveMode::Hybrid, d.params);
+    auto cpu = make_sim(model.value(), "serial", SolveMode::Hybrid, d.params);
+    ASSERT_TRUE(gpu && cpu);
+    EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << "start";
+    ASSERT_TRUE(gpu->step(40).ok());
+    ASSERT_TRUE(cpu->step(40).ok());
+    EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << GetParam();
+    gpu->reset();
+    cpu->reset();
+    EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << "after reset";
+}
+
 TEST(CudaContactLists, OverflowingListsMatchSerial) {
     DRAPE_REQUIRE_CUDA();
     select_variant("graph");

@@ -6,6 +6,7 @@ add_library(drape_viewer STATIC
   panels.cpp
   panels_scene.cpp
   panels_stats.cpp
+  panels_contacts.cpp
   panels_overlay.cpp
   replay.cpp
   sim_runner.cpp

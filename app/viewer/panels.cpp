@@ -200,6 +200,7 @@ std::vector<Action> Panels::draw(const Simulation& sim, const Stats& stats, UiSt
         solver_panel(sim, stats, ui, out, rects_);
         scene_panel(sim, stats, ui, out, rects_);
         stats_panel(sim, stats, ui);
+        contacts_panel(sim, ui, out, rects_);
         timeline_panel(stats, ui, out, rects_);
     }
     if (ui.view.pass_view) pass_legend(sim, ui, rects_);

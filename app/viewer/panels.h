@@ -30,6 +30,7 @@ struct Action {
         Rebuild,       ///< new cloth from `scene` (params, mode and backend kept)
         Frame,         ///< camera frames the cloth and the colliders as they are now
         Seek,          ///< pause and show recorded `frame` (play continues from it)
+        AddCollider,   ///< append `collider` (a mesh is read from its mesh_file)
     };
     Kind kind = Kind::TogglePause;        ///< what
     SolveMode mode = SolveMode::Hybrid;   ///< for SetMode
@@ -38,6 +39,7 @@ struct Action {
     float fraction = 0.0f;                ///< for SetHybrid
     SceneDesc scene;                      ///< for Rebuild
     long long frame = 0;                  ///< for Seek
+    Collider collider;                    ///< for AddCollider
 };
 
 /// Length of the plotted histories (frames).
@@ -86,6 +88,8 @@ struct UiState {
     std::vector<std::string> backends;  ///< backends selectable here (available_backends())
     std::vector<std::string> meshes;    ///< OBJ files found in the assets' meshes folder
     int mesh_choice = -1;      ///< index into meshes for the next load
+    std::vector<std::string> collider_files;  ///< OBJ files found in the assets' colliders folder
+    int collider_choice = 1;   ///< what "Add collider" adds: sphere, box, capsule, then collider_files
 };
 
 /// The window columns the panels take (left: Solver and Scene, right: Stats) and the timeline
@@ -113,7 +117,9 @@ public:
     /// "paint by pass", "pass type", "Frame", "grid", "cell", "Build grid", "sphere", "radius",
     /// "pins none", "pins top corners", "seed 500x500", "small fast", "mesh", "Load mesh",
     /// "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear", "bending",
-    /// "gravity", "timeline", "play", "pass strip", "pass". Only widgets of drawn windows appear.
+    /// "gravity", "timeline", "play", "pass strip", "pass", "self-collision", "collision radius",
+    /// "friction", "thickness", "collider N" and "remove N" (N from 1), "new collider",
+    /// "Add collider". Only widgets of drawn windows appear.
     const std::map<std::string, std::array<float, 4>>& widget_rects() const { return rects_; }
 
 private:

@@ -27,6 +27,8 @@ ImU32 to_imgui(Rgb c);
 void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
 /// The Scene panel: what runs, a new grid or mesh, the sphere, pins, presets.
 void scene_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
+/// The Contacts panel: self-collision, friction, thickness, the colliders (move, remove, add).
+void contacts_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rects& r);
 /// The Stats panel (read-only: it asks for nothing).
 void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui);
 /// The replay timeline bar: play / pause, the frame slider, memory used.

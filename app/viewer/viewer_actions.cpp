@@ -99,6 +99,15 @@ void ViewerApp::Impl::apply(const Action& a) {
             if (!s.ok()) stats.error = s.error;
             break;
         }
+        case Action::Kind::AddCollider: {
+            SceneDesc with;
+            with.params = sim->params();
+            with.params.colliders.push_back(a.collider);
+            Status s = load_colliders(with);  // a mesh is read here (its SDF takes a moment)
+            if (s.ok()) s = sim->set_params(with.params);
+            stats.error = s.ok() ? "" : s.error;
+            break;
+        }
         case Action::Kind::Rebuild: {
             Status s = rebuild(a.scene);
             if (!s.ok()) stats.error = s.error;

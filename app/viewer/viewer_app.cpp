@@ -42,6 +42,7 @@ std::string find_asset_dir() {
 void ViewerApp::Impl::list_meshes() {
     const std::string assets = find_asset_dir();
     ui.meshes = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/meshes");
+    ui.collider_files = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/colliders");
     if (!ui.meshes.empty()) ui.mesh_choice = 0;
     std::error_code ec;
     for (size_t i = 0; i < ui.meshes.size(); ++i)  // the running mesh, if it is one of them

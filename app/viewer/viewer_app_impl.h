@@ -66,7 +66,8 @@ struct ViewerApp::Impl {
     Impl(Platform& p, std::unique_ptr<Simulation> s, ViewerConfig c)
         : platform(p), sim(std::move(s)), config(std::move(c)) {}
 
-    /// The OBJ files of the assets' meshes folder for the Scene panel, the running one chosen.
+    /// The OBJ files of the assets' meshes folder for the Scene panel, the running one chosen, and
+    /// of its colliders folder for the Contacts panel.
     void list_meshes();
     /// ImGui frame start, input to camera / queued work, the panels.
     void begin_ui(const InputState& in);

@@ -116,5 +116,50 @@ if [ -z "$(command -v nvidia-smi)" ] || ! nvidia-smi -L >/dev/null 2>&1; then
   expect_refused "cuda asked explicitly without a GPU" "cuda" run --backend cuda --grid 4 --frames 1
 fi
 
+# Contacts: the folded cloth piles up without interpenetrating with --self-collision and not
+# without it; the table holds a cloth with no particle inside it; box and capsule colliders.
+fold="--grid 16 --spacing 0.0625 --folds 2 --fold-gap 0.2 --compliance 0,0,1e-2 --no-sphere --frames 90 --backend serial --json"
+"$bin" run $fold >"$tmp/off.json" 2>"$tmp/err" || bad "folded run (off)"
+"$bin" run $fold --self-collision --collision-radius 0.03 >"$tmp/on.json" 2>"$tmp/err" || bad "folded run (on)"
+python3 - "$tmp/off.json" "$tmp/on.json" <<'PY' && ok || bad "self-collision keeps the folded layers apart"
+import json, sys
+off, on = (json.load(open(f)) for f in sys.argv[1:])
+assert off["self_collision"] is False and on["self_collision"] is True, (off, on)
+assert abs(on["collision_radius"] - 0.03) < 1e-6, on["collision_radius"]
+assert off["close_pairs"] > 0 and on["close_pairs"] == 0, (off["close_pairs"], on["close_pairs"])
+assert on["last_frame_stage_ms"]["collision"] > 0 and off["last_frame_stage_ms"]["collision"] == 0
+PY
+"$bin" run --grid 20 --spacing 0.07 --collider "$assets/colliders/table.obj" --no-sphere --friction 0.3 --frames 90 \
+  --backend omp --json >"$tmp/table.json" 2>"$tmp/err" || { bad "table run"; cat "$tmp/err"; }
+python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["colliders"]==1 and r["inside_colliders"]==0 and r["min_y"]>0.3, r' \
+  "$tmp/table.json" && ok || bad "cloth rests on the table, none inside"
+"$bin" run --grid 12 --spacing 0.1 --box 0,0.3,0,0.3,0.3,0.3,0,45,0 --capsule -1,0.2,0,1,0.2,0,0.1 --no-sphere \
+  --copies 2 --frames 60 --json 2>/dev/null | python3 -c 'import json,sys; r=json.load(sys.stdin); assert r["colliders"]==2 and r["inside_colliders"]==0 and r["particles"]==2*169, r' \
+  && ok || bad "box, capsule and copies"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/open.obj"
+printf 'v 0 0 nan\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n' >"$tmp/nan.obj"
+expect_refused "collision radius zero" "--collision-radius" run --self-collision --collision-radius 0
+expect_refused "collision radius negative" "--collision-radius" run --self-collision --collision-radius -0.01
+expect_refused "collision radius nan" "--collision-radius" run --self-collision --collision-radius nan
+expect_refused "collision radius above the cloth" "larger than the cloth" run --grid 4 --spacing 0.1 --self-collision --collision-radius 5
+expect_refused "collider missing" "none.obj" run --grid 4 --collider "$tmp/none.obj"
+expect_refused "collider not closed" "closed" run --grid 4 --collider "$tmp/open.obj"
+expect_refused "collider nan" "nan.obj" run --grid 4 --collider "$tmp/nan.obj"
+expect_refused "box numbers" "--box" run --grid 4 --box 0,1,0,1,1
+expect_refused "box size" "half extents" run --grid 4 --box 0,1,0,1,-1,1
+expect_refused "box junk" "--box" run --grid 4 --box 0,1,x,1,1,1
+expect_refused "capsule nan" "--capsule" run --grid 4 --capsule 0,0,0,1,1,1,nan
+expect_refused "capsule radius" "capsule radius" run --grid 4 --capsule 0,0,0,1,1,1,0
+expect_refused "folds negative" "--folds" run --grid 4 --folds -1
+expect_refused "folds that do not fit" "do not fit" run --grid 8 --folds 6
+"$bin" run --mesh "$assets/meshes/disc.obj" --folds 1 --fold-gap 0.1 --frames 5 --self-collision --backend serial --json 2>/dev/null \
+  | python3 -c 'import json,sys; r=json.load(sys.stdin); assert r["finite"] and r["close_pairs"]==0, r' && ok || bad "a flat mesh folds too"
+expect_refused "fold gap" "--fold-gap" run --grid 4 --folds 1 --fold-gap 0
+expect_refused "copies zero" "--copies" run --grid 4 --copies 0
+expect_refused "copy offset" "--copy-offset" run --grid 4 --copies 2 --copy-offset 0,1
+expect_refused "compliance negative" "--compliance" run --grid 4 --compliance 0,-1,0
+expect_refused "friction" "--friction" run --grid 4 --friction 2
+expect_refused "thickness" "--thickness" run --grid 4 --thickness nan
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

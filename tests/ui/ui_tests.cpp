@@ -48,8 +48,8 @@ protected:
 
     void SetUp() override { open(default_scene(), kStartFrame); }
 
-    // A new viewer (paused, lockstep, reproducible) on `scene` simulated for `frames` frames.
-    void open(const SceneDesc& scene, int frames, bool show_ui = true) {
+    // A new viewer (paused, lockstep, reproducible unless asked) on `scene` simulated for `frames` frames.
+    void open(const SceneDesc& scene, int frames, bool show_ui = true, bool reproducible = true) {
         app_.reset();
         platform_.reset();
         auto p = OsmesaPlatform::create(kWidth, kHeight);
@@ -62,7 +62,7 @@ protected:
         ASSERT_TRUE(sim.value()->step(frames).ok());
         ViewerConfig cfg;
         cfg.lockstep = true;
-        cfg.reproducible = true;
+        cfg.reproducible = reproducible;
         cfg.scene = scene;
         cfg.show_ui = show_ui;
         app_ = std::make_unique<ViewerApp>(*platform_, sim.take(), cfg);
@@ -221,7 +221,7 @@ protected:
 
     // Every recorded widget, label included, lies inside the window it belongs to.
     void expect_no_widget_cut_off() {
-        const char* windows[] = {"Solver", "Scene", "Stats", "Timeline", "Passes"};
+        const char* windows[] = {"Solver", "Scene", "Stats", "Contacts", "Timeline", "Passes"};
         for (const auto& [name, r] : app_->panels().widget_rects()) {
             const ImRect item(r[0], r[1], r[0] + r[2], r[1] + r[3]);
             const ImGuiWindow* home = nullptr;
@@ -583,6 +583,88 @@ TEST_F(UiTest, HeadlessPanelsShowNoWallClockNumbers) {
     EXPECT_EQ(st.sim_ms, 0.0);
     EXPECT_EQ(st.stages.total_ms, 0.0);
     EXPECT_TRUE(st.sim_ms_history.empty());
+}
+
+TEST_F(UiTest, ContactsPanelSwitchesSelfCollision) {
+    ASSERT_FALSE(sim().params().self_collision);
+    click("self-collision");
+    EXPECT_TRUE(sim().params().self_collision);
+    click("Step");
+    EXPECT_EQ(sim().frame(), kStartFrame + 1);
+    EXPECT_GT(sim().solver().stage_times().ms[static_cast<int>(Stage::Collision)], 0.0) << "no contact stage ran";
+    click("self-collision");
+    EXPECT_FALSE(sim().params().self_collision);
+    click("Step");
+    EXPECT_EQ(sim().solver().stage_times().ms[static_cast<int>(Stage::Collision)], 0.0);
+}
+
+TEST_F(UiTest, TheStatsPanelTimesTheContactStage) {
+    SceneDesc scene = default_scene();
+    scene.params.self_collision = true;
+    open(scene, 0, true, false);  // wall-clock numbers shown
+    click("Pause");
+    for (int i = 0; i < 5; ++i) frame();
+    click("Pause");
+    EXPECT_GT(app_->stats().stages.ms[static_cast<int>(Stage::Collision)], 0.0) << "the panel shows no contact time";
+}
+
+TEST_F(UiTest, ContactsPanelAddsMovesAndRemovesColliders) {
+    SceneDesc flat = default_scene();
+    flat.grid.spacing = 0.03f;  // a 1.2 m cloth, small next to the colliders
+    flat.params.sphere = false;
+    open(flat, 0);
+    choose("new collider", "box");
+    click("Add collider");
+    ASSERT_EQ(sim().params().colliders.size(), 1u);
+    const Collider box = sim().params().colliders[0];
+    EXPECT_EQ(box.type, ColliderType::Box);
+    EXPECT_EQ(box.center.y, box.half_extents.y) << "a new collider stands on the ground";
+    EXPECT_NEAR(box.center.x, 0.0f, 1e-4f) << "... under the cloth";
+    // Drag the x field 40 px to the right: 0.01 m a pixel.
+    frame();  // the panel grew by a row: one more frame and its widgets are where they are drawn
+    const ImRect at = panel_widget("collider 1");
+    const ImVec2 p(at.Min.x + at.GetWidth() / 6.0f, at.GetCenter().y);
+    platform_->set_mouse(p.x, p.y, false);
+    frame();
+    platform_->set_mouse(p.x, p.y, true);
+    frame();
+    for (int k = 1; k <= 4; ++k) {
+        platform_->set_mouse(p.x + 10.0f * k, p.y, true);
+        frame();
+    }
+    platform_->set_mouse(p.x + 40.0f, p.y, false);
+    frame();
+    park_mouse();
+    frame();
+    const Collider moved = sim().params().colliders[0];
+    EXPECT_NEAR(moved.center.x, box.center.x + 0.4f, 0.05f);
+    EXPECT_EQ(moved.center.y, box.center.y);
+    choose("new collider", "capsule");
+    click("Add collider");
+    frame();
+    ASSERT_EQ(sim().params().colliders.size(), 2u);
+    EXPECT_EQ(sim().params().colliders[1].type, ColliderType::Capsule);
+    click("Pause");
+    for (int i = 0; i < 60; ++i) frame();  // the cloth falls onto both
+    click("Pause");
+    for (const Vec3& x : sim().positions())
+        for (const Collider& c : sim().params().colliders) ASSERT_GE(collider_distance(c, x), 0.0f) << "inside";
+    expect_golden("ui_g30_serial_jacobi_f060_box_capsule");
+    choose("new collider", "table.obj");
+    click("Add collider");
+    frame();
+    ASSERT_EQ(sim().params().colliders.size(), 3u);
+    ASSERT_TRUE(sim().params().colliders[2].mesh) << app_->stats().error;
+    EXPECT_EQ(sim().params().colliders[2].mesh->name, "table.obj");
+    click("remove 1");
+    frame();
+    ASSERT_EQ(sim().params().colliders.size(), 2u);
+    EXPECT_EQ(sim().params().colliders[0].type, ColliderType::Capsule);
+    click("remove 1");
+    frame();
+    click("remove 1");
+    EXPECT_TRUE(sim().params().colliders.empty());
+    expect_no_widget_cut_off();
 }
 
 TEST(Replay, KeepsTheNewestFramesWithinItsBoundsAndDropsAScrubbedAwayBranch) {

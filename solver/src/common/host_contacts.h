@@ -27,7 +27,7 @@ struct SelfCollisionStats {
 /// Self-collision and collider state of one CPU cloth.
 class HostContacts {
 public:
-    /// Takes the model's initial positions as the rest shape and the parameters.
+    /// Takes the model's rest positions and the parameters.
     void load(const ClothModel& model, const SimParams& params);
     /// New parameters (switch, radius, friction, colliders); lists are rebuilt next substep.
     void set_params(const SimParams& params);
@@ -49,7 +49,7 @@ private:
     void rebuild(const Vec3* x, int n);
     void fill_buckets(int n);
 
-    std::vector<Vec3> rest_;      // initial positions
+    std::vector<Vec3> rest_;      // rest positions (what "close at rest" is measured in)
     float model_radius_ = 0.0f;   // default radius of the model (half its mean edge)
     float radius_ = 0.0f;
     bool self_on_ = false;

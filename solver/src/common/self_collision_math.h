@@ -1,7 +1,7 @@
 // Self-collision formulas, written once for every backend (CUDA compiles them as
 // __host__ __device__). Every particle is a sphere of radius r; pairs closer than the contact
 // distance D = 2r are pushed apart, with friction, except pairs closer than D in the model's
-// initial positions (the cloth's own neighbours).
+// rest positions (the cloth's own neighbours).
 //
 // Neighbour search is a dense spatial hash: cells of the query distance D (1 + margin), each
 // particle's cell hashed into a table of 2n to 4n buckets, the buckets filled by a counting sort

@@ -21,7 +21,7 @@ namespace cuda {
 /// Self-collision and collider state of one cloth on the device.
 class CudaContacts {
 public:
-    /// Uploads the rest shape (the model's initial positions) and applies the parameters.
+    /// Uploads the rest shape (the model's rest positions) and applies the parameters.
     void load(const ClothModel& model, const SimParams& params);
     /// New switch, radius, friction or colliders (mesh SDFs re-uploaded only when they change).
     void set_params(const SimParams& params);

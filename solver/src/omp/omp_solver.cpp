@@ -76,8 +76,10 @@ public:
                         }
                     }
 
-                    cloth_.contacts.apply(x, prev, w, n);  // self-collision, colliders (if on)
-                    if (master) clock.mark(times_, Stage::Collision);
+                    if (cloth_.contacts.active()) {  // the same answer on every thread
+                        cloth_.contacts.apply(x, prev, w, n);  // self-collision, colliders
+                        if (master) clock.mark(times_, Stage::Collision);
+                    }
 #pragma omp for schedule(static)
                     for (int i = 0; i < n; ++i) v[i] = substep_velocity(k, x[i], prev[i]);
                     if (master) clock.mark(times_, Stage::Velocity);

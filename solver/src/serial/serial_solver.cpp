@@ -33,8 +33,10 @@ public:
                         clock.mark(times_, Stage::SolveJacobi);
                     }
                 }
-                cloth_.contacts.apply(cloth_.x.data(), cloth_.prev.data(), cloth_.w.data(), cloth_.n());
-                clock.mark(times_, Stage::Collision);
+                if (cloth_.contacts.active()) {  // else no stage at all: its time is 0
+                    cloth_.contacts.apply(cloth_.x.data(), cloth_.prev.data(), cloth_.w.data(), cloth_.n());
+                    clock.mark(times_, Stage::Collision);
+                }
                 update_velocities();
                 clock.mark(times_, Stage::Velocity);
             }
