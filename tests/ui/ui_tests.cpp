@@ -649,6 +649,8 @@ TEST_F(UiTest, ContactsPanelAddsMovesAndRemovesColliders) {
     click("Pause");
     for (const Vec3& x : sim().positions())
         for (const Collider& c : sim().params().colliders) ASSERT_GE(collider_distance(c, x), 0.0f) << "inside";
+    press('f');  // framed: the cloth and both colliders
+    expect_scene_in_view("colliders");
     expect_golden("ui_g30_serial_jacobi_f060_box_capsule");
     choose("new collider", "table.obj");
     click("Add collider");
