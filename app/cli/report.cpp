@@ -91,16 +91,18 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
         {"finite", ps.finite},
         {"state_hash", hash_hex(state_hash(x))},
     };
-    // What contacts left: pairs closer than one radius that were not neighbours at rest (self-
-    // collision keeps them 2 radii apart), and particles inside a collider.
-    const float radius = effective_collision_radius(sim.model(), sim.params().collision_radius);
     r["self_collision"] = sim.params().self_collision;
-    r["collision_radius"] = radius;
-    r["close_pairs"] = count_close_pairs(sim.model(), x, radius, radius);
+    r["collision_radius"] = effective_collision_radius(sim.model(), sim.params().collision_radius);
     r["colliders"] = sim.params().colliders.size();
-    r["inside_colliders"] = inside_colliders(sim.params().colliders, x);
     if (!note.empty()) r["note"] = note;
     return r;
+}
+
+void add_contact_report(nlohmann::json& r, const Simulation& sim) {
+    const std::vector<Vec3> x = sim.positions();
+    const float radius = effective_collision_radius(sim.model(), sim.params().collision_radius);
+    r["close_pairs"] = count_close_pairs(sim.model(), x, radius, radius);
+    r["inside_colliders"] = inside_colliders(sim.params().colliders, x);
 }
 
 std::string format_report(const nlohmann::json& r) {
@@ -116,8 +118,9 @@ std::string format_report(const nlohmann::json& r) {
       << "  stretch error mean " << r["stretch_error_mean"].get<double>() << ", max "
       << r["stretch_error_max"].get<double>() << "\n"
       << "  min y " << r["min_y"].get<double>() << ", mean y " << r["mean_y"].get<double>() << ", hash "
-      << r["state_hash"].get<std::string>() << "\n"
-      << "  self-collision " << (r["self_collision"].get<bool>() ? "on" : "off") << " (radius "
+      << r["state_hash"].get<std::string>() << "\n";
+    if (!r.contains("close_pairs")) return o.str();
+    o << "  self-collision " << (r["self_collision"].get<bool>() ? "on" : "off") << " (radius "
       << r["collision_radius"].get<double>() << " m), " << r["close_pairs"] << " pairs closer than the radius; "
       << r["colliders"] << " colliders, " << r["inside_colliders"] << " particles inside them\n";
     return o.str();

@@ -15,10 +15,15 @@ namespace drape {
 Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms);
 
 /// The report: backend, device, threads, mode, sizes, colors, passes, timings (the median of
-/// `frame_ms`), errors, hash.
+/// `frame_ms`), errors, hash, self-collision switch and radius, collider count.
 nlohmann::json make_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note);
 
-/// A short human-readable version of the report.
+/// Adds what the contacts left (`drape run` only: a pass over every particle and collider):
+/// close_pairs, pairs closer than one collision radius that were not neighbours at rest (self-
+/// collision keeps them two radii apart), and inside_colliders, particles inside a collider.
+void add_contact_report(nlohmann::json& r, const Simulation& sim);
+
+/// A short human-readable version of the report (with the contact line when it has one).
 std::string format_report(const nlohmann::json& r);
 
 }  // namespace drape

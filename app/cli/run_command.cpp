@@ -34,6 +34,7 @@ int run(const SceneOptions& opts, bool json_out) {
     Status st = run_frames(*sim.value(), opts.frames, frame_ms);
     if (!st.ok()) return fail(st.error, 1);
     nlohmann::json r = make_report(*sim.value(), frame_ms, note);
+    add_contact_report(r, *sim.value());
     if (json_out)
         std::cout << r.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
     else
