@@ -1,6 +1,7 @@
 // Self-collision and colliders on the CUDA backend against the serial reference: bitwise-equal
-// positions, velocities and normals in both ways of issuing a frame, with the switch toggled
-// mid-run (the graph is captured again), and with lists that overflow. Skips without a device.
+// positions, velocities and normals in every way of issuing a frame (the contact kernels are
+// plain launches between the programmatic ones of graph-pdl), with the switch toggled mid-run
+// (the graph is captured again), and with lists that overflow. Skips without a device.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -17,7 +18,7 @@ namespace drape {
 namespace cuda_test {
 namespace {
 
-const char* const kVariants[] = {"launch", "graph", "auto"};
+const char* const kVariants[] = {"launch", "graph", "graph-pdl", "auto"};
 
 // A soft pile with every kind of collider: a tilted box, a capsule, a sphere and the table.
 SimParams contact_params() {
@@ -56,8 +57,9 @@ TEST_P(CudaContactVariants, MatchesSerialBitwise) {
     auto gpu = make_sim(model, "cuda", SolveMode::Hybrid, p);
     auto cpu = make_sim(model, "serial", SolveMode::Hybrid, p);
     ASSERT_TRUE(gpu && cpu);
+    // graph-pdl runs as the plain graph before sm_90; auto picks one of the two graphs here.
     const std::string v = GetParam();
-    const std::string expect = v == "auto" ? "(graph)" : "(" + v + ")";  // auto issues the graph
+    const std::string expect = v == "auto" || v == "graph-pdl" ? "(graph" : "(" + v + ")";
     EXPECT_NE(gpu->solver().info().device.find(expect), std::string::npos) << gpu->solver().info().device;
     for (int checkpoint : {10, 40}) {
         ASSERT_TRUE(gpu->step(checkpoint - static_cast<int>(gpu->frame())).ok());
@@ -95,7 +97,7 @@ TEST_P(CudaContactsSwitch, TogglingMidRunStaysEqual) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Variants, CudaContactsSwitch, testing::Values("launch", "graph"), variant_name);
+INSTANTIATE_TEST_SUITE_P(Variants, CudaContactsSwitch, testing::Values("launch", "graph", "graph-pdl"), variant_name);
 
 // A folded start (flat rest shape, start positions of their own) and a copied cloth: the
 // device starts from the same positions and keeps the same rest shape as serial.

@@ -85,7 +85,14 @@ TEST(SelfCollision, SameBitsForAnyThreadCountAndRun) {
         const Outcome ref = run(m, p, 50, "serial", mode);
         ASSERT_TRUE(ref.finite);
         EXPECT_EQ(run(m, p, 50, "serial", mode).hash, ref.hash);
-        for (int threads : {1, 2, 3}) EXPECT_EQ(run(m, p, 50, "omp", mode, threads).hash, ref.hash) << threads;
+        for (int threads : {0, 1, 2, 3}) EXPECT_EQ(run(m, p, 50, "omp", mode, threads).hash, ref.hash) << threads;
+        // The plain loops (contacts on Vec3 arrays) and the vector kernels (on their 4-float arrays).
+        SolverOptions plain;
+        plain.reference = true;
+        auto loops = Simulation::create(m, p, "serial", mode, plain);
+        ASSERT_TRUE(loops.ok()) << loops.error();
+        ASSERT_TRUE(loops.value()->step(50).ok());
+        EXPECT_EQ(state_hash(loops.value()->positions()), ref.hash) << "reference loops";
     }
 }
 

@@ -116,41 +116,54 @@ std::string validate_collider(const Collider& c) {
 
 void collider_axes(const Collider& c, Vec3 axes[3]) { rotation_axes(c.rotation_deg, &axes[0], &axes[1], &axes[2]); }
 
+namespace {
+
+// The item of one collider, its SDF (if any) at offset 0.
+ColliderItem collider_item(const Collider& c) {
+    ColliderItem it;
+    it.type = static_cast<int32_t>(c.type);
+    it.center = c.type == ColliderType::Capsule ? c.a : c.center;
+    rotation_axes(c.rotation_deg, &it.u, &it.v, &it.w);
+    it.half = c.half_extents;
+    it.radius = c.radius;
+    it.ab = c.b - c.a;
+    const float ab2 = dot(it.ab, it.ab);
+    it.inv_ab2 = ab2 > 0.0f ? 1.0f / ab2 : 0.0f;
+    if (c.type == ColliderType::Mesh && c.mesh) {
+        const SdfGrid& g = c.mesh->sdf;
+        it.nx = g.nx;
+        it.ny = g.ny;
+        it.nz = g.nz;
+        it.sdf_origin = g.origin;
+        it.sdf_inv_cell = 1.0f / g.cell;
+        it.extra_reach = kSdfEdgeAllowance * g.cell;
+    }
+    return it;
+}
+
+}  // namespace
+
 ColliderSet make_collider_set(const std::vector<Collider>& colliders) {
     ColliderSet set;
     for (const Collider& c : colliders) {
-        ColliderItem it;
-        it.type = static_cast<int32_t>(c.type);
-        it.center = c.type == ColliderType::Capsule ? c.a : c.center;
-        rotation_axes(c.rotation_deg, &it.u, &it.v, &it.w);
-        it.half = c.half_extents;
-        it.radius = c.radius;
-        it.ab = c.b - c.a;
-        const float ab2 = dot(it.ab, it.ab);
-        it.inv_ab2 = ab2 > 0.0f ? 1.0f / ab2 : 0.0f;
-        if (c.type == ColliderType::Mesh && c.mesh) {
-            const SdfGrid& g = c.mesh->sdf;
-            it.nx = g.nx;
-            it.ny = g.ny;
-            it.nz = g.nz;
-            it.sdf_origin = g.origin;
-            it.sdf_inv_cell = 1.0f / g.cell;
+        ColliderItem it = collider_item(c);
+        const bool mesh = c.type == ColliderType::Mesh && c.mesh;
+        if (mesh) {
             it.sdf_offset = static_cast<int64_t>(set.sdf.size());
-            it.extra_reach = kSdfEdgeAllowance * g.cell;
-            set.sdf.insert(set.sdf.end(), g.values.begin(), g.values.end());
-            set.meshes.push_back(c.mesh.get());
-        } else {
-            set.meshes.push_back(nullptr);
+            set.sdf.insert(set.sdf.end(), c.mesh->sdf.values.begin(), c.mesh->sdf.values.end());
         }
+        set.meshes.push_back(mesh ? c.mesh.get() : nullptr);
         set.items.push_back(it);
     }
     return set;
 }
 
 float collider_distance(const Collider& c, Vec3 p) {
-    const ColliderSet set = make_collider_set({c});
+    // The mesh's own SDF values (no copy): this is called per particle by checks and reports.
+    const ColliderItem it = collider_item(c);
+    const float* sdf = c.type == ColliderType::Mesh && c.mesh ? c.mesh->sdf.values.data() : nullptr;
     Vec3 n;
-    return collider_eval(set.items[0], set.sdf.data(), p, &n);
+    return collider_eval(it, sdf, p, &n);
 }
 
 float effective_collision_radius(const ClothModel& model, float radius) {

@@ -9,6 +9,12 @@ namespace drape {
 /// refused up front so a typo never tries to allocate terabytes.
 constexpr long long kMaxParticles = 1LL << 24;
 
+/// Largest OBJ file read, per particle of the limit (kMaxParticles: 4 GiB). A vertex written
+/// with full float precision, its normal and texture coordinate lines and its share of about
+/// two triangles with v/vt/vn corners take ~210 bytes; a file larger than the limit allows
+/// cannot become an accepted cloth, and the reader stops before reading it (or /dev/zero) whole.
+constexpr long long kObjBytesPerParticle = 256;
+
 /// Shortest substep accepted (s). Float32 positions of metre-scale coordinates round away a
 /// move below ~1e-7 m: with g dt^2 under that (dt < ~1e-4 s) a resting particle never starts
 /// to fall (v = (x - p) / dt resets it to 0), and dt^2 underflows for absurd steps.
@@ -40,6 +46,30 @@ constexpr int kRecolorRounds = 4;
 /// more overshoots (a fan vertex with 96 diverged to NaN in 14 frames). Up to 12 the scale is
 /// exactly s, so grids give bitwise the seed's update.
 constexpr int kJacobiFullValence = 12;
+
+/// omp: consecutive independent or Jacobi passes smaller than this (constraints) run on one
+/// thread as one stretch between two barriers. A barrier costs about as much as solving a few
+/// hundred constraints with spinning waits and tens of microseconds with sleeping ones, so a
+/// tail of tiny passes (a fan's centre needs one color per constraint) paid a wake-up each
+/// (docs/BENCHMARKS.md, "CPU kernels").
+constexpr int kSerialPassMax = 1024;
+
+/// omp with automatic threads: frames between two probes of another thread count, first and
+/// at most. A probe runs part of a frame at a count that is usually slower; the interval
+/// doubles after each losing probe, so on a steady machine probes cost well under 1 % of the
+/// time, and a change of load is noticed within the cap (about a second at 60 frames/s).
+constexpr int kGovernorMinInterval = 4;
+constexpr int kGovernorMaxInterval = 64;  ///< see kGovernorMinInterval
+/// Substeps of a probe frame run at the probed count (the rest at the current one): enough
+/// to time (5 of the default 30), few enough that a probe at a count that stalls on a busy
+/// machine costs a fraction of a frame.
+constexpr int kGovernorProbeSubsteps = 5;
+/// A probe must beat the current count's recent median time per substep by this fraction
+/// (twice in a row) to replace it: frame times on a shared machine scatter by a few percent.
+constexpr double kGovernorMargin = 0.05;
+/// The current count's recent median rising by this factor over its best means the machine
+/// changed: probing restarts at the shortest interval.
+constexpr double kGovernorSlowdown = 1.3;
 
 /// Ray picks ignore hits closer than this along the ray (m), e.g. the camera plane.
 constexpr float kPickMinDistance = 1e-4f;

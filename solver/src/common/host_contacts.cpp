@@ -46,8 +46,19 @@ SelfCollisionStats HostContacts::stats() const {
     return s;
 }
 
-void HostContacts::apply(Vec3* x, const Vec3* prev, const float* w, int n) {
-    if (self_on_) self_collide(x, prev, w, n);
+namespace {
+
+void store3(float* base, int stride, int j, Vec3 v) {
+    float* p = base + static_cast<int64_t>(j) * stride;
+    p[0] = v.x;
+    p[1] = v.y;
+    p[2] = v.z;
+}
+
+}  // namespace
+
+void HostContacts::apply(const ContactArrays& a, int n) {
+    if (self_on_) self_collide(a, n);
     if (!set_.items.empty()) {
         ColliderView v;
         v.items = set_.items.data();
@@ -56,47 +67,50 @@ void HostContacts::apply(Vec3* x, const Vec3* prev, const float* w, int n) {
         v.reach = reach_;
         v.friction = friction_;
 #pragma omp for schedule(static)
-        for (int i = 0; i < n; ++i) collide_particle(v, w[i], prev[i], x[i]);
+        for (int i = 0; i < n; ++i) {
+            Vec3 x = load3(a.x, a.stride, i);
+            collide_particle(v, a.w[i], load3(a.prev, a.stride, i), x);
+            store3(a.x, a.stride, i, x);
+        }
     }
 }
 
-void HostContacts::self_collide(Vec3* x, const Vec3* prev, const float* w, int n) {
+void HostContacts::self_collide(const ContactArrays& a, int n) {
     // Have the particles moved apart by more than the margin? Each thread boxes its share.
 #pragma omp single
     thread_box_.assign(static_cast<size_t>(omp_get_num_threads()), DisplacementBox{});
     DisplacementBox mine;
 #pragma omp for schedule(static) nowait
-    for (int i = 0; i < n; ++i) grow_box(mine, x[i], built_[i]);
+    for (int i = 0; i < n; ++i) grow_box(mine, load3(a.x, a.stride, i), built_[i]);
     thread_box_[static_cast<size_t>(omp_get_thread_num())] = mine;
 #pragma omp barrier
     DisplacementBox all;
     for (const DisplacementBox& b : thread_box_)
-        for (int a = 0; a < 3; ++a) {
-            all.k[a] = std::min(all.k[a], b.k[a]);
-            all.k[3 + a] = std::max(all.k[3 + a], b.k[3 + a]);
+        for (int k = 0; k < 3; ++k) {
+            all.k[k] = std::min(all.k[k], b.k[k]);
+            all.k[3 + k] = std::max(all.k[3 + k], b.k[3 + k]);
         }
-    if (force_ || lists_stale(all.k, self_)) rebuild(x, n);
+    if (force_ || lists_stale(all.k, self_)) rebuild(a.x, a.stride, n);
 
-    const float* xf = &x[0].x;
-    const float* pf = &prev[0].x;
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i)
-        out_[i] = self_contact_position(i, self_, xf, pf, 3, w, 1, &list_[static_cast<size_t>(i) * kSelfMaxNeighbours],
-                                        list_count_[i]);
+        out_[i] = self_contact_position(i, self_, a.x, a.prev, a.stride, a.w, 1,
+                                        &list_[static_cast<size_t>(i) * kSelfMaxNeighbours], list_count_[i]);
 #pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) x[i] = out_[i];
+    for (int i = 0; i < n; ++i) store3(a.x, a.stride, i, out_[i]);
 }
 
 // Called by every thread of the team (or one thread outside a region).
-void HostContacts::rebuild(const Vec3* x, int n) {
+void HostContacts::rebuild(const float* x, int stride, int n) {
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
-        const Cell c = cell_of(x[i], self_.inv_cell);
+        const Vec3 xi = load3(x, stride, i);
+        const Cell c = cell_of(xi, self_.inv_cell);
         cells_[3 * static_cast<size_t>(i)] = c.x;
         cells_[3 * static_cast<size_t>(i) + 1] = c.y;
         cells_[3 * static_cast<size_t>(i) + 2] = c.z;
         bucket_of_[i] = cell_bucket(c.x, c.y, c.z, self_.table);
-        built_[i] = x[i];
+        built_[i] = xi;
     }
 #pragma omp single
     {
@@ -108,7 +122,7 @@ void HostContacts::rebuild(const Vec3* x, int n) {
     for (int k = 0; k < n; ++k) {  // copies next to the entries: a bucket is one sweep
         const int j = bucket_entries_[k];
         for (int a = 0; a < 3; ++a) entry_cells_[3 * static_cast<size_t>(k) + a] = cells_[3 * static_cast<size_t>(j) + a];
-        entry_x_[k] = x[j];
+        entry_x_[k] = load3(x, stride, j);
     }
     BucketView bv;
     bv.start = bucket_start_.data();
@@ -119,7 +133,7 @@ void HostContacts::rebuild(const Vec3* x, int n) {
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
         const int32_t* c = &cells_[3 * static_cast<size_t>(i)];
-        list_count_[i] = self_query(i, x[i], Cell{c[0], c[1], c[2]}, self_, rest_.data(), bv,
+        list_count_[i] = self_query(i, load3(x, stride, i), Cell{c[0], c[1], c[2]}, self_, rest_.data(), bv,
                                     &list_[static_cast<size_t>(i) * kSelfMaxNeighbours]);
     }
 }

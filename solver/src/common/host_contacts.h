@@ -24,6 +24,16 @@ struct SelfCollisionStats {
     long long listed = 0;      ///< partners in the last lists (sum over particles)
 };
 
+/// A cloth's particles as the contact stage reads them: positions and the substep's start
+/// positions, `stride` floats per particle with xyz first (3: arrays of Vec3; 4: the vector
+/// kernels' arrays, cpu/cpu_kernels.h), and the inverse masses (one float each).
+struct ContactArrays {
+    float* x = nullptr;          ///< positions (read and written)
+    const float* prev = nullptr;  ///< positions at the substep's start
+    int stride = 3;               ///< floats per particle in x and prev
+    const float* w = nullptr;     ///< inverse masses
+};
+
 /// Self-collision and collider state of one CPU cloth.
 class HostContacts {
 public:
@@ -38,15 +48,17 @@ public:
     /// Runs the contacts on positions x (prev: the substep's start, w: inverse masses). Call
     /// from every thread of an OpenMP team, or from outside any parallel region (never from
     /// one thread inside a region: its work-sharing would wait for the others).
-    void apply(Vec3* x, const Vec3* prev, const float* w, int n);
+    void apply(const ContactArrays& a, int n);
+    /// apply() on arrays of Vec3.
+    void apply(Vec3* x, const Vec3* prev, const float* w, int n) { apply(ContactArrays{&x[0].x, &prev[0].x, 3, w}, n); }
     /// Counters (lists as of the last rebuild).
     SelfCollisionStats stats() const;
     /// The radius in use (m).
     float radius() const { return radius_; }
 
 private:
-    void self_collide(Vec3* x, const Vec3* prev, const float* w, int n);
-    void rebuild(const Vec3* x, int n);
+    void self_collide(const ContactArrays& a, int n);
+    void rebuild(const float* x, int stride, int n);
     void fill_buckets(int n);
 
     std::vector<Vec3> rest_;      // rest positions (what "close at rest" is measured in)
