@@ -182,6 +182,14 @@ TEST(Copies, AppendTurnedAndRaisedCopiesThatCollideWithEachOther) {
     EXPECT_FALSE(build_cloth(d).ok());
 }
 
+TEST(SceneColliders, TypesByName) {
+    for (ColliderType t : {ColliderType::Sphere, ColliderType::Box, ColliderType::Capsule, ColliderType::Mesh})
+        EXPECT_EQ(parse_collider_type(to_string(t)).value(), t);
+    const Result<ColliderType> bad = parse_collider_type("cone");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().find("sphere, box, capsule or mesh"), std::string::npos) << bad.error();
+}
+
 TEST(SceneColliders, MeshCollidersAreReadOnceFromTheirFiles) {
     SceneDesc d;
     Collider table;

@@ -23,6 +23,15 @@ const char* to_string(ColliderType t) {
     return "unknown";
 }
 
+Result<ColliderType> parse_collider_type(const std::string& name) {
+    std::vector<std::string> names;
+    for (ColliderType t : {ColliderType::Sphere, ColliderType::Box, ColliderType::Capsule, ColliderType::Mesh}) {
+        if (name == to_string(t)) return t;
+        names.push_back(to_string(t));
+    }
+    return Result<ColliderType>::failure("unknown collider type '" + name + "' (choose " + choice_list(names) + ")");
+}
+
 Collider sphere_collider(Vec3 center, float radius) {
     Collider c;
     c.type = ColliderType::Sphere;

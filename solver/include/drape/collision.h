@@ -24,6 +24,8 @@ enum class ColliderType : int32_t {
 };
 /// Lower-case name ("sphere", "box", "capsule", "mesh").
 const char* to_string(ColliderType t);
+/// The type of a to_string() name; fails naming the choices.
+Result<ColliderType> parse_collider_type(const std::string& name);
 
 /// A signed distance field sampled on a regular grid: negative inside. Nodes are at
 /// origin + (i, j, k) * cell; values are stored with x fastest, then y, then z.
