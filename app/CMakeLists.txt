@@ -12,6 +12,8 @@ add_library(drape_cli STATIC
   cli/run_command.cpp
   cli/bench_command.cpp
   cli/report.cpp
+  cli/progress.cpp
+  cli/interrupt.cpp
 )
 target_include_directories(drape_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(drape_cli PUBLIC drape_solver drape_io CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -1,7 +1,9 @@
-# drape_io: reads cloth meshes from files (Wavefront OBJ through Debian's tinyobjloader) and
-# builds scenes (src/scene.cpp: a scene's cloth may be such a mesh). Kept apart from
-# drape_solver so the solver and its GPU backend have no file-format deps.
+# drape_io: file formats. Reads cloth meshes (Wavefront OBJ through Debian's tinyobjloader) and
+# scene files (JSON through nlohmann-json), builds scenes (src/scene.cpp: a scene's cloth may be
+# such a mesh), writes files atomically and exports frames (OBJ sequences, USD stages). Kept
+# apart from drape_solver so the solver and its GPU backend have no file-format deps.
 find_package(tinyobjloader REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 file(GLOB DRAPE_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
 add_library(drape_io STATIC ${DRAPE_IO_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/scene.cpp)
 target_include_directories(drape_io
@@ -9,4 +11,4 @@ target_include_directories(drape_io
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(drape_io
   PUBLIC drape_solver
-  PRIVATE tinyobjloader::tinyobjloader drape_warnings)
+  PRIVATE tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json drape_warnings)

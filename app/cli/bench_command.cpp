@@ -91,6 +91,7 @@ int run_bench(const BenchOptions& o) {
                 (o.use_meshes() ? so.mesh : so.grid) = scene;
                 so.backend = b;
                 so.mode = m;
+                so.also_given = {o.use_meshes() ? "--mesh" : "--grid", "--backend", "--mode"};
                 const int code = bench_one(o, so);
                 if (code == 2) return 2;
                 if (code != 0) exit_code = code;
@@ -106,7 +107,7 @@ void register_bench_command(CLI::App& root, int& exit_code) {
     CLI::App* cmd = root.add_subcommand("bench", "time backends x modes x sizes; one JSON line per run");
     add_scene_options(cmd, o->scene);
     // bench takes its scenes from the lists below, not from the single-scene options.
-    for (const char* single : {"--grid", "--mesh", "--backend", "--mode"}) cmd->remove_option(cmd->get_option(single));
+    for (const char* single : {"--scene", "--grid", "--mesh", "--backend", "--mode"}) cmd->remove_option(cmd->get_option(single));
     cmd->add_option("--backends", o->backends, "comma-separated backends")->capture_default_str();
     cmd->add_option("--modes", o->modes, "comma-separated modes (seed = the seed demo's split)")
         ->capture_default_str();

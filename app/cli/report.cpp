@@ -7,12 +7,18 @@
 
 namespace drape {
 
-Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms) {
+Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks) {
     frame_ms.clear();
     for (int f = 0; f < frames; ++f) {
         Status st = sim.step(1);
         if (!st.ok()) return st;
         frame_ms.push_back(sim.solver().stage_times().total_ms);
+        if (hooks.after_frame) {
+            st = hooks.after_frame(sim);
+            if (!st.ok()) return st;
+        }
+        if (hooks.progress) hooks.progress(f + 1);
+        if (hooks.stop && hooks.stop()) break;
     }
     return Status::success();
 }
@@ -84,8 +90,9 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
 
 std::string format_report(const nlohmann::json& r) {
     std::ostringstream o;
-    o << "drape run: " << r["scene"].get<std::string>() << ", " << r["particles"] << " particles, "
-      << r["constraints"] << " constraints\n"
+    const bool interrupted = r.value("interrupted", false);
+    o << "drape run" << (interrupted ? " (interrupted)" : "") << ": " << r["scene"].get<std::string>() << ", "
+      << r["particles"] << " particles, " << r["constraints"] << " constraints\n"
       << "  backend " << r["backend"].get<std::string>() << " (" << r["device"].get<std::string>() << ", "
       << r["threads"] << " threads), mode " << r["mode"].get<std::string>() << "\n"
       << "  colors " << r["colors"] << " (max valence " << r["max_valence"] << "), passes "
@@ -96,6 +103,14 @@ std::string format_report(const nlohmann::json& r) {
       << r["stretch_error_max"].get<double>() << "\n"
       << "  min y " << r["min_y"].get<double>() << ", mean y " << r["mean_y"].get<double>() << ", hash "
       << r["state_hash"].get<std::string>() << "\n";
+    if (r.contains("exported")) {
+        const nlohmann::json& x = r["exported"];
+        o << "  exported " << x["frames"] << " frames (" << x["first_frame"] << " to " << x["last_frame"] << ")";
+        if (x.contains("obj_dir")) o << " to " << x["obj_dir"].get<std::string>() << "/";
+        if (x.contains("obj_dir") && x.contains("usd")) o << " and";
+        if (x.contains("usd")) o << " to " << x["usd"].get<std::string>();
+        o << "\n";
+    }
     return o.str();
 }
 

@@ -1,12 +1,21 @@
 #include "cli/scene_options.h"
 
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <string>
 
+#include "drape/scene_file.h"
+
 namespace drape {
 
 namespace {
+
+/// Without CUDA the default cloth keeps the lecture's 5 m size at a resolution two CPU cores
+/// simulate in real time (docs/BENCHMARKS.md, "Viewer").
+constexpr int kCpuDefaultGrid = 100;
+constexpr int kCudaDefaultGrid = 500;  // the lecture's scene
+constexpr float kLectureClothSize = 5.0f;
 
 std::string joined(const std::vector<std::string>& names, const char* separator) {
     std::string out;
@@ -34,28 +43,84 @@ bool parse_positive_int(const std::string& s, long long& out) {
     return out >= 1;
 }
 
-std::string check_numbers(const SceneOptions& o) {
+// A double option as the float the scene holds; out-of-range values become infinities (which
+// the scene refuses) rather than an undefined conversion.
+float to_float(double d) {
+    if (d > FLT_MAX) return INFINITY;
+    if (d < -FLT_MAX) return -INFINITY;
+    return static_cast<float>(d);
+}
+
+// What only the command line has (the scene's own values are checked by validate_scene).
+std::string check_options(const SceneOptions& o) {
     if (o.frames < 0) return "--frames must be >= 0";
     if (o.frames > kMaxFrames) return "--frames must be at most " + std::to_string(kMaxFrames);
-    if (o.substeps < 1) return "--substeps must be >= 1";
-    if (o.substeps > 10000) return "--substeps must be <= 10000";
-    if (!std::isfinite(o.dt) || !(o.dt > 0.0) || o.dt > 1.0) return "--dt must be a finite number in (0, 1] seconds";
-    if (o.threads < 0 || o.threads > 1024) return "--threads must be in 0..1024";
-    if (!std::isfinite(o.jacobi_scale) || !(o.jacobi_scale > 0.0) || o.jacobi_scale > 1.0)
-        return "--jacobi-scale must be a finite number in (0, 1]";
-    if (!std::isfinite(o.hybrid_fraction) || o.hybrid_fraction > 1.0 || o.hybrid_fraction < 0.0)
-        return "--hybrid-fraction must be a finite number in [0, 1]";
-    const std::string backend = check_backend_option(o.backend);
-    if (!backend.empty()) return backend;
-    if (o.pins != "none" && o.pins != "corners") return "unknown --pins '" + o.pins + "' (choose none or corners)";
-    if (!o.grid.empty() && !o.mesh.empty()) return "--grid and --mesh exclude each other";
-    if (!std::isfinite(o.spacing) || !(o.spacing >= 1e-4) || o.spacing > 1.0)
-        return "--spacing must be a finite number in [0.0001, 1] m";
-    if (!o.mesh.empty() && !o.default_spacing()) return "--spacing applies to grids, not to --mesh";
+    if (o.given("--pins") && !parse_pins(o.pins)) return "--pins: " + parse_pins(o.pins).error();
+    if (o.given("--grid") && o.given("--mesh")) return "--grid and --mesh exclude each other";
+    if (o.given("--mesh") && o.given("--spacing")) return "--spacing applies to grids, not to --mesh";
     return "";
 }
 
+// The given scene options as settings, in a fixed order (later ones win where they overlap).
+Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
+    using R = Result<std::vector<SceneSetting>>;
+    std::vector<SceneSetting> out;
+    auto add = [&](const char* name, std::function<void(SceneDesc&)> apply) {
+        if (o.given(name)) out.push_back({name, std::move(apply)});
+    };
+    Result<SolveMode> mode = parse_mode(o.mode);
+    if (o.given("--mode") && !mode) return R::failure(mode.error());
+    Result<GridSpec> grid = parse_grid(o.grid, 1);
+    if (o.given("--grid") && !grid) return R::failure(grid.error());
+    add("--backend", [b = o.backend](SceneDesc& s) { s.solve.backend = b; });
+    add("--mode", [m = mode ? mode.value() : SolveMode::Hybrid](SceneDesc& s) { s.solve.mode = m; });
+    add("--grid", [g = grid ? grid.value() : GridSpec()](SceneDesc& s) {
+        s.mesh_path.clear();
+        s.grid.nx = g.nx;
+        s.grid.ny = g.ny;
+    });
+    add("--spacing", [v = to_float(o.spacing)](SceneDesc& s) { s.grid.spacing = v; });
+    add("--mesh", [m = o.mesh](SceneDesc& s) { s.mesh_path = m; });
+    add("--pins", [p = o.pins](SceneDesc& s) { s.pins = parse_pins(p) ? parse_pins(p).value() : Pins::None; });
+    add("--substeps", [v = o.substeps](SceneDesc& s) { s.params.substeps = v; });
+    add("--dt", [v = to_float(o.dt)](SceneDesc& s) { s.params.frame_dt = v; });
+    add("--jacobi-scale", [v = to_float(o.jacobi_scale)](SceneDesc& s) { s.params.jacobi_scale = v; });
+    add("--hybrid-fraction", [v = to_float(o.hybrid_fraction)](SceneDesc& s) { s.solve.hybrid_fraction = v; });
+    add("--no-sphere", [v = o.no_sphere](SceneDesc& s) { s.params.sphere = !v; });
+    // Not in scene files: always the command line's.
+    out.push_back({"--threads", [v = o.threads](SceneDesc& s) { s.solve.options.threads = v; }});
+    return out;
+}
+
+// The cloth when nothing names one, and what to say about it.
+GridSpec default_cloth(int default_grid, const std::string& backend, std::string& note) {
+    GridSpec g;
+    const bool cuda = (backend == "auto" ? auto_backend() : backend) == "cuda";
+    const int n = default_grid != kBackendAwareGrid ? default_grid : cuda ? kCudaDefaultGrid : kCpuDefaultGrid;
+    g.nx = g.ny = n;
+    if (default_grid == kBackendAwareGrid && !cuda) {
+        g.spacing = kLectureClothSize / static_cast<float>(n);
+        note = "default scene: a CPU-sized " + std::to_string(n) + "x" + std::to_string(n) +
+               " grid of 5 cm cells (the lecture's 500x500 runs where CUDA is usable)";
+    } else if (default_grid == kBackendAwareGrid) {
+        note = "default scene: the lecture's 500x500 grid of 1 cm cells";
+    }
+    return g;
+}
+
+bool has(const std::vector<std::string>& keys, const char* key) {
+    for (const std::string& k : keys)
+        if (k == key) return true;
+    return false;
+}
+
 }  // namespace
+
+bool SceneOptions::given(const std::string& name) const {
+    if (also_given.count(name)) return true;
+    const CLI::Option* opt = command ? command->get_option_no_throw(name) : nullptr;
+    return opt && opt->count() > 0;
+}
 
 std::string check_backend_option(const std::string& name) {
     for (const std::string& b : backend_choices())
@@ -66,6 +131,9 @@ std::string check_backend_option(const std::string& name) {
 void add_scene_options(CLI::App* cmd, SceneOptions& o) {
     const CLI::Validator non_empty([](std::string& v) { return v.empty() ? std::string("must not be empty") : ""; },
                                    "NONEMPTY");
+    o.command = cmd;
+    cmd->add_option("--scene", o.scene_file, "scene file (JSON, see assets/scenes/); the options below override it")
+        ->check(non_empty);
     cmd->add_option("--backend", o.backend, joined(backend_choices(), " | ") + " (auto: cuda where usable, else omp)")
         ->capture_default_str();
     cmd->add_option("--mode", o.mode, joined(mode_names(), " | "))->capture_default_str();
@@ -103,31 +171,41 @@ Result<GridSpec> parse_grid(const std::string& text, int default_n) {
     return g;
 }
 
-Result<SceneDesc> scene_from_options(const SceneOptions& o, int default_grid) {
+Result<SceneDesc> scene_from_options(const SceneOptions& o, int default_grid, std::string* default_note) {
     using R = Result<SceneDesc>;
-    std::string err = check_numbers(o);
+    const std::string err = check_options(o);
     if (!err.empty()) return R::failure(err);
-    Result<SolveMode> mode = parse_mode(o.mode);
-    if (!mode) return R::failure(mode.error());
-    Result<GridSpec> grid = parse_grid(o.grid, default_grid);
-    if (!grid) return R::failure(grid.error());
+    Result<std::vector<SceneSetting>> settings = option_settings(o);
+    if (!settings) return R::failure(settings.error());
 
-    SceneDesc s;
-    s.grid = grid.value();
-    s.grid.spacing = static_cast<float>(o.spacing);
-    s.mesh_path = o.mesh;
-    s.pins = o.pins == "corners" ? Pins::TopCorners : Pins::None;
-    s.params.frame_dt = static_cast<float>(o.dt);
-    s.params.substeps = o.substeps;
-    s.params.jacobi_scale = static_cast<float>(o.jacobi_scale);
-    s.params.sphere = !o.no_sphere;
-    err = validate_params(s.params);
-    if (!err.empty()) return R::failure(err);
-    s.solve.mode = mode.value();
-    s.solve.hybrid_fraction = static_cast<float>(o.hybrid_fraction);
-    s.solve.backend = o.backend;
-    s.solve.options.threads = o.threads;
-    return s;
+    // The file's keys and backend decide the default cloth, which is the base the file reads over.
+    SceneDesc base;
+    std::vector<std::string> keys;
+    if (!o.scene_file.empty()) {
+        R file = load_scene_file(o.scene_file, base, &keys);
+        if (!file) return R::failure("--scene " + file.error());
+        base.solve.backend = file.value().solve.backend;
+    }
+    const bool grid = has(keys, "cloth.grid") || o.given("--grid");
+    const bool mesh = has(keys, "cloth.mesh") || o.given("--mesh");
+    const bool spacing = has(keys, "cloth.spacing") || o.given("--spacing");
+    std::string note;
+    if (!grid && !mesh) {
+        const GridSpec d = default_cloth(default_grid, o.given("--backend") ? o.backend : base.solve.backend, note);
+        base.grid.nx = d.nx;
+        base.grid.ny = d.ny;
+        if (!spacing) base.grid.spacing = d.spacing;
+        if (spacing) note.clear();
+    }
+    if (default_note) *default_note = note;
+    if (!o.scene_file.empty()) {
+        R file = load_scene_file(o.scene_file, base);
+        if (!file) return R::failure("--scene " + file.error());
+        base = file.value();
+    }
+    if (!base.mesh_path.empty() && o.given("--spacing") && !o.given("--grid"))
+        return R::failure("--spacing applies to grids, not to the scene file's mesh");
+    return apply_settings(base, settings.value());
 }
 
 }  // namespace drape

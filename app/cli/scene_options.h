@@ -1,7 +1,9 @@
 // The scene options every command shares (run, bench, view, shot), so their names and meanings
-// agree everywhere, and the one parser that turns them into the solver's SceneDesc.
+// agree everywhere, and the one parser that turns them (over a scene file, if given) into the
+// solver's SceneDesc.
 #pragma once
 
+#include <set>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +16,7 @@ namespace drape {
 
 /// What the user asked for on the command line. The defaults are the solver's (SceneDesc).
 struct SceneOptions {
+    std::string scene_file;                           ///< --scene: a scene file the options override
     std::string backend = SolveSetup().backend;       ///< "auto" or a backend_names() entry
     std::string mode = to_string(SolveSetup().mode);  ///< a solve_modes() name
     std::string grid;                                 ///< "N" or "NXxNY"; empty = the command's default
@@ -28,8 +31,12 @@ struct SceneOptions {
     double hybrid_fraction = SolveSetup().hybrid_fraction;  ///< hybrid threshold, [0, 1]
     bool no_sphere = !SimParams().sphere;             ///< drop the sphere
 
-    /// True when --spacing is the default (as the float the grid gets).
-    bool default_spacing() const { return static_cast<float>(spacing) == GridSpec().spacing; }
+    /// The command the options were added to (add_scene_options): it says which were given.
+    const CLI::App* command = nullptr;
+    /// Options set by the caller rather than typed (bench sets --grid, --backend, --mode).
+    std::set<std::string> also_given;
+    /// True when option `name` ("--dt") was given: only given options override a scene file.
+    bool given(const std::string& name) const;
 };
 
 /// "" for "auto" and every backend_names() entry, else the one-line error naming the choices.
@@ -41,9 +48,17 @@ void add_scene_options(CLI::App* cmd, SceneOptions& opts);
 /// Parses "N" or "NXxNY"; fails with a message for junk, sizes < 1 or above the particle limit.
 Result<GridSpec> parse_grid(const std::string& text, int default_n);
 
-/// The scene the options describe, every value checked: fails with one line naming the option
-/// (the caller prints it and exits 2). `default_grid` is used when --grid and --mesh are absent.
-/// Builds nothing: build_cloth(scene) reads a mesh, create_simulation starts the solver.
-Result<SceneDesc> scene_from_options(const SceneOptions& opts, int default_grid);
+/// `default_grid` for scene_from_options: the same backend-aware default scene as the viewer's:
+/// the lecture's 500x500 cells of 1 cm where the backend is cuda, else kCpuDefaultGrid cells
+/// over the same 5 m.
+constexpr int kBackendAwareGrid = 0;
+
+/// The scene the options describe: the scene file's (--scene) if given, with every given
+/// option overriding it, every value checked (validate_scene). Fails with one line naming the
+/// option or key (the caller prints it and exits 2). When neither the options nor the file name
+/// a cloth, the cloth is `default_grid` cells of 1 cm (or kBackendAwareGrid) and `default_note`
+/// (optional) says which. Builds nothing: build_cloth(scene) reads a mesh, create_simulation
+/// starts the solver.
+Result<SceneDesc> scene_from_options(const SceneOptions& opts, int default_grid, std::string* default_note = nullptr);
 
 }  // namespace drape

@@ -82,7 +82,7 @@ int run_shot(const ShotOptions& o) {
     config.backend_note = note;
     auto image = render_still(sim.take(), *platform.value(), o.view, config);
     if (!image) return fail(image.error());
-    Status wrote = write_png_atomic(o.out, image.value());
+    Status wrote = write_image_atomic(o.out, image.value());
     if (!wrote.ok()) return fail(wrote.error);
     if (!o.quiet)
         std::printf("wrote %s (%dx%d, frame %d, %s %s, %s)%s%s\n", o.out.c_str(), image.value().width,

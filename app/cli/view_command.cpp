@@ -14,12 +14,6 @@ namespace drape {
 
 namespace {
 
-/// Without CUDA the default cloth keeps the seed's 5 m size at a resolution two CPU cores
-/// simulate in real time (docs/BENCHMARKS.md, "Viewer").
-constexpr int kCpuGrid = 100;
-constexpr int kCudaGrid = 500;  // the seed's scene
-constexpr float kSeedClothSize = 5.0f;
-
 /// Options of `view` beyond the shared scene options.
 struct ViewOptions {
     std::string screenshot;  // PNG of the last frame (with --frames)
@@ -48,19 +42,6 @@ int fail(const std::string& why, const char* hint = nullptr) {
     return 2;
 }
 
-/// The scene of the options. The default grid depends on where it will run: the seed's
-/// 500x500 on a GPU, else kCpuGrid cells over the same 5 m (the Scene panel's grid for a mesh
-/// too). `cpu_sized` is set when that CPU default was taken.
-Result<SceneDesc> view_scene(const SceneOptions& opts, bool* cpu_sized) {
-    const bool cuda = (opts.backend == "auto" ? auto_backend() : opts.backend) == "cuda";
-    const int n = cuda ? kCudaGrid : kCpuGrid;
-    Result<SceneDesc> scene = scene_from_options(opts, n);
-    if (scene && opts.grid.empty() && opts.default_spacing())
-        scene.value().grid.spacing = kSeedClothSize / static_cast<float>(n);
-    *cpu_sized = !cuda && opts.grid.empty() && opts.mesh.empty();
-    return scene;
-}
-
 /// Runs the window until closed, or for `frames` frames (> 0), the last one read into `last`.
 int frame_loop(ViewerApp& app, int frames, Image* last) {
     int rendered = 0;
@@ -83,11 +64,12 @@ void print_summary(ViewerApp& app, int rendered, double secs) {
 }
 
 int run_view(const SceneOptions& opts, const ViewOptions& vo) {
-    bool cpu_sized = false;
-    Result<SceneDesc> scene = view_scene(opts, &cpu_sized);
+    std::string default_note;
+    Result<SceneDesc> scene = scene_from_options(opts, kBackendAwareGrid, &default_note);
     if (!scene) return fail(scene.error());
     if (!vo.screenshot.empty()) {
         Status writable = check_writable(vo.screenshot);
+        if (writable.ok() && !image_format_for(vo.screenshot)) writable.error = image_format_for(vo.screenshot).error();
         if (!writable.ok()) return fail(writable.error);
     }
     std::vector<std::string> warnings;
@@ -97,7 +79,7 @@ int run_view(const SceneOptions& opts, const ViewOptions& vo) {
     std::string note;
     auto sim = create_simulation(scene.value(), cloth.take(), &note);
     if (!sim) return fail(sim.error());
-    if (cpu_sized) note += note.empty() ? "CPU-sized default scene" : "; CPU-sized default scene";
+    if (!default_note.empty()) note += (note.empty() ? "" : "; ") + default_note;
 
     const bool bounded = opts.frames > 0;
     auto platform = GlfwPlatform::create(vo.width, vo.height, "drape", !bounded);
@@ -119,7 +101,7 @@ int run_view(const SceneOptions& opts, const ViewOptions& vo) {
     const int rendered = frame_loop(app, opts.frames, vo.screenshot.empty() ? nullptr : &last);
     if (bounded) print_summary(app, rendered, platform.value()->time() - t0);
     if (!vo.screenshot.empty()) {
-        Status wrote = write_png_atomic(vo.screenshot, last);
+        Status wrote = write_image_atomic(vo.screenshot, last);
         if (!wrote.ok()) return fail(wrote.error);  // a bad output path is bad input
     }
     if (!app.error().empty()) {

@@ -1,9 +1,9 @@
-# drape_image: RGBA images and their PNG files (stb only; the tests use it too).
+# drape_image: RGBA images and their PNG / JPEG files (stb; the tests use it too).
 # drape_render: the renderer, shaders, camera, CUDA-GL interop and the ImGui OpenGL3 backend.
 # GL and PNG only: no window system, nothing of platform/ or viewer/.
 add_library(drape_image STATIC image.cpp)
 target_include_directories(drape_image PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(drape_image PUBLIC drape_solver PRIVATE ${DRAPE_STB_LIB} drape_warnings)
+target_link_libraries(drape_image PUBLIC drape_solver drape_io PRIVATE ${DRAPE_STB_LIB} drape_warnings)
 
 # ImGui's OpenGL3 backend compiled here against glad: the copy prebuilt into Debian's
 # libimgui.a dlopens libGL and loads through glXGetProcAddress, which fails under OSMesa

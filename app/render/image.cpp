@@ -1,14 +1,11 @@
-// PNG writing through stb (linked as -lstb, which carries the implementations).
+// PNG and JPEG writing through stb (linked as -lstb, which carries the implementations).
 #include "render/image.h"
 
 #include <stb/stb_image_write.h>
 
-#include <cerrno>
-#include <cstdio>
+#include <algorithm>
+#include <cctype>
 #include <cstring>
-
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace drape {
 
@@ -26,11 +23,8 @@ void flip_rows(Image& img) {
 
 namespace {
 
-// Temporary name in the same directory as the target, so rename() stays on one file system
-// and is atomic; the pid keeps two concurrent writers of one path apart.
-std::string temp_name(const std::string& path) {
-    return path + ".tmp." + std::to_string(static_cast<long>(getpid()));
-}
+// JPEG quality: 95 keeps the cloth's shading gradients free of visible blocks.
+constexpr int kJpegQuality = 95;
 
 void append_bytes(void* context, void* data, int size) {
     auto* out = static_cast<std::vector<uint8_t>*>(context);
@@ -38,48 +32,47 @@ void append_bytes(void* context, void* data, int size) {
     out->insert(out->end(), p, p + size);
 }
 
+std::string lower_extension(const std::string& path) {
+    const size_t slash = path.find_last_of('/');
+    const size_t dot = path.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string ext = path.substr(dot);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
+}
+
+Status write_encoded(const std::string& path, const Image& img, ImageFormat format) {
+    if (img.width <= 0 || img.height <= 0 || img.rgba.size() != static_cast<size_t>(img.width) * img.height * 4)
+        return Status::failure("internal: image buffer does not match its size");
+    std::vector<uint8_t> bytes;
+    bytes.reserve(img.rgba.size() / 4);
+    const int ok = format == ImageFormat::Png
+                       ? stbi_write_png_to_func(append_bytes, &bytes, img.width, img.height, 4, img.rgba.data(),
+                                                img.width * 4)
+                       : stbi_write_jpg_to_func(append_bytes, &bytes, img.width, img.height, 4, img.rgba.data(),
+                                                kJpegQuality);
+    if (!ok || bytes.empty()) return Status::failure("cannot encode " + path);
+    AtomicFile f(path);
+    f.write(bytes.data(), bytes.size());
+    return f.commit();
+}
+
 }  // namespace
 
-Status check_writable(const std::string& path) {
-    if (path.empty()) return Status::failure("output path is empty");
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-        return Status::failure("cannot write " + path + ": exists and is not a regular file");
-    const std::string tmp = temp_name(path);
-    FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) return Status::failure("cannot write " + path + ": " + std::strerror(errno));
-    std::fclose(f);
-    std::remove(tmp.c_str());
-    return Status::success();
+Result<ImageFormat> image_format_for(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".png") return ImageFormat::Png;
+    if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
+    return Result<ImageFormat>::failure("cannot tell the image format of '" + path +
+                                        "': name it .png or .jpg (a folder for a sequence ends in /)");
 }
 
-Status write_png_atomic(const std::string& path, const Image& img) {
-    if (img.width <= 0 || img.height <= 0 ||
-        img.rgba.size() != static_cast<size_t>(img.width) * img.height * 4)
-        return Status::failure("internal: image buffer does not match its size");
-    std::vector<uint8_t> png;
-    png.reserve(img.rgba.size() / 4);
-    if (!stbi_write_png_to_func(append_bytes, &png, img.width, img.height, 4, img.rgba.data(),
-                                img.width * 4) || png.empty())
-        return Status::failure("cannot encode PNG for " + path);
-
-    const std::string tmp = temp_name(path);
-    FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) return Status::failure("cannot write " + path + ": " + std::strerror(errno));
-    const bool wrote = std::fwrite(png.data(), 1, png.size(), f) == png.size();
-    const int write_errno = errno;
-    const bool closed = std::fclose(f) == 0;
-    if (!wrote || !closed) {
-        std::remove(tmp.c_str());
-        return Status::failure("cannot write " + path + ": " +
-                               std::strerror(wrote ? errno : write_errno));
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int e = errno;
-        std::remove(tmp.c_str());
-        return Status::failure("cannot write " + path + ": " + std::strerror(e));
-    }
-    return Status::success();
+Status write_image_atomic(const std::string& path, const Image& img) {
+    Result<ImageFormat> format = image_format_for(path);
+    if (!format) return Status::failure(format.error());
+    return write_encoded(path, img, format.value());
 }
+
+Status write_png_atomic(const std::string& path, const Image& img) { return write_encoded(path, img, ImageFormat::Png); }
 
 }  // namespace drape

@@ -1,10 +1,12 @@
-// RGBA8 images for screenshots and their PNG files (written atomically: temp file, then rename).
+// RGBA8 images for screenshots and their files: PNG or JPEG by the name's extension, written
+// atomically (temp file, then rename).
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "drape/atomic_file.h"
 #include "drape/result.h"
 
 namespace drape {
@@ -19,12 +21,19 @@ struct Image {
 /// Reverses the row order in place (glReadPixels gives rows bottom-up).
 void flip_rows(Image& img);
 
-/// Checks that `path` can be written (its directory exists and accepts a new file) without
-/// leaving anything behind. Fails with one line naming the path and the cause.
-Status check_writable(const std::string& path);
+/// The image formats files are written in.
+enum class ImageFormat { Png, Jpeg };
 
-/// Encodes the image as PNG and writes it to a temporary file next to `path`, then renames it
-/// over `path`: readers never see a half-written file. On failure nothing is left behind.
+/// The format a file name asks for: .png, or .jpg / .jpeg (any case). Fails with one line for
+/// any other name, so no file ever holds bytes of a format its name does not say.
+Result<ImageFormat> image_format_for(const std::string& path);
+
+/// Encodes the image in the format its name asks for (image_format_for; JPEG at quality 95,
+/// alpha dropped) and writes it through an AtomicFile: readers never see a half-written file,
+/// and on failure nothing is left behind.
+Status write_image_atomic(const std::string& path, const Image& img);
+
+/// Writes PNG whatever the name (tests' diff images and goldens).
 Status write_png_atomic(const std::string& path, const Image& img);
 
 }  // namespace drape

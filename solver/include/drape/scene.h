@@ -2,6 +2,7 @@
 // how it is solved, in one description that every command and the viewer build from.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,11 @@ enum class Pins {
     TopCorners,  ///< the two corners of the edge with the smallest z
 };
 
+/// "none" or "corners" (the names scene files and --pins use).
+const char* to_string(Pins pins);
+/// Pins by name; fails naming the choices.
+Result<Pins> parse_pins(const std::string& name);
+
 /// Builds a grid cloth centred on the origin. Counts: particles (nx+1)(ny+1);
 /// stretch nx(ny+1)+(nx+1)ny; shear 2nx ny; bending (nx+1)(ny-1)+(ny+1)(nx-1).
 /// Fails (with a message) for sizes < 1 or above kMaxParticles.
@@ -53,13 +59,32 @@ struct SolveSetup {
 /// source, its pins, the parameters (the colliders live in SimParams, where the solver reads
 /// them: today the sphere and the ground) and the solve setup.
 struct SceneDesc {
-    GridSpec grid;             ///< the cloth when mesh_path is empty (cells, spacing, height)
+    GridSpec grid;             ///< the cloth when mesh_path is empty; its height places a mesh too
     std::string mesh_path;     ///< an OBJ file instead of the grid
     float mesh_width = 1.0f;   ///< the mesh is scaled to this width (m), see MeshOptions
     Pins pins = Pins::None;    ///< which particles start pinned
     SimParams params;          ///< step, substeps, compliance, colliders
     SolveSetup solve;          ///< mode, hybrid threshold, backend
 };
+
+/// "" when the scene can be built and run, else one line saying which value is wrong and why:
+/// the backend's name, the grid's size (particle limit), spacing ([kMinGridSpacing,
+/// kMaxGridSpacing]) and height, the mesh width, the hybrid threshold, the thread count, the
+/// frame step (at most kMaxFrameDt) and everything validate_params checks. Every command-line
+/// option and scene-file key is checked here, so they agree.
+std::string validate_scene(const SceneDesc& scene);
+
+/// One value given for a scene by a scene-file key or a command-line option: its name (for
+/// messages) and how it sets the scene.
+struct SceneSetting {
+    std::string name;                          ///< e.g. "sphere.radius" or "--dt"
+    std::function<void(SceneDesc&)> apply;     ///< sets the value
+};
+
+/// Applies the settings in order to `base` and validates the result (validate_scene). A failure
+/// names the settings it depends on: those without which the message would change (one for a
+/// bad value, both for a bad pair such as substeps and frame step), or the base's own problem.
+Result<SceneDesc> apply_settings(const SceneDesc& base, const std::vector<SceneSetting>& settings);
 
 /// The cloth of a scene: the grid, or the mesh read from mesh_path, with its pins. Mesh repairs
 /// go to `warnings`. Fails with one line (bad grid size, unreadable or unusable mesh).

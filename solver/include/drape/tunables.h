@@ -18,6 +18,20 @@ constexpr float kMinSubstepDt = 1e-4f;
 /// timings in gigabytes).
 constexpr int kMaxFrames = 1000000;
 
+/// Grid cells accepted (m): from 0.1 mm (below it float32 positions at metre scale lose the
+/// cell's digits) to 1 m (a cloth, not a building).
+constexpr float kMinGridSpacing = 1e-4f;
+/// Largest grid cell accepted (m), see kMinGridSpacing.
+constexpr float kMaxGridSpacing = 1.0f;
+
+/// Longest frame step a scene accepts (s): one frame per second is already a slide show, and a
+/// typo of 60 for 1/60 must not become a minute-long step.
+constexpr float kMaxFrameDt = 1.0f;
+
+/// Most OpenMP threads a scene asks for: more than the largest host we run on has cores; a
+/// typo must not start a million threads.
+constexpr int kMaxThreads = 1024;
+
 /// Constraints shorter than this (m) are skipped: their direction is undefined and
 /// dividing by the length would give NaN.
 constexpr float kMinConstraintLength = 1e-9f;

@@ -1,0 +1,47 @@
+// Scene files: a SceneDesc as JSON (comments allowed), so a scene can be kept, shared, edited
+// and replayed. Every key is one entry of one table (scene_file.cpp); a key the file leaves out
+// keeps the base scene's value. Keys, in file order:
+//   cloth.grid [NX, NY] | cloth.mesh "file.obj" (relative to the scene file), cloth.spacing (m),
+//   cloth.height (m), cloth.mesh_width (m), cloth.pins "none" | "corners",
+//   sphere.on, sphere.center [x, y, z], sphere.radius, ground.on, gravity [x, y, z],
+//   compliance.stretch / shear / bending (m/N), contact.friction, contact.thickness (m),
+//   step.frame_dt (s), step.substeps, solve.mode, solve.backend, solve.jacobi_scale,
+//   solve.hybrid_fraction.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "drape/result.h"
+#include "drape/scene.h"
+
+namespace drape {
+
+/// Largest scene file read (bytes): a complete one is under 1 kB; a larger file is not one.
+constexpr long long kMaxSceneFileBytes = 1 << 20;
+
+/// Reads a scene file's text over `base`. Fails with one line naming the key for: text that is
+/// not JSON, an unknown or repeated key, a value of the wrong type, both cloth.grid and
+/// cloth.mesh, or a value the scene refuses (validate_scene, as for the command line). Mesh
+/// paths are kept as written. `keys` (optional) receives the keys the file set.
+Result<SceneDesc> parse_scene_file(const std::string& text, const SceneDesc& base = SceneDesc(),
+                                   std::vector<std::string>* keys = nullptr);
+
+/// Reads the scene file at `path` (a regular file of at most kMaxSceneFileBytes) with
+/// parse_scene_file; a relative cloth.mesh is taken relative to the file's folder. Messages
+/// start with the path.
+Result<SceneDesc> load_scene_file(const std::string& path, const SceneDesc& base = SceneDesc(),
+                                  std::vector<std::string>* keys = nullptr);
+
+/// The scene as a scene file's text, every key written (a grid's or a mesh's cloth keys), floats
+/// in their shortest exact form: parse_scene_file gives back the same scene bit for bit. The
+/// mesh path is written relative to `folder` when given, else absolute.
+std::string write_scene_file(const SceneDesc& scene, const std::string& folder = "");
+
+/// Writes write_scene_file(scene, path's folder) to `path` atomically.
+Status save_scene_file(const std::string& path, const SceneDesc& scene);
+
+/// Every key a scene file may hold, in file order.
+std::vector<std::string> scene_file_keys();
+
+}  // namespace drape

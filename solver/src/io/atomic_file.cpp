@@ -1,0 +1,78 @@
+#include "drape/atomic_file.h"
+
+#include <cerrno>
+#include <cstring>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace drape {
+
+namespace {
+
+// Temporary name in the same folder as the target, so rename() stays on one file system and is
+// atomic; the pid keeps two concurrent writers of one path apart.
+std::string temp_name(const std::string& path) { return path + ".tmp." + std::to_string(static_cast<long>(getpid())); }
+
+}  // namespace
+
+Status check_writable(const std::string& path) {
+    if (path.empty()) return Status::failure("output path is empty");
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+        return Status::failure("cannot write " + path + ": exists and is not a regular file");
+    const std::string tmp = temp_name(path);
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) return Status::failure("cannot write " + path + ": " + std::strerror(errno));
+    std::fclose(f);
+    std::remove(tmp.c_str());
+    return Status::success();
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(temp_name(path_)) {
+    struct stat st {};
+    if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+        error_ = "cannot write " + path_ + ": exists and is not a regular file";
+        return;
+    }
+    file_ = std::fopen(tmp_.c_str(), "wb");
+    if (!file_) fail_errno();
+}
+
+AtomicFile::~AtomicFile() {
+    if (file_) {
+        std::fclose(file_);
+        std::remove(tmp_.c_str());
+    }
+}
+
+void AtomicFile::fail_errno() {
+    if (error_.empty()) error_ = "cannot write " + path_ + ": " + std::strerror(errno);
+}
+
+void AtomicFile::write(const void* data, size_t size) {
+    if (!ok() || size == 0) return;
+    if (std::fwrite(data, 1, size, file_) != size) fail_errno();
+}
+
+Status AtomicFile::commit() {
+    if (!file_) return Status::failure(error_.empty() ? "cannot write " + path_ : error_);
+    if (std::fflush(file_) != 0) fail_errno();
+    const bool closed = std::fclose(file_) == 0;
+    file_ = nullptr;
+    if (!closed) fail_errno();
+    if (error_.empty() && std::rename(tmp_.c_str(), path_.c_str()) != 0) fail_errno();
+    if (!error_.empty()) {
+        std::remove(tmp_.c_str());
+        return Status::failure(error_);
+    }
+    return Status::success();
+}
+
+Status write_file_atomic(const std::string& path, const std::string& data) {
+    AtomicFile f(path);
+    f.write(data);
+    return f.commit();
+}
+
+}  // namespace drape

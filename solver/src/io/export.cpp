@@ -1,0 +1,147 @@
+// OBJ sequences and the frame exporter (the USD stage is in usd_export.cpp).
+#include "drape/export.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "common/host_normals.h"
+#include "drape/atomic_file.h"
+#include "io/export_usd.h"
+#include "io/float_text.h"
+
+namespace drape {
+
+namespace fs = std::filesystem;
+
+double frames_per_second(float frame_dt) {
+    const double fps = 1.0 / static_cast<double>(frame_dt);
+    const double whole = std::round(fps);
+    return std::fabs(fps - whole) <= 1e-4 * fps ? whole : fps;
+}
+
+std::string obj_frame_name(long long frame) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "cloth_%04lld.obj", frame);
+    return buf;
+}
+
+std::vector<Vec3> cloth_normals(const ClothModel& model, const std::vector<Vec3>& x) {
+    std::vector<Vec3> n;
+    host_vertex_normals(model.triangles, x, n);
+    return n;
+}
+
+namespace {
+
+Status check_obj_dir(const std::string& dir) {
+    std::error_code ec;
+    const fs::path p(dir);
+    if (fs::exists(p, ec)) {
+        if (!fs::is_directory(p, ec)) return Status::failure("--export-obj " + dir + ": exists and is not a folder");
+        if (::access(dir.c_str(), W_OK) != 0) return Status::failure("--export-obj " + dir + ": folder not writable");
+        return Status::success();
+    }
+    // Made on open, parents included: the nearest existing ancestor must take new folders.
+    fs::path up = fs::absolute(p, ec).parent_path();
+    while (!up.empty() && !fs::exists(up, ec) && up != up.parent_path()) up = up.parent_path();
+    if (!fs::is_directory(up, ec)) return Status::failure("--export-obj " + dir + ": " + up.string() + " is not a folder");
+    if (::access(up.c_str(), W_OK) != 0) return Status::failure("--export-obj " + dir + ": cannot make folders in " + up.string());
+    return Status::success();
+}
+
+}  // namespace
+
+Status check_export(const ExportSpec& spec) {
+    if (spec.every < 1) return Status::failure("--every must be >= 1");
+    if (!spec.obj_dir.empty()) {
+        Status s = check_obj_dir(spec.obj_dir);
+        if (!s.ok()) return s;
+    }
+    if (!spec.usd_path.empty()) {
+        const std::string& u = spec.usd_path;
+        if (u.size() < 5 || u.compare(u.size() - 5, 5, ".usda") != 0)
+            return Status::failure("--export-usd " + u + ": drape writes text stages, name it .usda");
+        Status s = check_writable(u);
+        if (!s.ok()) return Status::failure("--export-usd " + s.error);
+    }
+    return Status::success();
+}
+
+Status write_obj(const std::string& path, const ClothModel& model, const std::vector<Vec3>& x,
+                 const std::vector<Vec3>& normals, const std::string& comment) {
+    std::string text = "# " + comment + "\no cloth\n";
+    text.reserve(x.size() * 64 + model.triangles.size() * 40);
+    for (const Vec3& p : x) {
+        text += "v ";
+        append_vec3(text, p, " ");
+        text += '\n';
+    }
+    for (const Vec3& n : normals) {
+        text += "vn ";
+        append_vec3(text, n, " ");
+        text += '\n';
+    }
+    for (const Triangle& t : model.triangles) {
+        text += 'f';
+        for (int k = 0; k < 3; ++k) {
+            const std::string i = std::to_string(t.v[k] + 1);  // OBJ counts from 1
+            text += ' ' + i + "//" + i;
+        }
+        text += '\n';
+    }
+    return write_file_atomic(path, text);
+}
+
+FrameExporter::FrameExporter(const ExportSpec& spec, const ClothModel& model, const SimParams& params)
+    : spec_(spec), model_(model), params_(params) {}
+
+FrameExporter::~FrameExporter() = default;
+
+Result<std::unique_ptr<FrameExporter>> FrameExporter::open(const ExportSpec& spec, const ClothModel& model,
+                                                           const SimParams& params) {
+    using R = Result<std::unique_ptr<FrameExporter>>;
+    Status ok = check_export(spec);
+    if (!ok.ok()) return R::failure(ok.error);
+    std::unique_ptr<FrameExporter> e(new FrameExporter(spec, model, params));
+    if (!spec.obj_dir.empty()) {
+        std::error_code ec;
+        fs::create_directories(spec.obj_dir, ec);
+        if (ec) return R::failure("--export-obj " + spec.obj_dir + ": " + ec.message());
+    }
+    if (!spec.usd_path.empty()) {
+        e->usd_ = std::make_unique<Usd>(spec.usd_path, e->model_, params);
+        if (!e->usd_->file.ok()) return R::failure("--export-usd " + e->usd_->file.error());
+    }
+    return R(std::move(e));
+}
+
+Status FrameExporter::write(long long frame, const std::vector<Vec3>& x) {
+    const std::vector<Vec3> n = cloth_normals(model_, x);
+    if (!spec_.obj_dir.empty()) {
+        char comment[160];
+        std::snprintf(comment, sizeof comment, "drape: %s, frame %lld (t = %.6g s)", model_.name.c_str(), frame,
+                      static_cast<double>(frame) * params_.frame_dt);
+        Status s = write_obj((fs::path(spec_.obj_dir) / obj_frame_name(frame)).string(), model_, x, n, comment);
+        if (!s.ok()) return s;
+    }
+    if (usd_) {
+        Status s = usd_->add_frame(frame, x, n);
+        if (!s.ok()) return s;
+    }
+    if (frames_ == 0) first_ = frame;
+    last_ = frame;
+    ++frames_;
+    return Status::success();
+}
+
+Status FrameExporter::finish() {
+    if (!usd_) return Status::success();
+    Status s = usd_->finish(first_, last_);
+    usd_.reset();
+    return s;
+}
+
+}  // namespace drape

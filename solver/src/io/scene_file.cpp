@@ -1,0 +1,325 @@
+// Scene files (JSON, nlohmann-json): one table of keys, read and written by the same entries.
+#include "drape/scene_file.h"
+
+#include <sys/stat.h>
+
+#include <cfloat>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <variant>
+
+#include <nlohmann/json.hpp>
+
+#include "drape/atomic_file.h"
+
+namespace drape {
+
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+/// Where a key's value lives in a SceneDesc; its type says how the value is read and written.
+using Ref = std::variant<float*, int*, bool*, Vec3*, std::string*, SolveMode*, Pins*, GridSpec*>;
+/// Which cloths a key is written for (read for any; a grid's keys never describe a mesh).
+enum class Cloth { Any, Grid, Mesh };
+/// One key of the file.
+struct Key {
+    const char* name;          ///< dotted: "sphere.radius" is {"sphere": {"radius": ...}}
+    Ref (*ref)(SceneDesc& s);  ///< the value it sets
+    Cloth cloth = Cloth::Any;  ///< written for grids, meshes or both
+};
+
+constexpr int kStretch = static_cast<int>(ConstraintType::Stretch);
+constexpr int kShear = static_cast<int>(ConstraintType::Shear);
+constexpr int kBending = static_cast<int>(ConstraintType::Bending);
+
+// Every key a scene has, in file order. A new SceneDesc or SimParams field is one line here.
+const Key kKeys[] = {
+    {"cloth.grid", [](SceneDesc& s) -> Ref { return &s.grid; }, Cloth::Grid},
+    {"cloth.mesh", [](SceneDesc& s) -> Ref { return &s.mesh_path; }, Cloth::Mesh},
+    {"cloth.spacing", [](SceneDesc& s) -> Ref { return &s.grid.spacing; }, Cloth::Grid},
+    {"cloth.height", [](SceneDesc& s) -> Ref { return &s.grid.height; }},
+    {"cloth.mesh_width", [](SceneDesc& s) -> Ref { return &s.mesh_width; }, Cloth::Mesh},
+    {"cloth.pins", [](SceneDesc& s) -> Ref { return &s.pins; }},
+    {"sphere.on", [](SceneDesc& s) -> Ref { return &s.params.sphere; }},
+    {"sphere.center", [](SceneDesc& s) -> Ref { return &s.params.sphere_center; }},
+    {"sphere.radius", [](SceneDesc& s) -> Ref { return &s.params.sphere_radius; }},
+    {"ground.on", [](SceneDesc& s) -> Ref { return &s.params.ground; }},
+    {"gravity", [](SceneDesc& s) -> Ref { return &s.params.gravity; }},
+    {"compliance.stretch", [](SceneDesc& s) -> Ref { return &s.params.compliance[kStretch]; }},
+    {"compliance.shear", [](SceneDesc& s) -> Ref { return &s.params.compliance[kShear]; }},
+    {"compliance.bending", [](SceneDesc& s) -> Ref { return &s.params.compliance[kBending]; }},
+    {"contact.friction", [](SceneDesc& s) -> Ref { return &s.params.friction; }},
+    {"contact.thickness", [](SceneDesc& s) -> Ref { return &s.params.thickness; }},
+    {"step.frame_dt", [](SceneDesc& s) -> Ref { return &s.params.frame_dt; }},
+    {"step.substeps", [](SceneDesc& s) -> Ref { return &s.params.substeps; }},
+    {"solve.mode", [](SceneDesc& s) -> Ref { return &s.solve.mode; }},
+    {"solve.backend", [](SceneDesc& s) -> Ref { return &s.solve.backend; }},
+    {"solve.jacobi_scale", [](SceneDesc& s) -> Ref { return &s.params.jacobi_scale; }},
+    {"solve.hybrid_fraction", [](SceneDesc& s) -> Ref { return &s.solve.hybrid_fraction; }},
+};
+
+const Key* find_key(const std::string& name) {
+    for (const Key& k : kKeys)
+        if (name == k.name) return &k;
+    return nullptr;
+}
+
+// True when `prefix` names a group of keys ("sphere" for "sphere.radius").
+bool is_group(const std::string& prefix) {
+    for (const Key& k : kKeys)
+        if (std::string(k.name).rfind(prefix + ".", 0) == 0) return true;
+    return false;
+}
+
+Status read_float(const json& v, float& out) {
+    if (!v.is_number()) return Status::failure("must be a number");
+    const double d = v.get<double>();
+    if (!(std::fabs(d) <= FLT_MAX)) return Status::failure("is out of the float range");
+    out = static_cast<float>(d);
+    return Status::success();
+}
+
+Status read_int(const json& v, int& out, const char* what = "a whole number") {
+    if (!v.is_number_integer()) return Status::failure(std::string("must be ") + what);
+    if (v.is_number_unsigned() ? v.get<unsigned long long>() > INT_MAX
+                               : v.get<long long>() > INT_MAX || v.get<long long>() < INT_MIN)
+        return Status::failure("is out of range");
+    out = static_cast<int>(v.get<long long>());
+    return Status::success();
+}
+
+Status read_vec3(const json& v, Vec3& out) {
+    if (!v.is_array() || v.size() != 3) return Status::failure("must be [x, y, z]");
+    float c[3];
+    for (int i = 0; i < 3; ++i) {
+        Status s = read_float(v[i], c[i]);
+        if (!s.ok()) return Status::failure("must be [x, y, z] with numbers in the float range");
+    }
+    out = Vec3{c[0], c[1], c[2]};
+    return Status::success();
+}
+
+Status read_grid(const json& v, GridSpec& g) {
+    const char* what = "must be [NX, NY] (cells, whole numbers >= 1) or N";
+    if (v.is_array() && v.size() == 2)
+        return read_int(v[0], g.nx, what).ok() && read_int(v[1], g.ny, what).ok() ? Status::success()
+                                                                                    : Status::failure(what);
+    if (read_int(v, g.nx, what).ok()) {
+        g.ny = g.nx;
+        return Status::success();
+    }
+    return Status::failure(what);
+}
+
+Status read_string(const json& v, std::string& out) {
+    if (!v.is_string()) return Status::failure("must be a string");
+    out = v.get<std::string>();
+    return out.empty() ? Status::failure("must not be empty") : Status::success();
+}
+
+// Reads `v` into the key's place in `s`; fails with the problem (without the key's name).
+Status set_value(SceneDesc& s, const Key& key, const json& v) {
+    Ref ref = key.ref(s);
+    if (auto* f = std::get_if<float*>(&ref)) return read_float(v, **f);
+    if (auto* i = std::get_if<int*>(&ref)) return read_int(v, **i);
+    if (auto* b = std::get_if<bool*>(&ref)) {
+        if (!v.is_boolean()) return Status::failure("must be true or false");
+        **b = v.get<bool>();
+        return Status::success();
+    }
+    if (auto* p = std::get_if<Vec3*>(&ref)) return read_vec3(v, **p);
+    if (auto* g = std::get_if<GridSpec*>(&ref)) {
+        Status st = read_grid(v, **g);
+        if (st.ok()) s.mesh_path.clear();  // a grid replaces the base's mesh
+        return st;
+    }
+    std::string text;
+    Status st = read_string(v, text);
+    if (!st.ok()) return st;
+    if (auto* str = std::get_if<std::string*>(&ref)) {
+        **str = text;
+        return Status::success();
+    }
+    if (auto* m = std::get_if<SolveMode*>(&ref)) {
+        Result<SolveMode> mode = parse_mode(text);
+        if (!mode) return Status::failure(mode.error());
+        **m = mode.value();
+        return Status::success();
+    }
+    Result<Pins> pins = parse_pins(text);
+    if (!pins) return Status::failure(pins.error());
+    *std::get<Pins*>(ref) = pins.value();
+    return Status::success();
+}
+
+// The leaves of the document by dotted key; fails on an unknown key or a group that is not an
+// object.
+Status collect(const json& obj, const std::string& prefix, std::vector<std::pair<const Key*, json>>& out) {
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+        const std::string name = prefix.empty() ? it.key() : prefix + "." + it.key();
+        if (const Key* k = find_key(name)) {
+            out.emplace_back(k, it.value());
+        } else if (is_group(name)) {
+            if (!it.value().is_object()) return Status::failure(name + ": must be an object of keys");
+            Status s = collect(it.value(), name, out);
+            if (!s.ok()) return s;
+        } else {
+            return Status::failure("unknown key '" + name + "'");
+        }
+    }
+    return Status::success();
+}
+
+// Parses JSON (comments allowed), refusing repeated keys (JSON readers differ on which wins).
+Result<json> parse_json(const std::string& text) {
+    std::vector<std::set<std::string>> open;
+    std::string repeated;
+    json::parser_callback_t note_keys = [&](int, json::parse_event_t event, json& parsed) {
+        if (event == json::parse_event_t::object_start) open.emplace_back();
+        if (event == json::parse_event_t::object_end && !open.empty()) open.pop_back();
+        if (event == json::parse_event_t::key && !open.empty() && parsed.is_string() &&
+            !open.back().insert(parsed.get<std::string>()).second && repeated.empty())
+            repeated = parsed.get<std::string>();
+        return true;
+    };
+    try {
+        json doc = json::parse(text, note_keys, true, true);
+        if (!repeated.empty()) return Result<json>::failure("key '" + repeated + "' appears twice");
+        if (!doc.is_object()) return Result<json>::failure("a scene file is a JSON object { ... }");
+        return doc;
+    } catch (const json::exception& e) {
+        std::string what = e.what();  // "[json.exception.parse_error.101] parse error at ..."
+        const size_t cut = what.find("] ");
+        return Result<json>::failure("not JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
+    }
+}
+
+}  // namespace
+
+std::vector<std::string> scene_file_keys() {
+    std::vector<std::string> names;
+    for (const Key& k : kKeys) names.push_back(k.name);
+    return names;
+}
+
+Result<SceneDesc> parse_scene_file(const std::string& text, const SceneDesc& base, std::vector<std::string>* keys) {
+    using R = Result<SceneDesc>;
+    Result<json> doc = parse_json(text);
+    if (!doc) return R::failure(doc.error());
+    std::vector<std::pair<const Key*, json>> values;
+    Status st = collect(doc.value(), "", values);
+    if (!st.ok()) return R::failure(st.error);
+    std::vector<SceneSetting> settings;
+    bool grid = false, mesh = false;
+    for (const auto& [key, value] : values) {
+        SceneDesc scratch = base;
+        Status read = set_value(scratch, *key, value);
+        if (!read.ok()) return R::failure(std::string(key->name) + ": " + read.error);
+        grid |= std::holds_alternative<GridSpec*>(key->ref(scratch));
+        mesh |= std::string(key->name) == "cloth.mesh";
+        settings.push_back({key->name, [key, value](SceneDesc& s) { set_value(s, *key, value); }});
+        if (keys) keys->push_back(key->name);
+    }
+    if (grid && mesh) return R::failure("cloth.grid and cloth.mesh exclude each other");
+    return apply_settings(base, settings);
+}
+
+Result<SceneDesc> load_scene_file(const std::string& path, const SceneDesc& base, std::vector<std::string>* keys) {
+    using R = Result<SceneDesc>;
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return R::failure(path + ": no such file");
+    if (!S_ISREG(st.st_mode)) return R::failure(path + ": not a regular file");
+    if (st.st_size > kMaxSceneFileBytes) return R::failure(path + ": too large for a scene file (over 1 MB)");
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in.good() && !in.eof()) return R::failure(path + ": cannot be read");
+    std::vector<std::string> set;
+    R scene = parse_scene_file(text.str(), base, &set);
+    if (!scene) return R::failure(path + ": " + scene.error());
+    namespace fs = std::filesystem;
+    SceneDesc& s = scene.value();
+    for (const std::string& k : set)
+        if (k == "cloth.mesh" && fs::path(s.mesh_path).is_relative())
+            s.mesh_path = (fs::path(path).parent_path() / s.mesh_path).lexically_normal().string();
+    if (keys) keys->insert(keys->end(), set.begin(), set.end());
+    return scene;
+}
+
+namespace {
+
+// The shortest decimal that reads back as the same float: 0.2, not 0.20000000298023224.
+ordered_json float_json(float f) {
+    char buf[32];
+    const auto end = std::to_chars(buf, buf + sizeof buf, f).ptr;
+    double d = 0.0;
+    std::from_chars(buf, end, d);
+    return d;
+}
+
+ordered_json value_json(Ref ref, const std::string& folder) {
+    namespace fs = std::filesystem;
+    if (auto* f = std::get_if<float*>(&ref)) return float_json(**f);
+    if (auto* i = std::get_if<int*>(&ref)) return **i;
+    if (auto* b = std::get_if<bool*>(&ref)) return **b;
+    if (auto* p = std::get_if<Vec3*>(&ref)) return {float_json((*p)->x), float_json((*p)->y), float_json((*p)->z)};
+    if (auto* g = std::get_if<GridSpec*>(&ref)) return {(*g)->nx, (*g)->ny};
+    if (auto* m = std::get_if<SolveMode*>(&ref)) return to_string(**m);
+    if (auto* pins = std::get_if<Pins*>(&ref)) return to_string(**pins);
+    const std::string& path = *std::get<std::string*>(ref);
+    std::error_code ec;
+    const fs::path abs = fs::absolute(path, ec);
+    if (folder.empty() || ec) return ec ? path : abs.lexically_normal().string();
+    return fs::proximate(abs, fs::absolute(folder, ec), ec).string();
+}
+
+// Objects one key a line, arrays and numbers on the key's line.
+void dump(const ordered_json& j, int indent, std::string& out) {
+    if (!j.is_object()) {
+        out += j.dump();
+        return;
+    }
+    out += "{\n";
+    size_t n = 0;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        out += std::string(indent + 2, ' ') + ordered_json(it.key()).dump() + ": ";
+        dump(it.value(), indent + 2, out);
+        out += ++n < j.size() ? ",\n" : "\n";
+    }
+    out += std::string(indent, ' ') + "}";
+}
+
+}  // namespace
+
+std::string write_scene_file(const SceneDesc& scene, const std::string& folder) {
+    SceneDesc s = scene;
+    const Cloth cloth = s.mesh_path.empty() ? Cloth::Grid : Cloth::Mesh;
+    ordered_json doc = ordered_json::object();
+    for (const Key& k : kKeys) {
+        if (k.cloth != Cloth::Any && k.cloth != cloth) continue;
+        const std::string name = k.name;
+        const size_t dot = name.find('.');
+        ordered_json value = value_json(k.ref(s), folder);
+        if (dot == std::string::npos)
+            doc[name] = value;
+        else
+            doc[name.substr(0, dot)][name.substr(dot + 1)] = value;
+    }
+    std::string out;
+    dump(doc, 0, out);
+    return out + "\n";
+}
+
+Status save_scene_file(const std::string& path, const SceneDesc& scene) {
+    std::string folder = std::filesystem::path(path).parent_path().string();
+    return write_file_atomic(path, write_scene_file(scene, folder.empty() ? "." : folder));
+}
+
+}  // namespace drape

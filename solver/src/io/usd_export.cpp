@@ -1,0 +1,139 @@
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+#include "io/export_usd.h"
+#include "io/float_text.h"
+
+namespace drape {
+
+namespace {
+
+// Room left after "startTimeCode = " / "endTimeCode = " for the number patched in at finish().
+constexpr int kTimeCodeWidth = 20;
+// The renderer's colours (app/render/renderer.h): cloth front, sphere and ground greys.
+constexpr const char* kClothColor = "(0.2, 0.45, 0.85)";
+constexpr const char* kColliderColor = "(0.6, 0.6, 0.62)";
+
+std::string points_text(const std::vector<Vec3>& v) {
+    std::string out = "[";
+    out.reserve(v.size() * 36 + 2);
+    for (size_t i = 0; i < v.size(); ++i) {
+        out += i ? ", (" : "(";
+        append_vec3(out, v[i], ", ");
+        out += ')';
+    }
+    return out + "]";
+}
+
+std::string header(const ClothModel& model, const SimParams& params) {
+    const double fps = frames_per_second(params.frame_dt);
+    char rate[64];
+    std::snprintf(rate, sizeof rate, "%.17g", fps);
+    std::string h = "#usda 1.0\n(\n    defaultPrim = \"World\"\n";
+    h += "    doc = \"drape: " + model.name + ", " + std::to_string(params.substeps) + " substeps per frame\"\n";
+    h += std::string("    framesPerSecond = ") + rate + "\n    metersPerUnit = 1\n";
+    h += std::string("    timeCodesPerSecond = ") + rate + "\n    upAxis = \"Y\"\n";
+    return h;
+}
+
+std::string topology(const ClothModel& model) {
+    std::string t = "        int[] faceVertexCounts = [";
+    for (size_t i = 0; i < model.triangles.size(); ++i) t += i ? ", 3" : "3";
+    t += "]\n        int[] faceVertexIndices = [";
+    for (size_t i = 0; i < model.triangles.size(); ++i)
+        for (int k = 0; k < 3; ++k) t += (i || k ? ", " : "") + std::to_string(model.triangles[i].v[k]);
+    return t + "]\n";
+}
+
+std::string colliders(const ClothModel& model, const SimParams& p) {
+    std::string out;
+    if (p.sphere) {
+        std::string r;
+        append_float(r, p.sphere_radius);
+        std::string c;
+        append_vec3(c, p.sphere_center, ", ");
+        out += "\n    def Sphere \"Sphere\"\n    {\n        double radius = " + r + "\n";
+        out += "        float3[] extent = [(-" + r + ", -" + r + ", -" + r + "), (" + r + ", " + r + ", " + r + ")]\n";
+        out += "        color3f[] primvars:displayColor = [" + std::string(kColliderColor) + "]\n";
+        out += "        double3 xformOp:translate = (" + c + ")\n";
+        out += "        uniform token[] xformOpOrder = [\"xformOp:translate\"]\n    }\n";
+    }
+    if (p.ground) {
+        // A square of the plane y = 0 wide enough to hold the cloth wherever it falls.
+        float reach = 5.0f;
+        for (const Vec3& v : model.positions) reach = std::max(reach, 2.0f * std::max(std::fabs(v.x), std::fabs(v.z)));
+        std::string g;
+        append_float(g, reach);
+        out += "\n    def Mesh \"Ground\"\n    {\n        uniform bool doubleSided = 1\n";
+        out += "        float3[] extent = [(-" + g + ", 0, -" + g + "), (" + g + ", 0, " + g + ")]\n";
+        out += "        int[] faceVertexCounts = [4]\n        int[] faceVertexIndices = [0, 1, 2, 3]\n";
+        out += "        point3f[] points = [(-" + g + ", 0, -" + g + "), (-" + g + ", 0, " + g + "), (" + g + ", 0, " + g +
+               "), (" + g + ", 0, -" + g + ")]\n";
+        out += "        color3f[] primvars:displayColor = [" + std::string(kColliderColor) + "]\n";
+        out += "        uniform token subdivisionScheme = \"none\"\n    }\n";
+    }
+    return out;
+}
+
+}  // namespace
+
+FrameExporter::Usd::Usd(const std::string& path, const ClothModel& m, const SimParams& p)
+    : file(path), model(m), params(p) {
+    if (!file.ok()) return;
+    normals = std::tmpfile();  // add_frame() and finish() fail without it
+    file.write(header(model, params));
+    const std::string blank(kTimeCodeWidth, ' ');
+    file.write("    startTimeCode = ");
+    start_at = std::ftell(file.stream());
+    file.write(blank + "\n    endTimeCode = ");
+    end_at = std::ftell(file.stream());
+    file.write(blank + "\n)\n\n");
+    file.write("def Xform \"World\"\n{\n    def Mesh \"Cloth\"\n    {\n        uniform bool doubleSided = 1\n");
+    file.write(topology(model));
+    file.write("        uniform token orientation = \"rightHanded\"\n");
+    file.write("        color3f[] primvars:displayColor = [" + std::string(kClothColor) + "]\n");
+    file.write("        uniform token subdivisionScheme = \"none\"\n");
+    file.write("        point3f[] points.timeSamples = {\n");
+}
+
+FrameExporter::Usd::~Usd() {
+    if (normals) std::fclose(normals);
+}
+
+Status FrameExporter::Usd::add_frame(long long frame, const std::vector<Vec3>& x, const std::vector<Vec3>& n) {
+    if (!normals) return Status::failure("cannot write a temporary file for the USD normals");
+    const std::string key = "            " + std::to_string(frame) + ": ";
+    file.write(key + points_text(x) + ",\n");
+    const std::string nt = key + points_text(n) + ",\n";
+    if (std::fwrite(nt.data(), 1, nt.size(), normals) != nt.size())
+        return Status::failure("cannot write a temporary file for the USD normals: " + std::string(std::strerror(errno)));
+    Vec3 lo = x.empty() ? Vec3{} : x[0], hi = lo;
+    for (const Vec3& p : x) {
+        lo = Vec3{std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = Vec3{std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    extents += key + points_text({lo, hi}) + ",\n";
+    return file.ok() ? Status::success() : Status::failure(file.error());
+}
+
+Status FrameExporter::Usd::finish(long long first, long long last) {
+    if (!normals) return Status::failure("cannot write a temporary file for the USD normals");
+    file.write("        }\n        normal3f[] normals (\n            interpolation = \"vertex\"\n        )\n");
+    file.write("        normal3f[] normals.timeSamples = {\n");
+    std::rewind(normals);
+    char buf[1 << 16];
+    for (size_t got; (got = std::fread(buf, 1, sizeof buf, normals)) > 0;) file.write(buf, got);
+    file.write("        }\n        float3[] extent.timeSamples = {\n" + extents + "        }\n    }\n");
+    file.write(colliders(model, params) + "}\n");
+    if (file.ok()) {  // the time range, into the blanks left for it
+        std::fseek(file.stream(), start_at, SEEK_SET);
+        file.write(std::to_string(first));
+        std::fseek(file.stream(), end_at, SEEK_SET);
+        file.write(std::to_string(last));
+    }
+    return file.commit();
+}
+
+}  // namespace drape
