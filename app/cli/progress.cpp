@@ -33,8 +33,9 @@ std::string progress_text(int done, int total, double elapsed_s) {
     return buf + duration_text(per_frame * (total - done)) + " left";
 }
 
-Progress::Progress(std::string label, int total, bool enabled, bool tty, std::function<double()> now)
-    : label_(std::move(label)), total_(total), enabled_(enabled), tty_(tty), now_(now ? std::move(now) : steady_seconds) {
+Progress::Progress(std::string label, int total, bool enabled, bool tty, std::function<double()> now, std::FILE* out)
+    : label_(std::move(label)), total_(total), enabled_(enabled), tty_(tty),
+      now_(now ? std::move(now) : steady_seconds), out_(out) {
     start_ = now_();
 }
 
@@ -49,15 +50,15 @@ void Progress::update(int done) {
     last_ = t;
     const std::string line = label_ + ": " + progress_text(done, total_, t - start_);
     if (tty_)
-        std::fprintf(stderr, "\r%s\033[K", line.c_str());  // back to the line start, clear its rest
+        std::fprintf(out_, "\r%s\033[K", line.c_str());  // back to the line start, clear its rest
     else
-        std::fprintf(stderr, "%s\n", line.c_str());
-    std::fflush(stderr);
+        std::fprintf(out_, "%s\n", line.c_str());
+    std::fflush(out_);
     ++printed_;
 }
 
 void Progress::finish() {
-    if (tty_ && printed_ > 0) std::fprintf(stderr, "\r\033[K");
+    if (tty_ && printed_ > 0) std::fprintf(out_, "\r\033[K");
 }
 
 }  // namespace drape

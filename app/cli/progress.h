@@ -2,6 +2,7 @@
 // frame and the time left, on stderr; redrawn in place on a terminal, plain lines otherwise.
 #pragma once
 
+#include <cstdio>
 #include <functional>
 #include <string>
 
@@ -21,8 +22,10 @@ std::string progress_text(int done, int total, double elapsed_s);
 class Progress {
 public:
     /// `label` starts each line ("drape run"); `enabled` false (--quiet) prints nothing. `tty`:
-    /// redraw one line in place. `now` (seconds, monotonic) is the clock; tests pass their own.
-    Progress(std::string label, int total, bool enabled, bool tty, std::function<double()> now = {});
+    /// redraw one line in place. `now` (seconds, monotonic) is the clock and `out` the stream;
+    /// tests pass their own.
+    Progress(std::string label, int total, bool enabled, bool tty, std::function<double()> now = {},
+             std::FILE* out = stderr);
     /// A progress object for stderr: a terminal if stderr is one, the steady clock.
     static Progress for_stderr(const std::string& label, int total, bool enabled);
     /// After each frame: `done` frames of the total are finished.
@@ -38,6 +41,7 @@ private:
     bool enabled_;
     bool tty_;
     std::function<double()> now_;
+    std::FILE* out_;
     double start_ = 0.0;
     double last_ = -1e30;
     int printed_ = 0;

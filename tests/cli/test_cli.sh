@@ -98,8 +98,8 @@ expect_refused "threads negative" "--threads" run --threads -2
 expect_refused "jacobi scale nan" "--jacobi-scale" run --jacobi-scale nan
 expect_refused "hybrid fraction" "--hybrid-fraction" run --hybrid-fraction 2
 expect_refused "pins" "--pins" run --pins all
-expect_refused "spacing negative" "--spacing must" run --spacing -1
-expect_refused "spacing nan" "--spacing must" run --spacing nan
+expect_refused "spacing negative" "--spacing: the grid spacing must" run --spacing -1
+expect_refused "spacing nan" "--spacing: the grid spacing must" run --spacing nan
 expect_refused "mesh missing" "none.obj" run --mesh "$tmp/none.obj"
 expect_refused "bench bad backend" "metal" bench --backends omp,metal
 expect_refused "bench bad mode" "foo" bench --modes jacobi,foo

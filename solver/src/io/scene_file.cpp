@@ -24,8 +24,12 @@ namespace {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
+/// A file path (a mesh): written relative to the scene file, read relative to it.
+struct Path {
+    std::string* path;  ///< the SceneDesc's field
+};
 /// Where a key's value lives in a SceneDesc; its type says how the value is read and written.
-using Ref = std::variant<float*, int*, bool*, Vec3*, std::string*, SolveMode*, Pins*, GridSpec*>;
+using Ref = std::variant<float*, int*, bool*, Vec3*, std::string*, Path, SolveMode*, Pins*, GridSpec*>;
 /// Which cloths a key is written for (read for any; a grid's keys never describe a mesh).
 enum class Cloth { Any, Grid, Mesh };
 /// One key of the file.
@@ -42,7 +46,7 @@ constexpr int kBending = static_cast<int>(ConstraintType::Bending);
 // Every key a scene has, in file order. A new SceneDesc or SimParams field is one line here.
 const Key kKeys[] = {
     {"cloth.grid", [](SceneDesc& s) -> Ref { return &s.grid; }, Cloth::Grid},
-    {"cloth.mesh", [](SceneDesc& s) -> Ref { return &s.mesh_path; }, Cloth::Mesh},
+    {"cloth.mesh", [](SceneDesc& s) -> Ref { return Path{&s.mesh_path}; }, Cloth::Mesh},
     {"cloth.spacing", [](SceneDesc& s) -> Ref { return &s.grid.spacing; }, Cloth::Grid},
     {"cloth.height", [](SceneDesc& s) -> Ref { return &s.grid.height; }},
     {"cloth.mesh_width", [](SceneDesc& s) -> Ref { return &s.mesh_width; }, Cloth::Mesh},
@@ -145,6 +149,10 @@ Status set_value(SceneDesc& s, const Key& key, const json& v) {
     if (!st.ok()) return st;
     if (auto* str = std::get_if<std::string*>(&ref)) {
         **str = text;
+        return Status::success();
+    }
+    if (auto* path = std::get_if<Path>(&ref)) {
+        *path->path = text;
         return Status::success();
     }
     if (auto* m = std::get_if<SolveMode*>(&ref)) {
@@ -273,7 +281,8 @@ ordered_json value_json(Ref ref, const std::string& folder) {
     if (auto* g = std::get_if<GridSpec*>(&ref)) return {(*g)->nx, (*g)->ny};
     if (auto* m = std::get_if<SolveMode*>(&ref)) return to_string(**m);
     if (auto* pins = std::get_if<Pins*>(&ref)) return to_string(**pins);
-    const std::string& path = *std::get<std::string*>(ref);
+    if (auto* str = std::get_if<std::string*>(&ref)) return **str;
+    const std::string& path = *std::get<Path>(ref).path;
     std::error_code ec;
     const fs::path abs = fs::absolute(path, ec);
     if (folder.empty() || ec) return ec ? path : abs.lexically_normal().string();
