@@ -1,14 +1,20 @@
-// `drape shot`: simulate N frames headless, render the last one through OSMesa, write a PNG.
-// Every check that can fail runs before the simulation does, so bad input costs nothing and
-// leaves nothing behind; the PNG itself is written to a temp file and renamed.
+// `drape shot`: simulate N frames headless and render through OSMesa: the last frame as one
+// image (PNG or JPEG by its name), or every K-th frame as a numbered PNG sequence (--out DIR/)
+// and / or a video (--video, through ffmpeg). Every check that can fail runs before the
+// simulation does, so bad input costs nothing and leaves nothing behind; files are written
+// to temporary names and renamed.
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/interrupt.h"
+#include "cli/progress.h"
 #include "cli/scene_options.h"
+#include "drape/export.h"
 #include "platform/osmesa_platform.h"
+#include "render/video.h"
 #include "viewer/still.h"
 
 namespace drape {
@@ -26,9 +32,17 @@ constexpr const char* kDefaultUiShotSize = "1280x720";
 struct ShotOptions {
     SceneOptions scene;
     std::string out;
+    std::string video;
+    int every = 1;
+    bool every_given = false;
     std::string size;  // "" = the default for the view
     StillView view;
     bool quiet = false;
+
+    /// --out DIR/: a numbered sequence instead of one image.
+    bool sequence() const { return !out.empty() && out.back() == '/'; }
+    /// Frames K, 2K, ... go to a sequence or a video.
+    bool recording() const { return sequence() || !video.empty(); }
 };
 
 int fail(const std::string& message) {
@@ -54,11 +68,84 @@ Result<std::pair<int, int>> parse_size(const std::string& text) {
     return std::make_pair(static_cast<int>(v[0]), static_cast<int>(v[1]));
 }
 
+// The outputs, checked before anything runs.
+Status check_outputs(const ShotOptions& o) {
+    if (o.out.empty() && o.video.empty()) return Status::failure("give --out FILE.png|FILE.jpg|DIR/ or --video FILE.mp4");
+    if (o.every < 1) return Status::failure("--every must be >= 1");
+    if (o.every_given && !o.recording()) return Status::failure("--every applies to a sequence (--out DIR/) or --video");
+    if (o.recording() && o.scene.frames / o.every == 0)
+        return Status::failure("nothing to record: --frames " + std::to_string(o.scene.frames) + " is below --every " +
+                               std::to_string(o.every));
+    if (o.sequence()) {
+        Status s = check_output_folder(o.out);
+        if (!s.ok()) return Status::failure("--out " + s.error);
+    } else if (!o.out.empty()) {
+        Status s = check_writable(o.out);
+        if (!s.ok()) return s;
+        Result<ImageFormat> f = image_format_for(o.out);
+        if (!f) return Status::failure("--out: " + f.error());
+    }
+    return o.video.empty() ? Status::success() : check_video(o.video);
+}
+
+std::string sequence_name(long long frame) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "frame_%04lld.png", frame);
+    return buf;
+}
+
+// Frames K, 2K, ... N into the sequence and / or the video; the last frame into a single --out.
+// Returns the exit code; `recorded` counts the images.
+int record(const ShotOptions& o, StillSequence& seq, const std::pair<int, int>& size, int& recorded) {
+    std::unique_ptr<VideoWriter> video;
+    if (!o.video.empty()) {
+        auto v = VideoWriter::open(o.video, size.first, size.second,
+                                   frames_per_second(seq.simulation().params().frame_dt) / o.every);
+        if (!v) return fail(v.error());
+        video = v.take();
+    }
+    if (o.sequence()) {
+        Status made = make_output_folder(o.out);
+        if (!made.ok()) return fail("--out " + made.error);
+    }
+    InterruptScope ctrl_c;
+    Progress progress = Progress::for_stderr("drape shot", o.scene.frames, !o.quiet);
+    Result<Image> image = Result<Image>::failure("no frame rendered");
+    int f = 0;
+    while (f < o.scene.frames && !InterruptScope::requested()) {
+        Status stepped = seq.step(1);
+        if (!stepped.ok()) return std::fprintf(stderr, "drape shot: %s\n", stepped.error.c_str()), 1;
+        ++f;
+        if (f % o.every == 0) {
+            image = seq.render();
+            if (!image) return fail(image.error());
+            Status wrote = o.sequence() ? write_png_atomic(o.out + sequence_name(f), image.value()) : Status::success();
+            if (wrote.ok() && video) wrote = video->add(image.value());
+            if (!wrote.ok()) return std::fprintf(stderr, "drape shot: %s\n", wrote.error.c_str()), 1;
+            ++recorded;
+        }
+        progress.update(f);
+    }
+    progress.finish();
+    Status done = video ? video->finish() : Status::success();
+    if (!done.ok()) return std::fprintf(stderr, "drape shot: %s\n", done.error.c_str()), 1;
+    if (!o.out.empty() && !o.sequence()) {
+        if (f % o.every != 0) image = seq.render();
+        Status wrote = image ? write_image_atomic(o.out, image.value()) : Status::failure(image.error());
+        if (!wrote.ok()) return fail(wrote.error);
+    }
+    if (InterruptScope::requested()) {
+        std::fprintf(stderr, "drape shot: interrupted at frame %d of %d\n", f, o.scene.frames);
+        return kInterruptedExitCode;
+    }
+    return 0;
+}
+
 int run_shot(const ShotOptions& o) {
     auto size = parse_size(!o.size.empty() ? o.size : o.view.ui ? kDefaultUiShotSize : kDefaultShotSize);
     if (!size) return fail(size.error());
-    Status writable = check_writable(o.out);
-    if (!writable.ok()) return fail(writable.error);
+    Status outputs = check_outputs(o);
+    if (!outputs.ok()) return fail(outputs.error);
     Result<SceneDesc> scene = scene_from_options(o.scene, kDefaultShotGrid);
     if (!scene) return fail(scene.error());
     Result<ClothModel> cloth = build_cloth(scene.value());
@@ -72,23 +159,35 @@ int run_shot(const ShotOptions& o) {
 
     const std::string backend = sim.value()->solver().info().name;
     const std::string mode = to_string(sim.value()->mode());
-    Status stepped = sim.value()->step(o.scene.frames);
-    if (!stepped.ok()) {
-        std::fprintf(stderr, "drape shot: %s\n", stepped.error.c_str());
-        return 1;
-    }
     ViewerConfig config;
     config.scene = scene.value();
     config.backend_note = note;
-    auto image = render_still(sim.take(), *platform.value(), o.view, config);
-    if (!image) return fail(image.error());
-    Status wrote = write_image_atomic(o.out, image.value());
-    if (!wrote.ok()) return fail(wrote.error);
-    if (!o.quiet)
-        std::printf("wrote %s (%dx%d, frame %d, %s %s, %s)%s%s\n", o.out.c_str(), image.value().width,
-                    image.value().height, o.scene.frames, backend.c_str(), mode.c_str(),
-                    platform.value()->description().c_str(), note.empty() ? "" : "; ", note.c_str());
-    return 0;
+    int recorded = 0, code = 0;
+    if (o.recording()) {
+        auto seq = StillSequence::create(sim.take(), *platform.value(), o.view, config);
+        if (!seq) return fail(seq.error());
+        code = record(o, *seq.value(), size.value(), recorded);
+        if (code != 0 && code != kInterruptedExitCode) return code;
+    } else {
+        Status stepped = sim.value()->step(o.scene.frames);
+        if (!stepped.ok()) {
+            std::fprintf(stderr, "drape shot: %s\n", stepped.error.c_str());
+            return 1;
+        }
+        auto image = render_still(sim.take(), *platform.value(), o.view, config);
+        if (!image) return fail(image.error());
+        Status wrote = write_image_atomic(o.out, image.value());
+        if (!wrote.ok()) return fail(wrote.error);
+    }
+    if (o.quiet) return code;
+    std::string what = o.recording() ? std::to_string(recorded) + " frames (every " + std::to_string(o.every) + ") to" : "";
+    if (o.sequence()) what += " " + o.out + sequence_name(o.every) + " ..";
+    if (!o.video.empty()) what += (o.sequence() ? " and " : " ") + o.video;
+    if (!o.out.empty() && !o.sequence()) what += std::string(o.recording() ? ", the last to " : "") + o.out;
+    std::printf("wrote %s (%dx%d, %d frames, %s %s, %s)%s%s\n", what.c_str() + (what[0] == ' '), size.value().first,
+                size.value().second, o.scene.frames, backend.c_str(), mode.c_str(),
+                platform.value()->description().c_str(), note.empty() ? "" : "; ", note.c_str());
+    return code;
 }
 
 }  // namespace
@@ -97,10 +196,13 @@ void register_shot_command(CLI::App& root, int& exit_code) {
     auto opts = std::make_shared<ShotOptions>();
     opts->scene.frames = 60;
     CLI::App* cmd = root.add_subcommand(
-        "shot", "Simulate N frames and render the last one off-screen (OSMesa, no display) to PNG");
+        "shot", "Simulate N frames and render off-screen (OSMesa, no display): the last frame, a sequence or a video");
     add_scene_options(cmd, opts->scene);
-    cmd->add_option("--out", opts->out, "PNG file to write (written to a temp file, then renamed)")
-        ->required();
+    cmd->add_option("--out", opts->out,
+                    "FILE.png or FILE.jpg: the last frame; DIR/ (ending in /): frames K, 2K, ... as DIR/frame_NNNN.png");
+    cmd->add_option("--video", opts->video, "FILE.mp4 (.mov, .mkv): frames K, 2K, ... through ffmpeg, in real time");
+    CLI::Option* every = cmd->add_option("--every", opts->every, "with DIR/ or --video: every K-th frame")
+                             ->capture_default_str();
     cmd->add_option("--size", opts->size,
                     std::string("image size WxH (default ") + kDefaultShotSize + ", with --ui " + kDefaultUiShotSize + ")")
         ->check(CLI::Validator([](std::string& v) { return v.empty() ? std::string("must not be empty") : ""; },
@@ -108,8 +210,11 @@ void register_shot_command(CLI::App& root, int& exit_code) {
     cmd->add_flag("--ui", opts->view.ui, "draw the ImGui panels");
     cmd->add_flag("--wireframe", opts->view.wireframe, "draw the cloth as wireframe");
     cmd->add_flag("--pass-view", opts->view.pass_colors, "paint the cloth by solver pass");
-    cmd->add_flag("-q,--quiet", opts->quiet, "print nothing on success");
-    cmd->callback([opts, &exit_code]() { exit_code = run_shot(*opts); });
+    cmd->add_flag("-q,--quiet", opts->quiet, "print nothing on success, no progress line");
+    cmd->callback([opts, every, &exit_code]() {
+        opts->every_given = every->count() > 0;
+        exit_code = run_shot(*opts);
+    });
 }
 
 }  // namespace drape

@@ -1,7 +1,7 @@
 # drape_image: RGBA images and their PNG / JPEG files (stb; the tests use it too).
 # drape_render: the renderer, shaders, camera, CUDA-GL interop and the ImGui OpenGL3 backend.
 # GL and PNG only: no window system, nothing of platform/ or viewer/.
-add_library(drape_image STATIC image.cpp)
+add_library(drape_image STATIC image.cpp video.cpp)
 target_include_directories(drape_image PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(drape_image PUBLIC drape_solver drape_io PRIVATE ${DRAPE_STB_LIB} drape_warnings)
 

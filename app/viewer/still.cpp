@@ -2,26 +2,57 @@
 
 namespace drape {
 
-Result<Image> render_still(std::unique_ptr<Simulation> sim, Platform& platform, const StillView& view,
-                           const ViewerConfig& config) {
+namespace {
+
+// A started viewer for stills: lockstep, reproducible, paused (the caller steps).
+Result<std::unique_ptr<ViewerApp>> start_viewer(std::unique_ptr<Simulation> sim, Platform& platform,
+                                                const StillView& view, const ViewerConfig& config) {
     ViewerConfig cfg = config;
     cfg.lockstep = true;      // no worker thread, no wall-clock pacing
     cfg.reproducible = true;  // no CPU name or solver wall times in the panels
     cfg.show_ui = view.ui;
-    ViewerApp app(platform, std::move(sim), cfg);
-    Status started = app.init();
-    if (!started.ok()) return Result<Image>::failure(started.error);
-    UiState& ui = app.ui();
-    ui.paused = true;  // the caller stepped the simulation; rendering must not move it
+    auto app = std::make_unique<ViewerApp>(platform, std::move(sim), cfg);
+    Status started = app->init();
+    if (!started.ok()) return Result<std::unique_ptr<ViewerApp>>::failure(started.error);
+    UiState& ui = app->ui();
+    ui.paused = true;  // the caller steps the simulation; rendering must not move it
     ui.view.wireframe = view.wireframe;
     ui.view.pass_view = view.pass_colors;
+    return app;
+}
+
+// Draws `frames` frames and reads back the last.
+Result<Image> draw_frames(ViewerApp& app, int frames) {
     Image image;
-    for (int i = 0; i < kSettleFrames; ++i) {
-        const bool last = i + 1 == kSettleFrames;
+    for (int i = 0; i < frames; ++i) {
+        const bool last = i + 1 == frames;
         if (!app.frame(last ? &image : nullptr)) return Result<Image>::failure("the off-screen frame loop stopped");
         if (!app.error().empty()) return Result<Image>::failure(app.error());
     }
     return image;
+}
+
+}  // namespace
+
+Result<Image> render_still(std::unique_ptr<Simulation> sim, Platform& platform, const StillView& view,
+                           const ViewerConfig& config) {
+    auto app = start_viewer(std::move(sim), platform, view, config);
+    if (!app) return Result<Image>::failure(app.error());
+    return draw_frames(*app.value(), kSettleFrames);
+}
+
+Result<std::unique_ptr<StillSequence>> StillSequence::create(std::unique_ptr<Simulation> sim, Platform& platform,
+                                                             const StillView& view, const ViewerConfig& config) {
+    auto app = start_viewer(std::move(sim), platform, view, config);
+    if (!app) return Result<std::unique_ptr<StillSequence>>::failure(app.error());
+    return std::unique_ptr<StillSequence>(new StillSequence(app.take()));
+}
+
+Result<Image> StillSequence::render() {
+    // Panels resize to fit their numbers one frame late: two frames per image settle them.
+    const int frames = settled_ ? 2 : kSettleFrames;
+    settled_ = true;
+    return draw_frames(*app_, frames);
 }
 
 }  // namespace drape

@@ -23,6 +23,27 @@ struct StillView {
 /// next, so the third frame is the first with the final layout.
 constexpr int kSettleFrames = 3;
 
+/// Renders a simulation's frames one after another through one ViewerApp (lockstep, paused
+/// between steps): an image sequence or a video keeps one camera, framed at the start.
+class StillSequence {
+public:
+    /// Starts the viewer on the simulation as it is. Fails with one line when the renderer
+    /// cannot start.
+    static Result<std::unique_ptr<StillSequence>> create(std::unique_ptr<Simulation> sim, Platform& platform,
+                                                         const StillView& view, const ViewerConfig& config);
+    /// Simulates `frames` frames (the timeline and the stats follow).
+    Status step(int frames) { return app_->simulate(frames); }
+    /// The current state, drawn and read back.
+    Result<Image> render();
+    /// The simulation.
+    Simulation& simulation() { return app_->simulation(); }
+
+private:
+    explicit StillSequence(std::unique_ptr<ViewerApp> app) : app_(std::move(app)) {}
+    std::unique_ptr<ViewerApp> app_;
+    bool settled_ = false;  ///< the first render has drawn kSettleFrames
+};
+
 /// Renders the simulation's current state (paused: nothing is stepped) and reads the last
 /// frame back. The platform's pointer should hover nothing. Fails with one line when the
 /// renderer cannot start.

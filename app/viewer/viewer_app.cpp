@@ -60,6 +60,15 @@ ViewerApp::~ViewerApp() {
     if (m.imgui_context) ImGui::DestroyContext();
 }
 
+Status ViewerApp::simulate(int frames) {
+    Impl& m = *impl_;
+    if (!m.config.lockstep || !m.runner) return Status::failure("internal: simulate() needs a started lockstep viewer");
+    if (frames < 1) return Status::success();
+    m.runner->start(*m.sim, frames, 1e30, m.replay);  // lockstep: runs before returning
+    m.take_batch();
+    return m.error.empty() ? Status::success() : Status::failure(m.error);
+}
+
 Simulation& ViewerApp::simulation() {
     if (impl_->runner) impl_->runner->wait();
     return *impl_->sim;

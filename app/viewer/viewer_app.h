@@ -52,6 +52,10 @@ public:
     /// One rendered frame. With `capture`, the frame (UI included) is also read back into it
     /// before it is presented. Returns false when the window was closed or Esc pressed.
     bool frame(Image* capture = nullptr);
+    /// Lockstep only: simulates `frames` frames now, recorded on the timeline and counted in the
+    /// stats as the Step button's are (for image sequences, whose view stays as it is). Fails
+    /// with the simulation's error (a non-finite state).
+    Status simulate(int frames);
     /// Waits for the worker thread, then returns the simulation (for final reports).
     Simulation& simulation();
     /// The panels' state (camera, toggles, pause): tests and commands may set it.

@@ -13,6 +13,13 @@ namespace drape {
 /// folder itself) without leaving anything behind. Fails with one line naming the path and why.
 Status check_writable(const std::string& path);
 
+/// Checks that `dir` is a writable folder, or can be made (parents included) in the nearest
+/// folder above it that exists, without making anything. Fails with one line naming `dir`.
+Status check_output_folder(const std::string& dir);
+
+/// Makes `dir` and its missing parents (after check_output_folder).
+Status make_output_folder(const std::string& dir);
+
 /// A file being written: bytes go to a temporary file beside the target; commit() renames it
 /// over the target. Destroyed without commit() (an error, an interruption), it removes the
 /// temporary file and leaves the target as it was.

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -27,6 +28,29 @@ Status check_writable(const std::string& path) {
     std::fclose(f);
     std::remove(tmp.c_str());
     return Status::success();
+}
+
+Status check_output_folder(const std::string& dir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path p(dir);
+    if (dir.empty()) return Status::failure("output folder is empty");
+    if (fs::exists(p, ec)) {
+        if (!fs::is_directory(p, ec)) return Status::failure(dir + ": exists and is not a folder");
+        if (::access(dir.c_str(), W_OK) != 0) return Status::failure(dir + ": folder not writable");
+        return Status::success();
+    }
+    fs::path up = fs::absolute(p, ec).parent_path();
+    while (!up.empty() && !fs::exists(up, ec) && up != up.parent_path()) up = up.parent_path();
+    if (!fs::is_directory(up, ec)) return Status::failure(dir + ": " + up.string() + " is not a folder");
+    if (::access(up.c_str(), W_OK) != 0) return Status::failure(dir + ": cannot make folders in " + up.string());
+    return Status::success();
+}
+
+Status make_output_folder(const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    return ec ? Status::failure(dir + ": " + ec.message()) : Status::success();
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(temp_name(path_)) {

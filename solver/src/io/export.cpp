@@ -1,8 +1,6 @@
 // OBJ sequences and the frame exporter (the USD stage is in usd_export.cpp).
 #include "drape/export.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -34,31 +32,11 @@ std::vector<Vec3> cloth_normals(const ClothModel& model, const std::vector<Vec3>
     return n;
 }
 
-namespace {
-
-Status check_obj_dir(const std::string& dir) {
-    std::error_code ec;
-    const fs::path p(dir);
-    if (fs::exists(p, ec)) {
-        if (!fs::is_directory(p, ec)) return Status::failure("--export-obj " + dir + ": exists and is not a folder");
-        if (::access(dir.c_str(), W_OK) != 0) return Status::failure("--export-obj " + dir + ": folder not writable");
-        return Status::success();
-    }
-    // Made on open, parents included: the nearest existing ancestor must take new folders.
-    fs::path up = fs::absolute(p, ec).parent_path();
-    while (!up.empty() && !fs::exists(up, ec) && up != up.parent_path()) up = up.parent_path();
-    if (!fs::is_directory(up, ec)) return Status::failure("--export-obj " + dir + ": " + up.string() + " is not a folder");
-    if (::access(up.c_str(), W_OK) != 0) return Status::failure("--export-obj " + dir + ": cannot make folders in " + up.string());
-    return Status::success();
-}
-
-}  // namespace
-
 Status check_export(const ExportSpec& spec) {
     if (spec.every < 1) return Status::failure("--every must be >= 1");
     if (!spec.obj_dir.empty()) {
-        Status s = check_obj_dir(spec.obj_dir);
-        if (!s.ok()) return s;
+        Status s = check_output_folder(spec.obj_dir);
+        if (!s.ok()) return Status::failure("--export-obj " + s.error);
     }
     if (!spec.usd_path.empty()) {
         const std::string& u = spec.usd_path;
@@ -107,9 +85,8 @@ Result<std::unique_ptr<FrameExporter>> FrameExporter::open(const ExportSpec& spe
     if (!ok.ok()) return R::failure(ok.error);
     std::unique_ptr<FrameExporter> e(new FrameExporter(spec, model, params));
     if (!spec.obj_dir.empty()) {
-        std::error_code ec;
-        fs::create_directories(spec.obj_dir, ec);
-        if (ec) return R::failure("--export-obj " + spec.obj_dir + ": " + ec.message());
+        Status made = make_output_folder(spec.obj_dir);
+        if (!made.ok()) return R::failure("--export-obj " + made.error);
     }
     if (!spec.usd_path.empty()) {
         e->usd_ = std::make_unique<Usd>(spec.usd_path, e->model_, params);
