@@ -16,6 +16,8 @@ add_library(drape_cli STATIC
   cli/interrupt.cpp
 )
 target_include_directories(drape_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(drape_cli PRIVATE DRAPE_VERSION="${PROJECT_VERSION}"
+  $<$<BOOL:${DRAPE_VIEWER}>:DRAPE_HAS_VIEWER=1>)
 target_link_libraries(drape_cli PUBLIC drape_solver drape_io CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE drape_warnings)
 
@@ -48,10 +50,12 @@ add_subdirectory(viewer)
 target_sources(drape PRIVATE cli/view_command.cpp cli/shot_command.cpp)
 target_link_libraries(drape PRIVATE drape_viewer drape_platform_glfw drape_platform_osmesa)
 
-# OBJ meshes next to the executable, so the Scene panel finds them from any working dir.
-if(EXISTS ${PROJECT_SOURCE_DIR}/assets/meshes)
-  add_custom_command(TARGET drape POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/assets/meshes
-            $<TARGET_FILE_DIR:drape>/assets/meshes
-    VERBATIM)
-endif()
+# OBJ meshes and scene files next to the executable, so the panels find them from any working dir.
+foreach(_assets meshes scenes)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/assets/${_assets})
+    add_custom_command(TARGET drape POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/assets/${_assets}
+              $<TARGET_FILE_DIR:drape>/assets/${_assets}
+      VERBATIM)
+  endif()
+endforeach()

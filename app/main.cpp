@@ -14,11 +14,16 @@ int main(int argc, char** argv) {
     drape::register_bench_command(app, exit_code);
     drape::register_view_command(app, exit_code);
     drape::register_shot_command(app, exit_code);
+    const std::string version = drape::version_text();
+    app.set_version_flag("--version", version);
+    for (CLI::App* sub : app.get_subcommands({})) sub->set_version_flag("--version", version);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         std::cerr << "drape: " << e.what() << " (see drape --help)\n";

@@ -1,4 +1,8 @@
-// `drape bench`: one JSON line per backend x mode x scene.
+// `drape bench`: one run per backend x mode x scene: a table row on a terminal, a JSON line
+// with --json or when the output is piped.
+#include <unistd.h>
+
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -20,6 +24,7 @@ struct BenchOptions {
     std::string grids = "100,200,500";
     std::string meshes;
     int warmup = 2;
+    bool json = false;  // JSON lines even on a terminal (a pipe always gets them)
 
     /// The scenes to run: the meshes if given, else the grids.
     bool use_meshes() const { return !meshes.empty(); }
@@ -50,7 +55,22 @@ std::string check_lists(const BenchOptions& o) {
     return "";
 }
 
-// One backend x mode x scene: prints its JSON line. 0, 1 (the run failed: non-finite) or 2
+// The table's columns: what a row says, in the report's keys.
+void print_table_header() {
+    std::printf("%-7s %-8s %-22s %9s %6s %11s %10s %11s\n", "backend", "mode", "scene", "particles", "passes",
+                "ms/frame", "Msolves/s", "stretch");
+    std::fflush(stdout);
+}
+
+void print_table_row(const nlohmann::json& r, const std::string& scene) {
+    std::printf("%-7s %-8s %-22s %9d %6zu %11.3f %10.1f %11.3e\n", r["backend"].get<std::string>().c_str(),
+                r["mode"].get<std::string>().c_str(), scene.substr(0, 22).c_str(), r["particles"].get<int>(),
+                r["passes"].size(), r["ms_per_frame"].get<double>(), r["constraint_solves_per_s"].get<double>() * 1e-6,
+                r["stretch_error_mean"].get<double>());
+    std::fflush(stdout);
+}
+
+// One backend x mode x scene: prints its JSON line or table row. 0, 1 (the run failed: non-finite) or 2
 // (the scene cannot be set up).
 int bench_one(const BenchOptions& o, SceneOptions so) {
     const std::string what = so.backend + "/" + so.mode + "/" + (o.use_meshes() ? so.mesh : so.grid);
@@ -73,7 +93,10 @@ int bench_one(const BenchOptions& o, SceneOptions so) {
     nlohmann::json r = make_report(*sim.value(), ms, note);
     r["warmup"] = o.warmup;
     r["frames"] = so.frames;  // timed frames (the warmup ran before them)
-    std::cout << r.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
+    if (o.json)
+        std::cout << r.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
+    else
+        print_table_row(r, r["scene"].get<std::string>());
     return 0;
 }
 
@@ -84,6 +107,7 @@ int run_bench(const BenchOptions& o) {
         return 2;
     }
     int exit_code = 0;
+    if (!o.json) print_table_header();
     for (const std::string& scene : split_list(o.use_meshes() ? o.meshes : o.grids))
         for (const std::string& b : split_list(o.backends))
             for (const std::string& m : split_list(o.modes)) {
@@ -104,7 +128,7 @@ int run_bench(const BenchOptions& o) {
 void register_bench_command(CLI::App& root, int& exit_code) {
     auto o = std::make_shared<BenchOptions>();
     o->scene.frames = 20;
-    CLI::App* cmd = root.add_subcommand("bench", "time backends x modes x sizes; one JSON line per run");
+    CLI::App* cmd = root.add_subcommand("bench", "time backends x modes x sizes: a table, or JSON lines (--json, or piped)");
     add_scene_options(cmd, o->scene);
     // bench takes its scenes from the lists below, not from the single-scene options.
     for (const char* single : {"--scene", "--grid", "--mesh", "--backend", "--mode"}) cmd->remove_option(cmd->get_option(single));
@@ -114,7 +138,11 @@ void register_bench_command(CLI::App& root, int& exit_code) {
     cmd->add_option("--grids", o->grids, "comma-separated grid sizes (N or NXxNY)")->capture_default_str();
     cmd->add_option("--meshes", o->meshes, "comma-separated OBJ files (instead of --grids)");
     cmd->add_option("--warmup", o->warmup, "untimed frames before the timed ones")->capture_default_str();
-    cmd->callback([o, &exit_code]() { exit_code = run_bench(*o); });
+    cmd->add_flag("--json", o->json, "one JSON line per run (the default when stdout is not a terminal)");
+    cmd->callback([o, &exit_code]() {
+        o->json = o->json || isatty(STDOUT_FILENO) != 1;
+        exit_code = run_bench(*o);
+    });
 }
 
 }  // namespace drape

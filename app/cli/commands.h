@@ -2,6 +2,8 @@
 // through `exit_code`: 0 ok, 1 simulation failure (e.g. non-finite), 2 bad input or setup.
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace drape {
@@ -14,6 +16,8 @@ void register_bench_command(CLI::App& root, int& exit_code);
 void register_view_command(CLI::App& root, int& exit_code);
 /// `drape shot`: render off-screen through OSMesa (a stub in builds without the viewer).
 void register_shot_command(CLI::App& root, int& exit_code);
+/// "drape 0.1.0 (CUDA backend: built; viewer: built)": what --version prints on every command.
+std::string version_text();
 /// What `drape` with no subcommand does: the viewer where built, else an explanation.
 int run_default_command(int& exit_code);
 

@@ -3,9 +3,24 @@
 #include <algorithm>
 #include <sstream>
 
+#include "cli/commands.h"
 #include "drape/metrics.h"
 
 namespace drape {
+
+std::string version_text() {
+#ifdef DRAPE_HAS_CUDA
+    const char* cuda = "built";
+#else
+    const char* cuda = "not built";
+#endif
+#ifdef DRAPE_HAS_VIEWER
+    const char* viewer = "built";
+#else
+    const char* viewer = "not built";
+#endif
+    return std::string("drape ") + DRAPE_VERSION + " (CUDA backend: " + cuda + "; viewer: " + viewer + ")";
+}
 
 Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks) {
     frame_ms.clear();

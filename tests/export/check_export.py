@@ -205,8 +205,48 @@ def test_progress():
         check(err.count(b"\n") <= 2, "on a terminal the progress stays on one line")
 
 
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def test_shot():
+    """Sequences, videos (ffprobe) and JPEG by name, where drape has its off-screen renderer."""
+    d = os.path.join(TMP, "shot")
+    os.makedirs(d)
+    probe = drape("shot", "--grid", 4, "--frames", 1, "--out", f"{d}/probe.png", ok=False)
+    if "without the viewer" in probe.stderr:
+        print("skip test_shot: drape was built without the viewer")
+        return
+    base = ["shot", "--grid", 20, "--spacing", "0.2", "--backend", "serial", "--size", "96x64", "-q"]
+    video = shutil.which("ffmpeg") and shutil.which("ffprobe")
+    r = drape(*base, "--frames", 30, "--every", 5, "--out", f"{d}/seq/", *(["--video", f"{d}/v.mp4"] if video else []))
+    names = sorted(os.listdir(f"{d}/seq")) if r.returncode == 0 else []
+    check(names == ["frame_%04d.png" % f for f in range(5, 31, 5)], f"sequence names {names}")
+    images = [open(os.path.join(d, "seq", n), "rb").read() for n in names]
+    check(all(i.startswith(PNG) for i in images), "sequence frames are PNG")
+    check(len(set(images)) == len(images), "the cloth moves from frame to frame")
+    if video:
+        p = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                            "stream=nb_read_frames,width,height,r_frame_rate", "-of", "json", f"{d}/v.mp4"],
+                           capture_output=True, text=True)
+        st = json.loads(p.stdout)["streams"][0] if p.returncode == 0 else {}
+        check(st.get("nb_read_frames") == "6", f"video has N/K = 30/5 frames: {st}")
+        check(st.get("width") == 96 and st.get("height") == 64, f"video size {st}")
+        check(st.get("r_frame_rate") == "12/1", f"video plays in real time (60/5 fps): {st}")
+        # An odd size is padded to even sides, which H.264 in yuv420p needs.
+        r = drape(*base[:-3], "--size", "95x63", "-q", "--frames", 4, "--every", 2, "--video", f"{d}/odd.mkv")
+        check(r.returncode == 0 and os.path.getsize(f"{d}/odd.mkv") > 0, f"odd-size video: {r.stderr}")
+    else:
+        print("note: ffmpeg/ffprobe not installed: the video checks did not run")
+    r = drape(*base, "--frames", 3, "--out", f"{d}/last.jpg")
+    data = open(f"{d}/last.jpg", "rb").read() if r.returncode == 0 else b""
+    check(data.startswith(b"\xff\xd8\xff") and not data.startswith(PNG), "a .jpg holds JPEG")
+    r = drape(*base, "--frames", 3, "--out", f"{d}/last.JPEG")
+    check(r.returncode == 0 and open(f"{d}/last.JPEG", "rb").read(3) == b"\xff\xd8\xff", "a .JPEG holds JPEG")
+    check(not [n for n in os.listdir(d) if ".tmp." in n], "no temporary files left")
+
+
 def main():
-    for t in [test_usd_export, test_replay, test_interrupt, test_progress]:
+    for t in [test_usd_export, test_replay, test_interrupt, test_progress, test_shot]:
         before = failed
         t()
         print(("ok   " if failed == before else "FAIL ") + t.__name__)

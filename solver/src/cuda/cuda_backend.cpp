@@ -36,6 +36,17 @@ bool device_usable(int device, std::string* detail) {
     return true;
 }
 
+// Why cudaGetDeviceCount failed, in words. Without a driver the runtime says "CUDA driver
+// version is insufficient for CUDA runtime version", which reads like an old driver: say
+// what it means. A driver that is there but old keeps the runtime's message.
+std::string no_device_message(cudaError_t err) {
+    int driver = 0;
+    const bool no_driver = cudaDriverGetVersion(&driver) != cudaSuccess || driver == 0;
+    if (err == cudaErrorNoDevice || (err == cudaErrorInsufficientDriver && no_driver))
+        return "no NVIDIA GPU or driver found";
+    return std::string("no usable CUDA device (") + cudaGetErrorString(err) + ")";
+}
+
 }  // namespace
 
 bool cuda_usable(std::string* detail) {
@@ -43,7 +54,7 @@ bool cuda_usable(std::string* detail) {
     cudaError_t err = cudaGetDeviceCount(&count);
     if (err != cudaSuccess) {
         cudaGetLastError();  // clear the sticky-free error so later calls start clean
-        if (detail) *detail = std::string("no usable CUDA device (") + cudaGetErrorString(err) + ")";
+        if (detail) *detail = no_device_message(err);
         return false;
     }
     if (count == 0) {
@@ -62,7 +73,7 @@ std::unique_ptr<Solver> make_cuda_solver(const SolverOptions& options, std::stri
     cudaError_t err = cudaGetDeviceCount(&count);
     if (err != cudaSuccess) {
         cudaGetLastError();
-        return fail(std::string("no usable CUDA device (") + cudaGetErrorString(err) + ")");
+        return fail(no_device_message(err));
     }
     if (count == 0) return fail("no CUDA device found");
     if (options.device < 0 || options.device >= count) {
