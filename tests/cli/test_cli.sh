@@ -112,6 +112,52 @@ expect_refused "frames above the cap" "--frames" run --frames 2000000
 expect_refused "substeps below float resolution" "substep" run --grid 4 --substeps 300
 expect_refused "tiny dt" "substep" run --grid 4 --dt 1e-30
 expect_refused "bench takes no --grid" "grid" bench --grid 7
+
+# Scene files and exports: refused with one line and exit 2, and nothing left behind.
+out=$tmp/outputs; mkdir -p "$out"
+echo '{"sphere": {"radias": 1}}' >"$tmp/bad_key.json"
+echo '{"sphere": {"radius": -1}}' >"$tmp/bad_value.json"
+echo '{"sphere": {"radius": 1,' >"$tmp/bad_json.json"
+echo '{"step": {"frame_dt": 0.005}}' >"$tmp/short_dt.json"
+echo '{"cloth": {"grid": [6, 6], "spacing": 0.1}, "step": {"substeps": 12}, "solve": {"mode": "jacobi"}}' >"$tmp/small.json"
+expect_refused "scene missing" "no such file" run --scene "$tmp/none.json"
+expect_refused "scene is a folder" "not a regular file" run --scene "$tmp"
+expect_refused "scene empty name" "empty" run --scene ""
+expect_refused "scene unknown key" "unknown key 'sphere.radias'" run --scene "$tmp/bad_key.json"
+expect_refused "scene bad value" "sphere.radius: the sphere radius" run --scene "$tmp/bad_value.json"
+expect_refused "scene not JSON" "not JSON" run --scene "$tmp/bad_json.json"
+expect_refused "option over the file, bad together" "--substeps: the substep" run --scene "$tmp/short_dt.json" --substeps 60
+expect_refused "export obj onto a file" "not a folder" run --grid 4 --frames 2 --export-obj "$tmp/small.json"
+expect_refused "export usd extension" ".usda" run --grid 4 --frames 2 --export-usd "$out/c.usd"
+expect_refused "export usd missing folder" "cannot write" run --grid 4 --frames 2 --export-usd "$out/no/c.usda"
+expect_refused "every zero" "--every must be >= 1" run --grid 4 --frames 2 --every 0 --export-obj "$out/seq"
+expect_refused "every without export" "--every applies" run --grid 4 --frames 2 --every 2
+expect_refused "nothing to export" "nothing to export" run --grid 4 --frames 1 --every 2 --export-usd "$out/c.usda"
+expect_refused "bad scene with export" "unknown key" run --scene "$tmp/bad_key.json" --export-obj "$out/seq" --export-usd "$out/c.usda"
+expect_refused "bench takes no --scene" "scene" bench --scene "$tmp/small.json"
+[ -z "$(ls -A "$out")" ] && ok || bad "refused runs left files behind: $(ls -A "$out")"
+
+# A scene file sets the scene; options override it; run without --grid says which default it took.
+"$bin" run --scene "$tmp/small.json" --frames 2 --backend serial --json >"$tmp/s.json" 2>/dev/null &&
+  python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["particles"]==49 and r["mode"]=="jacobi" and r["substeps"]==12, r' "$tmp/s.json" \
+  && ok || bad "scene file values"
+"$bin" run --scene "$tmp/small.json" --frames 2 --backend serial --mode coloring --substeps 7 --json >"$tmp/s.json" 2>/dev/null &&
+  python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["mode"]=="coloring" and r["substeps"]==7 and r["particles"]==49, r' "$tmp/s.json" \
+  && ok || bad "options override the scene file"
+"$bin" run --frames 1 --backend serial 2>"$tmp/err" >/dev/null && grep -q "default scene: " "$tmp/err" && ok || bad "run without --grid names its default scene: $(cat "$tmp/err")"
+
+# --version everywhere; bench: a table on a terminal, JSON lines when piped.
+for c in "" run bench view shot; do
+  "$bin" $c --version 2>&1 | grep -q "^drape [0-9]" && ok || bad "--version for '$c'"
+done
+if command -v script >/dev/null; then
+  script -qec "$bin bench --backends serial --modes jacobi --grids 4,6 --frames 1 --warmup 0" /dev/null >"$tmp/table" 2>&1
+  grep -q "ms/frame" "$tmp/table" && [ "$(grep -c '^serial  jacobi' "$tmp/table")" = 2 ] && ! grep -q '{' "$tmp/table" \
+    && ok || bad "bench table on a terminal: $(cat "$tmp/table")"
+  script -qec "$bin bench --json --backends serial --modes jacobi --grids 4 --frames 1 --warmup 0" /dev/null >"$tmp/table" 2>&1
+  grep -q '^{"backend"' "$tmp/table" && ok || bad "bench --json on a terminal"
+fi
+
 if [ -z "$(command -v nvidia-smi)" ] || ! nvidia-smi -L >/dev/null 2>&1; then
   expect_refused "cuda asked explicitly without a GPU" "cuda" run --backend cuda --grid 4 --frames 1
 fi

@@ -35,6 +35,23 @@ expect_2 "size junk" "--size" "${base[@]}" --size 320by240 --out "$dir/a.png"
 expect_2 "negative size" "--size" "${base[@]}" --size -320x240 --out "$dir/a.png"
 no_leftovers "bad sizes"
 
+# Outputs: a name's format, sequences and videos.
+expect_2 "bmp name" "name it .png or .jpg" "${base[@]}" --out "$dir/a.bmp"
+expect_2 "no extension" "name it .png or .jpg" "${base[@]}" --out "$dir/a"
+expect_2 "no output" "give --out" "${base[@]}"
+expect_2 "every without a sequence" "--every applies" "${base[@]}" --every 2 --out "$dir/a.png"
+expect_2 "every zero" "--every must be >= 1" "${base[@]}" --every 0 --out "$dir/seq/"
+expect_2 "nothing to record" "nothing to record" --grid 4 --frames 3 --every 5 --out "$dir/seq/"
+echo x >"$dir/sub/file"
+expect_2 "sequence folder is a file" "not a folder" "${base[@]}" --out "$dir/sub/file/"
+expect_2 "video extension" "name it .mp4" "${base[@]}" --video "$dir/a.avi"
+# drape with a PATH that holds no ffmpeg (the test's own tools keep theirs).
+printf '#!/bin/sh\nPATH=/nonexistent exec "%s" "$@"\n' "$DRAPE_BIN" >"$OUT_DIR/drape_without_ffmpeg"
+chmod +x "$OUT_DIR/drape_without_ffmpeg"
+DRAPE_BIN=$OUT_DIR/drape_without_ffmpeg expect_2 "video without ffmpeg" "needs ffmpeg" "${base[@]}" --video "$dir/a.mp4"
+rm "$dir/sub/file"
+no_leftovers "outputs"
+
 # No usable off-screen context: Mesa capped below GL 3.3 refuses the core 3.3 context.
 echo "previous contents" >"$dir/keep.png"
 MESA_GL_VERSION_OVERRIDE=3.0 expect_2 "no GL 3.3 context" "context" "${base[@]}" --out "$dir/keep.png"
