@@ -7,6 +7,7 @@ add_library(drape_viewer STATIC
   panels_scene.cpp
   panels_stats.cpp
   panels_overlay.cpp
+  panels_files.cpp
   replay.cpp
   sim_runner.cpp
   still.cpp

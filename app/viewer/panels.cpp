@@ -1,5 +1,5 @@
 // The Solver panel, the helpers the panels share, and Panels::draw (the other windows have a
-// file each: panels_scene.cpp, panels_stats.cpp, panels_overlay.cpp).
+// file each: panels_scene.cpp, panels_stats.cpp, panels_overlay.cpp, panels_files.cpp).
 #include "viewer/panels.h"
 
 #include <algorithm>
@@ -201,6 +201,7 @@ std::vector<Action> Panels::draw(const Simulation& sim, const Stats& stats, UiSt
         scene_panel(sim, stats, ui, out, rects_);
         stats_panel(sim, stats, ui);
         timeline_panel(stats, ui, out, rects_);
+        files_panel(stats, ui, out, rects_);
     }
     if (ui.view.pass_view) pass_legend(sim, ui, rects_);
     return out;

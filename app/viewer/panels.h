@@ -30,6 +30,10 @@ struct Action {
         Rebuild,       ///< new cloth from `scene` (params, mode and backend kept)
         Frame,         ///< camera frames the cloth and the colliders as they are now
         Seek,          ///< pause and show recorded `frame` (play continues from it)
+        OpenScene,     ///< a new simulation from the scene file `path` (its params, mode, backend)
+        SaveScene,     ///< the running scene to the scene file `path`
+        ExportObj,     ///< the timeline's frames to `path`/cloth_NNNN.obj
+        ExportUsd,     ///< the timeline's frames to the USD stage `path`
     };
     Kind kind = Kind::TogglePause;        ///< what
     SolveMode mode = SolveMode::Hybrid;   ///< for SetMode
@@ -38,6 +42,7 @@ struct Action {
     float fraction = 0.0f;                ///< for SetHybrid
     SceneDesc scene;                      ///< for Rebuild
     long long frame = 0;                  ///< for Seek
+    std::string path;                     ///< for OpenScene, SaveScene, ExportObj, ExportUsd
 };
 
 /// Length of the plotted histories (frames).
@@ -86,6 +91,11 @@ struct UiState {
     std::vector<std::string> backends;  ///< backends selectable here (available_backends())
     std::vector<std::string> meshes;    ///< OBJ files found in the assets' meshes folder
     int mesh_choice = -1;      ///< index into meshes for the next load
+    std::vector<std::string> scenes;    ///< scene files found in the assets' scenes folder
+    int scene_choice = -1;     ///< index into scenes for the next open
+    std::string scene_path = "drape_scene.json";  ///< where Save scene writes (the opened file after Open)
+    std::string export_path = "drape_export";     ///< Export writes <path>/cloth_NNNN.obj or <path>.usda
+    std::string file_status;   ///< what the last open, save or export did (or why it failed)
 };
 
 /// The window columns the panels take (left: Solver and Scene, right: Stats) and the timeline
@@ -113,7 +123,8 @@ public:
     /// "paint by pass", "pass type", "Frame", "grid", "cell", "Build grid", "sphere", "radius",
     /// "pins none", "pins top corners", "seed 500x500", "small fast", "mesh", "Load mesh",
     /// "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear", "bending",
-    /// "gravity", "timeline", "play", "pass strip", "pass". Only widgets of drawn windows appear.
+    /// "gravity", "timeline", "play", "pass strip", "pass", "scene file", "Open scene", "scene path",
+    /// "Save scene", "export path", "Export OBJ", "Export USD". Only widgets of drawn windows appear.
     const std::map<std::string, std::array<float, 4>>& widget_rects() const { return rects_; }
 
 private:

@@ -31,6 +31,8 @@ void scene_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::ve
 void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui);
 /// The replay timeline bar: play / pause, the frame slider, memory used.
 void timeline_panel(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r);
+/// The Files panel: open and save scene files, export the timeline as OBJ or USD.
+void files_panel(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
 /// The pass view's legend: every pass's colour in solve order, the Jacobi tail marked, and
 /// the slider that shows one pass at a time.
 void pass_legend(const Simulation& sim, UiState& ui, Rects& r);

@@ -4,6 +4,7 @@
 
 #include "drape/pick.h"
 #include "drape/scene.h"
+#include "drape/scene_file.h"
 #include "viewer/viewer_app_impl.h"
 
 namespace drape {
@@ -103,23 +104,75 @@ void ViewerApp::Impl::apply(const Action& a) {
             if (!s.ok()) stats.error = s.error;
             break;
         }
+        case Action::Kind::OpenScene:
+        case Action::Kind::SaveScene:
+        case Action::Kind::ExportObj:
+        case Action::Kind::ExportUsd:
+            apply_file(a);
+            break;
     }
     update_title();
 }
 
-Status ViewerApp::Impl::rebuild(const SceneDesc& scene) {
-    // The new cloth runs with the running parameters, mode and backend.
-    SceneDesc next_scene = scene;
-    next_scene.params = sim->params();
-    next_scene.solve.mode = sim->mode();
-    next_scene.solve.hybrid_fraction = sim->hybrid_fraction();
-    next_scene.solve.backend = sim->solver().info().name;
+void ViewerApp::Impl::apply_file(const Action& a) {
+    Status s;
+    std::string done;
+    if (a.kind == Action::Kind::OpenScene) {
+        Result<SceneDesc> scene = load_scene_file(a.path);
+        s = scene ? rebuild(scene.value(), false) : Status::failure(scene.error());
+        if (s.ok()) ui.scene_path = a.path;  // Save scene writes back where it came from
+        done = "opened " + a.path;
+    } else if (a.kind == Action::Kind::SaveScene) {
+        s = save_scene_file(a.path, running_scene());
+        done = "saved " + a.path;
+    } else {
+        ExportSpec spec;
+        (a.kind == Action::Kind::ExportObj ? spec.obj_dir : spec.usd_path) = a.path;
+        s = export_timeline(spec);
+        done = "exported frames " + std::to_string(replay.first()) + "-" + std::to_string(replay.last()) + " to " +
+               a.path + (a.kind == Action::Kind::ExportObj ? "/" : "");
+    }
+    ui.file_status = s.ok() ? done : s.error;
+}
+
+SceneDesc ViewerApp::Impl::running_scene() const {
+    SceneDesc s = ui.scene;
+    s.params = sim->params();
+    s.solve.mode = sim->mode();
+    s.solve.hybrid_fraction = sim->hybrid_fraction();
+    s.solve.backend = sim->solver().info().name;
+    return s;
+}
+
+Status ViewerApp::Impl::export_timeline(const ExportSpec& spec) {
+    if (replay.size() == 0) return Status::failure("the timeline keeps no frames to export");
+    auto exporter = FrameExporter::open(spec, sim->model(), sim->params());
+    if (!exporter) return Status::failure(exporter.error());
+    for (long long f = replay.first(); f <= replay.last(); ++f) {
+        const ParticleState* state = replay.find(f);
+        Status s = state ? exporter.value()->write(f, state->x) : Status::failure("internal: frame missing");
+        if (!s.ok()) return s;
+    }
+    return exporter.value()->finish();
+}
+
+Status ViewerApp::Impl::rebuild(const SceneDesc& scene, bool keep_setup) {
+    // The Scene panel's cloth runs with the running parameters, mode and backend.
+    SceneDesc next_scene = keep_setup ? running_scene() : scene;
+    if (keep_setup) {
+        next_scene.grid = scene.grid;
+        next_scene.mesh_path = scene.mesh_path;
+        next_scene.mesh_width = scene.mesh_width;
+        next_scene.pins = scene.pins;
+    }
     next_scene.solve.options = config.scene.solve.options;
     std::vector<std::string> warnings;
     Result<ClothModel> cloth = build_cloth(next_scene, &warnings);
     if (!cloth) return Status::failure(cloth.error());
-    auto next = create_simulation(next_scene, cloth.take());
+    std::string note;
+    auto next = create_simulation(next_scene, cloth.take(), &note);
     if (!next) return Status::failure(next.error());
+    if (!keep_setup) stats.backend_note = note;
     sim = next.take();
     ui.scene = next_scene;
     ui.view.marked = -1;

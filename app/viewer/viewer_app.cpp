@@ -9,6 +9,7 @@
 
 #include "drape/mesh.h"
 #include "drape/metrics.h"
+#include "drape/scene_file.h"
 #include "viewer/viewer_app_impl.h"
 
 namespace drape {
@@ -41,6 +42,8 @@ std::string find_asset_dir() {
 
 void ViewerApp::Impl::list_meshes() {
     const std::string assets = find_asset_dir();
+    ui.scenes = assets.empty() ? std::vector<std::string>() : list_scene_files(assets + "/scenes");
+    if (!ui.scenes.empty()) ui.scene_choice = 0;
     ui.meshes = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/meshes");
     if (!ui.meshes.empty()) ui.mesh_choice = 0;
     std::error_code ec;

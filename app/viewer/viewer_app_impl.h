@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "drape/export.h"
 #include "render/renderer.h"
 #include "viewer/panels.h"
 #include "viewer/replay.h"
@@ -66,7 +67,8 @@ struct ViewerApp::Impl {
     Impl(Platform& p, std::unique_ptr<Simulation> s, ViewerConfig c)
         : platform(p), sim(std::move(s)), config(std::move(c)) {}
 
-    /// The OBJ files of the assets' meshes folder for the Scene panel, the running one chosen.
+    /// The OBJ files of the assets' meshes folder for the Scene panel, the running one chosen,
+    /// and the scene files of its scenes folder for the Files panel.
     void list_meshes();
     /// ImGui frame start, input to camera / queued work, the panels.
     void begin_ui(const InputState& in);
@@ -86,10 +88,17 @@ struct ViewerApp::Impl {
     void apply_actions();
     /// Applies one action.
     void apply(const Action& a);
+    /// Open / save a scene file, export the timeline; the Files panel shows the outcome.
+    void apply_file(const Action& a);
     /// Back to the start: the simulation, the timeline, the pins and the camera.
     void reset();
-    /// Replaces the cloth by the scene's (params, mode, backend kept); old one kept on failure.
-    Status rebuild(const SceneDesc& scene);
+    /// Replaces the cloth by the scene's; old one kept on failure. `keep_setup`: the running
+    /// params, mode and backend stay (the Scene panel); else the scene's own (an opened file).
+    Status rebuild(const SceneDesc& scene, bool keep_setup = true);
+    /// The running scene: the cloth as built, the running params, mode and backend.
+    SceneDesc running_scene() const;
+    /// Writes the timeline's kept frames through a FrameExporter (Export OBJ / USD).
+    Status export_timeline(const ExportSpec& spec);
     /// Vertices to the GL buffer (interop or host), stretch error now and then.
     void upload_vertices(double now);
     /// Folds a finished batch into the stats.

@@ -14,16 +14,19 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
 
 #include "drape/metrics.h"
+#include "drape/scene_file.h"
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "image_compare.h"
 #include "platform/osmesa_platform.h"
 #include "render/camera.h"
+#include "drape/export.h"
 #include "render/renderer.h"
 #include "viewer/replay.h"
 #include "viewer/viewer_app.h"
@@ -221,7 +224,7 @@ protected:
 
     // Every recorded widget, label included, lies inside the window it belongs to.
     void expect_no_widget_cut_off() {
-        const char* windows[] = {"Solver", "Scene", "Stats", "Timeline", "Passes"};
+        const char* windows[] = {"Solver", "Scene", "Stats", "Timeline", "Files", "Passes"};
         for (const auto& [name, r] : app_->panels().widget_rects()) {
             const ImRect item(r[0], r[1], r[0] + r[2], r[1] + r[3]);
             const ImGuiWindow* home = nullptr;
@@ -574,6 +577,80 @@ TEST_F(UiTest, TimelineScrubsBackAndPlayContinuesFromTheFrameShown) {
     EXPECT_GE(compared, 3);
     EXPECT_EQ(st.replay_first, kStartFrame);
     EXPECT_EQ(st.replay_frames, sim().frame() - kStartFrame + 1);  // the branch after `shown` replaced
+}
+
+// The Files panel: an example scene opens with everything it sets; the running scene saves to a
+// file that reads back as what runs; the timeline exports through drape run's exporter.
+TEST_F(UiTest, FilesPanelOpensAnExampleScene) {
+    UiState& ui = app_->ui();
+    const auto it = std::find_if(ui.scenes.begin(), ui.scenes.end(),
+                                 [](const std::string& p) { return p.find("flag.json") != std::string::npos; });
+    ASSERT_NE(it, ui.scenes.end()) << "assets/scenes/flag.json not listed";
+    choose("scene file", "flag.json");
+    EXPECT_EQ(ui.scenes[ui.scene_choice], *it);
+    click("Open scene");
+    EXPECT_EQ(ui.file_status, "opened " + *it);
+    auto want = load_scene_file(*it);
+    ASSERT_TRUE(want.ok()) << want.error();
+    const SceneDesc& w = want.value();
+    EXPECT_EQ(sim().model().num_particles(), (w.grid.nx + 1) * (w.grid.ny + 1));
+    EXPECT_EQ(sim().params().gravity.x, w.params.gravity.x);
+    EXPECT_EQ(sim().params().sphere, w.params.sphere);
+    EXPECT_EQ(sim().params().substeps, w.params.substeps);
+    EXPECT_EQ(sim().params().compliance[2], w.params.compliance[2]);
+    EXPECT_EQ(sim().mode(), w.solve.mode);
+    EXPECT_EQ(ui.view.pins.size(), 2u);  // the two corners
+    EXPECT_EQ(ui.scene_path, *it);       // Save scene would write back to it
+    expect_scene_in_view("opened flag");
+    expect_golden("ui_flag_f000_opened");
+}
+
+TEST_F(UiTest, FilesPanelSavesTheRunningScene) {
+    const std::string path = std::string(DRAPE_UI_OUT_DIR) + "/saved_scene.json";
+    std::filesystem::create_directories(DRAPE_UI_OUT_DIR);
+    std::filesystem::remove(path);
+    click("Coloring");
+    click("pins top corners");
+    app_->ui().scene_path = path;  // typed into the field
+    click("Save scene");
+    EXPECT_EQ(app_->ui().file_status, "saved " + path);
+    auto saved = load_scene_file(path);
+    ASSERT_TRUE(saved.ok()) << saved.error();
+    const SceneDesc& s = saved.value();
+    EXPECT_EQ(s.solve.mode, SolveMode::Coloring);
+    EXPECT_EQ(s.pins, Pins::TopCorners);
+    EXPECT_EQ(s.grid.nx, 40);
+    EXPECT_EQ(s.grid.spacing, 0.1f);
+    EXPECT_EQ(s.solve.backend, "serial");
+    EXPECT_EQ(s.params.substeps, sim().params().substeps);
+    // The saved scene, run as drape run would, starts from the state the viewer started from.
+    auto cloth = build_cloth(s);
+    ASSERT_TRUE(cloth.ok()) << cloth.error();
+    EXPECT_EQ(state_hash(cloth.value().positions), state_hash(sim().model().positions));
+}
+
+TEST_F(UiTest, FilesPanelExportsTheTimeline) {
+    click("Step");
+    click("Step");  // the timeline keeps frames 30, 31, 32
+    ASSERT_EQ(app_->stats().replay_frames, 3);
+    const std::string base = std::string(DRAPE_UI_OUT_DIR) + "/timeline";
+    std::filesystem::remove_all(base);
+    std::filesystem::remove(base + ".usda");
+    app_->ui().export_path = base;
+    click("Export OBJ");
+    EXPECT_EQ(app_->ui().file_status, "exported frames 30-32 to " + base + "/");
+    for (int f = 30; f <= 32; ++f) EXPECT_TRUE(std::filesystem::exists(base + "/" + obj_frame_name(f))) << f;
+    click("Export USD");
+    EXPECT_EQ(app_->ui().file_status, "exported frames 30-32 to " + base + ".usda");
+    std::ifstream in(base + ".usda");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.rfind("#usda 1.0", 0), 0u);
+    EXPECT_NE(text.find("startTimeCode = 30"), std::string::npos);
+    EXPECT_NE(text.find("endTimeCode = 32"), std::string::npos);
+    // A target that cannot be written says so in the panel, and nothing runs differently.
+    app_->ui().export_path = base + "/cloth_0030.obj/x";
+    click("Export OBJ");
+    EXPECT_NE(app_->ui().file_status.find("is not a folder"), std::string::npos) << app_->ui().file_status;
 }
 
 TEST_F(UiTest, HeadlessPanelsShowNoWallClockNumbers) {

@@ -41,6 +41,9 @@ std::string write_scene_file(const SceneDesc& scene, const std::string& folder =
 /// Writes write_scene_file(scene, path's folder) to `path` atomically.
 Status save_scene_file(const std::string& path, const SceneDesc& scene);
 
+/// The .json files directly in `dir`, sorted by name (empty if the folder is missing).
+std::vector<std::string> list_scene_files(const std::string& dir);
+
 /// Every key a scene file may hold, in file order.
 std::vector<std::string> scene_file_keys();
 

@@ -3,6 +3,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <charconv>
 #include <climits>
@@ -210,6 +211,16 @@ Result<json> parse_json(const std::string& text) {
 }
 
 }  // namespace
+
+std::vector<std::string> list_scene_files(const std::string& dir) {
+    namespace fs = std::filesystem;
+    std::vector<std::string> out;
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+        if (it->path().extension() == ".json" && it->is_regular_file(ec)) out.push_back(it->path().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
 
 std::vector<std::string> scene_file_keys() {
     std::vector<std::string> names;
