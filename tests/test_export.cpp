@@ -157,11 +157,10 @@ TEST(Export, BadTargetsAreRefusedBeforeAnythingIsWritten) {
     s = ExportSpec();
     s.usd_path = (dir / "x.usd").string();
     refused(s, "name it .usda");
-    s.usd_path = (dir / "missing" / "x.usda").string();
-    refused(s, "cannot write");
-    s.usd_path = dir.string() + "/.usda";
-    s.usd_path = (dir / "file").string() + "/x.usda";
-    refused(s, "cannot write");
+    s.usd_path = (dir / "file" / "x.usda").string();
+    refused(s, "is not a folder");
+    s.usd_path = (dir / "file" / "deeper" / "x.usda").string();
+    refused(s, "is not a folder");
     // Nothing was made by the checks.
     std::vector<std::string> left;
     for (const auto& entry : fs::directory_iterator(dir)) left.push_back(entry.path().filename().string());

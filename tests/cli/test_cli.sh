@@ -129,7 +129,7 @@ expect_refused "scene not JSON" "not JSON" run --scene "$tmp/bad_json.json"
 expect_refused "option over the file, bad together" "--substeps: the substep" run --scene "$tmp/short_dt.json" --substeps 60
 expect_refused "export obj onto a file" "not a folder" run --grid 4 --frames 2 --export-obj "$tmp/small.json"
 expect_refused "export usd extension" ".usda" run --grid 4 --frames 2 --export-usd "$out/c.usd"
-expect_refused "export usd missing folder" "cannot write" run --grid 4 --frames 2 --export-usd "$out/no/c.usda"
+expect_refused "export usd below a file" "is not a folder" run --grid 4 --frames 2 --export-usd "$tmp/small.json/c.usda"
 expect_refused "every zero" "--every must be >= 1" run --grid 4 --frames 2 --every 0 --export-obj "$out/seq"
 expect_refused "every without export" "--every applies" run --grid 4 --frames 2 --every 2
 expect_refused "nothing to export" "nothing to export" run --grid 4 --frames 1 --every 2 --export-usd "$out/c.usda"

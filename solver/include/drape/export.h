@@ -23,9 +23,9 @@ struct ExportSpec {
     bool any() const { return !obj_dir.empty() || !usd_path.empty(); }
 };
 
-/// Checks an export before anything runs, creating nothing: `every` >= 1; the OBJ folder is a
-/// folder, or can be made in an existing writable one; the USD path ends in .usda and can be
-/// written. Fails with one line naming the option's value.
+/// Checks an export before anything runs, creating nothing: `every` >= 1; the OBJ folder and the
+/// USD stage's folder exist or can be made (check_output_folder); the USD path ends in .usda and
+/// can be written. Fails with one line naming the option's value.
 Status check_export(const ExportSpec& spec);
 
 /// The OBJ file of frame `frame` in a sequence: cloth_0042.obj (at least 4 digits, as Houdini's
@@ -44,8 +44,8 @@ Status write_obj(const std::string& path, const ClothModel& model, const std::ve
 /// Writes the exported frames of one cloth as they are simulated.
 class FrameExporter {
 public:
-    /// Opens the outputs: makes the OBJ folder, starts the USD stage in a temporary file beside
-    /// its target. `params` gives the frame rate and the colliders.
+    /// Opens the outputs: makes the OBJ folder and the stage's, starts the USD stage in a
+    /// temporary file beside its target. `params` gives the frame rate and the colliders.
     static Result<std::unique_ptr<FrameExporter>> open(const ExportSpec& spec, const ClothModel& model,
                                                        const SimParams& params);
     /// Without finish() the temporary stage is removed (OBJ files already written stay).

@@ -42,7 +42,10 @@ Status check_export(const ExportSpec& spec) {
         const std::string& u = spec.usd_path;
         if (u.size() < 5 || u.compare(u.size() - 5, 5, ".usda") != 0)
             return Status::failure("--export-usd " + u + ": drape writes text stages, name it .usda");
-        Status s = check_writable(u);
+        // Its folder is made as the OBJ folder is, when missing.
+        const std::string folder = fs::path(u).parent_path().string();
+        std::error_code ec;
+        Status s = folder.empty() || fs::is_directory(folder, ec) ? check_writable(u) : check_output_folder(folder);
         if (!s.ok()) return Status::failure("--export-usd " + s.error);
     }
     return Status::success();
@@ -89,6 +92,9 @@ Result<std::unique_ptr<FrameExporter>> FrameExporter::open(const ExportSpec& spe
         if (!made.ok()) return R::failure("--export-obj " + made.error);
     }
     if (!spec.usd_path.empty()) {
+        const std::string folder = fs::path(spec.usd_path).parent_path().string();
+        Status made = folder.empty() ? Status::success() : make_output_folder(folder);
+        if (!made.ok()) return R::failure("--export-usd " + made.error);
         e->usd_ = std::make_unique<Usd>(spec.usd_path, e->model_, params);
         if (!e->usd_->file.ok()) return R::failure("--export-usd " + e->usd_->file.error());
     }
