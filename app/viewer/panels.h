@@ -93,7 +93,7 @@ struct UiState {
     int mesh_choice = -1;      ///< index into meshes for the next load
     std::vector<std::string> scenes;    ///< scene files found in the assets' scenes folder
     int scene_choice = -1;     ///< index into scenes for the next open
-    std::string scene_path = "drape_scene.json";  ///< where Save scene writes (the opened file after Open)
+    std::string scene_path = "drape_scene.json";  ///< where Save scene writes (the opened file's name after Open)
     std::string export_path = "drape_export";     ///< Export writes <path>/cloth_NNNN.obj or <path>.usda
     std::string file_status;   ///< what the last open, save or export did (or why it failed)
 };

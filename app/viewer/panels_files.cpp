@@ -54,7 +54,7 @@ void scene_rows(UiState& ui, std::vector<Action>& out, Rects& r) {
 }
 
 void export_rows(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r) {
-    ImGui::TextDisabled("export the %d kept frames:", stats.replay_frames);
+    ImGui::TextDisabled("export the %d kept frame%s:", stats.replay_frames, stats.replay_frames == 1 ? "" : "s");
     path_field("##export path", ui.export_path, "export path", r);
     ImGui::SameLine();
     if (ImGui::Button("OBJ")) emit_path(out, Action::Kind::ExportObj, ui.export_path);
@@ -68,10 +68,9 @@ void export_rows(const Stats& stats, UiState& ui, std::vector<Action>& out, Rect
 
 void files_panel(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r) {
     using L = PanelLayout;
-    // Bottom of the right column, under Stats.
+    // Bottom of the right column, under Stats, every frame: a status line grows it upwards.
     const ImVec2 display = ImGui::GetIO().DisplaySize;
-    ImGui::SetNextWindowPos(ImVec2(display.x - L::kMargin, display.y - L::kMargin), ImGuiCond_FirstUseEver,
-                            ImVec2(1, 1));
+    ImGui::SetNextWindowPos(ImVec2(display.x - L::kMargin, display.y - L::kMargin), ImGuiCond_Always, ImVec2(1, 1));
     ImGui::SetNextWindowSizeConstraints(ImVec2(L::kRightWidth, 0), ImVec2(L::kRightWidth, 10000));
     // NoFocusOnAppearing: the last window made would otherwise start focused (a lit title bar).
     if (!ImGui::Begin("Files", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing)) {

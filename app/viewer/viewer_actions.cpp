@@ -1,6 +1,7 @@
 // Applying what the panels, keys and mouse asked for. Runs only while the solver is idle.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "drape/pick.h"
 #include "drape/scene.h"
@@ -120,8 +121,10 @@ void ViewerApp::Impl::apply_file(const Action& a) {
     if (a.kind == Action::Kind::OpenScene) {
         Result<SceneDesc> scene = load_scene_file(a.path);
         s = scene ? rebuild(scene.value(), false) : Status::failure(scene.error());
-        if (s.ok()) ui.scene_path = a.path;  // Save scene writes back where it came from
-        done = "opened " + a.path;
+        // Save scene then writes a copy of that name into the working folder: the examples stay.
+        const std::string name = std::filesystem::path(a.path).filename().string();
+        if (s.ok()) ui.scene_path = name;
+        done = "opened " + name;
     } else if (a.kind == Action::Kind::SaveScene) {
         s = save_scene_file(a.path, running_scene());
         done = "saved " + a.path;

@@ -589,7 +589,7 @@ TEST_F(UiTest, FilesPanelOpensAnExampleScene) {
     choose("scene file", "flag.json");
     EXPECT_EQ(ui.scenes[ui.scene_choice], *it);
     click("Open scene");
-    EXPECT_EQ(ui.file_status, "opened " + *it);
+    EXPECT_EQ(ui.file_status, "opened flag.json");
     auto want = load_scene_file(*it);
     ASSERT_TRUE(want.ok()) << want.error();
     const SceneDesc& w = want.value();
@@ -600,7 +600,7 @@ TEST_F(UiTest, FilesPanelOpensAnExampleScene) {
     EXPECT_EQ(sim().params().compliance[2], w.params.compliance[2]);
     EXPECT_EQ(sim().mode(), w.solve.mode);
     EXPECT_EQ(ui.view.pins.size(), 2u);  // the two corners
-    EXPECT_EQ(ui.scene_path, *it);       // Save scene would write back to it
+    EXPECT_EQ(ui.scene_path, "flag.json");  // Save scene writes a copy, not over the example
     expect_scene_in_view("opened flag");
     expect_golden("ui_flag_f000_opened");
 }
