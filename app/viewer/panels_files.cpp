@@ -80,7 +80,8 @@ void files_panel(const Stats& stats, UiState& ui, std::vector<Action>& out, Rect
     scene_rows(ui, out, r);
     ImGui::Separator();
     export_rows(stats, ui, out, r);
-    if (!ui.file_status.empty()) ImGui::TextWrapped("%s", ui.file_status.c_str());
+    // The status line is always there, so a short message moves no button.
+    ImGui::TextWrapped("%s", ui.file_status.empty() ? "no file opened, saved or exported yet" : ui.file_status.c_str());
     ImGui::End();
 }
 

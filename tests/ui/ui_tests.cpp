@@ -640,6 +640,7 @@ TEST_F(UiTest, FilesPanelExportsTheTimeline) {
     click("Export OBJ");
     EXPECT_EQ(app_->ui().file_status, "exported frames 30-32 to " + base + "/");
     for (int f = 30; f <= 32; ++f) EXPECT_TRUE(std::filesystem::exists(base + "/" + obj_frame_name(f))) << f;
+    frame();  // a long status wraps: the panel settles its new height before the next click
     click("Export USD");
     EXPECT_EQ(app_->ui().file_status, "exported frames 30-32 to " + base + ".usda");
     std::ifstream in(base + ".usda");
@@ -649,6 +650,7 @@ TEST_F(UiTest, FilesPanelExportsTheTimeline) {
     EXPECT_NE(text.find("endTimeCode = 32"), std::string::npos);
     // A target that cannot be written says so in the panel, and nothing runs differently.
     app_->ui().export_path = base + "/cloth_0030.obj/x";
+    frame();
     click("Export OBJ");
     EXPECT_NE(app_->ui().file_status.find("is not a folder"), std::string::npos) << app_->ui().file_status;
 }
