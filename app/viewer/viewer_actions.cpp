@@ -123,7 +123,10 @@ void ViewerApp::Impl::apply_file(const Action& a) {
         s = scene ? rebuild(scene.value(), false) : Status::failure(scene.error());
         // Save scene then writes a copy of that name into the working folder: the examples stay.
         const std::string name = std::filesystem::path(a.path).filename().string();
-        if (s.ok()) ui.scene_path = name;
+        if (s.ok()) {
+            ui.scene_path = name;
+            ui.next_grid = scene.value().grid;  // the Scene panel's grid fields show the opened one
+        }
         done = "opened " + name;
     } else if (a.kind == Action::Kind::SaveScene) {
         s = save_scene_file(a.path, running_scene());

@@ -601,8 +601,12 @@ TEST_F(UiTest, FilesPanelOpensAnExampleScene) {
     EXPECT_EQ(sim().mode(), w.solve.mode);
     EXPECT_EQ(ui.view.pins.size(), 2u);  // the two corners
     EXPECT_EQ(ui.scene_path, "flag.json");  // Save scene writes a copy, not over the example
+    EXPECT_EQ(ui.next_grid.nx, w.grid.nx);  // the Scene panel's fields show the opened grid
+    EXPECT_EQ(ui.next_grid.spacing, w.grid.spacing);
     expect_scene_in_view("opened flag");
-    expect_golden("ui_flag_f000_opened");
+    // The file asks for backend auto, whose note names this machine's CUDA: serial, for the golden.
+    choose("backend", "serial");
+    expect_golden("ui_flag_serial_f000_opened");
 }
 
 TEST_F(UiTest, FilesPanelSavesTheRunningScene) {
