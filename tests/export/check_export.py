@@ -243,6 +243,24 @@ def test_shot():
     r = drape(*base, "--frames", 3, "--out", f"{d}/last.JPEG")
     check(r.returncode == 0 and open(f"{d}/last.JPEG", "rb").read(3) == b"\xff\xd8\xff", "a .JPEG holds JPEG")
     check(not [n for n in os.listdir(d) if ".tmp." in n], "no temporary files left")
+    if video:  # Ctrl-C: the frames so far, and a video that holds each of them
+        p = subprocess.Popen([BIN, *map(str, base), "--frames", "100000", "--out", f"{d}/int/", "--video", f"{d}/int.mp4"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        t0 = time.time()
+        while time.time() - t0 < 60 and len(os.listdir(f"{d}/int") if os.path.isdir(f"{d}/int") else []) < 3:
+            time.sleep(0.05)
+        p.send_signal(signal.SIGINT)
+        try:
+            _, err = p.communicate(timeout=60)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            check(False, "drape shot did not stop after SIGINT")
+            return
+        check(p.returncode == 130 and "interrupted at frame" in err, f"shot after SIGINT: exit {p.returncode}: {err}")
+        q = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                            "stream=nb_read_frames", "-of", "csv=p=0", f"{d}/int.mp4"], capture_output=True, text=True)
+        pngs = len(os.listdir(f"{d}/int"))
+        check(q.returncode == 0 and q.stdout.strip() == str(pngs), f"interrupted video: {q.stdout.strip()} frames, {pngs} images")
 
 
 def main():
