@@ -45,9 +45,9 @@ struct ShotOptions {
     bool recording() const { return sequence() || !video.empty(); }
 };
 
-int fail(const std::string& message) {
+int fail(const std::string& message, int code = 2) {
     std::fprintf(stderr, "drape shot: %s\n", message.c_str());
-    return 2;
+    return code;
 }
 
 Result<std::pair<int, int>> parse_size(const std::string& text) {
@@ -114,21 +114,21 @@ int record(const ShotOptions& o, StillSequence& seq, const std::pair<int, int>& 
     int f = 0;
     while (f < o.scene.frames && !InterruptScope::requested()) {
         Status stepped = seq.step(1);
-        if (!stepped.ok()) return std::fprintf(stderr, "drape shot: %s\n", stepped.error.c_str()), 1;
+        if (!stepped.ok()) return fail(stepped.error, 1);
         ++f;
         if (f % o.every == 0) {
             image = seq.render();
             if (!image) return fail(image.error());
             Status wrote = o.sequence() ? write_png_atomic(o.out + sequence_name(f), image.value()) : Status::success();
             if (wrote.ok() && video) wrote = video->add(image.value());
-            if (!wrote.ok()) return std::fprintf(stderr, "drape shot: %s\n", wrote.error.c_str()), 1;
+            if (!wrote.ok()) return fail(wrote.error, 1);
             ++recorded;
         }
         progress.update(f);
     }
     progress.finish();
     Status done = video ? video->finish() : Status::success();
-    if (!done.ok()) return std::fprintf(stderr, "drape shot: %s\n", done.error.c_str()), 1;
+    if (!done.ok()) return fail(done.error, 1);
     if (!o.out.empty() && !o.sequence()) {
         if (f % o.every != 0) image = seq.render();
         Status wrote = image ? write_image_atomic(o.out, image.value()) : Status::failure(image.error());
@@ -170,23 +170,24 @@ int run_shot(const ShotOptions& o) {
         if (code != 0 && code != kInterruptedExitCode) return code;
     } else {
         Status stepped = sim.value()->step(o.scene.frames);
-        if (!stepped.ok()) {
-            std::fprintf(stderr, "drape shot: %s\n", stepped.error.c_str());
-            return 1;
-        }
+        if (!stepped.ok()) return fail(stepped.error, 1);
         auto image = render_still(sim.take(), *platform.value(), o.view, config);
         if (!image) return fail(image.error());
         Status wrote = write_image_atomic(o.out, image.value());
         if (!wrote.ok()) return fail(wrote.error);
     }
     if (o.quiet) return code;
-    std::string what = o.recording() ? std::to_string(recorded) + " frames (every " + std::to_string(o.every) + ") to" : "";
-    if (o.sequence()) what += " " + o.out + sequence_name(o.every) + " ..";
-    if (!o.video.empty()) what += (o.sequence() ? " and " : " ") + o.video;
-    if (!o.out.empty() && !o.sequence()) what += std::string(o.recording() ? ", the last to " : "") + o.out;
-    std::printf("wrote %s (%dx%d, %d frames, %s %s, %s)%s%s\n", what.c_str() + (what[0] == ' '), size.value().first,
-                size.value().second, o.scene.frames, backend.c_str(), mode.c_str(),
-                platform.value()->description().c_str(), note.empty() ? "" : "; ", note.c_str());
+    std::string what;  // "6 frames (every 10) to DIR/frame_0010.png .. and v.mp4", or the image
+    if (o.recording()) {
+        what = std::to_string(recorded) + " frames (every " + std::to_string(o.every) + ") to ";
+        if (o.sequence()) what += o.out + sequence_name(o.every) + " ..";
+        if (!o.video.empty()) what += (o.sequence() ? " and " : "") + o.video;
+        if (!o.out.empty() && !o.sequence()) what += ", the last to ";
+    }
+    if (!o.out.empty() && !o.sequence()) what += o.out;
+    std::printf("wrote %s (%dx%d, %d frames, %s %s, %s)%s%s\n", what.c_str(), size.value().first, size.value().second,
+                o.scene.frames, backend.c_str(), mode.c_str(), platform.value()->description().c_str(),
+                note.empty() ? "" : "; ", note.c_str());
     return code;
 }
 
