@@ -73,7 +73,7 @@ private:
     struct Usd;  ///< the stage being written (usd_export.cpp)
     FrameExporter(const ExportSpec& spec, const ClothModel& model, const SimParams& params);
     ExportSpec spec_;
-    ClothModel model_;  ///< topology and name (positions are the first frame's until written)
+    ClothModel model_;  ///< the cloth's triangles, rest positions and name (no constraints)
     SimParams params_;
     std::unique_ptr<Usd> usd_;
     int frames_ = 0;

@@ -77,7 +77,13 @@ Status write_obj(const std::string& path, const ClothModel& model, const std::ve
 }
 
 FrameExporter::FrameExporter(const ExportSpec& spec, const ClothModel& model, const SimParams& params)
-    : spec_(spec), model_(model), params_(params) {}
+    : spec_(spec), params_(params) {
+    // What the files need: the surface, the rest shape (the ground's size) and the name; not
+    // the constraints, which are most of a model's bytes.
+    model_.positions = model.positions;
+    model_.triangles = model.triangles;
+    model_.name = model.name;
+}
 
 FrameExporter::~FrameExporter() = default;
 
