@@ -160,6 +160,9 @@ fi
 
 if [ -z "$(command -v nvidia-smi)" ] || ! nvidia-smi -L >/dev/null 2>&1; then
   expect_refused "cuda asked explicitly without a GPU" "cuda" run --backend cuda --grid 4 --frames 1
+  if "$bin" --version | grep -q "CUDA backend: built"; then  # the runtime's "driver version is insufficient", in words
+    expect_refused "cuda without a driver" "no NVIDIA GPU or driver found" run --backend cuda --grid 4 --frames 1
+  fi
 fi
 
 echo "$pass passed, $fail failed"
