@@ -9,6 +9,7 @@ add_executable(drape_tests
   test_solver.cpp
   test_determinism.cpp
   test_interaction.cpp
+  test_drag_bad_input.cpp
 )
 target_link_libraries(drape_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
 target_compile_definitions(drape_tests PRIVATE DRAPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
@@ -21,7 +22,10 @@ add_test(NAME cli_tests
 
 # Fragments owned by the other parts of the project.
 include(${CMAKE_CURRENT_SOURCE_DIR}/mesh_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cpu_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cuda_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/viewer_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/shot_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/export_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sanitizers.cmake OPTIONAL)

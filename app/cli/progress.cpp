@@ -15,6 +15,7 @@ double steady_seconds() {
 
 std::string duration_text(double s) {
     char buf[48];
+    if (!(s < 3.6e8)) return "over 100000 h";  // and the casts below stay in int's range
     if (s < 100.0)
         std::snprintf(buf, sizeof buf, "%.1f s", s);
     else if (s < 6000.0)
