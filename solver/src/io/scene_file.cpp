@@ -237,7 +237,9 @@ Result<SceneDesc> parse_scene_file(const std::string& text, const SceneDesc& bas
     if (!st.ok()) return R::failure(st.error);
     std::vector<SceneSetting> settings;
     bool grid = false, mesh = false;
-    for (const auto& [key, value] : values) {
+    for (const auto& entry : values) {
+        const Key* key = entry.first;  // named, not bound: lambdas capture variables only (C++17)
+        const json& value = entry.second;
         SceneDesc scratch = base;
         Status read = set_value(scratch, *key, value);
         if (!read.ok()) return R::failure(std::string(key->name) + ": " + read.error);
