@@ -20,9 +20,6 @@ constexpr long long kBytesPerConstraint = 140;
 /// dt = 1.04e-4 s (160 substeps of 1/60 s) and fell at 1.11e-4 s (150).
 constexpr float kMinSubstepDt = 1.6e-4f;
 
-/// Longest frame step accepted (s).
-constexpr float kMaxFrameDt = 1.0f;
-
 /// Most substeps per frame accepted.
 constexpr int kMaxSubsteps = 10000;
 
