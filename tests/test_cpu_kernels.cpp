@@ -88,16 +88,21 @@ TEST(CpuKernels, IntegrateAndVelocityMatchTheFormulas) {
                 Particles ref = scene_particles(203, 7), got = ref;
                 const int end = 203 - begin;
                 for (int i = begin; i < end; ++i) {
-                    if (fold) ref.v[i] = substep_velocity(c, ref.x[i], ref.prev[i]);
+                    if (fold) ref.v[i] = finish_substep(c, ref.w[i], ref.x[i], ref.prev[i]);
                     integrate_particle(c, ref.w[i], ref.x[i], ref.v[i], ref.prev[i]);
                 }
                 cpu::integrate(c, got.arrays(), begin, end, fold);
                 EXPECT_TRUE(same_bits(got.unpacked(), ref.x)) << "x, fold " << fold << " begin " << begin;
                 EXPECT_TRUE(same_bits(Particles::unpack(got.v4), ref.v)) << "v, fold " << fold << " begin " << begin;
                 EXPECT_TRUE(same_bits(Particles::unpack(got.p4), ref.prev)) << "prev, fold " << fold << " begin " << begin;
-                for (int i = begin; i < end; ++i) ref.v[i] = substep_velocity(c, ref.x[i], ref.prev[i]);
+                // The end of a substep from the scene itself (particles inside the sphere and
+                // below the ground go back onto them).
+                ref = scene_particles(203, 7);
+                got = ref;
+                for (int i = begin; i < end; ++i) ref.v[i] = finish_substep(c, ref.w[i], ref.x[i], ref.prev[i]);
                 cpu::velocity(c, got.arrays(), begin, end);
                 EXPECT_TRUE(same_bits(Particles::unpack(got.v4), ref.v)) << "velocity, begin " << begin;
+                EXPECT_TRUE(same_bits(got.unpacked(), ref.x)) << "surfaces, begin " << begin;
             }
         });
     }
@@ -109,17 +114,22 @@ TEST(CpuKernels, TheSceneCoversEveryBranch) {
     SimParams params;
     const SubstepConsts c = make_substep_consts(params);
     Particles s = scene_particles(203, 7);
-    int pinned = 0, sphere = 0, ground = 0;
+    int pinned = 0, sphere = 0, ground = 0, inside = 0, below = 0;
     for (size_t i = 0; i < s.x.size(); ++i) {
         if (s.w[i] == 0.0f) { ++pinned; continue; }
         Vec3 v = s.v[i] + c.gravity_dt;
         Vec3 x = s.x[i] + v * c.dt;
         if (length(x - c.sphere_center) < c.sphere_reach) ++sphere;
         if (x.y < c.ground_y) ++ground;
+        const float r = length(s.x[i] - c.sphere_center);  // finish_substep's surfaces
+        if (r < c.sphere_radius && r > kMinConstraintLength) ++inside;
+        if (s.x[i].y < 0.0f) ++below;
     }
     EXPECT_GT(pinned, 0);
     EXPECT_GT(sphere, 0);
     EXPECT_GT(ground, 0);
+    EXPECT_GT(inside, 0);
+    EXPECT_GT(below, 0);
 }
 
 // Constraints of one "color" (every particle used at most once) over `s`, with coincident
@@ -170,7 +180,7 @@ TEST(CpuKernels, ColoredPassMatchesTheSerialLoop) {
     });
 }
 
-TEST(CpuKernels, JacobiCorrectionsAndGatherMatchTheFormulas) {
+TEST(CpuKernels, JacobiTermsRatesAndGatherMatchTheFormulas) {
     for_each_target([&] {
         Particles s = scene_particles(300, 5);
         // Shared particles are allowed in a Jacobi pass: constraints over random pairs.
@@ -180,41 +190,54 @@ TEST(CpuKernels, JacobiCorrectionsAndGatherMatchTheFormulas) {
         for (int c = 0; c < 517; ++c) {
             int a = pick(rng), b = pick(rng);
             if (a == b) b = (b + 1) % 300;
+            if (c % 37 == 5) s.x[b] = s.x[a];  // coincident: a zero term
             k.a.push_back(a);
             k.b.push_back(b);
             k.rest.push_back(0.2f);
             k.alpha.push_back(c % 2 ? 0.0f : 1e-4f);
         }
         s.pack();
-        std::vector<Vec3> ref(k.a.size()), got(k.a.size());
-        for (size_t c = 0; c < k.a.size(); ++c)
-            ref[c] = distance_correction(s.x[k.a[c]], s.x[k.b[c]], s.w[k.a[c]], s.w[k.b[c]], k.rest[c], k.alpha[c]);
-        cpu::jacobi_corrections(k.arrays(), s.xw.data(), got.data(), 0, static_cast<int>(k.a.size()));
-        EXPECT_TRUE(same_bits(got, ref));
+        const int m = static_cast<int>(k.a.size());
+        std::vector<JacobiTerm> ref(m), got(m);
+        for (int c = 0; c < m; ++c)
+            ref[c] = jacobi_term(s.x[k.a[c]], s.x[k.b[c]], s.w[k.a[c]], s.w[k.b[c]], k.rest[c], k.alpha[c]);
+        cpu::jacobi_terms(k.arrays(), s.xw.data(), got.data(), 0, m);
+        EXPECT_EQ(std::memcmp(got.data(), ref.data(), m * sizeof(JacobiTerm)), 0);
 
-        // The gather, against the serial backend's scatter in constraint order.
+        // Rates and the gather, against the serial backend's scatter in constraint order.
         Csr adj;
         adj.offsets.assign(301, 0);
-        for (size_t c = 0; c < k.a.size(); ++c) {
+        for (int c = 0; c < m; ++c) {
             ++adj.offsets[k.a[c] + 1];
             ++adj.offsets[k.b[c] + 1];
         }
         for (int i = 0; i < 300; ++i) adj.offsets[i + 1] += adj.offsets[i];
         adj.entries.resize(adj.offsets[300]);
         std::vector<int32_t> fill(adj.offsets.begin(), adj.offsets.end() - 1);
-        for (size_t c = 0; c < k.a.size(); ++c) {
-            adj.entries[fill[k.a[c]]++] = static_cast<int32_t>(2 * c);
-            adj.entries[fill[k.b[c]]++] = static_cast<int32_t>(2 * c + 1);
-        }
-        std::vector<Vec3> sum(300), x = s.x;
-        for (size_t c = 0; c < k.a.size(); ++c) {
-            sum[k.a[c]] += s.w[k.a[c]] * ref[c];
-            sum[k.b[c]] -= s.w[k.b[c]] * ref[c];
+        for (int c = 0; c < m; ++c) {
+            adj.entries[fill[k.a[c]]++] = 2 * c;
+            adj.entries[fill[k.b[c]]++] = 2 * c + 1;
         }
         const SubstepConsts consts = make_substep_consts(SimParams{});
-        for (int i = 0; i < 300; ++i)
-            x[i] += jacobi_particle_scale(consts.jacobi_scale, adj.offsets[i + 1] - adj.offsets[i]) * sum[i];
-        cpu::jacobi_apply(consts, adj, got.data(), s.w.data(), s.xw.data(), 0, 300);
+        std::vector<JacobiGram> grams(300);
+        for (int c = 0; c < m; ++c) {
+            gram_add(grams[k.a[c]], ref[c].n);
+            gram_add(grams[k.b[c]], ref[c].n);
+        }
+        std::vector<float> rate_ref(300), rate(300);
+        for (int i = 0; i < 300; ++i) rate_ref[i] = jacobi_rate(grams[i], consts.jacobi_scale);
+        cpu::jacobi_rates(consts, adj, got.data(), rate.data(), 0, 300);
+        EXPECT_EQ(std::memcmp(rate.data(), rate_ref.data(), sizeof(float) * 300), 0);
+        std::vector<Vec3> move(300), x = s.x;
+        for (int c = 0; c < m; ++c) {
+            jacobi_scale_term(ref[c], jacobi_fraction(rate_ref[k.a[c]], rate_ref[k.b[c]]));
+            jacobi_add(move[k.a[c]], ref[c], s.w[k.a[c]], false);
+            jacobi_add(move[k.b[c]], ref[c], s.w[k.b[c]], true);
+        }
+        for (int i = 0; i < 300; ++i) x[i] += move[i];
+        cpu::jacobi_fractions(k.arrays(), rate.data(), got.data(), 0, m);
+        EXPECT_EQ(std::memcmp(got.data(), ref.data(), m * sizeof(JacobiTerm)), 0);
+        cpu::jacobi_apply(adj, got.data(), s.w.data(), s.xw.data(), 0, 300);
         EXPECT_TRUE(same_bits(s.unpacked(), x));
     });
 }

@@ -8,6 +8,7 @@ add_library(drape_viewer STATIC
   panels_stats.cpp
   panels_contacts.cpp
   panels_overlay.cpp
+  panels_files.cpp
   replay.cpp
   sim_runner.cpp
   still.cpp

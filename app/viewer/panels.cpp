@@ -1,5 +1,6 @@
 // The Solver panel, the helpers the panels share, and Panels::draw (the other windows have a
-// file each: panels_scene.cpp, panels_stats.cpp, panels_overlay.cpp).
+// file each: panels_scene.cpp, panels_stats.cpp, panels_overlay.cpp, panels_contacts.cpp,
+// panels_files.cpp).
 #include "viewer/panels.h"
 
 #include <algorithm>
@@ -108,7 +109,7 @@ void parameter_sliders(const Simulation& sim, std::vector<Action>& out, Rects& r
     bool changed = false;
     changed |= ImGui::SliderInt("substeps", &p.substeps, 1, 100);
     note_rect(r, "substeps");
-    changed |= ImGui::SliderFloat("Jacobi scale", &p.jacobi_scale, 0.05f, 1.0f, "%.2f");
+    changed |= ImGui::SliderFloat("Jacobi scale", &p.jacobi_scale, 0.05f, kMaxJacobiScale, "%.2f");
     note_rect(r, "Jacobi scale");
     float frac = sim.hybrid_fraction();
     ImGui::SliderFloat("hybrid threshold", &frac, 0.0f, 0.2f, "%.3f");
@@ -200,7 +201,8 @@ std::vector<Action> Panels::draw(const Simulation& sim, const Stats& stats, UiSt
         solver_panel(sim, stats, ui, out, rects_);
         scene_panel(sim, stats, ui, out, rects_);
         stats_panel(sim, stats, ui);
-        contacts_panel(sim, ui, out, rects_);
+        const float files_height = files_panel(stats, ui, out, rects_);
+        contacts_panel(sim, ui, files_height, out, rects_);
         timeline_panel(stats, ui, out, rects_);
     }
     if (ui.view.pass_view) pass_legend(sim, ui, rects_);

@@ -31,6 +31,10 @@ struct Action {
         Frame,         ///< camera frames the cloth and the colliders as they are now
         Seek,          ///< pause and show recorded `frame` (play continues from it)
         AddCollider,   ///< append `collider` (a mesh is read from its mesh_file)
+        OpenScene,     ///< a new simulation from the scene file `path` (its params, mode, backend)
+        SaveScene,     ///< the running scene to the scene file `path`
+        ExportObj,     ///< the timeline's frames to `path`/cloth_NNNN.obj
+        ExportUsd,     ///< the timeline's frames to the USD stage `path`
     };
     Kind kind = Kind::TogglePause;        ///< what
     SolveMode mode = SolveMode::Hybrid;   ///< for SetMode
@@ -40,6 +44,7 @@ struct Action {
     SceneDesc scene;                      ///< for Rebuild
     long long frame = 0;                  ///< for Seek
     Collider collider;                    ///< for AddCollider
+    std::string path;                     ///< for OpenScene, SaveScene, ExportObj, ExportUsd
 };
 
 /// Length of the plotted histories (frames).
@@ -90,6 +95,11 @@ struct UiState {
     int mesh_choice = -1;      ///< index into meshes for the next load
     std::vector<std::string> collider_files;  ///< OBJ files found in the assets' colliders folder
     int collider_choice = 1;   ///< what "Add collider" adds: sphere, box, capsule, then collider_files
+    std::vector<std::string> scenes;    ///< scene files found in the assets' scenes folder
+    int scene_choice = -1;     ///< index into scenes for the next open
+    std::string scene_path = "drape_scene.json";  ///< where Save scene writes (the opened file's name after Open)
+    std::string export_path = "drape_export";     ///< Export writes <path>/cloth_NNNN.obj or <path>.usda
+    std::string file_status;   ///< what the last open, save or export did (or why it failed)
 };
 
 /// The window columns the panels take (left: Solver and Scene, right: Stats) and the timeline
@@ -119,7 +129,8 @@ public:
     /// "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear", "bending",
     /// "gravity", "timeline", "play", "pass strip", "pass", "self-collision", "collision radius",
     /// "friction", "thickness", "collider N" and "remove N" (N from 1), "new collider",
-    /// "Add collider". Only widgets of drawn windows appear.
+    /// "Add collider", "scene file", "Open scene", "scene path", "Save scene", "export path",
+    /// "Export OBJ", "Export USD". Only widgets of drawn windows appear.
     const std::map<std::string, std::array<float, 4>>& widget_rects() const { return rects_; }
 
 private:

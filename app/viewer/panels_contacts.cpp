@@ -132,12 +132,13 @@ void add_row(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rects
 
 }  // namespace
 
-void contacts_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rects& r) {
+void contacts_panel(const Simulation& sim, UiState& ui, float below, std::vector<Action>& out, Rects& r) {
     using L = PanelLayout;
-    // Held at the bottom-right corner, under the Stats panel: it grows upwards as colliders come.
+    // Held at the bottom of the right column, under the Stats panel and over the Files panel:
+    // it grows upwards as colliders come.
     const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - L::kMargin, io.DisplaySize.y - L::kMargin), ImGuiCond_Always,
-                            ImVec2(1, 1));
+    const float bottom = io.DisplaySize.y - L::kMargin - (below > 0.0f ? below + L::kMargin : 0.0f);
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - L::kMargin, bottom), ImGuiCond_Always, ImVec2(1, 1));
     ImGui::SetNextWindowSizeConstraints(ImVec2(L::kRightWidth, 0), ImVec2(L::kRightWidth, 10000));
     if (!ImGui::Begin("Contacts", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();

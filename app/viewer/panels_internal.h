@@ -28,11 +28,15 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
 /// The Scene panel: what runs, a new grid or mesh, the sphere, pins, presets.
 void scene_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
 /// The Contacts panel: self-collision, friction, thickness, the colliders (move, remove, add).
-void contacts_panel(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rects& r);
+/// It sits at the bottom of the right column, `below` pixels above the window's bottom margin.
+void contacts_panel(const Simulation& sim, UiState& ui, float below, std::vector<Action>& out, Rects& r);
 /// The Stats panel (read-only: it asks for nothing).
 void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui);
 /// The replay timeline bar: play / pause, the frame slider, memory used.
 void timeline_panel(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r);
+/// The Files panel: open and save scene files, export the timeline as OBJ or USD.
+/// Returns its height (pixels), for the panel stacked above it.
+float files_panel(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
 /// The pass view's legend: every pass's colour in solve order, the Jacobi tail marked, and
 /// the slider that shows one pass at a time.
 void pass_legend(const Simulation& sim, UiState& ui, Rects& r);

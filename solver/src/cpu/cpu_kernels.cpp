@@ -136,10 +136,36 @@ HWY_INLINE void integrate_lanes(DF d, const SubstepConsts& c, VF w, V3& x, V3& v
     v = select(moves, nv, v);
 }
 
+// The surfaces of finish_substep for a vector of particles (before v = (x - prev) / dt).
+HWY_INLINE void surfaces_lanes(DF d, const SubstepConsts& c, VF w, V3& x) {
+    const auto moves = hn::Not(hn::Eq(w, hn::Zero(d)));
+    if (c.sphere) {
+        const V3 center = splat3(d, c.sphere_center);
+        const V3 dd = sub(x, center);
+        const VF d2 = hn::Add(hn::Add(hn::Mul(dd.x, dd.x), hn::Mul(dd.y, dd.y)), hn::Mul(dd.z, dd.z));
+        // Almost always every lane is well outside: skip the square root and the division.
+        // (The margin keeps every lane the exact test below could take.)
+        const float r_margin = 1.001f * c.sphere_radius;
+        if (!hn::AllFalse(d, hn::And(moves, hn::Lt(d2, hn::Set(d, r_margin * r_margin))))) {
+            const VF radius = hn::Set(d, c.sphere_radius);
+            const VF len = hn::Sqrt(d2);  // length(dd)
+            const auto inside = hn::And(hn::Lt(len, radius), hn::Gt(len, hn::Set(d, kMinConstraintLength)));
+            x = select(hn::And(moves, inside), add(center, mul(dd, hn::Div(radius, len))), x);
+        }
+    }
+    if (c.ground) {
+        const auto low = hn::And(moves, hn::Lt(x.y, hn::Zero(d)));
+        x.y = hn::IfThenElse(low, hn::Zero(d), x.y);
+    }
+}
+
+// substep_velocity per component: (x - prev) * inv_dt.
+HWY_INLINE V3 velocity_lanes(const V3& x, const V3& prev, VF inv_dt) { return mul(sub(x, prev), inv_dt); }
+
 // One particle with the formulas (ends of ranges, 1-lane targets).
 HWY_INLINE void integrate_one(const SubstepConsts& c, const ParticleArrays& p, int i, bool fold_velocity) {
     Vec3 x = get3(p.xw, i), v = get3(p.v4, i), prev = get3(p.p4, i);
-    if (fold_velocity) v = substep_velocity(c, x, prev);
+    if (fold_velocity) v = finish_substep(c, p.w[i], x, prev);
     integrate_particle(c, p.w[i], x, v, prev);
     set3(p.xw, i, x);
     set3(p.v4, i, v);
@@ -161,16 +187,54 @@ void Integrate(const SubstepConsts& c, const ParticleArrays& p, int begin, int e
         VF r[4], u[4];
         for (int j = 0; j < 4; ++j) {
             r[j] = hn::LoadU(d, xw + j * n);
-            // substep_velocity per float (the 4th is scratch): (x - prev) * inv_dt.
-            u[j] = fold_velocity ? hn::Mul(hn::Sub(r[j], hn::LoadU(d, p4 + j * n)), inv_dt) : hn::LoadU(d, v4 + j * n);
-            hn::StoreU(r[j], d, p4 + j * n);  // prev = x
+            u[j] = hn::LoadU(d, (fold_velocity ? p4 : v4) + j * n);
         }
         transpose4(d, r[0], r[1], r[2], r[3]);
         transpose4(d, u[0], u[1], u[2], u[3]);
         V3 x{r[0], r[1], r[2]}, v{u[0], u[1], u[2]};
+        if (fold_velocity) {  // finish_substep of the previous substep: u holds prev
+            surfaces_lanes(d, c, r[3], x);
+            v = velocity_lanes(x, v, inv_dt);
+        }
+        VF q[4] = {x.x, x.y, x.z, r[3]};  // prev = x
         integrate_lanes(d, c, r[3], x, v);
         r[0] = x.x, r[1] = x.y, r[2] = x.z;
         u[0] = v.x, u[1] = v.y, u[2] = v.z;
+        transpose4(d, r[0], r[1], r[2], r[3]);
+        transpose4(d, u[0], u[1], u[2], u[3]);
+        transpose4(d, q[0], q[1], q[2], q[3]);
+        for (int j = 0; j < 4; ++j) {
+            hn::StoreU(r[j], d, xw + j * n);
+            hn::StoreU(u[j], d, v4 + j * n);
+            hn::StoreU(q[j], d, p4 + j * n);
+        }
+    }
+#endif
+    for (; i < end; ++i) integrate_one(c, p, i, fold_velocity);
+}
+
+void Velocity(const SubstepConsts& c, const ParticleArrays& p, int begin, int end) {
+    int i = begin;
+#if DRAPE_BLOCKS
+    const DF d;
+    const int n = static_cast<int>(hn::Lanes(d));
+    const VF inv_dt = hn::Set(d, c.inv_dt);
+    for (; i + n <= end; i += n) {
+        float* xw = p.xw + 4 * i;
+        float* v4 = p.v4 + 4 * i;
+        const float* p4 = p.p4 + 4 * i;
+        VF r[4], u[4];
+        for (int j = 0; j < 4; ++j) {
+            r[j] = hn::LoadU(d, xw + j * n);
+            u[j] = hn::LoadU(d, p4 + j * n);
+        }
+        transpose4(d, r[0], r[1], r[2], r[3]);
+        transpose4(d, u[0], u[1], u[2], u[3]);
+        V3 x{r[0], r[1], r[2]};
+        surfaces_lanes(d, c, r[3], x);
+        const V3 v = velocity_lanes(x, V3{u[0], u[1], u[2]}, inv_dt);
+        r[0] = x.x, r[1] = x.y, r[2] = x.z;
+        u[0] = v.x, u[1] = v.y, u[2] = v.z;  // u[3]: scratch
         transpose4(d, r[0], r[1], r[2], r[3]);
         transpose4(d, u[0], u[1], u[2], u[3]);
         for (int j = 0; j < 4; ++j) {
@@ -179,18 +243,11 @@ void Integrate(const SubstepConsts& c, const ParticleArrays& p, int begin, int e
         }
     }
 #endif
-    for (; i < end; ++i) integrate_one(c, p, i, fold_velocity);
-}
-
-void Velocity(const SubstepConsts& c, const ParticleArrays& p, int begin, int end) {
-    // Per float, (x - prev) * inv_dt: no lane crosses a particle.
-    const hn::ScalableTag<float> d;
-    const int n = static_cast<int>(hn::Lanes(d));
-    const auto inv_dt = hn::Set(d, c.inv_dt);
-    int f = 4 * begin;
-    for (; f + n <= 4 * end; f += n)
-        hn::StoreU(hn::Mul(hn::Sub(hn::LoadU(d, p.xw + f), hn::LoadU(d, p.p4 + f)), inv_dt), d, p.v4 + f);
-    for (int i = f / 4; i < end; ++i) set3(p.v4, i, substep_velocity(c, get3(p.xw, i), get3(p.p4, i)));
+    for (; i < end; ++i) {
+        Vec3 x = get3(p.xw, i);
+        set3(p.v4, i, finish_substep(c, p.w[i], x, get3(p.p4, i)));
+        set3(p.xw, i, x);
+    }
 }
 
 // distance_correction for a vector of constraints: g = d * (dlambda / len), 0 where skipped.
@@ -240,7 +297,9 @@ void SolveColored(const ConstraintArrays& k, float* xw, int begin, int end) {
     }
 }
 
-void JacobiCorrections(const ConstraintArrays& k, const float* xw, Vec3* g, int begin, int end) {
+// jacobi_term for a vector of constraints: n = d * (1 / len), dlambda = -(len - rest) / wsum,
+// both 0 where skipped; stored as the 16-byte JacobiTerm (n.x n.y n.z dlambda).
+void JacobiTerms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int begin, int end) {
     int c = begin;
 #if DRAPE_BLOCKS
     const DF d;
@@ -250,10 +309,71 @@ void JacobiCorrections(const ConstraintArrays& k, const float* xw, Vec3* g, int 
         VF wa, wb;
         load_particles(d, xw, k.a + c, xa, wa);
         load_particles(d, xw, k.b + c, xb, wb);
-        store3(d, correction_lanes(d, xa, xb, wa, wb, hn::LoadU(d, k.rest + c), hn::LoadU(d, k.alpha + c)), g + c);
+        const V3 dd = sub(xa, xb);
+        const VF len = length(dd);
+        const VF wsum = hn::Add(hn::Add(wa, wb), hn::LoadU(d, k.alpha + c));
+        const auto skip = hn::Or(hn::Lt(len, hn::Set(d, kMinConstraintLength)), hn::Eq(wsum, hn::Zero(d)));
+        const V3 nn = mul(dd, hn::Div(hn::Set(d, 1.0f), len));
+        const VF dlambda = hn::Div(hn::Neg(hn::Sub(len, hn::LoadU(d, k.rest + c))), wsum);
+        hn::StoreInterleaved4(hn::IfThenZeroElse(skip, nn.x), hn::IfThenZeroElse(skip, nn.y),
+                              hn::IfThenZeroElse(skip, nn.z), hn::IfThenZeroElse(skip, dlambda), d,
+                              reinterpret_cast<float*>(g + c));
     }
 #endif
-    for (; c < end; ++c) g[c] = correction_one(k, xw, c);
+    for (; c < end; ++c) {
+        const int32_t a = k.a[c], b = k.b[c];
+        g[c] = jacobi_term(get3(xw, a), get3(xw, b), xw[4 * a + 3], xw[4 * b + 3], k.rest[c], k.alpha[c]);
+    }
+}
+
+// gather_jacobi_rate for a vector of particles, one per lane: row entry k of every lane in
+// step k (lanes whose row has ended keep their sums), the six Gram sums and the bound in the
+// scalar formula's order. Rows are short and random: gathers instead of a scalar loop per
+// particle, whose six dependent sums were the cost (docs/BENCHMARKS.md, "Stability").
+void JacobiRates(const SubstepConsts& c, const int32_t* off, const int32_t* ent, const JacobiTerm* g, float* rate,
+                 int begin, int end) {
+    int i = begin;
+#if DRAPE_BLOCKS
+    const DF d;
+    const DI di;
+    const int n = static_cast<int>(hn::Lanes(d));
+    const float* gf = reinterpret_cast<const float*>(g);
+    for (; i + n <= end; i += n) {
+        const VI row = hn::LoadU(di, off + i);
+        const VI len = hn::Sub(hn::LoadU(di, off + i + 1), row);
+        const int longest = hn::GetLane(hn::MaxOfLanes(di, len));
+        VF s[6];
+        for (VF& v : s) v = hn::Zero(d);
+        for (int k = 0; k < longest; ++k) {
+            const auto on_i = hn::Lt(hn::Set(di, k), len);
+            const auto on = hn::RebindMask(d, on_i);
+            // Lanes past their row read entry 0 (a valid term) and keep their sums.
+            const VI e = hn::GatherIndex(di, ent, hn::IfThenElseZero(on_i, hn::Add(row, hn::Set(di, k))));
+            const VI base = hn::ShiftLeft<2>(hn::ShiftRight<1>(e));  // 4 floats per term
+            const VF nx = hn::GatherIndex(d, gf, base);
+            const VF ny = hn::GatherIndex(d, gf, hn::Add(base, hn::Set(di, 1)));
+            const VF nz = hn::GatherIndex(d, gf, hn::Add(base, hn::Set(di, 2)));
+            const VF prod[6] = {hn::Mul(nx, nx), hn::Mul(ny, ny), hn::Mul(nz, nz),
+                                hn::Mul(nx, ny), hn::Mul(nx, nz), hn::Mul(ny, nz)};
+            for (int j = 0; j < 6; ++j) s[j] = hn::IfThenElse(on, hn::Add(s[j], prod[j]), s[j]);
+        }
+        // jacobi_rate: G^2, tr G^4, its fourth root, omega / bound.
+        const VF a = s[0], b = s[1], cc = s[2], xy = s[3], xz = s[4], yz = s[5];
+        const VF q0 = hn::Add(hn::Add(hn::Mul(a, a), hn::Mul(xy, xy)), hn::Mul(xz, xz));
+        const VF q1 = hn::Add(hn::Add(hn::Mul(xy, xy), hn::Mul(b, b)), hn::Mul(yz, yz));
+        const VF q2 = hn::Add(hn::Add(hn::Mul(xz, xz), hn::Mul(yz, yz)), hn::Mul(cc, cc));
+        const VF q3 = hn::Add(hn::Add(hn::Mul(a, xy), hn::Mul(xy, b)), hn::Mul(xz, yz));
+        const VF q4 = hn::Add(hn::Add(hn::Mul(a, xz), hn::Mul(xy, yz)), hn::Mul(xz, cc));
+        const VF q5 = hn::Add(hn::Add(hn::Mul(xy, xz), hn::Mul(b, yz)), hn::Mul(yz, cc));
+        const VF off_diag = hn::Add(hn::Add(hn::Mul(q3, q3), hn::Mul(q4, q4)), hn::Mul(q5, q5));
+        const VF tr4 = hn::Add(hn::Add(hn::Add(hn::Mul(q0, q0), hn::Mul(q1, q1)), hn::Mul(q2, q2)),
+                               hn::Mul(hn::Set(d, 2.0f), off_diag));
+        const VF bound = hn::Sqrt(hn::Sqrt(tr4));
+        const auto some = hn::Gt(bound, hn::Zero(d));
+        hn::StoreU(hn::IfThenElseZero(some, hn::Div(hn::Set(d, c.jacobi_scale), bound)), d, rate + i);
+    }
+#endif
+    for (; i < end; ++i) rate[i] = gather_jacobi_rate(ent, off[i], off[i + 1], g, c.jacobi_scale);
 }
 
 int Lanes() { return static_cast<int>(hn::Lanes(DF())); }
@@ -268,7 +388,8 @@ namespace drape::cpu {
 HWY_EXPORT(Integrate);
 HWY_EXPORT(Velocity);
 HWY_EXPORT(SolveColored);
-HWY_EXPORT(JacobiCorrections);
+HWY_EXPORT(JacobiTerms);
+HWY_EXPORT(JacobiRates);
 HWY_EXPORT(Lanes);
 
 void integrate(const SubstepConsts& c, const ParticleArrays& p, int begin, int end, bool fold_velocity) {
@@ -283,17 +404,31 @@ void solve_colored(const ConstraintArrays& k, float* xw, int begin, int end) {
     HWY_DYNAMIC_DISPATCH(SolveColored)(k, xw, begin, end);
 }
 
-void jacobi_corrections(const ConstraintArrays& k, const float* xw, Vec3* g, int begin, int end) {
-    HWY_DYNAMIC_DISPATCH(JacobiCorrections)(k, xw, g, begin, end);
+void jacobi_terms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int begin, int end) {
+    HWY_DYNAMIC_DISPATCH(JacobiTerms)(k, xw, g, begin, end);
 }
 
-void jacobi_apply(const SubstepConsts& c, const Csr& adjacency, const Vec3* g, const float* w, float* xw,
-                  int begin, int end) {
+void jacobi_rates(const SubstepConsts& c, const Csr& adjacency, const JacobiTerm* g, float* rate, int begin,
+                  int end) {
+    if (adjacency.entries.empty()) {  // no terms: no directions, rate 0 (and no entry 0 to read)
+        for (int i = begin; i < end; ++i) rate[i] = 0.0f;
+        return;
+    }
+    HWY_DYNAMIC_DISPATCH(JacobiRates)(c, adjacency.offsets.data(), adjacency.entries.data(), g, rate, begin, end);
+}
+
+void jacobi_fractions(const ConstraintArrays& k, const float* rate, JacobiTerm* g, int begin, int end) {
+    for (int c = begin; c < end; ++c) jacobi_scale_term(g[c], jacobi_fraction(rate[k.a[c]], rate[k.b[c]]));
+}
+
+void jacobi_apply(const Csr& adjacency, const JacobiTerm* g, const float* w, float* xw, int begin, int end) {
+    // Scalar: a vector version with gathers measured slower (2.75 against 2.16 ns per
+    // constraint on a 200x200 grid, AVX-512).
     const int32_t* off = adjacency.offsets.data();
     const int32_t* ent = adjacency.entries.data();
     for (int i = begin; i < end; ++i) {
         Vec3 x = get3(xw, i);
-        x += jacobi_particle_scale(c.jacobi_scale, off[i + 1] - off[i]) * gather_jacobi(ent, off[i], off[i + 1], g, w[i]);
+        x += gather_jacobi(ent, off[i], off[i + 1], g, w[i]);
         set3(xw, i, x);
     }
 }

@@ -43,24 +43,31 @@ struct ConstraintArrays {
     const float* alpha = nullptr;   ///< compliance / dt^2 of the constraint's type
 };
 
-/// Particles [begin, end): with `fold_velocity`, first v = substep_velocity(x, prev) (the
-/// previous substep's velocity update, folded in to save a pass); then integrate_particle.
+/// Particles [begin, end): with `fold_velocity`, first v = finish_substep(x, prev) (the
+/// previous substep's end, folded in to save a pass); then integrate_particle.
 void integrate(const SubstepConsts& c, const ParticleArrays& p, int begin, int end, bool fold_velocity);
 
-/// Particles [begin, end): v = substep_velocity(x, prev).
+/// Particles [begin, end): v = finish_substep(x, prev) (the surfaces, then the velocity).
 void velocity(const SubstepConsts& c, const ParticleArrays& p, int begin, int end);
 
 /// Constraints [begin, end) of one independent pass (no two share a particle): each moves its
 /// particles by +-w * distance_correction, as the serial loop does one after the other.
 void solve_colored(const ConstraintArrays& k, float* xw, int begin, int end);
 
-/// Constraints [begin, end) of a Jacobi pass: g[c] = distance_correction from the same x.
-void jacobi_corrections(const ConstraintArrays& k, const float* xw, Vec3* g, int begin, int end);
+/// Constraints [begin, end) of a Jacobi pass: g[c] = jacobi_term from the same x.
+void jacobi_terms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int begin, int end);
 
-/// Particles [begin, end) of a Jacobi pass: x += jacobi_particle_scale * gather_jacobi (the
-/// shared per-particle formulas, scalar).
-void jacobi_apply(const SubstepConsts& c, const Csr& adjacency, const Vec3* g, const float* w, float* xw,
-                  int begin, int end);
+/// Particles [begin, end) of a Jacobi pass: rate[i] = gather_jacobi_rate.
+void jacobi_rates(const SubstepConsts& c, const Csr& adjacency, const JacobiTerm* g, float* rate, int begin,
+                  int end);
+
+/// Constraints [begin, end) of a Jacobi pass: jacobi_scale_term by jacobi_fraction of the
+/// rates of the constraint's particles.
+void jacobi_fractions(const ConstraintArrays& k, const float* rate, JacobiTerm* g, int begin, int end);
+
+/// Particles [begin, end) of a Jacobi pass: x += gather_jacobi (the shared per-particle
+/// formula, scalar).
+void jacobi_apply(const Csr& adjacency, const JacobiTerm* g, const float* w, float* xw, int begin, int end);
 
 /// Floats per vector on the target chosen here (ranges split at multiples of it keep every
 /// lane busy).

@@ -1,7 +1,7 @@
 // OpenMP backend: the serial backend's vector kernels, each thread on its share of a range.
 // One parallel region per frame (entering one costs microseconds, which at 30 substeps x ~14
 // stages would dominate small cloths); stages are separated by barriers, as few as the
-// dependencies allow: integrate (with the previous substep's velocity folded in), each big
+// dependencies allow: integrate (with the end of the previous substep folded in), each big
 // pass, and one per run of small passes, which thread 0 solves alone (a wake-up per tiny
 // pass cost far more than the pass). Results are bitwise equal to the serial backend for any
 // thread count: independent passes write disjoint particles, Jacobi passes and normals
@@ -83,9 +83,9 @@ public:
         cloth_.pack();
         const int substeps = cloth_.params.substeps;
         for (int f = 0; f < frames; ++f) {
-            const bool fold = f > 0, last = f + 1 == frames;
+            const bool last = f + 1 == frames;
             if (fixed_) {
-                run(governor_.max_threads(), 0, substeps, fold, last, clock);
+                run(governor_.max_threads(), 0, substeps, last, clock);
                 continue;
             }
             const ThreadGovernor::Choice choice = governor_.next();
@@ -93,12 +93,12 @@ public:
             const int probed = choice.probe > 0 ? std::min(substeps, kGovernorProbeSubsteps) : 0;
             const auto t0 = std::chrono::steady_clock::now();
             if (probed > 0) {
-                run(choice.probe, 0, probed, fold, last, clock);
+                run(choice.probe, 0, probed, last, clock);
                 const auto t1 = std::chrono::steady_clock::now();
                 governor_.record_probe(choice.probe, ms(t0, t1) / probed);
             }
             if (probed < substeps) {
-                run(choice.threads, probed, substeps, fold, last, clock);
+                run(choice.threads, probed, substeps, last, clock);
                 if (probed == 0) governor_.record(choice.threads, ms(t0, std::chrono::steady_clock::now()) / substeps);
             }
         }
@@ -110,11 +110,10 @@ private:
         return std::chrono::duration<double, std::milli>(b - a).count();
     }
 
-    // Substeps [first, end) of a frame on `threads` threads; the frame's normals (and, if
-    // `last`, the step's velocities) when `end` is the last substep. `fold_first`: substep 0
-    // also computes the previous substep's velocity (false after set_state and friends, whose
-    // v is final).
-    void run(int threads, int first, int end, bool fold_first, bool last, StageClock& clock) {
+    // Substeps [first, end) of a frame on `threads` threads; when `end` is the last substep,
+    // the frame's end (surfaces and velocity of its last substep) and normals, and if `last`
+    // the step's velocities copied out. Substep s > 0 finishes substep s - 1 first.
+    void run(int threads, int first, int end, bool last, StageClock& clock) {
         const int n = cloth_.n();
         const bool finish = end == cloth_.params.substeps;
         const int lanes = cpu::simd_lanes();
@@ -125,7 +124,7 @@ private:
             const cpu::ParticleArrays p = cloth_.particles();
             const Range mine = share(0, n, t, count, lanes);
             for (int s = first; s < end; ++s) {
-                cpu::integrate(cloth_.consts, p, mine.begin, mine.end, fold_first || s > 0);
+                cpu::integrate(cloth_.consts, p, mine.begin, mine.end, s > 0);
 #pragma omp barrier
                 if (master) clock.mark(times_, Stage::Integrate);
                 for (const Segment& seg : segments_) {
@@ -147,17 +146,15 @@ private:
                 }
             }
             if (finish) {
+                if (end > 0) cpu::velocity(cloth_.consts, p, mine.begin, mine.end);
                 cloth_.unpack_x(mine.begin, mine.end);
+                if (last && end > 0) cloth_.unpack_v(mine.begin, mine.end);
 #pragma omp barrier
+                if (master) clock.mark(times_, Stage::Velocity);
                 compute_normals(n);
                 if (master) clock.mark(times_, Stage::Normals);
-                if (last && end > 0) {
-                    cpu::velocity(cloth_.consts, p, mine.begin, mine.end);
-                    cloth_.unpack_v(mine.begin, mine.end);
-                }
             }
         }
-        if (finish && last) clock.mark(times_, Stage::Velocity);
     }
 
     // A pass on one thread (the others wait at the barrier after its segment).
@@ -167,9 +164,11 @@ private:
             cpu::solve_colored(cloth_.constraints(), p.xw, pass.begin, pass.end);
             clock.mark(times_, Stage::SolveColored);
         } else {
-            cpu::jacobi_corrections(cloth_.constraints(), p.xw, cloth_.g.data(), pass.begin, pass.end);
-            cpu::jacobi_apply(cloth_.consts, cloth_.plan.adjacency[pass.adjacency], cloth_.g.data(), p.w, p.xw, 0,
-                              cloth_.n());
+            const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
+            cpu::jacobi_terms(cloth_.constraints(), p.xw, cloth_.g.data(), pass.begin, pass.end);
+            cpu::jacobi_rates(cloth_.consts, adj, cloth_.g.data(), cloth_.rate.data(), 0, cloth_.n());
+            cpu::jacobi_fractions(cloth_.constraints(), cloth_.rate.data(), cloth_.g.data(), pass.begin, pass.end);
+            cpu::jacobi_apply(adj, cloth_.g.data(), p.w, p.xw, 0, cloth_.n());
             clock.mark(times_, Stage::SolveJacobi);
         }
     }
@@ -183,10 +182,14 @@ private:
             cpu::solve_colored(cloth_.constraints(), p.xw, r.begin, r.end);
             return;
         }
-        cpu::jacobi_corrections(cloth_.constraints(), p.xw, cloth_.g.data(), r.begin, r.end);
+        const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
+        cpu::jacobi_terms(cloth_.constraints(), p.xw, cloth_.g.data(), r.begin, r.end);
 #pragma omp barrier
-        cpu::jacobi_apply(cloth_.consts, cloth_.plan.adjacency[pass.adjacency], cloth_.g.data(), p.w, p.xw,
-                          mine.begin, mine.end);
+        cpu::jacobi_rates(cloth_.consts, adj, cloth_.g.data(), cloth_.rate.data(), mine.begin, mine.end);
+#pragma omp barrier
+        cpu::jacobi_fractions(cloth_.constraints(), cloth_.rate.data(), cloth_.g.data(), r.begin, r.end);
+#pragma omp barrier
+        cpu::jacobi_apply(adj, cloth_.g.data(), p.w, p.xw, mine.begin, mine.end);
     }
 
     // Called inside the parallel region: face normals, then each vertex gathers its faces.

@@ -1,10 +1,11 @@
 // Single-threaded backend, two ways through the same substep:
 //   - the reference (SolverOptions::reference): each stage is the plain loop from the seed's
 //     pseudocode, one particle or constraint at a time, with the formulas of
-//     common/constraint_math.h. Jacobi scatters each constraint's correction into a
-//     per-particle sum in constraint order, exactly the order the parallel backends gather in.
-//   - the default: the vector kernels of cpu/cpu_kernels.h over the same ranges, with the
-//     velocity update folded into the next substep's integrate. Same float operations in
+//     common/constraint_math.h. Jacobi scatters each constraint's direction and correction
+//     into per-particle sums in constraint order, exactly the order the parallel backends
+//     gather in.
+//   - the default: the vector kernels of cpu/cpu_kernels.h over the same ranges, with the end
+//     of a substep (surfaces, velocity) folded into the next substep's integrate. Same float operations in
 //     the same order, so the same bits (tests/test_cpu_kernels.cpp); the omp backend runs
 //     these kernels on each thread's share.
 // Both run the contacts (self-collision, colliders: common/host_contacts.h) after the passes,
@@ -79,46 +80,58 @@ private:
     }
 
     void solve_jacobi(const Pass& pass) {
-        // Every constraint reads the same positions; corrections are summed, then scaled.
-        d_.assign(cloth_.x.size(), Vec3{});
+        // Every constraint reads the same positions; its direction goes to both particles'
+        // Gram matrices, then its correction, scaled by the smaller of the two rates, to both
+        // particles' sums (constraint_math.h).
+        const SubstepConsts& c = cloth_.consts;
+        const int n = cloth_.n();
+        grams_.assign(n, JacobiGram{});
         for (int k = pass.begin; k < pass.end; ++k) {
             const DistanceConstraint& con = cloth_.plan.constraints[k];
-            const float wa = cloth_.w[con.a], wb = cloth_.w[con.b];
-            const Vec3 g = distance_correction(cloth_.x[con.a], cloth_.x[con.b], wa, wb, con.rest,
-                                               cloth_.consts.alpha[static_cast<int>(con.type)]);
-            d_[con.a] += wa * g;
-            d_[con.b] -= wb * g;
+            cloth_.g[k] = jacobi_term(cloth_.x[con.a], cloth_.x[con.b], cloth_.w[con.a], cloth_.w[con.b], con.rest,
+                                      c.alpha[static_cast<int>(con.type)]);
+            gram_add(grams_[con.a], cloth_.g[k].n);
+            gram_add(grams_[con.b], cloth_.g[k].n);
         }
-        // The scale shrinks for particles with many corrections (tunables.h, kJacobiFullValence).
-        const std::vector<int32_t>& count = cloth_.plan.adjacency[pass.adjacency].offsets;
-        for (int i = 0; i < cloth_.n(); ++i)
-            cloth_.x[i] += jacobi_particle_scale(cloth_.consts.jacobi_scale, count[i + 1] - count[i]) * d_[i];
+        for (int i = 0; i < n; ++i) cloth_.rate[i] = jacobi_rate(grams_[i], c.jacobi_scale);
+        d_.assign(n, Vec3{});
+        for (int k = pass.begin; k < pass.end; ++k) {
+            const DistanceConstraint& con = cloth_.plan.constraints[k];
+            jacobi_scale_term(cloth_.g[k], jacobi_fraction(cloth_.rate[con.a], cloth_.rate[con.b]));
+            jacobi_add(d_[con.a], cloth_.g[k], cloth_.w[con.a], false);
+            jacobi_add(d_[con.b], cloth_.g[k], cloth_.w[con.b], true);
+        }
+        for (int i = 0; i < n; ++i) cloth_.x[i] += d_[i];
     }
 
     void update_velocities() {
-        for (int i = 0; i < cloth_.n(); ++i) cloth_.v[i] = substep_velocity(cloth_.consts, cloth_.x[i], cloth_.prev[i]);
+        for (int i = 0; i < cloth_.n(); ++i)
+            cloth_.v[i] = finish_substep(cloth_.consts, cloth_.w[i], cloth_.x[i], cloth_.prev[i]);
     }
 
-    // The same substeps through the vector kernels. v of substep s is computed at the start
-    // of substep s + 1 (from the same x and prev), and once more after the last one.
+    // The same substeps through the vector kernels. Substep s is finished (surfaces, v) at
+    // the start of substep s + 1, and each frame's last one before its normals.
     void step_kernels(int frames, StageClock& clock) {
         const int n = cloth_.n();
         cloth_.pack();
         const cpu::ParticleArrays p = cloth_.particles();
         const cpu::ConstraintArrays k = cloth_.constraints();
         const SubstepConsts& c = cloth_.consts;
-        Vec3* g = cloth_.g.data();
+        JacobiTerm* g = cloth_.g.data();
         for (int f = 0; f < frames; ++f) {
             for (int s = 0; s < cloth_.params.substeps; ++s) {
-                cpu::integrate(c, p, 0, n, f > 0 || s > 0);
+                cpu::integrate(c, p, 0, n, s > 0);
                 clock.mark(times_, Stage::Integrate);
                 for (const Pass& pass : cloth_.plan.passes) {
                     if (pass.independent) {
                         cpu::solve_colored(k, p.xw, pass.begin, pass.end);
                         clock.mark(times_, Stage::SolveColored);
                     } else {
-                        cpu::jacobi_corrections(k, p.xw, g, pass.begin, pass.end);
-                        cpu::jacobi_apply(c, cloth_.plan.adjacency[pass.adjacency], g, p.w, p.xw, 0, n);
+                        const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
+                        cpu::jacobi_terms(k, p.xw, g, pass.begin, pass.end);
+                        cpu::jacobi_rates(c, adj, g, cloth_.rate.data(), 0, n);
+                        cpu::jacobi_fractions(k, cloth_.rate.data(), g, pass.begin, pass.end);
+                        cpu::jacobi_apply(adj, g, p.w, p.xw, 0, n);
                         clock.mark(times_, Stage::SolveJacobi);
                     }
                 }
@@ -127,19 +140,18 @@ private:
                     clock.mark(times_, Stage::Collision);
                 }
             }
+            if (cloth_.params.substeps > 0) cpu::velocity(c, p, 0, n);
+            clock.mark(times_, Stage::Velocity);
             cloth_.unpack_x(0, n);
             cloth_.compute_normals();
             clock.mark(times_, Stage::Normals);
         }
-        if (frames > 0 && cloth_.params.substeps > 0) {
-            cpu::velocity(c, p, 0, n);
-            cloth_.unpack_v(0, n);
-        }
-        clock.mark(times_, Stage::Velocity);
+        if (frames > 0 && cloth_.params.substeps > 0) cloth_.unpack_v(0, n);
     }
 
     bool reference_;
-    std::vector<Vec3> d_;  // Jacobi sums (reference)
+    std::vector<JacobiGram> grams_;  // per-particle Jacobi direction sums (reference)
+    std::vector<Vec3> d_;            // per-particle Jacobi moves (reference)
 };
 
 }  // namespace
