@@ -133,10 +133,14 @@ if has viewer; then
     if [ -d "$GPX/bin" ]; then
         cp "$GPX/bin/xkbcomp" /usr/bin/xkbcomp 2>/dev/null || true    # Xvfb calls it by this path
         mkdir -p /usr/share/X11 && { [ -d /usr/share/X11/xkb ] || cp -r "$GPX/share/xkb" /usr/share/X11/; }
+        # Xvfb's GLX loads Mesa's swrast from its compiled-in DRI path (it ignores
+        # LIBGL_DRIVERS_PATH); without it the server offers no GLXFBConfig at all.
+        DRI=/usr/lib/x86_64-linux-gnu/dri
+        mkdir -p "$DRI" && { [ -e "$DRI/swrast_dri.so" ] || cp "$GPX/dri/swrast_dri.so" "$DRI/"; }
         NVLIB=$(ls -d /usr/local/nvidia/lib64 /usr/local/nvidia/lib 2>/dev/null | tr '\n' ':')
         { ldconfig -p | grep -iE 'nvidia|libGLX|libGL\.' ; echo "NVLIB=$NVLIB"; } >"$OUT/viewer_env.txt" 2>&1
         LIBGL_DRIVERS_PATH="$GPX/dri" LD_LIBRARY_PATH="$GPX/lib:${LD_LIBRARY_PATH:-}" \
-            "$GPX/bin/Xvfb" :7 -screen 0 1280x720x24 -nolisten tcp >"$OUT/xvfb.log" 2>&1 &
+            "$GPX/bin/Xvfb" :7 -screen 0 1280x720x24 -nolisten tcp +extension GLX -verbose 5 >"$OUT/xvfb.log" 2>&1 &
         XPID=$!
         sleep 2
         for mode in interop host mesa; do
@@ -146,7 +150,7 @@ if has viewer; then
             start=$SECONDS
             DISPLAY=:7 __GLX_VENDOR_LIBRARY_NAME=$vendor DRAPE_GL_INTEROP=$iv LIBGL_DRIVERS_PATH="$GPX/dri" \
                 LD_LIBRARY_PATH="${NVLIB}$GPX/lib:${LD_LIBRARY_PATH:-}" \
-                timeout "$(left 90)" "$GPX/build/app/drape" view --frames 200 --screenshot "$OUT/view_$mode.png" \
+                timeout "$(left 75)" "$GPX/build/app/drape" view --frames 200 --screenshot "$OUT/view_$mode.png" \
                 >"$OUT/view_$mode.log" 2>&1
             note "viewer $mode rc=$? ($((SECONDS - start)) s): $(grep -E 'fps|error|GL|interop' "$OUT/view_$mode.log" | head -3 | tr '\n' ' ')"
         done
@@ -161,7 +165,7 @@ if has sanitize; then
     FILTER='*hybrid_launch:*seed_graph:*jacobi_graph_pdl:*coloring_launch:CudaSolverApi.*:CudaSolver.LargerCloths*'
     # racecheck is slow: kernels of every kind, on small cloths.
     RFILTER='*MatchesSerial*/seed_launch:*MatchesSerial*/jacobi_graph_pdl:CudaSolverApi.WriteVertices*:CudaSolverApi.Finite*'
-    for tool in memcheck:100 synccheck:60 initcheck:60 racecheck:100; do
+    for tool in ${SAN_TOOLS:-racecheck:150 memcheck:100 initcheck:60 synccheck:60}; do
         limit=$(left "${tool#*:}"); tool=${tool%:*}
         [ "$limit" -gt 10 ] || { note "skipped $tool: deadline"; continue; }
         start=$SECONDS
