@@ -138,11 +138,20 @@ TEST(Colliders, SdfTooLargeIsRefusedWithItsSize) {
 TEST(Colliders, InvalidCollidersAreRefusedByTheParameters) {
     SimParams p;
     p.colliders.push_back(sphere_collider(Vec3{}, 0.0f));
-    EXPECT_EQ(validate_params(p), "collider 1: the sphere radius must be finite and > 0");
+    EXPECT_EQ(validate_params(p), "collider 1: the sphere radius must be finite and > 0 (at most 1000 m)");
     p.colliders[0] = box_collider(Vec3{}, Vec3{1, -1, 1});
-    EXPECT_EQ(validate_params(p), "collider 1: the box half extents must be finite and > 0");
+    EXPECT_EQ(validate_params(p), "collider 1: the box half extents must be finite and > 0 (at most 1000 m)");
     p.colliders[0] = capsule_collider(Vec3{}, Vec3{NAN, 0, 0}, 0.1f);
-    EXPECT_EQ(validate_params(p), "collider 1: the capsule ends must be finite");
+    EXPECT_EQ(validate_params(p), "collider 1: the capsule ends must be finite and within +-1000 m");
+    // Beyond the scene's bounds (kMaxSceneExtent), as for the sphere of the parameters.
+    p.colliders[0] = sphere_collider(Vec3{0, 1e30f, 0}, 1.0f);
+    EXPECT_EQ(validate_params(p), "collider 1: the sphere centre must be finite and within +-1000 m");
+    p.colliders[0] = box_collider(Vec3{}, Vec3{1, 1, 1e20f});
+    EXPECT_NE(validate_params(p).find("half extents"), std::string::npos);
+    p.colliders[0] = box_collider(Vec3{}, Vec3{1000, 1000, 1000}, Vec3{0, 1e6f, 0});
+    EXPECT_EQ(validate_params(p), "") << "the largest box, any finite rotation";
+    p.colliders[0] = capsule_collider(Vec3{-1000, 0, 0}, Vec3{1000, 0, 0}, 1001.0f);
+    EXPECT_EQ(validate_params(p), "collider 1: the capsule radius must be finite and > 0 (at most 1000 m)");
     p.colliders[0] = mesh_collider(nullptr);
     EXPECT_EQ(validate_params(p), "collider 1: a mesh collider needs a mesh");
     p.colliders.assign(65, sphere_collider(Vec3{}, 1.0f));

@@ -41,7 +41,46 @@ SceneDesc unusual_scene() {
     s.solve.mode = SolveMode::Coloring;
     s.solve.backend = "serial";
     s.solve.hybrid_fraction = 0.05f;
+    s.fold.folds = 3;
+    s.fold.gap = 0.07f;
+    s.copies.count = 2;
+    s.copies.offset = Vec3{0.1f, 0.35f, -0.2f};
+    s.copies.turn_deg = 30.5f;
+    s.params.self_collision = true;
+    s.params.collision_radius = 0.0123f;
+    Collider mesh;
+    mesh.type = ColliderType::Mesh;
+    mesh.mesh_file = "/abs/colliders/table.obj";
+    mesh.center = Vec3{0.2f, 0.01f, -0.3f};
+    mesh.rotation_deg = Vec3{1.0f, 90.0f, -2.5f};
+    mesh.mesh_scale = 0.7f;
+    s.params.colliders = {sphere_collider(Vec3{1.0f, 0.3f, 0.1f}, 0.33f),
+                          box_collider(Vec3{-0.5f, 0.2f, 0.4f}, Vec3{0.3f, 0.2f, 0.1f}, Vec3{0.0f, 30.0f, 12.5f}),
+                          capsule_collider(Vec3{-1.0f, 0.2f, 0.0f}, Vec3{1.0f, 0.25f, 0.1f}, 0.07f), mesh};
     return s;
+}
+
+void expect_same_vec(Vec3 a, Vec3 b, const std::string& what) {
+    EXPECT_EQ(a.x, b.x) << what;
+    EXPECT_EQ(a.y, b.y) << what;
+    EXPECT_EQ(a.z, b.z) << what;
+}
+
+// Every field a file holds of each collider (the mesh itself is not in the file).
+void expect_same_colliders(const std::vector<Collider>& a, const std::vector<Collider>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t k = 0; k < a.size(); ++k) {
+        const std::string what = "collider " + std::to_string(k + 1);
+        EXPECT_EQ(a[k].type, b[k].type) << what;
+        expect_same_vec(a[k].center, b[k].center, what + " center");
+        expect_same_vec(a[k].rotation_deg, b[k].rotation_deg, what + " rotation");
+        expect_same_vec(a[k].half_extents, b[k].half_extents, what + " half extents");
+        expect_same_vec(a[k].a, b[k].a, what + " a");
+        expect_same_vec(a[k].b, b[k].b, what + " b");
+        EXPECT_EQ(a[k].radius, b[k].radius) << what;
+        EXPECT_EQ(a[k].mesh_file, b[k].mesh_file) << what;
+        EXPECT_EQ(a[k].mesh_scale, b[k].mesh_scale) << what;
+    }
 }
 
 // Field by field, bitwise for floats (the file must give back the same bits).
@@ -72,6 +111,14 @@ void expect_same(const SceneDesc& a, const SceneDesc& b) {
     EXPECT_EQ(a.solve.mode, b.solve.mode);
     EXPECT_EQ(a.solve.backend, b.solve.backend);
     EXPECT_EQ(a.solve.hybrid_fraction, b.solve.hybrid_fraction);
+    EXPECT_EQ(a.fold.folds, b.fold.folds);
+    EXPECT_EQ(a.fold.gap, b.fold.gap);
+    EXPECT_EQ(a.copies.count, b.copies.count);
+    expect_same_vec(a.copies.offset, b.copies.offset, "copy offset");
+    EXPECT_EQ(a.copies.turn_deg, b.copies.turn_deg);
+    EXPECT_EQ(p.self_collision, q.self_collision);
+    EXPECT_EQ(p.collision_radius, q.collision_radius);
+    expect_same_colliders(p.colliders, q.colliders);
 }
 
 TEST(SceneFile, GridRoundTripIsExact) {
@@ -85,6 +132,7 @@ TEST(SceneFile, GridRoundTripIsExact) {
     SceneDesc other;
     other.mesh_path = "/elsewhere.obj";
     other.params.substeps = 3;
+    other.params.colliders = {box_collider(Vec3{}, Vec3{1, 1, 1})};  // replaced by the file's
     Result<SceneDesc> over = parse_scene_file(text, other);
     ASSERT_TRUE(over.ok()) << over.error();
     expect_same(s, over.value());
@@ -110,6 +158,45 @@ TEST(SceneFile, EveryKeyIsWrittenForItsCloth) {
                                           k != "cloth.mesh_width")
             << k;
     }
+}
+
+TEST(SceneFile, ContactsAndTheStartRoundTrip) {
+    // The automatic radius is written as "auto"; no colliders as an empty list.
+    SceneDesc plain;
+    const std::string text = write_scene_file(plain);
+    EXPECT_NE(text.find("\"collision_radius\": \"auto\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"colliders\": []"), std::string::npos) << text;
+    Result<SceneDesc> back = parse_scene_file(text, unusual_scene());
+    ASSERT_TRUE(back.ok()) << back.error();
+    EXPECT_EQ(back.value().params.collision_radius, 0.0f);
+    EXPECT_TRUE(back.value().params.colliders.empty()) << "an empty list replaces the base's";
+    // A collider's absent fields keep a fresh Collider's values; "type" alone is a collider.
+    Result<SceneDesc> s = parse_scene_file(
+        "{\"colliders\": [{\"type\": \"box\", \"center\": [0, 0.5, 0]}, {\"type\": \"capsule\"},"
+        " {\"type\": \"mesh\", \"file\": \"t.obj\", \"scale\": 2}],"
+        " \"contact\": {\"self_collision\": true, \"collision_radius\": 0.02}}");
+    ASSERT_TRUE(s.ok()) << s.error();
+    const std::vector<Collider>& c = s.value().params.colliders;
+    ASSERT_EQ(c.size(), 3u);
+    Collider box;
+    box.type = ColliderType::Box;
+    box.center = Vec3{0.0f, 0.5f, 0.0f};
+    Collider capsule;
+    capsule.type = ColliderType::Capsule;
+    Collider mesh;
+    mesh.type = ColliderType::Mesh;
+    mesh.mesh_file = "t.obj";
+    mesh.mesh_scale = 2.0f;
+    expect_same_colliders(c, {box, capsule, mesh});
+    EXPECT_FALSE(c[2].mesh) << "parsing reads no mesh";
+    EXPECT_TRUE(s.value().params.self_collision);
+    EXPECT_EQ(s.value().params.collision_radius, 0.02f);
+    // One collider a line, in the written order of its fields.
+    const std::string written = write_scene_file(unusual_scene());
+    EXPECT_NE(written.find("    {\"type\": \"box\", \"center\": [-0.5,0.2,0.4], \"half_extents\": [0.3,0.2,0.1], "
+                           "\"rotation\": [0.0,30.0,12.5]},\n"),
+              std::string::npos)
+        << written;
 }
 
 TEST(SceneFile, AbsentKeysKeepTheBaseAndCommentsAreAllowed) {
@@ -155,6 +242,33 @@ TEST(SceneFile, BadInputNamesTheKey) {
     expect_refused("{\"solve\": {\"hybrid_fraction\": 2}}", "solve.hybrid_fraction:");
     expect_refused("{\"cloth\": {\"spacing\": 0}}", "cloth.spacing:");
     expect_refused("{\"step\": {\"frame_dt\": 5}}", "step.frame_dt: the frame step must be at most 1 s");
+    expect_refused("{\"colliders\": {}}", "colliders: must be an array of colliders");
+    expect_refused("{\"colliders\": [1]}", "colliders: collider 1: must be an object");
+    expect_refused("{\"colliders\": [{\"center\": [0, 0, 0]}]}", "colliders: collider 1: has no \"type\"");
+    expect_refused("{\"colliders\": [{\"type\": 3}]}", "colliders: collider 1: type: must be a string");
+    expect_refused("{\"colliders\": [{\"type\": \"sphere\"}, {\"type\": \"cone\"}]}",
+                   "colliders: collider 2: type: unknown collider type 'cone' (choose sphere, box, capsule or mesh)");
+    expect_refused("{\"colliders\": [{\"type\": \"box\", \"radius\": 1}]}",
+                   "colliders: collider 1: unknown field 'radius' (a box has center, half_extents, rotation)");
+    expect_refused("{\"colliders\": [{\"type\": \"capsule\", \"a\": [0, 1]}]}",
+                   "colliders: collider 1: a: must be [x, y, z]");
+    expect_refused("{\"colliders\": [{\"type\": \"sphere\", \"radius\": \"big\"}]}",
+                   "colliders: collider 1: radius: must be a number");
+    expect_refused("{\"colliders\": [{\"type\": \"mesh\"}]}", "colliders: collider 1: a mesh needs its \"file\"");
+    expect_refused("{\"colliders\": [{\"type\": \"mesh\", \"file\": \"\"}]}", "colliders: collider 1: file: must not be empty");
+    expect_refused("{\"colliders\": [{\"type\": \"mesh\", \"file\": \"t.obj\", \"scale\": 0}]}",
+                   "colliders: collider 1: the mesh scale must be a finite number > 0");
+    expect_refused("{\"colliders\": [{\"type\": \"box\", \"type\": \"box\"}]}", "'type' appears twice");
+    expect_refused("{\"contact\": {\"self_collision\": \"yes\"}}", "contact.self_collision: must be true or false");
+    for (const char* r : {"0", "-0.01", "\"big\"", "[1]"})
+        expect_refused(std::string("{\"contact\": {\"collision_radius\": ") + r + "}}",
+                       "contact.collision_radius: must be \"auto\" or a number > 0 (m)");
+    expect_refused("{\"cloth\": {\"folds\": 33}}", "cloth.folds: the folds must be in 0..32");
+    expect_refused("{\"cloth\": {\"folds\": -1}}", "cloth.folds:");
+    expect_refused("{\"cloth\": {\"fold_gap\": 0}}", "cloth.fold_gap: the fold gap must be a finite number in (0, 1000]");
+    expect_refused("{\"cloth\": {\"copies\": 0}}", "cloth.copies: the number of cloths must be in 1..64");
+    expect_refused("{\"cloth\": {\"copy_offset\": [0, 1]}}", "cloth.copy_offset: must be [x, y, z]");
+    expect_refused("{\"cloth\": {\"copy_offset\": [0, 1e4, 0]}}", "cloth.copy_offset: the copy offset must be finite");
     expect_refused("[1, 2]", "a scene file is a JSON object");
     expect_refused("{\"cloth\": ", "not JSON: parse error at line 1");
     expect_refused("", "not JSON");
@@ -174,6 +288,12 @@ TEST(SceneFile, ValuesAreCheckedByTheSolversValidation) {
         {"{\"solve\": {\"jacobi_scale\": 0}}", "solve.jacobi_scale", [](SimParams& p) { p.jacobi_scale = 0.0f; }},
         {"{\"step\": {\"substeps\": 0}}", "step.substeps", [](SimParams& p) { p.substeps = 0; }},
         {"{\"step\": {\"substeps\": 300}}", "step.substeps", [](SimParams& p) { p.substeps = 300; }},
+        {"{\"colliders\": [{\"type\": \"box\", \"half_extents\": [1, -1, 1]}]}", "colliders",
+         [](SimParams& p) { p.colliders = {box_collider(Vec3{}, Vec3{1, -1, 1})}; }},
+        {"{\"colliders\": [{\"type\": \"sphere\"}, {\"type\": \"capsule\", \"radius\": 0}]}", "colliders",
+         [](SimParams& p) { p.colliders = {sphere_collider(Vec3{}, 0.5f), capsule_collider(Vec3{}, Vec3{0, 1, 0}, 0)}; }},
+        {"{\"colliders\": [{\"type\": \"sphere\", \"center\": [0, 1e30, 0]}]}", "colliders",
+         [](SimParams& p) { p.colliders = {sphere_collider(Vec3{0, 1e30f, 0}, 0.5f)}; }},
     };
     for (const auto& c : cases) {
         SimParams p;
@@ -196,19 +316,25 @@ TEST(SceneFile, LoadResolvesMeshPathsBesideTheFile) {
     const fs::path dir = fs::temp_directory_path() / ("drape_scene_test_" + std::to_string(::getpid()));
     fs::create_directories(dir / "scenes");
     const fs::path file = dir / "scenes" / "s.json";
-    std::ofstream(file) << "{\"cloth\": {\"mesh\": \"../m/cloth.obj\"}}";
+    std::ofstream(file) << "{\"cloth\": {\"mesh\": \"../m/cloth.obj\"}, \"colliders\": [{\"type\": \"box\"},"
+                           " {\"type\": \"mesh\", \"file\": \"../c/table.obj\"}, {\"type\": \"mesh\", \"file\": \"/abs/t.obj\"}]}";
     Result<SceneDesc> s = load_scene_file(file.string());
     ASSERT_TRUE(s.ok()) << s.error();
     EXPECT_EQ(s.value().mesh_path, (dir / "m" / "cloth.obj").string());
+    ASSERT_EQ(s.value().params.colliders.size(), 3u);
+    EXPECT_EQ(s.value().params.colliders[1].mesh_file, (dir / "c" / "table.obj").string()) << "beside the file";
+    EXPECT_EQ(s.value().params.colliders[2].mesh_file, "/abs/t.obj") << "absolute paths stay";
     // Saved beside another folder, the mesh is written relative to it and read back the same.
     const fs::path saved = dir / "saved.json";
     ASSERT_TRUE(save_scene_file(saved.string(), s.value()).ok());
     Result<SceneDesc> again = load_scene_file(saved.string());
     ASSERT_TRUE(again.ok()) << again.error();
     EXPECT_EQ(again.value().mesh_path, s.value().mesh_path);
+    expect_same_colliders(again.value().params.colliders, s.value().params.colliders);
     std::ifstream in(saved);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("\"m/cloth.obj\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"file\": \"c/table.obj\""), std::string::npos) << text;
 
     Result<SceneDesc> missing = load_scene_file((dir / "none.json").string());
     ASSERT_FALSE(missing.ok());
@@ -240,7 +366,7 @@ TEST(SceneFile, DamagedFilesFailCleanly) {
 }
 
 TEST(SceneFile, ExampleScenesLoadAndBuild) {
-    const std::vector<std::string> names = {"lecture.json", "flag.json", "mesh_on_sphere.json"};
+    const std::vector<std::string> names = {"lecture.json", "flag.json", "mesh_on_sphere.json", "table_cloth.json"};
     for (const std::string& n : names) {
         Result<SceneDesc> s = load_scene_file(std::string(DRAPE_ASSETS_DIR) + "/scenes/" + n);
         ASSERT_TRUE(s.ok()) << s.error();
@@ -251,6 +377,16 @@ TEST(SceneFile, ExampleScenesLoadAndBuild) {
         Result<ClothModel> c = build_cloth(s.value());
         ASSERT_TRUE(c.ok()) << n << ": " << c.error();
         EXPECT_GT(c.value().num_particles(), 100) << n;
+        Status read = load_colliders(s.value());
+        ASSERT_TRUE(read.ok()) << n << ": " << read.error;
+        EXPECT_EQ(validate_params(s.value().params), "") << n;
+        if (n == "table_cloth.json") {  // two cloths, self-collision, the table read beside the scenes
+            EXPECT_EQ(c.value().num_particles(), 2 * 51 * 51);
+            EXPECT_TRUE(s.value().params.self_collision);
+            ASSERT_EQ(s.value().params.colliders.size(), 1u);
+            ASSERT_TRUE(s.value().params.colliders[0].mesh);
+            EXPECT_EQ(s.value().params.colliders[0].mesh->name, "table.obj");
+        }
     }
 }
 

@@ -93,27 +93,41 @@ void rotation_axes(Vec3 deg, Vec3* u, Vec3* v, Vec3* w) {
 
 }  // namespace
 
+namespace {
+
+// Within the scene's bounds (tunables.h kMaxSceneExtent, as the sphere and the thickness).
+bool in_scene(float v) { return fin(v) && std::fabs(v) <= kMaxSceneExtent; }
+bool in_scene3(Vec3 v) { return in_scene(v.x) && in_scene(v.y) && in_scene(v.z); }
+bool size_ok(float v) { return in_scene(v) && v > 0.0f; }
+const std::string kWithin = "within +-" + std::to_string(static_cast<int>(kMaxSceneExtent)) + " m";
+const std::string kAtMost = "(at most " + std::to_string(static_cast<int>(kMaxSceneExtent)) + " m)";
+
+}  // namespace
+
 std::string validate_collider(const Collider& c) {
-    const std::string kind = to_string(c.type);
     switch (c.type) {
         case ColliderType::Sphere:
-            if (!fin3(c.center)) return "the sphere centre must be finite";
-            if (!fin(c.radius) || !(c.radius > 0.0f)) return "the sphere radius must be finite and > 0";
+            if (!in_scene3(c.center)) return "the sphere centre must be finite and " + kWithin;
+            if (!size_ok(c.radius)) return "the sphere radius must be finite and > 0 " + kAtMost;
             return "";
         case ColliderType::Box:
-            if (!fin3(c.center) || !fin3(c.rotation_deg)) return "the box centre and rotation must be finite";
-            if (!fin3(c.half_extents) || !(c.half_extents.x > 0.0f && c.half_extents.y > 0.0f && c.half_extents.z > 0.0f))
-                return "the box half extents must be finite and > 0";
+            if (!in_scene3(c.center) || !fin3(c.rotation_deg))
+                return "the box centre must be finite and " + kWithin + ", its rotation finite";
+            if (!size_ok(c.half_extents.x) || !size_ok(c.half_extents.y) || !size_ok(c.half_extents.z))
+                return "the box half extents must be finite and > 0 " + kAtMost;
             return "";
         case ColliderType::Capsule:
-            if (!fin3(c.a) || !fin3(c.b)) return "the capsule ends must be finite";
-            if (!fin(c.radius) || !(c.radius > 0.0f)) return "the capsule radius must be finite and > 0";
+            if (!in_scene3(c.a) || !in_scene3(c.b)) return "the capsule ends must be finite and " + kWithin;
+            if (!size_ok(c.radius)) return "the capsule radius must be finite and > 0 " + kAtMost;
             return "";
         case ColliderType::Mesh:
             if (!c.mesh)
                 return c.mesh_file.empty() ? "a mesh collider needs a mesh"
                                            : "the mesh collider " + c.mesh_file + " has not been read (load_colliders)";
-            if (!fin3(c.center) || !fin3(c.rotation_deg)) return "the mesh placement must be finite";
+            if (!in_scene3(c.center) || !fin3(c.rotation_deg))
+                return "the mesh placement must be finite and " + kWithin;
+            if (!in_scene3(c.mesh->min) || !in_scene3(c.mesh->max))
+                return "the mesh (scaled) must lie " + kWithin + " of its origin";
             if (c.mesh->sdf.nx < 2 || c.mesh->sdf.ny < 2 || c.mesh->sdf.nz < 2 ||
                 c.mesh->sdf.values.size() !=
                     static_cast<size_t>(c.mesh->sdf.nx) * c.mesh->sdf.ny * static_cast<size_t>(c.mesh->sdf.nz))

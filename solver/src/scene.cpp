@@ -48,19 +48,21 @@ std::string check_cloth(const SceneDesc& s) {
 }
 
 bool finite3(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+const std::string kExtentNumber = std::to_string(static_cast<int>(kMaxSceneExtent));
+const std::string kExtent = kExtentNumber + " m";
 
 // How the cloth starts: the ranges fold_cloth and copy_cloth accept (whether the folds fit is
 // known once the cloth is built).
 std::string check_start(const SceneDesc& s) {
     if (s.fold.folds < 0 || s.fold.folds > kMaxFolds) return "the folds must be in 0.." + std::to_string(kMaxFolds);
     if (!std::isfinite(s.fold.gap) || !(s.fold.gap > 0.0f) || s.fold.gap > kMaxSceneExtent)
-        return "the fold gap must be a finite number in (0, 1000] m";
+        return "the fold gap must be a finite number in (0, " + kExtentNumber + "] m";
     if (s.copies.count < 1 || s.copies.count > kMaxCopies)
         return "the number of cloths must be in 1.." + std::to_string(kMaxCopies);
     const Vec3 d = s.copies.offset;
     if (!finite3(d) || std::fabs(d.x) > kMaxSceneExtent || std::fabs(d.y) > kMaxSceneExtent ||
         std::fabs(d.z) > kMaxSceneExtent)
-        return "the copy offset must be finite and within +-1000 m";
+        return "the copy offset must be finite and within +-" + kExtent;
     if (!std::isfinite(s.copies.turn_deg)) return "the copy turn must be a finite number (degrees)";
     return "";
 }
@@ -70,7 +72,10 @@ std::string check_start(const SceneDesc& s) {
 bool unread_mesh(const Collider& c) { return c.type == ColliderType::Mesh && !c.mesh && !c.mesh_file.empty(); }
 
 std::string check_unread_mesh(const Collider& c) {
-    if (!finite3(c.center) || !finite3(c.rotation_deg)) return "the mesh placement must be finite";
+    const Vec3 o = c.center;
+    if (!finite3(o) || !finite3(c.rotation_deg) || std::fabs(o.x) > kMaxSceneExtent ||
+        std::fabs(o.y) > kMaxSceneExtent || std::fabs(o.z) > kMaxSceneExtent)
+        return "the mesh placement must be finite and within +-" + kExtent;
     if (!std::isfinite(c.mesh_scale) || !(c.mesh_scale > 0.0f)) return "the mesh scale must be a finite number > 0";
     return "";
 }

@@ -210,5 +210,42 @@ expect_refused "compliance negative" "--compliance" run --grid 4 --compliance 0,
 expect_refused "friction" "--friction" run --grid 4 --friction 2
 expect_refused "thickness" "--thickness" run --grid 4 --thickness nan
 
+# Contacts in scene files: a file gives the run its options give (its mesh collider read beside
+# it), the report's scene_file replays it, --box adds to the file's colliders; bad keys named.
+mkdir -p "$tmp/c" && cp "$assets/colliders/table.obj" "$tmp/c/table.obj"
+cat >"$tmp/contacts.json" <<'JSON'
+{"cloth": {"grid": [12, 12], "spacing": 0.1, "copies": 2}, "sphere": {"on": false},
+ "colliders": [{"type": "mesh", "file": "c/table.obj"}, {"type": "capsule", "a": [-1, 0.2, 0], "b": [1, 0.2, 0], "radius": 0.1}],
+ "contact": {"self_collision": true, "collision_radius": 0.03, "friction": 0.3}}
+JSON
+"$bin" run --scene "$tmp/contacts.json" --frames 30 --backend serial -q --json >"$tmp/file.json" 2>"$tmp/err" || { bad "contacts scene file"; cat "$tmp/err"; }
+"$bin" run --grid 12 --spacing 0.1 --copies 2 --no-sphere --collider "$tmp/c/table.obj" --capsule -1,0.2,0,1,0.2,0,0.1 \
+  --self-collision --collision-radius 0.03 --friction 0.3 --frames 30 --backend serial -q --json >"$tmp/opts.json" 2>"$tmp/err" || bad "contacts options"
+python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); json.dump(r["scene_file"], open(sys.argv[2], "w"))' "$tmp/file.json" "$tmp/replay.json"
+"$bin" run --scene "$tmp/replay.json" --frames 30 -q --json >"$tmp/replayed.json" 2>"$tmp/err" || { bad "contacts replay"; cat "$tmp/err"; }
+"$bin" run --scene "$tmp/contacts.json" --box 0,0.2,0,0.1,0.1,0.1 --frames 1 --backend serial -q --json >"$tmp/more.json" 2>/dev/null || bad "--box over the file"
+python3 - "$tmp/file.json" "$tmp/opts.json" "$tmp/replayed.json" "$tmp/more.json" <<'PY' && ok || bad "contacts from a scene file"
+import json, sys
+f, o, r, m = (json.load(open(p)) for p in sys.argv[1:])
+assert f["state_hash"] == o["state_hash"] == r["state_hash"], (f["state_hash"], o["state_hash"], r["state_hash"])
+assert f["colliders"] == 2 and f["self_collision"] is True and abs(f["collision_radius"] - 0.03) < 1e-7, f
+assert f["scene_file"]["contact"]["collision_radius"] == 0.03 and f["scene_file"]["cloth"]["copies"] == 2, f["scene_file"]
+assert [c["type"] for c in m["scene_file"]["colliders"]] == ["mesh", "capsule", "box"], m["scene_file"]["colliders"]
+PY
+echo '{"colliders": [{"type": "box", "half_extents": [1, -1, 1]}]}' >"$tmp/bad_box.json"
+echo '{"colliders": [{"type": "cone"}]}' >"$tmp/bad_type.json"
+echo '{"colliders": [{"type": "mesh", "file": "none.obj"}]}' >"$tmp/no_mesh.json"
+echo '{"contact": {"collision_radius": 0}}' >"$tmp/zero_radius.json"
+echo '{"cloth": {"grid": [4, 4], "spacing": 0.1}, "contact": {"self_collision": true, "collision_radius": 5}}' >"$tmp/wide_radius.json"
+echo '{"cloth": {"folds": 99}}' >"$tmp/folds.json"
+expect_refused "scene box size" "colliders: collider 1: the box half extents" run --scene "$tmp/bad_box.json"
+expect_refused "scene collider type" "colliders: collider 1: type: unknown collider type 'cone'" run --scene "$tmp/bad_type.json"
+expect_refused "scene collider missing" "none.obj" run --scene "$tmp/no_mesh.json" --grid 4
+expect_refused "scene radius zero" "contact.collision_radius: must be" run --scene "$tmp/zero_radius.json"
+expect_refused "scene radius above the cloth" "larger than the cloth" run --scene "$tmp/wide_radius.json"
+expect_refused "scene folds" "cloth.folds: the folds must be in 0..32" run --scene "$tmp/folds.json"
+expect_refused "scene then options, collider count" "at most 64 colliders" run --scene "$tmp/contacts.json" \
+  $(for i in $(seq 63); do printf -- '--box 0,1,0,1,1,1 '; done)
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -2,11 +2,16 @@
 // and replayed. Every key is one entry of one table (scene_file.cpp); a key the file leaves out
 // keeps the base scene's value. Keys, in file order:
 //   cloth.grid [NX, NY] | cloth.mesh "file.obj" (relative to the scene file), cloth.spacing (m),
-//   cloth.height (m), cloth.mesh_width (m), cloth.pins "none" | "corners",
-//   sphere.on, sphere.center [x, y, z], sphere.radius, ground.on, gravity [x, y, z],
+//   cloth.height (m), cloth.mesh_width (m), cloth.pins "none" | "corners", cloth.folds,
+//   cloth.fold_gap (m), cloth.copies, cloth.copy_offset [x, y, z] (m), cloth.copy_turn (degrees),
+//   sphere.on, sphere.center [x, y, z], sphere.radius, ground.on, colliders [...], gravity [x, y, z],
 //   compliance.stretch / shear / bending (m/N), contact.friction, contact.thickness (m),
-//   step.frame_dt (s), step.substeps, solve.mode, solve.backend, solve.jacobi_scale,
-//   solve.hybrid_fraction.
+//   contact.self_collision, contact.collision_radius (m, or "auto"), step.frame_dt (s),
+//   step.substeps, solve.mode, solve.backend, solve.jacobi_scale, solve.hybrid_fraction.
+// colliders is an array of objects, each a "type" and that type's fields (absent ones keep
+// Collider's defaults): sphere center, radius; box center, half_extents, rotation (degrees about
+// x, y, z); capsule a, b, radius; mesh file (an OBJ, relative to the scene file), center (where
+// the file's origin goes), rotation, scale. The key replaces the base's colliders.
 #pragma once
 
 #include <string>
@@ -28,14 +33,16 @@ Result<SceneDesc> parse_scene_file(const std::string& text, const SceneDesc& bas
                                    std::vector<std::string>* keys = nullptr);
 
 /// Reads the scene file at `path` (a regular file of at most kMaxSceneFileBytes) with
-/// parse_scene_file; a relative cloth.mesh is taken relative to the file's folder. Messages
-/// start with the path.
+/// parse_scene_file; a relative cloth.mesh or collider file is taken relative to the file's
+/// folder. Messages start with the path. Reads no mesh (build_cloth, load_colliders do).
 Result<SceneDesc> load_scene_file(const std::string& path, const SceneDesc& base = SceneDesc(),
                                   std::vector<std::string>* keys = nullptr);
 
 /// The scene as a scene file's text, every key written (a grid's or a mesh's cloth keys), floats
-/// in their shortest exact form: parse_scene_file gives back the same scene bit for bit. The
-/// mesh path is written relative to `folder` when given, else absolute.
+/// in their shortest exact form: parse_scene_file gives back the same scene bit for bit (a mesh
+/// collider as its file: the mesh itself is read again by load_colliders; one made without a
+/// file is written with an empty one, which parse_scene_file refuses). The cloth's and the
+/// collider meshes' paths are written relative to `folder` when given, else absolute.
 std::string write_scene_file(const SceneDesc& scene, const std::string& folder = "");
 
 /// Writes write_scene_file(scene, path's folder) to `path` atomically.

@@ -23,7 +23,8 @@ constexpr float kMinSubstepDt = 1.6e-4f;
 /// Most substeps per frame accepted.
 constexpr int kMaxSubsteps = 10000;
 
-/// Largest sphere centre coordinate, sphere radius and collision thickness accepted (m).
+/// Largest sphere centre coordinate, sphere radius and collision thickness accepted (m), and
+/// likewise collider positions and sizes, copy offsets and fold gaps.
 /// Float32 still spaces positions 0.06 mm apart at 1 km; a cloth inside a sphere of 1e20 m
 /// was projected to its surface and turned NaN in the first frame.
 constexpr float kMaxSceneExtent = 1000.0f;

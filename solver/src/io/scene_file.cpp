@@ -29,8 +29,17 @@ using nlohmann::ordered_json;
 struct Path {
     std::string* path;  ///< the SceneDesc's field
 };
+/// The self-collision radius: a number > 0 (m), or "auto" for 0 (from the cloth's edges).
+struct Radius {
+    float* value;  ///< SimParams::collision_radius
+};
+/// The colliders: an array of objects, each its "type" and that type's fields.
+struct Colliders {
+    std::vector<Collider>* list;  ///< SimParams::colliders
+};
 /// Where a key's value lives in a SceneDesc; its type says how the value is read and written.
-using Ref = std::variant<float*, int*, bool*, Vec3*, std::string*, Path, SolveMode*, Pins*, GridSpec*>;
+using Ref = std::variant<float*, int*, bool*, Vec3*, std::string*, Path, SolveMode*, Pins*, GridSpec*, Radius,
+                         Colliders>;
 /// Which cloths a key is written for (read for any; a grid's keys never describe a mesh).
 enum class Cloth { Any, Grid, Mesh };
 /// One key of the file.
@@ -52,16 +61,24 @@ const Key kKeys[] = {
     {"cloth.height", [](SceneDesc& s) -> Ref { return &s.grid.height; }},
     {"cloth.mesh_width", [](SceneDesc& s) -> Ref { return &s.mesh_width; }, Cloth::Mesh},
     {"cloth.pins", [](SceneDesc& s) -> Ref { return &s.pins; }},
+    {"cloth.folds", [](SceneDesc& s) -> Ref { return &s.fold.folds; }},
+    {"cloth.fold_gap", [](SceneDesc& s) -> Ref { return &s.fold.gap; }},
+    {"cloth.copies", [](SceneDesc& s) -> Ref { return &s.copies.count; }},
+    {"cloth.copy_offset", [](SceneDesc& s) -> Ref { return &s.copies.offset; }},
+    {"cloth.copy_turn", [](SceneDesc& s) -> Ref { return &s.copies.turn_deg; }},
     {"sphere.on", [](SceneDesc& s) -> Ref { return &s.params.sphere; }},
     {"sphere.center", [](SceneDesc& s) -> Ref { return &s.params.sphere_center; }},
     {"sphere.radius", [](SceneDesc& s) -> Ref { return &s.params.sphere_radius; }},
     {"ground.on", [](SceneDesc& s) -> Ref { return &s.params.ground; }},
+    {"colliders", [](SceneDesc& s) -> Ref { return Colliders{&s.params.colliders}; }},
     {"gravity", [](SceneDesc& s) -> Ref { return &s.params.gravity; }},
     {"compliance.stretch", [](SceneDesc& s) -> Ref { return &s.params.compliance[kStretch]; }},
     {"compliance.shear", [](SceneDesc& s) -> Ref { return &s.params.compliance[kShear]; }},
     {"compliance.bending", [](SceneDesc& s) -> Ref { return &s.params.compliance[kBending]; }},
     {"contact.friction", [](SceneDesc& s) -> Ref { return &s.params.friction; }},
     {"contact.thickness", [](SceneDesc& s) -> Ref { return &s.params.thickness; }},
+    {"contact.self_collision", [](SceneDesc& s) -> Ref { return &s.params.self_collision; }},
+    {"contact.collision_radius", [](SceneDesc& s) -> Ref { return Radius{&s.params.collision_radius}; }},
     {"step.frame_dt", [](SceneDesc& s) -> Ref { return &s.params.frame_dt; }},
     {"step.substeps", [](SceneDesc& s) -> Ref { return &s.params.substeps; }},
     {"solve.mode", [](SceneDesc& s) -> Ref { return &s.solve.mode; }},
@@ -129,10 +146,83 @@ Status read_string(const json& v, std::string& out) {
     return out.empty() ? Status::failure("must not be empty") : Status::success();
 }
 
+Status read_radius(const json& v, float& out) {
+    const char* what = "must be \"auto\" or a number > 0 (m)";
+    if (v.is_string()) {
+        if (v.get<std::string>() != "auto") return Status::failure(what);
+        out = 0.0f;
+        return Status::success();
+    }
+    float r = 0.0f;
+    if (!read_float(v, r).ok() || !(r > 0.0f)) return Status::failure(what);
+    out = r;
+    return Status::success();
+}
+
+/// Where one field of a collider lives; its type says how it is read and written.
+using FieldRef = std::variant<float*, Vec3*, std::string*>;
+
+// The fields a collider of c's type has in a file, in file order (after "type"). A mesh's
+// "file" is a path like cloth.mesh; its "center" is where the file's origin goes.
+std::vector<std::pair<const char*, FieldRef>> collider_fields(Collider& c) {
+    switch (c.type) {
+        case ColliderType::Sphere: return {{"center", &c.center}, {"radius", &c.radius}};
+        case ColliderType::Box:
+            return {{"center", &c.center}, {"half_extents", &c.half_extents}, {"rotation", &c.rotation_deg}};
+        case ColliderType::Capsule: return {{"a", &c.a}, {"b", &c.b}, {"radius", &c.radius}};
+        case ColliderType::Mesh:
+            return {{"file", &c.mesh_file}, {"center", &c.center}, {"rotation", &c.rotation_deg}, {"scale", &c.mesh_scale}};
+    }
+    return {};
+}
+
+// One collider object; absent fields keep a fresh Collider's values. Fails with the problem.
+Status read_collider(const json& v, Collider& out) {
+    if (!v.is_object()) return Status::failure("must be an object {\"type\": ..., ...}");
+    const auto type = v.find("type");
+    if (type == v.end()) return Status::failure("has no \"type\" (sphere, box, capsule or mesh)");
+    std::string name;
+    if (!read_string(*type, name).ok()) return Status::failure("type: must be a string");
+    Result<ColliderType> t = parse_collider_type(name);
+    if (!t) return Status::failure("type: " + t.error());
+    Collider c;
+    c.type = t.value();
+    auto fields = collider_fields(c);
+    for (auto it = v.begin(); it != v.end(); ++it) {
+        if (it.key() == "type") continue;
+        auto f = std::find_if(fields.begin(), fields.end(), [&](const auto& e) { return it.key() == e.first; });
+        if (f == fields.end()) {
+            std::string names;
+            for (const auto& e : fields) names += std::string(names.empty() ? "" : ", ") + e.first;
+            return Status::failure("unknown field '" + it.key() + "' (a " + name + " has " + names + ")");
+        }
+        Status st = std::holds_alternative<float*>(f->second)  ? read_float(it.value(), *std::get<float*>(f->second))
+                    : std::holds_alternative<Vec3*>(f->second) ? read_vec3(it.value(), *std::get<Vec3*>(f->second))
+                                                               : read_string(it.value(), *std::get<std::string*>(f->second));
+        if (!st.ok()) return Status::failure(it.key() + ": " + st.error);
+    }
+    if (c.type == ColliderType::Mesh && c.mesh_file.empty()) return Status::failure("a mesh needs its \"file\"");
+    out = c;
+    return Status::success();
+}
+
+Status read_colliders(const json& v, std::vector<Collider>& out) {
+    if (!v.is_array()) return Status::failure("must be an array of colliders [{\"type\": ...}, ...]");
+    std::vector<Collider> list(v.size());
+    for (size_t k = 0; k < v.size(); ++k) {
+        Status st = read_collider(v[k], list[k]);
+        if (!st.ok()) return Status::failure("collider " + std::to_string(k + 1) + ": " + st.error);
+    }
+    out = std::move(list);
+    return Status::success();
+}
+
 // Reads `v` into the key's place in `s`; fails with the problem (without the key's name).
 Status set_value(SceneDesc& s, const Key& key, const json& v) {
     Ref ref = key.ref(s);
     if (auto* f = std::get_if<float*>(&ref)) return read_float(v, **f);
+    if (auto* r = std::get_if<Radius>(&ref)) return read_radius(v, *r->value);
+    if (auto* c = std::get_if<Colliders>(&ref)) return read_colliders(v, *c->list);
     if (auto* i = std::get_if<int*>(&ref)) return read_int(v, **i);
     if (auto* b = std::get_if<bool*>(&ref)) {
         if (!v.is_boolean()) return Status::failure("must be true or false");
@@ -267,9 +357,15 @@ Result<SceneDesc> load_scene_file(const std::string& path, const SceneDesc& base
     if (!scene) return R::failure(path + ": " + scene.error());
     namespace fs = std::filesystem;
     SceneDesc& s = scene.value();
-    for (const std::string& k : set)
-        if (k == "cloth.mesh" && fs::path(s.mesh_path).is_relative())
-            s.mesh_path = (fs::path(path).parent_path() / s.mesh_path).lexically_normal().string();
+    auto beside = [&](std::string& file) {
+        if (fs::path(file).is_relative()) file = (fs::path(path).parent_path() / file).lexically_normal().string();
+    };
+    for (const std::string& k : set) {
+        if (k == "cloth.mesh") beside(s.mesh_path);
+        if (k == "colliders")
+            for (Collider& c : s.params.colliders)
+                if (c.type == ColliderType::Mesh) beside(c.mesh_file);
+    }
     if (keys) keys->insert(keys->end(), set.begin(), set.end());
     return scene;
 }
@@ -285,9 +381,35 @@ ordered_json float_json(float f) {
     return d;
 }
 
-ordered_json value_json(Ref ref, const std::string& folder) {
+// A path as written: relative to `folder` when given, else absolute.
+ordered_json path_json(const std::string& path, const std::string& folder) {
     namespace fs = std::filesystem;
+    if (path.empty()) return path;  // (a mesh collider made without a file: refused when read)
+    std::error_code ec;
+    const fs::path abs = fs::absolute(path, ec);
+    if (folder.empty() || ec) return ec ? path : abs.lexically_normal().string();
+    return fs::proximate(abs, fs::absolute(folder, ec), ec).string();
+}
+
+ordered_json colliders_json(std::vector<Collider> list, const std::string& folder) {
+    ordered_json out = ordered_json::array();
+    for (Collider& c : list) {
+        ordered_json o = ordered_json::object();
+        o["type"] = to_string(c.type);
+        for (const auto& [name, field] : collider_fields(c)) {
+            if (auto* f = std::get_if<float*>(&field)) o[name] = float_json(**f);
+            if (auto* p = std::get_if<Vec3*>(&field)) o[name] = {float_json((*p)->x), float_json((*p)->y), float_json((*p)->z)};
+            if (auto* str = std::get_if<std::string*>(&field)) o[name] = path_json(**str, folder);
+        }
+        out.push_back(o);
+    }
+    return out;
+}
+
+ordered_json value_json(Ref ref, const std::string& folder) {
     if (auto* f = std::get_if<float*>(&ref)) return float_json(**f);
+    if (auto* r = std::get_if<Radius>(&ref)) return *r->value == 0.0f ? ordered_json("auto") : float_json(*r->value);
+    if (auto* c = std::get_if<Colliders>(&ref)) return colliders_json(*c->list, folder);
     if (auto* i = std::get_if<int*>(&ref)) return **i;
     if (auto* b = std::get_if<bool*>(&ref)) return **b;
     if (auto* p = std::get_if<Vec3*>(&ref)) return {float_json((*p)->x), float_json((*p)->y), float_json((*p)->z)};
@@ -295,15 +417,27 @@ ordered_json value_json(Ref ref, const std::string& folder) {
     if (auto* m = std::get_if<SolveMode*>(&ref)) return to_string(**m);
     if (auto* pins = std::get_if<Pins*>(&ref)) return to_string(**pins);
     if (auto* str = std::get_if<std::string*>(&ref)) return **str;
-    const std::string& path = *std::get<Path>(ref).path;
-    std::error_code ec;
-    const fs::path abs = fs::absolute(path, ec);
-    if (folder.empty() || ec) return ec ? path : abs.lexically_normal().string();
-    return fs::proximate(abs, fs::absolute(folder, ec), ec).string();
+    return path_json(*std::get<Path>(ref).path, folder);
 }
 
-// Objects one key a line, arrays and numbers on the key's line.
+// An object on one line, its keys in order: {"type": "box", "center": [0.0,0.3,0.0]}.
+std::string one_line(const ordered_json& j) {
+    std::string out = "{";
+    for (auto it = j.begin(); it != j.end(); ++it)
+        out += (it == j.begin() ? "" : ", ") + ordered_json(it.key()).dump() + ": " + it.value().dump();
+    return out + "}";
+}
+
+// Objects one key a line, arrays and numbers on the key's line, an array of objects (the
+// colliders) one object a line.
 void dump(const ordered_json& j, int indent, std::string& out) {
+    if (j.is_array() && !j.empty() && j.front().is_object()) {
+        out += "[\n";
+        for (size_t k = 0; k < j.size(); ++k)
+            out += std::string(indent + 2, ' ') + one_line(j[k]) + (k + 1 < j.size() ? ",\n" : "\n");
+        out += std::string(indent, ' ') + "]";
+        return;
+    }
     if (!j.is_object()) {
         out += j.dump();
         return;
