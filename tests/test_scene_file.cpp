@@ -255,7 +255,8 @@ TEST(SceneFile, BadInputNamesTheKey) {
     expect_refused("{\"colliders\": [{\"type\": \"sphere\", \"radius\": \"big\"}]}",
                    "colliders: collider 1: radius: must be a number");
     expect_refused("{\"colliders\": [{\"type\": \"mesh\"}]}", "colliders: collider 1: a mesh needs its \"file\"");
-    expect_refused("{\"colliders\": [{\"type\": \"mesh\", \"file\": \"\"}]}", "colliders: collider 1: file: must not be empty");
+    expect_refused("{\"colliders\": [{\"type\": \"mesh\", \"file\": \"\"}]}",
+                   "colliders: collider 1: file: must not be empty");
     expect_refused("{\"colliders\": [{\"type\": \"mesh\", \"file\": \"t.obj\", \"scale\": 0}]}",
                    "colliders: collider 1: the mesh scale must be a finite number > 0");
     expect_refused("{\"colliders\": [{\"type\": \"box\", \"type\": \"box\"}]}", "'type' appears twice");
@@ -265,7 +266,8 @@ TEST(SceneFile, BadInputNamesTheKey) {
                        "contact.collision_radius: must be \"auto\" or a number > 0 (m)");
     expect_refused("{\"cloth\": {\"folds\": 33}}", "cloth.folds: the folds must be in 0..32");
     expect_refused("{\"cloth\": {\"folds\": -1}}", "cloth.folds:");
-    expect_refused("{\"cloth\": {\"fold_gap\": 0}}", "cloth.fold_gap: the fold gap must be a finite number in (0, 1000]");
+    expect_refused("{\"cloth\": {\"fold_gap\": 0}}",
+                   "cloth.fold_gap: the fold gap must be a finite number in (0, 1000] m");
     expect_refused("{\"cloth\": {\"copies\": 0}}", "cloth.copies: the number of cloths must be in 1..64");
     expect_refused("{\"cloth\": {\"copy_offset\": [0, 1]}}", "cloth.copy_offset: must be [x, y, z]");
     expect_refused("{\"cloth\": {\"copy_offset\": [0, 1e4, 0]}}", "cloth.copy_offset: the copy offset must be finite");
@@ -291,7 +293,9 @@ TEST(SceneFile, ValuesAreCheckedByTheSolversValidation) {
         {"{\"colliders\": [{\"type\": \"box\", \"half_extents\": [1, -1, 1]}]}", "colliders",
          [](SimParams& p) { p.colliders = {box_collider(Vec3{}, Vec3{1, -1, 1})}; }},
         {"{\"colliders\": [{\"type\": \"sphere\"}, {\"type\": \"capsule\", \"radius\": 0}]}", "colliders",
-         [](SimParams& p) { p.colliders = {sphere_collider(Vec3{}, 0.5f), capsule_collider(Vec3{}, Vec3{0, 1, 0}, 0)}; }},
+         [](SimParams& p) {
+             p.colliders = {sphere_collider(Vec3{}, 0.5f), capsule_collider(Vec3{}, Vec3{0, 1, 0}, 0)};
+         }},
         {"{\"colliders\": [{\"type\": \"sphere\", \"center\": [0, 1e30, 0]}]}", "colliders",
          [](SimParams& p) { p.colliders = {sphere_collider(Vec3{0, 1e30f, 0}, 0.5f)}; }},
     };
@@ -317,7 +321,8 @@ TEST(SceneFile, LoadResolvesMeshPathsBesideTheFile) {
     fs::create_directories(dir / "scenes");
     const fs::path file = dir / "scenes" / "s.json";
     std::ofstream(file) << "{\"cloth\": {\"mesh\": \"../m/cloth.obj\"}, \"colliders\": [{\"type\": \"box\"},"
-                           " {\"type\": \"mesh\", \"file\": \"../c/table.obj\"}, {\"type\": \"mesh\", \"file\": \"/abs/t.obj\"}]}";
+                           " {\"type\": \"mesh\", \"file\": \"../c/table.obj\"},"
+                           " {\"type\": \"mesh\", \"file\": \"/abs/t.obj\"}]}";
     Result<SceneDesc> s = load_scene_file(file.string());
     ASSERT_TRUE(s.ok()) << s.error();
     EXPECT_EQ(s.value().mesh_path, (dir / "m" / "cloth.obj").string());

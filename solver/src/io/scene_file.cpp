@@ -171,7 +171,8 @@ std::vector<std::pair<const char*, FieldRef>> collider_fields(Collider& c) {
             return {{"center", &c.center}, {"half_extents", &c.half_extents}, {"rotation", &c.rotation_deg}};
         case ColliderType::Capsule: return {{"a", &c.a}, {"b", &c.b}, {"radius", &c.radius}};
         case ColliderType::Mesh:
-            return {{"file", &c.mesh_file}, {"center", &c.center}, {"rotation", &c.rotation_deg}, {"scale", &c.mesh_scale}};
+            return {{"file", &c.mesh_file}, {"center", &c.center}, {"rotation", &c.rotation_deg},
+                    {"scale", &c.mesh_scale}};
     }
     return {};
 }
@@ -196,9 +197,10 @@ Status read_collider(const json& v, Collider& out) {
             for (const auto& e : fields) names += std::string(names.empty() ? "" : ", ") + e.first;
             return Status::failure("unknown field '" + it.key() + "' (a " + name + " has " + names + ")");
         }
-        Status st = std::holds_alternative<float*>(f->second)  ? read_float(it.value(), *std::get<float*>(f->second))
-                    : std::holds_alternative<Vec3*>(f->second) ? read_vec3(it.value(), *std::get<Vec3*>(f->second))
-                                                               : read_string(it.value(), *std::get<std::string*>(f->second));
+        const FieldRef& ref = f->second;
+        Status st = std::holds_alternative<float*>(ref)  ? read_float(it.value(), *std::get<float*>(ref))
+                    : std::holds_alternative<Vec3*>(ref) ? read_vec3(it.value(), *std::get<Vec3*>(ref))
+                                                         : read_string(it.value(), *std::get<std::string*>(ref));
         if (!st.ok()) return Status::failure(it.key() + ": " + st.error);
     }
     if (c.type == ColliderType::Mesh && c.mesh_file.empty()) return Status::failure("a mesh needs its \"file\"");
@@ -381,6 +383,8 @@ ordered_json float_json(float f) {
     return d;
 }
 
+ordered_json vec3_json(Vec3 v) { return {float_json(v.x), float_json(v.y), float_json(v.z)}; }
+
 // A path as written: relative to `folder` when given, else absolute.
 ordered_json path_json(const std::string& path, const std::string& folder) {
     namespace fs = std::filesystem;
@@ -398,7 +402,7 @@ ordered_json colliders_json(std::vector<Collider> list, const std::string& folde
         o["type"] = to_string(c.type);
         for (const auto& [name, field] : collider_fields(c)) {
             if (auto* f = std::get_if<float*>(&field)) o[name] = float_json(**f);
-            if (auto* p = std::get_if<Vec3*>(&field)) o[name] = {float_json((*p)->x), float_json((*p)->y), float_json((*p)->z)};
+            if (auto* p = std::get_if<Vec3*>(&field)) o[name] = vec3_json(**p);
             if (auto* str = std::get_if<std::string*>(&field)) o[name] = path_json(**str, folder);
         }
         out.push_back(o);
@@ -412,7 +416,7 @@ ordered_json value_json(Ref ref, const std::string& folder) {
     if (auto* c = std::get_if<Colliders>(&ref)) return colliders_json(*c->list, folder);
     if (auto* i = std::get_if<int*>(&ref)) return **i;
     if (auto* b = std::get_if<bool*>(&ref)) return **b;
-    if (auto* p = std::get_if<Vec3*>(&ref)) return {float_json((*p)->x), float_json((*p)->y), float_json((*p)->z)};
+    if (auto* p = std::get_if<Vec3*>(&ref)) return vec3_json(**p);
     if (auto* g = std::get_if<GridSpec*>(&ref)) return {(*g)->nx, (*g)->ny};
     if (auto* m = std::get_if<SolveMode*>(&ref)) return to_string(**m);
     if (auto* pins = std::get_if<Pins*>(&ref)) return to_string(**pins);
