@@ -1,6 +1,6 @@
-// The Solver panel, the helpers the panels share, and Panels::draw (the other windows have a
-// file each: panels_scene.cpp, panels_stats.cpp, panels_overlay.cpp, panels_contacts.cpp,
-// panels_files.cpp).
+// The Solver panel, the Contacts and Files window, the helpers the panels share, and
+// Panels::draw (the other windows have a file each: panels_scene.cpp, panels_stats.cpp,
+// panels_overlay.cpp; the tabs' rows are in panels_contacts.cpp and panels_files.cpp).
 #include "viewer/panels.h"
 
 #include <algorithm>
@@ -176,6 +176,40 @@ void view_toggles(UiState& ui, std::vector<Action>& out, Rects& r) {
 
 }  // namespace
 
+void contacts_files_panel(const Simulation& sim, const Stats& stats, UiState& ui, float top, std::vector<Action>& out,
+                          Rects& r) {
+    using L = PanelLayout;
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const float bottom = display.y - L::kMargin;
+    ImGui::SetNextWindowPos(ImVec2(display.x - L::kMargin, bottom), ImGuiCond_Always, ImVec2(1, 1));
+    // As tall as its tab needs, up to the Stats panel; then it scrolls.
+    const float room = std::max(bottom - top - L::kMargin, kMinTabsHeight);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(L::kRightWidth, 0), ImVec2(L::kRightWidth, room));
+    // The tabs are its title. NoFocusOnAppearing: the last window made would otherwise start focused.
+    const ImGuiWindowFlags flags =
+        ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoFocusOnAppearing;
+    if (!ImGui::Begin("Contacts and files", nullptr, flags)) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::BeginTabBar("##contacts_files")) {
+        const bool contacts = ImGui::BeginTabItem("Contacts");
+        note_rect(r, "Contacts tab");
+        if (contacts) {
+            contacts_rows(sim, ui, room, out, r);
+            ImGui::EndTabItem();
+        }
+        const bool files = ImGui::BeginTabItem("Files");
+        note_rect(r, "Files tab");
+        if (files) {
+            files_rows(stats, ui, out, r);
+            ImGui::EndTabItem();
+        }
+        ImGui::EndTabBar();
+    }
+    ImGui::End();
+}
+
 void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r) {
     ImGui::SetNextWindowPos(ImVec2(PanelLayout::kMargin, PanelLayout::kMargin), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSizeConstraints(ImVec2(PanelLayout::kLeftWidth, 0), ImVec2(PanelLayout::kLeftWidth, 10000));
@@ -200,9 +234,8 @@ std::vector<Action> Panels::draw(const Simulation& sim, const Stats& stats, UiSt
     if (ui.show_panels) {
         solver_panel(sim, stats, ui, out, rects_);
         scene_panel(sim, stats, ui, out, rects_);
-        stats_panel(sim, stats, ui);
-        const float files_height = files_panel(stats, ui, out, rects_);
-        contacts_panel(sim, ui, files_height, out, rects_);
+        const float stats_bottom = stats_panel(sim, stats, ui);
+        contacts_files_panel(sim, stats, ui, stats_bottom, out, rects_);
         timeline_panel(stats, ui, out, rects_);
     }
     if (ui.view.pass_view) pass_legend(sim, ui, rects_);

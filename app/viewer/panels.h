@@ -107,7 +107,7 @@ struct UiState {
 struct PanelLayout {
     static constexpr float kMargin = 8.0f;        ///< gap to the window edge
     static constexpr float kLeftWidth = 330.0f;   ///< Solver and Scene panels
-    static constexpr float kRightWidth = 340.0f;  ///< Stats panel
+    static constexpr float kRightWidth = 340.0f;  ///< Stats panel, Contacts and Files tabs
     static constexpr float kBottomHeight = 62.0f; ///< timeline
 };
 /// The part of a w x h window the panels leave free (the whole window when they are hidden or
@@ -127,10 +127,11 @@ public:
     /// "paint by pass", "pass type", "Frame", "grid", "cell", "Build grid", "sphere", "radius",
     /// "pins none", "pins top corners", "seed 500x500", "small fast", "mesh", "Load mesh",
     /// "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear", "bending",
-    /// "gravity", "timeline", "play", "pass strip", "pass", "self-collision", "collision radius",
-    /// "friction", "thickness", "collider N" and "remove N" (N from 1), "new collider",
-    /// "Add collider", "scene file", "Open scene", "scene path", "Save scene", "export path",
-    /// "Export OBJ", "Export USD". Only widgets of drawn windows appear.
+    /// "gravity", "timeline", "play", "pass strip", "pass", "Contacts tab", "Files tab" and the
+    /// chosen tab's: "self-collision", "collision radius", "friction", "thickness", "collider N"
+    /// and "remove N" (N from 1), "new collider", "Add collider"; "scene file", "Open scene",
+    /// "scene path", "Save scene", "export path", "Export OBJ", "Export USD". Only widgets of
+    /// drawn windows and of the chosen tab appear.
     const std::map<std::string, std::array<float, 4>>& widget_rects() const { return rects_; }
 
 private:

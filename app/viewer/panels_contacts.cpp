@@ -1,4 +1,4 @@
-// The Contacts panel: self-collision (switch, radius), friction and thickness, and the
+// The Contacts tab: self-collision (switch, radius), friction and thickness, and the
 // colliders: each one moved or removed, new ones added under the cloth.
 #include <algorithm>
 #include <cstdio>
@@ -53,13 +53,13 @@ void self_rows(const Simulation& sim, std::vector<Action>& out, Rects& r) {
     if (changed) emit_params(out, p);
 }
 
-// One row per collider: its name, where it is (drag to move) and a remove button.
-void collider_rows(const Simulation& sim, std::vector<Action>& out, Rects& r) {
+// One row per collider: its name, where it is (drag to move) and a remove button. Beyond
+// `shown` rows the list scrolls, so the window stays clear of the Stats panel above.
+void collider_rows(const Simulation& sim, int shown, std::vector<Action>& out, Rects& r) {
     const std::vector<Collider>& list = sim.params().colliders;
     ImGui::Text("colliders: %d (drag a position to move one)", static_cast<int>(list.size()));
-    // Beyond a few rows the list scrolls, so the panel stays clear of the Stats panel above.
-    const bool scroll = list.size() > static_cast<size_t>(kShownColliders);
-    if (scroll) ImGui::BeginChild("##colliders", ImVec2(0, kShownColliders * ImGui::GetFrameHeightWithSpacing()));
+    const bool scroll = list.size() > static_cast<size_t>(shown);
+    if (scroll) ImGui::BeginChild("##colliders", ImVec2(0, static_cast<float>(shown) * ImGui::GetFrameHeightWithSpacing()));
     for (size_t k = 0; k < list.size(); ++k) {
         const std::string n = std::to_string(k + 1);
         ImGui::PushID(static_cast<int>(k));
@@ -132,25 +132,19 @@ void add_row(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rects
 
 }  // namespace
 
-void contacts_panel(const Simulation& sim, UiState& ui, float below, std::vector<Action>& out, Rects& r) {
-    using L = PanelLayout;
-    // Held at the bottom of the right column, under the Stats panel and over the Files panel:
-    // it grows upwards as colliders come.
-    const ImGuiIO& io = ImGui::GetIO();
-    const float bottom = io.DisplaySize.y - L::kMargin - (below > 0.0f ? below + L::kMargin : 0.0f);
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - L::kMargin, bottom), ImGuiCond_Always, ImVec2(1, 1));
-    ImGui::SetNextWindowSizeConstraints(ImVec2(L::kRightWidth, 0), ImVec2(L::kRightWidth, 10000));
-    if (!ImGui::Begin("Contacts", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::End();
-        return;
-    }
+void contacts_rows(const Simulation& sim, UiState& ui, float room, std::vector<Action>& out, Rects& r) {
     ImGui::PushItemWidth(-kLabelWidth);
     self_rows(sim, out, r);
     ImGui::Separator();
-    collider_rows(sim, out, r);
+    // As many collider rows as the room leaves beside the rest (the list's title and the add
+    // row), at most kShownColliders: the add row stays in view.
+    const float row = ImGui::GetFrameHeightWithSpacing();
+    const float rest = ImGui::GetCursorPosY() + ImGui::GetTextLineHeightWithSpacing() + row +
+                       ImGui::GetStyle().WindowPadding.y;
+    const int fit = static_cast<int>((room - rest) / row);
+    collider_rows(sim, std::clamp(fit, 1, kShownColliders), out, r);
     add_row(sim, ui, out, r);
     ImGui::PopItemWidth();
-    ImGui::End();
 }
 
 }  // namespace drape

@@ -1,4 +1,4 @@
-// The Files panel: scene files (open one of assets/scenes, save the running scene) and export
+// The Files tab: scene files (open one of assets/scenes, save the running scene) and export
 // of the timeline's frames (OBJ sequence, USD stage) through the same exporter as `drape run`.
 #include <algorithm>
 #include <filesystem>
@@ -66,26 +66,12 @@ void export_rows(const Stats& stats, UiState& ui, std::vector<Action>& out, Rect
 
 }  // namespace
 
-float files_panel(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r) {
-    using L = PanelLayout;
-    // Bottom of the right column, under Stats, every frame: a status line grows it upwards.
-    const ImVec2 display = ImGui::GetIO().DisplaySize;
-    ImGui::SetNextWindowPos(ImVec2(display.x - L::kMargin, display.y - L::kMargin), ImGuiCond_Always, ImVec2(1, 1));
-    ImGui::SetNextWindowSizeConstraints(ImVec2(L::kRightWidth, 0), ImVec2(L::kRightWidth, 10000));
-    // NoFocusOnAppearing: the last window made would otherwise start focused (a lit title bar).
-    if (!ImGui::Begin("Files", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing)) {
-        const float height = ImGui::GetWindowHeight();
-        ImGui::End();
-        return height;
-    }
+void files_rows(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r) {
     scene_rows(ui, out, r);
     ImGui::Separator();
     export_rows(stats, ui, out, r);
     // The status line is always there, so a short message moves no button.
     ImGui::TextWrapped("%s", ui.file_status.empty() ? "no file opened, saved or exported yet" : ui.file_status.c_str());
-    const float height = ImGui::GetWindowHeight();
-    ImGui::End();
-    return height;
 }
 
 }  // namespace drape

@@ -14,6 +14,10 @@ using Rects = std::map<std::string, std::array<float, 4>>;
 /// ("hybrid threshold"), so none is cut off.
 constexpr float kLabelWidth = 122.0f;
 
+/// The least height the Contacts and Files tabs get (pixels) when the Stats panel leaves less
+/// (a small window): they then overlap Stats rather than shrink to nothing.
+constexpr float kMinTabsHeight = 100.0f;
+
 /// Appends an action of `kind` without arguments.
 void emit(std::vector<Action>& out, Action::Kind kind);
 /// Appends SetParams.
@@ -27,16 +31,19 @@ ImU32 to_imgui(Rgb c);
 void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
 /// The Scene panel: what runs, a new grid or mesh, the sphere, pins, presets.
 void scene_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
-/// The Contacts panel: self-collision, friction, thickness, the colliders (move, remove, add).
-/// It sits at the bottom of the right column, `below` pixels above the window's bottom margin.
-void contacts_panel(const Simulation& sim, UiState& ui, float below, std::vector<Action>& out, Rects& r);
-/// The Stats panel (read-only: it asks for nothing).
-void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui);
+/// The Contacts tab's rows: self-collision, friction, thickness, the colliders (move, remove,
+/// add), within `room` pixels of window height (the collider list scrolls to fit).
+void contacts_rows(const Simulation& sim, UiState& ui, float room, std::vector<Action>& out, Rects& r);
+/// The Stats panel (read-only: it asks for nothing). Returns where it ends (y, pixels).
+float stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui);
 /// The replay timeline bar: play / pause, the frame slider, memory used.
 void timeline_panel(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r);
-/// The Files panel: open and save scene files, export the timeline as OBJ or USD.
-/// Returns its height (pixels), for the panel stacked above it.
-float files_panel(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
+/// The Files tab's rows: open and save scene files, export the timeline as OBJ or USD.
+void files_rows(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
+/// Contacts and Files as two tabs of one window at the bottom of the right column, below the
+/// Stats panel (which ends at `top`): a 1280x720 window has room for one of them there.
+void contacts_files_panel(const Simulation& sim, const Stats& stats, UiState& ui, float top, std::vector<Action>& out,
+                          Rects& r);
 /// The pass view's legend: every pass's colour in solve order, the Jacobi tail marked, and
 /// the slider that shows one pass at a time.
 void pass_legend(const Simulation& sim, UiState& ui, Rects& r);

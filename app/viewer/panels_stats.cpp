@@ -89,14 +89,15 @@ void timing_rows(const Simulation& sim, const Stats& stats, const UiState& ui) {
 
 }  // namespace
 
-void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
+float stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
     using L = PanelLayout;
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - L::kMargin - L::kRightWidth, L::kMargin), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSizeConstraints(ImVec2(L::kRightWidth, 0), ImVec2(L::kRightWidth, 10000));
     if (!ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        const float bottom = ImGui::GetWindowPos().y + ImGui::GetWindowHeight();  // collapsed: its title bar
         ImGui::End();
-        return;
+        return bottom;
     }
     timing_rows(sim, stats, ui);
     if (!stats.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.35f, 1.0f), "%s", stats.error.c_str());
@@ -122,7 +123,9 @@ void stats_panel(const Simulation& sim, const Stats& stats, const UiState& ui) {
     }
     plot("stretch", stats.stretch_history, "mean %.2e");
     ImGui::TextDisabled("GL %s", stats.gl_version.c_str());
+    const float bottom = ImGui::GetWindowPos().y + ImGui::GetWindowHeight();
     ImGui::End();
+    return bottom;
 }
 
 }  // namespace drape

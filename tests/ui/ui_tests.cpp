@@ -224,7 +224,7 @@ protected:
 
     // Every recorded widget, label included, lies inside the window it belongs to.
     void expect_no_widget_cut_off() {
-        const char* windows[] = {"Solver", "Scene", "Stats", "Contacts", "Timeline", "Files", "Passes"};
+        const char* windows[] = {"Solver", "Scene", "Stats", "Contacts and files", "Timeline", "Passes"};
         for (const auto& [name, r] : app_->panels().widget_rects()) {
             const ImRect item(r[0], r[1], r[0] + r[2], r[1] + r[3]);
             const ImGuiWindow* home = nullptr;
@@ -586,6 +586,7 @@ TEST_F(UiTest, FilesPanelOpensAnExampleScene) {
     const auto it = std::find_if(ui.scenes.begin(), ui.scenes.end(),
                                  [](const std::string& p) { return p.find("flag.json") != std::string::npos; });
     ASSERT_NE(it, ui.scenes.end()) << "assets/scenes/flag.json not listed";
+    click("Files tab");
     choose("scene file", "flag.json");
     EXPECT_EQ(ui.scenes[ui.scene_choice], *it);
     click("Open scene");
@@ -616,6 +617,7 @@ TEST_F(UiTest, FilesPanelSavesTheRunningScene) {
     click("Coloring");
     click("pins top corners");
     app_->ui().scene_path = path;  // typed into the field
+    click("Files tab");
     click("Save scene");
     EXPECT_EQ(app_->ui().file_status, "saved " + path);
     auto saved = load_scene_file(path);
@@ -641,6 +643,7 @@ TEST_F(UiTest, FilesPanelExportsTheTimeline) {
     std::filesystem::remove_all(base);
     std::filesystem::remove(base + ".usda");
     app_->ui().export_path = base;
+    click("Files tab");
     click("Export OBJ");
     EXPECT_EQ(app_->ui().file_status, "exported frames 30-32 to " + base + "/");
     for (int f = 30; f <= 32; ++f) EXPECT_TRUE(std::filesystem::exists(base + "/" + obj_frame_name(f))) << f;
@@ -750,6 +753,31 @@ TEST_F(UiTest, ContactsPanelAddsMovesAndRemovesColliders) {
     click("remove 1");
     EXPECT_TRUE(sim().params().colliders.empty());
     expect_no_widget_cut_off();
+}
+
+// Contacts and Files are tabs of one window under the Stats panel: each tab shows its own
+// widgets only, and however many colliders there are, the window never covers the Stats panel
+// (here as tall as in a live window: fps, stage times and plots shown).
+TEST_F(UiTest, ContactsAndFilesTabsShareTheRightColumnBelowTheStats) {
+    open(default_scene(), kStartFrame, true, false);
+    const auto& rects = app_->panels().widget_rects();
+    EXPECT_TRUE(rects.count("Add collider")) << "Contacts is the tab shown first";
+    EXPECT_FALSE(rects.count("Open scene"));
+    click("Files tab");
+    EXPECT_TRUE(rects.count("Open scene"));
+    EXPECT_FALSE(rects.count("Add collider"));
+    click("Contacts tab");
+    ASSERT_TRUE(rects.count("Add collider"));
+    for (int k = 0; k < 4; ++k) {
+        click("Add collider");
+        frame();  // the window grows by a row
+    }
+    ASSERT_EQ(sim().params().colliders.size(), 4u);
+    const ImGuiWindow* stats = ImGui::FindWindowByName("Stats");
+    const ImGuiWindow* tabs = ImGui::FindWindowByName("Contacts and files");
+    ASSERT_TRUE(stats && tabs);
+    EXPECT_GE(tabs->Rect().Min.y, stats->Rect().Max.y) << "the tabs cover the Stats panel";
+    EXPECT_LE(tabs->Rect().Max.y, kHeight - PanelLayout::kMargin + 0.5f);
 }
 
 TEST(Replay, KeepsTheNewestFramesWithinItsBoundsAndDropsAScrubbedAwayBranch) {
