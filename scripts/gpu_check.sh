@@ -95,6 +95,9 @@ if has bench; then
         --frames 200 --warmup 20 >>"$J" 2>>"$OUT/bench.err"
     timeout "$(left 90)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph,graph-pdl \
         --frames 100 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
+    # Self-collision (hash build, query and contacts in every substep), where the build has it.
+    timeout "$(left 90)" "$BENCH" --grids 100,500 --modes hybrid --variants launch,graph,graph-pdl \
+        --frames 100 --warmup 10 --self-collision --compare >>"$J" 2>>"$OUT/bench.err"
     note "bench: $(wc -l <"$J") lines"
     python3 - "$J" <<'EOF' | tee -a "$OUT/summary.txt"
 import json, sys
@@ -105,7 +108,7 @@ for line in open(sys.argv[1]):
     else:
         print(f"  {r['grid']:>5} {r['mode']:<9} {r['variant']:<11} b={r.get('blocks_requested', '-'):<3} "
               f"{r['ms_per_frame']:.4f} ms/f (dev med {r.get('device_ms_median', 0):.4f}, step1 {r['ms_per_frame_step1']:.4f}) {r['gsolves_per_s']:.1f} G/s "
-              f"passes={r['passes']} stretch={r['stretch_mean']:.2e} {r['hash']}")
+              f"sc={r.get('self_collision', False)} passes={r['passes']} stretch={r['stretch_mean']:.2e} {r['hash']}")
 EOF
 fi
 
@@ -162,9 +165,9 @@ fi
 
 if has sanitize; then
     # A subset covering every kernel and variant (the full suite is ~3M launches).
-    FILTER='*hybrid_launch:*seed_graph:*jacobi_graph_pdl:*coloring_launch:CudaSolverApi.*:CudaSolver.LargerCloths*'
+    FILTER="${SAN_FILTER:-*hybrid_launch:*seed_graph:*jacobi_graph_pdl:*coloring_launch:CudaSolverApi.*:CudaSolver.LargerCloths*:CudaContactLists.*:*CudaContactVariants*/launch:*CudaContactsSwitch.*/graph_pdl}"
     # racecheck is slow: kernels of every kind, on small cloths.
-    RFILTER='*MatchesSerial*/seed_launch:*MatchesSerial*/jacobi_graph_pdl:CudaSolverApi.WriteVertices*:CudaSolverApi.Finite*'
+    RFILTER="${SAN_RFILTER:-*MatchesSerial*/seed_launch:*MatchesSerial*/jacobi_graph_pdl:CudaSolverApi.WriteVertices*:CudaSolverApi.Finite*:CudaContactLists.*:*CudaContactVariants*/graph_pdl}"
     for tool in ${SAN_TOOLS:-racecheck:150 memcheck:100 initcheck:60 synccheck:60}; do
         limit=$(left "${tool#*:}"); tool=${tool%:*}
         [ "$limit" -gt 10 ] || { note "skipped $tool: deadline"; continue; }
