@@ -42,6 +42,13 @@ inline ClothModel contact_scene(int n, Pins pins = Pins::None) {
     return model;
 }
 
+/// The assets folder: DRAPE_ASSETS_DIR in the environment (a GPU host that runs a build made
+/// elsewhere), else the source tree this test was built from.
+inline std::string assets_dir() {
+    const char* env = std::getenv("DRAPE_ASSETS_DIR");
+    return env != nullptr && *env != '\0' ? std::string(env) : std::string(DRAPE_TEST_ASSETS_DIR);
+}
+
 /// Creates a simulation or fails the test.
 inline std::unique_ptr<Simulation> make_sim(const ClothModel& model, const std::string& backend, SolveMode mode,
                                             const SimParams& params = SimParams{}) {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "drape/collision.h"
 #include "drape/metrics.h"
 
 namespace drape {
@@ -45,6 +46,18 @@ double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Particles inside a collider (closer than no distance at all; the thickness not counted).
+long long inside_colliders(const std::vector<Collider>& colliders, const std::vector<Vec3>& x) {
+    long long n = 0;
+    for (const Vec3& p : x)
+        for (const Collider& c : colliders)
+            if (collider_distance(c, p) < 0.0f) {
+                ++n;
+                break;
+            }
+    return n;
 }
 
 }  // namespace
@@ -99,8 +112,18 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
         {"finite", ps.finite},
         {"state_hash", hash_hex(state_hash(x))},
     };
+    r["self_collision"] = sim.params().self_collision;
+    r["collision_radius"] = effective_collision_radius(sim.model(), sim.params().collision_radius);
+    r["colliders"] = sim.params().colliders.size();
     if (!note.empty()) r["note"] = note;
     return r;
+}
+
+void add_contact_report(nlohmann::json& r, const Simulation& sim) {
+    const std::vector<Vec3> x = sim.positions();
+    const float radius = effective_collision_radius(sim.model(), sim.params().collision_radius);
+    r["close_pairs"] = count_close_pairs(sim.model(), x, radius, radius);
+    r["inside_colliders"] = inside_colliders(sim.params().colliders, x);
 }
 
 std::string format_report(const nlohmann::json& r) {
@@ -118,6 +141,10 @@ std::string format_report(const nlohmann::json& r) {
       << r["stretch_error_max"].get<double>() << "\n"
       << "  min y " << r["min_y"].get<double>() << ", mean y " << r["mean_y"].get<double>() << ", hash "
       << r["state_hash"].get<std::string>() << "\n";
+    if (r.contains("close_pairs"))
+        o << "  self-collision " << (r["self_collision"].get<bool>() ? "on" : "off") << " (radius "
+          << r["collision_radius"].get<double>() << " m), " << r["close_pairs"] << " pairs closer than the radius; "
+          << r["colliders"] << " colliders, " << r["inside_colliders"] << " particles inside them\n";
     if (r.contains("exported")) {
         const nlohmann::json& x = r["exported"];
         o << "  exported " << x["frames"] << " frames (" << x["first_frame"] << " to " << x["last_frame"] << ")";

@@ -3,8 +3,10 @@
 // solver's SceneDesc.
 #pragma once
 
+#include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -13,6 +15,12 @@
 #include "drape/tunables.h"
 
 namespace drape {
+
+/// SimParams' compliance per constraint type, as a list.
+inline std::vector<float> default_compliance() {
+    const SimParams p;
+    return std::vector<float>(p.compliance, p.compliance + kNumConstraintTypes);
+}
 
 /// What the user asked for on the command line. The defaults are the solver's (SceneDesc).
 struct SceneOptions {
@@ -30,6 +38,20 @@ struct SceneOptions {
     double jacobi_scale = SimParams().jacobi_scale;   ///< Jacobi relaxation omega
     double hybrid_fraction = SolveSetup().hybrid_fraction;  ///< hybrid threshold, [0, 1]
     bool no_sphere = !SimParams().sphere;             ///< drop the sphere
+    std::vector<float> compliance = default_compliance();  ///< m/N per ConstraintType
+    double friction = SimParams().friction;           ///< contact friction, [0, 1]
+    double thickness = SimParams().thickness;         ///< contact thickness (m)
+    bool self_collision = SimParams().self_collision;  ///< keep the cloth from passing through itself
+    std::optional<double> collision_radius;           ///< particle radius (m); absent: from the cloth
+    std::vector<std::string> colliders;               ///< OBJ collider meshes, at their file's coordinates
+    std::vector<std::vector<float>> boxes;            ///< box colliders: CX,CY,CZ,HX,HY,HZ[,RX,RY,RZ]
+    std::vector<std::vector<float>> capsules;         ///< capsule colliders: AX,AY,AZ,BX,BY,BZ,R
+    // --collider, --box and --capsule add to a scene file's colliders; the rest replace its values.
+    int folds = FoldSpec().folds;                     ///< folded start: folds (0 = flat)
+    double fold_gap = FoldSpec().gap;                 ///< folded start: distance between layers (m)
+    int copies = CopySpec().count;                    ///< cloths in the scene
+    std::vector<float> copy_offset = {CopySpec().offset.x, CopySpec().offset.y, CopySpec().offset.z};  ///< m
+    double copy_turn = CopySpec().turn_deg;           ///< degrees about the vertical per copy
 
     /// The command the options were added to (add_scene_options): it says which were given.
     const CLI::App* command = nullptr;
@@ -57,8 +79,8 @@ constexpr int kBackendAwareGrid = 0;
 /// option overriding it, every value checked (validate_scene). Fails with one line naming the
 /// option or key (the caller prints it and exits 2). When neither the options nor the file name
 /// a cloth, the cloth is `default_grid` cells of 1 cm (or kBackendAwareGrid) and `default_note`
-/// (optional) says which. Builds nothing: build_cloth(scene) reads a mesh, create_simulation
-/// starts the solver.
+/// (optional) says which. Builds nothing: build_cloth(scene) reads a mesh, load_colliders(scene) the
+/// collider meshes, create_simulation starts the solver.
 Result<SceneDesc> scene_from_options(const SceneOptions& opts, int default_grid, std::string* default_note = nullptr);
 
 }  // namespace drape

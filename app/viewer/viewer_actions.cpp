@@ -6,6 +6,7 @@
 #include "drape/pick.h"
 #include "drape/scene.h"
 #include "drape/scene_file.h"
+#include "render/collider_meshes.h"
 #include "viewer/viewer_app_impl.h"
 
 namespace drape {
@@ -100,6 +101,15 @@ void ViewerApp::Impl::apply(const Action& a) {
             if (!s.ok()) stats.error = s.error;
             break;
         }
+        case Action::Kind::AddCollider: {
+            SceneDesc with;
+            with.params = sim->params();
+            with.params.colliders.push_back(a.collider);
+            Status s = load_colliders(with);  // a mesh is read here (its SDF takes a moment)
+            if (s.ok()) s = sim->set_params(with.params);
+            stats.error = s.ok() ? "" : s.error;
+            break;
+        }
         case Action::Kind::Rebuild: {
             Status s = rebuild(a.scene);
             if (!s.ok()) stats.error = s.error;
@@ -170,11 +180,15 @@ Status ViewerApp::Impl::rebuild(const SceneDesc& scene, bool keep_setup) {
         next_scene.mesh_path = scene.mesh_path;
         next_scene.mesh_width = scene.mesh_width;
         next_scene.pins = scene.pins;
+        next_scene.fold = scene.fold;
+        next_scene.copies = scene.copies;
     }
     next_scene.solve.options = config.scene.solve.options;
     std::vector<std::string> warnings;
     Result<ClothModel> cloth = build_cloth(next_scene, &warnings);
     if (!cloth) return Status::failure(cloth.error());
+    Status read = load_colliders(next_scene, &warnings);  // a scene file's mesh colliders
+    if (!read.ok()) return read;
     std::string note;
     auto next = create_simulation(next_scene, cloth.take(), &note);
     if (!next) return Status::failure(next.error());
@@ -230,6 +244,12 @@ void ViewerApp::Impl::frame_camera(bool start_view) {
         const Vec3 r{prm.sphere_radius, prm.sphere_radius, prm.sphere_radius};
         box.add(prm.sphere_center - r);
         box.add(prm.sphere_center + r);
+    }
+    for (const Collider& c : prm.colliders) {
+        const Box b = collider_bounds(c);
+        if (b.empty()) continue;
+        box.add(b.lo);
+        box.add(b.hi);
     }
     // The ground under the cloth: where it falls to, or hangs down towards.
     if (prm.ground) box.lo.y = std::min(box.lo.y, 0.0f);

@@ -45,6 +45,7 @@ void ViewerApp::Impl::list_meshes() {
     ui.scenes = assets.empty() ? std::vector<std::string>() : list_scene_files(assets + "/scenes");
     if (!ui.scenes.empty()) ui.scene_choice = 0;
     ui.meshes = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/meshes");
+    ui.collider_files = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/colliders");
     if (!ui.meshes.empty()) ui.mesh_choice = 0;
     std::error_code ec;
     for (size_t i = 0; i < ui.meshes.size(); ++i)  // the running mesh, if it is one of them

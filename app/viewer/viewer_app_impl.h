@@ -67,8 +67,9 @@ struct ViewerApp::Impl {
     Impl(Platform& p, std::unique_ptr<Simulation> s, ViewerConfig c)
         : platform(p), sim(std::move(s)), config(std::move(c)) {}
 
-    /// The OBJ files of the assets' meshes folder for the Scene panel, the running one chosen,
-    /// and the scene files of its scenes folder for the Files panel.
+    /// The OBJ files of the assets' meshes folder for the Scene panel, the running one chosen, of
+    /// its colliders folder for the Contacts panel, and the scene files of its scenes folder for
+    /// the Files panel.
     void list_meshes();
     /// ImGui frame start, input to camera / queued work, the panels.
     void begin_ui(const InputState& in);

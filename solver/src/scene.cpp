@@ -4,8 +4,10 @@
 #include "drape/scene.h"
 
 #include <cmath>
+#include <memory>
 #include <utility>
 
+#include "drape/collider_io.h"
 #include "drape/mesh.h"
 
 namespace drape {
@@ -45,6 +47,55 @@ std::string check_cloth(const SceneDesc& s) {
     return "";
 }
 
+bool finite3(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+const std::string kExtentNumber = std::to_string(static_cast<int>(kMaxSceneExtent));
+const std::string kExtent = kExtentNumber + " m";
+
+// How the cloth starts: the ranges fold_cloth and copy_cloth accept (whether the folds fit is
+// known once the cloth is built).
+std::string check_start(const SceneDesc& s) {
+    if (s.fold.folds < 0 || s.fold.folds > kMaxFolds) return "the folds must be in 0.." + std::to_string(kMaxFolds);
+    if (!std::isfinite(s.fold.gap) || !(s.fold.gap > 0.0f) || s.fold.gap > kMaxSceneExtent)
+        return "the fold gap must be a finite number in (0, " + kExtentNumber + "] m";
+    if (s.copies.count < 1 || s.copies.count > kMaxCopies)
+        return "the number of cloths must be in 1.." + std::to_string(kMaxCopies);
+    const Vec3 d = s.copies.offset;
+    if (!finite3(d) || std::fabs(d.x) > kMaxSceneExtent || std::fabs(d.y) > kMaxSceneExtent ||
+        std::fabs(d.z) > kMaxSceneExtent)
+        return "the copy offset must be finite and within +-" + kExtent;
+    if (!std::isfinite(s.copies.turn_deg)) return "the copy turn must be a finite number (degrees)";
+    return "";
+}
+
+// A mesh collider named by its file is read later (load_colliders): its placement and scale
+// are checked here, its surface when it is read.
+bool unread_mesh(const Collider& c) { return c.type == ColliderType::Mesh && !c.mesh && !c.mesh_file.empty(); }
+
+std::string check_unread_mesh(const Collider& c) {
+    const Vec3 o = c.center;
+    if (!finite3(o) || !finite3(c.rotation_deg) || std::fabs(o.x) > kMaxSceneExtent ||
+        std::fabs(o.y) > kMaxSceneExtent || std::fabs(o.z) > kMaxSceneExtent)
+        return "the mesh placement must be finite and within +-" + kExtent;
+    if (!std::isfinite(c.mesh_scale) || !(c.mesh_scale > 0.0f)) return "the mesh scale must be a finite number > 0";
+    return "";
+}
+
+// validate_params, with unread mesh colliders checked as far as they can be before reading.
+std::string check_params(const SimParams& p) {
+    SimParams without = p;
+    without.colliders.clear();
+    const std::string err = validate_params(without);
+    if (!err.empty()) return err;
+    if (p.colliders.size() > static_cast<size_t>(kMaxColliders))
+        return "at most " + std::to_string(kMaxColliders) + " colliders";
+    for (size_t k = 0; k < p.colliders.size(); ++k) {
+        const Collider& c = p.colliders[k];
+        const std::string e = unread_mesh(c) ? check_unread_mesh(c) : validate_collider(c);
+        if (!e.empty()) return "collider " + std::to_string(k + 1) + ": " + e;
+    }
+    return "";
+}
+
 }  // namespace
 
 std::string validate_scene(const SceneDesc& s) {
@@ -56,7 +107,8 @@ std::string validate_scene(const SceneDesc& s) {
     if (s.solve.options.threads < 0 || s.solve.options.threads > kMaxThreads)
         return "threads must be in 0.." + std::to_string(kMaxThreads);
     if (s.params.frame_dt > kMaxFrameDt) return "the frame step must be at most 1 s";
-    return validate_params(s.params);
+    err = check_start(s);
+    return err.empty() ? check_params(s.params) : err;
 }
 
 Result<SceneDesc> apply_settings(const SceneDesc& base, const std::vector<SceneSetting>& settings) {
@@ -77,16 +129,39 @@ Result<SceneDesc> apply_settings(const SceneDesc& base, const std::vector<SceneS
 }
 
 Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>* warnings) {
+    Result<ClothModel> m = Result<ClothModel>::failure("");
     if (!scene.mesh_path.empty()) {
         MeshOptions mo;
         mo.width = scene.mesh_width;
         mo.height = scene.grid.height;
         mo.pins = scene.pins;
-        return load_obj_cloth(scene.mesh_path, mo, warnings);
+        m = load_obj_cloth(scene.mesh_path, mo, warnings);
+    } else {
+        m = build_grid(scene.grid);
+        if (m) apply_pins(m.value(), scene.pins);
     }
-    Result<ClothModel> m = build_grid(scene.grid);
-    if (m) apply_pins(m.value(), scene.pins);
+    if (!m) return m;
+    Status s = fold_cloth(m.value(), scene.fold);
+    if (s.ok()) s = copy_cloth(m.value(), scene.copies);
+    if (!s.ok()) return Result<ClothModel>::failure(s.error);
     return m;
+}
+
+Status load_colliders(SceneDesc& scene, std::vector<std::string>* warnings) {
+    std::vector<Collider>& list = scene.params.colliders;
+    for (size_t k = 0; k < list.size(); ++k) {
+        Collider& c = list[k];
+        if (c.type != ColliderType::Mesh || c.mesh || c.mesh_file.empty()) continue;
+        const std::string which = "collider " + std::to_string(k + 1) + ": ";
+        if (!std::isfinite(c.mesh_scale) || !(c.mesh_scale > 0.0f))
+            return Status::failure(which + "the mesh scale must be a finite number > 0");
+        ColliderMeshOptions o;
+        o.scale = c.mesh_scale;
+        Result<ColliderMesh> mesh = load_obj_collider(c.mesh_file, o, warnings);
+        if (!mesh) return Status::failure(which + mesh.error());
+        c.mesh = std::make_shared<const ColliderMesh>(mesh.take());
+    }
+    return Status::success();
 }
 
 Result<std::unique_ptr<Simulation>> create_simulation(const SceneDesc& scene, ClothModel cloth,

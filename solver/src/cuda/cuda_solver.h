@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cuda/cuda_kernels.h"
+#include "cuda/cuda_self_collision.h"
 #include "cuda/cuda_util.h"
 #include "drape/solver.h"
 
@@ -64,6 +65,8 @@ public:
 
     /// The variant in use (Auto resolved).
     Variant variant() const { return active_; }
+    /// Self-collision list rebuilds since load() (synchronises).
+    long long contact_rebuilds() const { return contacts_.rebuilds(); }
 
 private:
     void load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params);
@@ -109,6 +112,7 @@ private:
     std::vector<Event> events_;                 // stage boundaries (Launch variant)
     std::vector<Stage> event_stage_;            // stage that starts at each event
     StageTimes times_;
+    CudaContacts contacts_;  // self-collision and colliders
 };
 
 }  // namespace cuda

@@ -8,6 +8,8 @@
 //     of a substep (surfaces, velocity) folded into the next substep's integrate. Same float operations in
 //     the same order, so the same bits (tests/test_cpu_kernels.cpp); the omp backend runs
 //     these kernels on each thread's share.
+// Both run the contacts (self-collision, colliders: common/host_contacts.h) after the passes,
+// before the velocity update, when any are on.
 #include "serial/serial_solver.h"
 
 #include <chrono>
@@ -49,6 +51,10 @@ private:
                         solve_jacobi(pass);
                         clock.mark(times_, Stage::SolveJacobi);
                     }
+                }
+                if (cloth_.contacts.active()) {  // else no stage at all: its time is 0
+                    cloth_.contacts.apply(cloth_.x.data(), cloth_.prev.data(), cloth_.w.data(), cloth_.n());
+                    clock.mark(times_, Stage::Collision);
                 }
                 update_velocities();
                 clock.mark(times_, Stage::Velocity);
@@ -128,6 +134,10 @@ private:
                         cpu::jacobi_apply(adj, g, p.w, p.xw, 0, n);
                         clock.mark(times_, Stage::SolveJacobi);
                     }
+                }
+                if (cloth_.contacts.active()) {  // on the kernels' arrays: p4 holds the substep's start
+                    cloth_.contacts.apply(ContactArrays{p.xw, p.p4, 4, p.w}, n);
+                    clock.mark(times_, Stage::Collision);
                 }
             }
             if (cloth_.params.substeps > 0) cpu::velocity(c, p, 0, n);
