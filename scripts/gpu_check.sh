@@ -90,10 +90,11 @@ if has bench; then
     J="$OUT/bench.jsonl"
     timeout "$(left 120)" "$BENCH" --grids 100,500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-pdl \
         --frames 200 --warmup 20 --compare >>"$J" 2>>"$OUT/bench.err"
-    # Where overlapped launches stop paying (auto's kAutoPdlMaxParticles).
-    timeout "$(left 60)" "$BENCH" --grids 150,200,250,300,400 --modes hybrid --variants graph,graph-pdl \
+    # Where overlapped launches stop paying (auto's kAutoPdlMaxParticles); BENCH_QUICK=1 skips
+    # this and the 2000x2000 cloth.
+    [ "${BENCH_QUICK:-0}" = 1 ] || timeout "$(left 60)" "$BENCH" --grids 150,200,250,300,400 --modes hybrid --variants graph,graph-pdl \
         --frames 200 --warmup 20 >>"$J" 2>>"$OUT/bench.err"
-    timeout "$(left 90)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph,graph-pdl \
+    [ "${BENCH_QUICK:-0}" = 1 ] || timeout "$(left 90)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph,graph-pdl \
         --frames 100 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
     # Self-collision (hash build, query and contacts in every substep), where the build has it.
     timeout "$(left 90)" "$BENCH" --grids 100,500 --modes hybrid --variants launch,graph,graph-pdl \
@@ -153,7 +154,7 @@ if has viewer; then
             start=$SECONDS
             DISPLAY=:7 __GLX_VENDOR_LIBRARY_NAME=$vendor DRAPE_GL_INTEROP=$iv LIBGL_DRIVERS_PATH="$GPX/dri" \
                 LD_LIBRARY_PATH="${NVLIB}$GPX/lib:${LD_LIBRARY_PATH:-}" \
-                timeout "$(left 75)" "$GPX/build/app/drape" view --frames 200 --screenshot "$OUT/view_$mode.png" \
+                timeout "$(left 45)" "$GPX/build/app/drape" view --frames 200 --screenshot "$OUT/view_$mode.png" \
                 >"$OUT/view_$mode.log" 2>&1
             note "viewer $mode rc=$? ($((SECONDS - start)) s): $(grep -E 'fps|error|GL|interop' "$OUT/view_$mode.log" | head -3 | tr '\n' ' ')"
         done
