@@ -147,7 +147,7 @@ if has viewer; then
             "$GPX/bin/Xvfb" :7 -screen 0 1280x720x24 -nolisten tcp +extension GLX -verbose 5 >"$OUT/xvfb.log" 2>&1 &
         XPID=$!
         sleep 2
-        for mode in interop host mesa; do
+        for mode in ${VIEW_MODES:-interop host mesa}; do
             vendor=nvidia iv=on
             [ "$mode" = host ] && iv=off
             [ "$mode" = mesa ] && vendor=mesa
