@@ -18,13 +18,6 @@ namespace drape {
 namespace cuda_test {
 namespace {
 
-// The assets folder: DRAPE_ASSETS_DIR in the environment (a GPU host that runs a build made
-// elsewhere), else the source tree this test was built from.
-std::string assets_dir() {
-    const char* env = std::getenv("DRAPE_ASSETS_DIR");
-    return env != nullptr && *env != '\0' ? std::string(env) : std::string(DRAPE_TEST_ASSETS_DIR);
-}
-
 std::vector<std::string> all_meshes() {
     std::vector<std::string> files = list_mesh_files(assets_dir() + "/meshes");
     for (const std::string& f : list_mesh_files(assets_dir() + "/meshes/stress")) files.push_back(f);

@@ -1,13 +1,22 @@
 #include "cli/scene_options.h"
 
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <string>
 
+#include "drape/scene_file.h"
+
 namespace drape {
 
 namespace {
+
+/// Without CUDA the default cloth keeps the lecture's 5 m size at a resolution two CPU cores
+/// simulate in real time (docs/BENCHMARKS.md, "Viewer").
+constexpr int kCpuDefaultGrid = 100;
+constexpr int kCudaDefaultGrid = 500;  // the lecture's scene
+constexpr float kLectureClothSize = 5.0f;
 
 std::string joined(const std::vector<std::string>& names, const char* separator) {
     std::string out;
@@ -35,32 +44,149 @@ bool parse_positive_int(const std::string& s, long long& out) {
     return out >= 1;
 }
 
-std::string check_numbers(const SceneOptions& o) {
+// A double option as the float the scene holds; out-of-range values become infinities (which
+// the scene refuses) rather than an undefined conversion.
+float to_float(double d) {
+    if (d > FLT_MAX) return INFINITY;
+    if (d < -FLT_MAX) return -INFINITY;
+    return static_cast<float>(d);
+}
+
+// What only the command line has (the scene's own values are checked by validate_scene).
+std::string check_options(const SceneOptions& o) {
     if (o.frames < 0) return "--frames must be >= 0";
     if (o.frames > kMaxFrames) return "--frames must be at most " + std::to_string(kMaxFrames);
-    if (o.substeps < 1) return "--substeps must be >= 1";
-    if (o.substeps > 10000) return "--substeps must be <= 10000";
-    if (!std::isfinite(o.dt) || !(o.dt > 0.0) || o.dt > 1.0) return "--dt must be a finite number in (0, 1] seconds";
-    if (o.threads < 0 || o.threads > 1024) return "--threads must be in 0..1024";
-    if (!std::isfinite(o.jacobi_scale) || !(o.jacobi_scale > 0.0) ||
-        static_cast<float>(o.jacobi_scale) > kMaxJacobiScale) {
-        std::ostringstream m;
-        m << "--jacobi-scale must be a finite number in (0, " << kMaxJacobiScale << "]";
-        return m.str();
-    }
-    if (!std::isfinite(o.hybrid_fraction) || o.hybrid_fraction > 1.0 || o.hybrid_fraction < 0.0)
-        return "--hybrid-fraction must be a finite number in [0, 1]";
-    const std::string backend = check_backend_option(o.backend);
-    if (!backend.empty()) return backend;
-    if (o.pins != "none" && o.pins != "corners") return "unknown --pins '" + o.pins + "' (choose none or corners)";
-    if (!o.grid.empty() && !o.mesh.empty()) return "--grid and --mesh exclude each other";
-    if (!std::isfinite(o.spacing) || !(o.spacing >= 1e-4) || o.spacing > 1.0)
-        return "--spacing must be a finite number in [0.0001, 1] m";
-    if (!o.mesh.empty() && !o.default_spacing()) return "--spacing applies to grids, not to --mesh";
+    if (o.given("--pins") && !parse_pins(o.pins)) return "--pins: " + parse_pins(o.pins).error();
+    if (o.given("--grid") && o.given("--mesh")) return "--grid and --mesh exclude each other";
+    if (o.given("--mesh") && o.given("--spacing")) return "--spacing applies to grids, not to --mesh";
     return "";
 }
 
+bool all_finite(const std::vector<float>& v) {
+    for (float f : v)
+        if (!std::isfinite(f)) return false;
+    return true;
+}
+
+// The contact options' shapes (how many numbers), which only the command line has; their
+// values are the scene's to check (validate_scene).
+std::string check_contact_options(const SceneOptions& o) {
+    if (o.given("--compliance") && o.compliance.size() != static_cast<size_t>(kNumConstraintTypes))
+        return "--compliance wants 3 numbers: STRETCH,SHEAR,BENDING (m/N)";
+    if (o.collision_radius && (!std::isfinite(*o.collision_radius) || !(*o.collision_radius > 0.0)))
+        return "--collision-radius must be a finite number > 0 (m)";
+    for (const std::string& f : o.colliders)
+        if (f.empty()) return "--collider wants an OBJ file";
+    for (const std::vector<float>& b : o.boxes)
+        if ((b.size() != 6 && b.size() != 9) || !all_finite(b))
+            return "--box wants 6 or 9 finite numbers: CX,CY,CZ,HX,HY,HZ[,RX,RY,RZ] (m, degrees)";
+    for (const std::vector<float>& c : o.capsules)
+        if (c.size() != 7 || !all_finite(c)) return "--capsule wants 7 finite numbers: AX,AY,AZ,BX,BY,BZ,R (m)";
+    if (o.given("--copy-offset") && o.copy_offset.size() != 3) return "--copy-offset wants 3 numbers: X,Y,Z (m)";
+    return "";
+}
+
+// The given contact and cloth-start options as settings. --collider, --box and --capsule add to
+// the scene's colliders (in that order); the others replace its values.
+void add_contact_settings(const SceneOptions& o, std::vector<SceneSetting>& out) {
+    auto add = [&](const char* name, std::function<void(SceneDesc&)> apply) {
+        if (o.given(name)) out.push_back({name, std::move(apply)});
+    };
+    add("--compliance", [v = o.compliance](SceneDesc& s) {
+        for (int t = 0; t < kNumConstraintTypes; ++t) s.params.compliance[t] = v[static_cast<size_t>(t)];
+    });
+    add("--friction", [v = to_float(o.friction)](SceneDesc& s) { s.params.friction = v; });
+    add("--thickness", [v = to_float(o.thickness)](SceneDesc& s) { s.params.thickness = v; });
+    add("--self-collision", [v = o.self_collision](SceneDesc& s) { s.params.self_collision = v; });
+    add("--collision-radius", [v = to_float(o.collision_radius.value_or(0.0))](SceneDesc& s) {
+        s.params.collision_radius = v;
+    });
+    add("--collider", [files = o.colliders](SceneDesc& s) {
+        for (const std::string& f : files) {
+            Collider c;  // read by load_colliders
+            c.type = ColliderType::Mesh;
+            c.mesh_file = f;
+            s.params.colliders.push_back(c);
+        }
+    });
+    add("--box", [boxes = o.boxes](SceneDesc& s) {
+        for (const std::vector<float>& b : boxes) {
+            const Vec3 rot = b.size() == 9 ? Vec3{b[6], b[7], b[8]} : Vec3{};
+            s.params.colliders.push_back(box_collider(Vec3{b[0], b[1], b[2]}, Vec3{b[3], b[4], b[5]}, rot));
+        }
+    });
+    add("--capsule", [caps = o.capsules](SceneDesc& s) {
+        for (const std::vector<float>& c : caps)
+            s.params.colliders.push_back(capsule_collider(Vec3{c[0], c[1], c[2]}, Vec3{c[3], c[4], c[5]}, c[6]));
+    });
+    add("--folds", [v = o.folds](SceneDesc& s) { s.fold.folds = v; });
+    add("--fold-gap", [v = to_float(o.fold_gap)](SceneDesc& s) { s.fold.gap = v; });
+    add("--copies", [v = o.copies](SceneDesc& s) { s.copies.count = v; });
+    add("--copy-offset", [v = o.copy_offset](SceneDesc& s) { s.copies.offset = Vec3{v[0], v[1], v[2]}; });
+    add("--copy-turn", [v = to_float(o.copy_turn)](SceneDesc& s) { s.copies.turn_deg = v; });
+}
+
+// The given scene options as settings, in a fixed order (later ones win where they overlap).
+Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
+    using R = Result<std::vector<SceneSetting>>;
+    std::vector<SceneSetting> out;
+    auto add = [&](const char* name, std::function<void(SceneDesc&)> apply) {
+        if (o.given(name)) out.push_back({name, std::move(apply)});
+    };
+    Result<SolveMode> mode = parse_mode(o.mode);
+    if (o.given("--mode") && !mode) return R::failure(mode.error());
+    Result<GridSpec> grid = parse_grid(o.grid, 1);
+    if (o.given("--grid") && !grid) return R::failure(grid.error());
+    add("--backend", [b = o.backend](SceneDesc& s) { s.solve.backend = b; });
+    add("--mode", [m = mode ? mode.value() : SolveMode::Hybrid](SceneDesc& s) { s.solve.mode = m; });
+    add("--grid", [g = grid ? grid.value() : GridSpec()](SceneDesc& s) {
+        s.mesh_path.clear();
+        s.grid.nx = g.nx;
+        s.grid.ny = g.ny;
+    });
+    add("--spacing", [v = to_float(o.spacing)](SceneDesc& s) { s.grid.spacing = v; });
+    add("--mesh", [m = o.mesh](SceneDesc& s) { s.mesh_path = m; });
+    add("--pins", [p = o.pins](SceneDesc& s) { s.pins = parse_pins(p) ? parse_pins(p).value() : Pins::None; });
+    add("--substeps", [v = o.substeps](SceneDesc& s) { s.params.substeps = v; });
+    add("--dt", [v = to_float(o.dt)](SceneDesc& s) { s.params.frame_dt = v; });
+    add("--jacobi-scale", [v = to_float(o.jacobi_scale)](SceneDesc& s) { s.params.jacobi_scale = v; });
+    add("--hybrid-fraction", [v = to_float(o.hybrid_fraction)](SceneDesc& s) { s.solve.hybrid_fraction = v; });
+    add("--no-sphere", [v = o.no_sphere](SceneDesc& s) { s.params.sphere = !v; });
+    add_contact_settings(o, out);
+    // Not in scene files: always the command line's.
+    out.push_back({"--threads", [v = o.threads](SceneDesc& s) { s.solve.options.threads = v; }});
+    return out;
+}
+
+// The cloth when nothing names one, and what to say about it.
+GridSpec default_cloth(int default_grid, const std::string& backend, std::string& note) {
+    GridSpec g;
+    const bool cuda = (backend == "auto" ? auto_backend() : backend) == "cuda";
+    const int n = default_grid != kBackendAwareGrid ? default_grid : cuda ? kCudaDefaultGrid : kCpuDefaultGrid;
+    g.nx = g.ny = n;
+    if (default_grid == kBackendAwareGrid && !cuda) {
+        g.spacing = kLectureClothSize / static_cast<float>(n);
+        note = "default scene: a CPU-sized " + std::to_string(n) + "x" + std::to_string(n) +
+               " grid of 5 cm cells (the lecture's 500x500 runs where CUDA is usable)";
+    } else if (default_grid == kBackendAwareGrid) {
+        note = "default scene: the lecture's 500x500 grid of 1 cm cells";
+    }
+    return g;
+}
+
+bool has(const std::vector<std::string>& keys, const char* key) {
+    for (const std::string& k : keys)
+        if (k == key) return true;
+    return false;
+}
+
 }  // namespace
+
+bool SceneOptions::given(const std::string& name) const {
+    if (also_given.count(name)) return true;
+    const CLI::Option* opt = command ? command->get_option_no_throw(name) : nullptr;
+    return opt && opt->count() > 0;
+}
 
 std::string check_backend_option(const std::string& name) {
     for (const std::string& b : backend_choices())
@@ -71,6 +197,9 @@ std::string check_backend_option(const std::string& name) {
 void add_scene_options(CLI::App* cmd, SceneOptions& o) {
     const CLI::Validator non_empty([](std::string& v) { return v.empty() ? std::string("must not be empty") : ""; },
                                    "NONEMPTY");
+    o.command = cmd;
+    cmd->add_option("--scene", o.scene_file, "scene file (JSON, see assets/scenes/); the options below override it")
+        ->check(non_empty);
     cmd->add_option("--backend", o.backend, joined(backend_choices(), " | ") + " (auto: cuda where usable, else omp)")
         ->capture_default_str();
     cmd->add_option("--mode", o.mode, joined(mode_names(), " | "))->capture_default_str();
@@ -90,6 +219,33 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
                     "hybrid: colors holding at least this fraction of all constraints stay colored")
         ->capture_default_str();
     cmd->add_flag("--no-sphere", o.no_sphere, "remove the sphere");
+    cmd->add_option("--compliance", o.compliance, "XPBD compliance STRETCH,SHEAR,BENDING in m/N (0 = hard)")
+        ->delimiter(',')
+        ->capture_default_str();
+    cmd->add_option("--friction", o.friction, "contact friction in [0, 1] (sphere, ground, colliders, self)")
+        ->capture_default_str();
+    cmd->add_option("--thickness", o.thickness, "contact thickness in m (sphere, ground, colliders)")
+        ->capture_default_str();
+    cmd->add_flag("--self-collision", o.self_collision, "keep the cloth from passing through itself");
+    cmd->add_option("--collision-radius", o.collision_radius,
+                    "self-collision particle radius in m (default: half the cloth's mean edge)");
+    cmd->add_option("--collider", o.colliders, "a closed OBJ mesh as a collider, at its file's coordinates (repeatable)");
+    cmd->add_option("--box", o.boxes, "box collider CX,CY,CZ,HX,HY,HZ[,RX,RY,RZ]: centre, half sizes (m), rotation "
+                                      "about x, y, z (degrees) (repeatable)")
+        ->delimiter(',');
+    cmd->add_option("--capsule", o.capsules, "capsule collider AX,AY,AZ,BX,BY,BZ,R: segment ends and radius (m) "
+                                             "(repeatable)")
+        ->delimiter(',');
+    cmd->add_option("--folds", o.folds, "start folded like an accordion along x with this many folds")
+        ->capture_default_str();
+    cmd->add_option("--fold-gap", o.fold_gap, "distance between the folded layers in m")->capture_default_str();
+    cmd->add_option("--copies", o.copies, "cloths in the scene, each moved by --copy-offset and turned by --copy-turn")
+        ->capture_default_str();
+    cmd->add_option("--copy-offset", o.copy_offset, "X,Y,Z from one copy to the next (m)")
+        ->delimiter(',')
+        ->capture_default_str();
+    cmd->add_option("--copy-turn", o.copy_turn, "degrees about the vertical from one copy to the next")
+        ->capture_default_str();
 }
 
 Result<GridSpec> parse_grid(const std::string& text, int default_n) {
@@ -110,31 +266,42 @@ Result<GridSpec> parse_grid(const std::string& text, int default_n) {
     return g;
 }
 
-Result<SceneDesc> scene_from_options(const SceneOptions& o, int default_grid) {
+Result<SceneDesc> scene_from_options(const SceneOptions& o, int default_grid, std::string* default_note) {
     using R = Result<SceneDesc>;
-    std::string err = check_numbers(o);
+    std::string err = check_options(o);
+    if (err.empty()) err = check_contact_options(o);
     if (!err.empty()) return R::failure(err);
-    Result<SolveMode> mode = parse_mode(o.mode);
-    if (!mode) return R::failure(mode.error());
-    Result<GridSpec> grid = parse_grid(o.grid, default_grid);
-    if (!grid) return R::failure(grid.error());
+    Result<std::vector<SceneSetting>> settings = option_settings(o);
+    if (!settings) return R::failure(settings.error());
 
-    SceneDesc s;
-    s.grid = grid.value();
-    s.grid.spacing = static_cast<float>(o.spacing);
-    s.mesh_path = o.mesh;
-    s.pins = o.pins == "corners" ? Pins::TopCorners : Pins::None;
-    s.params.frame_dt = static_cast<float>(o.dt);
-    s.params.substeps = o.substeps;
-    s.params.jacobi_scale = static_cast<float>(o.jacobi_scale);
-    s.params.sphere = !o.no_sphere;
-    err = validate_params(s.params);
-    if (!err.empty()) return R::failure(err);
-    s.solve.mode = mode.value();
-    s.solve.hybrid_fraction = static_cast<float>(o.hybrid_fraction);
-    s.solve.backend = o.backend;
-    s.solve.options.threads = o.threads;
-    return s;
+    // The file's keys and backend decide the default cloth, which is the base the file reads over.
+    SceneDesc base;
+    std::vector<std::string> keys;
+    if (!o.scene_file.empty()) {
+        R file = load_scene_file(o.scene_file, base, &keys);
+        if (!file) return R::failure("--scene " + file.error());
+        base.solve.backend = file.value().solve.backend;
+    }
+    const bool grid = has(keys, "cloth.grid") || o.given("--grid");
+    const bool mesh = has(keys, "cloth.mesh") || o.given("--mesh");
+    const bool spacing = has(keys, "cloth.spacing") || o.given("--spacing");
+    std::string note;
+    if (!grid && !mesh) {
+        const GridSpec d = default_cloth(default_grid, o.given("--backend") ? o.backend : base.solve.backend, note);
+        base.grid.nx = d.nx;
+        base.grid.ny = d.ny;
+        if (!spacing) base.grid.spacing = d.spacing;
+        if (spacing) note.clear();
+    }
+    if (default_note) *default_note = note;
+    if (!o.scene_file.empty()) {
+        R file = load_scene_file(o.scene_file, base);
+        if (!file) return R::failure("--scene " + file.error());
+        base = file.value();
+    }
+    if (!base.mesh_path.empty() && o.given("--spacing") && !o.given("--grid"))
+        return R::failure("--spacing applies to grids, not to the scene file's mesh");
+    return apply_settings(base, settings.value());
 }
 
 }  // namespace drape

@@ -6,7 +6,9 @@ add_library(drape_viewer STATIC
   panels.cpp
   panels_scene.cpp
   panels_stats.cpp
+  panels_contacts.cpp
   panels_overlay.cpp
+  panels_files.cpp
   replay.cpp
   sim_runner.cpp
   still.cpp

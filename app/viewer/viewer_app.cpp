@@ -9,6 +9,7 @@
 
 #include "drape/mesh.h"
 #include "drape/metrics.h"
+#include "drape/scene_file.h"
 #include "viewer/viewer_app_impl.h"
 
 namespace drape {
@@ -41,7 +42,10 @@ std::string find_asset_dir() {
 
 void ViewerApp::Impl::list_meshes() {
     const std::string assets = find_asset_dir();
+    ui.scenes = assets.empty() ? std::vector<std::string>() : list_scene_files(assets + "/scenes");
+    if (!ui.scenes.empty()) ui.scene_choice = 0;
     ui.meshes = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/meshes");
+    ui.collider_files = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/colliders");
     if (!ui.meshes.empty()) ui.mesh_choice = 0;
     std::error_code ec;
     for (size_t i = 0; i < ui.meshes.size(); ++i)  // the running mesh, if it is one of them
@@ -58,6 +62,15 @@ ViewerApp::~ViewerApp() {
     m.renderer.shutdown();
     if (m.platform_imgui) m.platform.shutdown_imgui();
     if (m.imgui_context) ImGui::DestroyContext();
+}
+
+Status ViewerApp::simulate(int frames) {
+    Impl& m = *impl_;
+    if (!m.config.lockstep || !m.runner) return Status::failure("internal: simulate() needs a started lockstep viewer");
+    if (frames < 1) return Status::success();
+    m.runner->start(*m.sim, frames, 1e30, m.replay);  // lockstep: runs before returning
+    m.take_batch();
+    return m.error.empty() ? Status::success() : Status::failure(m.error);
 }
 
 Simulation& ViewerApp::simulation() {

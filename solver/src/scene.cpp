@@ -1,23 +1,167 @@
-// Building a scene's cloth and simulation. Compiled into drape_io: a mesh cloth is read from a
-// file, and the solver library itself has no file dependencies.
+// Building a scene's cloth and simulation, and checking a scene before either. Compiled into
+// drape_io: a mesh cloth is read from a file, and the solver library itself has no file
+// dependencies.
 #include "drape/scene.h"
 
+#include <cmath>
+#include <memory>
 #include <utility>
 
+#include "drape/collider_io.h"
 #include "drape/mesh.h"
 
 namespace drape {
 
+const char* to_string(Pins pins) { return pins == Pins::TopCorners ? "corners" : "none"; }
+
+Result<Pins> parse_pins(const std::string& name) {
+    if (name == "none") return Pins::None;
+    if (name == "corners") return Pins::TopCorners;
+    return Result<Pins>::failure("unknown pins '" + name + "' (choose none or corners)");
+}
+
+namespace {
+
+std::string check_backend(const std::string& name) {
+    std::vector<std::string> names = {"auto"};
+    for (const std::string& b : backend_names()) names.push_back(b);
+    for (const std::string& b : names)
+        if (name == b) return "";
+    return "unknown backend '" + name + "' (choose " + choice_list(names) + ")";
+}
+
+std::string check_cloth(const SceneDesc& s) {
+    if (!std::isfinite(s.grid.height)) return "the cloth's height must be finite";
+    if (!s.mesh_path.empty())
+        return std::isfinite(s.mesh_width) && s.mesh_width >= 0.0f
+                   ? ""
+                   : "the mesh width must be a finite number >= 0 m (0 keeps the file's size)";
+    const GridSpec& g = s.grid;
+    if (g.nx < 1 || g.ny < 1) return "the grid must have at least 1x1 cells";
+    const long long particles = (static_cast<long long>(g.nx) + 1) * (static_cast<long long>(g.ny) + 1);
+    if (particles > kMaxParticles)
+        return "a grid of " + std::to_string(g.nx) + "x" + std::to_string(g.ny) + " cells has " +
+               std::to_string(particles) + " particles, above the limit of " + std::to_string(kMaxParticles);
+    if (!std::isfinite(g.spacing) || !(g.spacing >= kMinGridSpacing) || g.spacing > kMaxGridSpacing)
+        return "the grid spacing must be a finite number in [0.0001, 1] m";
+    return "";
+}
+
+bool finite3(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+const std::string kExtentNumber = std::to_string(static_cast<int>(kMaxSceneExtent));
+const std::string kExtent = kExtentNumber + " m";
+
+// How the cloth starts: the ranges fold_cloth and copy_cloth accept (whether the folds fit is
+// known once the cloth is built).
+std::string check_start(const SceneDesc& s) {
+    if (s.fold.folds < 0 || s.fold.folds > kMaxFolds) return "the folds must be in 0.." + std::to_string(kMaxFolds);
+    if (!std::isfinite(s.fold.gap) || !(s.fold.gap > 0.0f) || s.fold.gap > kMaxSceneExtent)
+        return "the fold gap must be a finite number in (0, " + kExtentNumber + "] m";
+    if (s.copies.count < 1 || s.copies.count > kMaxCopies)
+        return "the number of cloths must be in 1.." + std::to_string(kMaxCopies);
+    const Vec3 d = s.copies.offset;
+    if (!finite3(d) || std::fabs(d.x) > kMaxSceneExtent || std::fabs(d.y) > kMaxSceneExtent ||
+        std::fabs(d.z) > kMaxSceneExtent)
+        return "the copy offset must be finite and within +-" + kExtent;
+    if (!std::isfinite(s.copies.turn_deg)) return "the copy turn must be a finite number (degrees)";
+    return "";
+}
+
+// A mesh collider named by its file is read later (load_colliders): its placement and scale
+// are checked here, its surface when it is read.
+bool unread_mesh(const Collider& c) { return c.type == ColliderType::Mesh && !c.mesh && !c.mesh_file.empty(); }
+
+std::string check_unread_mesh(const Collider& c) {
+    const Vec3 o = c.center;
+    if (!finite3(o) || !finite3(c.rotation_deg) || std::fabs(o.x) > kMaxSceneExtent ||
+        std::fabs(o.y) > kMaxSceneExtent || std::fabs(o.z) > kMaxSceneExtent)
+        return "the mesh placement must be finite and within +-" + kExtent;
+    if (!std::isfinite(c.mesh_scale) || !(c.mesh_scale > 0.0f)) return "the mesh scale must be a finite number > 0";
+    return "";
+}
+
+// validate_params, with unread mesh colliders checked as far as they can be before reading.
+std::string check_params(const SimParams& p) {
+    SimParams without = p;
+    without.colliders.clear();
+    const std::string err = validate_params(without);
+    if (!err.empty()) return err;
+    if (p.colliders.size() > static_cast<size_t>(kMaxColliders))
+        return "at most " + std::to_string(kMaxColliders) + " colliders";
+    for (size_t k = 0; k < p.colliders.size(); ++k) {
+        const Collider& c = p.colliders[k];
+        const std::string e = unread_mesh(c) ? check_unread_mesh(c) : validate_collider(c);
+        if (!e.empty()) return "collider " + std::to_string(k + 1) + ": " + e;
+    }
+    return "";
+}
+
+}  // namespace
+
+std::string validate_scene(const SceneDesc& s) {
+    std::string err = check_backend(s.solve.backend);
+    if (err.empty()) err = check_cloth(s);
+    if (!err.empty()) return err;
+    if (!std::isfinite(s.solve.hybrid_fraction) || s.solve.hybrid_fraction < 0.0f || s.solve.hybrid_fraction > 1.0f)
+        return "the hybrid threshold must be a finite number in [0, 1]";
+    if (s.solve.options.threads < 0 || s.solve.options.threads > kMaxThreads)
+        return "threads must be in 0.." + std::to_string(kMaxThreads);
+    if (s.params.frame_dt > kMaxFrameDt) return "the frame step must be at most 1 s";
+    err = check_start(s);
+    return err.empty() ? check_params(s.params) : err;
+}
+
+Result<SceneDesc> apply_settings(const SceneDesc& base, const std::vector<SceneSetting>& settings) {
+    auto build = [&](size_t skip) {
+        SceneDesc s = base;
+        for (size_t i = 0; i < settings.size(); ++i)
+            if (i != skip) settings[i].apply(s);
+        return s;
+    };
+    SceneDesc all = build(settings.size());
+    const std::string err = validate_scene(all);
+    if (err.empty()) return all;
+    // The settings the failure depends on: leaving one out changes (or clears) the message.
+    std::string names;
+    for (size_t i = 0; i < settings.size(); ++i)
+        if (validate_scene(build(i)) != err) names += (names.empty() ? "" : " and ") + settings[i].name;
+    return Result<SceneDesc>::failure(names.empty() ? err : names + ": " + err);
+}
+
 Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>* warnings) {
+    Result<ClothModel> m = Result<ClothModel>::failure("");
     if (!scene.mesh_path.empty()) {
         MeshOptions mo;
         mo.width = scene.mesh_width;
+        mo.height = scene.grid.height;
         mo.pins = scene.pins;
-        return load_obj_cloth(scene.mesh_path, mo, warnings);
+        m = load_obj_cloth(scene.mesh_path, mo, warnings);
+    } else {
+        m = build_grid(scene.grid);
+        if (m) apply_pins(m.value(), scene.pins);
     }
-    Result<ClothModel> m = build_grid(scene.grid);
-    if (m) apply_pins(m.value(), scene.pins);
+    if (!m) return m;
+    Status s = fold_cloth(m.value(), scene.fold);
+    if (s.ok()) s = copy_cloth(m.value(), scene.copies);
+    if (!s.ok()) return Result<ClothModel>::failure(s.error);
     return m;
+}
+
+Status load_colliders(SceneDesc& scene, std::vector<std::string>* warnings) {
+    std::vector<Collider>& list = scene.params.colliders;
+    for (size_t k = 0; k < list.size(); ++k) {
+        Collider& c = list[k];
+        if (c.type != ColliderType::Mesh || c.mesh || c.mesh_file.empty()) continue;
+        const std::string which = "collider " + std::to_string(k + 1) + ": ";
+        if (!std::isfinite(c.mesh_scale) || !(c.mesh_scale > 0.0f))
+            return Status::failure(which + "the mesh scale must be a finite number > 0");
+        ColliderMeshOptions o;
+        o.scale = c.mesh_scale;
+        Result<ColliderMesh> mesh = load_obj_collider(c.mesh_file, o, warnings);
+        if (!mesh) return Status::failure(which + mesh.error());
+        c.mesh = std::make_shared<const ColliderMesh>(mesh.take());
+    }
+    return Status::success();
 }
 
 Result<std::unique_ptr<Simulation>> create_simulation(const SceneDesc& scene, ClothModel cloth,

@@ -98,8 +98,8 @@ expect_refused "threads negative" "--threads" run --threads -2
 expect_refused "jacobi scale nan" "--jacobi-scale" run --jacobi-scale nan
 expect_refused "hybrid fraction" "--hybrid-fraction" run --hybrid-fraction 2
 expect_refused "pins" "--pins" run --pins all
-expect_refused "spacing negative" "--spacing must" run --spacing -1
-expect_refused "spacing nan" "--spacing must" run --spacing nan
+expect_refused "spacing negative" "--spacing: the grid spacing must" run --spacing -1
+expect_refused "spacing nan" "--spacing: the grid spacing must" run --spacing nan
 expect_refused "mesh missing" "none.obj" run --mesh "$tmp/none.obj"
 expect_refused "bench bad backend" "metal" bench --backends omp,metal
 expect_refused "bench bad mode" "foo" bench --modes jacobi,foo
@@ -112,9 +112,140 @@ expect_refused "frames above the cap" "--frames" run --frames 2000000
 expect_refused "substeps below float resolution" "substep" run --grid 4 --substeps 300
 expect_refused "tiny dt" "substep" run --grid 4 --dt 1e-30
 expect_refused "bench takes no --grid" "grid" bench --grid 7
+
+# Scene files and exports: refused with one line and exit 2, and nothing left behind.
+out=$tmp/outputs; mkdir -p "$out"
+echo '{"sphere": {"radias": 1}}' >"$tmp/bad_key.json"
+echo '{"sphere": {"radius": -1}}' >"$tmp/bad_value.json"
+echo '{"sphere": {"radius": 1,' >"$tmp/bad_json.json"
+echo '{"step": {"frame_dt": 0.005}}' >"$tmp/short_dt.json"
+echo '{"cloth": {"grid": [6, 6], "spacing": 0.1}, "step": {"substeps": 12}, "solve": {"mode": "jacobi"}}' >"$tmp/small.json"
+expect_refused "scene missing" "no such file" run --scene "$tmp/none.json"
+expect_refused "scene is a folder" "not a regular file" run --scene "$tmp"
+expect_refused "scene empty name" "empty" run --scene ""
+expect_refused "scene unknown key" "unknown key 'sphere.radias'" run --scene "$tmp/bad_key.json"
+expect_refused "scene bad value" "sphere.radius: the sphere radius" run --scene "$tmp/bad_value.json"
+expect_refused "scene not JSON" "not JSON" run --scene "$tmp/bad_json.json"
+expect_refused "option over the file, bad together" "--substeps: the substep" run --scene "$tmp/short_dt.json" --substeps 60
+expect_refused "export obj onto a file" "not a folder" run --grid 4 --frames 2 --export-obj "$tmp/small.json"
+expect_refused "export usd extension" ".usda" run --grid 4 --frames 2 --export-usd "$out/c.usd"
+expect_refused "export usd below a file" "is not a folder" run --grid 4 --frames 2 --export-usd "$tmp/small.json/c.usda"
+expect_refused "every zero" "--every must be >= 1" run --grid 4 --frames 2 --every 0 --export-obj "$out/seq"
+expect_refused "every without export" "--every applies" run --grid 4 --frames 2 --every 2
+expect_refused "nothing to export" "nothing to export" run --grid 4 --frames 1 --every 2 --export-usd "$out/c.usda"
+expect_refused "bad scene with export" "unknown key" run --scene "$tmp/bad_key.json" --export-obj "$out/seq" --export-usd "$out/c.usda"
+expect_refused "bench takes no --scene" "scene" bench --scene "$tmp/small.json"
+[ -z "$(ls -A "$out")" ] && ok || bad "refused runs left files behind: $(ls -A "$out")"
+
+# A scene file sets the scene; options override it; run without --grid says which default it took.
+"$bin" run --scene "$tmp/small.json" --frames 2 --backend serial --json >"$tmp/s.json" 2>/dev/null &&
+  python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["particles"]==49 and r["mode"]=="jacobi" and r["substeps"]==12, r' "$tmp/s.json" \
+  && ok || bad "scene file values"
+"$bin" run --scene "$tmp/small.json" --frames 2 --backend serial --mode coloring --substeps 7 --json >"$tmp/s.json" 2>/dev/null &&
+  python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["mode"]=="coloring" and r["substeps"]==7 and r["particles"]==49, r' "$tmp/s.json" \
+  && ok || bad "options override the scene file"
+"$bin" run --frames 1 --backend serial 2>"$tmp/err" >/dev/null && grep -q "default scene: " "$tmp/err" && ok || bad "run without --grid names its default scene: $(cat "$tmp/err")"
+
+# --version everywhere; bench: a table on a terminal, JSON lines when piped.
+for c in "" run bench view shot; do
+  "$bin" $c --version 2>&1 | grep -q "^drape [0-9]" && ok || bad "--version for '$c'"
+done
+if command -v script >/dev/null; then
+  script -qec "$bin bench --backends serial --modes jacobi --grids 4,6 --frames 1 --warmup 0" /dev/null >"$tmp/table" 2>&1
+  grep -q "ms/frame" "$tmp/table" && [ "$(grep -c '^serial  jacobi' "$tmp/table")" = 2 ] && ! grep -q '{' "$tmp/table" \
+    && ok || bad "bench table on a terminal: $(cat "$tmp/table")"
+  script -qec "$bin bench --json --backends serial --modes jacobi --grids 4 --frames 1 --warmup 0" /dev/null >"$tmp/table" 2>&1
+  grep -q '^{"backend"' "$tmp/table" && ok || bad "bench --json on a terminal"
+fi
+
 if [ -z "$(command -v nvidia-smi)" ] || ! nvidia-smi -L >/dev/null 2>&1; then
   expect_refused "cuda asked explicitly without a GPU" "cuda" run --backend cuda --grid 4 --frames 1
+  if "$bin" --version | grep -q "CUDA backend: built"; then  # the runtime's "driver version is insufficient", in words
+    expect_refused "cuda without a driver" "no NVIDIA GPU or driver found" run --backend cuda --grid 4 --frames 1
+  fi
 fi
+
+# Contacts: the folded cloth piles up without interpenetrating with --self-collision and not
+# without it; the table holds a cloth with no particle inside it; box and capsule colliders.
+fold="--grid 16 --spacing 0.0625 --folds 2 --fold-gap 0.2 --compliance 0,0,1e-2 --no-sphere --frames 90 --backend serial --json"
+"$bin" run $fold >"$tmp/off.json" 2>"$tmp/err" || bad "folded run (off)"
+"$bin" run $fold --self-collision --collision-radius 0.03 >"$tmp/on.json" 2>"$tmp/err" || bad "folded run (on)"
+python3 - "$tmp/off.json" "$tmp/on.json" <<'PY' && ok || bad "self-collision keeps the folded layers apart"
+import json, sys
+off, on = (json.load(open(f)) for f in sys.argv[1:])
+assert off["self_collision"] is False and on["self_collision"] is True, (off, on)
+assert abs(on["collision_radius"] - 0.03) < 1e-6, on["collision_radius"]
+assert off["close_pairs"] > 0 and on["close_pairs"] == 0, (off["close_pairs"], on["close_pairs"])
+assert on["last_frame_stage_ms"]["collision"] > 0 and off["last_frame_stage_ms"]["collision"] == 0
+PY
+"$bin" run --grid 20 --spacing 0.07 --collider "$assets/colliders/table.obj" --no-sphere --friction 0.3 --frames 90 \
+  --backend omp --json >"$tmp/table.json" 2>"$tmp/err" || { bad "table run"; cat "$tmp/err"; }
+python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["colliders"]==1 and r["inside_colliders"]==0 and r["min_y"]>0.3, r' \
+  "$tmp/table.json" && ok || bad "cloth rests on the table, none inside"
+"$bin" run --grid 12 --spacing 0.1 --box 0,0.3,0,0.3,0.3,0.3,0,45,0 --capsule -1,0.2,0,1,0.2,0,0.1 --no-sphere \
+  --copies 2 --frames 60 --json 2>/dev/null | python3 -c 'import json,sys; r=json.load(sys.stdin); assert r["colliders"]==2 and r["inside_colliders"]==0 and r["particles"]==2*169, r' \
+  && ok || bad "box, capsule and copies"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/open.obj"
+printf 'v 0 0 nan\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n' >"$tmp/nan.obj"
+expect_refused "collision radius zero" "--collision-radius" run --self-collision --collision-radius 0
+expect_refused "collision radius negative" "--collision-radius" run --self-collision --collision-radius -0.01
+expect_refused "collision radius nan" "--collision-radius" run --self-collision --collision-radius nan
+expect_refused "collision radius above the cloth" "larger than the cloth" run --grid 4 --spacing 0.1 --self-collision --collision-radius 5
+expect_refused "collider missing" "none.obj" run --grid 4 --collider "$tmp/none.obj"
+expect_refused "collider not closed" "closed" run --grid 4 --collider "$tmp/open.obj"
+expect_refused "collider nan" "nan.obj" run --grid 4 --collider "$tmp/nan.obj"
+expect_refused "box numbers" "--box" run --grid 4 --box 0,1,0,1,1
+expect_refused "box size" "half extents" run --grid 4 --box 0,1,0,1,-1,1
+expect_refused "box junk" "--box" run --grid 4 --box 0,1,x,1,1,1
+expect_refused "capsule nan" "--capsule" run --grid 4 --capsule 0,0,0,1,1,1,nan
+expect_refused "capsule radius" "capsule radius" run --grid 4 --capsule 0,0,0,1,1,1,0
+expect_refused "folds negative" "--folds" run --grid 4 --folds -1
+expect_refused "folds that do not fit" "do not fit" run --grid 8 --folds 6
+"$bin" run --mesh "$assets/meshes/disc.obj" --folds 1 --fold-gap 0.1 --frames 5 --self-collision --backend serial --json 2>/dev/null \
+  | python3 -c 'import json,sys; r=json.load(sys.stdin); assert r["finite"] and r["close_pairs"]==0, r' && ok || bad "a flat mesh folds too"
+expect_refused "fold gap" "--fold-gap" run --grid 4 --folds 1 --fold-gap 0
+expect_refused "copies zero" "--copies" run --grid 4 --copies 0
+expect_refused "copy offset" "--copy-offset" run --grid 4 --copies 2 --copy-offset 0,1
+expect_refused "compliance negative" "--compliance" run --grid 4 --compliance 0,-1,0
+expect_refused "friction" "--friction" run --grid 4 --friction 2
+expect_refused "thickness" "--thickness" run --grid 4 --thickness nan
+
+# Contacts in scene files: a file gives the run its options give (its mesh collider read beside
+# it), the report's scene_file replays it, --box adds to the file's colliders; bad keys named.
+mkdir -p "$tmp/c" && cp "$assets/colliders/table.obj" "$tmp/c/table.obj"
+cat >"$tmp/contacts.json" <<'JSON'
+{"cloth": {"grid": [12, 12], "spacing": 0.1, "copies": 2}, "sphere": {"on": false},
+ "colliders": [{"type": "mesh", "file": "c/table.obj"}, {"type": "capsule", "a": [-1, 0.2, 0], "b": [1, 0.2, 0], "radius": 0.1}],
+ "contact": {"self_collision": true, "collision_radius": 0.03, "friction": 0.3}}
+JSON
+"$bin" run --scene "$tmp/contacts.json" --frames 30 --backend serial -q --json >"$tmp/file.json" 2>"$tmp/err" || { bad "contacts scene file"; cat "$tmp/err"; }
+"$bin" run --grid 12 --spacing 0.1 --copies 2 --no-sphere --collider "$tmp/c/table.obj" --capsule -1,0.2,0,1,0.2,0,0.1 \
+  --self-collision --collision-radius 0.03 --friction 0.3 --frames 30 --backend serial -q --json >"$tmp/opts.json" 2>"$tmp/err" || bad "contacts options"
+python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); json.dump(r["scene_file"], open(sys.argv[2], "w"))' "$tmp/file.json" "$tmp/replay.json"
+"$bin" run --scene "$tmp/replay.json" --frames 30 -q --json >"$tmp/replayed.json" 2>"$tmp/err" || { bad "contacts replay"; cat "$tmp/err"; }
+"$bin" run --scene "$tmp/contacts.json" --box 0,0.2,0,0.1,0.1,0.1 --frames 1 --backend serial -q --json >"$tmp/more.json" 2>/dev/null || bad "--box over the file"
+python3 - "$tmp/file.json" "$tmp/opts.json" "$tmp/replayed.json" "$tmp/more.json" <<'PY' && ok || bad "contacts from a scene file"
+import json, sys
+f, o, r, m = (json.load(open(p)) for p in sys.argv[1:])
+assert f["state_hash"] == o["state_hash"] == r["state_hash"], (f["state_hash"], o["state_hash"], r["state_hash"])
+assert f["colliders"] == 2 and f["self_collision"] is True and abs(f["collision_radius"] - 0.03) < 1e-7, f
+assert f["scene_file"]["contact"]["collision_radius"] == 0.03 and f["scene_file"]["cloth"]["copies"] == 2, f["scene_file"]
+assert [c["type"] for c in m["scene_file"]["colliders"]] == ["mesh", "capsule", "box"], m["scene_file"]["colliders"]
+PY
+echo '{"colliders": [{"type": "box", "half_extents": [1, -1, 1]}]}' >"$tmp/bad_box.json"
+echo '{"colliders": [{"type": "cone"}]}' >"$tmp/bad_type.json"
+echo '{"colliders": [{"type": "mesh", "file": "none.obj"}]}' >"$tmp/no_mesh.json"
+echo '{"contact": {"collision_radius": 0}}' >"$tmp/zero_radius.json"
+echo '{"cloth": {"grid": [4, 4], "spacing": 0.1}, "contact": {"self_collision": true, "collision_radius": 5}}' >"$tmp/wide_radius.json"
+echo '{"cloth": {"folds": 99}}' >"$tmp/folds.json"
+expect_refused "scene box size" "colliders: collider 1: the box half extents" run --scene "$tmp/bad_box.json"
+expect_refused "scene collider type" "colliders: collider 1: type: unknown collider type 'cone'" run --scene "$tmp/bad_type.json"
+expect_refused "scene collider missing" "none.obj" run --scene "$tmp/no_mesh.json" --grid 4
+expect_refused "scene radius zero" "contact.collision_radius: must be" run --scene "$tmp/zero_radius.json"
+expect_refused "scene radius above the cloth" "larger than the cloth" run --scene "$tmp/wide_radius.json"
+expect_refused "scene folds" "cloth.folds: the folds must be in 0..32" run --scene "$tmp/folds.json"
+expect_refused "scene then options, collider count" "at most 64 colliders" run --scene "$tmp/contacts.json" \
+  $(for i in $(seq 63); do printf -- '--box 0,1,0,1,1,1 '; done)
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

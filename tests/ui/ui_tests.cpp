@@ -14,16 +14,19 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
 
 #include "drape/metrics.h"
+#include "drape/scene_file.h"
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "image_compare.h"
 #include "platform/osmesa_platform.h"
 #include "render/camera.h"
+#include "drape/export.h"
 #include "render/renderer.h"
 #include "viewer/replay.h"
 #include "viewer/viewer_app.h"
@@ -48,8 +51,8 @@ protected:
 
     void SetUp() override { open(default_scene(), kStartFrame); }
 
-    // A new viewer (paused, lockstep, reproducible) on `scene` simulated for `frames` frames.
-    void open(const SceneDesc& scene, int frames, bool show_ui = true) {
+    // A new viewer (paused, lockstep, reproducible unless asked) on `scene` simulated for `frames` frames.
+    void open(const SceneDesc& scene, int frames, bool show_ui = true, bool reproducible = true) {
         app_.reset();
         platform_.reset();
         auto p = OsmesaPlatform::create(kWidth, kHeight);
@@ -62,7 +65,7 @@ protected:
         ASSERT_TRUE(sim.value()->step(frames).ok());
         ViewerConfig cfg;
         cfg.lockstep = true;
-        cfg.reproducible = true;
+        cfg.reproducible = reproducible;
         cfg.scene = scene;
         cfg.show_ui = show_ui;
         app_ = std::make_unique<ViewerApp>(*platform_, sim.take(), cfg);
@@ -221,7 +224,7 @@ protected:
 
     // Every recorded widget, label included, lies inside the window it belongs to.
     void expect_no_widget_cut_off() {
-        const char* windows[] = {"Solver", "Scene", "Stats", "Timeline", "Passes"};
+        const char* windows[] = {"Solver", "Scene", "Stats", "Contacts and files", "Timeline", "Passes"};
         for (const auto& [name, r] : app_->panels().widget_rects()) {
             const ImRect item(r[0], r[1], r[0] + r[2], r[1] + r[3]);
             const ImGuiWindow* home = nullptr;
@@ -576,6 +579,89 @@ TEST_F(UiTest, TimelineScrubsBackAndPlayContinuesFromTheFrameShown) {
     EXPECT_EQ(st.replay_frames, sim().frame() - kStartFrame + 1);  // the branch after `shown` replaced
 }
 
+// The Files panel: an example scene opens with everything it sets; the running scene saves to a
+// file that reads back as what runs; the timeline exports through drape run's exporter.
+TEST_F(UiTest, FilesPanelOpensAnExampleScene) {
+    UiState& ui = app_->ui();
+    const auto it = std::find_if(ui.scenes.begin(), ui.scenes.end(),
+                                 [](const std::string& p) { return p.find("flag.json") != std::string::npos; });
+    ASSERT_NE(it, ui.scenes.end()) << "assets/scenes/flag.json not listed";
+    click("Files tab");
+    choose("scene file", "flag.json");
+    EXPECT_EQ(ui.scenes[ui.scene_choice], *it);
+    click("Open scene");
+    EXPECT_EQ(ui.file_status, "opened flag.json");
+    auto want = load_scene_file(*it);
+    ASSERT_TRUE(want.ok()) << want.error();
+    const SceneDesc& w = want.value();
+    EXPECT_EQ(sim().model().num_particles(), (w.grid.nx + 1) * (w.grid.ny + 1));
+    EXPECT_EQ(sim().params().gravity.x, w.params.gravity.x);
+    EXPECT_EQ(sim().params().sphere, w.params.sphere);
+    EXPECT_EQ(sim().params().substeps, w.params.substeps);
+    EXPECT_EQ(sim().params().compliance[2], w.params.compliance[2]);
+    EXPECT_EQ(sim().mode(), w.solve.mode);
+    EXPECT_EQ(ui.view.pins.size(), 2u);  // the two corners
+    EXPECT_EQ(ui.scene_path, "flag.json");  // Save scene writes a copy, not over the example
+    EXPECT_EQ(ui.next_grid.nx, w.grid.nx);  // the Scene panel's fields show the opened grid
+    EXPECT_EQ(ui.next_grid.spacing, w.grid.spacing);
+    expect_scene_in_view("opened flag");
+    // The file asks for backend auto, whose note names this machine's CUDA: serial, for the golden.
+    choose("backend", "serial");
+    expect_golden("ui_flag_serial_f000_opened");
+}
+
+TEST_F(UiTest, FilesPanelSavesTheRunningScene) {
+    const std::string path = std::string(DRAPE_UI_OUT_DIR) + "/saved_scene.json";
+    std::filesystem::create_directories(DRAPE_UI_OUT_DIR);
+    std::filesystem::remove(path);
+    click("Coloring");
+    click("pins top corners");
+    app_->ui().scene_path = path;  // typed into the field
+    click("Files tab");
+    click("Save scene");
+    EXPECT_EQ(app_->ui().file_status, "saved " + path);
+    auto saved = load_scene_file(path);
+    ASSERT_TRUE(saved.ok()) << saved.error();
+    const SceneDesc& s = saved.value();
+    EXPECT_EQ(s.solve.mode, SolveMode::Coloring);
+    EXPECT_EQ(s.pins, Pins::TopCorners);
+    EXPECT_EQ(s.grid.nx, 40);
+    EXPECT_EQ(s.grid.spacing, 0.1f);
+    EXPECT_EQ(s.solve.backend, "serial");
+    EXPECT_EQ(s.params.substeps, sim().params().substeps);
+    // The saved scene, run as drape run would, starts from the state the viewer started from.
+    auto cloth = build_cloth(s);
+    ASSERT_TRUE(cloth.ok()) << cloth.error();
+    EXPECT_EQ(state_hash(cloth.value().positions), state_hash(sim().model().positions));
+}
+
+TEST_F(UiTest, FilesPanelExportsTheTimeline) {
+    click("Step");
+    click("Step");  // the timeline keeps frames 30, 31, 32
+    ASSERT_EQ(app_->stats().replay_frames, 3);
+    const std::string base = std::string(DRAPE_UI_OUT_DIR) + "/timeline";
+    std::filesystem::remove_all(base);
+    std::filesystem::remove(base + ".usda");
+    app_->ui().export_path = base;
+    click("Files tab");
+    click("Export OBJ");
+    EXPECT_EQ(app_->ui().file_status, "exported frames 30-32 to " + base + "/");
+    for (int f = 30; f <= 32; ++f) EXPECT_TRUE(std::filesystem::exists(base + "/" + obj_frame_name(f))) << f;
+    frame();  // a long status wraps: the panel settles its new height before the next click
+    click("Export USD");
+    EXPECT_EQ(app_->ui().file_status, "exported frames 30-32 to " + base + ".usda");
+    std::ifstream in(base + ".usda");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.rfind("#usda 1.0", 0), 0u);
+    EXPECT_NE(text.find("startTimeCode = 30"), std::string::npos);
+    EXPECT_NE(text.find("endTimeCode = 32"), std::string::npos);
+    // A target that cannot be written says so in the panel, and nothing runs differently.
+    app_->ui().export_path = base + "/cloth_0030.obj/x";
+    frame();
+    click("Export OBJ");
+    EXPECT_NE(app_->ui().file_status.find("is not a folder"), std::string::npos) << app_->ui().file_status;
+}
+
 TEST_F(UiTest, HeadlessPanelsShowNoWallClockNumbers) {
     click("Step");
     const Stats& st = app_->stats();
@@ -583,6 +669,115 @@ TEST_F(UiTest, HeadlessPanelsShowNoWallClockNumbers) {
     EXPECT_EQ(st.sim_ms, 0.0);
     EXPECT_EQ(st.stages.total_ms, 0.0);
     EXPECT_TRUE(st.sim_ms_history.empty());
+}
+
+TEST_F(UiTest, ContactsPanelSwitchesSelfCollision) {
+    ASSERT_FALSE(sim().params().self_collision);
+    click("self-collision");
+    EXPECT_TRUE(sim().params().self_collision);
+    click("Step");
+    EXPECT_EQ(sim().frame(), kStartFrame + 1);
+    EXPECT_GT(sim().solver().stage_times().ms[static_cast<int>(Stage::Collision)], 0.0) << "no contact stage ran";
+    click("self-collision");
+    EXPECT_FALSE(sim().params().self_collision);
+    click("Step");
+    EXPECT_EQ(sim().solver().stage_times().ms[static_cast<int>(Stage::Collision)], 0.0);
+}
+
+TEST_F(UiTest, TheStatsPanelTimesTheContactStage) {
+    SceneDesc scene = default_scene();
+    scene.params.self_collision = true;
+    open(scene, 0, true, false);  // wall-clock numbers shown
+    click("Pause");
+    for (int i = 0; i < 5; ++i) frame();
+    click("Pause");
+    EXPECT_GT(app_->stats().stages.ms[static_cast<int>(Stage::Collision)], 0.0) << "the panel shows no contact time";
+}
+
+TEST_F(UiTest, ContactsPanelAddsMovesAndRemovesColliders) {
+    SceneDesc flat = default_scene();
+    flat.grid.spacing = 0.03f;  // a 1.2 m cloth, small next to the colliders
+    flat.params.sphere = false;
+    open(flat, 0);
+    choose("new collider", "box");
+    click("Add collider");
+    ASSERT_EQ(sim().params().colliders.size(), 1u);
+    const Collider box = sim().params().colliders[0];
+    EXPECT_EQ(box.type, ColliderType::Box);
+    EXPECT_EQ(box.center.y, box.half_extents.y) << "a new collider stands on the ground";
+    EXPECT_NEAR(box.center.x, 0.0f, 1e-4f) << "... under the cloth";
+    // Drag the x field 40 px to the right: 0.01 m a pixel.
+    frame();  // the panel grew by a row: one more frame and its widgets are where they are drawn
+    const ImRect at = panel_widget("collider 1");
+    const ImVec2 p(at.Min.x + at.GetWidth() / 6.0f, at.GetCenter().y);
+    platform_->set_mouse(p.x, p.y, false);
+    frame();
+    platform_->set_mouse(p.x, p.y, true);
+    frame();
+    for (int k = 1; k <= 4; ++k) {
+        platform_->set_mouse(p.x + 10.0f * k, p.y, true);
+        frame();
+    }
+    platform_->set_mouse(p.x + 40.0f, p.y, false);
+    frame();
+    park_mouse();
+    frame();
+    const Collider moved = sim().params().colliders[0];
+    EXPECT_NEAR(moved.center.x, box.center.x + 0.4f, 0.05f);
+    EXPECT_EQ(moved.center.y, box.center.y);
+    choose("new collider", "capsule");
+    click("Add collider");
+    frame();
+    ASSERT_EQ(sim().params().colliders.size(), 2u);
+    EXPECT_EQ(sim().params().colliders[1].type, ColliderType::Capsule);
+    click("Pause");
+    for (int i = 0; i < 60; ++i) frame();  // the cloth falls onto both
+    click("Pause");
+    for (const Vec3& x : sim().positions())
+        for (const Collider& c : sim().params().colliders) ASSERT_GE(collider_distance(c, x), 0.0f) << "inside";
+    press('f');  // framed: the cloth and both colliders
+    expect_scene_in_view("colliders");
+    expect_golden("ui_g30_serial_jacobi_f060_box_capsule");
+    choose("new collider", "table.obj");
+    click("Add collider");
+    frame();
+    ASSERT_EQ(sim().params().colliders.size(), 3u);
+    ASSERT_TRUE(sim().params().colliders[2].mesh) << app_->stats().error;
+    EXPECT_EQ(sim().params().colliders[2].mesh->name, "table.obj");
+    click("remove 1");
+    frame();
+    ASSERT_EQ(sim().params().colliders.size(), 2u);
+    EXPECT_EQ(sim().params().colliders[0].type, ColliderType::Capsule);
+    click("remove 1");
+    frame();
+    click("remove 1");
+    EXPECT_TRUE(sim().params().colliders.empty());
+    expect_no_widget_cut_off();
+}
+
+// Contacts and Files are tabs of one window under the Stats panel: each tab shows its own
+// widgets only, and however many colliders there are, the window never covers the Stats panel
+// (here as tall as in a live window: fps, stage times and plots shown).
+TEST_F(UiTest, ContactsAndFilesTabsShareTheRightColumnBelowTheStats) {
+    open(default_scene(), kStartFrame, true, false);
+    const auto& rects = app_->panels().widget_rects();
+    EXPECT_TRUE(rects.count("Add collider")) << "Contacts is the tab shown first";
+    EXPECT_FALSE(rects.count("Open scene"));
+    click("Files tab");
+    EXPECT_TRUE(rects.count("Open scene"));
+    EXPECT_FALSE(rects.count("Add collider"));
+    click("Contacts tab");
+    ASSERT_TRUE(rects.count("Add collider"));
+    for (int k = 0; k < 4; ++k) {
+        click("Add collider");
+        frame();  // the window grows by a row
+    }
+    ASSERT_EQ(sim().params().colliders.size(), 4u);
+    const ImGuiWindow* stats = ImGui::FindWindowByName("Stats");
+    const ImGuiWindow* tabs = ImGui::FindWindowByName("Contacts and files");
+    ASSERT_TRUE(stats && tabs);
+    EXPECT_GE(tabs->Rect().Min.y, stats->Rect().Max.y) << "the tabs cover the Stats panel";
+    EXPECT_LE(tabs->Rect().Max.y, kHeight - PanelLayout::kMargin + 0.5f);
 }
 
 TEST(Replay, KeepsTheNewestFramesWithinItsBoundsAndDropsAScrubbedAwayBranch) {

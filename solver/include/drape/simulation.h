@@ -35,7 +35,7 @@ public:
     /// so nothing shows or writes NaN) and step fails naming that frame, the mode and the
     /// backend; the caller stops or resets.
     Status step(int frames = 1);
-    /// Back to the model's initial positions, zero velocity, model masses; drag released.
+    /// Back to the model's start positions, zero velocity, model masses; drag released.
     void reset();
     /// The particle state now (positions, velocities, inverse masses with pins but without the
     /// drag): what restore() takes back, e.g. to replay from a recorded frame.

@@ -7,7 +7,7 @@
 namespace drape {
 
 void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params) {
-    x = model.positions;
+    x = model.start_positions();
     v.assign(x.size(), Vec3{});
     prev = x;
     w = model.inv_mass;
@@ -18,6 +18,7 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
     compute_normals();
     ck_x_.clear();  // a checkpoint belongs to the cloth it was taken of
     set_plan(new_plan);
+    contacts.load(model, new_params);
     set_params(new_params);
 }
 
@@ -38,6 +39,7 @@ void HostCloth::set_plan(const PassPlan& new_plan) {
 void HostCloth::set_params(const SimParams& new_params) {
     params = new_params;
     consts = make_substep_consts(params);
+    contacts.set_params(params);
     fill_alpha();
 }
 
@@ -56,6 +58,7 @@ void HostCloth::set_state(const ParticleState& s) {
     v = s.v;
     w = s.inv_mass;
     prev = x;
+    contacts.invalidate();
     compute_normals();  // a renderer may draw before the next step
 }
 

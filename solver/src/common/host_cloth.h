@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/constraint_math.h"
+#include "common/host_contacts.h"
 #include "cpu/cpu_kernels.h"
 #include "drape/plan.h"
 #include "drape/solver.h"
@@ -27,6 +28,7 @@ struct HostCloth {
     PassPlan plan;              ///< constraints in plan order, passes, Jacobi adjacency
     SimParams params;           ///< current parameters
     SubstepConsts consts;       ///< derived from params
+    HostContacts contacts;      ///< self-collision and colliders, after the passes
     // plan.constraints as structure of arrays (vector loads in cpu_kernels.h); alpha per
     // constraint from its type's compliance.
     std::vector<int32_t> con_a, con_b;  ///< particles
