@@ -1,10 +1,35 @@
 // drape: cloth simulation with Jacobi, graph-coloring and hybrid XPBD solvers.
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "drape/out_of_memory.h"
+#include "drape/printable.h"
+
+namespace {
+
+// Long enough for any message of drape's own; what CLI11 echoes of the arguments is cut there.
+constexpr size_t kMaxMessageChars = 300;
+
+// Runs a command (the parse runs the chosen command's callback) and turns what it throws into
+// one line and an exit code: out of memory 3 (no fault of the input), anything else 2.
+template <class F>
+int guarded(F&& command) {
+    try {
+        return command();
+    } catch (const std::bad_alloc& e) {
+        std::cerr << "drape: " << drape::out_of_memory_line(e) << "\n";
+        return drape::kExitOutOfMemory;
+    } catch (const std::exception& e) {
+        std::cerr << "drape: error: " << drape::printable(e.what(), kMaxMessageChars) << "\n";
+        return drape::kExitBadInput;
+    }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     int exit_code = 0;
@@ -14,26 +39,17 @@ int main(int argc, char** argv) {
     drape::register_bench_command(app, exit_code);
     drape::register_view_command(app, exit_code);
     drape::register_shot_command(app, exit_code);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << "drape: " << e.what() << " (see drape --help)\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "drape: error: " << e.what() << "\n";
-        return 2;
-    }
-    if (app.get_subcommands().empty()) {
+    return guarded([&]() {
         try {
-            return drape::run_default_command(exit_code);
-        } catch (const std::exception& e) {
-            std::cerr << "drape: error: " << e.what() << "\n";
-            return 2;
+            app.parse(argc, argv);
+        } catch (const CLI::CallForHelp& e) {
+            return app.exit(e);
+        } catch (const CLI::CallForAllHelp& e) {
+            return app.exit(e);
+        } catch (const CLI::ParseError& e) {
+            std::cerr << "drape: " << drape::printable(e.what(), kMaxMessageChars) << " (see drape --help)\n";
+            return drape::kExitBadInput;
         }
-    }
-    return exit_code;
+        return app.get_subcommands().empty() ? drape::run_default_command(exit_code) : exit_code;
+    });
 }

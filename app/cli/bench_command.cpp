@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/int_option.h"
 #include "cli/report.h"
 #include "cli/scene_options.h"
 
@@ -43,7 +44,7 @@ std::string check_lists(const BenchOptions& o) {
     for (const std::string& b : split_list(o.backends))
         if (!check_backend_option(b).empty()) return check_backend_option(b);
     for (const std::string& m : split_list(o.modes))
-        if (!parse_mode(m)) return parse_mode(m).error();
+        if (!check_mode_option(m).empty()) return check_mode_option(m);
     if (!o.use_meshes())
         for (const std::string& g : scenes)
             if (!parse_grid(g, kBenchDefaultGrid)) return parse_grid(g, kBenchDefaultGrid).error();
@@ -112,7 +113,7 @@ void register_bench_command(CLI::App& root, int& exit_code) {
         ->capture_default_str();
     cmd->add_option("--grids", o->grids, "comma-separated grid sizes (N or NXxNY)")->capture_default_str();
     cmd->add_option("--meshes", o->meshes, "comma-separated OBJ files (instead of --grids)");
-    cmd->add_option("--warmup", o->warmup, "untimed frames before the timed ones")->capture_default_str();
+    add_int_option(cmd, "--warmup", o->warmup, "untimed frames before the timed ones");
     cmd->callback([o, &exit_code]() { exit_code = run_bench(*o); });
 }
 

@@ -1,10 +1,16 @@
 // Each command registers itself on the root CLI11 app. Commands return their exit code
-// through `exit_code`: 0 ok, 1 simulation failure (e.g. non-finite), 2 bad input or setup.
+// through `exit_code`: 0 ok, 1 simulation failure (e.g. non-finite), 2 bad input or setup,
+// 3 out of memory (main turns a std::bad_alloc from anywhere into it).
 #pragma once
 
 #include <CLI/CLI.hpp>
 
 namespace drape {
+
+/// Exit code for bad input or setup (README).
+constexpr int kExitBadInput = 2;
+/// Exit code when memory runs out: the same input may run on a bigger machine (README).
+constexpr int kExitOutOfMemory = 3;
 
 /// `drape run`: simulate the scene headless, print a report (JSON with --json).
 void register_run_command(CLI::App& root, int& exit_code);

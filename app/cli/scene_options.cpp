@@ -1,7 +1,9 @@
 #include "cli/scene_options.h"
 
+#include "cli/int_option.h"
+#include "drape/printable.h"
+
 #include <cmath>
-#include <cstdlib>
 #include <string>
 
 namespace drape {
@@ -26,13 +28,8 @@ std::vector<std::string> mode_names() {
     return names;
 }
 
-bool parse_positive_int(const std::string& s, long long& out) {
-    if (s.empty() || s.size() > 9) return false;
-    for (char ch : s)
-        if (ch < '0' || ch > '9') return false;
-    out = std::strtoll(s.c_str(), nullptr, 10);
-    return out >= 1;
-}
+// A grid side: 1 up to a billion (the particle limit is checked on the product).
+bool parse_positive_int(const std::string& s, long long& out) { return parse_decimal(s, 1, 999999999, out).empty(); }
 
 std::string check_numbers(const SceneOptions& o) {
     if (o.frames < 0) return "--frames must be >= 0";
@@ -47,7 +44,7 @@ std::string check_numbers(const SceneOptions& o) {
         return "--hybrid-fraction must be a finite number in [0, 1]";
     const std::string backend = check_backend_option(o.backend);
     if (!backend.empty()) return backend;
-    if (o.pins != "none" && o.pins != "corners") return "unknown --pins '" + o.pins + "' (choose none or corners)";
+    if (o.pins != "none" && o.pins != "corners") return "unknown --pins " + drape::quoted(o.pins) + " (choose none or corners)";
     if (!o.grid.empty() && !o.mesh.empty()) return "--grid and --mesh exclude each other";
     if (!std::isfinite(o.spacing) || !(o.spacing >= 1e-4) || o.spacing > 1.0)
         return "--spacing must be a finite number in [0.0001, 1] m";
@@ -60,7 +57,13 @@ std::string check_numbers(const SceneOptions& o) {
 std::string check_backend_option(const std::string& name) {
     for (const std::string& b : backend_choices())
         if (name == b) return "";
-    return "unknown backend '" + name + "' (choose " + choice_list(backend_choices()) + ")";
+    return "unknown backend " + drape::quoted(name) + " (choose " + choice_list(backend_choices()) + ")";
+}
+
+std::string check_mode_option(const std::string& name) {
+    for (const std::string& m : mode_names())
+        if (name == m) return "";
+    return "unknown mode " + drape::quoted(name) + " (choose " + choice_list(mode_names()) + ")";
 }
 
 void add_scene_options(CLI::App* cmd, SceneOptions& o) {
@@ -74,10 +77,10 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
     cmd->add_option("--mesh", o.mesh, "Wavefront OBJ cloth instead of a grid")->check(non_empty);
     cmd->add_option("--pins", o.pins, "none | corners (grid: two corners; mesh: highest vertices)")
         ->capture_default_str();
-    cmd->add_option("--frames", o.frames, "frames to simulate")->capture_default_str();
-    cmd->add_option("--substeps", o.substeps, "substeps per frame")->capture_default_str();
+    add_int_option(cmd, "--frames", o.frames, "frames to simulate");
+    add_int_option(cmd, "--substeps", o.substeps, "substeps per frame");
     cmd->add_option("--dt", o.dt, "frame step in seconds, split into the substeps")->capture_default_str();
-    cmd->add_option("--threads", o.threads, "omp threads (0 = automatic: up to all cores, fewer while measured faster)")->capture_default_str();
+    add_int_option(cmd, "--threads", o.threads, "omp threads (0 = automatic: up to all cores, fewer while measured faster)");
     cmd->add_option("--jacobi-scale", o.jacobi_scale, "Jacobi scale s in (0, 1]")->capture_default_str();
     cmd->add_option("--hybrid-fraction", o.hybrid_fraction,
                     "hybrid: colors holding at least this fraction of all constraints stay colored")
@@ -94,9 +97,9 @@ Result<GridSpec> parse_grid(const std::string& text, int default_n) {
     bool ok = x == std::string::npos ? parse_positive_int(text, nx) && (ny = nx, true)
                                      : parse_positive_int(text.substr(0, x), nx) &&
                                            parse_positive_int(text.substr(x + 1), ny);
-    if (!ok) return Result<GridSpec>::failure("--grid '" + text + "': expected N or NXxNY with whole numbers >= 1");
+    if (!ok) return Result<GridSpec>::failure("--grid " + drape::quoted(text) + ": expected N or NXxNY with whole numbers >= 1");
     if ((nx + 1) * (ny + 1) > kMaxParticles)
-        return Result<GridSpec>::failure("--grid " + text + ": " + std::to_string((nx + 1) * (ny + 1)) +
+        return Result<GridSpec>::failure("--grid " + drape::quoted(text) + ": " + std::to_string((nx + 1) * (ny + 1)) +
                                          " particles is above the limit of " + std::to_string(kMaxParticles));
     g.nx = static_cast<int>(nx);
     g.ny = static_cast<int>(ny);
@@ -106,9 +109,9 @@ Result<GridSpec> parse_grid(const std::string& text, int default_n) {
 Result<SceneDesc> scene_from_options(const SceneOptions& o, int default_grid) {
     using R = Result<SceneDesc>;
     std::string err = check_numbers(o);
+    if (err.empty()) err = check_mode_option(o.mode);
     if (!err.empty()) return R::failure(err);
     Result<SolveMode> mode = parse_mode(o.mode);
-    if (!mode) return R::failure(mode.error());
     Result<GridSpec> grid = parse_grid(o.grid, default_grid);
     if (!grid) return R::failure(grid.error());
 

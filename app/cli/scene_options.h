@@ -35,6 +35,9 @@ struct SceneOptions {
 /// "" for "auto" and every backend_names() entry, else the one-line error naming the choices.
 std::string check_backend_option(const std::string& name);
 
+/// "" for every solve_modes() name, else the one-line error naming the choices.
+std::string check_mode_option(const std::string& name);
+
 /// Adds the shared options to a (sub)command.
 void add_scene_options(CLI::App* cmd, SceneOptions& opts);
 
@@ -42,7 +45,7 @@ void add_scene_options(CLI::App* cmd, SceneOptions& opts);
 Result<GridSpec> parse_grid(const std::string& text, int default_n);
 
 /// The scene the options describe, every value checked: fails with one line naming the option
-/// (the caller prints it and exits 2). `default_grid` is used when --grid and --mesh are absent.
+/// (the caller prints it and exits 2); what it echoes of the values is quoted and cut short. `default_grid` is used when --grid and --mesh are absent.
 /// Builds nothing: build_cloth(scene) reads a mesh, create_simulation starts the solver.
 Result<SceneDesc> scene_from_options(const SceneOptions& opts, int default_grid);
 

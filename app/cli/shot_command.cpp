@@ -2,12 +2,13 @@
 // Every check that can fail runs before the simulation does, so bad input costs nothing and
 // leaves nothing behind; the PNG itself is written to a temp file and renamed.
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/int_option.h"
 #include "cli/scene_options.h"
+#include "drape/printable.h"
 #include "platform/osmesa_platform.h"
 #include "viewer/still.h"
 
@@ -39,19 +40,14 @@ int fail(const std::string& message) {
 Result<std::pair<int, int>> parse_size(const std::string& text) {
     using R = Result<std::pair<int, int>>;
     const std::string why = "--size must be WxH with each side 1.." + std::to_string(kMaxOffscreenSize) +
-                            " (got '" + text + "')";
+                            " (got " + drape::quoted(text) + ")";
     const size_t x = text.find_first_of("xX");
-    if (x == std::string::npos || x == 0 || x + 1 >= text.size()) return R::failure(why);
-    long v[2] = {0, 0};
-    const std::string parts[2] = {text.substr(0, x), text.substr(x + 1)};
-    for (int i = 0; i < 2; ++i) {
-        if (parts[i].size() > 6) return R::failure(why);
-        for (char c : parts[i])
-            if (c < '0' || c > '9') return R::failure(why);
-        v[i] = std::strtol(parts[i].c_str(), nullptr, 10);
-        if (v[i] < 1 || v[i] > kMaxOffscreenSize) return R::failure(why);
-    }
-    return std::make_pair(static_cast<int>(v[0]), static_cast<int>(v[1]));
+    if (x == std::string::npos) return R::failure(why);
+    long long w = 0, h = 0;
+    if (!parse_decimal(text.substr(0, x), 1, kMaxOffscreenSize, w).empty() ||
+        !parse_decimal(text.substr(x + 1), 1, kMaxOffscreenSize, h).empty())
+        return R::failure(why);
+    return std::make_pair(static_cast<int>(w), static_cast<int>(h));
 }
 
 int run_shot(const ShotOptions& o) {

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/int_option.h"
 #include "cli/scene_options.h"
 #include "drape/scene.h"
 #include "platform/glfw_platform.h"
@@ -133,8 +134,8 @@ void register_view_command(CLI::App& root, int& exit_code) {
     CLI::App* cmd = root.add_subcommand("view", "open the viewer window (the default command)");
     add_scene_options(cmd, *opts);
     cmd->add_option("--screenshot", vo->screenshot, "with --frames: save the last frame as PNG");
-    cmd->add_option("--width", vo->width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
-    cmd->add_option("--height", vo->height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
+    add_int_option(cmd, "--width", vo->width, "window width")->check(CLI::Range(64, 8192));
+    add_int_option(cmd, "--height", vo->height, "window height")->check(CLI::Range(64, 8192));
     cmd->add_flag("--realtime", vo->realtime, "with --frames: pace in real time (default: one sim frame per frame)");
     cmd->add_flag("--wireframe", vo->wireframe, "start in wireframe");
     cmd->add_flag("--pass-view", vo->pass_view, "start painting constraints by solver pass");

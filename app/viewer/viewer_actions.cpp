@@ -1,7 +1,9 @@
 // Applying what the panels, keys and mouse asked for. Runs only while the solver is idle.
 #include <algorithm>
 #include <cmath>
+#include <new>
 
+#include "drape/out_of_memory.h"
 #include "drape/pick.h"
 #include "drape/scene.h"
 #include "viewer/viewer_app_impl.h"
@@ -116,9 +118,14 @@ Status ViewerApp::Impl::rebuild(const SceneDesc& scene) {
     next_scene.solve.backend = sim->solver().info().name;
     next_scene.solve.options = config.scene.solve.options;
     std::vector<std::string> warnings;
-    Result<ClothModel> cloth = build_cloth(next_scene, &warnings);
-    if (!cloth) return Status::failure(cloth.error());
-    auto next = create_simulation(next_scene, cloth.take());
+    Result<std::unique_ptr<Simulation>> next = Result<std::unique_ptr<Simulation>>::failure("");
+    try {  // out of memory keeps the running cloth
+        Result<ClothModel> cloth = build_cloth(next_scene, &warnings);
+        if (!cloth) return Status::failure(cloth.error());
+        next = create_simulation(next_scene, cloth.take());
+    } catch (const std::bad_alloc& e) {
+        return Status::failure(out_of_memory_line(e));
+    }
     if (!next) return Status::failure(next.error());
     sim = next.take();
     ui.scene = next_scene;

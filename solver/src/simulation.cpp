@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <exception>
+#include <new>
 #include <string>
 
+#include "drape/out_of_memory.h"
 #include "drape/tunables.h"
 
 namespace drape {
@@ -47,6 +49,17 @@ SimResult Simulation::create(ClothModel model, const SimParams& params, const st
     Result<std::unique_ptr<Solver>> solver = create_solver(backend, options);
     if (!solver) return SimResult::failure(solver.error());
 
+    const size_t particles = model.positions.size(), constraints = model.constraints.size();
+    try {
+        return setup(std::move(model), params, solver.take(), backend, mode, hybrid_fraction);
+    } catch (const std::bad_alloc&) {  // not an error result: the same cloth fits a bigger machine
+        throw OutOfMemory("out of memory setting up the " + backend + " backend for " + std::to_string(particles) +
+                          " particles and " + std::to_string(constraints) + " constraints");
+    }
+}
+
+SimResult Simulation::setup(ClothModel model, const SimParams& params, std::unique_ptr<Solver> solver,
+                            const std::string& backend, SolveMode mode, float hybrid_fraction) {
     std::unique_ptr<Simulation> sim(new Simulation());
     sim->model_ = std::move(model);
     sim->params_ = params;
@@ -54,11 +67,13 @@ SimResult Simulation::create(ClothModel model, const SimParams& params, const st
     sim->coloring_ = color_constraints(sim->model_);
     sim->max_valence_ = drape::max_valence(sim->model_);
     sim->plan_ = make_plan(sim->model_, sim->coloring_, mode, hybrid_fraction);
-    sim->solver_ = solver.take();
+    sim->solver_ = std::move(solver);
     try {
         sim->solver_->load(sim->model_, sim->plan_, sim->params_);
+    } catch (const std::bad_alloc&) {
+        throw;  // out of memory is create()'s to report
     } catch (const std::exception& e) {  // e.g. a GPU out of memory
-        return SimResult::failure(std::string("the ") + backend + " backend could not load the cloth: " + e.what());
+        return SimResult::failure("the " + backend + " backend could not load the cloth: " + e.what());
     }
     sim->inv_mass_ = sim->model_.inv_mass;
     sim->free_mass_ = free_masses(sim->model_);

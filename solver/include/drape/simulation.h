@@ -22,6 +22,7 @@ namespace drape {
 class Simulation {
 public:
     /// Colors the model, builds the plan for `mode` and loads it into a new `backend` solver.
+    /// Out of host memory throws OutOfMemory (drape/out_of_memory.h) naming the cloth's size.
     static Result<std::unique_ptr<Simulation>> create(ClothModel model, const SimParams& params,
                                                       const std::string& backend, SolveMode mode,
                                                       const SolverOptions& options = {},
@@ -87,6 +88,10 @@ public:
 
 private:
     Simulation() = default;
+    /// create() after the checks: the coloring, plan and solver load.
+    static Result<std::unique_ptr<Simulation>> setup(ClothModel model, const SimParams& params,
+                                                     std::unique_ptr<Solver> solver, const std::string& backend,
+                                                     SolveMode mode, float hybrid_fraction);
     void rebuild_plan();
 
     ClothModel model_;

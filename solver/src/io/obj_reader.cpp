@@ -18,7 +18,7 @@
 
 #include "drape/mesh.h"
 #include "io/obj_text.h"
-#include "io/printable.h"
+#include "drape/printable.h"
 
 namespace drape {
 namespace {

@@ -9,7 +9,7 @@
 #include <system_error>
 #include <vector>
 
-#include "io/printable.h"
+#include "drape/printable.h"
 
 namespace drape {
 namespace {

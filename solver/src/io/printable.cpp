@@ -1,4 +1,4 @@
-#include "io/printable.h"
+#include "drape/printable.h"
 
 #include <cstdint>
 #include <cstdio>

@@ -1,4 +1,5 @@
-// Text from files and paths made safe for a one-line message on a terminal.
+// Text from files, paths and command lines made safe for a one-line message on a terminal.
+// Defined in drape_io.
 #pragma once
 
 #include <cstddef>
