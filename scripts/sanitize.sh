@@ -17,8 +17,9 @@ stages=("$@")
 # solver runs ~5x slower under ASan + UBSan): determinism across thread counts
 # (the OpenMP paths run under TSan below, and in every other omp test), the viewer's 300-frame
 # runs in each mode (viewer.input and shot.smoke_view drive the same window loop), and the
-# 180-frame goldens (the 0- and 60-frame goldens render with the same code).
-ASAN_SKIP='^(Determinism\.SameHashAcrossRunsAndThreadCounts|MeshDeterminism\.SameStateOnAnyThreadCount|viewer\.run_.*|shot\..*_f180)$'
+# 180-frame goldens (the 0- and 60-frame goldens render with the same code). cli_memory_limit
+# runs under `ulimit -v`, which ASan's terabytes of shadow memory cannot start in.
+ASAN_SKIP='^(Determinism\.SameHashAcrossRunsAndThreadCounts|MeshDeterminism\.SameStateOnAnyThreadCount|viewer\.run_.*|shot\..*_f180|cli_memory_limit)$'
 # TSan: the core tests that step the omp backend (with 2+ threads; under TSan a step is ~20x
 # slower, so the larger determinism and convergence runs are left to the plain suite).
 TSAN_TESTS='^(Interaction\..*|DragBadInput\..*|Determinism\.(NormalsAgreeBitwiseAcrossBackends|HashChangesWhenTheStateDoes)|sanitizer\..*)$'

@@ -19,6 +19,10 @@ gtest_discover_tests(drape_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_tests
   COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh)
+# Out of memory under `ulimit -v` (exit 3, one line); not in the sanitizer stages.
+add_test(NAME cli_memory_limit
+  COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory_limit.sh)
 
 # Fragments owned by the other parts of the project.
 include(${CMAKE_CURRENT_SOURCE_DIR}/mesh_tests.cmake OPTIONAL)

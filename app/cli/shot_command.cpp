@@ -9,6 +9,7 @@
 #include "cli/int_option.h"
 #include "cli/scene_options.h"
 #include "drape/printable.h"
+#include "platform/frame_memory.h"
 #include "platform/osmesa_platform.h"
 #include "viewer/still.h"
 
@@ -32,9 +33,9 @@ struct ShotOptions {
     bool quiet = false;
 };
 
-int fail(const std::string& message) {
+int fail(const std::string& message, int code = kExitBadInput) {
     std::fprintf(stderr, "drape shot: %s\n", message.c_str());
-    return 2;
+    return code;
 }
 
 Result<std::pair<int, int>> parse_size(const std::string& text) {
@@ -51,16 +52,21 @@ Result<std::pair<int, int>> parse_size(const std::string& text) {
 }
 
 int run_shot(const ShotOptions& o) {
-    auto size = parse_size(!o.size.empty() ? o.size : o.view.ui ? kDefaultUiShotSize : kDefaultShotSize);
+    const std::string size_text = !o.size.empty() ? o.size : o.view.ui ? kDefaultUiShotSize : kDefaultShotSize;
+    auto size = parse_size(size_text);
     if (!size) return fail(size.error());
     Status writable = check_writable(o.out);
     if (!writable.ok()) return fail(writable.error);
+    const auto [width, height] = size.value();
+    Status memory = check_frame_memory(width, height, kOffscreenFrameBytesPerPixel + kScreenshotBytesPerPixel,
+                                       "--size " + size_text);
+    if (!memory.ok()) return fail(memory.error, kExitOutOfMemory);
     Result<SceneDesc> scene = scene_from_options(o.scene, kDefaultShotGrid);
     if (!scene) return fail(scene.error());
     Result<ClothModel> cloth = build_cloth(scene.value());
     if (!cloth) return fail(cloth.error());
     // The context before the simulation: a machine without OSMesa fails in milliseconds.
-    auto platform = OsmesaPlatform::create(size.value().first, size.value().second);
+    auto platform = OsmesaPlatform::create(width, height);
     if (!platform) return fail(platform.error());
     std::string note;
     auto sim = create_simulation(scene.value(), cloth.take(), &note);

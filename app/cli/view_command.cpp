@@ -7,6 +7,7 @@
 #include "cli/int_option.h"
 #include "cli/scene_options.h"
 #include "drape/scene.h"
+#include "platform/frame_memory.h"
 #include "platform/glfw_platform.h"
 #include "viewer/viewer_app.h"
 
@@ -40,9 +41,9 @@ const char* kHeadlessHint = "use the headless commands instead: drape run, drape
 /// 1 on 2 cores, docs/BENCHMARKS.md, "Viewer").
 int default_viewer_threads() { return 0; }
 
-int fail(const std::string& why, const char* hint = nullptr) {
+int fail(const std::string& why, const char* hint = nullptr, int code = kExitBadInput) {
     std::cerr << "drape view: " << why << (hint ? std::string("; ") + hint : "") << "\n";
-    return 2;
+    return code;
 }
 
 /// The scene of the options. The default grid depends on where it will run: the seed's
@@ -87,6 +88,10 @@ int run_view(const SceneOptions& opts, const ViewOptions& vo) {
         Status writable = check_writable(vo.screenshot);
         if (!writable.ok()) return fail(writable.error);
     }
+    const int per_pixel = kWindowFrameBytesPerPixel + (vo.screenshot.empty() ? 0 : kScreenshotBytesPerPixel);
+    Status memory = check_frame_memory(vo.width, vo.height, per_pixel,
+                                       "a " + std::to_string(vo.width) + "x" + std::to_string(vo.height) + " window");
+    if (!memory.ok()) return fail(memory.error, nullptr, kExitOutOfMemory);
     std::vector<std::string> warnings;
     Result<ClothModel> cloth = build_cloth(scene.value(), &warnings);
     if (!cloth) return fail(cloth.error());

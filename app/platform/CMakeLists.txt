@@ -1,7 +1,7 @@
 # The platform backends, side by side: each makes a GL 3.3 core context current and feeds input.
 #   drape_platform_glfw    a window (GLFW and ImGui's GLFW backend)
 #   drape_platform_osmesa  an off-screen buffer (OSMesa; input set by the caller)
-add_library(drape_platform STATIC imgui_input.cpp)
+add_library(drape_platform STATIC imgui_input.cpp frame_memory.cpp)
 target_include_directories(drape_platform PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(drape_platform PUBLIC drape_solver PkgConfig::DRAPE_IMGUI PRIVATE drape_warnings)
 

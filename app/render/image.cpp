@@ -6,9 +6,12 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <new>
 
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "drape/out_of_memory.h"
 
 namespace drape {
 
@@ -59,9 +62,11 @@ Status write_png_atomic(const std::string& path, const Image& img) {
         return Status::failure("internal: image buffer does not match its size");
     std::vector<uint8_t> png;
     png.reserve(img.rgba.size() / 4);
+    // With a valid image stb fails only when its buffers cannot be allocated.
     if (!stbi_write_png_to_func(append_bytes, &png, img.width, img.height, 4, img.rgba.data(),
                                 img.width * 4) || png.empty())
-        return Status::failure("cannot encode PNG for " + path);
+        throw OutOfMemory("out of memory encoding the " + std::to_string(img.width) + "x" +
+                          std::to_string(img.height) + " PNG for " + path);
 
     const std::string tmp = temp_name(path);
     FILE* f = std::fopen(tmp.c_str(), "wb");

@@ -24,7 +24,8 @@ void flip_rows(Image& img);
 Status check_writable(const std::string& path);
 
 /// Encodes the image as PNG and writes it to a temporary file next to `path`, then renames it
-/// over `path`: readers never see a half-written file. On failure nothing is left behind.
+/// over `path`: readers never see a half-written file. On failure nothing is left behind; out
+/// of memory while encoding throws OutOfMemory.
 Status write_png_atomic(const std::string& path, const Image& img);
 
 }  // namespace drape

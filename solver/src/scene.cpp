@@ -2,9 +2,12 @@
 // file, and the solver library itself has no file dependencies.
 #include "drape/scene.h"
 
+#include <new>
 #include <utility>
 
 #include "drape/mesh.h"
+#include "drape/out_of_memory.h"
+#include "drape/printable.h"
 
 namespace drape {
 
@@ -13,11 +16,21 @@ Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>*
         MeshOptions mo;
         mo.width = scene.mesh_width;
         mo.pins = scene.pins;
-        return load_obj_cloth(scene.mesh_path, mo, warnings);
+        try {
+            return load_obj_cloth(scene.mesh_path, mo, warnings);
+        } catch (const std::bad_alloc&) {
+            throw OutOfMemory("out of memory reading the mesh " + quoted(scene.mesh_path, 200));
+        }
     }
-    Result<ClothModel> m = build_grid(scene.grid);
-    if (m) apply_pins(m.value(), scene.pins);
-    return m;
+    try {
+        Result<ClothModel> m = build_grid(scene.grid);
+        if (m) apply_pins(m.value(), scene.pins);
+        return m;
+    } catch (const std::bad_alloc&) {
+        const GridSpec& g = scene.grid;
+        throw OutOfMemory("out of memory building the " + std::to_string(g.nx) + "x" + std::to_string(g.ny) +
+                          " grid (" + std::to_string((g.nx + 1LL) * (g.ny + 1LL)) + " particles)");
+    }
 }
 
 Result<std::unique_ptr<Simulation>> create_simulation(const SceneDesc& scene, ClothModel cloth,

@@ -20,6 +20,7 @@ expect_refused() {
   if [ "$lines" -ne 1 ]; then bad "$what: $lines stderr lines, want 1 ($*)"; cat "$tmp/err"; return; fi
   if [ -s "$tmp/out" ]; then bad "$what: printed to stdout ($*)"; return; fi
   if ! grep -qiF -- "$needle" "$tmp/err"; then bad "$what: stderr lacks '$needle' ($*)"; cat "$tmp/err"; return; fi
+  if tr -d '\n' <"$tmp/err" | LC_ALL=C grep -q '[[:cntrl:]]'; then bad "$what: control bytes on stderr ($*)"; return; fi
   ok
 }
 assets=$(cd "$(dirname "$0")/../../assets" && pwd)
@@ -114,6 +115,43 @@ expect_refused "tiny dt" "substep" run --grid 4 --dt 1e-30
 expect_refused "bench takes no --grid" "grid" bench --grid 7
 if [ -z "$(command -v nvidia-smi)" ] || ! nvidia-smi -L >/dev/null 2>&1; then
   expect_refused "cuda asked explicitly without a GPU" "cuda" run --backend cuda --grid 4 --frames 1
+fi
+
+# Integer options are decimal only, every command's: no octal, hex, sign, space or exponent; empty refused.
+for v in 0x10 "" " 5" +5 1e3 5.0 0b11 - 99999999999; do
+  expect_refused "frames '$v'" "--frames" run --grid 4 --frames "$v"
+done
+expect_refused "empty threads" "--threads" run --grid 4 --frames 1 --threads ""
+expect_refused "empty threads (=)" "--threads" run --grid 4 --frames 1 --threads=
+expect_refused "hex substeps" "--substeps" run --grid 4 --substeps 0x1e
+expect_refused "bench hex warmup" "--warmup" bench --backends serial --modes jacobi --grids 4 --warmup 0x2
+expect_refused "bench empty frames" "--frames" bench --backends serial --modes jacobi --grids 4 --frames ""
+expect_refused "grid hex" "--grid" run --grid 0x10
+# Leading zeros are decimal: 010 is ten frames (base auto-detection read it as eight).
+"$bin" run --grid 4 --frames 010 --backend serial --json 2>/dev/null | grep -q '"frames":10,' && ok || bad "--frames 010 is 10"
+"$bin" run --grid 4 --frames=-0 --backend serial --json 2>/dev/null | grep -q '"frames":0,' && ok || bad "--frames=-0 is 0"
+"$bin" bench --backends serial --modes jacobi --grids 4 --frames 2 --warmup 010 2>/dev/null | grep -q '"warmup":10' &&
+  ok || bad "--warmup 010 is 10"
+# What a message echoes of a value is escaped and cut (expect_refused checks for control bytes).
+expect_refused "escape in a mode" "unknown mode" run --mode $'x\e]0;title\a'
+expect_refused "escape in a backend" "unknown backend" run --backend $'\e[2J'
+expect_refused "escape in a number" "--frames" run --frames $'1\e[2J'
+expect_refused "long grid" "--grid" run --grid "$(printf 'x%.0s' $(seq 1 5000))"
+[ "$(wc -c <"$tmp/err")" -lt 300 ] && ok || bad "long --grid echoed at length: $(wc -c <"$tmp/err") bytes"
+
+# The view and shot commands where built: their integer options, and output paths checked
+# before anything is simulated (a million frames of a 300x300 grid would take hours).
+if "$bin" view --help 2>/dev/null | grep -q -- --width; then
+  expect_refused "view hex width" "--width" view --width 0x400
+  expect_refused "view empty height" "--height" view --height ""
+  expect_refused "view screenshot into a missing directory" "cannot write" \
+    view --grid 300 --frames 1000000 --screenshot /nonexistent/x.png
+  expect_refused "shot out into a missing directory" "cannot write" \
+    shot --grid 300 --frames 1000000 --out /nonexistent/x.png
+  expect_refused "shot hex size" "--size" shot --size 0x40x30 --out "$tmp/s.png"
+  "$bin" shot --grid 4 --frames 1 --backend serial --size 064x048 --out "$tmp/s.png" -q 2>/dev/null &&
+    python3 -c 'import struct,sys; d=open(sys.argv[1],"rb").read(24); assert struct.unpack(">II", d[16:24]) == (64, 48)' \
+      "$tmp/s.png" && ok || bad "shot --size 064x048 is 64x48"
 fi
 
 echo "$pass passed, $fail failed"

@@ -18,3 +18,4 @@ function(drape_fuzz_target name)
 endfunction()
 
 drape_fuzz_target(fuzz_obj drape_io)
+drape_fuzz_target(fuzz_cli drape_cli)

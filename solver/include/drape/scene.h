@@ -62,7 +62,8 @@ struct SceneDesc {
 };
 
 /// The cloth of a scene: the grid, or the mesh read from mesh_path, with its pins. Mesh repairs
-/// go to `warnings`. Fails with one line (bad grid size, unreadable or unusable mesh).
+/// go to `warnings`. Fails with one line (bad grid size, unreadable or unusable mesh); out of
+/// memory throws OutOfMemory naming the grid or the file.
 /// Defined in drape_io (it reads files).
 Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>* warnings = nullptr);
 

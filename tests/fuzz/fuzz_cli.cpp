@@ -1,0 +1,138 @@
+// libFuzzer target: any bytes as a command line (arguments split at NUL bytes, as argv cannot
+// hold one) through the scene options every command shares: CLI11's parse with the decimal
+// integer options, then scene_from_options. Beyond the sanitizers it checks what the parser
+// promises: only CLI11 parse errors are thrown; every message is one printable line of bounded
+// length once main has made it printable (CLI11's) or as it comes (scene_from_options'); an
+// integer option reads a decimal spelling of its value and nothing else; an accepted scene
+// holds values inside every documented range.
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/scene_options.h"
+#include "drape/printable.h"
+
+namespace {
+
+using drape::SceneOptions;
+
+void require(bool ok, const char* what, const std::string& detail) {
+    if (ok) return;
+    std::fprintf(stderr, "fuzz_cli: %s: %.300s\n", what, detail.c_str());
+    std::abort();
+}
+
+// One line, no control byte, short: what a terminal may be shown.
+void check_message(const std::string& m) {
+    require(!m.empty() && m.size() < 400, "message empty or too long", m);
+    for (unsigned char c : m) require(c >= 0x20 && c != 0x7F, "control byte in a message", m);
+}
+
+// The reference reading of a decimal int, written apart from parse_decimal.
+bool reference_decimal(const std::string& s, long long& out) {
+    const size_t from = !s.empty() && s[0] == '-' ? 1 : 0;
+    if (s.size() == from || s.size() - from > 30) return false;
+    long long v = 0;
+    for (size_t i = from; i < s.size(); ++i) {
+        if (s[i] < '0' || s[i] > '9') return false;
+        v = v * 10 + (s[i] - '0');
+        if (v > (1LL << 40)) return false;  // far outside int either way
+    }
+    out = from ? -v : v;
+    return out >= INT32_MIN && out <= INT32_MAX;
+}
+
+struct IntOption {
+    const char* name;
+    int SceneOptions::*field;
+};
+const IntOption kIntOptions[] = {
+    {"--frames", &SceneOptions::frames}, {"--substeps", &SceneOptions::substeps}, {"--threads", &SceneOptions::threads}};
+
+// The values the command line gives each option, read as CLI11 reads them: "--name=V", or
+// "--name" taking the next argument whatever it is; "--" ends the options.
+std::vector<std::pair<std::string, std::string>> option_values(const std::vector<std::string>& args,
+                                                                const CLI::App& app) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a == "--") break;
+        const size_t eq = a.find('=');
+        if (a.rfind("--", 0) == 0 && eq != std::string::npos) {
+            out.emplace_back(a.substr(0, eq), a.substr(eq + 1));
+            continue;
+        }
+        const CLI::Option* o = a.rfind("--", 0) == 0 ? app.get_option_no_throw(a) : nullptr;
+        if (o && o->get_type_size() > 0 && i + 1 < args.size()) out.emplace_back(a, args[++i]);
+    }
+    return out;
+}
+
+// Each integer option that left its default was given a decimal spelling of its value, and a
+// value that is not decimal never parses.
+void check_int_options(const std::vector<std::pair<std::string, std::string>>& given, const SceneOptions& parsed,
+                       bool ok) {
+    const SceneOptions defaults;
+    for (const IntOption& o : kIntOptions) {
+        bool spelled = false;
+        for (const auto& [name, value] : given) {
+            if (name != o.name) continue;
+            long long v = 0;
+            const bool decimal = reference_decimal(value, v);
+            require(!ok || decimal, "a non-decimal value was accepted", name + " " + value);
+            spelled = spelled || (decimal && v == parsed.*o.field);
+        }
+        if (ok && parsed.*o.field != defaults.*o.field)
+            require(spelled, "an integer option holds a value nobody spelled", o.name);
+    }
+}
+
+void check_scene(const SceneOptions& o, const drape::SceneDesc& s) {
+    require(drape::validate_params(s.params).empty(), "accepted invalid parameters", drape::validate_params(s.params));
+    require(s.grid.nx >= 1 && s.grid.ny >= 1, "grid side below 1", o.grid);
+    require((s.grid.nx + 1LL) * (s.grid.ny + 1LL) <= drape::kMaxParticles, "grid above the particle limit", o.grid);
+    require(s.grid.spacing >= 1e-4f && s.grid.spacing <= 1.0f, "spacing out of range", std::to_string(o.spacing));
+    require(o.frames >= 0 && o.frames <= drape::kMaxFrames, "frames out of range", std::to_string(o.frames));
+    require(s.solve.options.threads >= 0 && s.solve.options.threads <= 1024, "threads out of range",
+            std::to_string(o.threads));
+    require(s.solve.hybrid_fraction >= 0.0f && s.solve.hybrid_fraction <= 1.0f, "hybrid fraction out of range",
+            std::to_string(o.hybrid_fraction));
+    require(drape::check_backend_option(s.solve.backend).empty(), "accepted an unknown backend", s.solve.backend);
+    require(o.mesh.empty() || s.mesh_path == o.mesh, "mesh path changed", o.mesh);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    std::vector<std::string> args(1);
+    for (size_t i = 0; i < size; ++i) {
+        if (data[i] == 0) args.emplace_back();
+        else args.back().push_back(static_cast<char>(data[i]));
+    }
+    if (args.size() > 64) return 0;  // a command line, not a file
+    std::vector<const char*> argv = {"drape"};
+    for (const std::string& a : args) argv.push_back(a.c_str());
+
+    CLI::App app{"fuzz"};
+    SceneOptions opts;
+    drape::add_scene_options(&app, opts);
+    bool parsed = true;
+    try {
+        app.parse(static_cast<int>(argv.size()), argv.data());
+    } catch (const CLI::ParseError& e) {  // --help included; main prints these through printable()
+        check_message(drape::printable(e.what(), 300));
+        parsed = false;
+    }
+    check_int_options(option_values(args, app), opts, parsed);
+    if (!parsed) return 0;
+    drape::Result<drape::SceneDesc> scene = drape::scene_from_options(opts, 8);
+    if (!scene) check_message(scene.error());
+    else check_scene(opts, scene.value());
+    return 0;
+}
