@@ -45,7 +45,8 @@ void add_scene_options(CLI::App* cmd, SceneOptions& opts);
 Result<GridSpec> parse_grid(const std::string& text, int default_n);
 
 /// The scene the options describe, every value checked: fails with one line naming the option
-/// (the caller prints it and exits 2); what it echoes of the values is quoted and cut short. `default_grid` is used when --grid and --mesh are absent.
+/// (the caller prints it and exits 2); what it echoes of the values is quoted and cut short.
+/// `default_grid` is used when --grid and --mesh are absent.
 /// Builds nothing: build_cloth(scene) reads a mesh, create_simulation starts the solver.
 Result<SceneDesc> scene_from_options(const SceneOptions& opts, int default_grid);
 

@@ -90,7 +90,7 @@ int run_view(const SceneOptions& opts, const ViewOptions& vo) {
     }
     const int per_pixel = kWindowFrameBytesPerPixel + (vo.screenshot.empty() ? 0 : kScreenshotBytesPerPixel);
     Status memory = check_frame_memory(vo.width, vo.height, per_pixel,
-                                       "a " + std::to_string(vo.width) + "x" + std::to_string(vo.height) + " window");
+                                       "the " + std::to_string(vo.width) + "x" + std::to_string(vo.height) + " window");
     if (!memory.ok()) return fail(memory.error, nullptr, kExitOutOfMemory);
     std::vector<std::string> warnings;
     Result<ClothModel> cloth = build_cloth(scene.value(), &warnings);

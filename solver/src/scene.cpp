@@ -2,7 +2,9 @@
 // file, and the solver library itself has no file dependencies.
 #include "drape/scene.h"
 
+#include <filesystem>
 #include <new>
+#include <system_error>
 #include <utility>
 
 #include "drape/mesh.h"
@@ -19,7 +21,10 @@ Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>*
         try {
             return load_obj_cloth(scene.mesh_path, mo, warnings);
         } catch (const std::bad_alloc&) {
-            throw OutOfMemory("out of memory reading the mesh " + quoted(scene.mesh_path, 200));
+            std::error_code ec;
+            const auto bytes = std::filesystem::file_size(scene.mesh_path, ec);
+            throw OutOfMemory("out of memory reading the mesh " + quoted(scene.mesh_path, 200) +
+                              (ec ? std::string() : " (" + std::to_string(bytes) + " bytes)"));
         }
     }
     try {
