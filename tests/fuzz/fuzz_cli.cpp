@@ -28,9 +28,12 @@ void require(bool ok, const char* what, const std::string& detail) {
     std::abort();
 }
 
-// One line, no control byte, short: what a terminal may be shown.
+// One line, no control byte, short: what a terminal may be shown. Short in characters, as
+// printable() cuts: an argument of CJK letters is kept as letters (3 bytes each).
 void check_message(const std::string& m) {
-    require(!m.empty() && m.size() < 400, "message empty or too long", m);
+    const size_t chars = static_cast<size_t>(
+        std::count_if(m.begin(), m.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+    require(!m.empty() && chars < 400, "message empty or too long", m);
     for (unsigned char c : m) require(c >= 0x20 && c != 0x7F, "control byte in a message", m);
 }
 
