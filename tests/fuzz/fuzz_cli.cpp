@@ -59,7 +59,7 @@ const IntOption kIntOptions[] = {
     {"--frames", &SceneOptions::frames}, {"--substeps", &SceneOptions::substeps}, {"--threads", &SceneOptions::threads}};
 
 // The values the command line gives each option, read as CLI11 reads them: "--name=V", or
-// "--name" taking the next argument whatever it is; "--" ends the options.
+// "--name" (and "--name=") taking the next argument whatever it is; "--" ends the options.
 std::vector<std::pair<std::string, std::string>> option_values(const std::vector<std::string>& args,
                                                                 const CLI::App& app) {
     std::vector<std::pair<std::string, std::string>> out;
@@ -67,12 +67,13 @@ std::vector<std::pair<std::string, std::string>> option_values(const std::vector
         const std::string& a = args[i];
         if (a == "--") break;
         const size_t eq = a.find('=');
-        if (a.rfind("--", 0) == 0 && eq != std::string::npos) {
+        if (a.rfind("--", 0) == 0 && eq != std::string::npos && eq + 1 < a.size()) {
             out.emplace_back(a.substr(0, eq), a.substr(eq + 1));
             continue;
         }
-        const CLI::Option* o = a.rfind("--", 0) == 0 ? app.get_option_no_throw(a) : nullptr;
-        if (o && o->get_type_size() > 0 && i + 1 < args.size()) out.emplace_back(a, args[++i]);
+        const std::string name = a.substr(0, eq);
+        const CLI::Option* o = a.rfind("--", 0) == 0 ? app.get_option_no_throw(name) : nullptr;
+        if (o && o->get_type_size() > 0 && i + 1 < args.size()) out.emplace_back(name, args[++i]);
     }
     return out;
 }
