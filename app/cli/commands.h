@@ -3,6 +3,8 @@
 // 3 out of memory (main turns a std::bad_alloc from anywhere into it).
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace drape {
@@ -20,6 +22,8 @@ void register_bench_command(CLI::App& root, int& exit_code);
 void register_view_command(CLI::App& root, int& exit_code);
 /// `drape shot`: render off-screen through OSMesa (a stub in builds without the viewer).
 void register_shot_command(CLI::App& root, int& exit_code);
+/// "drape 0.1.0 (CUDA backend: built; viewer: built)": what --version prints on every command.
+std::string version_text();
 /// What `drape` with no subcommand does: the viewer where built, else an explanation.
 int run_default_command(int& exit_code);
 

@@ -1,6 +1,7 @@
 #include "drape/simulation.h"
 
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <new>
 #include <string>
@@ -38,6 +39,14 @@ bool finite_ray(const Ray& r) {
 
 }  // namespace
 
+std::string out_of_memory_message(long long particles, long long constraints) {
+    const double gb = static_cast<double>(constraints * kBytesPerConstraint) / 1e9;
+    char size[32];
+    std::snprintf(size, sizeof size, "%.2g", gb);
+    return "out of memory: a cloth of " + std::to_string(particles) + " particles and " +
+           std::to_string(constraints) + " constraints needs about " + size + " GB";
+}
+
 SimResult Simulation::create(ClothModel model, const SimParams& params, const std::string& backend,
                              SolveMode mode, const SolverOptions& options, float hybrid_fraction) {
     std::string err = validate_model(model);
@@ -49,12 +58,11 @@ SimResult Simulation::create(ClothModel model, const SimParams& params, const st
     Result<std::unique_ptr<Solver>> solver = create_solver(backend, options);
     if (!solver) return SimResult::failure(solver.error());
 
-    const size_t particles = model.positions.size(), constraints = model.constraints.size();
+    const long long particles = model.num_particles(), constraints = model.num_constraints();
     try {
         return setup(std::move(model), params, solver.take(), backend, mode, hybrid_fraction);
     } catch (const std::bad_alloc&) {  // not an error result: the same cloth fits a bigger machine
-        throw OutOfMemory("out of memory setting up the " + backend + " backend for " + std::to_string(particles) +
-                          " particles and " + std::to_string(constraints) + " constraints");
+        throw OutOfMemory(out_of_memory_message(particles, constraints));
     }
 }
 
@@ -83,11 +91,16 @@ SimResult Simulation::setup(ClothModel model, const SimParams& params, std::uniq
 Status Simulation::step(int frames) {
     for (int f = 0; f < frames; ++f) {
         if (grabbed_ >= 0) solver_->set_particle(grabbed_, grab_target_, 0.0f);
+        solver_->save_checkpoint();
         solver_->step(1);
-        ++frame_;
-        if (!solver_->finite())
+        if (!solver_->finite()) {
+            solver_->restore_checkpoint();
             return Status::failure("the simulation became non-finite (NaN or infinity) at frame " +
-                                   std::to_string(frame_));
+                                   std::to_string(frame_ + 1) + " (mode " + to_string(plan_.mode) + ", backend " +
+                                   solver_->info().name + "); the state of frame " + std::to_string(frame_) +
+                                   " is kept");
+        }
+        ++frame_;
     }
     return Status::success();
 }
@@ -141,7 +154,9 @@ Status Simulation::set_backend(const std::string& backend, const SolverOptions& 
     try {
         s->load(model_, plan_, params_);
         s->set_state(state);
-    } catch (const std::exception& e) {  // the old solver stays in charge
+    } catch (const std::bad_alloc&) {  // the old solver stays in charge
+        return Status::failure(out_of_memory_message(model_.num_particles(), model_.num_constraints()));
+    } catch (const std::exception& e) {
         return Status::failure(std::string("the ") + backend + " backend could not take the cloth: " + e.what());
     }
     solver_ = std::move(s);

@@ -29,7 +29,7 @@ expect_oom() {
 
 # A 2000x2000 grid: 4 million particles, 24 million constraints. Under 600 MB building the
 # grid fails; under 1.6 GB the grid fits and setting up the solver does not.
-expect_oom "grid build" 600000 "2000x2000 grid" run --grid 2000 --frames 1 --backend serial
+expect_oom "grid build" 600000 "4004001 particles" run --grid 2000 --frames 1 --backend serial
 expect_oom "solver setup" 1600000 "4004001 particles" run --grid 2000 --frames 1 --backend serial
 
 if "$bin" shot --help 2>/dev/null | grep -q -- --size; then

@@ -99,8 +99,8 @@ expect_refused "threads negative" "--threads" run --threads -2
 expect_refused "jacobi scale nan" "--jacobi-scale" run --jacobi-scale nan
 expect_refused "hybrid fraction" "--hybrid-fraction" run --hybrid-fraction 2
 expect_refused "pins" "--pins" run --pins all
-expect_refused "spacing negative" "--spacing must" run --spacing -1
-expect_refused "spacing nan" "--spacing must" run --spacing nan
+expect_refused "spacing negative" "--spacing: the grid spacing must" run --spacing -1
+expect_refused "spacing nan" "--spacing: the grid spacing must" run --spacing nan
 expect_refused "mesh missing" "none.obj" run --mesh "$tmp/none.obj"
 expect_refused "bench bad backend" "metal" bench --backends omp,metal
 expect_refused "bench bad mode" "foo" bench --modes jacobi,foo
@@ -113,8 +113,57 @@ expect_refused "frames above the cap" "--frames" run --frames 2000000
 expect_refused "substeps below float resolution" "substep" run --grid 4 --substeps 300
 expect_refused "tiny dt" "substep" run --grid 4 --dt 1e-30
 expect_refused "bench takes no --grid" "grid" bench --grid 7
+
+# Scene files and exports: refused with one line and exit 2, and nothing left behind.
+out=$tmp/outputs; mkdir -p "$out"
+echo '{"sphere": {"radias": 1}}' >"$tmp/bad_key.json"
+echo '{"sphere": {"radius": -1}}' >"$tmp/bad_value.json"
+echo '{"sphere": {"radius": 1,' >"$tmp/bad_json.json"
+echo '{"step": {"frame_dt": 0.005}}' >"$tmp/short_dt.json"
+echo '{"cloth": {"grid": [6, 6], "spacing": 0.1}, "step": {"substeps": 12}, "solve": {"mode": "jacobi"}}' >"$tmp/small.json"
+expect_refused "scene missing" "no such file" run --scene "$tmp/none.json"
+expect_refused "scene is a folder" "not a regular file" run --scene "$tmp"
+expect_refused "scene empty name" "empty" run --scene ""
+expect_refused "scene unknown key" "unknown key 'sphere.radias'" run --scene "$tmp/bad_key.json"
+expect_refused "scene bad value" "sphere.radius: the sphere radius" run --scene "$tmp/bad_value.json"
+expect_refused "scene not JSON" "not JSON" run --scene "$tmp/bad_json.json"
+expect_refused "option over the file, bad together" "--substeps: the substep" run --scene "$tmp/short_dt.json" --substeps 60
+expect_refused "export obj onto a file" "not a folder" run --grid 4 --frames 2 --export-obj "$tmp/small.json"
+expect_refused "export usd extension" ".usda" run --grid 4 --frames 2 --export-usd "$out/c.usd"
+expect_refused "export usd below a file" "is not a folder" run --grid 4 --frames 2 --export-usd "$tmp/small.json/c.usda"
+expect_refused "every zero" "--every must be >= 1" run --grid 4 --frames 2 --every 0 --export-obj "$out/seq"
+expect_refused "every without export" "--every applies" run --grid 4 --frames 2 --every 2
+expect_refused "nothing to export" "nothing to export" run --grid 4 --frames 1 --every 2 --export-usd "$out/c.usda"
+expect_refused "bad scene with export" "unknown key" run --scene "$tmp/bad_key.json" --export-obj "$out/seq" --export-usd "$out/c.usda"
+expect_refused "bench takes no --scene" "scene" bench --scene "$tmp/small.json"
+[ -z "$(ls -A "$out")" ] && ok || bad "refused runs left files behind: $(ls -A "$out")"
+
+# A scene file sets the scene; options override it; run without --grid says which default it took.
+"$bin" run --scene "$tmp/small.json" --frames 2 --backend serial --json >"$tmp/s.json" 2>/dev/null &&
+  python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["particles"]==49 and r["mode"]=="jacobi" and r["substeps"]==12, r' "$tmp/s.json" \
+  && ok || bad "scene file values"
+"$bin" run --scene "$tmp/small.json" --frames 2 --backend serial --mode coloring --substeps 7 --json >"$tmp/s.json" 2>/dev/null &&
+  python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["mode"]=="coloring" and r["substeps"]==7 and r["particles"]==49, r' "$tmp/s.json" \
+  && ok || bad "options override the scene file"
+"$bin" run --frames 1 --backend serial 2>"$tmp/err" >/dev/null && grep -q "default scene: " "$tmp/err" && ok || bad "run without --grid names its default scene: $(cat "$tmp/err")"
+
+# --version everywhere; bench: a table on a terminal, JSON lines when piped.
+for c in "" run bench view shot; do
+  "$bin" $c --version 2>&1 | grep -q "^drape [0-9]" && ok || bad "--version for '$c'"
+done
+if command -v script >/dev/null; then
+  script -qec "$bin bench --backends serial --modes jacobi --grids 4,6 --frames 1 --warmup 0" /dev/null >"$tmp/table" 2>&1
+  grep -q "ms/frame" "$tmp/table" && [ "$(grep -c '^serial  jacobi' "$tmp/table")" = 2 ] && ! grep -q '{' "$tmp/table" \
+    && ok || bad "bench table on a terminal: $(cat "$tmp/table")"
+  script -qec "$bin bench --json --backends serial --modes jacobi --grids 4 --frames 1 --warmup 0" /dev/null >"$tmp/table" 2>&1
+  grep -q '^{"backend"' "$tmp/table" && ok || bad "bench --json on a terminal"
+fi
+
 if [ -z "$(command -v nvidia-smi)" ] || ! nvidia-smi -L >/dev/null 2>&1; then
   expect_refused "cuda asked explicitly without a GPU" "cuda" run --backend cuda --grid 4 --frames 1
+  if "$bin" --version | grep -q "CUDA backend: built"; then  # the runtime's "driver version is insufficient", in words
+    expect_refused "cuda without a driver" "no NVIDIA GPU or driver found" run --backend cuda --grid 4 --frames 1
+  fi
 fi
 
 # Integer options are decimal only, every command's: no octal, hex, sign, space or exponent; empty refused.
@@ -127,11 +176,26 @@ expect_refused "hex substeps" "--substeps" run --grid 4 --substeps 0x1e
 expect_refused "bench hex warmup" "--warmup" bench --backends serial --modes jacobi --grids 4 --warmup 0x2
 expect_refused "bench empty frames" "--frames" bench --backends serial --modes jacobi --grids 4 --frames ""
 expect_refused "grid hex" "--grid" run --grid 0x10
+expect_refused "export every hex" "--every" run --grid 4 --frames 4 --every 0x2 --export-obj "$out/seq"
+expect_refused "export every empty" "--every" run --grid 4 --frames 4 --every "" --export-obj "$out/seq"
+[ -z "$(ls -A "$out")" ] && ok || bad "refused exports left files behind: $(ls -A "$out")"
 # Leading zeros are decimal: 010 is ten frames (base auto-detection read it as eight).
 "$bin" run --grid 4 --frames 010 --backend serial --json 2>/dev/null | grep -q '"frames":10,' && ok || bad "--frames 010 is 10"
 "$bin" run --grid 4 --frames=-0 --backend serial --json 2>/dev/null | grep -q '"frames":0,' && ok || bad "--frames=-0 is 0"
 "$bin" bench --backends serial --modes jacobi --grids 4 --frames 2 --warmup 010 2>/dev/null | grep -q '"warmup":10' &&
   ok || bad "--warmup 010 is 10"
+"$bin" run --grid 4 --frames 4 --every 02 --export-obj "$tmp/every" --backend serial --json 2>/dev/null |
+  grep -q '"every":2,' && ok || bad "--every 02 is 2"
+# Export targets are checked before a frame is simulated (a million frames would take hours).
+expect_refused "export obj onto a file, long run" "not a folder" \
+  run --grid 300 --frames 1000000 --export-obj "$tmp/small.json"
+expect_refused "export usd below a file, long run" "is not a folder" \
+  run --grid 300 --frames 1000000 --export-usd "$tmp/small.json/c.usda"
+# Scene-file values are echoed escaped too.
+printf '{"solve": {"mode": "\\u001b]0;title\\u0007"}}' >"$tmp/escape.json"
+expect_refused "escape in a scene file's mode" "unknown mode" run --scene "$tmp/escape.json"
+printf '{"\\u001b[2J": 1}' >"$tmp/escape_key.json"
+expect_refused "escape in a scene file's key" "unknown key" run --scene "$tmp/escape_key.json"
 # What a message echoes of a value is escaped and cut (expect_refused checks for control bytes).
 expect_refused "escape in a mode" "unknown mode" run --mode $'x\e]0;title\a'
 expect_refused "escape in a backend" "unknown backend" run --backend $'\e[2J'
@@ -149,6 +213,12 @@ if "$bin" view --help 2>/dev/null | grep -q -- --width; then
   expect_refused "shot out into a missing directory" "cannot write" \
     shot --grid 300 --frames 1000000 --out /nonexistent/x.png
   expect_refused "shot hex size" "--size" shot --size 0x40x30 --out "$tmp/s.png"
+  expect_refused "shot hex every" "--every" shot --grid 4 --frames 4 --every 0x2 --out "$tmp/seq/"
+  expect_refused "shot sequence below a file, long run" "--out" \
+    shot --grid 300 --frames 1000000 --out "$tmp/small.json/seq/"
+  expect_refused "shot video below a file, long run" "--video" \
+    shot --grid 300 --frames 1000000 --video "$tmp/small.json/v.mp4"
+  [ ! -e "$tmp/seq" ] && ok || bad "refused shots made a folder"
   "$bin" shot --grid 4 --frames 1 --backend serial --size 064x048 --out "$tmp/s.png" -q 2>/dev/null &&
     python3 -c 'import struct,sys; d=open(sys.argv[1],"rb").read(24); assert struct.unpack(">II", d[16:24]) == (64, 48)' \
       "$tmp/s.png" && ok || bad "shot --size 064x048 is 64x48"

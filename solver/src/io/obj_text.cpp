@@ -43,24 +43,24 @@ std::string at_line(long long line) { return "line " + std::to_string(line) + ":
 // "" when `tok` is a finite coordinate within kMaxCoordinate, else why not.
 std::string check_coordinate(std::string_view tok) {
     if (tok.size() > kMaxNumberLength)
-        return "coordinate " + quoted(tok) + " is too long to be a number (" + std::to_string(tok.size()) + " bytes)";
+        return "coordinate " + drape::quoted(tok) + " is too long to be a number (" + std::to_string(tok.size()) + " bytes)";
     std::string_view digits = tok;
     if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);  // from_chars takes no '+'
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (ptr != digits.data() + digits.size() || digits.empty() || ec == std::errc::invalid_argument)
-        return "coordinate " + quoted(tok) + " is not a finite number";
+        return "coordinate " + drape::quoted(tok) + " is not a finite number";
     if (ec == std::errc::result_out_of_range) {
         // The mantissa has at most kMaxNumberLength digits: out of range with a negative
         // exponent is a value that rounds to 0, which the loader reads as 0.
         const bool tiny = digits.find("e-") != std::string_view::npos || digits.find("E-") != std::string_view::npos;
         if (tiny) return "";
     } else if (!std::isfinite(value)) {
-        return "coordinate " + quoted(tok) + " is not a finite number";
+        return "coordinate " + drape::quoted(tok) + " is not a finite number";
     } else if (std::fabs(value) <= kMaxCoordinate) {
         return "";
     }
-    return "coordinate " + quoted(tok) + " is too large (at most 1e38 in magnitude)";
+    return "coordinate " + drape::quoted(tok) + " is too large (at most 1e38 in magnitude)";
 }
 
 // Parses an OBJ index: an optional sign and decimal digits.
@@ -95,7 +95,7 @@ std::string check_corner(std::string_view tok, const FaceContext& f, long long* 
     size_t n = 0, start = 0;
     for (size_t i = 0; i <= tok.size(); ++i) {
         if (i < tok.size() && tok[i] != '/') continue;
-        if (n == 3) return where + ": " + quoted(tok) + " is not a face corner (v, v/vt, v//vn or v/vt/vn)";
+        if (n == 3) return where + ": " + drape::quoted(tok) + " is not a face corner (v, v/vt, v//vn or v/vt/vn)";
         parts[n++] = tok.substr(start, i - start);
         start = i + 1;
     }
@@ -103,16 +103,16 @@ std::string check_corner(std::string_view tok, const FaceContext& f, long long* 
     long long v = 0;
     bool overflow = false;
     if (!shape_ok || !parse_index(parts[0], &v, &overflow))
-        return where + ": " + quoted(tok) + " is not a face corner (v, v/vt, v//vn or v/vt/vn)";
+        return where + ": " + drape::quoted(tok) + " is not a face corner (v, v/vt, v//vn or v/vt/vn)";
     for (size_t k = 1; k < n; ++k) {  // texture and normal indices: unused, but must be numbers
         long long other = 0;
         bool big = false;
         if (parts[k].empty()) continue;
         if (!parse_index(parts[k], &other, &big) || big || other == 0 || other > INT_MAX || other < -INT_MAX)
-            return where + ": " + quoted(tok) + " has a texture or normal index that is not a valid index";
+            return where + ": " + drape::quoted(tok) + " has a texture or normal index that is not a valid index";
     }
     const std::string has = std::to_string(f.vertices_total) + " vertices";
-    if (overflow) return where + " uses vertex " + quoted(parts[0]) + ", but the file has " + has;
+    if (overflow) return where + " uses vertex " + drape::quoted(parts[0]) + ", but the file has " + has;
     if (v == 0) return where + " uses vertex 0, but OBJ indices start at 1";
     if (v > f.vertices_total)
         return where + " uses vertex " + std::to_string(v) + ", but the file has " + has;
