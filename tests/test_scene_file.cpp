@@ -239,6 +239,35 @@ TEST(SceneFile, DamagedFilesFailCleanly) {
     }
 }
 
+// Nesting: a scene has 3 levels; deeper is refused as it is read, however deep (a 1 MB file
+// of brackets used to overflow the stack while its values were copied).
+TEST(SceneFile, DeepNestingIsRefused) {
+    auto nested = [](int levels) {  // sphere.radius holds levels - 2 nested arrays
+        return "{\"sphere\": {\"radius\": " + std::string(levels - 2, '[') + std::string(levels - 2, ']') + "}}";
+    };
+    expect_refused(nested(kMaxSceneFileNesting), "sphere.radius: must be a number");
+    expect_refused(nested(kMaxSceneFileNesting + 1), "nested deeper than");
+    expect_refused(nested(static_cast<int>(kMaxSceneFileBytes / 2)), "nested deeper than");
+    std::string objects = "{\"sphere\": ";
+    for (int i = 0; i < 100000; ++i) objects += "{\"a\": ";
+    expect_refused(objects + "1" + std::string(100001, '}'), "nested deeper than");
+}
+
+// JSON holds only UTF-8: a mesh path that is not (a real file name on Linux) is written with
+// U+FFFD for the run report, and a scene file that could not name it is not saved.
+TEST(SceneFile, MeshPathsThatAreNotUtf8) {
+    SceneDesc s;
+    s.mesh_path = "/tmp/d\xff.obj";
+    const std::string text = write_scene_file(s);
+    EXPECT_NE(text.find("/tmp/d\xef\xbf\xbd.obj"), std::string::npos) << text;
+    const fs::path saved = fs::temp_directory_path() / ("drape_utf8_" + std::to_string(getpid()) + ".json");
+    Status st = save_scene_file(saved.string(), s);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error.find("not UTF-8"), std::string::npos) << st.error;
+    EXPECT_NE(st.error.find("\\xff"), std::string::npos) << st.error;  // escaped, not the raw byte
+    EXPECT_FALSE(fs::exists(saved));
+}
+
 TEST(SceneFile, ExampleScenesLoadAndBuild) {
     const std::vector<std::string> names = {"lecture.json", "flag.json", "mesh_on_sphere.json"};
     for (const std::string& n : names) {

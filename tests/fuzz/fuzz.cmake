@@ -19,3 +19,4 @@ endfunction()
 
 drape_fuzz_target(fuzz_obj drape_io)
 drape_fuzz_target(fuzz_cli drape_cli)
+drape_fuzz_target(fuzz_scene drape_io)

@@ -20,10 +20,16 @@ namespace drape {
 /// Largest scene file read (bytes): a complete one is under 1 kB; a larger file is not one.
 constexpr long long kMaxSceneFileBytes = 1 << 20;
 
+/// Deepest nesting of objects and arrays read in a scene file: a scene has 3 levels (the file,
+/// a group such as "sphere", an array such as its centre). Copying and freeing a JSON value
+/// recurses per level: a 1 MB file of nested brackets overflowed the stack.
+constexpr int kMaxSceneFileNesting = 16;
+
 /// Reads a scene file's text over `base`. Fails with one line naming the key for: text that is
-/// not JSON, an unknown or repeated key, a value of the wrong type, both cloth.grid and
-/// cloth.mesh, or a value the scene refuses (validate_scene, as for the command line). Mesh
-/// paths are kept as written. `keys` (optional) receives the keys the file set.
+/// not JSON or nested deeper than kMaxSceneFileNesting, an unknown or repeated key, a value of
+/// the wrong type, both cloth.grid and cloth.mesh, or a value the scene refuses (validate_scene,
+/// as for the command line); what it echoes of the text is escaped and cut short. Mesh paths
+/// are kept as written. `keys` (optional) receives the keys the file set.
 Result<SceneDesc> parse_scene_file(const std::string& text, const SceneDesc& base = SceneDesc(),
                                    std::vector<std::string>* keys = nullptr);
 
@@ -35,10 +41,12 @@ Result<SceneDesc> load_scene_file(const std::string& path, const SceneDesc& base
 
 /// The scene as a scene file's text, every key written (a grid's or a mesh's cloth keys), floats
 /// in their shortest exact form: parse_scene_file gives back the same scene bit for bit. The
-/// mesh path is written relative to `folder` when given, else absolute.
+/// mesh path is written relative to `folder` when given, else absolute; a path that is not UTF-8
+/// has U+FFFD in place of its invalid bytes (JSON text holds only UTF-8).
 std::string write_scene_file(const SceneDesc& scene, const std::string& folder = "");
 
-/// Writes write_scene_file(scene, path's folder) to `path` atomically.
+/// Writes write_scene_file(scene, path's folder) to `path` atomically; fails when the mesh path
+/// is not UTF-8 (the file could not name it).
 Status save_scene_file(const std::string& path, const SceneDesc& scene);
 
 /// The .json files directly in `dir`, sorted by name (empty if the folder is missing).

@@ -108,7 +108,7 @@ Result<PolygonMesh> parse_obj(std::string_view raw, const std::string& name, std
 }
 
 Result<PolygonMesh> read_obj(const std::string& path, std::vector<std::string>* warnings, long long max_bytes) {
-    const std::string name = printable(path);
+    const std::string name = printable(path, 200);
     std::string raw;
     const std::string why = read_regular_file(path, max_bytes, &raw);
     if (!why.empty()) return Result<PolygonMesh>::failure(name + ": " + why);
@@ -123,7 +123,7 @@ Result<ClothModel> load_obj_cloth(const std::string& path, const MeshOptions& op
     if (!mesh) return Result<ClothModel>::failure(mesh.error());
     std::vector<std::string> local;
     Result<ClothModel> model = build_mesh_cloth(mesh.value(), options, &local);
-    const std::string name = printable(path);
+    const std::string name = printable(path, 200);
     for (const std::string& w : local)
         if (warnings) warnings->push_back(name + ": " + w);
     if (!model) return Result<ClothModel>::failure(name + ": " + model.error());

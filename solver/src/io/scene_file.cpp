@@ -184,20 +184,32 @@ Status collect(const json& obj, const std::string& prefix, std::vector<std::pair
     return Status::success();
 }
 
-// Parses JSON (comments allowed), refusing repeated keys (JSON readers differ on which wins).
+// Parses JSON (comments allowed), refusing repeated keys (JSON readers differ on which wins)
+// and nesting deeper than kMaxSceneFileNesting. The parser itself does not recurse; values
+// nested deeper are dropped as they are read (their objects never get an object_end event),
+// so nothing deep is ever built.
 Result<json> parse_json(const std::string& text) {
+    using Event = json::parse_event_t;
     std::vector<std::set<std::string>> open;
     std::string repeated;
-    json::parser_callback_t note_keys = [&](int, json::parse_event_t event, json& parsed) {
-        if (event == json::parse_event_t::object_start) open.emplace_back();
-        if (event == json::parse_event_t::object_end && !open.empty()) open.pop_back();
-        if (event == json::parse_event_t::key && !open.empty() && parsed.is_string() &&
+    bool too_deep = false;
+    json::parser_callback_t note_keys = [&](int depth, Event event, json& parsed) {
+        if (event == Event::object_start || event == Event::array_start) {
+            too_deep = too_deep || depth >= kMaxSceneFileNesting;
+            if (too_deep) return false;
+        }
+        if (event == Event::object_start) open.emplace_back();
+        if (event == Event::object_end && !open.empty()) open.pop_back();
+        if (event == Event::key && depth <= kMaxSceneFileNesting && !open.empty() && parsed.is_string() &&
             !open.back().insert(parsed.get<std::string>()).second && repeated.empty())
             repeated = parsed.get<std::string>();
         return true;
     };
     try {
         json doc = json::parse(text, note_keys, true, true);
+        if (too_deep)
+            return Result<json>::failure("nested deeper than " + std::to_string(kMaxSceneFileNesting) +
+                                         " levels (a scene file has 3: the file, a group, an array)");
         if (!repeated.empty()) return Result<json>::failure("key " + drape::quoted(repeated, 64) + " appears twice");
         if (!doc.is_object()) return Result<json>::failure("a scene file is a JSON object { ... }");
         return doc;
@@ -299,7 +311,7 @@ ordered_json value_json(Ref ref, const std::string& folder) {
 // Objects one key a line, arrays and numbers on the key's line.
 void dump(const ordered_json& j, int indent, std::string& out) {
     if (!j.is_object()) {
-        out += j.dump();
+        out += j.dump(-1, ' ', false, ordered_json::error_handler_t::replace);  // JSON holds only UTF-8
         return;
     }
     out += "{\n";
@@ -334,6 +346,12 @@ std::string write_scene_file(const SceneDesc& scene, const std::string& folder) 
 }
 
 Status save_scene_file(const std::string& path, const SceneDesc& scene) {
+    try {
+        (void)json(scene.mesh_path).dump();
+    } catch (const json::type_error&) {
+        return Status::failure("cannot save " + printable(path, 200) + ": the mesh path " +
+                               drape::quoted(scene.mesh_path, 200) + " is not UTF-8, which a scene file cannot hold");
+    }
     std::string folder = std::filesystem::path(path).parent_path().string();
     return write_file_atomic(path, write_scene_file(scene, folder.empty() ? "." : folder));
 }
