@@ -90,11 +90,15 @@ if has bench; then
     J="$OUT/bench.jsonl"
     timeout "$(left 120)" "$BENCH" --grids 100,500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-pdl \
         --frames 200 --warmup 20 --compare >>"$J" 2>>"$OUT/bench.err"
-    # Where overlapped launches stop paying (auto's kAutoPdlMaxParticles).
-    timeout "$(left 60)" "$BENCH" --grids 150,200,250,300,400 --modes hybrid --variants graph,graph-pdl \
+    # Where overlapped launches stop paying (auto's kAutoPdlMaxParticles); BENCH_QUICK=1 skips
+    # this and the 2000x2000 cloth.
+    [ "${BENCH_QUICK:-0}" = 1 ] || timeout "$(left 60)" "$BENCH" --grids 150,200,250,300,400 --modes hybrid --variants graph,graph-pdl \
         --frames 200 --warmup 20 >>"$J" 2>>"$OUT/bench.err"
-    timeout "$(left 90)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph,graph-pdl \
+    [ "${BENCH_QUICK:-0}" = 1 ] || timeout "$(left 90)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph,graph-pdl \
         --frames 100 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
+    # Self-collision (hash build, query and contacts in every substep), where the build has it.
+    timeout "$(left 90)" "$BENCH" --grids 100,500 --modes hybrid --variants launch,graph,graph-pdl \
+        --frames 100 --warmup 10 --self-collision --compare >>"$J" 2>>"$OUT/bench.err"
     note "bench: $(wc -l <"$J") lines"
     python3 - "$J" <<'EOF' | tee -a "$OUT/summary.txt"
 import json, sys
@@ -105,7 +109,7 @@ for line in open(sys.argv[1]):
     else:
         print(f"  {r['grid']:>5} {r['mode']:<9} {r['variant']:<11} b={r.get('blocks_requested', '-'):<3} "
               f"{r['ms_per_frame']:.4f} ms/f (dev med {r.get('device_ms_median', 0):.4f}, step1 {r['ms_per_frame_step1']:.4f}) {r['gsolves_per_s']:.1f} G/s "
-              f"passes={r['passes']} stretch={r['stretch_mean']:.2e} {r['hash']}")
+              f"sc={r.get('self_collision', False)} passes={r['passes']} stretch={r['stretch_mean']:.2e} {r['hash']}")
 EOF
 fi
 
@@ -150,7 +154,7 @@ if has viewer; then
             start=$SECONDS
             DISPLAY=:7 __GLX_VENDOR_LIBRARY_NAME=$vendor DRAPE_GL_INTEROP=$iv LIBGL_DRIVERS_PATH="$GPX/dri" \
                 LD_LIBRARY_PATH="${NVLIB}$GPX/lib:${LD_LIBRARY_PATH:-}" \
-                timeout "$(left 75)" "$GPX/build/app/drape" view --frames 200 --screenshot "$OUT/view_$mode.png" \
+                timeout "$(left 45)" "$GPX/build/app/drape" view --frames 200 --screenshot "$OUT/view_$mode.png" \
                 >"$OUT/view_$mode.log" 2>&1
             note "viewer $mode rc=$? ($((SECONDS - start)) s): $(grep -E 'fps|error|GL|interop' "$OUT/view_$mode.log" | head -3 | tr '\n' ' ')"
         done
@@ -162,9 +166,9 @@ fi
 
 if has sanitize; then
     # A subset covering every kernel and variant (the full suite is ~3M launches).
-    FILTER='*hybrid_launch:*seed_graph:*jacobi_graph_pdl:*coloring_launch:CudaSolverApi.*:CudaSolver.LargerCloths*'
+    FILTER="${SAN_FILTER:-*hybrid_launch:*seed_graph:*jacobi_graph_pdl:*coloring_launch:CudaSolverApi.*:CudaSolver.LargerCloths*:CudaContactLists.*:*CudaContactVariants*/launch:*CudaContactsSwitch.*/graph_pdl}"
     # racecheck is slow: kernels of every kind, on small cloths.
-    RFILTER='*MatchesSerial*/seed_launch:*MatchesSerial*/jacobi_graph_pdl:CudaSolverApi.WriteVertices*:CudaSolverApi.Finite*'
+    RFILTER="${SAN_RFILTER:-*MatchesSerial*/seed_launch:*MatchesSerial*/jacobi_graph_pdl:CudaSolverApi.WriteVertices*:CudaSolverApi.Finite*:CudaContactLists.*:*CudaContactVariants*/graph_pdl}"
     for tool in ${SAN_TOOLS:-racecheck:150 memcheck:100 initcheck:60 synccheck:60}; do
         limit=$(left "${tool#*:}"); tool=${tool%:*}
         [ "$limit" -gt 10 ] || { note "skipped $tool: deadline"; continue; }

@@ -2,6 +2,7 @@
 add_library(drape_solver STATIC
   src/model.cpp
   src/grid.cpp
+  src/cloth_shapes.cpp
   src/params.cpp
   src/coloring.cpp
   src/plan.cpp
@@ -11,6 +12,9 @@ add_library(drape_solver STATIC
   src/factory.cpp
   src/cpu_info.cpp
   src/common/host_cloth.cpp
+  src/common/host_contacts.cpp
+  src/collision.cpp
+  src/collider_mesh.cpp
   src/serial/serial_solver.cpp
   src/omp/omp_solver.cpp
   src/omp/thread_governor.cpp

@@ -68,6 +68,8 @@ int run(const RunOptions& o) {
     std::vector<std::string> warnings;
     Result<ClothModel> cloth = build_cloth(scene.value(), &warnings);
     if (!cloth) return fail(cloth.error(), 2);
+    Status colliders = load_colliders(scene.value(), &warnings);
+    if (!colliders.ok()) return fail(colliders.error, 2);
     for (const std::string& w : warnings) std::cerr << "drape run: warning: " << w << "\n";
     std::string note;
     auto sim = create_simulation(scene.value(), cloth.take(), &note);
@@ -94,6 +96,7 @@ int run(const RunOptions& o) {
     SceneDesc ran = scene.value();
     ran.solve.backend = s.solver().info().name;
     nlohmann::json r = make_report(s, frame_ms, note);
+    add_contact_report(r, s);
     r["frames_requested"] = o.scene.frames;
     r["interrupted"] = interrupted;
     r["scene_file"] = nlohmann::json::parse(write_scene_file(ran));

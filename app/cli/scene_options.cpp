@@ -58,6 +58,70 @@ std::string check_options(const SceneOptions& o) {
     return "";
 }
 
+bool all_finite(const std::vector<float>& v) {
+    for (float f : v)
+        if (!std::isfinite(f)) return false;
+    return true;
+}
+
+// The contact options' shapes (how many numbers), which only the command line has; their
+// values are the scene's to check (validate_scene).
+std::string check_contact_options(const SceneOptions& o) {
+    if (o.given("--compliance") && o.compliance.size() != static_cast<size_t>(kNumConstraintTypes))
+        return "--compliance wants 3 numbers: STRETCH,SHEAR,BENDING (m/N)";
+    if (o.collision_radius && (!std::isfinite(*o.collision_radius) || !(*o.collision_radius > 0.0)))
+        return "--collision-radius must be a finite number > 0 (m)";
+    for (const std::string& f : o.colliders)
+        if (f.empty()) return "--collider wants an OBJ file";
+    for (const std::vector<float>& b : o.boxes)
+        if ((b.size() != 6 && b.size() != 9) || !all_finite(b))
+            return "--box wants 6 or 9 finite numbers: CX,CY,CZ,HX,HY,HZ[,RX,RY,RZ] (m, degrees)";
+    for (const std::vector<float>& c : o.capsules)
+        if (c.size() != 7 || !all_finite(c)) return "--capsule wants 7 finite numbers: AX,AY,AZ,BX,BY,BZ,R (m)";
+    if (o.given("--copy-offset") && o.copy_offset.size() != 3) return "--copy-offset wants 3 numbers: X,Y,Z (m)";
+    return "";
+}
+
+// The given contact and cloth-start options as settings. --collider, --box and --capsule add to
+// the scene's colliders (in that order); the others replace its values.
+void add_contact_settings(const SceneOptions& o, std::vector<SceneSetting>& out) {
+    auto add = [&](const char* name, std::function<void(SceneDesc&)> apply) {
+        if (o.given(name)) out.push_back({name, std::move(apply)});
+    };
+    add("--compliance", [v = o.compliance](SceneDesc& s) {
+        for (int t = 0; t < kNumConstraintTypes; ++t) s.params.compliance[t] = v[static_cast<size_t>(t)];
+    });
+    add("--friction", [v = to_float(o.friction)](SceneDesc& s) { s.params.friction = v; });
+    add("--thickness", [v = to_float(o.thickness)](SceneDesc& s) { s.params.thickness = v; });
+    add("--self-collision", [v = o.self_collision](SceneDesc& s) { s.params.self_collision = v; });
+    add("--collision-radius", [v = to_float(o.collision_radius.value_or(0.0))](SceneDesc& s) {
+        s.params.collision_radius = v;
+    });
+    add("--collider", [files = o.colliders](SceneDesc& s) {
+        for (const std::string& f : files) {
+            Collider c;  // read by load_colliders
+            c.type = ColliderType::Mesh;
+            c.mesh_file = f;
+            s.params.colliders.push_back(c);
+        }
+    });
+    add("--box", [boxes = o.boxes](SceneDesc& s) {
+        for (const std::vector<float>& b : boxes) {
+            const Vec3 rot = b.size() == 9 ? Vec3{b[6], b[7], b[8]} : Vec3{};
+            s.params.colliders.push_back(box_collider(Vec3{b[0], b[1], b[2]}, Vec3{b[3], b[4], b[5]}, rot));
+        }
+    });
+    add("--capsule", [caps = o.capsules](SceneDesc& s) {
+        for (const std::vector<float>& c : caps)
+            s.params.colliders.push_back(capsule_collider(Vec3{c[0], c[1], c[2]}, Vec3{c[3], c[4], c[5]}, c[6]));
+    });
+    add("--folds", [v = o.folds](SceneDesc& s) { s.fold.folds = v; });
+    add("--fold-gap", [v = to_float(o.fold_gap)](SceneDesc& s) { s.fold.gap = v; });
+    add("--copies", [v = o.copies](SceneDesc& s) { s.copies.count = v; });
+    add("--copy-offset", [v = o.copy_offset](SceneDesc& s) { s.copies.offset = Vec3{v[0], v[1], v[2]}; });
+    add("--copy-turn", [v = to_float(o.copy_turn)](SceneDesc& s) { s.copies.turn_deg = v; });
+}
+
 // The given scene options as settings, in a fixed order (later ones win where they overlap).
 Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
     using R = Result<std::vector<SceneSetting>>;
@@ -84,6 +148,7 @@ Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
     add("--jacobi-scale", [v = to_float(o.jacobi_scale)](SceneDesc& s) { s.params.jacobi_scale = v; });
     add("--hybrid-fraction", [v = to_float(o.hybrid_fraction)](SceneDesc& s) { s.solve.hybrid_fraction = v; });
     add("--no-sphere", [v = o.no_sphere](SceneDesc& s) { s.params.sphere = !v; });
+    add_contact_settings(o, out);
     // Not in scene files: always the command line's.
     out.push_back({"--threads", [v = o.threads](SceneDesc& s) { s.solve.options.threads = v; }});
     return out;
@@ -156,6 +221,31 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
                     "hybrid: colors holding at least this fraction of all constraints stay colored")
         ->capture_default_str();
     cmd->add_flag("--no-sphere", o.no_sphere, "remove the sphere");
+    cmd->add_option("--compliance", o.compliance, "XPBD compliance STRETCH,SHEAR,BENDING in m/N (0 = hard)")
+        ->delimiter(',')
+        ->capture_default_str();
+    cmd->add_option("--friction", o.friction, "contact friction in [0, 1] (sphere, ground, colliders, self)")
+        ->capture_default_str();
+    cmd->add_option("--thickness", o.thickness, "contact thickness in m (sphere, ground, colliders)")
+        ->capture_default_str();
+    cmd->add_flag("--self-collision", o.self_collision, "keep the cloth from passing through itself");
+    cmd->add_option("--collision-radius", o.collision_radius,
+                    "self-collision particle radius in m (default: half the cloth's mean edge)");
+    cmd->add_option("--collider", o.colliders, "a closed OBJ mesh as a collider, at its file's coordinates (repeatable)");
+    cmd->add_option("--box", o.boxes, "box collider CX,CY,CZ,HX,HY,HZ[,RX,RY,RZ]: centre, half sizes (m), rotation "
+                                      "about x, y, z (degrees) (repeatable)")
+        ->delimiter(',');
+    cmd->add_option("--capsule", o.capsules, "capsule collider AX,AY,AZ,BX,BY,BZ,R: segment ends and radius (m) "
+                                             "(repeatable)")
+        ->delimiter(',');
+    add_int_option(cmd, "--folds", o.folds, "start folded like an accordion along x with this many folds");
+    cmd->add_option("--fold-gap", o.fold_gap, "distance between the folded layers in m")->capture_default_str();
+    add_int_option(cmd, "--copies", o.copies, "cloths in the scene, each moved by --copy-offset and turned by --copy-turn");
+    cmd->add_option("--copy-offset", o.copy_offset, "X,Y,Z from one copy to the next (m)")
+        ->delimiter(',')
+        ->capture_default_str();
+    cmd->add_option("--copy-turn", o.copy_turn, "degrees about the vertical from one copy to the next")
+        ->capture_default_str();
 }
 
 Result<GridSpec> parse_grid(const std::string& text, int default_n) {
@@ -178,7 +268,8 @@ Result<GridSpec> parse_grid(const std::string& text, int default_n) {
 
 Result<SceneDesc> scene_from_options(const SceneOptions& o, int default_grid, std::string* default_note) {
     using R = Result<SceneDesc>;
-    const std::string err = check_options(o);
+    std::string err = check_options(o);
+    if (err.empty()) err = check_contact_options(o);
     if (!err.empty()) return R::failure(err);
     Result<std::vector<SceneSetting>> settings = option_settings(o);
     if (!settings) return R::failure(settings.error());

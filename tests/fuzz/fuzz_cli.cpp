@@ -56,7 +56,8 @@ struct IntOption {
     int SceneOptions::*field;
 };
 const IntOption kIntOptions[] = {
-    {"--frames", &SceneOptions::frames}, {"--substeps", &SceneOptions::substeps}, {"--threads", &SceneOptions::threads}};
+    {"--frames", &SceneOptions::frames}, {"--substeps", &SceneOptions::substeps}, {"--threads", &SceneOptions::threads},
+    {"--folds", &SceneOptions::folds},   {"--copies", &SceneOptions::copies}};
 
 // The values the command line gives each option, read as CLI11 reads them: "--name=V", or
 // "--name" (and "--name=") taking the next argument whatever it is; "--" ends the options.

@@ -108,13 +108,14 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     loaded_ = true;
 
     ParticleState s;
-    s.x = model.positions;
+    s.x = model.start_positions();
     s.v.assign(np_, Vec3{0.0f, 0.0f, 0.0f});
     s.inv_mass = model.inv_mass;
     set_state(s);  // also the normals of the initial positions, as in the CPU backends
     if (np_ > 0) CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));
     params_ = params;
     consts_ = make_substep_consts(params);
+    contacts_.load(model, params);
     set_plan(plan);
 }
 
@@ -155,6 +156,7 @@ void CudaSolver::set_params(const SimParams& params) {
     params_ = params;
     consts_ = make_substep_consts(params);
     graph_.reset();
+    contacts_.set_params(params);
 }
 
 // One frame: per substep integrate (finishing the previous substep's velocity first), then
@@ -185,6 +187,10 @@ void CudaSolver::enqueue_frame(bool timed, bool pdl) {
                 launch_jacobi(d, consts_, p.begin, p.end, adj_offsets_[p.adjacency].get(),
                               adj_entries_[p.adjacency].get(), st, pdl);
             }
+        }
+        if (contacts_.active()) {  // after the passes, before the (folded) velocity, as on the CPU
+            mark(Stage::Collision);
+            contacts_.enqueue(d, st);
         }
     }
     mark(Stage::Velocity);  // the frame's last substep, finished before the normals read its positions
@@ -279,6 +285,7 @@ void CudaSolver::set_state(const ParticleState& state) {
     }
     x_.upload(x);
     v_.upload(v);
+    contacts_.invalidate();
     // A renderer may draw before the next step: normals of the new positions (host formula,
     // same order and bits as the normals kernel's gather).
     std::vector<Vec3> n_host;

@@ -5,8 +5,9 @@
 // pass, and one per run of small passes, which thread 0 solves alone (a wake-up per tiny
 // pass cost far more than the pass). Results are bitwise equal to the serial backend for any
 // thread count: independent passes write disjoint particles, Jacobi passes and normals
-// gather per particle in the fixed ascending order the serial scatter adds in. With
-// threads = 0 the count is chosen per frame by measurement (thread_governor.h).
+// gather per particle in the fixed ascending order the serial scatter adds in; the contacts
+// (common/host_contacts.h) gather per particle too. With threads = 0 the count is chosen per
+// frame by measurement (thread_governor.h).
 #include "omp/omp_solver.h"
 
 #include <omp.h>
@@ -137,6 +138,11 @@ private:
                     if (master && !seg.alone)
                         clock.mark(times_, cloth_.plan.passes[seg.first].independent ? Stage::SolveColored
                                                                                      : Stage::SolveJacobi);
+                }
+                if (cloth_.contacts.active()) {  // every thread: its loops are work-shared
+                    cloth_.contacts.apply(ContactArrays{p.xw, p.p4, 4, p.w}, n);
+#pragma omp barrier
+                    if (master) clock.mark(times_, Stage::Collision);
                 }
             }
             if (finish) {
