@@ -99,7 +99,8 @@ void check_int_options(const std::vector<std::pair<std::string, std::string>>& g
 }
 
 void check_scene(const SceneOptions& o, const drape::SceneDesc& s) {
-    require(drape::validate_params(s.params).empty(), "accepted invalid parameters", drape::validate_params(s.params));
+    // validate_scene, not validate_params: a --collider mesh is read later (load_colliders).
+    require(drape::validate_scene(s).empty(), "accepted an invalid scene", drape::validate_scene(s));
     require(s.grid.nx >= 1 && s.grid.ny >= 1, "grid side below 1", o.grid);
     require((s.grid.nx + 1LL) * (s.grid.ny + 1LL) <= drape::kMaxParticles, "grid above the particle limit", o.grid);
     require(s.grid.spacing >= 1e-4f && s.grid.spacing <= 1.0f, "spacing out of range", std::to_string(o.spacing));
