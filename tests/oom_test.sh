@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# A cloth larger than the memory the process may use gets one line naming its size and a
-# non-zero exit, never a crash (signal) or a half-written report. The limit is set with
+# A cloth larger than the memory the process may use gets one line naming its size and exit 3
+# (README), never a crash (signal) or a half-written report. The limit is set with
 # `ulimit -v`; exit 77 (skip) where the shell cannot set it.
 # Usage: DRAPE_BIN=path/to/drape bash tests/oom_test.sh
 set -u
@@ -18,10 +18,9 @@ for grid in 2000 1000; do
     ( ulimit -v 600000; exec "$bin" run --grid "$grid" --frames 1 --backend "$backend" --json ) >"$tmp/out" 2>"$tmp/err"
     rc=$?
     what="--grid $grid --backend $backend"
-    [ "$rc" -ne 0 ] || note "$what: exit 0 under the memory limit"
-    [ "$rc" -lt 128 ] || note "$what: killed by a signal (exit $rc): $(head -c 300 "$tmp/err")"
+    [ "$rc" -eq 3 ] || note "$what: exit $rc under the memory limit, want 3: $(head -c 300 "$tmp/err")"
     [ "$(wc -l <"$tmp/err")" -eq 1 ] || note "$what: expected one line on stderr, got: $(head -c 500 "$tmp/err")"
-    grep -q "not enough memory" "$tmp/err" || note "$what: no 'not enough memory': $(head -c 300 "$tmp/err")"
+    grep -q "out of memory" "$tmp/err" || note "$what: no 'out of memory': $(head -c 300 "$tmp/err")"
     grep -q "$(( (grid + 1) * (grid + 1) )) particles" "$tmp/err" || note "$what: the size is not named: $(head -c 300 "$tmp/err")"
     [ ! -s "$tmp/out" ] || note "$what: wrote to stdout: $(head -c 200 "$tmp/out")"
   done

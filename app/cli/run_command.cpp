@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/int_option.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "cli/report.h"
@@ -120,8 +121,7 @@ void register_run_command(CLI::App& root, int& exit_code) {
         ->type_name("DIR");
     cmd->add_option("--export-usd", o->exports.usd_path, "write the exported frames as one USD stage (.usda)")
         ->type_name("FILE.usda");
-    cmd->add_option("--every", o->exports.every, "export frames K, 2K, ... (with --export-obj / --export-usd)")
-        ->capture_default_str();
+    add_int_option(cmd, "--every", o->exports.every, "export frames K, 2K, ... (with --export-obj / --export-usd)");
     cmd->callback([o, cmd, &exit_code]() {
         if (cmd->get_option("--every")->count() > 0 && !o->exports.any())
             exit_code = fail("--every applies to --export-obj and --export-usd", 2);

@@ -2,10 +2,11 @@
 
 #include <cfloat>
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
 #include <string>
 
+#include "cli/int_option.h"
+#include "drape/printable.h"
 #include "drape/scene_file.h"
 
 namespace drape {
@@ -36,13 +37,8 @@ std::vector<std::string> mode_names() {
     return names;
 }
 
-bool parse_positive_int(const std::string& s, long long& out) {
-    if (s.empty() || s.size() > 9) return false;
-    for (char ch : s)
-        if (ch < '0' || ch > '9') return false;
-    out = std::strtoll(s.c_str(), nullptr, 10);
-    return out >= 1;
-}
+// A grid side: 1 up to a billion (the particle limit is checked on the product).
+bool parse_positive_int(const std::string& s, long long& out) { return parse_decimal(s, 1, 999999999, out).empty(); }
 
 // A double option as the float the scene holds; out-of-range values become infinities (which
 // the scene refuses) rather than an undefined conversion.
@@ -133,8 +129,8 @@ Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
     auto add = [&](const char* name, std::function<void(SceneDesc&)> apply) {
         if (o.given(name)) out.push_back({name, std::move(apply)});
     };
+    if (o.given("--mode") && !check_mode_option(o.mode).empty()) return R::failure(check_mode_option(o.mode));
     Result<SolveMode> mode = parse_mode(o.mode);
-    if (o.given("--mode") && !mode) return R::failure(mode.error());
     Result<GridSpec> grid = parse_grid(o.grid, 1);
     if (o.given("--grid") && !grid) return R::failure(grid.error());
     add("--backend", [b = o.backend](SceneDesc& s) { s.solve.backend = b; });
@@ -191,7 +187,13 @@ bool SceneOptions::given(const std::string& name) const {
 std::string check_backend_option(const std::string& name) {
     for (const std::string& b : backend_choices())
         if (name == b) return "";
-    return "unknown backend '" + name + "' (choose " + choice_list(backend_choices()) + ")";
+    return "unknown backend " + drape::quoted(name) + " (choose " + choice_list(backend_choices()) + ")";
+}
+
+std::string check_mode_option(const std::string& name) {
+    for (const std::string& m : mode_names())
+        if (name == m) return "";
+    return "unknown mode " + drape::quoted(name) + " (choose " + choice_list(mode_names()) + ")";
 }
 
 void add_scene_options(CLI::App* cmd, SceneOptions& o) {
@@ -208,10 +210,10 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
     cmd->add_option("--mesh", o.mesh, "Wavefront OBJ cloth instead of a grid")->check(non_empty);
     cmd->add_option("--pins", o.pins, "none | corners (grid: two corners; mesh: highest vertices)")
         ->capture_default_str();
-    cmd->add_option("--frames", o.frames, "frames to simulate")->capture_default_str();
-    cmd->add_option("--substeps", o.substeps, "substeps per frame")->capture_default_str();
+    add_int_option(cmd, "--frames", o.frames, "frames to simulate");
+    add_int_option(cmd, "--substeps", o.substeps, "substeps per frame");
     cmd->add_option("--dt", o.dt, "frame step in seconds, split into the substeps")->capture_default_str();
-    cmd->add_option("--threads", o.threads, "omp threads (0 = automatic: up to all cores, fewer while measured faster)")->capture_default_str();
+    add_int_option(cmd, "--threads", o.threads, "omp threads (0 = automatic: up to all cores, fewer while measured faster)");
     std::ostringstream jacobi_help;
     jacobi_help << "Jacobi relaxation in (0, " << kMaxJacobiScale << "]";
     cmd->add_option("--jacobi-scale", o.jacobi_scale, jacobi_help.str())->capture_default_str();
@@ -236,11 +238,9 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
     cmd->add_option("--capsule", o.capsules, "capsule collider AX,AY,AZ,BX,BY,BZ,R: segment ends and radius (m) "
                                              "(repeatable)")
         ->delimiter(',');
-    cmd->add_option("--folds", o.folds, "start folded like an accordion along x with this many folds")
-        ->capture_default_str();
+    add_int_option(cmd, "--folds", o.folds, "start folded like an accordion along x with this many folds");
     cmd->add_option("--fold-gap", o.fold_gap, "distance between the folded layers in m")->capture_default_str();
-    cmd->add_option("--copies", o.copies, "cloths in the scene, each moved by --copy-offset and turned by --copy-turn")
-        ->capture_default_str();
+    add_int_option(cmd, "--copies", o.copies, "cloths in the scene, each moved by --copy-offset and turned by --copy-turn");
     cmd->add_option("--copy-offset", o.copy_offset, "X,Y,Z from one copy to the next (m)")
         ->delimiter(',')
         ->capture_default_str();
@@ -257,9 +257,9 @@ Result<GridSpec> parse_grid(const std::string& text, int default_n) {
     bool ok = x == std::string::npos ? parse_positive_int(text, nx) && (ny = nx, true)
                                      : parse_positive_int(text.substr(0, x), nx) &&
                                            parse_positive_int(text.substr(x + 1), ny);
-    if (!ok) return Result<GridSpec>::failure("--grid '" + text + "': expected N or NXxNY with whole numbers >= 1");
+    if (!ok) return Result<GridSpec>::failure("--grid " + drape::quoted(text) + ": expected N or NXxNY with whole numbers >= 1");
     if ((nx + 1) * (ny + 1) > kMaxParticles)
-        return Result<GridSpec>::failure("--grid " + text + ": " + std::to_string((nx + 1) * (ny + 1)) +
+        return Result<GridSpec>::failure("--grid " + drape::quoted(text) + ": " + std::to_string((nx + 1) * (ny + 1)) +
                                          " particles is above the limit of " + std::to_string(kMaxParticles));
     g.nx = static_cast<int>(nx);
     g.ny = static_cast<int>(ny);

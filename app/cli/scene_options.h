@@ -64,6 +64,9 @@ struct SceneOptions {
 /// "" for "auto" and every backend_names() entry, else the one-line error naming the choices.
 std::string check_backend_option(const std::string& name);
 
+/// "" for every solve_modes() name, else the one-line error naming the choices.
+std::string check_mode_option(const std::string& name);
+
 /// Adds the shared options to a (sub)command.
 void add_scene_options(CLI::App* cmd, SceneOptions& opts);
 
@@ -77,10 +80,11 @@ constexpr int kBackendAwareGrid = 0;
 
 /// The scene the options describe: the scene file's (--scene) if given, with every given
 /// option overriding it, every value checked (validate_scene). Fails with one line naming the
-/// option or key (the caller prints it and exits 2). When neither the options nor the file name
-/// a cloth, the cloth is `default_grid` cells of 1 cm (or kBackendAwareGrid) and `default_note`
-/// (optional) says which. Builds nothing: build_cloth(scene) reads a mesh, load_colliders(scene) the
-/// collider meshes, create_simulation starts the solver.
+/// option or key (the caller prints it and exits 2); what it echoes of the values is quoted and
+/// cut short. When neither the options nor the file name a cloth, the cloth is `default_grid`
+/// cells of 1 cm (or kBackendAwareGrid) and `default_note` (optional) says which. Builds
+/// nothing: build_cloth(scene) reads a mesh, load_colliders(scene) the collider meshes,
+/// create_simulation starts the solver.
 Result<SceneDesc> scene_from_options(const SceneOptions& opts, int default_grid, std::string* default_note = nullptr);
 
 }  // namespace drape

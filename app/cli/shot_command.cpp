@@ -4,15 +4,17 @@
 // simulation does, so bad input costs nothing and leaves nothing behind; files are written
 // to temporary names and renamed.
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/int_option.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
 #include "cli/scene_options.h"
 #include "drape/export.h"
+#include "drape/printable.h"
+#include "platform/frame_memory.h"
 #include "platform/osmesa_platform.h"
 #include "render/video.h"
 #include "viewer/still.h"
@@ -45,7 +47,7 @@ struct ShotOptions {
     bool recording() const { return sequence() || !video.empty(); }
 };
 
-int fail(const std::string& message, int code = 2) {
+int fail(const std::string& message, int code = kExitBadInput) {
     std::fprintf(stderr, "drape shot: %s\n", message.c_str());
     return code;
 }
@@ -53,19 +55,14 @@ int fail(const std::string& message, int code = 2) {
 Result<std::pair<int, int>> parse_size(const std::string& text) {
     using R = Result<std::pair<int, int>>;
     const std::string why = "--size must be WxH with each side 1.." + std::to_string(kMaxOffscreenSize) +
-                            " (got '" + text + "')";
+                            " (got " + drape::quoted(text) + ")";
     const size_t x = text.find_first_of("xX");
-    if (x == std::string::npos || x == 0 || x + 1 >= text.size()) return R::failure(why);
-    long v[2] = {0, 0};
-    const std::string parts[2] = {text.substr(0, x), text.substr(x + 1)};
-    for (int i = 0; i < 2; ++i) {
-        if (parts[i].size() > 6) return R::failure(why);
-        for (char c : parts[i])
-            if (c < '0' || c > '9') return R::failure(why);
-        v[i] = std::strtol(parts[i].c_str(), nullptr, 10);
-        if (v[i] < 1 || v[i] > kMaxOffscreenSize) return R::failure(why);
-    }
-    return std::make_pair(static_cast<int>(v[0]), static_cast<int>(v[1]));
+    if (x == std::string::npos) return R::failure(why);
+    long long w = 0, h = 0;
+    if (!parse_decimal(text.substr(0, x), 1, kMaxOffscreenSize, w).empty() ||
+        !parse_decimal(text.substr(x + 1), 1, kMaxOffscreenSize, h).empty())
+        return R::failure(why);
+    return std::make_pair(static_cast<int>(w), static_cast<int>(h));
 }
 
 // The outputs, checked before anything runs.
@@ -142,10 +139,16 @@ int record(const ShotOptions& o, StillSequence& seq, const std::pair<int, int>& 
 }
 
 int run_shot(const ShotOptions& o) {
-    auto size = parse_size(!o.size.empty() ? o.size : o.view.ui ? kDefaultUiShotSize : kDefaultShotSize);
+    const std::string size_text = !o.size.empty() ? o.size : o.view.ui ? kDefaultUiShotSize : kDefaultShotSize;
+    auto size = parse_size(size_text);
     if (!size) return fail(size.error());
     Status outputs = check_outputs(o);
     if (!outputs.ok()) return fail(outputs.error);
+    // The frame and one image being encoded (a sequence or a video holds one recorded frame at a time).
+    const auto [width, height] = size.value();
+    Status memory = check_frame_memory(width, height, kOffscreenFrameBytesPerPixel + kScreenshotBytesPerPixel,
+                                       "--size " + size_text);
+    if (!memory.ok()) return fail(memory.error, kExitOutOfMemory);
     Result<SceneDesc> scene = scene_from_options(o.scene, kDefaultShotGrid);
     if (!scene) return fail(scene.error());
     Result<ClothModel> cloth = build_cloth(scene.value());
@@ -153,7 +156,7 @@ int run_shot(const ShotOptions& o) {
     Status colliders = load_colliders(scene.value());
     if (!colliders.ok()) return fail(colliders.error);
     // The context before the simulation: a machine without OSMesa fails in milliseconds.
-    auto platform = OsmesaPlatform::create(size.value().first, size.value().second);
+    auto platform = OsmesaPlatform::create(width, height);
     if (!platform) return fail(platform.error());
     std::string note;
     auto sim = create_simulation(scene.value(), cloth.take(), &note);
@@ -204,8 +207,7 @@ void register_shot_command(CLI::App& root, int& exit_code) {
     cmd->add_option("--out", opts->out,
                     "FILE.png or FILE.jpg: the last frame; DIR/ (ending in /): frames K, 2K, ... as DIR/frame_NNNN.png");
     cmd->add_option("--video", opts->video, "FILE.mp4 (.mov, .mkv): frames K, 2K, ... through ffmpeg, in real time");
-    CLI::Option* every = cmd->add_option("--every", opts->every, "with DIR/ or --video: every K-th frame")
-                             ->capture_default_str();
+    CLI::Option* every = add_int_option(cmd, "--every", opts->every, "with DIR/ or --video: every K-th frame");
     cmd->add_option("--size", opts->size,
                     std::string("image size WxH (default ") + kDefaultShotSize + ", with --ui " + kDefaultUiShotSize + ")")
         ->check(CLI::Validator([](std::string& v) { return v.empty() ? std::string("must not be empty") : ""; },

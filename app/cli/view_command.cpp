@@ -4,8 +4,10 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/int_option.h"
 #include "cli/scene_options.h"
 #include "drape/scene.h"
+#include "platform/frame_memory.h"
 #include "platform/glfw_platform.h"
 #include "viewer/viewer_app.h"
 
@@ -33,9 +35,9 @@ const char* kHeadlessHint = "use the headless commands instead: drape run, drape
 /// 1 on 2 cores, docs/BENCHMARKS.md, "Viewer").
 int default_viewer_threads() { return 0; }
 
-int fail(const std::string& why, const char* hint = nullptr) {
+int fail(const std::string& why, const char* hint = nullptr, int code = kExitBadInput) {
     std::cerr << "drape view: " << why << (hint ? std::string("; ") + hint : "") << "\n";
-    return 2;
+    return code;
 }
 
 /// Runs the window until closed, or for `frames` frames (> 0), the last one read into `last`.
@@ -68,6 +70,10 @@ int run_view(const SceneOptions& opts, const ViewOptions& vo) {
         if (writable.ok() && !image_format_for(vo.screenshot)) writable.error = image_format_for(vo.screenshot).error();
         if (!writable.ok()) return fail(writable.error);
     }
+    const int per_pixel = kWindowFrameBytesPerPixel + (vo.screenshot.empty() ? 0 : kScreenshotBytesPerPixel);
+    Status memory = check_frame_memory(vo.width, vo.height, per_pixel,
+                                       "the " + std::to_string(vo.width) + "x" + std::to_string(vo.height) + " window");
+    if (!memory.ok()) return fail(memory.error, nullptr, kExitOutOfMemory);
     std::vector<std::string> warnings;
     Result<ClothModel> cloth = build_cloth(scene.value(), &warnings);
     if (!cloth) return fail(cloth.error());
@@ -117,8 +123,8 @@ void register_view_command(CLI::App& root, int& exit_code) {
     CLI::App* cmd = root.add_subcommand("view", "open the viewer window (the default command)");
     add_scene_options(cmd, *opts);
     cmd->add_option("--screenshot", vo->screenshot, "with --frames: save the last frame as PNG");
-    cmd->add_option("--width", vo->width, "window width")->check(CLI::Range(64, 8192))->capture_default_str();
-    cmd->add_option("--height", vo->height, "window height")->check(CLI::Range(64, 8192))->capture_default_str();
+    add_int_option(cmd, "--width", vo->width, "window width")->check(CLI::Range(64, 8192));
+    add_int_option(cmd, "--height", vo->height, "window height")->check(CLI::Range(64, 8192));
     cmd->add_flag("--realtime", vo->realtime, "with --frames: pace in real time (default: one sim frame per frame)");
     cmd->add_flag("--wireframe", vo->wireframe, "start in wireframe");
     cmd->add_flag("--pass-view", vo->pass_view, "start painting constraints by solver pass");

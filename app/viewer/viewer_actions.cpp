@@ -2,7 +2,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <new>
 
+#include "drape/out_of_memory.h"
 #include "drape/pick.h"
 #include "drape/scene.h"
 #include "drape/scene_file.h"
@@ -144,7 +146,11 @@ void ViewerApp::Impl::apply_file(const Action& a) {
     } else {
         ExportSpec spec;
         (a.kind == Action::Kind::ExportObj ? spec.obj_dir : spec.usd_path) = a.path;
-        s = export_timeline(spec);
+        try {
+            s = export_timeline(spec);
+        } catch (const std::bad_alloc& e) {  // the timeline and the cloth stay
+            s = Status::failure(out_of_memory_line(e));
+        }
         done = "exported frames " + std::to_string(replay.first()) + "-" + std::to_string(replay.last()) + " to " +
                a.path + (a.kind == Action::Kind::ExportObj ? "/" : "");
     }
@@ -185,12 +191,17 @@ Status ViewerApp::Impl::rebuild(const SceneDesc& scene, bool keep_setup) {
     }
     next_scene.solve.options = config.scene.solve.options;
     std::vector<std::string> warnings;
-    Result<ClothModel> cloth = build_cloth(next_scene, &warnings);
-    if (!cloth) return Status::failure(cloth.error());
-    Status read = load_colliders(next_scene, &warnings);  // a scene file's mesh colliders
-    if (!read.ok()) return read;
     std::string note;
-    auto next = create_simulation(next_scene, cloth.take(), &note);
+    Result<std::unique_ptr<Simulation>> next = Result<std::unique_ptr<Simulation>>::failure("");
+    try {  // out of memory keeps the running cloth
+        Result<ClothModel> cloth = build_cloth(next_scene, &warnings);
+        if (!cloth) return Status::failure(cloth.error());
+        Status read = load_colliders(next_scene, &warnings);  // a scene file's mesh colliders
+        if (!read.ok()) return read;
+        next = create_simulation(next_scene, cloth.take(), &note);
+    } catch (const std::bad_alloc& e) {
+        return Status::failure(out_of_memory_line(e));
+    }
     if (!next) return Status::failure(next.error());
     if (!keep_setup) stats.backend_note = note;
     sim = next.take();

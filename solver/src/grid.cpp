@@ -3,6 +3,7 @@
 #include <new>
 #include <string>
 
+#include "drape/out_of_memory.h"
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
@@ -27,7 +28,7 @@ Result<ClothModel> build_grid(const GridSpec& s) {
         const long long nx = s.nx, ny = s.ny;
         const long long constraints = (s.stretch ? nx * (ny + 1) + (nx + 1) * ny : 0) + (s.shear ? 2 * nx * ny : 0) +
                                       (s.bending ? (nx + 1) * std::max(0LL, ny - 1) + (ny + 1) * std::max(0LL, nx - 1) : 0);
-        return Result<ClothModel>::failure(out_of_memory_message(particles, constraints));
+        throw OutOfMemory(out_of_memory_message(particles, constraints));
     }
 }
 

@@ -2,11 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <new>
 #include <exception>
+#include <new>
 #include <string>
 
 #include "drape/collision.h"
+#include "drape/out_of_memory.h"
 #include "drape/tunables.h"
 
 namespace drape {
@@ -43,22 +44,12 @@ std::string out_of_memory_message(long long particles, long long constraints) {
     const double gb = static_cast<double>(constraints * kBytesPerConstraint) / 1e9;
     char size[32];
     std::snprintf(size, sizeof size, "%.2g", gb);
-    return "not enough memory for a cloth of " + std::to_string(particles) + " particles and " +
-           std::to_string(constraints) + " constraints (it needs about " + size + " GB)";
+    return "out of memory: a cloth of " + std::to_string(particles) + " particles and " +
+           std::to_string(constraints) + " constraints needs about " + size + " GB";
 }
 
 SimResult Simulation::create(ClothModel model, const SimParams& params, const std::string& backend,
                              SolveMode mode, const SolverOptions& options, float hybrid_fraction) {
-    const long long particles = model.num_particles(), constraints = model.num_constraints();
-    try {
-        return create_unchecked(std::move(model), params, backend, mode, options, hybrid_fraction);
-    } catch (const std::bad_alloc&) {
-        return SimResult::failure(out_of_memory_message(particles, constraints));
-    }
-}
-
-SimResult Simulation::create_unchecked(ClothModel model, const SimParams& params, const std::string& backend,
-                                       SolveMode mode, const SolverOptions& options, float hybrid_fraction) {
     std::string err = validate_model(model);
     if (err.empty()) err = validate_params(params);
     if (err.empty() && params.collision_radius > 0.0f) err = validate_collision_radius(model, params.collision_radius);
@@ -69,6 +60,16 @@ SimResult Simulation::create_unchecked(ClothModel model, const SimParams& params
     Result<std::unique_ptr<Solver>> solver = create_solver(backend, options);
     if (!solver) return SimResult::failure(solver.error());
 
+    const long long particles = model.num_particles(), constraints = model.num_constraints();
+    try {
+        return setup(std::move(model), params, solver.take(), backend, mode, hybrid_fraction);
+    } catch (const std::bad_alloc&) {  // not an error result: the same cloth fits a bigger machine
+        throw OutOfMemory(out_of_memory_message(particles, constraints));
+    }
+}
+
+SimResult Simulation::setup(ClothModel model, const SimParams& params, std::unique_ptr<Solver> solver,
+                            const std::string& backend, SolveMode mode, float hybrid_fraction) {
     std::unique_ptr<Simulation> sim(new Simulation());
     sim->model_ = std::move(model);
     sim->params_ = params;
@@ -76,13 +77,13 @@ SimResult Simulation::create_unchecked(ClothModel model, const SimParams& params
     sim->coloring_ = color_constraints(sim->model_);
     sim->max_valence_ = drape::max_valence(sim->model_);
     sim->plan_ = make_plan(sim->model_, sim->coloring_, mode, hybrid_fraction);
-    sim->solver_ = solver.take();
+    sim->solver_ = std::move(solver);
     try {
         sim->solver_->load(sim->model_, sim->plan_, sim->params_);
     } catch (const std::bad_alloc&) {
-        throw;  // the caller names the size
+        throw;  // out of memory is create()'s to report
     } catch (const std::exception& e) {  // e.g. a GPU out of memory
-        return SimResult::failure(std::string("the ") + backend + " backend could not load the cloth: " + e.what());
+        return SimResult::failure("the " + backend + " backend could not load the cloth: " + e.what());
     }
     sim->inv_mass_ = sim->model_.inv_mass;
     sim->free_mass_ = free_masses(sim->model_);

@@ -41,7 +41,8 @@ Result<Pins> parse_pins(const std::string& name);
 
 /// Builds a grid cloth centred on the origin. Counts: particles (nx+1)(ny+1);
 /// stretch nx(ny+1)+(nx+1)ny; shear 2nx ny; bending (nx+1)(ny-1)+(ny+1)(nx-1).
-/// Fails (with a message) for sizes < 1 or above kMaxParticles.
+/// Fails (with a message) for sizes < 1 or above kMaxParticles; out of memory throws
+/// OutOfMemory naming the size.
 Result<ClothModel> build_grid(const GridSpec& spec);
 
 /// Sets inverse mass 0 on the chosen particles (grid corners, or for meshes the highest vertices).
@@ -118,12 +119,14 @@ Result<SceneDesc> apply_settings(const SceneDesc& base, const std::vector<SceneS
 
 /// The cloth of a scene: the grid, or the mesh read from mesh_path, with its pins, folded and
 /// copied as asked. Mesh repairs go to `warnings`. Fails with one line (bad grid size,
-/// unreadable or unusable mesh, folds that do not fit). Defined in drape_io (it reads files).
+/// unreadable or unusable mesh, folds that do not fit); out of memory throws OutOfMemory
+/// naming the grid's size, the file or the copies. Defined in drape_io (it reads files).
 Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>* warnings = nullptr);
 
 /// Reads every mesh collider of the scene that has a file (Collider::mesh_file) but no mesh
 /// yet, so the scene can be built again without reading it twice. Repairs go to `warnings`.
-/// Fails with one line naming the collider and the file. Defined in drape_io.
+/// Fails with one line naming the collider and the file; out of memory throws OutOfMemory naming
+/// the file. Defined in drape_io.
 Status load_colliders(SceneDesc& scene, std::vector<std::string>* warnings = nullptr);
 
 /// The simulation of a scene on `cloth` (from build_cloth). Backend "auto" becomes

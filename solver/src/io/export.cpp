@@ -7,6 +7,7 @@
 
 #include "common/host_normals.h"
 #include "drape/atomic_file.h"
+#include "drape/printable.h"
 #include "io/export_usd.h"
 #include "io/float_text.h"
 
@@ -41,7 +42,7 @@ Status check_export(const ExportSpec& spec) {
     if (!spec.usd_path.empty()) {
         const std::string& u = spec.usd_path;
         if (u.size() < 5 || u.compare(u.size() - 5, 5, ".usda") != 0)
-            return Status::failure("--export-usd " + u + ": drape writes text stages, name it .usda");
+            return Status::failure("--export-usd " + printable(u, 200) + ": drape writes text stages, name it .usda");
         // Its folder is made as the OBJ folder is, when missing.
         const std::string folder = fs::path(u).parent_path().string();
         std::error_code ec;

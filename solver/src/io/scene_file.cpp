@@ -1,22 +1,20 @@
 // Scene files (JSON, nlohmann-json): one table of keys, read and written by the same entries.
 #include "drape/scene_file.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cfloat>
 #include <charconv>
 #include <climits>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <variant>
 
 #include <nlohmann/json.hpp>
 
 #include "drape/atomic_file.h"
+#include "drape/printable.h"
+#include "io/read_file.h"
 
 namespace drape {
 
@@ -185,7 +183,7 @@ Status read_collider(const json& v, Collider& out) {
     std::string name;
     if (!read_string(*type, name).ok()) return Status::failure("type: must be a string");
     Result<ColliderType> t = parse_collider_type(name);
-    if (!t) return Status::failure("type: " + t.error());
+    if (!t) return Status::failure("type: " + printable(t.error(), 200));
     Collider c;
     c.type = t.value();
     auto fields = collider_fields(c);
@@ -195,7 +193,7 @@ Status read_collider(const json& v, Collider& out) {
         if (f == fields.end()) {
             std::string names;
             for (const auto& e : fields) names += std::string(names.empty() ? "" : ", ") + e.first;
-            return Status::failure("unknown field '" + it.key() + "' (a " + name + " has " + names + ")");
+            return Status::failure("unknown field " + drape::quoted(it.key(), 64) + " (a " + name + " has " + names + ")");
         }
         const FieldRef& ref = f->second;
         Status st = std::holds_alternative<float*>(ref)  ? read_float(it.value(), *std::get<float*>(ref))
@@ -250,7 +248,7 @@ Status set_value(SceneDesc& s, const Key& key, const json& v) {
     }
     if (auto* m = std::get_if<SolveMode*>(&ref)) {
         Result<SolveMode> mode = parse_mode(text);
-        if (!mode) return Status::failure(mode.error());
+        if (!mode) return Status::failure("unknown mode " + drape::quoted(text) + " (choose " + mode_choices() + ")");
         **m = mode.value();
         return Status::success();
     }
@@ -272,33 +270,45 @@ Status collect(const json& obj, const std::string& prefix, std::vector<std::pair
             Status s = collect(it.value(), name, out);
             if (!s.ok()) return s;
         } else {
-            return Status::failure("unknown key '" + name + "'");
+            return Status::failure("unknown key " + drape::quoted(name, 64));
         }
     }
     return Status::success();
 }
 
-// Parses JSON (comments allowed), refusing repeated keys (JSON readers differ on which wins).
+// Parses JSON (comments allowed), refusing repeated keys (JSON readers differ on which wins)
+// and nesting deeper than kMaxSceneFileNesting. The parser itself does not recurse; values
+// nested deeper are dropped as they are read (their objects never get an object_end event),
+// so nothing deep is ever built.
 Result<json> parse_json(const std::string& text) {
+    using Event = json::parse_event_t;
     std::vector<std::set<std::string>> open;
     std::string repeated;
-    json::parser_callback_t note_keys = [&](int, json::parse_event_t event, json& parsed) {
-        if (event == json::parse_event_t::object_start) open.emplace_back();
-        if (event == json::parse_event_t::object_end && !open.empty()) open.pop_back();
-        if (event == json::parse_event_t::key && !open.empty() && parsed.is_string() &&
+    bool too_deep = false;
+    json::parser_callback_t note_keys = [&](int depth, Event event, json& parsed) {
+        if (event == Event::object_start || event == Event::array_start) {
+            too_deep = too_deep || depth >= kMaxSceneFileNesting;
+            if (too_deep) return false;
+        }
+        if (event == Event::object_start) open.emplace_back();
+        if (event == Event::object_end && !open.empty()) open.pop_back();
+        if (event == Event::key && depth <= kMaxSceneFileNesting && !open.empty() && parsed.is_string() &&
             !open.back().insert(parsed.get<std::string>()).second && repeated.empty())
             repeated = parsed.get<std::string>();
         return true;
     };
     try {
         json doc = json::parse(text, note_keys, true, true);
-        if (!repeated.empty()) return Result<json>::failure("key '" + repeated + "' appears twice");
+        if (too_deep)
+            return Result<json>::failure("nested deeper than " + std::to_string(kMaxSceneFileNesting) +
+                                         " levels (a scene file has 4: the file, a group or the colliders, a collider, an array)");
+        if (!repeated.empty()) return Result<json>::failure("key " + drape::quoted(repeated, 64) + " appears twice");
         if (!doc.is_object()) return Result<json>::failure("a scene file is a JSON object { ... }");
         return doc;
     } catch (const json::exception& e) {
         std::string what = e.what();  // "[json.exception.parse_error.101] parse error at ..."
         const size_t cut = what.find("] ");
-        return Result<json>::failure("not JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
+        return Result<json>::failure("not JSON: " + printable(cut == std::string::npos ? what : what.substr(cut + 2), 200));
     }
 }
 
@@ -346,17 +356,13 @@ Result<SceneDesc> parse_scene_file(const std::string& text, const SceneDesc& bas
 
 Result<SceneDesc> load_scene_file(const std::string& path, const SceneDesc& base, std::vector<std::string>* keys) {
     using R = Result<SceneDesc>;
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) return R::failure(path + ": no such file");
-    if (!S_ISREG(st.st_mode)) return R::failure(path + ": not a regular file");
-    if (st.st_size > kMaxSceneFileBytes) return R::failure(path + ": too large for a scene file (over 1 MB)");
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in.good() && !in.eof()) return R::failure(path + ": cannot be read");
+    const std::string name = printable(path, 200);
+    std::string text;
+    const std::string why = read_regular_file(path, kMaxSceneFileBytes, &text);
+    if (!why.empty()) return R::failure(name + ": " + why);
     std::vector<std::string> set;
-    R scene = parse_scene_file(text.str(), base, &set);
-    if (!scene) return R::failure(path + ": " + scene.error());
+    R scene = parse_scene_file(text, base, &set);
+    if (!scene) return R::failure(name + ": " + scene.error());
     namespace fs = std::filesystem;
     SceneDesc& s = scene.value();
     auto beside = [&](std::string& file) {
@@ -443,7 +449,7 @@ void dump(const ordered_json& j, int indent, std::string& out) {
         return;
     }
     if (!j.is_object()) {
-        out += j.dump();
+        out += j.dump(-1, ' ', false, ordered_json::error_handler_t::replace);  // JSON holds only UTF-8
         return;
     }
     out += "{\n";
@@ -478,6 +484,16 @@ std::string write_scene_file(const SceneDesc& scene, const std::string& folder) 
 }
 
 Status save_scene_file(const std::string& path, const SceneDesc& scene) {
+    std::vector<std::string> paths = {scene.mesh_path};
+    for (const Collider& c : scene.params.colliders) paths.push_back(c.mesh_file);
+    for (const std::string& p : paths) {
+        try {
+            (void)json(p).dump();
+        } catch (const json::type_error&) {
+            return Status::failure("cannot save " + printable(path, 200) + ": the mesh path " + drape::quoted(p, 200) +
+                                   " is not UTF-8, which a scene file cannot hold");
+        }
+    }
     std::string folder = std::filesystem::path(path).parent_path().string();
     return write_file_atomic(path, write_scene_file(scene, folder.empty() ? "." : folder));
 }
