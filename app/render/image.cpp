@@ -7,6 +7,9 @@
 #include <cctype>
 #include <cstring>
 
+#include "drape/out_of_memory.h"
+#include "drape/printable.h"
+
 namespace drape {
 
 void flip_rows(Image& img) {
@@ -26,10 +29,21 @@ namespace {
 // JPEG quality: 95 keeps the cloth's shading gradients free of visible blocks.
 constexpr int kJpegQuality = 95;
 
+// The encoded bytes; `full` once they could not all be kept (no exception may cross stb's C).
+struct Encoded {
+    std::vector<uint8_t> bytes;
+    bool full = false;
+};
+
 void append_bytes(void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<uint8_t>*>(context);
+    auto* out = static_cast<Encoded*>(context);
     const auto* p = static_cast<const uint8_t*>(data);
-    out->insert(out->end(), p, p + size);
+    if (out->full) return;
+    try {
+        out->bytes.insert(out->bytes.end(), p, p + size);
+    } catch (const std::bad_alloc&) {
+        out->full = true;
+    }
 }
 
 std::string lower_extension(const std::string& path) {
@@ -44,16 +58,19 @@ std::string lower_extension(const std::string& path) {
 Status write_encoded(const std::string& path, const Image& img, ImageFormat format) {
     if (img.width <= 0 || img.height <= 0 || img.rgba.size() != static_cast<size_t>(img.width) * img.height * 4)
         return Status::failure("internal: image buffer does not match its size");
-    std::vector<uint8_t> bytes;
-    bytes.reserve(img.rgba.size() / 4);
+    Encoded out;
+    out.bytes.reserve(img.rgba.size() / 4);
     const int ok = format == ImageFormat::Png
-                       ? stbi_write_png_to_func(append_bytes, &bytes, img.width, img.height, 4, img.rgba.data(),
+                       ? stbi_write_png_to_func(append_bytes, &out, img.width, img.height, 4, img.rgba.data(),
                                                 img.width * 4)
-                       : stbi_write_jpg_to_func(append_bytes, &bytes, img.width, img.height, 4, img.rgba.data(),
+                       : stbi_write_jpg_to_func(append_bytes, &out, img.width, img.height, 4, img.rgba.data(),
                                                 kJpegQuality);
-    if (!ok || bytes.empty()) return Status::failure("cannot encode " + path);
+    // With a valid image stb fails only when its own buffers cannot be allocated.
+    if (!ok || out.full || out.bytes.empty())
+        throw OutOfMemory("out of memory encoding the " + std::to_string(img.width) + "x" +
+                          std::to_string(img.height) + " image for " + printable(path, 200));
     AtomicFile f(path);
-    f.write(bytes.data(), bytes.size());
+    f.write(out.bytes.data(), out.bytes.size());
     return f.commit();
 }
 
@@ -63,8 +80,8 @@ Result<ImageFormat> image_format_for(const std::string& path) {
     const std::string ext = lower_extension(path);
     if (ext == ".png") return ImageFormat::Png;
     if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
-    return Result<ImageFormat>::failure("cannot tell the image format of '" + path +
-                                        "': name it .png or .jpg (a folder for a sequence ends in /)");
+    return Result<ImageFormat>::failure("cannot tell the image format of " + drape::quoted(path, 200) +
+                                        ": name it .png or .jpg (a folder for a sequence ends in /)");
 }
 
 Status write_image_atomic(const std::string& path, const Image& img) {

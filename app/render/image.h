@@ -30,10 +30,10 @@ Result<ImageFormat> image_format_for(const std::string& path);
 
 /// Encodes the image in the format its name asks for (image_format_for; JPEG at quality 95,
 /// alpha dropped) and writes it through an AtomicFile: readers never see a half-written file,
-/// and on failure nothing is left behind.
+/// and on failure nothing is left behind; out of memory while encoding throws OutOfMemory.
 Status write_image_atomic(const std::string& path, const Image& img);
 
-/// Writes PNG whatever the name (tests' diff images and goldens).
+/// Writes PNG whatever the name (tests' diff images and goldens); out of memory as above.
 Status write_png_atomic(const std::string& path, const Image& img);
 
 }  // namespace drape

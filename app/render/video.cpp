@@ -13,6 +13,8 @@
 #include <cstring>
 #include <vector>
 
+#include "drape/printable.h"
+
 namespace drape {
 
 namespace {
@@ -44,7 +46,7 @@ std::string find_ffmpeg() {
 }
 
 Status check_video(const std::string& path) {
-    if (!container_for(path)) return Status::failure("--video " + path + ": name it .mp4, .mov or .mkv");
+    if (!container_for(path)) return Status::failure("--video " + printable(path, 200) + ": name it .mp4, .mov or .mkv");
     Status w = check_writable(path);
     if (!w.ok()) return Status::failure("--video " + w.error);
     if (find_ffmpeg().empty())

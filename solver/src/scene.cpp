@@ -3,12 +3,18 @@
 // dependencies.
 #include "drape/scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
+#include <new>
+#include <system_error>
 #include <utility>
 
 #include "drape/collider_io.h"
 #include "drape/mesh.h"
+#include "drape/out_of_memory.h"
+#include "drape/printable.h"
 
 namespace drape {
 
@@ -17,7 +23,7 @@ const char* to_string(Pins pins) { return pins == Pins::TopCorners ? "corners" :
 Result<Pins> parse_pins(const std::string& name) {
     if (name == "none") return Pins::None;
     if (name == "corners") return Pins::TopCorners;
-    return Result<Pins>::failure("unknown pins '" + name + "' (choose none or corners)");
+    return Result<Pins>::failure("unknown pins " + drape::quoted(name) + " (choose none or corners)");
 }
 
 namespace {
@@ -27,7 +33,7 @@ std::string check_backend(const std::string& name) {
     for (const std::string& b : backend_names()) names.push_back(b);
     for (const std::string& b : names)
         if (name == b) return "";
-    return "unknown backend '" + name + "' (choose " + choice_list(names) + ")";
+    return "unknown backend " + drape::quoted(name) + " (choose " + choice_list(names) + ")";
 }
 
 std::string check_cloth(const SceneDesc& s) {
@@ -135,14 +141,29 @@ Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>*
         mo.width = scene.mesh_width;
         mo.height = scene.grid.height;
         mo.pins = scene.pins;
-        m = load_obj_cloth(scene.mesh_path, mo, warnings);
+        try {
+            m = load_obj_cloth(scene.mesh_path, mo, warnings);
+        } catch (const std::bad_alloc&) {
+            std::error_code ec;
+            const auto bytes = std::filesystem::file_size(scene.mesh_path, ec);
+            throw OutOfMemory("out of memory reading the mesh " + drape::quoted(scene.mesh_path, 200) +
+                              (ec ? std::string() : " (" + std::to_string(bytes) + " bytes)"));
+        }
     } else {
-        m = build_grid(scene.grid);
+        m = build_grid(scene.grid);  // out of memory: build_grid names the size
         if (m) apply_pins(m.value(), scene.pins);
     }
     if (!m) return m;
-    Status s = fold_cloth(m.value(), scene.fold);
-    if (s.ok()) s = copy_cloth(m.value(), scene.copies);
+    const long long particles = m.value().num_particles(), constraints = m.value().num_constraints();
+    Status s = Status::success();
+    try {
+        s = fold_cloth(m.value(), scene.fold);
+        if (s.ok()) s = copy_cloth(m.value(), scene.copies);
+    } catch (const std::bad_alloc&) {
+        const long long n = std::max(scene.copies.count, 1);
+        throw OutOfMemory(out_of_memory_message(particles * n, constraints * n) +
+                          (n > 1 ? " (" + std::to_string(n) + " copies of the cloth)" : std::string()));
+    }
     if (!s.ok()) return Result<ClothModel>::failure(s.error);
     return m;
 }
@@ -157,7 +178,12 @@ Status load_colliders(SceneDesc& scene, std::vector<std::string>* warnings) {
             return Status::failure(which + "the mesh scale must be a finite number > 0");
         ColliderMeshOptions o;
         o.scale = c.mesh_scale;
-        Result<ColliderMesh> mesh = load_obj_collider(c.mesh_file, o, warnings);
+        Result<ColliderMesh> mesh = Result<ColliderMesh>::failure("");
+        try {
+            mesh = load_obj_collider(c.mesh_file, o, warnings);
+        } catch (const std::bad_alloc&) {
+            throw OutOfMemory("out of memory reading the collider mesh " + drape::quoted(c.mesh_file, 200));
+        }
         if (!mesh) return Status::failure(which + mesh.error());
         c.mesh = std::make_shared<const ColliderMesh>(mesh.take());
     }

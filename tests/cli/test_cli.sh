@@ -20,6 +20,7 @@ expect_refused() {
   if [ "$lines" -ne 1 ]; then bad "$what: $lines stderr lines, want 1 ($*)"; cat "$tmp/err"; return; fi
   if [ -s "$tmp/out" ]; then bad "$what: printed to stdout ($*)"; return; fi
   if ! grep -qiF -- "$needle" "$tmp/err"; then bad "$what: stderr lacks '$needle' ($*)"; cat "$tmp/err"; return; fi
+  if tr -d '\n' <"$tmp/err" | LC_ALL=C grep -q '[[:cntrl:]]'; then bad "$what: control bytes on stderr ($*)"; return; fi
   ok
 }
 assets=$(cd "$(dirname "$0")/../../assets" && pwd)
@@ -246,6 +247,70 @@ expect_refused "scene radius above the cloth" "larger than the cloth" run --scen
 expect_refused "scene folds" "cloth.folds: the folds must be in 0..32" run --scene "$tmp/folds.json"
 expect_refused "scene then options, collider count" "at most 64 colliders" run --scene "$tmp/contacts.json" \
   $(for i in $(seq 63); do printf -- '--box 0,1,0,1,1,1 '; done)
+
+# Integer options are decimal only, every command's: no octal, hex, sign, space or exponent; empty refused.
+for v in 0x10 "" " 5" +5 1e3 5.0 0b11 - 99999999999; do
+  expect_refused "frames '$v'" "--frames" run --grid 4 --frames "$v"
+done
+expect_refused "empty threads" "--threads" run --grid 4 --frames 1 --threads ""
+expect_refused "empty threads (=)" "--threads" run --grid 4 --frames 1 --threads=
+expect_refused "hex substeps" "--substeps" run --grid 4 --substeps 0x1e
+expect_refused "bench hex warmup" "--warmup" bench --backends serial --modes jacobi --grids 4 --warmup 0x2
+expect_refused "bench empty frames" "--frames" bench --backends serial --modes jacobi --grids 4 --frames ""
+expect_refused "grid hex" "--grid" run --grid 0x10
+expect_refused "export every hex" "--every" run --grid 4 --frames 4 --every 0x2 --export-obj "$out/seq"
+expect_refused "export every empty" "--every" run --grid 4 --frames 4 --every "" --export-obj "$out/seq"
+expect_refused "hex folds" "--folds" run --grid 16 --frames 1 --folds 0x2
+expect_refused "empty copies" "--copies" run --grid 4 --frames 1 --copies ""
+[ -z "$(ls -A "$out")" ] && ok || bad "refused exports left files behind: $(ls -A "$out")"
+# Leading zeros are decimal: 010 is ten frames (base auto-detection read it as eight).
+"$bin" run --grid 4 --frames 010 --backend serial --json 2>/dev/null | grep -q '"frames":10,' && ok || bad "--frames 010 is 10"
+"$bin" run --grid 4 --frames=-0 --backend serial --json 2>/dev/null | grep -q '"frames":0,' && ok || bad "--frames=-0 is 0"
+"$bin" bench --backends serial --modes jacobi --grids 4 --frames 2 --warmup 010 2>/dev/null | grep -q '"warmup":10' &&
+  ok || bad "--warmup 010 is 10"
+"$bin" run --grid 4 --frames 4 --every 02 --export-obj "$tmp/every" --backend serial --json 2>/dev/null |
+  grep -q '"every":2,' && ok || bad "--every 02 is 2"
+# Export targets are checked before a frame is simulated (a million frames would take hours).
+expect_refused "export obj onto a file, long run" "not a folder" \
+  run --grid 300 --frames 1000000 --export-obj "$tmp/small.json"
+expect_refused "export usd below a file, long run" "is not a folder" \
+  run --grid 300 --frames 1000000 --export-usd "$tmp/small.json/c.usda"
+# Scene-file values are echoed escaped too.
+printf '{"solve": {"mode": "\\u001b]0;title\\u0007"}}' >"$tmp/escape.json"
+expect_refused "escape in a scene file's mode" "unknown mode" run --scene "$tmp/escape.json"
+printf '{"\\u001b[2J": 1}' >"$tmp/escape_key.json"
+expect_refused "escape in a scene file's key" "unknown key" run --scene "$tmp/escape_key.json"
+printf '{"colliders": [{"type": "\\u001b[2J"}]}' >"$tmp/escape_type.json"
+expect_refused "escape in a collider type" "unknown collider type" run --scene "$tmp/escape_type.json"
+printf '{"colliders": [{"type": "box", "\\u001b[2J": 1}]}' >"$tmp/escape_field.json"
+expect_refused "escape in a collider field" "unknown field" run --scene "$tmp/escape_field.json"
+# What a message echoes of a value is escaped and cut (expect_refused checks for control bytes).
+expect_refused "escape in a mode" "unknown mode" run --mode $'x\e]0;title\a'
+expect_refused "escape in a backend" "unknown backend" run --backend $'\e[2J'
+expect_refused "escape in a number" "--frames" run --frames $'1\e[2J'
+expect_refused "long grid" "--grid" run --grid "$(printf 'x%.0s' $(seq 1 5000))"
+[ "$(wc -c <"$tmp/err")" -lt 300 ] && ok || bad "long --grid echoed at length: $(wc -c <"$tmp/err") bytes"
+
+# The view and shot commands where built: their integer options, and output paths checked
+# before anything is simulated (a million frames of a 300x300 grid would take hours).
+if "$bin" view --help 2>/dev/null | grep -q -- --width; then
+  expect_refused "view hex width" "--width" view --width 0x400
+  expect_refused "view empty height" "--height" view --height ""
+  expect_refused "view screenshot into a missing directory" "cannot write" \
+    view --grid 300 --frames 1000000 --screenshot /nonexistent/x.png
+  expect_refused "shot out into a missing directory" "cannot write" \
+    shot --grid 300 --frames 1000000 --out /nonexistent/x.png
+  expect_refused "shot hex size" "--size" shot --size 0x40x30 --out "$tmp/s.png"
+  expect_refused "shot hex every" "--every" shot --grid 4 --frames 4 --every 0x2 --out "$tmp/seq/"
+  expect_refused "shot sequence below a file, long run" "--out" \
+    shot --grid 300 --frames 1000000 --out "$tmp/small.json/seq/"
+  expect_refused "shot video below a file, long run" "--video" \
+    shot --grid 300 --frames 1000000 --video "$tmp/small.json/v.mp4"
+  [ ! -e "$tmp/seq" ] && ok || bad "refused shots made a folder"
+  "$bin" shot --grid 4 --frames 1 --backend serial --size 064x048 --out "$tmp/s.png" -q 2>/dev/null &&
+    python3 -c 'import struct,sys; d=open(sys.argv[1],"rb").read(24); assert struct.unpack(">II", d[16:24]) == (64, 48)' \
+      "$tmp/s.png" && ok || bad "shot --size 064x048 is 64x48"
+fi
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -18,3 +18,5 @@ function(drape_fuzz_target name)
 endfunction()
 
 drape_fuzz_target(fuzz_obj drape_io)
+drape_fuzz_target(fuzz_cli drape_cli)
+drape_fuzz_target(fuzz_scene drape_io)

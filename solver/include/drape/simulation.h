@@ -18,13 +18,15 @@
 
 namespace drape {
 
-/// The one line for a cloth that does not fit in memory: its size and about how much it needs.
+/// The one line for a cloth that does not fit in memory: its size and about how much it needs
+/// (the message of the OutOfMemory that building or creating it throws).
 std::string out_of_memory_message(long long particles, long long constraints);
 
 /// A cloth, its solver and the interaction state.
 class Simulation {
 public:
     /// Colors the model, builds the plan for `mode` and loads it into a new `backend` solver.
+    /// Out of host memory throws OutOfMemory (drape/out_of_memory.h) naming the cloth's size.
     static Result<std::unique_ptr<Simulation>> create(ClothModel model, const SimParams& params,
                                                       const std::string& backend, SolveMode mode,
                                                       const SolverOptions& options = {},
@@ -92,9 +94,10 @@ public:
 
 private:
     Simulation() = default;
-    static Result<std::unique_ptr<Simulation>> create_unchecked(ClothModel model, const SimParams& params,
-                                                                const std::string& backend, SolveMode mode,
-                                                                const SolverOptions& options, float hybrid_fraction);
+    /// create() after the checks: the coloring, plan and solver load.
+    static Result<std::unique_ptr<Simulation>> setup(ClothModel model, const SimParams& params,
+                                                     std::unique_ptr<Solver> solver, const std::string& backend,
+                                                     SolveMode mode, float hybrid_fraction);
     void rebuild_plan();
 
     ClothModel model_;

@@ -7,9 +7,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "drape/printable.h"
+
 namespace drape {
 
 namespace {
+
+// A path in a message: one terminal-safe line, cut when very long.
+std::string shown(const std::string& path) { return printable(path, 200); }
 
 // Temporary name in the same folder as the target, so rename() stays on one file system and is
 // atomic; the pid keeps two concurrent writers of one path apart.
@@ -21,10 +26,10 @@ Status check_writable(const std::string& path) {
     if (path.empty()) return Status::failure("output path is empty");
     struct stat st {};
     if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-        return Status::failure("cannot write " + path + ": exists and is not a regular file");
+        return Status::failure("cannot write " + shown(path) + ": exists and is not a regular file");
     const std::string tmp = temp_name(path);
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) return Status::failure("cannot write " + path + ": " + std::strerror(errno));
+    if (!f) return Status::failure("cannot write " + shown(path) + ": " + std::strerror(errno));
     std::fclose(f);
     std::remove(tmp.c_str());
     return Status::success();
@@ -36,27 +41,27 @@ Status check_output_folder(const std::string& dir) {
     const fs::path p(dir);
     if (dir.empty()) return Status::failure("output folder is empty");
     if (fs::exists(p, ec)) {
-        if (!fs::is_directory(p, ec)) return Status::failure(dir + ": exists and is not a folder");
-        if (::access(dir.c_str(), W_OK) != 0) return Status::failure(dir + ": folder not writable");
+        if (!fs::is_directory(p, ec)) return Status::failure(shown(dir) + ": exists and is not a folder");
+        if (::access(dir.c_str(), W_OK) != 0) return Status::failure(shown(dir) + ": folder not writable");
         return Status::success();
     }
     fs::path up = fs::absolute(p, ec).parent_path();
     while (!up.empty() && !fs::exists(up, ec) && up != up.parent_path()) up = up.parent_path();
-    if (!fs::is_directory(up, ec)) return Status::failure(dir + ": " + up.string() + " is not a folder");
-    if (::access(up.c_str(), W_OK) != 0) return Status::failure(dir + ": cannot make folders in " + up.string());
+    if (!fs::is_directory(up, ec)) return Status::failure(shown(dir) + ": " + shown(up.string()) + " is not a folder");
+    if (::access(up.c_str(), W_OK) != 0) return Status::failure(shown(dir) + ": cannot make folders in " + shown(up.string()));
     return Status::success();
 }
 
 Status make_output_folder(const std::string& dir) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    return ec ? Status::failure(dir + ": " + ec.message()) : Status::success();
+    return ec ? Status::failure(shown(dir) + ": " + ec.message()) : Status::success();
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(temp_name(path_)) {
     struct stat st {};
     if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
-        error_ = "cannot write " + path_ + ": exists and is not a regular file";
+        error_ = "cannot write " + shown(path_) + ": exists and is not a regular file";
         return;
     }
     file_ = std::fopen(tmp_.c_str(), "wb");
@@ -71,7 +76,7 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::fail_errno() {
-    if (error_.empty()) error_ = "cannot write " + path_ + ": " + std::strerror(errno);
+    if (error_.empty()) error_ = "cannot write " + shown(path_) + ": " + std::strerror(errno);
 }
 
 void AtomicFile::write(const void* data, size_t size) {
@@ -80,7 +85,7 @@ void AtomicFile::write(const void* data, size_t size) {
 }
 
 Status AtomicFile::commit() {
-    if (!file_) return Status::failure(error_.empty() ? "cannot write " + path_ : error_);
+    if (!file_) return Status::failure(error_.empty() ? "cannot write " + shown(path_) : error_);
     if (std::fflush(file_) != 0) fail_errno();
     const bool closed = std::fclose(file_) == 0;
     file_ = nullptr;

@@ -1,12 +1,7 @@
 // Reading OBJ files: the file is read with limits, its text checked and cleaned (obj_text.cpp),
 // and tinyobjloader parses what is left.
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -17,67 +12,14 @@
 #include <tiny_obj_loader.h>
 
 #include "drape/mesh.h"
+#include "drape/printable.h"
 #include "io/obj_text.h"
-#include "io/printable.h"
+#include "io/read_file.h"
 
 namespace drape {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Why a path cannot be read, in words for the common cases.
-std::string open_error(int err, const std::string& path) {
-    switch (err) {
-        case ENOENT: {
-            struct stat ls;
-            if (::lstat(path.c_str(), &ls) == 0 && S_ISLNK(ls.st_mode))
-                return "a symbolic link to a file that does not exist";
-            return "no such file";
-        }
-        case ELOOP: return "too many levels of symbolic links (a symbolic link loop?)";
-        case ENOTDIR: return "a part of the path is not a folder";
-        case EACCES: case EPERM: return "cannot be opened for reading (permission denied)";
-        case ENAMETOOLONG: return "the path is too long";
-        default: return "cannot be opened: " + std::generic_category().message(err);
-    }
-}
-
-std::string not_regular(mode_t mode) {
-    if (S_ISDIR(mode)) return "is a directory, not an OBJ file";
-    if (S_ISFIFO(mode)) return "is a pipe (FIFO), not a regular file";
-    if (S_ISCHR(mode) || S_ISBLK(mode)) return "is a device, not a regular file";
-    if (S_ISSOCK(mode)) return "is a socket, not a regular file";
-    return "is not a regular file";
-}
-
-// Reads a whole regular file of at most max_bytes bytes into *out, or says why not. Pipes and
-// devices are refused before they are opened (a FIFO would block, /dev/zero never ends); the
-// opened file is checked again, and never more than max_bytes + 1 bytes are read.
-std::string read_regular_file(const std::string& path, long long max_bytes, std::string* out) {
-    const std::string limit = "above the limit of " + std::to_string(max_bytes) + " bytes";
-    struct stat st;
-    if (::stat(path.c_str(), &st) != 0) return open_error(errno, path);
-    if (!S_ISREG(st.st_mode)) return not_regular(st.st_mode);
-    if (st.st_size > max_bytes) return "the file has " + std::to_string(st.st_size) + " bytes, " + limit;
-    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-    if (fd < 0) return open_error(errno, path);
-    struct Closer {
-        int fd;
-        ~Closer() { ::close(fd); }
-    } closer{fd};
-    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) return "is not a regular file";
-    out->clear();
-    out->reserve(static_cast<size_t>(std::min<long long>(st.st_size, max_bytes)));  // may throw bad_alloc
-    char buf[1 << 16];
-    for (;;) {
-        const ssize_t n = ::read(fd, buf, sizeof buf);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) return "read error: " + std::generic_category().message(errno);
-        if (n == 0) return "";
-        if (static_cast<long long>(out->size()) + n > max_bytes) return "the file grew " + limit + " while read";
-        out->append(buf, static_cast<size_t>(n));
-    }
-}
 
 // An input stream over a string without copying it (tinyobjloader reads an std::istream).
 class ViewBuffer : public std::streambuf {
@@ -166,7 +108,7 @@ Result<PolygonMesh> parse_obj(std::string_view raw, const std::string& name, std
 }
 
 Result<PolygonMesh> read_obj(const std::string& path, std::vector<std::string>* warnings, long long max_bytes) {
-    const std::string name = printable(path);
+    const std::string name = printable(path, 200);
     std::string raw;
     const std::string why = read_regular_file(path, max_bytes, &raw);
     if (!why.empty()) return Result<PolygonMesh>::failure(name + ": " + why);
@@ -181,7 +123,7 @@ Result<ClothModel> load_obj_cloth(const std::string& path, const MeshOptions& op
     if (!mesh) return Result<ClothModel>::failure(mesh.error());
     std::vector<std::string> local;
     Result<ClothModel> model = build_mesh_cloth(mesh.value(), options, &local);
-    const std::string name = printable(path);
+    const std::string name = printable(path, 200);
     for (const std::string& w : local)
         if (warnings) warnings->push_back(name + ": " + w);
     if (!model) return Result<ClothModel>::failure(name + ": " + model.error());
