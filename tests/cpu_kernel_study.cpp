@@ -4,7 +4,7 @@
 // on vectors already in registers): the compute limit of the colored loop here.
 //   drape_cpu_study [grid N = 100] [repeats = 15]
 // Prints one line per target: ns per constraint solve (colored pass), per particle
-// (integrate) and per Jacobi constraint (corrections + gather). Best of `repeats`.
+// (integrate) and per Jacobi constraint (jacobi_pass). Best of `repeats`.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "cpu_kernel_study.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "common/host_cloth.h"
 #include "cpu/cpu_kernels.h"
@@ -88,6 +89,7 @@ HostCloth cloth(int n, SolveMode mode) {
 int run(int n, int repeats) {
     HostCloth col = cloth(n, SolveMode::Coloring);
     HostCloth jac = cloth(n, SolveMode::Jacobi);
+    cpu::JacobiRows rows = cpu::make_jacobi_rows(jac.plan.adjacency[0], jac.plan.constraints);
     const double solves = static_cast<double>(col.plan.constraints.size());
     const double particles = col.n();
     std::printf("grid %dx%d: %d particles, %.0f constraints, %zu colored passes\n", n, n, col.n(), solves,
@@ -106,8 +108,32 @@ int run(int n, int repeats) {
     const double ref_int = best_ms(repeats, [&] {
         for (int i = 0; i < col.n(); ++i) integrate_particle(col.consts, col.w[i], col.x[i], col.v[i], col.prev[i]);
     });
-    std::printf("%-10s %5s  colored %5.2f ns/solve  integrate %5.2f ns/particle\n", "reference", "", ref * 1e6 / solves,
-                ref_int * 1e6 / particles);
+    // The serial backend's reference Jacobi pass: terms and Gram sums scattered in constraint
+    // order, rates, then the scaled corrections scattered.
+    std::vector<JacobiTerm> terms(jac.plan.constraints.size());
+    std::vector<JacobiGram> grams(jac.n());
+    std::vector<Vec3> moves(jac.n());
+    const double ref_jac = best_ms(repeats, [&] {
+        grams.assign(jac.n(), JacobiGram{});
+        for (size_t k = 0; k < terms.size(); ++k) {
+            const DistanceConstraint& con = jac.plan.constraints[k];
+            terms[k] = jacobi_term(jac.x[con.a], jac.x[con.b], jac.w[con.a], jac.w[con.b], con.rest,
+                                   jac.consts.alpha[static_cast<int>(con.type)]);
+            gram_add(grams[con.a], terms[k].n);
+            gram_add(grams[con.b], terms[k].n);
+        }
+        for (int i = 0; i < jac.n(); ++i) jac.rate[i] = jacobi_rate(grams[i], jac.consts.jacobi_scale);
+        moves.assign(jac.n(), Vec3{});
+        for (size_t k = 0; k < terms.size(); ++k) {
+            const DistanceConstraint& con = jac.plan.constraints[k];
+            jacobi_scale_term(terms[k], jacobi_fraction(jac.rate[con.a], jac.rate[con.b]));
+            jacobi_add(moves[con.a], terms[k], jac.w[con.a], false);
+            jacobi_add(moves[con.b], terms[k], jac.w[con.b], true);
+        }
+        for (int i = 0; i < jac.n(); ++i) jac.x[i] += moves[i];
+    });
+    std::printf("%-10s %5s  colored %5.2f ns/solve  integrate %5.2f ns/particle  jacobi %5.2f ns/solve\n", "reference",
+                "", ref * 1e6 / solves, ref_int * 1e6 / particles, ref_jac * 1e6 / solves);
     for (int64_t t : cpu::simd_targets_here()) {
         cpu::force_simd_target(t);
         const cpu::ParticleArrays p = col.particles();
@@ -117,18 +143,10 @@ int run(int n, int repeats) {
         });
         const double integ = best_ms(repeats, [&] { cpu::integrate(col.consts, p, 0, col.n(), true); });
         const cpu::ParticleArrays pj = jac.particles();
-        const Pass& jp = jac.plan.passes[0];
-        const double corr = best_ms(repeats, [&] {
-            cpu::jacobi_terms(jac.constraints(), pj.xw, jac.g.data(), jp.begin, jp.end);
-        });
-        const double gather = best_ms(repeats, [&] {
-            cpu::jacobi_rates(jac.consts, jac.plan.adjacency[0], jac.g.data(), jac.rate.data(), 0, jac.n());
-            cpu::jacobi_fractions(jac.constraints(), jac.rate.data(), jac.g.data(), jp.begin, jp.end);
-            cpu::jacobi_apply(jac.plan.adjacency[0], jac.g.data(), pj.w, pj.xw, 0, jac.n());
-        });
-        std::printf("%-10s %2d ln  colored %5.2f ns/solve  integrate %5.2f ns/particle  jacobi %5.2f + %5.2f ns/solve\n",
+        const double pass = best_ms(repeats, [&] { cpu::jacobi_pass(jac.consts, rows, jac.rate.data(), pj.w, pj.xw); });
+        std::printf("%-10s %2d ln  colored %5.2f ns/solve  integrate %5.2f ns/particle  jacobi %5.2f ns/solve\n",
                     cpu::simd_target().c_str(), cpu::simd_lanes(), colored * 1e6 / solves, integ * 1e6 / particles,
-                    corr * 1e6 / solves, gather * 1e6 / solves);
+                    pass * 1e6 / solves);
         float sink = 0.0f;
         double done = 0.0;
         const double floor_ms = best_ms(repeats, [&] { done = HWY_DYNAMIC_DISPATCH(study::Floor)(1 << 14, &sink); });

@@ -180,66 +180,276 @@ TEST(CpuKernels, ColoredPassMatchesTheSerialLoop) {
     });
 }
 
-TEST(CpuKernels, JacobiTermsRatesAndGatherMatchTheFormulas) {
-    for_each_target([&] {
-        Particles s = scene_particles(300, 5);
-        // Shared particles are allowed in a Jacobi pass: constraints over random pairs.
-        std::mt19937 rng(9);
-        std::uniform_int_distribution<int> pick(0, 299);
-        ConstraintSet k;
-        for (int c = 0; c < 517; ++c) {
-            int a = pick(rng), b = pick(rng);
-            if (a == b) b = (b + 1) % 300;
-            if (c % 37 == 5) s.x[b] = s.x[a];  // coincident: a zero term
-            k.a.push_back(a);
-            k.b.push_back(b);
-            k.rest.push_back(0.2f);
-            k.alpha.push_back(c % 2 ? 0.0f : 1e-4f);
-        }
-        s.pack();
-        const int m = static_cast<int>(k.a.size());
-        std::vector<JacobiTerm> ref(m), got(m);
-        for (int c = 0; c < m; ++c)
-            ref[c] = jacobi_term(s.x[k.a[c]], s.x[k.b[c]], s.w[k.a[c]], s.w[k.b[c]], k.rest[c], k.alpha[c]);
-        cpu::jacobi_terms(k.arrays(), s.xw.data(), got.data(), 0, m);
-        EXPECT_EQ(std::memcmp(got.data(), ref.data(), m * sizeof(JacobiTerm)), 0);
+// A Jacobi pass over `cons` (all of them, plan order), with compliances that give each type
+// its own alpha (0 for stretch, so two pinned ends skip).
+struct JacobiScene {
+    std::vector<DistanceConstraint> cons;
+    SubstepConsts consts;
+};
 
-        // Rates and the gather, against the serial backend's scatter in constraint order.
-        Csr adj;
-        adj.offsets.assign(301, 0);
-        for (int c = 0; c < m; ++c) {
-            ++adj.offsets[k.a[c] + 1];
-            ++adj.offsets[k.b[c] + 1];
+SubstepConsts jacobi_consts() {
+    SimParams p;
+    p.compliance[1] = 1e-7f;
+    p.compliance[2] = 4e-7f;
+    return make_substep_consts(p);
+}
+
+void add_constraint(JacobiScene& j, Particles& s, int a, int b) {
+    const int c = static_cast<int>(j.cons.size());
+    if (c % 37 == 5) s.x[b] = s.x[a];  // coincident: a zero term
+    DistanceConstraint con;
+    con.a = a;
+    con.b = b;
+    con.rest = 0.05f + 0.01f * static_cast<float>(c % 7);
+    con.type = static_cast<ConstraintType>(c % kNumConstraintTypes);
+    j.cons.push_back(con);
+}
+
+// The adjacency of a Jacobi pass over constraints 0..m-1: entries 2c + side, ascending.
+Csr adjacency_of(const std::vector<DistanceConstraint>& cons, int n) {
+    Csr adj;
+    adj.offsets.assign(n + 1, 0);
+    for (const DistanceConstraint& con : cons) {
+        ++adj.offsets[con.a + 1];
+        ++adj.offsets[con.b + 1];
+    }
+    for (int i = 0; i < n; ++i) adj.offsets[i + 1] += adj.offsets[i];
+    adj.entries.resize(adj.offsets[n]);
+    std::vector<int32_t> fill(adj.offsets.begin(), adj.offsets.end() - 1);
+    for (size_t c = 0; c < cons.size(); ++c) {
+        adj.entries[fill[cons[c].a]++] = static_cast<int32_t>(2 * c);
+        adj.entries[fill[cons[c].b]++] = static_cast<int32_t>(2 * c + 1);
+    }
+    return adj;
+}
+
+// Constraints over random pairs (shared particles are allowed in a Jacobi pass): rows of 0
+// to ~10 entries (wide blocks with much padding, empty rows), partners anywhere; pinned
+// pairs of every type among them.
+JacobiScene random_pairs(Particles& s, int m, unsigned seed) {
+    const int n = static_cast<int>(s.x.size());
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> pick(0, n - 1);
+    JacobiScene j{{}, jacobi_consts()};
+    for (int c = 0; c < m; ++c) {
+        int a = pick(rng), b = pick(rng);
+        if (a == b) b = (b + 1) % n;
+        add_constraint(j, s, a, b);
+    }
+    s.pack();
+    return j;
+}
+
+// A cloth-like lattice (w x h particles; right, down, both diagonals and the bending
+// neighbours two over) in a shuffled order, plus pinned pairs and a hub joined to `hub`
+// particles: wide blocks next to the hub's (rows in turn).
+JacobiScene lattice(Particles& s, int w, int h, int hub, unsigned seed) {
+    std::vector<std::pair<int, int>> pairs;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int i = y * w + x;
+            if (x + 1 < w) pairs.push_back({i, i + 1});
+            if (y + 1 < h) pairs.push_back({i, i + w});
+            if (x + 1 < w && y + 1 < h) pairs.push_back({i, i + w + 1});
+            if (x > 0 && y + 1 < h) pairs.push_back({i + w - 1, i});
+            if (x + 2 < w) pairs.push_back({i + 2, i});
+            if (y + 2 < h) pairs.push_back({i, i + 2 * w});
         }
-        for (int i = 0; i < 300; ++i) adj.offsets[i + 1] += adj.offsets[i];
-        adj.entries.resize(adj.offsets[300]);
-        std::vector<int32_t> fill(adj.offsets.begin(), adj.offsets.end() - 1);
-        for (int c = 0; c < m; ++c) {
-            adj.entries[fill[k.a[c]]++] = 2 * c;
-            adj.entries[fill[k.b[c]]++] = 2 * c + 1;
+    for (int i = 0; i + 5 < w * h; i += 35) pairs.push_back({i, i + 5});  // both pinned (i % 5 == 0)
+    std::shuffle(pairs.begin(), pairs.end(), std::mt19937(seed));
+    JacobiScene j{{}, jacobi_consts()};
+    for (auto [a, b] : pairs) add_constraint(j, s, a, b);
+    for (int k = 1; k <= hub; ++k) add_constraint(j, s, w * h / 2, (w * h / 2 + 7 * k) % (w * h));
+    s.pack();
+    return j;
+}
+
+// Where JacobiRows keeps entry k of particle i's row (cpu_kernels.h): its slot, and in a ring
+// of terms the first float of its term with the distance between the term's floats.
+struct SlotAt {
+    int slot, term, comp;
+};
+SlotAt slot_at(const cpu::JacobiRows& r, const Csr& adj, int i, int k) {
+    const int b = i / cpu::kJacobiBlock, lo = b * cpu::kJacobiBlock, st = r.start[b], mask = r.ring - 1;
+    if (r.wide[b]) {
+        const int s = st + k * cpu::kJacobiBlock + (i - lo);
+        return {s, 4 * ((st + k * cpu::kJacobiBlock) & mask) + (i - lo), cpu::kJacobiBlock};
+    }
+    const int s = st + adj.offsets[i] - adj.offsets[lo] + k;
+    return {s, 4 * (s & mask), 1};
+}
+
+// jacobi_strips of every range, then jacobi_sweep of each, first to last or last to first
+// (as threads would, each with its own scratch, returned), on `s`.
+std::vector<std::vector<float>> run_threads(const JacobiScene& j, const cpu::JacobiRows& rows, Particles& s,
+                                            std::vector<float>& rate, const std::vector<int>& cuts, bool reverse) {
+    const int ranges = static_cast<int>(cuts.size()) - 1;
+    std::vector<std::vector<float>> scratch(ranges, std::vector<float>(cpu::jacobi_scratch_floats(rows), 1e30f));
+    for (int t = 0; t < ranges; ++t)
+        cpu::jacobi_strips(j.consts, rows, scratch[t].data(), s.xw.data(), rate.data(), cuts[t], cuts[t + 1]);
+    for (int q = 0; q < ranges; ++q) {
+        const int t = reverse ? ranges - 1 - q : q;
+        cpu::jacobi_sweep(j.consts, rows, scratch[t].data(), rate.data(), s.w.data(), s.xw.data(), cuts[t],
+                          cuts[t + 1]);
+    }
+    return scratch;
+}
+
+// A Jacobi pass against the serial backend's scatter in constraint order, bit for bit: the
+// rates and positions of jacobi_pass and of the threads' split over several block ranges,
+// and (ranges of one block each: every block a strip) every slot's term.
+void check_jacobi(const Particles& start, const JacobiScene& j) {
+    const int n = static_cast<int>(start.x.size());
+    const int m = static_cast<int>(j.cons.size());
+    std::vector<JacobiTerm> ref(m);
+    std::vector<JacobiGram> grams(n);
+    for (int c = 0; c < m; ++c) {
+        const DistanceConstraint& con = j.cons[c];
+        ref[c] = jacobi_term(start.x[con.a], start.x[con.b], start.w[con.a], start.w[con.b], con.rest,
+                             j.consts.alpha[static_cast<int>(con.type)]);
+        gram_add(grams[con.a], ref[c].n);
+        gram_add(grams[con.b], ref[c].n);
+    }
+    std::vector<float> rate_ref(n);
+    for (int i = 0; i < n; ++i) rate_ref[i] = jacobi_rate(grams[i], j.consts.jacobi_scale);
+    std::vector<Vec3> move(n), x = start.x;
+    for (int c = 0; c < m; ++c) {
+        const DistanceConstraint& con = j.cons[c];
+        JacobiTerm t = ref[c];
+        jacobi_scale_term(t, jacobi_fraction(rate_ref[con.a], rate_ref[con.b]));
+        jacobi_add(move[con.a], t, start.w[con.a], false);
+        jacobi_add(move[con.b], t, start.w[con.b], true);
+    }
+    for (int i = 0; i < n; ++i) x[i] += move[i];
+
+    const Csr adj = adjacency_of(j.cons, n);
+    cpu::JacobiRows rows = cpu::make_jacobi_rows(adj, j.cons);
+    const int blocks = static_cast<int>(rows.start.size());
+    auto expect_ref = [&](const Particles& got, const std::vector<float>& rate, const std::string& what) {
+        EXPECT_EQ(std::memcmp(rate.data(), rate_ref.data(), sizeof(float) * n), 0) << what << ": rates";
+        EXPECT_TRUE(same_bits(got.unpacked(), x)) << what << ": positions (reach " << rows.reach << ")";
+        for (int i = 0; i < n; ++i) ASSERT_EQ(got.xw[4 * i + 3], got.w[i]) << what;  // w untouched
+    };
+    {
+        Particles s = start;
+        std::vector<float> rate(n, -1.0f);
+        cpu::jacobi_pass(j.consts, rows, rate.data(), s.w.data(), s.xw.data());
+        expect_ref(s, rate, "one sweep");
+    }
+    std::vector<int> every(blocks + 1);
+    for (int b = 0; b <= blocks; ++b) every[b] = b;
+    const std::vector<std::vector<int>> splits = {
+        {0, blocks}, {0, blocks / 2, blocks}, {0, 1, blocks / 3, blocks}, every};
+    std::vector<std::vector<float>> scratch;
+    for (const std::vector<int>& cuts : splits)
+        for (bool reverse : {false, true}) {
+            Particles s = start;
+            std::vector<float> rate(n, -1.0f);
+            scratch = run_threads(j, rows, s, rate, cuts, reverse);
+            expect_ref(s, rate, std::to_string(cuts.size() - 1) + " ranges" + (reverse ? ", reversed" : ""));
         }
-        const SubstepConsts consts = make_substep_consts(SimParams{});
-        std::vector<JacobiGram> grams(300);
-        for (int c = 0; c < m; ++c) {
-            gram_add(grams[k.a[c]], ref[c].n);
-            gram_add(grams[k.b[c]], ref[c].n);
+    if (rows.reach == 0) return;  // then no block is a strip
+    // The terms of the last split (one block per range, each a strip: the head part of its
+    // range's scratch): each seen from its slot's particle, at side a the constraint's own
+    // term.
+    int wrong_terms = 0;
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < adj.offsets[i + 1] - adj.offsets[i]; ++k) {
+            const SlotAt at = slot_at(rows, adj, i, k);
+            const int e = adj.entries[adj.offsets[i] + k];
+            const DistanceConstraint& con = j.cons[e >> 1];
+            const int other = (e & 1) ? con.a : con.b;
+            const JacobiTerm t = jacobi_term(start.x[i], start.x[other], start.w[i], start.w[other], con.rest,
+                                             j.consts.alpha[static_cast<int>(con.type)]);
+            if (!(e & 1)) wrong_terms += std::memcmp(&t, &ref[e >> 1], sizeof(JacobiTerm)) != 0;
+            const float want[4] = {t.n.x, t.n.y, t.n.z, t.dlambda};
+            const float* head = scratch[i / cpu::kJacobiBlock].data() + 4 * static_cast<size_t>(rows.ring);
+            for (int q = 0; q < 4; ++q)
+                wrong_terms += std::memcmp(&head[at.term + q * at.comp], &want[q], sizeof(float)) != 0;
         }
-        std::vector<float> rate_ref(300), rate(300);
-        for (int i = 0; i < 300; ++i) rate_ref[i] = jacobi_rate(grams[i], consts.jacobi_scale);
-        cpu::jacobi_rates(consts, adj, got.data(), rate.data(), 0, 300);
-        EXPECT_EQ(std::memcmp(rate.data(), rate_ref.data(), sizeof(float) * 300), 0);
-        std::vector<Vec3> move(300), x = s.x;
-        for (int c = 0; c < m; ++c) {
-            jacobi_scale_term(ref[c], jacobi_fraction(rate_ref[k.a[c]], rate_ref[k.b[c]]));
-            jacobi_add(move[k.a[c]], ref[c], s.w[k.a[c]], false);
-            jacobi_add(move[k.b[c]], ref[c], s.w[k.b[c]], true);
+    EXPECT_EQ(wrong_terms, 0);
+}
+
+TEST(CpuKernels, JacobiPassMatchesTheFormulas) {
+    for_each_target([&] {
+        {
+            SCOPED_TRACE("random pairs");
+            Particles s = scene_particles(300, 5);
+            const JacobiScene j = random_pairs(s, 517, 9);
+            check_jacobi(s, j);
         }
-        for (int i = 0; i < 300; ++i) x[i] += move[i];
-        cpu::jacobi_fractions(k.arrays(), rate.data(), got.data(), 0, m);
-        EXPECT_EQ(std::memcmp(got.data(), ref.data(), m * sizeof(JacobiTerm)), 0);
-        cpu::jacobi_apply(adj, got.data(), s.w.data(), s.xw.data(), 0, 300);
-        EXPECT_TRUE(same_bits(s.unpacked(), x));
+        {
+            SCOPED_TRACE("lattice with a hub");
+            Particles s = scene_particles(23 * 17, 6);
+            const JacobiScene j = lattice(s, 23, 17, 60, 4);
+            check_jacobi(s, j);
+        }
+        {
+            SCOPED_TRACE("lattice without a hub (reach 5 of 75 blocks: strips, rings)");
+            Particles s = scene_particles(40 * 30, 8);
+            const JacobiScene j = lattice(s, 40, 30, 0, 2);
+            check_jacobi(s, j);
+        }
     });
+}
+
+TEST(CpuKernels, JacobiScenesCoverEveryCase) {
+    // The scenes above must reach both kinds of block, both kinds of skipped term, every type
+    // and empty rows, or the bitwise comparisons would prove less than they claim; and the
+    // slots hold what cpu_kernels.h says.
+    Particles s = scene_particles(23 * 17, 6);
+    const JacobiScene j = lattice(s, 23, 17, 60, 4);
+    Particles r = scene_particles(300, 5);
+    const JacobiScene loose = random_pairs(r, 517, 9);
+    int coincident = 0, pinned_pair = 0, types[kNumConstraintTypes] = {};
+    for (const JacobiScene* scene : {&j, &loose}) {
+        const Particles& p = scene == &j ? s : r;
+        for (const DistanceConstraint& con : scene->cons) {
+            coincident += length(p.x[con.a] - p.x[con.b]) < kMinConstraintLength;
+            pinned_pair += p.w[con.a] == 0.0f && p.w[con.b] == 0.0f && con.type == ConstraintType::Stretch;
+            ++types[static_cast<int>(con.type)];
+        }
+    }
+    EXPECT_GT(coincident, 2);
+    EXPECT_GT(pinned_pair, 2);
+    for (int t : types) EXPECT_GT(t, 10);
+
+    const int n = 23 * 17;
+    const Csr adj = adjacency_of(j.cons, n);
+    const cpu::JacobiRows rows = cpu::make_jacobi_rows(adj, j.cons);
+    int wide = 0, kept = 0, padding = 0;
+    for (size_t b = 0; b < rows.start.size(); ++b) (rows.wide[b] ? wide : kept) += 1;
+    for (int i = 0; i < n; ++i) {
+        const int len = adj.offsets[i + 1] - adj.offsets[i];
+        for (int k = 0; k < len; ++k) {
+            const int e = adj.entries[adj.offsets[i] + k];
+            const DistanceConstraint& con = j.cons[e >> 1];
+            const int other = (e & 1) ? con.a : con.b;
+            const int at = slot_at(rows, adj, i, k).slot;
+            EXPECT_EQ(rows.slots[at], other * 16 + static_cast<int>(con.type) * 2 + (e & 1));
+            EXPECT_EQ(rows.rest[at], con.rest);
+        }
+        const int b = i / cpu::kJacobiBlock, lo = b * cpu::kJacobiBlock;
+        if (!rows.wide[b]) continue;
+        int longest = 0;
+        for (int q = lo; q < std::min(n, lo + cpu::kJacobiBlock); ++q)
+            longest = std::max(longest, adj.offsets[q + 1] - adj.offsets[q]);
+        for (int k = len; k < longest; ++k, ++padding)
+            EXPECT_EQ(rows.slots[rows.start[b] + k * cpu::kJacobiBlock + (i - lo)], i * 16);
+    }
+    EXPECT_GT(wide, 10);
+    EXPECT_GE(kept, 1);  // the hub's block
+    EXPECT_GT(padding, 0);
+    Particles q = scene_particles(40 * 30, 8);
+    const JacobiScene plain = lattice(q, 40, 30, 0, 2);
+    const cpu::JacobiRows ring_rows = cpu::make_jacobi_rows(adjacency_of(plain.cons, 40 * 30), plain.cons);
+    EXPECT_LT(static_cast<size_t>(ring_rows.ring), ring_rows.slots.size() / 2);
+    EXPECT_GT(ring_rows.reach, 0);
+    EXPECT_LT(3 * ring_rows.reach, static_cast<int>(ring_rows.start.size()));  // each range of 3 has an inside
+    const Csr loose_adj = adjacency_of(loose.cons, 300);
+    int empty = 0;
+    for (int i = 0; i < 300; ++i) empty += loose_adj.offsets[i + 1] == loose_adj.offsets[i];
+    EXPECT_GT(empty, 0);
 }
 
 TEST(CpuKernels, EveryTargetIsReportedAndUsable) {

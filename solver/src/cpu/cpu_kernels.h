@@ -54,20 +54,64 @@ void velocity(const SubstepConsts& c, const ParticleArrays& p, int begin, int en
 /// particles by +-w * distance_correction, as the serial loop does one after the other.
 void solve_colored(const ConstraintArrays& k, float* xw, int begin, int end);
 
-/// Constraints [begin, end) of a Jacobi pass: g[c] = jacobi_term from the same x.
-void jacobi_terms(const ConstraintArrays& k, const float* xw, JacobiTerm* g, int begin, int end);
+/// Particles per block of JacobiRows (every vector width here divides it).
+constexpr int kJacobiBlock = 16;
 
-/// Particles [begin, end) of a Jacobi pass: rate[i] = gather_jacobi_rate.
-void jacobi_rates(const SubstepConsts& c, const Csr& adjacency, const JacobiTerm* g, float* rate, int begin,
-                  int end);
+/// A Jacobi pass's rows (one per particle: its constraints in the pass, ascending) laid out
+/// for sweeps over particles. Each row entry has a slot: a code (the constraint's other
+/// particle * 16 + its type * 2 + the particle's side, 1 for b) and the rest length; the
+/// sweeps put the constraint's term as seen from this end at the slot's place in a ring of
+/// `ring` slots (slot s at s mod ring). Particles go in blocks of kJacobiBlock, each starting
+/// at a multiple of kJacobiBlock slots. A wide block holds entry k of all its rows side by
+/// side (slot start + k kJacobiBlock + lane; the step's terms as n.x, n.y, n.z and dlambda
+/// of its lanes, kJacobiBlock floats each), so one vector step reads entry k of every lane
+/// from consecutive memory; rows shorter than the block's longest are padded with slots
+/// naming the particle itself (a zero term). A block that would be mostly padding
+/// (tunables.h kJacobiBlockPadding: a hub next to short rows, the sparse rows of a hybrid
+/// pass) keeps its rows one after the other (slot start + row offset, 4 floats per term) and
+/// is done one particle at a time.
+struct JacobiRows {
+    const Csr* csr = nullptr;    ///< the plan's adjacency of the pass (its row lengths)
+    std::vector<int32_t> start;  ///< per block: its first slot
+    std::vector<uint8_t> wide;   ///< per block: 1 = entries side by side, 0 = rows in turn
+    std::vector<int32_t> slots;  ///< slot codes
+    std::vector<float> rest;     ///< per slot: rest length
+    std::vector<float> terms;    ///< scratch of jacobi_pass: its ring of terms
+    int reach = 0;               ///< most blocks between a particle's and a partner's
+    int ring = 0;                ///< slots of a sweep's ring of terms: a power of two >= those
+                                 ///< of any reach + 1 blocks
+};
 
-/// Constraints [begin, end) of a Jacobi pass: jacobi_scale_term by jacobi_fraction of the
-/// rates of the constraint's particles.
-void jacobi_fractions(const ConstraintArrays& k, const float* rate, JacobiTerm* g, int begin, int end);
+/// The rows of `adjacency` (which must outlive the result) over `constraints` (plan order).
+JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceConstraint>& constraints);
 
-/// Particles [begin, end) of a Jacobi pass: x += gather_jacobi (the shared per-particle
-/// formula, scalar).
-void jacobi_apply(const Csr& adjacency, const JacobiTerm* g, const float* w, float* xw, int begin, int end);
+// A Jacobi pass over the rows: each slot gets its constraint's jacobi_term seen from the
+// slot's particle (jacobi_term(x_i, x_other, w_i, w_other): n points away from the other
+// particle; at side a that is the constraint's own term, at side b its negation), each
+// particle rate[i] = jacobi_rate of its Gram sum in row order, then each particle
+// x += gather_jacobi of its terms scaled by jacobi_fraction(rate[a], rate[b]). Negated terms
+// give the same bits: -n differs from n only in the sign of zero components, whose products
+// the Gram and move sums (which start at +0 and so are never -0) add without effect, and
+// d + (-c) is how IEEE defines d - c.
+
+/// A whole Jacobi pass on one thread, in one sweep over the blocks (the move of a block
+/// follows the terms of the blocks up to `reach` after it; the terms in JacobiRows::terms, a
+/// ring).
+void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const float* w, float* xw);
+
+/// Floats of a thread's scratch for jacobi_strips and jacobi_sweep.
+inline size_t jacobi_scratch_floats(const JacobiRows& rows) { return 12 * static_cast<size_t>(rows.ring); }
+
+/// A thread's share of a pass, blocks [first, last), part 1: the terms and rates of its first
+/// and last `reach` blocks (whose partners may be another thread's), into `scratch` (the
+/// thread's own, jacobi_scratch_floats). Every thread's part 1 must end before any part 2.
+void jacobi_strips(const SubstepConsts& c, const JacobiRows& rows, float* scratch, const float* xw, float* rate,
+                   int first, int last);
+
+/// Part 2: blocks [first, last) as jacobi_pass does them, with the same `scratch` (the
+/// strips' terms from part 1, a ring for the others).
+void jacobi_sweep(const SubstepConsts& c, const JacobiRows& rows, float* scratch, float* rate, const float* w,
+                  float* xw, int first, int last);
 
 /// Floats per vector on the target chosen here (ranges split at multiples of it keep every
 /// lane busy).

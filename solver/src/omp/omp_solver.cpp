@@ -63,13 +63,11 @@ public:
 
     void load(const ClothModel& m, const PassPlan& p, const SimParams& s) override {
         HostSolver::load(m, p, s);
-        segments_ = make_segments(cloth_.plan.passes);
-        governor_.reset();
+        replan();
     }
     void set_plan(const PassPlan& p) override {
         HostSolver::set_plan(p);
-        segments_ = make_segments(cloth_.plan.passes);
-        governor_.reset();
+        replan();
     }
     void set_params(const SimParams& s) override {
         HostSolver::set_params(s);
@@ -106,6 +104,18 @@ public:
     }
 
 private:
+    void replan() {
+        segments_ = make_segments(cloth_.plan.passes);
+        rows_.clear();
+        scratch_floats_ = 0;
+        for (const Csr& adj : cloth_.plan.adjacency) {
+            rows_.push_back(cpu::make_jacobi_rows(adj, cloth_.plan.constraints));
+            scratch_floats_ = std::max(scratch_floats_, cpu::jacobi_scratch_floats(rows_.back()));
+        }
+        scratch_.assign(scratch_floats_ * governor_.max_threads(), 0.0f);
+        governor_.reset();
+    }
+
     static double ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
         return std::chrono::duration<double, std::milli>(b - a).count();
     }
@@ -132,7 +142,7 @@ private:
                         if (master)
                             for (int q = seg.first; q < seg.last; ++q) solve_alone(cloth_.plan.passes[q], clock);
                     } else {
-                        solve_shared(cloth_.plan.passes[seg.first], t, count, lanes, mine);
+                        solve_shared(cloth_.plan.passes[seg.first], t, count, lanes);
                     }
 #pragma omp barrier
                     if (master && !seg.alone)
@@ -164,32 +174,31 @@ private:
             cpu::solve_colored(cloth_.constraints(), p.xw, pass.begin, pass.end);
             clock.mark(times_, Stage::SolveColored);
         } else {
-            const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
-            cpu::jacobi_terms(cloth_.constraints(), p.xw, cloth_.g.data(), pass.begin, pass.end);
-            cpu::jacobi_rates(cloth_.consts, adj, cloth_.g.data(), cloth_.rate.data(), 0, cloth_.n());
-            cpu::jacobi_fractions(cloth_.constraints(), cloth_.rate.data(), cloth_.g.data(), pass.begin, pass.end);
-            cpu::jacobi_apply(adj, cloth_.g.data(), p.w, p.xw, 0, cloth_.n());
+            cpu::jacobi_pass(cloth_.consts, rows_[pass.adjacency], cloth_.rate.data(), p.w, p.xw);
             clock.mark(times_, Stage::SolveJacobi);
         }
     }
 
-    // A pass shared by all threads (`mine`: this thread's particles); the caller's barrier
-    // ends it.
-    void solve_shared(const Pass& pass, int t, int count, int lanes, Range mine) {
+    // A pass shared by all threads (thread t of count); the caller's barrier ends it. A Jacobi
+    // pass splits its particles into ranges of whole blocks: first every thread's strips
+    // (blocks whose partners may be another thread's), then each range in one sweep.
+    void solve_shared(const Pass& pass, int t, int count, int lanes) {
         const cpu::ParticleArrays p = cloth_.particles();
         const Range r = share(pass.begin, pass.end, t, count, lanes);
         if (pass.independent) {
             cpu::solve_colored(cloth_.constraints(), p.xw, r.begin, r.end);
             return;
         }
-        const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
-        cpu::jacobi_terms(cloth_.constraints(), p.xw, cloth_.g.data(), r.begin, r.end);
+        cpu::JacobiRows& rows = rows_[pass.adjacency];
+        if (count == 1) {
+            cpu::jacobi_pass(cloth_.consts, rows, cloth_.rate.data(), p.w, p.xw);
+            return;
+        }
+        const Range blocks = share(0, static_cast<int>(rows.start.size()), t, count, 1);
+        float* scratch = scratch_.data() + t * scratch_floats_;
+        cpu::jacobi_strips(cloth_.consts, rows, scratch, p.xw, cloth_.rate.data(), blocks.begin, blocks.end);
 #pragma omp barrier
-        cpu::jacobi_rates(cloth_.consts, adj, cloth_.g.data(), cloth_.rate.data(), mine.begin, mine.end);
-#pragma omp barrier
-        cpu::jacobi_fractions(cloth_.constraints(), cloth_.rate.data(), cloth_.g.data(), r.begin, r.end);
-#pragma omp barrier
-        cpu::jacobi_apply(adj, cloth_.g.data(), p.w, p.xw, mine.begin, mine.end);
+        cpu::jacobi_sweep(cloth_.consts, rows, scratch, cloth_.rate.data(), p.w, p.xw, blocks.begin, blocks.end);
     }
 
     // Called inside the parallel region: face normals, then each vertex gathers its faces.
@@ -214,6 +223,9 @@ private:
     bool fixed_;
     ThreadGovernor governor_;
     std::vector<Segment> segments_;
+    std::vector<cpu::JacobiRows> rows_;  // per Jacobi adjacency of the plan
+    std::vector<float> scratch_;         // per thread: scratch_floats_ floats of Jacobi terms
+    size_t scratch_floats_ = 0;
 };
 
 }  // namespace

@@ -27,6 +27,15 @@ public:
 
     BackendInfo info() const override { return BackendInfo{"serial", cpu_model_name(), 1}; }
 
+    void load(const ClothModel& m, const PassPlan& p, const SimParams& s) override {
+        HostSolver::load(m, p, s);
+        regroup();
+    }
+    void set_plan(const PassPlan& p) override {
+        HostSolver::set_plan(p);
+        regroup();
+    }
+
     void step(int frames) override {
         times_ = StageTimes{};
         const auto start = std::chrono::steady_clock::now();
@@ -38,6 +47,11 @@ public:
     }
 
 private:
+    void regroup() {
+        rows_.clear();
+        for (const Csr& adj : cloth_.plan.adjacency) rows_.push_back(cpu::make_jacobi_rows(adj, cloth_.plan.constraints));
+    }
+
     void step_reference(int frames, StageClock& clock) {
         for (int f = 0; f < frames; ++f) {
             for (int s = 0; s < cloth_.params.substeps; ++s) {
@@ -86,20 +100,21 @@ private:
         const SubstepConsts& c = cloth_.consts;
         const int n = cloth_.n();
         grams_.assign(n, JacobiGram{});
+        terms_.resize(cloth_.plan.constraints.size());
         for (int k = pass.begin; k < pass.end; ++k) {
             const DistanceConstraint& con = cloth_.plan.constraints[k];
-            cloth_.g[k] = jacobi_term(cloth_.x[con.a], cloth_.x[con.b], cloth_.w[con.a], cloth_.w[con.b], con.rest,
+            terms_[k] = jacobi_term(cloth_.x[con.a], cloth_.x[con.b], cloth_.w[con.a], cloth_.w[con.b], con.rest,
                                       c.alpha[static_cast<int>(con.type)]);
-            gram_add(grams_[con.a], cloth_.g[k].n);
-            gram_add(grams_[con.b], cloth_.g[k].n);
+            gram_add(grams_[con.a], terms_[k].n);
+            gram_add(grams_[con.b], terms_[k].n);
         }
         for (int i = 0; i < n; ++i) cloth_.rate[i] = jacobi_rate(grams_[i], c.jacobi_scale);
         d_.assign(n, Vec3{});
         for (int k = pass.begin; k < pass.end; ++k) {
             const DistanceConstraint& con = cloth_.plan.constraints[k];
-            jacobi_scale_term(cloth_.g[k], jacobi_fraction(cloth_.rate[con.a], cloth_.rate[con.b]));
-            jacobi_add(d_[con.a], cloth_.g[k], cloth_.w[con.a], false);
-            jacobi_add(d_[con.b], cloth_.g[k], cloth_.w[con.b], true);
+            jacobi_scale_term(terms_[k], jacobi_fraction(cloth_.rate[con.a], cloth_.rate[con.b]));
+            jacobi_add(d_[con.a], terms_[k], cloth_.w[con.a], false);
+            jacobi_add(d_[con.b], terms_[k], cloth_.w[con.b], true);
         }
         for (int i = 0; i < n; ++i) cloth_.x[i] += d_[i];
     }
@@ -117,7 +132,6 @@ private:
         const cpu::ParticleArrays p = cloth_.particles();
         const cpu::ConstraintArrays k = cloth_.constraints();
         const SubstepConsts& c = cloth_.consts;
-        JacobiTerm* g = cloth_.g.data();
         for (int f = 0; f < frames; ++f) {
             for (int s = 0; s < cloth_.params.substeps; ++s) {
                 cpu::integrate(c, p, 0, n, s > 0);
@@ -127,11 +141,8 @@ private:
                         cpu::solve_colored(k, p.xw, pass.begin, pass.end);
                         clock.mark(times_, Stage::SolveColored);
                     } else {
-                        const Csr& adj = cloth_.plan.adjacency[pass.adjacency];
-                        cpu::jacobi_terms(k, p.xw, g, pass.begin, pass.end);
-                        cpu::jacobi_rates(c, adj, g, cloth_.rate.data(), 0, n);
-                        cpu::jacobi_fractions(k, cloth_.rate.data(), g, pass.begin, pass.end);
-                        cpu::jacobi_apply(adj, g, p.w, p.xw, 0, n);
+                        cpu::JacobiRows& rows = rows_[pass.adjacency];
+                        cpu::jacobi_pass(c, rows, cloth_.rate.data(), p.w, p.xw);
                         clock.mark(times_, Stage::SolveJacobi);
                     }
                 }
@@ -150,6 +161,8 @@ private:
     }
 
     bool reference_;
+    std::vector<cpu::JacobiRows> rows_;  // per Jacobi adjacency of the plan (kernels)
+    std::vector<JacobiTerm> terms_;  // per-constraint Jacobi terms (reference)
     std::vector<JacobiGram> grams_;  // per-particle Jacobi direction sums (reference)
     std::vector<Vec3> d_;            // per-particle Jacobi moves (reference)
 };
