@@ -20,9 +20,9 @@ stages=("$@")
 # 180-frame goldens (the 0- and 60-frame goldens render with the same code). cli_memory_limit
 # runs under `ulimit -v`, which ASan's terabytes of shadow memory cannot start in.
 ASAN_SKIP='^(Determinism\.SameHashAcrossRunsAndThreadCounts|MeshDeterminism\.SameStateOnAnyThreadCount|viewer\.run_.*|shot\..*_f180|cli_memory_limit)$'
-# TSan: the core tests that step the omp backend (with 2+ threads; under TSan a step is ~20x
+# TSan: the core tests that step the omp backend and its contact stage (with 2+ threads; under TSan a step is ~20x
 # slower, so the larger determinism and convergence runs are left to the plain suite).
-TSAN_TESTS='^(Interaction\..*|DragBadInput\..*|Determinism\.(NormalsAgreeBitwiseAcrossBackends|HashChangesWhenTheStateDoes)|sanitizer\..*)$'
+TSAN_TESTS='^(Interaction\..*|DragBadInput\..*|Determinism\.(NormalsAgreeBitwiseAcrossBackends|HashChangesWhenTheStateDoes)|SelfCollision\.(SameBitsForAnyThreadCountAndRun|CrowdedListsOverflowTheSameWayOnEveryThreadCount)|Colliders\.NoParticle.*|sanitizer\..*)$'
 # Inputs per fuzz target in CI (a few seconds each); by hand: docs/SANITIZERS.md.
 FUZZ_RUNS=${FUZZ_RUNS:-50000}
 
@@ -72,7 +72,7 @@ for stage in "${stages[@]}"; do
     tsan)
       echo "sanitize: TSan over the OpenMP tests"
       configure build-tsan -DDRAPE_SANITIZE=thread -DDRAPE_VIEWER=OFF
-      cmake --build build-tsan -j"$jobs" --target drape_tests sanitizer_canaries
+      cmake --build build-tsan -j"$jobs" --target drape_tests drape_collision_tests sanitizer_canaries
       ctest --test-dir build-tsan --output-on-failure -j"$jobs" --timeout 900 -R "$TSAN_TESTS"
       ;;
     *) echo "sanitize: unknown stage '$stage' (asan, tsan, fuzz)" >&2; exit 2 ;;
