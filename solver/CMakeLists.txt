@@ -19,11 +19,13 @@ add_library(drape_solver STATIC
   src/omp/omp_solver.cpp
   src/omp/thread_governor.cpp
   src/cpu/cpu_kernels.cpp
+  src/cpu/cpu_jacobi.cpp
 )
 target_include_directories(drape_solver
   PUBLIC include
   PRIVATE src)
-# Google Highway: portable SIMD with runtime dispatch for the CPU kernels (cpu/cpu_kernels.cpp).
+# Google Highway: portable SIMD with runtime dispatch for the CPU kernels (cpu/cpu_kernels.cpp,
+# cpu/cpu_jacobi.cpp).
 find_package(hwy REQUIRED)
 target_link_libraries(drape_solver PUBLIC OpenMP::OpenMP_CXX PRIVATE hwy::hwy drape_warnings)
 # Bitwise determinism across backends needs the same float operations everywhere: no

@@ -92,7 +92,9 @@ TEST(Model, VertexTrianglesListEveryIncidenceAscending) {
     EXPECT_EQ(vt.entries.size(), 3 * m.triangles.size());
     for (int i = 0; i < m.num_particles(); ++i)
         for (int k = vt.offsets[i]; k < vt.offsets[i + 1]; ++k) {
-            if (k > vt.offsets[i]) EXPECT_LT(vt.entries[k - 1], vt.entries[k]);
+            if (k > vt.offsets[i]) {
+                EXPECT_LT(vt.entries[k - 1], vt.entries[k]);
+            }
             const Triangle& t = m.triangles[vt.entries[k]];
             EXPECT_TRUE(t.v[0] == i || t.v[1] == i || t.v[2] == i);
         }

@@ -89,7 +89,9 @@ TEST(Plan, JacobiAdjacencyListsEachIncidenceOnceAscending) {
         EXPECT_EQ(static_cast<int>(adj.entries.size()), 2 * pass.size());
         for (int i = 0; i < m.num_particles(); ++i)
             for (int e = adj.offsets[i]; e < adj.offsets[i + 1]; ++e) {
-                if (e > adj.offsets[i]) EXPECT_LT(adj.entries[e - 1], adj.entries[e]);
+                if (e > adj.offsets[i]) {
+                    EXPECT_LT(adj.entries[e - 1], adj.entries[e]);
+                }
                 const int k = adj.entries[e] >> 1;
                 EXPECT_GE(k, pass.begin);
                 EXPECT_LT(k, pass.end);
