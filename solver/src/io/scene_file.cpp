@@ -15,88 +15,14 @@
 #include "drape/atomic_file.h"
 #include "drape/printable.h"
 #include "io/read_file.h"
+#include "io/scene_keys.h"
 
 namespace drape {
 
 namespace {
 
 using nlohmann::json;
-using nlohmann::ordered_json;
-
-/// A file path (a mesh): written relative to the scene file, read relative to it.
-struct Path {
-    std::string* path;  ///< the SceneDesc's field
-};
-/// The self-collision radius: a number > 0 (m), or "auto" for 0 (from the cloth's edges).
-struct Radius {
-    float* value;  ///< SimParams::collision_radius
-};
-/// The colliders: an array of objects, each its "type" and that type's fields.
-struct Colliders {
-    std::vector<Collider>* list;  ///< SimParams::colliders
-};
-/// Where a key's value lives in a SceneDesc; its type says how the value is read and written.
-using Ref = std::variant<float*, int*, bool*, Vec3*, std::string*, Path, SolveMode*, Pins*, GridSpec*, Radius,
-                         Colliders>;
-/// Which cloths a key is written for (read for any; a grid's keys never describe a mesh).
-enum class Cloth { Any, Grid, Mesh };
-/// One key of the file.
-struct Key {
-    const char* name;          ///< dotted: "sphere.radius" is {"sphere": {"radius": ...}}
-    Ref (*ref)(SceneDesc& s);  ///< the value it sets
-    Cloth cloth = Cloth::Any;  ///< written for grids, meshes or both
-};
-
-constexpr int kStretch = static_cast<int>(ConstraintType::Stretch);
-constexpr int kShear = static_cast<int>(ConstraintType::Shear);
-constexpr int kBending = static_cast<int>(ConstraintType::Bending);
-
-// Every key a scene has, in file order. A new SceneDesc or SimParams field is one line here.
-const Key kKeys[] = {
-    {"cloth.grid", [](SceneDesc& s) -> Ref { return &s.grid; }, Cloth::Grid},
-    {"cloth.mesh", [](SceneDesc& s) -> Ref { return Path{&s.mesh_path}; }, Cloth::Mesh},
-    {"cloth.spacing", [](SceneDesc& s) -> Ref { return &s.grid.spacing; }, Cloth::Grid},
-    {"cloth.height", [](SceneDesc& s) -> Ref { return &s.grid.height; }},
-    {"cloth.mesh_width", [](SceneDesc& s) -> Ref { return &s.mesh_width; }, Cloth::Mesh},
-    {"cloth.pins", [](SceneDesc& s) -> Ref { return &s.pins; }},
-    {"cloth.folds", [](SceneDesc& s) -> Ref { return &s.fold.folds; }},
-    {"cloth.fold_gap", [](SceneDesc& s) -> Ref { return &s.fold.gap; }},
-    {"cloth.copies", [](SceneDesc& s) -> Ref { return &s.copies.count; }},
-    {"cloth.copy_offset", [](SceneDesc& s) -> Ref { return &s.copies.offset; }},
-    {"cloth.copy_turn", [](SceneDesc& s) -> Ref { return &s.copies.turn_deg; }},
-    {"sphere.on", [](SceneDesc& s) -> Ref { return &s.params.sphere; }},
-    {"sphere.center", [](SceneDesc& s) -> Ref { return &s.params.sphere_center; }},
-    {"sphere.radius", [](SceneDesc& s) -> Ref { return &s.params.sphere_radius; }},
-    {"ground.on", [](SceneDesc& s) -> Ref { return &s.params.ground; }},
-    {"colliders", [](SceneDesc& s) -> Ref { return Colliders{&s.params.colliders}; }},
-    {"gravity", [](SceneDesc& s) -> Ref { return &s.params.gravity; }},
-    {"compliance.stretch", [](SceneDesc& s) -> Ref { return &s.params.compliance[kStretch]; }},
-    {"compliance.shear", [](SceneDesc& s) -> Ref { return &s.params.compliance[kShear]; }},
-    {"compliance.bending", [](SceneDesc& s) -> Ref { return &s.params.compliance[kBending]; }},
-    {"contact.friction", [](SceneDesc& s) -> Ref { return &s.params.friction; }},
-    {"contact.thickness", [](SceneDesc& s) -> Ref { return &s.params.thickness; }},
-    {"contact.self_collision", [](SceneDesc& s) -> Ref { return &s.params.self_collision; }},
-    {"contact.collision_radius", [](SceneDesc& s) -> Ref { return Radius{&s.params.collision_radius}; }},
-    {"step.frame_dt", [](SceneDesc& s) -> Ref { return &s.params.frame_dt; }},
-    {"step.substeps", [](SceneDesc& s) -> Ref { return &s.params.substeps; }},
-    {"solve.mode", [](SceneDesc& s) -> Ref { return &s.solve.mode; }},
-    {"solve.backend", [](SceneDesc& s) -> Ref { return &s.solve.backend; }},
-    {"solve.jacobi_scale", [](SceneDesc& s) -> Ref { return &s.params.jacobi_scale; }},
-    {"solve.hybrid_fraction", [](SceneDesc& s) -> Ref { return &s.solve.hybrid_fraction; }},
-};
-
-const Key* find_key(const std::string& name) {
-    for (const Key& k : kKeys)
-        if (name == k.name) return &k;
-    return nullptr;
-}
-
-// True when `prefix` names a group of keys ("sphere" for "sphere.radius").
-bool is_group(const std::string& prefix) {
-    for (const Key& k : kKeys)
-        if (std::string(k.name).rfind(prefix + ".", 0) == 0) return true;
-    return false;
-}
+using namespace scene_keys;
 
 Status read_float(const json& v, float& out) {
     if (!v.is_number()) return Status::failure("must be a number");
@@ -155,24 +81,6 @@ Status read_radius(const json& v, float& out) {
     if (!read_float(v, r).ok() || !(r > 0.0f)) return Status::failure(what);
     out = r;
     return Status::success();
-}
-
-/// Where one field of a collider lives; its type says how it is read and written.
-using FieldRef = std::variant<float*, Vec3*, std::string*>;
-
-// The fields a collider of c's type has in a file, in file order (after "type"). A mesh's
-// "file" is a path like cloth.mesh; its "center" is where the file's origin goes.
-std::vector<std::pair<const char*, FieldRef>> collider_fields(Collider& c) {
-    switch (c.type) {
-        case ColliderType::Sphere: return {{"center", &c.center}, {"radius", &c.radius}};
-        case ColliderType::Box:
-            return {{"center", &c.center}, {"half_extents", &c.half_extents}, {"rotation", &c.rotation_deg}};
-        case ColliderType::Capsule: return {{"a", &c.a}, {"b", &c.b}, {"radius", &c.radius}};
-        case ColliderType::Mesh:
-            return {{"file", &c.mesh_file}, {"center", &c.center}, {"rotation", &c.rotation_deg},
-                    {"scale", &c.mesh_scale}};
-    }
-    return {};
 }
 
 // One collider object; absent fields keep a fresh Collider's values. Fails with the problem.
@@ -326,7 +234,7 @@ std::vector<std::string> list_scene_files(const std::string& dir) {
 
 std::vector<std::string> scene_file_keys() {
     std::vector<std::string> names;
-    for (const Key& k : kKeys) names.push_back(k.name);
+    for (const Key& k : keys()) names.push_back(k.name);
     return names;
 }
 
@@ -377,125 +285,4 @@ Result<SceneDesc> load_scene_file(const std::string& path, const SceneDesc& base
     if (keys) keys->insert(keys->end(), set.begin(), set.end());
     return scene;
 }
-
-namespace {
-
-// The shortest decimal that reads back as the same float: 0.2, not 0.20000000298023224.
-ordered_json float_json(float f) {
-    char buf[32];
-    const auto end = std::to_chars(buf, buf + sizeof buf, f).ptr;
-    double d = 0.0;
-    std::from_chars(buf, end, d);
-    return d;
-}
-
-ordered_json vec3_json(Vec3 v) { return {float_json(v.x), float_json(v.y), float_json(v.z)}; }
-
-// A path as written: relative to `folder` when given, else absolute.
-ordered_json path_json(const std::string& path, const std::string& folder) {
-    namespace fs = std::filesystem;
-    if (path.empty()) return path;  // (a mesh collider made without a file: refused when read)
-    std::error_code ec;
-    const fs::path abs = fs::absolute(path, ec);
-    if (folder.empty() || ec) return ec ? path : abs.lexically_normal().string();
-    return fs::proximate(abs, fs::absolute(folder, ec), ec).string();
-}
-
-ordered_json colliders_json(std::vector<Collider> list, const std::string& folder) {
-    ordered_json out = ordered_json::array();
-    for (Collider& c : list) {
-        ordered_json o = ordered_json::object();
-        o["type"] = to_string(c.type);
-        for (const auto& [name, field] : collider_fields(c)) {
-            if (auto* f = std::get_if<float*>(&field)) o[name] = float_json(**f);
-            if (auto* p = std::get_if<Vec3*>(&field)) o[name] = vec3_json(**p);
-            if (auto* str = std::get_if<std::string*>(&field)) o[name] = path_json(**str, folder);
-        }
-        out.push_back(o);
-    }
-    return out;
-}
-
-ordered_json value_json(Ref ref, const std::string& folder) {
-    if (auto* f = std::get_if<float*>(&ref)) return float_json(**f);
-    if (auto* r = std::get_if<Radius>(&ref)) return *r->value == 0.0f ? ordered_json("auto") : float_json(*r->value);
-    if (auto* c = std::get_if<Colliders>(&ref)) return colliders_json(*c->list, folder);
-    if (auto* i = std::get_if<int*>(&ref)) return **i;
-    if (auto* b = std::get_if<bool*>(&ref)) return **b;
-    if (auto* p = std::get_if<Vec3*>(&ref)) return vec3_json(**p);
-    if (auto* g = std::get_if<GridSpec*>(&ref)) return {(*g)->nx, (*g)->ny};
-    if (auto* m = std::get_if<SolveMode*>(&ref)) return to_string(**m);
-    if (auto* pins = std::get_if<Pins*>(&ref)) return to_string(**pins);
-    if (auto* str = std::get_if<std::string*>(&ref)) return **str;
-    return path_json(*std::get<Path>(ref).path, folder);
-}
-
-// An object on one line, its keys in order: {"type": "box", "center": [0.0,0.3,0.0]}.
-std::string one_line(const ordered_json& j) {
-    std::string out = "{";
-    for (auto it = j.begin(); it != j.end(); ++it)
-        out += (it == j.begin() ? "" : ", ") + ordered_json(it.key()).dump() + ": " + it.value().dump();
-    return out + "}";
-}
-
-// Objects one key a line, arrays and numbers on the key's line, an array of objects (the
-// colliders) one object a line.
-void dump(const ordered_json& j, int indent, std::string& out) {
-    if (j.is_array() && !j.empty() && j.front().is_object()) {
-        out += "[\n";
-        for (size_t k = 0; k < j.size(); ++k)
-            out += std::string(indent + 2, ' ') + one_line(j[k]) + (k + 1 < j.size() ? ",\n" : "\n");
-        out += std::string(indent, ' ') + "]";
-        return;
-    }
-    if (!j.is_object()) {
-        out += j.dump(-1, ' ', false, ordered_json::error_handler_t::replace);  // JSON holds only UTF-8
-        return;
-    }
-    out += "{\n";
-    size_t n = 0;
-    for (auto it = j.begin(); it != j.end(); ++it) {
-        out += std::string(indent + 2, ' ') + ordered_json(it.key()).dump() + ": ";
-        dump(it.value(), indent + 2, out);
-        out += ++n < j.size() ? ",\n" : "\n";
-    }
-    out += std::string(indent, ' ') + "}";
-}
-
-}  // namespace
-
-std::string write_scene_file(const SceneDesc& scene, const std::string& folder) {
-    SceneDesc s = scene;
-    const Cloth cloth = s.mesh_path.empty() ? Cloth::Grid : Cloth::Mesh;
-    ordered_json doc = ordered_json::object();
-    for (const Key& k : kKeys) {
-        if (k.cloth != Cloth::Any && k.cloth != cloth) continue;
-        const std::string name = k.name;
-        const size_t dot = name.find('.');
-        ordered_json value = value_json(k.ref(s), folder);
-        if (dot == std::string::npos)
-            doc[name] = value;
-        else
-            doc[name.substr(0, dot)][name.substr(dot + 1)] = value;
-    }
-    std::string out;
-    dump(doc, 0, out);
-    return out + "\n";
-}
-
-Status save_scene_file(const std::string& path, const SceneDesc& scene) {
-    std::vector<std::string> paths = {scene.mesh_path};
-    for (const Collider& c : scene.params.colliders) paths.push_back(c.mesh_file);
-    for (const std::string& p : paths) {
-        try {
-            (void)json(p).dump();
-        } catch (const json::type_error&) {
-            return Status::failure("cannot save " + printable(path, 200) + ": the mesh path " + drape::quoted(p, 200) +
-                                   " is not UTF-8, which a scene file cannot hold");
-        }
-    }
-    std::string folder = std::filesystem::path(path).parent_path().string();
-    return write_file_atomic(path, write_scene_file(scene, folder.empty() ? "." : folder));
-}
-
 }  // namespace drape
