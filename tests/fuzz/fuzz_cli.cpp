@@ -17,25 +17,19 @@
 
 #include "cli/scene_options.h"
 #include "drape/printable.h"
+#include "fuzz_checks.h"
 
 namespace {
 
 using drape::SceneOptions;
 
+constexpr const char* kTarget = "fuzz_cli";
+
 void require(bool ok, const char* what, const std::string& detail) {
-    if (ok) return;
-    std::fprintf(stderr, "fuzz_cli: %s: %.300s\n", what, detail.c_str());
-    std::abort();
+    drape::fuzz::require(ok, kTarget, what, detail);
 }
 
-// One line, no control byte, short: what a terminal may be shown. Short in characters, as
-// printable() cuts: an argument of CJK letters is kept as letters (3 bytes each).
-void check_message(const std::string& m) {
-    const size_t chars = static_cast<size_t>(
-        std::count_if(m.begin(), m.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
-    require(!m.empty() && chars < 400, "message empty or too long", m);
-    for (unsigned char c : m) require(c >= 0x20 && c != 0x7F, "control byte in a message", m);
-}
+void check_message(const std::string& m) { drape::fuzz::check_message(kTarget, m); }
 
 // The reference reading of a decimal int, written apart from parse_decimal.
 bool reference_decimal(const std::string& s, long long& out) {
