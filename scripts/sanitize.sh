@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sanitizer and fuzzing stages of CI (run by scripts/test.sh after the main suite; see
+# Sanitizer and fuzzing stages of CI (.ci/run runs them after scripts/test.sh's suite; see
 # docs/SANITIZERS.md). Builds with Debian's clang; any sanitizer report fails the stage.
 #   scripts/sanitize.sh [asan] [fuzz] [tsan]    (default: all three, in that order)
 #   asan  build-asan: AddressSanitizer + UndefinedBehaviorSanitizer, the suite minus the

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine (packages, .venv with glad2), builds drape with its tests
-# and runs them all. Safe to run again. CUDA code is compiled where nvcc exists; its tests
-# skip with a message when no GPU is present.
+# and runs the suite. Safe to run again. CUDA code is compiled where nvcc exists; its tests
+# skip with a message when no GPU is present. The sanitizer and fuzz stages are a second
+# command, scripts/sanitize.sh (CI runs both: .ci/run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -14,6 +15,7 @@ export MESA_SHADER_CACHE_DISABLE=true
 # (docs/BENCHMARKS.md, Screenshots: 43 s vs 0.9 s for one shot). Sleep-waiting costs nothing here.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
-# Sanitizer and fuzzing stages: ASan + UBSan, fuzz targets, TSan (docs/SANITIZERS.md).
-# DRAPE_SANITIZERS=0 skips them.
-[ "${DRAPE_SANITIZERS:-1}" = 0 ] || scripts/sanitize.sh
+# Which tests skipped and why (CUDA ones without a GPU, say): gtest prints the reason.
+skipped=$(grep -h -A1 -E '^\[ +SKIPPED +\]' "$build"/Testing/Temporary/LastTest.log 2>/dev/null |
+          grep -cE '^\[ +SKIPPED +\] [A-Za-z]' || true)
+echo "test: suite passed ($skipped gtest cases skipped; see $build/Testing/Temporary/LastTest.log)"
