@@ -2,7 +2,7 @@
 # One run on a GPU host: build the CUDA backend, run its tests, compute-sanitizer (memcheck,
 # racecheck, synccheck) on them, then the benchmarks. Logs go to $OUT (default /tmp/drape-gpu).
 #
-#   scripts/gpu_check.sh [stage...]     stages: build tests bench ncu cli viewer sanitize fmad
+#   scripts/gpu_check.sh [stage...]     stages: build tests bench ncu cli omp viewer sanitize fmad
 #                                       (default: all but viewer and fmad)
 #
 # `viewer` runs the viewer in a real window under Xvfb with GLX on the NVIDIA driver, once with
@@ -131,6 +131,33 @@ if has cli; then
     timeout "$(left 120)" "$BUILD/app/drape" bench --backends cuda --modes hybrid,coloring,jacobi,seed --grids 100,500 --frames 50 \
         >"$OUT/cli_bench.jsonl" 2>&1
     note "drape bench rc=$? ($(wc -l <"$OUT/cli_bench.jsonl") lines)"
+    # A contact scene as users run it: the table cloth (two cloths, self-collision, a mesh collider).
+    timeout "$(left 60)" "$BUILD/app/drape" run --scene "$ROOT/assets/scenes/table_cloth.json" --backend cuda \
+        --frames 200 --json --quiet >"$OUT/table_cloth_cuda.json" 2>&1
+    note "table_cloth cuda rc=$?: $(python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); print(r["ms_per_frame"], "ms/frame,", r["particles"], "particles, finite", r["finite"], r["state_hash"])' "$OUT/table_cloth_cuda.json" 2>&1 | tail -1)"
+fi
+
+if has omp; then
+    # The CPU backends on this host's cores: serial and omp at 1..16 threads, every mode, one run
+    # (docs/BENCHMARKS.md, CPU scaling). OMP_WAIT_POLICY stays the default (spinning barriers).
+    J="$OUT/omp_scaling.jsonl"
+    for grid in 100 500 2000; do
+        frames=20; [ $grid = 500 ] && frames=8; [ $grid = 2000 ] && frames=2
+        for t in serial 1 2 4 8 16; do
+            b="--backends omp --threads $t"; [ $t = serial ] && b="--backends serial"
+            timeout "$(left 120)" "$BUILD/app/drape" bench $b --modes jacobi,coloring,hybrid,seed --grids $grid \
+                --frames $frames --warmup 1 --json >>"$J" 2>>"$OUT/omp_scaling.err"
+        done
+    done
+    note "omp scaling: $(wc -l <"$J") runs"
+    python3 - "$J" <<'PY' | tee -a "$OUT/summary.txt"
+import json, sys
+for l in open(sys.argv[1]):
+    if not l.startswith("{"):
+        continue
+    r = json.loads(l)
+    print(f"  cpu {r['scene']:<12} {r['mode']:<9} {r['backend']:<6} t={r['threads']:<3} {r['ms_per_frame']:.3f} ms/f")
+PY
 fi
 
 if has viewer; then
