@@ -9,6 +9,7 @@ add_library(drape_io STATIC ${DRAPE_IO_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/
 target_include_directories(drape_io
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# nlohmann-json is public: drape/report.h and scene_from_json take its documents.
 target_link_libraries(drape_io
-  PUBLIC drape_solver
-  PRIVATE tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json drape_warnings)
+  PUBLIC drape_solver nlohmann_json::nlohmann_json
+  PRIVATE tinyobjloader::tinyobjloader drape_warnings)

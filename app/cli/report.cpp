@@ -1,11 +1,8 @@
 #include "cli/report.h"
 
-#include <algorithm>
 #include <sstream>
 
 #include "cli/commands.h"
-#include "drape/collision.h"
-#include "drape/metrics.h"
 
 namespace drape {
 
@@ -21,109 +18,6 @@ std::string version_text() {
     const char* viewer = "not built";
 #endif
     return std::string("drape ") + DRAPE_VERSION + " (CUDA backend: " + cuda + "; viewer: " + viewer + ")";
-}
-
-Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks) {
-    frame_ms.clear();
-    for (int f = 0; f < frames; ++f) {
-        Status st = sim.step(1);
-        if (!st.ok()) return st;
-        frame_ms.push_back(sim.solver().stage_times().total_ms);
-        if (hooks.after_frame) {
-            st = hooks.after_frame(sim);
-            if (!st.ok()) return st;
-        }
-        if (hooks.progress) hooks.progress(f + 1);
-        if (hooks.stop && hooks.stop()) break;
-    }
-    return Status::success();
-}
-
-namespace {
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-// Particles inside a collider (closer than no distance at all; the thickness not counted).
-long long inside_colliders(const std::vector<Collider>& colliders, const std::vector<Vec3>& x) {
-    long long n = 0;
-    for (const Vec3& p : x)
-        for (const Collider& c : colliders)
-            if (collider_distance(c, p) < 0.0f) {
-                ++n;
-                break;
-            }
-    return n;
-}
-
-}  // namespace
-
-nlohmann::json make_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note) {
-    using nlohmann::json;
-    const BackendInfo info = sim.solver().info();
-    const std::vector<Vec3> x = sim.positions();
-    const StretchError se = stretch_error(sim.model(), x);
-    const PositionStats ps = position_stats(x, sim.params());
-    const PassPlan& plan = sim.plan();
-
-    json passes = json::array();
-    int independent = 0;
-    for (const Pass& p : plan.passes) {
-        passes.push_back({{"size", p.size()}, {"independent", p.independent}});
-        independent += p.independent ? 1 : 0;
-    }
-    const double ms = median(frame_ms);
-    const double solves_per_frame = static_cast<double>(sim.model().num_constraints()) * sim.params().substeps;
-    json stages = json::object();
-    const StageTimes st = sim.solver().stage_times();
-    for (int s = 0; s < static_cast<int>(Stage::Count); ++s) stages[to_string(static_cast<Stage>(s))] = st.ms[s];
-
-    json r = {
-        {"backend", info.name},
-        {"device", info.device},
-        {"threads", info.threads},
-        {"mode", to_string(plan.mode)},
-        {"scene", sim.model().name},
-        {"particles", sim.model().num_particles()},
-        {"constraints", sim.model().num_constraints()},
-        {"colors", sim.coloring().num_colors},
-        {"coloring_order", sim.coloring().order},
-        {"max_valence", sim.max_valence()},
-        {"plan_colors", plan.num_colors},
-        {"hybrid_fraction", sim.hybrid_fraction()},
-        {"passes", passes},
-        {"independent_passes", independent},
-        {"substeps", sim.params().substeps},
-        {"dt", sim.params().frame_dt},
-        {"frames", sim.frame()},
-        {"ms_per_frame", ms},
-        {"constraint_solves_per_s", ms > 0.0 ? solves_per_frame / (ms * 1e-3) : 0.0},
-        {"last_frame_stage_ms", stages},
-        {"stages_fused", st.fused},
-        {"stretch_error_mean", se.mean},
-        {"stretch_error_max", se.max},
-        {"min_y", ps.min_y},
-        {"mean_y", ps.mean_y},
-        {"max_sphere_depth", ps.max_sphere_depth},
-        {"finite", ps.finite},
-        {"state_hash", hash_hex(state_hash(x))},
-    };
-    r["self_collision"] = sim.params().self_collision;
-    r["collision_radius"] = effective_collision_radius(sim.model(), sim.params().collision_radius);
-    r["colliders"] = sim.params().colliders.size();
-    if (!note.empty()) r["note"] = note;
-    return r;
-}
-
-void add_contact_report(nlohmann::json& r, const Simulation& sim) {
-    const std::vector<Vec3> x = sim.positions();
-    const float radius = effective_collision_radius(sim.model(), sim.params().collision_radius);
-    r["close_pairs"] = count_close_pairs(sim.model(), x, radius, radius);
-    r["inside_colliders"] = inside_colliders(sim.params().colliders, x);
 }
 
 std::string format_report(const nlohmann::json& r) {

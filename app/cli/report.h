@@ -1,39 +1,14 @@
-// The JSON report of one run, shared by `drape run` and `drape bench`.
+// The report's text form for `drape run` without --json. The report itself (run_frames,
+// make_report, run_report) is drape/report.h, shared with the Python module.
 #pragma once
 
-#include <functional>
 #include <string>
-#include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "drape/simulation.h"
+#include "drape/report.h"
 
 namespace drape {
-
-/// What run_frames does between frames (each part optional).
-struct FrameHooks {
-    /// After each frame (e.g. export it); a failure stops the run with that error.
-    std::function<Status(const Simulation&)> after_frame;
-    /// Checked after each frame: true stops the run there (Ctrl-C), successfully.
-    std::function<bool()> stop;
-    /// After each frame with the number of frames done (the progress line).
-    std::function<void(int)> progress;
-};
-
-/// Runs `frames` frames, timing each with the solver's own clock. On a non-finite state
-/// returns the error (naming the frame) and leaves `frame_ms` partial; a stop leaves it with
-/// the frames done.
-Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks = {});
-
-/// The report: backend, device, threads, mode, sizes, colors, passes, timings (the median of
-/// `frame_ms`), errors, hash, self-collision switch and radius, collider count.
-nlohmann::json make_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note);
-
-/// Adds what the contacts left (`drape run` only: a pass over every particle and collider):
-/// close_pairs, pairs closer than one collision radius that were not neighbours at rest (self-
-/// collision keeps them two radii apart), and inside_colliders, particles inside a collider.
-void add_contact_report(nlohmann::json& r, const Simulation& sim);
 
 /// A short human-readable version of the report (with the contact line when it has one).
 std::string format_report(const nlohmann::json& r);

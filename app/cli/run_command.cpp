@@ -93,13 +93,7 @@ int run(const RunOptions& o) {
     if (interrupted)
         std::cerr << "drape run: interrupted at frame " << s.frame() << " of " << o.scene.frames << "\n";
 
-    SceneDesc ran = scene.value();
-    ran.solve.backend = s.solver().info().name;
-    nlohmann::json r = make_report(s, frame_ms, note);
-    add_contact_report(r, s);
-    r["frames_requested"] = o.scene.frames;
-    r["interrupted"] = interrupted;
-    r["scene_file"] = nlohmann::json::parse(write_scene_file(ran));
+    nlohmann::json r = run_report(s, frame_ms, note, scene.value(), o.scene.frames, interrupted);
     if (exporter) r["exported"] = export_report(o.exports, *exporter);
     if (o.json)
         std::cout << r.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;

@@ -13,12 +13,6 @@ namespace drape {
 
 namespace {
 
-/// Without CUDA the default cloth keeps the lecture's 5 m size at a resolution two CPU cores
-/// simulate in real time (docs/BENCHMARKS.md, "Viewer").
-constexpr int kCpuDefaultGrid = 100;
-constexpr int kCudaDefaultGrid = 500;  // the lecture's scene
-constexpr float kLectureClothSize = 5.0f;
-
 std::string joined(const std::vector<std::string>& names, const char* separator) {
     std::string out;
     for (const std::string& n : names) out += (out.empty() ? "" : separator) + n;
@@ -156,17 +150,9 @@ Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
 
 // The cloth when nothing names one, and what to say about it.
 GridSpec default_cloth(int default_grid, const std::string& backend, std::string& note) {
+    if (default_grid == kBackendAwareGrid) return drape::default_grid(backend, &note);
     GridSpec g;
-    const bool cuda = (backend == "auto" ? auto_backend() : backend) == "cuda";
-    const int n = default_grid != kBackendAwareGrid ? default_grid : cuda ? kCudaDefaultGrid : kCpuDefaultGrid;
-    g.nx = g.ny = n;
-    if (default_grid == kBackendAwareGrid && !cuda) {
-        g.spacing = kLectureClothSize / static_cast<float>(n);
-        note = "default scene: a CPU-sized " + std::to_string(n) + "x" + std::to_string(n) +
-               " grid of 5 cm cells (the lecture's 500x500 runs where CUDA is usable)";
-    } else if (default_grid == kBackendAwareGrid) {
-        note = "default scene: the lecture's 500x500 grid of 1 cm cells";
-    }
+    g.nx = g.ny = default_grid;
     return g;
 }
 

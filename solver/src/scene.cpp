@@ -190,6 +190,19 @@ Status load_colliders(SceneDesc& scene, std::vector<std::string>* warnings) {
     return Status::success();
 }
 
+GridSpec default_grid(const std::string& backend, std::string* note) {
+    constexpr float kLectureClothSize = 5.0f;  // m
+    GridSpec g;
+    const bool cuda = (backend == "auto" ? auto_backend() : backend) == "cuda";
+    g.nx = g.ny = cuda ? kCudaDefaultGrid : kCpuDefaultGrid;
+    if (!cuda) g.spacing = kLectureClothSize / static_cast<float>(g.nx);
+    if (note)
+        *note = cuda ? "default scene: the lecture's 500x500 grid of 1 cm cells"
+                     : "default scene: a CPU-sized " + std::to_string(g.nx) + "x" + std::to_string(g.ny) +
+                           " grid of 5 cm cells (the lecture's 500x500 runs where CUDA is usable)";
+    return g;
+}
+
 Result<std::unique_ptr<Simulation>> create_simulation(const SceneDesc& scene, ClothModel cloth,
                                                       std::string* note) {
     const SolveSetup& s = scene.solve;

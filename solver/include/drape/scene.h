@@ -105,6 +105,17 @@ struct SceneDesc {
 /// here, so they agree.
 std::string validate_scene(const SceneDesc& scene);
 
+/// Cells per side of the default cloth without CUDA: the lecture's 5 m cloth at a resolution
+/// two CPU cores simulate in real time (docs/BENCHMARKS.md, "Viewer").
+constexpr int kCpuDefaultGrid = 100;
+/// Cells per side of the default cloth where CUDA runs: the lecture's scene.
+constexpr int kCudaDefaultGrid = 500;
+
+/// The cloth a scene gets when neither its scene file nor an option names one: the lecture's
+/// 500x500 cells of 1 cm where `backend` ("auto": auto_backend()) is cuda, else kCpuDefaultGrid
+/// cells over the same 5 m. `note` (optional) says which, for the user.
+GridSpec default_grid(const std::string& backend, std::string* note = nullptr);
+
 /// One value given for a scene by a scene-file key or a command-line option: its name (for
 /// messages) and how it sets the scene.
 struct SceneSetting {

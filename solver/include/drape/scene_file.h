@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "drape/result.h"
 #include "drape/scene.h"
 
@@ -37,6 +39,21 @@ constexpr int kMaxSceneFileNesting = 16;
 /// are kept as written. `keys` (optional) receives the keys the file set.
 Result<SceneDesc> parse_scene_file(const std::string& text, const SceneDesc& base = SceneDesc(),
                                    std::vector<std::string>* keys = nullptr);
+
+/// parse_scene_file on a document already read (the Python module's dicts): the same keys,
+/// checks and messages; the text's own checks (JSON syntax, repeated keys, nesting) are the
+/// caller's.
+Result<SceneDesc> scene_from_json(const nlohmann::json& doc, const SceneDesc& base = SceneDesc(),
+                                  std::vector<std::string>* keys = nullptr);
+
+/// A document read as every command reads a scene file given without options: over
+/// SceneDesc(), and, when it names no cloth (neither cloth.grid nor cloth.mesh), over
+/// default_grid(its solve.backend), at its cloth.spacing if it sets one. `note` (optional)
+/// gets default_grid's note, or "" when the document names the cloth or its spacing.
+Result<SceneDesc> scene_from_json_defaulted(const nlohmann::json& doc, std::string* note = nullptr);
+
+/// load_scene_file the same way: the scene `drape run --scene FILE` runs without options.
+Result<SceneDesc> load_scene_file_defaulted(const std::string& path, std::string* note = nullptr);
 
 /// Reads the scene file at `path` (a regular file of at most kMaxSceneFileBytes) with
 /// parse_scene_file; a relative cloth.mesh or collider file is taken relative to the file's

@@ -239,11 +239,16 @@ std::vector<std::string> scene_file_keys() {
 }
 
 Result<SceneDesc> parse_scene_file(const std::string& text, const SceneDesc& base, std::vector<std::string>* keys) {
-    using R = Result<SceneDesc>;
     Result<json> doc = parse_json(text);
-    if (!doc) return R::failure(doc.error());
+    if (!doc) return Result<SceneDesc>::failure(doc.error());
+    return scene_from_json(doc.value(), base, keys);
+}
+
+Result<SceneDesc> scene_from_json(const json& doc, const SceneDesc& base, std::vector<std::string>* keys) {
+    using R = Result<SceneDesc>;
+    if (!doc.is_object()) return R::failure("a scene file is a JSON object { ... }");
     std::vector<std::pair<const Key*, json>> values;
-    Status st = collect(doc.value(), "", values);
+    Status st = collect(doc, "", values);
     if (!st.ok()) return R::failure(st.error);
     std::vector<SceneSetting> settings;
     bool grid = false, mesh = false;
@@ -285,4 +290,41 @@ Result<SceneDesc> load_scene_file(const std::string& path, const SceneDesc& base
     if (keys) keys->insert(keys->end(), set.begin(), set.end());
     return scene;
 }
+
+namespace {
+
+// Reads a scene twice when it names no cloth: first for its keys and backend, then over the
+// default cloth for that backend (`read` reads it over a base, collecting the keys it set).
+template <class Read>
+Result<SceneDesc> read_with_default_cloth(const Read& read, std::string* note) {
+    std::vector<std::string> keys;
+    Result<SceneDesc> first = read(SceneDesc(), &keys);
+    if (note) note->clear();
+    if (!first) return first;
+    auto has = [&](const char* k) { return std::find(keys.begin(), keys.end(), k) != keys.end(); };
+    if (has("cloth.grid") || has("cloth.mesh")) return first;
+    SceneDesc base;
+    const GridSpec d = default_grid(first.value().solve.backend, note);
+    base.grid.nx = d.nx;
+    base.grid.ny = d.ny;
+    if (has("cloth.spacing")) {
+        if (note) note->clear();  // the file's spacing: not the default scene any more
+    } else {
+        base.grid.spacing = d.spacing;
+    }
+    return read(base, nullptr);
+}
+
+}  // namespace
+
+Result<SceneDesc> scene_from_json_defaulted(const json& doc, std::string* note) {
+    return read_with_default_cloth(
+        [&](const SceneDesc& base, std::vector<std::string>* keys) { return scene_from_json(doc, base, keys); }, note);
+}
+
+Result<SceneDesc> load_scene_file_defaulted(const std::string& path, std::string* note) {
+    return read_with_default_cloth(
+        [&](const SceneDesc& base, std::vector<std::string>* keys) { return load_scene_file(path, base, keys); }, note);
+}
+
 }  // namespace drape
