@@ -187,6 +187,15 @@ void Simulation::set_pinned(int particle, bool pinned) {
     solver_->set_particle(particle, positions()[particle], inv_mass_[particle]);
 }
 
+void Simulation::set_pinned(const std::vector<int>& particles, bool pinned) {
+    const std::vector<Vec3> x = positions();
+    for (int p : particles) {
+        if (p < 0 || p >= model_.num_particles()) continue;
+        inv_mass_[p] = pinned ? 0.0f : free_mass_[p];
+        if (p != grabbed_) solver_->set_particle(p, x[p], inv_mass_[p]);  // the held one: on release
+    }
+}
+
 bool Simulation::grab(const Ray& ray) {
     release();
     if (!finite_ray(ray)) return false;
@@ -200,9 +209,23 @@ bool Simulation::grab(const Ray& ray) {
     return true;
 }
 
+bool Simulation::grab_particle(int particle) {
+    release();
+    if (particle < 0 || particle >= model_.num_particles()) return false;
+    grabbed_ = particle;
+    grab_target_ = positions()[particle];
+    grab_depth_ = 0.0f;  // no ray: drag() then holds it at the ray's origin
+    solver_->set_particle(grabbed_, grab_target_, 0.0f);
+    return true;
+}
+
 void Simulation::drag(const Ray& ray) {
     if (grabbed_ < 0 || !finite_ray(ray)) return;
-    Vec3 x = ray_point(ray, grab_depth_ / length(ray.dir));
+    drag_to(ray_point(ray, grab_depth_ / length(ray.dir)));
+}
+
+void Simulation::drag_to(Vec3 x) {
+    if (grabbed_ < 0) return;
     // Bounded to the scene: the box of the rest shape, the sphere and the ground, grown by its
     // largest side (at least 1 m) all round, and outside the obstacles, which a held particle
     // does not collide with. A target far away (a ray from 1e30 m) squares past float range.

@@ -62,12 +62,21 @@ public:
 
     /// Pins (inverse mass 0) or unpins (model mass) one particle.
     void set_pinned(int particle, bool pinned);
+    /// set_pinned for many particles at once (the positions read once, not once per particle).
+    void set_pinned(const std::vector<int>& particles, bool pinned);
     /// Current inverse masses, pins included (0 = pinned), the drag not.
     const std::vector<float>& inv_masses() const { return inv_mass_; }
     /// Picks the particle under the ray and holds it at the hit depth. False on a miss.
     bool grab(const Ray& ray);
     /// Moves the held particle to the ray's point at the grab depth.
     void drag(const Ray& ray);
+    /// Holds `particle` where it is (as grab() does for the particle under a ray): it follows
+    /// drag_to() until release(). False (nothing held) for an index out of range.
+    bool grab_particle(int particle);
+    /// Moves the held particle to `target`, bounded as drag() bounds a ray's point (within the
+    /// scene's box grown by its size, outside the sphere and above the ground). A NaN target
+    /// is ignored.
+    void drag_to(Vec3 target);
     /// Releases the held particle, restoring its mass.
     void release();
     /// Held particle or -1.

@@ -89,6 +89,32 @@ struct BackendInfo {
     int threads = 1;     ///< CPU threads used (GPU: multiprocessors)
 };
 
+/// A CPU backend's own particle arrays (model order, one Vec3 per particle), for reading and
+/// writing in place between steps: what the Python module's positions / velocities views are.
+/// x and v are what every step starts from, so writes to them are seen by the next step. They
+/// stay where they are for the solver's life (load() of a cloth of the same size, set_state()
+/// and the checkpoints copy into them), so a view taken once stays valid.
+struct HostArrays {
+    Vec3* x = nullptr;              ///< positions (m)
+    Vec3* v = nullptr;              ///< velocities (m/s)
+    const Vec3* normals = nullptr;  ///< vertex normals as of the last step (or set_state)
+    int n = 0;                      ///< particles
+};
+
+/// A GPU backend's particle arrays in device memory, for sharing without a copy (DLPack,
+/// __cuda_array_interface__). Positions and velocities are float4 per particle (x y z, then the
+/// inverse mass for positions, 0 for velocities), normals 3 floats. The solver's work on `stream`
+/// is finished when step() returns; writes by others must be finished before the next step().
+/// The buffers stay where they are for the solver's life, as HostArrays'.
+struct DeviceArrays {
+    float* x = nullptr;              ///< positions: 4 floats per particle
+    float* v = nullptr;              ///< velocities: 4 floats per particle
+    const float* normals = nullptr;  ///< vertex normals: 3 floats per particle
+    int n = 0;                       ///< particles
+    int device = -1;                 ///< CUDA device ordinal
+    void* stream = nullptr;          ///< the cudaStream_t the solver runs on
+};
+
 /// Options for creating a solver.
 struct SolverOptions {
     /// omp: threads to use; 0 = automatic: up to all cores, fewer while measured frames say
@@ -136,6 +162,10 @@ public:
     /// device memory at `device_ptr` (e.g. a mapped GL buffer) and returns true. CPU backends
     /// return false: the caller uploads from get_positions()/get_normals() instead.
     virtual bool write_vertices_to_device(void* device_ptr) { (void)device_ptr; return false; }
+    /// CPU backends: their particle arrays (HostArrays). Others: all null.
+    virtual HostArrays host_arrays() { return {}; }
+    /// GPU backends: their device arrays (DeviceArrays). Others: all null.
+    virtual DeviceArrays device_arrays() { return {}; }
 };
 
 /// Every backend drape knows, whether built here or not: "serial", "omp", "cuda".

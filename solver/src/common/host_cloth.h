@@ -105,6 +105,8 @@ public:
     void restore_checkpoint() override { cloth_.restore_checkpoint(); }
     /// Times of the last step().
     StageTimes stage_times() const override { return times_; }
+    /// x, v and normals in place (HostCloth keeps them where they are).
+    HostArrays host_arrays() override { return {cloth_.x.data(), cloth_.v.data(), cloth_.normals.data(), cloth_.n()}; }
 
 protected:
     HostCloth cloth_;    ///< the state

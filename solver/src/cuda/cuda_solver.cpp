@@ -358,6 +358,12 @@ void CudaSolver::restore_checkpoint() {
 
 StageTimes CudaSolver::stage_times() const { return times_; }
 
+DeviceArrays CudaSolver::device_arrays() {
+    require_loaded("device_arrays");
+    return DeviceArrays{reinterpret_cast<float*>(x_.get()), reinterpret_cast<float*>(v_.get()),
+                        reinterpret_cast<const float*>(normals_.get()), np_, binding_.device, stream_.get()};
+}
+
 bool CudaSolver::write_vertices_to_device(void* device_ptr) {
     require_loaded("write_vertices_to_device");
     if (device_ptr == nullptr) return false;

@@ -62,6 +62,7 @@ public:
     void restore_checkpoint() override;
     StageTimes stage_times() const override;
     bool write_vertices_to_device(void* device_ptr) override;
+    DeviceArrays device_arrays() override;
 
     /// The variant in use (Auto resolved).
     Variant variant() const { return active_; }
