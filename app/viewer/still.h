@@ -2,10 +2,12 @@
 // paused) on any platform: what `drape shot` writes.
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "drape/simulation.h"
 #include "platform/platform.h"
+#include "render/camera.h"
 #include "render/image.h"
 #include "viewer/viewer_app.h"
 
@@ -16,6 +18,9 @@ struct StillView {
     bool ui = false;           ///< draw the ImGui panels
     bool wireframe = false;    ///< cloth as wireframe
     bool pass_colors = false;  ///< cloth painted by solver pass
+    /// Called with the camera framed as the viewer frames a scene at its start (the cloth, the
+    /// sphere, the colliders and the ground under them) to change it; none: that view.
+    std::function<void(Camera&)> adjust_camera;
 };
 
 /// Number of frames rendered (without stepping) before the one read back: ImGui hides
@@ -49,5 +54,11 @@ private:
 /// renderer cannot start.
 Result<Image> render_still(std::unique_ptr<Simulation> sim, Platform& platform, const StillView& view,
                            const ViewerConfig& config);
+
+/// render_still of a simulation the caller keeps: `sim` is lent to the viewer for the still
+/// and handed back, the same object (its state, views into its arrays and pins unchanged), on
+/// failure too.
+Result<Image> render_still_lent(std::unique_ptr<Simulation>& sim, Platform& platform, const StillView& view,
+                                const ViewerConfig& config);
 
 }  // namespace drape

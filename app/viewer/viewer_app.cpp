@@ -77,6 +77,10 @@ Simulation& ViewerApp::simulation() {
     if (impl_->runner) impl_->runner->wait();
     return *impl_->sim;
 }
+std::unique_ptr<Simulation> ViewerApp::take_simulation() {
+    if (impl_->runner) impl_->runner->wait();
+    return std::move(impl_->sim);
+}
 UiState& ViewerApp::ui() { return impl_->ui; }
 const Stats& ViewerApp::stats() const { return impl_->stats; }
 const Panels& ViewerApp::panels() const { return impl_->panels; }

@@ -58,6 +58,9 @@ public:
     Status simulate(int frames);
     /// Waits for the worker thread, then returns the simulation (for final reports).
     Simulation& simulation();
+    /// Waits for the worker thread and hands the simulation back (the Python module lends its
+    /// own to a still): nothing but the destructor may be called afterwards.
+    std::unique_ptr<Simulation> take_simulation();
     /// The panels' state (camera, toggles, pause): tests and commands may set it.
     UiState& ui();
     /// The panels (for widget_rects() in click tests).
