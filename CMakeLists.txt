@@ -23,10 +23,36 @@ if(glfw3_FOUND)
 else()
   set(_drape_viewer_default OFF)
 endif()
+# The Python module (python/) where nanobind is found for the Python at hand (the one given
+# as Python3_EXECUTABLE or Python_EXECUTABLE: scripts/setup.sh's .venv has it), except in the
+# sanitizer and fuzz builds (an instrumented extension needs its runtime preloaded into Python).
+set(_drape_python_default OFF)
+if(NOT DRAPE_SANITIZE AND NOT DRAPE_FUZZ)
+  if(NOT Python_EXECUTABLE AND Python3_EXECUTABLE)
+    set(Python_EXECUTABLE "${Python3_EXECUTABLE}")
+  endif()
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
+                    OUTPUT_VARIABLE _drape_nanobind_dir OUTPUT_STRIP_TRAILING_WHITESPACE
+                    RESULT_VARIABLE _drape_nanobind_rc ERROR_QUIET)
+    if(_drape_nanobind_rc EQUAL 0)
+      set(_drape_python_default ON)
+    endif()
+  endif()
+endif()
 option(DRAPE_CUDA "Build the CUDA backend" ${_drape_cuda_default})
 option(DRAPE_VIEWER "Build the OpenGL viewer and the OSMesa screenshot path" ${_drape_viewer_default})
+option(DRAPE_PYTHON "Build the Python module (nanobind)" ${_drape_python_default})
 option(DRAPE_TESTS "Build the tests" ON)
-message(STATUS "drape: CUDA=${DRAPE_CUDA} VIEWER=${DRAPE_VIEWER} TESTS=${DRAPE_TESTS}")
+message(STATUS "drape: CUDA=${DRAPE_CUDA} VIEWER=${DRAPE_VIEWER} PYTHON=${DRAPE_PYTHON} TESTS=${DRAPE_TESTS}")
+# The module links the same static libraries as the executable, so they are built position
+# independent; -fno-semantic-interposition keeps the compiler inlining and optimising across
+# their own global functions as it does for an executable (no library of ours is interposed).
+if(DRAPE_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-semantic-interposition>)
+endif()
 
 # Sanitizer and fuzzing builds (scripts/test.sh; docs/SANITIZERS.md): with clang,
 # -DDRAPE_SANITIZE=address,undefined or =thread instruments everything; DRAPE_FUZZ adds the
@@ -53,6 +79,9 @@ target_compile_options(drape_warnings INTERFACE
 
 add_subdirectory(solver)
 add_subdirectory(app)
+if(DRAPE_PYTHON)
+  add_subdirectory(python)
+endif()
 if(DRAPE_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs everything drape needs on a fresh Debian 12 machine. Safe to run again.
 #   scripts/setup.sh          build packages + test packages
-# Creates .venv/ with glad2 (the GL loader generator) for the build and usd-core (Pixar's USD
-# library) with which the tests read exported stages back.
+# Creates .venv/ with glad2 (the GL loader generator) for the build, usd-core (Pixar's USD
+# library) with which the tests read exported stages back, and what the Python module needs:
+# nanobind and scikit-build-core to build it, NumPy, pytest and Ray (drape.sweep) for its
+# tests. The build puts the module in build/python, which a .pth file puts on .venv's path.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -24,9 +26,15 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c 'import glad, pxr.Usd' 2>/dev/null; then
-  echo "setup: creating .venv with glad2 and usd-core"
+py_pkgs=('glad2==2.0.8' 'usd-core==26.11' 'nanobind==3.1.0' 'scikit-build-core==1.1.2' 'numpy==2.4.6'
+         'pytest==9.2.0' 'ray==2.60.0')
+py_mods="glad pxr nanobind scikit_build_core numpy pytest ray"
+if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import importlib.util as u, sys
+sys.exit(any(u.find_spec(m) is None for m in '$py_mods'.split()))" 2>/dev/null; then
+  echo "setup: creating .venv with ${py_pkgs[*]}"
   [ -x .venv/bin/python ] || python3 -m venv .venv 2>/dev/null || { rm -rf .venv; python3 -m virtualenv .venv; }
-  .venv/bin/python -m pip install -q --disable-pip-version-check 'glad2==2.0.8' 'usd-core==26.11'
+  .venv/bin/python -m pip install -q --disable-pip-version-check "${py_pkgs[@]}"
 fi
+site=$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+echo "$PWD/${DRAPE_BUILD_DIR:-build}/python" >"$site/drape_build_tree.pth"
 echo "setup: ok"
