@@ -7,8 +7,7 @@
 namespace drape {
 
 void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params) {
-    const std::vector<Vec3> start = model.start_positions();
-    x.assign(start.begin(), start.end());  // into the same storage: HostArrays stay valid
+    x = model.start_positions();
     v.assign(x.size(), Vec3{});
     prev = x;
     w = model.inv_mass;
