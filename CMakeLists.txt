@@ -79,10 +79,11 @@ target_compile_options(drape_warnings INTERFACE
 
 add_subdirectory(solver)
 add_subdirectory(app)
-if(DRAPE_PYTHON)
-  add_subdirectory(python)
-endif()
 if(DRAPE_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After tests/: its pytest suite uses the image tool defined there.
+if(DRAPE_PYTHON)
+  add_subdirectory(python)
 endif()

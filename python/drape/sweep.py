@@ -71,17 +71,17 @@ def plan(base_scene, grid: Mapping[str, Iterable[Any]]) -> list[dict]:
     for k in keys:
         v = grid[k]
         if isinstance(v, (str, bytes)) or not isinstance(v, Iterable):
-            raise ValueError(f"sweep: the values of {k} must be a list")
+            raise ValueError(f"the values of {k} must be a list")
         values.append(list(v))
         if not values[-1]:
-            raise ValueError(f"sweep: {k} has no values")
+            raise ValueError(f"{k} has no values")
     runs = []
     for index, combo in enumerate(itertools.product(*values)):
         changes = dict(zip(keys, combo))
         try:
             scene = base.replace(**changes)
         except ValueError as e:
-            raise ValueError(f"sweep: run {index} ({changes}): {e}") from None
+            raise ValueError(f"run {index} ({changes}): {e}") from None
         runs.append({"index": index, "name": _run_name(index, changes), "changes": changes, "scene": scene.to_dict()})
     return runs
 
@@ -194,9 +194,9 @@ def sweep(base_scene, grid: Mapping[str, Iterable[Any]], frames: int = 60, out: 
     (computed now), "skipped" (finished before) or "failed".
     """
     if frames < 0:
-        raise ValueError("sweep: frames must be >= 0")
+        raise ValueError("frames must be >= 0")
     if every < 1:
-        raise ValueError("sweep: every must be >= 1")
+        raise ValueError("every must be >= 1")
     runs = plan(base_scene, grid)
     out = Path(out)
     (out / "runs").mkdir(parents=True, exist_ok=True)
