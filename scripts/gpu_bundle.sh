@@ -46,5 +46,5 @@ for l in libGLX_mesa.so.0 libglapi.so.0; do
 done
 mkdir -p "$ROOT/.gpuapp"
 tar -C "$STAGE" -czf "$ROOT/.gpuapp/programs.tar.gz" build
-[ "$ONLY_PROGRAMS" = 1 ] || XZ_OPT="-6 -T2" tar -C "$STAGE" -cJf "$ROOT/.gpuapp/bundle.tar.xz" bin lib dri share
+[ "$ONLY_PROGRAMS" = 1 ] || XZ_OPT="-9e -T2" tar -C "$STAGE" -cJf "$ROOT/.gpuapp/bundle.tar.xz" bin lib dri share
 ls -la "$ROOT"/.gpuapp/
