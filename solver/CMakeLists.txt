@@ -13,11 +13,11 @@ add_library(drape_solver STATIC
   src/cpu_info.cpp
   src/common/host_cloth.cpp
   src/common/host_contacts.cpp
+  src/common/stage_plan.cpp
   src/collision.cpp
   src/collider_mesh.cpp
-  src/serial/serial_solver.cpp
-  src/omp/omp_solver.cpp
-  src/omp/thread_governor.cpp
+  src/cpu/cpu_solver.cpp
+  src/cpu/thread_governor.cpp
   src/cpu/cpu_kernels.cpp
   src/cpu/cpu_jacobi.cpp
 )

@@ -15,6 +15,14 @@ target_link_libraries(drape_tests PRIVATE drape_solver drape_io GTest::gtest_mai
 target_compile_definitions(drape_tests PRIVATE DRAPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(drape_tests DISCOVERY_TIMEOUT 60)
 
+# The test oracle: the substep as the plain scalar loops of its definition
+# (oracle/reference_solver.h), what the backends are compared with bit for bit. It reaches the
+# solver's private headers (the CPU backends' state handling).
+add_library(drape_oracle STATIC ${CMAKE_CURRENT_SOURCE_DIR}/oracle/reference_solver.cpp)
+target_include_directories(drape_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
+target_compile_options(drape_oracle PRIVATE -ffp-contract=off -fno-math-errno)
+target_link_libraries(drape_oracle PUBLIC drape_solver PRIVATE drape_warnings)
+
 # CLI tests: run the real executable with good and bad arguments.
 add_test(NAME cli_tests
   COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>

@@ -1,7 +1,8 @@
 // Times the CPU kernels on a grid's plan once per SIMD target the machine supports, against
-// the serial reference loop, in thread CPU time (which other processes on a shared machine do
-// not inflate), and the arithmetic a constraint needs alone (its 2 divisions and 1 square root
-// on vectors already in registers): the compute limit of the colored loop here.
+// scalar loops like the reference oracle's (tests/oracle/reference_solver.cpp), in thread CPU
+// time (which other processes on a shared machine do not inflate), and the arithmetic a
+// constraint needs alone (its 2 divisions and 1 square root on vectors already in registers):
+// the compute limit of the colored loop here.
 //   drape_cpu_study [grid N = 100] [repeats = 15]
 // Prints one line per target: ns per constraint solve (colored pass), per particle
 // (integrate) and per Jacobi constraint (jacobi_pass). Best of `repeats`.
@@ -108,7 +109,7 @@ int run(int n, int repeats) {
     const double ref_int = best_ms(repeats, [&] {
         for (int i = 0; i < col.n(); ++i) integrate_particle(col.consts, col.w[i], col.x[i], col.v[i], col.prev[i]);
     });
-    // The serial backend's reference Jacobi pass: terms and Gram sums scattered in constraint
+    // The oracle's Jacobi pass: terms and Gram sums scattered in constraint
     // order, rates, then the scaled corrections scattered.
     std::vector<JacobiTerm> terms(jac.plan.constraints.size());
     std::vector<JacobiGram> grams(jac.n());

@@ -7,7 +7,7 @@ add_executable(drape_cpu_tests
 target_include_directories(drape_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 target_compile_options(drape_cpu_tests PRIVATE -ffp-contract=off)
 target_compile_definitions(drape_cpu_tests PRIVATE DRAPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(drape_cpu_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
+target_link_libraries(drape_cpu_tests PRIVATE drape_oracle drape_solver drape_io GTest::gtest_main drape_warnings)
 gtest_discover_tests(drape_cpu_tests DISCOVERY_TIMEOUT 60)
 
 # Per-target kernel timings and the arithmetic floor (docs/BENCHMARKS.md, "CPU kernels").

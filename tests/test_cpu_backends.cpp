@@ -1,4 +1,5 @@
-// The CPU backends' fast paths against the serial reference loops, bit for bit: every mode,
+// The CPU backends (the stage list on one thread or a team) against the reference oracle's
+// plain loops (tests/oracle/reference_solver.h), bit for bit: every mode,
 // every SIMD target (serial), thread counts 1..3 and the automatic count (omp), pins, drags
 // and set_state between steps (the folded velocity must not outlive them), a mesh whose
 // hybrid plan has a Jacobi tail and a fan whose tiny colors run on one thread. And the
@@ -11,12 +12,14 @@
 #include <vector>
 
 #include "cpu/cpu_kernels.h"
+#include "cpu/thread_governor.h"
 #include "drape/coloring.h"
 #include "drape/mesh.h"
 #include "drape/scene.h"
 #include "drape/solver.h"
 #include "drape/tunables.h"
-#include "omp/thread_governor.h"
+#include "oracle/reference_solver.h"
+#include "cpu/thread_governor.h"
 #include "test_helpers.h"
 
 namespace drape {
@@ -33,10 +36,7 @@ struct Run {
 
 // 12 frames, a drag of particle 0 and a pin of the last one, 12 more in one step() call,
 // a set_state (x and v shifted), 6 more.
-Run drive(const ClothModel& model, SolveMode mode, const std::string& backend, SolverOptions options) {
-    auto solver = create_solver(backend, options);
-    EXPECT_TRUE(solver.ok()) << solver.error();
-    std::unique_ptr<Solver> s = solver.take();
+Run drive(const ClothModel& model, SolveMode mode, std::unique_ptr<Solver> s) {
     const PassPlan plan = make_plan(model, color_constraints(model), mode, kDefaultHybridFraction);
     s->load(model, plan, SimParams{});
     for (int f = 0; f < 12; ++f) s->step(1);
@@ -60,20 +60,21 @@ void expect_same(const Run& a, const Run& b, const std::string& what) {
     EXPECT_TRUE(same_bits(a.normals, b.normals)) << what << ": normals";
 }
 
-SolverOptions reference() {
-    SolverOptions o;
-    o.reference = true;
-    return o;
-}
 SolverOptions threads(int n) {
     SolverOptions o;
     o.threads = n;
     return o;
 }
 
+Run drive(const ClothModel& model, SolveMode mode, const std::string& backend, const SolverOptions& options) {
+    auto solver = create_solver(backend, options);
+    EXPECT_TRUE(solver.ok()) << solver.error();
+    return drive(model, mode, solver.take());
+}
+
 void check_all_paths(const ClothModel& model, SolveMode mode) {
     SCOPED_TRACE(std::string(to_string(mode)) + " on " + model.name);
-    const Run ref = drive(model, mode, "serial", reference());
+    const Run ref = drive(model, mode, make_reference_solver());
     EXPECT_FALSE(same_bits(ref.state.x, model.positions));  // it moved
     for (int64_t t : cpu::simd_targets_here()) {
         cpu::force_simd_target(t);

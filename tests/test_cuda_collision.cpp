@@ -1,4 +1,4 @@
-// Self-collision and colliders on the CUDA backend against the serial reference: bitwise-equal
+// Self-collision and colliders on the CUDA backend against the serial backend: bitwise-equal
 // positions, velocities and normals in every way of issuing a frame (the contact kernels are
 // plain launches between the programmatic ones of graph-pdl), with the switch toggled mid-run
 // (the graph is captured again), and with lists that overflow. Skips without a device.

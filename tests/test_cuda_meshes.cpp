@@ -1,4 +1,4 @@
-// The CUDA backend against the serial reference on every mesh in assets/meshes/ (and its
+// The CUDA backend against the serial backend on every mesh in assets/meshes/ (and its
 // stress/ folder) and through a scripted interaction: pins, a drag, mode and backend
 // switches. Bitwise: positions, velocities and state hashes equal after 10 and 60 frames.
 #include <gtest/gtest.h>

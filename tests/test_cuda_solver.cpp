@@ -1,4 +1,4 @@
-// The CUDA backend against the serial reference, in every mode and every way of issuing a
+// The CUDA backend against the serial backend, in every mode and every way of issuing a
 // frame: bitwise-equal positions, velocities and normals (the build uses --fmad=false, so the
 // GPU does the same float operations as the CPU), and bitwise-equal runs run to run.
 #include <gtest/gtest.h>

@@ -16,6 +16,7 @@
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
+#include "oracle/reference_solver.h"
 
 namespace drape {
 namespace {
@@ -29,10 +30,9 @@ ClothModel stress_mesh(const std::string& name) {
 }
 
 std::unique_ptr<Simulation> make_sim(const ClothModel& m, const std::string& backend, SolveMode mode,
-                                     SimParams p = SimParams{}, bool reference = false) {
+                                     SimParams p = SimParams{}) {
     SolverOptions o;
     o.threads = 2;
-    o.reference = reference;
     auto r = Simulation::create(m, p, backend, mode, o);
     EXPECT_TRUE(r.ok()) << r.error();
     return r.ok() ? r.take() : nullptr;
@@ -55,15 +55,13 @@ class StressMesh : public ::testing::TestWithParam<const char*> {};
 
 // 300 frames (5 s: the fall, the contact that broke the seed's Jacobi, and the settling).
 // The serial backend's vector kernels and omp agree bitwise all along, and with the plain
-// scalar reference over the first 60 frames (through the contact).
+// reference oracle (tests/oracle/reference_solver.h) over the first 60 frames (through the contact).
 TEST_P(StressMesh, EveryModeOnEveryCpuBackendDrapesIt) {
     const ClothModel m = stress_mesh(GetParam());
     ASSERT_GT(m.num_particles(), 0);
     for (SolveMode mode : kModes) {
         const std::string what = std::string(GetParam()) + " " + to_string(mode);
-        auto reference = make_sim(m, "serial", mode, SimParams{}, true);
-        ASSERT_TRUE(reference);
-        ASSERT_TRUE(reference->step(60).ok()) << what;
+        const uint64_t reference = state_hash(reference_positions(m, SimParams{}, mode, 60));
         uint64_t at60[2] = {0, 0}, at300[2] = {0, 0};
         for (int b = 0; b < 2; ++b) {
             const std::string backend = b == 0 ? "serial" : "omp";
@@ -83,7 +81,7 @@ TEST_P(StressMesh, EveryModeOnEveryCpuBackendDrapesIt) {
                 RecordProperty(std::string("stretch_mean_") + to_string(mode), std::to_string(e.mean));
             }
         }
-        EXPECT_EQ(at60[0], state_hash(reference->positions())) << what << ": kernels differ from the reference";
+        EXPECT_EQ(at60[0], reference) << what << ": kernels differ from the reference";
         EXPECT_EQ(at60[0], at60[1]) << what << ": omp differs from serial";
         EXPECT_EQ(at300[0], at300[1]) << what << ": omp differs from serial";
     }

@@ -1,8 +1,7 @@
 #include <string>
 
 #include "drape/solver.h"
-#include "omp/omp_solver.h"
-#include "serial/serial_solver.h"
+#include "cpu/cpu_solver.h"
 #if defined(DRAPE_HAS_CUDA)
 #include "cuda/cuda_backend.h"
 #endif
@@ -64,7 +63,7 @@ std::string auto_backend(std::string* reason) {
 Result<std::unique_ptr<Solver>> create_solver(const std::string& backend, const SolverOptions& options) {
     using R = Result<std::unique_ptr<Solver>>;
     if (options.threads < 0) return R::failure("thread count must be >= 0");
-    if (backend == "serial") return R(make_serial_solver(options.reference));
+    if (backend == "serial") return R(make_serial_solver());
     if (backend == "omp") return R(make_omp_solver(options.threads));
     if (backend == "cuda") {
         std::string detail;

@@ -6,10 +6,11 @@
 // constraints between pairs of them. One frame is `substeps` repetitions of
 //
 //     integrate   v += g dt; p = x; x += v dt      (pinned particles, w = 0, stay put)
-//     collide     sphere and ground: blend toward p by the friction, then project out
+//                 then sphere and ground: blend toward p by the friction, project out
 //     solve       the passes of the PassPlan, in order
 //     contacts    when on: self-collision (spatial hash, collision.h) and the colliders
-//     velocity    v = (x - p) / dt
+//     velocity    back onto the sphere or ground where the solve pulled a particle through
+//                 it, then v = (x - p) / dt
 //
 // followed by vertex normals for rendering. XPBD with one iteration per substep: the
 // multiplier starts at 0 every substep, so dlambda = -C / (w_a + w_b + alpha / dt^2) and no
@@ -28,16 +29,26 @@
 // particles' state. The per-constraint and per-particle formulas live once, in
 // src/common/constraint_math.h, which every backend includes (CUDA as __device__ code).
 //
-// Backends are siblings behind this interface. `serial` holds the reference: each stage as
-// the plain loop above, one particle or constraint at a time, written for clarity
-// (SolverOptions::reference). By default it runs the same substeps through the CPU vector
-// kernels (src/cpu/cpu_kernels.h: Google Highway, the SIMD target picked at run time, 16 or
-// 8 constraints of one color per instruction), with each substep's velocity update folded
-// into the next integrate; those do every float operation of the scalar formulas in the same
-// order, so they give the reference's bits (tested on every target). `omp` runs the kernels
-// on each thread's share, with as few barriers as the passes allow, and by default picks its
-// thread count frame by frame from measured times, so a busy machine does not stall it.
-// `cuda` runs the same formulas on the GPU.
+// Where the substep is: src/common/stage_plan.cpp. make_stage_plan() turns the plan and the
+// parameters into the list above as data (StageOp: the stage's kind, its range of
+// constraints, and where a CPU team needs barriers), and every backend walks that one list;
+// a new stage is one StageKind, one line there and one case in each executor. The velocity
+// update of a substep is folded into the next substep's integrate (one sweep over the
+// particles instead of two) and the frame's last one runs before the normals: the list says
+// so once (StageOp::fold_velocity).
+//
+// Backends are executors of the list, siblings behind this interface. `serial` and `omp` are
+// one CPU executor (src/cpu/cpu_solver.cpp) over the vector kernels (src/cpu/cpu_kernels.h:
+// Google Highway, the SIMD target picked at run time, 16 or 8 constraints of one color per
+// instruction), on one thread or on a team of OpenMP threads: one parallel region per frame,
+// a barrier only where the list puts one, passes too small to share run by one thread, and by
+// default a thread count picked frame by frame from measured times, so a busy machine does
+// not stall it. `cuda` (src/cuda/cuda_solver.cpp) walks the list into launches, issued one
+// by one or as a CUDA graph (SolverOptions::cuda_variant). The kernels do every float
+// operation of the scalar formulas in the same order, so every backend, SIMD target, thread
+// count and variant gives the bits of the plain loops of the definition, which live on as the
+// test oracle (tests/oracle/reference_solver.h).
+//
 // create_solver() returns a solver or an error message (e.g. no CUDA device), never throws
 // for an unavailable backend. The solver knows nothing of windows or GL: where a renderer
 // wants vertices on the GPU it hands the solver a device pointer to write to.
@@ -94,8 +105,7 @@ struct SolverOptions {
     /// omp: threads to use; 0 = automatic: up to all cores, fewer while measured frames say
     /// fewer are faster (a busy machine).
     int threads = 0;
-    int device = 0;          ///< cuda: device ordinal
-    bool reference = false;  ///< serial: the plain scalar loops instead of the vector kernels
+    int device = 0;  ///< cuda: device ordinal
 };
 
 /// A solver backend: owns the particle state of one cloth and advances it.

@@ -1,4 +1,4 @@
-#include "omp/thread_governor.h"
+#include "cpu/thread_governor.h"
 
 #include <algorithm>
 

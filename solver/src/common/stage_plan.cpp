@@ -1,0 +1,51 @@
+// The substep: where every backend's order of stages comes from.
+#include "common/stage_plan.h"
+
+#include "drape/tunables.h"
+
+namespace drape {
+
+namespace {
+
+StageOp stage(StageKind kind, Stage timer) {
+    StageOp op;
+    op.kind = kind;
+    op.timer = timer;
+    return op;
+}
+
+// The plan's passes in order. Consecutive passes under kSerialPassMax constraints run alone,
+// one after the other on one thread, and share the barrier after the last of them.
+void add_passes(const std::vector<Pass>& passes, std::vector<StageOp>& out) {
+    for (const Pass& pass : passes) {
+        StageOp op = pass.independent ? stage(StageKind::Colored, Stage::SolveColored)
+                                      : stage(StageKind::Jacobi, Stage::SolveJacobi);
+        op.begin = pass.begin;
+        op.end = pass.end;
+        op.adjacency = pass.independent ? -1 : pass.adjacency;
+        op.alone = pass.size() < kSerialPassMax;
+        if (op.alone && !out.empty() && out.back().alone) out.back().barrier = false;
+        out.push_back(op);
+    }
+}
+
+}  // namespace
+
+StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& params, bool contacts) {
+    StagePlan s;
+    s.substeps = params.substeps;
+    // A substep: predict (finishing the previous substep), solve, resolve contacts.
+    StageOp integrate = stage(StageKind::Integrate, Stage::Integrate);
+    integrate.fold_velocity = true;
+    s.substep.push_back(integrate);
+    add_passes(passes, s.substep);
+    if (contacts) s.substep.push_back(stage(StageKind::Contacts, Stage::Collision));
+    // The frame's end: finish its last substep, then the normals of the positions it leaves.
+    s.frame.push_back(stage(StageKind::Velocity, Stage::Velocity));
+    StageOp normals = stage(StageKind::Normals, Stage::Normals);
+    normals.barrier = false;  // the normals' loops end in their own barriers
+    s.frame.push_back(normals);
+    return s;
+}
+
+}  // namespace drape

@@ -1,0 +1,112 @@
+#include "oracle/reference_solver.h"
+
+#include <chrono>
+
+#include "common/cpu_info.h"
+#include "common/host_cloth.h"
+#include "drape/coloring.h"
+#include "drape/tunables.h"
+
+namespace drape {
+namespace {
+
+// The state and its handling (load, set_state, checkpoints) are the CPU backends' HostCloth;
+// only step() is the oracle's own.
+class ReferenceSolver final : public HostSolver {
+public:
+    BackendInfo info() const override { return BackendInfo{"reference", cpu_model_name(), 1}; }
+
+    void step(int frames) override {
+        times_ = StageTimes{};
+        const auto start = std::chrono::steady_clock::now();
+        StageClock clock;
+        for (int f = 0; f < frames; ++f) {
+            for (int s = 0; s < cloth_.params.substeps; ++s) {
+                integrate();
+                clock.mark(times_, Stage::Integrate);
+                for (const Pass& pass : cloth_.plan.passes) {
+                    if (pass.independent) solve_independent(pass);
+                    else solve_jacobi(pass);
+                    clock.mark(times_, pass.independent ? Stage::SolveColored : Stage::SolveJacobi);
+                }
+                if (cloth_.contacts.active()) {
+                    cloth_.contacts.apply(cloth_.x.data(), cloth_.prev.data(), cloth_.w.data(), cloth_.n());
+                    clock.mark(times_, Stage::Collision);
+                }
+                update_velocities();
+                clock.mark(times_, Stage::Velocity);
+            }
+            cloth_.compute_normals();
+            clock.mark(times_, Stage::Normals);
+        }
+        times_.total_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+
+private:
+    void integrate() {
+        for (int i = 0; i < cloth_.n(); ++i)
+            integrate_particle(cloth_.consts, cloth_.w[i], cloth_.x[i], cloth_.v[i], cloth_.prev[i]);
+    }
+
+    void solve_independent(const Pass& pass) {
+        for (int k = pass.begin; k < pass.end; ++k) {
+            const DistanceConstraint& con = cloth_.plan.constraints[k];
+            const float wa = cloth_.w[con.a], wb = cloth_.w[con.b];
+            const Vec3 g = distance_correction(cloth_.x[con.a], cloth_.x[con.b], wa, wb, con.rest,
+                                               cloth_.consts.alpha[static_cast<int>(con.type)]);
+            cloth_.x[con.a] += wa * g;
+            cloth_.x[con.b] -= wb * g;
+        }
+    }
+
+    // Every constraint reads the same positions; its direction goes to both particles' Gram
+    // matrices, then its correction, scaled by the smaller of the two rates, to both
+    // particles' sums (constraint_math.h).
+    void solve_jacobi(const Pass& pass) {
+        const SubstepConsts& c = cloth_.consts;
+        const int n = cloth_.n();
+        grams_.assign(n, JacobiGram{});
+        terms_.resize(cloth_.plan.constraints.size());
+        for (int k = pass.begin; k < pass.end; ++k) {
+            const DistanceConstraint& con = cloth_.plan.constraints[k];
+            terms_[k] = jacobi_term(cloth_.x[con.a], cloth_.x[con.b], cloth_.w[con.a], cloth_.w[con.b], con.rest,
+                                    c.alpha[static_cast<int>(con.type)]);
+            gram_add(grams_[con.a], terms_[k].n);
+            gram_add(grams_[con.b], terms_[k].n);
+        }
+        for (int i = 0; i < n; ++i) cloth_.rate[i] = jacobi_rate(grams_[i], c.jacobi_scale);
+        d_.assign(n, Vec3{});
+        for (int k = pass.begin; k < pass.end; ++k) {
+            const DistanceConstraint& con = cloth_.plan.constraints[k];
+            jacobi_scale_term(terms_[k], jacobi_fraction(cloth_.rate[con.a], cloth_.rate[con.b]));
+            jacobi_add(d_[con.a], terms_[k], cloth_.w[con.a], false);
+            jacobi_add(d_[con.b], terms_[k], cloth_.w[con.b], true);
+        }
+        for (int i = 0; i < n; ++i) cloth_.x[i] += d_[i];
+    }
+
+    void update_velocities() {
+        for (int i = 0; i < cloth_.n(); ++i)
+            cloth_.v[i] = finish_substep(cloth_.consts, cloth_.w[i], cloth_.x[i], cloth_.prev[i]);
+    }
+
+    std::vector<JacobiTerm> terms_;  // per-constraint Jacobi terms
+    std::vector<JacobiGram> grams_;  // per-particle Jacobi direction sums
+    std::vector<Vec3> d_;            // per-particle Jacobi moves
+};
+
+}  // namespace
+
+std::unique_ptr<Solver> make_reference_solver() { return std::make_unique<ReferenceSolver>(); }
+
+std::vector<Vec3> reference_positions(const ClothModel& model, const SimParams& params, SolveMode mode, int frames) {
+    std::unique_ptr<Solver> s = make_reference_solver();
+    s->load(model, make_plan(model, color_constraints(model), mode, kDefaultHybridFraction), params);
+    for (int f = 0; f < frames; ++f) s->step(1);
+    std::vector<Vec3> x;
+    s->get_positions(x);
+    return x;
+}
+
+}  // namespace drape
