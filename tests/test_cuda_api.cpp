@@ -46,13 +46,17 @@ TEST(CudaFactory, BadDeviceOrdinalIsAnError) {
     EXPECT_NE(r.error().find("1000"), std::string::npos) << r.error();
 }
 
-TEST(CudaFactory, BadVariantNameIsAnError) {
+// SolverOptions::cuda_variant reaches the solver: info() names the variant in use.
+TEST(CudaFactory, VariantOptionIsUsed) {
     DRAPE_REQUIRE_CUDA();
-    setenv("DRAPE_CUDA_VARIANT", "warp-speed", 1);
-    auto r = create_solver("cuda");
-    unsetenv("DRAPE_CUDA_VARIANT");
-    ASSERT_FALSE(r.ok());
-    EXPECT_NE(r.error().find("warp-speed"), std::string::npos) << r.error();
+    for (CudaVariant v : {CudaVariant::Launch, CudaVariant::Graph}) {
+        SolverOptions o;
+        o.cuda_variant = v;
+        auto r = create_solver("cuda", o);
+        ASSERT_TRUE(r.ok()) << r.error();
+        const std::string device = r.value()->info().device;
+        EXPECT_NE(device.find(std::string("(") + to_string(v) + ")"), std::string::npos) << device;
+    }
 }
 
 TEST(CudaSolverApi, StateRoundTripAndSizeCheck) {

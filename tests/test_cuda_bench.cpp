@@ -67,8 +67,9 @@ bool parse_ints(const std::string& s, std::vector<int>& out, int lo) {
 }
 
 void bench_variant(Simulation& sim, const Options& o, const std::string& variant, int grid) {
-    setenv("DRAPE_CUDA_VARIANT", variant.c_str(), 1);
-    Status st = sim.set_backend("cuda");
+    SolverOptions options;
+    options.cuda_variant = parse_cuda_variant(variant).value();  // checked in main
+    Status st = sim.set_backend("cuda", options);
     if (!st.ok()) {
         std::fprintf(stderr, "drape_cuda_bench: %s\n", st.error.c_str());
         std::exit(2);
@@ -121,7 +122,8 @@ void bench_variant(Simulation& sim, const Options& o, const std::string& variant
     std::fflush(stdout);
 }
 
-void compare_with_omp(Simulation& gpu, int grid) {
+// `variant`: the one the GPU simulation runs.
+void compare_with_omp(Simulation& gpu, int grid, const std::string& variant) {
     auto ref = Simulation::create(gpu.model(), gpu.params(), "omp", gpu.mode());
     if (!ref.ok()) {
         std::fprintf(stderr, "drape_cuda_bench: omp: %s\n", ref.error().c_str());
@@ -137,7 +139,7 @@ void compare_with_omp(Simulation& gpu, int grid) {
     const double diff60 = max_abs_diff(gpu.positions(), cpu.positions());
     std::printf("{\"compare\":\"cuda-vs-omp\",\"grid\":%d,\"mode\":\"%s\",\"variant\":\"%s\","
                 "\"max_abs_dx_10\":%.9g,\"max_abs_dx_60\":%.9g,\"hash_equal_60\":%s}\n",
-                grid, to_string(gpu.mode()), std::getenv("DRAPE_CUDA_VARIANT"), diff10, diff60,
+                grid, to_string(gpu.mode()), variant.c_str(), diff10, diff60,
                 state_hash(gpu.positions()) == state_hash(cpu.positions()) ? "true" : "false");
     std::fflush(stdout);
 }
@@ -157,6 +159,8 @@ int main(int argc, char** argv) {
                 if (!parse_mode(m)) return usage(parse_mode(m).error().c_str());
         } else if (a == "--variants") {
             o.variants = split(value());
+            for (const std::string& v : o.variants)
+                if (!parse_cuda_variant(v)) return usage(parse_cuda_variant(v).error().c_str());
         } else if (a == "--frames") {
             std::vector<int> v;
             if (!parse_ints(value(), v, 1) || v.size() != 1) return usage("--frames wants one count >= 1");
@@ -185,7 +189,6 @@ int main(int argc, char** argv) {
         g.nx = g.ny = grid;
         Result<ClothModel> model = build_grid(g);
         if (!model.ok()) return usage(model.error().c_str());
-        setenv("DRAPE_CUDA_VARIANT", "auto", 1);
         SimParams params;
         params.self_collision = o.self_collision;
         params.collision_radius = o.collision_radius;
@@ -194,7 +197,7 @@ int main(int argc, char** argv) {
         for (const std::string& m : o.modes) {
             sim.value()->set_mode(parse_mode(m).value());
             for (const std::string& v : o.variants) bench_variant(*sim.value(), o, v, grid);
-            if (o.compare) compare_with_omp(*sim.value(), grid);
+            if (o.compare) compare_with_omp(*sim.value(), grid, o.variants.back());
         }
     }
     return 0;

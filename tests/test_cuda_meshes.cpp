@@ -109,7 +109,7 @@ TEST(CudaMeshes, PinsDragsAndSwitchesMatchSerial) {
         // Backend switches on the GPU side: cuda -> omp -> cuda, state carried across.
         ASSERT_TRUE(gpu->set_backend("omp").ok());
         ASSERT_TRUE(gpu->step(3).ok());
-        ASSERT_TRUE(gpu->set_backend("cuda").ok());
+        ASSERT_TRUE(gpu->set_backend("cuda", options()).ok());
         ASSERT_TRUE(gpu->step(3).ok());
         ASSERT_TRUE(cpu->step(6).ok());
         expect_same(*gpu, *cpu, std::string("after cuda->omp->cuda ") + variant);

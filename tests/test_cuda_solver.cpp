@@ -141,7 +141,7 @@ TEST(CudaSolver, BackendSwitchMovesState) {
     ASSERT_TRUE(moved && ref);
     ASSERT_TRUE(moved->step(5).ok());
     ASSERT_TRUE(ref->step(5).ok());
-    ASSERT_TRUE(moved->set_backend("cuda").ok());
+    ASSERT_TRUE(moved->set_backend("cuda", options()).ok());
     EXPECT_EQ(moved->solver().info().name, "cuda");
     ASSERT_TRUE(moved->step(5).ok());
     ASSERT_TRUE(moved->set_backend("serial").ok());

@@ -25,8 +25,26 @@ bool have_device(std::string* why);
             GTEST_SKIP() << "no usable CUDA device, CUDA test skipped: " << why_;             \
     } while (0)
 
-/// Selects how solvers created afterwards issue frames: "launch", "graph", "graph-pdl" or "auto".
-inline void select_variant(const std::string& name) { setenv("DRAPE_CUDA_VARIANT", name.c_str(), 1); }
+/// The variant that options() carries (select_variant sets it).
+inline CudaVariant& selected_variant() {
+    static CudaVariant v = CudaVariant::Auto;
+    return v;
+}
+
+/// Selects how solvers made afterwards through options() and make_sim issue frames: "launch",
+/// "graph", "graph-pdl" or "auto".
+inline void select_variant(const std::string& name) {
+    const Result<CudaVariant> v = parse_cuda_variant(name);
+    ASSERT_TRUE(v.ok()) << v.error();
+    selected_variant() = v.value();
+}
+
+/// Solver options with the selected variant.
+inline SolverOptions options() {
+    SolverOptions o;
+    o.cuda_variant = selected_variant();
+    return o;
+}
 
 /// A grid cloth falling onto the sphere and the ground: contact on most particles by frame 40.
 inline ClothModel contact_scene(int n, Pins pins = Pins::None) {
@@ -49,10 +67,10 @@ inline std::string assets_dir() {
     return env != nullptr && *env != '\0' ? std::string(env) : std::string(DRAPE_TEST_ASSETS_DIR);
 }
 
-/// Creates a simulation or fails the test.
+/// Creates a simulation (with options()) or fails the test.
 inline std::unique_ptr<Simulation> make_sim(const ClothModel& model, const std::string& backend, SolveMode mode,
                                             const SimParams& params = SimParams{}) {
-    auto r = Simulation::create(model, params, backend, mode);
+    auto r = Simulation::create(model, params, backend, mode, options());
     EXPECT_TRUE(r.ok()) << backend << ": " << r.error();
     if (!r.ok()) return nullptr;
     return r.take();

@@ -21,6 +21,30 @@ const char* to_string(Stage s) {
     return "unknown";
 }
 
+const char* to_string(CudaVariant v) {
+    switch (v) {
+        case CudaVariant::Auto: return "auto";
+        case CudaVariant::Launch: return "launch";
+        case CudaVariant::Graph: return "graph";
+        case CudaVariant::GraphPdl: return "graph-pdl";
+    }
+    return "unknown";
+}
+
+const std::vector<std::string>& cuda_variant_names() {
+    static const std::vector<std::string> names = {
+        to_string(CudaVariant::Auto), to_string(CudaVariant::Launch), to_string(CudaVariant::Graph),
+        to_string(CudaVariant::GraphPdl)};
+    return names;
+}
+
+Result<CudaVariant> parse_cuda_variant(const std::string& name) {
+    for (CudaVariant v : {CudaVariant::Auto, CudaVariant::Launch, CudaVariant::Graph, CudaVariant::GraphPdl})
+        if (name == to_string(v)) return v;
+    return Result<CudaVariant>::failure("unknown CUDA variant '" + name + "' (choose " +
+                                        choice_list(cuda_variant_names()) + ")");
+}
+
 const std::vector<std::string>& backend_names() {
     static const std::vector<std::string> names = {"serial", "omp", "cuda"};
     return names;

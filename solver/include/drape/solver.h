@@ -100,12 +100,28 @@ struct BackendInfo {
     int threads = 1;     ///< CPU threads used (GPU: multiprocessors)
 };
 
+/// How the cuda backend issues a frame (docs/CUDA_NOTES.md has the measurements). All run the
+/// same launches in the same order, so all give the same bits.
+enum class CudaVariant {
+    Auto,      ///< chosen at load(): GraphPdl for small cloths on sm_90, else Graph
+    Launch,    ///< every stage launched from the host, CUDA events between stages (per-stage times)
+    Graph,     ///< the frame's launches captured once per plan and parameters, one graph launch a frame
+    GraphPdl,  ///< the graph with programmatic dependent launches (sm_90): launch gaps overlap
+};
+/// "auto", "launch", "graph", "graph-pdl": the names --cuda-variant takes.
+const char* to_string(CudaVariant v);
+/// Every variant's name, in that order.
+const std::vector<std::string>& cuda_variant_names();
+/// The variant of a to_string() name; fails naming the choices.
+Result<CudaVariant> parse_cuda_variant(const std::string& name);
+
 /// Options for creating a solver.
 struct SolverOptions {
     /// omp: threads to use; 0 = automatic: up to all cores, fewer while measured frames say
     /// fewer are faster (a busy machine).
     int threads = 0;
     int device = 0;  ///< cuda: device ordinal
+    CudaVariant cuda_variant = CudaVariant::Auto;  ///< cuda: how frames are issued (others ignore it)
 };
 
 /// A solver backend: owns the particle state of one cloth and advances it.

@@ -1,11 +1,8 @@
-// Factory entry points of the CUDA backend (cuda_backend.h). How frames are issued can be
-// forced for benchmarks and tests with DRAPE_CUDA_VARIANT (launch, graph, graph-pdl, auto), read when a
-// solver is created.
+// Factory entry points of the CUDA backend (cuda_backend.h).
 #include "cuda/cuda_backend.h"
 
 #include <cuda_runtime.h>
 
-#include <cstdlib>
 #include <exception>
 
 #include "cuda/cuda_solver.h"
@@ -83,13 +80,8 @@ std::unique_ptr<Solver> make_cuda_solver(const SolverOptions& options, std::stri
     std::string detail;
     if (!device_usable(options.device, &detail)) return fail(detail);
 
-    cuda::Variant variant = cuda::Variant::Auto;
-    if (const char* env = std::getenv("DRAPE_CUDA_VARIANT")) {
-        if (!cuda::parse_variant(env, &variant))
-            return fail(std::string("DRAPE_CUDA_VARIANT='") + env + "' is not one of launch, graph, graph-pdl, auto");
-    }
     try {
-        return std::make_unique<cuda::CudaSolver>(options.device, variant);
+        return std::make_unique<cuda::CudaSolver>(options.device, options.cuda_variant);
     } catch (const std::exception& e) {
         return fail(e.what());
     }

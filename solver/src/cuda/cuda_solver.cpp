@@ -1,6 +1,7 @@
-// CudaSolver: state on the device, a frame issued as separate launches or as one CUDA graph
-// (see Variant). Both enqueue the same kernels in the same order (enqueue_frame), so both
-// give the same bits.
+// CudaSolver: state on the device; a frame is the stage list (common/stage_plan.h) walked into
+// launches, issued one by one or as one CUDA graph (SolverOptions::cuda_variant). Every
+// variant enqueues the same kernels in the same order (enqueue_frame), so all give the same
+// bits.
 #include "cuda/cuda_solver.h"
 
 #include "common/host_normals.h"
@@ -12,27 +13,7 @@
 namespace drape {
 namespace cuda {
 
-const char* to_string(Variant v) {
-    switch (v) {
-        case Variant::Launch: return "launch";
-        case Variant::Graph: return "graph";
-        case Variant::GraphPdl: return "graph-pdl";
-        case Variant::Auto: return "auto";
-    }
-    return "?";
-}
-
-bool parse_variant(const std::string& name, Variant* out) {
-    for (Variant v : {Variant::Launch, Variant::Graph, Variant::GraphPdl, Variant::Auto}) {
-        if (name == to_string(v)) {
-            *out = v;
-            return true;
-        }
-    }
-    return false;
-}
-
-CudaSolver::CudaSolver(int device, Variant variant) : binding_(device), requested_(variant) {
+CudaSolver::CudaSolver(int device, CudaVariant variant) : binding_(device), requested_(variant) {
     cudaDeviceProp prop{};
     CUDA_CHECK(cudaGetDeviceProperties(&prop, device));
     device_name_ = prop.name;
@@ -45,8 +26,9 @@ CudaSolver::CudaSolver(int device, Variant variant) : binding_(device), requeste
 // Auto by size; overlapped launches need sm_90 (elsewhere the plain graph, and info() says so).
 void CudaSolver::resolve_variant() {
     active_ = requested_;
-    if (active_ == Variant::Auto) active_ = np_ <= kAutoPdlMaxParticles ? Variant::GraphPdl : Variant::Graph;
-    if (active_ == Variant::GraphPdl && major_ < 9) active_ = Variant::Graph;
+    if (active_ == CudaVariant::Auto)
+        active_ = np_ <= kAutoPdlMaxParticles ? CudaVariant::GraphPdl : CudaVariant::Graph;
+    if (active_ == CudaVariant::GraphPdl && major_ < 9) active_ = CudaVariant::Graph;
 }
 
 void CudaSolver::bind() const { CUDA_CHECK(cudaSetDevice(binding_.device)); }
@@ -125,7 +107,6 @@ void CudaSolver::set_plan(const PassPlan& plan) {
     graph_.reset();
     nc_ = static_cast<int>(plan.constraints.size());
     cons_.upload(plan.constraints);
-    passes_ = plan.passes;
     adj_offsets_.clear();
     adj_entries_.clear();
     for (const Csr& csr : plan.adjacency) {
@@ -137,7 +118,7 @@ void CudaSolver::set_plan(const PassPlan& plan) {
         adj_entries_.back().upload(csr.entries);
     }
     bool any_jacobi = false;
-    for (const Pass& p : passes_) {
+    for (const Pass& p : plan.passes) {
         if (p.begin < 0 || p.end > nc_ || p.begin > p.end)
             throw std::invalid_argument("cuda solver: pass range outside the plan");
         if (!p.independent) {
@@ -148,6 +129,8 @@ void CudaSolver::set_plan(const PassPlan& plan) {
     }
     g_.resize(any_jacobi ? static_cast<size_t>(nc_) : 0);
     rate_.resize(any_jacobi ? static_cast<size_t>(np_) : 0);
+    passes_ = plan.passes;
+    restage();
     resolve_variant();
 }
 
@@ -157,11 +140,15 @@ void CudaSolver::set_params(const SimParams& params) {
     consts_ = make_substep_consts(params);
     graph_.reset();
     contacts_.set_params(params);
+    restage();
 }
 
-// One frame: per substep integrate (finishing the previous substep's velocity first), then
-// the plan's passes; the frame's last velocity is finished with the normals, so every frame
-// ends with a complete state. With `timed`, CUDA events mark the stage boundaries.
+// The stages of the current passes and parameters (the contact stage may come or go).
+void CudaSolver::restage() { stages_ = make_stage_plan(passes_, params_, contacts_.active()); }
+
+// One frame: the stage list, substep by substep, then the frame's stages (the last
+// substep's velocity, the normals), so every frame ends with a complete state. With `timed`,
+// CUDA events mark where the reported stage changes.
 void CudaSolver::enqueue_frame(bool timed, bool pdl) {
     const DeviceView d = view();
     cudaStream_t st = stream_.get();
@@ -175,29 +162,42 @@ void CudaSolver::enqueue_frame(bool timed, bool pdl) {
         event_stage_[next++] = s;
         current = s;
     };
-    for (int s = 0; s < params_.substeps; ++s) {
-        mark(Stage::Integrate);
-        launch_integrate(d, consts_, s > 0, st, pdl);
-        for (const Pass& p : passes_) {
-            if (p.independent) {
-                mark(Stage::SolveColored);
-                launch_independent(d, consts_, p.begin, p.end, st, pdl);
-            } else {
-                mark(Stage::SolveJacobi);
-                launch_jacobi(d, consts_, p.begin, p.end, adj_offsets_[p.adjacency].get(),
-                              adj_entries_[p.adjacency].get(), st, pdl);
-            }
+    for (int s = 0; s < stages_.substeps; ++s)
+        for (const StageOp& op : stages_.substep) {
+            mark(op.timer);
+            enqueue_stage(op, s, d, st, pdl);
         }
-        if (contacts_.active()) {  // after the passes, before the (folded) velocity, as on the CPU
-            mark(Stage::Collision);
-            contacts_.enqueue(d, st);
-        }
+    for (const StageOp& op : stages_.frame) {
+        mark(op.timer);
+        enqueue_stage(op, 0, d, st, pdl);
     }
-    mark(Stage::Velocity);  // the frame's last substep, finished before the normals read its positions
-    launch_velocity(d, consts_, st, pdl);
-    mark(Stage::Normals);
-    launch_normals(d, st, pdl);
     mark(Stage::Count);  // end marker
+}
+
+// One stage's launches at substep `substep` (0 for the frame's stages).
+void CudaSolver::enqueue_stage(const StageOp& op, int substep, const DeviceView& d, cudaStream_t st,
+                               bool pdl) const {
+    switch (op.kind) {
+        case StageKind::Integrate:
+            launch_integrate(d, consts_, folds(op, substep), st, pdl);
+            return;
+        case StageKind::Colored:
+            launch_independent(d, consts_, op.begin, op.end, st, pdl);
+            return;
+        case StageKind::Jacobi:
+            launch_jacobi(d, consts_, op.begin, op.end, adj_offsets_[op.adjacency].get(),
+                          adj_entries_[op.adjacency].get(), st, pdl);
+            return;
+        case StageKind::Contacts:
+            contacts_.enqueue(d, st);
+            return;
+        case StageKind::Velocity:
+            launch_velocity(d, consts_, st, pdl);
+            return;
+        case StageKind::Normals:
+            launch_normals(d, st, pdl);
+            return;
+    }
 }
 
 void CudaSolver::step_launch(int frames) {
@@ -218,7 +218,7 @@ void CudaSolver::step_graph(int frames) {
     if (!graph_.ready()) {
         CUDA_CHECK(cudaStreamBeginCapture(st, cudaStreamCaptureModeThreadLocal));
         try {
-            enqueue_frame(false, active_ == Variant::GraphPdl);
+            enqueue_frame(false, active_ == CudaVariant::GraphPdl);
         } catch (...) {
             cudaGraph_t broken = nullptr;
             log_error(cudaStreamEndCapture(st, &broken), "cudaStreamEndCapture");
@@ -241,7 +241,7 @@ void CudaSolver::step(int frames) {
     times_ = StageTimes{};
     if (frames <= 0 || np_ == 0) return;
     auto t0 = std::chrono::steady_clock::now();
-    if (active_ == Variant::Launch) {
+    if (active_ == CudaVariant::Launch) {
         step_launch(frames);
     } else {
         step_graph(frames);

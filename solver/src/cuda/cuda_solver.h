@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/stage_plan.h"
 #include "cuda/cuda_kernels.h"
 #include "cuda/cuda_self_collision.h"
 #include "cuda/cuda_util.h"
@@ -13,19 +14,6 @@
 
 namespace drape {
 namespace cuda {
-
-/// How a frame is issued to the GPU (docs/CUDA_NOTES.md has the measurements). All run the
-/// same launches in the same order, so all give the same bits.
-enum class Variant {
-    Launch,    ///< every stage launched from the host, CUDA events between stages (per-stage times)
-    Graph,     ///< the same launches captured once per plan and parameters, one graph launch a frame
-    GraphPdl,  ///< the graph with programmatic dependent launches (sm_90): launch gaps overlap
-    Auto,      ///< chosen at load(): GraphPdl up to kAutoPdlMaxParticles on sm_90, else Graph
-};
-/// "launch", "graph", "graph-pdl", "auto".
-const char* to_string(Variant v);
-/// Parses a variant name; false when unknown.
-bool parse_variant(const std::string& name, Variant* out);
 
 /// Cloth size (particles) up to which Auto overlaps launches. Measured on an H100 (hybrid,
 /// docs/CUDA_NOTES.md): graph-pdl 12 % faster at 10,201 particles, 2 % at 22,801, 31 % slower
@@ -44,7 +32,7 @@ struct DeviceBinding {
 class CudaSolver final : public Solver {
 public:
     /// Binds `device` and chooses how frames are issued (Auto resolved at load()).
-    CudaSolver(int device, Variant variant);
+    CudaSolver(int device, CudaVariant variant);
     ~CudaSolver() override = default;
 
     BackendInfo info() const override;
@@ -64,7 +52,7 @@ public:
     bool write_vertices_to_device(void* device_ptr) override;
 
     /// The variant in use (Auto resolved).
-    Variant variant() const { return active_; }
+    CudaVariant variant() const { return active_; }
     /// Self-collision list rebuilds since load() (synchronises).
     long long contact_rebuilds() const { return contacts_.rebuilds(); }
 
@@ -73,7 +61,9 @@ private:
     void bind() const;
     void require_loaded(const char* what) const;
     void resolve_variant();
+    void restage();
     void enqueue_frame(bool timed, bool pdl);
+    void enqueue_stage(const StageOp& op, int substep, const DeviceView& d, cudaStream_t st, bool pdl) const;
     void step_launch(int frames);
     void step_graph(int frames);
     DeviceView view() const;
@@ -81,8 +71,8 @@ private:
     DeviceBinding binding_;
     std::string device_name_;
     int sms_ = 0;
-    Variant requested_ = Variant::Auto;
-    Variant active_ = Variant::Graph;
+    CudaVariant requested_ = CudaVariant::Auto;
+    CudaVariant active_ = CudaVariant::Graph;
 
     bool loaded_ = false;
     int np_ = 0;
@@ -90,6 +80,7 @@ private:
     SimParams params_;
     SubstepConsts consts_;
     std::vector<Pass> passes_;
+    StagePlan stages_;  // what a frame enqueues (common/stage_plan.h)
 
     Stream stream_;
     DeviceBuffer<float4> x_, prev_, v_;
