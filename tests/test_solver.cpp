@@ -150,4 +150,22 @@ TEST(Solver, FactoryRefusesUnknownAndUnusableBackends) {
     }
 }
 
+TEST(Solver, CudaVariantNamesRoundTrip) {
+    ASSERT_EQ(cuda_variant_names().size(), 4u);
+    for (const std::string& name : cuda_variant_names()) {
+        const Result<CudaVariant> v = parse_cuda_variant(name);
+        ASSERT_TRUE(v.ok()) << v.error();
+        EXPECT_EQ(to_string(v.value()), name);
+    }
+    EXPECT_EQ(parse_cuda_variant("graph-pdl").value(), CudaVariant::GraphPdl);
+    const Result<CudaVariant> bad = parse_cuda_variant("warp-speed");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().find("warp-speed"), std::string::npos) << bad.error();
+    EXPECT_NE(bad.error().find("graph-pdl"), std::string::npos) << bad.error();  // names the choices
+    // The CPU backends take the option and ignore it.
+    SolverOptions o;
+    o.cuda_variant = CudaVariant::Launch;
+    EXPECT_TRUE(create_solver("omp", o).ok());
+}
+
 }  // namespace drape

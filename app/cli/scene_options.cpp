@@ -55,6 +55,9 @@ std::string check_options(const SceneOptions& o) {
     if (o.given("--pins") && !parse_pins(o.pins)) return "--pins: " + parse_pins(o.pins).error();
     if (o.given("--grid") && o.given("--mesh")) return "--grid and --mesh exclude each other";
     if (o.given("--mesh") && o.given("--spacing")) return "--spacing applies to grids, not to --mesh";
+    if (!parse_cuda_variant(o.cuda_variant))
+        return "--cuda-variant: unknown variant " + drape::quoted(o.cuda_variant) + " (choose " +
+               choice_list(cuda_variant_names()) + ")";
     return "";
 }
 
@@ -151,6 +154,10 @@ Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
     add_contact_settings(o, out);
     // Not in scene files: always the command line's.
     out.push_back({"--threads", [v = o.threads](SceneDesc& s) { s.solve.options.threads = v; }});
+    const Result<CudaVariant> variant = parse_cuda_variant(o.cuda_variant);  // checked by check_options
+    out.push_back({"--cuda-variant", [v = variant ? variant.value() : CudaVariant::Auto](SceneDesc& s) {
+                       s.solve.options.cuda_variant = v;
+                   }});
     return out;
 }
 
@@ -214,6 +221,10 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
     add_int_option(cmd, "--substeps", o.substeps, "substeps per frame");
     cmd->add_option("--dt", o.dt, "frame step in seconds, split into the substeps")->capture_default_str();
     add_int_option(cmd, "--threads", o.threads, "omp threads (0 = automatic: up to all cores, fewer while measured faster)");
+    cmd->add_option("--cuda-variant", o.cuda_variant,
+                    joined(cuda_variant_names(), " | ") + ": how cuda issues a frame (auto: graph-pdl for small "
+                                                          "cloths on sm_90, else graph; launch: per-stage times)")
+        ->capture_default_str();
     std::ostringstream jacobi_help;
     jacobi_help << "Jacobi relaxation in (0, " << kMaxJacobiScale << "]";
     cmd->add_option("--jacobi-scale", o.jacobi_scale, jacobi_help.str())->capture_default_str();

@@ -35,6 +35,7 @@ struct SceneOptions {
     int substeps = SimParams().substeps;              ///< substeps per frame
     double dt = SimParams().frame_dt;                 ///< frame step (s)
     int threads = SolverOptions().threads;            ///< omp threads, 0 = all cores
+    std::string cuda_variant = to_string(SolverOptions().cuda_variant);  ///< how cuda issues a frame
     double jacobi_scale = SimParams().jacobi_scale;   ///< Jacobi relaxation omega
     double hybrid_fraction = SolveSetup().hybrid_fraction;  ///< hybrid threshold, [0, 1]
     bool no_sphere = !SimParams().sphere;             ///< drop the sphere

@@ -96,6 +96,9 @@ expect_refused "dt inf" "--dt" run --dt inf
 expect_refused "dt negative" "--dt" run --dt -0.01
 expect_refused "dt zero" "--dt" run --dt 0
 expect_refused "threads negative" "--threads" run --threads -2
+expect_refused "cuda variant" "--cuda-variant" run --grid 4 --frames 1 --cuda-variant warp-speed
+expect_refused "cuda variant (bench)" "--cuda-variant" bench --grids 4 --frames 1 --cuda-variant ""
+"$bin" run --grid 4 --frames 1 --backend serial --cuda-variant launch --quiet >/dev/null 2>&1 && ok || bad "cuda variant on a CPU backend"
 expect_refused "jacobi scale nan" "--jacobi-scale" run --jacobi-scale nan
 expect_refused "hybrid fraction" "--hybrid-fraction" run --hybrid-fraction 2
 expect_refused "pins" "--pins" run --pins all
