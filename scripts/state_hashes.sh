@@ -5,7 +5,7 @@
 #   scripts/state_hashes.sh build/app/drape >before.txt
 #   scripts/state_hashes.sh other/app/drape >after.txt && diff before.txt after.txt
 #
-# The matrix: every mode on serial, the scalar reference where the build has it, omp at 1, 2
+# The matrix: every mode on serial and on omp at 1, 2
 # and 4 threads; a grid, every asset mesh (stress meshes included), the contact scenes
 # (self-collision, folds, copies, each collider kind) and every scene in assets/scenes/.
 # FRAMES (default 20) sets the frames of each run; BACKENDS the backend list.

@@ -1,0 +1,84 @@
+// The stage list every backend walks (solver/src/common/stage_plan.h): the substep's order,
+// the contact stage only when on, the velocity folded into the next integrate, and the CPU's
+// barrier economy (a run of small passes alone on one thread, sharing one barrier).
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "common/stage_plan.h"
+#include "drape/tunables.h"
+
+namespace drape {
+namespace {
+
+Pass pass(int begin, int size, bool independent, int adjacency = -1) {
+    Pass p;
+    p.begin = begin;
+    p.end = begin + size;
+    p.independent = independent;
+    p.adjacency = adjacency;
+    return p;
+}
+
+// Big colored, two small colored, a big Jacobi, a small Jacobi.
+std::vector<Pass> mixed_passes() {
+    const int big = kSerialPassMax, small = kSerialPassMax - 1;
+    return {pass(0, big, true), pass(big, small, true), pass(big + small, 1, true),
+            pass(big + small + 1, big, false, 0), pass(2 * big + small + 1, small, false, 1)};
+}
+
+TEST(StagePlan, SubstepIsIntegratePassesContactsAndTheFrameEndsWithVelocityAndNormals) {
+    SimParams params;
+    params.substeps = 7;
+    const std::vector<Pass> passes = mixed_passes();
+    for (bool contacts : {false, true}) {
+        SCOPED_TRACE(contacts ? "contacts" : "no contacts");
+        const StagePlan s = make_stage_plan(passes, params, contacts);
+        EXPECT_EQ(s.substeps, 7);
+        ASSERT_EQ(s.substep.size(), 1 + passes.size() + (contacts ? 1 : 0));
+        EXPECT_EQ(s.substep.front().kind, StageKind::Integrate);
+        EXPECT_EQ(s.substep.front().timer, Stage::Integrate);
+        for (size_t k = 0; k < passes.size(); ++k) {
+            const StageOp& op = s.substep[1 + k];
+            EXPECT_EQ(op.kind, passes[k].independent ? StageKind::Colored : StageKind::Jacobi) << k;
+            EXPECT_EQ(op.timer, passes[k].independent ? Stage::SolveColored : Stage::SolveJacobi) << k;
+            EXPECT_EQ(op.begin, passes[k].begin) << k;
+            EXPECT_EQ(op.end, passes[k].end) << k;
+            EXPECT_EQ(op.adjacency, passes[k].adjacency) << k;
+        }
+        if (contacts) {
+            EXPECT_EQ(s.substep.back().kind, StageKind::Contacts);
+            EXPECT_EQ(s.substep.back().timer, Stage::Collision);
+            EXPECT_TRUE(s.substep.back().barrier);
+            EXPECT_FALSE(s.substep.back().alone);  // its loops are work-shared by every thread
+        }
+        ASSERT_EQ(s.frame.size(), 2u);
+        EXPECT_EQ(s.frame[0].kind, StageKind::Velocity);
+        EXPECT_TRUE(s.frame[0].barrier);  // the normals read every thread's positions
+        EXPECT_EQ(s.frame[1].kind, StageKind::Normals);
+    }
+}
+
+TEST(StagePlan, VelocityIsFoldedIntoTheNextIntegrateOnly) {
+    const StagePlan s = make_stage_plan(mixed_passes(), SimParams{}, false);
+    const StageOp& integrate = s.substep.front();
+    EXPECT_FALSE(folds(integrate, 0));  // the previous frame ended with its own velocity stage
+    EXPECT_TRUE(folds(integrate, 1));
+    EXPECT_TRUE(folds(integrate, 29));
+    for (size_t k = 1; k < s.substep.size(); ++k) EXPECT_FALSE(folds(s.substep[k], 1)) << k;
+}
+
+TEST(StagePlan, SmallPassesRunAloneAndShareTheBarrierAtTheEndOfTheirRun) {
+    const StagePlan s = make_stage_plan(mixed_passes(), SimParams{}, false);
+    // integrate, big, small, small, big Jacobi, small Jacobi
+    const bool alone[] = {false, false, true, true, false, true};
+    const bool barrier[] = {true, true, false, true, true, true};
+    ASSERT_EQ(s.substep.size(), 6u);
+    for (size_t k = 0; k < s.substep.size(); ++k) {
+        EXPECT_EQ(s.substep[k].alone, alone[k]) << k;
+        EXPECT_EQ(s.substep[k].barrier, barrier[k]) << k;
+    }
+}
+
+}  // namespace
+}  // namespace drape
