@@ -46,6 +46,14 @@ inline SubstepConsts make_substep_consts(const SimParams& p) {
 
 /// Integrate one particle and resolve its collisions. `prev` receives the start position.
 /// Pinned particles (w = 0) neither move nor collide.
+///
+/// The seed's sphere and ground are not colliders (collider_math.h) and cannot become one
+/// without new bits: besides acting before the solve, their response is other arithmetic.
+/// After the friction blend the sphere always sets x = c + d (R / |d|) (R = radius + thickness),
+/// where collide_particle pushes x += n (reach - phi) and only while still inside; the ground
+/// sets y = thickness exactly; and finish_substep adds a second, frictionless response after
+/// the solve (onto the bare radius, or y = 0) that colliders do not have. At the same place in
+/// the substep the collider formula gives other bits for most contacts.
 DRAPE_HD void integrate_particle(const SubstepConsts& c, float w, Vec3& x, Vec3& v, Vec3& prev) {
     prev = x;
     if (w == 0.0f) return;
