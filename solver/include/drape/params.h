@@ -17,8 +17,10 @@ struct SimParams {
     int substeps = 30;                 ///< substeps per frame
     /// XPBD compliance per ConstraintType (m/N); 0 = the seed's hard constraints.
     float compliance[kNumConstraintTypes] = {0.0f, 0.0f, 0.0f};
-    /// Jacobi relaxation omega in (0, kMaxJacobiScale]: a particle moves by omega / b_i times
-    /// its summed corrections, b_i a bound of how much they can overlap (constraint_math.h).
+    /// Jacobi relaxation omega in (0, kMaxJacobiScale]. Each particle i takes the rate
+    /// r_i = omega / b_i, b_i a bound of how much its constraints in the pass overlap; each
+    /// constraint's two ends move by the fraction min(r_a, r_b) of its XPBD correction, and a
+    /// particle adds up its constraints' scaled moves (constraint_math.h, above JacobiTerm).
     float jacobi_scale = 1.2f;
     bool sphere = true;                ///< collide with the sphere
     Vec3 sphere_center{0.0f, 1.5f, 0.0f};  ///< m

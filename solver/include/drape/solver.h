@@ -22,9 +22,11 @@
 //     its constraints share a particle, so every thread may write its two particles
 //     directly: a parallel Gauss-Seidel pass, deterministic for any thread count;
 //   - a dependent (Jacobi) pass computes every constraint's correction from the same
-//     positions, then every particle *gathers* its corrections in a fixed order (a CSR
-//     adjacency, ascending) and moves by s * sum. No float atomics anywhere, so the sum,
-//     and the result, does not depend on threads or scheduling.
+//     positions; every particle i takes a rate r_i = omega / b_i (b_i bounds how much its
+//     constraints overlap), every constraint scales its correction by min(r_a, r_b) for both
+//     ends, then every particle *gathers* its scaled moves in a fixed order (a CSR adjacency,
+//     ascending) and adds their sum (constraint_math.h, above JacobiTerm). No float atomics
+//     anywhere, so the sum, and the result, does not depend on threads or scheduling.
 // Jacobi, coloring and hybrid are three plans; switching mode swaps the plan and keeps the
 // particles' state. The per-constraint and per-particle formulas live once, in
 // src/common/constraint_math.h, which every backend includes (CUDA as __device__ code).

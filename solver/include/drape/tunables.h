@@ -74,7 +74,7 @@ constexpr float kDefaultHybridFraction = 0.01f;
 constexpr int kRecolorRounds = 4;
 
 /// Largest Jacobi relaxation omega accepted (SimParams::jacobi_scale). The linearised substep
-/// is stable for every mesh iff omega <= 4/3 (constraint_math.h, jacobi_step); measured:
+/// is stable for every mesh iff omega <= 4/3 (constraint_math.h, above JacobiTerm); measured:
 /// 1.33 drapes every stress mesh, 1.5 leaves slivers tangled, 1.7 diverges on three of them
 /// (docs/BENCHMARKS.md). 1.3 keeps a margin for what the linearisation leaves out (contact,
 /// large rotations).

@@ -16,7 +16,7 @@ struct SubstepConsts {
     float dt = 0.0f;                          ///< substep length
     float inv_dt = 0.0f;                      ///< 1 / dt
     float alpha[kNumConstraintTypes] = {0, 0, 0};  ///< compliance / dt^2 per type
-    float jacobi_scale = 0.0f;                ///< omega of the Jacobi step (see jacobi_step)
+    float jacobi_scale = 0.0f;                ///< omega of the Jacobi pass (jacobi_rate)
     int sphere = 0;                           ///< sphere collision on
     Vec3 sphere_center;                       ///< m
     float sphere_radius = 0.0f;               ///< m

@@ -1,9 +1,9 @@
 // Contacts of a CPU backend after the constraint passes of each substep: self-collision
 // through the spatial hash (common/self_collision_math.h) and the colliders
 // (common/collider_math.h). Shared by `serial` and `omp`: apply() is written with orphaned
-// OpenMP work-sharing, so the omp backend calls it from every thread of its parallel region
-// and the serial backend calls it outside any region, where the same loops run on one
-// thread. Every loop is per particle and gathers, and the bucket fill is one ordered loop,
+// OpenMP work-sharing: the CPU executor (cpu/cpu_solver.cpp) calls it from every thread of
+// its parallel region, a team of one for `serial`, where the same loops run on one thread.
+// Every loop is per particle and gathers, and the bucket fill is one ordered loop,
 // so the result is bitwise the same for any thread count.
 #pragma once
 
