@@ -13,6 +13,7 @@ add_library(drape_solver STATIC
   src/cpu_info.cpp
   src/common/host_cloth.cpp
   src/common/host_contacts.cpp
+  src/common/host_contact_lists.cpp
   src/collision.cpp
   src/collider_mesh.cpp
   src/serial/serial_solver.cpp
@@ -20,12 +21,13 @@ add_library(drape_solver STATIC
   src/omp/thread_governor.cpp
   src/cpu/cpu_kernels.cpp
   src/cpu/cpu_jacobi.cpp
+  src/cpu/cpu_contacts.cpp
 )
 target_include_directories(drape_solver
   PUBLIC include
   PRIVATE src)
 # Google Highway: portable SIMD with runtime dispatch for the CPU kernels (cpu/cpu_kernels.cpp,
-# cpu/cpu_jacobi.cpp).
+# cpu/cpu_jacobi.cpp, cpu/cpu_contacts.cpp).
 find_package(hwy REQUIRED)
 target_link_libraries(drape_solver PUBLIC OpenMP::OpenMP_CXX PRIVATE hwy::hwy drape_warnings)
 # Bitwise determinism across backends needs the same float operations everywhere: no

@@ -143,6 +143,13 @@ constexpr int kSelfMaxCandidates = 1024;
 /// Self-collision): larger margins rebuild less often but give longer lists.
 constexpr float kSelfMargin = 0.5f;
 
+/// Self-collision on the CPU: the list rebuild indexes the cells through a dense grid over the
+/// cells' bounding box (a row of three cells is one range: 9 lookups per cell instead of 27
+/// hashed ones) when that grid has at most this many cells per particle (4 bytes each), else
+/// through the hash. A cloth draped over the sphere needs about 12 (docs/BENCHMARKS.md,
+/// Self-collision); a cloth spread far apart falls back to the hash. Same lists either way.
+constexpr int kSelfGridCellsPerParticle = 32;
+
 /// Self-collision: pairs closer than this many contact distances in the model's rest
 /// positions are never pushed apart (they are the cloth's own neighbours). Just above 1 so
 /// grid neighbours at exactly one spacing (2 radii by default) are excluded despite rounding.

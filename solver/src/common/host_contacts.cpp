@@ -4,6 +4,9 @@
 
 #include <algorithm>
 
+#include "cpu/cpu_contacts.h"
+#include "cpu/cpu_kernels.h"
+
 namespace drape {
 
 void HostContacts::load(const ClothModel& model, const SimParams& params) {
@@ -23,16 +26,31 @@ void HostContacts::set_params(const SimParams& params) {
     friction_ = params.friction;
     force_ = true;
     if (self_on_) {  // scratch sized once here, never inside the parallel region
-        built_.resize(n);
+        const size_t blocks = (static_cast<size_t>(n) + cpu::kSelfListBlock - 1) / cpu::kSelfListBlock;
+        built_.assign(4 * static_cast<size_t>(n), 0.0f);
         cells_.resize(3 * static_cast<size_t>(n));
         bucket_of_.resize(n);
-        bucket_start_.assign(static_cast<size_t>(self_.table) + 1, 0);
-        bucket_entries_.resize(n);
+        bucket_start_.assign(std::max<size_t>(self_.table, max_grid_cells(n)) + 1, 0);
+        const size_t entries = static_cast<size_t>(n) + kChunk;  // room for a chunk past the end
+        bucket_entries_.assign(entries, 0);
         entry_cells_.resize(3 * static_cast<size_t>(n));
-        entry_x_.resize(n);
-        list_.resize(static_cast<size_t>(n) * kSelfMaxNeighbours);
+        entry4_.assign(4 * entries, 0.0f);
+        list_.assign(blocks * cpu::kSelfListBlock * kSelfMaxNeighbours, 0);
         list_count_.assign(n, 0);
-        out_.resize(n);
+        out_.resize(4 * static_cast<size_t>(n));
+        moved_.resize(n);
+        size_scratch(omp_get_max_threads(), n);
+    }
+}
+
+void HostContacts::size_scratch(int threads, int n) {
+    if (scratch_.size() < static_cast<size_t>(threads)) scratch_.resize(static_cast<size_t>(threads));
+    thread_cells_.resize(scratch_.size());
+    for (ThreadScratch& t : scratch_) {
+        const size_t room = kSelfMaxCandidates + 1 + cpu::kSelfListBlock + kChunk;  // padded, a chunk past
+        t.candidates.c4.resize(4 * room);
+        t.near.resize(kSelfMaxCandidates + 1 + cpu::kSelfListBlock);
+        t.firsts.resize(static_cast<size_t>(n));
     }
 }
 
@@ -46,6 +64,13 @@ SelfCollisionStats HostContacts::stats() const {
     return s;
 }
 
+std::vector<int32_t> HostContacts::partners(int i) const {
+    std::vector<int32_t> p;
+    if (!self_on_ || i < 0 || i >= static_cast<int>(list_count_.size())) return p;
+    for (int k = 0; k < std::min(list_count_[i], kSelfMaxNeighbours); ++k) p.push_back(list_[cpu::list_slot(i, k)]);
+    return p;
+}
+
 namespace {
 
 void store3(float* base, int stride, int j, Vec3 v) {
@@ -57,8 +82,20 @@ void store3(float* base, int stride, int j, Vec3 v) {
 
 }  // namespace
 
+// This thread's particles: whole list blocks (vectors of the kernels never straddle two
+// threads' shares), the same split in every loop of a substep.
+HostContacts::Range HostContacts::thread_range(int n) {
+    const int t = omp_get_thread_num(), count = omp_get_num_threads();
+    const int64_t blocks = (n + cpu::kSelfListBlock - 1) / cpu::kSelfListBlock;
+    Range r;
+    r.begin = static_cast<int>(std::min<int64_t>(n, blocks * t / count * cpu::kSelfListBlock));
+    r.end = static_cast<int>(std::min<int64_t>(n, blocks * (t + 1) / count * cpu::kSelfListBlock));
+    return r;
+}
+
 void HostContacts::apply(const ContactArrays& a, int n) {
-    if (self_on_) self_collide(a, n);
+    const Range mine = thread_range(n);
+    if (self_on_) self_collide(a, n, mine);
     if (!set_.items.empty()) {
         ColliderView v;
         v.items = set_.items.data();
@@ -66,8 +103,7 @@ void HostContacts::apply(const ContactArrays& a, int n) {
         v.sdf = set_.sdf.data();
         v.reach = reach_;
         v.friction = friction_;
-#pragma omp for schedule(static)
-        for (int i = 0; i < n; ++i) {
+        for (int i = mine.begin; i < mine.end; ++i) {  // the particles self_collide wrote: no barrier
             Vec3 x = load3(a.x, a.stride, i);
             collide_particle(v, a.w[i], load3(a.prev, a.stride, i), x);
             store3(a.x, a.stride, i, x);
@@ -75,14 +111,20 @@ void HostContacts::apply(const ContactArrays& a, int n) {
     }
 }
 
-void HostContacts::self_collide(const ContactArrays& a, int n) {
+void HostContacts::self_collide(const ContactArrays& a, int n, Range mine) {
     // Have the particles moved apart by more than the margin? Each thread boxes its share.
 #pragma omp single
-    thread_box_.assign(static_cast<size_t>(omp_get_num_threads()), DisplacementBox{});
-    DisplacementBox mine;
-#pragma omp for schedule(static) nowait
-    for (int i = 0; i < n; ++i) grow_box(mine, load3(a.x, a.stride, i), built_[i]);
-    thread_box_[static_cast<size_t>(omp_get_thread_num())] = mine;
+    {
+        thread_box_.assign(static_cast<size_t>(omp_get_num_threads()), DisplacementBox{});
+        size_scratch(omp_get_num_threads(), n);  // (set_params sized it for the usual team)
+    }
+    DisplacementBox box;
+    if (a.stride == 4) {
+        cpu::displacement_box(a.x, built_.data(), mine.begin, mine.end, box);
+    } else {
+        for (int i = mine.begin; i < mine.end; ++i) grow_box(box, load3(a.x, a.stride, i), cpu::get3(built_.data(), i));
+    }
+    thread_box_[static_cast<size_t>(omp_get_thread_num())] = box;
 #pragma omp barrier
     DisplacementBox all;
     for (const DisplacementBox& b : thread_box_)
@@ -92,61 +134,21 @@ void HostContacts::self_collide(const ContactArrays& a, int n) {
         }
     if (force_ || lists_stale(all.k, self_)) rebuild(a.x, a.stride, n);
 
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i)
-        out_[i] = self_contact_position(i, self_, a.x, a.prev, a.stride, a.w, 1,
-                                        &list_[static_cast<size_t>(i) * kSelfMaxNeighbours], list_count_[i]);
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) store3(a.x, a.stride, i, out_[i]);
-}
-
-// Called by every thread of the team (or one thread outside a region).
-void HostContacts::rebuild(const float* x, int stride, int n) {
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-        const Vec3 xi = load3(x, stride, i);
-        const Cell c = cell_of(xi, self_.inv_cell);
-        cells_[3 * static_cast<size_t>(i)] = c.x;
-        cells_[3 * static_cast<size_t>(i) + 1] = c.y;
-        cells_[3 * static_cast<size_t>(i) + 2] = c.z;
-        bucket_of_[i] = cell_bucket(c.x, c.y, c.z, self_.table);
-        built_[i] = xi;
+    int32_t* moved = moved_.data() + mine.begin;  // the particles that moved, of this thread's share
+    int count = 0;
+    if (a.stride == 4) {
+        const cpu::SelfSolveArrays s{a.x, a.prev, a.w, list_.data(), list_count_.data()};
+        count = cpu::self_solve(self_, s, out_.data(), moved, mine.begin, mine.end);
+    } else {
+        for (int i = mine.begin; i < mine.end; ++i) {
+            cpu::set3(out_.data(), i,
+                      self_contact_position(i, self_, a.x, a.prev, a.stride, a.w, 1, &list_[cpu::list_slot(i, 0)],
+                                            cpu::kSelfListBlock, list_count_[i]));
+            moved[count++] = i;
+        }
     }
-#pragma omp single
-    {
-        fill_buckets(n);
-        force_ = false;
-        ++rebuilds_;
-    }
-#pragma omp for schedule(static)
-    for (int k = 0; k < n; ++k) {  // copies next to the entries: a bucket is one sweep
-        const int j = bucket_entries_[k];
-        for (int a = 0; a < 3; ++a) entry_cells_[3 * static_cast<size_t>(k) + a] = cells_[3 * static_cast<size_t>(j) + a];
-        entry_x_[k] = load3(x, stride, j);
-    }
-    BucketView bv;
-    bv.start = bucket_start_.data();
-    bv.entries = bucket_entries_.data();
-    bv.cells = entry_cells_.data();
-    bv.x = &entry_x_[0].x;
-    bv.stride = 3;
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-        const int32_t* c = &cells_[3 * static_cast<size_t>(i)];
-        list_count_[i] = self_query(i, load3(x, stride, i), Cell{c[0], c[1], c[2]}, self_, rest_.data(), bv,
-                                    &list_[static_cast<size_t>(i) * kSelfMaxNeighbours]);
-    }
-}
-
-// Counting sort of the particles by bucket: counts, exclusive prefix sums, then one ordered
-// pass, so each bucket lists its particles in ascending order (the order the GPU sorts to).
-void HostContacts::fill_buckets(int n) {
-    std::fill(bucket_start_.begin(), bucket_start_.end(), 0);
-    for (int i = 0; i < n; ++i) ++bucket_start_[bucket_of_[i] + 1];
-    for (size_t b = 1; b < bucket_start_.size(); ++b) bucket_start_[b] += bucket_start_[b - 1];
-    // bucket_start_[b] is now where bucket b begins; advance a cursor per bucket.
-    cursor_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
-    for (int i = 0; i < n; ++i) bucket_entries_[cursor_[bucket_of_[i]]++] = i;
+#pragma omp barrier  // every position read before any is replaced
+    for (int k = 0; k < count; ++k) store3(a.x, a.stride, moved[k], cpu::get3(out_.data(), moved[k]));
 }
 
 }  // namespace drape

@@ -4,7 +4,9 @@
 // OpenMP work-sharing, so the omp backend calls it from every thread of its parallel region
 // and the serial backend calls it outside any region, where the same loops run on one
 // thread. Every loop is per particle and gathers, and the bucket fill is one ordered loop,
-// so the result is bitwise the same for any thread count.
+// so the result is bitwise the same for any thread count. On the kernels' 4-float arrays the
+// per-substep loops are the vector kernels of cpu/cpu_contacts.h; the lists are rebuilt a
+// cell at a time (host_contact_lists.cpp).
 #pragma once
 
 #include <cstdint>
@@ -53,13 +55,49 @@ public:
     void apply(Vec3* x, const Vec3* prev, const float* w, int n) { apply(ContactArrays{&x[0].x, &prev[0].x, 3, w}, n); }
     /// Counters (lists as of the last rebuild).
     SelfCollisionStats stats() const;
+    /// Particle i's partners as of the last rebuild (for tests).
+    std::vector<int32_t> partners(int i) const;
     /// The radius in use (m).
     float radius() const { return radius_; }
 
 private:
-    void self_collide(const ContactArrays& a, int n);
+    static constexpr int kChunk = 8;  // entries a candidate copy moves at once
+    struct Candidates {               // the entries of the cells around a cell (padded)
+        std::vector<float> c4;        // 4 per entry, as entry4_
+    };
+    struct ThreadScratch {            // one per thread of the rebuild
+        Candidates candidates;        // kSelfMaxCandidates + 1, padded
+        std::vector<int32_t> near;    // candidates within the query distance (+ a vector of room)
+        std::vector<int32_t> firsts;  // first entry of each cell of a bucket (hash)
+    };
+    struct CellBounds {  // of the cells of a thread's particles
+        int32_t lo[3] = {INT32_MAX, INT32_MAX, INT32_MAX};
+        int32_t hi[3] = {INT32_MIN, INT32_MIN, INT32_MIN};
+    };
+    struct Grid {             // how a rebuild indexes the cells
+        bool dense = false;   // a grid over the cells' bounds (else the hash)
+        int64_t buckets = 0;  // grid cells or hash buckets
+        int32_t lo[3] = {0, 0, 0};  // grid: the lowest cell (1 cell of margin below it)
+        int64_t dim[3] = {0, 0, 0}; // grid: cells along each axis
+    };
+    struct Range {
+        int begin = 0;
+        int end = 0;
+    };
+    static Range thread_range(int n);
+    void self_collide(const ContactArrays& a, int n, Range mine);
+    void size_scratch(int threads, int n);
+    // host_contact_lists.cpp
+    static size_t max_grid_cells(int n);
+    Grid grid_of(int n) const;
+    uint32_t bucket_in(const Grid& g, const int32_t* cell) const;
     void rebuild(const float* x, int stride, int n);
-    void fill_buckets(int n);
+    void fill_buckets(int n, int buckets);
+    void lists_by_grid(const Grid& g, int n);
+    void lists_by_hash();
+    int append_candidates(int begin, int end, Candidates& c, int count) const;
+    static void pad_candidates(Candidates& c, int count);
+    void list_from_candidates(int i, int e, ThreadScratch& t, int count);
 
     std::vector<Vec3> rest_;      // rest positions (what "close at rest" is measured in)
     float model_radius_ = 0.0f;   // default radius of the model (half its mean edge)
@@ -72,18 +110,20 @@ private:
     float friction_ = 0.0f;
     long long rebuilds_ = 0;
 
-    std::vector<Vec3> built_;            // positions at the last rebuild
+    std::vector<float> built_;           // 4 per particle: positions at the last rebuild
     std::vector<int32_t> cells_;         // 3 per particle
     std::vector<uint32_t> bucket_of_;    // per particle
-    std::vector<int32_t> bucket_start_;  // table + 1
+    std::vector<int32_t> bucket_start_;  // buckets + 1 (room for the hash's and the largest grid's)
     std::vector<int32_t> bucket_entries_;  // particles by bucket, ascending within
-    std::vector<int32_t> cursor_;        // fill position per bucket
     std::vector<int32_t> entry_cells_;   // 3 per entry: cell of the entry's particle
-    std::vector<Vec3> entry_x_;          // position of the entry's particle
-    std::vector<int32_t> list_;          // kSelfMaxNeighbours per particle
+    std::vector<float> entry4_;          // 4 per entry: its particle's position and index (bits)
+    std::vector<int32_t> list_;          // kSelfMaxNeighbours per particle (cpu::list_slot)
     std::vector<int32_t> list_count_;    // per particle (may exceed the capacity)
-    std::vector<Vec3> out_;              // gathered positions
+    std::vector<float> out_;             // 4 per particle: positions after the solve
+    std::vector<int32_t> moved_;         // the particles the solve moved (each thread: its share)
     std::vector<DisplacementBox> thread_box_;  // per thread: displacements since the rebuild
+    std::vector<ThreadScratch> scratch_;       // per thread of the rebuild
+    std::vector<CellBounds> thread_cells_;     // per thread of the rebuild
 };
 
 }  // namespace drape

@@ -7,7 +7,7 @@
 // particle's cell hashed into a table of 2n to 4n buckets, the buckets filled by a counting sort
 // (prefix sums), particles ascending within a bucket. From it every particle collects a list
 // of up to kSelfMaxNeighbours partners within the query distance, scanning the 27 cells
-// around its own in a fixed order; the lists are rebuilt only once the particles have moved
+// around its own in a fixed order, sorted by partner; the lists are rebuilt only once the particles have moved
 // apart by more than the margin (lists_stale). Each substep every particle then *gathers* its contacts from the
 // same positions (Jacobi: no particle writes another's position, no float atomics) and moves
 // by their mean. Positions are read through (base, stride) so CPU arrays of Vec3 and GPU
@@ -152,22 +152,48 @@ struct BucketView {
     int stride = 3;                    ///< floats per entry in x
 };
 
-/// Builds particle i's contact list: up to kSelfMaxNeighbours partners j within the query
-/// distance that were not rest neighbours, found by scanning the 27 cells around i's cell
-/// (z, then y, then x, each from -1 to +1) and each bucket in ascending particle order. A
-/// bucket entry counts only for the cell it really lies in, so two cells hashed to one
-/// bucket never list a partner twice. Returns the number found, which exceeds
-/// kSelfMaxNeighbours when the list overflowed (those beyond are dropped).
+/// True when a scanned entry j belongs in particle i's list: within the query distance now,
+/// and not a rest neighbour (farther apart than kSelfRestExclusion D in the rest positions).
+DRAPE_HD bool self_partner(Vec3 xi, Vec3 xj, Vec3 ri, Vec3 rj, const SelfConsts& s) {
+    const Vec3 d = xi - xj;
+    if (!(dot(d, d) < s.query2)) return false;
+    const Vec3 dr = ri - rj;
+    return !(dot(dr, dr) < s.exclude2);
+}
+
+/// Sorts a list's first min(count, kSelfMaxNeighbours) partners ascending (insertion sort: a
+/// list holds a few). Sorted, a list's contacts are summed in partner order, so the result
+/// depends only on which pairs touch, not on when the lists were built or how they were found.
+DRAPE_HD void sort_list(int32_t* list, int count) {
+    const int n = count < kSelfMaxNeighbours ? count : kSelfMaxNeighbours;
+    for (int k = 1; k < n; ++k) {
+        const int32_t v = list[k];
+        int m = k - 1;
+        while (m >= 0 && list[m] > v) {
+            list[m + 1] = list[m];
+            --m;
+        }
+        list[m + 1] = v;
+    }
+}
+
+/// Builds particle i's contact list: up to kSelfMaxNeighbours partners j (self_partner),
+/// found by scanning the 27 cells around i's cell (z, then y, then x, each from -1 to +1) and
+/// each bucket in ascending particle order, then sorted (sort_list). A bucket entry counts
+/// only for the cell it really lies in, so two cells hashed to one bucket never list a
+/// partner twice. The scan stops after kSelfMaxCandidates entries of those cells (i itself
+/// not counted). Returns the number found, which exceeds kSelfMaxNeighbours when the list
+/// overflowed (those beyond are dropped). The CPU backends build the same lists a cell at a
+/// time (common/host_contacts.cpp).
 DRAPE_HD int self_query(int i, Vec3 xi, Cell ci, const SelfConsts& s, const Vec3* rest, const BucketView& bv,
                         int32_t* out) {
     const Vec3 ri = rest[i];
-    const int32_t cx = ci.x, cy = ci.y, cz = ci.z;
     int found = 0;
     int examined = 0;
-    for (int dz = -1; dz <= 1; ++dz) {
-        for (int dy = -1; dy <= 1; ++dy) {
-            for (int dx = -1; dx <= 1; ++dx) {
-                const int32_t qx = cx + dx, qy = cy + dy, qz = cz + dz;
+    for (int dz = -1; dz <= 1 && examined <= kSelfMaxCandidates; ++dz) {
+        for (int dy = -1; dy <= 1 && examined <= kSelfMaxCandidates; ++dy) {
+            for (int dx = -1; dx <= 1 && examined <= kSelfMaxCandidates; ++dx) {
+                const int32_t qx = ci.x + dx, qy = ci.y + dy, qz = ci.z + dz;
                 const uint32_t b = cell_bucket(qx, qy, qz, s.table);
                 const int end = bv.start[b + 1];
                 for (int k = bv.start[b]; k < end; ++k) {
@@ -175,26 +201,25 @@ DRAPE_HD int self_query(int i, Vec3 xi, Cell ci, const SelfConsts& s, const Vec3
                     if (c[0] != qx || c[1] != qy || c[2] != qz) continue;
                     const int j = bv.entries[k];
                     if (j == i) continue;
-                    if (++examined > kSelfMaxCandidates) return found;
-                    const Vec3 d = xi - load3(bv.x, bv.stride, k);
-                    if (!(dot(d, d) < s.query2)) continue;
-                    const Vec3 dr = ri - rest[j];
-                    if (dot(dr, dr) < s.exclude2) continue;
+                    if (++examined > kSelfMaxCandidates) break;
+                    if (!self_partner(xi, load3(bv.x, bv.stride, k), ri, rest[j], s)) continue;
                     if (found < kSelfMaxNeighbours) out[found] = j;
                     ++found;
                 }
             }
         }
     }
+    sort_list(out, found);
     return found;
 }
 
 /// New position of particle i after its self-contacts, gathered from the current positions
 /// in list order: each partner closer than D pushes i out by i's mass share of the overlap
 /// and removes the friction share of their relative displacement over the substep; i moves
-/// by the mean over its contacts. `w` is read with stride `wstride` (inverse masses).
+/// by the mean over its contacts. `w` is read with stride `wstride` (inverse masses), the
+/// list's partners with stride `lstride`.
 DRAPE_HD Vec3 self_contact_position(int i, const SelfConsts& s, const float* x, const float* prev, int stride,
-                                    const float* w, int wstride, const int32_t* list, int count) {
+                                    const float* w, int wstride, const int32_t* list, int lstride, int count) {
     const Vec3 xi = load3(x, stride, i);
     const float wi = w[static_cast<int64_t>(i) * wstride];
     if (wi == 0.0f) return xi;
@@ -203,7 +228,7 @@ DRAPE_HD Vec3 self_contact_position(int i, const SelfConsts& s, const float* x, 
     Vec3 sum{0.0f, 0.0f, 0.0f};
     int hits = 0;
     for (int k = 0; k < n; ++k) {
-        const int j = list[k];
+        const int j = list[static_cast<int64_t>(k) * lstride];
         const Vec3 xj = load3(x, stride, j);
         const Vec3 d = xi - xj;
         const float d2 = dot(d, d);

@@ -193,7 +193,7 @@ __global__ void __launch_bounds__(kBlock) k_self_solve(DeviceView d, SelfConsts 
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i >= d.num_particles) return;
     const Vec3 p = self_contact_position(i, s, floats(d.x), floats(d.prev), 4, floats(d.x) + 3, 4,
-                                         list + static_cast<int64_t>(i) * kSelfMaxNeighbours, list_count[i]);
+                                         list + static_cast<int64_t>(i) * kSelfMaxNeighbours, 1, list_count[i]);
     out[i] = with_w(p, d.x[i].w);
 }
 
