@@ -1,12 +1,12 @@
 // Contacts of a CPU backend after the constraint passes of each substep: self-collision
 // through the spatial hash (common/self_collision_math.h) and the colliders
 // (common/collider_math.h). Shared by `serial` and `omp`: apply() is written with orphaned
-// OpenMP work-sharing, so the omp backend calls it from every thread of its parallel region
-// and the serial backend calls it outside any region, where the same loops run on one
-// thread. Every loop is per particle and gathers, and the bucket fill is one ordered loop,
+// OpenMP work-sharing: the CPU executor (cpu/cpu_solver.cpp) calls it from every thread of
+// its parallel region, a team of one for `serial`, where the same loops run on one thread.
+// Every loop is per particle and gathers, and the bucket fill is one ordered loop,
 // so the result is bitwise the same for any thread count. On the kernels' 4-float arrays the
 // per-substep loops are the vector kernels of cpu/cpu_contacts.h; the lists are rebuilt a
-// cell at a time (host_contact_lists.cpp).
+// cell at a time (cpu/contact_lists.cpp).
 #pragma once
 
 #include <cstdint>
@@ -87,7 +87,7 @@ private:
     static Range thread_range(int n);
     void self_collide(const ContactArrays& a, int n, Range mine);
     void size_scratch(int threads, int n);
-    // host_contact_lists.cpp
+    // cpu/contact_lists.cpp
     static size_t max_grid_cells(int n);
     Grid grid_of(int n) const;
     uint32_t bucket_in(const Grid& g, const int32_t* cell) const;
