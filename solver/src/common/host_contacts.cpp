@@ -39,6 +39,7 @@ void HostContacts::set_params(const SimParams& params) {
         list_count_.assign(n, 0);
         out_.resize(4 * static_cast<size_t>(n));
         moved_.resize(n);
+        thread_box_.resize(kMaxThreads);
         size_scratch(omp_get_max_threads(), n);
     }
 }
@@ -113,11 +114,7 @@ void HostContacts::apply(const ContactArrays& a, int n) {
 
 void HostContacts::self_collide(const ContactArrays& a, int n, Range mine) {
     // Have the particles moved apart by more than the margin? Each thread boxes its share.
-#pragma omp single
-    {
-        thread_box_.assign(static_cast<size_t>(omp_get_num_threads()), DisplacementBox{});
-        size_scratch(omp_get_num_threads(), n);  // (set_params sized it for the usual team)
-    }
+    const int team = omp_get_num_threads();  // (thread_box_ holds kMaxThreads: no resize here)
     DisplacementBox box;
     if (a.stride == 4) {
         cpu::displacement_box(a.x, built_.data(), mine.begin, mine.end, box);
@@ -127,8 +124,9 @@ void HostContacts::self_collide(const ContactArrays& a, int n, Range mine) {
     thread_box_[static_cast<size_t>(omp_get_thread_num())] = box;
 #pragma omp barrier
     DisplacementBox all;
-    for (const DisplacementBox& b : thread_box_)
+    for (int t = 0; t < team; ++t)  // this team's boxes only (a larger team's are stale)
         for (int k = 0; k < 3; ++k) {
+            const DisplacementBox& b = thread_box_[static_cast<size_t>(t)];
             all.k[k] = std::min(all.k[k], b.k[k]);
             all.k[3 + k] = std::max(all.k[3 + k], b.k[3 + k]);
         }

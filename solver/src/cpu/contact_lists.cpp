@@ -57,6 +57,8 @@ uint32_t HostContacts::bucket_in(const Grid& g, const int32_t* c) const {
 
 // Called by every thread of the team (or one thread outside a region).
 void HostContacts::rebuild(const float* x, int stride, int n) {
+#pragma omp single
+    size_scratch(omp_get_num_threads(), n);  // (set_params sized it for the usual team)
     CellBounds mine;
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
