@@ -143,6 +143,14 @@ constexpr int kSelfMaxCandidates = 1024;
 /// Self-collision): larger margins rebuild less often but give longer lists.
 constexpr float kSelfMargin = 0.5f;
 
+/// Fastest a collider pushes a particle out of a penetration it already had at the start of
+/// a substep (m/s): a collider placed into a resting cloth lifts it at this speed instead of
+/// throwing it (a full push out of 10 cm in one of 30 substeps at 60 Hz is 180 m/s). 0.2 m/s: a particle leaving a
+/// penetration at this speed rises v^2 / 2g = 2 mm after it is out; a 10 cm box placed
+/// under a cloth lifts it in half a second. Contacts made within a substep are resolved
+/// fully, as before.
+constexpr float kMaxDepenetrationSpeed = 0.2f;
+
 /// Self-collision on the CPU: the list rebuild indexes the cells through a dense grid over the
 /// cells' bounding box (a row of three cells is one range: 9 lookups per cell instead of 27
 /// hashed ones) when that grid has at most this many cells per particle (4 bytes each), else

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/depenetration.h"
 #include "drape/collision.h"
 #include "drape/math.h"
 #include "drape/tunables.h"
@@ -44,6 +45,9 @@ struct ColliderView {
     const float* sdf = nullptr;           ///< all mesh SDF values, concatenated
     float reach = 0.0f;                   ///< contact distance from the surface (the thickness)
     float friction = 0.0f;                ///< blend toward the substep's start on contact
+    /// Depth a particle already inside at the substep's start loses per substep at most
+    /// (common/depenetration.h).
+    float lift = 0.0f;
 };
 
 /// The flat items of a collider list and the SDF values they index (host side).
@@ -146,7 +150,9 @@ DRAPE_HD float collider_eval(const ColliderItem& c, const float* sdf, Vec3 x, Ve
 
 /// Resolves particle x against every collider in list order: on contact (closer than the
 /// reach, plus a mesh's edge allowance) it blends toward `prev` by the friction, then moves
-/// out along the normal to the reach. Pinned particles (w = 0) neither move nor collide.
+/// out along the normal to the reach, or, when `prev` was already deeper inside than one
+/// lift, to `prev`'s depth less one lift (allowed_depth). Pinned particles (w = 0) neither
+/// move nor collide.
 DRAPE_HD void collide_particle(const ColliderView& view, float w, Vec3 prev, Vec3& x) {
     if (w == 0.0f) return;
     for (int k = 0; k < view.count; ++k) {
@@ -157,7 +163,11 @@ DRAPE_HD void collide_particle(const ColliderView& view, float w, Vec3 prev, Vec
         if (!(phi < reach)) continue;
         x = x * (1.0f - view.friction) + prev * view.friction;
         phi = collider_eval(c, view.sdf, x, &n);
-        if (phi < reach) x += n * (reach - phi);
+        if (!(phi < reach)) continue;
+        Vec3 n0;
+        const float start_depth = reach - collider_eval(c, view.sdf, prev, &n0);
+        const float target = reach - allowed_depth(start_depth, view.lift);
+        if (phi < target) x += n * (target - phi);
     }
 }
 

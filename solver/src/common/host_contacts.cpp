@@ -23,6 +23,7 @@ void HostContacts::set_params(const SimParams& params) {
     self_ = make_self_consts(radius_, params.friction, n);
     set_ = make_collider_set(params.colliders);
     reach_ = params.thickness;
+    lift_ = contact_lift(params.frame_dt, params.substeps);
     friction_ = params.friction;
     force_ = true;
     if (self_on_) {  // scratch sized once here, never inside the parallel region
@@ -104,6 +105,7 @@ void HostContacts::apply(const ContactArrays& a, int n) {
         v.sdf = set_.sdf.data();
         v.reach = reach_;
         v.friction = friction_;
+        v.lift = lift_;
         for (int i = mine.begin; i < mine.end; ++i) {  // the particles self_collide wrote: no barrier
             Vec3 x = load3(a.x, a.stride, i);
             collide_particle(v, a.w[i], load3(a.prev, a.stride, i), x);

@@ -108,6 +108,7 @@ private:
     ColliderSet set_;
     float reach_ = 0.0f;
     float friction_ = 0.0f;
+    float lift_ = 0.0f;          // ColliderView::lift
     long long rebuilds_ = 0;
 
     std::vector<float> built_;           // 4 per particle: positions at the last rebuild

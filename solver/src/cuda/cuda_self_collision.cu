@@ -261,6 +261,7 @@ void CudaContacts::set_params(const SimParams& params) {
     const ColliderSet set = make_collider_set(params.colliders);
     num_colliders_ = static_cast<int>(set.items.size());
     reach_ = params.thickness;
+    lift_ = contact_lift(params.frame_dt, params.substeps);
     friction_ = params.friction;
     items_.upload(set.items);
     std::vector<std::shared_ptr<const ColliderMesh>> meshes;
@@ -333,6 +334,7 @@ void CudaContacts::enqueue(const DeviceView& d, cudaStream_t st) const {
         v.sdf = sdf_.get();
         v.reach = reach_;
         v.friction = friction_;
+        v.lift = lift_;
         k_colliders<<<pb, kBlock, 0, st>>>(d, v);
         CUDA_CHECK_LAUNCH("k_colliders");
     }

@@ -52,6 +52,7 @@ private:
     int num_colliders_ = 0;
     float reach_ = 0.0f;
     float friction_ = 0.0f;
+    float lift_ = 0.0f;  // ColliderView::lift
     DeviceBuffer<ColliderItem> items_;
     DeviceBuffer<float> sdf_;
     std::vector<std::shared_ptr<const ColliderMesh>> meshes_;  // what sdf_ holds (kept alive)
