@@ -75,6 +75,7 @@ TEST(ContactEnergy, ABoxPlacedUnderARestingClothLiftsItWithoutAThrow) {
         // It rises onto the box and stays: on top (5 cm plus the thickness), never more than
         // 5 mm above where it settles.
         EXPECT_GT(r.final_y, 0.045);
+        EXPECT_LT(r.final_y, 0.06);
         EXPECT_LT(r.peak_y, r.final_y + 0.005);
     }
 }
