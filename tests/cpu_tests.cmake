@@ -3,6 +3,7 @@
 # solver's private headers).
 add_executable(drape_cpu_tests
   ${CMAKE_CURRENT_LIST_DIR}/test_cpu_kernels.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_cpu_contacts.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_cpu_backends.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_stage_plan.cpp)
 target_include_directories(drape_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
