@@ -154,8 +154,9 @@ constexpr float kMaxDepenetrationSpeed = 0.2f;
 /// Self-collision on the CPU: the list rebuild indexes the cells through a dense grid over the
 /// cells' bounding box (a row of three cells is one range: 9 lookups per cell instead of 27
 /// hashed ones) when that grid has at most this many cells per particle (4 bytes each), else
-/// through the hash. A cloth draped over the sphere needs about 12 (docs/BENCHMARKS.md,
-/// Self-collision); a cloth spread far apart falls back to the hash. Same lists either way.
+/// through the hash. The 60x60 cloth falling onto the sphere needs at most 7.1 (8.8 with 5 cm
+/// cells; docs/BENCHMARKS.md, Self-collision); a cloth spread far apart falls back to the hash.
+/// Same lists either way.
 constexpr int kSelfGridCellsPerParticle = 32;
 
 /// Self-collision: pairs closer than this many contact distances in the model's rest
