@@ -2,7 +2,8 @@
 // through the spatial hash (common/self_collision_math.h) and the colliders
 // (common/collider_math.h). Shared by `serial` and `omp`: apply() is written with orphaned
 // OpenMP work-sharing: the CPU executor (cpu/cpu_solver.cpp) calls it from every thread of
-// its parallel region, a team of one for `serial`, where the same loops run on one thread.
+// its parallel region, or outside any region on one thread (`serial`), where the same loops
+// run on that thread.
 // Every loop is per particle and gathers, and the bucket fill is one ordered loop,
 // so the result is bitwise the same for any thread count.
 #pragma once

@@ -1,14 +1,14 @@
 // The CPU executor: walks the stage list (common/stage_plan.h) with the vector kernels
 // (cpu_kernels.h), each thread on its share of a range. `serial` is this executor on one
-// thread, `omp` on a team. One parallel region per frame (entering one costs microseconds,
-// which at 30 substeps x ~14 stages would dominate small cloths); stages are separated by
-// barriers where the list puts them: after integrate, after each big pass, after each run of
-// small passes (solved by thread 0 alone: a wake-up per tiny pass cost far more than the
-// pass), after the contacts and after the frame's velocity. Results are bitwise equal for any
-// thread count: independent passes write disjoint particles, Jacobi passes and normals gather
-// per particle in a fixed ascending order; the contacts (common/host_contacts.h) gather per
-// particle too. With threads = 0 the count is chosen per frame by measurement
-// (thread_governor.h).
+// thread (outside any parallel region), `omp` on a team. One parallel region per frame
+// (entering one costs microseconds, which at 30 substeps x ~14 stages would dominate small
+// cloths); stages are separated by barriers where the list puts them: after integrate, after
+// each big pass, after each run of small passes (solved by thread 0 alone: a wake-up per tiny
+// pass cost far more than the pass), after the contacts and after the frame's velocity.
+// Results are bitwise equal for any thread count: independent passes write disjoint
+// particles, Jacobi passes and normals gather per particle in a fixed ascending order; the
+// contacts (common/host_contacts.h) gather per particle too. With threads = 0 the count is
+// chosen per frame by measurement (thread_governor.h).
 #include "cpu/cpu_solver.h"
 
 #include <omp.h>
@@ -84,6 +84,7 @@ private:
     void replan();
     void restage();
     void run(int threads, int first, int end, bool last, StageClock& clock);
+    void walk(int first, int end, bool last, StageClock& clock);
     void execute(const StageOp& op, const Team& team, const When& when, StageClock& clock);
     void dispatch(const StageOp& op, const Team& team, const When& when);
     void jacobi(const StageOp& op, const Team& team);
@@ -146,22 +147,30 @@ void CpuSolver::step(int frames) {
 }
 
 // Substeps [first, end) of a frame on `threads` threads; when `end` is the frame's last
-// substep, then the frame's stages (`last`: the step's last frame).
+// substep, then the frame's stages (`last`: the step's last frame). One thread runs outside
+// any parallel region: there the barriers and work-sharing loops are free, while in a team of
+// one each barrier costs about as much as in a real team (docs/BENCHMARKS.md, The substep
+// driver). Inside a caller's active region a team of one keeps them bound to this solver.
 void CpuSolver::run(int threads, int first, int end, bool last, StageClock& clock) {
-    const int n = cloth_.n();
-    const int lanes = cpu::simd_lanes();
-#pragma omp parallel num_threads(threads)
-    {
-        Team team;
-        team.t = omp_get_thread_num();
-        team.count = omp_get_num_threads();
-        team.lanes = lanes;
-        team.mine = share(0, n, team.t, team.count, lanes);
-        for (int s = first; s < end; ++s)
-            for (const StageOp& op : stages_.substep) execute(op, team, When{s, true, false}, clock);
-        if (end == stages_.substeps)
-            for (const StageOp& op : stages_.frame) execute(op, team, When{0, end > 0, last}, clock);
+    if (threads == 1 && !omp_in_parallel()) {
+        walk(first, end, last, clock);
+        return;
     }
+#pragma omp parallel num_threads(threads)
+    walk(first, end, last, clock);
+}
+
+// The calling thread's part of run(): every stage of the substeps, then of the frame.
+void CpuSolver::walk(int first, int end, bool last, StageClock& clock) {
+    Team team;
+    team.t = omp_get_thread_num();
+    team.count = omp_get_num_threads();
+    team.lanes = cpu::simd_lanes();
+    team.mine = share(0, cloth_.n(), team.t, team.count, team.lanes);
+    for (int s = first; s < end; ++s)
+        for (const StageOp& op : stages_.substep) execute(op, team, When{s, true, false}, clock);
+    if (end == stages_.substeps)
+        for (const StageOp& op : stages_.frame) execute(op, team, When{0, end > 0, last}, clock);
 }
 
 // Called by every thread of the team: the stage (by thread 0 alone where the list says so),
