@@ -20,12 +20,14 @@ add_library(drape_solver STATIC
   src/cpu/thread_governor.cpp
   src/cpu/cpu_kernels.cpp
   src/cpu/cpu_jacobi.cpp
+  src/cpu/cpu_contacts.cpp
+  src/cpu/contact_lists.cpp
 )
 target_include_directories(drape_solver
   PUBLIC include
   PRIVATE src)
 # Google Highway: portable SIMD with runtime dispatch for the CPU kernels (cpu/cpu_kernels.cpp,
-# cpu/cpu_jacobi.cpp).
+# cpu/cpu_jacobi.cpp, cpu/cpu_contacts.cpp).
 find_package(hwy REQUIRED)
 target_link_libraries(drape_solver PUBLIC OpenMP::OpenMP_CXX PRIVATE hwy::hwy drape_warnings)
 # Bitwise determinism across backends needs the same float operations everywhere: no

@@ -193,7 +193,7 @@ __global__ void __launch_bounds__(kBlock) k_self_solve(DeviceView d, SelfConsts 
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i >= d.num_particles) return;
     const Vec3 p = self_contact_position(i, s, floats(d.x), floats(d.prev), 4, floats(d.x) + 3, 4,
-                                         list + static_cast<int64_t>(i) * kSelfMaxNeighbours, list_count[i]);
+                                         list + static_cast<int64_t>(i) * kSelfMaxNeighbours, 1, list_count[i]);
     out[i] = with_w(p, d.x[i].w);
 }
 
@@ -261,6 +261,7 @@ void CudaContacts::set_params(const SimParams& params) {
     const ColliderSet set = make_collider_set(params.colliders);
     num_colliders_ = static_cast<int>(set.items.size());
     reach_ = params.thickness;
+    lift_ = contact_lift(params.frame_dt, params.substeps);
     friction_ = params.friction;
     items_.upload(set.items);
     std::vector<std::shared_ptr<const ColliderMesh>> meshes;
@@ -333,6 +334,7 @@ void CudaContacts::enqueue(const DeviceView& d, cudaStream_t st) const {
         v.sdf = sdf_.get();
         v.reach = reach_;
         v.friction = friction_;
+        v.lift = lift_;
         k_colliders<<<pb, kBlock, 0, st>>>(d, v);
         CUDA_CHECK_LAUNCH("k_colliders");
     }
