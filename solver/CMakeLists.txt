@@ -6,6 +6,7 @@ add_library(drape_solver STATIC
   src/params.cpp
   src/coloring.cpp
   src/plan.cpp
+  src/tiling.cpp
   src/metrics.cpp
   src/pick.cpp
   src/simulation.cpp

@@ -6,6 +6,7 @@ add_executable(drape_tests
   test_model.cpp
   test_coloring.cpp
   test_plan.cpp
+  test_tiling.cpp
   test_solver.cpp
   test_determinism.cpp
   test_interaction.cpp

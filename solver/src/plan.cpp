@@ -6,6 +6,7 @@
 #include <string>
 
 #include "drape/tunables.h"
+#include "tiling.h"
 
 namespace drape {
 
@@ -15,13 +16,14 @@ const char* to_string(SolveMode m) {
         case SolveMode::Coloring: return "coloring";
         case SolveMode::Hybrid: return "hybrid";
         case SolveMode::SeedSplit: return "seed";
+        case SolveMode::Tiled: return "tiled";
     }
     return "unknown";
 }
 
 const std::vector<SolveMode>& solve_modes() {
     static const std::vector<SolveMode> modes = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid,
-                                                 SolveMode::SeedSplit};
+                                                 SolveMode::SeedSplit, SolveMode::Tiled};
     return modes;
 }
 
@@ -31,6 +33,7 @@ const char* mode_label(SolveMode m) {
         case SolveMode::Coloring: return "Coloring";
         case SolveMode::Hybrid: return "Hybrid";
         case SolveMode::SeedSplit: return "Seed split";
+        case SolveMode::Tiled: return "Tiled";
     }
     return "unknown";
 }
@@ -92,6 +95,23 @@ struct Builder {
         p.color = color;
         plan.passes.push_back(p);
     }
+    // A tiled pass: `ids` in the tiling's order, its segments moved to the pass's place.
+    void add_tiled(const std::vector<int>& ids, Tiling tiling) {
+        if (ids.empty()) return;
+        const int begin = static_cast<int>(plan.order.size());
+        add_pass(ids, false, -1);
+        for (int32_t& s : tiling.segment_begin) s += begin;
+        plan.passes.back().tiling = static_cast<int>(plan.tilings.size());
+        plan.tilings.push_back(std::move(tiling));
+    }
+    // The colors of `ids`' own coloring as independent passes, in the colored modes' order.
+    void add_colored(const std::vector<int>& ids) {
+        if (ids.empty()) return;
+        const Coloring c = color_constraints(model, ids);
+        std::vector<std::vector<int>> classes = classes_by_size(c, ids);
+        order_for_accuracy(model, classes);
+        for (const std::vector<int>& cls : classes) add_pass(cls, true, c.color[cls.front()]);
+    }
 };
 
 // Splits `ids` into those Gauss-Seidel may solve (both particles' valence at most
@@ -130,13 +150,17 @@ Csr jacobi_adjacency(const PassPlan& plan, const Pass& pass, int num_particles) 
 
 }  // namespace
 
-PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode mode, float hybrid_fraction) {
+PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode mode, float hybrid_fraction,
+                   int tile_size) {
     if (coloring.color.size() != model.constraints.size())
         throw std::invalid_argument("make_plan: the coloring does not match the model");
     if (mode == SolveMode::Coloring || mode == SolveMode::Hybrid)
         for (int c : coloring.color)
             if (c < 0 || c >= coloring.num_colors)
                 throw std::invalid_argument("make_plan: every constraint must be colored");
+    if (mode == SolveMode::Tiled && (tile_size < kMinTileSize || tile_size > kMaxTileSize))
+        throw std::invalid_argument("make_plan: the tile size must be in [" + std::to_string(kMinTileSize) + ", " +
+                                    std::to_string(kMaxTileSize) + "]");
     PassPlan plan;
     plan.mode = mode;
     plan.hybrid_fraction = mode == SolveMode::Hybrid ? hybrid_fraction : 0.0f;
@@ -184,6 +208,19 @@ PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode 
             b.add_pass(rest, false, -1);
             break;
         }
+        case SolveMode::Tiled: {
+            plan.num_colors = coloring.num_colors;
+            plan.tile_size = tile_size;
+            std::vector<int> gauss_seidel, hubs;
+            split_by_valence(model, all, &gauss_seidel, &hubs);
+            TileSplit split = split_into_tiles(model, gauss_seidel, tile_size);
+            // Hubs first, as in the colored modes; then the tiles, the shifted tiles and the
+            // few constraints inside neither.
+            b.add_pass(hubs, false, -1);
+            for (int g = 0; g < 2; ++g) b.add_tiled(split.order[g], std::move(split.tiling[g]));
+            b.add_colored(split.rest);
+            break;
+        }
     }
 
     plan.constraints.resize(plan.order.size());
@@ -218,7 +255,16 @@ std::string check_plan(const ClothModel& model, const PassPlan& plan) {
         const Pass& pass = plan.passes[p];
         if (pass.begin != next || pass.end <= pass.begin) return "passes are not contiguous";
         next = pass.end;
-        if (!pass.independent) continue;
+        if (pass.tiled()) {
+            const std::string err = check_tiling(model, plan, static_cast<int>(p));
+            if (!err.empty()) return err;
+            continue;
+        }
+        if (!pass.independent) {
+            if (pass.adjacency < 0 || pass.adjacency >= static_cast<int>(plan.adjacency.size()))
+                return "Jacobi pass " + std::to_string(p) + " has no adjacency";
+            continue;
+        }
         for (int k = pass.begin; k < pass.end; ++k)
             for (int q : {plan.constraints[k].a, plan.constraints[k].b}) {
                 if (stamp[q] == static_cast<int>(p))
@@ -227,7 +273,27 @@ std::string check_plan(const ClothModel& model, const PassPlan& plan) {
             }
     }
     if (next != m) return "passes do not cover every constraint";
+    std::vector<int> uses(plan.tilings.size(), 0);
+    for (const Pass& pass : plan.passes)
+        if (pass.tiled()) ++uses[pass.tiling];
+    for (size_t t = 0; t < uses.size(); ++t)
+        if (uses[t] != 1) return "tiling " + std::to_string(t) + " is used by " + std::to_string(uses[t]) + " passes";
     return "";
+}
+
+void tile_colors(const PassPlan& plan, std::vector<int>* tile, std::vector<int>* color) {
+    tile->assign(plan.order.size(), -1);
+    color->assign(plan.order.size(), -1);
+    for (const Pass& pass : plan.passes) {
+        if (!pass.tiled()) continue;
+        const Tiling& t = plan.tilings[pass.tiling];
+        for (int k = 0; k < t.num_tiles(); ++k)
+            for (int s = t.tile_segments[k]; s < t.tile_segments[k + 1]; ++s)
+                for (int i = t.segment_begin[s]; i < t.segment_begin[s + 1]; ++i) {
+                    (*tile)[i] = k;
+                    (*color)[i] = s - t.tile_segments[k];
+                }
+    }
 }
 
 }  // namespace drape

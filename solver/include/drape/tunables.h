@@ -89,6 +89,20 @@ constexpr float kMaxJacobiScale = 1.3f;
 /// plans are unchanged.
 constexpr int kMaxGaussSeidelValence = 24;
 
+/// Tiled mode: particles along a tile's side (a grid tile holds tile_size^2 particles; a mesh
+/// tile is a cell of tile_size mean edges). Larger tiles leave fewer constraints to the
+/// shifted tiling and the colored rest; smaller ones give a GPU more blocks and a CPU core
+/// a tile that stays in L1. Chosen by measurement (docs/BENCHMARKS.md, "Tiled mode").
+constexpr int kDefaultTileSize = 16;
+/// Smallest tile side accepted: below 4 a bending constraint (two edges) crosses most tiles.
+constexpr int kMinTileSize = 4;
+/// Largest tile side accepted: 64^2 particles of 16 bytes are 64 KiB, a quarter of an SM's
+/// shared memory on sm_90 (CUDA keeps a tile's positions there while it solves).
+constexpr int kMaxTileSize = 64;
+/// Tiled mode: a cell holding more particles than this (a dense patch of a mesh) is split in
+/// four, and again, until each piece fits; see kMaxTileSize for the size.
+constexpr int kMaxTileParticles = 4096;
+
 /// omp: consecutive independent or Jacobi passes smaller than this (constraints) run on one
 /// thread as one stretch between two barriers. A barrier costs about as much as solving a few
 /// hundred constraints with spinning waits and tens of microseconds with sleeping ones, so a

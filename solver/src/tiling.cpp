@@ -1,0 +1,265 @@
+#include "tiling.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "drape/tunables.h"
+
+namespace drape {
+namespace {
+
+double component(Vec3 p, int axis) { return axis == 0 ? p.x : axis == 1 ? p.y : p.z; }
+
+// A typical distance between neighbouring particles: the median rest length of the stretch
+// constraints (all constraints where there are none). A grid's spacing exactly.
+double spacing(const ClothModel& m) {
+    std::vector<float> len;
+    for (const DistanceConstraint& c : m.constraints)
+        if (c.type == ConstraintType::Stretch) len.push_back(c.rest);
+    if (len.empty())
+        for (const DistanceConstraint& c : m.constraints) len.push_back(c.rest);
+    if (len.empty()) return 1.0;
+    std::nth_element(len.begin(), len.begin() + len.size() / 2, len.end());
+    const double h = len[len.size() / 2];
+    return h > 0.0 ? h : 1.0;
+}
+
+// Where the cells lie: the two widest axes of the rest shape, the corner of cell (0, 0) and
+// the cell's side. The corner sits half a spacing below the lowest particle, so a grid's
+// particles lie in the middle of their cells' rows and columns, never on a border.
+struct CellFrame {
+    int u = 0, v = 2;
+    double u0 = 0.0, v0 = 0.0;
+    double width = 1.0;
+};
+
+CellFrame make_frame(const ClothModel& m, int tile_size, double shift_spacings) {
+    std::array<double, 3> lo{0.0, 0.0, 0.0}, hi{0.0, 0.0, 0.0};
+    for (int axis = 0; axis < 3; ++axis) {
+        lo[axis] = hi[axis] = m.positions.empty() ? 0.0 : component(m.positions[0], axis);
+        for (const Vec3& p : m.positions) {
+            lo[axis] = std::min(lo[axis], component(p, axis));
+            hi[axis] = std::max(hi[axis], component(p, axis));
+        }
+    }
+    std::array<int, 3> axes{0, 1, 2};
+    std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return hi[a] - lo[a] > hi[b] - lo[b]; });
+    CellFrame f;
+    f.u = std::min(axes[0], axes[1]);
+    f.v = std::max(axes[0], axes[1]);
+    const double h = spacing(m);
+    f.width = tile_size * h;
+    f.u0 = lo[f.u] - (0.5 + shift_spacings) * h;
+    f.v0 = lo[f.v] - (0.5 + shift_spacings) * h;
+    return f;
+}
+
+// The particles of one cell, ascending, into tiles of at most `cap`: a fuller cell is split
+// into its four quarters (in the order (0,0), (1,0), (0,1), (1,1)), and again; particles
+// that still do not fit after `depth` halvings (coincident points) are cut into runs.
+void add_cell(const ClothModel& m, const CellFrame& f, std::vector<int>& parts, double cu, double cv, double w,
+              int depth, size_t cap, std::vector<std::vector<int>>* tiles) {
+    if (parts.size() <= cap) {
+        tiles->push_back(parts);
+        return;
+    }
+    if (depth == 0) {
+        for (size_t k = 0; k < parts.size(); k += cap)
+            tiles->emplace_back(parts.begin() + k, parts.begin() + std::min(parts.size(), k + cap));
+        return;
+    }
+    const double half = 0.5 * w;
+    std::vector<int> quarter[4];
+    for (int p : parts) {
+        const int qu = component(m.positions[p], f.u) >= cu + half ? 1 : 0;
+        const int qv = component(m.positions[p], f.v) >= cv + half ? 1 : 0;
+        quarter[qu + 2 * qv].push_back(p);
+    }
+    for (int q = 0; q < 4; ++q)
+        if (!quarter[q].empty())
+            add_cell(m, f, quarter[q], cu + (q & 1) * half, cv + (q >> 1) * half, half, depth - 1, cap, tiles);
+}
+
+// Tiles of the cells of `f`: particle lists ascending, in cell order (rows of cells along v,
+// cells along u), every particle in exactly one.
+std::vector<std::vector<int>> cell_tiles(const ClothModel& m, const CellFrame& f, size_t cap) {
+    struct Keyed {
+        int64_t cv, cu;
+        int p;
+    };
+    std::vector<Keyed> keyed(m.positions.size());
+    for (size_t i = 0; i < keyed.size(); ++i) {
+        const Vec3 x = m.positions[i];
+        keyed[i] = Keyed{static_cast<int64_t>(std::floor((component(x, f.v) - f.v0) / f.width)),
+                         static_cast<int64_t>(std::floor((component(x, f.u) - f.u0) / f.width)), static_cast<int>(i)};
+    }
+    std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+        return a.cv != b.cv ? a.cv < b.cv : a.cu != b.cu ? a.cu < b.cu : a.p < b.p;
+    });
+    std::vector<std::vector<int>> tiles;
+    std::vector<int> parts;
+    for (size_t i = 0; i < keyed.size();) {
+        size_t j = i;
+        parts.clear();
+        while (j < keyed.size() && keyed[j].cv == keyed[i].cv && keyed[j].cu == keyed[i].cu) parts.push_back(keyed[j++].p);
+        add_cell(m, f, parts, f.u0 + static_cast<double>(keyed[i].cu) * f.width,
+                 f.v0 + static_cast<double>(keyed[i].cv) * f.width, f.width, 12, cap, &tiles);
+        i = j;
+    }
+    return tiles;
+}
+
+// Solve rank of a type within a tile: bending 0, shear 1, stretch 2 (by ConstraintType value).
+constexpr ConstraintType kTypeOrder[kNumConstraintTypes] = {ConstraintType::Bending, ConstraintType::Shear,
+                                                             ConstraintType::Stretch};
+
+// Appends one tile: its particles, then its constraints (model indices, ascending) colored
+// first-fit per type in kTypeOrder, color after color. `slot` maps a particle to its place in
+// the tile (-1 elsewhere; restored on return).
+void append_tile(const ClothModel& m, const std::vector<int>& parts, const std::vector<int>& cons,
+                 std::vector<int>& slot, Tiling* t, std::vector<int>* order) {
+    for (size_t k = 0; k < parts.size(); ++k) slot[parts[k]] = static_cast<int>(k);
+    t->particles.entries.insert(t->particles.entries.end(), parts.begin(), parts.end());
+    t->particles.offsets.push_back(static_cast<int32_t>(t->particles.entries.size()));
+    std::vector<uint64_t> used(parts.size());
+    std::vector<int> color(cons.size());
+    for (ConstraintType type : kTypeOrder) {
+        std::fill(used.begin(), used.end(), 0ull);
+        int colors = 0;
+        for (size_t k = 0; k < cons.size(); ++k) {
+            const DistanceConstraint& c = m.constraints[cons[k]];
+            if (c.type != type) continue;
+            const int sa = slot[c.a], sb = slot[c.b];
+            const uint64_t free = ~(used[sa] | used[sb]);
+            // Both particles have at most kMaxGaussSeidelValence constraints, so first-fit
+            // needs at most 2 * kMaxGaussSeidelValence - 1 colors: fewer than 64.
+            if (free == 0) throw std::logic_error("split_into_tiles: a tile needs more than 64 colors of one type");
+            const int col = __builtin_ctzll(free);
+            used[sa] |= 1ull << col;
+            used[sb] |= 1ull << col;
+            color[k] = col;
+            colors = std::max(colors, col + 1);
+        }
+        for (int col = 0; col < colors; ++col) {
+            for (size_t k = 0; k < cons.size(); ++k)
+                if (m.constraints[cons[k]].type == type && color[k] == col) order->push_back(cons[k]);
+            t->segment_begin.push_back(static_cast<int32_t>(order->size()));
+        }
+    }
+    t->tile_segments.push_back(static_cast<int32_t>(t->segment_begin.size()) - 1);
+    for (int p : parts) slot[p] = -1;
+}
+
+}  // namespace
+
+TileSplit split_into_tiles(const ClothModel& m, const std::vector<int>& ids, int tile_size) {
+    const size_t cap = std::min<size_t>(kMaxTileParticles, 2 * static_cast<size_t>(tile_size) * tile_size);
+    const int n = m.num_particles();
+    std::vector<std::vector<int>> tiles[2] = {cell_tiles(m, make_frame(m, tile_size, 0.0), cap),
+                                              cell_tiles(m, make_frame(m, tile_size, tile_size / 2), cap)};
+    std::vector<int> tile_of[2];
+    for (int g = 0; g < 2; ++g) {
+        tile_of[g].assign(n, -1);
+        for (size_t t = 0; t < tiles[g].size(); ++t)
+            for (int p : tiles[g][t]) tile_of[g][p] = static_cast<int>(t);
+    }
+    // Inside a first tile, else inside a second tile, else the rest.
+    std::vector<std::vector<int>> inside[2] = {std::vector<std::vector<int>>(tiles[0].size()),
+                                               std::vector<std::vector<int>>(tiles[1].size())};
+    TileSplit out;
+    for (int id : ids) {
+        const DistanceConstraint& c = m.constraints[id];
+        if (tile_of[0][c.a] == tile_of[0][c.b]) inside[0][tile_of[0][c.a]].push_back(id);
+        else if (tile_of[1][c.a] == tile_of[1][c.b]) inside[1][tile_of[1][c.a]].push_back(id);
+        else out.rest.push_back(id);
+    }
+    std::vector<int> slot(n, -1), touched;
+    for (int g = 0; g < 2; ++g) {
+        Tiling& t = out.tiling[g];
+        t.covers_all = g == 0;
+        t.tile_segments.assign(1, 0);
+        t.segment_begin.assign(1, 0);
+        t.particles.offsets.assign(1, 0);
+        for (size_t k = 0; k < tiles[g].size(); ++k) {
+            const std::vector<int>& cons = inside[g][k];
+            if (g == 0) {  // every particle, for the integration a first tile may do
+                append_tile(m, tiles[g][k], cons, slot, &t, &out.order[g]);
+                continue;
+            }
+            if (cons.empty()) continue;
+            touched.clear();
+            for (int id : cons) {
+                touched.push_back(m.constraints[id].a);
+                touched.push_back(m.constraints[id].b);
+            }
+            std::sort(touched.begin(), touched.end());
+            touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+            append_tile(m, touched, cons, slot, &t, &out.order[g]);
+        }
+    }
+    return out;
+}
+
+namespace {
+
+// Offsets of `rows` rows: `first` first, `last` last, never decreasing.
+bool monotone(const std::vector<int32_t>& off, size_t rows, int32_t first, int32_t last) {
+    if (off.size() != rows + 1 || off.front() != first || off.back() != last) return false;
+    for (size_t k = 0; k + 1 < off.size(); ++k)
+        if (off[k] > off[k + 1]) return false;
+    return true;
+}
+
+}  // namespace
+
+std::string check_tiling(const ClothModel& m, const PassPlan& plan, int p) {
+    const Pass& pass = plan.passes[p];
+    const std::string where = "tiled pass " + std::to_string(p);
+    if (pass.tiling < 0 || pass.tiling >= static_cast<int>(plan.tilings.size())) return where + " has no tiling";
+    const Tiling& t = plan.tilings[pass.tiling];
+    const int tiles = t.num_tiles(), segments = t.num_segments();
+    if (tiles < 1 || !monotone(t.tile_segments, tiles, 0, segments))
+        return where + ": tile segments are not a partition of its segments";
+    if (segments < 1 || !monotone(t.segment_begin, segments, pass.begin, pass.end))
+        return where + ": segments are not a partition of its constraints";
+    for (int s = 0; s < segments; ++s)
+        if (t.segment_begin[s] == t.segment_begin[s + 1]) return where + ": segment " + std::to_string(s) + " is empty";
+    if (!monotone(t.particles.offsets, tiles, 0, static_cast<int32_t>(t.particles.entries.size())))
+        return where + ": tile particle lists are malformed";
+    // owner[q]: the tile particle q belongs to.
+    std::vector<int> owner(m.positions.size(), -1);
+    for (int k = 0; k < tiles; ++k)
+        for (int e = t.particles.offsets[k]; e < t.particles.offsets[k + 1]; ++e) {
+            const int q = t.particles.entries[e];
+            if (q < 0 || q >= m.num_particles()) return where + ": tile " + std::to_string(k) + " holds no particle " + std::to_string(q);
+            if (e > t.particles.offsets[k] && t.particles.entries[e - 1] >= q)
+                return where + ": tile " + std::to_string(k) + "'s particles are not ascending";
+            if (owner[q] >= 0)
+                return where + ": tiles " + std::to_string(owner[q]) + " and " + std::to_string(k) + " share particle " +
+                       std::to_string(q);
+            owner[q] = k;
+        }
+    if (t.covers_all)
+        for (size_t q = 0; q < owner.size(); ++q)
+            if (owner[q] < 0) return where + ": particle " + std::to_string(q) + " is in no tile";
+    std::vector<int> stamp(m.positions.size(), -1);
+    for (int k = 0; k < tiles; ++k)
+        for (int s = t.tile_segments[k]; s < t.tile_segments[k + 1]; ++s)
+            for (int i = t.segment_begin[s]; i < t.segment_begin[s + 1]; ++i)
+                for (int q : {plan.constraints[i].a, plan.constraints[i].b}) {
+                    if (owner[q] != k)
+                        return where + ": constraint " + std::to_string(i) + " of tile " + std::to_string(k) +
+                               " reaches particle " + std::to_string(q) + " outside it";
+                    if (stamp[q] == s)
+                        return where + ": color " + std::to_string(s - t.tile_segments[k]) + " of tile " +
+                               std::to_string(k) + " touches particle " + std::to_string(q) + " twice";
+                    stamp[q] = s;
+                }
+    return "";
+}
+
+}  // namespace drape
