@@ -54,10 +54,11 @@ TEST(Tiling, EveryAssetAndStressMeshGivesAValidPlan) {
         for (int t : {kMinTileSize, 16, kMaxTileSize}) EXPECT_EQ(check_plan(m, tiled_plan(m, t)), "") << m.name << " " << t;
 }
 
-// On a grid the first tiling's tiles are squares of t x t particles and a constraint goes to
-// the first tiling when both ends are in one square, else to the second when both are in one
-// square shifted by t / 2 along both axes, else to the rest: counted here from the grid's
-// indices, independently of the plan's geometry.
+// On a grid the first tiling's tiles are squares of t x t particles. A constraint goes to the
+// tiling it prefers (the shifted one for stretch, the first for the others) when both ends are
+// in one of its squares (shifted by t / 2 along both axes for the second), else to the other
+// when they are in one of its squares, else to the third, the clusters: counted here from the
+// grid's indices, independently of the plan's geometry.
 TEST(Tiling, GridTilesAreSquaresOfParticles) {
     const int nx = 50, ny = 37, t = 8;
     const ClothModel m = test::grid(nx, ny);
@@ -66,18 +67,15 @@ TEST(Tiling, GridTilesAreSquaresOfParticles) {
     auto cell = [&](int q, int shift) { return std::make_pair((q / cols + shift) / t, (q % cols + shift) / t); };
     long long expect[3] = {0, 0, 0};
     for (const DistanceConstraint& c : m.constraints) {
-        if (cell(c.a, 0) == cell(c.b, 0)) ++expect[0];
-        else if (cell(c.a, t / 2) == cell(c.b, t / 2)) ++expect[1];
-        else ++expect[2];
+        const bool in[2] = {cell(c.a, 0) == cell(c.b, 0), cell(c.a, t / 2) == cell(c.b, t / 2)};
+        const int pref = c.type == ConstraintType::Stretch ? 1 : 0;
+        ++expect[in[pref] ? pref : in[1 - pref] ? 1 - pref : 2];
     }
     const Kinds k = kinds(p);
-    ASSERT_EQ(k.tiled.size(), 2u);
+    ASSERT_EQ(k.tiled.size(), 3u);
     EXPECT_TRUE(k.jacobi.empty()) << "no hubs on a grid";
-    EXPECT_EQ(k.tiled[0]->size(), expect[0]);
-    EXPECT_EQ(k.tiled[1]->size(), expect[1]);
-    long long rest = 0;
-    for (const Pass* c : k.colored) rest += c->size();
-    EXPECT_EQ(rest, expect[2]);
+    EXPECT_TRUE(k.colored.empty()) << "every cluster fits a tile";
+    for (int g = 0; g < 3; ++g) EXPECT_EQ(k.tiled[g]->size(), expect[g]) << "tiling " << g;
     const Tiling& first = p.tilings[k.tiled[0]->tiling];
     EXPECT_TRUE(first.covers_all);
     EXPECT_EQ(first.num_tiles(), ((nx + t) / t) * ((ny + t) / t));
@@ -88,33 +86,79 @@ TEST(Tiling, GridTilesAreSquaresOfParticles) {
         EXPECT_EQ(cells.size(), 1u) << "tile " << tile << " is one square";
     }
     // What is left on a grid: the two diagonals of each cell where a border of one tiling
-    // crosses a border of the other; they share no particle, so one color.
-    EXPECT_EQ(k.colored.size(), 1u);
-    for (const Pass* c : k.colored)
-        for (int i = c->begin; i < c->end; ++i) EXPECT_EQ(p.constraints[i].type, ConstraintType::Shear);
-    EXPECT_LT(rest, m.num_constraints() / 50);
+    // crosses a border of the other, a cluster each (they share no particle); a tile of
+    // clusters holds at most the 4 shear classes.
+    const Tiling& clusters = p.tilings[k.tiled[2]->tiling];
+    EXPECT_LE(clusters.num_segments(), 4 * clusters.num_tiles());
+    for (int tile = 0; tile < clusters.num_tiles(); ++tile)
+        EXPECT_EQ(clusters.particles.offsets[tile + 1] - clusters.particles.offsets[tile],
+                  2 * (clusters.tile_end(tile) - clusters.tile_begin(tile)))
+            << "clusters of one constraint each";
+    for (int i = k.tiled[2]->begin; i < k.tiled[2]->end; ++i) EXPECT_EQ(p.constraints[i].type, ConstraintType::Shear);
+    EXPECT_LT(expect[2], m.num_constraints() / 50);
+    EXPECT_GT(expect[2], 0);
 }
 
-TEST(Tiling, TilesSolveBendingThenShearThenStretch) {
+// A constraint inside no tile of the first two tilings and in a cluster too large for a tile
+// is solved in a colored pass: a long edge chain across the whole cloth.
+TEST(Tiling, ClustersTooLargeForATileAreColored) {
+    ClothModel m = test::grid(60, 60);
+    const int cols = 61;
+    for (int i = 0; i + 30 < cols * cols; i += 30)  // long springs, chained end to end
+        m.constraints.push_back(DistanceConstraint{i, i + 30, 0.3f, ConstraintType::Shear});
+    const PassPlan p = tiled_plan(m, kMinTileSize);
+    EXPECT_EQ(check_plan(m, p), "");
+    int springs = 0;
+    for (const Pass& pass : p.passes)
+        for (int i = pass.begin; i < pass.end; ++i)
+            if (p.constraints[i].rest > 0.1f) {
+                EXPECT_TRUE(pass.independent) << "a long spring in a tile";
+                ++springs;
+            }
+    EXPECT_EQ(springs, (cols * cols - 31) / 30 + 1);
+}
+
+// Within a tile the updates come in the coloring mode's order: each segment is part of one of
+// its passes (a class of the coloring), the segments in the order of those passes.
+TEST(Tiling, TilesSolveTheColoringsClassesInItsOrder) {
+    std::vector<ClothModel> models = asset_models();
+    models.push_back(test::grid(30, 30));
+    int segments = 0;
+    for (const ClothModel& m : models) {
+        const Coloring c = color_constraints(m);
+        const PassPlan colored = make_plan(m, c, SolveMode::Coloring, 0.0f);
+        std::vector<int> pass_of(m.constraints.size());  // model constraint -> coloring's pass
+        for (size_t i = 0; i < colored.order.size(); ++i) pass_of[colored.order[i]] = colored.pass_of[i];
+        const PassPlan p = make_plan(m, c, SolveMode::Tiled, 0.0f, 16);
+        for (const Tiling& t : p.tilings)
+            for (int tile = 0; tile < t.num_tiles(); ++tile)
+                for (int s = t.tile_segments[tile]; s < t.tile_segments[tile + 1]; ++s, ++segments) {
+                    const int pass = pass_of[p.order[t.segment_begin[s]]];
+                    for (int i = t.segment_begin[s]; i < t.segment_begin[s + 1]; ++i)
+                        EXPECT_EQ(pass_of[p.order[i]], pass) << m.name << ": one class per segment";
+                    if (s > t.tile_segments[tile]) {
+                        EXPECT_LT(pass_of[p.order[t.segment_begin[s - 1]]], pass) << m.name;
+                    }
+                }
+    }
+    EXPECT_GT(segments, 1000);
+}
+
+TEST(Tiling, AGridTileNeedsTheGridsFourColorsPerType) {
+    // A whole tile inside a grid: in the first tiling 4 bending and 4 shear classes, in the
+    // shifted one (which stretch prefers) 4 stretch classes.
     const ClothModel m = test::grid(30, 30);
     const PassPlan p = tiled_plan(m, 16);
-    const int rank[kNumConstraintTypes] = {2, 1, 0};  // by ConstraintType value
-    int segments = 0;
-    for (const Tiling& t : p.tilings)
-        for (int tile = 0; tile < t.num_tiles(); ++tile)
-            for (int s = t.tile_segments[tile]; s < t.tile_segments[tile + 1]; ++s, ++segments) {
-                const ConstraintType type = p.constraints[t.segment_begin[s]].type;
-                for (int i = t.segment_begin[s]; i < t.segment_begin[s + 1]; ++i)
-                    EXPECT_EQ(p.constraints[i].type, type) << "one type per color";
-                if (s > t.tile_segments[tile]) {
-                    EXPECT_LE(rank[static_cast<int>(p.constraints[t.segment_begin[s - 1]].type)],
-                              rank[static_cast<int>(type)]);
-                }
-            }
-    EXPECT_GT(segments, 12);
-    // A whole 16 x 16 tile in the middle of a grid needs the grid's 12 colors, 4 per type.
-    const Tiling& first = p.tilings[0];
-    EXPECT_EQ(first.tile_segments[1] - first.tile_segments[0], 12);
+    for (int g = 0; g < 2; ++g) {
+        const Tiling& t = p.tilings[g];
+        const int tile = t.num_tiles() / 2 + 1;  // (the middle row's second tile: a whole one)
+        int colors[kNumConstraintTypes] = {0, 0, 0};
+        for (int s = t.tile_segments[tile]; s < t.tile_segments[tile + 1]; ++s)
+            ++colors[static_cast<int>(p.constraints[t.segment_begin[s]].type)];
+        for (ConstraintType type : {ConstraintType::Bending, ConstraintType::Shear, ConstraintType::Stretch})
+            if ((type == ConstraintType::Stretch) == (g == 1))
+                EXPECT_EQ(colors[static_cast<int>(type)], 4) << "tiling " << g << " " << to_string(type);
+    }
 }
 
 TEST(Tiling, HubsGoToTheJacobiPassFirst) {

@@ -104,14 +104,6 @@ struct Builder {
         plan.passes.back().tiling = static_cast<int>(plan.tilings.size());
         plan.tilings.push_back(std::move(tiling));
     }
-    // The colors of `ids`' own coloring as independent passes, in the colored modes' order.
-    void add_colored(const std::vector<int>& ids) {
-        if (ids.empty()) return;
-        const Coloring c = color_constraints(model, ids);
-        std::vector<std::vector<int>> classes = classes_by_size(c, ids);
-        order_for_accuracy(model, classes);
-        for (const std::vector<int>& cls : classes) add_pass(cls, true, c.color[cls.front()]);
-    }
 };
 
 // Splits `ids` into those Gauss-Seidel may solve (both particles' valence at most
@@ -154,7 +146,7 @@ PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode 
                    int tile_size) {
     if (coloring.color.size() != model.constraints.size())
         throw std::invalid_argument("make_plan: the coloring does not match the model");
-    if (mode == SolveMode::Coloring || mode == SolveMode::Hybrid)
+    if (mode == SolveMode::Coloring || mode == SolveMode::Hybrid || mode == SolveMode::Tiled)
         for (int c : coloring.color)
             if (c < 0 || c >= coloring.num_colors)
                 throw std::invalid_argument("make_plan: every constraint must be colored");
@@ -213,12 +205,23 @@ PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode 
             plan.tile_size = tile_size;
             std::vector<int> gauss_seidel, hubs;
             split_by_valence(model, all, &gauss_seidel, &hubs);
-            TileSplit split = split_into_tiles(model, gauss_seidel, tile_size);
-            // Hubs first, as in the colored modes; then the tiles, the shifted tiles and the
-            // few constraints inside neither.
+            // The coloring mode's classes in its order: each tile solves its part of them so.
+            std::vector<std::vector<int>> classes = classes_by_size(coloring, gauss_seidel);
+            order_for_accuracy(model, classes);
+            std::vector<int> rank(m, -1);
+            for (size_t r = 0; r < classes.size(); ++r)
+                for (int id : classes[r]) rank[id] = static_cast<int>(r);
+            TileSplit split = split_into_tiles(model, gauss_seidel, rank, tile_size);
+            // Hubs first, as in the colored modes; then the tiles, the shifted tiles, the
+            // clusters inside neither and what no tile holds.
             b.add_pass(hubs, false, -1);
-            for (int g = 0; g < 2; ++g) b.add_tiled(split.order[g], std::move(split.tiling[g]));
-            b.add_colored(split.rest);
+            for (int g = 0; g < 3; ++g) b.add_tiled(split.order[g], std::move(split.tiling[g]));
+            for (const std::vector<int>& cls : classes) {  // the rest, by the same classes
+                std::vector<int> part;
+                for (int id : cls)
+                    if (std::binary_search(split.rest.begin(), split.rest.end(), id)) part.push_back(id);
+                b.add_pass(part, true, coloring.color[cls.front()]);
+            }
             break;
         }
     }

@@ -113,50 +113,104 @@ std::vector<std::vector<int>> cell_tiles(const ClothModel& m, const CellFrame& f
     return tiles;
 }
 
-// Solve rank of a type within a tile: bending 0, shear 1, stretch 2 (by ConstraintType value).
-constexpr ConstraintType kTypeOrder[kNumConstraintTypes] = {ConstraintType::Bending, ConstraintType::Shear,
-                                                             ConstraintType::Stretch};
-
-// Appends one tile: its particles, then its constraints (model indices, ascending) colored
-// first-fit per type in kTypeOrder, color after color. `slot` maps a particle to its place in
-// the tile (-1 elsewhere; restored on return).
-void append_tile(const ClothModel& m, const std::vector<int>& parts, const std::vector<int>& cons,
-                 std::vector<int>& slot, Tiling* t, std::vector<int>* order) {
-    for (size_t k = 0; k < parts.size(); ++k) slot[parts[k]] = static_cast<int>(k);
+// Appends one tile: its particles, then its constraints (model indices) by the solve rank of
+// their class of the coloring, each class a segment (classes share no particle within, so
+// neither do their parts in a tile).
+void append_tile(const std::vector<int>& parts, std::vector<int> cons, const std::vector<int>& rank, Tiling* t,
+                 std::vector<int>* order) {
     t->particles.entries.insert(t->particles.entries.end(), parts.begin(), parts.end());
     t->particles.offsets.push_back(static_cast<int32_t>(t->particles.entries.size()));
-    std::vector<uint64_t> used(parts.size());
-    std::vector<int> color(cons.size());
-    for (ConstraintType type : kTypeOrder) {
-        std::fill(used.begin(), used.end(), 0ull);
-        int colors = 0;
-        for (size_t k = 0; k < cons.size(); ++k) {
-            const DistanceConstraint& c = m.constraints[cons[k]];
-            if (c.type != type) continue;
-            const int sa = slot[c.a], sb = slot[c.b];
-            const uint64_t free = ~(used[sa] | used[sb]);
-            // Both particles have at most kMaxGaussSeidelValence constraints, so first-fit
-            // needs at most 2 * kMaxGaussSeidelValence - 1 colors: fewer than 64.
-            if (free == 0) throw std::logic_error("split_into_tiles: a tile needs more than 64 colors of one type");
-            const int col = __builtin_ctzll(free);
-            used[sa] |= 1ull << col;
-            used[sb] |= 1ull << col;
-            color[k] = col;
-            colors = std::max(colors, col + 1);
-        }
-        for (int col = 0; col < colors; ++col) {
-            for (size_t k = 0; k < cons.size(); ++k)
-                if (m.constraints[cons[k]].type == type && color[k] == col) order->push_back(cons[k]);
+    std::sort(cons.begin(), cons.end(), [&](int x, int y) { return rank[x] != rank[y] ? rank[x] < rank[y] : x < y; });
+    for (size_t k = 0; k < cons.size(); ++k) {
+        order->push_back(cons[k]);
+        if (k + 1 == cons.size() || rank[cons[k + 1]] != rank[cons[k]])
             t->segment_begin.push_back(static_cast<int32_t>(order->size()));
-        }
     }
     t->tile_segments.push_back(static_cast<int32_t>(t->segment_begin.size()) - 1);
-    for (int p : parts) slot[p] = -1;
+}
+
+// Which tiling a constraint goes to when it is inside a tile of both. Stretch prefers the
+// shifted one, whose pass runs last: then every bending and shear constraint near a stretch
+// constraint is solved before it, as in the colored modes (Gauss-Seidel satisfies best what
+// it solves last). The bending and shear constraints the shifted pass takes are those
+// crossing the first tiling's borders, half a tile from the stretch it leaves to the first.
+int preferred_tiling(ConstraintType type) { return type == ConstraintType::Stretch ? 1 : 0; }
+
+// The particles `cons` touch, ascending.
+std::vector<int> touched_by(const ClothModel& m, const std::vector<int>& cons) {
+    std::vector<int> out;
+    for (int id : cons) {
+        out.push_back(m.constraints[id].a);
+        out.push_back(m.constraints[id].b);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+// The rest's connected components (constraints sharing particles), packed whole and in order
+// of their first constraint into groups of at most `cap` particles; a component larger than
+// that stays in `rest`. Components share no particle, so neither do the groups.
+std::vector<std::vector<int>> pack_components(const ClothModel& m, std::vector<int>* rest, size_t cap) {
+    std::vector<int> root(m.positions.size());
+    for (size_t i = 0; i < root.size(); ++i) root[i] = static_cast<int>(i);
+    auto find = [&](int q) {
+        while (root[q] != q) q = root[q] = root[root[q]];
+        return q;
+    };
+    for (int id : *rest) root[find(m.constraints[id].a)] = find(m.constraints[id].b);
+    std::vector<int> comp_of(m.positions.size(), -1);  // root -> component, in order of first constraint
+    std::vector<std::vector<int>> comps;
+    for (int id : *rest) {
+        int& c = comp_of[find(m.constraints[id].a)];
+        if (c < 0) {
+            c = static_cast<int>(comps.size());
+            comps.emplace_back();
+        }
+        comps[c].push_back(id);
+    }
+    std::vector<std::vector<int>> groups;
+    std::vector<int> left;
+    size_t particles = cap + 1;  // of the group being filled
+    for (const std::vector<int>& cons : comps) {
+        const size_t size = touched_by(m, cons).size();
+        if (size > cap) {
+            left.insert(left.end(), cons.begin(), cons.end());
+            continue;
+        }
+        if (particles + size > cap) {
+            groups.emplace_back();
+            particles = 0;
+        }
+        groups.back().insert(groups.back().end(), cons.begin(), cons.end());
+        particles += size;
+    }
+    std::sort(left.begin(), left.end());
+    *rest = left;
+    for (std::vector<int>& g : groups) std::sort(g.begin(), g.end());
+    return groups;
+}
+
+// A tiling of `tiles` (particle lists) and their constraints; `all`: every particle of a tile
+// is listed (the first tiling, whose tiles may integrate them), else only those its
+// constraints touch, and tiles without constraints are left out.
+void build_tiling(const ClothModel& m, const std::vector<std::vector<int>>& tiles,
+                  const std::vector<std::vector<int>>& inside, const std::vector<int>& rank, bool all, Tiling* t,
+                  std::vector<int>* order) {
+    t->covers_all = all;
+    t->tile_segments.assign(1, 0);
+    t->segment_begin.assign(1, 0);
+    t->particles.offsets.assign(1, 0);
+    for (size_t k = 0; k < tiles.size(); ++k) {
+        if (all) append_tile(tiles[k], inside[k], rank, t, order);
+        else if (!inside[k].empty()) append_tile(touched_by(m, inside[k]), inside[k], rank, t, order);
+    }
 }
 
 }  // namespace
 
-TileSplit split_into_tiles(const ClothModel& m, const std::vector<int>& ids, int tile_size) {
+TileSplit split_into_tiles(const ClothModel& m, const std::vector<int>& ids, const std::vector<int>& rank,
+                           int tile_size) {
     const size_t cap = std::min<size_t>(kMaxTileParticles, 2 * static_cast<size_t>(tile_size) * tile_size);
     const int n = m.num_particles();
     std::vector<std::vector<int>> tiles[2] = {cell_tiles(m, make_frame(m, tile_size, 0.0), cap),
@@ -167,40 +221,27 @@ TileSplit split_into_tiles(const ClothModel& m, const std::vector<int>& ids, int
         for (size_t t = 0; t < tiles[g].size(); ++t)
             for (int p : tiles[g][t]) tile_of[g][p] = static_cast<int>(t);
     }
-    // Inside a first tile, else inside a second tile, else the rest.
+    // Inside a tile of the constraint's preferred tiling, else inside one of the other, else
+    // the rest.
     std::vector<std::vector<int>> inside[2] = {std::vector<std::vector<int>>(tiles[0].size()),
                                                std::vector<std::vector<int>>(tiles[1].size())};
     TileSplit out;
     for (int id : ids) {
         const DistanceConstraint& c = m.constraints[id];
-        if (tile_of[0][c.a] == tile_of[0][c.b]) inside[0][tile_of[0][c.a]].push_back(id);
-        else if (tile_of[1][c.a] == tile_of[1][c.b]) inside[1][tile_of[1][c.a]].push_back(id);
-        else out.rest.push_back(id);
-    }
-    std::vector<int> slot(n, -1), touched;
-    for (int g = 0; g < 2; ++g) {
-        Tiling& t = out.tiling[g];
-        t.covers_all = g == 0;
-        t.tile_segments.assign(1, 0);
-        t.segment_begin.assign(1, 0);
-        t.particles.offsets.assign(1, 0);
-        for (size_t k = 0; k < tiles[g].size(); ++k) {
-            const std::vector<int>& cons = inside[g][k];
-            if (g == 0) {  // every particle, for the integration a first tile may do
-                append_tile(m, tiles[g][k], cons, slot, &t, &out.order[g]);
-                continue;
+        const int first = preferred_tiling(c.type);
+        bool placed = false;
+        for (int g : {first, 1 - first})
+            if (!placed && tile_of[g][c.a] == tile_of[g][c.b]) {
+                inside[g][tile_of[g][c.a]].push_back(id);
+                placed = true;
             }
-            if (cons.empty()) continue;
-            touched.clear();
-            for (int id : cons) {
-                touched.push_back(m.constraints[id].a);
-                touched.push_back(m.constraints[id].b);
-            }
-            std::sort(touched.begin(), touched.end());
-            touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-            append_tile(m, touched, cons, slot, &t, &out.order[g]);
-        }
+        if (!placed) out.rest.push_back(id);
     }
+    for (int g = 0; g < 2; ++g) build_tiling(m, tiles[g], inside[g], rank, g == 0, &out.tiling[g], &out.order[g]);
+    // What is inside neither lies where the two tilings' borders cross (and in long
+    // constraints): small clusters, each a tile of the third tiling.
+    const std::vector<std::vector<int>> groups = pack_components(m, &out.rest, cap);
+    build_tiling(m, std::vector<std::vector<int>>(groups.size()), groups, rank, false, &out.tiling[2], &out.order[2]);
     return out;
 }
 

@@ -4,7 +4,9 @@
 // particles lie in one cell is inside that tile. A second grid of cells, shifted by half a cell
 // along both axes, takes the constraints that cross the first grid's cell borders; only those
 // crossing a border of both (where a border of one meets a border of the other, and constraints
-// longer than half a cell) are left over. Each tile colors its own constraints.
+// longer than half a cell) are left over; they form small clusters, which a third tiling
+// takes, cluster by cluster. A tile solves its constraints class by class of the colored
+// mode's coloring, in that mode's order: within a tile, the colored mode's order of updates.
 #pragma once
 
 #include <string>
@@ -15,22 +17,23 @@
 
 namespace drape {
 
-/// The constraints of a tiled plan, split between the two tilings and the rest.
+/// The constraints of a tiled plan, split between three tilings and the rest.
 struct TileSplit {
-    /// The first tiling (every particle in one tile: covers_all) and the shifted one (each tile
-    /// holds the particles its constraints touch). Their segment_begin count from 0, the start
-    /// of the pass that will hold them.
-    Tiling tiling[2];
-    std::vector<int> order[2];  ///< model constraint indices of each tiling, in its order
-    std::vector<int> rest;      ///< inside a tile of neither, ascending
+    /// The first tiling (every particle in one tile: covers_all), the shifted one and the
+    /// clusters of what is inside neither (connected components packed into tiles); the last
+    /// two list in each tile the particles its constraints touch. Their segment_begin count
+    /// from 0, the start of the pass that will hold them.
+    Tiling tiling[3];
+    std::vector<int> order[3];  ///< model constraint indices of each tiling, in its order
+    std::vector<int> rest;      ///< in none (clusters too large for a tile), ascending
 };
 
 /// Splits `ids` (model constraint indices, ascending; none at a hub, kMaxGaussSeidelValence)
 /// into tiles of `tile_size` particles along a side (kMaxTileParticles at most in one tile).
-/// Within a tile the constraints go bending, then shear, then stretch, each type in the
-/// fewest colors first-fit finds in index order (Gauss-Seidel satisfies best what it solves
-/// last, as in the colored modes).
-TileSplit split_into_tiles(const ClothModel& model, const std::vector<int>& ids, int tile_size);
+/// `rank`: per model constraint, the place of its coloring class in the colored mode's solve
+/// order; a tile's segments are its constraints of one class each, in that order.
+TileSplit split_into_tiles(const ClothModel& model, const std::vector<int>& ids, const std::vector<int>& rank,
+                           int tile_size);
 
 /// check_plan's part for the tiled pass plan.passes[pass]: "" when its tiling is well formed
 /// and valid (see check_plan), else a message naming the first fault.

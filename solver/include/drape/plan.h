@@ -21,9 +21,11 @@ enum class SolveMode {
     Coloring,   ///< one independent pass per color (bending, shear, then stretch colors); hubs: Jacobi first
     Hybrid,     ///< the small-color tail as one Jacobi pass, then the big colors as independent passes
     SeedSplit,  ///< the seed demo's split: stretch colored, shear + bending one Jacobi pass
-    /// Gauss-Seidel in tiles of the rest shape: one tiled pass for the constraints inside a
-    /// tile, one on a tiling shifted by half a tile for those crossing its borders, colored
-    /// passes for the few inside neither; hubs: Jacobi first (tiling.h).
+    /// Coloring's Gauss-Seidel reordered into tiles of the rest shape: one tiled pass for the
+    /// constraints inside a tile, one on a tiling shifted by half a tile for those crossing its
+    /// borders (and the stretch inside its tiles), one for the clusters inside neither; each
+    /// tile solves its part of the coloring's classes in coloring's order; hubs: Jacobi first
+    /// (src/tiling.h).
     Tiled,
 };
 /// Every mode, in the order commands and panels list them.
@@ -96,8 +98,8 @@ struct PassPlan {
     std::vector<int> pass_of;               ///< plan position -> pass index (for pass-colored views)
 };
 
-/// Builds the plan for a mode. `coloring` must color all constraints (used by coloring and
-/// hybrid; std::invalid_argument otherwise); SeedSplit colors the stretch constraints on its own.
+/// Builds the plan for a mode. `coloring` must color all constraints (used by coloring, hybrid
+/// and tiled; std::invalid_argument otherwise); SeedSplit colors the stretch constraints on its own.
 /// `tile_size` (tiled only): particles along a tile's side, in [kMinTileSize, kMaxTileSize]
 /// (std::invalid_argument otherwise).
 PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode mode,
