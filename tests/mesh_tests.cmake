@@ -32,3 +32,7 @@ if(DRAPE_MESH_PYTHON)
   add_test(NAME mesh_assets_reproducible
     COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/mesh_assets_test.sh ${DRAPE_MESH_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/..)
 endif()
+
+# Not a test: the tiled mode's convergence study behind docs/BENCHMARKS.md ("Tiled mode").
+add_executable(drape_tiling_study ${CMAKE_CURRENT_LIST_DIR}/tiling_study.cpp)
+target_link_libraries(drape_tiling_study PRIVATE drape_io drape_warnings)

@@ -95,7 +95,23 @@ TEST(CpuBackends, MeshWithJacobiTailSameBits) {
     ASSERT_TRUE(m.ok()) << m.error();
     const PassPlan plan = make_plan(m.value(), color_constraints(m.value()), SolveMode::Hybrid, kDefaultHybridFraction);
     ASSERT_FALSE(plan.passes.front().independent);  // the hybrid tail is there to be tested
-    for (SolveMode mode : {SolveMode::Hybrid, SolveMode::Jacobi}) check_all_paths(m.value(), mode);
+    for (SolveMode mode : {SolveMode::Hybrid, SolveMode::Jacobi, SolveMode::Tiled}) check_all_paths(m.value(), mode);
+}
+
+TEST(CpuBackends, TiledAloneAndAfterHubsSameBits) {
+    // A cloth of one small tile: its tiled pass (integrating) runs on one thread alone.
+    const ClothModel small = test::grid(9, 7, 2.05f);
+    const PassPlan plan = make_plan(small, color_constraints(small), SolveMode::Tiled, 0.0f);
+    ASSERT_TRUE(plan.passes.front().tiled());
+    ASSERT_LT(plan.passes.front().size(), kSerialPassMax);
+    check_all_paths(small, SolveMode::Tiled);
+    // Hubs: the Jacobi pass comes first, so the tiles do not integrate.
+    auto m = load_obj_cloth(std::string(DRAPE_ASSETS_DIR) + "/meshes/stress/hub1000.obj", MeshOptions{});
+    ASSERT_TRUE(m.ok()) << m.error();
+    const PassPlan hubs = make_plan(m.value(), color_constraints(m.value()), SolveMode::Tiled, 0.0f);
+    ASSERT_TRUE(hubs.passes.front().jacobi());
+    ASSERT_TRUE(hubs.passes.at(1).tiled());
+    check_all_paths(m.value(), SolveMode::Tiled);
 }
 
 TEST(CpuBackends, FanWithTinyColorsSameBits) {
@@ -105,7 +121,8 @@ TEST(CpuBackends, FanWithTinyColorsSameBits) {
     int small = 0;
     for (const Pass& p : plan.passes) small += p.size() < kSerialPassMax;
     ASSERT_GT(small, 10);  // runs of passes that one thread solves alone
-    for (SolveMode mode : {SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit}) check_all_paths(m.value(), mode);
+    for (SolveMode mode : {SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit, SolveMode::Tiled})
+        check_all_paths(m.value(), mode);
 }
 
 TEST(CpuBackends, AutomaticThreadsReportAUsableCount) {

@@ -12,6 +12,8 @@
 
 #include "cpu/cpu_kernels.h"
 #include "drape/params.h"
+#include "drape/plan.h"
+#include "drape/scene.h"
 
 namespace drape {
 namespace {
@@ -450,6 +452,59 @@ TEST(CpuKernels, JacobiScenesCoverEveryCase) {
     int empty = 0;
     for (int i = 0; i < 300; ++i) empty += loose_adj.offsets[i + 1] == loose_adj.offsets[i];
     EXPECT_GT(empty, 0);
+}
+
+// A tiled pass of a jittered grid with pins and coincident pairs: solve_tiled over all tiles,
+// over the tiles one at a time last to first (as threads in any order would), and
+// integrate_tiled against the integration then the serial loop over the pass's constraints.
+TEST(CpuKernels, TiledPassMatchesTheSerialLoopInAnyTileOrder) {
+    GridSpec g;
+    g.nx = 37;
+    g.ny = 29;
+    ClothModel m = build_grid(g).take();
+    const PassPlan plan = make_plan(m, color_constraints(m), SolveMode::Tiled, 0.0f, 8);
+    ASSERT_TRUE(plan.passes.at(0).tiled());
+    std::vector<int32_t> a, b;
+    std::vector<float> rest, alpha;
+    const SubstepConsts c = jacobi_consts();
+    for (const DistanceConstraint& con : plan.constraints) {
+        a.push_back(con.a);
+        b.push_back(con.b);
+        rest.push_back(con.rest);
+        alpha.push_back(c.alpha[static_cast<int>(con.type)]);
+    }
+    const cpu::ConstraintArrays k{a.data(), b.data(), rest.data(), alpha.data()};
+    for_each_target([&] {
+        for (int p = 0; p < 2; ++p) {
+            const Pass& pass = plan.passes.at(p);
+            const Tiling& t = plan.tilings[pass.tiling];
+            const cpu::TileArrays ta{t.tile_segments.data(), t.segment_begin.data(), t.particles.offsets.data(),
+                                     t.particles.entries.data()};
+            Particles ref = scene_particles(m.num_particles(), 5 + p);
+            for (int i = 0; i + 1 < m.num_particles(); i += 23) ref.x[i + 1] = ref.x[i];  // coincident
+            ref.pack();
+            Particles in_order = ref, reversed = ref, fused = ref;
+            if (p == 0)
+                for (int i = 0; i < m.num_particles(); ++i) integrate_particle(c, ref.w[i], ref.x[i], ref.v[i], ref.prev[i]);
+            for (int q = pass.begin; q < pass.end; ++q) {
+                const Vec3 gq = distance_correction(ref.x[a[q]], ref.x[b[q]], ref.w[a[q]], ref.w[b[q]], rest[q], alpha[q]);
+                ref.x[a[q]] += ref.w[a[q]] * gq;
+                ref.x[b[q]] -= ref.w[b[q]] * gq;
+            }
+            if (p == 0) {  // the first tiling holds every particle: its pass may integrate
+                cpu::integrate_tiled(c, fused.arrays(), false, k, ta, 0, t.num_tiles());
+                EXPECT_TRUE(same_bits(fused.unpacked(), ref.x)) << "integrate_tiled";
+                EXPECT_TRUE(same_bits(Particles::unpack(fused.p4), ref.prev)) << "integrate_tiled prev";
+                EXPECT_TRUE(same_bits(Particles::unpack(fused.v4), ref.v)) << "integrate_tiled v";
+                cpu::integrate(c, in_order.arrays(), 0, m.num_particles(), false);
+                cpu::integrate(c, reversed.arrays(), 0, m.num_particles(), false);
+            }
+            cpu::solve_tiled(k, ta, in_order.xw.data(), 0, t.num_tiles());
+            for (int tile = t.num_tiles() - 1; tile >= 0; --tile) cpu::solve_tiled(k, ta, reversed.xw.data(), tile, tile + 1);
+            EXPECT_TRUE(same_bits(in_order.unpacked(), ref.x)) << "pass " << p;
+            EXPECT_TRUE(same_bits(reversed.unpacked(), ref.x)) << "pass " << p << ", tiles last to first";
+        }
+    });
 }
 
 TEST(CpuKernels, EveryTargetIsReportedAndUsable) {

@@ -33,8 +33,7 @@ inline std::unique_ptr<Simulation> sim(ClothModel model, const std::string& back
     return r.take();
 }
 
-/// Every mode the solver offers.
-inline const SolveMode kAllModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid,
-                                      SolveMode::SeedSplit};
+/// Every mode the solver offers (solve_modes(), so a new mode is tested wherever modes are).
+inline const std::vector<SolveMode>& kAllModes = solve_modes();
 
 }  // namespace drape::test

@@ -110,6 +110,8 @@ std::string validate_scene(const SceneDesc& s) {
     if (!err.empty()) return err;
     if (!std::isfinite(s.solve.hybrid_fraction) || s.solve.hybrid_fraction < 0.0f || s.solve.hybrid_fraction > 1.0f)
         return "the hybrid threshold must be a finite number in [0, 1]";
+    if (s.solve.tile_size < kMinTileSize || s.solve.tile_size > kMaxTileSize)
+        return "the tile size must be in " + std::to_string(kMinTileSize) + ".." + std::to_string(kMaxTileSize);
     if (s.solve.options.threads < 0 || s.solve.options.threads > kMaxThreads)
         return "threads must be in 0.." + std::to_string(kMaxThreads);
     if (s.params.frame_dt > kMaxFrameDt) return "the frame step must be at most 1 s";
@@ -198,12 +200,12 @@ Result<std::unique_ptr<Simulation>> create_simulation(const SceneDesc& scene, Cl
     const std::string backend = automatic ? auto_backend(&why) : s.backend;
     if (note) *note = why;
     if (!automatic || backend != "cuda")
-        return Simulation::create(std::move(cloth), scene.params, backend, s.mode, s.options, s.hybrid_fraction);
+        return Simulation::create(std::move(cloth), scene.params, backend, s.mode, s.options, s.hybrid_fraction, s.tile_size);
     // auto chose cuda: if it fails to start, fall back to OpenMP and say so.
-    auto sim = Simulation::create(cloth, scene.params, backend, s.mode, s.options, s.hybrid_fraction);
+    auto sim = Simulation::create(cloth, scene.params, backend, s.mode, s.options, s.hybrid_fraction, s.tile_size);
     if (sim) return sim;
     if (note) *note = "cuda failed (" + sim.error() + "); using OpenMP";
-    return Simulation::create(std::move(cloth), scene.params, "omp", s.mode, s.options, s.hybrid_fraction);
+    return Simulation::create(std::move(cloth), scene.params, "omp", s.mode, s.options, s.hybrid_fraction, s.tile_size);
 }
 
 }  // namespace drape

@@ -49,34 +49,40 @@ std::string out_of_memory_message(long long particles, long long constraints) {
 }
 
 SimResult Simulation::create(ClothModel model, const SimParams& params, const std::string& backend,
-                             SolveMode mode, const SolverOptions& options, float hybrid_fraction) {
+                             SolveMode mode, const SolverOptions& options, float hybrid_fraction,
+                             int tile_size) {
     std::string err = validate_model(model);
     if (err.empty()) err = validate_params(params);
     if (err.empty() && params.collision_radius > 0.0f) err = validate_collision_radius(model, params.collision_radius);
     if (!err.empty()) return SimResult::failure(err);
     if (hybrid_fraction < 0.0f) hybrid_fraction = kDefaultHybridFraction;
     if (!(hybrid_fraction <= 1.0f)) return SimResult::failure("the hybrid fraction must be in [0, 1]");
+    if (tile_size == 0) tile_size = kDefaultTileSize;
+    if (tile_size < kMinTileSize || tile_size > kMaxTileSize)
+        return SimResult::failure("the tile size must be in " + std::to_string(kMinTileSize) + ".." +
+                                  std::to_string(kMaxTileSize));
 
     Result<std::unique_ptr<Solver>> solver = create_solver(backend, options);
     if (!solver) return SimResult::failure(solver.error());
 
     const long long particles = model.num_particles(), constraints = model.num_constraints();
     try {
-        return setup(std::move(model), params, solver.take(), backend, mode, hybrid_fraction);
+        return setup(std::move(model), params, solver.take(), backend, mode, hybrid_fraction, tile_size);
     } catch (const std::bad_alloc&) {  // not an error result: the same cloth fits a bigger machine
         throw OutOfMemory(out_of_memory_message(particles, constraints));
     }
 }
 
 SimResult Simulation::setup(ClothModel model, const SimParams& params, std::unique_ptr<Solver> solver,
-                            const std::string& backend, SolveMode mode, float hybrid_fraction) {
+                            const std::string& backend, SolveMode mode, float hybrid_fraction, int tile_size) {
     std::unique_ptr<Simulation> sim(new Simulation());
     sim->model_ = std::move(model);
     sim->params_ = params;
     sim->hybrid_fraction_ = hybrid_fraction;
+    sim->tile_size_ = tile_size;
     sim->coloring_ = color_constraints(sim->model_);
     sim->max_valence_ = drape::max_valence(sim->model_);
-    sim->plan_ = make_plan(sim->model_, sim->coloring_, mode, hybrid_fraction);
+    sim->plan_ = make_plan(sim->model_, sim->coloring_, mode, hybrid_fraction, tile_size);
     sim->solver_ = std::move(solver);
     try {
         sim->solver_->load(sim->model_, sim->plan_, sim->params_);
@@ -133,7 +139,7 @@ Status Simulation::restore(const ParticleState& state, long long frame) {
 }
 
 void Simulation::rebuild_plan() {
-    plan_ = make_plan(model_, coloring_, plan_.mode, hybrid_fraction_);
+    plan_ = make_plan(model_, coloring_, plan_.mode, hybrid_fraction_, tile_size_);
     solver_->set_plan(plan_);
 }
 
@@ -146,6 +152,12 @@ void Simulation::set_hybrid_fraction(float fraction) {
     if (!(fraction >= 0.0f && fraction <= 1.0f)) return;
     hybrid_fraction_ = fraction;
     if (plan_.mode == SolveMode::Hybrid) rebuild_plan();
+}
+
+void Simulation::set_tile_size(int tile_size) {
+    if (tile_size < kMinTileSize || tile_size > kMaxTileSize) return;
+    tile_size_ = tile_size;
+    if (plan_.mode == SolveMode::Tiled) rebuild_plan();
 }
 
 Status Simulation::set_backend(const std::string& backend, const SolverOptions& options) {

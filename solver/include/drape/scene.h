@@ -76,8 +76,9 @@ Status copy_cloth(ClothModel& model, const CopySpec& spec);
 
 /// How a scene is solved: the solve mode, its hybrid threshold and the backend.
 struct SolveSetup {
-    SolveMode mode = SolveMode::Hybrid;                ///< jacobi, coloring, hybrid or seed
+    SolveMode mode = SolveMode::Hybrid;                ///< jacobi, coloring, hybrid, seed or tiled
     float hybrid_fraction = kDefaultHybridFraction;    ///< hybrid threshold, [0, 1]
+    int tile_size = kDefaultTileSize;                  ///< tiled: particles along a tile's side
     std::string backend = "auto";                      ///< a backend_names() entry, or "auto"
     SolverOptions options;                             ///< threads, device
 };

@@ -7,7 +7,8 @@
 //   sphere.on, sphere.center [x, y, z], sphere.radius, ground.on, colliders [...], gravity [x, y, z],
 //   compliance.stretch / shear / bending (m/N), contact.friction, contact.thickness (m),
 //   contact.self_collision, contact.collision_radius (m, or "auto"), step.frame_dt (s),
-//   step.substeps, solve.mode, solve.backend, solve.jacobi_scale, solve.hybrid_fraction.
+//   step.substeps, solve.mode, solve.backend, solve.jacobi_scale, solve.hybrid_fraction,
+//   solve.tile_size.
 // colliders is an array of objects, each a "type" and that type's fields (absent ones keep
 // Collider's defaults): sphere center, radius; box center, half_extents, rotation (degrees about
 // x, y, z); capsule a, b, radius; mesh file (an OBJ, relative to the scene file), center (where

@@ -26,11 +26,12 @@ std::string out_of_memory_message(long long particles, long long constraints);
 class Simulation {
 public:
     /// Colors the model, builds the plan for `mode` and loads it into a new `backend` solver.
+    /// A negative hybrid fraction or a tile size of 0 take the defaults (tunables.h).
     /// Out of host memory throws OutOfMemory (drape/out_of_memory.h) naming the cloth's size.
     static Result<std::unique_ptr<Simulation>> create(ClothModel model, const SimParams& params,
                                                       const std::string& backend, SolveMode mode,
                                                       const SolverOptions& options = {},
-                                                      float hybrid_fraction = -1.0f);
+                                                      float hybrid_fraction = -1.0f, int tile_size = 0);
 
     /// Advances frames one at a time (the dragged particle is held each frame). As soon as a
     /// frame leaves the state non-finite it is undone (the state of the frame before is kept,
@@ -55,6 +56,11 @@ public:
     void set_hybrid_fraction(float fraction);
     /// Current hybrid threshold.
     float hybrid_fraction() const { return hybrid_fraction_; }
+    /// Tile side of the tiled mode (particles, [kMinTileSize, kMaxTileSize]; others ignored);
+    /// rebuilds the plan if tiled.
+    void set_tile_size(int tile_size);
+    /// Current tile side.
+    int tile_size() const { return tile_size_; }
     /// Switches backend, moving the current state across. On failure the old one stays.
     Status set_backend(const std::string& backend, const SolverOptions& options = {});
     /// Replaces the parameters (validated; on error nothing changes).
@@ -97,7 +103,7 @@ private:
     /// create() after the checks: the coloring, plan and solver load.
     static Result<std::unique_ptr<Simulation>> setup(ClothModel model, const SimParams& params,
                                                      std::unique_ptr<Solver> solver, const std::string& backend,
-                                                     SolveMode mode, float hybrid_fraction);
+                                                     SolveMode mode, float hybrid_fraction, int tile_size);
     void rebuild_plan();
 
     ClothModel model_;
@@ -105,6 +111,7 @@ private:
     Coloring coloring_;
     PassPlan plan_;
     float hybrid_fraction_ = 0.0f;
+    int tile_size_ = kDefaultTileSize;
     int max_valence_ = 0;
     std::unique_ptr<Solver> solver_;
     long long frame_ = 0;

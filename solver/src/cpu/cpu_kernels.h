@@ -54,6 +54,27 @@ void velocity(const SubstepConsts& c, const ParticleArrays& p, int begin, int en
 /// particles by +-w * distance_correction, as the serial loop does one after the other.
 void solve_colored(const ConstraintArrays& k, float* xw, int begin, int end);
 
+/// A tiled pass's tiles (drape::Tiling's arrays): tile t holds segments [tile_segments[t],
+/// tile_segments[t + 1]), segment s constraints [segment_begin[s], segment_begin[s + 1]) (one
+/// color of the tile), and particles parts[part_offsets[t] .. part_offsets[t + 1]) (ascending).
+struct TileArrays {
+    const int32_t* tile_segments = nullptr;  ///< per tile + 1: first segment
+    const int32_t* segment_begin = nullptr;  ///< per segment + 1: first plan-order constraint
+    const int32_t* part_offsets = nullptr;   ///< per tile + 1: first entry of parts
+    const int32_t* parts = nullptr;          ///< the tiles' particles
+};
+
+/// Tiles [first, last) of a tiled pass, one after the other: each tile's colors in order, each
+/// as solve_colored does it. Tiles share no particle, so any split of a pass's tiles between
+/// threads gives the bits of one thread doing them all in order.
+void solve_tiled(const ConstraintArrays& k, const TileArrays& t, float* xw, int first, int last);
+
+/// As solve_tiled, but each tile first integrates its particles (as integrate() does, run by
+/// run of consecutive indices), while they are in cache. Only for a tiling that holds every
+/// particle once (Tiling::covers_all) and comes first after the integration it replaces.
+void integrate_tiled(const SubstepConsts& c, const ParticleArrays& p, bool fold_velocity, const ConstraintArrays& k,
+                     const TileArrays& t, int first, int last);
+
 /// Particles per block of JacobiRows (every vector width here divides it).
 constexpr int kJacobiBlock = 16;
 
