@@ -3,11 +3,12 @@
 // backend (bitwise equal to serial) after 10 and 60 frames. Not a test: a tool for
 // scripts/gpu_check.sh, which runs it on a GPU host.
 //
-//   drape_cuda_bench --grids 100,500 --modes hybrid,coloring --variants launch,graph
-//                    [--frames 100] [--warmup 10] [--compare]
+//   drape_cuda_bench --grids 100,500 --modes hybrid,coloring,tiled --variants launch,graph
+//                    [--frames 100] [--warmup 10] [--compare] [--tile-sizes 8,16,32]
 //                    [--self-collision] [--collision-radius R]
 //
 // --self-collision turns on the contact stage (timed as "collision" by the launch variant).
+// --tile-sizes: the tiled mode once per tile side (default: the solver's default).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -48,6 +49,7 @@ struct Options {
     std::vector<int> grids{100, 500};
     std::vector<std::string> modes{"hybrid"};
     std::vector<std::string> variants{"auto"};
+    std::vector<int> tile_sizes{kDefaultTileSize};
     int frames = 100;
     int warmup = 10;
     bool compare = false;
@@ -100,19 +102,23 @@ void bench_variant(Simulation& sim, const Options& o, const std::string& variant
     const std::vector<Vec3> x = sim.positions();
     const StretchError se = stretch_error(sim.model(), x);
     const PassPlan& plan = sim.plan();
-    int jacobi_passes = 0;
-    for (const Pass& p : plan.passes) jacobi_passes += p.independent ? 0 : 1;
+    int jacobi_passes = 0, tiled_passes = 0;
+    for (const Pass& p : plan.passes) {
+        jacobi_passes += p.jacobi() ? 1 : 0;
+        tiled_passes += p.tiled() ? 1 : 0;
+    }
     const double solves = static_cast<double>(sim.model().num_constraints()) * sim.params().substeps;
     std::printf(
         "{\"bench\":\"cuda\",\"device\":\"%s\",\"grid\":%d,\"particles\":%d,\"constraints\":%d,\"mode\":\"%s\","
-        "\"variant\":\"%s\",\"colors\":%d,\"passes\":%zu,\"jacobi_passes\":%d,"
+        "\"variant\":\"%s\",\"colors\":%d,\"passes\":%zu,\"jacobi_passes\":%d,\"tiled_passes\":%d,\"tile_size\":%d,"
         "\"substeps\":%d,\"frames\":%d,\"ms_per_frame\":%.5f,\"ms_per_frame_step1\":%.5f,\"fps\":%.1f,"
         "\"gsolves_per_s\":%.2f,\"device_ms_per_frame\":%.5f,\"device_ms_median\":%.5f,\"fused\":%s,"
         "\"stage_ms\":{\"integrate\":%.5f,\"colored\":%.5f,\"jacobi\":%.5f,\"velocity\":%.5f,\"normals\":%.5f,"
         "\"collision\":%.5f},\"self_collision\":%s,"
         "\"stretch_mean\":%.6g,\"stretch_max\":%.6g,\"finite\":%s,\"hash\":\"%s\"}\n",
         s.info().device.c_str(), grid, sim.model().num_particles(), sim.model().num_constraints(),
-        to_string(sim.mode()), variant.c_str(), plan.num_colors, plan.passes.size(), jacobi_passes,
+        to_string(sim.mode()), variant.c_str(), plan.num_colors, plan.passes.size(), jacobi_passes, tiled_passes,
+        sim.mode() == SolveMode::Tiled ? sim.tile_size() : 0,
         sim.params().substeps, o.frames, batched, median(single), 1000.0 / batched, solves / batched / 1e6,
         batch_times.ms[0] / o.frames, median(device), batch_times.fused ? "true" : "false", stage_sum.ms[0], stage_sum.ms[1],
         stage_sum.ms[2], stage_sum.ms[3], stage_sum.ms[4], stage_sum.ms[5],
@@ -122,7 +128,8 @@ void bench_variant(Simulation& sim, const Options& o, const std::string& variant
 }
 
 void compare_with_omp(Simulation& gpu, int grid) {
-    auto ref = Simulation::create(gpu.model(), gpu.params(), "omp", gpu.mode());
+    auto ref = Simulation::create(gpu.model(), gpu.params(), "omp", gpu.mode(), SolverOptions{}, gpu.hybrid_fraction(),
+                                  gpu.tile_size());
     if (!ref.ok()) {
         std::fprintf(stderr, "drape_cuda_bench: omp: %s\n", ref.error().c_str());
         std::exit(2);
@@ -135,9 +142,10 @@ void compare_with_omp(Simulation& gpu, int grid) {
     gpu.solver().step(50);
     cpu.solver().step(50);
     const double diff60 = max_abs_diff(gpu.positions(), cpu.positions());
-    std::printf("{\"compare\":\"cuda-vs-omp\",\"grid\":%d,\"mode\":\"%s\",\"variant\":\"%s\","
+    std::printf("{\"compare\":\"cuda-vs-omp\",\"grid\":%d,\"mode\":\"%s\",\"tile_size\":%d,\"variant\":\"%s\","
                 "\"max_abs_dx_10\":%.9g,\"max_abs_dx_60\":%.9g,\"hash_equal_60\":%s}\n",
-                grid, to_string(gpu.mode()), std::getenv("DRAPE_CUDA_VARIANT"), diff10, diff60,
+                grid, to_string(gpu.mode()), gpu.mode() == SolveMode::Tiled ? gpu.tile_size() : 0,
+                std::getenv("DRAPE_CUDA_VARIANT"), diff10, diff60,
                 state_hash(gpu.positions()) == state_hash(cpu.positions()) ? "true" : "false");
     std::fflush(stdout);
 }
@@ -155,6 +163,11 @@ int main(int argc, char** argv) {
             o.modes = split(value());
             for (const std::string& m : o.modes)
                 if (!parse_mode(m)) return usage(parse_mode(m).error().c_str());
+        } else if (a == "--tile-sizes") {
+            if (!parse_ints(value(), o.tile_sizes, kMinTileSize) ||
+                *std::max_element(o.tile_sizes.begin(), o.tile_sizes.end()) > kMaxTileSize)
+                return usage(("--tile-sizes wants sides in " + std::to_string(kMinTileSize) + ".." +
+                              std::to_string(kMaxTileSize) + ", e.g. 8,16,32").c_str());
         } else if (a == "--variants") {
             o.variants = split(value());
         } else if (a == "--frames") {
@@ -192,9 +205,13 @@ int main(int argc, char** argv) {
         auto sim = Simulation::create(model.take(), params, "cuda", parse_mode(o.modes[0]).value());
         if (!sim.ok()) return usage(sim.error().c_str());
         for (const std::string& m : o.modes) {
-            sim.value()->set_mode(parse_mode(m).value());
-            for (const std::string& v : o.variants) bench_variant(*sim.value(), o, v, grid);
-            if (o.compare) compare_with_omp(*sim.value(), grid);
+            const SolveMode mode = parse_mode(m).value();
+            for (size_t k = 0; k < (mode == SolveMode::Tiled ? o.tile_sizes.size() : 1); ++k) {
+                if (mode == SolveMode::Tiled) sim.value()->set_tile_size(o.tile_sizes[k]);
+                sim.value()->set_mode(mode);
+                for (const std::string& v : o.variants) bench_variant(*sim.value(), o, v, grid);
+                if (o.compare) compare_with_omp(*sim.value(), grid);
+            }
         }
     }
     return 0;

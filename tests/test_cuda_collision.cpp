@@ -54,17 +54,19 @@ TEST_P(CudaContactVariants, MatchesSerialBitwise) {
     select_variant(GetParam());
     const ClothModel model = scenes::standing_cloth(20, 0.05f, 0.05f);
     const SimParams p = contact_params();
-    auto gpu = make_sim(model, "cuda", SolveMode::Hybrid, p);
-    auto cpu = make_sim(model, "serial", SolveMode::Hybrid, p);
-    ASSERT_TRUE(gpu && cpu);
-    // graph-pdl runs as the plain graph before sm_90; auto picks one of the two graphs here.
-    const std::string v = GetParam();
-    const std::string expect = v == "auto" || v == "graph-pdl" ? "(graph" : "(" + v + ")";
-    EXPECT_NE(gpu->solver().info().device.find(expect), std::string::npos) << gpu->solver().info().device;
-    for (int checkpoint : {10, 40}) {
-        ASSERT_TRUE(gpu->step(checkpoint - static_cast<int>(gpu->frame())).ok());
-        ASSERT_TRUE(cpu->step(checkpoint - static_cast<int>(cpu->frame())).ok());
-        EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << GetParam() << " frame " << checkpoint;
+    for (SolveMode mode : {SolveMode::Hybrid, SolveMode::Tiled}) {
+        auto gpu = make_sim(model, "cuda", mode, p);
+        auto cpu = make_sim(model, "serial", mode, p);
+        ASSERT_TRUE(gpu && cpu);
+        // graph-pdl runs as the plain graph before sm_90; auto picks one of the two graphs here.
+        const std::string v = GetParam();
+        const std::string expect = v == "auto" || v == "graph-pdl" ? "(graph" : "(" + v + ")";
+        EXPECT_NE(gpu->solver().info().device.find(expect), std::string::npos) << gpu->solver().info().device;
+        for (int checkpoint : {10, 40}) {
+            ASSERT_TRUE(gpu->step(checkpoint - static_cast<int>(gpu->frame())).ok());
+            ASSERT_TRUE(cpu->step(checkpoint - static_cast<int>(cpu->frame())).ok());
+            EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << GetParam() << " " << to_string(mode) << " frame " << checkpoint;
+        }
     }
 }
 
@@ -108,16 +110,18 @@ TEST_P(CudaContactsSwitch, FoldedAndCopiedClothsMatchSerial) {
     d.copies.count = 2;
     Result<ClothModel> model = build_cloth(d);
     ASSERT_TRUE(model.ok()) << model.error();
-    auto gpu = make_sim(model.value(), "cuda", SolveMode::Hybrid, d.params);
-    auto cpu = make_sim(model.value(), "serial", SolveMode::Hybrid, d.params);
-    ASSERT_TRUE(gpu && cpu);
-    EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << "start";
-    ASSERT_TRUE(gpu->step(40).ok());
-    ASSERT_TRUE(cpu->step(40).ok());
-    EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << GetParam();
-    gpu->reset();
-    cpu->reset();
-    EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << "after reset";
+    for (SolveMode mode : {SolveMode::Hybrid, SolveMode::Tiled}) {
+        auto gpu = make_sim(model.value(), "cuda", mode, d.params);
+        auto cpu = make_sim(model.value(), "serial", mode, d.params);
+        ASSERT_TRUE(gpu && cpu);
+        EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << "start";
+        ASSERT_TRUE(gpu->step(40).ok());
+        ASSERT_TRUE(cpu->step(40).ok());
+        EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << GetParam() << " " << to_string(mode);
+        gpu->reset();
+        cpu->reset();
+        EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << "after reset";
+    }
 }
 
 TEST(CudaContactLists, OverflowingListsMatchSerial) {

@@ -38,7 +38,7 @@ void expect_same(Simulation& gpu, Simulation& cpu, const std::string& what) {
 #endif
 }
 
-const SolveMode kModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
+const std::vector<SolveMode>& kModes = solve_modes();
 
 TEST(CudaMeshes, EveryAssetMeshEveryModeMatchesSerial) {
     DRAPE_REQUIRE_CUDA();
@@ -90,6 +90,8 @@ void interact(Simulation& s) {
     s.release();
     s.set_pinned(0, false);
     s.set_mode(SolveMode::Jacobi);
+    ASSERT_TRUE(s.step(5).ok());
+    s.set_mode(SolveMode::Tiled);
     ASSERT_TRUE(s.step(5).ok());
     s.set_mode(SolveMode::Hybrid);
     ASSERT_TRUE(s.step(5).ok());

@@ -26,7 +26,7 @@ bool have_device(std::string* why) {
 
 namespace {
 
-const SolveMode kModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
+const std::vector<SolveMode>& kModes = solve_modes();
 const char* const kVariants[] = {"launch", "graph", "graph-pdl", "auto"};
 
 using Combo = std::tuple<SolveMode, const char*>;
@@ -117,7 +117,7 @@ TEST(CudaSolver, ModeSwitchMidRunMatchesSerial) {
     auto gpu = make_sim(model, "cuda", SolveMode::Coloring);
     auto cpu = make_sim(model, "serial", SolveMode::Coloring);
     ASSERT_TRUE(gpu && cpu);
-    for (SolveMode m : {SolveMode::Jacobi, SolveMode::SeedSplit, SolveMode::Hybrid}) {
+    for (SolveMode m : {SolveMode::Jacobi, SolveMode::Tiled, SolveMode::SeedSplit, SolveMode::Hybrid}) {
         ASSERT_TRUE(gpu->step(4).ok());
         ASSERT_TRUE(cpu->step(4).ok());
         gpu->set_mode(m);
@@ -171,6 +171,37 @@ TEST(CudaSolver, LargerClothsMatchSerial) {
                 EXPECT_EQ(state_hash(gpu->positions()), state_hash(cpu->positions())) << n << " " << variant;
 #endif
                 EXPECT_LT(max_abs_diff(gpu->positions(), cpu->positions()), 1e-4) << n << " " << variant;
+            }
+        }
+    }
+}
+
+// Tiled passes of every tile size, on a grid (tiles of one block up to 64 x 64 particles) and
+// on a mesh with a dense patch (cells split to fit): the fused integration and the shifted
+// tiling give serial's bits in every variant.
+TEST(CudaSolver, TiledMatchesSerialForEveryTileSize) {
+    DRAPE_REQUIRE_CUDA();
+    ClothModel dense = contact_scene(90, Pins::TopCorners);
+    for (Vec3& x : dense.positions)  // a corner squeezed: its cells hold too many particles
+        if (x.x < 0.0f && x.z < 0.0f) x = Vec3{0.25f * x.x, x.y, 0.25f * x.z};
+    const ClothModel grid = contact_scene(130, Pins::TopCorners);
+    for (const ClothModel* model : {static_cast<const ClothModel*>(&dense), &grid}) {
+        const ClothModel& m = *model;
+        for (int tile : {kMinTileSize, 7, 16, 33, kMaxTileSize}) {
+            auto cpu = make_sim(m, "serial", SolveMode::Tiled, SimParams{}, tile);
+            ASSERT_TRUE(cpu);
+            ASSERT_TRUE(cpu->step(10).ok());
+            for (const char* variant : {"launch", "graph", "graph-pdl"}) {
+                select_variant(variant);
+                auto gpu = make_sim(m, "cuda", SolveMode::Tiled, SimParams{}, tile);
+                ASSERT_TRUE(gpu);
+                ASSERT_TRUE(gpu->step(10).ok());
+                const std::string what = m.name + " tile " + std::to_string(tile) + " " + variant;
+#if !defined(DRAPE_CUDA_FMAD)
+                EXPECT_EQ(state_hash(gpu->positions()), state_hash(cpu->positions())) << what;
+                EXPECT_EQ(state_hash(gpu->state().v), state_hash(cpu->state().v)) << what;
+#endif
+                EXPECT_LT(max_abs_diff(gpu->positions(), cpu->positions()), 1e-4) << what;
             }
         }
     }

@@ -49,10 +49,10 @@ inline std::string assets_dir() {
     return env != nullptr && *env != '\0' ? std::string(env) : std::string(DRAPE_TEST_ASSETS_DIR);
 }
 
-/// Creates a simulation or fails the test.
+/// Creates a simulation or fails the test (tile_size 0: the default).
 inline std::unique_ptr<Simulation> make_sim(const ClothModel& model, const std::string& backend, SolveMode mode,
-                                            const SimParams& params = SimParams{}) {
-    auto r = Simulation::create(model, params, backend, mode);
+                                            const SimParams& params = SimParams{}, int tile_size = 0) {
+    auto r = Simulation::create(model, params, backend, mode, SolverOptions{}, -1.0f, tile_size);
     EXPECT_TRUE(r.ok()) << backend << ": " << r.error();
     if (!r.ok()) return nullptr;
     return r.take();

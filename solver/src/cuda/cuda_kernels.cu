@@ -1,5 +1,6 @@
 // Per-stage kernels: one thread per particle or per constraint, one launch per stage.
 #include "cuda/cuda_kernels.h"
+#include "cuda/cuda_launch.cuh"
 #include "cuda/cuda_ops.cuh"
 #include "cuda/cuda_util.h"
 
@@ -9,35 +10,11 @@ namespace {
 
 int blocks_for(int n) { return (n + kBlock - 1) / kBlock; }
 
-// Programmatic dependent launch (sm_90): a kernel lets the next one start launching at once,
-// reads what no earlier kernel writes (constraints), then waits for the previous grid to
-// finish before touching particles. Both are no-ops in a launch without the attribute.
-__device__ __forceinline__ void pdl_launch_dependents() {
-#if defined(__CUDA_ARCH__) && __CUDA_ARCH__ >= 900
-    asm volatile("griddepcontrol.launch_dependents;" ::: "memory");
-#endif
-}
-__device__ __forceinline__ void pdl_wait() {
-#if defined(__CUDA_ARCH__) && __CUDA_ARCH__ >= 900
-    asm volatile("griddepcontrol.wait;" ::: "memory");
-#endif
-}
-
 // Launches `kernel` on `blocks` x kBlock threads, as a programmatic dependent launch if `pdl`.
 template <class... Params, class... Args>
 void launch(void (*kernel)(Params...), int blocks, bool pdl, cudaStream_t stream, const char* name,
             Args... args) {
-    cudaLaunchConfig_t cfg{};
-    cfg.gridDim = dim3(blocks);
-    cfg.blockDim = dim3(kBlock);
-    cfg.stream = stream;
-    cudaLaunchAttribute attr{};
-    attr.id = cudaLaunchAttributeProgrammaticStreamSerialization;
-    attr.val.programmaticStreamSerializationAllowed = 1;
-    cfg.attrs = pdl ? &attr : nullptr;
-    cfg.numAttrs = pdl ? 1 : 0;
-    check(cudaLaunchKernelEx(&cfg, kernel, args...), name, __FILE__, __LINE__);
-    check(cudaGetLastError(), name, __FILE__, __LINE__);
+    launch_kernel(kernel, blocks, kBlock, 0, pdl, stream, name, args...);
 }
 
 __global__ void __launch_bounds__(kBlock) k_integrate(DeviceView d, SubstepConsts c, int fold) {

@@ -124,7 +124,9 @@ void CudaSolver::set_plan(const PassPlan& plan) {
     bind();
     graph_.reset();
     nc_ = static_cast<int>(plan.constraints.size());
-    cons_.upload(plan.constraints);
+    std::vector<DistanceConstraint> cons = plan.constraints;
+    tilings_.load(plan, np_, &cons);  // tiled passes' constraints name tile-local particles
+    cons_.upload(cons);
     passes_ = plan.passes;
     adj_offsets_.clear();
     adj_entries_.clear();
@@ -140,7 +142,10 @@ void CudaSolver::set_plan(const PassPlan& plan) {
     for (const Pass& p : passes_) {
         if (p.begin < 0 || p.end > nc_ || p.begin > p.end)
             throw std::invalid_argument("cuda solver: pass range outside the plan");
-        if (!p.independent) {
+        if (p.tiled()) {
+            if (p.tiling >= static_cast<int>(plan.tilings.size()))
+                throw std::invalid_argument("cuda solver: tiled pass without tiling");
+        } else if (!p.independent) {
             if (p.adjacency < 0 || p.adjacency >= static_cast<int>(adj_offsets_.size()))
                 throw std::invalid_argument("cuda solver: Jacobi pass without adjacency");
             any_jacobi = true;
@@ -161,7 +166,8 @@ void CudaSolver::set_params(const SimParams& params) {
 
 // One frame: per substep integrate (finishing the previous substep's velocity first), then
 // the plan's passes; the frame's last velocity is finished with the normals, so every frame
-// ends with a complete state. With `timed`, CUDA events mark the stage boundaries.
+// ends with a complete state. A first pass tiled over every particle integrates its tiles
+// itself. With `timed`, CUDA events mark the stage boundaries.
 void CudaSolver::enqueue_frame(bool timed, bool pdl) {
     const DeviceView d = view();
     cudaStream_t st = stream_.get();
@@ -175,11 +181,17 @@ void CudaSolver::enqueue_frame(bool timed, bool pdl) {
         event_stage_[next++] = s;
         current = s;
     };
+    const bool fused = !passes_.empty() && passes_[0].tiled() && tilings_.covers_all(passes_[0].tiling);
     for (int s = 0; s < params_.substeps; ++s) {
-        mark(Stage::Integrate);
-        launch_integrate(d, consts_, s > 0, st, pdl);
+        if (!fused) {
+            mark(Stage::Integrate);
+            launch_integrate(d, consts_, s > 0, st, pdl);
+        }
         for (const Pass& p : passes_) {
-            if (p.independent) {
+            if (p.tiled()) {
+                mark(Stage::SolveColored);
+                tilings_.enqueue(p.tiling, d, consts_, fused && &p == &passes_[0], s > 0, st, pdl);
+            } else if (p.independent) {
                 mark(Stage::SolveColored);
                 launch_independent(d, consts_, p.begin, p.end, st, pdl);
             } else {

@@ -8,6 +8,7 @@
 
 #include "cuda/cuda_kernels.h"
 #include "cuda/cuda_self_collision.h"
+#include "cuda/cuda_tiled.h"
 #include "cuda/cuda_util.h"
 #include "drape/solver.h"
 
@@ -104,6 +105,7 @@ private:
     std::vector<Triangle> host_tris_;  // for normals of state set from the host
     DeviceBuffer<int32_t> vt_offsets_, vt_entries_;
     std::vector<DeviceBuffer<int32_t>> adj_offsets_, adj_entries_;
+    CudaTilings tilings_;  // the plan's tiled passes
     mutable DeviceBuffer<int> flag_;
 
     GraphExec graph_;  // one frame, captured at the first step after load / set_plan / set_params
