@@ -99,13 +99,13 @@ TEST(CpuBackends, MeshWithJacobiTailSameBits) {
 }
 
 TEST(CpuBackends, TiledAloneAndAfterHubsSameBits) {
-    // A cloth of one small tile: its tiled pass (integrating) runs on one thread alone.
+    // A cloth of one small tile: its tiled pass runs on one thread alone.
     const ClothModel small = test::grid(9, 7, 2.05f);
     const PassPlan plan = make_plan(small, color_constraints(small), SolveMode::Tiled, 0.0f);
     ASSERT_TRUE(plan.passes.front().tiled());
     ASSERT_LT(plan.passes.front().size(), kSerialPassMax);
     check_all_paths(small, SolveMode::Tiled);
-    // Hubs: the Jacobi pass comes first, so the tiles do not integrate.
+    // Hubs: the Jacobi pass comes first.
     auto m = load_obj_cloth(std::string(DRAPE_ASSETS_DIR) + "/meshes/stress/hub1000.obj", MeshOptions{});
     ASSERT_TRUE(m.ok()) << m.error();
     const PassPlan hubs = make_plan(m.value(), color_constraints(m.value()), SolveMode::Tiled, 0.0f);

@@ -454,16 +454,16 @@ TEST(CpuKernels, JacobiScenesCoverEveryCase) {
     EXPECT_GT(empty, 0);
 }
 
-// A tiled pass of a jittered grid with pins and coincident pairs: solve_tiled over all tiles,
-// over the tiles one at a time last to first (as threads in any order would), and
-// integrate_tiled against the integration then the serial loop over the pass's constraints.
+// A tiled pass of a grid with pins and coincident pairs: solve_tiled over all tiles and over
+// the tiles one at a time last to first (as threads in any order would) against the serial
+// loop over the pass's constraints.
 TEST(CpuKernels, TiledPassMatchesTheSerialLoopInAnyTileOrder) {
     GridSpec g;
     g.nx = 37;
     g.ny = 29;
     ClothModel m = build_grid(g).take();
     const PassPlan plan = make_plan(m, color_constraints(m), SolveMode::Tiled, 0.0f, 8);
-    ASSERT_TRUE(plan.passes.at(0).tiled());
+    ASSERT_EQ(plan.passes.size(), 3u);
     std::vector<int32_t> a, b;
     std::vector<float> rest, alpha;
     const SubstepConsts c = jacobi_consts();
@@ -475,29 +475,20 @@ TEST(CpuKernels, TiledPassMatchesTheSerialLoopInAnyTileOrder) {
     }
     const cpu::ConstraintArrays k{a.data(), b.data(), rest.data(), alpha.data()};
     for_each_target([&] {
-        for (int p = 0; p < 2; ++p) {
+        for (int p = 0; p < 3; ++p) {
             const Pass& pass = plan.passes.at(p);
+            ASSERT_TRUE(pass.tiled());
             const Tiling& t = plan.tilings[pass.tiling];
             const cpu::TileArrays ta{t.tile_segments.data(), t.segment_begin.data(), t.particles.offsets.data(),
                                      t.particles.entries.data()};
             Particles ref = scene_particles(m.num_particles(), 5 + p);
             for (int i = 0; i + 1 < m.num_particles(); i += 23) ref.x[i + 1] = ref.x[i];  // coincident
             ref.pack();
-            Particles in_order = ref, reversed = ref, fused = ref;
-            if (p == 0)
-                for (int i = 0; i < m.num_particles(); ++i) integrate_particle(c, ref.w[i], ref.x[i], ref.v[i], ref.prev[i]);
+            Particles in_order = ref, reversed = ref;
             for (int q = pass.begin; q < pass.end; ++q) {
                 const Vec3 gq = distance_correction(ref.x[a[q]], ref.x[b[q]], ref.w[a[q]], ref.w[b[q]], rest[q], alpha[q]);
                 ref.x[a[q]] += ref.w[a[q]] * gq;
                 ref.x[b[q]] -= ref.w[b[q]] * gq;
-            }
-            if (p == 0) {  // the first tiling holds every particle: its pass may integrate
-                cpu::integrate_tiled(c, fused.arrays(), false, k, ta, 0, t.num_tiles());
-                EXPECT_TRUE(same_bits(fused.unpacked(), ref.x)) << "integrate_tiled";
-                EXPECT_TRUE(same_bits(Particles::unpack(fused.p4), ref.prev)) << "integrate_tiled prev";
-                EXPECT_TRUE(same_bits(Particles::unpack(fused.v4), ref.v)) << "integrate_tiled v";
-                cpu::integrate(c, in_order.arrays(), 0, m.num_particles(), false);
-                cpu::integrate(c, reversed.arrays(), 0, m.num_particles(), false);
             }
             cpu::solve_tiled(k, ta, in_order.xw.data(), 0, t.num_tiles());
             for (int tile = t.num_tiles() - 1; tile >= 0; --tile) cpu::solve_tiled(k, ta, reversed.xw.data(), tile, tile + 1);

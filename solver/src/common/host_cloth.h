@@ -53,10 +53,6 @@ struct HostCloth {
         const Tiling& t = plan.tilings[i];
         return {t.tile_segments.data(), t.segment_begin.data(), t.particles.offsets.data(), t.particles.entries.data()};
     }
-    /// The first pass is tiled over every particle: it integrates its tiles itself.
-    bool integrates_in_tiles() const {
-        return !plan.passes.empty() && plan.passes[0].tiled() && plan.tilings[plan.passes[0].tiling].covers_all;
-    }
     /// Takes the model's topology and initial state.
     void load(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params);
     /// Replaces the plan.

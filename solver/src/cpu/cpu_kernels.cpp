@@ -230,20 +230,6 @@ void SolveTiled(const ConstraintArrays& k, const TileArrays& t, float* xw, int f
             SolveColored(k, xw, t.segment_begin[s], t.segment_begin[s + 1]);
 }
 
-void IntegrateTiled(const SubstepConsts& c, const ParticleArrays& p, bool fold_velocity, const ConstraintArrays& k,
-                    const TileArrays& t, int first, int last) {
-    for (int tile = first; tile < last; ++tile) {
-        const int end = t.part_offsets[tile + 1];
-        for (int e = t.part_offsets[tile]; e < end;) {  // runs of consecutive particles
-            int r = e + 1;
-            while (r < end && t.parts[r] == t.parts[r - 1] + 1) ++r;
-            Integrate(c, p, t.parts[e], t.parts[r - 1] + 1, fold_velocity);
-            e = r;
-        }
-        SolveTiled(k, t, p.xw, tile, tile + 1);
-    }
-}
-
 int Lanes() { return static_cast<int>(hn::Lanes(DF())); }
 
 }  // namespace HWY_NAMESPACE
@@ -257,7 +243,6 @@ HWY_EXPORT(Integrate);
 HWY_EXPORT(Velocity);
 HWY_EXPORT(SolveColored);
 HWY_EXPORT(SolveTiled);
-HWY_EXPORT(IntegrateTiled);
 HWY_EXPORT(Lanes);
 
 void integrate(const SubstepConsts& c, const ParticleArrays& p, int begin, int end, bool fold_velocity) {
@@ -274,11 +259,6 @@ void solve_colored(const ConstraintArrays& k, float* xw, int begin, int end) {
 
 void solve_tiled(const ConstraintArrays& k, const TileArrays& t, float* xw, int first, int last) {
     HWY_DYNAMIC_DISPATCH(SolveTiled)(k, t, xw, first, last);
-}
-
-void integrate_tiled(const SubstepConsts& c, const ParticleArrays& p, bool fold_velocity, const ConstraintArrays& k,
-                     const TileArrays& t, int first, int last) {
-    HWY_DYNAMIC_DISPATCH(IntegrateTiled)(c, p, fold_velocity, k, t, first, last);
 }
 
 int simd_lanes() { return HWY_DYNAMIC_DISPATCH(Lanes)(); }

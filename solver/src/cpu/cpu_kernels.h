@@ -69,12 +69,6 @@ struct TileArrays {
 /// threads gives the bits of one thread doing them all in order.
 void solve_tiled(const ConstraintArrays& k, const TileArrays& t, float* xw, int first, int last);
 
-/// As solve_tiled, but each tile first integrates its particles (as integrate() does, run by
-/// run of consecutive indices), while they are in cache. Only for a tiling that holds every
-/// particle once (Tiling::covers_all) and comes first after the integration it replaces.
-void integrate_tiled(const SubstepConsts& c, const ParticleArrays& p, bool fold_velocity, const ConstraintArrays& k,
-                     const TileArrays& t, int first, int last);
-
 /// Particles per block of JacobiRows (every vector width here divides it).
 constexpr int kJacobiBlock = 16;
 

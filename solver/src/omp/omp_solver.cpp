@@ -133,22 +133,16 @@ private:
             const bool master = t == 0;
             const cpu::ParticleArrays p = cloth_.particles();
             const Range mine = share(0, n, t, count, lanes);
-            const bool fused = cloth_.integrates_in_tiles();  // the first pass integrates
             for (int s = first; s < end; ++s) {
-                if (!fused) {
-                    cpu::integrate(cloth_.consts, p, mine.begin, mine.end, s > 0);
+                cpu::integrate(cloth_.consts, p, mine.begin, mine.end, s > 0);
 #pragma omp barrier
-                }
                 if (master) clock.mark(times_, Stage::Integrate);
                 for (const Segment& seg : segments_) {
-                    // fold >= 0: the first pass integrates (1: folding the last substep's end)
-                    const int fold = fused && seg.first == 0 ? (s > 0 ? 1 : 0) : -1;
                     if (seg.alone) {
                         if (master)
-                            for (int q = seg.first; q < seg.last; ++q)
-                                solve_alone(cloth_.plan.passes[q], q == 0 ? fold : -1, clock);
+                            for (int q = seg.first; q < seg.last; ++q) solve_alone(cloth_.plan.passes[q], clock);
                     } else {
-                        solve_shared(cloth_.plan.passes[seg.first], t, count, lanes, fold);
+                        solve_shared(cloth_.plan.passes[seg.first], t, count, lanes);
                     }
 #pragma omp barrier
                     if (master && !seg.alone)
@@ -174,15 +168,11 @@ private:
     }
 
     // A pass on one thread (the others wait at the barrier after its segment).
-    // `fold` as solve_shared's.
-    void solve_alone(const Pass& pass, int fold, StageClock& clock) {
+    void solve_alone(const Pass& pass, StageClock& clock) {
         const cpu::ParticleArrays p = cloth_.particles();
         if (pass.tiled()) {
-            const int tiles = cloth_.plan.tilings[pass.tiling].num_tiles();
-            if (fold >= 0)
-                cpu::integrate_tiled(cloth_.consts, p, fold > 0, cloth_.constraints(), cloth_.tiles(pass.tiling), 0, tiles);
-            else
-                cpu::solve_tiled(cloth_.constraints(), cloth_.tiles(pass.tiling), p.xw, 0, tiles);
+            cpu::solve_tiled(cloth_.constraints(), cloth_.tiles(pass.tiling), p.xw, 0,
+                             cloth_.plan.tilings[pass.tiling].num_tiles());
             clock.mark(times_, Stage::SolveColored);
         } else if (pass.independent) {
             cpu::solve_colored(cloth_.constraints(), p.xw, pass.begin, pass.end);
@@ -194,19 +184,14 @@ private:
     }
 
     // A pass shared by all threads (thread t of count); the caller's barrier ends it. A tiled
-    // pass splits its tiles into ranges (integrating them first when `fold` >= 0: 1 = folding
-    // the previous substep's velocity). A Jacobi pass splits its particles into ranges of
+    // pass splits its tiles into ranges. A Jacobi pass splits its particles into ranges of
     // whole blocks: first every thread's strips (blocks whose partners may be another
     // thread's), then each range in one sweep.
-    void solve_shared(const Pass& pass, int t, int count, int lanes, int fold) {
+    void solve_shared(const Pass& pass, int t, int count, int lanes) {
         const cpu::ParticleArrays p = cloth_.particles();
         if (pass.tiled()) {
             const Range tiles = share(0, cloth_.plan.tilings[pass.tiling].num_tiles(), t, count, 1);
-            if (fold >= 0)
-                cpu::integrate_tiled(cloth_.consts, p, fold > 0, cloth_.constraints(), cloth_.tiles(pass.tiling),
-                                     tiles.begin, tiles.end);
-            else
-                cpu::solve_tiled(cloth_.constraints(), cloth_.tiles(pass.tiling), p.xw, tiles.begin, tiles.end);
+            cpu::solve_tiled(cloth_.constraints(), cloth_.tiles(pass.tiling), p.xw, tiles.begin, tiles.end);
             return;
         }
         const Range r = share(pass.begin, pass.end, t, count, lanes);

@@ -132,18 +132,13 @@ private:
         const cpu::ParticleArrays p = cloth_.particles();
         const cpu::ConstraintArrays k = cloth_.constraints();
         const SubstepConsts& c = cloth_.consts;
-        const bool fused = cloth_.integrates_in_tiles();
         for (int f = 0; f < frames; ++f) {
             for (int s = 0; s < cloth_.params.substeps; ++s) {
-                if (!fused) cpu::integrate(c, p, 0, n, s > 0);
+                cpu::integrate(c, p, 0, n, s > 0);
                 clock.mark(times_, Stage::Integrate);
                 for (const Pass& pass : cloth_.plan.passes) {
                     if (pass.tiled()) {
-                        const int tiles = cloth_.plan.tilings[pass.tiling].num_tiles();
-                        if (fused && &pass == &cloth_.plan.passes[0])
-                            cpu::integrate_tiled(c, p, s > 0, k, cloth_.tiles(pass.tiling), 0, tiles);
-                        else
-                            cpu::solve_tiled(k, cloth_.tiles(pass.tiling), p.xw, 0, tiles);
+                        cpu::solve_tiled(k, cloth_.tiles(pass.tiling), p.xw, 0, cloth_.plan.tilings[pass.tiling].num_tiles());
                         clock.mark(times_, Stage::SolveColored);
                     } else if (pass.independent) {
                         cpu::solve_colored(k, p.xw, pass.begin, pass.end);
