@@ -164,11 +164,13 @@ ConstraintSet color_of(Particles& s, unsigned seed) {
 
 TEST(CpuKernels, ColoredPassMatchesTheSerialLoop) {
     for_each_target([&] {
-        for (int begin : {0, 5}) {
+        // Every length of a range's last vector (tails padded with copies of their last lane).
+        std::vector<std::pair<int, int>> ranges = {{0, 200}, {5, 195}};
+        for (int len = 1; len <= 2 * cpu::simd_lanes() + 1; ++len) ranges.push_back({3, 3 + len});
+        for (auto [begin, end] : ranges) {
             Particles ref = scene_particles(401, 11);
             const ConstraintSet k = color_of(ref, 3);
             Particles got = ref;
-            const int end = static_cast<int>(k.a.size()) - begin;
             for (int c = begin; c < end; ++c) {
                 const int a = k.a[c], b = k.b[c];
                 const Vec3 g = distance_correction(ref.x[a], ref.x[b], ref.w[a], ref.w[b], k.rest[c], k.alpha[c]);
@@ -176,7 +178,7 @@ TEST(CpuKernels, ColoredPassMatchesTheSerialLoop) {
                 ref.x[b] -= ref.w[b] * g;
             }
             cpu::solve_colored(k.arrays(), got.xw.data(), begin, end);
-            EXPECT_TRUE(same_bits(got.unpacked(), ref.x)) << "begin " << begin;
+            EXPECT_TRUE(same_bits(got.unpacked(), ref.x)) << "begin " << begin << " end " << end;
             for (size_t i = 0; i < ref.w.size(); ++i) EXPECT_EQ(got.xw[4 * i + 3], ref.w[i]);  // w untouched
         }
     });

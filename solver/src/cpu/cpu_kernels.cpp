@@ -195,6 +195,20 @@ HWY_INLINE Vec3 correction_one(const ConstraintArrays& k, const float* xw, int c
                                k.alpha[c]);
 }
 
+#if DRAPE_BLOCKS
+// One vector of constraints a[0..n), b, rest, alpha (of one color).
+HWY_INLINE void colored_lanes(DF d, const int32_t* a, const int32_t* b, const float* rest, const float* alpha,
+                              float* xw) {
+    V3 xa, xb;
+    VF wa, wb;
+    load_particles(d, xw, a, xa, wa);
+    load_particles(d, xw, b, xb, wb);
+    const V3 g = correction_lanes(d, xa, xb, wa, wb, hn::LoadU(d, rest), hn::LoadU(d, alpha));
+    store_particles(d, add(xa, mul(g, wa)), wa, xw, a);
+    store_particles(d, sub(xb, mul(g, wb)), wb, xw, b);
+}
+#endif
+
 void SolveColored(const ConstraintArrays& k, float* xw, int begin, int end) {
     int c = begin;
     // The lanes of one vector belong to one color, so their particles are distinct: loading
@@ -202,14 +216,24 @@ void SolveColored(const ConstraintArrays& k, float* xw, int begin, int end) {
 #if DRAPE_BLOCKS
     const DF d;
     const int n = static_cast<int>(hn::Lanes(d));
-    for (; c + n <= end; c += n) {
-        V3 xa, xb;
-        VF wa, wb;
-        load_particles(d, xw, k.a + c, xa, wa);
-        load_particles(d, xw, k.b + c, xb, wb);
-        const V3 g = correction_lanes(d, xa, xb, wa, wb, hn::LoadU(d, k.rest + c), hn::LoadU(d, k.alpha + c));
-        store_particles(d, add(xa, mul(g, wa)), wa, xw, k.a + c);
-        store_particles(d, sub(xb, mul(g, wb)), wb, xw, k.b + c);
+    for (; c + n <= end; c += n) colored_lanes(d, k.a + c, k.b + c, k.rest + c, k.alpha + c, xw);
+    // A tail of a quarter vector or more: one vector, its empty lanes copies of the last
+    // constraint. A copy loads the same positions, computes the same move and stores the same
+    // floats as the lane it copies, so the result is that of each constraint solved once.
+    // (Tiled passes end a range per tile color, so tails are frequent there.)
+    if (4 * (end - c) >= n) {
+        constexpr size_t kLanes = hn::MaxLanes(DF());
+        HWY_ALIGN int32_t a[kLanes], b[kLanes];
+        HWY_ALIGN float rest[kLanes], alpha[kLanes];
+        for (int i = 0; i < n; ++i) {
+            const int q = std::min(c + i, end - 1);
+            a[i] = k.a[q];
+            b[i] = k.b[q];
+            rest[i] = k.rest[q];
+            alpha[i] = k.alpha[q];
+        }
+        colored_lanes(d, a, b, rest, alpha, xw);
+        c = end;
     }
 #endif
     for (; c < end; ++c) {
