@@ -22,9 +22,7 @@ struct DeviceView {
     Vec3* normals = nullptr;  ///< vertex normals of the last frame
     JacobiTerm* g = nullptr;  ///< Jacobi terms per plan constraint
     float* rate = nullptr;    ///< Jacobi rates per particle
-    /// Constraints in plan order; in a tiled pass a and b are places in the tile's particle
-    /// list (cuda_tiled.h).
-    const DistanceConstraint* cons = nullptr;
+    const DistanceConstraint* cons = nullptr;  ///< constraints in plan order
     const Triangle* tris = nullptr;            ///< triangles
     const int32_t* vt_offsets = nullptr;       ///< vertex -> triangles CSR offsets
     const int32_t* vt_entries = nullptr;       ///< vertex -> triangles CSR entries (ascending)

@@ -124,9 +124,8 @@ void CudaSolver::set_plan(const PassPlan& plan) {
     bind();
     graph_.reset();
     nc_ = static_cast<int>(plan.constraints.size());
-    std::vector<DistanceConstraint> cons = plan.constraints;
-    tilings_.load(plan, np_, &cons);  // tiled passes' constraints name tile-local particles
-    cons_.upload(cons);
+    cons_.upload(plan.constraints);
+    tilings_.load(plan, np_);
     passes_ = plan.passes;
     adj_offsets_.clear();
     adj_entries_.clear();

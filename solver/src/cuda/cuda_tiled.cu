@@ -1,6 +1,7 @@
 #include "cuda/cuda_tiled.h"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -12,8 +13,21 @@ namespace drape {
 namespace cuda {
 namespace {
 
+static_assert(kMaxTileParticles <= 4096, "a TileConstraint holds 12-bit places in a tile");
+
+// A TileConstraint as a DistanceConstraint over the tile's particle list.
+__device__ __forceinline__ DistanceConstraint load_tile_constraint(const TileConstraint* cons, int k) {
+    const uint2 raw = __ldg(cons + k);
+    DistanceConstraint c;
+    c.a = static_cast<int32_t>(raw.x & 0xfffu);
+    c.b = static_cast<int32_t>((raw.x >> 12) & 0xfffu);
+    c.type = static_cast<ConstraintType>(raw.x >> 24);
+    c.rest = __uint_as_float(raw.y);
+    return c;
+}
+
 // One tile per block: positions to shared memory (integrated first with kIntegrate), the
-// tile's colors in order, positions back. d.cons holds the tile-local particle indices.
+// tile's classes in order, positions back.
 template <bool kIntegrate>
 __global__ void k_tiled(DeviceView d, SubstepConsts c, TilingView t, int fold) {
     extern __shared__ float4 sx[];
@@ -27,7 +41,7 @@ __global__ void k_tiled(DeviceView d, SubstepConsts c, TilingView t, int fold) {
     // The first color's constraint, loaded before the wait: constraints never change.
     int k = seg[0] + static_cast<int>(threadIdx.x);
     DistanceConstraint next{};
-    if (ns > 0 && k < seg[1]) next = load_constraint(d.cons, k);
+    if (ns > 0 && k < seg[1]) next = load_tile_constraint(t.cons, k - t.first);
     pdl_wait();
     for (int i = threadIdx.x; i < np; i += blockDim.x) {
         const int g = t.parts[p0 + i];
@@ -48,12 +62,12 @@ __global__ void k_tiled(DeviceView d, SubstepConsts c, TilingView t, int fold) {
         const int first = k, end = seg[s + 1];
         if (s + 1 < ns) {  // the next color's first constraint, while this one solves
             k = end + static_cast<int>(threadIdx.x);
-            if (k < seg[s + 2]) next = load_constraint(d.cons, k);
+            if (k < seg[s + 2]) next = load_tile_constraint(t.cons, k - t.first);
         }
         if (first < end) {
             independent_at(c, cur, sx + cur.a, sx + cur.b);
             for (int kk = first + static_cast<int>(blockDim.x); kk < end; kk += blockDim.x) {
-                const DistanceConstraint con = load_constraint(d.cons, kk);
+                const DistanceConstraint con = load_tile_constraint(t.cons, kk - t.first);
                 independent_at(c, con, sx + con.a, sx + con.b);
             }
         }
@@ -62,10 +76,13 @@ __global__ void k_tiled(DeviceView d, SubstepConsts c, TilingView t, int fold) {
     for (int i = threadIdx.x; i < np; i += blockDim.x) d.x[t.parts[p0 + i]] = sx[i];
 }
 
-// The host side of one tiling: sizes checked, the constraints' particles made tile-local.
-TilingView localise(const Tiling& t, int np, std::vector<int>& slot, std::vector<DistanceConstraint>* cons) {
+// The host side of one tiling: sizes checked, its constraints packed with tile-local particles.
+TilingView localise(const PassPlan& plan, const Tiling& t, int np, std::vector<int>& slot,
+                    std::vector<TileConstraint>* cons) {
     TilingView v;
     v.tiles = t.num_tiles();
+    v.first = t.segment_begin.front();
+    cons->assign(static_cast<size_t>(t.segment_begin.back() - v.first), TileConstraint{});
     int threads = 32;
     for (int tile = 0; tile < v.tiles; ++tile) {
         const int p0 = t.particles.offsets[tile], p1 = t.particles.offsets[tile + 1];
@@ -81,11 +98,14 @@ TilingView localise(const Tiling& t, int np, std::vector<int>& slot, std::vector
         for (int s = t.tile_segments[tile]; s < t.tile_segments[tile + 1]; ++s) {
             threads = std::max(threads, t.segment_begin[s + 1] - t.segment_begin[s]);
             for (int i = t.segment_begin[s]; i < t.segment_begin[s + 1]; ++i) {
-                DistanceConstraint& c = (*cons)[i];
+                const DistanceConstraint& c = plan.constraints[i];
                 if (slot[c.a] < 0 || slot[c.b] < 0)
                     throw std::invalid_argument("cuda solver: a tiled constraint reaches outside its tile");
-                c.a = slot[c.a];
-                c.b = slot[c.b];
+                const uint32_t bits = static_cast<uint32_t>(slot[c.a]) | static_cast<uint32_t>(slot[c.b]) << 12 |
+                                      static_cast<uint32_t>(c.type) << 24;
+                uint32_t rest = 0;
+                std::memcpy(&rest, &c.rest, sizeof rest);
+                (*cons)[i - v.first] = make_uint2(bits, rest);
             }
         }
         for (int e = p0; e < p1; ++e) slot[t.particles.entries[e]] = -1;
@@ -97,14 +117,19 @@ TilingView localise(const Tiling& t, int np, std::vector<int>& slot, std::vector
 
 }  // namespace
 
-void CudaTilings::load(const PassPlan& plan, int np, std::vector<DistanceConstraint>* cons) {
+void CudaTilings::load(const PassPlan& plan, int np) {
     tilings_.clear();
     covers_all_.clear();
     std::vector<int> slot(static_cast<size_t>(np), -1);
+    std::vector<TileConstraint> cons;
     size_t most_bytes = 0;
     for (const Tiling& t : plan.tilings) {
+        if (t.num_segments() < 1 || t.segment_begin.front() < 0 ||
+            t.segment_begin.back() > static_cast<int>(plan.constraints.size()))
+            throw std::invalid_argument("cuda solver: a tiling outside the plan");
         Arrays a;
-        a.view = localise(t, np, slot, cons);
+        a.view = localise(plan, t, np, slot, &cons);
+        a.cons.upload(cons);
         a.tile_segments.upload(t.tile_segments);
         a.segment_begin.upload(t.segment_begin);
         a.part_offsets.upload(t.particles.offsets);
@@ -113,6 +138,7 @@ void CudaTilings::load(const PassPlan& plan, int np, std::vector<DistanceConstra
         a.view.segment_begin = a.segment_begin.get();
         a.view.part_offsets = a.part_offsets.get();
         a.view.parts = a.parts.get();
+        a.view.cons = a.cons.get();
         most_bytes = std::max(most_bytes, sizeof(float4) * static_cast<size_t>(a.view.max_particles));
         tilings_.push_back(std::move(a));
         covers_all_.push_back(t.covers_all);

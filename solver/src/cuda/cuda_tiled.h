@@ -20,12 +20,20 @@ namespace cuda {
 /// fewer than 64 per constraint type (tiling.h), so at most 3 x 64.
 constexpr int kMaxTileSegments = 3 * 64;
 
+/// A tiled pass's constraint in 8 bytes: x = a | b << 12 | type << 24, with a and b places in
+/// the tile's particle list (below kMaxTileParticles = 4096), y = the rest length's bits. Half
+/// the 16 bytes a constraint takes elsewhere: a tiled pass reads every constraint once and its
+/// particles from shared memory, so the constraints are most of what it moves.
+using TileConstraint = uint2;
+
 /// Device pointers of one tiling and its launch shape.
 struct TilingView {
     const int32_t* tile_segments = nullptr;  ///< per tile + 1: first segment
     const int32_t* segment_begin = nullptr;  ///< per segment + 1: first plan-order constraint
     const int32_t* part_offsets = nullptr;   ///< per tile + 1: first entry of parts
     const int32_t* parts = nullptr;          ///< the tiles' particles
+    const TileConstraint* cons = nullptr;    ///< the pass's constraints, from its first
+    int first = 0;                           ///< plan position of cons[0]
     int tiles = 0;                           ///< blocks
     int threads = 0;                         ///< threads per block: the largest color, rounded up
     int max_particles = 0;                   ///< largest tile (its positions in shared memory)
@@ -34,11 +42,11 @@ struct TilingView {
 /// The plan's tilings on the device.
 class CudaTilings {
 public:
-    /// Uploads the tilings of `plan` (np particles) and rewrites `cons` (the plan's constraints,
-    /// about to be uploaded) so that a tiled pass's constraints name their particles by their
-    /// place in their tile's list. Throws std::invalid_argument for a tiling the kernel cannot
-    /// run (a tile over kMaxTileParticles or kMaxTileSegments, a constraint outside its tile).
-    void load(const PassPlan& plan, int np, std::vector<DistanceConstraint>* cons);
+    /// Uploads the tilings of `plan` (np particles) and their passes' constraints as
+    /// TileConstraint. Throws std::invalid_argument for a tiling the kernel cannot run (a tile
+    /// over kMaxTileParticles particles or kMaxTileSegments classes, a constraint outside its
+    /// tile).
+    void load(const PassPlan& plan, int np);
     /// True when tiling `t` holds every particle (its pass may integrate).
     bool covers_all(int t) const { return covers_all_[t]; }
     /// Enqueues tiling `t`'s pass; with `integrate` its tiles integrate their particles first
@@ -49,6 +57,7 @@ public:
 private:
     struct Arrays {
         DeviceBuffer<int32_t> tile_segments, segment_begin, part_offsets, parts;
+        DeviceBuffer<TileConstraint> cons;
         TilingView view;
     };
     std::vector<Arrays> tilings_;
