@@ -18,10 +18,17 @@ namespace {
 
 constexpr int kBenchDefaultGrid = 100;  // never used: every bench scene names its size
 
+// Every mode, as --modes takes them.
+std::string every_mode() {
+    std::string out;
+    for (SolveMode m : solve_modes()) out += (out.empty() ? "" : ",") + std::string(to_string(m));
+    return out;
+}
+
 struct BenchOptions {
     SceneOptions scene;
     std::string backends = "omp,serial";
-    std::string modes = "jacobi,coloring,hybrid,seed";
+    std::string modes = every_mode();
     std::string grids = "100,200,500";
     std::string meshes;
     int warmup = 2;

@@ -73,7 +73,12 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
     json passes = json::array();
     int independent = 0;
     for (const Pass& p : plan.passes) {
-        passes.push_back({{"size", p.size()}, {"independent", p.independent}});
+        json pass = {{"size", p.size()}, {"independent", p.independent}};
+        if (p.tiled()) {  // tiles and the tiles' colors (segments) of a tiled pass
+            pass["tiles"] = plan.tilings[p.tiling].num_tiles();
+            pass["tile_colors"] = plan.tilings[p.tiling].num_segments();
+        }
+        passes.push_back(pass);
         independent += p.independent ? 1 : 0;
     }
     const double ms = median(frame_ms);
@@ -95,6 +100,7 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
         {"max_valence", sim.max_valence()},
         {"plan_colors", plan.num_colors},
         {"hybrid_fraction", sim.hybrid_fraction()},
+        {"tile_size", sim.tile_size()},
         {"passes", passes},
         {"independent_passes", independent},
         {"substeps", sim.params().substeps},

@@ -147,6 +147,7 @@ Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
     add("--dt", [v = to_float(o.dt)](SceneDesc& s) { s.params.frame_dt = v; });
     add("--jacobi-scale", [v = to_float(o.jacobi_scale)](SceneDesc& s) { s.params.jacobi_scale = v; });
     add("--hybrid-fraction", [v = to_float(o.hybrid_fraction)](SceneDesc& s) { s.solve.hybrid_fraction = v; });
+    add("--tile-size", [v = o.tile_size](SceneDesc& s) { s.solve.tile_size = v; });
     add("--no-sphere", [v = o.no_sphere](SceneDesc& s) { s.params.sphere = !v; });
     add_contact_settings(o, out);
     // Not in scene files: always the command line's.
@@ -220,6 +221,9 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
     cmd->add_option("--hybrid-fraction", o.hybrid_fraction,
                     "hybrid: colors holding at least this fraction of all constraints stay colored")
         ->capture_default_str();
+    add_int_option(cmd, "--tile-size", o.tile_size,
+                   "tiled: particles along a tile's side, " + std::to_string(kMinTileSize) + ".." +
+                       std::to_string(kMaxTileSize));
     cmd->add_flag("--no-sphere", o.no_sphere, "remove the sphere");
     cmd->add_option("--compliance", o.compliance, "XPBD compliance STRETCH,SHEAR,BENDING in m/N (0 = hard)")
         ->delimiter(',')

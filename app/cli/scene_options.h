@@ -37,6 +37,7 @@ struct SceneOptions {
     int threads = SolverOptions().threads;            ///< omp threads, 0 = all cores
     double jacobi_scale = SimParams().jacobi_scale;   ///< Jacobi relaxation omega
     double hybrid_fraction = SolveSetup().hybrid_fraction;  ///< hybrid threshold, [0, 1]
+    int tile_size = SolveSetup().tile_size;           ///< tiled: particles along a tile's side
     bool no_sphere = !SimParams().sphere;             ///< drop the sphere
     std::vector<float> compliance = default_compliance();  ///< m/N per ConstraintType
     double friction = SimParams().friction;           ///< contact friction, [0, 1]

@@ -53,7 +53,7 @@ python3 -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); ass
 # After contact (frame 30), on a mesh whose hybrid plan has a Jacobi tail: same hash for
 # serial and omp at 1 and 2 threads, and different hashes for different modes.
 hashes=""
-for m in jacobi coloring hybrid seed; do
+for m in jacobi coloring hybrid seed tiled; do
   hs=""
   for b in "serial --threads 1" "omp --threads 1" "omp --threads 2"; do
     hs="$hs $("$bin" run --mesh "$assets/meshes/square_jitter.obj" --frames 30 --mode $m --backend $b --json 2>/dev/null | python3 -c 'import json,sys; print(json.load(sys.stdin)["state_hash"])')"
@@ -62,7 +62,7 @@ for m in jacobi coloring hybrid seed; do
   [ $# -eq 3 ] && [ "$1" = "$2" ] && [ "$2" = "$3" ] && ok || bad "hash across backends/threads, mode $m:$hs"
   hashes="$hashes $1"
 done
-[ "$(echo $hashes | tr ' ' '\n' | sort -u | wc -l)" = 4 ] && ok || bad "modes should differ after contact:$hashes"
+[ "$(echo $hashes | tr ' ' '\n' | sort -u | wc -l)" = 5 ] && ok || bad "modes should differ after contact:$hashes"
 "$bin" run --grid 6 --spacing 0.02 --frames 1 --json 2>/dev/null | grep -q '"particles":49' && ok || bad "--spacing accepted"
 "$bin" bench --backends serial --modes jacobi --grids 4 --frames 3 --warmup 2 2>/dev/null | grep -q '"frames":3' && ok || bad "bench frames = timed frames"
 
@@ -107,6 +107,11 @@ expect_refused "bench bad mode" "foo" bench --modes jacobi,foo
 expect_refused "bench bad grid" "abc" bench --grids 10,abc --frames 1
 expect_refused "unknown command" "fly" fly
 expect_refused "hybrid fraction -1" "--hybrid-fraction" run --hybrid-fraction -1
+expect_refused "tile size below 4" "--tile-size" run --mode tiled --tile-size 3
+expect_refused "tile size above 64" "--tile-size" run --tile-size 65
+"$bin" run --grid 20 --mode tiled --tile-size 8 --frames 1 --backend serial --json 2>/dev/null |
+  python3 -c 'import json,sys; r=json.load(sys.stdin); t=[p for p in r["passes"] if "tiles" in p]; assert r["tile_size"]==8 and len(t)==3 and t[0]["tiles"]==9, r' \
+  && ok || bad "--tile-size 8: 3 tiled passes, 3 x 3 tiles"
 expect_refused "empty grid" "empty" run --grid ""
 expect_refused "empty mesh" "empty" run --mesh ""
 expect_refused "frames above the cap" "--frames" run --frames 2000000
