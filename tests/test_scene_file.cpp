@@ -41,6 +41,7 @@ SceneDesc unusual_scene() {
     s.solve.mode = SolveMode::Coloring;
     s.solve.backend = "serial";
     s.solve.hybrid_fraction = 0.05f;
+    s.solve.tile_size = 23;
     s.fold.folds = 3;
     s.fold.gap = 0.07f;
     s.copies.count = 2;
@@ -111,6 +112,7 @@ void expect_same(const SceneDesc& a, const SceneDesc& b) {
     EXPECT_EQ(a.solve.mode, b.solve.mode);
     EXPECT_EQ(a.solve.backend, b.solve.backend);
     EXPECT_EQ(a.solve.hybrid_fraction, b.solve.hybrid_fraction);
+    EXPECT_EQ(a.solve.tile_size, b.solve.tile_size);
     EXPECT_EQ(a.fold.folds, b.fold.folds);
     EXPECT_EQ(a.fold.gap, b.fold.gap);
     EXPECT_EQ(a.copies.count, b.copies.count);
@@ -240,6 +242,8 @@ TEST(SceneFile, BadInputNamesTheKey) {
     expect_refused("{\"solve\": {\"mode\": \"gauss\"}}", "solve.mode:");
     expect_refused("{\"solve\": {\"backend\": \"metal\"}}", "solve.backend: unknown backend 'metal'");
     expect_refused("{\"solve\": {\"hybrid_fraction\": 2}}", "solve.hybrid_fraction:");
+    expect_refused("{\"solve\": {\"tile_size\": 2}}", "solve.tile_size: the tile size must be in 4..64");
+    expect_refused("{\"solve\": {\"tile_size\": 16.5}}", "solve.tile_size:");
     expect_refused("{\"cloth\": {\"spacing\": 0}}", "cloth.spacing:");
     expect_refused("{\"step\": {\"frame_dt\": 5}}", "step.frame_dt: the frame step must be at most 1 s");
     expect_refused("{\"colliders\": {}}", "colliders: must be an array of colliders");
@@ -400,7 +404,8 @@ TEST(SceneFile, MeshPathsThatAreNotUtf8) {
 }
 
 TEST(SceneFile, ExampleScenesLoadAndBuild) {
-    const std::vector<std::string> names = {"lecture.json", "flag.json", "mesh_on_sphere.json", "table_cloth.json"};
+    const std::vector<std::string> names = {"lecture.json", "flag.json", "mesh_on_sphere.json", "table_cloth.json",
+                                            "tiles.json"};
     for (const std::string& n : names) {
         Result<SceneDesc> s = load_scene_file(std::string(DRAPE_ASSETS_DIR) + "/scenes/" + n);
         ASSERT_TRUE(s.ok()) << s.error();
@@ -414,6 +419,10 @@ TEST(SceneFile, ExampleScenesLoadAndBuild) {
         Status read = load_colliders(s.value());
         ASSERT_TRUE(read.ok()) << n << ": " << read.error;
         EXPECT_EQ(validate_params(s.value().params), "") << n;
+        if (n == "tiles.json") {
+            EXPECT_EQ(s.value().solve.mode, SolveMode::Tiled);
+            EXPECT_EQ(s.value().solve.tile_size, 16);
+        }
         if (n == "table_cloth.json") {  // two cloths, self-collision, the table read beside the scenes
             EXPECT_EQ(c.value().num_particles(), 2 * 51 * 51);
             EXPECT_TRUE(s.value().params.self_collision);
