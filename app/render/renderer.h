@@ -52,8 +52,12 @@ constexpr Rgb kPinColor{1.0f, 0.85f, 0.1f};
 constexpr Rgb kBackgroundColor{0.11f, 0.12f, 0.14f};
 
 /// Colour of pass `index` in the pass view: each color (independent pass) its own hue,
-/// every dependent (Jacobi) pass the same warning red-orange. Panels use it for the histogram.
+/// every dependent (Jacobi) pass the same warning red-orange, a tiled pass a pale blue (its
+/// lines are painted by tile_line_color). Panels use it for the histogram.
 Rgb pass_color(const PassPlan& plan, int index);
+/// Colour of a tiled pass's line: hue by the tile's color (as pass_color's for colored passes),
+/// brightness by the tile.
+Rgb tile_line_color(int tile, int color);
 
 /// Draws the scene and the UI into the current GL context.
 class Renderer {

@@ -29,7 +29,8 @@ Rgb pass_color(const PassPlan& plan, int index) {
     if (index < 0 || index >= static_cast<int>(plan.passes.size())) return {0.5f, 0.5f, 0.5f};
     const Pass& p = plan.passes[index];
     // Jacobi is the one warning colour; colours avoid its red-orange hue band.
-    if (!p.independent) return {1.0f, 0.25f, 0.05f};
+    if (p.jacobi()) return {1.0f, 0.25f, 0.05f};
+    if (p.tiled()) return hsv(0.58f, 0.3f, 0.9f);  // its lines are painted by tile (tile_line_color)
     int c = p.color >= 0 ? p.color : index;
     // Golden-ratio hue steps keep neighbouring colors distinct for any count.
     float h = 0.12f + 0.8f * std::fmod(static_cast<float>(c) * 0.618034f, 1.0f);
@@ -85,17 +86,28 @@ std::vector<Triangle> coarse_grid_triangles(const ClothModel& model, size_t budg
     return out;
 }
 
+Rgb tile_line_color(int tile, int color) {
+    // The tile's color picks the hue as a colored pass's color does; the tile its brightness
+    // (golden-ratio steps: neighbouring tiles, which follow each other, differ).
+    const float h = 0.12f + 0.8f * std::fmod(static_cast<float>(color) * 0.618034f, 1.0f);
+    const float v = 0.45f + 0.5f * std::fmod(static_cast<float>(tile) * 0.618034f, 1.0f);
+    return hsv(h, 0.75f, v);
+}
+
 std::vector<PassLine> pass_lines(const PassPlan& plan, int type, int index) {
     std::vector<PassLine> out;
     out.reserve(plan.constraints.size());
     std::vector<Rgb> colors(plan.passes.size());
     for (size_t i = 0; i < plan.passes.size(); ++i) colors[i] = pass_color(plan, static_cast<int>(i));
+    std::vector<int> tile, tile_color;
+    tile_colors(plan, &tile, &tile_color);
     for (size_t k = 0; k < plan.constraints.size(); ++k) {
         const DistanceConstraint& c = plan.constraints[k];
         if (type >= 0 && static_cast<int>(c.type) != type) continue;
         int pass = k < plan.pass_of.size() ? plan.pass_of[k] : -1;
         if (index >= 0 && pass != index) continue;
         Rgb rgb = pass >= 0 ? colors[static_cast<size_t>(pass)] : Rgb{0.5f, 0.5f, 0.5f};
+        if (k < tile.size() && tile[k] >= 0) rgb = tile_line_color(tile[k], tile_color[k]);
         out.push_back(PassLine{c.a, c.b, {rgb.r, rgb.g, rgb.b}});
     }
     return out;

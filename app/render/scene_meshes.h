@@ -25,7 +25,7 @@ struct PassLine {
     float rgb[3] = {1.0f, 1.0f, 1.0f};  ///< pass colour
 };
 /// Lines for the pass view: every constraint of `type` (-1 = all) in pass `index` (-1 = all)
-/// coloured by its pass.
+/// coloured by its pass, or in a tiled pass by its tile and the tile's color.
 std::vector<PassLine> pass_lines(const PassPlan& plan, int type, int index);
 
 }  // namespace drape

@@ -20,6 +20,7 @@ char mode_key(SolveMode m) {
         case SolveMode::Jacobi: return 'j';
         case SolveMode::Coloring: return 'c';
         case SolveMode::Hybrid: return 'h';
+        case SolveMode::Tiled: return 't';
         case SolveMode::SeedSplit: break;
     }
     return '\0';

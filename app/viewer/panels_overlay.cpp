@@ -21,7 +21,7 @@ int pass_strip(const PassPlan& plan, int selected, Rects& r) {
         Rgb c = pass_color(plan, i);
         if (selected >= 0 && i != selected) c = Rgb{c.r * 0.35f, c.g * 0.35f, c.b * 0.35f};
         dl->AddRectFilled(a, ImVec2(std::max(b.x, a.x + 1.0f), b.y), to_imgui(c));
-        if (!plan.passes[i].independent && cw >= 9.0f) dl->AddText(ImVec2(a.x + 0.5f * cw - 3.5f, a.y + 1.0f), IM_COL32(0, 0, 0, 255), "J");
+        if (plan.passes[i].jacobi() && cw >= 9.0f) dl->AddText(ImVec2(a.x + 0.5f * cw - 3.5f, a.y + 1.0f), IM_COL32(0, 0, 0, 255), "J");
         if (i == selected) dl->AddRect(ImVec2(a.x - 1, a.y - 1), ImVec2(b.x + 1, b.y + 1), IM_COL32(255, 255, 255, 255), 0, 0, 2.0f);
     }
     ImGui::InvisibleButton("##strip", ImVec2(w, h));
@@ -48,15 +48,24 @@ void legend_text(const PassPlan& plan, int selected) {
         const Pass& p = plan.passes[selected];
         if (p.independent)
             std::snprintf(text, sizeof text, "pass %d of %d: color %d, %d constraints", selected + 1, n, p.color, p.size());
+        else if (p.tiled())  // painted by tile (brightness) and the tile's own color (hue)
+            std::snprintf(text, sizeof text, "pass %d of %d: %d tiles, %d tile colors, %d constraints", selected + 1, n,
+                          plan.tilings[p.tiling].num_tiles(), plan.tilings[p.tiling].num_segments(), p.size());
         else
             std::snprintf(text, sizeof text, "pass %d of %d: the Jacobi tail (J), %d constraints", selected + 1, n,
                           p.size());
-        legend_line(!p.independent, text);
+        legend_line(p.jacobi(), text);
         return;
     }
-    int jacobi = 0;
-    for (const Pass& p : plan.passes) jacobi += p.independent ? 0 : 1;
-    if (jacobi == 0)
+    int jacobi = 0, tiled = 0;
+    for (const Pass& p : plan.passes) {
+        jacobi += p.jacobi() ? 1 : 0;
+        tiled += p.tiled() ? 1 : 0;
+    }
+    if (tiled > 0)
+        std::snprintf(text, sizeof text, "%d passes: %d tiled (by tile and tile color), %d colors, %d Jacobi (J)", n,
+                      tiled, n - tiled - jacobi, jacobi);
+    else if (jacobi == 0)
         std::snprintf(text, sizeof text, "%d passes in solve order, one color each", n);
     else if (jacobi == n)
         std::snprintf(text, sizeof text, "%d Jacobi pass%s (J): every constraint at once", n, n == 1 ? "" : "es");

@@ -14,7 +14,7 @@ void pass_histogram(const PassPlan& plan) {
     int biggest = 1, jacobi = 0;
     for (const Pass& p : plan.passes) {
         biggest = std::max(biggest, p.size());
-        if (!p.independent) jacobi += p.size();
+        if (p.jacobi()) jacobi += p.size();
     }
     const float w = ImGui::GetContentRegionAvail().x, h = 70.0f;
     const ImVec2 o = ImGui::GetCursorScreenPos();
@@ -33,7 +33,9 @@ void pass_histogram(const PassPlan& plan) {
     if (hovered >= 0 && ImGui::IsItemHovered()) {
         const Pass& p = plan.passes[hovered];
         ImGui::SetTooltip("pass %d: %d constraints, %s", hovered, p.size(),
-                          p.independent ? "independent (one color)" : "Jacobi (dependent)");
+                          p.independent ? "independent (one color)"
+                          : p.tiled()   ? "tiled (tiles of colors)"
+                                        : "Jacobi (dependent)");
     }
     const int colored = static_cast<int>(plan.constraints.size()) - jacobi;
     ImGui::Text("%d pass%s: %d constraints colored,", n, n == 1 ? "" : "es", colored);
