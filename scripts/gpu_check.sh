@@ -88,16 +88,19 @@ fi
 
 if has bench; then
     J="$OUT/bench.jsonl"
-    timeout "$(left 120)" "$BENCH" --grids 100,500 --modes hybrid,coloring,jacobi,seed --variants launch,graph,graph-pdl \
+    timeout "$(left 120)" "$BENCH" --grids 100,500 --modes tiled,hybrid,coloring,jacobi,seed --variants launch,graph,graph-pdl \
         --frames 200 --warmup 20 --compare >>"$J" 2>>"$OUT/bench.err"
+    # The tiled mode's tile side (tunables.h kDefaultTileSize), every size and both graphs.
+    [ "${BENCH_QUICK:-0}" = 1 ] || timeout "$(left 90)" "$BENCH" --grids 100,500 --modes tiled --tile-sizes ${TILE_SIZES:-8,12,16,24,32} \
+        --variants graph,graph-pdl --frames 200 --warmup 20 >>"$J" 2>>"$OUT/bench.err"
     # Where overlapped launches stop paying (auto's kAutoPdlMaxParticles); BENCH_QUICK=1 skips
     # this and the 2000x2000 cloth.
     [ "${BENCH_QUICK:-0}" = 1 ] || timeout "$(left 60)" "$BENCH" --grids 150,200,250,300,400 --modes hybrid --variants graph,graph-pdl \
         --frames 200 --warmup 20 >>"$J" 2>>"$OUT/bench.err"
-    [ "${BENCH_QUICK:-0}" = 1 ] || timeout "$(left 90)" "$BENCH" --grids 2000 --modes hybrid,jacobi --variants graph,graph-pdl \
-        --frames 100 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
+    [ "${BENCH_QUICK:-0}" = 1 ] || timeout "$(left 90)" "$BENCH" --grids 2000 --modes tiled,hybrid,jacobi --variants graph,graph-pdl \
+        --tile-sizes ${TILE_SIZES_2000:-16,32} --frames 100 --warmup 3 >>"$J" 2>>"$OUT/bench.err"
     # Self-collision (hash build, query and contacts in every substep), where the build has it.
-    timeout "$(left 90)" "$BENCH" --grids 100,500 --modes hybrid --variants launch,graph,graph-pdl \
+    timeout "$(left 90)" "$BENCH" --grids 100,500 --modes hybrid,tiled --variants launch,graph,graph-pdl \
         --frames 100 --warmup 10 --self-collision --compare >>"$J" 2>>"$OUT/bench.err"
     note "bench: $(wc -l <"$J") lines"
     python3 - "$J" <<'EOF' | tee -a "$OUT/summary.txt"
@@ -105,30 +108,32 @@ import json, sys
 for line in open(sys.argv[1]):
     r = json.loads(line)
     if "compare" in r:
-        print(f"  cmp {r['grid']:>5} {r['mode']:<9} dx10={r['max_abs_dx_10']:.3g} dx60={r['max_abs_dx_60']:.3g} equal={r['hash_equal_60']}")
+        print(f"  cmp {r['grid']:>5} {r['mode']:<9} t={r.get('tile_size', 0):<2} dx10={r['max_abs_dx_10']:.3g} dx60={r['max_abs_dx_60']:.3g} equal={r['hash_equal_60']}")
     else:
-        print(f"  {r['grid']:>5} {r['mode']:<9} {r['variant']:<11} b={r.get('blocks_requested', '-'):<3} "
+        print(f"  {r['grid']:>5} {r['mode']:<9} t={r.get('tile_size', 0):<2} {r['variant']:<11} b={r.get('blocks_requested', '-'):<3} "
               f"{r['ms_per_frame']:.4f} ms/f (dev med {r.get('device_ms_median', 0):.4f}, step1 {r['ms_per_frame_step1']:.4f}) {r['gsolves_per_s']:.1f} G/s "
               f"sc={r.get('self_collision', False)} passes={r['passes']} stretch={r['stretch_mean']:.2e} {r['hash']}")
 EOF
 fi
 
 if has ncu; then
-    # Where the time of a 500x500 frame goes: one colored pass, one integrate, one Jacobi pair.
-    for k in k_independent k_integrate k_jacobi_correction k_jacobi_gather; do
-        mode=hybrid skip=400; case $k in k_jacobi*) mode=jacobi skip=60 ;; k_integrate) skip=60 ;; esac
-        timeout "$(left 60)" ncu --clock-control none --kernel-name "$k" --launch-skip $skip --launch-count 1 \
+    # Where the time of a 500x500 frame goes: one colored pass, one integrate, one Jacobi pair,
+    # and the tiled mode's passes (the first tiling integrating, the shifted one, the clusters).
+    for k in k_independent k_integrate k_jacobi_correction k_jacobi_gather regex:k_tiled; do
+        mode=hybrid skip=400 count=1
+        case $k in k_jacobi*) mode=jacobi skip=60 ;; k_integrate) skip=60 ;; regex:k_tiled) mode=tiled skip=90 count=3 ;; esac
+        timeout "$(left 60)" ncu --clock-control none --kernel-name "$k" --launch-skip $skip --launch-count $count \
             --section SpeedOfLight --section MemoryWorkloadAnalysis --section LaunchStats --section Occupancy \
             --section WarpStateStats "$BENCH" --grids 500 --modes $mode --variants launch --frames 2 --warmup 1 \
             >>"$OUT/ncu.txt" 2>&1
     done
     note "ncu: $(grep -cE 'Duration' "$OUT/ncu.txt") kernels profiled"
-    grep -E '^  k_|Duration|Memory Throughput|DRAM Throughput|L2 Cache Throughput|Compute \(SM\) Throughput|Achieved Occupancy' \
+    grep -E '^  (void drape::cuda::)?k_|Duration|Memory Throughput|DRAM Throughput|L2 Cache Throughput|Compute \(SM\) Throughput|Achieved Occupancy' \
         "$OUT/ncu.txt" | tee -a "$OUT/summary.txt"
 fi
 
 if has cli; then
-    timeout "$(left 120)" "$BUILD/app/drape" bench --backends cuda --modes hybrid,coloring,jacobi,seed --grids 100,500 --frames 50 \
+    timeout "$(left 120)" "$BUILD/app/drape" bench --backends cuda --modes tiled,hybrid,coloring,jacobi,seed --grids 100,500 --frames 50 \
         >"$OUT/cli_bench.jsonl" 2>&1
     note "drape bench rc=$? ($(wc -l <"$OUT/cli_bench.jsonl") lines)"
     # A contact scene as users run it: the table cloth (two cloths, self-collision, a mesh collider).
@@ -145,7 +150,7 @@ if has omp; then
         frames=20; [ $grid = 500 ] && frames=8; [ $grid = 2000 ] && frames=2
         for t in serial 1 2 4 8 16; do
             b="--backends omp --threads $t"; [ $t = serial ] && b="--backends serial"
-            timeout "$(left 120)" "$BUILD/app/drape" bench $b --modes jacobi,coloring,hybrid,seed --grids $grid \
+            timeout "$(left 120)" "$BUILD/app/drape" bench $b --modes jacobi,coloring,hybrid,seed,tiled --grids $grid \
                 --frames $frames --warmup 1 --json >>"$J" 2>>"$OUT/omp_scaling.err"
         done
     done
@@ -193,9 +198,9 @@ fi
 
 if has sanitize; then
     # A subset covering every kernel and variant (the full suite is ~3M launches).
-    FILTER="${SAN_FILTER:-*hybrid_launch:*seed_graph:*jacobi_graph_pdl:*coloring_launch:CudaSolverApi.*:CudaSolver.LargerCloths*:CudaContactLists.*:*CudaContactVariants*/launch:*CudaContactsSwitch.*/graph_pdl}"
+    FILTER="${SAN_FILTER:-*hybrid_launch:*seed_graph:*jacobi_graph_pdl:*coloring_launch:*tiled_graph_pdl:CudaSolver.TiledMatches*:CudaSolverApi.*:CudaSolver.LargerCloths*:CudaContactLists.*:*CudaContactVariants*/launch:*CudaContactsSwitch.*/graph_pdl}"
     # racecheck is slow: kernels of every kind, on small cloths.
-    RFILTER="${SAN_RFILTER:-*MatchesSerial*/seed_launch:*MatchesSerial*/jacobi_graph_pdl:CudaSolverApi.WriteVertices*:CudaSolverApi.Finite*:CudaContactLists.*:*CudaContactVariants*/graph_pdl}"
+    RFILTER="${SAN_RFILTER:-*MatchesSerial*/seed_launch:*MatchesSerial*/jacobi_graph_pdl:*MatchesSerial*/tiled_launch:CudaSolverApi.WriteVertices*:CudaSolverApi.Finite*:CudaContactLists.*:*CudaContactVariants*/graph_pdl}"
     for tool in ${SAN_TOOLS:-racecheck:150 memcheck:100 initcheck:60 synccheck:60}; do
         limit=$(left "${tool#*:}"); tool=${tool%:*}
         [ "$limit" -gt 10 ] || { note "skipped $tool: deadline"; continue; }
@@ -214,7 +219,7 @@ if has fmad; then
     if configure_build "$BUILD-fmad" -DDRAPE_CUDA_FMAD=ON; then
         timeout "$(left 200)" "$BUILD-fmad/tests/drape_cuda_tests" --gtest_filter='*MatchesSerial*' >"$OUT/fmad.log" 2>&1
         note "fmad tests rc=$?"
-        "$BUILD-fmad/tests/drape_cuda_bench" --grids 100,500 --modes hybrid,coloring,jacobi,seed --variants auto \
+        "$BUILD-fmad/tests/drape_cuda_bench" --grids 100,500 --modes hybrid,coloring,jacobi,seed,tiled --variants auto \
             --frames 20 --warmup 2 --compare 2>&1 | grep compare >>"$OUT/fmad.log"
         grep compare "$OUT/fmad.log" | tee -a "$OUT/summary.txt"
     else
