@@ -1,5 +1,6 @@
 // Tiled mode study (not a test): the stretch error after draping per mode and tile size, with
-// its distribution, for docs/BENCHMARKS.md ("Tiled mode").
+// its distribution, and the serial backend's CPU time per frame (this thread's, median), for
+// docs/BENCHMARKS.md ("Tiled mode").
 //   drape_tiling_study [--frames N] [--tiles 8,16,32] [--shrink S] (--grid N | mesh.obj)...
 // --shrink S builds the tiled plan from the rest shape scaled by S (fewer, larger tiles than
 // any tile size gives; S small enough: one tile, the tiles' own coloring alone).
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -50,19 +52,46 @@ std::vector<double> errors(const ClothModel& m, const std::vector<Vec3>& x) {
     return e;
 }
 
+double cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 void run(const ClothModel& m, const PassPlan& plan, const std::string& label, int frames) {
     auto s = create_solver("serial").take();
     s->load(m, plan, SimParams{});
-    s->step(frames);
+    std::vector<double> ms;  // this thread's CPU time per frame: less hit by other processes than wall time
+    for (int f = 0; f < frames; ++f) {
+        const double t0 = cpu_ms();
+        s->step(1);
+        ms.push_back(cpu_ms() - t0);
+    }
+    std::sort(ms.begin(), ms.end());
     std::vector<Vec3> x;
     s->get_positions(x);
     const std::vector<double> e = errors(m, x);
+    if (std::getenv("STUDY_WORST")) {  // the worst stretch constraints: where they are
+        std::vector<std::pair<double, int>> worst;
+        for (int k = 0; k < m.num_constraints(); ++k) {
+            const DistanceConstraint& c = m.constraints[k];
+            if (c.type == ConstraintType::Stretch)
+                worst.push_back({std::fabs(length(x[c.a] - x[c.b]) - c.rest) / c.rest, k});
+        }
+        std::sort(worst.rbegin(), worst.rend());
+        for (int i = 0; i < 5 && i < static_cast<int>(worst.size()); ++i) {
+            const DistanceConstraint& c = m.constraints[worst[i].second];
+            std::printf("  worst %.4f: particles %d %d at (%.3f %.3f %.3f)\n", worst[i].first, c.a, c.b, x[c.a].x,
+                        x[c.a].y, x[c.a].z);
+        }
+    }
     double mean = 0.0;
     for (double v : e) mean += v;
     mean /= e.empty() ? 1.0 : static_cast<double>(e.size());
     auto q = [&](double f) { return e.empty() ? 0.0 : e[static_cast<size_t>(f * (e.size() - 1))]; };
-    std::printf("| %s | %s | %zu | %.5f | %.5f | %.5f | %.5f | %.4f |\n", m.name.c_str(), label.c_str(),
-                plan.passes.size(), mean, q(0.5), q(0.9), q(0.99), e.empty() ? 0.0 : e.back());
+    std::printf("| %s | %s | %zu | %.5f | %.5f | %.5f | %.5f | %.4f | %.2f |\n", m.name.c_str(), label.c_str(),
+                plan.passes.size(), mean, q(0.5), q(0.9), q(0.99), e.empty() ? 0.0 : e.back(),
+                ms.empty() ? 0.0 : ms[ms.size() / 2]);
 }
 
 }  // namespace
@@ -77,7 +106,8 @@ int main(int argc, char** argv) {
         else if (a == "--grid" && i + 1 < argc) o.scenes.push_back("grid:" + std::string(argv[++i]));
         else o.scenes.push_back(a);
     }
-    std::printf("| cloth | mode | passes | mean | p50 | p90 | p99 | max |\n|---|---|---|---|---|---|---|---|\n");
+    std::printf("| cloth | mode | passes | mean | p50 | p90 | p99 | max | serial CPU ms/frame (median) |\n"
+                "|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& sc : o.scenes) {
         ClothModel m;
         if (sc.rfind("grid:", 0) == 0) {
