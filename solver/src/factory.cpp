@@ -1,8 +1,7 @@
 #include <string>
 
 #include "drape/solver.h"
-#include "omp/omp_solver.h"
-#include "serial/serial_solver.h"
+#include "cpu/cpu_solver.h"
 #if defined(DRAPE_HAS_CUDA)
 #include "cuda/cuda_backend.h"
 #endif
@@ -20,6 +19,30 @@ const char* to_string(Stage s) {
         case Stage::Count: break;
     }
     return "unknown";
+}
+
+const char* to_string(CudaVariant v) {
+    switch (v) {
+        case CudaVariant::Auto: return "auto";
+        case CudaVariant::Launch: return "launch";
+        case CudaVariant::Graph: return "graph";
+        case CudaVariant::GraphPdl: return "graph-pdl";
+    }
+    return "unknown";
+}
+
+const std::vector<std::string>& cuda_variant_names() {
+    static const std::vector<std::string> names = {
+        to_string(CudaVariant::Auto), to_string(CudaVariant::Launch), to_string(CudaVariant::Graph),
+        to_string(CudaVariant::GraphPdl)};
+    return names;
+}
+
+Result<CudaVariant> parse_cuda_variant(const std::string& name) {
+    for (CudaVariant v : {CudaVariant::Auto, CudaVariant::Launch, CudaVariant::Graph, CudaVariant::GraphPdl})
+        if (name == to_string(v)) return v;
+    return Result<CudaVariant>::failure("unknown CUDA variant '" + name + "' (choose " +
+                                        choice_list(cuda_variant_names()) + ")");
 }
 
 const std::vector<std::string>& backend_names() {
@@ -64,7 +87,7 @@ std::string auto_backend(std::string* reason) {
 Result<std::unique_ptr<Solver>> create_solver(const std::string& backend, const SolverOptions& options) {
     using R = Result<std::unique_ptr<Solver>>;
     if (options.threads < 0) return R::failure("thread count must be >= 0");
-    if (backend == "serial") return R(make_serial_solver(options.reference));
+    if (backend == "serial") return R(make_serial_solver());
     if (backend == "omp") return R(make_omp_solver(options.threads));
     if (backend == "cuda") {
         std::string detail;
