@@ -14,7 +14,8 @@ set -uo pipefail
 DRAPE="${1:?usage: state_hashes.sh path/to/drape}"
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 FRAMES="${FRAMES:-20}"
-MODES="$("$DRAPE" run --help 2>&1 | grep -oE 'jacobi, [a-z, ]+ or [a-z]+' | head -1 | sed 's/ or /, /; s/,//g')"
+# The modes as `run --help` lists them for --mode ("jacobi | coloring | ...").
+MODES="$("$DRAPE" run --help 2>&1 | grep -oE 'jacobi( \| [a-z]+)+' | head -1 | tr -d '|' | tr -s ' ')"
 [ -n "$MODES" ] || MODES="jacobi coloring hybrid seed"
 BACKENDS="${BACKENDS:-serial omp:1 omp:2 omp:4}"
 
