@@ -2,8 +2,14 @@
 # One run on a GPU host: build the CUDA backend, run its tests, compute-sanitizer (memcheck,
 # racecheck, synccheck) on them, then the benchmarks. Logs go to $OUT (default /tmp/drape-gpu).
 #
-#   scripts/gpu_check.sh [stage...]     stages: build tests bench ncu cli omp viewer sanitize fmad
-#                                       (default: all but viewer and fmad)
+#   scripts/gpu_check.sh [stage...]     stages: build tests bench ncu cli omp viewer sanitize fmad tiled
+#                                       (default: all but viewer, fmad and tiled)
+#
+# `tiled` is the tiled mode's own run (`scripts/gpu_check.sh build tiled` fits one call): its
+# CUDA tests, the tile-size sweep (TILED_SIZES, default 8,12,16,24,32, at 100x100, 500x500 and
+# 2000x2000), the frame-time benches tiled vs hybrid (100, 500, 2000; graph and graph-pdl; the
+# device median of >= 100 frames; 100 and 500 compared with omp bit for bit), and ncu of the tiled kernels,
+# into $OUT/tiled*.
 #
 # `viewer` runs the viewer in a real window under Xvfb with GLX on the NVIDIA driver, once with
 # CUDA-GL interop and once with the host upload; it needs .gpuapp/bundle.tar.xz
@@ -114,6 +120,43 @@ for line in open(sys.argv[1]):
               f"{r['ms_per_frame']:.4f} ms/f (dev med {r.get('device_ms_median', 0):.4f}, step1 {r['ms_per_frame_step1']:.4f}) {r['gsolves_per_s']:.1f} G/s "
               f"sc={r.get('self_collision', False)} passes={r['passes']} stretch={r['stretch_mean']:.2e} {r['hash']}")
 EOF
+fi
+
+if has tiled; then
+    # The tiled mode: same bits as serial, the tile side by measurement, frame times against hybrid.
+    timeout "$(left 150)" "$TESTS" --gtest_filter='*Tiled*:*tiled*' >"$OUT/tiled_tests.log" 2>&1
+    note "tiled tests rc=$?: $(grep -E '^\[ +(PASSED|FAILED) +\] [0-9]+ test' "$OUT/tiled_tests.log" | tr '\n' ' ')"
+    grep -E '^\[  FAILED' "$OUT/tiled_tests.log" | head -10
+    T="$OUT/tiled.jsonl"
+    sizes="${TILED_SIZES:-8,12,16,24,32}"
+    timeout "$(left 120)" "$BENCH" --grids 100,500 --modes tiled --tile-sizes "$sizes" --variants graph,graph-pdl \
+        --frames 200 --warmup 20 --compare >>"$T" 2>>"$OUT/tiled.err"
+    timeout "$(left 120)" "$BENCH" --grids 2000 --modes tiled --tile-sizes "$sizes" --variants graph,graph-pdl \
+        --frames 100 --warmup 3 >>"$T" 2>>"$OUT/tiled.err"
+    timeout "$(left 90)" "$BENCH" --grids 100,500 --modes tiled,hybrid --variants graph,graph-pdl \
+        --frames 200 --warmup 20 --compare >>"$T" 2>>"$OUT/tiled.err"
+    timeout "$(left 90)" "$BENCH" --grids 2000 --modes tiled,hybrid --variants graph,graph-pdl \
+        --frames 100 --warmup 3 >>"$T" 2>>"$OUT/tiled.err"
+    timeout "$(left 60)" ncu --clock-control none --kernel-name regex:k_tiled --launch-skip 90 --launch-count 3 \
+        --section SpeedOfLight --section MemoryWorkloadAnalysis --section LaunchStats --section Occupancy \
+        --section WarpStateStats "$BENCH" --grids 500 --modes tiled --variants launch --frames 2 --warmup 1 \
+        >"$OUT/tiled_ncu.txt" 2>&1
+    note "tiled bench: $(wc -l <"$T") lines"
+    python3 - "$T" <<'EOF' | tee -a "$OUT/summary.txt"
+import json, sys
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    if "compare" in r:
+        print(f"  cmp {r['grid']:>5} {r['mode']:<8} t={r.get('tile_size', 0):<2} {r['variant']:<10} "
+              f"equal={r['hash_equal_60']} dx10={r['max_abs_dx_10']:.3g} dx60={r['max_abs_dx_60']:.3g}")
+    else:
+        dev = r.get('device_ms_median', 0)
+        print(f"  {r['grid']:>5} {r['mode']:<8} t={r.get('tile_size', 0):<2} {r['variant']:<10} dev med {dev:.4f} ms/f "
+              f"{1000.0 / dev if dev > 0 else 0:.0f} f/s {r['gsolves_per_s']:.1f} G/s passes={r['passes']} "
+              f"stretch={r['stretch_mean']:.2e}")
+EOF
+    grep -E '^  (void drape::cuda::)?k_|Duration|DRAM Throughput|L2 Cache Throughput|Achieved Occupancy' \
+        "$OUT/tiled_ncu.txt" | tee -a "$OUT/summary.txt"
 fi
 
 if has ncu; then
