@@ -55,8 +55,8 @@ constexpr Rgb kBackgroundColor{0.11f, 0.12f, 0.14f};
 /// every dependent (Jacobi) pass the same warning red-orange, a tiled pass a pale blue (its
 /// lines are painted by tile_line_color). Panels use it for the histogram.
 Rgb pass_color(const PassPlan& plan, int index);
-/// Colour of a tiled pass's line: hue by the tile's color (as pass_color's for colored passes),
-/// brightness by the tile.
+/// Colour of a tiled pass's line: hue by the tile (each tile a patch), brightness by the tile's
+/// color the line is in.
 Rgb tile_line_color(int tile, int color);
 
 /// Draws the scene and the UI into the current GL context.

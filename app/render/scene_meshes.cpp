@@ -87,11 +87,12 @@ std::vector<Triangle> coarse_grid_triangles(const ClothModel& model, size_t budg
 }
 
 Rgb tile_line_color(int tile, int color) {
-    // The tile's color picks the hue as a colored pass's color does; the tile its brightness
-    // (golden-ratio steps: neighbouring tiles, which follow each other, differ).
-    const float h = 0.12f + 0.8f * std::fmod(static_cast<float>(color) * 0.618034f, 1.0f);
-    const float v = 0.45f + 0.5f * std::fmod(static_cast<float>(tile) * 0.618034f, 1.0f);
-    return hsv(h, 0.75f, v);
+    // The tile picks the hue, so each tile shows as a patch (golden-ratio steps: neighbouring
+    // tiles, which follow each other, differ; Jacobi's red-orange band avoided as in
+    // pass_color); the tile's color its brightness, so the colors show inside a patch.
+    const float h = 0.12f + 0.8f * std::fmod(static_cast<float>(tile) * 0.618034f, 1.0f);
+    const float v = 0.5f + 0.5f * std::fmod(static_cast<float>(color) * 0.381966f, 1.0f);
+    return hsv(h, 0.8f, v);
 }
 
 std::vector<PassLine> pass_lines(const PassPlan& plan, int type, int index) {

@@ -48,7 +48,7 @@ void legend_text(const PassPlan& plan, int selected) {
         const Pass& p = plan.passes[selected];
         if (p.independent)
             std::snprintf(text, sizeof text, "pass %d of %d: color %d, %d constraints", selected + 1, n, p.color, p.size());
-        else if (p.tiled())  // painted by tile (brightness) and the tile's own color (hue)
+        else if (p.tiled())  // painted by tile (hue) and the tile's own color (brightness)
             std::snprintf(text, sizeof text, "pass %d of %d: %d tiles, %d tile colors, %d constraints", selected + 1, n,
                           plan.tilings[p.tiling].num_tiles(), plan.tilings[p.tiling].num_segments(), p.size());
         else

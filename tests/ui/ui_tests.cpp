@@ -28,6 +28,7 @@
 #include "render/camera.h"
 #include "drape/export.h"
 #include "render/renderer.h"
+#include "render/scene_meshes.h"
 #include "viewer/replay.h"
 #include "viewer/viewer_app.h"
 
@@ -262,6 +263,10 @@ TEST_F(UiTest, ModeButtonsSwitchTheSolveMode) {
 
     click("Hybrid");
     EXPECT_EQ(sim().mode(), SolveMode::Hybrid);
+    click("Tiled");
+    EXPECT_EQ(sim().mode(), SolveMode::Tiled);
+    EXPECT_TRUE(std::any_of(sim().plan().passes.begin(), sim().plan().passes.end(),
+                            [](const Pass& p) { return p.tiled(); }));
     click("Jacobi");
     EXPECT_EQ(sim().mode(), SolveMode::Jacobi);
     ASSERT_EQ(sim().plan().passes.size(), 1u);
@@ -778,6 +783,40 @@ TEST_F(UiTest, ContactsAndFilesTabsShareTheRightColumnBelowTheStats) {
     ASSERT_TRUE(stats && tabs);
     EXPECT_GE(tabs->Rect().Min.y, stats->Rect().Max.y) << "the tabs cover the Stats panel";
     EXPECT_LE(tabs->Rect().Max.y, kHeight - PanelLayout::kMargin + 0.5f);
+}
+
+// The pass view of a tiled pass: one hue per tile (neighbouring tiles differ), the tile's
+// colors as brightness inside it; lines of one tile and color share their colour.
+TEST(PassLines, ATiledPassIsPaintedByTileAndTileColor) {
+    GridSpec g;
+    g.nx = g.ny = 31;
+    const ClothModel m = build_grid(g).take();
+    const PassPlan plan = make_plan(m, color_constraints(m), SolveMode::Tiled, 0.0f, 8);
+    std::vector<int> tile, color;
+    tile_colors(plan, &tile, &color);
+    int pass = 0;
+    while (!plan.passes[pass].tiled()) ++pass;
+    const std::vector<PassLine> lines = pass_lines(plan, -1, pass);
+    ASSERT_EQ(static_cast<int>(lines.size()), plan.passes[pass].size());
+    std::map<std::pair<int, int>, Rgb> seen;  // (tile, color) -> its line colour
+    for (int k = plan.passes[pass].begin; k < plan.passes[pass].end; ++k) {
+        const PassLine& l = lines[k - plan.passes[pass].begin];
+        ASSERT_EQ(l.a, plan.constraints[k].a);
+        const Rgb want = tile_line_color(tile[k], color[k]);
+        EXPECT_EQ(l.rgb[0], want.r);
+        EXPECT_EQ(l.rgb[1], want.g);
+        EXPECT_EQ(l.rgb[2], want.b);
+        seen[{tile[k], color[k]}] = want;
+    }
+    auto hue_differs = [](Rgb a, Rgb b) {  // brightness aside: the channels' proportions
+        const float sa = a.r + a.g + a.b, sb = b.r + b.g + b.b;
+        return std::fabs(a.r / sa - b.r / sb) + std::fabs(a.g / sa - b.g / sb) + std::fabs(a.b / sa - b.b / sb) > 0.05f;
+    };
+    for (int t = 0; t + 1 < plan.tilings[plan.passes[pass].tiling].num_tiles(); ++t)
+        EXPECT_TRUE(hue_differs(tile_line_color(t, 0), tile_line_color(t + 1, 0))) << "tiles " << t << ", " << t + 1;
+    EXPECT_FALSE(hue_differs(tile_line_color(3, 0), tile_line_color(3, 1)));  // one tile: one hue
+    EXPECT_NE(tile_line_color(3, 0).r + tile_line_color(3, 0).g, tile_line_color(3, 1).r + tile_line_color(3, 1).g);
+    EXPECT_GT(seen.size(), 4u);
 }
 
 TEST(Replay, KeepsTheNewestFramesWithinItsBoundsAndDropsAScrubbedAwayBranch) {
