@@ -21,7 +21,7 @@
 namespace drape {
 namespace {
 
-const SolveMode kModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
+const std::vector<SolveMode>& kModes = solve_modes();  // a new mode is stress-tested as it lands
 
 ClothModel stress_mesh(const std::string& name) {
     Result<ClothModel> m = load_obj_cloth(std::string(DRAPE_STRESS_DIR) + "/" + name + ".obj", MeshOptions{});

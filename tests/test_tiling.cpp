@@ -155,9 +155,11 @@ TEST(Tiling, AGridTileNeedsTheGridsFourColorsPerType) {
         int colors[kNumConstraintTypes] = {0, 0, 0};
         for (int s = t.tile_segments[tile]; s < t.tile_segments[tile + 1]; ++s)
             ++colors[static_cast<int>(p.constraints[t.segment_begin[s]].type)];
-        for (ConstraintType type : {ConstraintType::Bending, ConstraintType::Shear, ConstraintType::Stretch})
-            if ((type == ConstraintType::Stretch) == (g == 1))
+        for (ConstraintType type : {ConstraintType::Bending, ConstraintType::Shear, ConstraintType::Stretch}) {
+            if ((type == ConstraintType::Stretch) == (g == 1)) {
                 EXPECT_EQ(colors[static_cast<int>(type)], 4) << "tiling " << g << " " << to_string(type);
+            }
+        }
     }
 }
 
