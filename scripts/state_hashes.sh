@@ -8,14 +8,14 @@
 # The matrix: every mode on serial and on omp at 1, 2
 # and 4 threads; a grid, every asset mesh (stress meshes included), the contact scenes
 # (self-collision, folds, copies, each collider kind) and every scene in assets/scenes/.
-# FRAMES (default 20) sets the frames of each run; BACKENDS the backend list; ONLY (a regex)
-# keeps the scenes it matches.
+# FRAMES (default 20) sets the frames of each run; BACKENDS the backend list; MODES the modes
+# (default: every mode `run --help` lists); ONLY (a regex) keeps the scenes it matches.
 set -uo pipefail
 DRAPE="${1:?usage: state_hashes.sh path/to/drape}"
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 FRAMES="${FRAMES:-20}"
 # The modes as `run --help` lists them for --mode ("jacobi | coloring | ...").
-MODES="$("$DRAPE" run --help 2>&1 | grep -oE 'jacobi( \| [a-z]+)+' | head -1 | tr -d '|' | tr -s ' ')"
+MODES="${MODES:-$("$DRAPE" run --help 2>&1 | grep -oE 'jacobi( \| [a-z]+)+' | head -1 | tr -d '|' | tr -s ' ')}"
 [ -n "$MODES" ] || MODES="jacobi coloring hybrid seed"
 BACKENDS="${BACKENDS:-serial omp:1 omp:2 omp:4}"
 
