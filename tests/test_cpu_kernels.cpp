@@ -12,6 +12,8 @@
 
 #include "cpu/cpu_kernels.h"
 #include "drape/params.h"
+#include "drape/plan.h"
+#include "drape/scene.h"
 
 namespace drape {
 namespace {
@@ -162,11 +164,13 @@ ConstraintSet color_of(Particles& s, unsigned seed) {
 
 TEST(CpuKernels, ColoredPassMatchesTheSerialLoop) {
     for_each_target([&] {
-        for (int begin : {0, 5}) {
+        // Every length of a range's last vector (tails padded with copies of their last lane).
+        std::vector<std::pair<int, int>> ranges = {{0, 200}, {5, 195}};
+        for (int len = 1; len <= 2 * cpu::simd_lanes() + 1; ++len) ranges.push_back({3, 3 + len});
+        for (auto [begin, end] : ranges) {
             Particles ref = scene_particles(401, 11);
             const ConstraintSet k = color_of(ref, 3);
             Particles got = ref;
-            const int end = static_cast<int>(k.a.size()) - begin;
             for (int c = begin; c < end; ++c) {
                 const int a = k.a[c], b = k.b[c];
                 const Vec3 g = distance_correction(ref.x[a], ref.x[b], ref.w[a], ref.w[b], k.rest[c], k.alpha[c]);
@@ -174,7 +178,7 @@ TEST(CpuKernels, ColoredPassMatchesTheSerialLoop) {
                 ref.x[b] -= ref.w[b] * g;
             }
             cpu::solve_colored(k.arrays(), got.xw.data(), begin, end);
-            EXPECT_TRUE(same_bits(got.unpacked(), ref.x)) << "begin " << begin;
+            EXPECT_TRUE(same_bits(got.unpacked(), ref.x)) << "begin " << begin << " end " << end;
             for (size_t i = 0; i < ref.w.size(); ++i) EXPECT_EQ(got.xw[4 * i + 3], ref.w[i]);  // w untouched
         }
     });
@@ -450,6 +454,50 @@ TEST(CpuKernels, JacobiScenesCoverEveryCase) {
     int empty = 0;
     for (int i = 0; i < 300; ++i) empty += loose_adj.offsets[i + 1] == loose_adj.offsets[i];
     EXPECT_GT(empty, 0);
+}
+
+// A tiled pass of a grid with pins and coincident pairs: solve_tiled over all tiles and over
+// the tiles one at a time last to first (as threads in any order would) against the serial
+// loop over the pass's constraints.
+TEST(CpuKernels, TiledPassMatchesTheSerialLoopInAnyTileOrder) {
+    GridSpec g;
+    g.nx = 37;
+    g.ny = 29;
+    ClothModel m = build_grid(g).take();
+    const PassPlan plan = make_plan(m, color_constraints(m), SolveMode::Tiled, 0.0f, 8);
+    ASSERT_EQ(plan.passes.size(), 3u);
+    std::vector<int32_t> a, b;
+    std::vector<float> rest, alpha;
+    const SubstepConsts c = jacobi_consts();
+    for (const DistanceConstraint& con : plan.constraints) {
+        a.push_back(con.a);
+        b.push_back(con.b);
+        rest.push_back(con.rest);
+        alpha.push_back(c.alpha[static_cast<int>(con.type)]);
+    }
+    const cpu::ConstraintArrays k{a.data(), b.data(), rest.data(), alpha.data()};
+    for_each_target([&] {
+        for (int p = 0; p < 3; ++p) {
+            const Pass& pass = plan.passes.at(p);
+            ASSERT_TRUE(pass.tiled());
+            const Tiling& t = plan.tilings[pass.tiling];
+            const cpu::TileArrays ta{t.tile_segments.data(), t.segment_begin.data(), t.particles.offsets.data(),
+                                     t.particles.entries.data()};
+            Particles ref = scene_particles(m.num_particles(), 5 + p);
+            for (int i = 0; i + 1 < m.num_particles(); i += 23) ref.x[i + 1] = ref.x[i];  // coincident
+            ref.pack();
+            Particles in_order = ref, reversed = ref;
+            for (int q = pass.begin; q < pass.end; ++q) {
+                const Vec3 gq = distance_correction(ref.x[a[q]], ref.x[b[q]], ref.w[a[q]], ref.w[b[q]], rest[q], alpha[q]);
+                ref.x[a[q]] += ref.w[a[q]] * gq;
+                ref.x[b[q]] -= ref.w[b[q]] * gq;
+            }
+            cpu::solve_tiled(k, ta, in_order.xw.data(), 0, t.num_tiles());
+            for (int tile = t.num_tiles() - 1; tile >= 0; --tile) cpu::solve_tiled(k, ta, reversed.xw.data(), tile, tile + 1);
+            EXPECT_TRUE(same_bits(in_order.unpacked(), ref.x)) << "pass " << p;
+            EXPECT_TRUE(same_bits(reversed.unpacked(), ref.x)) << "pass " << p << ", tiles last to first";
+        }
+    });
 }
 
 TEST(CpuKernels, EveryTargetIsReportedAndUsable) {

@@ -14,6 +14,7 @@ SceneDesc running_scene(const PySimulation& s) {
     d.params = s.sim->params();
     d.solve.mode = s.sim->mode();
     d.solve.hybrid_fraction = s.sim->hybrid_fraction();
+    d.solve.tile_size = s.sim->tile_size();
     return d;
 }
 
@@ -56,6 +57,7 @@ void set_live(PySimulation& s, nb::handle keys) {
         raise_if(s.sim->set_params(n.params));
         if (n.solve.mode != running.solve.mode) s.sim->set_mode(n.solve.mode);
         if (n.solve.hybrid_fraction != running.solve.hybrid_fraction) s.sim->set_hybrid_fraction(n.solve.hybrid_fraction);
+        if (n.solve.tile_size != running.solve.tile_size) s.sim->set_tile_size(n.solve.tile_size);
     }
     for (const std::string& w : warnings)
         if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 2) != 0) throw nb::python_error();
@@ -94,7 +96,7 @@ void bind_params(nb::module_& m, nb::class_<PySimulation>& cls) {
             "set", [](PySimulation& s, nb::kwargs keys) { set_live(s, keys); },
             "Changes live scene keys between steps, as the viewer's panels do (groups or dotted names,\n"
             "e.g. ``sim.set(**{\"compliance.stretch\": 1e-6})``, ``sim.set(gravity=[0, -5, 0])``): the\n"
-            "parameters, solve.mode, solve.hybrid_fraction, contacts and colliders; the state is kept.\n"
+            "parameters, solve.mode, solve.hybrid_fraction, solve.tile_size, contacts and colliders; the state is kept.\n"
             "ValueError with the scene file's message for a bad key or value, or for cloth.* and\n"
             "solve.backend; nothing changes then.")
         .def_prop_ro(

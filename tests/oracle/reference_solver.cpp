@@ -25,9 +25,11 @@ public:
                 integrate();
                 clock.mark(times_, Stage::Integrate);
                 for (const Pass& pass : cloth_.plan.passes) {
-                    if (pass.independent) solve_independent(pass);
-                    else solve_jacobi(pass);
-                    clock.mark(times_, pass.independent ? Stage::SolveColored : Stage::SolveJacobi);
+                    // A tiled pass in plan order is its tiles one after the other, each color
+                    // by color: Gauss-Seidel over the range, as an independent pass.
+                    if (pass.jacobi()) solve_jacobi(pass);
+                    else solve_independent(pass);
+                    clock.mark(times_, pass.jacobi() ? Stage::SolveJacobi : Stage::SolveColored);
                 }
                 if (cloth_.contacts.active()) {
                     cloth_.contacts.apply(cloth_.x.data(), cloth_.prev.data(), cloth_.w.data(), cloth_.n());

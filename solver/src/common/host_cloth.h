@@ -48,6 +48,11 @@ struct HostCloth {
     void unpack_v(int begin, int end);
     /// The plan's constraints for the kernels.
     cpu::ConstraintArrays constraints() const { return {con_a.data(), con_b.data(), con_rest.data(), con_alpha.data()}; }
+    /// The plan's tiling `i` for the kernels.
+    cpu::TileArrays tiles(int i) const {
+        const Tiling& t = plan.tilings[i];
+        return {t.tile_segments.data(), t.segment_begin.data(), t.particles.offsets.data(), t.particles.entries.data()};
+    }
     /// Takes the model's topology and initial state.
     void load(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params);
     /// Replaces the plan.

@@ -18,11 +18,13 @@ StageOp stage(StageKind kind, Stage timer) {
 // one after the other on one thread, and share the barrier after the last of them.
 void add_passes(const std::vector<Pass>& passes, std::vector<StageOp>& out) {
     for (const Pass& pass : passes) {
-        StageOp op = pass.independent ? stage(StageKind::Colored, Stage::SolveColored)
-                                      : stage(StageKind::Jacobi, Stage::SolveJacobi);
+        StageOp op = pass.tiled()       ? stage(StageKind::Tiled, Stage::SolveColored)
+                     : pass.independent ? stage(StageKind::Colored, Stage::SolveColored)
+                                        : stage(StageKind::Jacobi, Stage::SolveJacobi);
         op.begin = pass.begin;
         op.end = pass.end;
-        op.adjacency = pass.independent ? -1 : pass.adjacency;
+        op.adjacency = pass.jacobi() ? pass.adjacency : -1;
+        op.tiling = pass.tiled() ? pass.tiling : -1;
         op.alone = pass.size() < kSerialPassMax;
         if (op.alone && !out.empty() && out.back().alone) out.back().barrier = false;
         out.push_back(op);
@@ -31,15 +33,25 @@ void add_passes(const std::vector<Pass>& passes, std::vector<StageOp>& out) {
 
 }  // namespace
 
-StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& params, bool contacts) {
+StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& params, const StageOptions& options) {
     StagePlan s;
     s.substeps = params.substeps;
     // A substep: predict (finishing the previous substep), solve, resolve contacts.
-    StageOp integrate = stage(StageKind::Integrate, Stage::Integrate);
-    integrate.fold_velocity = true;
-    s.substep.push_back(integrate);
+    const bool in_tiles = options.integrate_in_tiles && !passes.empty() && passes.front().tiled();
+    if (!in_tiles) {
+        StageOp integrate = stage(StageKind::Integrate, Stage::Integrate);
+        integrate.fold_velocity = true;
+        s.substep.push_back(integrate);
+    }
     add_passes(passes, s.substep);
-    if (contacts) s.substep.push_back(stage(StageKind::Contacts, Stage::Collision));
+    if (in_tiles) {  // the first tiled pass predicts its tiles' particles: one kernel, not two
+        StageOp& first = s.substep.front();
+        first.integrate = true;
+        first.fold_velocity = true;
+        first.alone = false;  // it integrates every particle: never a stage for one thread
+        first.barrier = true;
+    }
+    if (options.contacts) s.substep.push_back(stage(StageKind::Contacts, Stage::Collision));
     // The frame's end: finish its last substep, then the normals of the positions it leaves.
     s.frame.push_back(stage(StageKind::Velocity, Stage::Velocity));
     StageOp normals = stage(StageKind::Normals, Stage::Normals);

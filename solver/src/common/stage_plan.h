@@ -2,7 +2,9 @@
 // and the parameters (make_stage_plan in stage_plan.cpp is the one place that says what a
 // substep is and in which order). Executors only dispatch on StageKind: the CPU executor
 // (cpu/cpu_solver.cpp) runs each stage on its threads' shares and places barriers as the
-// list says; the CUDA executor (cuda/cuda_solver.cpp) records one launch sequence per frame.
+// list says (a tiled pass: a range of tiles per thread, one barrier); the CUDA executor
+// (cuda/cuda_solver.cpp) records one launch sequence per frame (a tiled pass: one kernel, a
+// block per tile).
 //
 // A new stage (a force, a constraint kind, an attachment) is one StageKind value, one line in
 // make_stage_plan, and one case in each executor's dispatch.
@@ -25,6 +27,9 @@ enum class StageKind {
     Colored,
     /// A dependent pass of the plan: terms, rates, then every particle gathers its moves.
     Jacobi,
+    /// A tiled pass of the plan: tile by tile, each tile's colors in order (tiles share no
+    /// particle, so tiles may run on any thread or block in any order: same bits).
+    Tiled,
     /// Self-collision and the colliders (common/host_contacts.h, cuda/cuda_self_collision.h).
     Contacts,
     /// Every particle: back onto a surface the solve pulled it through, v = (x - p) / dt.
@@ -40,6 +45,11 @@ struct StageOp {
     int begin = 0;                          ///< Colored, Jacobi: first plan-order constraint
     int end = 0;                            ///< Colored, Jacobi: one past the last
     int adjacency = -1;                     ///< Jacobi: index into PassPlan::adjacency
+    int tiling = -1;                        ///< Tiled: index into PassPlan::tilings
+    /// Tiled: each tile integrates its particles before solving them (with fold_velocity as
+    /// Integrate's); the substep then has no Integrate stage. Only for a first tiled pass whose
+    /// tiling holds every particle, and only where the executor asks for it (StageOptions).
+    bool integrate = false;
     /// Integrate: at a substep s > 0 it first runs the Velocity stage of substep s - 1 on the
     /// same particles (one sweep over memory instead of two); the frame's last substep is
     /// finished by the frame's Velocity stage.
@@ -59,9 +69,19 @@ struct StagePlan {
     std::vector<StageOp> frame;    ///< in order, after the frame's last substep
 };
 
-/// The stages for the plan's `passes` and `params` (substeps); `contacts`: the contact stage
-/// does something (self-collision on or colliders present).
-StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& params, bool contacts);
+/// What an executor asks of the list beyond the plan and the parameters.
+struct StageOptions {
+    /// The contact stage does something (self-collision on or colliders present).
+    bool contacts = false;
+    /// The first pass is tiled over every particle (Tiling::covers_all) and integrates its tiles
+    /// itself (StageOp::integrate) instead of an Integrate stage before it. CUDA asks for it
+    /// (one kernel less a substep, every particle read once); the CPU does not (measured:
+    /// serial tiled 100x100 4.7 % more CPU time with it, 500x500 16 %).
+    bool integrate_in_tiles = false;
+};
+
+/// The stages for the plan's `passes` and `params` (substeps).
+StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& params, const StageOptions& options);
 
 /// True when `op` at substep `s` of a frame finishes the previous substep first.
 inline bool folds(const StageOp& op, int s) { return op.fold_velocity && s > 0; }

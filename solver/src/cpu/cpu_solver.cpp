@@ -6,7 +6,8 @@
 // each big pass, after each run of small passes (solved by thread 0 alone: a wake-up per tiny
 // pass cost far more than the pass), after the contacts and after the frame's velocity.
 // Results are bitwise equal for any thread count: independent passes write disjoint
-// particles, Jacobi passes and normals gather per particle in a fixed ascending order; the
+// particles, tiled passes disjoint tiles (a range of whole tiles per thread, one barrier per
+// pass), Jacobi passes and normals gather per particle in a fixed ascending order; the
 // contacts (common/host_contacts.h) gather per particle too. With threads = 0 the count is
 // chosen per frame by measurement (thread_governor.h).
 #include "cpu/cpu_solver.h"
@@ -114,7 +115,9 @@ void CpuSolver::replan() {
 
 // New stages: the work per frame changed, so the governor's times are stale.
 void CpuSolver::restage() {
-    stages_ = make_stage_plan(cloth_.plan.passes, cloth_.params, cloth_.contacts.active());
+    StageOptions o;
+    o.contacts = cloth_.contacts.active();  // integrate_in_tiles off: a separate integrate measured faster here
+    stages_ = make_stage_plan(cloth_.plan.passes, cloth_.params, o);
     governor_.reset();
 }
 
@@ -206,6 +209,11 @@ void CpuSolver::dispatch(const StageOp& op, const Team& team, const When& when) 
         case StageKind::Jacobi:
             jacobi(op, team);
             return;
+        case StageKind::Tiled: {  // a range of whole tiles per thread; tiles share no particle
+            const Range r = share(0, cloth_.plan.tilings[op.tiling].num_tiles(), team.t, team.count, 1);
+            cpu::solve_tiled(cloth_.constraints(), cloth_.tiles(op.tiling), p.xw, r.begin, r.end);
+            return;
+        }
         case StageKind::Contacts:  // every thread: its loops are work-shared
             cloth_.contacts.apply(ContactArrays{p.xw, p.p4, 4, p.w}, cloth_.n());
             return;

@@ -107,6 +107,7 @@ void CudaSolver::set_plan(const PassPlan& plan) {
     graph_.reset();
     nc_ = static_cast<int>(plan.constraints.size());
     cons_.upload(plan.constraints);
+    tilings_.load(plan, np_);
     adj_offsets_.clear();
     adj_entries_.clear();
     for (const Csr& csr : plan.adjacency) {
@@ -121,7 +122,10 @@ void CudaSolver::set_plan(const PassPlan& plan) {
     for (const Pass& p : plan.passes) {
         if (p.begin < 0 || p.end > nc_ || p.begin > p.end)
             throw std::invalid_argument("cuda solver: pass range outside the plan");
-        if (!p.independent) {
+        if (p.tiled()) {
+            if (p.tiling >= static_cast<int>(plan.tilings.size()))
+                throw std::invalid_argument("cuda solver: tiled pass without tiling");
+        } else if (!p.independent) {
             if (p.adjacency < 0 || p.adjacency >= static_cast<int>(adj_offsets_.size()))
                 throw std::invalid_argument("cuda solver: Jacobi pass without adjacency");
             any_jacobi = true;
@@ -143,8 +147,14 @@ void CudaSolver::set_params(const SimParams& params) {
     restage();
 }
 
-// The stages of the current passes and parameters (the contact stage may come or go).
-void CudaSolver::restage() { stages_ = make_stage_plan(passes_, params_, contacts_.active()); }
+// The stages of the current passes and parameters (the contact stage may come or go). A first
+// pass tiled over every particle integrates its tiles itself (one kernel less a substep).
+void CudaSolver::restage() {
+    StageOptions o;
+    o.contacts = contacts_.active();
+    o.integrate_in_tiles = !passes_.empty() && passes_[0].tiled() && tilings_.covers_all(passes_[0].tiling);
+    stages_ = make_stage_plan(passes_, params_, o);
+}
 
 // One frame: the stage list, substep by substep, then the frame's stages (the last
 // substep's velocity, the normals), so every frame ends with a complete state. With `timed`,
@@ -187,6 +197,9 @@ void CudaSolver::enqueue_stage(const StageOp& op, int substep, const DeviceView&
         case StageKind::Jacobi:
             launch_jacobi(d, consts_, op.begin, op.end, adj_offsets_[op.adjacency].get(),
                           adj_entries_[op.adjacency].get(), st, pdl);
+            return;
+        case StageKind::Tiled:
+            tilings_.enqueue(op.tiling, d, consts_, op.integrate, folds(op, substep), st, pdl);
             return;
         case StageKind::Contacts:
             contacts_.enqueue(d, st);
