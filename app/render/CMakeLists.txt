@@ -15,7 +15,8 @@ target_compile_options(drape_imgui_gl3 PRIVATE -include glad/gl.h)
 target_include_directories(drape_imgui_gl3 PUBLIC /usr/include/imgui/backends)
 target_link_libraries(drape_imgui_gl3 PUBLIC drape_glad PkgConfig::DRAPE_IMGUI)
 
-add_library(drape_render STATIC camera.cpp collider_meshes.cpp renderer.cpp scene_meshes.cpp shaders.cpp)
+add_library(drape_render STATIC camera.cpp collider_meshes.cpp renderer.cpp renderer_draw.cpp scene_meshes.cpp
+  shaders.cpp)
 if(DRAPE_CUDA)
   # CUDA-GL interop: host code only (runtime API), so plain C++ against cudart.
   target_sources(drape_render PRIVATE gl_interop_cuda.cpp)
