@@ -24,6 +24,11 @@ target_link_libraries(drape_cli PUBLIC drape_solver drape_io CLI11::CLI11 nlohma
 
 add_executable(drape main.cpp)
 target_link_libraries(drape PRIVATE drape_cli drape_warnings)
+# The whole assets tree next to the executable (find_asset_dir, drape/assets.h): the example
+# scenes name their meshes and colliders relative to themselves, so a copy must be complete.
+add_custom_command(TARGET drape POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/assets $<TARGET_FILE_DIR:drape>/assets
+  VERBATIM)
 
 if(NOT DRAPE_VIEWER)
   target_sources(drape PRIVATE cli/no_view.cpp cli/no_shot.cpp)
@@ -51,12 +56,3 @@ add_subdirectory(viewer)
 target_sources(drape PRIVATE cli/view_command.cpp cli/shot_command.cpp)
 target_link_libraries(drape PRIVATE drape_viewer drape_platform_glfw drape_platform_osmesa)
 
-# OBJ meshes and scene files next to the executable, so the panels find them from any working dir.
-foreach(_assets meshes scenes)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/assets/${_assets})
-    add_custom_command(TARGET drape POST_BUILD
-      COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/assets/${_assets}
-              $<TARGET_FILE_DIR:drape>/assets/${_assets}
-      VERBATIM)
-  endif()
-endforeach()

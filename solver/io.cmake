@@ -12,3 +12,5 @@ target_include_directories(drape_io
 target_link_libraries(drape_io
   PUBLIC drape_solver
   PRIVATE tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json drape_warnings)
+# The source tree's assets, the last place find_asset_dir() looks (drape/assets.h).
+target_compile_definitions(drape_io PRIVATE DRAPE_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")

@@ -13,7 +13,6 @@ add_library(drape_viewer STATIC
   sim_runner.cpp
   still.cpp
 )
-target_compile_definitions(drape_viewer PRIVATE DRAPE_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(drape_viewer
   PUBLIC drape_render drape_platform drape_io Threads::Threads
   PRIVATE drape_warnings)

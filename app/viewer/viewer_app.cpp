@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "drape/assets.h"
 #include "drape/mesh.h"
 #include "drape/metrics.h"
 #include "drape/scene_file.h"
@@ -20,23 +21,6 @@ constexpr double kMaxOwedFrames = 3.0;   // beyond this, simulated time is dropp
 constexpr double kStretchEverySec = 0.25;  // stretch error costs a pass over all constraints
 
 double ema(double old, double value) { return old <= 0.0 ? value : old * 0.9 + value * 0.1; }
-
-// The assets folder: next to the executable (<exe dir>/assets), then <exe dir>/../share/drape,
-// then the source tree's assets/. "" when none exists.
-std::string find_asset_dir() {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    std::vector<fs::path> candidates;
-    fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        candidates.push_back(exe.parent_path() / "assets");
-        candidates.push_back(exe.parent_path().parent_path() / "share" / "drape");
-    }
-    candidates.emplace_back(DRAPE_SOURCE_ASSETS);
-    for (const fs::path& p : candidates)
-        if (fs::is_directory(p, ec)) return p.string();
-    return "";
-}
 
 }  // namespace
 

@@ -138,6 +138,15 @@ expect_refused "bad scene with export" "unknown key" run --scene "$tmp/bad_key.j
 expect_refused "bench takes no --scene" "scene" bench --scene "$tmp/small.json"
 [ -z "$(ls -A "$out")" ] && ok || bad "refused runs left files behind: $(ls -A "$out")"
 
+# The build's copy of assets/ next to drape is complete: its example scenes find their meshes
+# and colliders there (the copy once lacked colliders/: "table.obj: no such file").
+build_assets="$(dirname "$bin")/assets"
+for f in "$build_assets"/scenes/*.json; do
+  "$bin" run --scene "$f" --frames 1 --grid 8 --backend serial -q >/dev/null 2>"$tmp/err" && ok ||
+    { bad "scene $f of the build's assets"; cat "$tmp/err"; }
+done
+[ -f "$build_assets/colliders/table.obj" ] && ok || bad "the build's assets lack colliders/table.obj"
+
 # A scene file sets the scene; options override it; run without --grid says which default it took.
 "$bin" run --scene "$tmp/small.json" --frames 2 --backend serial --json >"$tmp/s.json" 2>/dev/null &&
   python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["particles"]==49 and r["mode"]=="jacobi" and r["substeps"]==12, r' "$tmp/s.json" \
