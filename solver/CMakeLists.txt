@@ -15,6 +15,7 @@ add_library(drape_solver STATIC
   src/common/host_contacts.cpp
   src/collision.cpp
   src/collider_mesh.cpp
+  src/collider_surface.cpp
   src/serial/serial_solver.cpp
   src/omp/omp_solver.cpp
   src/omp/thread_governor.cpp

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <fstream>
 
+#include "drape/collider_io.h"
+#include "drape/collider_surface.h"
 #include "drape/export.h"
 #include "drape/mesh.h"
 #include "test_helpers.h"
@@ -96,7 +98,9 @@ void check_sequence(ClothModel model, SolveMode mode, const std::string& name) {
     std::vector<std::string> files;
     for (const auto& entry : fs::directory_iterator(spec.obj_dir)) files.push_back(entry.path().filename().string());
     std::sort(files.begin(), files.end());
-    ASSERT_EQ(files, (std::vector<std::string>{"cloth_0003.obj", "cloth_0006.obj", "cloth_0009.obj"}));
+    // The sphere and the ground of the default parameters in one more file (ExportsCarryEveryCollider).
+    ASSERT_EQ(files, (std::vector<std::string>{"cloth_0003.obj", "cloth_0006.obj", "cloth_0009.obj", kObjSolidsFile}));
+    files.pop_back();
     for (size_t i = 0; i < files.size(); ++i) {
         const ObjRead r = read_obj_file(fs::path(spec.obj_dir) / files[i]);
         expect_close(r.v, states[i], "positions");
@@ -122,6 +126,64 @@ TEST(Export, MeshObjSequenceReadsBack) {
     auto m = load_obj_cloth(std::string(DRAPE_ASSETS_DIR) + "/meshes/square_jitter.obj", mo);
     ASSERT_TRUE(m.ok()) << m.error();
     check_sequence(m.take(), SolveMode::Coloring, "mesh");
+}
+
+// The solids file read back by tinyobjloader: one object per solid, by name, with the positions,
+// normals and triangles of scene_surfaces, every point of a shape on the collider's surface.
+TEST(Export, ObjExportCarriesEveryCollider) {
+    const fs::path dir = fresh_dir("solids");
+    auto table = load_obj_collider(std::string(DRAPE_ASSETS_DIR) + "/colliders/table.obj");
+    ASSERT_TRUE(table.ok()) << table.error();
+    SimParams p;
+    p.colliders = {sphere_collider(Vec3{1.0f, 0.3f, 0.1f}, 0.3f),
+                   box_collider(Vec3{-0.5f, 0.2f, 0.4f}, Vec3{0.3f, 0.2f, 0.1f}, Vec3{10.0f, 30.0f, 12.5f}),
+                   capsule_collider(Vec3{-1.0f, 0.2f, 0.0f}, Vec3{1.0f, 0.5f, 0.1f}, 0.07f),
+                   mesh_collider(std::make_shared<const ColliderMesh>(table.take()), Vec3{0.2f, 0.0f, -0.3f},
+                                 Vec3{0.0f, 45.0f, 0.0f})};
+    const ClothModel cloth = test::grid(6, 6);
+    ExportSpec spec;
+    spec.obj_dir = (dir / "seq").string();
+    auto e = FrameExporter::open(spec, cloth, p);
+    ASSERT_TRUE(e.ok()) << e.error();
+    ASSERT_TRUE(e.value()->finish().ok());
+
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warn, err;
+    std::ifstream in(fs::path(spec.obj_dir) / kObjSolidsFile);
+    ASSERT_TRUE(tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, nullptr, false)) << err;
+    const std::vector<SurfaceMesh> want = scene_surfaces(cloth, p);
+    ASSERT_EQ(want.size(), 6u);
+    ASSERT_EQ(shapes.size(), want.size());
+    const std::vector<std::string> names = {"Sphere", "Ground", "Sphere_1", "Box_2", "Capsule_3", "Mesh_4"};
+    for (size_t k = 0; k < shapes.size(); ++k) {
+        EXPECT_EQ(shapes[k].name, names[k]);
+        ASSERT_EQ(shapes[k].mesh.num_face_vertices.size(), want[k].triangles.size()) << names[k];
+        std::vector<Vec3> got, got_n;
+        for (size_t t = 0; t < want[k].triangles.size(); ++t)
+            for (int c = 0; c < 3; ++c) {
+                const tinyobj::index_t ix = shapes[k].mesh.indices[3 * t + static_cast<size_t>(c)];
+                got.push_back(Vec3{attrib.vertices[3 * ix.vertex_index], attrib.vertices[3 * ix.vertex_index + 1],
+                                   attrib.vertices[3 * ix.vertex_index + 2]});
+                got_n.push_back(Vec3{attrib.normals[3 * ix.normal_index], attrib.normals[3 * ix.normal_index + 1],
+                                     attrib.normals[3 * ix.normal_index + 2]});
+            }
+        std::vector<Vec3> corners, normals;
+        for (const Triangle& t : want[k].triangles)
+            for (int c = 0; c < 3; ++c) {
+                corners.push_back(want[k].positions[t.v[c]]);
+                normals.push_back(want[k].normals[t.v[c]]);
+            }
+        expect_close(got, corners, names[k].c_str());
+        expect_close(got_n, normals, names[k].c_str());
+    }
+    // Each analytic collider's points lie on its surface, as the solver measures it.
+    for (size_t k = 0; k < 3; ++k)
+        for (const Vec3& x : want[2 + k].positions)
+            ASSERT_NEAR(collider_distance(p.colliders[k], x), 0.0f, 1e-5f) << names[2 + k];
+    for (const Vec3& x : want[1].positions) EXPECT_EQ(x.y, 0.0f);
+    fs::remove_all(dir);
 }
 
 TEST(Export, FrameNamesArePadded) {

@@ -1,5 +1,5 @@
-// Surfaces of the colliders (spheres, boxes, capsules, meshes) in world space, made from the
-// solver's Collider structs for drawing and framing: no GL here.
+// The colliders' surfaces (drape/collider_surface.h, which the exporters write too) as the
+// renderer's interleaved vertex arrays, for drawing and framing: no GL here.
 #pragma once
 
 #include <vector>

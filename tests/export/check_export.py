@@ -6,7 +6,7 @@ Environment: DRAPE_BIN, DRAPE_ASSETS. Exit 77 (skip) where usd-core is missing."
 import json, os, pty, select, shutil, signal, struct, subprocess, sys, tempfile, time
 
 try:
-    from pxr import Usd, UsdGeom, UsdValidation
+    from pxr import Gf, Usd, UsdGeom, UsdValidation
 except ImportError:
     print("SKIP: usd-core is not installed in this Python (scripts/setup.sh puts it in .venv)")
     sys.exit(77)
@@ -100,7 +100,7 @@ def test_usd_export():
     # 26 frames every 4: frames 4 .. 24, named so that sequence imports find them.
     r = report("--grid", "6", "--frames", 26, "--every", 4, "--export-obj", f"{d}/obj26")
     names = sorted(os.listdir(f"{d}/obj26")) if r else []
-    check(names == ["cloth_%04d.obj" % f for f in range(4, 25, 4)], f"OBJ names {names}")
+    check(names == ["cloth_%04d.obj" % f for f in range(4, 25, 4)] + ["colliders.obj"], f"OBJ names {names}")
     r = report("--scene", f"{ASSETS}/scenes/mesh_on_sphere.json", "--frames", 6, "--every", 3, "--backend", "omp",
                "--export-usd", f"{d}/mesh.usda")
     if r:
@@ -109,6 +109,77 @@ def test_usd_export():
     if r:
         check_stage(f"{d}/bare.usda", r, 1, sphere=False)
     check(not [n for n in os.listdir(d) if ".tmp." in n], "no temporary files left")
+
+
+def obj_objects(path):
+    """The objects of an OBJ file: name -> the set of the vertex positions its faces use."""
+    objects, verts, name = {}, [], None
+    for line in open(path):
+        w = line.split()
+        if not w:
+            continue
+        if w[0] == "o":
+            name = w[1]
+            objects[name] = set()
+        elif w[0] == "v":
+            verts.append(tuple(float(x) for x in w[1:4]))
+        elif w[0] == "f":
+            for c in w[1:]:
+                objects[name].add(verts[int(c.split("/")[0]) - 1])
+    return objects
+
+
+def world_points(prim, points):
+    m = UsdGeom.Xformable(prim).ComputeLocalToWorldTransform(0)
+    return {tuple(m.Transform(Gf.Vec3d(*p))) for p in points}
+
+
+def same_points(a, b, tol=1e-5):
+    """Each point of either set within tol (m) of one of the other: float rounding apart, the same."""
+    near = lambda p, q: max(abs(x - y) for x, y in zip(p, q)) <= tol
+    return bool(a) and bool(b) and all(any(near(p, q) for q in b) for p in a) and all(any(near(q, p) for p in a) for q in b)
+
+
+def check_colliders(usd, obj):
+    """Every collider is a prim of its kind under /World/Colliders, placed where the OBJ export
+    (the solver's own surfaces) has it: the Cube's corners, the Capsule's ends, the Mesh's points."""
+    stage = Usd.Stage.Open(usd)
+    objs = obj_objects(obj)
+    # --collider's meshes come first, then --box, then --capsule.
+    check(set(objs) == {"Sphere", "Ground", "Mesh_1", "Box_2", "Capsule_3"}, f"OBJ objects {sorted(objs)}")
+    box = stage.GetPrimAtPath("/World/Colliders/Box_2")
+    if not box:
+        check(False, "no /World/Colliders/Box_2")
+        return
+    check(box.IsA(UsdGeom.Cube) and UsdGeom.Cube(box).GetSizeAttr().Get() == 2, "the box is a Cube of size 2")
+    corners = [(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+    check(same_points(world_points(box, corners), objs.get("Box_2", set())), "the Cube's corners are the box's")
+    cap = stage.GetPrimAtPath("/World/Colliders/Capsule_3")
+    check(cap.IsA(UsdGeom.Capsule), "the capsule is a Capsule")
+    if cap.IsA(UsdGeom.Capsule):
+        c = UsdGeom.Capsule(cap)
+        h = c.GetHeightAttr().Get()
+        ends = world_points(cap, [(0, -h / 2, 0), (0, h / 2, 0)])
+        check(same_points(ends, {(-1.0, 0.2, 0.0), (1.0, 0.5, 0.1)}) and abs(c.GetRadiusAttr().Get() - 0.07) < 1e-7,
+              f"the Capsule's segment ends {ends}")
+    mesh = stage.GetPrimAtPath("/World/Colliders/Mesh_1")
+    check(mesh.IsA(UsdGeom.Mesh), "the mesh collider is a Mesh")
+    if mesh.IsA(UsdGeom.Mesh):
+        pts = UsdGeom.Mesh(mesh).GetPointsAttr().Get()
+        check(same_points(world_points(mesh, pts), objs.get("Mesh_1", set())), "the Mesh's points are where the collider is")
+    check(abs(UsdGeom.Sphere(stage.GetPrimAtPath("/World/Sphere")).GetRadiusAttr().Get() - 0.5) < 1e-9, "sphere")
+
+
+def test_colliders():
+    d = os.path.join(TMP, "colliders")
+    os.makedirs(d)
+    r = report("--grid", "10", "--spacing", "0.1", "--frames", 2, "--backend", "serial",
+               "--box", "0.5,0.3,0.2,0.3,0.2,0.1,10,30,12.5", "--capsule", "-1,0.2,0,1,0.5,0.1,0.07",
+               "--collider", f"{ASSETS}/colliders/table.obj",
+               "--export-usd", f"{d}/c.usda", "--export-obj", f"{d}/obj")
+    if r:
+        check_stage(f"{d}/c.usda", r, 1)
+        check_colliders(f"{d}/c.usda", f"{d}/obj/colliders.obj")
 
 
 def test_replay():
@@ -138,7 +209,7 @@ def test_interrupt():
                           "--backend", "serial", "--export-obj", f"{d}/obj", "--export-usd", f"{d}/c.usda", "--json"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     t0 = time.time()
-    while time.time() - t0 < 60 and len(os.listdir(f"{d}/obj") if os.path.isdir(f"{d}/obj") else []) < 3:
+    while time.time() - t0 < 60 and len(os.listdir(f"{d}/obj") if os.path.isdir(f"{d}/obj") else []) < 4:
         time.sleep(0.05)
     p.send_signal(signal.SIGINT)
     try:
@@ -157,7 +228,7 @@ def test_interrupt():
     check(r["interrupted"] is True and 3 * 2 <= r["frames"] < 1000000, f"interrupted report: {r['frames']} frames")
     check(r["exported"]["last_frame"] == r["frames"] // 2 * 2, "exported up to the last frame done")
     check_stage(f"{d}/c.usda", r, 2)
-    check(len(os.listdir(f"{d}/obj")) == r["exported"]["frames"], "one OBJ per exported frame")
+    check(len(os.listdir(f"{d}/obj")) == r["exported"]["frames"] + 1, "one OBJ per exported frame, and the colliders")
     check(not [n for n in os.listdir(d) if ".tmp." in n], "no temporary files left")
 
 
@@ -264,7 +335,7 @@ def test_shot():
 
 
 def main():
-    for t in [test_usd_export, test_replay, test_interrupt, test_progress, test_shot]:
+    for t in [test_usd_export, test_colliders, test_replay, test_interrupt, test_progress, test_shot]:
         before = failed
         t()
         print(("ok   " if failed == before else "FAIL ") + t.__name__)

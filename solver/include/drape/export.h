@@ -1,7 +1,7 @@
 // Taking a simulation's frames away: an OBJ sequence (one file per exported frame, named so that
-// Blender's and Houdini's sequence imports find them) and a USD stage (one .usda text file: the
-// cloth as a Mesh with time-sampled points, normals and extent; the sphere and the ground as
-// prims). `drape run` and the viewer's export both write through FrameExporter.
+// Blender's and Houdini's sequence imports find them, and the colliders in one more file) and a
+// USD stage (one .usda text file: the cloth as a Mesh with time-sampled points, normals and
+// extent; the sphere, the ground and every collider as prims). `drape run` and the viewer's export both write through FrameExporter.
 #pragma once
 
 #include <memory>
@@ -32,6 +32,10 @@ Status check_export(const ExportSpec& spec);
 /// $F4 and Blender's #### write them; more when the frame needs them).
 std::string obj_frame_name(long long frame);
 
+/// The file of an OBJ export's folder that holds the scene's solids (scene_surfaces: the sphere,
+/// the ground and every collider), one OBJ object ("o Box_2") each, written once: they do not move.
+constexpr const char* kObjSolidsFile = "colliders.obj";
+
 /// Vertex normals of positions `x` over the model's triangles, by the formula and in the order
 /// the solvers compute them (bitwise what a step gives).
 std::vector<Vec3> cloth_normals(const ClothModel& model, const std::vector<Vec3>& x);
@@ -44,8 +48,9 @@ Status write_obj(const std::string& path, const ClothModel& model, const std::ve
 /// Writes the exported frames of one cloth as they are simulated.
 class FrameExporter {
 public:
-    /// Opens the outputs: makes the OBJ folder and the stage's, starts the USD stage in a
-    /// temporary file beside its target. `params` gives the frame rate and the colliders.
+    /// Opens the outputs: makes the OBJ folder (and writes kObjSolidsFile into it when the scene
+    /// has a sphere, ground or collider) and the stage's, starts the USD stage in a temporary
+    /// file beside its target. `params` gives the frame rate and the colliders.
     static Result<std::unique_ptr<FrameExporter>> open(const ExportSpec& spec, const ClothModel& model,
                                                        const SimParams& params);
     /// Without finish() the temporary stage is removed (OBJ files already written stay).

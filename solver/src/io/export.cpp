@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "common/host_normals.h"
+#include "drape/collider_surface.h"
 #include "drape/atomic_file.h"
 #include "drape/printable.h"
 #include "io/export_usd.h"
@@ -77,6 +78,40 @@ Status write_obj(const std::string& path, const ClothModel& model, const std::ve
     return write_file_atomic(path, text);
 }
 
+namespace {
+
+// Every solid as one OBJ object: positions, normals and triangles (OBJ indices count from 1 over
+// the whole file).
+Status write_solids_obj(const std::string& path, const std::vector<SurfaceMesh>& solids) {
+    std::string text = "# drape: the scene's sphere, ground and colliders (static)\n";
+    int base = 1;
+    for (const SurfaceMesh& m : solids) {
+        text += "o " + m.name + "\n";
+        for (const Vec3& p : m.positions) {
+            text += "v ";
+            append_vec3(text, p, " ");
+            text += '\n';
+        }
+        for (const Vec3& n : m.normals) {
+            text += "vn ";
+            append_vec3(text, n, " ");
+            text += '\n';
+        }
+        for (const Triangle& t : m.triangles) {
+            text += 'f';
+            for (int k = 0; k < 3; ++k) {
+                const std::string i = std::to_string(t.v[k] + base);
+                text += ' ' + i + "//" + i;
+            }
+            text += '\n';
+        }
+        base += static_cast<int>(m.positions.size());
+    }
+    return write_file_atomic(path, text);
+}
+
+}  // namespace
+
 FrameExporter::FrameExporter(const ExportSpec& spec, const ClothModel& model, const SimParams& params)
     : spec_(spec), params_(params) {
     // What the files need: the surface, the rest shape (the ground's size) and the name; not
@@ -97,6 +132,11 @@ Result<std::unique_ptr<FrameExporter>> FrameExporter::open(const ExportSpec& spe
     if (!spec.obj_dir.empty()) {
         Status made = make_output_folder(spec.obj_dir);
         if (!made.ok()) return R::failure("--export-obj " + made.error);
+        const std::vector<SurfaceMesh> solids = scene_surfaces(model, params);
+        if (!solids.empty()) {
+            Status wrote = write_solids_obj((fs::path(spec.obj_dir) / kObjSolidsFile).string(), solids);
+            if (!wrote.ok()) return R::failure("--export-obj " + wrote.error);
+        }
     }
     if (!spec.usd_path.empty()) {
         const std::string folder = fs::path(spec.usd_path).parent_path().string();

@@ -13,6 +13,11 @@
 
 namespace drape {
 
+/// The stage's solids under /World: "Sphere" and "Ground" (when on), then "Colliders", an Xform
+/// holding each collider as a Sphere, Cube, Capsule or Mesh prim named by collider_name
+/// (usd_colliders.cpp).
+std::string usd_solids(const ClothModel& model, const SimParams& params);
+
 /// The stage being written.
 struct FrameExporter::Usd {
     /// Starts the stage for `path` (file.ok() says whether it could be opened).

@@ -12,9 +12,8 @@ namespace {
 
 // Room left after "startTimeCode = " / "endTimeCode = " for the number patched in at finish().
 constexpr int kTimeCodeWidth = 20;
-// The renderer's colours (app/render/renderer.h): cloth front, sphere and ground greys.
+// The renderer's cloth front colour (app/render/renderer.h).
 constexpr const char* kClothColor = "(0.2, 0.45, 0.85)";
-constexpr const char* kColliderColor = "(0.6, 0.6, 0.62)";
 
 std::string points_text(const std::vector<Vec3>& v) {
     std::string out = "[";
@@ -45,36 +44,6 @@ std::string topology(const ClothModel& model) {
     for (size_t i = 0; i < model.triangles.size(); ++i)
         for (int k = 0; k < 3; ++k) t += (i || k ? ", " : "") + std::to_string(model.triangles[i].v[k]);
     return t + "]\n";
-}
-
-std::string colliders(const ClothModel& model, const SimParams& p) {
-    std::string out;
-    if (p.sphere) {
-        std::string r;
-        append_float(r, p.sphere_radius);
-        std::string c;
-        append_vec3(c, p.sphere_center, ", ");
-        out += "\n    def Sphere \"Sphere\"\n    {\n        double radius = " + r + "\n";
-        out += "        float3[] extent = [(-" + r + ", -" + r + ", -" + r + "), (" + r + ", " + r + ", " + r + ")]\n";
-        out += "        color3f[] primvars:displayColor = [" + std::string(kColliderColor) + "]\n";
-        out += "        double3 xformOp:translate = (" + c + ")\n";
-        out += "        uniform token[] xformOpOrder = [\"xformOp:translate\"]\n    }\n";
-    }
-    if (p.ground) {
-        // A square of the plane y = 0 wide enough to hold the cloth wherever it falls.
-        float reach = 5.0f;
-        for (const Vec3& v : model.positions) reach = std::max(reach, 2.0f * std::max(std::fabs(v.x), std::fabs(v.z)));
-        std::string g;
-        append_float(g, reach);
-        out += "\n    def Mesh \"Ground\"\n    {\n        uniform bool doubleSided = 1\n";
-        out += "        float3[] extent = [(-" + g + ", 0, -" + g + "), (" + g + ", 0, " + g + ")]\n";
-        out += "        int[] faceVertexCounts = [4]\n        int[] faceVertexIndices = [0, 1, 2, 3]\n";
-        out += "        point3f[] points = [(-" + g + ", 0, -" + g + "), (-" + g + ", 0, " + g + "), (" + g + ", 0, " + g +
-               "), (" + g + ", 0, -" + g + ")]\n";
-        out += "        color3f[] primvars:displayColor = [" + std::string(kColliderColor) + "]\n";
-        out += "        uniform token subdivisionScheme = \"none\"\n    }\n";
-    }
-    return out;
 }
 
 }  // namespace
@@ -126,7 +95,7 @@ Status FrameExporter::Usd::finish(long long first, long long last) {
     char buf[1 << 16];
     for (size_t got; (got = std::fread(buf, 1, sizeof buf, normals)) > 0;) file.write(buf, got);
     file.write("        }\n        float3[] extent.timeSamples = {\n" + extents + "        }\n    }\n");
-    file.write(colliders(model, params) + "}\n");
+    file.write(usd_solids(model, params) + "}\n");
     if (file.ok()) {  // the time range, into the blanks left for it
         std::fseek(file.stream(), start_at, SEEK_SET);
         file.write(std::to_string(first));
