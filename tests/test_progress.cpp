@@ -9,10 +9,10 @@ namespace drape {
 namespace {
 
 TEST(Progress, Text) {
-    EXPECT_EQ(progress_text(120, 600, 4.2), "frame 120/600, 35.0 ms/frame, 16.8 s left");
-    EXPECT_EQ(progress_text(10, 1000, 60.0), "frame 10/1000, 6000.0 ms/frame, 99 min 00 s left");
-    EXPECT_EQ(progress_text(1, 100000, 1.0), "frame 1/100000, 1000.0 ms/frame, 27 h 46 min left");
-    EXPECT_EQ(progress_text(1, 1000000, 1e4), "frame 1/1000000, 10000000.0 ms/frame, over 100000 h left");
+    EXPECT_EQ(progress_text(120, 600, 4.2), "frame 120/600, 35.0 ms/frame wall, 16.8 s left");
+    EXPECT_EQ(progress_text(10, 1000, 60.0), "frame 10/1000, 6000.0 ms/frame wall, 99 min 00 s left");
+    EXPECT_EQ(progress_text(1, 100000, 1.0), "frame 1/100000, 1000.0 ms/frame wall, 27 h 46 min left");
+    EXPECT_EQ(progress_text(1, 1000000, 1e4), "frame 1/1000000, 10000000.0 ms/frame wall, over 100000 h left");
 }
 
 // Counts lines on stderr for `frames` frames taking `frame_s` each.

@@ -30,7 +30,7 @@ std::string duration_text(double s) {
 std::string progress_text(int done, int total, double elapsed_s) {
     const double per_frame = done > 0 ? elapsed_s / done : 0.0;
     char buf[96];
-    std::snprintf(buf, sizeof buf, "frame %d/%d, %.1f ms/frame, ", done, total, per_frame * 1000.0);
+    std::snprintf(buf, sizeof buf, "frame %d/%d, %.1f ms/frame wall, ", done, total, per_frame * 1000.0);
     return buf + duration_text(per_frame * (total - done)) + " left";
 }
 

@@ -15,7 +15,9 @@ constexpr double kProgressRedrawS = 0.1;
 /// Plain lines (a log, a pipe) come at most this often (s): a long run's log stays readable.
 constexpr double kProgressLineS = 5.0;
 
-/// "frame 120/600, 35.2 ms/frame, 16.9 s left" (from the frames done and the seconds they took).
+/// "frame 120/600, 35.2 ms/frame wall, 16.9 s left" (from the frames done and the seconds they
+/// took: the mean wall time of whole frames, which the report gives as wall_ms_per_frame beside
+/// the median solver step of ms_per_frame).
 std::string progress_text(int done, int total, double elapsed_s);
 
 /// The progress of one run.

@@ -1,6 +1,7 @@
 #include "cli/report.h"
 
 #include <algorithm>
+#include <chrono>
 #include <sstream>
 
 #include "cli/commands.h"
@@ -23,9 +24,12 @@ std::string version_text() {
     return std::string("drape ") + DRAPE_VERSION + " (CUDA backend: " + cuda + "; viewer: " + viewer + ")";
 }
 
-Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks) {
+Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks,
+                  std::vector<double>* wall_ms) {
     frame_ms.clear();
+    if (wall_ms) wall_ms->clear();
     for (int f = 0; f < frames; ++f) {
+        const auto t0 = std::chrono::steady_clock::now();
         Status st = sim.step(1);
         if (!st.ok()) return st;
         frame_ms.push_back(sim.solver().stage_times().total_ms);
@@ -34,9 +38,17 @@ Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, co
             if (!st.ok()) return st;
         }
         if (hooks.progress) hooks.progress(f + 1);
+        if (wall_ms)
+            wall_ms->push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         if (hooks.stop && hooks.stop()) break;
     }
     return Status::success();
+}
+
+double mean_of(const std::vector<double>& v) {
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
 }
 
 namespace {
@@ -126,28 +138,43 @@ void add_contact_report(nlohmann::json& r, const Simulation& sim) {
     r["inside_colliders"] = inside_colliders(sim.params().colliders, x);
 }
 
+std::string counted(long long n, const std::string& noun) {
+    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+namespace {
+long long count_of(const nlohmann::json& v) { return v.get<long long>(); }
+}  // namespace
+
 std::string format_report(const nlohmann::json& r) {
     std::ostringstream o;
     const bool interrupted = r.value("interrupted", false);
     o << "drape run" << (interrupted ? " (interrupted)" : "") << ": " << r["scene"].get<std::string>() << ", "
-      << r["particles"] << " particles, " << r["constraints"] << " constraints\n"
+      << counted(count_of(r["particles"]), "particle") << ", " << counted(count_of(r["constraints"]), "constraint")
+      << "\n"
       << "  backend " << r["backend"].get<std::string>() << " (" << r["device"].get<std::string>() << ", "
-      << r["threads"] << " threads), mode " << r["mode"].get<std::string>() << "\n"
+      << counted(count_of(r["threads"]), "thread") << "), mode " << r["mode"].get<std::string>() << "\n"
       << "  colors " << r["colors"] << " (max valence " << r["max_valence"] << "), passes "
       << r["passes"].size() << " (" << r["independent_passes"] << " independent)\n"
-      << "  " << r["frames"] << " frames x " << r["substeps"] << " substeps, " << r["ms_per_frame"].get<double>()
-      << " ms/frame (median)\n"
+      << "  " << counted(count_of(r["frames"]), "frame") << " x " << counted(count_of(r["substeps"]), "substep")
+      << ", " << r["ms_per_frame"].get<double>() << " ms/frame (the median solver step)";
+    // The progress line's figure: the mean wall time of whole frames (slow frames on a busy
+    // machine, the simulation's checks and the exports count there, not in the median).
+    if (r.contains("wall_ms_per_frame"))
+        o << ", " << r["wall_ms_per_frame"].get<double>() << " ms/frame wall (mean, as the progress line)";
+    o << "\n"
       << "  stretch error mean " << r["stretch_error_mean"].get<double>() << ", max "
       << r["stretch_error_max"].get<double>() << "\n"
       << "  min y " << r["min_y"].get<double>() << ", mean y " << r["mean_y"].get<double>() << ", hash "
       << r["state_hash"].get<std::string>() << "\n";
     if (r.contains("close_pairs"))
         o << "  self-collision " << (r["self_collision"].get<bool>() ? "on" : "off") << " (radius "
-          << r["collision_radius"].get<double>() << " m), " << r["close_pairs"] << " pairs closer than the radius; "
-          << r["colliders"] << " colliders, " << r["inside_colliders"] << " particles inside them\n";
+          << r["collision_radius"].get<double>() << " m), " << counted(count_of(r["close_pairs"]), "pair")
+          << " closer than the radius; " << counted(count_of(r["colliders"]), "collider") << ", "
+          << counted(count_of(r["inside_colliders"]), "particle") << " inside them\n";
     if (r.contains("exported")) {
         const nlohmann::json& x = r["exported"];
-        o << "  exported " << x["frames"] << " frames (" << x["first_frame"] << " to " << x["last_frame"] << ")";
+        o << "  exported " << counted(count_of(x["frames"]), "frame") << " (" << x["first_frame"] << " to " << x["last_frame"] << ")";
         if (x.contains("obj_dir")) o << " to " << x["obj_dir"].get<std::string>() << "/";
         if (x.contains("obj_dir") && x.contains("usd")) o << " and";
         if (x.contains("usd")) o << " to " << x["usd"].get<std::string>();

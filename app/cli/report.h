@@ -21,10 +21,15 @@ struct FrameHooks {
     std::function<void(int)> progress;
 };
 
-/// Runs `frames` frames, timing each with the solver's own clock. On a non-finite state
-/// returns the error (naming the frame) and leaves `frame_ms` partial; a stop leaves it with
-/// the frames done.
-Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks = {});
+/// Runs `frames` frames, timing each with the solver's own clock (its step alone) into
+/// `frame_ms` and, when given, the whole frame on the wall clock (the step, the simulation's
+/// checks and the hooks: exports, progress) into `wall_ms`. On a non-finite state returns the
+/// error (naming the frame) and leaves them partial; a stop leaves them with the frames done.
+Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks = {},
+                  std::vector<double>* wall_ms = nullptr);
+
+/// The mean of `v` (0 when empty): the progress line's figure, against the report's median.
+double mean_of(const std::vector<double>& v);
 
 /// The report: backend, device, threads, mode, sizes, colors, passes, timings (the median of
 /// `frame_ms`), errors, hash, self-collision switch and radius, collider count.
@@ -34,6 +39,9 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
 /// close_pairs, pairs closer than one collision radius that were not neighbours at rest (self-
 /// collision keeps them two radii apart), and inside_colliders, particles inside a collider.
 void add_contact_report(nlohmann::json& r, const Simulation& sim);
+
+/// "1 thread", "2 threads": `n` and the noun, plural unless n is 1.
+std::string counted(long long n, const std::string& noun);
 
 /// A short human-readable version of the report (with the contact line when it has one).
 std::string format_report(const nlohmann::json& r);

@@ -40,7 +40,7 @@ nlohmann::json export_report(const ExportSpec& spec, const FrameExporter& e) {
 // The frames, exported and shown as they go, until done, failed or interrupted. Returns the
 // simulation's status; `interrupted` says whether Ctrl-C stopped it.
 Status simulate(Simulation& sim, const RunOptions& o, FrameExporter* exporter, std::vector<double>& frame_ms,
-                bool& interrupted) {
+                std::vector<double>& wall_ms, bool& interrupted) {
     InterruptScope ctrl_c;
     Progress progress = Progress::for_stderr("drape run", o.scene.frames, !o.quiet);
     FrameHooks hooks;
@@ -50,7 +50,7 @@ Status simulate(Simulation& sim, const RunOptions& o, FrameExporter* exporter, s
         };
     hooks.stop = [] { return InterruptScope::requested(); };
     hooks.progress = [&progress](int done) { progress.update(done); };
-    Status st = run_frames(sim, o.scene.frames, frame_ms, hooks);
+    Status st = run_frames(sim, o.scene.frames, frame_ms, hooks, &wall_ms);
     progress.finish();
     interrupted = InterruptScope::requested();
     return st;
@@ -84,9 +84,9 @@ int run(const RunOptions& o) {
         exporter = opened.take();
     }
 
-    std::vector<double> frame_ms;
+    std::vector<double> frame_ms, wall_ms;
     bool interrupted = false;
-    Status st = simulate(s, o, exporter.get(), frame_ms, interrupted);
+    Status st = simulate(s, o, exporter.get(), frame_ms, wall_ms, interrupted);
     Status finished = exporter ? exporter->finish() : Status::success();  // what was written stays usable
     if (!st.ok()) return fail(st.error, 1);
     if (!finished.ok()) return fail(finished.error, 1);
@@ -96,6 +96,7 @@ int run(const RunOptions& o) {
     SceneDesc ran = scene.value();
     ran.solve.backend = s.solver().info().name;
     nlohmann::json r = make_report(s, frame_ms, note);
+    r["wall_ms_per_frame"] = mean_of(wall_ms);
     add_contact_report(r, s);
     r["frames_requested"] = o.scene.frames;
     r["interrupted"] = interrupted;

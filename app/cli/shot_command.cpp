@@ -11,6 +11,7 @@
 #include "cli/int_option.h"
 #include "cli/interrupt.h"
 #include "cli/progress.h"
+#include "cli/report.h"
 #include "cli/scene_options.h"
 #include "drape/export.h"
 #include "drape/printable.h"
@@ -27,9 +28,12 @@ namespace {
 constexpr int kDefaultShotGrid = 40;
 
 // Without --size: small enough for a scene shot to take well under a second; with --ui, the
-// window's default size, which the panels are laid out for.
+// window's default size, which the panels are laid out for. A video defaults to that size too:
+// 720p plays at full size on any screen or site without being scaled up (320x240 was a
+// thumbnail), and llvmpipe draws it in tens of milliseconds a frame.
 constexpr const char* kDefaultShotSize = "320x240";
 constexpr const char* kDefaultUiShotSize = "1280x720";
+constexpr const char* kDefaultVideoSize = "1280x720";
 
 struct ShotOptions {
     SceneOptions scene;
@@ -139,7 +143,10 @@ int record(const ShotOptions& o, StillSequence& seq, const std::pair<int, int>& 
 }
 
 int run_shot(const ShotOptions& o) {
-    const std::string size_text = !o.size.empty() ? o.size : o.view.ui ? kDefaultUiShotSize : kDefaultShotSize;
+    const std::string size_text = !o.size.empty() ? o.size
+                                  : o.view.ui        ? kDefaultUiShotSize
+                                  : !o.video.empty() ? kDefaultVideoSize
+                                                     : kDefaultShotSize;
     auto size = parse_size(size_text);
     if (!size) return fail(size.error());
     Status outputs = check_outputs(o);
@@ -184,15 +191,16 @@ int run_shot(const ShotOptions& o) {
     if (o.quiet) return code;
     std::string what;  // "6 frames (every 10) to DIR/frame_0010.png .. and v.mp4", or the image
     if (o.recording()) {
-        what = std::to_string(recorded) + " frames (every " + std::to_string(o.every) + ") to ";
+        what = counted(recorded, "frame") + " (every " + std::to_string(o.every) + ") to ";
         if (o.sequence()) what += o.out + sequence_name(o.every) + " ..";
         if (!o.video.empty()) what += (o.sequence() ? " and " : "") + o.video;
         if (!o.out.empty() && !o.sequence()) what += ", the last to ";
     }
     if (!o.out.empty() && !o.sequence()) what += o.out;
-    std::printf("wrote %s (%dx%d, %d frames, %s %s, %s)%s%s\n", what.c_str(), size.value().first, size.value().second,
-                o.scene.frames, backend.c_str(), mode.c_str(), platform.value()->description().c_str(),
-                note.empty() ? "" : "; ", note.c_str());
+    // The frames simulated, which a sequence or a video (every K-th) holds fewer of.
+    std::printf("wrote %s (%dx%d, %s simulated, %s %s, %s)%s%s\n", what.c_str(), size.value().first,
+                size.value().second, counted(o.scene.frames, "frame").c_str(), backend.c_str(), mode.c_str(),
+                platform.value()->description().c_str(), note.empty() ? "" : "; ", note.c_str());
     return code;
 }
 
@@ -209,7 +217,8 @@ void register_shot_command(CLI::App& root, int& exit_code) {
     cmd->add_option("--video", opts->video, "FILE.mp4 (.mov, .mkv): frames K, 2K, ... through ffmpeg, in real time");
     CLI::Option* every = add_int_option(cmd, "--every", opts->every, "with DIR/ or --video: every K-th frame");
     cmd->add_option("--size", opts->size,
-                    std::string("image size WxH (default ") + kDefaultShotSize + ", with --ui " + kDefaultUiShotSize + ")")
+                    std::string("image size WxH (default ") + kDefaultShotSize + "; with --ui or --video " +
+                        kDefaultUiShotSize + ")")
         ->check(CLI::Validator([](std::string& v) { return v.empty() ? std::string("must not be empty") : ""; },
                                "WxH"));
     cmd->add_flag("--ui", opts->view.ui, "draw the ImGui panels");

@@ -147,6 +147,24 @@ for f in "$build_assets"/scenes/*.json; do
 done
 [ -f "$build_assets/colliders/table.obj" ] && ok || bad "the build's assets lack colliders/table.obj"
 
+# Wording: plurals follow the count; every message of a command starts "drape <command>: ",
+# CLI11's parse errors too; the report's median solver step is told apart from the progress
+# line's mean wall time, which the report gives too.
+"$bin" run --grid 4 --frames 1 --threads 1 --backend omp --box 0,0.2,0,0.1,0.1,0.1 >"$tmp/one.txt" 2>/dev/null
+grep -q "1 thread)" "$tmp/one.txt" && grep -q "1 frame x 30 substeps" "$tmp/one.txt" && grep -q "1 collider," "$tmp/one.txt" &&
+  ! grep -qE "\b1 (threads|frames|colliders)\b" "$tmp/one.txt" && ok || { bad "plurals in the report"; cat "$tmp/one.txt"; }
+grep -q "ms/frame (the median solver step), .* ms/frame wall (mean, as the progress line)" "$tmp/one.txt" && ok ||
+  { bad "the report's two ms/frame figures are not told apart"; cat "$tmp/one.txt"; }
+"$bin" run --grid 4 --frames 2 --json 2>/dev/null | python3 -c 'import json,sys; r=json.load(sys.stdin); assert r["wall_ms_per_frame"] > 0' &&
+  ok || bad "run --json reports wall_ms_per_frame"
+for cmd in run bench shot view; do
+  "$bin" $cmd --frames x >/dev/null 2>"$tmp/err"
+  grep -q "^drape $cmd: --frames" "$tmp/err" && ok ||
+    { bad "$cmd: parse error without the 'drape $cmd: ' prefix"; cat "$tmp/err"; }
+done
+"$bin" run --no-such-option >/dev/null 2>"$tmp/err"; grep -q "^drape run: .*(see drape run --help)" "$tmp/err" && ok ||
+  { bad "unknown option message"; cat "$tmp/err"; }
+
 # A scene file sets the scene; options override it; run without --grid says which default it took.
 "$bin" run --scene "$tmp/small.json" --frames 2 --backend serial --json >"$tmp/s.json" 2>/dev/null &&
   python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["particles"]==49 and r["mode"]=="jacobi" and r["substeps"]==12, r' "$tmp/s.json" \

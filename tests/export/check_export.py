@@ -308,6 +308,15 @@ def test_shot():
         check(r.returncode == 0 and os.path.getsize(f"{d}/odd.mkv") > 0, f"odd-size video: {r.stderr}")
     else:
         print("note: ffmpeg/ffprobe not installed: the video checks did not run")
+    # What it says it wrote: the recorded frames and, apart, the frames simulated.
+    r = drape(*base[:-1], "--frames", 8, "--every", 4, "--out", f"{d}/said/")
+    check(r.returncode == 0 and "wrote 2 frames (every 4)" in r.stdout and "8 frames simulated" in r.stdout,
+          f"shot says what it wrote: {r.stdout}")
+    if video:  # a video without --size: the window's 1280x720
+        r = drape("shot", "--grid", 4, "--frames", 2, "--backend", "serial", "-q", "--video", f"{d}/default.mp4")
+        p = subprocess.run(["ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries", "stream=width,height",
+                            "-of", "csv=p=0", f"{d}/default.mp4"], capture_output=True, text=True)
+        check(r.returncode == 0 and p.stdout.strip() == "1280,720", f"default video size: {p.stdout.strip()} {r.stderr}")
     r = drape(*base, "--frames", 3, "--out", f"{d}/last.jpg")
     data = open(f"{d}/last.jpg", "rb").read() if r.returncode == 0 else b""
     check(data.startswith(b"\xff\xd8\xff") and not data.startswith(PNG), "a .jpg holds JPEG")
