@@ -92,6 +92,9 @@ void expect_same(const SceneDesc& a, const SceneDesc& b) {
     EXPECT_EQ(a.mesh_path, b.mesh_path);
     EXPECT_EQ(a.mesh_width, b.mesh_width);
     EXPECT_EQ(a.pins, b.pins);
+    if (a.pins == Pins::Listed) {
+        EXPECT_EQ(a.pin_list, b.pin_list);
+    }
     const SimParams &p = a.params, &q = b.params;
     EXPECT_EQ(p.sphere, q.sphere);
     EXPECT_EQ(p.sphere_center.x, q.sphere_center.x);
@@ -218,6 +221,46 @@ void expect_refused(const std::string& text, const std::string& needle) {
     ASSERT_FALSE(s.ok()) << text;
     EXPECT_NE(s.error().find(needle), std::string::npos) << "'" << s.error() << "' lacks '" << needle << "'";
     EXPECT_EQ(s.error().find('\n'), std::string::npos) << s.error();
+}
+
+// cloth.pins as a list of particle indices: written as the list, read back as it was, built as
+// those particles pinned and no others; bad lists refused naming the key.
+TEST(SceneFile, PinListsRoundTripAndPinThoseParticles) {
+    SceneDesc s = unusual_scene();
+    s.pins = Pins::Listed;
+    s.pin_list = {0, 17, 359, 5};  // 18 x 10 particles a copy, two copies: 0..359
+    const std::string text = write_scene_file(s);
+    EXPECT_NE(text.find("\"pins\": [0,17,359,5]"), std::string::npos) << text;
+    Result<SceneDesc> back = parse_scene_file(text);
+    ASSERT_TRUE(back.ok()) << back.error() << "\n" << text;
+    expect_same(s, back.value());
+    EXPECT_EQ(write_scene_file(back.value()), text);
+    SceneDesc flat = back.value();
+    flat.fold.folds = 0;
+    auto cloth = build_cloth(flat);
+    ASSERT_TRUE(cloth.ok()) << cloth.error();
+    EXPECT_EQ(pinned_particles(cloth.value().inv_mass), (std::vector<int>{0, 5, 17, 359}));
+    Result<SceneDesc> none = parse_scene_file("{\"cloth\": {\"grid\": [4, 4], \"pins\": []}}");
+    ASSERT_TRUE(none.ok()) << none.error();
+    EXPECT_EQ(none.value().pins, Pins::Listed);
+    EXPECT_TRUE(pinned_particles(build_cloth(none.value()).value().inv_mass).empty());
+
+    expect_refused("{\"cloth\": {\"grid\": [4, 4], \"pins\": [3, 25]}}",
+                   "cloth.pins: pinned particle 25 is beyond the cloth's 25 particles (0..24)");
+    expect_refused("{\"cloth\": {\"pins\": [-1]}}", "cloth.pins: pinned particles are indices >= 0 (got -1)");
+    expect_refused("{\"cloth\": {\"pins\": [4, 4]}}", "cloth.pins: particle 4 is pinned twice");
+    expect_refused("{\"cloth\": {\"pins\": [1.5]}}", "cloth.pins: must be \"none\", \"corners\" or a list");
+    expect_refused("{\"cloth\": {\"pins\": 3}}", "cloth.pins: must be \"none\", \"corners\" or a list");
+    // A mesh's particles are counted once it is read.
+    SceneDesc mesh;
+    mesh.mesh_path = std::string(DRAPE_ASSETS_DIR) + "/meshes/disc.obj";
+    mesh.pins = Pins::Listed;
+    mesh.pin_list = {1000000};
+    ASSERT_EQ(validate_scene(mesh), "");
+    auto refused = build_cloth(mesh);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().find("cloth.pins (--pin): pinned particle 1000000 is beyond"), std::string::npos)
+        << refused.error();
 }
 
 TEST(SceneFile, BadInputNamesTheKey) {

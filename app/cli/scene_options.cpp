@@ -1,6 +1,7 @@
 #include "cli/scene_options.h"
 
 #include <cfloat>
+#include <climits>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -53,6 +54,11 @@ std::string check_options(const SceneOptions& o) {
     if (o.frames < 0) return "--frames must be >= 0";
     if (o.frames > kMaxFrames) return "--frames must be at most " + std::to_string(kMaxFrames);
     if (o.given("--pins") && !parse_pins(o.pins)) return "--pins: " + parse_pins(o.pins).error();
+    if (o.given("--pins") && o.given("--pin")) return "--pins and --pin exclude each other";
+    long long index = 0;
+    for (const std::string& p : o.pin_list)
+        if (!parse_decimal(p, 0, INT_MAX, index).empty())
+            return "--pin wants particle indices I,J,... (whole numbers >= 0), got " + drape::quoted(p, 40);
     if (o.given("--grid") && o.given("--mesh")) return "--grid and --mesh exclude each other";
     if (o.given("--mesh") && o.given("--spacing")) return "--spacing applies to grids, not to --mesh";
     return "";
@@ -143,6 +149,13 @@ Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
     add("--spacing", [v = to_float(o.spacing)](SceneDesc& s) { s.grid.spacing = v; });
     add("--mesh", [m = o.mesh](SceneDesc& s) { s.mesh_path = m; });
     add("--pins", [p = o.pins](SceneDesc& s) { s.pins = parse_pins(p) ? parse_pins(p).value() : Pins::None; });
+    add("--pin", [list = o.pin_list](SceneDesc& s) {
+        s.pins = Pins::Listed;
+        s.pin_list.clear();
+        long long i = 0;
+        for (const std::string& p : list)
+            if (parse_decimal(p, 0, INT_MAX, i).empty()) s.pin_list.push_back(static_cast<int>(i));
+    });
     add("--substeps", [v = o.substeps](SceneDesc& s) { s.params.substeps = v; });
     add("--dt", [v = to_float(o.dt)](SceneDesc& s) { s.params.frame_dt = v; });
     add("--jacobi-scale", [v = to_float(o.jacobi_scale)](SceneDesc& s) { s.params.jacobi_scale = v; });
@@ -210,6 +223,9 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
     cmd->add_option("--mesh", o.mesh, "Wavefront OBJ cloth instead of a grid")->check(non_empty);
     cmd->add_option("--pins", o.pins, "none | corners (grid: two corners; mesh: highest vertices)")
         ->capture_default_str();
+    cmd->add_option("--pin", o.pin_list, "pin these particles instead: indices I,J,... (as scene files' cloth.pins)")
+        ->delimiter(',')
+        ->type_name("I,J,...");
     add_int_option(cmd, "--frames", o.frames, "frames to simulate");
     add_int_option(cmd, "--substeps", o.substeps, "substeps per frame");
     cmd->add_option("--dt", o.dt, "frame step in seconds, split into the substeps")->capture_default_str();

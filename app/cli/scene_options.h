@@ -31,6 +31,7 @@ struct SceneOptions {
     double spacing = GridSpec().spacing;              ///< grid cell size (m)
     std::string mesh;                                 ///< OBJ file instead of a grid
     std::string pins = "none";                        ///< none | corners
+    std::vector<std::string> pin_list;                ///< --pin I,J,...: particle indices (decimal)
     int frames = 0;                                   ///< frames to simulate (command-specific default)
     int substeps = SimParams().substeps;              ///< substeps per frame
     double dt = SimParams().frame_dt;                 ///< frame step (s)

@@ -28,6 +28,17 @@ void running_rows(const Simulation& sim, const Stats& stats, const UiState& ui) 
         ImGui::Text("  %.2f x %.2f m, %d triangles", ext[2], ext[1], static_cast<int>(sim.model().triangles.size()));
 }
 
+// The running scene for a new cloth: pins made by hand name particles of this cloth, not of
+// the next one, so they go.
+SceneDesc for_new_cloth(const UiState& ui) {
+    SceneDesc d = ui.scene;
+    if (d.pins == Pins::Listed) {
+        d.pins = Pins::None;
+        d.pin_list.clear();
+    }
+    return d;
+}
+
 void grid_rows(UiState& ui, std::vector<Action>& out, Rects& r) {
     GridSpec& g = ui.next_grid;
     int n[2] = {g.nx, g.ny};
@@ -39,7 +50,7 @@ void grid_rows(UiState& ui, std::vector<Action>& out, Rects& r) {
     ImGui::SliderFloat("cell", &g.spacing, 0.002f, 0.2f, "%.3f m", ImGuiSliderFlags_Logarithmic);
     note_rect(r, "cell");
     if (ImGui::Button("Build grid")) {
-        SceneDesc d = ui.scene;
+        SceneDesc d = for_new_cloth(ui);
         d.mesh_path.clear();
         d.grid = g;
         emit_rebuild(out, d);
@@ -66,7 +77,7 @@ void mesh_row(UiState& ui, std::vector<Action>& out, Rects& r) {
     }
     ImGui::SameLine();
     if (ImGui::Button("Load mesh")) {
-        SceneDesc d = ui.scene;
+        SceneDesc d = for_new_cloth(ui);
         d.mesh_path = ui.meshes[k];
         d.mesh_width = 2.0f;  // wider than the sphere, so it drapes
         emit_rebuild(out, d);
@@ -86,7 +97,7 @@ void sphere_row(const Simulation& sim, std::vector<Action>& out, Rects& r) {
 }
 
 void pins_row(const UiState& ui, std::vector<Action>& out, Rects& r) {
-    int pins = ui.scene.pins == Pins::TopCorners ? 1 : 0;
+    int pins = ui.scene.pins == Pins::TopCorners ? 1 : ui.scene.pins == Pins::Listed ? 2 : 0;
     ImGui::TextUnformatted("pins:");
     ImGui::SameLine();
     bool repin = ImGui::RadioButton("none", &pins, 0);
@@ -95,8 +106,11 @@ void pins_row(const UiState& ui, std::vector<Action>& out, Rects& r) {
     repin |= ImGui::RadioButton("top corners", &pins, 1);
     note_rect(r, "pins top corners");
     ImGui::SameLine();
-    ImGui::TextDisabled("%d pinned", static_cast<int>(ui.view.pins.size()));
-    if (repin) {
+    if (ui.scene.pins == Pins::Listed)  // pinned by hand (Ctrl+click): kept by r, saved as a list
+        ImGui::TextDisabled("%d by hand", static_cast<int>(ui.view.pins.size()));
+    else
+        ImGui::TextDisabled("%d pinned", static_cast<int>(ui.view.pins.size()));
+    if (repin && pins != 2) {
         SceneDesc d = ui.scene;
         d.pins = pins ? Pins::TopCorners : Pins::None;
         emit_rebuild(out, d);

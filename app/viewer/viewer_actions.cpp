@@ -186,6 +186,7 @@ Status ViewerApp::Impl::rebuild(const SceneDesc& scene, bool keep_setup) {
         next_scene.mesh_path = scene.mesh_path;
         next_scene.mesh_width = scene.mesh_width;
         next_scene.pins = scene.pins;
+        next_scene.pin_list = scene.pin_list;
         next_scene.fold = scene.fold;
         next_scene.copies = scene.copies;
     }
@@ -218,6 +219,8 @@ Status ViewerApp::Impl::rebuild(const SceneDesc& scene, bool keep_setup) {
 }
 
 void ViewerApp::Impl::on_new_cloth() {
+    built_pins = ui.scene.pins;
+    built_pin_list = ui.scene.pin_list;
     renderer.set_cloth(sim->model(), sim->plan());
     for (int t = 0; t < kNumConstraintTypes; ++t)  // counted once: a pass over all constraints
         stats.type_counts[t] = sim->model().count(static_cast<ConstraintType>(t));
@@ -233,7 +236,11 @@ void ViewerApp::Impl::on_new_cloth() {
 }
 
 void ViewerApp::Impl::reset() {
+    const std::vector<int> keep = pinned_particles(sim->inv_masses());
     sim->reset();
+    // The pins stay as they were (made by hand or not); the model's masses come back otherwise.
+    for (int i : pinned_particles(sim->model().inv_mass)) sim->set_pinned(i, false);
+    for (int i : keep) sim->set_pinned(i, true);
     ui.view.marked = -1;
     left_grabbing = false;
     owed_frames = 0.0;
@@ -275,6 +282,16 @@ void ViewerApp::Impl::frame_camera(bool start_view) {
 }
 
 void ViewerApp::Impl::refresh_pins() {
+    // The scene says what the viewer shows: its own pins while they are what it built, else the
+    // list of pinned particles (so Save scene and `r` keep pins made by hand).
+    const std::vector<int> now = pinned_particles(sim->inv_masses());
+    if (now == pinned_particles(sim->model().inv_mass)) {
+        ui.scene.pins = built_pins;
+        ui.scene.pin_list = built_pin_list;
+    } else {
+        ui.scene.pins = Pins::Listed;
+        ui.scene.pin_list = now;
+    }
     ui.view.pins.clear();
     const std::vector<float>& w = sim->inv_masses();
     if (std::find(w.begin(), w.end(), 0.0f) == w.end()) return;

@@ -40,6 +40,8 @@ struct ViewerApp::Impl {
     Replay replay;                       ///< the timeline's frames (the runner records while busy)
     std::string error;                   ///< first hard failure
     bool quit = false;                   ///< Esc was pressed
+    Pins built_pins = Pins::None;        ///< the pins the running cloth was built with (ui.scene's then)
+    std::vector<int> built_pin_list;     ///< ... and their list
     bool imgui_context = false;          ///< ImGui::CreateContext done
     bool platform_imgui = false;         ///< platform's ImGui side installed
 
@@ -91,7 +93,7 @@ struct ViewerApp::Impl {
     void apply(const Action& a);
     /// Open / save a scene file, export the timeline; the Files panel shows the outcome.
     void apply_file(const Action& a);
-    /// Back to the start: the simulation, the timeline, the pins and the camera.
+    /// Back to the start: the simulation, the timeline and the camera; the pins stay as they are.
     void reset();
     /// Replaces the cloth by the scene's; old one kept on failure. `keep_setup`: the running
     /// params, mode and backend stay (the Scene panel); else the scene's own (an opened file).
@@ -114,7 +116,7 @@ struct ViewerApp::Impl {
     /// cloth) in the part of the window the panels leave free; from the start orientation
     /// when `start_view`, else from the current one.
     void frame_camera(bool start_view);
-    /// Pin markers from the simulation's pinned particles.
+    /// Pin markers from the simulation's pinned particles; ui.scene's pins follow them.
     void refresh_pins();
     /// Shows recorded frame `frame` (paused); play or a step continues from it.
     void seek(long long frame);

@@ -78,7 +78,7 @@ static Result<ClothModel> build_grid_unchecked(const GridSpec& s, long long part
 }
 
 void apply_pins(ClothModel& m, Pins pins) {
-    if (pins == Pins::None || m.positions.empty()) return;
+    if (pins != Pins::TopCorners || m.positions.empty()) return;
     // The two extreme particles of the edge with the smallest z: smallest z, then min / max x.
     float zmin = m.positions[0].z;
     for (const Vec3& p : m.positions) zmin = std::fmin(zmin, p.z);

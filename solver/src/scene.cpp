@@ -18,7 +18,21 @@
 
 namespace drape {
 
-const char* to_string(Pins pins) { return pins == Pins::TopCorners ? "corners" : "none"; }
+const char* to_string(Pins pins) {
+    switch (pins) {
+        case Pins::None: break;
+        case Pins::TopCorners: return "corners";
+        case Pins::Listed: return "list";
+    }
+    return "none";
+}
+
+std::vector<int> pinned_particles(const std::vector<float>& inv_mass) {
+    std::vector<int> out;
+    for (size_t i = 0; i < inv_mass.size(); ++i)
+        if (inv_mass[i] == 0.0f) out.push_back(static_cast<int>(i));
+    return out;
+}
 
 Result<Pins> parse_pins(const std::string& name) {
     if (name == "none") return Pins::None;
@@ -56,6 +70,29 @@ std::string check_cloth(const SceneDesc& s) {
 bool finite3(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 const std::string kExtentNumber = std::to_string(static_cast<int>(kMaxSceneExtent));
 const std::string kExtent = kExtentNumber + " m";
+
+// A pin list: indices >= 0, each once, below `particles` when known (> 0).
+std::string check_pin_list(const std::vector<int>& list, long long particles) {
+    std::vector<int> sorted = list;
+    std::sort(sorted.begin(), sorted.end());
+    if (!sorted.empty() && sorted.front() < 0)
+        return "pinned particles are indices >= 0 (got " + std::to_string(sorted.front()) + ")";
+    for (size_t k = 1; k < sorted.size(); ++k)
+        if (sorted[k] == sorted[k - 1]) return "particle " + std::to_string(sorted[k]) + " is pinned twice";
+    if (particles > 0 && !sorted.empty() && sorted.back() >= particles)
+        return "pinned particle " + std::to_string(sorted.back()) + " is beyond the cloth's " +
+               std::to_string(particles) + " particles (0.." + std::to_string(particles - 1) + ")";
+    return "";
+}
+
+// The pins: a list is checked against the cloth's particles where the scene alone says how many
+// (a grid and its copies; a mesh's count is known once read).
+std::string check_pins(const SceneDesc& s) {
+    if (s.pins != Pins::Listed) return "";
+    const long long particles =
+        s.mesh_path.empty() ? (s.grid.nx + 1LL) * (s.grid.ny + 1LL) * std::max(s.copies.count, 1) : 0;
+    return check_pin_list(s.pin_list, particles);
+}
 
 // How the cloth starts: the ranges fold_cloth and copy_cloth accept (whether the folds fit is
 // known once the cloth is built).
@@ -114,6 +151,7 @@ std::string validate_scene(const SceneDesc& s) {
         return "threads must be in 0.." + std::to_string(kMaxThreads);
     if (s.params.frame_dt > kMaxFrameDt) return "the frame step must be at most 1 s";
     err = check_start(s);
+    if (err.empty()) err = check_pins(s);
     return err.empty() ? check_params(s.params) : err;
 }
 
@@ -165,6 +203,11 @@ Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>*
                           (n > 1 ? " (" + std::to_string(n) + " copies of the cloth)" : std::string()));
     }
     if (!s.ok()) return Result<ClothModel>::failure(s.error);
+    if (scene.pins == Pins::Listed) {
+        const std::string bad = check_pin_list(scene.pin_list, m.value().num_particles());
+        if (!bad.empty()) return Result<ClothModel>::failure("cloth.pins (--pin): " + bad);
+        for (int i : scene.pin_list) m.value().inv_mass[static_cast<size_t>(i)] = 0.0f;
+    }
     return m;
 }
 

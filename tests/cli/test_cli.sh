@@ -147,6 +147,26 @@ for f in "$build_assets"/scenes/*.json; do
 done
 [ -f "$build_assets/colliders/table.obj" ] && ok || bad "the build's assets lack colliders/table.obj"
 
+# --pin I,J,...: those particles pinned, reported as the scene file's cloth.pins list (which
+# replays the run); bad indices refused naming --pin.
+"$bin" run --grid 8 --pin 0,80 --frames 10 --backend serial --json >"$tmp/pin.json" 2>"$tmp/err" &&
+  "$bin" run --grid 8 --frames 10 --backend serial --json >"$tmp/nopin.json" 2>/dev/null &&
+  python3 - "$tmp/pin.json" "$tmp/nopin.json" "$tmp/pin_scene.json" <<'PY' && ok || { bad "--pin 0,80"; cat "$tmp/err"; }
+import json, sys
+r, free = (json.load(open(f)) for f in sys.argv[1:3])
+assert r["scene_file"]["cloth"]["pins"] == [0, 80], r["scene_file"]["cloth"]
+assert r["state_hash"] != free["state_hash"]
+json.dump(r["scene_file"], open(sys.argv[3], "w"))
+PY
+"$bin" run --scene "$tmp/pin_scene.json" --frames 10 --json 2>/dev/null | python3 -c '
+import json, sys; a = json.load(open(sys.argv[1])); b = json.load(sys.stdin); assert a["state_hash"] == b["state_hash"]' \
+  "$tmp/pin.json" && ok || bad "a pin list replays"
+expect_refused "pin beyond the grid" "--pin: pinned particle 81 is beyond the cloth's 81 particles" run --grid 8 --pin 3,81
+expect_refused "pin not an index" "--pin wants particle indices" run --grid 8 --pin 1,x
+expect_refused "pin negative" "--pin wants particle indices" run --grid 8 --pin -1
+expect_refused "pin twice" "particle 3 is pinned twice" run --grid 8 --pin 3,3
+expect_refused "pins and pin" "--pins and --pin exclude each other" run --grid 8 --pins corners --pin 3
+
 # Wording: plurals follow the count; every message of a command starts "drape <command>: ",
 # CLI11's parse errors too; the report's median solver step is told apart from the progress
 # line's mean wall time, which the report gives too.

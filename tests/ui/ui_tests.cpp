@@ -514,6 +514,48 @@ TEST_F(UiTest, CtrlClickPinsAndUnpinsAnyParticle) {
     EXPECT_TRUE(app_->ui().view.pins.empty());
 }
 
+// Pins made by hand are part of the scene: `r` keeps them (at their start positions), Save scene
+// writes them as a list, and the list opens as the same pins.
+TEST_F(UiTest, PinsMadeByHandSurviveResetAndAreSaved) {
+    SceneDesc corners = default_scene();
+    corners.pins = Pins::TopCorners;
+    open(corners, kStartFrame);
+    const std::vector<int> built = pinned_particles(sim().inv_masses());
+    ASSERT_EQ(built.size(), 2u);
+    const int centre = 20 * 41 + 20;
+    ctrl_click_at(screen_of(centre));
+    std::vector<int> want = built;
+    want.push_back(centre);
+    std::sort(want.begin(), want.end());
+    ASSERT_EQ(pinned_particles(sim().inv_masses()), want) << "the Ctrl+click pinned another particle";
+    press('r');
+    EXPECT_EQ(sim().frame(), 0);
+    EXPECT_EQ(pinned_particles(sim().inv_masses()), want) << "r dropped the pin made by hand";
+    EXPECT_EQ(app_->ui().view.pins.size(), 3u);
+    const Vec3 start = sim().model().positions[centre], now = sim().positions()[centre];
+    EXPECT_TRUE(now.x == start.x && now.y == start.y && now.z == start.z) << "the pin is not at its start";
+
+    const std::string path = std::string(DRAPE_UI_OUT_DIR) + "/pinned_scene.json";
+    std::filesystem::create_directories(DRAPE_UI_OUT_DIR);
+    app_->ui().scene_path = path;
+    click("Files tab");
+    click("Save scene");
+    ASSERT_EQ(app_->ui().file_status, "saved " + path);
+    auto saved = load_scene_file(path);
+    ASSERT_TRUE(saved.ok()) << saved.error();
+    EXPECT_EQ(saved.value().pins, Pins::Listed);
+    EXPECT_EQ(saved.value().pin_list, want);
+    auto cloth = build_cloth(saved.value());
+    ASSERT_TRUE(cloth.ok()) << cloth.error();
+    EXPECT_EQ(pinned_particles(cloth.value().inv_mass), want);
+
+    ctrl_click_at(screen_of(centre));  // unpinned again: the scene's own pins, saved by name
+    click("Save scene");
+    auto again = load_scene_file(path);
+    ASSERT_TRUE(again.ok()) << again.error();
+    EXPECT_EQ(again.value().pins, Pins::TopCorners);
+}
+
 TEST_F(UiTest, ADragLetGoWithCtrlStaysPinnedWhereItWasReleased) {
     const ImVec2 p = screen_of(20 * 41 + 20);
     platform_->set_mouse(p.x, p.y, false);

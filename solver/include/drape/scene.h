@@ -32,11 +32,12 @@ struct GridSpec {
 enum class Pins {
     None,        ///< the cloth falls freely (the seed's scene)
     TopCorners,  ///< the two corners of the edge with the smallest z
+    Listed,      ///< the particles of SceneDesc::pin_list (scene files: a list, --pin I,J,...)
 };
 
-/// "none" or "corners" (the names scene files and --pins use).
+/// "none", "corners" (the names scene files and --pins use) or "list".
 const char* to_string(Pins pins);
-/// Pins by name; fails naming the choices.
+/// Pins by name ("none" or "corners"); fails naming the choices.
 Result<Pins> parse_pins(const std::string& name);
 
 /// Builds a grid cloth centred on the origin. Counts: particles (nx+1)(ny+1);
@@ -46,7 +47,12 @@ Result<Pins> parse_pins(const std::string& name);
 Result<ClothModel> build_grid(const GridSpec& spec);
 
 /// Sets inverse mass 0 on the chosen particles (grid corners, or for meshes the highest vertices).
+/// Pins::Listed pins nothing here: build_cloth pins the list once the cloth and its copies are built.
 void apply_pins(ClothModel& model, Pins pins);
+
+/// The particles pinned (inverse mass 0) in `inv_mass`, ascending: what a scene's pin_list holds
+/// for a cloth pinned by hand.
+std::vector<int> pinned_particles(const std::vector<float>& inv_mass);
 
 /// A cloth that starts folded like an accordion along x, from its flat rest shape: the rest
 /// lengths and what self-collision counts as close at rest stay those of the flat cloth.
@@ -90,6 +96,9 @@ struct SceneDesc {
     std::string mesh_path;     ///< an OBJ file instead of the grid
     float mesh_width = 1.0f;   ///< the mesh is scaled to this width (m), see MeshOptions
     Pins pins = Pins::None;    ///< which particles start pinned
+    /// With Pins::Listed, the pinned particles: indices of the built cloth (copies included),
+    /// each at most once; ignored otherwise.
+    std::vector<int> pin_list;
     FoldSpec fold;             ///< folded start (rest shape flat)
     CopySpec copies;           ///< more than one cloth
     SimParams params;          ///< step, substeps, compliance, self-collision, colliders
@@ -98,7 +107,8 @@ struct SceneDesc {
 
 /// "" when the scene can be built and run, else one line saying which value is wrong and why:
 /// the backend's name, the grid's size (particle limit), spacing ([kMinGridSpacing,
-/// kMaxGridSpacing]) and height, the mesh width, the hybrid threshold, the thread count, the
+/// kMaxGridSpacing]) and height, the mesh width, the pin list (indices >= 0, each once, and for
+/// a grid below its particle count; a mesh's count is known when build_cloth reads it), the hybrid threshold, the thread count, the
 /// frame step (at most kMaxFrameDt), the fold and copies ranges and everything validate_params
 /// checks, except that a mesh collider with a mesh_file not read yet (load_colliders) has only
 /// its placement and scale checked. Every command-line option and scene-file key is checked
@@ -119,7 +129,7 @@ Result<SceneDesc> apply_settings(const SceneDesc& base, const std::vector<SceneS
 
 /// The cloth of a scene: the grid, or the mesh read from mesh_path, with its pins, folded and
 /// copied as asked. Mesh repairs go to `warnings`. Fails with one line (bad grid size,
-/// unreadable or unusable mesh, folds that do not fit); out of memory throws OutOfMemory
+/// unreadable or unusable mesh, folds that do not fit, a pin beyond the cloth's particles); out of memory throws OutOfMemory
 /// naming the grid's size, the file or the copies. Defined in drape_io (it reads files).
 Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>* warnings = nullptr);
 

@@ -2,7 +2,8 @@
 // and replayed. Every key is one entry of one table (scene_file.cpp); a key the file leaves out
 // keeps the base scene's value. Keys, in file order:
 //   cloth.grid [NX, NY] | cloth.mesh "file.obj" (relative to the scene file), cloth.spacing (m),
-//   cloth.height (m), cloth.mesh_width (m), cloth.pins "none" | "corners", cloth.folds,
+//   cloth.height (m), cloth.mesh_width (m), cloth.pins "none" | "corners" | [i, j, ...] (particle
+//   indices of the built cloth), cloth.folds,
 //   cloth.fold_gap (m), cloth.copies, cloth.copy_offset [x, y, z] (m), cloth.copy_turn (degrees),
 //   sphere.on, sphere.center [x, y, z], sphere.radius, ground.on, colliders [...], gravity [x, y, z],
 //   compliance.stretch / shear / bending (m/N), contact.friction, contact.thickness (m),

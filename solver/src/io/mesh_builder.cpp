@@ -142,7 +142,7 @@ void orient(std::vector<std::array<int, 3>>& tris, const std::vector<Vec3>& x, s
 // Pins the two ends of the top edge (see MeshOptions::pins). A mesh that stands up has its top
 // at the largest y; a flat one uses the grid's convention, the edge with the smallest z.
 void apply_mesh_pins(ClothModel& m, Pins pins) {
-    if (pins == Pins::None || m.positions.empty()) return;
+    if (pins != Pins::TopCorners || m.positions.empty()) return;
     float lo[3] = {m.positions[0].x, m.positions[0].y, m.positions[0].z};
     float hi[3] = {lo[0], lo[1], lo[2]};
     for (const Vec3& p : m.positions) {

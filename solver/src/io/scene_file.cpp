@@ -70,6 +70,27 @@ Status read_string(const json& v, std::string& out) {
     return out.empty() ? Status::failure("must not be empty") : Status::success();
 }
 
+// "none", "corners" or [i, j, ...]: particle indices (checked against the cloth by validate_scene).
+Status read_pins(const json& v, PinsRef out) {
+    const char* what = "must be \"none\", \"corners\" or a list of particle indices [i, j, ...]";
+    if (v.is_string()) {
+        Result<Pins> pins = parse_pins(v.get<std::string>());
+        if (!pins) return Status::failure(pins.error() + ", or a list of particle indices [i, j, ...]");
+        *out.pins = pins.value();
+        return Status::success();
+    }
+    if (!v.is_array()) return Status::failure(what);
+    std::vector<int> list;
+    for (const json& e : v) {
+        int i = 0;
+        if (!read_int(e, i, "a particle index").ok()) return Status::failure(what);
+        list.push_back(i);
+    }
+    *out.pins = Pins::Listed;
+    *out.list = std::move(list);
+    return Status::success();
+}
+
 Status read_radius(const json& v, float& out) {
     const char* what = "must be \"auto\" or a number > 0 (m)";
     if (v.is_string()) {
@@ -132,6 +153,7 @@ Status set_value(SceneDesc& s, const Key& key, const json& v) {
     if (auto* r = std::get_if<Radius>(&ref)) return read_radius(v, *r->value);
     if (auto* c = std::get_if<Colliders>(&ref)) return read_colliders(v, *c->list);
     if (auto* i = std::get_if<int*>(&ref)) return read_int(v, **i);
+    if (auto* pins = std::get_if<PinsRef>(&ref)) return read_pins(v, *pins);
     if (auto* b = std::get_if<bool*>(&ref)) {
         if (!v.is_boolean()) return Status::failure("must be true or false");
         **b = v.get<bool>();
@@ -160,10 +182,7 @@ Status set_value(SceneDesc& s, const Key& key, const json& v) {
         **m = mode.value();
         return Status::success();
     }
-    Result<Pins> pins = parse_pins(text);
-    if (!pins) return Status::failure(pins.error());
-    *std::get<Pins*>(ref) = pins.value();
-    return Status::success();
+    return Status::failure("internal: a scene key of no known type");
 }
 
 // The leaves of the document by dotted key; fails on an unknown key or a group that is not an

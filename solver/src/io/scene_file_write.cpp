@@ -64,7 +64,8 @@ ordered_json value_json(Ref ref, const std::string& folder) {
     if (auto* p = std::get_if<Vec3*>(&ref)) return vec3_json(**p);
     if (auto* g = std::get_if<GridSpec*>(&ref)) return {(*g)->nx, (*g)->ny};
     if (auto* m = std::get_if<SolveMode*>(&ref)) return to_string(**m);
-    if (auto* pins = std::get_if<Pins*>(&ref)) return to_string(**pins);
+    if (auto* pins = std::get_if<PinsRef>(&ref))
+        return *pins->pins == Pins::Listed ? ordered_json(*pins->list) : ordered_json(to_string(*pins->pins));
     if (auto* str = std::get_if<std::string*>(&ref)) return **str;
     return path_json(*std::get<Path>(ref).path, folder);
 }

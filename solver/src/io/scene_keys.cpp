@@ -16,7 +16,7 @@ const std::vector<Key> kKeys = {
     {"cloth.spacing", [](SceneDesc& s) -> Ref { return &s.grid.spacing; }, Cloth::Grid},
     {"cloth.height", [](SceneDesc& s) -> Ref { return &s.grid.height; }},
     {"cloth.mesh_width", [](SceneDesc& s) -> Ref { return &s.mesh_width; }, Cloth::Mesh},
-    {"cloth.pins", [](SceneDesc& s) -> Ref { return &s.pins; }},
+    {"cloth.pins", [](SceneDesc& s) -> Ref { return PinsRef{&s.pins, &s.pin_list}; }},
     {"cloth.folds", [](SceneDesc& s) -> Ref { return &s.fold.folds; }},
     {"cloth.fold_gap", [](SceneDesc& s) -> Ref { return &s.fold.gap; }},
     {"cloth.copies", [](SceneDesc& s) -> Ref { return &s.copies.count; }},

@@ -23,8 +23,13 @@ struct Radius {
 struct Colliders {
     std::vector<Collider>* list;  ///< SimParams::colliders
 };
+/// The pins: "none", "corners", or a list of particle indices (Pins::Listed and the list).
+struct PinsRef {
+    Pins* pins;              ///< SceneDesc::pins
+    std::vector<int>* list;  ///< SceneDesc::pin_list
+};
 /// Where a key's value lives in a SceneDesc; its type says how the value is read and written.
-using Ref = std::variant<float*, int*, bool*, Vec3*, std::string*, Path, SolveMode*, Pins*, GridSpec*, Radius,
+using Ref = std::variant<float*, int*, bool*, Vec3*, std::string*, Path, SolveMode*, PinsRef, GridSpec*, Radius,
                          Colliders>;
 /// Which cloths a key is written for (read for any; a grid's keys never describe a mesh).
 enum class Cloth { Any, Grid, Mesh };
