@@ -12,6 +12,7 @@ constexpr float kZoomPerStep = 0.9f;
 constexpr float kMinDistance = 0.05f;  // zoom limits (m)
 constexpr float kMaxDistance = 200.0f;  // the far plane
 constexpr float kFrameFill = 0.92f;     // framing leaves 4% of the free area on each side
+constexpr float kFloorClearance = 0.02f;  // the eye stays this far above the floor (m): the near plane never cuts it
 
 Vec3 normalized(Vec3 v) {
     float l = length(v);
@@ -87,25 +88,40 @@ void Camera::frame(const Box& box, float aspect, const ViewRect& area) {
     }
     distance = hi;
     extents(distance, mx, my, wx, wy);
-    // Shift the view so the extents' centre lands on the free area's centre.
+    // Shift the view so the extents' centre lands on the free area's centre. (The target may end
+    // below the floor for a cloth lying on it; the eye, above the box, stays above.)
     target = c + right * ((mx - cx) * distance * tx) + up * ((my - cy) * distance * ty);
 }
 
 void Camera::orbit(float dx_px, float dy_px) {
     yaw += dx_px * kOrbitRadPerPx;
     pitch = std::clamp(pitch + dy_px * kOrbitRadPerPx, -kPitchLimit, kPitchLimit);
+    keep_above_floor();
 }
 
+void Camera::keep_above_floor() {
+    // The lowest pitch whose eye is kFloorClearance above the floor: d sin(pitch) >= floor - target.
+    // With the target on or near the floor and d >= kMinDistance, the bound is below the limit.
+    const float need = (floor_y + kFloorClearance - target.y) / std::max(distance, kMinDistance);
+    pitch = std::clamp(pitch, std::max(-kPitchLimit, std::asin(std::clamp(need, -1.0f, 1.0f))), kPitchLimit);
+}
+
+void Camera::lift_to_good_pitch() { pitch = std::clamp(pitch, kGoodMinPitch, kPitchLimit); }
+
 void Camera::pan(float dx_px, float dy_px, int h_px) {
+    const float old_y = target.y;
     Vec3 fwd, right, up;
     basis(*this, fwd, right, up);
     // One pixel at the target's depth spans this many metres.
     float m_per_px = 2.0f * distance * std::tan(fov_y * 0.5f) / static_cast<float>(std::max(h_px, 1));
     target = target - right * (dx_px * m_per_px) + up * (dy_px * m_per_px);
+    target.y = std::max(target.y, std::min(floor_y, old_y));  // never panned below the floor
+    keep_above_floor();
 }
 
 void Camera::zoom(float steps) {
     distance = std::clamp(distance * std::pow(kZoomPerStep, steps), kMinDistance, kMaxDistance);
+    keep_above_floor();
 }
 
 Vec3 Camera::eye() const {

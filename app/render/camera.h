@@ -34,6 +34,13 @@ struct ViewRect {
     float y1 = 1.0f;  ///< bottom
 };
 
+/// Camera::floor_y of a scene without a ground plane: no floor.
+constexpr float kNoFloor = -1e30f;
+
+/// Lowest pitch `f` leaves (radians, about 11 degrees): from lower, a cloth lying on the ground
+/// or draped over the sphere is seen edge-on.
+constexpr float kGoodMinPitch = 0.2f;
+
 /// Orbits a target point: yaw around +y, pitch above the horizon, distance from the target.
 struct Camera {
     Vec3 target{0.0f, 1.0f, 0.0f};  ///< point looked at (m)
@@ -41,10 +48,13 @@ struct Camera {
     float pitch = 0.35f;            ///< radians above the horizon
     float distance = 4.0f;          ///< m from the target
     float fov_y = 0.8f;             ///< vertical field of view (radians)
+    /// The eye stays above this height (m), and a pan never takes the target below it: the ground
+    /// plane where the scene has one (the viewer sets it), so nothing looks from under the floor.
+    float floor_y = kNoFloor;
 
     /// Back to the default view of the scene.
     void reset() { *this = Camera(); }
-    /// Rotates by a mouse motion in pixels.
+    /// Rotates by a mouse motion in pixels (the eye stays above floor_y).
     void orbit(float dx_px, float dy_px);
     /// Moves the target in the view plane by a mouse motion in pixels (window height `h_px`).
     void pan(float dx_px, float dy_px, int h_px);
@@ -53,6 +63,11 @@ struct Camera {
     /// Keeps yaw and pitch and sets target and distance so that the whole box is seen inside
     /// `area` of a window of width / height `aspect`, as large as fits (with a small margin).
     void frame(const Box& box, float aspect, const ViewRect& area);
+    /// Raises the pitch to at least kGoodMinPitch (a view along the ground, or from below the
+    /// target, shows the scene edge-on): what `f` does before it frames.
+    void lift_to_good_pitch();
+    /// Keeps the eye above floor_y (raising the pitch): after orbit, pan and zoom.
+    void keep_above_floor();
     /// Eye position (m).
     Vec3 eye() const;
     /// World to view matrix.

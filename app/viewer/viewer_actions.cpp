@@ -275,7 +275,10 @@ void ViewerApp::Impl::frame_camera(bool start_view) {
     if (start_view) {
         cam = Camera();
         cam.pitch = 0.45f;  // from above the cloth's start height: never edge-on at frame 0
+    } else {
+        cam.lift_to_good_pitch();  // `f` from along (or under) the ground looks from above again
     }
+    cam.floor_y = prm.ground ? 0.0f : kNoFloor;
     const InputState& in = platform.input();
     const float aspect = static_cast<float>(std::max(in.window_w, 1)) / static_cast<float>(std::max(in.window_h, 1));
     cam.frame(box, aspect, free_area(in.window_w, in.window_h, ui.show_panels));

@@ -129,6 +129,7 @@ void ViewerApp::Impl::begin_ui(const InputState& in) {
     platform.new_imgui_frame();
     ImGui::NewFrame();
     const ImGuiIO& io = ImGui::GetIO();
+    ui.view.camera.floor_y = sim->params().ground ? 0.0f : kNoFloor;  // never under the ground plane
     handle_pointer(in, io.WantCaptureMouse);
     handle_keys(in, io.WantCaptureKeyboard);
     std::vector<Action> acts = panels.draw(*sim, stats, ui);

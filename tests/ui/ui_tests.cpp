@@ -371,6 +371,33 @@ TEST_F(UiTest, StartResetAndFFrameTheClothAndTheSphere) {
     expect_scene_in_view("reset");
 }
 
+// A right drag far upwards orbits down to the ground and no further: the eye stays above the
+// ground plane; `f` then frames from a good height again, not along the floor.
+TEST_F(UiTest, TheCameraStaysAboveTheGroundAndFRestoresAGoodView) {
+    const ImRect area = free_pixels();
+    const ImVec2 c = area.GetCenter();
+    platform_->set_mouse(c.x, c.y, false);
+    frame();
+    platform_->set_mouse(c.x, c.y, false, true);
+    frame();
+    for (int k = 1; k <= 10; ++k) {  // 500 px up: 3 radians of pitch asked for
+        platform_->set_mouse(c.x, c.y - 50.0f * k, false, true);
+        frame();
+        ASSERT_GT(app_->ui().view.camera.eye().y, 0.0f) << "the eye went under the ground after " << 50 * k << " px";
+    }
+    platform_->set_mouse(c.x, c.y - 500.0f, false);
+    frame();
+    park_mouse();
+    Camera& cam = app_->ui().view.camera;
+    EXPECT_LT(cam.pitch, 0.1f) << "the drag should have reached the ground";
+    cam.zoom(-20.0f);  // farther away along the same low angle: still above the ground
+    EXPECT_GT(cam.eye().y, 0.0f);
+    press('f');
+    EXPECT_GE(cam.pitch, kGoodMinPitch) << "f kept the view along the ground";
+    EXPECT_GT(cam.eye().y, 0.0f);
+    expect_scene_in_view("f after the drag");
+}
+
 TEST_F(UiTest, APinnedClothAndAMeshOnTheSphereAreInView) {
     SceneDesc pinned = default_scene();
     pinned.pins = Pins::TopCorners;
