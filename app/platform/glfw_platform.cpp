@@ -37,6 +37,8 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
         keys.push_back(kKeyEscape);
     else if (key == GLFW_KEY_TAB && action == GLFW_PRESS)
         keys.push_back(kKeyTab);
+    else if ((key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) && action == GLFW_PRESS)
+        keys.push_back(kKeyEnter);
 }
 }  // namespace
 

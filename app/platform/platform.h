@@ -19,6 +19,8 @@ enum MouseButton { kMouseLeft = 0, kMouseRight = 1, kMouseMiddle = 2 };
 constexpr char kKeyEscape = '\x1b';
 /// The Tab key.
 constexpr char kKeyTab = '\t';
+/// The Enter (Return) key.
+constexpr char kKeyEnter = '\r';
 
 /// Input as of the last Platform::poll(). Coordinates are window pixels, origin top-left.
 struct InputState {
@@ -29,7 +31,7 @@ struct InputState {
     bool shift = false;                         ///< a shift key is held
     bool ctrl = false;                          ///< a control key is held
     /// Shortcut keys pressed since the last poll, as lower-case ASCII ('p', 'r', ' ', ...),
-    /// kKeyEscape and kKeyTab.
+    /// kKeyEscape, kKeyTab and kKeyEnter.
     std::vector<char> keys_pressed;
     int window_w = 1;   ///< window size (the mouse's coordinate space)
     int window_h = 1;   ///< window size

@@ -210,6 +210,24 @@ void contacts_files_panel(const Simulation& sim, const Stats& stats, UiState& ui
     ImGui::End();
 }
 
+void quit_dialog(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r) {
+    const char* title = "Quit drape?";
+    if (ui.ask_quit) ImGui::OpenPopup(title);
+    ui.ask_quit = false;
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ui.quit_dialog_open = ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    if (!ui.quit_dialog_open) return;
+    ImGui::Text("The timeline keeps %d frames that were not exported.", stats.replay_frames);
+    ImGui::TextDisabled("Files tab: export them as OBJ or USD first.");
+    if (ImGui::Button("Quit (Enter)")) emit(out, Action::Kind::Quit);
+    note_rect(r, "Quit");
+    ImGui::SameLine();
+    if (ImGui::Button("Keep running (Esc)")) ImGui::CloseCurrentPopup();
+    note_rect(r, "Keep running");
+    ImGui::EndPopup();
+}
+
 void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r) {
     ImGui::SetNextWindowPos(ImVec2(PanelLayout::kMargin, PanelLayout::kMargin), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSizeConstraints(ImVec2(PanelLayout::kLeftWidth, 0), ImVec2(PanelLayout::kLeftWidth, 10000));
@@ -239,6 +257,7 @@ std::vector<Action> Panels::draw(const Simulation& sim, const Stats& stats, UiSt
         timeline_panel(stats, ui, out, rects_);
     }
     if (ui.view.pass_view) pass_legend(sim, ui, rects_);
+    quit_dialog(stats, ui, out, rects_);
     return out;
 }
 

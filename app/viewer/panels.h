@@ -35,6 +35,7 @@ struct Action {
         SaveScene,     ///< the running scene to the scene file `path`
         ExportObj,     ///< the timeline's frames to `path`/cloth_NNNN.obj
         ExportUsd,     ///< the timeline's frames to the USD stage `path`
+        Quit,          ///< end the viewer (the quit dialog's button)
     };
     Kind kind = Kind::TogglePause;        ///< what
     SolveMode mode = SolveMode::Hybrid;   ///< for SetMode
@@ -100,6 +101,8 @@ struct UiState {
     std::string scene_path = "drape_scene.json";  ///< where Save scene writes (the opened file's name after Open)
     std::string export_path = "drape_export";     ///< Export writes <path>/cloth_NNNN.obj or <path>.usda
     std::string file_status;   ///< what the last open, save or export did (or why it failed)
+    bool ask_quit = false;     ///< open the quit dialog (Esc with frames not exported); the panels clear it
+    bool quit_dialog_open = false;  ///< the quit dialog is shown (set by the panels each frame)
 };
 
 /// The window columns the panels take (left: Solver and Scene, right: Stats) and the timeline

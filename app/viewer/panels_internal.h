@@ -44,6 +44,8 @@ void files_rows(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects
 /// Stats panel (which ends at `top`): a 1280x720 window has room for one of them there.
 void contacts_files_panel(const Simulation& sim, const Stats& stats, UiState& ui, float top, std::vector<Action>& out,
                           Rects& r);
+/// The quit dialog (a modal): opened by ui.ask_quit, its Quit button emits Action::Quit.
+void quit_dialog(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
 /// The pass view's legend: every pass's colour in solve order, the Jacobi tail marked, and
 /// the slider that shows one pass at a time.
 void pass_legend(const Simulation& sim, UiState& ui, Rects& r);

@@ -117,6 +117,9 @@ void ViewerApp::Impl::apply(const Action& a) {
             if (!s.ok()) stats.error = s.error;
             break;
         }
+        case Action::Kind::Quit:
+            quit = true;
+            break;
         case Action::Kind::OpenScene:
         case Action::Kind::SaveScene:
         case Action::Kind::ExportObj:
@@ -154,6 +157,7 @@ void ViewerApp::Impl::apply_file(const Action& a) {
         done = "exported frames " + std::to_string(replay.first()) + "-" + std::to_string(replay.last()) + " to " +
                a.path + (a.kind == Action::Kind::ExportObj ? "/" : "");
     }
+    if (s.ok() && (a.kind == Action::Kind::ExportObj || a.kind == Action::Kind::ExportUsd)) timeline_exported = true;
     ui.file_status = s.ok() ? done : s.error;
 }
 

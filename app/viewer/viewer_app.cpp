@@ -1,6 +1,7 @@
 #include "viewer/viewer_app.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ClosePopupToLevel, ClearActiveID: what Esc does to an open list or field
 
 #include <algorithm>
 #include <chrono>
@@ -222,9 +223,24 @@ void ViewerApp::Impl::handle_pointer(const InputState& in, bool imgui_mouse) {
     if (in.wheel != 0.0f && !imgui_mouse) cam.zoom(in.wheel);
 }
 
+void ViewerApp::Impl::escape() {
+    if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopup)) {  // a list, or the quit dialog: it closes
+        ImGui::ClosePopupToLevel(0, true);
+    } else if (ImGui::IsAnyItemActive()) {  // a field being typed into or a slider held: let go
+        ImGui::ClearActiveID();
+    } else if (replay.size() > 1 && !timeline_exported) {  // frames that would be lost: ask
+        ui.ask_quit = true;
+    } else {
+        quit = true;
+    }
+}
+
 void ViewerApp::Impl::handle_keys(const InputState& in, bool imgui_keyboard) {
-    if (imgui_keyboard) return;  // typing into a panel field
     for (char k : in.keys_pressed) {
+        // Esc and Enter reach the viewer even while ImGui holds the keyboard (a field, a modal).
+        if (k == kKeyEscape) escape();
+        if (k == kKeyEnter && ui.quit_dialog_open) quit = true;
+        if (imgui_keyboard) continue;  // typing into a panel field
         Action a;
         switch (k) {
             case 'p': a.kind = Action::Kind::TogglePause; break;
@@ -233,7 +249,6 @@ void ViewerApp::Impl::handle_keys(const InputState& in, bool imgui_keyboard) {
             case 'f': a.kind = Action::Kind::Frame; break;
             case 'w': ui.view.wireframe = !ui.view.wireframe; continue;
             case kKeyTab: ui.show_panels = !ui.show_panels; continue;
-            case kKeyEscape: quit = true; continue;
             default: {
                 bool bound = false;  // a mode's key (panels.h mode_key)?
                 for (SolveMode m : solve_modes())
@@ -275,6 +290,7 @@ void ViewerApp::Impl::take_batch() {
     if (!r.fresh) return;
     owed_frames = std::max(0.0, owed_frames - r.frames);
     window_frames += r.frames;
+    if (r.frames > 0) timeline_exported = false;
     if (r.frames > 0 && !config.reproducible) {  // wall-clock values: not in reproducible shots
         stats.sim_ms = ema(stats.sim_ms, r.wall_ms / r.frames);
         stats.record_ms = ema(stats.record_ms, r.record_ms / r.frames);

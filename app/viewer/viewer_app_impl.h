@@ -39,9 +39,10 @@ struct ViewerApp::Impl {
     std::unique_ptr<SimRunner> runner;   ///< worker thread (or inline in lockstep)
     Replay replay;                       ///< the timeline's frames (the runner records while busy)
     std::string error;                   ///< first hard failure
-    bool quit = false;                   ///< Esc was pressed
+    bool quit = false;                   ///< Esc was pressed in the plain view, or Quit in its dialog
     Pins built_pins = Pins::None;        ///< the pins the running cloth was built with (ui.scene's then)
     std::vector<int> built_pin_list;     ///< ... and their list
+    bool timeline_exported = false;      ///< the timeline's frames were exported since the last one recorded
     bool imgui_context = false;          ///< ImGui::CreateContext done
     bool platform_imgui = false;         ///< platform's ImGui side installed
 
@@ -83,8 +84,11 @@ struct ViewerApp::Impl {
     void draw(const InputState& in, Image* capture);
     /// Camera moves now; grab / drag / release are queued (WantCaptureMouse respected).
     void handle_pointer(const InputState& in, bool imgui_mouse);
-    /// Shortcut keys to actions (not while ImGui wants the keyboard).
+    /// Shortcut keys to actions (not while ImGui wants the keyboard; Esc and Enter always).
     void handle_keys(const InputState& in, bool imgui_keyboard);
+    /// Esc: closes an open list or dialog, lets go of a field or slider; from the plain view it
+    /// quits, asking first while the timeline keeps frames not exported.
+    void escape();
     /// Applies queued grab / drag / release (solver idle); `in` is this frame's input.
     void apply_pointer(const InputState& in);
     /// Applies queued actions in order (solver idle).

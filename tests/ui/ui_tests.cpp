@@ -224,7 +224,8 @@ protected:
 
     // Every recorded widget, label included, lies inside the window it belongs to.
     void expect_no_widget_cut_off() {
-        const char* windows[] = {"Solver", "Scene", "Stats", "Contacts and files", "Timeline", "Passes"};
+        const char* windows[] = {"Solver", "Scene", "Stats", "Contacts and files", "Timeline", "Passes",
+                                 "Quit drape?"};
         for (const auto& [name, r] : app_->panels().widget_rects()) {
             const ImRect item(r[0], r[1], r[0] + r[2], r[1] + r[3]);
             const ImGuiWindow* home = nullptr;
@@ -442,6 +443,53 @@ TEST_F(UiTest, TabHidesAndShowsThePanelsAndEscQuits) {
     EXPECT_TRUE(app_->panels().widget_rects().count("Pause"));
     platform_->press_key(kKeyEscape);
     EXPECT_FALSE(app_->frame(&last_)) << "Esc should end the frame loop";
+}
+
+// Esc with a list open closes the list and nothing else; only from the plain view does it quit.
+TEST_F(UiTest, EscClosesAnOpenListBeforeItQuits) {
+    click("backend");
+    ImGuiContext& g = *ImGui::GetCurrentContext();
+    ASSERT_GT(g.OpenPopupStack.Size, 0) << "the backend list did not open";
+    platform_->press_key(kKeyEscape);
+    ASSERT_TRUE(app_->frame(&last_)) << "Esc with the backend list open quit the viewer";
+    frame();
+    EXPECT_EQ(g.OpenPopupStack.Size, 0) << "Esc left the list open";
+    EXPECT_EQ(sim().solver().info().name, "serial");  // nothing chosen
+    platform_->press_key(kKeyEscape);
+    EXPECT_FALSE(app_->frame(&last_)) << "Esc in the plain view should quit";
+}
+
+// With frames on the timeline that were not exported, Esc asks; Esc again keeps the viewer, the
+// dialog's Quit ends it. After an export, Esc quits at once.
+TEST_F(UiTest, EscAsksBeforeItDropsFramesNotExported) {
+    click("Step");
+    click("Step");
+    ASSERT_EQ(app_->stats().replay_frames, 3);
+    press(kKeyEscape);
+    ASSERT_TRUE(app_->ui().quit_dialog_open) << "no question before the frames are lost";
+    press(kKeyEscape);  // "keep running"
+    EXPECT_FALSE(app_->ui().quit_dialog_open);
+    press(kKeyEscape);
+    ASSERT_TRUE(app_->ui().quit_dialog_open);
+    frame();  // the dialog has its size: its buttons are where they are drawn
+    const ImRect quit = panel_widget("Quit");
+    platform_->set_mouse(quit.GetCenter().x, quit.GetCenter().y, false);
+    frame();
+    platform_->set_mouse(quit.GetCenter().x, quit.GetCenter().y, true);
+    frame();
+    platform_->set_mouse(quit.GetCenter().x, quit.GetCenter().y, false);
+    EXPECT_FALSE(app_->frame(&last_)) << "the dialog's Quit should end the viewer";
+
+    SetUp();  // a new viewer: step, export, then Esc quits without asking
+    click("Step");
+    const std::string base = std::string(DRAPE_UI_OUT_DIR) + "/esc_export";
+    std::filesystem::remove_all(base);
+    app_->ui().export_path = base;
+    click("Files tab");
+    click("Export OBJ");
+    ASSERT_EQ(app_->ui().file_status.rfind("exported", 0), 0u) << app_->ui().file_status;
+    platform_->press_key(kKeyEscape);
+    EXPECT_FALSE(app_->frame(&last_)) << "the frames were exported: Esc should quit at once";
 }
 
 TEST_F(UiTest, StartsWithThePanelsHiddenWhenAsked) {

@@ -257,9 +257,14 @@ TEST(ViewerInput, ShortcutKeys) {
     EXPECT_FALSE(v.app->ui().show_panels);
     key(kKeyTab);
     EXPECT_TRUE(v.app->ui().show_panels);
+    // The timeline keeps frames not exported: Esc asks first, Enter then quits.
     v.platform->script.keys_pressed.push_back(kKeyEscape);
     ++v.platform->frames_;
-    EXPECT_FALSE(v.app->frame()) << "Esc should end the frame loop";
+    EXPECT_TRUE(v.app->frame()) << "Esc with frames not exported should ask before it quits";
+    EXPECT_TRUE(v.app->ui().quit_dialog_open);
+    v.platform->script.keys_pressed.push_back(kKeyEnter);
+    ++v.platform->frames_;
+    EXPECT_FALSE(v.app->frame()) << "Enter in the quit dialog should end the frame loop";
 }
 
 /// Clicks the centre of a named panel widget (press in one frame, release in the next).
