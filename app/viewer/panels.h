@@ -30,6 +30,7 @@ struct Action {
         Rebuild,       ///< new cloth from `scene` (params, mode and backend kept)
         Frame,         ///< camera frames the cloth and the colliders as they are now
         Seek,          ///< pause and show recorded `frame` (play continues from it)
+        TogglePlayback,  ///< play the kept frames back (no simulation) from the one shown, or stop
         AddCollider,   ///< append `collider` (a mesh is read from its mesh_file)
         OpenScene,     ///< a new simulation from the scene file `path` (its params, mode, backend)
         SaveScene,     ///< the running scene to the scene file `path`
@@ -79,6 +80,7 @@ struct Stats {
     int replay_capacity = 0;        ///< most frames this cloth keeps
     double replay_mb = 0.0;         ///< memory they hold (MB)
     double record_ms = 0.0;         ///< recording one simulated frame for the replay (smoothed)
+    std::string timeline_note;      ///< what the last continue from an earlier frame dropped
     std::vector<float> fps_history;      ///< last kHistory fps values
     std::vector<float> sim_ms_history;   ///< last kHistory sim ms values
     std::vector<float> stretch_history;  ///< last kHistory mean stretch errors
@@ -101,6 +103,7 @@ struct UiState {
     std::string scene_path = "drape_scene.json";  ///< where Save scene writes (the opened file's name after Open)
     std::string export_path = "drape_export";     ///< Export writes <path>/cloth_NNNN.obj or <path>.usda
     std::string file_status;   ///< what the last open, save or export did (or why it failed)
+    bool playing_back = false; ///< the timeline plays its kept frames back (the simulation paused)
     bool ask_quit = false;     ///< open the quit dialog (Esc with frames not exported); the panels clear it
     bool quit_dialog_open = false;  ///< the quit dialog is shown (set by the panels each frame)
 };
@@ -140,6 +143,10 @@ public:
 private:
     std::map<std::string, std::array<float, 4>> rects_;  ///< filled by draw()
 };
+
+/// The timeline's status line: the kept frames, their memory and the recording cost; while a
+/// frame before the newest is shown, that continuing from it drops the frames after it.
+std::string timeline_text(const Stats& stats, const UiState& ui);
 
 /// The key that switches to a mode ('j', 'c', 'h'; '\0' for none), shown on its button.
 char mode_key(SolveMode m);

@@ -96,6 +96,27 @@ void pass_legend(const Simulation& sim, UiState& ui, Rects& r) {
     ImGui::End();
 }
 
+std::string timeline_text(const Stats& stats, const UiState& ui) {
+    const long long last = stats.replay_first + std::max(stats.replay_frames, 1) - 1;
+    char text[200];
+    if (stats.frame < last && !ui.playing_back) {
+        std::snprintf(text, sizeof text, "Continue simulates from frame %lld and drops frames %lld-%lld", stats.frame,
+                      stats.frame + 1, last);
+        return text;
+    }
+    const bool mb = stats.replay_mb >= 1.0;
+    std::snprintf(text, sizeof text, "kept %d frame%s (%lld-%lld, at most %d), %.1f %s", stats.replay_frames,
+                  stats.replay_frames == 1 ? "" : "s", stats.replay_first, last, stats.replay_capacity,
+                  mb ? stats.replay_mb : stats.replay_mb * 1024.0, mb ? "MB" : "KB");
+    std::string out = text;
+    if (!stats.headless && stats.record_ms > 0.0) {
+        std::snprintf(text, sizeof text, "; recording %.2f ms a frame", stats.record_ms);
+        out += text;
+    }
+    if (!stats.timeline_note.empty()) out += "; " + stats.timeline_note;
+    return out;
+}
+
 void timeline_panel(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r) {
     using L = PanelLayout;
     const ImVec2 display = ImGui::GetIO().DisplaySize;
@@ -108,11 +129,17 @@ void timeline_panel(const Stats& stats, const UiState& ui, std::vector<Action>& 
         ImGui::End();
         return;
     }
-    // "###play": one ID whichever label shows.
-    if (ImGui::Button(ui.paused ? "Play###play" : "Pause###play")) emit(out, Action::Kind::TogglePause);
+    const long long last = stats.replay_first + std::max(stats.replay_frames, 1) - 1;
+    const bool earlier = stats.frame < last && !ui.playing_back;
+    // "###play": one ID whichever label shows. From an earlier frame it continues (dropping the rest).
+    const char* play = !ui.paused ? "Pause###play" : earlier ? "Continue###play" : "Play###play";
+    if (ImGui::Button(play)) emit(out, Action::Kind::TogglePause);
     note_rect(r, "play");
     ImGui::SameLine();
-    const long long last = stats.replay_first + std::max(stats.replay_frames, 1) - 1;
+    // Plays the kept frames back as recorded, without simulating ("###replay": one ID).
+    if (ImGui::Button(ui.playing_back ? "Stop###replay" : "Replay###replay")) emit(out, Action::Kind::TogglePlayback);
+    note_rect(r, "replay");
+    ImGui::SameLine();
     int f = static_cast<int>(std::clamp(stats.frame, stats.replay_first, last));
     ImGui::SetNextItemWidth(-1.0f);
     if (ImGui::SliderInt("##timeline", &f, static_cast<int>(stats.replay_first), static_cast<int>(last), "frame %d") &&
@@ -123,14 +150,11 @@ void timeline_panel(const Stats& stats, const UiState& ui, std::vector<Action>& 
         out.push_back(a);
     }
     note_rect(r, "timeline");
-    const bool mb = stats.replay_mb >= 1.0;
-    ImGui::TextDisabled("kept frames %lld-%lld (%d, at most %d): %.1f %s of memory", stats.replay_first, last,
-                        stats.replay_frames, stats.replay_capacity, mb ? stats.replay_mb : stats.replay_mb * 1024.0,
-                        mb ? "MB" : "KB");
-    if (!stats.headless && stats.record_ms > 0.0) {
-        ImGui::SameLine();
-        ImGui::TextDisabled(", %.2f ms/frame", stats.record_ms);
-    }
+    const std::string text = timeline_text(stats, ui);
+    if (earlier)
+        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.2f, 1.0f), "%s", text.c_str());
+    else
+        ImGui::TextDisabled("%s", text.c_str());
     ImGui::End();
 }
 

@@ -61,9 +61,13 @@ void ViewerApp::Impl::apply_actions() {
 void ViewerApp::Impl::apply(const Action& a) {
     switch (a.kind) {
         case Action::Kind::TogglePause:
-            ui.paused = !ui.paused;
+            toggle_pause();
+            break;
+        case Action::Kind::TogglePlayback:
+            toggle_playback();
             break;
         case Action::Kind::Step:
+            ui.playing_back = false;
             if (ui.paused) ++step_requests;
             break;
         case Action::Kind::Reset:
@@ -73,6 +77,7 @@ void ViewerApp::Impl::apply(const Action& a) {
             frame_camera(false);
             break;
         case Action::Kind::Seek:
+            ui.playing_back = false;
             seek(a.frame);
             break;
         case Action::Kind::SetMode:
@@ -232,6 +237,8 @@ void ViewerApp::Impl::on_new_cloth() {
     for (const Vec3& p : sim->model().positions) built.add(p);
     stats.cloth_size = built.empty() ? Vec3{} : built.hi - built.lo;
     ui.view.pass_index = -1;
+    ui.playing_back = false;
+    stats.timeline_note.clear();
     replay.clear();
     replay.record(sim->frame(), sim->state());
     update_replay_stats();
@@ -240,6 +247,8 @@ void ViewerApp::Impl::on_new_cloth() {
 }
 
 void ViewerApp::Impl::reset() {
+    ui.playing_back = false;
+    stats.timeline_note.clear();
     const std::vector<int> keep = pinned_particles(sim->inv_masses());
     sim->reset();
     // The pins stay as they were (made by hand or not); the model's masses come back otherwise.
@@ -308,19 +317,51 @@ void ViewerApp::Impl::refresh_pins() {
 }
 
 void ViewerApp::Impl::seek(long long frame) {
+    if (!show_frame(frame)) return;
+    ui.paused = true;
+    owed_frames = 0.0;
+}
+
+bool ViewerApp::Impl::show_frame(long long frame) {
     const ParticleState* state = replay.find(frame);
-    if (!state) return;
+    if (!state) return false;
     Status s = sim->restore(*state, frame);
     if (!s.ok()) {
         stats.error = s.error;
-        return;
+        return false;
     }
-    ui.paused = true;
     ui.view.marked = -1;
     left_grabbing = false;
-    owed_frames = 0.0;
     stats.frame = frame;
     refresh_pins();
+    return true;
+}
+
+void ViewerApp::Impl::toggle_pause() {
+    ui.playing_back = false;
+    if (ui.paused && replay.size() > 0 && stats.frame < replay.last())  // the next recorded frame drops the rest
+        stats.timeline_note = "continued from frame " + std::to_string(stats.frame) + ", frames " +
+                              std::to_string(stats.frame + 1) + "-" + std::to_string(replay.last()) + " dropped";
+    ui.paused = !ui.paused;
+}
+
+void ViewerApp::Impl::toggle_playback() {
+    if (ui.playing_back || replay.size() < 2) {
+        ui.playing_back = false;
+        return;
+    }
+    if (stats.frame >= replay.last()) seek(replay.first());  // from the newest: play it all again
+    ui.paused = true;
+    ui.playing_back = true;
+    owed_frames = 0.0;
+}
+
+void ViewerApp::Impl::play_back() {
+    const int frames = config.lockstep ? 1 : static_cast<int>(std::floor(owed_frames));
+    if (frames < 1) return;
+    owed_frames -= frames;
+    const long long next = std::min(stats.frame + frames, replay.last());
+    if (!show_frame(next) || next >= replay.last()) ui.playing_back = false;  // stops at the newest frame
 }
 
 void ViewerApp::Impl::update_replay_stats() {

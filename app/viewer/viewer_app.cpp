@@ -144,7 +144,7 @@ void ViewerApp::Impl::update_rates(double now, double dt) {
         stats.fps = 1000.0 / stats.frame_ms;
     }
     push_history(stats.fps_history, static_cast<float>(stats.fps));
-    if (!ui.paused) owed_frames = std::min(owed_frames + dt / sim->params().frame_dt, kMaxOwedFrames);
+    if (!ui.paused || ui.playing_back) owed_frames = std::min(owed_frames + dt / sim->params().frame_dt, kMaxOwedFrames);
     if (now - window_start >= 0.5) {
         stats.sim_fps = static_cast<double>(window_frames) / (now - window_start);
         stats.slower_than_real_time =
@@ -158,6 +158,7 @@ void ViewerApp::Impl::advance(const InputState& in, double now) {
     take_batch();
     apply_pointer(in);
     apply_actions();
+    if (ui.playing_back) play_back();
     if (config.lockstep) {
         start_batch();
         take_batch();

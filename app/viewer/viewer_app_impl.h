@@ -124,6 +124,14 @@ struct ViewerApp::Impl {
     void refresh_pins();
     /// Shows recorded frame `frame` (paused); play or a step continues from it.
     void seek(long long frame);
+    /// Restores recorded frame `frame` into the simulation (false when it is not kept).
+    bool show_frame(long long frame);
+    /// Pause / resume (stops a playback); resuming from an earlier frame notes what it drops.
+    void toggle_pause();
+    /// Starts playing the kept frames back (from the first when the newest is shown), or stops.
+    void toggle_playback();
+    /// While playing back: the next kept frames that wall time owes (lockstep: one a frame).
+    void play_back();
     /// The timeline's numbers in stats.
     void update_replay_stats();
     /// stats.backend from the solver (machine names hidden when reproducible).

@@ -696,6 +696,52 @@ TEST_F(UiTest, TimelineScrubsBackAndPlayContinuesFromTheFrameShown) {
     EXPECT_EQ(st.replay_frames, sim().frame() - kStartFrame + 1);  // the branch after `shown` replaced
 }
 
+// Replay plays the kept frames back as they were simulated, without simulating (nothing kept is
+// added or dropped); from an earlier frame the timeline says that continuing drops the later
+// frames, and after continuing, which it dropped.
+TEST_F(UiTest, TheTimelinePlaysTheKeptFramesBackWithoutSimulating) {
+    std::map<long long, std::vector<Vec3>> seen;
+    click("play");
+    for (int i = 0; i < 20; ++i) {
+        frame();
+        seen[sim().frame()] = sim().positions();
+    }
+    click("play");
+    const Stats& st = app_->stats();
+    const UiState& ui = app_->ui();
+    const long long last = sim().frame();
+    const int kept = st.replay_frames;
+    click("timeline");  // the slider's middle
+    const long long shown = sim().frame();
+    ASSERT_LT(shown, last - 5);
+    const std::string drops = "drops frames " + std::to_string(shown + 1) + "-" + std::to_string(last);
+    EXPECT_NE(timeline_text(st, ui).find(drops), std::string::npos) << timeline_text(st, ui);
+    click("replay");
+    ASSERT_TRUE(ui.playing_back);
+    int compared = 0;
+    for (int guard = 0; ui.playing_back && guard < 100; ++guard) {
+        frame();
+        if (!seen.count(sim().frame())) continue;  // simulated during a click: not seen by the test
+        EXPECT_EQ(state_hash(sim().positions()), state_hash(seen[sim().frame()])) << "frame " << sim().frame();
+        ++compared;
+    }
+    EXPECT_FALSE(ui.playing_back) << "the playback should stop at the newest frame";
+    EXPECT_EQ(sim().frame(), last);
+    EXPECT_EQ(st.replay_frames, kept) << "playing back changed what the timeline keeps";
+    EXPECT_TRUE(ui.paused);
+    EXPECT_GE(compared, static_cast<int>(last - shown) - 6);
+    // Continue from an earlier frame: it simulates from there and says what it dropped.
+    click("timeline");
+    ASSERT_EQ(sim().frame(), shown);
+    click("play");
+    EXPECT_FALSE(ui.paused);
+    EXPECT_NE(st.timeline_note.find("frames " + std::to_string(shown + 1) + "-" + std::to_string(last) + " dropped"),
+              std::string::npos)
+        << st.timeline_note;
+    click("play");
+    EXPECT_LT(st.replay_frames, kept);
+}
+
 // The Files panel: an example scene opens with everything it sets; the running scene saves to a
 // file that reads back as what runs; the timeline exports through drape run's exporter.
 TEST_F(UiTest, FilesPanelOpensAnExampleScene) {
