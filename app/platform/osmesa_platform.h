@@ -43,8 +43,11 @@ public:
     void new_imgui_frame() override;
     /// glFinish and advances the clock by one frame.
     void present() override;
-    /// Frames presented / 60: wall time never enters a shot.
-    double time() const override { return static_cast<double>(frames_) / 60.0; }
+    /// Frames presented / the frame rate (60 unless set): wall time never enters a shot.
+    double time() const override { return static_cast<double>(frames_) / frame_rate_; }
+    /// Presented frames per second of the clock (before the first frame): tests of real-time
+    /// pacing draw "slowly" with it.
+    void set_frame_rate(double frames_per_second) { frame_rate_ = frames_per_second; }
 
     /// Queues input for the next poll(): mouse position (window pixels) and buttons. Until the
     /// first call the pointer is off the buffer (hovering nothing).
@@ -67,6 +70,7 @@ private:
     InputState input_;             ///< as of the last poll
     InputState pending_;           ///< what the next poll delivers
     long long frames_ = 0;         ///< frames presented
+    double frame_rate_ = 60.0;     ///< presented frames per second of time()
 };
 
 }  // namespace drape

@@ -62,16 +62,20 @@ void emit_rebuild(std::vector<Action>& out, const SceneDesc& scene) {
 
 ImU32 to_imgui(Rgb c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1.0f)); }
 
+void disabled_wrapped(const char* text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", text);
+    ImGui::PopStyleColor();
+}
+
 namespace {
 
 void backend_row(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r) {
     const std::string current = stats.backend.name;
-    ImGui::Text("%s on %s", current.c_str(), stats.backend.device.c_str());
-    if (!stats.backend_note.empty()) {
-        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        ImGui::TextWrapped("%s", stats.backend_note.c_str());
-        ImGui::PopStyleColor();
-    }
+    // Wrapped: a CPU's or GPU's name is often wider than the panel.
+    ImGui::TextWrapped("%s on %s", current.c_str(), stats.backend.device.c_str());
+    note_rect(r, "device");
+    if (!stats.backend_note.empty()) disabled_wrapped(stats.backend_note.c_str());
     const bool backend_open = ImGui::BeginCombo("backend", current.c_str());
     note_rect(r, "backend");
     if (!backend_open) return;
@@ -165,13 +169,31 @@ void view_toggles(UiState& ui, std::vector<Action>& out, Rects& r) {
     if (ImGui::Button("Frame (f)")) emit(out, Action::Kind::Frame);
     note_rect(r, "Frame");
     ImGui::SameLine();
-    ImGui::TextDisabled("Tab hides the UI, Esc quits");
-    ImGui::TextDisabled("RMB orbit, MMB pan, wheel zoom  (more: hover)");
+    ImGui::TextDisabled("Tab hides the panels");
+    disabled_wrapped("right drag orbit, middle pan, wheel zoom (more: hover)");
+    note_rect(r, "mouse help");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("left drag on the cloth: drag it (Shift: never orbit)\n"
                           "left drag beside it: orbit\n"
                           "Ctrl+click: pin or unpin a particle\n"
                           "let go of a drag with Ctrl held: it stays pinned there");
+}
+
+// A tab's rows below its tab bar. While they fit the window's room they are the window's own
+// (it sizes itself to them, as every panel does); rows taller than that (`height`, as measured
+// last frame) go into a child region of the room that scrolls, so the tab bar stays in view.
+// Returns the most the rows may take; `scrolled` says whether the child region was begun.
+float begin_tab_body(float height, float room, bool& scrolled) {
+    const float avail = std::max(room - ImGui::GetCursorPosY() - ImGui::GetStyle().WindowPadding.y, 40.0f);
+    scrolled = height > avail;
+    if (scrolled) ImGui::BeginChild("##tab body", ImVec2(0, avail));
+    return avail;
+}
+
+// Ends the rows, keeping their height for the next frame.
+void end_tab_body(float& height, float top, bool scrolled) {
+    height = ImGui::GetCursorPosY() - (scrolled ? 0.0f : top);  // the rows' height, scrolled or not
+    if (scrolled) ImGui::EndChild();
 }
 
 }  // namespace
@@ -195,14 +217,20 @@ void contacts_files_panel(const Simulation& sim, const Stats& stats, UiState& ui
     if (ImGui::BeginTabBar("##contacts_files")) {
         const bool contacts = ImGui::BeginTabItem("Contacts");
         note_rect(r, "Contacts tab");
+        bool scrolled = false;
+        const float rows_top = ImGui::GetCursorPosY();
         if (contacts) {
-            contacts_rows(sim, ui, room, out, r);
+            const float avail = begin_tab_body(ui.tab_heights[0], room, scrolled);
+            contacts_rows(sim, ui, scrolled ? avail : room, out, r);  // measured from the rows' own top
+            end_tab_body(ui.tab_heights[0], rows_top, scrolled);
             ImGui::EndTabItem();
         }
         const bool files = ImGui::BeginTabItem("Files");
         note_rect(r, "Files tab");
         if (files) {
+            begin_tab_body(ui.tab_heights[1], room, scrolled);
             files_rows(stats, ui, out, r);
+            end_tab_body(ui.tab_heights[1], rows_top, scrolled);
             ImGui::EndTabItem();
         }
         ImGui::EndTabBar();

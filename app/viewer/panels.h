@@ -58,7 +58,8 @@ struct Stats {
     double frame_ms = 0.0;          ///< wall time of one rendered frame (smoothed)
     double sim_ms = 0.0;            ///< solver time per simulated frame (smoothed)
     double sim_fps = 0.0;           ///< simulated frames per second of wall time
-    bool slower_than_real_time = false;  ///< the solver cannot keep 1 s simulated per 1 s
+    bool slower_than_real_time = false;  ///< less than 1 s simulated per 1 s of wall time
+    bool solver_limited = false;    ///< ... because the solver needs more than real time per frame
     bool lockstep = false;          ///< one simulated frame per rendered frame (no pacing)
     StageTimes stages;              ///< per-stage times of the last step (per frame)
     double upload_ms = 0.0;         ///< vertices to the GL buffer (host copy or interop), smoothed
@@ -98,6 +99,8 @@ struct UiState {
     int mesh_choice = -1;      ///< index into meshes for the next load
     std::vector<std::string> collider_files;  ///< OBJ files found in the assets' colliders folder
     int collider_choice = 1;   ///< what "Add collider" adds: sphere, box, capsule, then collider_files
+    float tab_heights[2] = {0.0f, 0.0f};  ///< the Contacts and Files tabs' rows, as tall as last drawn (px)
+    int collider_chosen = -1;  ///< the collider whose size and turn the Contacts tab shows (-1: the newest)
     std::vector<std::string> scenes;    ///< scene files found in the assets' scenes folder
     int scene_choice = -1;     ///< index into scenes for the next open
     std::string scene_path = "drape_scene.json";  ///< where Save scene writes (the opened file's name after Open)

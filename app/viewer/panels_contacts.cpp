@@ -1,6 +1,7 @@
 // The Contacts tab: self-collision (switch, radius), friction and thickness, and the
 // colliders: each one moved or removed, new ones added under the cloth.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -14,6 +15,9 @@ namespace {
 constexpr const char* kShapes[] = {"sphere", "box", "capsule"};
 constexpr int kNumShapes = 3;
 constexpr int kShownColliders = 6;  // rows before the list scrolls
+
+constexpr float kPiF = 3.14159265358979f;
+constexpr float kDeg = kPiF / 180.0f;
 
 // Where a collider is moved from: the centre (the capsule's: its segment's middle).
 Vec3 collider_position(const Collider& c) { return c.type == ColliderType::Capsule ? (c.a + c.b) * 0.5f : c.center; }
@@ -32,6 +36,81 @@ std::string collider_label(const Collider& c) {
     if (c.type == ColliderType::Mesh)
         return c.mesh ? c.mesh->name : std::filesystem::path(c.mesh_file).filename().string();
     return to_string(c.type);
+}
+
+// The collider the editor shows: the one chosen, else the newest.
+int chosen_collider(const Simulation& sim, const UiState& ui) {
+    const int n = static_cast<int>(sim.params().colliders.size());
+    return ui.collider_chosen >= 0 && ui.collider_chosen < n ? ui.collider_chosen : n - 1;
+}
+
+// A label at the rows' left, then a field where the position fields are.
+void field_label(const char* label) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(label);
+    ImGui::SameLine(90);
+    ImGui::SetNextItemWidth(170);
+}
+
+// A capsule's size (radius, length) and turn (yaw about y, tilt above the ground), kept about
+// the segment's middle.
+bool capsule_fields(Collider& c, Rects& r) {
+    const Vec3 d = c.b - c.a, mid = (c.a + c.b) * 0.5f;
+    const float len = length(d);
+    float size[2] = {c.radius, len};
+    float turn[2] = {std::atan2(d.x, d.z) / kDeg, len > 0.0f ? std::asin(std::clamp(d.y / len, -1.0f, 1.0f)) / kDeg : 0.0f};
+    field_label("r, length");
+    bool changed = ImGui::DragFloat2("##size", size, 0.005f, 0.005f, 20.0f, "%.3f m");
+    note_rect(r, "collider size");
+    field_label("yaw, tilt");
+    changed |= ImGui::DragFloat2("##turn", turn, 0.5f, -360.0f, 360.0f, "%.1f deg");
+    note_rect(r, "collider turn");
+    if (!changed) return false;
+    const float y = turn[0] * kDeg, t = turn[1] * kDeg;
+    const Vec3 dir{std::cos(t) * std::sin(y), std::sin(t), std::cos(t) * std::cos(y)};
+    c.radius = size[0];
+    c.a = mid - dir * (0.5f * size[1]);
+    c.b = mid + dir * (0.5f * size[1]);
+    return true;
+}
+
+// The chosen collider's size and turn. A mesh's scale is typed (Enter applies it: its distance
+// field is sampled again); everything else changes as it is dragged.
+void collider_editor(const Simulation& sim, const UiState& ui, std::vector<Action>& out, Rects& r) {
+    const int k = chosen_collider(sim, ui);
+    if (k < 0) return;
+    SimParams p = sim.params();
+    Collider& c = p.colliders[static_cast<size_t>(k)];
+    ImGui::PushID("editor");
+    bool changed = false;
+    if (c.type == ColliderType::Sphere) {
+        field_label("radius");
+        changed = ImGui::DragFloat("##size", &c.radius, 0.005f, 0.005f, 20.0f, "%.3f m");
+        note_rect(r, "collider size");
+    } else if (c.type == ColliderType::Capsule) {
+        changed = capsule_fields(c, r);
+    } else {
+        if (c.type == ColliderType::Box) {
+            field_label("half size");
+            changed = ImGui::DragFloat3("##size", &c.half_extents.x, 0.005f, 0.005f, 20.0f, "%.2f");
+        } else {
+            field_label("scale");
+            float scale = c.mesh_scale;
+            if (ImGui::InputFloat("##size", &scale, 0.0f, 0.0f, "%.3f", ImGuiInputTextFlags_EnterReturnsTrue) &&
+                scale > 0.0f && scale != c.mesh_scale) {
+                c.mesh_scale = scale;
+                c.mesh.reset();  // read again at the new scale (Action SetParams loads it)
+                changed = true;
+            }
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("type a scale; Enter applies it (the mesh is read again)");
+        }
+        note_rect(r, "collider size");
+        field_label("turn xyz");
+        changed |= ImGui::DragFloat3("##turn", &c.rotation_deg.x, 0.5f, -360.0f, 360.0f, "%.0f");
+        note_rect(r, "collider turn");
+    }
+    ImGui::PopID();
+    if (changed) emit_params(out, p);
 }
 
 void self_rows(const Simulation& sim, std::vector<Action>& out, Rects& r) {
@@ -53,18 +132,22 @@ void self_rows(const Simulation& sim, std::vector<Action>& out, Rects& r) {
     if (changed) emit_params(out, p);
 }
 
-// One row per collider: its name, where it is (drag to move) and a remove button. Beyond
-// `shown` rows the list scrolls, so the window stays clear of the Stats panel above.
-void collider_rows(const Simulation& sim, int shown, std::vector<Action>& out, Rects& r) {
+// One row per collider: its name (a click chooses it for the editor below), where it is (drag to
+// move) and a remove button. Beyond `shown` rows the list scrolls, so the window stays clear of
+// the Stats panel above.
+void collider_rows(const Simulation& sim, UiState& ui, int shown, std::vector<Action>& out, Rects& r) {
     const std::vector<Collider>& list = sim.params().colliders;
-    ImGui::Text("colliders: %d (drag a position to move one)", static_cast<int>(list.size()));
+    ImGui::Text("colliders: %d (drag a field to change it)", static_cast<int>(list.size()));
     const bool scroll = list.size() > static_cast<size_t>(shown);
     if (scroll) ImGui::BeginChild("##colliders", ImVec2(0, static_cast<float>(shown) * ImGui::GetFrameHeightWithSpacing()));
     for (size_t k = 0; k < list.size(); ++k) {
         const std::string n = std::to_string(k + 1);
         ImGui::PushID(static_cast<int>(k));
         ImGui::AlignTextToFramePadding();
-        ImGui::TextUnformatted(collider_label(list[k]).c_str());
+        if (ImGui::Selectable(collider_label(list[k]).c_str(), chosen_collider(sim, ui) == static_cast<int>(k), 0,
+                              ImVec2(80, 0)))
+            ui.collider_chosen = static_cast<int>(k);
+        note_rect(r, "choose " + n);
         ImGui::SameLine(90);
         Vec3 at = collider_position(list[k]);
         ImGui::SetNextItemWidth(170);
@@ -136,14 +219,15 @@ void contacts_rows(const Simulation& sim, UiState& ui, float room, std::vector<A
     ImGui::PushItemWidth(-kLabelWidth);
     self_rows(sim, out, r);
     ImGui::Separator();
-    // As many collider rows as the room leaves beside the rest (the list's title and the add
-    // row), at most kShownColliders: the add row stays in view.
+    add_row(sim, ui, out, r);  // above the list, so it stays in view however long the list is
+    // As many collider rows as the room leaves beside the rest (the list's title and the chosen
+    // collider's size and turn rows), at most kShownColliders.
     const float row = ImGui::GetFrameHeightWithSpacing();
-    const float rest = ImGui::GetCursorPosY() + ImGui::GetTextLineHeightWithSpacing() + row +
-                       ImGui::GetStyle().WindowPadding.y;
-    const int fit = static_cast<int>((room - rest) / row);
-    collider_rows(sim, std::clamp(fit, 1, kShownColliders), out, r);
-    add_row(sim, ui, out, r);
+    const float rest = ImGui::GetCursorPosY() + ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().WindowPadding.y;
+    const int editor = sim.params().colliders.empty() ? 0 : 2;
+    const int fit = static_cast<int>((room - rest) / row) - editor;
+    collider_rows(sim, ui, std::clamp(fit, 1, kShownColliders), out, r);
+    collider_editor(sim, ui, out, r);
     ImGui::PopItemWidth();
 }
 

@@ -26,6 +26,8 @@ void emit_params(std::vector<Action>& out, const SimParams& p);
 void emit_rebuild(std::vector<Action>& out, const SceneDesc& scene);
 /// An ImGui colour from an Rgb.
 ImU32 to_imgui(Rgb c);
+/// Text in the disabled colour, wrapped at the panel's width.
+void disabled_wrapped(const char* text);
 
 /// The Solver panel: backend, mode, parameters, run buttons, view toggles.
 void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);

@@ -61,8 +61,11 @@ void timing_rows(const Simulation& sim, const Stats& stats, const UiState& ui) {
     ImGui::Text("%.0f fps (%.1f ms)   sim %.2f ms/frame", stats.fps, stats.frame_ms, stats.sim_ms);
     if (ui.paused)
         ImGui::TextColored(ImVec4(0.6f, 0.8f, 1.0f, 1.0f), "paused at frame %lld", stats.frame);
-    else if (stats.slower_than_real_time)
+    else if (stats.slower_than_real_time && stats.solver_limited)
         ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.2f, 1.0f), "slower than real time: %.0f of %.0f frames/s",
+                           stats.sim_fps, 1.0 / sim.params().frame_dt);
+    else if (stats.slower_than_real_time)  // the solver could keep up: drawing (or the machine) is the limit
+        ImGui::TextColored(ImVec4(0.6f, 0.8f, 1.0f, 1.0f), "drawing is the limit: %.0f of %.0f frames/s",
                            stats.sim_fps, 1.0 / sim.params().frame_dt);
     else if (stats.lockstep)
         ImGui::Text("lockstep (1 sim frame per drawn frame), #%lld", stats.frame);

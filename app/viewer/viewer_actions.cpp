@@ -104,22 +104,24 @@ void ViewerApp::Impl::apply(const Action& a) {
             break;
         }
         case Action::Kind::SetParams: {
-            Status s = sim->set_params(a.params);
+            Status s = set_params(a.params);
             if (!s.ok()) stats.error = s.error;
             break;
         }
         case Action::Kind::AddCollider: {
-            SceneDesc with;
-            with.params = sim->params();
-            with.params.colliders.push_back(a.collider);
-            Status s = load_colliders(with);  // a mesh is read here (its SDF takes a moment)
-            if (s.ok()) s = sim->set_params(with.params);
+            SimParams with = sim->params();
+            with.colliders.push_back(a.collider);
+            Status s = set_params(with);
             stats.error = s.ok() ? "" : s.error;
+            ui.collider_chosen = -1;  // the Contacts tab shows the new one's size and turn
             break;
         }
         case Action::Kind::Rebuild: {
+            const GridSpec before = ui.scene.grid;
             Status s = rebuild(a.scene);
             if (!s.ok()) stats.error = s.error;
+            const GridSpec& g = ui.scene.grid;  // a new grid (a preset's): the grid fields show it
+            if (s.ok() && (g.nx != before.nx || g.ny != before.ny || g.spacing != before.spacing)) ui.next_grid = g;
             break;
         }
         case Action::Kind::Quit:
@@ -133,6 +135,13 @@ void ViewerApp::Impl::apply(const Action& a) {
             break;
     }
     update_title();
+}
+
+Status ViewerApp::Impl::set_params(const SimParams& params) {
+    SceneDesc with;
+    with.params = params;
+    Status s = load_colliders(with);  // a new or rescaled mesh is read here (its SDF takes a moment)
+    return s.ok() ? sim->set_params(with.params) : s;
 }
 
 void ViewerApp::Impl::apply_file(const Action& a) {

@@ -17,8 +17,14 @@
 namespace drape {
 
 namespace {
-constexpr double kBatchBudgetMs = 25.0;  // solver work per rendered frame: keeps the UI >= 30 fps
-constexpr double kMaxOwedFrames = 3.0;   // beyond this, simulated time is dropped, not caught up
+// Solver work per batch: at least this (keeps the UI >= 30 fps), or most of a drawn frame when
+// drawing is slower (the worker runs beside the drawing, so a batch as long as a drawn frame
+// delays nothing: with 25 ms alone, 16 drawn frames/s capped a 2 ms/frame solver at 48 frames/s).
+constexpr double kBatchBudgetMs = 25.0;
+constexpr double kBatchShareOfDrawnFrame = 0.8;
+// Beyond this much simulated time owed, it is dropped, not caught up: a stall never makes the
+// cloth race. In seconds, not frames: 3 frames once capped a 16 fps window below real time.
+constexpr double kMaxOwedSeconds = 0.25;
 constexpr double kStretchEverySec = 0.25;  // stretch error costs a pass over all constraints
 
 double ema(double old, double value) { return old <= 0.0 ? value : old * 0.9 + value * 0.1; }
@@ -144,11 +150,15 @@ void ViewerApp::Impl::update_rates(double now, double dt) {
         stats.fps = 1000.0 / stats.frame_ms;
     }
     push_history(stats.fps_history, static_cast<float>(stats.fps));
-    if (!ui.paused || ui.playing_back) owed_frames = std::min(owed_frames + dt / sim->params().frame_dt, kMaxOwedFrames);
+    const double frame_dt = sim->params().frame_dt;
+    if (!ui.paused || ui.playing_back)
+        owed_frames = std::min(owed_frames + dt / frame_dt, std::max(1.0, kMaxOwedSeconds / frame_dt));
     if (now - window_start >= 0.5) {
         stats.sim_fps = static_cast<double>(window_frames) / (now - window_start);
-        stats.slower_than_real_time =
-            !ui.paused && !config.lockstep && stats.sim_fps < 0.9 / sim->params().frame_dt;
+        stats.slower_than_real_time = !ui.paused && !config.lockstep && stats.sim_fps < 0.9 / frame_dt;
+        // The solver is the limit when its own time per frame leaves no room for real time;
+        // otherwise drawing (or the machine's load) holds it back.
+        stats.solver_limited = stats.sim_ms > 0.9 * frame_dt * 1000.0;
         window_start = now;
         window_frames = 0;
     }
@@ -320,7 +330,8 @@ void ViewerApp::Impl::start_batch() {
         frames = static_cast<int>(std::floor(owed_frames));
     }
     if (frames < 1) return;
-    runner->start(*sim, frames, config.lockstep ? 1e30 : kBatchBudgetMs, replay);
+    const double budget = std::max(kBatchBudgetMs, kBatchShareOfDrawnFrame * stats.frame_ms);
+    runner->start(*sim, frames, config.lockstep ? 1e30 : budget, replay);
 }
 
 }  // namespace drape

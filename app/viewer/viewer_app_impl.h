@@ -95,6 +95,9 @@ struct ViewerApp::Impl {
     void apply_actions();
     /// Applies one action.
     void apply(const Action& a);
+    /// New parameters for the running cloth; mesh colliders without their mesh (new, rescaled) are
+    /// read first. On failure nothing changes.
+    Status set_params(const SimParams& params);
     /// Open / save a scene file, export the timeline; the Files panel shows the outcome.
     void apply_file(const Action& a);
     /// Back to the start: the simulation, the timeline and the camera; the pins stay as they are.

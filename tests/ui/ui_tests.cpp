@@ -503,6 +503,8 @@ TEST_F(UiTest, NoLabelIsCutOff) {
     expect_no_widget_cut_off();
     click("paint by pass");  // the pass type filter and the legend
     expect_no_widget_cut_off();
+    open(default_scene(), kStartFrame, true, false);  // this machine's CPU name, as a user sees it
+    expect_no_widget_cut_off();
 }
 
 TEST_F(UiTest, ScenePanelSetsTheCellSizeAndShowsTheClothInMetres) {
@@ -857,6 +859,38 @@ TEST_F(UiTest, TheStatsPanelTimesTheContactStage) {
     EXPECT_GT(app_->stats().stages.ms[static_cast<int>(Stage::Collision)], 0.0) << "the panel shows no contact time";
 }
 
+// A window drawing at 16 frames/s over a solver far faster than real time: the simulation keeps
+// real time, and the panel does not say "slower than real time" (that is for a solver that cannot).
+TEST_F(UiTest, ASlowWindowOverAFastSolverKeepsRealTime) {
+    app_.reset();
+    platform_.reset();
+    auto p = OsmesaPlatform::create(kWidth, kHeight);
+    ASSERT_TRUE(p.ok()) << p.error();
+    platform_ = p.take();
+    platform_->set_frame_rate(16.0);
+    SceneDesc small = default_scene();
+    small.grid.nx = small.grid.ny = 10;  // 121 particles: well under a millisecond a frame
+    auto cloth = build_cloth(small);
+    ASSERT_TRUE(cloth.ok()) << cloth.error();
+    auto made = create_simulation(small, cloth.take());
+    ASSERT_TRUE(made.ok()) << made.error();
+    ViewerConfig cfg;
+    cfg.scene = small;  // real time: the worker thread, the wall clock's numbers
+    app_ = std::make_unique<ViewerApp>(*platform_, made.take(), cfg);
+    Status s = app_->init();
+    ASSERT_TRUE(s.ok()) << s.error;
+    park_mouse();
+    for (int i = 0; i < 48; ++i) {  // 3 s of the window's clock
+        ASSERT_TRUE(app_->frame());
+        app_->simulation();  // waits for the batch: the worker is never a drawn frame behind here
+    }
+    const Stats& st = app_->stats();
+    EXPECT_GT(st.sim_fps, 54.0) << "drawing at 16 fps held the simulation below real time";
+    EXPECT_FALSE(st.slower_than_real_time);
+    EXPECT_FALSE(st.solver_limited) << st.sim_ms << " ms/frame";
+    EXPECT_GE(sim().frame(), 150);
+}
+
 TEST_F(UiTest, ContactsPanelAddsMovesAndRemovesColliders) {
     SceneDesc flat = default_scene();
     flat.grid.spacing = 0.03f;  // a 1.2 m cloth, small next to the colliders
@@ -941,6 +975,83 @@ TEST_F(UiTest, ContactsAndFilesTabsShareTheRightColumnBelowTheStats) {
     ASSERT_TRUE(stats && tabs);
     EXPECT_GE(tabs->Rect().Min.y, stats->Rect().Max.y) << "the tabs cover the Stats panel";
     EXPECT_LE(tabs->Rect().Max.y, kHeight - PanelLayout::kMargin + 0.5f);
+    // However many colliders, the tab bar stays in view: the rows scroll below it.
+    for (int k = 0; k < 6; ++k) {
+        click("Add collider");
+        frame();
+    }
+    frame();
+    EXPECT_EQ(tabs->Scroll.y, 0.0f) << "the window scrolled its tab bar away";
+    const ImRect tab = panel_widget("Contacts tab");
+    EXPECT_GE(tab.Min.y, tabs->Rect().Min.y) << "the tab bar is above its window";
+    EXPECT_GE(tabs->Rect().Min.y, stats->Rect().Max.y) << "the tabs cover the Stats panel";
+    click("Files tab");
+    EXPECT_TRUE(rects.count("Open scene")) << "the Files tab did not open";
+}
+
+// A preset's grid shows in the grid fields (they kept what was typed before).
+TEST_F(UiTest, TheGridFieldsFollowAPreset) {
+    UiState& ui = app_->ui();
+    ui.next_grid.nx = 7;  // typed into the grid fields, never built
+    click("small fast");
+    EXPECT_EQ(sim().model().name, "grid 40x40");
+    EXPECT_EQ(ui.next_grid.nx, 40) << "the grid fields did not follow the preset";
+    EXPECT_EQ(ui.next_grid.ny, 40);
+    EXPECT_EQ(ui.next_grid.spacing, 0.05f);
+}
+
+// The colliders are resized and turned, not only moved: the chosen one's size and turn fields.
+TEST_F(UiTest, CollidersAreResizedAndTurned) {
+    SceneDesc flat = default_scene();
+    flat.params.sphere = false;
+    open(flat, 0);
+    choose("new collider", "box");
+    click("Add collider");
+    frame();
+    ASSERT_EQ(sim().params().colliders.size(), 1u);
+    const Collider box = sim().params().colliders[0];
+    auto drag = [&](const std::string& name, int component, int of, float px) {
+        const ImRect f = panel_widget(name);
+        const ImVec2 p(f.Min.x + f.GetWidth() * (2.0f * component + 1.0f) / (2.0f * of), f.GetCenter().y);
+        platform_->set_mouse(p.x, p.y, false);
+        frame();
+        platform_->set_mouse(p.x, p.y, true);
+        frame();
+        for (int k = 1; k <= 4; ++k) {
+            platform_->set_mouse(p.x + px * k / 4.0f, p.y, true);
+            frame();
+        }
+        platform_->set_mouse(p.x + px, p.y, false);
+        frame();
+        park_mouse();
+        frame();
+    };
+    drag("collider size", 0, 3, 40.0f);  // 0.005 m a pixel
+    const Collider wider = sim().params().colliders[0];
+    EXPECT_NEAR(wider.half_extents.x, box.half_extents.x + 0.2f, 0.03f);
+    EXPECT_EQ(wider.half_extents.y, box.half_extents.y);
+    drag("collider turn", 1, 3, 60.0f);  // 0.5 degrees a pixel, about y
+    const Collider turned = sim().params().colliders[0];
+    EXPECT_NEAR(turned.rotation_deg.y, 30.0f, 4.0f);
+    EXPECT_EQ(turned.rotation_deg.x, 0.0f);
+    EXPECT_EQ(turned.center.x, box.center.x);
+
+    choose("new collider", "capsule");
+    click("Add collider");
+    frame();
+    ASSERT_EQ(sim().params().colliders.size(), 2u);
+    const Collider cap = sim().params().colliders[1];
+    drag("collider turn", 0, 2, 60.0f);  // the newest is shown: yaw by about 30 degrees
+    const Collider yawed = sim().params().colliders[1];
+    const Vec3 mid = (cap.a + cap.b) * 0.5f, mid2 = (yawed.a + yawed.b) * 0.5f;
+    EXPECT_NEAR(length(yawed.b - yawed.a), length(cap.b - cap.a), 1e-4f) << "turning changed the length";
+    EXPECT_NEAR(length(mid2 - mid), 0.0f, 1e-4f) << "turning moved the capsule";
+    const Vec3 d0 = cap.b - cap.a, d1 = yawed.b - yawed.a;
+    const float cosine = dot(d0, d1) / (length(d0) * length(d1));
+    EXPECT_NEAR(std::acos(std::clamp(cosine, -1.0f, 1.0f)) * 180.0f / 3.14159265f, 30.0f, 4.0f);
+    click("choose 1");  // the box again
+    EXPECT_EQ(app_->ui().collider_chosen, 0);
+    expect_no_widget_cut_off();
 }
 
 TEST(Replay, KeepsTheNewestFramesWithinItsBoundsAndDropsAScrubbedAwayBranch) {
