@@ -39,6 +39,13 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
         keys.push_back(kKeyTab);
     else if ((key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) && action == GLFW_PRESS)
         keys.push_back(kKeyEnter);
+    else if (key == GLFW_KEY_F1 && action == GLFW_PRESS)
+        keys.push_back(kKeyF1);
+}
+
+// '?' as typed: where it is depends on the keyboard layout, so it comes from the character.
+void on_char(GLFWwindow* w, unsigned int codepoint) {
+    if (codepoint == '?') impl_of(w)->keys.push_back('?');
 }
 }  // namespace
 
@@ -67,6 +74,7 @@ Result<std::unique_ptr<GlfwPlatform>> GlfwPlatform::create(int width, int height
     // Installed before ImGui's backend, which then chains to them.
     glfwSetScrollCallback(w, on_scroll);
     glfwSetKeyCallback(w, on_key);
+    glfwSetCharCallback(w, on_char);
     // Sizes known before the first poll: the viewer frames its camera at start.
     InputState& in = p->impl_->input;
     glfwGetWindowSize(w, &in.window_w, &in.window_h);

@@ -21,6 +21,8 @@ constexpr char kKeyEscape = '\x1b';
 constexpr char kKeyTab = '\t';
 /// The Enter (Return) key.
 constexpr char kKeyEnter = '\r';
+/// The F1 key (help).
+constexpr char kKeyF1 = '\x01';
 
 /// Input as of the last Platform::poll(). Coordinates are window pixels, origin top-left.
 struct InputState {
@@ -31,7 +33,7 @@ struct InputState {
     bool shift = false;                         ///< a shift key is held
     bool ctrl = false;                          ///< a control key is held
     /// Shortcut keys pressed since the last poll, as lower-case ASCII ('p', 'r', ' ', ...),
-    /// kKeyEscape, kKeyTab and kKeyEnter.
+    /// '?' (typed, on any keyboard layout), kKeyEscape, kKeyTab, kKeyEnter and kKeyF1.
     std::vector<char> keys_pressed;
     int window_w = 1;   ///< window size (the mouse's coordinate space)
     int window_h = 1;   ///< window size

@@ -9,6 +9,8 @@ add_library(drape_viewer STATIC
   panels_contacts.cpp
   panels_overlay.cpp
   panels_files.cpp
+  panels_help.cpp
+  presets.cpp
   replay.cpp
   sim_runner.cpp
   still.cpp

@@ -170,13 +170,10 @@ void view_toggles(UiState& ui, std::vector<Action>& out, Rects& r) {
     note_rect(r, "Frame");
     ImGui::SameLine();
     ImGui::TextDisabled("Tab hides the panels");
-    disabled_wrapped("right drag orbit, middle pan, wheel zoom (more: hover)");
+    disabled_wrapped("right drag orbit, middle pan, wheel zoom");
     note_rect(r, "mouse help");
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("left drag on the cloth: drag it (Shift: never orbit)\n"
-                          "left drag beside it: orbit\n"
-                          "Ctrl+click: pin or unpin a particle\n"
-                          "let go of a drag with Ctrl held: it stays pinned there");
+    if (ImGui::Button("Keys and mouse (F1 or ?)")) ui.show_help = !ui.show_help;
+    note_rect(r, "Help");
 }
 
 // A tab's rows below its tab bar. While they fit the window's room they are the window's own
@@ -285,6 +282,7 @@ std::vector<Action> Panels::draw(const Simulation& sim, const Stats& stats, UiSt
         timeline_panel(stats, ui, out, rects_);
     }
     if (ui.view.pass_view) pass_legend(sim, ui, rects_);
+    if (ui.show_help) help_overlay(ui, rects_);
     quit_dialog(stats, ui, out, rects_);
     return out;
 }

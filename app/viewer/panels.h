@@ -87,6 +87,25 @@ struct Stats {
     std::vector<float> stretch_history;  ///< last kHistory mean stretch errors
 };
 
+/// A scene the Scene panel offers with one click: an example scene file, or a grid over the
+/// running parameters.
+struct Preset {
+    std::string name;   ///< the button's label (and its widget_rects name)
+    std::string file;   ///< a scene file to open, or "" for `scene` over the running parameters
+    SceneDesc scene;    ///< what it runs (read from `file` when there is one)
+};
+
+/// The presets: the lecture's 500x500 and the flag and table cloth of `scene_files` (where they
+/// are among them), a CPU-sized drape (100x100 cells of 5 cm, the CPU's default scene) and a
+/// small fast one (40x40 of 5 cm).
+std::vector<Preset> make_presets(const std::vector<std::string>& scene_files);
+
+/// About how long one frame of `scene` takes here (ms): its constraint solves per frame at the
+/// rate the running cloth is measured at (Stats::sim_ms), or, unmeasured (headless), at
+/// kCpuSolvesPerSecond / kCudaSolvesPerSecond for the running backend; self-collision counts
+/// kSelfCollisionCostFactor times. 0 when the scene's size is not known without building it (a mesh).
+double estimate_frame_ms(const SceneDesc& scene, const Simulation& running, const Stats& stats);
+
 /// What the panels keep between frames (and what they edit that is not in the Simulation).
 struct UiState {
     ViewState view;            ///< camera and display toggles (the panels flip them)
@@ -103,9 +122,12 @@ struct UiState {
     int collider_chosen = -1;  ///< the collider whose size and turn the Contacts tab shows (-1: the newest)
     std::vector<std::string> scenes;    ///< scene files found in the assets' scenes folder
     int scene_choice = -1;     ///< index into scenes for the next open
+    std::vector<Preset> presets;  ///< the Scene panel's presets (make_presets)
+    int preset_asked = -1;     ///< a slow preset waiting for "Run it" in its dialog (-1: none)
     std::string scene_path = "drape_scene.json";  ///< where Save scene writes (the opened file's name after Open)
     std::string export_path = "drape_export";     ///< Export writes <path>/cloth_NNNN.obj or <path>.usda
     std::string file_status;   ///< what the last open, save or export did (or why it failed)
+    bool show_help = false;    ///< the help overlay of keys and mouse (F1, ?)
     bool playing_back = false; ///< the timeline plays its kept frames back (the simulation paused)
     bool ask_quit = false;     ///< open the quit dialog (Esc with frames not exported); the panels clear it
     bool quit_dialog_open = false;  ///< the quit dialog is shown (set by the panels each frame)
@@ -132,15 +154,18 @@ public:
     std::vector<Action> draw(const Simulation& sim, const Stats& stats, UiState& ui);
     /// Screen rectangles (x, y, w, h in window pixels) of the clickable widgets of the last
     /// draw(), by stable name, for click tests: "Jacobi", "Coloring", "Hybrid", "Seed split",
-    /// "backend", "Pause" (also while it reads Resume), "Step", "Reset", "wireframe", "ground",
-    /// "paint by pass", "pass type", "Frame", "grid", "cell", "Build grid", "sphere", "radius",
-    /// "pins none", "pins top corners", "seed 500x500", "small fast", "mesh", "Load mesh",
-    /// "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear", "bending",
-    /// "gravity", "timeline", "play", "pass strip", "pass", "Contacts tab", "Files tab" and the
-    /// chosen tab's: "self-collision", "collision radius", "friction", "thickness", "collider N"
-    /// and "remove N" (N from 1), "new collider", "Add collider"; "scene file", "Open scene",
-    /// "scene path", "Save scene", "export path", "Export OBJ", "Export USD". Only widgets of
-    /// drawn windows and of the chosen tab appear.
+    /// "device", "backend", "Pause" (also while it reads Resume), "Step", "Reset", "wireframe",
+    /// "ground", "paint by pass", "pass type", "Frame", "mouse help", "Help", "grid", "cell",
+    /// "Build grid", "sphere", "radius", "pins none", "pins top corners", each preset by its name
+    /// ("lecture 500x500", "CPU drape 100x100", "small fast", "flag", "table cloth"), "mesh",
+    /// "Load mesh", "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear",
+    /// "bending", "gravity", "timeline", "play", "replay", "pass strip", "pass", "Contacts tab",
+    /// "Files tab" and the chosen tab's: "self-collision", "collision radius", "friction",
+    /// "thickness", "new collider", "Add collider", "choose N", "collider N" and "remove N" (N
+    /// from 1), "collider size", "collider turn"; "scene file", "Open scene", "scene path",
+    /// "Save scene", "export path", "Export OBJ", "Export USD"; in dialogs "Quit", "Keep
+    /// running", "Run preset", "Cancel preset", "Close help". Only widgets of drawn windows and
+    /// of the chosen tab appear.
     const std::map<std::string, std::array<float, 4>>& widget_rects() const { return rects_; }
 
 private:

@@ -28,6 +28,8 @@ void emit_rebuild(std::vector<Action>& out, const SceneDesc& scene);
 ImU32 to_imgui(Rgb c);
 /// Text in the disabled colour, wrapped at the panel's width.
 void disabled_wrapped(const char* text);
+/// The help overlay: every key and mouse action (F1 or ? shows and hides it, Esc closes it).
+void help_overlay(UiState& ui, Rects& r);
 
 /// The Solver panel: backend, mode, parameters, run buttons, view toggles.
 void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);

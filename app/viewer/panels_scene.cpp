@@ -1,6 +1,7 @@
 // The Scene panel: what runs, a new grid or mesh, the sphere, the pins, presets.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "viewer/panels_internal.h"
@@ -117,23 +118,76 @@ void pins_row(const UiState& ui, std::vector<Action>& out, Rects& r) {
     }
 }
 
-void preset_row(std::vector<Action>& out, Rects& r) {
-    ImGui::TextUnformatted("presets:");
-    ImGui::SameLine();
-    if (ImGui::Button("seed 500x500")) {
-        SceneDesc d;
-        d.grid = GridSpec();  // the seed's scene: 500x500 cells of 1 cm
-        emit_rebuild(out, d);
+void emit_preset(const Preset& p, std::vector<Action>& out) {
+    if (p.file.empty()) {
+        emit_rebuild(out, p.scene);
+        return;
     }
-    note_rect(r, "seed 500x500");
-    ImGui::SameLine();
-    if (ImGui::Button("small fast")) {
-        SceneDesc d;
-        d.grid.nx = d.grid.ny = 40;
-        d.grid.spacing = 0.05f;  // 2 m: drapes over the 1 m sphere
-        emit_rebuild(out, d);
+    Action a;
+    a.kind = Action::Kind::OpenScene;
+    a.path = p.file;
+    out.push_back(a);
+}
+
+// "about 560 ms a frame here (omp), 34x slower than real time", or "" when not known.
+std::string cost_text(const Preset& p, const Simulation& sim, const Stats& stats) {
+    const double ms = estimate_frame_ms(p.scene, sim, stats), real = p.scene.params.frame_dt * 1000.0;
+    if (!(ms > 0.0)) return "";
+    char text[160];
+    if (ms > real)
+        std::snprintf(text, sizeof text, "about %.0f ms a frame on %s here: %.0fx slower than real time", ms,
+                      stats.backend.name.c_str(), ms / real);
+    else
+        std::snprintf(text, sizeof text, "about %.1f ms a frame on %s here: real time", ms, stats.backend.name.c_str());
+    return text;
+}
+
+// The dialog of a slow preset: what it will cost, then run it or not.
+void preset_dialog(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r) {
+    const char* title = "Run a slow preset?";
+    if (ui.preset_asked >= 0 && !ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    const int k = std::clamp(ui.preset_asked, 0, static_cast<int>(ui.presets.size()) - 1);
+    const Preset& p = ui.presets[static_cast<size_t>(k)];
+    ImGui::Text("%s: %s.", p.name.c_str(), cost_text(p, sim, stats).c_str());
+    ImGui::TextDisabled("The window stays responsive; the cloth moves slowly.");
+    if (ImGui::Button("Run it")) {
+        emit_preset(p, out);
+        ui.preset_asked = -1;
+        ImGui::CloseCurrentPopup();
     }
-    note_rect(r, "small fast");
+    note_rect(r, "Run preset");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+        ui.preset_asked = -1;
+        ImGui::CloseCurrentPopup();
+    }
+    note_rect(r, "Cancel preset");
+    ImGui::EndPopup();
+}
+
+// One button per preset, wrapped; a preset slower than real time here asks first.
+void preset_row(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r) {
+    ImGui::TextUnformatted("presets (hover: what they cost here):");
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    float prev_right = 0.0f;  // the last button's right edge
+    for (size_t i = 0; i < ui.presets.size(); ++i) {
+        const Preset& p = ui.presets[i];
+        const float w = ImGui::CalcTextSize(p.name.c_str()).x + 2 * ImGui::GetStyle().FramePadding.x;
+        if (i > 0 && prev_right + ImGui::GetStyle().ItemSpacing.x + w <= right) ImGui::SameLine();
+        const bool clicked = ImGui::Button(p.name.c_str());
+        note_rect(r, p.name);
+        prev_right = ImGui::GetItemRectMax().x;
+        const std::string cost = cost_text(p, sim, stats);
+        if (ImGui::IsItemHovered() && !cost.empty()) ImGui::SetTooltip("%s", cost.c_str());
+        if (!clicked) continue;
+        if (estimate_frame_ms(p.scene, sim, stats) > p.scene.params.frame_dt * 1000.0)
+            ui.preset_asked = static_cast<int>(i);
+        else
+            emit_preset(p, out);
+    }
+    if (ui.presets.empty()) ImGui::TextDisabled("no presets");
+    preset_dialog(sim, stats, ui, out, r);
 }
 
 }  // namespace
@@ -156,7 +210,7 @@ void scene_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::ve
     ImGui::Separator();
     sphere_row(sim, out, r);
     pins_row(ui, out, r);
-    preset_row(out, r);
+    preset_row(sim, stats, ui, out, r);
     ImGui::PopItemWidth();
     ImGui::End();
 }

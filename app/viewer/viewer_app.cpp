@@ -37,6 +37,7 @@ void ViewerApp::Impl::list_meshes() {
     if (!ui.scenes.empty()) ui.scene_choice = 0;
     ui.meshes = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/meshes");
     ui.collider_files = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/colliders");
+    ui.presets = make_presets(ui.scenes);
     if (!ui.meshes.empty()) ui.mesh_choice = 0;
     std::error_code ec;
     for (size_t i = 0; i < ui.meshes.size(); ++i)  // the running mesh, if it is one of them
@@ -239,6 +240,8 @@ void ViewerApp::Impl::escape() {
         ImGui::ClosePopupToLevel(0, true);
     } else if (ImGui::IsAnyItemActive()) {  // a field being typed into or a slider held: let go
         ImGui::ClearActiveID();
+    } else if (ui.show_help) {
+        ui.show_help = false;
     } else if (replay.size() > 1 && !timeline_exported) {  // frames that would be lost: ask
         ui.ask_quit = true;
     } else {
@@ -260,6 +263,8 @@ void ViewerApp::Impl::handle_keys(const InputState& in, bool imgui_keyboard) {
             case 'f': a.kind = Action::Kind::Frame; break;
             case 'w': ui.view.wireframe = !ui.view.wireframe; continue;
             case kKeyTab: ui.show_panels = !ui.show_panels; continue;
+            case kKeyF1:
+            case '?': ui.show_help = !ui.show_help; continue;
             default: {
                 bool bound = false;  // a mode's key (panels.h mode_key)?
                 for (SolveMode m : solve_modes())

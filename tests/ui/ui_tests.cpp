@@ -225,7 +225,7 @@ protected:
     // Every recorded widget, label included, lies inside the window it belongs to.
     void expect_no_widget_cut_off() {
         const char* windows[] = {"Solver", "Scene", "Stats", "Contacts and files", "Timeline", "Passes",
-                                 "Quit drape?"};
+                                 "Keys and mouse", "Quit drape?", "Run a slow preset?"};
         for (const auto& [name, r] : app_->panels().widget_rects()) {
             const ImRect item(r[0], r[1], r[0] + r[2], r[1] + r[3]);
             const ImGuiWindow* home = nullptr;
@@ -987,6 +987,56 @@ TEST_F(UiTest, ContactsAndFilesTabsShareTheRightColumnBelowTheStats) {
     EXPECT_GE(tabs->Rect().Min.y, stats->Rect().Max.y) << "the tabs cover the Stats panel";
     click("Files tab");
     EXPECT_TRUE(rects.count("Open scene")) << "the Files tab did not open";
+}
+
+// F1 and ? show the help of keys and mouse; F1 again, its Close button or Esc (before quitting)
+// hide it.
+TEST_F(UiTest, F1AndQuestionMarkShowTheHelpOfKeysAndMouse) {
+    press(kKeyF1);
+    ASSERT_TRUE(app_->ui().show_help);
+    ImGuiWindow* help = ImGui::FindWindowByName("Keys and mouse");
+    ASSERT_TRUE(help && help->Active) << "no help window";
+    frame();  // an auto-sized window shows from its second frame (the first measures it)
+    expect_golden("ui_g40s10_serial_jacobi_f030_help");
+    press(kKeyF1);
+    EXPECT_FALSE(app_->ui().show_help);
+    press('?');
+    EXPECT_TRUE(app_->ui().show_help);
+    platform_->press_key(kKeyEscape);
+    ASSERT_TRUE(app_->frame(&last_)) << "Esc with the help shown should close it, not quit";
+    EXPECT_FALSE(app_->ui().show_help);
+    click("Help");
+    EXPECT_TRUE(app_->ui().show_help);
+    frame();
+    click("Close help");
+    EXPECT_FALSE(app_->ui().show_help);
+}
+
+// The presets: one that keeps real time here runs at once (the grid fields follow it); one that
+// is slower than real time says what it costs and runs only when asked to; the scene-file
+// presets open their files.
+TEST_F(UiTest, PresetsSayWhatTheyCostBeforeASlowOneRuns) {
+    UiState& ui = app_->ui();
+    click("small fast");
+    EXPECT_EQ(sim().model().name, "grid 40x40");
+    EXPECT_EQ(ui.scene.grid.spacing, 0.05f);
+    ASSERT_EQ(ui.presets.size(), 5u);
+    const Preset& lecture = ui.presets[0];
+    ASSERT_EQ(lecture.name, "lecture 500x500");
+    const double ms = estimate_frame_ms(lecture.scene, sim(), app_->stats());
+    EXPECT_GT(ms, 100.0) << "the lecture's 500x500 on one CPU core is far slower than real time";
+    EXPECT_LT(estimate_frame_ms(ui.presets[1].scene, sim(), app_->stats()), ms / 10.0);
+    click("lecture 500x500");
+    ASSERT_EQ(ui.preset_asked, 0) << "a slow preset ran without asking";
+    EXPECT_EQ(sim().model().name, "grid 40x40");
+    frame();
+    click("Cancel preset");
+    EXPECT_EQ(ui.preset_asked, -1);
+    EXPECT_EQ(sim().model().name, "grid 40x40");
+    click("flag");
+    EXPECT_EQ(ui.file_status, "opened flag.json");
+    EXPECT_EQ(sim().model().num_particles(), 61 * 41);
+    EXPECT_EQ(ui.next_grid.nx, 60);
 }
 
 // A preset's grid shows in the grid fields (they kept what was typed before).

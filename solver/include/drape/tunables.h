@@ -121,6 +121,17 @@ constexpr double kGovernorMargin = 0.05;
 /// changed: probing restarts at the shortest interval.
 constexpr double kGovernorSlowdown = 1.3;
 
+/// The viewer's cost estimate for a preset before anything runs (its solves per frame at the
+/// running cloth's measured rate, or, unmeasured, at these): constraint solves per second of
+/// the CPU backends on the 2-core VM (118-260 M/s, docs/BENCHMARKS.md "Backends x modes x
+/// sizes") and of cuda on an H100 (500x500 seed in 1.44 ms a frame: 31 G/s, "GPU"). Only an
+/// estimate in a message: it decides whether the viewer asks first, never what runs.
+constexpr double kCpuSolvesPerSecond = 1.5e8;
+constexpr double kCudaSolvesPerSecond = 3.0e10;  ///< see kCpuSolvesPerSecond
+/// Self-collision's share in that estimate: it costs 2.3-7.5x a CPU frame (docs/BENCHMARKS.md,
+/// Self-collision).
+constexpr double kSelfCollisionCostFactor = 4.0;
+
 /// Ray picks ignore hits closer than this along the ray (m), e.g. the camera plane.
 constexpr float kPickMinDistance = 1e-4f;
 
