@@ -7,10 +7,12 @@
 #include "drape/collision.h"
 #include "drape/math.h"
 #include "drape/model.h"
+#include "drape/tunables.h"
 
 namespace drape {
 
-/// Everything a substep needs besides the model. Defaults are the seed's scene.
+/// Everything a substep needs besides the model. Defaults are the seed's scene, except friction
+/// (tunables.h: the seed's let smaller cloths slide off the sphere).
 struct SimParams {
     Vec3 gravity{0.0f, -10.0f, 0.0f};  ///< m/s^2
     float frame_dt = 1.0f / 60.0f;     ///< one frame (s), split into substeps
@@ -24,8 +26,8 @@ struct SimParams {
     Vec3 sphere_center{0.0f, 1.5f, 0.0f};  ///< m
     float sphere_radius = 0.5f;        ///< m
     bool ground = true;                ///< collide with the plane y = 0
-    float thickness = 0.001f;          ///< collision thickness (m)
-    float friction = 0.01f;            ///< blend toward the previous position on contact, 0..1
+    float thickness = kDefaultThickness;  ///< collision thickness (m); tunables.h says why this
+    float friction = kDefaultFriction;    ///< blend toward the previous position on contact, 0..1 (tunables.h)
 
     // Contacts after the constraint passes (collision.h): self-collision and colliders.
     bool self_collision = false;       ///< keep particles 2 collision radii apart (off: it costs 2.3-7.5x a CPU frame)

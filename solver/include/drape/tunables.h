@@ -132,6 +132,22 @@ constexpr double kCudaSolvesPerSecond = 3.0e10;  ///< see kCpuSolvesPerSecond
 /// Self-collision).
 constexpr double kSelfCollisionCostFactor = 4.0;
 
+/// Default contact friction (SimParams::friction: each substep in contact, the particle's motion
+/// along the surface is cut by this fraction). The lecture's 0.01 let every cloth smaller than
+/// the 5 m default slide off the sphere within seconds (600 frames, serial: a 3 m cloth of 5 cm
+/// cells ended at mean_y 0.01 m, 2 m and 4 m cloths likewise; 0.2 still lost the 2 and 3 m
+/// cloths, 0.3 kept all). 0.4 keeps the 2, 3, 4 and 5 m cloths draped (mean_y 1.57, 1.23, 0.70,
+/// 0.65 m at 1 mm thickness) with a margin over 0.3. The lecture's scene file keeps its 0.01.
+constexpr float kDefaultFriction = 0.4f;
+
+/// Default contact thickness (SimParams::thickness, m): the cloth rests this far above the
+/// sphere, the ground and the colliders. The lecture's 1 mm: 5 mm (which would keep a 5 cm
+/// cell's flat triangles, dipping 2.6 mm, outside the 0.5 m sphere) fed energy into a resting
+/// cloth together with the default friction (the soak test's zipped_disc at rest: +18 % in 3 s
+/// at 5 mm and 0.4, +0.0 % at 1 mm and 0.4, at 5 mm and 0.01). What the chord dips the
+/// renderer hides instead (drawn_collider, app/render/renderer_impl.h).
+constexpr float kDefaultThickness = 0.001f;
+
 /// Ray picks ignore hits closer than this along the ray (m), e.g. the camera plane.
 constexpr float kPickMinDistance = 1e-4f;
 
