@@ -8,6 +8,7 @@
 namespace drape {
 
 namespace {
+constexpr int kWindowSamples = 4;  // MSAA samples asked for (what GPUs and llvmpipe do cheaply)
 std::string g_last_error;  // GLFW reports errors through a callback; keep the last for messages
 void on_error(int, const char* description) { g_last_error = description ? description : "?"; }
 }  // namespace
@@ -59,6 +60,9 @@ Result<std::unique_ptr<GlfwPlatform>> GlfwPlatform::create(int width, int height
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    // 4x multisampling where the GL offers it (a soft hint: without it the window still opens):
+    // the cloth's silhouette and folds without stair steps. OSMesa buffers have none.
+    glfwWindowHint(GLFW_SAMPLES, kWindowSamples);
     GLFWwindow* w = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (!w) {
         std::string why = g_last_error;

@@ -107,6 +107,10 @@ void Renderer::set_cloth(const ClothModel& model, const PassPlan& plan) {
         hi = std::max({hi, p.x, p.z});
     }
     m.scene_size = model.positions.empty() ? 1.0f : std::max(hi - lo, 0.2f);
+    m.cloth_edge = 0.0f;  // of the triangles drawn (coarser than the model's on software GL)
+    for (const Triangle& t : tris)
+        for (int k = 0; k < 3; ++k)
+            m.cloth_edge = std::max(m.cloth_edge, length(model.positions[t.v[k]] - model.positions[t.v[(k + 1) % 3]]));
     m.plan_copy = plan;
     m.pass_type = -2;
 }
@@ -154,6 +158,7 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
     glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
+    glEnable(GL_MULTISAMPLE);  // where the context has samples (the window); a no-op without
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
 
@@ -166,7 +171,7 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
     if (view.show_ground) m.draw_ground(f);
     m.begin_lit(f);
     if (sim.params().sphere) m.draw_sphere(sim.params());
-    m.draw_colliders(sim.params().colliders);
+    m.draw_colliders(sim.params().colliders, sim.params().thickness);
     m.draw_cloth(view);
     if (view.pass_view) m.draw_pass_lines(f, view.pass_type, view.pass_index);
     for (const Vec3& p : view.pins) m.draw_marker(p, kPinColor, 0.8f);

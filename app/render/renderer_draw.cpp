@@ -3,6 +3,7 @@
 #include "render/renderer_impl.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include "render/collider_meshes.h"
@@ -15,6 +16,40 @@ void set_position_normal_layout() {
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+}
+
+float chord_depth(float radius, float edge) {
+    const float rc2 = edge * edge / 3.0f;  // the circumradius, squared, at most
+    return rc2 >= radius * radius ? radius : radius - std::sqrt(radius * radius - rc2);
+}
+
+float edge_chord_depth(float edge) { return edge * 0.35356f; }
+
+namespace {
+
+// Cloth edges stretch a little beyond their rest length (stretch error, drags): a margin.
+constexpr float kStretchMargin = 1.25f;
+
+}  // namespace
+
+Collider drawn_collider(const Collider& c, float edge, float thickness) {
+    Collider d = c;
+    switch (c.type) {
+        case ColliderType::Sphere:
+        case ColliderType::Capsule:
+            d.radius = c.radius - std::min(std::max(chord_depth(c.radius, edge) - thickness, 0.0f), 0.5f * c.radius);
+            break;
+        case ColliderType::Box: {
+            const float inset = std::max(edge_chord_depth(edge) - thickness, 0.0f);
+            const float h[3] = {c.half_extents.x, c.half_extents.y, c.half_extents.z};
+            float out[3];
+            for (int k = 0; k < 3; ++k) out[k] = h[k] - std::min(inset, 0.5f * h[k]);
+            d.half_extents = Vec3{out[0], out[1], out[2]};
+            break;
+        }
+        case ColliderType::Mesh: break;  // drawn as it is and pushed back (draw_colliders)
+    }
+    return d;
 }
 
 void Renderer::Impl::build_pass_lines(int type, int index) {
@@ -78,18 +113,25 @@ void Renderer::Impl::sync_colliders(const std::vector<Collider>& list) {
     coll_indices = static_cast<GLsizei>(idx.size());
 }
 
-void Renderer::Impl::draw_colliders(const std::vector<Collider>& list) {
-    sync_colliders(list);
+void Renderer::Impl::draw_colliders(const std::vector<Collider>& list, float thickness) {
+    const float edge = cloth_edge * kStretchMargin;
+    std::vector<Collider> drawn;
+    bool mesh = false;
+    for (const Collider& c : list) {
+        drawn.push_back(drawn_collider(c, edge, thickness));
+        mesh |= c.type == ColliderType::Mesh;
+    }
+    sync_colliders(drawn);
     if (coll_indices == 0) return;
     Mat4 identity;
     glUniformMatrix4fv(u_model, 1, GL_FALSE, identity.m);
     set_colors(kColliderColor, kColliderColor);
     glBindVertexArray(coll_vao);
-    // Pushed back a little: cloth resting on a face (its thickness, 1 mm, above it) wins.
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(2.0f, 16.0f);
+    // A mesh has no inset proxy: pushed back (its outline kept) as deep as a triangle across
+    // one of its edges can dip, so cloth lying on it wins the depth test.
+    glUniform1f(u_push, mesh ? std::max(edge_chord_depth(edge) - thickness, 0.0f) : 0.0f);
     glDrawElements(GL_TRIANGLES, coll_indices, GL_UNSIGNED_INT, nullptr);
-    glDisable(GL_POLYGON_OFFSET_FILL);
+    glUniform1f(u_push, 0.0f);
 }
 
 // Cloth and pass-view buffers (sized in set_cloth).
@@ -121,8 +163,8 @@ void Renderer::Impl::draw_ground(const Frame& f) {
     glUniform3fv(glGetUniformLocation(ground, "u_background"), 1, kBackground);
     glUniform3f(glGetUniformLocation(ground, "u_light"), f.light.x, f.light.y, f.light.z);
     glBindVertexArray(ground_vao);
-    // Pushed back in depth further than the cloth's own offset (draw_cloth uses
-    // (1, 1)): a cloth lying on the ground, 1 mm above it, must win the depth test.
+    // Pushed back in depth (by slope and units): a cloth lying on the ground, its contact
+    // thickness above it, must win the depth test.
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(4.0f, 64.0f);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
@@ -136,6 +178,8 @@ void Renderer::Impl::begin_lit(const Frame& f) {
     u_front = glGetUniformLocation(lit, "u_front");
     u_back = glGetUniformLocation(lit, "u_back");
     u_flat = glGetUniformLocation(lit, "u_flat");
+    u_push = glGetUniformLocation(lit, "u_depth_push");
+    glUniform1f(u_push, 0.0f);
     glUniformMatrix4fv(glGetUniformLocation(lit, "u_viewproj"), 1, GL_FALSE, f.viewproj.m);
     glUniform3f(glGetUniformLocation(lit, "u_eye"), f.eye.x, f.eye.y, f.eye.z);
     glUniform3f(glGetUniformLocation(lit, "u_light"), f.light.x, f.light.y, f.light.z);
@@ -148,8 +192,11 @@ void Renderer::Impl::set_colors(Rgb front, Rgb back) {
 }
 
 void Renderer::Impl::draw_sphere(const SimParams& prm) {
-    // Drawn a little inside the collision radius so the resting cloth never dips into it.
-    Mat4 model = translate_scale(prm.sphere_center, prm.sphere_radius * 0.98f);
+    // Inset by as much as the cloth's triangles can dip into it (less the contact thickness the
+    // cloth rests above it): nothing of it shows through the cloth, outline included.
+    const Collider drawn =
+        drawn_collider(sphere_collider(prm.sphere_center, prm.sphere_radius), cloth_edge * kStretchMargin, prm.thickness);
+    Mat4 model = translate_scale(prm.sphere_center, drawn.radius);
     glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
     set_colors(kSphereColor, kSphereColor);
     glBindVertexArray(sphere_vao);
@@ -169,10 +216,15 @@ void Renderer::Impl::draw_cloth(const ViewState& view) {
         glUniform1i(u_flat, 0);
         return;
     }
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.0f, 1.0f);  // lines of the pass view win the depth test
-    if (view.pass_view) set_colors(Rgb{0.32f, 0.32f, 0.34f}, Rgb{0.26f, 0.26f, 0.28f});
-    else set_colors(kClothFront, kClothBack);
+    // Under the pass view's lines the cloth is pushed back so they win the depth test; shaded, it
+    // keeps its depth (an offset by slope let the sphere win where the cloth is seen at a slant).
+    if (view.pass_view) {
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.0f, 1.0f);
+        set_colors(Rgb{0.32f, 0.32f, 0.34f}, Rgb{0.26f, 0.26f, 0.28f});
+    } else {
+        set_colors(kClothFront, kClothBack);
+    }
     glDrawElements(GL_TRIANGLES, cloth_indices, GL_UNSIGNED_INT, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);
 }

@@ -25,6 +25,24 @@ const Vec3 kLightDir{0.35f, 0.85f, 0.4f};
 /// grid cloths are drawn over every k-th vertex there; the solver and picking keep all of them.
 constexpr size_t kSoftwareTriangleBudget = 120000;
 
+/// How far a flat triangle of the cloth with edges up to `edge` (m), its corners resting on a
+/// surface curved with `radius` (m), can dip below it: its circumradius is at most edge / sqrt(3),
+/// and its plane cuts a sphere that far below the surface.
+float chord_depth(float radius, float edge);
+
+/// The same for a cloth folded over a right-angled edge (a box's, a table's): a triangle across
+/// it dips edge / (2 sqrt(2)) inside at most (its two halves flat on the two faces).
+float edge_chord_depth(float edge);
+
+/// The collider as drawn under a cloth of triangle edges up to `edge` resting `thickness` above
+/// it: a sphere or capsule with its radius, a box with its half sizes, inset by the chord depth
+/// less the thickness (at most by half), so nothing of it shows through the cloth, its outline
+/// included. Measured against pushing it back in depth only (which left its rim showing above
+/// the cloth's polygonal outline) and offsetting the cloth along its normals (which has no
+/// outward side once the cloth folds over): screenshots at 5, 10 and 20 cm cells. A mesh is
+/// returned as it is (draw_colliders pushes it back in depth instead).
+Collider drawn_collider(const Collider& c, float edge, float thickness);
+
 /// What every draw of one frame shares.
 struct Frame {
     Mat4 viewproj;  ///< world to clip
@@ -78,13 +96,14 @@ struct Renderer::Impl {
     void sync_colliders(const std::vector<Collider>& list);
 
     // The colliders, shaded, behind a cloth lying on them.
-    void draw_colliders(const std::vector<Collider>& list);
+    void draw_colliders(const std::vector<Collider>& list, float thickness);
 
     // Cloth and pass-view buffers (sized in set_cloth).
     void make_cloth_buffers();
 
     // Uniform locations of the lit program, looked up by begin_lit().
-    GLint u_model = -1, u_front = -1, u_back = -1, u_flat = -1;
+    GLint u_model = -1, u_front = -1, u_back = -1, u_flat = -1, u_push = -1;
+    float cloth_edge = 0.0f;  // longest edge of the cloth's drawn triangles at rest (m)
 
     // The checkered ground, fading out, pushed back behind a cloth lying on it.
     void draw_ground(const Frame& f);

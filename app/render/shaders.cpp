@@ -11,13 +11,20 @@ layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_viewproj;
 uniform mat4 u_model;
+uniform vec3 u_eye;
+uniform float u_depth_push;  // m: moved this far away from the eye along its own ray (depth only)
 out vec3 v_world;
 out vec3 v_normal;
 void main() {
     vec4 w = u_model * vec4(a_pos, 1.0);
     v_world = w.xyz;
     v_normal = mat3(u_model) * a_normal;  // uniform scale only: no inverse-transpose needed
-    gl_Position = u_viewproj * w;
+    // Along the ray from the eye a point keeps its pixel: only its depth changes, so a collider
+    // pushed back keeps its outline and loses the depth test to cloth this close in front of it.
+    vec3 ray = w.xyz - u_eye;
+    float len = length(ray);
+    vec3 pushed = len > 0.0 ? w.xyz + ray * (u_depth_push / len) : w.xyz;
+    gl_Position = u_viewproj * vec4(pushed, 1.0);
 }
 )";
 
@@ -33,10 +40,18 @@ out vec4 o_color;
 void main() {
     if (u_flat != 0) { o_color = vec4(u_front, 1.0); return; }
     vec3 base = gl_FrontFacing ? u_front : u_back;
-    vec3 n = normalize(v_normal);
     vec3 v = normalize(u_eye - v_world);
-    // Light the side that faces the viewer, whichever way the solver's normal points.
-    if (dot(n, v) < 0.0) n = -n;
+    // The side seen: the triangle's own normal turned towards the eye (one choice per
+    // triangle, so a fold never flips within one).
+    vec3 face = cross(dFdx(v_world), dFdy(v_world));
+    face = dot(face, face) > 0.0 ? normalize(face) : v;
+    if (dot(face, v) < 0.0) face = -face;
+    // The smooth normal on that side; where it is degenerate (folds cancel it) or turned away
+    // from the face, the face's own: no dark pixels from a normal that points the other way.
+    float l = length(v_normal);
+    vec3 n = l > 1e-6 ? v_normal / l : face;
+    if (dot(n, face) < 0.0) n = -n;
+    n = normalize(mix(face, n, smoothstep(0.0, 0.3, dot(n, face))));
     float diff = max(dot(n, u_light), 0.0);
     vec3 h = normalize(u_light + v);
     float spec = pow(max(dot(n, h), 0.0), 32.0) * 0.25;
