@@ -31,7 +31,8 @@ struct Action {
         Frame,         ///< camera frames the cloth and the colliders as they are now
         Seek,          ///< pause and show recorded `frame` (play continues from it)
         TogglePlayback,  ///< play the kept frames back (no simulation) from the one shown, or stop
-        AddCollider,   ///< append `collider` (a mesh is read from its mesh_file)
+        AddCollider,   ///< append `collider`, moved from the origin to under the cloth's centre
+                       ///< (a mesh is read from its mesh_file)
         OpenScene,     ///< a new simulation from the scene file `path` (its params, mode, backend)
         SaveScene,     ///< the running scene to the scene file `path`
         ExportObj,     ///< the timeline's frames to `path`/cloth_NNNN.obj
@@ -48,6 +49,9 @@ struct Action {
     Collider collider;                    ///< for AddCollider
     std::string path;                     ///< for OpenScene, SaveScene, ExportObj, ExportUsd
 };
+
+/// The collider moved by `d` (a capsule: both ends of its segment; any other: its centre).
+Collider translated(const Collider& c, Vec3 d);
 
 /// Length of the plotted histories (frames).
 constexpr int kHistory = 240;

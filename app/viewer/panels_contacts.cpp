@@ -22,15 +22,7 @@ constexpr float kDeg = kPiF / 180.0f;
 // Where a collider is moved from: the centre (the capsule's: its segment's middle).
 Vec3 collider_position(const Collider& c) { return c.type == ColliderType::Capsule ? (c.a + c.b) * 0.5f : c.center; }
 
-void move_collider(Collider& c, Vec3 to) {
-    const Vec3 d = to - collider_position(c);
-    if (c.type == ColliderType::Capsule) {
-        c.a += d;
-        c.b += d;
-    } else {
-        c.center += d;
-    }
-}
+void move_collider(Collider& c, Vec3 to) { c = translated(c, to - collider_position(c)); }
 
 std::string collider_label(const Collider& c) {
     if (c.type == ColliderType::Mesh)
@@ -169,9 +161,10 @@ void collider_rows(const Simulation& sim, UiState& ui, int shown, std::vector<Ac
     if (scroll) ImGui::EndChild();
 }
 
-// A new collider under the cloth's centre, standing on the ground.
-Collider new_collider(int choice, const std::vector<std::string>& files, Vec3 under) {
-    const Vec3 ground{under.x, 0.0f, under.z};
+// A new collider standing on the ground at the origin; applying the action moves it under the
+// cloth's centre (the cloth is read there, with the solver idle: here it may be stepping).
+Collider new_collider(int choice, const std::vector<std::string>& files) {
+    const Vec3 ground{};
     if (choice == 0) return sphere_collider(ground + Vec3{0.0f, 0.25f, 0.0f}, 0.25f);
     if (choice == 1) return box_collider(ground + Vec3{0.0f, 0.25f, 0.0f}, Vec3{0.25f, 0.25f, 0.25f});
     if (choice == 2)
@@ -203,17 +196,26 @@ void add_row(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rects
     ImGui::SameLine();
     const bool full = sim.params().colliders.size() >= static_cast<size_t>(kMaxColliders);
     if (ImGui::Button("Add collider") && !full) {
-        Box cloth;
-        for (const Vec3& p : sim.positions()) cloth.add(p);
         Action a;
         a.kind = Action::Kind::AddCollider;
-        a.collider = new_collider(k, ui.collider_files, cloth.empty() ? Vec3{} : (cloth.lo + cloth.hi) * 0.5f);
+        a.collider = new_collider(k, ui.collider_files);
         out.push_back(a);
     }
     note_rect(r, "Add collider");
 }
 
 }  // namespace
+
+Collider translated(const Collider& c, Vec3 d) {
+    Collider out = c;
+    if (c.type == ColliderType::Capsule) {
+        out.a += d;
+        out.b += d;
+    } else {
+        out.center += d;
+    }
+    return out;
+}
 
 void contacts_rows(const Simulation& sim, UiState& ui, float room, std::vector<Action>& out, Rects& r) {
     ImGui::PushItemWidth(-kLabelWidth);

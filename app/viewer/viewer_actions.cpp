@@ -109,8 +109,13 @@ void ViewerApp::Impl::apply(const Action& a) {
             break;
         }
         case Action::Kind::AddCollider: {
+            // Under the cloth's centre as it is now: the panels must not read the positions while
+            // the worker steps, so the action comes placed at the origin and is moved here.
+            Box cloth;
+            for (const Vec3& p : sim->positions()) cloth.add(p);
+            const Vec3 mid = cloth.empty() ? Vec3{} : (cloth.lo + cloth.hi) * 0.5f;
             SimParams with = sim->params();
-            with.colliders.push_back(a.collider);
+            with.colliders.push_back(translated(a.collider, Vec3{mid.x, 0.0f, mid.z}));
             Status s = set_params(with);
             stats.error = s.ok() ? "" : s.error;
             ui.collider_chosen = -1;  // the Contacts tab shows the new one's size and turn

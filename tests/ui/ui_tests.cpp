@@ -1050,6 +1050,36 @@ TEST_F(UiTest, TheGridFieldsFollowAPreset) {
     EXPECT_EQ(ui.next_grid.spacing, 0.05f);
 }
 
+// The panels draw while the worker thread may be stepping, so Add collider only queues the
+// collider; it is put under the cloth when the action is applied, with the solver idle (reading
+// the positions in the panel was a data race). Seen in lockstep through an `r` in the same frame
+// as the click: the reset is applied first, so the collider stands under the cloth as reset, not
+// where the panel saw it.
+TEST_F(UiTest, AddColliderPlacesItUnderTheClothWhenTheActionIsApplied) {
+    SceneDesc windy = default_scene();
+    windy.grid.spacing = 0.03f;
+    windy.params.sphere = false;
+    windy.params.gravity = Vec3{6.0f, -10.0f, 0.0f};  // the cloth drifts along +x as it falls
+    open(windy, 40);
+    Box drifted;
+    for (const Vec3& x : sim().positions()) drifted.add(x);
+    ASSERT_GT((drifted.lo.x + drifted.hi.x) * 0.5f, 0.5f) << "the cloth did not drift: the test shows nothing";
+    choose("new collider", "box");
+    const ImVec2 c = panel_widget("Add collider").GetCenter();
+    platform_->set_mouse(c.x, c.y, false);
+    frame();
+    platform_->set_mouse(c.x, c.y, true);
+    frame();
+    platform_->set_mouse(c.x, c.y, false);
+    platform_->press_key('r');  // queued before the panel's action
+    frame();
+    park_mouse();
+    frame();
+    ASSERT_EQ(sim().frame(), 0);
+    ASSERT_EQ(sim().params().colliders.size(), 1u);
+    EXPECT_NEAR(sim().params().colliders[0].center.x, 0.0f, 1e-4f) << "placed under the cloth the panel saw";
+}
+
 // The colliders are resized and turned, not only moved: the chosen one's size and turn fields.
 TEST_F(UiTest, CollidersAreResizedAndTurned) {
     SceneDesc flat = default_scene();
