@@ -4,8 +4,10 @@
 // GL context and input.
 //
 // Real-time mode (the window): the solver runs on a worker thread, so a solver slower than
-// real time never freezes the UI; each rendered frame simulates at most what wall time owes
-// and at most ~30 ms of work, and the Stats panel then says "slower than real time".
+// real time never freezes the UI; a batch simulates at most what wall time owes, stopping after
+// the frame that ends past 25 ms of work (kBatchBudgetMs) or, when drawing is slower, past most
+// of a drawn frame; a solver that needs more than a frame's time per frame makes the Stats panel
+// say "slower than real time".
 // Lockstep mode (tests, --frames): exactly one simulated frame per rendered frame, on the
 // calling thread, so screenshots are reproducible.
 #pragma once
