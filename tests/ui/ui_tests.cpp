@@ -1072,6 +1072,7 @@ TEST_F(UiTest, AddColliderPlacesItUnderTheClothWhenTheActionIsApplied) {
     frame();
     platform_->set_mouse(c.x, c.y, false);
     platform_->press_key('r');  // queued before the panel's action
+    ImGui::CaptureKeyboardFromApp(false);  // the button held since the last frame would keep r from the viewer
     frame();
     park_mouse();
     frame();
