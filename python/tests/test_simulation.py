@@ -156,7 +156,7 @@ def test_exports_equal_drape_runs(in_tmp):
         sim.export_usd(str(in_tmp / "py.usda"), every=2)
         sim.step(4)
         assert [e["frames"] for e in sim.report()["exports"]] == [2, 2]
-    names = ["cloth_0002.obj", "cloth_0004.obj"]
+    names = ["cloth_0002.obj", "cloth_0004.obj", "colliders.obj"]  # the sphere and the ground too
     assert sorted(p.name for p in (in_tmp / "py").iterdir()) == names
     for n in names:
         assert filecmp.cmp(in_tmp / "py" / n, in_tmp / "cli" / n, shallow=False)
