@@ -17,6 +17,7 @@ add_library(drape_solver STATIC
   src/common/stage_plan.cpp
   src/collision.cpp
   src/collider_mesh.cpp
+  src/collider_surface.cpp
   src/cpu/cpu_solver.cpp
   src/cpu/thread_governor.cpp
   src/cpu/cpu_kernels.cpp

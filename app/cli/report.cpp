@@ -20,28 +20,43 @@ std::string version_text() {
     return std::string("drape ") + DRAPE_VERSION + " (CUDA backend: " + cuda + "; viewer: " + viewer + ")";
 }
 
+std::string counted(long long n, const std::string& noun) {
+    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+namespace {
+long long count_of(const nlohmann::json& v) { return v.get<long long>(); }
+}  // namespace
+
 std::string format_report(const nlohmann::json& r) {
     std::ostringstream o;
     const bool interrupted = r.value("interrupted", false);
     o << "drape run" << (interrupted ? " (interrupted)" : "") << ": " << r["scene"].get<std::string>() << ", "
-      << r["particles"] << " particles, " << r["constraints"] << " constraints\n"
+      << counted(count_of(r["particles"]), "particle") << ", " << counted(count_of(r["constraints"]), "constraint")
+      << "\n"
       << "  backend " << r["backend"].get<std::string>() << " (" << r["device"].get<std::string>() << ", "
-      << r["threads"] << " threads), mode " << r["mode"].get<std::string>() << "\n"
+      << counted(count_of(r["threads"]), "thread") << "), mode " << r["mode"].get<std::string>() << "\n"
       << "  colors " << r["colors"] << " (max valence " << r["max_valence"] << "), passes "
       << r["passes"].size() << " (" << r["independent_passes"] << " independent)\n"
-      << "  " << r["frames"] << " frames x " << r["substeps"] << " substeps, " << r["ms_per_frame"].get<double>()
-      << " ms/frame (median)\n"
+      << "  " << counted(count_of(r["frames"]), "frame") << " x " << counted(count_of(r["substeps"]), "substep")
+      << ", " << r["ms_per_frame"].get<double>() << " ms/frame (the median solver step)";
+    // The progress line's figure: the mean wall time of whole frames (slow frames on a busy
+    // machine, the simulation's checks and the exports count there, not in the median).
+    if (r.contains("wall_ms_per_frame"))
+        o << ", " << r["wall_ms_per_frame"].get<double>() << " ms/frame wall (mean, as the progress line)";
+    o << "\n"
       << "  stretch error mean " << r["stretch_error_mean"].get<double>() << ", max "
       << r["stretch_error_max"].get<double>() << "\n"
       << "  min y " << r["min_y"].get<double>() << ", mean y " << r["mean_y"].get<double>() << ", hash "
       << r["state_hash"].get<std::string>() << "\n";
     if (r.contains("close_pairs"))
         o << "  self-collision " << (r["self_collision"].get<bool>() ? "on" : "off") << " (radius "
-          << r["collision_radius"].get<double>() << " m), " << r["close_pairs"] << " pairs closer than the radius; "
-          << r["colliders"] << " colliders, " << r["inside_colliders"] << " particles inside them\n";
+          << r["collision_radius"].get<double>() << " m), " << counted(count_of(r["close_pairs"]), "pair")
+          << " closer than the radius; " << counted(count_of(r["colliders"]), "collider") << ", "
+          << counted(count_of(r["inside_colliders"]), "particle") << " inside them\n";
     if (r.contains("exported")) {
         const nlohmann::json& x = r["exported"];
-        o << "  exported " << x["frames"] << " frames (" << x["first_frame"] << " to " << x["last_frame"] << ")";
+        o << "  exported " << counted(count_of(x["frames"]), "frame") << " (" << x["first_frame"] << " to " << x["last_frame"] << ")";
         if (x.contains("obj_dir")) o << " to " << x["obj_dir"].get<std::string>() << "/";
         if (x.contains("obj_dir") && x.contains("usd")) o << " and";
         if (x.contains("usd")) o << " to " << x["usd"].get<std::string>();

@@ -10,6 +10,9 @@
 
 namespace drape {
 
+/// "1 thread", "2 threads": `n` and the noun, plural unless n is 1.
+std::string counted(long long n, const std::string& noun);
+
 /// A short human-readable version of the report (with the contact line when it has one).
 std::string format_report(const nlohmann::json& r);
 

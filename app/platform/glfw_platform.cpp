@@ -8,6 +8,7 @@
 namespace drape {
 
 namespace {
+constexpr int kWindowSamples = 4;  // MSAA samples asked for (what GPUs and llvmpipe do cheaply)
 std::string g_last_error;  // GLFW reports errors through a callback; keep the last for messages
 void on_error(int, const char* description) { g_last_error = description ? description : "?"; }
 }  // namespace
@@ -37,6 +38,15 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
         keys.push_back(kKeyEscape);
     else if (key == GLFW_KEY_TAB && action == GLFW_PRESS)
         keys.push_back(kKeyTab);
+    else if ((key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) && action == GLFW_PRESS)
+        keys.push_back(kKeyEnter);
+    else if (key == GLFW_KEY_F1 && action == GLFW_PRESS)
+        keys.push_back(kKeyF1);
+}
+
+// '?' as typed: where it is depends on the keyboard layout, so it comes from the character.
+void on_char(GLFWwindow* w, unsigned int codepoint) {
+    if (codepoint == '?') impl_of(w)->keys.push_back('?');
 }
 }  // namespace
 
@@ -50,6 +60,9 @@ Result<std::unique_ptr<GlfwPlatform>> GlfwPlatform::create(int width, int height
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    // 4x multisampling where the GL offers it (a soft hint: without it the window still opens):
+    // the cloth's silhouette and folds without stair steps. OSMesa buffers have none.
+    glfwWindowHint(GLFW_SAMPLES, kWindowSamples);
     GLFWwindow* w = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (!w) {
         std::string why = g_last_error;
@@ -65,6 +78,7 @@ Result<std::unique_ptr<GlfwPlatform>> GlfwPlatform::create(int width, int height
     // Installed before ImGui's backend, which then chains to them.
     glfwSetScrollCallback(w, on_scroll);
     glfwSetKeyCallback(w, on_key);
+    glfwSetCharCallback(w, on_char);
     // Sizes known before the first poll: the viewer frames its camera at start.
     InputState& in = p->impl_->input;
     glfwGetWindowSize(w, &in.window_w, &in.window_h);

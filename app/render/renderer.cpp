@@ -1,269 +1,19 @@
-#include <glad/gl.h>
-
-#include "render/renderer.h"
+#include "render/renderer_impl.h"
 
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstddef>
 
-#include "render/collider_meshes.h"
-#include "render/gl_interop.h"
 #include "render/scene_meshes.h"
 #include "render/shaders.h"
 
 namespace drape {
 
 namespace {
-
-// Vertex layout of every mesh here: interleaved position (location 0) and normal (location 1),
-// 6 floats per vertex (what Solver::write_vertices_to_device writes too).
-void set_position_normal_layout() {
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-}
-
-constexpr float kBackground[3] = {kBackgroundColor.r, kBackgroundColor.g, kBackgroundColor.b};
-const Vec3 kLightDir{0.35f, 0.85f, 0.4f};  // towards the light; normalised at use
-// Software GL (llvmpipe) draws about 5M triangles/s on the 2-core VM: 500x500 cells (500k
-// triangles) held the window at 3.8 fps (docs/BENCHMARKS.md, "Viewer"). Above this many,
-// grid cloths are drawn over every k-th vertex there; the solver and picking keep all of them.
-constexpr size_t kSoftwareTriangleBudget = 120000;
-
 Vec3 unit(Vec3 v) { return v * (1.0f / length(v)); }
-
-// What every draw of one frame shares.
-struct Frame {
-    Mat4 viewproj;  ///< world to clip
-    Vec3 eye;       ///< camera position
-    Vec3 light;     ///< towards the light, unit
-};
 }  // namespace
-
-struct Renderer::Impl {
-    bool ready = false;
-    bool imgui_ready = false;
-    std::string gl_version;
-    GLuint lit = 0, ground = 0, pass = 0;
-    // Cloth.
-    GLuint cloth_vao = 0, cloth_vbo = 0, cloth_ebo = 0, cloth_tbo = 0;
-    int num_particles = 0;
-    GLsizei cloth_indices = 0;
-    std::vector<float> staging;
-    // Pass view lines.
-    GLuint pass_vao = 0, pass_inst = 0;
-    GLsizei pass_count = 0;
-    int pass_type = -2;   // type filter the buffer was built for; -2 = stale
-    int pass_index = -1;  // pass filter it was built for
-    PassPlan plan_copy;
-    // Sphere and ground.
-    GLuint sphere_vao = 0, sphere_vbo = 0, sphere_ebo = 0;
-    GLsizei sphere_indices = 0;
-    GLuint ground_vao = 0, ground_vbo = 0;
-    // Colliders: one mesh of all their surfaces, remade when the list changes.
-    GLuint coll_vao = 0, coll_vbo = 0, coll_ebo = 0;
-    GLsizei coll_indices = 0;
-    std::vector<Collider> coll_drawn;
-    float scene_size = 1.0f;  // cloth extent (m): scales the checker and the marker
-    // Vertex path.
-    GlInterop interop;
-    bool interop_refused = false;
-    std::string vertex_path = "host upload";
-    bool software_gl = false;  // llvmpipe / softpipe: vertex throughput is the limit
-    int draw_stride = 1;       // grid vertices skipped per drawn one (1 = full resolution)
-
-    void build_pass_lines(int type, int index) {
-        std::vector<PassLine> lines = pass_lines(plan_copy, type, index);
-        glBindBuffer(GL_ARRAY_BUFFER, pass_inst);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(PassLine)),
-                     lines.data(), GL_STATIC_DRAW);
-        pass_count = static_cast<GLsizei>(lines.size());
-        pass_type = type;
-        pass_index = index;
-    }
-
-    // The unit sphere (collider and marker), drawn scaled.
-    void make_sphere() {
-        std::vector<float> sv;
-        std::vector<unsigned> si;
-        make_unit_sphere(48, 24, sv, si);
-        glGenVertexArrays(1, &sphere_vao);
-        glBindVertexArray(sphere_vao);
-        glGenBuffers(1, &sphere_vbo);
-        glBindBuffer(GL_ARRAY_BUFFER, sphere_vbo);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(sv.size() * sizeof(float)), sv.data(), GL_STATIC_DRAW);
-        glGenBuffers(1, &sphere_ebo);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, sphere_ebo);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(si.size() * sizeof(unsigned)), si.data(),
-                     GL_STATIC_DRAW);
-        set_position_normal_layout();
-        sphere_indices = static_cast<GLsizei>(si.size());
-    }
-
-    // One big ground quad; the shader fades it out long before its edge.
-    void make_ground() {
-        const float g = 60.0f;
-        const float quad[8] = {-g, -g, g, -g, -g, g, g, g};
-        glGenVertexArrays(1, &ground_vao);
-        glBindVertexArray(ground_vao);
-        glGenBuffers(1, &ground_vbo);
-        glBindBuffer(GL_ARRAY_BUFFER, ground_vbo);
-        glBufferData(GL_ARRAY_BUFFER, sizeof(quad), quad, GL_STATIC_DRAW);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-    }
-
-    // The colliders' surfaces, remade only when a collider changed shape or place.
-    void sync_colliders(const std::vector<Collider>& list) {
-        bool same = list.size() == coll_drawn.size();
-        for (size_t k = 0; same && k < list.size(); ++k) same = same_surface(list[k], coll_drawn[k]);
-        if (same) return;
-        coll_drawn = list;
-        std::vector<float> v;
-        std::vector<unsigned> idx;
-        for (const Collider& c : list) append_collider_surface(c, v, idx);
-        glBindVertexArray(coll_vao);
-        glBindBuffer(GL_ARRAY_BUFFER, coll_vbo);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_DYNAMIC_DRAW);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, coll_ebo);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(unsigned)), idx.data(),
-                     GL_DYNAMIC_DRAW);
-        set_position_normal_layout();
-        glBindVertexArray(0);
-        coll_indices = static_cast<GLsizei>(idx.size());
-    }
-
-    void draw_colliders(const std::vector<Collider>& list) {
-        sync_colliders(list);
-        if (coll_indices == 0) return;
-        Mat4 identity;
-        glUniformMatrix4fv(u_model, 1, GL_FALSE, identity.m);
-        set_colors(kColliderColor, kColliderColor);
-        glBindVertexArray(coll_vao);
-        // Pushed back a little: cloth resting on a face (its thickness, 1 mm, above it) wins.
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(2.0f, 16.0f);
-        glDrawElements(GL_TRIANGLES, coll_indices, GL_UNSIGNED_INT, nullptr);
-        glDisable(GL_POLYGON_OFFSET_FILL);
-    }
-
-    // Cloth and pass-view buffers (sized in set_cloth).
-    void make_cloth_buffers() {
-        glGenVertexArrays(1, &cloth_vao);
-        glGenBuffers(1, &cloth_vbo);
-        glGenBuffers(1, &cloth_ebo);
-        glGenTextures(1, &cloth_tbo);
-        glGenVertexArrays(1, &pass_vao);
-        glGenBuffers(1, &pass_inst);
-        glBindVertexArray(pass_vao);
-        glBindBuffer(GL_ARRAY_BUFFER, pass_inst);
-        glEnableVertexAttribArray(0);
-        glVertexAttribIPointer(0, 2, GL_INT, sizeof(PassLine), reinterpret_cast<void*>(offsetof(PassLine, a)));
-        glVertexAttribDivisor(0, 1);
-        glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(PassLine),
-                              reinterpret_cast<void*>(offsetof(PassLine, rgb)));
-        glVertexAttribDivisor(1, 1);
-        glBindVertexArray(0);
-    }
-
-    // Uniform locations of the lit program, looked up by begin_lit().
-    GLint u_model = -1, u_front = -1, u_back = -1, u_flat = -1;
-
-    void draw_ground(const Frame& f) {
-        glUseProgram(ground);
-        glUniformMatrix4fv(glGetUniformLocation(ground, "u_viewproj"), 1, GL_FALSE, f.viewproj.m);
-        // Checker squares a tenth of the cloth; the ground fades out a few cloths away.
-        glUniform1f(glGetUniformLocation(ground, "u_cell"), std::max(0.25f, scene_size * 0.1f));
-        glUniform1f(glGetUniformLocation(ground, "u_fade"), std::max(4.0f, scene_size * 3.0f));
-        glUniform3fv(glGetUniformLocation(ground, "u_background"), 1, kBackground);
-        glUniform3f(glGetUniformLocation(ground, "u_light"), f.light.x, f.light.y, f.light.z);
-        glBindVertexArray(ground_vao);
-        // Pushed back in depth further than the cloth's own offset (draw_cloth uses
-        // (1, 1)): a cloth lying on the ground, 1 mm above it, must win the depth test.
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(4.0f, 64.0f);
-        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-        glDisable(GL_POLYGON_OFFSET_FILL);
-    }
-
-    // The lit program with the frame's camera and light; what follows draws with it.
-    void begin_lit(const Frame& f) {
-        glUseProgram(lit);
-        u_model = glGetUniformLocation(lit, "u_model");
-        u_front = glGetUniformLocation(lit, "u_front");
-        u_back = glGetUniformLocation(lit, "u_back");
-        u_flat = glGetUniformLocation(lit, "u_flat");
-        glUniformMatrix4fv(glGetUniformLocation(lit, "u_viewproj"), 1, GL_FALSE, f.viewproj.m);
-        glUniform3f(glGetUniformLocation(lit, "u_eye"), f.eye.x, f.eye.y, f.eye.z);
-        glUniform3f(glGetUniformLocation(lit, "u_light"), f.light.x, f.light.y, f.light.z);
-        glUniform1i(u_flat, 0);
-    }
-
-    void set_colors(Rgb front, Rgb back) {
-        glUniform3f(u_front, front.r, front.g, front.b);
-        glUniform3f(u_back, back.r, back.g, back.b);
-    }
-
-    void draw_sphere(const SimParams& prm) {
-        // Drawn a little inside the collision radius so the resting cloth never dips into it.
-        Mat4 model = translate_scale(prm.sphere_center, prm.sphere_radius * 0.98f);
-        glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
-        set_colors(kSphereColor, kSphereColor);
-        glBindVertexArray(sphere_vao);
-        glDrawElements(GL_TRIANGLES, sphere_indices, GL_UNSIGNED_INT, nullptr);
-    }
-
-    void draw_cloth(const ViewState& view) {
-        Mat4 identity;
-        glUniformMatrix4fv(u_model, 1, GL_FALSE, identity.m);
-        glBindVertexArray(cloth_vao);
-        if (view.wireframe && !view.pass_view) {
-            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-            glUniform1i(u_flat, 1);
-            glUniform3f(u_front, 0.55f, 0.85f, 1.0f);
-            glDrawElements(GL_TRIANGLES, cloth_indices, GL_UNSIGNED_INT, nullptr);
-            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-            glUniform1i(u_flat, 0);
-            return;
-        }
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(1.0f, 1.0f);  // lines of the pass view win the depth test
-        if (view.pass_view) set_colors(Rgb{0.32f, 0.32f, 0.34f}, Rgb{0.26f, 0.26f, 0.28f});
-        else set_colors(kClothFront, kClothBack);
-        glDrawElements(GL_TRIANGLES, cloth_indices, GL_UNSIGNED_INT, nullptr);
-        glDisable(GL_POLYGON_OFFSET_FILL);
-    }
-
-    void draw_pass_lines(const Frame& f, int type, int index) {
-        if (pass_type != type || pass_index != index) build_pass_lines(type, index);
-        glUseProgram(pass);
-        glUniformMatrix4fv(glGetUniformLocation(pass, "u_viewproj"), 1, GL_FALSE, f.viewproj.m);
-        glUniform3f(glGetUniformLocation(pass, "u_eye"), f.eye.x, f.eye.y, f.eye.z);
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_BUFFER, cloth_tbo);
-        glUniform1i(glGetUniformLocation(pass, "u_vertices"), 0);
-        glBindVertexArray(pass_vao);
-        glDrawArraysInstanced(GL_LINES, 0, 2, pass_count);
-        glBindTexture(GL_TEXTURE_BUFFER, 0);
-        glUseProgram(lit);
-    }
-
-    // A small ball at `at` that shows through the cloth it marks.
-    void draw_marker(Vec3 at, Rgb color, float scale) {
-        Mat4 model = translate_scale(at, std::max(0.012f, scene_size * 0.015f) * scale);
-        glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
-        set_colors(color, color);
-        glBindVertexArray(sphere_vao);
-        glDisable(GL_DEPTH_TEST);
-        glDrawElements(GL_TRIANGLES, sphere_indices, GL_UNSIGNED_INT, nullptr);
-        glEnable(GL_DEPTH_TEST);
-    }
-};
 
 Renderer::Renderer() : impl_(new Impl) {}
 Renderer::~Renderer() { shutdown(); }
@@ -357,6 +107,10 @@ void Renderer::set_cloth(const ClothModel& model, const PassPlan& plan) {
         hi = std::max({hi, p.x, p.z});
     }
     m.scene_size = model.positions.empty() ? 1.0f : std::max(hi - lo, 0.2f);
+    m.cloth_edge = 0.0f;  // of the triangles drawn (coarser than the model's on software GL)
+    for (const Triangle& t : tris)
+        for (int k = 0; k < 3; ++k)
+            m.cloth_edge = std::max(m.cloth_edge, length(model.positions[t.v[k]] - model.positions[t.v[(k + 1) % 3]]));
     m.plan_copy = plan;
     m.pass_type = -2;
 }
@@ -404,6 +158,7 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
     glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
+    glEnable(GL_MULTISAMPLE);  // where the context has samples (the window); a no-op without
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
 
@@ -416,7 +171,7 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
     if (view.show_ground) m.draw_ground(f);
     m.begin_lit(f);
     if (sim.params().sphere) m.draw_sphere(sim.params());
-    m.draw_colliders(sim.params().colliders);
+    m.draw_colliders(sim.params().colliders, sim.params().thickness);
     m.draw_cloth(view);
     if (view.pass_view) m.draw_pass_lines(f, view.pass_type, view.pass_index);
     for (const Vec3& p : view.pins) m.draw_marker(p, kPinColor, 0.8f);

@@ -9,11 +9,12 @@ add_library(drape_viewer STATIC
   panels_contacts.cpp
   panels_overlay.cpp
   panels_files.cpp
+  panels_help.cpp
+  presets.cpp
   replay.cpp
   sim_runner.cpp
   still.cpp
 )
-target_compile_definitions(drape_viewer PRIVATE DRAPE_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(drape_viewer
   PUBLIC drape_render drape_platform drape_io Threads::Threads
   PRIVATE drape_warnings)

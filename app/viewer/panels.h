@@ -30,11 +30,14 @@ struct Action {
         Rebuild,       ///< new cloth from `scene` (params, mode and backend kept)
         Frame,         ///< camera frames the cloth and the colliders as they are now
         Seek,          ///< pause and show recorded `frame` (play continues from it)
-        AddCollider,   ///< append `collider` (a mesh is read from its mesh_file)
+        TogglePlayback,  ///< play the kept frames back (no simulation) from the one shown, or stop
+        AddCollider,   ///< append `collider`, moved from the origin to under the cloth's centre
+                       ///< (a mesh is read from its mesh_file)
         OpenScene,     ///< a new simulation from the scene file `path` (its params, mode, backend)
         SaveScene,     ///< the running scene to the scene file `path`
         ExportObj,     ///< the timeline's frames to `path`/cloth_NNNN.obj
         ExportUsd,     ///< the timeline's frames to the USD stage `path`
+        Quit,          ///< end the viewer (the quit dialog's button)
     };
     Kind kind = Kind::TogglePause;        ///< what
     SolveMode mode = SolveMode::Hybrid;   ///< for SetMode
@@ -47,6 +50,9 @@ struct Action {
     std::string path;                     ///< for OpenScene, SaveScene, ExportObj, ExportUsd
 };
 
+/// The collider moved by `d` (a capsule: both ends of its segment; any other: its centre).
+Collider translated(const Collider& c, Vec3 d);
+
 /// Length of the plotted histories (frames).
 constexpr int kHistory = 240;
 
@@ -56,7 +62,8 @@ struct Stats {
     double frame_ms = 0.0;          ///< wall time of one rendered frame (smoothed)
     double sim_ms = 0.0;            ///< solver time per simulated frame (smoothed)
     double sim_fps = 0.0;           ///< simulated frames per second of wall time
-    bool slower_than_real_time = false;  ///< the solver cannot keep 1 s simulated per 1 s
+    bool slower_than_real_time = false;  ///< less than 1 s simulated per 1 s of wall time
+    bool solver_limited = false;    ///< ... because the solver needs more than real time per frame
     bool lockstep = false;          ///< one simulated frame per rendered frame (no pacing)
     StageTimes stages;              ///< per-stage times of the last step (per frame)
     double upload_ms = 0.0;         ///< vertices to the GL buffer (host copy or interop), smoothed
@@ -78,10 +85,30 @@ struct Stats {
     int replay_capacity = 0;        ///< most frames this cloth keeps
     double replay_mb = 0.0;         ///< memory they hold (MB)
     double record_ms = 0.0;         ///< recording one simulated frame for the replay (smoothed)
+    std::string timeline_note;      ///< what the last continue from an earlier frame dropped
     std::vector<float> fps_history;      ///< last kHistory fps values
     std::vector<float> sim_ms_history;   ///< last kHistory sim ms values
     std::vector<float> stretch_history;  ///< last kHistory mean stretch errors
 };
+
+/// A scene the Scene panel offers with one click: an example scene file, or a grid over the
+/// running parameters.
+struct Preset {
+    std::string name;   ///< the button's label (and its widget_rects name)
+    std::string file;   ///< a scene file to open, or "" for `scene` over the running parameters
+    SceneDesc scene;    ///< what it runs (read from `file` when there is one)
+};
+
+/// The presets: the lecture's 500x500 and the flag and table cloth of `scene_files` (where they
+/// are among them), a CPU-sized drape (100x100 cells of 5 cm, the CPU's default scene) and a
+/// small fast one (40x40 of 5 cm).
+std::vector<Preset> make_presets(const std::vector<std::string>& scene_files);
+
+/// About how long one frame of `scene` takes here (ms): its constraint solves per frame at the
+/// rate the running cloth is measured at (Stats::sim_ms), or, unmeasured (headless), at
+/// kCpuSolvesPerSecond / kCudaSolvesPerSecond for the running backend; self-collision counts
+/// kSelfCollisionCostFactor times. 0 when the scene's size is not known without building it (a mesh).
+double estimate_frame_ms(const SceneDesc& scene, const Simulation& running, const Stats& stats);
 
 /// What the panels keep between frames (and what they edit that is not in the Simulation).
 struct UiState {
@@ -95,11 +122,19 @@ struct UiState {
     int mesh_choice = -1;      ///< index into meshes for the next load
     std::vector<std::string> collider_files;  ///< OBJ files found in the assets' colliders folder
     int collider_choice = 1;   ///< what "Add collider" adds: sphere, box, capsule, then collider_files
+    float tab_heights[2] = {0.0f, 0.0f};  ///< the Contacts and Files tabs' rows, as tall as last drawn (px)
+    int collider_chosen = -1;  ///< the collider whose size and turn the Contacts tab shows (-1: the newest)
     std::vector<std::string> scenes;    ///< scene files found in the assets' scenes folder
     int scene_choice = -1;     ///< index into scenes for the next open
+    std::vector<Preset> presets;  ///< the Scene panel's presets (make_presets)
+    int preset_asked = -1;     ///< a slow preset waiting for "Run it" in its dialog (-1: none)
     std::string scene_path = "drape_scene.json";  ///< where Save scene writes (the opened file's name after Open)
     std::string export_path = "drape_export";     ///< Export writes <path>/cloth_NNNN.obj or <path>.usda
     std::string file_status;   ///< what the last open, save or export did (or why it failed)
+    bool show_help = false;    ///< the help overlay of keys and mouse (F1, ?)
+    bool playing_back = false; ///< the timeline plays its kept frames back (the simulation paused)
+    bool ask_quit = false;     ///< open the quit dialog (Esc with frames not exported); the panels clear it
+    bool quit_dialog_open = false;  ///< the quit dialog is shown (set by the panels each frame)
 };
 
 /// The window columns the panels take (left: Solver and Scene, right: Stats) and the timeline
@@ -123,20 +158,27 @@ public:
     std::vector<Action> draw(const Simulation& sim, const Stats& stats, UiState& ui);
     /// Screen rectangles (x, y, w, h in window pixels) of the clickable widgets of the last
     /// draw(), by stable name, for click tests: "Jacobi", "Coloring", "Hybrid", "Seed split",
-    /// "backend", "Pause" (also while it reads Resume), "Step", "Reset", "wireframe", "ground",
-    /// "paint by pass", "pass type", "Frame", "grid", "cell", "Build grid", "sphere", "radius",
-    /// "pins none", "pins top corners", "seed 500x500", "small fast", "mesh", "Load mesh",
-    /// "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear", "bending",
-    /// "gravity", "timeline", "play", "pass strip", "pass", "Contacts tab", "Files tab" and the
-    /// chosen tab's: "self-collision", "collision radius", "friction", "thickness", "collider N"
-    /// and "remove N" (N from 1), "new collider", "Add collider"; "scene file", "Open scene",
-    /// "scene path", "Save scene", "export path", "Export OBJ", "Export USD". Only widgets of
-    /// drawn windows and of the chosen tab appear.
+    /// "device", "backend", "Pause" (also while it reads Resume), "Step", "Reset", "wireframe",
+    /// "ground", "paint by pass", "pass type", "Frame", "mouse help", "Help", "grid", "cell",
+    /// "Build grid", "sphere", "radius", "pins none", "pins top corners", each preset by its name
+    /// ("lecture 500x500", "CPU drape 100x100", "small fast", "flag", "table cloth"), "mesh",
+    /// "Load mesh", "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear",
+    /// "bending", "gravity", "timeline", "play", "replay", "pass strip", "pass", "Contacts tab",
+    /// "Files tab" and the chosen tab's: "self-collision", "collision radius", "friction",
+    /// "thickness", "new collider", "Add collider", "choose N", "collider N" and "remove N" (N
+    /// from 1), "collider size", "collider turn"; "scene file", "Open scene", "scene path",
+    /// "Save scene", "export path", "Export OBJ", "Export USD"; in dialogs "Quit", "Keep
+    /// running", "Run preset", "Cancel preset", "Close help". Only widgets of drawn windows and
+    /// of the chosen tab appear.
     const std::map<std::string, std::array<float, 4>>& widget_rects() const { return rects_; }
 
 private:
     std::map<std::string, std::array<float, 4>> rects_;  ///< filled by draw()
 };
+
+/// The timeline's status line: the kept frames, their memory and the recording cost; while a
+/// frame before the newest is shown, that continuing from it drops the frames after it.
+std::string timeline_text(const Stats& stats, const UiState& ui);
 
 /// The key that switches to a mode ('j', 'c', 'h'; '\0' for none), shown on its button.
 char mode_key(SolveMode m);

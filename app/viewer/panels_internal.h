@@ -26,6 +26,10 @@ void emit_params(std::vector<Action>& out, const SimParams& p);
 void emit_rebuild(std::vector<Action>& out, const SceneDesc& scene);
 /// An ImGui colour from an Rgb.
 ImU32 to_imgui(Rgb c);
+/// Text in the disabled colour, wrapped at the panel's width.
+void disabled_wrapped(const char* text);
+/// The help overlay: every key and mouse action (F1 or ? shows and hides it, Esc closes it).
+void help_overlay(UiState& ui, Rects& r);
 
 /// The Solver panel: backend, mode, parameters, run buttons, view toggles.
 void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
@@ -44,6 +48,8 @@ void files_rows(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects
 /// Stats panel (which ends at `top`): a 1280x720 window has room for one of them there.
 void contacts_files_panel(const Simulation& sim, const Stats& stats, UiState& ui, float top, std::vector<Action>& out,
                           Rects& r);
+/// The quit dialog (a modal): opened by ui.ask_quit, its Quit button emits Action::Quit.
+void quit_dialog(const Stats& stats, UiState& ui, std::vector<Action>& out, Rects& r);
 /// The pass view's legend: every pass's colour in solve order, the Jacobi tail marked, and
 /// the slider that shows one pass at a time.
 void pass_legend(const Simulation& sim, UiState& ui, Rects& r);

@@ -61,9 +61,13 @@ void ViewerApp::Impl::apply_actions() {
 void ViewerApp::Impl::apply(const Action& a) {
     switch (a.kind) {
         case Action::Kind::TogglePause:
-            ui.paused = !ui.paused;
+            toggle_pause();
+            break;
+        case Action::Kind::TogglePlayback:
+            toggle_playback();
             break;
         case Action::Kind::Step:
+            ui.playing_back = false;
             if (ui.paused) ++step_requests;
             break;
         case Action::Kind::Reset:
@@ -73,6 +77,7 @@ void ViewerApp::Impl::apply(const Action& a) {
             frame_camera(false);
             break;
         case Action::Kind::Seek:
+            ui.playing_back = false;
             seek(a.frame);
             break;
         case Action::Kind::SetMode:
@@ -99,24 +104,34 @@ void ViewerApp::Impl::apply(const Action& a) {
             break;
         }
         case Action::Kind::SetParams: {
-            Status s = sim->set_params(a.params);
+            Status s = set_params(a.params);
             if (!s.ok()) stats.error = s.error;
             break;
         }
         case Action::Kind::AddCollider: {
-            SceneDesc with;
-            with.params = sim->params();
-            with.params.colliders.push_back(a.collider);
-            Status s = load_colliders(with);  // a mesh is read here (its SDF takes a moment)
-            if (s.ok()) s = sim->set_params(with.params);
+            // Under the cloth's centre as it is now: the panels must not read the positions while
+            // the worker steps, so the action comes placed at the origin and is moved here.
+            Box cloth;
+            for (const Vec3& p : sim->positions()) cloth.add(p);
+            const Vec3 mid = cloth.empty() ? Vec3{} : (cloth.lo + cloth.hi) * 0.5f;
+            SimParams with = sim->params();
+            with.colliders.push_back(translated(a.collider, Vec3{mid.x, 0.0f, mid.z}));
+            Status s = set_params(with);
             stats.error = s.ok() ? "" : s.error;
+            ui.collider_chosen = -1;  // the Contacts tab shows the new one's size and turn
             break;
         }
         case Action::Kind::Rebuild: {
+            const GridSpec before = ui.scene.grid;
             Status s = rebuild(a.scene);
             if (!s.ok()) stats.error = s.error;
+            const GridSpec& g = ui.scene.grid;  // a new grid (a preset's): the grid fields show it
+            if (s.ok() && (g.nx != before.nx || g.ny != before.ny || g.spacing != before.spacing)) ui.next_grid = g;
             break;
         }
+        case Action::Kind::Quit:
+            quit = true;
+            break;
         case Action::Kind::OpenScene:
         case Action::Kind::SaveScene:
         case Action::Kind::ExportObj:
@@ -125,6 +140,13 @@ void ViewerApp::Impl::apply(const Action& a) {
             break;
     }
     update_title();
+}
+
+Status ViewerApp::Impl::set_params(const SimParams& params) {
+    SceneDesc with;
+    with.params = params;
+    Status s = load_colliders(with);  // a new or rescaled mesh is read here (its SDF takes a moment)
+    return s.ok() ? sim->set_params(with.params) : s;
 }
 
 void ViewerApp::Impl::apply_file(const Action& a) {
@@ -154,6 +176,7 @@ void ViewerApp::Impl::apply_file(const Action& a) {
         done = "exported frames " + std::to_string(replay.first()) + "-" + std::to_string(replay.last()) + " to " +
                a.path + (a.kind == Action::Kind::ExportObj ? "/" : "");
     }
+    if (s.ok() && (a.kind == Action::Kind::ExportObj || a.kind == Action::Kind::ExportUsd)) timeline_exported = true;
     ui.file_status = s.ok() ? done : s.error;
 }
 
@@ -186,6 +209,7 @@ Status ViewerApp::Impl::rebuild(const SceneDesc& scene, bool keep_setup) {
         next_scene.mesh_path = scene.mesh_path;
         next_scene.mesh_width = scene.mesh_width;
         next_scene.pins = scene.pins;
+        next_scene.pin_list = scene.pin_list;
         next_scene.fold = scene.fold;
         next_scene.copies = scene.copies;
     }
@@ -218,6 +242,8 @@ Status ViewerApp::Impl::rebuild(const SceneDesc& scene, bool keep_setup) {
 }
 
 void ViewerApp::Impl::on_new_cloth() {
+    built_pins = ui.scene.pins;
+    built_pin_list = ui.scene.pin_list;
     renderer.set_cloth(sim->model(), sim->plan());
     for (int t = 0; t < kNumConstraintTypes; ++t)  // counted once: a pass over all constraints
         stats.type_counts[t] = sim->model().count(static_cast<ConstraintType>(t));
@@ -225,6 +251,8 @@ void ViewerApp::Impl::on_new_cloth() {
     for (const Vec3& p : sim->model().positions) built.add(p);
     stats.cloth_size = built.empty() ? Vec3{} : built.hi - built.lo;
     ui.view.pass_index = -1;
+    ui.playing_back = false;
+    stats.timeline_note.clear();
     replay.clear();
     replay.record(sim->frame(), sim->state());
     update_replay_stats();
@@ -233,7 +261,13 @@ void ViewerApp::Impl::on_new_cloth() {
 }
 
 void ViewerApp::Impl::reset() {
+    ui.playing_back = false;
+    stats.timeline_note.clear();
+    const std::vector<int> keep = pinned_particles(sim->inv_masses());
     sim->reset();
+    // The pins stay as they were (made by hand or not); the model's masses come back otherwise.
+    for (int i : pinned_particles(sim->model().inv_mass)) sim->set_pinned(i, false);
+    for (int i : keep) sim->set_pinned(i, true);
     ui.view.marked = -1;
     left_grabbing = false;
     owed_frames = 0.0;
@@ -268,13 +302,26 @@ void ViewerApp::Impl::frame_camera(bool start_view) {
     if (start_view) {
         cam = Camera();
         cam.pitch = 0.45f;  // from above the cloth's start height: never edge-on at frame 0
+    } else {
+        cam.lift_to_good_pitch();  // `f` from along (or under) the ground looks from above again
     }
+    cam.floor_y = prm.ground ? 0.0f : kNoFloor;
     const InputState& in = platform.input();
     const float aspect = static_cast<float>(std::max(in.window_w, 1)) / static_cast<float>(std::max(in.window_h, 1));
     cam.frame(box, aspect, free_area(in.window_w, in.window_h, ui.show_panels));
 }
 
 void ViewerApp::Impl::refresh_pins() {
+    // The scene says what the viewer shows: its own pins while they are what it built, else the
+    // list of pinned particles (so Save scene and `r` keep pins made by hand).
+    const std::vector<int> now = pinned_particles(sim->inv_masses());
+    if (now == pinned_particles(sim->model().inv_mass)) {
+        ui.scene.pins = built_pins;
+        ui.scene.pin_list = built_pin_list;
+    } else {
+        ui.scene.pins = Pins::Listed;
+        ui.scene.pin_list = now;
+    }
     ui.view.pins.clear();
     const std::vector<float>& w = sim->inv_masses();
     if (std::find(w.begin(), w.end(), 0.0f) == w.end()) return;
@@ -284,19 +331,51 @@ void ViewerApp::Impl::refresh_pins() {
 }
 
 void ViewerApp::Impl::seek(long long frame) {
+    if (!show_frame(frame)) return;
+    ui.paused = true;
+    owed_frames = 0.0;
+}
+
+bool ViewerApp::Impl::show_frame(long long frame) {
     const ParticleState* state = replay.find(frame);
-    if (!state) return;
+    if (!state) return false;
     Status s = sim->restore(*state, frame);
     if (!s.ok()) {
         stats.error = s.error;
-        return;
+        return false;
     }
-    ui.paused = true;
     ui.view.marked = -1;
     left_grabbing = false;
-    owed_frames = 0.0;
     stats.frame = frame;
     refresh_pins();
+    return true;
+}
+
+void ViewerApp::Impl::toggle_pause() {
+    ui.playing_back = false;
+    if (ui.paused && replay.size() > 0 && stats.frame < replay.last())  // the next recorded frame drops the rest
+        stats.timeline_note = "continued from frame " + std::to_string(stats.frame) + ", frames " +
+                              std::to_string(stats.frame + 1) + "-" + std::to_string(replay.last()) + " dropped";
+    ui.paused = !ui.paused;
+}
+
+void ViewerApp::Impl::toggle_playback() {
+    if (ui.playing_back || replay.size() < 2) {
+        ui.playing_back = false;
+        return;
+    }
+    if (stats.frame >= replay.last()) seek(replay.first());  // from the newest: play it all again
+    ui.paused = true;
+    ui.playing_back = true;
+    owed_frames = 0.0;
+}
+
+void ViewerApp::Impl::play_back() {
+    const int frames = config.lockstep ? 1 : static_cast<int>(std::floor(owed_frames));
+    if (frames < 1) return;
+    owed_frames -= frames;
+    const long long next = std::min(stats.frame + frames, replay.last());
+    if (!show_frame(next) || next >= replay.last()) ui.playing_back = false;  // stops at the newest frame
 }
 
 void ViewerApp::Impl::update_replay_stats() {

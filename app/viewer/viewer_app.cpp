@@ -1,12 +1,14 @@
 #include "viewer/viewer_app.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ClosePopupToLevel, ClearActiveID: what Esc does to an open list or field
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 
+#include "drape/assets.h"
 #include "drape/mesh.h"
 #include "drape/metrics.h"
 #include "drape/scene_file.h"
@@ -15,28 +17,17 @@
 namespace drape {
 
 namespace {
-constexpr double kBatchBudgetMs = 25.0;  // solver work per rendered frame: keeps the UI >= 30 fps
-constexpr double kMaxOwedFrames = 3.0;   // beyond this, simulated time is dropped, not caught up
+// Solver work per batch: at least this (keeps the UI >= 30 fps), or most of a drawn frame when
+// drawing is slower (the worker runs beside the drawing, so a batch as long as a drawn frame
+// delays nothing: with 25 ms alone, 16 drawn frames/s capped a 2 ms/frame solver at 48 frames/s).
+constexpr double kBatchBudgetMs = 25.0;
+constexpr double kBatchShareOfDrawnFrame = 0.8;
+// Beyond this much simulated time owed, it is dropped, not caught up: a stall never makes the
+// cloth race. In seconds, not frames: 3 frames once capped a 16 fps window below real time.
+constexpr double kMaxOwedSeconds = 0.25;
 constexpr double kStretchEverySec = 0.25;  // stretch error costs a pass over all constraints
 
 double ema(double old, double value) { return old <= 0.0 ? value : old * 0.9 + value * 0.1; }
-
-// The assets folder: next to the executable (<exe dir>/assets), then <exe dir>/../share/drape,
-// then the source tree's assets/. "" when none exists.
-std::string find_asset_dir() {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    std::vector<fs::path> candidates;
-    fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        candidates.push_back(exe.parent_path() / "assets");
-        candidates.push_back(exe.parent_path().parent_path() / "share" / "drape");
-    }
-    candidates.emplace_back(DRAPE_SOURCE_ASSETS);
-    for (const fs::path& p : candidates)
-        if (fs::is_directory(p, ec)) return p.string();
-    return "";
-}
 
 }  // namespace
 
@@ -46,6 +37,7 @@ void ViewerApp::Impl::list_meshes() {
     if (!ui.scenes.empty()) ui.scene_choice = 0;
     ui.meshes = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/meshes");
     ui.collider_files = assets.empty() ? std::vector<std::string>() : list_mesh_files(assets + "/colliders");
+    ui.presets = make_presets(ui.scenes);
     if (!ui.meshes.empty()) ui.mesh_choice = 0;
     std::error_code ec;
     for (size_t i = 0; i < ui.meshes.size(); ++i)  // the running mesh, if it is one of them
@@ -149,6 +141,7 @@ void ViewerApp::Impl::begin_ui(const InputState& in) {
     platform.new_imgui_frame();
     ImGui::NewFrame();
     const ImGuiIO& io = ImGui::GetIO();
+    ui.view.camera.floor_y = sim->params().ground ? 0.0f : kNoFloor;  // never under the ground plane
     handle_pointer(in, io.WantCaptureMouse);
     handle_keys(in, io.WantCaptureKeyboard);
     std::vector<Action> acts = panels.draw(*sim, stats, ui);
@@ -162,11 +155,15 @@ void ViewerApp::Impl::update_rates(double now, double dt) {
         stats.fps = 1000.0 / stats.frame_ms;
     }
     push_history(stats.fps_history, static_cast<float>(stats.fps));
-    if (!ui.paused) owed_frames = std::min(owed_frames + dt / sim->params().frame_dt, kMaxOwedFrames);
+    const double frame_dt = sim->params().frame_dt;
+    if (!ui.paused || ui.playing_back)
+        owed_frames = std::min(owed_frames + dt / frame_dt, std::max(1.0, kMaxOwedSeconds / frame_dt));
     if (now - window_start >= 0.5) {
         stats.sim_fps = static_cast<double>(window_frames) / (now - window_start);
-        stats.slower_than_real_time =
-            !ui.paused && !config.lockstep && stats.sim_fps < 0.9 / sim->params().frame_dt;
+        stats.slower_than_real_time = !ui.paused && !config.lockstep && stats.sim_fps < 0.9 / frame_dt;
+        // The solver is the limit when its own time per frame leaves no room for real time;
+        // otherwise drawing (or the machine's load) holds it back.
+        stats.solver_limited = stats.sim_ms > 0.9 * frame_dt * 1000.0;
         window_start = now;
         window_frames = 0;
     }
@@ -176,6 +173,7 @@ void ViewerApp::Impl::advance(const InputState& in, double now) {
     take_batch();
     apply_pointer(in);
     apply_actions();
+    if (ui.playing_back) play_back();
     if (config.lockstep) {
         start_batch();
         take_batch();
@@ -241,9 +239,26 @@ void ViewerApp::Impl::handle_pointer(const InputState& in, bool imgui_mouse) {
     if (in.wheel != 0.0f && !imgui_mouse) cam.zoom(in.wheel);
 }
 
+void ViewerApp::Impl::escape() {
+    if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopup)) {  // a list, or the quit dialog: it closes
+        ImGui::ClosePopupToLevel(0, true);
+    } else if (ImGui::IsAnyItemActive()) {  // a field being typed into or a slider held: let go
+        ImGui::ClearActiveID();
+    } else if (ui.show_help) {
+        ui.show_help = false;
+    } else if (replay.size() > 1 && !timeline_exported) {  // frames that would be lost: ask
+        ui.ask_quit = true;
+    } else {
+        quit = true;
+    }
+}
+
 void ViewerApp::Impl::handle_keys(const InputState& in, bool imgui_keyboard) {
-    if (imgui_keyboard) return;  // typing into a panel field
     for (char k : in.keys_pressed) {
+        // Esc and Enter reach the viewer even while ImGui holds the keyboard (a field, a modal).
+        if (k == kKeyEscape) escape();
+        if (k == kKeyEnter && ui.quit_dialog_open) quit = true;
+        if (imgui_keyboard) continue;  // typing into a panel field
         Action a;
         switch (k) {
             case 'p': a.kind = Action::Kind::TogglePause; break;
@@ -252,7 +267,8 @@ void ViewerApp::Impl::handle_keys(const InputState& in, bool imgui_keyboard) {
             case 'f': a.kind = Action::Kind::Frame; break;
             case 'w': ui.view.wireframe = !ui.view.wireframe; continue;
             case kKeyTab: ui.show_panels = !ui.show_panels; continue;
-            case kKeyEscape: quit = true; continue;
+            case kKeyF1:
+            case '?': ui.show_help = !ui.show_help; continue;
             default: {
                 bool bound = false;  // a mode's key (panels.h mode_key)?
                 for (SolveMode m : solve_modes())
@@ -294,6 +310,7 @@ void ViewerApp::Impl::take_batch() {
     if (!r.fresh) return;
     owed_frames = std::max(0.0, owed_frames - r.frames);
     window_frames += r.frames;
+    if (r.frames > 0) timeline_exported = false;
     if (r.frames > 0 && !config.reproducible) {  // wall-clock values: not in reproducible shots
         stats.sim_ms = ema(stats.sim_ms, r.wall_ms / r.frames);
         stats.record_ms = ema(stats.record_ms, r.record_ms / r.frames);
@@ -322,7 +339,8 @@ void ViewerApp::Impl::start_batch() {
         frames = static_cast<int>(std::floor(owed_frames));
     }
     if (frames < 1) return;
-    runner->start(*sim, frames, config.lockstep ? 1e30 : kBatchBudgetMs, replay);
+    const double budget = std::max(kBatchBudgetMs, kBatchShareOfDrawnFrame * stats.frame_ms);
+    runner->start(*sim, frames, config.lockstep ? 1e30 : budget, replay);
 }
 
 }  // namespace drape

@@ -39,7 +39,10 @@ struct ViewerApp::Impl {
     std::unique_ptr<SimRunner> runner;   ///< worker thread (or inline in lockstep)
     Replay replay;                       ///< the timeline's frames (the runner records while busy)
     std::string error;                   ///< first hard failure
-    bool quit = false;                   ///< Esc was pressed
+    bool quit = false;                   ///< Esc was pressed in the plain view, or Quit in its dialog
+    Pins built_pins = Pins::None;        ///< the pins the running cloth was built with (ui.scene's then)
+    std::vector<int> built_pin_list;     ///< ... and their list
+    bool timeline_exported = false;      ///< the timeline's frames were exported since the last one recorded
     bool imgui_context = false;          ///< ImGui::CreateContext done
     bool platform_imgui = false;         ///< platform's ImGui side installed
 
@@ -81,17 +84,23 @@ struct ViewerApp::Impl {
     void draw(const InputState& in, Image* capture);
     /// Camera moves now; grab / drag / release are queued (WantCaptureMouse respected).
     void handle_pointer(const InputState& in, bool imgui_mouse);
-    /// Shortcut keys to actions (not while ImGui wants the keyboard).
+    /// Shortcut keys to actions (not while ImGui wants the keyboard; Esc and Enter always).
     void handle_keys(const InputState& in, bool imgui_keyboard);
+    /// Esc: closes an open list or dialog, lets go of a field or slider; from the plain view it
+    /// quits, asking first while the timeline keeps frames not exported.
+    void escape();
     /// Applies queued grab / drag / release (solver idle); `in` is this frame's input.
     void apply_pointer(const InputState& in);
     /// Applies queued actions in order (solver idle).
     void apply_actions();
     /// Applies one action.
     void apply(const Action& a);
+    /// New parameters for the running cloth; mesh colliders without their mesh (new, rescaled) are
+    /// read first. On failure nothing changes.
+    Status set_params(const SimParams& params);
     /// Open / save a scene file, export the timeline; the Files panel shows the outcome.
     void apply_file(const Action& a);
-    /// Back to the start: the simulation, the timeline, the pins and the camera.
+    /// Back to the start: the simulation, the timeline and the camera; the pins stay as they are.
     void reset();
     /// Replaces the cloth by the scene's; old one kept on failure. `keep_setup`: the running
     /// params, mode and backend stay (the Scene panel); else the scene's own (an opened file).
@@ -114,10 +123,18 @@ struct ViewerApp::Impl {
     /// cloth) in the part of the window the panels leave free; from the start orientation
     /// when `start_view`, else from the current one.
     void frame_camera(bool start_view);
-    /// Pin markers from the simulation's pinned particles.
+    /// Pin markers from the simulation's pinned particles; ui.scene's pins follow them.
     void refresh_pins();
     /// Shows recorded frame `frame` (paused); play or a step continues from it.
     void seek(long long frame);
+    /// Restores recorded frame `frame` into the simulation (false when it is not kept).
+    bool show_frame(long long frame);
+    /// Pause / resume (stops a playback); resuming from an earlier frame notes what it drops.
+    void toggle_pause();
+    /// Starts playing the kept frames back (from the first when the newest is shown), or stops.
+    void toggle_playback();
+    /// While playing back: the next kept frames that wall time owes (lockstep: one a frame).
+    void play_back();
     /// The timeline's numbers in stats.
     void update_replay_stats();
     /// stats.backend from the solver (machine names hidden when reproducible).

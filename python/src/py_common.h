@@ -33,6 +33,7 @@ struct PySimulation {
     SceneDesc scene;                       ///< as built; params, mode and threshold as now
     std::string note;                      ///< why this backend (create_simulation's note)
     std::vector<double> frame_ms;          ///< solver time of every frame stepped since the start or reset
+    std::vector<double> wall_ms;           ///< ... and the wall time of each whole frame (exports included)
     bool interrupted = false;              ///< the last step() stopped on Ctrl-C
     ExportSpec obj_spec, usd_spec;         ///< what export_obj / export_usd asked for
     std::unique_ptr<FrameExporter> obj_out, usd_out;  ///< open exports (none: not exporting)

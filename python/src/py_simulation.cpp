@@ -84,7 +84,7 @@ void step(PySimulation& s, int frames) {
     if (frames < 0) throw nb::value_error("frames must be >= 0");
     if (frames > kMaxFrames) throw nb::value_error(("frames must be at most " + std::to_string(kMaxFrames)).c_str());
     Busy busy(s);
-    std::vector<double> ms;
+    std::vector<double> ms, wall;
     bool stopped = false;
     FrameHooks hooks;
     if (s.obj_out || s.usd_out) hooks.after_frame = [&s](const Simulation& sim) { return export_frame(s, sim); };
@@ -96,9 +96,10 @@ void step(PySimulation& s, int frames) {
     Status st;
     {
         nb::gil_scoped_release release;
-        st = run_frames(*s.sim, frames, ms, hooks);
+        st = run_frames(*s.sim, frames, ms, hooks, &wall);
     }
     s.frame_ms.insert(s.frame_ms.end(), ms.begin(), ms.end());
+    s.wall_ms.insert(s.wall_ms.end(), wall.begin(), wall.end());
     s.interrupted = stopped;
     if (stopped) throw nb::python_error();
     if (!st.ok()) throw SimulationError(st.error);
@@ -145,7 +146,8 @@ nb::dict export_entry(const ExportSpec& spec, const FrameExporter& e) {
 
 nb::dict report(PySimulation& s) {
     Busy busy(s);
-    const nlohmann::json r = run_report(*s.sim, s.frame_ms, s.note, running_scene(s), s.sim->frame(), s.interrupted);
+    const nlohmann::json r = run_report(*s.sim, s.frame_ms, s.wall_ms, s.note, running_scene(s), s.sim->frame(),
+                                         s.interrupted);
     nb::dict out = nb::borrow<nb::dict>(from_json(r));
     nb::list exports;
     if (s.obj_out) exports.append(export_entry(s.obj_spec, *s.obj_out));
@@ -234,14 +236,15 @@ void bind_simulation(nb::module_& m) {
                 Busy busy(s);
                 s.sim->reset();
                 s.frame_ms.clear();
+                s.wall_ms.clear();
                 s.interrupted = false;
             },
             "Back to the start: start positions, zero velocity, the scene's pins, no drag; the\n"
             "exports are finished (frame numbers start again). Views stay valid.")
         .def("report", &report,
              "The report ``drape run --json`` prints for the frames stepped since the start or reset\n"
-             "(backend, sizes, passes, ms_per_frame median, stretch errors, state_hash, scene_file\n"
-             "...), as a dict; ``exports`` lists the open exports.")
+             "(backend, sizes, passes, ms_per_frame median, wall_ms_per_frame mean, stretch errors,\n"
+             "state_hash, scene_file ...), as a dict; ``exports`` lists the open exports.")
         .def(
             "stretch_error",
             [](PySimulation& s) {

@@ -16,7 +16,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 # Report fields that measure the machine rather than the simulation (times, CPU name, the omp
 # thread count picked): everything else must be equal between the module and the CLI.
-MACHINE_FIELDS = {"ms_per_frame", "constraint_solves_per_s", "last_frame_stage_ms", "device", "threads", "note"}
+MACHINE_FIELDS = {"ms_per_frame", "wall_ms_per_frame", "constraint_solves_per_s", "last_frame_stage_ms", "device", "threads", "note"}
 
 
 def drape_bin() -> str:

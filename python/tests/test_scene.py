@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import drape
-from conftest import ROOT, cli
+from conftest import ROOT, cli, cli_report
 
 
 def cli_message(tmp_path, doc) -> str:
@@ -38,6 +38,11 @@ BAD = [
     {"colliders": [{"type": "box", "half_extent": [1, 1, 1]}]},
     {"contact": {"collision_radius": 0}},
     {"cloth": 3},
+    {"cloth": {"grid": [3, 3], "pins": "top"}},
+    {"cloth": {"grid": [3, 3], "pins": [0, 0]}},
+    {"cloth": {"grid": [3, 3], "pins": [-1]}},
+    {"cloth": {"grid": [3, 3], "pins": [16]}},
+    {"cloth": {"grid": [3, 3], "pins": [1.5]}},
 ]
 
 
@@ -113,3 +118,19 @@ def test_scene_keys_are_the_files():
     keys = drape.scene_keys()
     assert keys[0] == "cloth.grid" and "colliders" in keys and "solve.hybrid_fraction" in keys
     assert "cloth.grid" not in drape.live_keys() and "gravity" in drape.live_keys()
+
+
+def test_pins_as_a_list_of_indices_are_the_clis_and_the_files():
+    scene = drape.Scene(cloth={"grid": [10, 10], "spacing": 0.1, "pins": [0, 5, 120]}, sphere={"on": False})
+    assert scene["cloth.pins"] == [0, 5, 120]
+    assert drape.Scene.from_dict(scene.to_dict()) == scene
+    assert drape.Scene(**{"cloth.grid": [10, 10], "cloth.spacing": 0.1, "cloth.pins": [0, 5, 120],
+                          "sphere.on": False}) == scene
+    assert scene.replace(**{"cloth.pins": "none"})["cloth.pins"] == "none"
+    sim = drape.Simulation(scene, backend="serial")
+    assert list(np.flatnonzero(sim.inv_masses == 0)) == [0, 5, 120]
+    sim.step(20)
+    report = cli_report("--grid", 10, "--spacing", 0.1, "--pin", "0,5,120", "--no-sphere", "--backend", "serial",
+                        "--frames", 20)
+    assert sim.report()["state_hash"] == report["state_hash"]
+    assert report["scene_file"]["cloth"]["pins"] == [0, 5, 120]

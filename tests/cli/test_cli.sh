@@ -146,6 +146,53 @@ expect_refused "bad scene with export" "unknown key" run --scene "$tmp/bad_key.j
 expect_refused "bench takes no --scene" "scene" bench --scene "$tmp/small.json"
 [ -z "$(ls -A "$out")" ] && ok || bad "refused runs left files behind: $(ls -A "$out")"
 
+# The build's copy of assets/ next to drape is complete: its example scenes find their meshes
+# and colliders there (the copy once lacked colliders/: "table.obj: no such file").
+build_assets="$(dirname "$bin")/assets"
+for f in "$build_assets"/scenes/*.json; do
+  "$bin" run --scene "$f" --frames 1 --grid 8 --backend serial -q >/dev/null 2>"$tmp/err" && ok ||
+    { bad "scene $f of the build's assets"; cat "$tmp/err"; }
+done
+[ -f "$build_assets/colliders/table.obj" ] && ok || bad "the build's assets lack colliders/table.obj"
+
+# --pin I,J,...: those particles pinned, reported as the scene file's cloth.pins list (which
+# replays the run); bad indices refused naming --pin.
+"$bin" run --grid 8 --pin 0,80 --frames 10 --backend serial --json >"$tmp/pin.json" 2>"$tmp/err" &&
+  "$bin" run --grid 8 --frames 10 --backend serial --json >"$tmp/nopin.json" 2>/dev/null &&
+  python3 - "$tmp/pin.json" "$tmp/nopin.json" "$tmp/pin_scene.json" <<'PY' && ok || { bad "--pin 0,80"; cat "$tmp/err"; }
+import json, sys
+r, free = (json.load(open(f)) for f in sys.argv[1:3])
+assert r["scene_file"]["cloth"]["pins"] == [0, 80], r["scene_file"]["cloth"]
+assert r["state_hash"] != free["state_hash"]
+json.dump(r["scene_file"], open(sys.argv[3], "w"))
+PY
+"$bin" run --scene "$tmp/pin_scene.json" --frames 10 --json 2>/dev/null | python3 -c '
+import json, sys; a = json.load(open(sys.argv[1])); b = json.load(sys.stdin); assert a["state_hash"] == b["state_hash"]' \
+  "$tmp/pin.json" && ok || bad "a pin list replays"
+expect_refused "pin beyond the grid" "--pin: pinned particle 81 is beyond the cloth's 81 particles" run --grid 8 --pin 3,81
+expect_refused "pin not an index" "--pin wants particle indices" run --grid 8 --pin 1,x
+expect_refused "pin negative" "--pin wants particle indices" run --grid 8 --pin -1
+expect_refused "pin twice" "particle 3 is pinned twice" run --grid 8 --pin 3,3
+expect_refused "pins and pin" "--pins and --pin exclude each other" run --grid 8 --pins corners --pin 3
+
+# Wording: plurals follow the count; every message of a command starts "drape <command>: ",
+# CLI11's parse errors too; the report's median solver step is told apart from the progress
+# line's mean wall time, which the report gives too.
+"$bin" run --grid 4 --frames 1 --threads 1 --backend omp --box 0,0.2,0,0.1,0.1,0.1 >"$tmp/one.txt" 2>/dev/null
+grep -q "1 thread)" "$tmp/one.txt" && grep -q "1 frame x 30 substeps" "$tmp/one.txt" && grep -q "1 collider," "$tmp/one.txt" &&
+  ! grep -qE "\b1 (threads|frames|colliders)\b" "$tmp/one.txt" && ok || { bad "plurals in the report"; cat "$tmp/one.txt"; }
+grep -q "ms/frame (the median solver step), .* ms/frame wall (mean, as the progress line)" "$tmp/one.txt" && ok ||
+  { bad "the report's two ms/frame figures are not told apart"; cat "$tmp/one.txt"; }
+"$bin" run --grid 4 --frames 2 --json 2>/dev/null | python3 -c 'import json,sys; r=json.load(sys.stdin); assert r["wall_ms_per_frame"] > 0' &&
+  ok || bad "run --json reports wall_ms_per_frame"
+for cmd in run bench shot view; do
+  "$bin" $cmd --frames x >/dev/null 2>"$tmp/err"
+  grep -q "^drape $cmd: --frames" "$tmp/err" && ok ||
+    { bad "$cmd: parse error without the 'drape $cmd: ' prefix"; cat "$tmp/err"; }
+done
+"$bin" run --no-such-option >/dev/null 2>"$tmp/err"; grep -q "^drape run: .*(see drape run --help)" "$tmp/err" && ok ||
+  { bad "unknown option message"; cat "$tmp/err"; }
+
 # A scene file sets the scene; options override it; run without --grid says which default it took.
 "$bin" run --scene "$tmp/small.json" --frames 2 --backend serial --json >"$tmp/s.json" 2>/dev/null &&
   python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["particles"]==49 and r["mode"]=="jacobi" and r["substeps"]==12, r' "$tmp/s.json" \

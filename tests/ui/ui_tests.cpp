@@ -225,7 +225,8 @@ protected:
 
     // Every recorded widget, label included, lies inside the window it belongs to.
     void expect_no_widget_cut_off() {
-        const char* windows[] = {"Solver", "Scene", "Stats", "Contacts and files", "Timeline", "Passes"};
+        const char* windows[] = {"Solver", "Scene", "Stats", "Contacts and files", "Timeline", "Passes",
+                                 "Keys and mouse", "Quit drape?", "Run a slow preset?"};
         for (const auto& [name, r] : app_->panels().widget_rects()) {
             const ImRect item(r[0], r[1], r[0] + r[2], r[1] + r[3]);
             const ImGuiWindow* home = nullptr;
@@ -376,6 +377,33 @@ TEST_F(UiTest, StartResetAndFFrameTheClothAndTheSphere) {
     expect_scene_in_view("reset");
 }
 
+// A right drag far upwards orbits down to the ground and no further: the eye stays above the
+// ground plane; `f` then frames from a good height again, not along the floor.
+TEST_F(UiTest, TheCameraStaysAboveTheGroundAndFRestoresAGoodView) {
+    const ImRect area = free_pixels();
+    const ImVec2 c = area.GetCenter();
+    platform_->set_mouse(c.x, c.y, false);
+    frame();
+    platform_->set_mouse(c.x, c.y, false, true);
+    frame();
+    for (int k = 1; k <= 10; ++k) {  // 500 px up: 3 radians of pitch asked for
+        platform_->set_mouse(c.x, c.y - 50.0f * k, false, true);
+        frame();
+        ASSERT_GT(app_->ui().view.camera.eye().y, 0.0f) << "the eye went under the ground after " << 50 * k << " px";
+    }
+    platform_->set_mouse(c.x, c.y - 500.0f, false);
+    frame();
+    park_mouse();
+    Camera& cam = app_->ui().view.camera;
+    EXPECT_LT(cam.pitch, 0.1f) << "the drag should have reached the ground";
+    cam.zoom(-20.0f);  // farther away along the same low angle: still above the ground
+    EXPECT_GT(cam.eye().y, 0.0f);
+    press('f');
+    EXPECT_GE(cam.pitch, kGoodMinPitch) << "f kept the view along the ground";
+    EXPECT_GT(cam.eye().y, 0.0f);
+    expect_scene_in_view("f after the drag");
+}
+
 TEST_F(UiTest, APinnedClothAndAMeshOnTheSphereAreInView) {
     SceneDesc pinned = default_scene();
     pinned.pins = Pins::TopCorners;
@@ -422,6 +450,53 @@ TEST_F(UiTest, TabHidesAndShowsThePanelsAndEscQuits) {
     EXPECT_FALSE(app_->frame(&last_)) << "Esc should end the frame loop";
 }
 
+// Esc with a list open closes the list and nothing else; only from the plain view does it quit.
+TEST_F(UiTest, EscClosesAnOpenListBeforeItQuits) {
+    click("backend");
+    ImGuiContext& g = *ImGui::GetCurrentContext();
+    ASSERT_GT(g.OpenPopupStack.Size, 0) << "the backend list did not open";
+    platform_->press_key(kKeyEscape);
+    ASSERT_TRUE(app_->frame(&last_)) << "Esc with the backend list open quit the viewer";
+    frame();
+    EXPECT_EQ(g.OpenPopupStack.Size, 0) << "Esc left the list open";
+    EXPECT_EQ(sim().solver().info().name, "serial");  // nothing chosen
+    platform_->press_key(kKeyEscape);
+    EXPECT_FALSE(app_->frame(&last_)) << "Esc in the plain view should quit";
+}
+
+// With frames on the timeline that were not exported, Esc asks; Esc again keeps the viewer, the
+// dialog's Quit ends it. After an export, Esc quits at once.
+TEST_F(UiTest, EscAsksBeforeItDropsFramesNotExported) {
+    click("Step");
+    click("Step");
+    ASSERT_EQ(app_->stats().replay_frames, 3);
+    press(kKeyEscape);
+    ASSERT_TRUE(app_->ui().quit_dialog_open) << "no question before the frames are lost";
+    press(kKeyEscape);  // "keep running"
+    EXPECT_FALSE(app_->ui().quit_dialog_open);
+    press(kKeyEscape);
+    ASSERT_TRUE(app_->ui().quit_dialog_open);
+    frame();  // the dialog has its size: its buttons are where they are drawn
+    const ImRect quit = panel_widget("Quit");
+    platform_->set_mouse(quit.GetCenter().x, quit.GetCenter().y, false);
+    frame();
+    platform_->set_mouse(quit.GetCenter().x, quit.GetCenter().y, true);
+    frame();
+    platform_->set_mouse(quit.GetCenter().x, quit.GetCenter().y, false);
+    EXPECT_FALSE(app_->frame(&last_)) << "the dialog's Quit should end the viewer";
+
+    SetUp();  // a new viewer: step, export, then Esc quits without asking
+    click("Step");
+    const std::string base = std::string(DRAPE_UI_OUT_DIR) + "/esc_export";
+    std::filesystem::remove_all(base);
+    app_->ui().export_path = base;
+    click("Files tab");
+    click("Export OBJ");
+    ASSERT_EQ(app_->ui().file_status.rfind("exported", 0), 0u) << app_->ui().file_status;
+    platform_->press_key(kKeyEscape);
+    EXPECT_FALSE(app_->frame(&last_)) << "the frames were exported: Esc should quit at once";
+}
+
 TEST_F(UiTest, StartsWithThePanelsHiddenWhenAsked) {
     open(default_scene(), kStartFrame, false);  // drape view --no-ui
     EXPECT_FALSE(app_->ui().show_panels);
@@ -432,6 +507,8 @@ TEST_F(UiTest, StartsWithThePanelsHiddenWhenAsked) {
 TEST_F(UiTest, NoLabelIsCutOff) {
     expect_no_widget_cut_off();
     click("paint by pass");  // the pass type filter and the legend
+    expect_no_widget_cut_off();
+    open(default_scene(), kStartFrame, true, false);  // this machine's CPU name, as a user sees it
     expect_no_widget_cut_off();
 }
 
@@ -519,6 +596,48 @@ TEST_F(UiTest, CtrlClickPinsAndUnpinsAnyParticle) {
     EXPECT_TRUE(app_->ui().view.pins.empty());
 }
 
+// Pins made by hand are part of the scene: `r` keeps them (at their start positions), Save scene
+// writes them as a list, and the list opens as the same pins.
+TEST_F(UiTest, PinsMadeByHandSurviveResetAndAreSaved) {
+    SceneDesc corners = default_scene();
+    corners.pins = Pins::TopCorners;
+    open(corners, kStartFrame);
+    const std::vector<int> built = pinned_particles(sim().inv_masses());
+    ASSERT_EQ(built.size(), 2u);
+    const int centre = 20 * 41 + 20;
+    ctrl_click_at(screen_of(centre));
+    std::vector<int> want = built;
+    want.push_back(centre);
+    std::sort(want.begin(), want.end());
+    ASSERT_EQ(pinned_particles(sim().inv_masses()), want) << "the Ctrl+click pinned another particle";
+    press('r');
+    EXPECT_EQ(sim().frame(), 0);
+    EXPECT_EQ(pinned_particles(sim().inv_masses()), want) << "r dropped the pin made by hand";
+    EXPECT_EQ(app_->ui().view.pins.size(), 3u);
+    const Vec3 start = sim().model().positions[centre], now = sim().positions()[centre];
+    EXPECT_TRUE(now.x == start.x && now.y == start.y && now.z == start.z) << "the pin is not at its start";
+
+    const std::string path = std::string(DRAPE_UI_OUT_DIR) + "/pinned_scene.json";
+    std::filesystem::create_directories(DRAPE_UI_OUT_DIR);
+    app_->ui().scene_path = path;
+    click("Files tab");
+    click("Save scene");
+    ASSERT_EQ(app_->ui().file_status, "saved " + path);
+    auto saved = load_scene_file(path);
+    ASSERT_TRUE(saved.ok()) << saved.error();
+    EXPECT_EQ(saved.value().pins, Pins::Listed);
+    EXPECT_EQ(saved.value().pin_list, want);
+    auto cloth = build_cloth(saved.value());
+    ASSERT_TRUE(cloth.ok()) << cloth.error();
+    EXPECT_EQ(pinned_particles(cloth.value().inv_mass), want);
+
+    ctrl_click_at(screen_of(centre));  // unpinned again: the scene's own pins, saved by name
+    click("Save scene");
+    auto again = load_scene_file(path);
+    ASSERT_TRUE(again.ok()) << again.error();
+    EXPECT_EQ(again.value().pins, Pins::TopCorners);
+}
+
 TEST_F(UiTest, ADragLetGoWithCtrlStaysPinnedWhereItWasReleased) {
     const ImVec2 p = screen_of(20 * 41 + 20);
     platform_->set_mouse(p.x, p.y, false);
@@ -582,6 +701,52 @@ TEST_F(UiTest, TimelineScrubsBackAndPlayContinuesFromTheFrameShown) {
     EXPECT_GE(compared, 3);
     EXPECT_EQ(st.replay_first, kStartFrame);
     EXPECT_EQ(st.replay_frames, sim().frame() - kStartFrame + 1);  // the branch after `shown` replaced
+}
+
+// Replay plays the kept frames back as they were simulated, without simulating (nothing kept is
+// added or dropped); from an earlier frame the timeline says that continuing drops the later
+// frames, and after continuing, which it dropped.
+TEST_F(UiTest, TheTimelinePlaysTheKeptFramesBackWithoutSimulating) {
+    std::map<long long, std::vector<Vec3>> seen;
+    click("play");
+    for (int i = 0; i < 20; ++i) {
+        frame();
+        seen[sim().frame()] = sim().positions();
+    }
+    click("play");
+    const Stats& st = app_->stats();
+    const UiState& ui = app_->ui();
+    const long long last = sim().frame();
+    const int kept = st.replay_frames;
+    click("timeline");  // the slider's middle
+    const long long shown = sim().frame();
+    ASSERT_LT(shown, last - 5);
+    const std::string drops = "drops frames " + std::to_string(shown + 1) + "-" + std::to_string(last);
+    EXPECT_NE(timeline_text(st, ui).find(drops), std::string::npos) << timeline_text(st, ui);
+    click("replay");
+    ASSERT_TRUE(ui.playing_back);
+    int compared = 0;
+    for (int guard = 0; ui.playing_back && guard < 100; ++guard) {
+        frame();
+        if (!seen.count(sim().frame())) continue;  // simulated during a click: not seen by the test
+        EXPECT_EQ(state_hash(sim().positions()), state_hash(seen[sim().frame()])) << "frame " << sim().frame();
+        ++compared;
+    }
+    EXPECT_FALSE(ui.playing_back) << "the playback should stop at the newest frame";
+    EXPECT_EQ(sim().frame(), last);
+    EXPECT_EQ(st.replay_frames, kept) << "playing back changed what the timeline keeps";
+    EXPECT_TRUE(ui.paused);
+    EXPECT_GE(compared, static_cast<int>(last - shown) - 6);
+    // Continue from an earlier frame: it simulates from there and says what it dropped.
+    click("timeline");
+    ASSERT_EQ(sim().frame(), shown);
+    click("play");
+    EXPECT_FALSE(ui.paused);
+    EXPECT_NE(st.timeline_note.find("frames " + std::to_string(shown + 1) + "-" + std::to_string(last) + " dropped"),
+              std::string::npos)
+        << st.timeline_note;
+    click("play");
+    EXPECT_LT(st.replay_frames, kept);
 }
 
 // The Files panel: an example scene opens with everything it sets; the running scene saves to a
@@ -699,6 +864,38 @@ TEST_F(UiTest, TheStatsPanelTimesTheContactStage) {
     EXPECT_GT(app_->stats().stages.ms[static_cast<int>(Stage::Collision)], 0.0) << "the panel shows no contact time";
 }
 
+// A window drawing at 16 frames/s over a solver far faster than real time: the simulation keeps
+// real time, and the panel does not say "slower than real time" (that is for a solver that cannot).
+TEST_F(UiTest, ASlowWindowOverAFastSolverKeepsRealTime) {
+    app_.reset();
+    platform_.reset();
+    auto p = OsmesaPlatform::create(kWidth, kHeight);
+    ASSERT_TRUE(p.ok()) << p.error();
+    platform_ = p.take();
+    platform_->set_frame_rate(16.0);
+    SceneDesc small = default_scene();
+    small.grid.nx = small.grid.ny = 10;  // 121 particles: well under a millisecond a frame
+    auto cloth = build_cloth(small);
+    ASSERT_TRUE(cloth.ok()) << cloth.error();
+    auto made = create_simulation(small, cloth.take());
+    ASSERT_TRUE(made.ok()) << made.error();
+    ViewerConfig cfg;
+    cfg.scene = small;  // real time: the worker thread, the wall clock's numbers
+    app_ = std::make_unique<ViewerApp>(*platform_, made.take(), cfg);
+    Status s = app_->init();
+    ASSERT_TRUE(s.ok()) << s.error;
+    park_mouse();
+    for (int i = 0; i < 48; ++i) {  // 3 s of the window's clock
+        ASSERT_TRUE(app_->frame());
+        app_->simulation();  // waits for the batch: the worker is never a drawn frame behind here
+    }
+    const Stats& st = app_->stats();
+    EXPECT_GT(st.sim_fps, 54.0) << "drawing at 16 fps held the simulation below real time";
+    EXPECT_FALSE(st.slower_than_real_time);
+    EXPECT_FALSE(st.solver_limited) << st.sim_ms << " ms/frame";
+    EXPECT_GE(sim().frame(), 150);
+}
+
 TEST_F(UiTest, ContactsPanelAddsMovesAndRemovesColliders) {
     SceneDesc flat = default_scene();
     flat.grid.spacing = 0.03f;  // a 1.2 m cloth, small next to the colliders
@@ -783,6 +980,164 @@ TEST_F(UiTest, ContactsAndFilesTabsShareTheRightColumnBelowTheStats) {
     ASSERT_TRUE(stats && tabs);
     EXPECT_GE(tabs->Rect().Min.y, stats->Rect().Max.y) << "the tabs cover the Stats panel";
     EXPECT_LE(tabs->Rect().Max.y, kHeight - PanelLayout::kMargin + 0.5f);
+    // However many colliders, the tab bar stays in view: the rows scroll below it.
+    for (int k = 0; k < 6; ++k) {
+        click("Add collider");
+        frame();
+    }
+    frame();
+    EXPECT_EQ(tabs->Scroll.y, 0.0f) << "the window scrolled its tab bar away";
+    const ImRect tab = panel_widget("Contacts tab");
+    EXPECT_GE(tab.Min.y, tabs->Rect().Min.y) << "the tab bar is above its window";
+    EXPECT_GE(tabs->Rect().Min.y, stats->Rect().Max.y) << "the tabs cover the Stats panel";
+    click("Files tab");
+    EXPECT_TRUE(rects.count("Open scene")) << "the Files tab did not open";
+}
+
+// F1 and ? show the help of keys and mouse; F1 again, its Close button or Esc (before quitting)
+// hide it.
+TEST_F(UiTest, F1AndQuestionMarkShowTheHelpOfKeysAndMouse) {
+    press(kKeyF1);
+    ASSERT_TRUE(app_->ui().show_help);
+    ImGuiWindow* help = ImGui::FindWindowByName("Keys and mouse");
+    ASSERT_TRUE(help && help->Active) << "no help window";
+    frame();  // an auto-sized window shows from its second frame (the first measures it)
+    expect_golden("ui_g40s10_serial_jacobi_f030_help");
+    press(kKeyF1);
+    EXPECT_FALSE(app_->ui().show_help);
+    press('?');
+    EXPECT_TRUE(app_->ui().show_help);
+    platform_->press_key(kKeyEscape);
+    ASSERT_TRUE(app_->frame(&last_)) << "Esc with the help shown should close it, not quit";
+    EXPECT_FALSE(app_->ui().show_help);
+    click("Help");
+    EXPECT_TRUE(app_->ui().show_help);
+    frame();
+    click("Close help");
+    EXPECT_FALSE(app_->ui().show_help);
+}
+
+// The presets: one that keeps real time here runs at once (the grid fields follow it); one that
+// is slower than real time says what it costs and runs only when asked to; the scene-file
+// presets open their files.
+TEST_F(UiTest, PresetsSayWhatTheyCostBeforeASlowOneRuns) {
+    UiState& ui = app_->ui();
+    click("small fast");
+    EXPECT_EQ(sim().model().name, "grid 40x40");
+    EXPECT_EQ(ui.scene.grid.spacing, 0.05f);
+    ASSERT_EQ(ui.presets.size(), 5u);
+    const Preset& lecture = ui.presets[0];
+    ASSERT_EQ(lecture.name, "lecture 500x500");
+    const double ms = estimate_frame_ms(lecture.scene, sim(), app_->stats());
+    EXPECT_GT(ms, 100.0) << "the lecture's 500x500 on one CPU core is far slower than real time";
+    EXPECT_LT(estimate_frame_ms(ui.presets[1].scene, sim(), app_->stats()), ms / 10.0);
+    click("lecture 500x500");
+    ASSERT_EQ(ui.preset_asked, 0) << "a slow preset ran without asking";
+    EXPECT_EQ(sim().model().name, "grid 40x40");
+    frame();
+    click("Cancel preset");
+    EXPECT_EQ(ui.preset_asked, -1);
+    EXPECT_EQ(sim().model().name, "grid 40x40");
+    click("flag");
+    EXPECT_EQ(ui.file_status, "opened flag.json");
+    EXPECT_EQ(sim().model().num_particles(), 61 * 41);
+    EXPECT_EQ(ui.next_grid.nx, 60);
+}
+
+// A preset's grid shows in the grid fields (they kept what was typed before).
+TEST_F(UiTest, TheGridFieldsFollowAPreset) {
+    UiState& ui = app_->ui();
+    ui.next_grid.nx = 7;  // typed into the grid fields, never built
+    click("small fast");
+    EXPECT_EQ(sim().model().name, "grid 40x40");
+    EXPECT_EQ(ui.next_grid.nx, 40) << "the grid fields did not follow the preset";
+    EXPECT_EQ(ui.next_grid.ny, 40);
+    EXPECT_EQ(ui.next_grid.spacing, 0.05f);
+}
+
+// The panels draw while the worker thread may be stepping, so Add collider only queues the
+// collider; it is put under the cloth when the action is applied, with the solver idle (reading
+// the positions in the panel was a data race). Seen in lockstep through an `r` in the same frame
+// as the click: the reset is applied first, so the collider stands under the cloth as reset, not
+// where the panel saw it.
+TEST_F(UiTest, AddColliderPlacesItUnderTheClothWhenTheActionIsApplied) {
+    SceneDesc windy = default_scene();
+    windy.grid.spacing = 0.03f;
+    windy.params.sphere = false;
+    windy.params.gravity = Vec3{6.0f, -10.0f, 0.0f};  // the cloth drifts along +x as it falls
+    open(windy, 40);
+    Box drifted;
+    for (const Vec3& x : sim().positions()) drifted.add(x);
+    ASSERT_GT((drifted.lo.x + drifted.hi.x) * 0.5f, 0.5f) << "the cloth did not drift: the test shows nothing";
+    choose("new collider", "box");
+    const ImVec2 c = panel_widget("Add collider").GetCenter();
+    platform_->set_mouse(c.x, c.y, false);
+    frame();
+    platform_->set_mouse(c.x, c.y, true);
+    frame();
+    platform_->set_mouse(c.x, c.y, false);
+    platform_->press_key('r');  // queued before the panel's action
+    ImGui::CaptureKeyboardFromApp(false);  // the button held since the last frame would keep r from the viewer
+    frame();
+    park_mouse();
+    frame();
+    ASSERT_EQ(sim().frame(), 0);
+    ASSERT_EQ(sim().params().colliders.size(), 1u);
+    EXPECT_NEAR(sim().params().colliders[0].center.x, 0.0f, 1e-4f) << "placed under the cloth the panel saw";
+}
+
+// The colliders are resized and turned, not only moved: the chosen one's size and turn fields.
+TEST_F(UiTest, CollidersAreResizedAndTurned) {
+    SceneDesc flat = default_scene();
+    flat.params.sphere = false;
+    open(flat, 0);
+    choose("new collider", "box");
+    click("Add collider");
+    frame();
+    ASSERT_EQ(sim().params().colliders.size(), 1u);
+    const Collider box = sim().params().colliders[0];
+    auto drag = [&](const std::string& name, int component, int of, float px) {
+        const ImRect f = panel_widget(name);
+        const ImVec2 p(f.Min.x + f.GetWidth() * (2.0f * component + 1.0f) / (2.0f * of), f.GetCenter().y);
+        platform_->set_mouse(p.x, p.y, false);
+        frame();
+        platform_->set_mouse(p.x, p.y, true);
+        frame();
+        for (int k = 1; k <= 4; ++k) {
+            platform_->set_mouse(p.x + px * k / 4.0f, p.y, true);
+            frame();
+        }
+        platform_->set_mouse(p.x + px, p.y, false);
+        frame();
+        park_mouse();
+        frame();
+    };
+    drag("collider size", 0, 3, 40.0f);  // 0.005 m a pixel
+    const Collider wider = sim().params().colliders[0];
+    EXPECT_NEAR(wider.half_extents.x, box.half_extents.x + 0.2f, 0.03f);
+    EXPECT_EQ(wider.half_extents.y, box.half_extents.y);
+    drag("collider turn", 1, 3, 60.0f);  // 0.5 degrees a pixel, about y
+    const Collider turned = sim().params().colliders[0];
+    EXPECT_NEAR(turned.rotation_deg.y, 30.0f, 4.0f);
+    EXPECT_EQ(turned.rotation_deg.x, 0.0f);
+    EXPECT_EQ(turned.center.x, box.center.x);
+
+    choose("new collider", "capsule");
+    click("Add collider");
+    frame();
+    ASSERT_EQ(sim().params().colliders.size(), 2u);
+    const Collider cap = sim().params().colliders[1];
+    drag("collider turn", 0, 2, 60.0f);  // the newest is shown: yaw by about 30 degrees
+    const Collider yawed = sim().params().colliders[1];
+    const Vec3 mid = (cap.a + cap.b) * 0.5f, mid2 = (yawed.a + yawed.b) * 0.5f;
+    EXPECT_NEAR(length(yawed.b - yawed.a), length(cap.b - cap.a), 1e-4f) << "turning changed the length";
+    EXPECT_NEAR(length(mid2 - mid), 0.0f, 1e-4f) << "turning moved the capsule";
+    const Vec3 d0 = cap.b - cap.a, d1 = yawed.b - yawed.a;
+    const float cosine = dot(d0, d1) / (length(d0) * length(d1));
+    EXPECT_NEAR(std::acos(std::clamp(cosine, -1.0f, 1.0f)) * 180.0f / 3.14159265f, 30.0f, 4.0f);
+    click("choose 1");  // the box again
+    EXPECT_EQ(app_->ui().collider_chosen, 0);
+    expect_no_widget_cut_off();
 }
 
 // The pass view of a tiled pass: one hue per tile (neighbouring tiles differ), the tile's

@@ -23,10 +23,12 @@ struct FrameHooks {
     std::function<void(int)> progress;
 };
 
-/// Runs `frames` frames, timing each with the solver's own clock. On a non-finite state
-/// returns the error (naming the frame) and leaves `frame_ms` partial; a stop leaves it with
-/// the frames done.
-Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks = {});
+/// Runs `frames` frames, timing each with the solver's own clock (its step alone) into
+/// `frame_ms` and, when given, the whole frame on the wall clock (the step, the simulation's
+/// checks and the hooks: exports, progress) into `wall_ms`. On a non-finite state returns the
+/// error (naming the frame) and leaves them partial; a stop leaves them with the frames done.
+Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks = {},
+                  std::vector<double>* wall_ms = nullptr);
 
 /// The report: backend, device, threads, mode, sizes, colors, passes, timings (the median of
 /// `frame_ms`), errors, hash, self-collision switch and radius, collider count.
@@ -38,9 +40,12 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
 void add_contact_report(nlohmann::json& r, const Simulation& sim);
 
 /// What `drape run --json` prints for a run of `scene` (exports aside): make_report, the
-/// contact report, frames_requested, interrupted and scene_file (the scene with the backend
-/// that ran, as a scene file's JSON: it replays the run).
-nlohmann::json run_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note,
-                          const SceneDesc& scene, long long frames_requested, bool interrupted);
+/// contact report, wall_ms_per_frame (the mean of `wall_ms`, run_frames' wall times: the
+/// progress line's figure, which counts slow frames on a busy machine, the checks and the
+/// exports that the median of `frame_ms` leaves out), frames_requested, interrupted and
+/// scene_file (the scene with the backend that ran, as a scene file's JSON: it replays the run).
+nlohmann::json run_report(const Simulation& sim, const std::vector<double>& frame_ms,
+                          const std::vector<double>& wall_ms, const std::string& note, const SceneDesc& scene,
+                          long long frames_requested, bool interrupted);
 
 }  // namespace drape

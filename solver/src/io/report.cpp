@@ -1,6 +1,7 @@
 #include "drape/report.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "drape/collision.h"
 #include "drape/metrics.h"
@@ -8,9 +9,12 @@
 
 namespace drape {
 
-Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks) {
+Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, const FrameHooks& hooks,
+                  std::vector<double>* wall_ms) {
     frame_ms.clear();
+    if (wall_ms) wall_ms->clear();
     for (int f = 0; f < frames; ++f) {
+        const auto t0 = std::chrono::steady_clock::now();
         Status st = sim.step(1);
         if (!st.ok()) return st;
         frame_ms.push_back(sim.solver().stage_times().total_ms);
@@ -19,6 +23,8 @@ Status run_frames(Simulation& sim, int frames, std::vector<double>& frame_ms, co
             if (!st.ok()) return st;
         }
         if (hooks.progress) hooks.progress(f + 1);
+        if (wall_ms)
+            wall_ms->push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
         if (hooks.stop && hooks.stop()) break;
     }
     return Status::success();
@@ -31,6 +37,12 @@ double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double mean(const std::vector<double>& v) {
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
 }
 
 // Particles inside a collider (closer than no distance at all; the thickness not counted).
@@ -117,11 +129,13 @@ void add_contact_report(nlohmann::json& r, const Simulation& sim) {
     r["inside_colliders"] = inside_colliders(sim.params().colliders, x);
 }
 
-nlohmann::json run_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note,
-                          const SceneDesc& scene, long long frames_requested, bool interrupted) {
+nlohmann::json run_report(const Simulation& sim, const std::vector<double>& frame_ms,
+                          const std::vector<double>& wall_ms, const std::string& note, const SceneDesc& scene,
+                          long long frames_requested, bool interrupted) {
     SceneDesc ran = scene;
     ran.solve.backend = sim.solver().info().name;
     nlohmann::json r = make_report(sim, frame_ms, note);
+    r["wall_ms_per_frame"] = mean(wall_ms);
     add_contact_report(r, sim);
     r["frames_requested"] = frames_requested;
     r["interrupted"] = interrupted;
