@@ -14,6 +14,7 @@ add_library(drape_solver STATIC
   src/common/host_cloth.cpp
   src/common/host_contacts.cpp
   src/common/stage_plan.cpp
+  src/air.cpp
   src/collision.cpp
   src/collider_mesh.cpp
   src/cpu/cpu_solver.cpp

@@ -85,6 +85,55 @@ void check_all_paths(const ClothModel& model, SolveMode mode) {
     expect_same(drive(model, mode, "omp", {}), ref, "omp automatic");
 }
 
+// The forces stage: the air (the wind changing frame to frame, lift on) and the drag's
+// attachment, on for 8 frames between frames without it.
+Run drive_forces(const ClothModel& model, SolveMode mode, std::unique_ptr<Solver> s, bool air) {
+    const PassPlan plan = make_plan(model, color_constraints(model), mode, kDefaultHybridFraction);
+    SimParams p;
+    p.air.on = air;
+    p.air.wind = Vec3{3.0f, 0.5f, 1.0f};
+    p.air.gust = 0.5f;
+    p.air.lift = 0.8f;
+    s->load(model, plan, p);
+    FrameInputs in;
+    for (int f = 0; f < 20; ++f) {
+        in.wind = wind_at(p.air, f / 60.0);
+        if (f == 6) {
+            in.attached = 5;
+            in.target = s->get_state().x[5] + Vec3{0.2f, 0.3f, 0.0f};
+        }
+        if (f == 14) in.attached = -1;
+        s->set_inputs(in);
+        s->step(1);
+    }
+    Run r{s->get_state(), {}};
+    s->get_normals(r.normals);
+    return r;
+}
+
+Run drive_forces(const ClothModel& model, SolveMode mode, const std::string& backend, const SolverOptions& options) {
+    auto solver = create_solver(backend, options);
+    EXPECT_TRUE(solver.ok()) << solver.error();
+    return drive_forces(model, mode, solver.take(), true);
+}
+
+TEST(CpuBackends, AirAndDragSameBits) {
+    const ClothModel model = test::grid(37, 23, 2.05f);
+    for (SolveMode mode : {SolveMode::Hybrid, SolveMode::Jacobi, SolveMode::Coloring}) {
+        SCOPED_TRACE(to_string(mode));
+        const Run ref = drive_forces(model, mode, make_reference_solver(), true);
+        const Run still = drive_forces(model, mode, make_reference_solver(), false);
+        EXPECT_FALSE(same_bits(ref.state.x, still.state.x));  // the air moved it
+        for (int64_t t : cpu::simd_targets_here()) {
+            cpu::force_simd_target(t);
+            expect_same(drive_forces(model, mode, "serial", {}), ref, "serial kernels, " + cpu::simd_target());
+        }
+        cpu::force_simd_target(0);
+        for (int n : {1, 2, 3}) expect_same(drive_forces(model, mode, "omp", threads(n)), ref, "omp " + std::to_string(n));
+        expect_same(drive_forces(model, mode, "omp", {}), ref, "omp automatic");
+    }
+}
+
 TEST(CpuBackends, GridEveryModeEveryPathSameBits) {
     // 37 x 23 cells: row lengths and pass sizes that fill no vector evenly.
     const ClothModel model = test::grid(37, 23, 2.05f);  // reaches the sphere within the run

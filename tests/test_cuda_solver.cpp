@@ -179,3 +179,42 @@ TEST(CudaSolver, LargerClothsMatchSerial) {
 }  // namespace
 }  // namespace cuda_test
 }  // namespace drape
+
+namespace drape {
+namespace cuda_test {
+namespace {
+
+// The forces stage on the GPU: gusty wind with lift and a drag held for 20 frames then let go,
+// every variant (the attachment's coming and going recaptures the graph), against serial.
+TEST(CudaSolver, AirAndDragMatchSerial) {
+    DRAPE_REQUIRE_CUDA();
+    for (const char* variant : {"launch", "graph", "graph-pdl"}) {
+        SCOPED_TRACE(variant);
+        select_variant(variant);
+        const ClothModel model = contact_scene(24);
+        SimParams p;
+        p.air.on = true;
+        p.air.wind = Vec3{4.0f, 0.0f, 1.0f};
+        p.air.gust = 0.6f;
+        SolverOptions o = options();
+        auto gpu = Simulation::create(model, p, "cuda", SolveMode::Hybrid, o);
+        auto cpu = Simulation::create(model, p, "serial", SolveMode::Hybrid);
+        ASSERT_TRUE(gpu.ok() && cpu.ok());
+        for (Simulation* s : {gpu.value().get(), cpu.value().get()}) {
+            ASSERT_TRUE(s->step(10).ok());
+            ASSERT_TRUE(s->grab_particle(7));
+            s->drag_to(s->positions()[7] + Vec3{0.1f, 0.4f, 0.0f});
+            ASSERT_TRUE(s->step(20).ok());
+            s->release();
+            ASSERT_TRUE(s->step(10).ok());
+        }
+#if !defined(DRAPE_CUDA_FMAD)
+        EXPECT_EQ(state_hash(gpu.value()->positions()), state_hash(cpu.value()->positions()));
+#endif
+        EXPECT_LT(max_abs_diff(gpu.value()->positions(), cpu.value()->positions()), 1e-3);
+    }
+}
+
+}  // namespace
+}  // namespace cuda_test
+}  // namespace drape

@@ -12,7 +12,7 @@ namespace {
 Ray down_at(float x, float z) { return Ray{Vec3{x, 5.0f, z}, Vec3{0.0f, -1.0f, 0.0f}}; }
 
 // Grabs the middle of a 10x10 grid (0.1 m, at y = 2.2), drags along `ray`, steps 10 frames
-// and returns where the drag put the held particle. The rest of the cloth must stay finite, except in
+// and returns the drag's (bounded) target. The rest of the cloth must stay finite, except in
 // Jacobi: a jump of metres on a 0.1 m cloth still diverges there (the mode's stability under
 // large drags is its own piece of work); the held particle is bounded in every mode.
 Vec3 drag_and_step(const char* backend, SolveMode mode, const Ray& ray, const SimParams& p = SimParams{}) {
@@ -20,16 +20,16 @@ Vec3 drag_and_step(const char* backend, SolveMode mode, const Ray& ray, const Si
     EXPECT_TRUE(s->grab(down_at(0.0f, 0.0f)));
     const int held = s->grabbed();
     s->drag(ray);
-    const Vec3 target = s->positions()[held];
+    const Vec3 target = s->drag_target();
     const Status st = s->step(10);
     if (mode != SolveMode::Jacobi) {
         EXPECT_TRUE(st.ok()) << st.error << " (" << backend << ", " << to_string(mode) << ")";
         for (const Vec3& x : s->positions())
             EXPECT_TRUE(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z));
     }
-    if (st.ok()) {  // held there
-        const Vec3 now = s->positions()[held];
-        EXPECT_TRUE(now.x == target.x && now.y == target.y && now.z == target.z);
+    if (st.ok()) {  // pulled toward the target (a compliant attachment: not onto it at once)
+        const Vec3 start = s->model().positions[held], now = s->positions()[held];
+        EXPECT_LT(length(now - target), length(start - target) + 1e-6f);
     }
     return target;
 }

@@ -21,7 +21,7 @@ TEST(Interaction, PickFindsTheNearestVertexUnderTheRay) {
     EXPECT_LT(pick(m.triangles, m.positions, Ray{Vec3{0, 5, 0}, Vec3{0, 1, 0}}).particle, 0);  // away
 }
 
-TEST(Interaction, DragHoldsTheParticleAtTheRayDepthAndReleaseRestoresMass) {
+TEST(Interaction, DragPullsTheParticleToTheRayDepthAndReleaseLetsItFall) {
     for (const char* backend : {"serial", "omp"}) {
         SimParams p;
         p.sphere = false;
@@ -29,19 +29,20 @@ TEST(Interaction, DragHoldsTheParticleAtTheRayDepthAndReleaseRestoresMass) {
         ASSERT_TRUE(s->grab(down_at(0.0f, 0.0f)));
         const int i = s->grabbed();
         ASSERT_GE(i, 0);
-        // Move the ray sideways: the particle follows at the same depth (y = 2.2).
+        // Move the ray sideways: the target is at the same depth (y = 2.2), and the particle,
+        // pulled by the attachment with the cloth hanging from it, comes within 2 cm of it.
         s->drag(down_at(0.3f, 0.1f));
-        ASSERT_TRUE(s->step(20).ok());
-        Vec3 held = s->positions()[i];
-        EXPECT_FLOAT_EQ(held.x, 0.3f);
-        EXPECT_FLOAT_EQ(held.y, 2.2f);
-        EXPECT_FLOAT_EQ(held.z, 0.1f);
-        EXPECT_EQ(s->solver().get_state().inv_mass[i], 0.0f);
+        EXPECT_FLOAT_EQ(s->drag_target().x, 0.3f);
+        EXPECT_FLOAT_EQ(s->drag_target().y, 2.2f);
+        EXPECT_FLOAT_EQ(s->drag_target().z, 0.1f);
+        ASSERT_TRUE(s->step(60).ok());
+        EXPECT_LT(length(s->positions()[i] - s->drag_target()), 0.02f) << backend;
+        EXPECT_EQ(s->solver().get_state().inv_mass[i], 1.0f);  // it keeps its mass
         s->release();
         EXPECT_EQ(s->grabbed(), -1);
-        EXPECT_EQ(s->solver().get_state().inv_mass[i], 1.0f);
+        const float y = s->positions()[i].y;
         ASSERT_TRUE(s->step(10).ok());
-        EXPECT_LT(s->positions()[i].y, 2.2f - 0.01f);  // falls again
+        EXPECT_LT(s->positions()[i].y, y - 0.01f);  // falls again
     }
 }
 
@@ -109,7 +110,8 @@ TEST(Interaction, BackendSwitchCarriesPinsDragAndNormals) {
     ASSERT_TRUE(s->set_backend("omp").ok());
     const ParticleState st = s->solver().get_state();
     EXPECT_EQ(st.inv_mass[3], 0.0f);
-    EXPECT_EQ(st.inv_mass[held], 0.0f);
+    EXPECT_EQ(st.inv_mass[held], 1.0f);  // held by the attachment, which the new backend has too
+    EXPECT_EQ(s->grabbed(), held);
     std::vector<Vec3> n;
     s->solver().get_normals(n);
     ASSERT_EQ(n.size(), st.x.size());

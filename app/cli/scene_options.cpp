@@ -146,6 +146,7 @@ Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
     add("--hybrid-fraction", [v = to_float(o.hybrid_fraction)](SceneDesc& s) { s.solve.hybrid_fraction = v; });
     add("--no-sphere", [v = o.no_sphere](SceneDesc& s) { s.params.sphere = !v; });
     add_contact_settings(o, out);
+    add_air_settings(o, out);
     // Not in scene files: always the command line's.
     out.push_back({"--threads", [v = o.threads](SceneDesc& s) { s.solve.options.threads = v; }});
     const Result<CudaVariant> variant = parse_cuda_variant(o.cuda_variant);  // checked by check_options
@@ -243,6 +244,7 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
         ->capture_default_str();
     cmd->add_option("--copy-turn", o.copy_turn, "degrees about the vertical from one copy to the next")
         ->capture_default_str();
+    add_air_options(cmd, o);
 }
 
 Result<GridSpec> parse_grid(const std::string& text, int default_n) {
@@ -267,6 +269,7 @@ Result<SceneDesc> scene_from_options(const SceneOptions& o, int default_grid, st
     using R = Result<SceneDesc>;
     std::string err = check_options(o);
     if (err.empty()) err = check_contact_options(o);
+    if (err.empty()) err = check_air_options(o);
     if (!err.empty()) return R::failure(err);
     Result<std::vector<SceneSetting>> settings = option_settings(o);
     if (!settings) return R::failure(settings.error());

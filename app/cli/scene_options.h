@@ -53,6 +53,15 @@ struct SceneOptions {
     int copies = CopySpec().count;                    ///< cloths in the scene
     std::vector<float> copy_offset = {CopySpec().offset.x, CopySpec().offset.y, CopySpec().offset.z};  ///< m
     double copy_turn = CopySpec().turn_deg;           ///< degrees about the vertical per copy
+    // The air (air_options.cpp): any of these given turns it on.
+    std::vector<float> wind = {0.0f, 0.0f, 0.0f};     ///< --wind: mean air velocity X,Y,Z (m/s)
+    double gust = AirParams().gust;                   ///< --gust: strength in [0, 1]
+    double gust_period = AirParams().gust_period;     ///< --gust-period (s)
+    int gust_seed = AirParams().seed;                 ///< --gust-seed
+    double air_drag = AirParams().drag;               ///< --air-drag: C_d
+    double air_lift = AirParams().lift;               ///< --air-lift: C_l
+    double cloth_density = AirParams().cloth_density;  ///< --cloth-density (kg/m^2)
+    bool air = false;                                 ///< --air: on without other air options
 
     /// The command the options were added to (add_scene_options): it says which were given.
     const CLI::App* command = nullptr;
@@ -70,6 +79,13 @@ std::string check_mode_option(const std::string& name);
 
 /// Adds the shared options to a (sub)command.
 void add_scene_options(CLI::App* cmd, SceneOptions& opts);
+
+/// Adds the air options (--air, --wind, --gust, ...) to a (sub)command (air_options.cpp).
+void add_air_options(CLI::App* cmd, SceneOptions& opts);
+/// "" or the one line for a badly shaped air option (--wind wants 3 numbers).
+std::string check_air_options(const SceneOptions& opts);
+/// The given air options as settings: each turns the air on and sets its value.
+void add_air_settings(const SceneOptions& opts, std::vector<SceneSetting>& out);
 
 /// Parses "N" or "NXxNY"; fails with a message for junk, sizes < 1 or above the particle limit.
 Result<GridSpec> parse_grid(const std::string& text, int default_n);

@@ -16,6 +16,7 @@ const char* to_string(Stage s) {
         case Stage::Velocity: return "velocity";
         case Stage::Normals: return "normals";
         case Stage::Collision: return "collision";
+        case Stage::Forces: return "forces";
         case Stage::Count: break;
     }
     return "unknown";

@@ -49,6 +49,22 @@ std::string validate_params(const SimParams& p) {
         const std::string e = validate_collider(p.colliders[k]);
         if (!e.empty()) return "collider " + std::to_string(k + 1) + ": " + e;
     }
+    if (!fin(p.drag_compliance) || p.drag_compliance < 0.0f) return "the drag compliance must be finite and >= 0";
+    return validate_air(p.air);
+}
+
+std::string validate_air(const AirParams& a) {
+    if (!fin3(a.wind) || !(length(a.wind) <= kMaxWindSpeed))
+        return "the wind must be finite and at most " + num(kMaxWindSpeed) + " m/s";
+    if (a.seed < 0) return "the gust seed must be >= 0";
+    if (!fin(a.gust) || a.gust < 0.0f || a.gust > 1.0f) return "the gust strength must be in [0, 1]";
+    if (!fin(a.gust_period) || !(a.gust_period > 0.0f) || a.gust_period > 1000.0f)
+        return "the gust period must be in (0, 1000] s";
+    if (!fin(a.drag) || a.drag < 0.0f || a.drag > 10.0f) return "the air drag coefficient must be in [0, 10]";
+    if (!fin(a.lift) || a.lift < 0.0f || a.lift > 10.0f) return "the air lift coefficient must be in [0, 10]";
+    if (!fin(a.density) || a.density < 0.0f || a.density > 1000.0f) return "the air density must be in [0, 1000] kg/m^3";
+    if (!fin(a.cloth_density) || !(a.cloth_density >= 1e-3f) || a.cloth_density > 100.0f)
+        return "the cloth density must be in [0.001, 100] kg/m^2";
     return "";
 }
 

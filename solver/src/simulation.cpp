@@ -92,7 +92,11 @@ SimResult Simulation::setup(ClothModel model, const SimParams& params, std::uniq
 
 Status Simulation::step(int frames) {
     for (int f = 0; f < frames; ++f) {
-        if (grabbed_ >= 0) solver_->set_particle(grabbed_, grab_target_, 0.0f);
+        if (grabbed_ >= 0 && held_pinned_) solver_->set_particle(grabbed_, grab_target_, 0.0f);
+        if (params_.air.on) {  // the gusts move on with the frame
+            inputs_.wind = wind_at(params_.air, static_cast<double>(frame_) * params_.frame_dt);
+            solver_->set_inputs(inputs_);
+        }
         solver_->save_checkpoint();
         solver_->step(1);
         if (!solver_->finite()) {
@@ -108,9 +112,10 @@ Status Simulation::step(int frames) {
 }
 
 void Simulation::reset() {
-    solver_->load(model_, plan_, params_);
+    solver_->load(model_, plan_, params_);  // clears the solver's inputs
     inv_mass_ = model_.inv_mass;
     grabbed_ = -1;
+    inputs_ = FrameInputs{};
     frame_ = 0;
 }
 
@@ -126,6 +131,8 @@ Status Simulation::restore(const ParticleState& state, long long frame) {
         return Status::failure("the state has " + std::to_string(state.x.size()) + " particles, the cloth " +
                                std::to_string(n));
     grabbed_ = -1;
+    inputs_.attached = -1;
+    solver_->set_inputs(inputs_);
     solver_->set_state(state);
     inv_mass_ = state.inv_mass;
     frame_ = frame;
@@ -156,6 +163,7 @@ Status Simulation::set_backend(const std::string& backend, const SolverOptions& 
     try {
         s->load(model_, plan_, params_);
         s->set_state(state);
+        s->set_inputs(inputs_);
     } catch (const std::bad_alloc&) {  // the old solver stays in charge
         return Status::failure(out_of_memory_message(model_.num_particles(), model_.num_constraints()));
     } catch (const std::exception& e) {
@@ -202,21 +210,38 @@ bool Simulation::grab(const Ray& ray) {
     const std::vector<Vec3> x = positions();
     PickHit hit = pick(model_.triangles, x, ray);
     if (hit.particle < 0) return false;
-    grabbed_ = hit.particle;
+    hold(hit.particle, ray_point(ray, hit.t));
     grab_depth_ = hit.t * length(ray.dir);
-    grab_target_ = ray_point(ray, hit.t);
-    solver_->set_particle(grabbed_, grab_target_, 0.0f);
     return true;
 }
 
 bool Simulation::grab_particle(int particle) {
     release();
     if (particle < 0 || particle >= model_.num_particles()) return false;
-    grabbed_ = particle;
-    grab_target_ = positions()[particle];
+    hold(particle, positions()[particle]);
     grab_depth_ = 0.0f;  // no ray: drag() then holds it at the ray's origin
-    solver_->set_particle(grabbed_, grab_target_, 0.0f);
     return true;
+}
+
+// A free particle is attached to the target (the solver's drag stage, a compliant XPBD
+// attachment: it keeps its mass and its velocity). A pinned one has no mass to pull: it is
+// moved with the target, as a pin is placed, and stays pinned where it is let go.
+void Simulation::hold(int particle, Vec3 target) {
+    grabbed_ = particle;
+    grab_target_ = target;
+    held_mass_ = inv_mass_[particle];
+    held_pinned_ = held_mass_ == 0.0f;
+    apply_hold();
+}
+
+void Simulation::apply_hold() {
+    if (held_pinned_) {
+        solver_->set_particle(grabbed_, grab_target_, 0.0f);
+        return;
+    }
+    inputs_.attached = grabbed_;
+    inputs_.target = grab_target_;
+    solver_->set_inputs(inputs_);
 }
 
 void Simulation::drag(const Ray& ray) {
@@ -248,14 +273,21 @@ void Simulation::drag_to(Vec3 x) {
     }
     if (params_.ground) x.y = std::fmax(x.y, params_.thickness);
     grab_target_ = x;
-    solver_->set_particle(grabbed_, grab_target_, 0.0f);
+    apply_hold();
 }
 
+// Letting go removes the attachment and nothing else: the particle keeps its velocity, so the
+// cloth goes on with the momentum the drag gave it and no more. A particle held as a pin, or
+// pinned or unpinned while held, gets its mass now (and stays where it is).
 void Simulation::release() {
     if (grabbed_ < 0) return;
     const int i = grabbed_;
     grabbed_ = -1;
-    solver_->set_particle(i, positions()[i], inv_mass_[i]);
+    if (inputs_.attached >= 0) {
+        inputs_.attached = -1;
+        solver_->set_inputs(inputs_);
+    }
+    if (held_pinned_ || held_mass_ != inv_mass_[i]) solver_->set_particle(i, positions()[i], inv_mass_[i]);
 }
 
 }  // namespace drape

@@ -24,6 +24,11 @@ public:
             for (int s = 0; s < cloth_.params.substeps; ++s) {
                 integrate();
                 clock.mark(times_, Stage::Integrate);
+                if (cloth_.params.air.on) air();
+                const int held = cloth_.inputs.attached;
+                if (held >= 0)
+                    cloth_.x[held] = attachment_position(cloth_.consts, cloth_.x[held], cloth_.w[held], cloth_.inputs.target);
+                clock.mark(times_, Stage::Forces);
                 for (const Pass& pass : cloth_.plan.passes) {
                     if (pass.independent) solve_independent(pass);
                     else solve_jacobi(pass);
@@ -47,6 +52,19 @@ private:
     void integrate() {
         for (int i = 0; i < cloth_.n(); ++i)
             integrate_particle(cloth_.consts, cloth_.w[i], cloth_.x[i], cloth_.v[i], cloth_.prev[i]);
+    }
+
+    // Every triangle's vertex force from the predicted positions and velocities, scattered to
+    // its vertices in triangle order (the order the backends gather in); free particles move.
+    void air() {
+        sums_.assign(cloth_.n(), Vec3{});
+        for (const Triangle& t : cloth_.triangles) {
+            const Vec3 f = air_vertex_force(cloth_.air, cloth_.x[t.v[0]], cloth_.x[t.v[1]], cloth_.x[t.v[2]],
+                                            cloth_.v[t.v[0]], cloth_.v[t.v[1]], cloth_.v[t.v[2]], cloth_.inputs.wind);
+            for (int k = 0; k < 3; ++k) sums_[t.v[k]] += f;
+        }
+        for (int i = 0; i < cloth_.n(); ++i)
+            if (cloth_.w[i] != 0.0f) cloth_.x[i] += air_move(cloth_.air, cloth_.w[i], sums_[i]);
     }
 
     void solve_independent(const Pass& pass) {
@@ -94,6 +112,7 @@ private:
     std::vector<JacobiTerm> terms_;  // per-constraint Jacobi terms
     std::vector<JacobiGram> grams_;  // per-particle Jacobi direction sums
     std::vector<Vec3> d_;            // per-particle Jacobi moves
+    std::vector<Vec3> sums_;         // per-particle air forces
 };
 
 }  // namespace

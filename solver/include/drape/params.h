@@ -7,8 +7,25 @@
 #include "drape/collision.h"
 #include "drape/math.h"
 #include "drape/model.h"
+#include "drape/tunables.h"
 
 namespace drape {
+
+/// Air: wind and the aerodynamic force on every triangle (docs/DESIGN.md, "Wind and air"):
+/// drag -k_d A |u.n| u and lift -k_l A (u.n) (|u| n - (u.n / |u|) u), u the triangle's
+/// velocity relative to the air, n its unit normal, A its area, k = 1/2 rho_air C. Off: no
+/// stage, the bits of a run without air.
+struct AirParams {
+    bool on = false;                    ///< apply the air stage (a wind, or still air's drag)
+    Vec3 wind{0.0f, 0.0f, 0.0f};        ///< mean air velocity (m/s)
+    float gust = 0.0f;                  ///< gust strength: the wind's speed varies by +-gust of it, 0..1
+    float gust_period = kGustPeriod;    ///< gust time scale (s)
+    int seed = 1;                       ///< gust noise seed, >= 0 (same seed, same gusts)
+    float drag = kAirDragCoefficient;   ///< drag coefficient C_d of a flat plate face-on
+    float lift = kAirLiftCoefficient;   ///< lift coefficient C_l (peak at 45 degrees)
+    float density = kAirDensity;        ///< air density (kg/m^3)
+    float cloth_density = kClothDensity;  ///< the cloth's mass per area (kg/m^2), for the air's acceleration
+};
 
 /// Everything a substep needs besides the model. Defaults are the seed's scene.
 struct SimParams {
@@ -32,11 +49,22 @@ struct SimParams {
     float collision_radius = 0.0f;     ///< particle radius (m); 0 = half the cloth's mean edge length
     std::vector<Collider> colliders;   ///< spheres, boxes, capsules, meshes; thickness and friction above
 
+    AirParams air;                     ///< wind and aerodynamic drag and lift (off by default)
+    /// XPBD compliance of the mouse drag's attachment (m/N, per unit inverse mass): a
+    /// zero-length distance constraint from the held particle to the target.
+    float drag_compliance = kDragCompliance;
+
     /// Substep length (s).
     float sdt() const { return frame_dt / static_cast<float>(substeps); }
 };
 
 /// Returns an error message for unusable parameters (NaN, negative, zero substeps...), or "".
 std::string validate_params(const SimParams& p);
+/// The air's velocity at time `t` (s since the start): the mean wind, its speed scaled by
+/// 1 + gust * g(t), g a smooth value noise in [-1, 1] over the gust period, seeded. The same
+/// inputs give the same bits on every machine (integer hashing, double arithmetic).
+Vec3 wind_at(const AirParams& a, double t);
+/// The AirParams part of validate_params.
+std::string validate_air(const AirParams& a);
 
 }  // namespace drape

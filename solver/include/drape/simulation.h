@@ -66,7 +66,9 @@ public:
     void set_pinned(const std::vector<int>& particles, bool pinned);
     /// Current inverse masses, pins included (0 = pinned), the drag not.
     const std::vector<float>& inv_masses() const { return inv_mass_; }
-    /// Picks the particle under the ray and holds it at the hit depth. False on a miss.
+    /// Picks the particle under the ray and holds it at the hit depth. False on a miss. A free
+    /// particle is held by a compliant attachment to the target (SimParams::drag_compliance;
+    /// it keeps its mass), a pinned one is moved with the target (and stays pinned).
     bool grab(const Ray& ray);
     /// Moves the held particle to the ray's point at the grab depth.
     void drag(const Ray& ray);
@@ -77,10 +79,13 @@ public:
     /// scene's box grown by its size, outside the sphere and above the ground). A NaN target
     /// is ignored.
     void drag_to(Vec3 target);
-    /// Releases the held particle, restoring its mass.
+    /// Releases the held particle: the attachment goes, its velocity stays (a particle held as a
+    /// pin is pinned where it is).
     void release();
     /// Held particle or -1.
     int grabbed() const { return grabbed_; }
+    /// Where the held particle is pulled to (bounded as drag_to() says); meaningless when none is held.
+    Vec3 drag_target() const { return grab_target_; }
 
     /// The model (initial state and topology).
     const ClothModel& model() const { return model_; }
@@ -108,6 +113,8 @@ private:
                                                      std::unique_ptr<Solver> solver, const std::string& backend,
                                                      SolveMode mode, float hybrid_fraction);
     void rebuild_plan();
+    void hold(int particle, Vec3 target);
+    void apply_hold();
 
     ClothModel model_;
     SimParams params_;
@@ -122,6 +129,9 @@ private:
     int grabbed_ = -1;
     float grab_depth_ = 0.0f;       // distance from the ray origin (m)
     Vec3 grab_target_;
+    bool held_pinned_ = false;      // the held particle is pinned: moved with the target
+    float held_mass_ = 0.0f;        // its inverse mass in the solver while held
+    FrameInputs inputs_;            // what the solver has: the wind and the attachment
 };
 
 }  // namespace drape

@@ -73,9 +73,10 @@ enum class Stage {
     Velocity = 3,      ///< v = (x - p) / dt
     Normals = 4,       ///< vertex normals, once per frame
     Collision = 5,     ///< self-collision and colliders, after the passes (before velocity)
-    Count = 6,
+    Forces = 6,        ///< the air and the drag's attachment, after integrate (when on)
+    Count = 7,
 };
-/// Name of a stage ("integrate", "colored", "jacobi", "velocity", "normals", "collision").
+/// Name of a stage ("integrate", "colored", "jacobi", "velocity", "normals", "collision", "forces").
 const char* to_string(Stage s);
 
 /// Milliseconds spent per stage over the last step() call (0 where a backend fuses stages:
@@ -91,6 +92,14 @@ struct ParticleState {
     std::vector<Vec3> x;         ///< positions
     std::vector<Vec3> v;         ///< velocities
     std::vector<float> inv_mass;  ///< current inverse masses (pins and drags included)
+};
+
+/// What drives the cloth from outside in the next step(), set between steps: the air's
+/// velocity (used where SimParams::air is on) and the mouse drag's attachment.
+struct FrameInputs {
+    Vec3 wind{0.0f, 0.0f, 0.0f};  ///< air velocity (m/s) over the whole step
+    int attached = -1;            ///< particle pulled toward `target` (SimParams::drag_compliance); -1 none
+    Vec3 target{0.0f, 0.0f, 0.0f};  ///< where the attachment pulls (m)
 };
 
 /// What the backend is and where it runs.
@@ -175,6 +184,9 @@ public:
     virtual void get_normals(std::vector<Vec3>& out) const = 0;
     /// Sets one particle's position and inverse mass now (pin, unpin, drag); velocity is zeroed.
     virtual void set_particle(int index, Vec3 position, float inv_mass) = 0;
+    /// Replaces the inputs of the next steps (kept until replaced; load() clears them). An
+    /// attached index out of range throws std::out_of_range.
+    virtual void set_inputs(const FrameInputs& inputs) = 0;
     /// False when any position or velocity is NaN or infinite.
     virtual bool finite() const = 0;
     /// Copies the particle state (positions, velocities, masses, normals) aside inside the

@@ -121,6 +121,36 @@ constexpr double kGovernorMargin = 0.05;
 /// changed: probing restarts at the shortest interval.
 constexpr double kGovernorSlowdown = 1.3;
 
+/// The mouse drag: compliance of the zero-length XPBD distance constraint between the held
+/// particle and the target (m/N for a particle of inverse mass 1). At the default 1/1800 s
+/// substep it moves a free particle 1/(1 + 1e-5 / dt^2) = 3 % of the way to the target per
+/// substep before the cloth's constraints pull back: a stiff but finite spring, so a hard pull
+/// stretches the cloth where it is held instead of teleporting one particle (the kinematic drag
+/// did: max stretch 1.3 in hybrid and 3.3 in Jacobi after a 2 m flick on a 60x60 cloth of 5 cm
+/// cells, and the cloth rose after release), and letting go removes only the spring. Measured
+/// on that flick (tests/test_drag.cpp): 1e-7 stretched 0.72 (hybrid) and 2.8 (Jacobi), 1e-6
+/// 0.49 and 2.1, 1e-5 0.42 and 0.71, 1e-4 0.12 and 0.30 but then the 3 m cloth can no longer be
+/// lifted by one particle (it rose 0.3 m less than the target).
+constexpr float kDragCompliance = 1e-5f;
+
+/// Air (AirParams) defaults. Density of air at sea level and 20 C (kg/m^3).
+constexpr float kAirDensity = 1.2f;
+/// Drag coefficient of a flat plate face-on to the flow: about 1.2 for a square plate
+/// (Hoerner, Fluid-Dynamic Drag, 1965); 1 keeps round numbers in the terminal-velocity test.
+constexpr float kAirDragCoefficient = 1.0f;
+/// Lift coefficient of the thin-plate model (peak lift at 45 degrees is half of it): cloth
+/// flags are modelled with lift of the order of the drag (FleX's demos use lift about 0.6
+/// of drag); 0.5 makes a flag wave without lifting it above its pole.
+constexpr float kAirLiftCoefficient = 0.5f;
+/// A cloth's mass per area (kg/m^2): cotton and flag nylon weigh 0.1-0.3; 0.2 gives a
+/// falling sheet a terminal speed of 1.8 m/s in still air, as a sheet of paper roughly has.
+constexpr float kClothDensity = 0.2f;
+/// Gust time scale (s): gusts of a breeze rise and fall over a second or two.
+constexpr float kGustPeriod = 1.5f;
+/// Largest wind speed accepted (m/s): a hurricane is 70; past it the explicit air force
+/// would move a light cloth by more than its cell in a substep.
+constexpr float kMaxWindSpeed = 100.0f;
+
 /// Ray picks ignore hits closer than this along the ray (m), e.g. the camera plane.
 constexpr float kPickMinDistance = 1e-4f;
 

@@ -24,6 +24,7 @@ struct SubstepConsts {
     int ground = 0;                           ///< ground collision on
     float ground_y = 0.0f;                    ///< thickness above y = 0
     float friction = 0.0f;                    ///< blend factor toward p
+    float drag_alpha = 0.0f;                  ///< the drag attachment's compliance / dt^2
 };
 
 /// Precomputes the substep constants.
@@ -41,6 +42,7 @@ inline SubstepConsts make_substep_consts(const SimParams& p) {
     c.ground = p.ground ? 1 : 0;
     c.ground_y = p.thickness;
     c.friction = p.friction;
+    c.drag_alpha = p.drag_compliance / (c.dt * c.dt);
     return c;
 }
 
@@ -108,6 +110,14 @@ DRAPE_HD Vec3 distance_correction(Vec3 xa, Vec3 xb, float wa, float wb, float re
     if (len < kMinConstraintLength || wsum == 0.0f) return Vec3{0.0f, 0.0f, 0.0f};
     float dlambda = -(len - rest) / wsum;
     return d * (dlambda / len);
+}
+
+/// The drag's attachment: a zero-length XPBD distance constraint from a particle (inverse
+/// mass w, the target immovable) to `target`, multiplier starting at 0. Returns the particle's
+/// new position: it moves w / (w + alpha) of the way (alpha = compliance / dt^2). A pinned
+/// particle (w = 0) stays.
+DRAPE_HD Vec3 attachment_position(const SubstepConsts& c, Vec3 x, float w, Vec3 target) {
+    return x + w * distance_correction(x, target, w, 0.0f, 0.0f, c.drag_alpha);
 }
 
 /// Face normal (area-weighted, unnormalised) of a triangle.

@@ -15,6 +15,9 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
     triangles = model.triangles;
     vertex_tris = vertex_triangles(model);
     face_n.assign(triangles.size(), Vec3{});
+    tri_force.assign(triangles.size(), Vec3{});
+    inputs = FrameInputs{};
+    rest_area = cloth_rest_area(model);
     compute_normals();
     ck_x_.clear();  // a checkpoint belongs to the cloth it was taken of
     set_plan(new_plan);
@@ -41,6 +44,7 @@ void HostCloth::set_params(const SimParams& new_params) {
     consts = make_substep_consts(params);
     contacts.set_params(params);
     fill_alpha();
+    air = make_air_consts(params.air, consts.dt, air_mass_unit(params.air, rest_area, n()));
 }
 
 void HostCloth::fill_alpha() {
@@ -95,6 +99,11 @@ void HostCloth::set_particle(int i, Vec3 pos, float inv_mass) {
     prev[i] = pos;
     v[i] = Vec3{};
     w[i] = inv_mass;
+}
+
+void HostCloth::set_inputs(const FrameInputs& in) {
+    if (in.attached < -1 || in.attached >= n()) throw std::out_of_range("set_inputs: attached index out of range");
+    inputs = in;
 }
 
 bool HostCloth::finite() const {

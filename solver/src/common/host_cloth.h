@@ -5,6 +5,7 @@
 #include <chrono>
 #include <vector>
 
+#include "common/air_math.h"
 #include "common/constraint_math.h"
 #include "common/host_contacts.h"
 #include "cpu/cpu_kernels.h"
@@ -29,6 +30,10 @@ struct HostCloth {
     SimParams params;           ///< current parameters
     SubstepConsts consts;       ///< derived from params
     HostContacts contacts;      ///< self-collision and colliders, after the passes
+    FrameInputs inputs;         ///< wind and drag of the next steps
+    double rest_area = 0.0;     ///< the model's rest area (m^2), for the air's mass unit
+    AirConsts air;              ///< derived from params.air and the substep
+    std::vector<Vec3> tri_force;  ///< scratch: per-triangle vertex air force
     // plan.constraints as structure of arrays (vector loads in cpu_kernels.h); alpha per
     // constraint from its type's compliance.
     std::vector<int32_t> con_a, con_b;  ///< particles
@@ -60,6 +65,8 @@ struct HostCloth {
     void set_state(const ParticleState& s);
     /// Sets one particle (velocity zeroed).
     void set_particle(int i, Vec3 pos, float inv_mass);
+    /// Replaces the inputs (an attached index out of range throws).
+    void set_inputs(const FrameInputs& in);
     /// No NaN or infinity in x or v.
     bool finite() const;
     /// Copies x, v, w and normals aside (reusing the storage).
@@ -97,6 +104,8 @@ public:
     void get_normals(std::vector<Vec3>& out) const override { out = cloth_.normals; }
     /// Sets one particle.
     void set_particle(int i, Vec3 pos, float w) override { cloth_.set_particle(i, pos, w); }
+    /// Replaces the wind and drag.
+    void set_inputs(const FrameInputs& in) override { cloth_.set_inputs(in); }
     /// No NaN or infinity.
     bool finite() const override { return cloth_.finite(); }
     /// Copies the state aside.

@@ -31,13 +31,26 @@ void add_passes(const std::vector<Pass>& passes, std::vector<StageOp>& out) {
 
 }  // namespace
 
-StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& params, bool contacts) {
+StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& params, bool contacts,
+                          bool attached) {
     StagePlan s;
     s.substeps = params.substeps;
-    // A substep: predict (finishing the previous substep), solve, resolve contacts.
+    // A substep: predict (finishing the previous substep), the outside forces on the
+    // prediction (the air, explicit in the velocity integrate left; the drag's attachment),
+    // solve (the cloth's constraints have the last word), resolve contacts.
     StageOp integrate = stage(StageKind::Integrate, Stage::Integrate);
     integrate.fold_velocity = true;
     s.substep.push_back(integrate);
+    if (params.air.on) {
+        StageOp air = stage(StageKind::Air, Stage::Forces);
+        air.barrier = true;  // its triangle loop ends in its own barrier, the particles' here
+        s.substep.push_back(air);
+    }
+    if (attached) {
+        StageOp attach = stage(StageKind::Attach, Stage::Forces);
+        attach.alone = true;  // one particle
+        s.substep.push_back(attach);
+    }
     add_passes(passes, s.substep);
     if (contacts) s.substep.push_back(stage(StageKind::Contacts, Stage::Collision));
     // The frame's end: finish its last substep, then the normals of the positions it leaves.

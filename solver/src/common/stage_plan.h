@@ -23,6 +23,11 @@ enum class StageKind {
     Integrate,
     /// An independent pass of the plan: every constraint moves its two particles.
     Colored,
+    /// The air (SimParams::air): every triangle's vertex force from its velocity relative to the
+    /// wind (common/air_math.h), then every particle gathers its triangles' and moves.
+    Air,
+    /// The drag: the attached particle moves toward its target (attachment_position).
+    Attach,
     /// A dependent pass of the plan: terms, rates, then every particle gathers its moves.
     Jacobi,
     /// Self-collision and the colliders (common/host_contacts.h, cuda/cuda_self_collision.h).
@@ -59,9 +64,11 @@ struct StagePlan {
     std::vector<StageOp> frame;    ///< in order, after the frame's last substep
 };
 
-/// The stages for the plan's `passes` and `params` (substeps); `contacts`: the contact stage
-/// does something (self-collision on or colliders present).
-StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& params, bool contacts);
+/// The stages for the plan's `passes` and `params` (substeps, the air); `contacts`: the contact
+/// stage does something (self-collision on or colliders present); `attached`: a particle is
+/// attached to a drag target (FrameInputs).
+StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& params, bool contacts,
+                          bool attached = false);
 
 /// True when `op` at substep `s` of a frame finishes the previous substep first.
 inline bool folds(const StageOp& op, int s) { return op.fold_velocity && s > 0; }

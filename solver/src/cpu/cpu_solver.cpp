@@ -78,6 +78,11 @@ public:
         HostSolver::set_params(s);
         restage();
     }
+    void set_inputs(const FrameInputs& in) override {
+        const bool was = cloth_.inputs.attached >= 0;
+        HostSolver::set_inputs(in);
+        if (was != (in.attached >= 0)) restage();  // the attachment's stage comes or goes
+    }
     void step(int frames) override;
 
 private:
@@ -87,6 +92,8 @@ private:
     void execute(const StageOp& op, const Team& team, const When& when, StageClock& clock);
     void dispatch(const StageOp& op, const Team& team, const When& when);
     void jacobi(const StageOp& op, const Team& team);
+    void air(const Team& team);
+    void attach();
     void finish(const Team& team, const When& when);
     void normals();
 
@@ -113,7 +120,8 @@ void CpuSolver::replan() {
 
 // New stages: the work per frame changed, so the governor's times are stale.
 void CpuSolver::restage() {
-    stages_ = make_stage_plan(cloth_.plan.passes, cloth_.params, cloth_.contacts.active());
+    stages_ = make_stage_plan(cloth_.plan.passes, cloth_.params, cloth_.contacts.active(),
+                              cloth_.inputs.attached >= 0);
     governor_.reset();
 }
 
@@ -194,6 +202,12 @@ void CpuSolver::dispatch(const StageOp& op, const Team& team, const When& when) 
             cpu::solve_colored(cloth_.constraints(), p.xw, r.begin, r.end);
             return;
         }
+        case StageKind::Air:
+            air(team);
+            return;
+        case StageKind::Attach:
+            attach();
+            return;
         case StageKind::Jacobi:
             jacobi(op, team);
             return;
@@ -223,6 +237,39 @@ void CpuSolver::jacobi(const StageOp& op, const Team& team) {
     cpu::jacobi_strips(cloth_.consts, rows, scratch, p.xw, cloth_.rate.data(), blocks.begin, blocks.end);
 #pragma omp barrier
     cpu::jacobi_sweep(cloth_.consts, rows, scratch, cloth_.rate.data(), p.w, p.xw, blocks.begin, blocks.end);
+}
+
+// The air: every triangle's vertex force (work-shared, ending in the loop's barrier), then the
+// thread's particles gather theirs in ascending triangle order. Pinned particles stay.
+void CpuSolver::air(const Team& team) {
+    const cpu::ParticleArrays p = cloth_.particles();
+    const Triangle* tris = cloth_.triangles.data();
+    Vec3* force = cloth_.tri_force.data();
+    const AirConsts& c = cloth_.air;
+    const Vec3 wind = cloth_.inputs.wind;
+    const int num_tris = static_cast<int>(cloth_.triangles.size());
+#pragma omp for schedule(static)
+    for (int t = 0; t < num_tris; ++t) {
+        const int a = tris[t].v[0], b = tris[t].v[1], d = tris[t].v[2];
+        force[t] = air_vertex_force(c, cpu::get3(p.xw, a), cpu::get3(p.xw, b), cpu::get3(p.xw, d),
+                                    cpu::get3(p.v4, a), cpu::get3(p.v4, b), cpu::get3(p.v4, d), wind);
+    }
+    const int32_t* off = cloth_.vertex_tris.offsets.data();
+    const int32_t* ent = cloth_.vertex_tris.entries.data();
+    for (int i = team.mine.begin; i < team.mine.end; ++i) {
+        const float w = p.w[i];
+        if (w == 0.0f) continue;
+        Vec3 sum{};
+        for (int e = off[i]; e < off[i + 1]; ++e) sum += force[ent[e]];
+        cpu::set3(p.xw, i, cpu::get3(p.xw, i) + air_move(c, w, sum));
+    }
+}
+
+// The drag: the attached particle toward its target (one particle: run alone).
+void CpuSolver::attach() {
+    const int i = cloth_.inputs.attached;
+    float* xw = cloth_.xw.data();
+    cpu::set3(xw, i, attachment_position(cloth_.consts, cpu::get3(xw, i), xw[4 * i + 3], cloth_.inputs.target));
 }
 
 // The frame's end on the thread's particles: the last substep's velocity, positions copied

@@ -94,6 +94,26 @@ __global__ void __launch_bounds__(kBlock) k_jacobi_gather(DeviceView d, const in
     if (i < d.num_particles) jacobi_gather_item(d, offsets, entries, i);
 }
 
+__global__ void __launch_bounds__(kBlock) k_air_triangles(DeviceView d, AirConsts c) {
+    pdl_launch_dependents();
+    pdl_wait();
+    int t = blockIdx.x * blockDim.x + threadIdx.x;
+    if (t < d.num_triangles) air_triangle_item(d, c, t);
+}
+
+__global__ void __launch_bounds__(kBlock) k_air_particles(DeviceView d, AirConsts c) {
+    pdl_launch_dependents();
+    pdl_wait();
+    int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < d.num_particles) air_particle_item(d, c, i);
+}
+
+__global__ void __launch_bounds__(kBlock) k_attach(DeviceView d, SubstepConsts c, int i) {
+    pdl_launch_dependents();
+    pdl_wait();
+    if (blockIdx.x == 0 && threadIdx.x == 0) attach_item(d, c, i);
+}
+
 __global__ void __launch_bounds__(kBlock) k_normals(DeviceView d) {
     pdl_launch_dependents();
     pdl_wait();
@@ -149,6 +169,18 @@ void launch_jacobi(const DeviceView& d, const SubstepConsts& c, int begin, int e
     launch(k_jacobi_rate, blocks_for(d.num_particles), pdl, stream, "k_jacobi_rate", d, c, offsets, entries);
     launch(k_jacobi_fraction, blocks_for(end - begin), pdl, stream, "k_jacobi_fraction", d, begin, end);
     launch(k_jacobi_gather, blocks_for(d.num_particles), pdl, stream, "k_jacobi_gather", d, offsets, entries);
+}
+
+void launch_air(const DeviceView& d, const AirConsts& c, cudaStream_t stream, bool pdl) {
+    if (d.num_particles == 0) return;
+    if (d.num_triangles > 0)
+        launch(k_air_triangles, blocks_for(d.num_triangles), pdl, stream, "k_air_triangles", d, c);
+    launch(k_air_particles, blocks_for(d.num_particles), pdl, stream, "k_air_particles", d, c);
+}
+
+void launch_attach(const DeviceView& d, const SubstepConsts& c, int i, cudaStream_t stream, bool pdl) {
+    if (i < 0 || i >= d.num_particles) return;
+    launch(k_attach, 1, pdl, stream, "k_attach", d, c, i);
 }
 
 void launch_normals(const DeviceView& d, cudaStream_t stream, bool pdl) {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 
+#include "common/air_math.h"
 #include "common/constraint_math.h"
 #include "drape/model.h"
 
@@ -26,8 +27,11 @@ struct DeviceView {
     const Triangle* tris = nullptr;            ///< triangles
     const int32_t* vt_offsets = nullptr;       ///< vertex -> triangles CSR offsets
     const int32_t* vt_entries = nullptr;       ///< vertex -> triangles CSR entries (ascending)
+    Vec3* tri_force = nullptr;          ///< air: per-triangle vertex force (scratch)
+    const float4* inputs = nullptr;     ///< FrameInputs: [0] the wind, [1] the drag target (xyz)
     int num_particles = 0;    ///< particles
     int num_constraints = 0;  ///< constraints
+    int num_triangles = 0;    ///< triangles
 };
 
 /// Threads per block of the per-stage kernels.
@@ -47,6 +51,11 @@ void launch_independent(const DeviceView& d, const SubstepConsts& c, int begin, 
 /// term scaled by its fraction, then a per-particle gather over the CSR.
 void launch_jacobi(const DeviceView& d, const SubstepConsts& c, int begin, int end, const int32_t* offsets,
                    const int32_t* entries, cudaStream_t stream, bool pdl = false);
+/// The air: every triangle's vertex force into d.tri_force, then every free particle moves by
+/// its triangles' (ascending).
+void launch_air(const DeviceView& d, const AirConsts& c, cudaStream_t stream, bool pdl = false);
+/// The drag: particle `i` toward the target d.inputs[1] (attachment_position).
+void launch_attach(const DeviceView& d, const SubstepConsts& c, int i, cudaStream_t stream, bool pdl = false);
 /// Vertex normals by gathering over each vertex's triangles.
 void launch_normals(const DeviceView& d, cudaStream_t stream, bool pdl = false);
 /// Writes x y z nx ny nz floats per vertex to `out` (device memory).

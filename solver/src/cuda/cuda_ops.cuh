@@ -132,6 +132,28 @@ __device__ __forceinline__ void jacobi_gather_item(const DeviceView& d, const in
                                                    const int32_t* entries, int i) {
     jacobi_gather_at(offsets, entries, d.g, i, d.x + i);
 }
+/// Air force of triangle t's vertices into d.tri_force[t], from the predicted positions and
+/// velocities and the wind d.inputs[0].
+__device__ __forceinline__ void air_triangle_item(const DeviceView& d, const AirConsts& c, int t) {
+    const Triangle tr = d.tris[t];
+    const int a = tr.v[0], b = tr.v[1], e = tr.v[2];
+    d.tri_force[t] = air_vertex_force(c, xyz(d.x[a]), xyz(d.x[b]), xyz(d.x[e]), xyz(d.v[a]), xyz(d.v[b]),
+                                      xyz(d.v[e]), xyz(d.inputs[0]));
+}
+/// Air move of particle i: its triangles' forces in ascending order (pinned particles stay).
+__device__ __forceinline__ void air_particle_item(const DeviceView& d, const AirConsts& c, int i) {
+    const float4 xi = d.x[i];
+    if (xi.w == 0.0f) return;
+    Vec3 sum{0.0f, 0.0f, 0.0f};
+    const int end = d.vt_offsets[i + 1];
+    for (int k = d.vt_offsets[i]; k < end; ++k) sum += d.tri_force[d.vt_entries[k]];
+    d.x[i] = with_w(xyz(xi) + air_move(c, xi.w, sum), xi.w);
+}
+/// The drag's attachment of particle i toward d.inputs[1].
+__device__ __forceinline__ void attach_item(const DeviceView& d, const SubstepConsts& c, int i) {
+    const float4 xi = d.x[i];
+    d.x[i] = with_w(attachment_position(c, xyz(xi), xi.w, xyz(d.inputs[1])), xi.w);
+}
 /// Normal of particle i in global memory (after every particle's last finish_substep).
 __device__ __forceinline__ void normal_item(const DeviceView& d, int i) {
     d.normals[i] = vertex_normal(d, i, [&](int p) { return d.x + p; });

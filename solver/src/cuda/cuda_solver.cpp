@@ -57,8 +57,11 @@ DeviceView CudaSolver::view() const {
     d.tris = tris_.get();
     d.vt_offsets = vt_offsets_.get();
     d.vt_entries = vt_entries_.get();
+    d.tri_force = tri_force_.get();
+    d.inputs = inputs_dev_.get();
     d.num_particles = np_;
     d.num_constraints = nc_;
+    d.num_triangles = static_cast<int>(host_tris_.size());
     return d;
 }
 
@@ -84,6 +87,8 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     normals_.resize(np_);
     tris_.upload(model.triangles);
     host_tris_ = model.triangles;
+    tri_force_.resize(model.triangles.size());
+    rest_area_ = cloth_rest_area(model);
     Csr vt = vertex_triangles(model);
     vt_offsets_.upload(vt.offsets);
     vt_entries_.upload(vt.entries);
@@ -97,6 +102,9 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     if (np_ > 0) CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));
     params_ = params;
     consts_ = make_substep_consts(params);
+    air_ = make_air_consts(params.air, consts_.dt, air_mass_unit(params.air, rest_area_, np_));
+    inputs_ = FrameInputs{};
+    upload_inputs();
     contacts_.load(model, params);
     set_plan(plan);
 }
@@ -138,13 +146,39 @@ void CudaSolver::set_params(const SimParams& params) {
     require_loaded("set_params");
     params_ = params;
     consts_ = make_substep_consts(params);
+    air_ = make_air_consts(params.air, consts_.dt, air_mass_unit(params.air, rest_area_, np_));
     graph_.reset();
     contacts_.set_params(params);
     restage();
 }
 
 // The stages of the current passes and parameters (the contact stage may come or go).
-void CudaSolver::restage() { stages_ = make_stage_plan(passes_, params_, contacts_.active()); }
+void CudaSolver::restage() {
+    stages_ = make_stage_plan(passes_, params_, contacts_.active(), inputs_.attached >= 0);
+}
+
+void CudaSolver::upload_inputs() {
+    const float4 in[2] = {make_float4(inputs_.wind.x, inputs_.wind.y, inputs_.wind.z, 0.0f),
+                          make_float4(inputs_.target.x, inputs_.target.y, inputs_.target.z, 0.0f)};
+    inputs_dev_.resize(2);
+    CUDA_CHECK(cudaMemcpy(inputs_dev_.get(), in, sizeof in, cudaMemcpyHostToDevice));
+}
+
+// The wind and target are read from device memory by the captured graph; a new attached
+// particle (or none) changes the launches, so the graph is captured again.
+void CudaSolver::set_inputs(const FrameInputs& inputs) {
+    require_loaded("set_inputs");
+    if (inputs.attached < -1 || inputs.attached >= np_)
+        throw std::out_of_range("cuda solver: set_inputs attached index out of range");
+    bind();
+    const bool replan = inputs.attached != inputs_.attached;
+    inputs_ = inputs;
+    upload_inputs();
+    if (replan) {
+        graph_.reset();
+        restage();
+    }
+}
 
 // One frame: the stage list, substep by substep, then the frame's stages (the last
 // substep's velocity, the normals), so every frame ends with a complete state. With `timed`,
@@ -183,6 +217,12 @@ void CudaSolver::enqueue_stage(const StageOp& op, int substep, const DeviceView&
             return;
         case StageKind::Colored:
             launch_independent(d, consts_, op.begin, op.end, st, pdl);
+            return;
+        case StageKind::Air:
+            launch_air(d, air_, st, pdl);
+            return;
+        case StageKind::Attach:
+            launch_attach(d, consts_, inputs_.attached, st, pdl);
             return;
         case StageKind::Jacobi:
             launch_jacobi(d, consts_, op.begin, op.end, adj_offsets_[op.adjacency].get(),

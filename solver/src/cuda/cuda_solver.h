@@ -45,6 +45,7 @@ public:
     void get_positions(std::vector<Vec3>& out) const override;
     void get_normals(std::vector<Vec3>& out) const override;
     void set_particle(int index, Vec3 position, float inv_mass) override;
+    void set_inputs(const FrameInputs& inputs) override;
     bool finite() const override;
     void save_checkpoint() override;
     void restore_checkpoint() override;
@@ -63,6 +64,7 @@ private:
     void require_loaded(const char* what) const;
     void resolve_variant();
     void restage();
+    void upload_inputs();
     void enqueue_frame(bool timed, bool pdl);
     void enqueue_stage(const StageOp& op, int substep, const DeviceView& d, cudaStream_t st, bool pdl) const;
     void step_launch(int frames);
@@ -80,6 +82,9 @@ private:
     int nc_ = 0;
     SimParams params_;
     SubstepConsts consts_;
+    AirConsts air_;           // from params_.air, the substep and the cloth's rest area
+    double rest_area_ = 0.0;
+    FrameInputs inputs_;      // host copy of what inputs_dev_ holds
     std::vector<Pass> passes_;
     StagePlan stages_;  // what a frame enqueues (common/stage_plan.h)
 
@@ -93,6 +98,8 @@ private:
     bool ck_valid_ = false;
     DeviceBuffer<DistanceConstraint> cons_;
     DeviceBuffer<Triangle> tris_;
+    DeviceBuffer<Vec3> tri_force_;     // air scratch, per triangle
+    DeviceBuffer<float4> inputs_dev_;  // [0] wind, [1] drag target
     std::vector<Triangle> host_tris_;  // for normals of state set from the host
     DeviceBuffer<int32_t> vt_offsets_, vt_entries_;
     std::vector<DeviceBuffer<int32_t>> adj_offsets_, adj_entries_;

@@ -45,6 +45,24 @@ long long inside_colliders(const std::vector<Collider>& colliders, const std::ve
     return n;
 }
 
+// The air and what it did: the wind now (gusts included), the cloth's centre and mean velocity.
+void add_air_report(nlohmann::json& r, const Simulation& sim, const std::vector<Vec3>& x) {
+    const AirParams& a = sim.params().air;
+    const Vec3 now = wind_at(a, static_cast<double>(sim.frame()) * sim.params().frame_dt);
+    r["air"] = {{"on", a.on},       {"wind", {a.wind.x, a.wind.y, a.wind.z}}, {"wind_now", {now.x, now.y, now.z}},
+                {"gust", a.gust},   {"drag", a.drag},                          {"lift", a.lift},
+                {"cloth_density", a.cloth_density}};
+    double c[3] = {0.0, 0.0, 0.0}, v[3] = {0.0, 0.0, 0.0};
+    const ParticleState st = sim.solver().get_state();
+    for (size_t i = 0; i < x.size(); ++i) {
+        c[0] += x[i].x, c[1] += x[i].y, c[2] += x[i].z;
+        v[0] += st.v[i].x, v[1] += st.v[i].y, v[2] += st.v[i].z;
+    }
+    const double n = x.empty() ? 1.0 : static_cast<double>(x.size());
+    r["mean_position"] = {c[0] / n, c[1] / n, c[2] / n};
+    r["mean_velocity"] = {v[0] / n, v[1] / n, v[2] / n};
+}
+
 }  // namespace
 
 nlohmann::json make_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note) {
@@ -100,6 +118,7 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
     r["self_collision"] = sim.params().self_collision;
     r["collision_radius"] = effective_collision_radius(sim.model(), sim.params().collision_radius);
     r["colliders"] = sim.params().colliders.size();
+    add_air_report(r, sim, x);
     if (!note.empty()) r["note"] = note;
     return r;
 }
