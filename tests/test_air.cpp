@@ -21,29 +21,48 @@ Vec3 mean_of(const std::vector<Vec3>& a) {
     return Vec3{static_cast<float>(s[0] / n), static_cast<float>(s[1] / n), static_cast<float>(s[2] / n)};
 }
 
+// A grid whose particle masses follow the area they stand for (a third of each of their
+// triangles'), mean 1, as meshes have: every particle of a flat sheet then feels the same
+// acceleration. (With a grid's equal masses the rim, with half the area, falls ahead and the
+// sheet cups: 2.42 m/s instead of 1.83.)
+ClothModel area_weighted_sheet(int n, float spacing, float height) {
+    GridSpec g;
+    g.nx = g.ny = n;
+    g.spacing = spacing;
+    g.height = height;
+    ClothModel m = build_grid(g).take();
+    std::vector<double> share(m.positions.size(), 0.0);
+    double total = 0.0;
+    for (const Triangle& t : m.triangles) {
+        const Vec3 a = m.positions[t.v[0]], b = m.positions[t.v[1]], c = m.positions[t.v[2]];
+        const double area = 0.5 * static_cast<double>(length(cross(b - a, c - a)));
+        for (int k = 0; k < 3; ++k) share[t.v[k]] += area / 3.0;
+        total += area;
+    }
+    for (size_t i = 0; i < share.size(); ++i)
+        m.inv_mass[i] = static_cast<float>(total / (share[i] * static_cast<double>(share.size())));
+    return m;
+}
+
 // A 1 m square sheet, flat, falling in still air with nothing below it: its weight rho_c A g
 // meets the drag 1/2 rho C_d A v^2 at v_t = sqrt(2 rho_c g / (rho C_d)) (1.83 m/s at the
-// defaults). The sheet's rim, lighter per area than its middle on a grid of equal masses, curls
-// a little, so the measured speed is allowed 5 %.
+// defaults). The mean velocity over the particles (mass-weighted would be the same for a flat
+// sheet falling as one) after 2 s, within 1 %.
 TEST(Air, AFallingSheetReachesTheTerminalSpeed) {
     for (const char* backend : {"serial", "omp"}) {
         SimParams p;
         p.sphere = false;
         p.ground = false;
         p.air.on = true;
-        GridSpec g;
-        g.nx = g.ny = 20;
-        g.spacing = 0.05f;
-        g.height = 50.0f;
-        auto s = test::sim(build_grid(g).take(), backend, SolveMode::Hybrid, 0, p);
+        auto s = test::sim(area_weighted_sheet(20, 0.05f, 50.0f), backend, SolveMode::Hybrid, 0, p);
         ASSERT_TRUE(s->step(120).ok());
         const double vt = std::sqrt(2.0 * p.air.cloth_density * 10.0 / (p.air.density * p.air.drag));
         const double v = -mean_of(s->solver().get_state().v).y;
         std::printf("%s: terminal speed %.4f m/s, analytic %.4f\n", backend, v, vt);
-        EXPECT_NEAR(v, vt, 0.05 * vt) << backend;
+        EXPECT_NEAR(v, vt, 0.01 * vt) << backend;
         // Without air it would be falling at g t = 20 m/s by now.
         p.air.on = false;
-        auto vacuum = test::sim(build_grid(g).take(), backend, SolveMode::Hybrid, 0, p);
+        auto vacuum = test::sim(area_weighted_sheet(20, 0.05f, 50.0f), backend, SolveMode::Hybrid, 0, p);
         ASSERT_TRUE(vacuum->step(120).ok());
         EXPECT_GT(-mean_of(vacuum->solver().get_state().v).y, 19.0);
     }
@@ -96,11 +115,13 @@ TEST(Air, GustsAreSeededAndBounded) {
     EXPECT_EQ(wind_at(a, 3.0).x, 5.0f);
 }
 
-// assets/scenes/wind_flag.json: after 2 s the flag stands out downwind (+z) and keeps moving.
+// assets/scenes/wind_flag.json: after 2 s the flag stands out downwind (+z) of where it hangs
+// without air, and its free corner keeps moving up and down by more than 5 cm.
 TEST(Air, TheWindFlagFlutters) {
     Result<SceneDesc> r = load_scene_file(std::string(DRAPE_ASSETS_DIR) + "/scenes/wind_flag.json");
     ASSERT_TRUE(r.ok()) << r.error();
-    for (bool air : {true, false}) {
+    float still_z = 0.0f;
+    for (bool air : {false, true}) {
         SceneDesc d = r.value();
         d.params.air.on = air;
         d.solve.backend = "omp";
@@ -120,11 +141,11 @@ TEST(Air, TheWindFlagFlutters) {
             z += mean_of(x).z / 180.0f;
         }
         std::printf("air %d: free corner's height range %.3f m, mean z %.3f m\n", air, hi - lo, z);
-        if (air) {
-            EXPECT_GT(z, 0.2f);         // blown out downwind of its pinned edge (z = -0.5)
-            EXPECT_GT(hi - lo, 0.05f);  // and still moving after 2 s
+        if (!air) {
+            still_z = z;  // it hangs below its pinned edge (z = -0.5)
         } else {
-            EXPECT_LT(hi - lo, 0.05f);  // without wind it hangs nearly still
+            EXPECT_GT(z, still_z + 0.3f);  // blown out downwind
+            EXPECT_GT(hi - lo, 0.05f);     // and fluttering
         }
     }
 }

@@ -121,8 +121,8 @@ TEST(CpuBackends, AirAndDragSameBits) {
     const ClothModel model = test::grid(37, 23, 2.05f);
     for (SolveMode mode : {SolveMode::Hybrid, SolveMode::Jacobi, SolveMode::Coloring}) {
         SCOPED_TRACE(to_string(mode));
-        const Run ref = drive_forces(model, mode, make_reference_solver(), true);
-        const Run still = drive_forces(model, mode, make_reference_solver(), false);
+        const drape::Run ref = drive_forces(model, mode, make_reference_solver(), true);
+        const drape::Run still = drive_forces(model, mode, make_reference_solver(), false);
         EXPECT_FALSE(same_bits(ref.state.x, still.state.x));  // the air moved it
         for (int64_t t : cpu::simd_targets_here()) {
             cpu::force_simd_target(t);

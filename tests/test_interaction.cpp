@@ -133,9 +133,10 @@ TEST(Interaction, DragDepthIsADistanceWhateverTheRayLength) {
     auto s = test::sim(test::grid(10, 10), "serial", SolveMode::Coloring, 0, p);
     ASSERT_TRUE(s->grab(down_at(0.0f, 0.0f)));
     s->drag(Ray{Vec3{0.1f, 5.0f, 0.0f}, Vec3{0.0f, -2.0f, 0.0f}});  // same line, longer direction
+    EXPECT_NEAR(s->drag_target().y, 2.2f, 1e-5f);
     ASSERT_TRUE(s->step(1).ok());
-    EXPECT_NEAR(s->positions()[s->grabbed()].y, 2.2f, 1e-5f);
     s->drag(Ray{Vec3{NAN, 5.0f, 0.0f}, Vec3{0.0f, -1.0f, 0.0f}});  // ignored
+    EXPECT_NEAR(s->drag_target().y, 2.2f, 1e-5f);
     EXPECT_FALSE(s->grab(Ray{Vec3{0, 5, 0}, Vec3{0, 0, 0}}));
     ASSERT_TRUE(s->step(1).ok());
 }

@@ -80,5 +80,34 @@ TEST(StagePlan, SmallPassesRunAloneAndShareTheBarrierAtTheEndOfTheirRun) {
     }
 }
 
+// The forces stage: the air and the drag's attachment come right after integrate, only when
+// on (without them the list, and so the bits, is what it was), timed as "forces".
+TEST(StagePlan, AirAndAttachmentFollowIntegrateOnlyWhenOn) {
+    SimParams params;
+    const std::vector<Pass> passes = mixed_passes();
+    const size_t plain = make_stage_plan(passes, params, false).substep.size();
+    for (bool air : {false, true})
+        for (bool attached : {false, true}) {
+            params.air.on = air;
+            const StagePlan s = make_stage_plan(passes, params, false, attached);
+            ASSERT_EQ(s.substep.size(), plain + (air ? 1 : 0) + (attached ? 1 : 0));
+            size_t k = 1;
+            if (air) {
+                EXPECT_EQ(s.substep[k].kind, StageKind::Air);
+                EXPECT_EQ(s.substep[k].timer, Stage::Forces);
+                EXPECT_FALSE(s.substep[k].alone);  // its loops are work-shared
+                ++k;
+            }
+            if (attached) {
+                EXPECT_EQ(s.substep[k].kind, StageKind::Attach);
+                EXPECT_EQ(s.substep[k].timer, Stage::Forces);
+                EXPECT_TRUE(s.substep[k].alone);  // one particle
+                EXPECT_TRUE(s.substep[k].barrier);
+                ++k;
+            }
+            EXPECT_EQ(s.substep[k].kind, StageKind::Colored);  // then the passes
+        }
+}
+
 }  // namespace
 }  // namespace drape

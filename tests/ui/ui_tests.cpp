@@ -328,7 +328,8 @@ TEST_F(UiTest, LeftDragOnTheClothGrabsAndMovesIt) {
         platform_->set_mouse(p.x, p.y - 20.0f * k, true);
         frame();
     }
-    EXPECT_GT(sim().positions()[held].y, y0 + 0.1f);  // paused: only the drag moved it
+    // Paused: the drag's target moved up with the mouse; the attachment pulls once frames run.
+    EXPECT_GT(sim().drag_target().y, y0 + 0.1f);
     expect_golden("ui_g40s10_serial_jacobi_f030_dragged");
     platform_->set_mouse(p.x, p.y - 80.0f, false);
     frame();
