@@ -47,14 +47,17 @@ ClothModel area_weighted_sheet(int n, float spacing, float height) {
 // A 1 m square sheet, flat, falling in still air with nothing below it: its weight rho_c A g
 // meets the drag 1/2 rho C_d A v^2 at v_t = sqrt(2 rho_c g / (rho C_d)) (1.83 m/s at the
 // defaults). The mean velocity over the particles (mass-weighted would be the same for a flat
-// sheet falling as one) after 2 s, within 1 %.
+// sheet falling as one) after 2 s, within 1 %. It starts at 1 m and falls to about -2.4 m:
+// the air's move in a substep (a dt^2, 3 um here) must stay well above the float spacing of
+// the positions, which it is not at 50 m (there the sheet fell at 1.44 m/s, rounding eating
+// the drag).
 TEST(Air, AFallingSheetReachesTheTerminalSpeed) {
     for (const char* backend : {"serial", "omp"}) {
         SimParams p;
         p.sphere = false;
         p.ground = false;
         p.air.on = true;
-        auto s = test::sim(area_weighted_sheet(20, 0.05f, 50.0f), backend, SolveMode::Hybrid, 0, p);
+        auto s = test::sim(area_weighted_sheet(20, 0.05f, 1.0f), backend, SolveMode::Hybrid, 0, p);
         ASSERT_TRUE(s->step(120).ok());
         const double vt = std::sqrt(2.0 * p.air.cloth_density * 10.0 / (p.air.density * p.air.drag));
         const double v = -mean_of(s->solver().get_state().v).y;
@@ -62,7 +65,7 @@ TEST(Air, AFallingSheetReachesTheTerminalSpeed) {
         EXPECT_NEAR(v, vt, 0.01 * vt) << backend;
         // Without air it would be falling at g t = 20 m/s by now.
         p.air.on = false;
-        auto vacuum = test::sim(area_weighted_sheet(20, 0.05f, 50.0f), backend, SolveMode::Hybrid, 0, p);
+        auto vacuum = test::sim(area_weighted_sheet(20, 0.05f, 1.0f), backend, SolveMode::Hybrid, 0, p);
         ASSERT_TRUE(vacuum->step(120).ok());
         EXPECT_GT(-mean_of(vacuum->solver().get_state().v).y, 19.0);
     }
