@@ -15,6 +15,7 @@ add_library(drape_solver STATIC
   src/common/host_cloth.cpp
   src/common/host_contacts.cpp
   src/common/stage_plan.cpp
+  src/air.cpp
   src/collision.cpp
   src/collider_mesh.cpp
   src/collider_surface.cpp

@@ -36,12 +36,27 @@ void add_passes(const std::vector<Pass>& passes, std::vector<StageOp>& out) {
 StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& params, const StageOptions& options) {
     StagePlan s;
     s.substeps = params.substeps;
-    // A substep: predict (finishing the previous substep), solve, resolve contacts.
-    const bool in_tiles = options.integrate_in_tiles && !passes.empty() && passes.front().tiled();
+    // A substep: predict (finishing the previous substep), the outside forces on the
+    // prediction (the air, explicit in the velocity integrate left; the drag's attachment),
+    // solve (the cloth's constraints have the last word), resolve contacts. The forces need the
+    // prediction of every particle before the first pass, so with them the first tiled pass
+    // does not integrate its tiles itself (the same bits: only the launches differ).
+    const bool forces = params.air.on || options.attached;
+    const bool in_tiles = options.integrate_in_tiles && !forces && !passes.empty() && passes.front().tiled();
     if (!in_tiles) {
         StageOp integrate = stage(StageKind::Integrate, Stage::Integrate);
         integrate.fold_velocity = true;
         s.substep.push_back(integrate);
+    }
+    if (params.air.on) {
+        StageOp air = stage(StageKind::Air, Stage::Forces);
+        air.barrier = true;  // its triangle loop ends in its own barrier, the particles' here
+        s.substep.push_back(air);
+    }
+    if (options.attached) {
+        StageOp attach = stage(StageKind::Attach, Stage::Forces);
+        attach.alone = true;  // one particle
+        s.substep.push_back(attach);
     }
     add_passes(passes, s.substep);
     if (in_tiles) {  // the first tiled pass predicts its tiles' particles: one kernel, not two

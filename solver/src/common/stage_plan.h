@@ -25,6 +25,11 @@ enum class StageKind {
     Integrate,
     /// An independent pass of the plan: every constraint moves its two particles.
     Colored,
+    /// The air (SimParams::air): every triangle's vertex force from its velocity relative to the
+    /// wind (common/air_math.h), then every particle gathers its triangles' and moves.
+    Air,
+    /// The drag: the attached particle moves toward its target (attachment_position).
+    Attach,
     /// A dependent pass of the plan: terms, rates, then every particle gathers its moves.
     Jacobi,
     /// A tiled pass of the plan: tile by tile, each tile's colors in order (tiles share no
@@ -78,9 +83,11 @@ struct StageOptions {
     /// (one kernel less a substep, every particle read once); the CPU does not (measured:
     /// serial tiled 100x100 4.7 % more CPU time with it, 500x500 16 %).
     bool integrate_in_tiles = false;
+    /// A particle is attached to a drag target (FrameInputs): an Attach stage after integrate.
+    bool attached = false;
 };
 
-/// The stages for the plan's `passes` and `params` (substeps).
+/// The stages for the plan's `passes` and `params` (substeps, the air).
 StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& params, const StageOptions& options);
 
 /// True when `op` at substep `s` of a frame finishes the previous substep first.
