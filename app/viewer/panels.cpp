@@ -167,12 +167,11 @@ void view_toggles(UiState& ui, std::vector<Action>& out, Rects& r) {
         if (ImGui::Combo("##type", &f, filters, 4)) ui.view.pass_type = f - 1;
         note_rect(r, "pass type");
     }
+    // One row: the Scene panel stands right below, so every row here pushes it down (the mouse
+    // and Tab hints are in the help).
     if (ImGui::Button("Frame (f)")) emit(out, Action::Kind::Frame);
     note_rect(r, "Frame");
     ImGui::SameLine();
-    ImGui::TextDisabled("Tab hides the panels");
-    disabled_wrapped("right drag orbit, middle pan, wheel zoom");
-    note_rect(r, "mouse help");
     if (ImGui::Button("Keys and mouse (F1 or ?)")) ui.show_help = !ui.show_help;
     note_rect(r, "Help");
 }
