@@ -153,7 +153,7 @@ TEST(Plans, HubConstraintsAreSolvedByJacobi) {
 
 // A 1 m cloth (20 x 20 cells of 5 cm) draped for 30 frames, one particle grabbed and moved
 // `jump` metres sideways in one frame (at most to the scene's edge, 2.7 m from the centre),
-// held there 30 frames, released for 30. The seed's Jacobi turned NaN within 4 frames of a
+// held there 30 frames (pulled by the drag's attachment), released for 30. The seed's Jacobi turned NaN within 4 frames of a
 // 1.4 m jump.
 void drag_jump(const std::string& backend, SolveMode mode, float jump) {
     GridSpec g;
@@ -171,15 +171,16 @@ void drag_jump(const std::string& backend, SolveMode mode, float jump) {
     const Vec3 from = sim->positions()[held];
     r.origin.x += jump;
     sim->drag(r);  // bounded to the scene (Simulation::drag): 100 m lands at its edge
-    const Vec3 target = sim->positions()[held];
+    const Vec3 target = sim->drag_target();
     EXPECT_GE(target.x - from.x, 0.99f * std::fmin(jump, 2.0f)) << what;
     for (int f = 0; f < 30; ++f) {
         const Status st = sim->step(1);
         ASSERT_TRUE(st.ok()) << what << ": " << st.error;
     }
+    // The drag is a compliant attachment (the drag stage), not a teleport: the held particle
+    // is pulled towards the target, with the cloth behind it.
     const Vec3 at = sim->positions()[held];
-    EXPECT_EQ(at.x, target.x) << what;  // held where it was dragged
-    EXPECT_EQ(at.y, target.y) << what;
+    EXPECT_LT(length(at - target), length(from - target)) << what;
     sim->release();
     for (int f = 0; f < 30; ++f) {
         const Status st = sim->step(1);

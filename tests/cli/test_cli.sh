@@ -211,7 +211,7 @@ if command -v script >/dev/null; then
   grep -q "ms/frame" "$tmp/table" && [ "$(grep -c '^serial  jacobi' "$tmp/table")" = 2 ] && ! grep -q '{' "$tmp/table" \
     && ok || bad "bench table on a terminal: $(cat "$tmp/table")"
   script -qec "$bin bench --json --backends serial --modes jacobi --grids 4 --frames 1 --warmup 0" /dev/null >"$tmp/table" 2>&1
-  grep -q '^{"backend"' "$tmp/table" && ok || bad "bench --json on a terminal"
+  grep -q '^{.*"backend":"serial"' "$tmp/table" && ok || bad "bench --json on a terminal"
 fi
 
 if [ -z "$(command -v nvidia-smi)" ] || ! nvidia-smi -L >/dev/null 2>&1; then

@@ -135,16 +135,17 @@ TEST(ViewerInput, LeftDragGrabsMovesAndReleasesTheCloth) {
         v.mouse(x, y - 20.0f * static_cast<float>(i), true);
         v.frame();
     }
-    // The held particle sits where the last mouse ray crosses the grab depth.
+    // The drag's target (the particle's attachment, the drag stage) sits where the last mouse
+    // ray crosses the grab depth.
     const Camera& cam = v.app->ui().view.camera;
     const PickHit hit = pick(sim.model().triangles, std::vector<Vec3>(sim.model().positions), cam.ray(x, y, 1280, 720));
     ASSERT_EQ(hit.particle, held);
     const Vec3 want = ray_point(cam.ray(x, y - 80.0f, 1280, 720), hit.t);
-    const Vec3 after = sim.positions()[held];
+    const Vec3 after = sim.drag_target();
     EXPECT_NEAR(after.x, want.x, 1e-4f);
     EXPECT_NEAR(after.y, want.y, 1e-4f);
     EXPECT_NEAR(after.z, want.z, 1e-4f);
-    EXPECT_GT(length(after - before), 0.03f) << "dragged particle did not follow the mouse";
+    EXPECT_GT(length(after - before), 0.03f) << "the drag target did not follow the mouse";
     v.mouse(x, y - 80.0f, false);
     v.frame();
     EXPECT_EQ(sim.grabbed(), -1);
