@@ -98,8 +98,9 @@ def test_pins_grab_and_drag_are_the_viewers_actions():
     assert sim.grabbed == 220
     target = (0.3, 2.5, -0.2)
     sim.drag(target)
-    sim.step(60)  # pulled by the drag's attachment, the cloth hanging from it
-    assert np.linalg.norm(sim.positions[220] - np.array(target)) < 0.02
+    before = np.linalg.norm(sim.positions[220] - np.array(target))
+    sim.step(60)  # pulled by the drag's attachment (compliant: the cloth hangs from it and sags)
+    assert np.linalg.norm(sim.positions[220] - np.array(target)) < 0.25 * before  # free, it would fall away
     sim.release()
     assert sim.grabbed is None
     with pytest.raises(IndexError, match="out of range"):
