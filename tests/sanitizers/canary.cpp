@@ -15,10 +15,16 @@ int heap_overflow() {
 }
 
 int leak() {
-    int* p = new int[64];
-    std::memset(p, 1, 64 * sizeof(int));
-    volatile int* keep = p;  // the only pointer is dropped when this returns
-    return keep[3] & 1;
+    // Many blocks, each pointer dropped at once: LeakSanitizer scans stacks and registers
+    // conservatively, and one block's stale pointer left there hid the leak now and then.
+    int r = 0;
+    for (int k = 0; k < 256; ++k) {
+        int* p = new int[64];
+        std::memset(p, 1, 64 * sizeof(int));
+        volatile int* keep = p;
+        r |= keep[3] & 1;
+    }
+    return r;
 }
 
 int signed_overflow() {
