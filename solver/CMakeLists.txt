@@ -18,6 +18,8 @@ add_library(drape_solver STATIC
   src/air.cpp
   src/collision.cpp
   src/collider_mesh.cpp
+  src/collider_topology.cpp
+  src/winding_number.cpp
   src/collider_surface.cpp
   src/cpu/cpu_solver.cpp
   src/cpu/thread_governor.cpp

@@ -7,8 +7,10 @@
 //   drape_collision_study cost [--grids 50,100,200,400] [--reps 20] [--threads 0]
 //       cost of one substep's hash build + list query and of the contact solve alone, on a
 //       settled pile, serial and omp
-//   drape_collision_study sdf [--cells 32,64,128] [--queries 200000]
-//       mesh collider: SDF build time and memory, SDF query vs exact (BVH) query per point
+//   drape_collision_study sdf [--cells 32,64,128] [--queries 200000] [--exact-winding 1]
+//       mesh collider: SDF build time and memory, SDF query vs exact (BVH) query per point;
+//       with --exact-winding 1 also the build with the exact winding-number sum (build_exact_ms)
+//       and whether it gives the same SDF
 #include <omp.h>
 #include <time.h>
 
@@ -159,7 +161,7 @@ int cost(const std::vector<int>& grids, int reps, int threads) {
     return 0;
 }
 
-int sdf(const std::string& path, const std::vector<int>& cells, int queries) {
+int sdf(const std::string& path, const std::vector<int>& cells, int queries, bool exact_winding) {
     for (int k : cells) {
         ColliderMeshOptions o;
         const auto t0 = Clock::now();
@@ -173,6 +175,17 @@ int sdf(const std::string& path, const std::vector<int>& cells, int queries) {
         Result<ColliderMesh> m = build_collider_mesh(poly.value().vertices, poly.value().faces, o);
         const double build_ms = ms_since(t1);
         (void)t0;
+        if (!m.ok()) { std::fprintf(stderr, "%s\n", m.error().c_str()); return 2; }
+        double build_exact_ms = -1.0;
+        bool same = true;
+        if (exact_winding) {
+            ColliderMeshOptions e = o;
+            e.exact_winding = true;
+            const auto t3 = Clock::now();
+            Result<ColliderMesh> x = build_collider_mesh(poly.value().vertices, poly.value().faces, e);
+            build_exact_ms = ms_since(t3);
+            same = x.ok() && x.value().sdf.values == m.value().sdf.values;
+        }
         const ColliderMesh& mesh = m.value();
         auto shared = std::make_shared<const ColliderMesh>(mesh);
         const Collider col = mesh_collider(shared);
@@ -201,10 +214,11 @@ int sdf(const std::string& path, const std::vector<int>& cells, int queries) {
         const double exact_ns = ms_since(t2) * 1e6 / queries;
         std::printf("{\"study\":\"sdf\",\"mesh\":\"%s\",\"triangles\":%zu,\"cells_across\":%d,\"nodes\":\"%dx%dx%d\","
                     "\"mib\":%.2f,\"build_ms\":%.1f,\"sdf_query_ns\":%.1f,\"exact_query_ns\":%.1f,"
-                    "\"max_abs_error_m\":%.5f,\"cell_m\":%.5f,\"sink\":%.1f}\n",
+                    "\"max_abs_error_m\":%.5f,\"cell_m\":%.5f,\"build_exact_ms\":%.1f,\"exact_same_sdf\":%s,"
+                    "\"sink\":%.1f}\n",
                     path.c_str(), mesh.triangles.size(), k, mesh.sdf.nx, mesh.sdf.ny, mesh.sdf.nz,
                     mesh.sdf.bytes() / 1048576.0, build_ms, sdf_ns, exact_ns, err,
-                    static_cast<double>(mesh.sdf.cell), sink);
+                    static_cast<double>(mesh.sdf.cell), build_exact_ms, same ? "true" : "false", sink);
         std::fflush(stdout);
     }
     return 0;
@@ -218,7 +232,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string what = argv[1];
-    int frames = 300, grid = 40, reps = 20, threads = 0, queries = 200000;
+    int frames = 300, grid = 40, reps = 20, threads = 0, queries = 200000, exact_winding = 0;
     std::string backend = "omp", mesh = "assets/colliders/table.obj";
     std::vector<int> grids{50, 100, 200, 400}, cells{32, 64, 128};
     for (int i = 2; i + 1 < argc; i += 2) {
@@ -232,11 +246,12 @@ int main(int argc, char** argv) {
         else if (a == "--mesh") mesh = v;
         else if (a == "--cells") cells = ints(v);
         else if (a == "--queries") queries = std::atoi(v.c_str());
+        else if (a == "--exact-winding") exact_winding = std::atoi(v.c_str());
         else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
     }
     if (what == "penetration") return penetration(frames, grid, backend);
     if (what == "cost") return cost(grids, std::max(1, reps), threads);
-    if (what == "sdf") return sdf(mesh, cells, std::max(1, queries));
+    if (what == "sdf") return sdf(mesh, cells, std::max(1, queries), exact_winding != 0);
     std::fprintf(stderr, "unknown study '%s'\n", what.c_str());
     return 2;
 }

@@ -3,6 +3,7 @@
 add_executable(drape_collision_tests
   ${CMAKE_CURRENT_LIST_DIR}/test_self_collision.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_colliders.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_collider_winding.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_contact_energy.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_scene_shapes.cpp)
 target_compile_definitions(drape_collision_tests PRIVATE

@@ -1,5 +1,6 @@
 // Colliders: analytic distances, the mesh SDF against exact distances, bad input refused with
-// clear messages, and cloth draped over each kind with no particle ending inside.
+// clear messages (open and non-manifold meshes: test_collider_winding.cpp), and cloth draped
+// over each kind with no particle ending inside.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -82,12 +83,16 @@ TEST(Colliders, GeneratedAssetsAreClosedAndLoad) {
     EXPECT_TRUE(exact.inside(Vec3{0.35f, 0.12f, 0.0f}));  // the ring
 }
 
-TEST(Colliders, OpenMeshIsRefused) {
+TEST(Colliders, OpenMeshIsAcceptedAndReported) {
     std::vector<std::vector<int>> faces = cube_faces();
     faces.pop_back();
-    auto m = build_collider_mesh(cube_vertices(), faces);
-    ASSERT_FALSE(m.ok());
-    EXPECT_NE(m.error().find("not closed: 4 edges belong to one face only"), std::string::npos) << m.error();
+    std::vector<std::string> warnings;
+    ColliderMeshOptions coarse;
+    coarse.cell = 0.1f;
+    auto m = build_collider_mesh(cube_vertices(), faces, coarse, &warnings);
+    ASSERT_TRUE(m.ok()) << m.error();
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("4 open edges"), std::string::npos) << warnings[0];
 }
 
 TEST(Colliders, DegenerateFacesAreNamedInWarnings) {
@@ -117,10 +122,21 @@ TEST(Colliders, BadObjFilesGetOneClearMessage) {
     auto a = load_obj_collider(nan);
     ASSERT_FALSE(a.ok());
     EXPECT_EQ(a.error(), nan + ": line 3: coordinate 'nan' is not a finite number");
+    // One triangle is a thin sheet now: accepted, and what it is reported under the file's name.
     const std::string open = write_temp("drape_collider_open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-    auto b = load_obj_collider(open);
-    ASSERT_FALSE(b.ok());
-    EXPECT_EQ(b.error().rfind(open + ": the surface is not closed", 0), 0u) << b.error();
+    std::vector<std::string> warnings;
+    auto b = load_obj_collider(open, {}, &warnings);
+    ASSERT_TRUE(b.ok()) << b.error();
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].rfind(open + ": 1 piece (0 closed, 1 open: 1 thin sheets", 0), 0u) << warnings[0];
+    const std::string flat = write_temp("drape_collider_flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+    auto z = load_obj_collider(flat);
+    ASSERT_FALSE(z.ok());
+    EXPECT_EQ(z.error(), flat + ": every face has zero area");
+    const std::string none = write_temp("drape_collider_none.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\n");
+    auto e = load_obj_collider(none);
+    ASSERT_FALSE(e.ok());
+    EXPECT_NE(e.error().find("no triangles or polygons"), std::string::npos) << e.error();
     auto c = load_obj_collider(kDir + "/missing.obj");
     ASSERT_FALSE(c.ok());
     EXPECT_NE(c.error().find("no such file"), std::string::npos);

@@ -1,31 +1,22 @@
-// Collider meshes: welding and checking a polygon soup, the exact distance queries (a
-// bounding-volume hierarchy over the triangles, ray parity for inside) and the signed
-// distance field sampled from them at load.
+// Collider meshes: welding a polygon soup, the exact distance queries (a bounding-volume
+// hierarchy over the triangles; inside by the generalized winding number, ray parity kept
+// for checks) and the signed distance field sampled from them at load.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
-#include <unordered_map>
 
+#include "collider_topology.h"
 #include "drape/collision.h"
 #include "drape/tunables.h"
+#include "dvec3.h"
+#include "winding_number.h"
 
 namespace drape {
 
 namespace {
-
-struct D3 {
-    double x = 0, y = 0, z = 0;
-};
-D3 operator-(D3 a, D3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-D3 operator+(D3 a, D3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-D3 operator*(D3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-double dot(D3 a, D3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-D3 cross(D3 a, D3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-D3 d3(Vec3 v) { return {v.x, v.y, v.z}; }
-double axis(D3 a, int k) { return k == 0 ? a.x : (k == 1 ? a.y : a.z); }
 
 // Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
 D3 closest_on_triangle(D3 p, D3 a, D3 b, D3 c) {
@@ -48,35 +39,6 @@ D3 closest_on_triangle(D3 p, D3 a, D3 b, D3 c) {
     return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-struct Box3 {
-    D3 lo{1e300, 1e300, 1e300};
-    D3 hi{-1e300, -1e300, -1e300};
-    void add(D3 p) {
-        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-    double dist2(D3 p) const {
-        double s = 0;
-        for (int k = 0; k < 3; ++k) {
-            const double v = axis(p, k), l = axis(lo, k), h = axis(hi, k);
-            const double e = v < l ? l - v : (v > h ? v - h : 0.0);
-            s += e * e;
-        }
-        return s;
-    }
-    // Slab test for the ray o + t d, t > 0 (inv: 1 / d per axis).
-    bool hit(D3 o, D3 inv) const {
-        double t0 = 0.0, t1 = 1e300;
-        for (int k = 0; k < 3; ++k) {
-            double a = (axis(lo, k) - axis(o, k)) * axis(inv, k), b = (axis(hi, k) - axis(o, k)) * axis(inv, k);
-            if (a > b) std::swap(a, b);
-            t0 = std::max(t0, a);
-            t1 = std::min(t1, b);
-        }
-        return t0 <= t1;
-    }
-};
-
 // A median-split BVH over the mesh's triangles with area (zero-area ones are left out).
 struct TriangleBvh {
     struct Node {
@@ -84,16 +46,29 @@ struct TriangleBvh {
         int left = -1, right = -1;  // children, or -1 for a leaf
         int first = 0, count = 0;   // leaf: triangles tri_[first .. first + count)
     };
-    std::vector<std::array<D3, 3>> tri_;
+    struct Tri {
+        std::array<D3, 3> p;
+        int id;  // index in the mesh's triangle list
+        const D3& operator[](int k) const { return p[k]; }
+    };
+    std::vector<Tri> tri_;
     std::vector<Node> nodes_;
 
     explicit TriangleBvh(const ColliderMesh& m) {
-        for (const Triangle& t : m.triangles) {
+        for (size_t i = 0; i < m.triangles.size(); ++i) {
+            const Triangle& t = m.triangles[i];
             const std::array<D3, 3> p{d3(m.vertices[t.v[0]]), d3(m.vertices[t.v[1]]), d3(m.vertices[t.v[2]])};
             const D3 n = cross(p[1] - p[0], p[2] - p[0]);
-            if (dot(n, n) > 0.0) tri_.push_back(p);
+            if (dot(n, n) > 0.0) tri_.push_back({p, static_cast<int>(i)});
         }
         if (!tri_.empty()) build(0, static_cast<int>(tri_.size()));
+    }
+
+    std::vector<std::array<D3, 3>> soup() const {
+        std::vector<std::array<D3, 3>> out;
+        out.reserve(tri_.size());
+        for (const Tri& t : tri_) out.push_back(t.p);
+        return out;
     }
 
     int build(int first, int count) {
@@ -101,7 +76,7 @@ struct TriangleBvh {
         nodes_.emplace_back();
         Box3 box, centres;
         for (int i = first; i < first + count; ++i) {
-            for (const D3& p : tri_[i]) box.add(p);
+            for (const D3& p : tri_[i].p) box.add(p);
             centres.add((tri_[i][0] + tri_[i][1] + tri_[i][2]) * (1.0 / 3.0));
         }
         nodes_[id].box = box;
@@ -114,7 +89,7 @@ struct TriangleBvh {
         const int k = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
         const int mid = first + count / 2;
         std::nth_element(tri_.begin() + first, tri_.begin() + mid, tri_.begin() + first + count,
-                         [k](const std::array<D3, 3>& a, const std::array<D3, 3>& b) {
+                         [k](const Tri& a, const Tri& b) {
                              return axis(a[0] + a[1] + a[2], k) < axis(b[0] + b[1] + b[2], k);
                          });
         const int l = build(first, mid - first);
@@ -124,8 +99,10 @@ struct TriangleBvh {
         return id;
     }
 
-    double distance2(D3 p) const {
+    // Squared distance to the nearest triangle; `nearest`: its mesh index (-1 if none).
+    double distance2(D3 p, int* nearest = nullptr) const {
         double best = 1e300;
+        if (nearest) *nearest = -1;
         if (nodes_.empty()) return best;
         int stack[128];
         int top = 0;
@@ -136,7 +113,9 @@ struct TriangleBvh {
             if (n.left < 0) {
                 for (int i = n.first; i < n.first + n.count; ++i) {
                     const D3 d = p - closest_on_triangle(p, tri_[i][0], tri_[i][1], tri_[i][2]);
-                    best = std::min(best, dot(d, d));
+                    const double d2 = dot(d, d);
+                    if (d2 < best && nearest) *nearest = tri_[i].id;
+                    best = std::min(best, d2);
                 }
                 continue;
             }
@@ -184,7 +163,7 @@ struct TriangleBvh {
 
     // Majority of three rays in skewed directions: a ray grazing an edge or a vertex (and
     // so counting a crossing twice or not at all) is outvoted by the other two.
-    bool inside(D3 p) const {
+    bool inside_by_parity(D3 p) const {
         static const D3 dirs[3] = {{1.0, 0.000123457, 0.000234568}, {0.000345679, 1.0, 0.000456791},
                                    {0.000567913, 0.000679135, 1.0}};
         int votes = 0;
@@ -193,16 +172,27 @@ struct TriangleBvh {
     }
 };
 
+// The distance tree and the winding number of the same triangles.
+struct MeshQueries {
+    TriangleBvh bvh;
+    WindingNumber winding;
+    explicit MeshQueries(const ColliderMesh& m) : bvh(m), winding(bvh.soup(), kWindingBeta) {}
+    bool inside(D3 p, bool exact) const { return (exact ? winding.exact(p) : winding.fast(p)) >= 0.5; }
+};
+
 }  // namespace
 
-struct MeshDistance::Impl : TriangleBvh {
-    using TriangleBvh::TriangleBvh;
+struct MeshDistance::Impl : MeshQueries {
+    using MeshQueries::MeshQueries;
 };
 
 MeshDistance::MeshDistance(const ColliderMesh& mesh) : impl_(std::make_unique<Impl>(mesh)) {}
 MeshDistance::~MeshDistance() = default;
-float MeshDistance::distance(Vec3 p) const { return static_cast<float>(std::sqrt(impl_->distance2(d3(p)))); }
-bool MeshDistance::inside(Vec3 p) const { return impl_->inside(d3(p)); }
+float MeshDistance::distance(Vec3 p) const { return static_cast<float>(std::sqrt(impl_->bvh.distance2(d3(p)))); }
+bool MeshDistance::inside(Vec3 p) const { return impl_->inside(d3(p), false); }
+double MeshDistance::winding_number(Vec3 p) const { return impl_->winding.fast(d3(p)); }
+double MeshDistance::exact_winding_number(Vec3 p) const { return impl_->winding.exact(d3(p)); }
+bool MeshDistance::inside_by_ray_parity(Vec3 p) const { return impl_->bvh.inside_by_parity(d3(p)); }
 float MeshDistance::signed_distance(Vec3 p) const {
     const float d = distance(p);
     return inside(p) ? -d : d;
@@ -215,42 +205,6 @@ std::string fmt_bytes(double b) {
     if (b >= 1024.0 * 1024.0 * 1024.0) std::snprintf(buf, sizeof buf, "%.1f GiB", b / (1024.0 * 1024.0 * 1024.0));
     else std::snprintf(buf, sizeof buf, "%.1f MiB", b / (1024.0 * 1024.0));
     return buf;
-}
-
-std::string fmt_point(Vec3 p) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "(%g, %g, %g)", static_cast<double>(p.x), static_cast<double>(p.y),
-                  static_cast<double>(p.z));
-    return buf;
-}
-
-// Every edge in exactly two triangles. "" or the message.
-std::string check_closed(const ColliderMesh& m, std::vector<std::string>* warnings) {
-    std::map<std::pair<int, int>, int> undirected;
-    std::map<std::pair<int, int>, int> directed;
-    for (const Triangle& t : m.triangles)
-        for (int k = 0; k < 3; ++k) {
-            const int a = t.v[k], b = t.v[(k + 1) % 3];
-            ++undirected[{std::min(a, b), std::max(a, b)}];
-            ++directed[{a, b}];
-        }
-    long long open = 0, over = 0;
-    std::pair<int, int> first{-1, -1};
-    for (const auto& [e, n] : undirected) {
-        if (n == 2) continue;
-        (n == 1 ? open : over) += 1;
-        if (first.first < 0) first = e;
-    }
-    if (open > 0 || over > 0)
-        return "the surface is not closed: " + std::to_string(open) + " edges belong to one face only and " +
-               std::to_string(over) + " to more than two (first between " + fmt_point(m.vertices[first.first]) +
-               " and " + fmt_point(m.vertices[first.second]) + "); a collider must be watertight";
-    long long flipped = 0;
-    for (const auto& [e, n] : directed) flipped += n > 1 ? 1 : 0;
-    if (flipped > 0 && warnings)
-        warnings->push_back("faces are not consistently oriented (" + std::to_string(flipped) +
-                            " edges run the same way in both faces): inside is still found by ray parity");
-    return "";
 }
 
 // Welds equal positions, fans the polygons, drops faces that repeat a vertex.
@@ -288,16 +242,16 @@ std::string weld_and_fan(const std::vector<Vec3>& vertices, const std::vector<st
 }
 
 
-// Unsigned distance at every node, then the sign row by row along x: two neighbouring nodes
-// whose empty balls (radius = their distance) overlap have no surface between them and share
-// a sign; only where they do not (near the surface) is the sign found by casting rays.
-void sample_sdf(ColliderMesh& m) {
-    SdfGrid& g = m.sdf;
-    const TriangleBvh bvh(m);
-    auto node = [&](int i, int j, int k) {
-        return D3{g.origin.x + static_cast<double>(i) * g.cell, g.origin.y + static_cast<double>(j) * g.cell,
-                  g.origin.z + static_cast<double>(k) * g.cell};
-    };
+D3 node_point(const SdfGrid& g, int i, int j, int k) {
+    return D3{g.origin.x + static_cast<double>(i) * g.cell, g.origin.y + static_cast<double>(j) * g.cell,
+              g.origin.z + static_cast<double>(k) * g.cell};
+}
+
+// Closed pieces only: unsigned distance at every node, then the sign row by row along x: two
+// neighbouring nodes whose empty balls (radius = their distance) overlap have no surface
+// between them and share a sign (the winding number changes only across the surface); only
+// where they do not (near the surface) is the winding number evaluated.
+void sample_closed(SdfGrid& g, const MeshQueries& q, bool exact) {
 #pragma omp parallel for schedule(dynamic, 1)
     for (int k = 0; k < g.nz; ++k)
         for (int j = 0; j < g.ny; ++j) {
@@ -305,42 +259,50 @@ void sample_sdf(ColliderMesh& m) {
             double prev_d = -1.0;
             bool prev_in = false;
             for (int i = 0; i < g.nx; ++i) {
-                const D3 p = node(i, j, k);
-                const double d = std::sqrt(bvh.distance2(p));
-                const bool in = prev_d + d > 1.001 * g.cell ? prev_in : bvh.inside(p);
+                const D3 p = node_point(g, i, j, k);
+                const double d = std::sqrt(q.bvh.distance2(p));
+                const bool in = prev_d + d > 1.001 * g.cell ? prev_in : q.inside(p, exact);
                 row[i] = static_cast<float>(in ? -d : d);
                 prev_d = d;
                 prev_in = in;
             }
         }
 }
-}  // namespace
 
-Result<ColliderMesh> build_collider_mesh(const std::vector<Vec3>& vertices, const std::vector<std::vector<int>>& faces,
-                                         const ColliderMeshOptions& options, std::vector<std::string>* warnings) {
-    using R = Result<ColliderMesh>;
-    if (!std::isfinite(options.scale) || !(options.scale > 0.0f)) return R::failure("the collider scale must be > 0");
-    if (!std::isfinite(options.cell) || options.cell < 0.0f)
-        return R::failure("the SDF cell size must be finite and >= 0 (0 = automatic)");
-    ColliderMesh m;
-    std::string err = weld_and_fan(vertices, faces, options.scale, m, warnings);
-    if (err.empty()) err = check_closed(m, warnings);
-    if (!err.empty()) return R::failure(err);
+// With open pieces the winding number also changes across their holes, away from the surface,
+// so it is evaluated at every node. An open piece that no inside node more than half a cell
+// away is nearest to encloses nothing (beside a sheet w comes within rounding of 0.5, and a
+// lens thinner than a cell on a curved sheet's hollow side is the sheet): a thin sheet, whose
+// field is the unsigned distance less kSheetShellCells (tunables.h says why) on both sides.
+// Returns how many pieces are sheets.
+int sample_open(SdfGrid& g, const MeshQueries& q, bool exact, const SurfaceReport& report) {
+    std::vector<int> nearest(g.values.size(), -1);  // piece of the nearest triangle
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int k = 0; k < g.nz; ++k)
+        for (int j = 0; j < g.ny; ++j) {
+            const size_t row = static_cast<size_t>(g.nx) * (j + static_cast<size_t>(g.ny) * k);
+            for (int i = 0; i < g.nx; ++i) {
+                const D3 p = node_point(g, i, j, k);
+                int tri = -1;
+                const double d = std::sqrt(q.bvh.distance2(p, &tri));
+                const bool in = q.inside(p, exact);
+                g.values[row + i] = static_cast<float>(in ? -d : d);
+                nearest[row + i] = tri >= 0 ? report.component[tri] : -1;
+            }
+        }
+    std::vector<char> sheet(report.open);
+    for (size_t n = 0; n < nearest.size(); ++n)
+        if (g.values[n] < -0.5f * g.cell && nearest[n] >= 0) sheet[nearest[n]] = 0;
+    const float shell = kSheetShellCells * g.cell;
+    for (size_t n = 0; n < nearest.size(); ++n)
+        if (nearest[n] >= 0 && sheet[nearest[n]]) g.values[n] = std::fabs(g.values[n]) - shell;
+    int sheets = 0;
+    for (char s : sheet) sheets += s;
+    return sheets;
+}
 
-    long long flat = 0;
-    m.min = m.max = m.vertices[0];
-    for (const Vec3& p : m.vertices) {
-        m.min = Vec3{std::min(m.min.x, p.x), std::min(m.min.y, p.y), std::min(m.min.z, p.z)};
-        m.max = Vec3{std::max(m.max.x, p.x), std::max(m.max.y, p.y), std::max(m.max.z, p.z)};
-    }
-    for (const Triangle& t : m.triangles) {
-        const D3 n = cross(d3(m.vertices[t.v[1]]) - d3(m.vertices[t.v[0]]), d3(m.vertices[t.v[2]]) - d3(m.vertices[t.v[0]]));
-        flat += dot(n, n) > 0.0 ? 0 : 1;
-    }
-    if (flat == static_cast<long long>(m.triangles.size())) return R::failure("every face has zero area");
-    if (flat > 0 && warnings)
-        warnings->push_back(std::to_string(flat) + " degenerate faces (zero area) ignored in the distance field");
-
+// The grid around the mesh: "" or why it is refused (too large).
+std::string size_grid(ColliderMesh& m, const ColliderMeshOptions& options) {
     const Vec3 ext = m.max - m.min;
     const float largest = std::max(ext.x, std::max(ext.y, ext.z));
     const float cell = options.cell > 0.0f ? options.cell : largest / static_cast<float>(kSdfDefaultCells);
@@ -356,7 +318,7 @@ Result<ColliderMesh> build_collider_mesh(const std::vector<Vec3>& vertices, cons
                       "limit: choose a coarser cell",
                       fmt_bytes(bytes).c_str(), nd[0], nd[1], nd[2], static_cast<double>(cell),
                       fmt_bytes(static_cast<double>(limit)).c_str());
-        return R::failure(buf);
+        return buf;
     }
     SdfGrid& g = m.sdf;
     g.cell = cell;
@@ -365,7 +327,44 @@ Result<ColliderMesh> build_collider_mesh(const std::vector<Vec3>& vertices, cons
     g.ny = static_cast<int>(nd[1]);
     g.nz = static_cast<int>(nd[2]);
     g.values.assign(static_cast<size_t>(g.nx) * g.ny * static_cast<size_t>(g.nz), 0.0f);
-    sample_sdf(m);
+    return "";
+}
+
+}  // namespace
+
+Result<ColliderMesh> build_collider_mesh(const std::vector<Vec3>& vertices, const std::vector<std::vector<int>>& faces,
+                                         const ColliderMeshOptions& options, std::vector<std::string>* warnings) {
+    using R = Result<ColliderMesh>;
+    if (!std::isfinite(options.scale) || !(options.scale > 0.0f)) return R::failure("the collider scale must be > 0");
+    if (!std::isfinite(options.cell) || options.cell < 0.0f)
+        return R::failure("the SDF cell size must be finite and >= 0 (0 = automatic)");
+    ColliderMesh m;
+    std::string err = weld_and_fan(vertices, faces, options.scale, m, warnings);
+    if (!err.empty()) return R::failure(err);
+
+    long long flat = 0;
+    m.min = m.max = m.vertices[0];
+    for (const Vec3& p : m.vertices) {
+        m.min = Vec3{std::min(m.min.x, p.x), std::min(m.min.y, p.y), std::min(m.min.z, p.z)};
+        m.max = Vec3{std::max(m.max.x, p.x), std::max(m.max.y, p.y), std::max(m.max.z, p.z)};
+    }
+    for (const Triangle& t : m.triangles) {
+        const D3 n = cross(d3(m.vertices[t.v[1]]) - d3(m.vertices[t.v[0]]), d3(m.vertices[t.v[2]]) - d3(m.vertices[t.v[0]]));
+        flat += dot(n, n) > 0.0 ? 0 : 1;
+    }
+    if (flat == static_cast<long long>(m.triangles.size())) return R::failure("every face has zero area");
+    err = size_grid(m, options);
+    if (!err.empty()) return R::failure(err);
+
+    const SurfaceReport report = orient_surface(m.vertices, m.triangles);
+    const MeshQueries queries(m);
+    int sheets = 0;
+    if (report.open_components == 0) sample_closed(m.sdf, queries, options.exact_winding);
+    else sheets = sample_open(m.sdf, queries, options.exact_winding, report);
+    const std::string found = describe_surface(report, sheets);
+    if (warnings && !found.empty()) warnings->push_back(found);
+    if (flat > 0 && warnings)
+        warnings->push_back(std::to_string(flat) + " degenerate faces (zero area) ignored in the distance field");
     return m;
 }
 

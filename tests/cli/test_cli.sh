@@ -248,7 +248,10 @@ expect_refused "collision radius negative" "--collision-radius" run --self-colli
 expect_refused "collision radius nan" "--collision-radius" run --self-collision --collision-radius nan
 expect_refused "collision radius above the cloth" "larger than the cloth" run --grid 4 --spacing 0.1 --self-collision --collision-radius 5
 expect_refused "collider missing" "none.obj" run --grid 4 --collider "$tmp/none.obj"
-expect_refused "collider not closed" "closed" run --grid 4 --collider "$tmp/open.obj"
+# An open surface is accepted: what it is made of is reported on stderr, as information.
+"$bin" run --grid 4 --collider "$tmp/open.obj" --frames 2 >/dev/null 2>"$tmp/err" \
+  && grep -qF "open.obj: 1 piece (0 closed, 1 open: 1 thin sheets, two-sided" "$tmp/err" \
+  && ok || { bad "an open collider is accepted and reported"; cat "$tmp/err"; }
 expect_refused "collider nan" "nan.obj" run --grid 4 --collider "$tmp/nan.obj"
 expect_refused "box numbers" "--box" run --grid 4 --box 0,1,0,1,1
 expect_refused "box size" "half extents" run --grid 4 --box 0,1,0,1,-1,1

@@ -20,7 +20,7 @@ enum class ColliderType : int32_t {
     Sphere = 0,   ///< centre and radius
     Box = 1,      ///< centre, half extents and a rotation
     Capsule = 2,  ///< segment a-b and a radius
-    Mesh = 3,     ///< a closed triangle mesh, queried through its signed distance field
+    Mesh = 3,     ///< any triangle mesh, queried through its signed distance field
 };
 /// Lower-case name ("sphere", "box", "capsule", "mesh").
 const char* to_string(ColliderType t);
@@ -41,13 +41,21 @@ struct SdfGrid {
     long long bytes() const { return static_cast<long long>(values.size()) * 4; }
 };
 
-/// A static collider mesh: the closed surface (for drawing and exact checks) and its SDF.
+/// A static collider mesh: the surface (for drawing and exact checks) and its SDF. The
+/// surface may be open, non-manifold, in several pieces and inconsistently wound: inside is
+/// where its generalized winding number is >= 0.5 (Jacobson et al. 2013), so a closed piece
+/// encloses its volume, a piece with holes is closed across them, overlapping pieces make
+/// their union, and an open sheet that encloses nothing is a two-sided surface that the
+/// contact thickness (plus kSheetShellCells) turns into a shell.
 struct ColliderMesh {
     std::vector<Vec3> vertices;       ///< welded positions in the mesh's frame (m)
-    std::vector<Triangle> triangles;  ///< outward-facing where the input was consistently oriented
+    /// Each piece turned to one orientation, counter-clockwise from outside when closed.
+    std::vector<Triangle> triangles;
     Vec3 min;                         ///< bounds of the vertices
     Vec3 max;                         ///< bounds of the vertices
-    SdfGrid sdf;                      ///< sampled signed distance
+    /// Sampled signed distance: negative where inside; near a thin sheet the unsigned
+    /// distance less kSheetShellCells cells, on both sides.
+    SdfGrid sdf;
     std::string name;                 ///< e.g. the file name
 };
 
@@ -89,21 +97,27 @@ struct ColliderMeshOptions {
     float cell = 0.0f;
     /// Largest SDF accepted (bytes); only tests lower it.
     long long max_sdf_bytes = 0;  // 0 = kMaxSdfBytes
+    /// Sum every triangle's solid angle at each node (Jacobson et al.) instead of the
+    /// hierarchical approximation (Barill et al.); for tests and the build-time study.
+    bool exact_winding = false;
 };
 
 /// Builds a collider mesh from polygons (vertex indices into `vertices`): welds equal
 /// positions, fans polygons into triangles, drops faces that repeat a vertex (a warning),
-/// skips zero-area triangles in the distance (a warning) and samples the SDF. Refuses, with
-/// a message, non-finite coordinates, no faces, a surface that is not closed (an edge not
-/// shared by exactly two faces) and an SDF above the size limit (naming its size).
+/// turns each piece to one orientation, skips zero-area triangles in the distance (a warning)
+/// and samples the SDF. What the surface is made of (pieces, open and non-manifold edges,
+/// faces turned, thin sheets) is one line of `warnings`, for information: any surface is
+/// accepted. Refuses, with a message, non-finite coordinates, no faces (or only zero-area
+/// ones) and an SDF above the size limit (naming its size).
 Result<ColliderMesh> build_collider_mesh(const std::vector<Vec3>& vertices,
                                          const std::vector<std::vector<int>>& faces,
                                          const ColliderMeshOptions& options = {},
                                          std::vector<std::string>* warnings = nullptr);
 
 /// Exact signed distance from a point to a collider mesh's surface (negative inside):
-/// nearest triangle through a bounding-volume hierarchy, inside by the parity of ray
-/// crossings. Slow next to the SDF; for tests, checks and the SDF build itself.
+/// nearest triangle through a bounding-volume hierarchy, inside by the generalized winding
+/// number (its fast hierarchical form, as the SDF build uses). Slow next to the SDF; for
+/// tests, checks and the SDF build itself. A thin sheet's shell is not included.
 class MeshDistance {
 public:
     /// Indexes the mesh (kept by reference: it must outlive this object).
@@ -117,8 +131,15 @@ public:
     float signed_distance(Vec3 p) const;
     /// Unsigned distance to the nearest triangle.
     float distance(Vec3 p) const;
-    /// True when `p` is inside the closed surface.
+    /// True when the winding number at `p` is >= 0.5.
     bool inside(Vec3 p) const;
+    /// The generalized winding number at `p`, hierarchical (Barill et al. 2018).
+    double winding_number(Vec3 p) const;
+    /// The generalized winding number at `p`, summed over every triangle.
+    double exact_winding_number(Vec3 p) const;
+    /// Inside by the parity of ray crossings (a majority of three rays): right only for a
+    /// closed surface; kept to check the winding number against.
+    bool inside_by_ray_parity(Vec3 p) const;
 
 private:
     struct Impl;

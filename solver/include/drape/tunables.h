@@ -252,6 +252,21 @@ constexpr int kSdfDefaultCells = 96;
 /// and flat faces are exact, so the allowance is the visible gap there.
 constexpr float kSdfEdgeAllowance = 0.3f;
 
+/// Far-field ratio of the fast winding number (Barill et al. 2018): a tree node whose centre
+/// is more than this many of its radii away counts as one dipole. Their choice of 2 for the
+/// first-order expansion; the inside test (w >= 0.5) sits where w is 0 or 1 away from holes,
+/// and nearer than 2 radii every triangle is summed exactly.
+constexpr double kWindingBeta = 2.0;
+
+/// Thin open sheets (open pieces that enclose nothing) hold the cloth this many SDF cells
+/// farther out than a closed surface: their field is the unsigned distance less this. The
+/// trilinear field of an unsigned distance does not reach zero between two nodes on either side
+/// of a sheet (it bottoms out at up to half a cell there, sheet midway between nodes), so with
+/// a thin contact the cloth stepped through such a sheet: the reach (thickness +
+/// kSdfEdgeAllowance cells) must pass the field's half-cell floor with room for a substep's
+/// fall (tests/test_collider_winding.cpp, a sheet midway between nodes).
+constexpr float kSheetShellCells = 0.5f;
+
 /// Most folds of a folded start (FoldSpec): each adds a layer and a half turn of cloth; past
 /// a few dozen the panels are narrower than the turns on any cloth the viewer can show.
 constexpr int kMaxFolds = 32;
