@@ -149,6 +149,25 @@ TEST(ColliderWinding, CubesSharingAnEdgeAreTwoClosedPieces) {
     EXPECT_FALSE(q.inside(Vec3{0.5f, 1.5f, 0.5f}));
 }
 
+TEST(ColliderWinding, OverlappingPiecesMakeTheirUnion) {
+    // Where two closed cubes overlap every ray crosses the surface twice (parity: outside);
+    // the winding number is 2 there, inside.
+    std::vector<Vec3> v;
+    Faces f = box(v, Vec3{0, 0, 0}, Vec3{1, 1, 1});
+    const Faces g = box(v, Vec3{0.5f, 0.5f, 0.5f}, Vec3{1.5f, 1.5f, 1.5f});
+    f.insert(f.end(), g.begin(), g.end());
+    const ColliderMesh m = build(v, f, nullptr);
+    const MeshDistance q(m);
+    const Vec3 both{0.75f, 0.7f, 0.8f};
+    EXPECT_NEAR(q.exact_winding_number(both), 2.0, 1e-9);
+    EXPECT_TRUE(q.inside(both));
+    EXPECT_FALSE(q.inside_by_ray_parity(both));
+    const Collider c = mesh_collider(std::make_shared<const ColliderMesh>(m));
+    EXPECT_LT(collider_distance(c, both), 0.0f);
+    EXPECT_LT(collider_distance(c, Vec3{0.25f, 0.25f, 0.25f}), 0.0f);
+    EXPECT_GT(collider_distance(c, Vec3{1.25f, 0.25f, 0.25f}), 0.0f);
+}
+
 TEST(ColliderWinding, RocksAreReportedNotRefused) {
     std::vector<std::string> warnings;
     auto m = load_obj_collider(kDir + "/rocks.obj", {}, &warnings);
