@@ -172,18 +172,21 @@ int sdf(const std::string& path, const std::vector<int>& cells, int queries, boo
         const Vec3 ext = probe.value().max - probe.value().min;
         o.cell = std::max(ext.x, std::max(ext.y, ext.z)) / static_cast<float>(k);
         const auto t1 = Clock::now();
+        const double c1 = thread_cpu_ms();  // the build's CPU time, with OMP_NUM_THREADS=1
         Result<ColliderMesh> m = build_collider_mesh(poly.value().vertices, poly.value().faces, o);
-        const double build_ms = ms_since(t1);
+        const double build_ms = ms_since(t1), build_cpu_ms = thread_cpu_ms() - c1;
         (void)t0;
         if (!m.ok()) { std::fprintf(stderr, "%s\n", m.error().c_str()); return 2; }
-        double build_exact_ms = -1.0;
+        double build_exact_ms = -1.0, build_exact_cpu_ms = -1.0;
         bool same = true;
         if (exact_winding) {
             ColliderMeshOptions e = o;
             e.exact_winding = true;
             const auto t3 = Clock::now();
+            const double c3 = thread_cpu_ms();
             Result<ColliderMesh> x = build_collider_mesh(poly.value().vertices, poly.value().faces, e);
             build_exact_ms = ms_since(t3);
+            build_exact_cpu_ms = thread_cpu_ms() - c3;
             same = x.ok() && x.value().sdf.values == m.value().sdf.values;
         }
         const ColliderMesh& mesh = m.value();
@@ -214,11 +217,12 @@ int sdf(const std::string& path, const std::vector<int>& cells, int queries, boo
         const double exact_ns = ms_since(t2) * 1e6 / queries;
         std::printf("{\"study\":\"sdf\",\"mesh\":\"%s\",\"triangles\":%zu,\"cells_across\":%d,\"nodes\":\"%dx%dx%d\","
                     "\"mib\":%.2f,\"build_ms\":%.1f,\"sdf_query_ns\":%.1f,\"exact_query_ns\":%.1f,"
-                    "\"max_abs_error_m\":%.5f,\"cell_m\":%.5f,\"build_exact_ms\":%.1f,\"exact_same_sdf\":%s,"
-                    "\"sink\":%.1f}\n",
+                    "\"max_abs_error_m\":%.5f,\"cell_m\":%.5f,\"build_exact_ms\":%.1f,"
+                    "\"build_cpu_ms\":%.1f,\"build_exact_cpu_ms\":%.1f,\"exact_same_sdf\":%s,\"sink\":%.1f}\n",
                     path.c_str(), mesh.triangles.size(), k, mesh.sdf.nx, mesh.sdf.ny, mesh.sdf.nz,
                     mesh.sdf.bytes() / 1048576.0, build_ms, sdf_ns, exact_ns, err,
-                    static_cast<double>(mesh.sdf.cell), build_exact_ms, same ? "true" : "false", sink);
+                    static_cast<double>(mesh.sdf.cell), build_exact_ms, build_cpu_ms,
+                    build_exact_cpu_ms, same ? "true" : "false", sink);
         std::fflush(stdout);
     }
     return 0;
