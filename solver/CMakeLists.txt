@@ -16,6 +16,7 @@ add_library(drape_solver STATIC
   src/common/host_contacts.cpp
   src/common/stage_plan.cpp
   src/air.cpp
+  src/tethers.cpp
   src/collision.cpp
   src/collider_mesh.cpp
   src/collider_surface.cpp

@@ -249,3 +249,51 @@ TEST(CudaSolver, AirAndDragMatchSerial) {
 }  // namespace
 }  // namespace cuda_test
 }  // namespace drape
+
+namespace drape {
+namespace cuda_test {
+namespace {
+
+// Tethers on the GPU: a cloth hanging from two corners, a pin added in the middle at frame 12
+// (the tethers rebuilt on the host and uploaded, the graph captured again) and removed at 24,
+// every mode and variant, against serial; a checkpoint restored keeps the pins it had.
+TEST(CudaSolver, TethersMatchSerial) {
+    DRAPE_REQUIRE_CUDA();
+    SimParams p;
+    p.sphere = false;
+    p.ground = false;
+    p.tethers = true;
+    const ClothModel model = contact_scene(24, Pins::TopCorners);
+    const int extra = 12 * 25 + 12;
+    for (const char* variant : {"launch", "graph", "graph-pdl"}) {
+        select_variant(variant);
+        for (SolveMode mode : solve_modes()) {
+            const std::string what = std::string(variant) + " " + to_string(mode);
+            auto gpu = make_sim(model, "cuda", mode, p);
+            auto cpu = make_sim(model, "serial", mode, p);
+            ASSERT_TRUE(gpu && cpu);
+            for (Simulation* s : {gpu.get(), cpu.get()}) {
+                ASSERT_TRUE(s->step(12).ok());
+                s->set_pinned(extra, true);
+                ASSERT_TRUE(s->step(12).ok());
+                Solver& solver = s->solver();  // on the solver alone from here: its checkpoint
+                solver.save_checkpoint();
+                solver.set_particle(extra, solver.get_state().x[extra], 1.0f);
+                solver.step(3);
+                solver.restore_checkpoint();  // pinned again, as at the checkpoint
+                solver.step(6);
+            }
+            const ParticleState g = gpu->solver().get_state(), c = cpu->solver().get_state();
+#if !defined(DRAPE_CUDA_FMAD)
+            EXPECT_EQ(state_hash(g.x), state_hash(c.x)) << what;
+            EXPECT_EQ(state_hash(g.v), state_hash(c.v)) << what;
+#endif
+            EXPECT_LT(max_abs_diff(g.x, c.x), 1e-4) << what;
+            EXPECT_LT(pin_stretch_max(model, g.x, g.inv_mass), 0.02) << what;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace cuda_test
+}  // namespace drape

@@ -42,6 +42,7 @@ SceneDesc unusual_scene() {
     s.solve.backend = "serial";
     s.solve.hybrid_fraction = 0.05f;
     s.solve.tile_size = 23;
+    s.params.tethers = false;  // not the default
     s.fold.folds = 3;
     s.fold.gap = 0.07f;
     s.copies.count = 2;
@@ -116,6 +117,7 @@ void expect_same(const SceneDesc& a, const SceneDesc& b) {
     EXPECT_EQ(a.solve.backend, b.solve.backend);
     EXPECT_EQ(a.solve.hybrid_fraction, b.solve.hybrid_fraction);
     EXPECT_EQ(a.solve.tile_size, b.solve.tile_size);
+    EXPECT_EQ(p.tethers, q.tethers);
     EXPECT_EQ(a.fold.folds, b.fold.folds);
     EXPECT_EQ(a.fold.gap, b.fold.gap);
     EXPECT_EQ(a.copies.count, b.copies.count);

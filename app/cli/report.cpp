@@ -49,6 +49,10 @@ std::string format_report(const nlohmann::json& r) {
       << r["stretch_error_max"].get<double>() << "\n"
       << "  min y " << r["min_y"].get<double>() << ", mean y " << r["mean_y"].get<double>() << ", hash "
       << r["state_hash"].get<std::string>() << "\n";
+    if (r.contains("tethers"))
+        o << "  tethers " << (r["tethers"].get<bool>() ? "on" : "off") << " ("
+          << counted(count_of(r["tethered_particles"]), "particle") << " tethered), max stretch at the pins "
+          << r["pin_stretch_max"].get<double>() << "\n";
     if (r.contains("close_pairs"))
         o << "  self-collision " << (r["self_collision"].get<bool>() ? "on" : "off") << " (radius "
           << r["collision_radius"].get<double>() << " m), " << counted(count_of(r["close_pairs"]), "pair")

@@ -55,6 +55,7 @@ std::string check_options(const SceneOptions& o) {
             return "--pin wants particle indices I,J,... (whole numbers >= 0), got " + drape::quoted(p, 40);
     if (o.given("--grid") && o.given("--mesh")) return "--grid and --mesh exclude each other";
     if (o.given("--mesh") && o.given("--spacing")) return "--spacing applies to grids, not to --mesh";
+    if (o.tethers != "on" && o.tethers != "off") return "--tethers: expected on or off, got " + drape::quoted(o.tethers, 40);
     if (!parse_cuda_variant(o.cuda_variant))
         return "--cuda-variant: unknown variant " + drape::quoted(o.cuda_variant) + " (choose " +
                choice_list(cuda_variant_names()) + ")";
@@ -159,6 +160,7 @@ Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
     add("--hybrid-fraction", [v = to_float(o.hybrid_fraction)](SceneDesc& s) { s.solve.hybrid_fraction = v; });
     add("--tile-size", [v = o.tile_size](SceneDesc& s) { s.solve.tile_size = v; });
     add("--no-sphere", [v = o.no_sphere](SceneDesc& s) { s.params.sphere = !v; });
+    add("--tethers", [v = o.tethers == "on"](SceneDesc& s) { s.params.tethers = v; });
     add_contact_settings(o, out);
     add_air_settings(o, out);
     // Not in scene files: always the command line's.
@@ -239,6 +241,8 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
                    "tiled: particles along a tile's side, " + std::to_string(kMinTileSize) + ".." +
                        std::to_string(kMaxTileSize));
     cmd->add_flag("--no-sphere", o.no_sphere, "remove the sphere");
+    cmd->add_option("--tethers", o.tethers, "on | off: keep every particle within its rest distance of its nearest pin")
+        ->capture_default_str();
     cmd->add_option("--compliance", o.compliance, "XPBD compliance STRETCH,SHEAR,BENDING in m/N (0 = hard)")
         ->delimiter(',')
         ->capture_default_str();

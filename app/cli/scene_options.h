@@ -41,6 +41,7 @@ struct SceneOptions {
     double hybrid_fraction = SolveSetup().hybrid_fraction;  ///< hybrid threshold, [0, 1]
     int tile_size = SolveSetup().tile_size;           ///< tiled: particles along a tile's side
     bool no_sphere = !SimParams().sphere;             ///< drop the sphere
+    std::string tethers = SimParams().tethers ? "on" : "off";  ///< --tethers on|off
     std::vector<float> compliance = default_compliance();  ///< m/N per ConstraintType
     double friction = SimParams().friction;           ///< contact friction, [0, 1]
     double thickness = SimParams().thickness;         ///< contact thickness (m)

@@ -136,6 +136,12 @@ void parameter_sliders(const Simulation& sim, std::vector<Action>& out, Rects& r
     }
     changed |= ImGui::DragFloat3("gravity", &p.gravity.x, 0.1f, -50.0f, 50.0f, "%.1f");
     note_rect(r, "gravity");
+    // Tethers (long-range attachments): switched live they take the slack they find.
+    changed |= ImGui::Checkbox("tethers", &p.tethers);
+    note_rect(r, "tethers");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("every particle stays within its rest distance (along the cloth)\n"
+                          "of its nearest pin: no stretch at the pins");
     if (changed) emit_params(out, p);
 }
 

@@ -22,6 +22,16 @@ StretchError stretch_error(const ClothModel& model, const std::vector<Vec3>& x) 
     return e;
 }
 
+double pin_stretch_max(const ClothModel& model, const std::vector<Vec3>& x, const std::vector<float>& inv_mass) {
+    double worst = 0.0;
+    for (const DistanceConstraint& c : model.constraints) {
+        if (c.type != ConstraintType::Stretch || !(c.rest > 0.0f)) continue;
+        if (inv_mass[c.a] != 0.0f && inv_mass[c.b] != 0.0f) continue;
+        worst = std::max(worst, std::fabs(static_cast<double>(length(x[c.a] - x[c.b])) - c.rest) / c.rest);
+    }
+    return worst;
+}
+
 PositionStats position_stats(const std::vector<Vec3>& x, const SimParams& params) {
     PositionStats s;
     if (x.empty()) return s;

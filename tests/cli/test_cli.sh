@@ -121,6 +121,14 @@ expect_refused "frames above the cap" "--frames" run --frames 2000000
 expect_refused "substeps below float resolution" "substep" run --grid 4 --substeps 300
 expect_refused "tiny dt" "substep" run --grid 4 --dt 1e-30
 expect_refused "bench takes no --grid" "grid" bench --grid 7
+expect_refused "tethers neither on nor off" "--tethers" run --grid 4 --tethers maybe
+# Tethers: on by default, tethering every free particle of a pinned cloth; off on request.
+"$bin" run --grid 10 --pins corners --no-sphere --frames 20 --backend serial --json 2>/dev/null |
+  python3 -c 'import json,sys; r=json.load(sys.stdin); assert r["tethers"] is True and r["tethered_particles"]==119 and r["pin_stretch_max"]<0.02, r' \
+  && ok || bad "tethers on by default on a pinned grid"
+"$bin" run --grid 10 --pins corners --no-sphere --frames 20 --backend serial --tethers off --json 2>/dev/null |
+  python3 -c 'import json,sys; r=json.load(sys.stdin); assert r["tethers"] is False and r["tethered_particles"]==0, r' \
+  && ok || bad "--tethers off"
 
 # Scene files and exports: refused with one line and exit 2, and nothing left behind.
 out=$tmp/outputs; mkdir -p "$out"

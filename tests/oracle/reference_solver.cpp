@@ -20,6 +20,7 @@ public:
         times_ = StageTimes{};
         const auto start = std::chrono::steady_clock::now();
         StageClock clock;
+        cloth_.refresh_tethers();
         for (int f = 0; f < frames; ++f) {
             for (int s = 0; s < cloth_.params.substeps; ++s) {
                 integrate();
@@ -35,6 +36,10 @@ public:
                     if (pass.jacobi()) solve_jacobi(pass);
                     else solve_independent(pass);
                     clock.mark(times_, pass.jacobi() ? Stage::SolveJacobi : Stage::SolveColored);
+                }
+                if (cloth_.tethered()) {
+                    tether();
+                    clock.mark(times_, Stage::Forces);
                 }
                 if (cloth_.contacts.active()) {
                     cloth_.contacts.apply(cloth_.x.data(), cloth_.prev.data(), cloth_.w.data(), cloth_.n());
@@ -67,6 +72,15 @@ private:
         }
         for (int i = 0; i < cloth_.n(); ++i)
             if (cloth_.w[i] != 0.0f) cloth_.x[i] += air_move(cloth_.air, cloth_.w[i], sums_[i]);
+    }
+
+    // Every tethered particle back within reach of its pin, in particle order.
+    void tether() {
+        for (int i = 0; i < cloth_.n(); ++i) {
+            const int k = cloth_.tethers.pin[i];
+            if (k >= 0)
+                cloth_.x[i] = tether_position(cloth_.x[i], cloth_.x[k], cloth_.tethers.rest[i], cloth_.tethers.reach[i]);
+        }
     }
 
     void solve_independent(const Pass& pass) {

@@ -18,6 +18,10 @@ struct StretchError {
 /// Stretch error of `x` against the model's rest lengths.
 StretchError stretch_error(const ClothModel& model, const std::vector<Vec3>& x);
 
+/// Largest relative stretch error |l - l0| / l0 of the stretch constraints with a pinned end
+/// (inverse mass 0 in `inv_mass`): where a hanging cloth stretches most. 0 without pins.
+double pin_stretch_max(const ClothModel& model, const std::vector<Vec3>& x, const std::vector<float>& inv_mass);
+
 /// Summary of positions for reports.
 struct PositionStats {
     double min_y = 0.0;            ///< lowest particle

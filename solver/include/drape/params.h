@@ -56,6 +56,9 @@ struct SimParams {
     /// XPBD compliance of the mouse drag's attachment (m/N, per unit inverse mass): a
     /// zero-length distance constraint from the held particle to the target.
     float drag_compliance = kDragCompliance;
+    /// Long-range attachments (common/tethers.h): every particle that can reach a pin stays
+    /// within its geodesic rest distance of its nearest pin. Only cloths with pins have them.
+    bool tethers = true;
 
     /// Substep length (s).
     float sdt() const { return frame_dt / static_cast<float>(substeps); }

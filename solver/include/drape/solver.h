@@ -75,7 +75,7 @@ enum class Stage {
     Velocity = 3,      ///< v = (x - p) / dt
     Normals = 4,       ///< vertex normals, once per frame
     Collision = 5,     ///< self-collision and colliders, after the passes (before velocity)
-    Forces = 6,        ///< the air and the drag's attachment, after integrate (when on)
+    Forces = 6,        ///< the air and the drag's attachment after integrate, the tethers after the passes (when on)
     Count = 7,
 };
 /// Name of a stage ("integrate", "colored", "jacobi", "velocity", "normals", "collision", "forces").

@@ -174,6 +174,14 @@ constexpr float kDefaultThickness = 0.001f;
 /// lifted by one particle (it rose 0.3 m less than the target).
 constexpr float kDragCompliance = 1e-5f;
 
+/// Tethers (SimParams::tethers, common/tethers.h): each tether's length is its particle's
+/// geodesic rest distance to its pin times (1 + this). The stretch of the constraints at a pin
+/// can reach this fraction at most (the pin's neighbours are tethered at their rest length), so
+/// it is the bound, not a looseness to tune: 0 keeps them at their rest length, as
+/// PhysX's default tether stretch limit of 1 does. A slack only lets the cloth stretch visibly
+/// before the tether takes over; nothing measured here needed one.
+constexpr float kTetherSlack = 0.0f;
+
 /// Air (AirParams) defaults. Density of air at sea level and 20 C (kg/m^3).
 constexpr float kAirDensity = 1.2f;
 /// Drag coefficient of a flat plate face-on to the flow: about 1.2 for a square plate

@@ -27,6 +27,7 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
 
 void HostCloth::set_plan(const PassPlan& new_plan) {
     plan = new_plan;
+    tethers_stale_ = true;
     const size_t m = plan.constraints.size();
     con_a.resize(m);
     con_b.resize(m);
@@ -62,6 +63,7 @@ void HostCloth::set_state(const ParticleState& s) {
     v = s.v;
     w = s.inv_mass;
     prev = x;
+    reach_stale_ = true;
     contacts.invalidate();
     compute_normals();  // a renderer may draw before the next step
 }
@@ -127,6 +129,24 @@ void HostCloth::restore_checkpoint() {
     w = ck_w_;
     normals = ck_normals_;
     prev = x;
+    reach_stale_ = true;
+}
+
+bool HostCloth::refresh_tethers() {
+    const bool had = tethered();
+    if (!params.tethers) {
+        reach_stale_ = true;  // not kept while off
+        return false;         // no stage while off, before or now
+    }
+    if (tethers_stale_ || pins_differ(w, tether_w_)) {
+        tethers = build_tethers(n(), plan.constraints, w);
+        tether_w_ = w;
+        tethers_stale_ = false;
+        reach_stale_ = true;
+    }
+    if (reach_stale_) tether_reach(tethers, x);
+    reach_stale_ = false;
+    return had != tethered();
 }
 
 }  // namespace drape

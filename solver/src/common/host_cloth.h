@@ -8,6 +8,7 @@
 #include "common/air_math.h"
 #include "common/constraint_math.h"
 #include "common/host_contacts.h"
+#include "common/tethers.h"
 #include "cpu/cpu_kernels.h"
 #include "drape/plan.h"
 #include "drape/solver.h"
@@ -34,6 +35,7 @@ struct HostCloth {
     double rest_area = 0.0;     ///< the model's rest area (m^2), for the air's mass unit
     AirConsts air;              ///< derived from params.air and the substep
     std::vector<Vec3> tri_force;  ///< scratch: per-triangle vertex air force
+    Tethers tethers;            ///< per particle: pin and length (refresh_tethers)
     // plan.constraints as structure of arrays (vector loads in cpu_kernels.h); alpha per
     // constraint from its type's compliance.
     std::vector<int32_t> con_a, con_b;  ///< particles
@@ -83,8 +85,19 @@ struct HostCloth {
     /// Vertex normals from the current positions: face normals scattered in triangle order
     /// (the order the omp backend gathers in, so both give the same bits).
     void compute_normals();
+    /// Where tethers are on: rebuilds them when the pins changed since they were built (a new
+    /// cloth or plan, a pin set or cleared, a state or checkpoint with other pins) and fits
+    /// their reach to the positions after a jump (tether_reach: a new state, a checkpoint, the
+    /// tethers switched on). Call before a step; returns true when whether there is a Tether
+    /// stage changed (the stages are stale).
+    bool refresh_tethers();
+    /// The Tether stage runs: tethers on and some particle has one.
+    bool tethered() const { return params.tethers && tethers.count > 0; }
 
 private:
+    std::vector<float> tether_w_;  // the inverse masses the tethers were built from
+    bool tethers_stale_ = true;    // a new cloth or plan: rebuild whatever the pins
+    bool reach_stale_ = true;      // the positions jumped (or tethers were off): fit the reach
     std::vector<Vec3> ck_x_, ck_v_, ck_normals_;  // checkpoint
     std::vector<float> ck_w_;
 };

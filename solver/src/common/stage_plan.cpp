@@ -66,6 +66,11 @@ StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& para
         first.alone = false;  // it integrates every particle: never a stage for one thread
         first.barrier = true;
     }
+    // The tethers after the constraint passes, as Kim et al. place them: the passes spread the
+    // stretch along the cloth, then each particle is pulled back within reach of its pin, which
+    // no later constraint undoes in this substep; before the contacts, so a tether never pulls
+    // a particle back into a collider. Timed with the forces: an attachment too.
+    if (options.tethered) s.substep.push_back(stage(StageKind::Tether, Stage::Forces));
     if (options.contacts) s.substep.push_back(stage(StageKind::Contacts, Stage::Collision));
     // The frame's end: finish its last substep, then the normals of the positions it leaves.
     s.frame.push_back(stage(StageKind::Velocity, Stage::Velocity));

@@ -35,6 +35,8 @@ enum class StageKind {
     /// A tiled pass of the plan: tile by tile, each tile's colors in order (tiles share no
     /// particle, so tiles may run on any thread or block in any order: same bits).
     Tiled,
+    /// Every tethered particle: back within its tether's length of its pin (common/tethers.h).
+    Tether,
     /// Self-collision and the colliders (common/host_contacts.h, cuda/cuda_self_collision.h).
     Contacts,
     /// Every particle: back onto a surface the solve pulled it through, v = (x - p) / dt.
@@ -85,6 +87,9 @@ struct StageOptions {
     bool integrate_in_tiles = false;
     /// A particle is attached to a drag target (FrameInputs): an Attach stage after integrate.
     bool attached = false;
+    /// SimParams::tethers is on and some particle has a tether (the cloth has pins): a Tether
+    /// stage after the passes.
+    bool tethered = false;
 };
 
 /// The stages for the plan's `passes` and `params` (substeps, the air).

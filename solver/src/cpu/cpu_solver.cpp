@@ -96,6 +96,7 @@ private:
     void jacobi(const StageOp& op, const Team& team);
     void air(const Team& team);
     void attach();
+    void tether(const Team& team);
     void finish(const Team& team, const When& when);
     void normals();
 
@@ -125,6 +126,7 @@ void CpuSolver::restage() {
     StageOptions o;
     o.contacts = cloth_.contacts.active();  // integrate_in_tiles off: a separate integrate measured faster here
     o.attached = cloth_.inputs.attached >= 0;
+    o.tethered = cloth_.tethered();
     stages_ = make_stage_plan(cloth_.plan.passes, cloth_.params, o);
     governor_.reset();
 }
@@ -133,6 +135,7 @@ void CpuSolver::step(int frames) {
     times_ = StageTimes{};
     const auto start = std::chrono::steady_clock::now();
     StageClock clock;
+    if (cloth_.refresh_tethers()) restage();  // pins set or cleared since the last step
     cloth_.pack();
     const int substeps = stages_.substeps;
     for (int f = 0; f < frames; ++f) {
@@ -220,6 +223,9 @@ void CpuSolver::dispatch(const StageOp& op, const Team& team, const When& when) 
         case StageKind::Attach:
             attach();
             return;
+        case StageKind::Tether:
+            tether(team);
+            return;
         case StageKind::Jacobi:
             jacobi(op, team);
             return;
@@ -287,6 +293,19 @@ void CpuSolver::attach() {
     const int i = cloth_.inputs.attached;
     float* xw = cloth_.xw.data();
     cpu::set3(xw, i, attachment_position(cloth_.consts, cpu::get3(xw, i), xw[4 * i + 3], cloth_.inputs.target));
+}
+
+// The tethers, each thread its particles: a particle reads only its own position and reach and
+// its pin's position, which no stage of the solve writes (inverse mass 0).
+void CpuSolver::tether(const Team& team) {
+    float* xw = cloth_.xw.data();
+    const int32_t* pin = cloth_.tethers.pin.data();
+    const float* rest = cloth_.tethers.rest.data();
+    float* reach = cloth_.tethers.reach.data();
+    for (int i = team.mine.begin; i < team.mine.end; ++i) {
+        const int k = pin[i];
+        if (k >= 0) cpu::set3(xw, i, tether_position(cpu::get3(xw, i), cpu::get3(xw, k), rest[i], reach[i]));
+    }
 }
 
 // The frame's end on the thread's particles: the last substep's velocity, positions copied

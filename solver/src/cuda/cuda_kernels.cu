@@ -91,6 +91,13 @@ __global__ void __launch_bounds__(kBlock) k_attach(DeviceView d, SubstepConsts c
     if (blockIdx.x == 0 && threadIdx.x == 0) attach_item(d, c, i);
 }
 
+__global__ void __launch_bounds__(kBlock) k_tether(DeviceView d) {
+    pdl_launch_dependents();
+    pdl_wait();
+    int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < d.num_particles) tether_item(d, i);
+}
+
 __global__ void __launch_bounds__(kBlock) k_normals(DeviceView d) {
     pdl_launch_dependents();
     pdl_wait();
@@ -158,6 +165,11 @@ void launch_air(const DeviceView& d, const AirConsts& c, cudaStream_t stream, bo
 void launch_attach(const DeviceView& d, const SubstepConsts& c, int i, cudaStream_t stream, bool pdl) {
     if (i < 0 || i >= d.num_particles) return;
     launch(k_attach, 1, pdl, stream, "k_attach", d, c, i);
+}
+
+void launch_tether(const DeviceView& d, cudaStream_t stream, bool pdl) {
+    if (d.num_particles == 0 || d.tether_pin == nullptr) return;
+    launch(k_tether, blocks_for(d.num_particles), pdl, stream, "k_tether", d);
 }
 
 void launch_normals(const DeviceView& d, cudaStream_t stream, bool pdl) {

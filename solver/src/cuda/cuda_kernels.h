@@ -10,6 +10,7 @@
 
 #include "common/air_math.h"
 #include "common/constraint_math.h"
+#include "common/tethers.h"
 #include "drape/model.h"
 
 namespace drape {
@@ -29,6 +30,9 @@ struct DeviceView {
     const int32_t* vt_entries = nullptr;       ///< vertex -> triangles CSR entries (ascending)
     Vec3* tri_force = nullptr;          ///< air: per-triangle vertex force (scratch)
     const float4* inputs = nullptr;     ///< FrameInputs: [0] the wind, [1] the drag target (xyz)
+    const int32_t* tether_pin = nullptr;  ///< tethers: per particle its pin, -1 none (common/tethers.h)
+    const float* tether_rest = nullptr;   ///< tethers: per particle its rest distance (m)
+    float* tether_reach = nullptr;        ///< tethers: per particle its reach (m), tightened by the stage
     int num_particles = 0;    ///< particles
     int num_constraints = 0;  ///< constraints
     int num_triangles = 0;    ///< triangles
@@ -56,6 +60,8 @@ void launch_jacobi(const DeviceView& d, const SubstepConsts& c, int begin, int e
 void launch_air(const DeviceView& d, const AirConsts& c, cudaStream_t stream, bool pdl = false);
 /// The drag: particle `i` toward the target d.inputs[1] (attachment_position).
 void launch_attach(const DeviceView& d, const SubstepConsts& c, int i, cudaStream_t stream, bool pdl = false);
+/// The tethers: every particle with a pin back within its length of it (tether_position).
+void launch_tether(const DeviceView& d, cudaStream_t stream, bool pdl = false);
 /// Vertex normals by gathering over each vertex's triangles.
 void launch_normals(const DeviceView& d, cudaStream_t stream, bool pdl = false);
 /// Writes x y z nx ny nz floats per vertex to `out` (device memory).

@@ -154,6 +154,17 @@ __device__ __forceinline__ void attach_item(const DeviceView& d, const SubstepCo
     const float4 xi = d.x[i];
     d.x[i] = with_w(attachment_position(c, xyz(xi), xi.w, xyz(d.inputs[1])), xi.w);
 }
+/// The tether of particle i: back within its reach of its pin (the pin, inverse mass 0, is
+/// written by no thread of this kernel), the reach tightened.
+__device__ __forceinline__ void tether_item(const DeviceView& d, int i) {
+    const int k = d.tether_pin[i];
+    if (k < 0) return;
+    const float4 xi = d.x[i];
+    float reach = d.tether_reach[i];
+    const float before = reach;
+    d.x[i] = with_w(tether_position(xyz(xi), xyz(d.x[k]), d.tether_rest[i], reach), xi.w);
+    if (reach != before) d.tether_reach[i] = reach;
+}
 /// Normal of particle i in global memory (after every particle's last finish_substep).
 __device__ __forceinline__ void normal_item(const DeviceView& d, int i) {
     d.normals[i] = vertex_normal(d, i, [&](int p) { return d.x + p; });

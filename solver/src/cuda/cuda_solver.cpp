@@ -5,6 +5,7 @@
 #include "cuda/cuda_solver.h"
 
 #include "common/host_normals.h"
+#include "common/tethers.h"
 
 #include <algorithm>
 #include <chrono>
@@ -59,6 +60,9 @@ DeviceView CudaSolver::view() const {
     d.vt_entries = vt_entries_.get();
     d.tri_force = tri_force_.get();
     d.inputs = inputs_dev_.get();
+    d.tether_pin = tether_pin_.get();
+    d.tether_rest = tether_rest_.get();
+    d.tether_reach = tether_reach_.get();
     d.num_particles = np_;
     d.num_constraints = nc_;
     d.num_triangles = static_cast<int>(host_tris_.size());
@@ -115,6 +119,8 @@ void CudaSolver::set_plan(const PassPlan& plan) {
     graph_.reset();
     nc_ = static_cast<int>(plan.constraints.size());
     cons_.upload(plan.constraints);
+    host_cons_ = plan.constraints;
+    tethers_stale_ = true;
     tilings_.load(plan, np_);
     adj_offsets_.clear();
     adj_entries_.clear();
@@ -163,6 +169,7 @@ void CudaSolver::restage() {
     o.contacts = contacts_.active();
     o.integrate_in_tiles = !passes_.empty() && passes_[0].tiled() && tilings_.covers_all(passes_[0].tiling);
     o.attached = inputs_.attached >= 0;
+    o.tethered = params_.tethers && tethers_.count > 0;
     stages_ = make_stage_plan(passes_, params_, o);
 }
 
@@ -240,6 +247,9 @@ void CudaSolver::enqueue_stage(const StageOp& op, int substep, const DeviceView&
         case StageKind::Tiled:
             tilings_.enqueue(op.tiling, d, consts_, op.integrate, folds(op, substep), st, pdl);
             return;
+        case StageKind::Tether:
+            launch_tether(d, st, pdl);
+            return;
         case StageKind::Contacts:
             contacts_.enqueue(d, st);
             return;
@@ -287,11 +297,44 @@ void CudaSolver::step_graph(int frames) {
     CUDA_CHECK(cudaEventSynchronize(stop_.get()));
 }
 
+// The tethers of the current pins, built on the host as the CPU backends build them (same
+// function, same bits); a new stage list and graph where they changed.
+void CudaSolver::refresh_tethers() {
+    if (!params_.tethers) {
+        reach_stale_ = true;  // not kept while off
+        return;
+    }
+    const bool rebuild = tethers_stale_ || !host_w_valid_ || pins_differ(host_w_, tether_w_);
+    if (!rebuild && !reach_stale_) return;
+    std::vector<float4> x4;  // the positions (and, after a restore, the masses) as they are now
+    x_.download(x4);
+    std::vector<Vec3> x(np_);
+    for (int i = 0; i < np_; ++i) {
+        x[i] = Vec3{x4[i].x, x4[i].y, x4[i].z};
+        host_w_[i] = x4[i].w;
+    }
+    host_w_valid_ = true;
+    if (tethers_stale_ || pins_differ(host_w_, tether_w_)) {
+        const bool had = tethers_.count > 0;
+        tethers_ = build_tethers(np_, host_cons_, host_w_);
+        tether_pin_.upload(tethers_.pin);
+        tether_rest_.upload(tethers_.rest);
+        tether_w_ = host_w_;
+        tethers_stale_ = false;
+        graph_.reset();  // the buffers may have moved
+        if (had != (tethers_.count > 0)) restage();
+    }
+    tether_reach(tethers_, x);  // as the CPU backends fit it: the same bits
+    tether_reach_.upload(tethers_.reach);  // the size of the cloth: the buffer stays where it is
+    reach_stale_ = false;
+}
+
 void CudaSolver::step(int frames) {
     require_loaded("step");
     bind();
     times_ = StageTimes{};
     if (frames <= 0 || np_ == 0) return;
+    refresh_tethers();
     auto t0 = std::chrono::steady_clock::now();
     if (active_ == CudaVariant::Launch) {
         step_launch(frames);
@@ -337,6 +380,9 @@ void CudaSolver::set_state(const ParticleState& state) {
     }
     x_.upload(x);
     v_.upload(v);
+    host_w_ = state.inv_mass;
+    host_w_valid_ = true;
+    reach_stale_ = true;
     contacts_.invalidate();
     // A renderer may draw before the next step: normals of the new positions (host formula,
     // same order and bits as the normals kernel's gather).
@@ -365,6 +411,7 @@ void CudaSolver::set_particle(int index, Vec3 position, float inv_mass) {
     if (index < 0 || index >= np_) throw std::out_of_range("cuda solver: set_particle index out of range");
     bind();
     const float4 x = make_float4(position.x, position.y, position.z, inv_mass);
+    if (host_w_valid_) host_w_[index] = inv_mass;  // else read back whole at the next step
     const float4 zero = make_float4(0.0f, 0.0f, 0.0f, 0.0f);
     CUDA_CHECK(cudaMemcpy(x_.get() + index, &x, sizeof(float4), cudaMemcpyHostToDevice));
     CUDA_CHECK(cudaMemcpy(v_.get() + index, &zero, sizeof(float4), cudaMemcpyHostToDevice));
@@ -400,6 +447,8 @@ void CudaSolver::restore_checkpoint() {
     require_loaded("restore_checkpoint");
     if (!ck_valid_ || np_ == 0) return;
     bind();
+    host_w_valid_ = false;  // the checkpoint's pins may differ: refresh_tethers reads them
+    reach_stale_ = true;
     cudaStream_t st = stream_.get();
     CUDA_CHECK(cudaMemcpyAsync(x_.get(), ck_x_.get(), sizeof(float4) * x_.size(), cudaMemcpyDeviceToDevice, st));
     CUDA_CHECK(cudaMemcpyAsync(v_.get(), ck_v_.get(), sizeof(float4) * v_.size(), cudaMemcpyDeviceToDevice, st));

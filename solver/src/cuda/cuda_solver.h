@@ -66,6 +66,7 @@ private:
     void resolve_variant();
     void restage();
     void upload_inputs();
+    void refresh_tethers();
     void enqueue_frame(bool timed, bool pdl);
     void enqueue_stage(const StageOp& op, int substep, const DeviceView& d, cudaStream_t st, bool pdl) const;
     void step_launch(int frames);
@@ -114,6 +115,17 @@ private:
     std::vector<Stage> event_stage_;            // stage that starts at each event
     StageTimes times_;
     CudaContacts contacts_;  // self-collision and colliders
+
+    // Tethers (common/tethers.h), rebuilt on the host at a step when the pins changed.
+    std::vector<DistanceConstraint> host_cons_;  // the plan's constraints: the tethers' graph
+    std::vector<float> host_w_;    // the inverse masses as set from the host
+    bool host_w_valid_ = true;     // false after a checkpoint restore: read them back first
+    std::vector<float> tether_w_;  // the inverse masses the tethers were built from
+    bool tethers_stale_ = true;    // a new cloth or plan
+    bool reach_stale_ = true;      // the positions jumped (or tethers were off): fit the reach
+    Tethers tethers_;              // host copy of pins and rest distances (reach: on the device)
+    DeviceBuffer<int32_t> tether_pin_;
+    DeviceBuffer<float> tether_rest_, tether_reach_;
 };
 
 }  // namespace cuda

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "common/tethers.h"
 #include "drape/collision.h"
 #include "drape/metrics.h"
 #include "drape/scene_file.h"
@@ -75,6 +76,16 @@ void add_air_report(nlohmann::json& r, const Simulation& sim, const std::vector<
     r["mean_velocity"] = {v[0] / n, v[1] / n, v[2] / n};
 }
 
+// The tethers: on or off, how many particles have one with the current pins, and the stretch
+// they bound (at the pins).
+void add_tether_report(nlohmann::json& r, const Simulation& sim, const std::vector<Vec3>& x) {
+    const std::vector<float> w = sim.solver().get_state().inv_mass;
+    r["tethers"] = sim.params().tethers;
+    const int n = sim.model().num_particles();
+    r["tethered_particles"] = sim.params().tethers ? build_tethers(n, sim.model().constraints, w).count : 0;
+    r["pin_stretch_max"] = pin_stretch_max(sim.model(), x, w);
+}
+
 }  // namespace
 
 nlohmann::json make_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note) {
@@ -137,6 +148,7 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
     r["collision_radius"] = effective_collision_radius(sim.model(), sim.params().collision_radius);
     r["colliders"] = sim.params().colliders.size();
     add_air_report(r, sim, x);
+    add_tether_report(r, sim, x);
     if (!note.empty()) r["note"] = note;
     return r;
 }

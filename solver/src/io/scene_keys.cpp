@@ -51,6 +51,7 @@ const std::vector<Key> kKeys = {
     {"solve.jacobi_scale", [](SceneDesc& s) -> Ref { return &s.params.jacobi_scale; }},
     {"solve.hybrid_fraction", [](SceneDesc& s) -> Ref { return &s.solve.hybrid_fraction; }},
     {"solve.tile_size", [](SceneDesc& s) -> Ref { return &s.solve.tile_size; }},
+    {"solve.tethers", [](SceneDesc& s) -> Ref { return &s.params.tethers; }},
 };
 
 }  // namespace

@@ -1,0 +1,70 @@
+// Long-range attachments (tethers; Kim, Chentanez and Mueller-Fischer 2012, "Long Range
+// Attachments - A Method to Simulate Inextensible Clothing in Computer Games"): every particle
+// that can reach a pin keeps within its rest distance of its nearest pin. The pin has inverse
+// mass 0, so only the particle moves, and every particle is independent of every other: one
+// loop over particles, no coloring, the same bits on any thread count and on the GPU.
+//
+// The rest distance is geodesic: the shortest path from the pin over the rest shape's
+// constraint graph (Dijkstra over rest lengths), not the straight line. On a flat cloth both
+// agree; on a disc pinned at two corners, or a cloth whose rest shape is curved or folded, the
+// straight line is shorter than the cloth between the two points, and a tether of that length
+// would pull the cloth tighter than its rest shape allows (a disc's rim would be dragged across
+// its middle). The graph distance is never shorter than the cloth's own rest distance along any
+// path, so a tether never asks for more than the constraints themselves do.
+//
+// A tether made on a cloth that is already stretched (tethers switched on live, a pin added by
+// Ctrl+click, a state set from a replay) starts as long as its particle's distance to the pin
+// and tightens as the particle comes closer, down to the rest distance: it never pulls a
+// particle in by more than the cloth's own motion brought it, so no such action snaps the
+// cloth toward its pins (a position jump in one substep is a velocity, energy the user did
+// not give). On a cloth at rest the reach is the rest distance from the start.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "drape/math.h"
+#include "drape/model.h"
+
+namespace drape {
+
+/// Each particle's tether: the pin it is bound to and how far from it it may go.
+struct Tethers {
+    std::vector<int32_t> pin;  ///< per particle: its nearest pin, -1 for none (a pin, or no pin reachable)
+    std::vector<float> rest;   ///< per particle: geodesic rest distance to the pin times 1 + kTetherSlack (m)
+    /// Per particle: how far from its pin it may be now (m), >= rest: the rest distance, or
+    /// longer where the tether was made on a stretched cloth (tether_reach); the Tether stage
+    /// shortens it toward rest as the particle comes closer (tether_position).
+    std::vector<float> reach;
+    int count = 0;             ///< particles with a tether
+};
+
+/// The tethers of `num_particles` particles with inverse masses `inv_mass` (pins: 0) over the
+/// graph of `constraints` and their rest lengths: a multi-source Dijkstra from every pin, ties
+/// broken deterministically (the smaller distance, then the smaller pin index, then the
+/// smaller particle index first), so the result depends on neither the constraints' order nor
+/// the plan. Rest distances are the geodesic ones times (1 + kTetherSlack), reaches equal
+/// to them (tether_reach makes them fit a state). Host only (tethers.cpp).
+Tethers build_tethers(int num_particles, const std::vector<DistanceConstraint>& constraints,
+                      const std::vector<float>& inv_mass);
+
+/// Sets every tether's reach to its rest distance or, where longer, its particle's current
+/// distance to its pin in `x`: a tether made now pulls nothing in. Host, every backend.
+void tether_reach(Tethers& t, const std::vector<Vec3>& x);
+
+/// True when the set of pinned particles (inverse mass 0) differs between `a` and `b`.
+bool pins_differ(const std::vector<float>& a, const std::vector<float>& b);
+
+/// The tether, unilateral: a particle at `x` farther than `reach` from its pin at `pin` moves
+/// onto the sphere of that radius about the pin, along the line to the pin. Within it, it stays
+/// exactly where it is, and a reach longer than `rest` tightens to the particle's distance (not
+/// below `rest`), so slack taken at creation is given back as the cloth comes in.
+DRAPE_HD Vec3 tether_position(Vec3 x, Vec3 pin, float rest, float& reach) {
+    const Vec3 d = x - pin;
+    const float len = length(d);
+    if (len > reach) return pin + d * (reach / len);  // len > reach >= 0: a positive divisor
+    if (reach > rest) reach = len > rest ? len : rest;
+    return x;
+}
+
+}  // namespace drape
