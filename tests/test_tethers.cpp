@@ -246,33 +246,45 @@ TEST(Tethers, RepinningRebuildsThem) {
 }
 
 TEST(Tethers, SwitchedOnUnderAStretchedClothTheyDoNotSnapIt) {
-    // A flick stretches the hanging cloth; tethers switched on then must not pull it in by
-    // more than it comes back by itself: no particle jumps (velocity is the substep's move).
+    // The cloth hangs stretched at its pins; tethers switched on then must not pull it in by
+    // more than it comes back by itself: in the frame after the switch no particle moves more
+    // than in the same frame without tethers (a snap onto the rest lengths moved them 1.5x as
+    // far), and the speeds stay those of the cloth without them.
     const ClothModel model = hanging_grid(30, 20);
     auto sim = test::sim(model, "serial", SolveMode::Hybrid, 1, hanging_params(false));
+    auto off = test::sim(model, "serial", SolveMode::Hybrid, 1, hanging_params(false));
     ASSERT_TRUE(sim->step(60).ok());
+    ASSERT_TRUE(off->step(60).ok());
     const double stretched = pin_stretch_max(sim->model(), sim->positions(), masses(*sim));
     ASSERT_GT(stretched, 0.05);
+    auto moved = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+        double top = 0.0;
+        for (size_t i = 0; i < a.size(); ++i) top = std::max(top, static_cast<double>(length(a[i] - b[i])));
+        return top;
+    };
     auto speed = [](const Simulation& s) {
         double top = 0.0;
         for (const Vec3& v : s.solver().get_state().v) top = std::max(top, static_cast<double>(length(v)));
         return top;
     };
-    auto off = test::sim(model, "serial", SolveMode::Hybrid, 1, hanging_params(false));
-    ASSERT_TRUE(off->step(60).ok());
     SimParams p = sim->params();
     p.tethers = true;
     ASSERT_TRUE(sim->set_params(p).ok());
-    double top_on = 0.0, top_off = 0.0;
+    const std::vector<Vec3> before = sim->positions();
+    ASSERT_TRUE(sim->step(1).ok());
+    ASSERT_TRUE(off->step(1).ok());
+    const double move_on = moved(sim->positions(), before), move_off = moved(off->positions(), before);
+    double top_on = speed(*sim), top_off = speed(*off);
     for (int f = 0; f < 30; ++f) {
         ASSERT_TRUE(sim->step(1).ok());
         ASSERT_TRUE(off->step(1).ok());
         top_on = std::max(top_on, speed(*sim));
         top_off = std::max(top_off, speed(*off));
     }
+    EXPECT_LE(move_on, 1.05 * move_off);
     EXPECT_LE(top_on, 1.05 * top_off);
     // And they do take over: the stretch at the pins comes down.
-    EXPECT_LT(pin_stretch_max(sim->model(), sim->positions(), masses(*sim)), stretched);
+    EXPECT_LT(pin_stretch_max(sim->model(), sim->positions(), masses(*sim)), 0.5 * stretched);
 }
 
 TEST(Tethers, SceneKeyReadsAndABadValueIsRefused) {
