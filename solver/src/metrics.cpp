@@ -27,7 +27,7 @@ double pin_stretch_max(const ClothModel& model, const std::vector<Vec3>& x, cons
     for (const DistanceConstraint& c : model.constraints) {
         if (c.type != ConstraintType::Stretch || !(c.rest > 0.0f)) continue;
         if (inv_mass[c.a] != 0.0f && inv_mass[c.b] != 0.0f) continue;
-        worst = std::max(worst, std::fabs(static_cast<double>(length(x[c.a] - x[c.b])) - c.rest) / c.rest);
+        worst = std::max(worst, (static_cast<double>(length(x[c.a] - x[c.b])) - c.rest) / c.rest);
     }
     return worst;
 }

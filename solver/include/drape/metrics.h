@@ -18,8 +18,10 @@ struct StretchError {
 /// Stretch error of `x` against the model's rest lengths.
 StretchError stretch_error(const ClothModel& model, const std::vector<Vec3>& x);
 
-/// Largest relative stretch error |l - l0| / l0 of the stretch constraints with a pinned end
-/// (inverse mass 0 in `inv_mass`): where a hanging cloth stretches most. 0 without pins.
+/// Largest relative stretch (l - l0) / l0 of the stretch constraints with a pinned end (inverse
+/// mass 0 in `inv_mass`): where a hanging cloth stretches most, and what tethers bound (they
+/// keep particles from going too far from a pin, not from coming closer: compression is not
+/// counted). 0 without pins or stretch.
 double pin_stretch_max(const ClothModel& model, const std::vector<Vec3>& x, const std::vector<float>& inv_mass);
 
 /// Summary of positions for reports.
