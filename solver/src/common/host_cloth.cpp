@@ -63,7 +63,6 @@ void HostCloth::set_state(const ParticleState& s) {
     v = s.v;
     w = s.inv_mass;
     prev = x;
-    reach_stale_ = true;
     contacts.invalidate();
     compute_normals();  // a renderer may draw before the next step
 }
@@ -129,7 +128,6 @@ void HostCloth::restore_checkpoint() {
     w = ck_w_;
     normals = ck_normals_;
     prev = x;
-    reach_stale_ = true;
 }
 
 bool HostCloth::refresh_tethers() {

@@ -86,9 +86,10 @@ struct HostCloth {
     /// (the order the omp backend gathers in, so both give the same bits).
     void compute_normals();
     /// Where tethers are on: rebuilds them when the pins changed since they were built (a new
-    /// cloth or plan, a pin set or cleared, a state or checkpoint with other pins) and fits
-    /// their reach to the positions after a jump (tether_reach: a new state, a checkpoint, the
-    /// tethers switched on). Call before a step; returns true when whether there is a Tether
+    /// cloth or plan, a pin set or cleared, a state or checkpoint with other pins), their reach
+    /// fitted to the positions (tether_reach), as it is when they are switched on. A state or
+    /// checkpoint with the same pins keeps the reach, so a restored run continues with the
+    /// bits of the first. Call before a step; returns true when whether there is a Tether
     /// stage changed (the stages are stale).
     bool refresh_tethers();
     /// The Tether stage runs: tethers on and some particle has one.
@@ -97,7 +98,7 @@ struct HostCloth {
 private:
     std::vector<float> tether_w_;  // the inverse masses the tethers were built from
     bool tethers_stale_ = true;    // a new cloth or plan: rebuild whatever the pins
-    bool reach_stale_ = true;      // the positions jumped (or tethers were off): fit the reach
+    bool reach_stale_ = true;      // tethers were off: fit the reach
     std::vector<Vec3> ck_x_, ck_v_, ck_normals_;  // checkpoint
     std::vector<float> ck_w_;
 };

@@ -13,7 +13,7 @@
 // path, so a tether never asks for more than the constraints themselves do.
 //
 // A tether made on a cloth that is already stretched (tethers switched on live, a pin added by
-// Ctrl+click, a state set from a replay) starts as long as its particle's distance to the pin
+// Ctrl+click) starts as long as its particle's distance to the pin
 // and tightens as the particle comes closer, down to the rest distance: it never pulls a
 // particle in by more than the cloth's own motion brought it, so no such action snaps the
 // cloth toward its pins (a position jump in one substep is a velocity, energy the user did

@@ -304,17 +304,18 @@ void CudaSolver::refresh_tethers() {
         reach_stale_ = true;  // not kept while off
         return;
     }
-    const bool rebuild = tethers_stale_ || !host_w_valid_ || pins_differ(host_w_, tether_w_);
-    if (!rebuild && !reach_stale_) return;
-    std::vector<float4> x4;  // the positions (and, after a restore, the masses) as they are now
-    x_.download(x4);
-    std::vector<Vec3> x(np_);
-    for (int i = 0; i < np_; ++i) {
-        x[i] = Vec3{x4[i].x, x4[i].y, x4[i].z};
-        host_w_[i] = x4[i].w;
+    std::vector<float4> x4;  // the state as it is now, read only where needed
+    if (!host_w_valid_) {    // after a checkpoint restore: its masses
+        x_.download(x4);
+        for (int i = 0; i < np_; ++i) host_w_[i] = x4[i].w;
+        host_w_valid_ = true;
     }
-    host_w_valid_ = true;
-    if (tethers_stale_ || pins_differ(host_w_, tether_w_)) {
+    const bool rebuild = tethers_stale_ || pins_differ(host_w_, tether_w_);
+    if (!rebuild && !reach_stale_) return;
+    if (x4.empty()) x_.download(x4);
+    std::vector<Vec3> x(np_);
+    for (int i = 0; i < np_; ++i) x[i] = Vec3{x4[i].x, x4[i].y, x4[i].z};
+    if (rebuild) {
         const bool had = tethers_.count > 0;
         tethers_ = build_tethers(np_, host_cons_, host_w_);
         tether_pin_.upload(tethers_.pin);
@@ -382,7 +383,6 @@ void CudaSolver::set_state(const ParticleState& state) {
     v_.upload(v);
     host_w_ = state.inv_mass;
     host_w_valid_ = true;
-    reach_stale_ = true;
     contacts_.invalidate();
     // A renderer may draw before the next step: normals of the new positions (host formula,
     // same order and bits as the normals kernel's gather).
@@ -448,7 +448,6 @@ void CudaSolver::restore_checkpoint() {
     if (!ck_valid_ || np_ == 0) return;
     bind();
     host_w_valid_ = false;  // the checkpoint's pins may differ: refresh_tethers reads them
-    reach_stale_ = true;
     cudaStream_t st = stream_.get();
     CUDA_CHECK(cudaMemcpyAsync(x_.get(), ck_x_.get(), sizeof(float4) * x_.size(), cudaMemcpyDeviceToDevice, st));
     CUDA_CHECK(cudaMemcpyAsync(v_.get(), ck_v_.get(), sizeof(float4) * v_.size(), cudaMemcpyDeviceToDevice, st));

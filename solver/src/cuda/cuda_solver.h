@@ -122,7 +122,7 @@ private:
     bool host_w_valid_ = true;     // false after a checkpoint restore: read them back first
     std::vector<float> tether_w_;  // the inverse masses the tethers were built from
     bool tethers_stale_ = true;    // a new cloth or plan
-    bool reach_stale_ = true;      // the positions jumped (or tethers were off): fit the reach
+    bool reach_stale_ = true;      // tethers were off: fit the reach
     Tethers tethers_;              // host copy of pins and rest distances (reach: on the device)
     DeviceBuffer<int32_t> tether_pin_;
     DeviceBuffer<float> tether_rest_, tether_reach_;
