@@ -51,6 +51,7 @@ Tethers build_tethers(int n, const std::vector<DistanceConstraint>& constraints,
     t.pin.assign(n, -1);
     t.rest.assign(n, 0.0f);
     if (n <= 0 || inv_mass.size() != static_cast<size_t>(n)) return t;
+    if (std::find(inv_mass.begin(), inv_mass.end(), 0.0f) == inv_mass.end()) return t;  // no pin: no graph
     const Graph g = make_graph(n, constraints);
     std::vector<double> dist(n, -1.0);  // -1: not reached yet
     std::vector<int32_t> from(n, -1);
