@@ -54,6 +54,6 @@ add_subdirectory(render)
 add_subdirectory(platform)
 add_subdirectory(viewer)
 
-target_sources(drape PRIVATE cli/view_command.cpp cli/shot_command.cpp)
+target_sources(drape PRIVATE cli/view_command.cpp cli/shot_command.cpp cli/view_choice.cpp)
 target_link_libraries(drape PRIVATE drape_viewer drape_platform_glfw drape_platform_osmesa)
 

@@ -74,3 +74,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/ui_tests.cpp)
   gtest_discover_tests(drape_ui_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ui ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe;OMP_WAIT_POLICY=passive")
 endif()
+
+# The strain view (its colours per triangle, the Solver panel's checkbox, the key, the legend) and
+# the wind controls (their effect on the cloth, no energy of their own, the arrow).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/strain_view_tests.cpp)
+  add_executable(drape_view_controls_tests ${CMAKE_CURRENT_SOURCE_DIR}/ui/strain_view_tests.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/ui/wind_controls_tests.cpp)
+  target_link_libraries(drape_view_controls_tests PRIVATE drape_viewer drape_platform_osmesa GTest::gtest_main
+    drape_warnings)
+  gtest_discover_tests(drape_view_controls_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ui ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe;OMP_WAIT_POLICY=passive")
+endif()

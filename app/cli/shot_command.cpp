@@ -13,6 +13,7 @@
 #include "cli/progress.h"
 #include "cli/report.h"
 #include "cli/scene_options.h"
+#include "cli/view_choice.h"
 #include "drape/export.h"
 #include "drape/printable.h"
 #include "platform/frame_memory.h"
@@ -43,6 +44,7 @@ struct ShotOptions {
     bool every_given = false;
     std::string size;  // "" = the default for the view
     StillView view;
+    ViewChoice choice;  // --view, --strain-range
     bool quiet = false;
 
     /// --out DIR/: a numbered sequence instead of one image.
@@ -224,9 +226,16 @@ void register_shot_command(CLI::App& root, int& exit_code) {
     cmd->add_flag("--ui", opts->view.ui, "draw the ImGui panels");
     cmd->add_flag("--wireframe", opts->view.wireframe, "draw the cloth as wireframe");
     cmd->add_flag("--pass-view", opts->view.pass_colors, "paint the cloth by solver pass");
+    add_view_choice(cmd, opts->choice);
     cmd->add_flag("-q,--quiet", opts->quiet, "print nothing on success, no progress line");
     cmd->callback([opts, every, &exit_code]() {
         opts->every_given = every->count() > 0;
+        ViewToggles t{opts->view.wireframe, opts->view.pass_colors, false, kDefaultStrainRange};
+        apply_view_choice(opts->choice, t);
+        opts->view.wireframe = t.wireframe;
+        opts->view.pass_colors = t.pass_view;
+        opts->view.strain = t.strain;
+        opts->view.strain_range = t.strain_range;
         exit_code = run_shot(*opts);
     });
 }

@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/int_option.h"
 #include "cli/scene_options.h"
+#include "cli/view_choice.h"
 #include "drape/scene.h"
 #include "platform/frame_memory.h"
 #include "platform/glfw_platform.h"
@@ -23,6 +24,7 @@ struct ViewOptions {
     bool realtime = false;   // with --frames: pace like the window does, not lockstep
     bool wireframe = false;
     bool pass_view = false;
+    ViewChoice choice;  // --view, --strain-range
     bool paused = false;
     bool no_ui = false;      // start with the panels hidden (Tab shows them)
 };
@@ -96,8 +98,12 @@ int run_view(const SceneOptions& opts, const ViewOptions& vo) {
     ViewerApp app(*platform.value(), sim.take(), cfg);
     Status s = app.init();
     if (!s.ok()) return fail(s.error, kHeadlessHint);
-    app.ui().view.wireframe = vo.wireframe;
-    app.ui().view.pass_view = vo.pass_view;
+    ViewToggles t{vo.wireframe, vo.pass_view, false, kDefaultStrainRange};
+    apply_view_choice(vo.choice, t);
+    app.ui().view.wireframe = t.wireframe;
+    app.ui().view.pass_view = t.pass_view;
+    app.ui().view.strain_view = t.strain;
+    app.ui().view.strain_range = t.strain_range;
     app.ui().paused = vo.paused;
 
     Image last;
@@ -128,6 +134,7 @@ void register_view_command(CLI::App& root, int& exit_code) {
     cmd->add_flag("--realtime", vo->realtime, "with --frames: pace in real time (default: one sim frame per frame)");
     cmd->add_flag("--wireframe", vo->wireframe, "start in wireframe");
     cmd->add_flag("--pass-view", vo->pass_view, "start painting constraints by solver pass");
+    add_view_choice(cmd, vo->choice);
     cmd->add_flag("--paused", vo->paused, "start paused");
     cmd->add_flag("--no-ui", vo->no_ui, "start with the panels hidden (Tab shows them), e.g. for --screenshot");
     cmd->callback([cmd, opts, vo, &exit_code]() {

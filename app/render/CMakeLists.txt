@@ -16,7 +16,7 @@ target_include_directories(drape_imgui_gl3 PUBLIC /usr/include/imgui/backends)
 target_link_libraries(drape_imgui_gl3 PUBLIC drape_glad PkgConfig::DRAPE_IMGUI)
 
 add_library(drape_render STATIC camera.cpp collider_meshes.cpp renderer.cpp renderer_draw.cpp scene_meshes.cpp
-  shaders.cpp)
+  shaders.cpp renderer_strain.cpp renderer_wind.cpp strain_shaders.cpp strain_view.cpp wind_arrow.cpp)
 if(DRAPE_CUDA)
   # CUDA-GL interop: host code only (runtime API), so plain C++ against cudart.
   target_sources(drape_render PRIVATE gl_interop_cuda.cpp)

@@ -41,11 +41,13 @@ Status Renderer::init(GlGetProcAddress loader) {
     m.lit = build_program(kLitVertexShader, kLitFragmentShader, &err);
     if (m.lit) m.ground = build_program(kGroundVertexShader, kGroundFragmentShader, &err);
     if (m.ground) m.pass = build_program(kPassVertexShader, kPassFragmentShader, &err);
-    if (!m.pass) return Status::failure(err);
+    if (m.pass) m.strain = build_program(kStrainVertexShader, kStrainGeometryShader, kStrainFragmentShader, &err);
+    if (!m.strain) return Status::failure(err);
 
     m.make_sphere();
     m.make_ground();
     m.make_cloth_buffers();
+    m.make_strain_buffers();
     glGenVertexArrays(1, &m.coll_vao);
     glGenBuffers(1, &m.coll_vbo);
     glGenBuffers(1, &m.coll_ebo);
@@ -66,16 +68,19 @@ void Renderer::shutdown() {
     if (!m.ready) return;
     m.interop.detach();
     GLuint bufs[] = {m.cloth_vbo, m.cloth_ebo, m.pass_inst, m.sphere_vbo, m.sphere_ebo, m.ground_vbo,
-                     m.coll_vbo, m.coll_ebo};
-    glDeleteBuffers(8, bufs);
-    GLuint vaos[] = {m.cloth_vao, m.pass_vao, m.sphere_vao, m.ground_vao, m.coll_vao};
-    glDeleteVertexArrays(5, vaos);
+                     m.coll_vbo, m.coll_ebo, m.strain_buf, m.arrow_vbo};
+    glDeleteBuffers(10, bufs);  // names 0 (never made) are ignored
+    GLuint vaos[] = {m.cloth_vao, m.pass_vao, m.sphere_vao, m.ground_vao, m.coll_vao, m.arrow_vao};
+    glDeleteVertexArrays(6, vaos);
+    m.arrow_vao = m.arrow_vbo = 0;
     m.coll_drawn.clear();
     m.coll_indices = 0;
     glDeleteTextures(1, &m.cloth_tbo);
+    glDeleteTextures(1, &m.strain_tbo);
     glDeleteProgram(m.lit);
     glDeleteProgram(m.ground);
     glDeleteProgram(m.pass);
+    glDeleteProgram(m.strain);
     m.ready = false;
 }
 
@@ -100,12 +105,17 @@ void Renderer::set_cloth(const ClothModel& model, const PassPlan& plan) {
     glBindTexture(GL_TEXTURE_BUFFER, m.cloth_tbo);
     glTexBuffer(GL_TEXTURE_BUFFER, GL_R32F, m.cloth_vbo);
     glBindTexture(GL_TEXTURE_BUFFER, 0);
+    m.upload_rest_lengths(model.positions, tris);
 
     float lo = 1e30f, hi = -1e30f;
+    Vec3 box_lo{1e30f, 1e30f, 1e30f}, box_hi{-1e30f, -1e30f, -1e30f};
     for (const Vec3& p : model.positions) {
         lo = std::min({lo, p.x, p.z});
         hi = std::max({hi, p.x, p.z});
+        box_lo = Vec3{std::min(box_lo.x, p.x), std::min(box_lo.y, p.y), std::min(box_lo.z, p.z)};
+        box_hi = Vec3{std::max(box_hi.x, p.x), std::max(box_hi.y, p.y), std::max(box_hi.z, p.z)};
     }
+    m.cloth_center = model.positions.empty() ? Vec3{} : (box_lo + box_hi) * 0.5f;
     m.scene_size = model.positions.empty() ? 1.0f : std::max(hi - lo, 0.2f);
     m.cloth_edge = 0.0f;  // of the triangles drawn (coarser than the model's on software GL)
     for (const Triangle& t : tris)
@@ -172,8 +182,10 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
     m.begin_lit(f);
     if (sim.params().sphere) m.draw_sphere(sim.params());
     m.draw_colliders(sim.params().colliders, sim.params().thickness);
-    m.draw_cloth(view);
+    if (view.strain_view) m.draw_strain(f, view);
+    else m.draw_cloth(view);
     if (view.pass_view) m.draw_pass_lines(f, view.pass_type, view.pass_index);
+    m.draw_wind_arrow(sim);
     for (const Vec3& p : view.pins) m.draw_marker(p, kPinColor, 0.8f);
     if (view.marked >= 0) m.draw_marker(view.marked_at, kDragColor, 1.0f);
     glBindVertexArray(0);

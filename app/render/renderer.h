@@ -1,7 +1,8 @@
 // The scene renderer: cloth (two-sided, smooth-shaded, or wireframe, or painted by solver
-// pass), sphere, colliders, checkered ground, the dragged particle, and the ImGui draw data. It draws
-// into whatever GL 3.3 core context is current and makes none: a platform (app/platform/)
-// did. No GLFW, no OSMesa in here: the window and the screenshot tests share this code.
+// pass or by strain), sphere, colliders, checkered ground, the dragged particle, and the ImGui
+// draw data. It draws into whatever GL 3.3 core context is current and makes none: a platform
+// (app/platform/) did. No GLFW, no OSMesa in here: the window and the screenshot tests share
+// this code.
 #pragma once
 
 #include <memory>
@@ -14,6 +15,7 @@
 #include "render/camera.h"
 #include "render/gl_loader.h"
 #include "render/image.h"
+#include "render/strain_view.h"
 
 namespace drape {
 
@@ -24,6 +26,8 @@ struct ViewState {
     bool pass_view = false;   ///< paint constraints by solver pass instead of shading
     int pass_type = -1;       ///< pass view: -1 all constraints, else one ConstraintType
     int pass_index = -1;      ///< pass view: -1 every pass, else only this one
+    bool strain_view = false;  ///< paint each triangle by its stretch (strain_view.h) instead of shading
+    float strain_range = kDefaultStrainRange;  ///< strain view: strain at the top of the scale (fraction)
     bool show_ground = true;  ///< draw the checkered ground
     int marked = -1;          ///< particle to mark (the dragged one), -1 none
     Vec3 marked_at;           ///< where to draw the mark (m)
@@ -48,6 +52,8 @@ constexpr Rgb kColliderColor{0.70f, 0.58f, 0.44f};
 constexpr Rgb kDragColor{1.0f, 0.15f, 0.15f};
 /// Pinned particles' markers: yellow.
 constexpr Rgb kPinColor{1.0f, 0.85f, 0.1f};
+/// The wind arrow: a pale cyan, apart from the cloth's blue and orange.
+constexpr Rgb kWindColor{0.70f, 0.92f, 0.95f};
 /// Background (clear) colour; the ground fades into it.
 constexpr Rgb kBackgroundColor{0.11f, 0.12f, 0.14f};
 

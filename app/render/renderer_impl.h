@@ -55,7 +55,7 @@ struct Renderer::Impl {
     bool ready = false;
     bool imgui_ready = false;
     std::string gl_version;
-    GLuint lit = 0, ground = 0, pass = 0;
+    GLuint lit = 0, ground = 0, pass = 0, strain = 0;
     // Cloth.
     GLuint cloth_vao = 0, cloth_vbo = 0, cloth_ebo = 0, cloth_tbo = 0;
     int num_particles = 0;
@@ -67,6 +67,8 @@ struct Renderer::Impl {
     int pass_type = -2;   // type filter the buffer was built for; -2 = stale
     int pass_index = -1;  // pass filter it was built for
     PassPlan plan_copy;
+    // Strain view: the drawn triangles' rest lengths (3 floats each) as a texture buffer.
+    GLuint strain_buf = 0, strain_tbo = 0;
     // Sphere and ground.
     GLuint sphere_vao = 0, sphere_vbo = 0, sphere_ebo = 0;
     GLsizei sphere_indices = 0;
@@ -76,6 +78,8 @@ struct Renderer::Impl {
     GLsizei coll_indices = 0;
     std::vector<Collider> coll_drawn;
     float scene_size = 1.0f;  // cloth extent (m): scales the checker and the marker
+    Vec3 cloth_center;        // middle of the cloth's rest bounding box (m): the wind arrow points at it
+    GLuint arrow_vao = 0, arrow_vbo = 0;  // the wind arrow (made on first use)
     // Vertex path.
     GlInterop interop;
     bool interop_refused = false;
@@ -122,6 +126,18 @@ struct Renderer::Impl {
 
     // The pass view's lines over the cloth.
     void draw_pass_lines(const Frame& f, int type, int index);
+
+    // The strain view's buffers (made once in init).
+    void make_strain_buffers();
+
+    // The drawn triangles' rest lengths into the strain view's texture buffer (set_cloth).
+    void upload_rest_lengths(const std::vector<Vec3>& rest, const std::vector<Triangle>& tris);
+
+    // The cloth painted flat per triangle by its strain (renderer_strain.cpp); ends with the lit program bound.
+    void draw_strain(const Frame& f, const ViewState& view);
+
+    // The wind's arrow, where the air is on and moving (renderer_wind.cpp).
+    void draw_wind_arrow(const Simulation& sim);
 
     // A small ball at `at` that shows through the cloth it marks.
     void draw_marker(Vec3 at, Rgb color, float scale);

@@ -138,22 +138,27 @@ GLuint compile(GLenum type, const char* src, std::string* error) {
 }  // namespace
 
 unsigned build_program(const char* vertex, const char* fragment, std::string* error) {
-    GLuint vs = compile(GL_VERTEX_SHADER, vertex, error);
-    if (!vs) return 0;
-    GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, error);
-    if (!fs) {
-        glDeleteShader(vs);
-        return 0;
-    }
-    GLuint p = glCreateProgram();
-    glAttachShader(p, vs);
-    glAttachShader(p, fs);
+    return build_program(vertex, nullptr, fragment, error);
+}
+
+unsigned build_program(const char* vertex, const char* geometry, const char* fragment, std::string* error) {
+    GLuint stages[3] = {0, 0, 0};
+    const GLenum types[3] = {GL_VERTEX_SHADER, GL_GEOMETRY_SHADER, GL_FRAGMENT_SHADER};
+    const char* sources[3] = {vertex, geometry, fragment};
+    bool ok = true;
+    for (int k = 0; k < 3 && ok; ++k)
+        if (sources[k]) ok = (stages[k] = compile(types[k], sources[k], error)) != 0;
+    GLuint p = ok ? glCreateProgram() : 0;
+    for (GLuint s : stages)
+        if (s) {
+            if (p) glAttachShader(p, s);
+            glDeleteShader(s);  // freed with the program
+        }
+    if (!p) return 0;
     glLinkProgram(p);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
+    GLint linked = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &linked);
+    if (!linked) {
         GLint n = 0;
         glGetProgramiv(p, GL_INFO_LOG_LENGTH, &n);
         std::vector<char> log(static_cast<size_t>(n > 1 ? n : 1), '\0');

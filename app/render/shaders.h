@@ -19,7 +19,17 @@ extern const char* const kPassVertexShader;
 /// Fragment shader of the pass view.
 extern const char* const kPassFragmentShader;
 
+/// Strain view (strain_shaders.cpp): world positions through to the geometry shader.
+extern const char* const kStrainVertexShader;
+/// Strain view: each triangle's strain from its corners and its rest lengths (a texture
+/// buffer, by gl_PrimitiveIDIn), one flat colour on the scale of strain_view.h.
+extern const char* const kStrainGeometryShader;
+/// Fragment shader of the strain view.
+extern const char* const kStrainFragmentShader;
+
 /// Compiles and links a program; 0 with the GL info log in `error` on failure.
 unsigned build_program(const char* vertex, const char* fragment, std::string* error);
+/// The same with a geometry shader between the two.
+unsigned build_program(const char* vertex, const char* geometry, const char* fragment, std::string* error);
 
 }  // namespace drape

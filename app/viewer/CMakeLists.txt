@@ -8,6 +8,8 @@ add_library(drape_viewer STATIC
   panels_stats.cpp
   panels_contacts.cpp
   panels_overlay.cpp
+  panels_strain.cpp
+  panels_wind.cpp
   panels_files.cpp
   panels_help.cpp
   presets.cpp

@@ -154,9 +154,12 @@ void run_buttons(const UiState& ui, std::vector<Action>& out, Rects& r) {
 void view_toggles(UiState& ui, std::vector<Action>& out, Rects& r) {
     ImGui::Checkbox("wireframe (w)", &ui.view.wireframe);
     note_rect(r, "wireframe");
-    ImGui::SameLine(160);
+    ImGui::SameLine(125);
     ImGui::Checkbox("ground", &ui.view.show_ground);
     note_rect(r, "ground");
+    ImGui::SameLine(210);
+    ImGui::Checkbox("strain (s)", &ui.view.strain_view);
+    note_rect(r, "strain");
     ImGui::Checkbox("paint by pass", &ui.view.pass_view);
     note_rect(r, "paint by pass");
     if (ui.view.pass_view) {
@@ -264,6 +267,7 @@ void solver_panel(const Simulation& sim, const Stats& stats, UiState& ui, std::v
     backend_row(stats, ui, out, r);
     mode_buttons(sim, out, r);
     parameter_sliders(sim, out, r);
+    wind_rows(sim, ui, out, r);
     run_buttons(ui, out, r);
     ImGui::Separator();
     view_toggles(ui, out, r);
@@ -282,6 +286,7 @@ std::vector<Action> Panels::draw(const Simulation& sim, const Stats& stats, UiSt
         timeline_panel(stats, ui, out, rects_);
     }
     if (ui.view.pass_view) pass_legend(sim, ui, rects_);
+    if (ui.view.strain_view) strain_legend(stats, ui, rects_);
     if (ui.show_help) help_overlay(ui, rects_);
     quit_dialog(stats, ui, out, rects_);
     return out;

@@ -131,6 +131,7 @@ struct UiState {
     std::string scene_path = "drape_scene.json";  ///< where Save scene writes (the opened file's name after Open)
     std::string export_path = "drape_export";     ///< Export writes <path>/cloth_NNNN.obj or <path>.usda
     std::string file_status;   ///< what the last open, save or export did (or why it failed)
+    float wind_heading = 0.0f; ///< the wind's heading (degrees about the vertical), kept while it is still
     bool show_help = false;    ///< the help overlay of keys and mouse (F1, ?)
     bool playing_back = false; ///< the timeline plays its kept frames back (the simulation paused)
     bool ask_quit = false;     ///< open the quit dialog (Esc with frames not exported); the panels clear it
@@ -163,7 +164,8 @@ public:
     /// "Build grid", "sphere", "radius", "pins none", "pins top corners", each preset by its name
     /// ("lecture 500x500", "CPU drape 100x100", "small fast", "flag", "table cloth"), "mesh",
     /// "Load mesh", "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear",
-    /// "bending", "gravity", "timeline", "play", "replay", "pass strip", "pass", "Contacts tab",
+    /// "bending", "gravity", "air", "gusts", "wind", "wind heading", "strain", "strain bar",
+    /// "strain range", "timeline", "play", "replay", "pass strip", "pass", "Contacts tab",
     /// "Files tab" and the chosen tab's: "self-collision", "collision radius", "friction",
     /// "thickness", "new collider", "Add collider", "choose N", "collider N" and "remove N" (N
     /// from 1), "collider size", "collider turn"; "scene file", "Open scene", "scene path",

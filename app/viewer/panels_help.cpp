@@ -27,6 +27,7 @@ constexpr HelpLine kKeys[] = {
     {"f", "frame the scene from a good height"},
     {"j  c  h  t", "Jacobi / coloring / hybrid / tiled"},
     {"w", "wireframe"},
+    {"s", "strain view: each triangle by its stretch"},
     {"Tab", "hide / show the panels"},
     {"F1 or ?", "this help"},
     {"Esc", "close a list, field or this help; then quit"},

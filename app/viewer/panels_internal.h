@@ -53,5 +53,11 @@ void quit_dialog(const Stats& stats, UiState& ui, std::vector<Action>& out, Rect
 /// The pass view's legend: every pass's colour in solve order, the Jacobi tail marked, and
 /// the slider that shows one pass at a time.
 void pass_legend(const Simulation& sim, UiState& ui, Rects& r);
+/// The Solver panel's wind rows (panels_wind.cpp): the air on or off, gusts, the wind's speed and
+/// heading.
+void wind_rows(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rects& r);
+/// The strain view's legend (panels_strain.cpp): the colour bar with its range in %, the
+/// stretch now, and the slider that sets the range.
+void strain_legend(const Stats& stats, UiState& ui, Rects& r);
 
 }  // namespace drape

@@ -21,6 +21,8 @@ Status start(ViewerApp& app, const StillView& view) {
     ui.paused = true;  // the caller steps the simulation; rendering must not move it
     ui.view.wireframe = view.wireframe;
     ui.view.pass_view = view.pass_colors;
+    ui.view.strain_view = view.strain;
+    ui.view.strain_range = view.strain_range;
     if (view.adjust_camera) view.adjust_camera(ui.view.camera);
     return Status::success();
 }

@@ -9,6 +9,7 @@
 #include "platform/platform.h"
 #include "render/camera.h"
 #include "render/image.h"
+#include "render/strain_view.h"
 #include "viewer/viewer_app.h"
 
 namespace drape {
@@ -18,6 +19,8 @@ struct StillView {
     bool ui = false;           ///< draw the ImGui panels
     bool wireframe = false;    ///< cloth as wireframe
     bool pass_colors = false;  ///< cloth painted by solver pass
+    bool strain = false;       ///< cloth painted by strain (the strain view)
+    float strain_range = kDefaultStrainRange;  ///< the strain view's range (fraction)
     /// Called with the camera framed as the viewer frames a scene at its start (the cloth, the
     /// sphere, the colliders and the ground under them) to change it; none: that view.
     std::function<void(Camera&)> adjust_camera;

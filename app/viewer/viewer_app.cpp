@@ -266,6 +266,7 @@ void ViewerApp::Impl::handle_keys(const InputState& in, bool imgui_keyboard) {
             case ' ': a.kind = Action::Kind::Step; break;
             case 'f': a.kind = Action::Kind::Frame; break;
             case 'w': ui.view.wireframe = !ui.view.wireframe; continue;
+            case 's': ui.view.strain_view = !ui.view.strain_view; continue;
             case kKeyTab: ui.show_panels = !ui.show_panels; continue;
             case kKeyF1:
             case '?': ui.show_help = !ui.show_help; continue;

@@ -1,0 +1,118 @@
+// A paused, lockstep viewer on the off-screen platform (OSMesa) for the strain view's and the
+// wind controls' tests: open a scene, draw frames, click the panels' widgets by the names they
+// record (Panels::widget_rects), press keys.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "drape/scene.h"
+#include "drape/simulation.h"
+#include "platform/osmesa_platform.h"
+#include "render/renderer.h"
+#include "viewer/viewer_app.h"
+
+namespace drape {
+
+/// Pixels within `tol` (0..255, per channel) of colour `c`.
+inline long long pixels_near(const Image& img, Rgb c, int tol = 6) {
+    const int want[3] = {static_cast<int>(std::lround(c.r * 255.0f)), static_cast<int>(std::lround(c.g * 255.0f)),
+                         static_cast<int>(std::lround(c.b * 255.0f))};
+    long long n = 0;
+    for (size_t i = 0; i + 3 < img.rgba.size(); i += 4) {
+        bool near = true;
+        for (int k = 0; k < 3; ++k) near &= std::abs(static_cast<int>(img.rgba[i + k]) - want[k]) <= tol;
+        n += near ? 1 : 0;
+    }
+    return n;
+}
+
+/// The viewer's window size.
+constexpr int kOffscreenWidth = 1280, kOffscreenHeight = 720;
+
+/// The fixture.
+class OffscreenViewer : public ::testing::Test {
+protected:
+    /// A paused, lockstep, reproducible viewer on `scene` after `frames` frames.
+    void open(const SceneDesc& scene, int frames, bool show_ui) {
+        app_.reset();
+        platform_.reset();
+        auto p = OsmesaPlatform::create(kOffscreenWidth, kOffscreenHeight);
+        ASSERT_TRUE(p.ok()) << p.error();
+        platform_ = p.take();
+        auto cloth = build_cloth(scene);
+        ASSERT_TRUE(cloth.ok()) << cloth.error();
+        auto sim = create_simulation(scene, cloth.take());
+        ASSERT_TRUE(sim.ok()) << sim.error();
+        ASSERT_TRUE(sim.value()->step(frames).ok());
+        ViewerConfig cfg;
+        cfg.lockstep = true;
+        cfg.reproducible = true;
+        cfg.scene = scene;
+        cfg.show_ui = show_ui;
+        app_ = std::make_unique<ViewerApp>(*platform_, sim.take(), cfg);
+        Status s = app_->init();
+        ASSERT_TRUE(s.ok()) << s.error;
+        app_->ui().paused = true;
+        platform_->set_mouse(-100.0f, -100.0f, false);
+        for (int i = 0; i < 3; ++i) frame();  // windows appear, then settle their size
+    }
+
+    /// One frame, read back into last_.
+    void frame() {
+        ASSERT_TRUE(app_->frame(&last_));
+        ASSERT_EQ(app_->error(), "");
+    }
+
+    /// The rectangle (x, y, w, h) the panels recorded for `name`; a failure when none.
+    std::array<float, 4> widget(const std::string& name) {
+        const auto& rects = app_->panels().widget_rects();
+        auto it = rects.find(name);
+        if (it == rects.end()) {
+            ADD_FAILURE() << "the panels recorded no widget '" << name << "'";
+            return {-100.0f, -100.0f, 0.0f, 0.0f};
+        }
+        return it->second;
+    }
+
+    /// A click at the centre of widget `name`.
+    void click(const std::string& name) {
+        const auto r = widget(name);
+        click_at(r[0] + 0.5f * r[2], r[1] + 0.5f * r[3]);
+    }
+
+    /// A click on a slider `name` at `share` (0..1) of its width (a few pixels in from its ends).
+    void click_slider(const std::string& name, float share) {
+        const auto r = widget(name);
+        click_at(r[0] + 3.0f + share * (r[2] - 6.0f), r[1] + 0.5f * r[3]);
+    }
+
+    /// A press and release at window pixel (x, y), one frame each, as a user's click.
+    void click_at(float x, float y) {
+        platform_->set_mouse(x, y, false);
+        frame();
+        platform_->set_mouse(x, y, true);
+        frame();
+        platform_->set_mouse(x, y, false);
+        frame();  // the release: the panel returns its action, the app applies it
+        platform_->set_mouse(-100.0f, -100.0f, false);
+        frame();
+    }
+
+    /// A key press, one frame.
+    void press(char key) {
+        platform_->press_key(key);
+        frame();
+    }
+
+    std::unique_ptr<OsmesaPlatform> platform_;  ///< the off-screen context
+    std::unique_ptr<ViewerApp> app_;             ///< the viewer
+    Image last_;                                 ///< the last frame drawn
+};
+
+}  // namespace drape
