@@ -34,8 +34,8 @@ std::vector<float> wind_arrow_mesh(const WindArrow& a, float size) {
     // Two axes across the arrow.
     const Vec3 helper = std::fabs(a.dir.y) < 0.9f ? Vec3{0, 1, 0} : Vec3{1, 0, 0};
     const Vec3 u = unit(cross(a.dir, helper)), w = cross(a.dir, u);
-    const float r = std::max(0.006f, 0.008f * size);  // shaft radius
-    const float head = std::min(0.35f * a.len, 6.0f * r), head_r = 2.5f * r;
+    const float r = std::max(0.01f, 0.015f * size);  // shaft radius
+    const float head = std::min(0.35f * a.len, 5.0f * r), head_r = 2.2f * r;
     const Vec3 neck = a.tail + a.dir * (a.len - head), tip = a.tail + a.dir * a.len;
     for (int k = 0; k < kSides; ++k) {
         const float t0 = 6.2831853f * k / kSides, t1 = 6.2831853f * (k + 1) / kSides;

@@ -12,8 +12,8 @@ namespace drape {
 namespace {
 
 constexpr float kDegrees = 57.29577951f;
-// Up to a gale: a cloth in 30 m/s still holds together at the default substeps.
-constexpr float kMaxWindSpeed = 30.0f;
+// The slider reaches a gale (validate_air accepts up to kMaxWindSpeed; a scene may give more).
+constexpr float kWindSliderMax = 30.0f;
 
 // The heading of the wind's horizontal part in degrees, 0 along +z, 90 along +x; `keep` when it
 // has none.
@@ -38,7 +38,7 @@ void wind_rows(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rec
     changed |= ImGui::SliderFloat("gusts", &a.gust, 0.0f, 1.0f, "%.2f");
     note_rect(r, "gusts");
     float s = speed, h = ui.wind_heading;
-    bool wind = ImGui::SliderFloat("wind", &s, 0.0f, kMaxWindSpeed, "%.1f m/s");
+    bool wind = ImGui::SliderFloat("wind", &s, 0.0f, kWindSliderMax, "%.1f m/s");
     note_rect(r, "wind");
     wind |= ImGui::SliderFloat("wind heading", &h, 0.0f, 360.0f, "%.0f deg");
     note_rect(r, "wind heading");

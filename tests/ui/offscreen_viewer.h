@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <imgui.h>
+
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -86,10 +88,21 @@ protected:
         click_at(r[0] + 0.5f * r[2], r[1] + 0.5f * r[3]);
     }
 
-    /// A click on a slider `name` at `share` (0..1) of its width (a few pixels in from its ends).
+    /// A click on slider `name` at `share` (0..1) of its frame, a few pixels in from its ends. The
+    /// recorded rectangle holds the label right of the frame, unless the label is hidden ("##").
     void click_slider(const std::string& name, float share) {
         const auto r = widget(name);
-        click_at(r[0] + 3.0f + share * (r[2] - 6.0f), r[1] + 0.5f * r[3]);
+        const float label = labelled_slider(name) ? ImGui::CalcTextSize(name.c_str()).x + ImGui::GetStyle().ItemInnerSpacing.x : 0.0f;
+        const float w = r[2] - label;
+        click_at(r[0] + 3.0f + share * (w - 6.0f), r[1] + 0.5f * r[3]);
+    }
+    /// Whether the panels draw slider `name` with its label shown (the legends' are hidden).
+    static bool labelled_slider(const std::string& name) { return name != "strain range"; }
+
+    /// Writes the last frame to $DRAPE_TEST_DUMP/NAME.png when that is set (to look at it).
+    void dump(const std::string& name) {
+        const char* dir = std::getenv("DRAPE_TEST_DUMP");
+        if (dir) write_png_atomic(std::string(dir) + "/" + name + ".png", last_);
     }
 
     /// A press and release at window pixel (x, y), one frame each, as a user's click.

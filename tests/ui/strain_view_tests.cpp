@@ -72,8 +72,9 @@ TEST_F(StrainView, PaintsEachTriangleByItsStretch) {
     const Rgb rest = strain_color(0.0f), mid = strain_color(0.5f);
     const long long at_rest = pixels_near(last_, rest);
     EXPECT_GT(at_rest, 20000) << "the cloth at rest should be the scale's bottom colour";
-    EXPECT_EQ(pixels_near(last_, mid), 0);
+    EXPECT_LT(pixels_near(last_, mid), 500);  // the legend's bar only
     stretch(0.05f, false);
+    dump("strain_uniform");
     EXPECT_GT(pixels_near(last_, mid), 20000) << "a 5 % stretch on a 10 % range should be the middle colour";
     EXPECT_LT(pixels_near(last_, rest), at_rest / 50);
     stretch(0.05f, true);

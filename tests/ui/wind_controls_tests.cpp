@@ -18,7 +18,7 @@ protected:
         d.grid.nx = 24;
         d.grid.ny = 16;
         d.grid.spacing = 0.05f;
-        d.grid.pins = Pins::TopCorners;
+        d.pins = Pins::TopCorners;
         d.params.sphere = false;
         d.params.substeps = 20;
         d.params.air.on = true;  // still air: drag only
@@ -27,11 +27,9 @@ protected:
         return d;
     }
 
-    // Steps `frames` frames through the viewer (unpaused, one a rendered frame in lockstep).
+    // Simulates `frames` frames through the viewer, as its Step button does, then draws one.
     void run(int frames) {
-        app_->ui().paused = false;
-        for (int i = 0; i < frames; ++i) frame();
-        app_->ui().paused = true;
+        ASSERT_TRUE(app_->simulate(frames).ok());
         frame();
     }
 
@@ -120,6 +118,7 @@ TEST_F(WindControls, TheArrowShowsTheWind) {
     p.air.wind = Vec3{0.0f, 0.0f, 8.0f};
     ASSERT_TRUE(app_->simulation().set_params(p).ok());
     frame();
+    dump("wind_arrow");
     EXPECT_GT(pixels_near(last_, kWindColor, 40), still + 200) << "no wind arrow";
 }
 
