@@ -19,10 +19,11 @@ constexpr int kStrainStops = 5;
 /// The stops as r, g, b in 0..1.
 extern const std::array<std::array<float, 3>, kStrainStops> kStrainStopRgb;
 
-/// The strain view's range at start (fraction, 0.10 = 10 %): the seed's draped cloth stretches
-/// up to a few % in coloring and more under Jacobi (docs/BENCHMARKS.md, "Strain view"), so both
-/// read on one scale without saturating the coloring run.
-constexpr float kDefaultStrainRange = 0.10f;
+/// The strain view's range at start (fraction, 0.05 = 5 %): woven cloth stretches a few % at
+/// most, so red says "visibly overstretched". On the seed's scene after 60 frames the stretch
+/// constraints' mean is 0.34 % in coloring and 1.1 % in Jacobi (docs/BENCHMARKS.md, "Strain
+/// view"): on this scale one is dark blue, the other cyan and green, told apart at a glance.
+constexpr float kDefaultStrainRange = 0.05f;
 /// The range's bounds (fraction) for the legend's slider and `drape shot --strain-range`.
 constexpr float kMinStrainRange = 0.001f;
 /// Upper bound of the range (fraction): 100 %.

@@ -47,7 +47,9 @@ void strain_legend(const Stats& stats, UiState& ui, Rects& r) {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     const ViewRect free = free_area(static_cast<int>(display.x), static_cast<int>(display.y), ui.show_panels);
     const float m = PanelLayout::kMargin;
-    const float width = std::min(280.0f, (free.x1 - free.x0) * display.x - 2 * m);
+    // Narrower in a small shot, so it leaves the cloth in view.
+    const float room = (free.x1 - free.x0) * display.x - 2 * m;
+    const float width = std::min(std::min(260.0f, std::max(170.0f, 0.4f * room)), room);
     // Top right of the scene's part of the window: the pass legend takes its bottom left.
     ImGui::SetNextWindowPos(ImVec2(free.x1 * display.x - m, free.y0 * display.y + m), ImGuiCond_Always, ImVec2(1, 0));
     ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, 10000));
@@ -59,13 +61,16 @@ void strain_legend(const Stats& stats, UiState& ui, Rects& r) {
     }
     float& range = ui.view.strain_range;
     range = std::clamp(range, kMinStrainRange, kMaxStrainRange);
-    ImGui::TextUnformatted("stretch |l - l0| / l0 per triangle");
+    ImGui::TextUnformatted("stretch |l - l0| / l0");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("each triangle: the largest of its three edges");
     colour_bar(range);
     note_rect(r, "strain bar");
     char mean[24], max[24];
     percent(mean, sizeof mean, static_cast<float>(stats.stretch.mean));
     percent(max, sizeof max, static_cast<float>(stats.stretch.max));
-    ImGui::TextDisabled("stretch now: mean %s, max %s", mean, max);
+    char now[80];
+    std::snprintf(now, sizeof now, "now: mean %s, max %s", mean, max);
+    disabled_wrapped(now);
     // A small shot has no room for the slider (as the pass legend's).
     if (display.y >= 360.0f) {
         float pct = 100.0f * range;
