@@ -91,11 +91,12 @@ void backend_row(const Stats& stats, const UiState& ui, std::vector<Action>& out
     ImGui::EndCombo();
 }
 
-// Two radio buttons a row, recorded under the mode's label.
+// Three radio buttons a row (a row less than two a row: the left column is full), recorded under
+// the mode's label.
 void mode_buttons(const Simulation& sim, std::vector<Action>& out, Rects& r) {
     const std::vector<SolveMode>& modes = solve_modes();
     for (size_t i = 0; i < modes.size(); ++i) {
-        if (i % 2) ImGui::SameLine(160);
+        if (i % 3) ImGui::SameLine(108.0f * static_cast<float>(i % 3));
         const char key = mode_key(modes[i]);
         const std::string label = key ? std::string(mode_label(modes[i])) + " (" + key + ")" : mode_label(modes[i]);
         const bool pressed = ImGui::RadioButton(label.c_str(), sim.mode() == modes[i]);

@@ -164,7 +164,8 @@ public:
     /// "Build grid", "sphere", "radius", "pins none", "pins top corners", each preset by its name
     /// ("lecture 500x500", "CPU drape 100x100", "small fast", "flag", "table cloth"), "mesh",
     /// "Load mesh", "substeps", "Jacobi scale", "hybrid threshold", "stretch", "shear",
-    /// "bending", "gravity", "air", "gusts", "wind", "wind heading", "strain", "strain bar",
+    /// "bending", "gravity", "air rows" (the air's header; under it "air", "gusts", "wind",
+    /// "wind heading"), "strain", "strain bar",
     /// "strain range", "timeline", "play", "replay", "pass strip", "pass", "Contacts tab",
     /// "Files tab" and the chosen tab's: "self-collision", "collision radius", "friction",
     /// "thickness", "new collider", "Add collider", "choose N", "collider N" and "remove N" (N

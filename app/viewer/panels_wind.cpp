@@ -1,9 +1,11 @@
-// The Solver panel's wind rows: the air on or off, the wind's speed and heading (about the
-// vertical; its vertical part kept as the scene gave it) and its gusts. Each change is a
+// The Solver panel's wind rows, under a header that says what blows: the air on or off, the
+// wind's speed and heading (about the vertical; its vertical part kept as the scene gave it) and
+// its gusts. Each change is a
 // SetParams like every other slider's: the wind's velocity changes, nothing of the cloth's
 // state does, so a change adds no energy but what the new wind then does.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "viewer/panels_internal.h"
 
@@ -30,6 +32,17 @@ void wind_rows(const Simulation& sim, UiState& ui, std::vector<Action>& out, Rec
     AirParams& a = p.air;
     const float speed = length(a.wind);
     ui.wind_heading = heading_of(a.wind, ui.wind_heading);
+    // One row while closed (the left column has no more room), saying what blows; "###": one ID
+    // whatever it says.
+    char title[96];
+    if (!a.on) std::snprintf(title, sizeof title, "Air: off###air rows");
+    else if (!(speed > 0.0f)) std::snprintf(title, sizeof title, "Air: still###air rows");
+    else
+        std::snprintf(title, sizeof title, "Air: wind %.1f m/s to %.0f deg, gusts %.2f###air rows", speed,
+                      ui.wind_heading, a.gust);
+    const bool open = ImGui::CollapsingHeader(title);
+    note_rect(r, "air rows");
+    if (!open) return;
     bool changed = ImGui::Checkbox("air", &a.on);
     note_rect(r, "air");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag and lift on every triangle from its velocity in the air");

@@ -57,6 +57,8 @@ protected:
 
 TEST_F(WindControls, TheSpeedSliderBlowsTheClothDownwindAndTheHeadingTurnsIt) {
     open(flag_scene(), 240, true);
+    EXPECT_EQ(app_->panels().widget_rects().count("wind"), 0u) << "the air's rows start closed";
+    click("air rows");
     const Vec3 before = centroid();
     click_slider("wind", 0.3f);  // about 9 m/s, along +z (heading 0)
     const Vec3 w = app_->simulation().params().air.wind;
@@ -79,6 +81,7 @@ TEST_F(WindControls, TheSpeedSliderBlowsTheClothDownwindAndTheHeadingTurnsIt) {
 // (of no wind) leave the run bitwise as it was, untouched.
 TEST_F(WindControls, TouchingTheControlsInStillAirChangesNothing) {
     open(flag_scene(), 120, true);
+    click("air rows");
     click_slider("wind heading", 0.6f);
     click_slider("gusts", 0.8f);
     EXPECT_FLOAT_EQ(length(app_->simulation().params().air.wind), 0.0f);
@@ -94,6 +97,7 @@ TEST_F(WindControls, TouchingTheControlsInStillAirChangesNothing) {
 // plus gravitational) only falls, drag and the solver taking it; it never gains any.
 TEST_F(WindControls, StoppingTheWindLetsTheClothsEnergyOnlyFall) {
     open(flag_scene(), 120, true);
+    click("air rows");
     click_slider("wind", 0.5f);
     click_slider("gusts", 1.0f);
     run(60);
