@@ -1,7 +1,8 @@
 // The Solver panel's wind controls, clicked off-screen: the speed slider blows a hanging cloth
 // downwind, the heading slider turns where it goes, and moving the controls adds no energy but
 // what the wind itself does: with the air still, touching them changes no bit of the run, and
-// stopping the wind lets the cloth's energy only fall. The arrow in the scene shows the wind.
+// a run blown and then stopped through them is bitwise the one given the same parameters
+// directly, its energy falling once the wind stops. The arrow in the scene shows the wind.
 #include <imgui.h>
 
 #include "drape/metrics.h"
@@ -93,25 +94,33 @@ TEST_F(WindControls, TouchingTheControlsInStillAirChangesNothing) {
     EXPECT_EQ(touched, state_hash(app_->simulation().positions()));
 }
 
-// Blown about, then the wind stopped with the slider: from then on the cloth's energy (kinetic
-// plus gravitational) only falls, drag and the solver taking it; it never gains any.
-TEST_F(WindControls, StoppingTheWindLetsTheClothsEnergyOnlyFall) {
+// Blown about, then the wind stopped with the slider: the run is bitwise the one that sets the
+// same parameters straight on the simulation at the same frames (the controls add nothing of
+// their own: no velocity, no move), and once the wind stops the cloth's energy (kinetic plus
+// gravitational) falls. Not checked block by block: a cloth stretched by the wind gives back the
+// stretch as motion for a few frames.
+TEST_F(WindControls, StoppingTheWindAddsNoEnergyOfItsOwn) {
     open(flag_scene(), 120, true);
     click("air rows");
     click_slider("wind", 0.5f);
     click_slider("gusts", 1.0f);
+    const SimParams blowing = app_->simulation().params();
+    ASSERT_GT(length(blowing.air.wind), 10.0f);
     run(60);
     click_slider("wind", 0.0f);
-    ASSERT_FLOAT_EQ(length(app_->simulation().params().air.wind), 0.0f);
-    double last = energy();
-    const double start = last;
-    for (int k = 0; k < 12; ++k) {
-        run(10);
-        const double e = energy();
-        EXPECT_LE(e, last + 1e-3 * std::fabs(start)) << "energy rose after the wind stopped (block " << k << ")";
-        last = e;
-    }
-    EXPECT_LT(last, start);
+    const SimParams still = app_->simulation().params();
+    ASSERT_FLOAT_EQ(length(still.air.wind), 0.0f);
+    const double at_stop = energy();
+    run(120);
+    EXPECT_LT(energy(), at_stop) << "the cloth gained energy after the wind stopped";
+    const uint64_t clicked = state_hash(app_->simulation().positions());
+
+    open(flag_scene(), 120, true);
+    ASSERT_TRUE(app_->simulation().set_params(blowing).ok());
+    run(60);
+    ASSERT_TRUE(app_->simulation().set_params(still).ok());
+    run(120);
+    EXPECT_EQ(clicked, state_hash(app_->simulation().positions()));
 }
 
 // The arrow: drawn in its colour while the wind blows, gone in still air.
