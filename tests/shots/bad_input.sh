@@ -34,6 +34,10 @@ expect_2 "size 100000" "--size" "${base[@]}" --size 100000x100000 --out "$dir/a.
 expect_2 "size junk" "--size" "${base[@]}" --size 320by240 --out "$dir/a.png"
 expect_2 "negative size" "--size" "${base[@]}" --size -320x240 --out "$dir/a.png"
 no_leftovers "bad sizes"
+expect_2 "unknown view" "--view: foo not in" "${base[@]}" --view foo --out "$dir/a.png"
+expect_2 "strain range 0" "--strain-range" "${base[@]}" --view strain --strain-range 0 --out "$dir/a.png"
+expect_2 "strain range above 100 %" "--strain-range" "${base[@]}" --view strain --strain-range 150 --out "$dir/a.png"
+no_leftovers "bad views"
 
 # Outputs: a name's format, sequences and videos.
 expect_2 "bmp name" "name it .png or .jpg" "${base[@]}" --out "$dir/a.bmp"
