@@ -10,6 +10,8 @@ add_library(drape_solver STATIC
   src/metrics.cpp
   src/pick.cpp
   src/simulation.cpp
+  src/simulation_tear.cpp
+  src/tearing.cpp
   src/factory.cpp
   src/cpu_info.cpp
   src/common/host_cloth.cpp

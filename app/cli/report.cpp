@@ -54,6 +54,10 @@ std::string format_report(const nlohmann::json& r) {
           << r["collision_radius"].get<double>() << " m), " << counted(count_of(r["close_pairs"]), "pair")
           << " closer than the radius; " << counted(count_of(r["colliders"]), "collider") << ", "
           << counted(count_of(r["inside_colliders"]), "particle") << " inside them\n";
+    if (r.contains("tear") && r["tear"]["strain"].get<double>() > 0.0)
+        o << "  tearing at " << r["tear"]["strain"].get<double>() << " strain: "
+          << counted(count_of(r["tear"]["torn_particles"]), "particle") << " split, "
+          << counted(count_of(r["tear"]["pieces"]), "piece") << "\n";
     if (r.contains("exported")) {
         const nlohmann::json& x = r["exported"];
         o << "  exported " << counted(count_of(x["frames"]), "frame") << " (" << x["first_frame"] << " to " << x["last_frame"] << ")";

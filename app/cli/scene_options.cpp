@@ -96,6 +96,7 @@ void add_contact_settings(const SceneOptions& o, std::vector<SceneSetting>& out)
     });
     add("--friction", [v = to_float(o.friction)](SceneDesc& s) { s.params.friction = v; });
     add("--thickness", [v = to_float(o.thickness)](SceneDesc& s) { s.params.thickness = v; });
+    add("--tear", [v = to_float(o.tear)](SceneDesc& s) { s.params.tear_strain = v; });
     add("--self-collision", [v = o.self_collision](SceneDesc& s) { s.params.self_collision = v; });
     add("--collision-radius", [v = to_float(o.collision_radius.value_or(0.0))](SceneDesc& s) {
         s.params.collision_radius = v;
@@ -246,6 +247,8 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
         ->capture_default_str();
     cmd->add_option("--thickness", o.thickness, "contact thickness in m (sphere, ground, colliders)")
         ->capture_default_str();
+    cmd->add_option("--tear", o.tear, "tear the cloth where a stretch constraint stretches past this fraction of its "
+                                      "rest length (0.5 = 50 %; 0 = never)");
     cmd->add_flag("--self-collision", o.self_collision, "keep the cloth from passing through itself");
     cmd->add_option("--collision-radius", o.collision_radius,
                     "self-collision particle radius in m (default: half the cloth's mean edge)");

@@ -43,6 +43,7 @@ struct SceneOptions {
     bool no_sphere = !SimParams().sphere;             ///< drop the sphere
     std::vector<float> compliance = default_compliance();  ///< m/N per ConstraintType
     double friction = SimParams().friction;           ///< contact friction, [0, 1]
+    double tear = 0.0;                                ///< tear strain (SimParams::tear_strain), 0 = off
     double thickness = SimParams().thickness;         ///< contact thickness (m)
     bool self_collision = SimParams().self_collision;  ///< keep the cloth from passing through itself
     std::optional<double> collision_radius;           ///< particle radius (m); absent: from the cloth

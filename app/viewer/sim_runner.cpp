@@ -85,6 +85,7 @@ void SimRunner::run_batch() {
         r.stages.total_ms += st.total_ms;
         r.stages.fused = st.fused;
         if (elapsed_ms(t0, clock::now()) >= budget_ms_) break;
+        if (sim_->tear_pending()) break;  // the viewer applies it between batches (Simulation::apply_tear)
     }
     if (r.frames > 0) {
         for (double& ms : r.stages.ms) ms /= r.frames;

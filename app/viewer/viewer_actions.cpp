@@ -245,6 +245,7 @@ void ViewerApp::Impl::on_new_cloth() {
     built_pins = ui.scene.pins;
     built_pin_list = ui.scene.pin_list;
     renderer.set_cloth(sim->model(), sim->plan());
+    cloth_topology = sim->topology_version();
     for (int t = 0; t < kNumConstraintTypes; ++t)  // counted once: a pass over all constraints
         stats.type_counts[t] = sim->model().count(static_cast<ConstraintType>(t));
     Box built;

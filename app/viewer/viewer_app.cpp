@@ -284,7 +284,19 @@ void ViewerApp::Impl::handle_keys(const InputState& in, bool imgui_keyboard) {
     }
 }
 
+void ViewerApp::Impl::follow_topology() {
+    if (sim->topology_version() == cloth_topology) return;
+    cloth_topology = sim->topology_version();
+    renderer.set_cloth(sim->model(), sim->plan());
+    for (int t = 0; t < kNumConstraintTypes; ++t)
+        stats.type_counts[t] = sim->model().count(static_cast<ConstraintType>(t));
+    replay.clear();
+    replay.record(sim->frame(), sim->state());
+    update_replay_stats();
+}
+
 void ViewerApp::Impl::upload_vertices(double now) {
+    follow_topology();  // before the vertices: the buffer holds as many as the cloth has
     const auto t0 = std::chrono::steady_clock::now();
     const bool device = renderer.upload_from_solver(sim->solver());
     if (!device) {
@@ -308,6 +320,10 @@ void ViewerApp::Impl::upload_vertices(double now) {
 void ViewerApp::Impl::take_batch() {
     BatchResult r = runner->take();
     if (!r.fresh) return;
+    if (sim->tear_pending()) {  // here, with the worker idle, so the panels never see it change
+        Status torn = sim->apply_tear();
+        if (!torn.ok() && r.error.empty()) r.error = torn.error;
+    }
     owed_frames = std::max(0.0, owed_frames - r.frames);
     window_frames += r.frames;
     if (r.frames > 0) timeline_exported = false;

@@ -36,6 +36,7 @@ struct ViewerApp::Impl {
     Panels panels;                       ///< Solver, Scene, Stats
     UiState ui;                          ///< panel state, view toggles, camera
     Stats stats;                         ///< what the Stats panel shows
+    int cloth_topology = 0;              ///< the Simulation::topology_version() the renderer drew
     std::unique_ptr<SimRunner> runner;   ///< worker thread (or inline in lockstep)
     Replay replay;                       ///< the timeline's frames (the runner records while busy)
     std::string error;                   ///< first hard failure
@@ -117,6 +118,9 @@ struct ViewerApp::Impl {
     void start_batch();
     /// A new cloth: renderer topology, counts, the timeline restarted, pins, the camera framed.
     void on_new_cloth();
+    /// The cloth tore (or a torn one was reset): the renderer re-reads the triangles, the
+    /// counts are taken again and the timeline restarts (its frames have the old particles).
+    void follow_topology();
     /// Window title: cloth, mode, backend and why.
     void update_title();
     /// Frames the cloth as it is now and the colliders (the sphere, the ground under the

@@ -19,6 +19,12 @@ namespace drape::py {
 
 namespace nb = nanobind;
 
+/// Why a scene that tears is refused: a tear reloads the solver with more particles, which
+/// moves the arrays the positions / velocities views point into.
+inline constexpr const char* kNoTearing =
+    "tearing (tear.strain) is not available from Python: a tear moves the arrays the positions and velocities "
+    "views point into";
+
 /// A scene as Python holds it: a SceneDesc, checked, its cloth resolved.
 struct PyScene {
     SceneDesc desc;    ///< what a Simulation is built from

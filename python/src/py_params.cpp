@@ -52,6 +52,7 @@ void set_live(PySimulation& s, nb::handle keys) {
         for (const std::string& k : set)
             if (!live(k))
                 throw nb::value_error((k + " cannot change on a running simulation (build a new Simulation for it)").c_str());
+        if (n.params.tear_strain > 0.0f) throw nb::value_error(kNoTearing);
         reuse_meshes(running.params.colliders, n.params.colliders);
         raise_if(load_colliders(n, &warnings));
         raise_if(s.sim->set_params(n.params));

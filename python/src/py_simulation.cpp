@@ -47,6 +47,7 @@ void warn(const std::vector<std::string>& warnings) {
 void init(PySimulation* self, const PyScene& scene, const std::optional<std::string>& backend,
           const std::optional<std::string>& mode, std::optional<int> threads) {
     SceneDesc s = with_overrides(scene, backend, mode, threads);
+    if (s.params.tear_strain > 0.0f) throw nb::value_error(kNoTearing);
     std::vector<std::string> warnings;
     std::string error, note;
     std::unique_ptr<Simulation> sim;

@@ -9,6 +9,7 @@
 #include "drape/collision.h"
 #include "drape/out_of_memory.h"
 #include "drape/tunables.h"
+#include "tearing.h"
 
 namespace drape {
 
@@ -47,6 +48,8 @@ std::string out_of_memory_message(long long particles, long long constraints) {
     return "out of memory: a cloth of " + std::to_string(particles) + " particles and " +
            std::to_string(constraints) + " constraints needs about " + size + " GB";
 }
+
+Simulation::~Simulation() = default;
 
 SimResult Simulation::create(ClothModel model, const SimParams& params, const std::string& backend,
                              SolveMode mode, const SolverOptions& options, float hybrid_fraction,
@@ -98,6 +101,10 @@ SimResult Simulation::setup(ClothModel model, const SimParams& params, std::uniq
 
 Status Simulation::step(int frames) {
     for (int f = 0; f < frames; ++f) {
+        if (pending_tear_) {  // found at the end of the frame before
+            Status torn = apply_tear();
+            if (!torn.ok()) return torn;
+        }
         if (grabbed_ >= 0 && held_pinned_) solver_->set_particle(grabbed_, grab_target_, 0.0f);
         if (params_.air.on) {  // the gusts move on with the frame
             inputs_.wind = wind_at(params_.air, static_cast<double>(frame_) * params_.frame_dt);
@@ -113,11 +120,20 @@ Status Simulation::step(int frames) {
                                    " is kept");
         }
         ++frame_;
+        if (params_.tear_strain > 0.0f) find_tear();  // at the frame boundary, on the host
     }
     return Status::success();
 }
 
 void Simulation::reset() {
+    if (untorn_) {  // the whole cloth again
+        model_ = std::move(*untorn_);
+        untorn_.reset();
+        free_mass_ = free_masses(model_);
+        rebuild_topology();
+    }
+    torn_particles_ = 0;
+    pending_tear_.reset();
     solver_->load(model_, plan_, params_);  // clears the solver's inputs
     inv_mass_ = model_.inv_mass;
     grabbed_ = -1;
@@ -138,6 +154,7 @@ Status Simulation::restore(const ParticleState& state, long long frame) {
                                std::to_string(n));
     grabbed_ = -1;
     inputs_.attached = -1;
+    pending_tear_.reset();  // found in the frames left
     solver_->set_inputs(inputs_);
     solver_->set_state(state);
     inv_mass_ = state.inv_mass;

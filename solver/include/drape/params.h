@@ -56,6 +56,10 @@ struct SimParams {
     /// XPBD compliance of the mouse drag's attachment (m/N, per unit inverse mass): a
     /// zero-length distance constraint from the held particle to the target.
     float drag_compliance = kDragCompliance;
+    /// Tearing (src/tearing.h): at every frame's end a stretch constraint stretched by more
+    /// than this fraction of its rest length ((l - l0) / l0) splits the cloth there. 0 = off
+    /// (the default: a cloth does not come apart unless its scene asks for it).
+    float tear_strain = 0.0f;
 
     /// Substep length (s).
     float sdt() const { return frame_dt / static_cast<float>(substeps); }

@@ -23,8 +23,12 @@ namespace drape {
 std::string out_of_memory_message(long long particles, long long constraints);
 
 /// A cloth, its solver and the interaction state.
+struct TearResult;  // src/tearing.h
+
 class Simulation {
 public:
+    /// Defined where TearResult is complete.
+    ~Simulation();
     /// Colors the model, builds the plan for `mode` and loads it into a new `backend` solver.
     /// A negative hybrid fraction or a tile size of 0 take the defaults (tunables.h).
     /// Out of host memory throws OutOfMemory (drape/out_of_memory.h) naming the cloth's size.
@@ -111,6 +115,19 @@ public:
     long long frame() const { return frame_; }
     /// Current positions (copied from the solver).
     std::vector<Vec3> positions() const;
+    /// Changes whenever the particles and triangles do (a tear, a reset of a torn cloth): a
+    /// renderer holding the triangle list re-reads model() when it differs from the one it drew.
+    int topology_version() const { return topology_version_; }
+    /// Particles split by tearing since create/reset (SimParams::tear_strain).
+    long long torn_particles() const { return torn_particles_; }
+    /// A tear was found at the end of the last frame (SimParams::tear_strain) and waits to be
+    /// applied: step() applies it before the next frame, so when it is applied changes nothing.
+    bool tear_pending() const { return pending_tear_ != nullptr; }
+    /// Applies the pending tear now (nothing pending: nothing happens): the torn model, its
+    /// coloring and plan, the solver reloaded with the state carried over bit for bit. A caller
+    /// that reads model() or plan() while another thread steps (the viewer) calls this between
+    /// batches itself, so the topology never changes under its reads.
+    Status apply_tear();
 
 private:
     Simulation() = default;
@@ -119,6 +136,10 @@ private:
                                                      std::unique_ptr<Solver> solver, const std::string& backend,
                                                      SolveMode mode, float hybrid_fraction, int tile_size);
     void rebuild_plan();
+    /// Looks for a tear where SimParams::tear_strain says (src/tearing.h) in the positions now.
+    void find_tear();
+    /// The coloring and plan of model_ anew (a new topology).
+    void rebuild_topology();
     void hold(int particle, Vec3 target);
     void apply_hold();
 
@@ -139,6 +160,10 @@ private:
     bool held_pinned_ = false;      // the held particle is pinned: moved with the target
     float held_mass_ = 0.0f;        // its inverse mass in the solver while held
     FrameInputs inputs_;            // what the solver has: the wind and the attachment
+    std::unique_ptr<ClothModel> untorn_;  // the model before the first tear (what reset() goes back to)
+    std::unique_ptr<TearResult> pending_tear_;
+    int topology_version_ = 0;
+    long long torn_particles_ = 0;
 };
 
 }  // namespace drape

@@ -174,6 +174,10 @@ constexpr float kDefaultThickness = 0.001f;
 /// lifted by one particle (it rose 0.3 m less than the target).
 constexpr float kDragCompliance = 1e-5f;
 
+/// Largest tear strain accepted (SimParams::tear_strain): a constraint at 10 times its rest
+/// length is torn already by any measure; a larger value is a typo for "never".
+constexpr float kMaxTearStrain = 10.0f;
+
 /// Air (AirParams) defaults. Density of air at sea level and 20 C (kg/m^3).
 constexpr float kAirDensity = 1.2f;
 /// Drag coefficient of a flat plate face-on to the flow: about 1.2 for a square plate

@@ -6,6 +6,7 @@
 #include "drape/collision.h"
 #include "drape/metrics.h"
 #include "drape/scene_file.h"
+#include "tearing.h"
 
 namespace drape {
 
@@ -137,6 +138,8 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
     r["collision_radius"] = effective_collision_radius(sim.model(), sim.params().collision_radius);
     r["colliders"] = sim.params().colliders.size();
     add_air_report(r, sim, x);
+    r["tear"] = {{"strain", sim.params().tear_strain}, {"torn_particles", sim.torn_particles()},
+                 {"pieces", cloth_pieces(sim.model())}};
     if (!note.empty()) r["note"] = note;
     return r;
 }

@@ -44,6 +44,7 @@ const std::vector<Key> kKeys = {
     {"air.lift", [](SceneDesc& s) -> Ref { return &s.params.air.lift; }},
     {"air.density", [](SceneDesc& s) -> Ref { return &s.params.air.density; }},
     {"air.cloth_density", [](SceneDesc& s) -> Ref { return &s.params.air.cloth_density; }},
+    {"tear.strain", [](SceneDesc& s) -> Ref { return &s.params.tear_strain; }},
     {"step.frame_dt", [](SceneDesc& s) -> Ref { return &s.params.frame_dt; }},
     {"step.substeps", [](SceneDesc& s) -> Ref { return &s.params.substeps; }},
     {"solve.mode", [](SceneDesc& s) -> Ref { return &s.solve.mode; }},

@@ -1,0 +1,242 @@
+#include "tearing.h"
+
+#include <algorithm>
+#include <iterator>
+#include <numeric>
+
+namespace drape {
+
+namespace {
+
+using Fans = std::vector<std::vector<int>>;  // per particle: its triangles, ascending
+
+Fans fans_of(const std::vector<Triangle>& tris, size_t particles) {
+    Fans fans(particles);
+    for (size_t t = 0; t < tris.size(); ++t)
+        for (int j = 0; j < 3; ++j) fans[tris[t].v[j]].push_back(static_cast<int>(t));
+    return fans;
+}
+
+bool holds(const Triangle& t, int p) { return t.v[0] == p || t.v[1] == p || t.v[2] == p; }
+
+float strain_of(const DistanceConstraint& c, const std::vector<Vec3>& x) {
+    return (length(x[c.a] - x[c.b]) - c.rest) / c.rest;
+}
+
+// Stretch constraints past the threshold, most strained first, equal strains in index order.
+std::vector<int> candidates(const ClothModel& m, const std::vector<Vec3>& x, float strain) {
+    std::vector<int> out;
+    for (int k = 0; k < m.num_constraints(); ++k) {
+        const DistanceConstraint& c = m.constraints[k];
+        if (c.type == ConstraintType::Stretch && c.rest > 0.0f && strain_of(c, x) > strain) out.push_back(k);
+    }
+    std::stable_sort(out.begin(), out.end(),
+                     [&](int i, int j) { return strain_of(m.constraints[i], x) > strain_of(m.constraints[j], x); });
+    return out;
+}
+
+// The cloth being torn: its triangles and fans as the splits so far left them.
+class Tear {
+public:
+    Tear(const ClothModel& m, const std::vector<Vec3>& x)
+        : x_(x), old_tris_(m.triangles), tris_(m.triangles), fans_(fans_of(m.triangles, x.size())), old_fans_(fans_),
+          copies_(x.size()), touched_(x.size(), 0) {
+        for (size_t i = 0; i < x.size(); ++i) copies_[i] = {static_cast<int>(i)};
+        source_.resize(x.size());
+        std::iota(source_.begin(), source_.end(), 0);
+    }
+
+    // Split in this tear (or a copy made by it): its constraints wait for the next tear.
+    bool touched(int p) const { return touched_[p] != 0; }
+
+    // Splits particle p across the plane through it with normal x_q - x_p; false when all its
+    // triangles lie on one side.
+    bool split(int p, int q) {
+        const std::vector<int>& fan = fans_[p];
+        const Vec3 n = x_[q] - x_[p];
+        std::vector<char> far(fan.size());
+        bool any_near = false, any_far = false;
+        for (size_t i = 0; i < fan.size(); ++i) {
+            const Triangle& t = tris_[fan[i]];
+            const Vec3 c = (x_[t.v[0]] + x_[t.v[1]] + x_[t.v[2]]) * (1.0f / 3.0f);
+            far[i] = holds(t, q) || dot(c - x_[p], n) > 0.0f;
+            (far[i] ? any_far : any_near) = true;
+        }
+        if (!any_far || !any_near) return false;
+        const std::vector<int> group = groups(p, far);
+        const int count = *std::max_element(group.begin(), group.end()) + 1;
+        std::vector<std::vector<int>> parts(count);
+        for (size_t i = 0; i < fan.size(); ++i) parts[group[i]].push_back(fan[i]);
+        touched_[p] = 1;
+        const int root = source_[p];
+        for (int g = 1; g < count; ++g) {  // the group of p's first triangle keeps p
+            const int copy = static_cast<int>(source_.size());
+            source_.push_back(root);
+            touched_.push_back(1);
+            copies_[root].push_back(copy);
+            for (int t : parts[g])
+                for (int j = 0; j < 3; ++j)
+                    if (tris_[t].v[j] == p) tris_[t].v[j] = copy;
+            fans_.push_back(parts[g]);
+        }
+        fans_[p] = parts[0];
+        return true;
+    }
+
+    // The torn cloth: particles appended, constraints moved onto the copies.
+    TearResult finish(const ClothModel& m, int splits) const {
+        TearResult r;
+        r.splits = splits;
+        r.source = source_;
+        r.copies.resize(copies_.size());
+        for (size_t i = 0; i < copies_.size(); ++i) r.copies[i] = static_cast<int>(copies_[i].size());
+        r.model.name = m.name;
+        r.model.positions = carry(m.positions, r);
+        if (!m.start.empty()) r.model.start = carry(m.start, r);
+        r.model.inv_mass = carry_inverse_masses(m.inv_mass, r);
+        r.model.triangles = tris_;
+        r.model.constraints.reserve(m.constraints.size());
+        std::vector<char> near(m.positions.size(), 0);  // split, or next to a split particle
+        for (size_t p = 0; p < m.positions.size(); ++p) {
+            if (copies_[p].size() == 1) continue;
+            near[p] = 1;
+            for (int q : neighbours(old_fans_, old_tris_, static_cast<int>(p))) near[q] = 1;
+        }
+        for (const DistanceConstraint& c : m.constraints) move_constraint(c, near, r.model.constraints);
+        return r;
+    }
+
+private:
+    // Per triangle of p's fan: its group, the edge-connected runs of one side, numbered in order
+    // of their first triangle.
+    std::vector<int> groups(int p, const std::vector<char>& far) const {
+        const std::vector<int>& fan = fans_[p];
+        std::vector<int> group(fan.size(), -1);
+        int next = 0;
+        for (size_t s = 0; s < fan.size(); ++s) {
+            if (group[s] >= 0) continue;
+            group[s] = next;
+            std::vector<size_t> stack{s};
+            while (!stack.empty()) {
+                const size_t i = stack.back();
+                stack.pop_back();
+                for (size_t j = 0; j < fan.size(); ++j)
+                    if (group[j] < 0 && far[j] == far[i] && share_edge(tris_[fan[i]], tris_[fan[j]], p)) {
+                        group[j] = next;
+                        stack.push_back(j);
+                    }
+            }
+            ++next;
+        }
+        return group;
+    }
+
+    static bool share_edge(const Triangle& a, const Triangle& b, int p) {
+        for (int i = 0; i < 3; ++i)
+            if (a.v[i] != p && holds(b, a.v[i])) return true;
+        return false;
+    }
+
+    // The particles sharing a triangle with p (p's neighbours in the triangles).
+    std::vector<int> neighbours(const Fans& fans, const std::vector<Triangle>& tris, int p) const {
+        std::vector<int> out;
+        for (int t : fans[p])
+            for (int j = 0; j < 3; ++j)
+                if (tris[t].v[j] != p) out.push_back(tris[t].v[j]);
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+        return out;
+    }
+
+    static int common_count(const std::vector<int>& na, const std::vector<int>& nb) {
+        std::vector<int> common;
+        std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(common));
+        return static_cast<int>(common.size());
+    }
+
+    // Constraints near no split (neither end split nor next to a split particle) stay as they
+    // are; the others are moved onto the copies as the header says. Off the edges the pair of
+    // copies sharing the most neighbours is the one on the same side (a shear beside the tear
+    // reaches the crack's tip from both sides, but shares two neighbours only with its own).
+    void move_constraint(const DistanceConstraint& c, const std::vector<char>& near,
+                         std::vector<DistanceConstraint>& out) const {
+        if (!near[c.a] && !near[c.b]) {
+            out.push_back(c);
+            return;
+        }
+        const std::vector<int> old_a = neighbours(old_fans_, old_tris_, c.a);
+        const std::vector<int> old_b = neighbours(old_fans_, old_tris_, c.b);
+        const bool edge = std::binary_search(old_a.begin(), old_a.end(), c.b);
+        const std::vector<int>& as = copies_[c.a];
+        const std::vector<int>& bs = copies_[c.b];
+        if ((edge && as.size() == 1 && bs.size() == 1) || (!edge && common_count(old_a, old_b) == 0)) {
+            out.push_back(c);  // an edge between unsplit particles; or not a neighbour's neighbour
+            return;
+        }
+        int best_a = -1, best_b = -1, best = 0;
+        for (int a : as) {
+            const std::vector<int> na = neighbours(fans_, tris_, a);
+            for (int b : bs) {
+                if (edge) {
+                    if (std::binary_search(na.begin(), na.end(), b)) out.push_back(DistanceConstraint{a, b, c.rest, c.type});
+                    continue;
+                }
+                const int shared = common_count(na, neighbours(fans_, tris_, b));
+                if (shared > best) { best = shared; best_a = a; best_b = b; }
+            }
+        }
+        if (best > 0) out.push_back(DistanceConstraint{best_a, best_b, c.rest, c.type});  // none: it spanned the tear
+    }
+
+    const std::vector<Vec3>& x_;
+    const std::vector<Triangle>& old_tris_;  // before the tear
+    std::vector<Triangle> tris_;
+    Fans fans_, old_fans_;
+    std::vector<std::vector<int>> copies_;  // per old particle: itself, then its copies
+    std::vector<int> source_;
+    std::vector<char> touched_;
+};
+
+}  // namespace
+
+std::vector<float> carry_inverse_masses(const std::vector<float>& inv_mass, const TearResult& tear) {
+    std::vector<float> out(tear.source.size());
+    for (size_t i = 0; i < out.size(); ++i)
+        out[i] = inv_mass[tear.source[i]] * static_cast<float>(tear.copies[tear.source[i]]);
+    return out;
+}
+
+int cloth_pieces(const ClothModel& m) {
+    std::vector<int> root(m.positions.size());
+    std::iota(root.begin(), root.end(), 0);
+    auto find = [&](int i) {
+        while (root[i] != i) i = root[i] = root[root[i]];
+        return i;
+    };
+    std::vector<char> used(m.positions.size(), 0);
+    for (const Triangle& t : m.triangles)
+        for (int j = 0; j < 3; ++j) {
+            used[t.v[j]] = 1;
+            root[find(t.v[j])] = find(t.v[(j + 1) % 3]);
+        }
+    int pieces = 0;
+    for (size_t i = 0; i < used.size(); ++i) pieces += used[i] && find(static_cast<int>(i)) == static_cast<int>(i);
+    return pieces;
+}
+
+TearResult tear_cloth(const ClothModel& m, const std::vector<Vec3>& x, float strain) {
+    if (!(strain > 0.0f) || x.size() != m.positions.size()) return {};
+    const std::vector<int> over = candidates(m, x, strain);
+    if (over.empty()) return {};
+    Tear tear(m, x);
+    int splits = 0;
+    for (int k : over) {
+        const DistanceConstraint& c = m.constraints[k];
+        if (tear.touched(c.a) || tear.touched(c.b)) continue;
+        if (tear.split(c.a, c.b) || tear.split(c.b, c.a)) ++splits;
+    }
+    if (splits == 0) return {};
+    return tear.finish(m, splits);
+}
+
+}  // namespace drape

@@ -1,0 +1,227 @@
+// Tearing (solver/src/tearing.h): a stretch constraint strained past SimParams::tear_strain
+// splits the cloth there at the frame's end; the solver is reloaded with the new topology.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "drape/metrics.h"
+#include "tearing.h"
+#include "test_helpers.h"
+
+namespace drape {
+namespace {
+
+// Triangle edges used by one triangle only: the cloth's border, longer where it is torn open.
+int border_edges(const ClothModel& m) {
+    std::map<std::pair<int, int>, int> uses;
+    for (const Triangle& t : m.triangles)
+        for (int j = 0; j < 3; ++j) ++uses[std::minmax(t.v[j], t.v[(j + 1) % 3])];
+    return static_cast<int>(std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second == 1; }));
+}
+
+// Mass of the free particles (kg) and the number of pinned ones.
+std::pair<double, int> mass_and_pins(const std::vector<float>& inv_mass) {
+    double mass = 0.0;
+    int pins = 0;
+    for (float w : inv_mass) {
+        if (w > 0.0f) mass += 1.0 / w;
+        else ++pins;
+    }
+    return {mass, pins};
+}
+
+bool has(const ClothModel& m, int a, int b, ConstraintType t) {
+    return std::any_of(m.constraints.begin(), m.constraints.end(), [&](const DistanceConstraint& c) {
+        return c.type == t && ((c.a == a && c.b == b) || (c.a == b && c.b == a));
+    });
+}
+
+// The 2x2 grid (particles 0..8, row by row) with particle 5, right of the centre 4, pulled
+// 50 % away along x: 4 splits across x, its right half's triangles taking the copy 9.
+TEST(TearCloth, SplitsTheCentreAcrossThePull) {
+    const ClothModel m = test::grid(2, 2);
+    std::vector<Vec3> x = m.positions;
+    x[5].x += 0.5f * 0.01f;  // the default spacing is 1 cm: 50 % strain, past 0.3
+    const TearResult r = tear_cloth(m, x, 0.3f);
+    ASSERT_EQ(r.splits, 1);
+    ASSERT_EQ(r.model.num_particles(), 10);
+    EXPECT_EQ(r.source[9], 4);
+    EXPECT_EQ(r.copies[4], 2);
+    EXPECT_EQ(r.model.inv_mass[4], 2.0f * m.inv_mass[4]);
+    EXPECT_EQ(r.model.inv_mass[9], 2.0f * m.inv_mass[4]);
+    EXPECT_EQ(r.model.positions[9].x, m.positions[4].x);
+    // The left half's triangles keep 4, the right half's (those at 2 or 5) have 9 instead.
+    auto at = [](const Triangle& t, int p) { return std::count(t.v, t.v + 3, p) > 0; };
+    for (size_t k = 0; k < m.triangles.size(); ++k) {
+        const Triangle &old = m.triangles[k], &now = r.model.triangles[k];
+        const bool right = at(old, 2) || at(old, 5);
+        EXPECT_EQ(at(now, 4), at(old, 4) && !right) << k;
+        EXPECT_EQ(at(now, 9), at(old, 4) && right) << k;
+    }
+    EXPECT_EQ(border_edges(r.model), border_edges(m) + 4);  // a diamond hole 1-4-7-9
+    // The pulled constraint now holds the copy; the edges on the tear are on both sides.
+    EXPECT_TRUE(has(r.model, 9, 5, ConstraintType::Stretch));
+    EXPECT_FALSE(has(r.model, 4, 5, ConstraintType::Stretch));
+    EXPECT_TRUE(has(r.model, 1, 4, ConstraintType::Stretch) && has(r.model, 1, 9, ConstraintType::Stretch));
+    EXPECT_TRUE(has(r.model, 4, 7, ConstraintType::Stretch) && has(r.model, 9, 7, ConstraintType::Stretch));
+    EXPECT_EQ(r.model.count(ConstraintType::Stretch), m.count(ConstraintType::Stretch) + 2);
+    // The bending across the tear (3-4-5) goes; the one along it (1-4-7) stays, once.
+    EXPECT_FALSE(has(r.model, 3, 5, ConstraintType::Bending));
+    EXPECT_TRUE(has(r.model, 1, 7, ConstraintType::Bending));
+    // Shear beside the tear stays on its own side: 4-8 crosses it, 9-8 does not.
+    EXPECT_TRUE(has(r.model, 9, 8, ConstraintType::Shear));
+    EXPECT_FALSE(has(r.model, 4, 8, ConstraintType::Shear));
+    EXPECT_TRUE(has(r.model, 0, 4, ConstraintType::Shear));
+    EXPECT_TRUE(validate_model(r.model).empty());
+}
+
+TEST(TearCloth, NothingBelowTheThresholdOrWhenOff) {
+    const ClothModel m = test::grid(4, 4);
+    std::vector<Vec3> x = m.positions;
+    x[12].x += 0.2f * 0.01f;  // 20 %
+    EXPECT_EQ(tear_cloth(m, x, 0.3f).splits, 0);
+    EXPECT_EQ(tear_cloth(m, x, 0.0f).splits, 0);
+    EXPECT_GT(tear_cloth(m, x, 0.1f).splits, 0);
+}
+
+// A 1.2 m sheet hanging from its two corners under gravity: the corners pull past 10 %.
+SimParams hanging_params() {
+    SimParams p;
+    p.sphere = false;
+    p.ground = false;
+    p.tear_strain = 0.1f;
+    return p;
+}
+
+std::unique_ptr<Simulation> hanging(const std::string& backend, SolveMode mode, int threads,
+                                    SimParams p = hanging_params()) {
+    GridSpec g;
+    g.nx = g.ny = 24;
+    g.spacing = 0.05f;
+    Result<ClothModel> m = build_grid(g);
+    EXPECT_TRUE(m.ok());
+    ClothModel cloth = m.take();
+    apply_pins(cloth, Pins::TopCorners);
+    return test::sim(std::move(cloth), backend, mode, threads, p);
+}
+
+constexpr int kFrames = 120;
+
+TEST(Tearing, AHangingSheetTearsKeepingItsMass) {
+    auto s = hanging("serial", SolveMode::Hybrid, 1);
+    const ClothModel before = s->model();
+    const auto [mass, pins] = mass_and_pins(s->inv_masses());
+    ASSERT_TRUE(s->step(kFrames).ok());
+    EXPECT_GT(s->torn_particles(), 0);
+    EXPECT_GT(s->topology_version(), 0);
+    EXPECT_GT(s->model().num_particles(), before.num_particles());
+    EXPECT_GT(border_edges(s->model()), border_edges(before));
+    EXPECT_GT(cloth_pieces(s->model()), 1) << "the corners tear off";
+    const auto [mass_after, pins_after] = mass_and_pins(s->inv_masses());
+    EXPECT_NEAR(mass_after, mass, 1e-5 * mass);
+    EXPECT_GE(pins_after, pins);  // a split pin stays pinned in every copy
+    EXPECT_TRUE(check_plan(s->model(), s->plan()).empty());
+    EXPECT_EQ(s->model().triangles.size(), before.triangles.size());
+}
+
+TEST(Tearing, StaysFiniteInEveryModeAndBackend) {
+    for (const char* backend : {"serial", "omp"})
+        for (SolveMode mode : test::kAllModes) {
+            SCOPED_TRACE(std::string(backend) + " " + to_string(mode));
+            auto s = hanging(backend, mode, 2);
+            ASSERT_TRUE(s->step(kFrames).ok());
+            EXPECT_GT(s->torn_particles(), 0);
+            EXPECT_TRUE(s->solver().finite());
+            EXPECT_TRUE(check_plan(s->model(), s->plan()).empty());
+        }
+}
+
+TEST(Tearing, SerialEqualsOmpThroughATear) {
+    for (SolveMode mode : {SolveMode::Coloring, SolveMode::Jacobi, SolveMode::Tiled}) {
+        SCOPED_TRACE(to_string(mode));
+        auto ref = hanging("serial", mode, 1);
+        ASSERT_TRUE(ref->step(kFrames).ok());
+        ASSERT_GT(ref->torn_particles(), 0);
+        for (int threads : {1, 2, 4}) {
+            auto s = hanging("omp", mode, threads);
+            ASSERT_TRUE(s->step(kFrames).ok());
+            EXPECT_EQ(s->torn_particles(), ref->torn_particles());
+            EXPECT_EQ(state_hash(s->positions()), state_hash(ref->positions())) << threads << " threads";
+        }
+    }
+}
+
+// A threshold never reached tears nothing and reloads nothing: the bits of a run without tearing.
+TEST(Tearing, AThresholdNeverReachedGivesTheBitsOfNoTearing) {
+    SimParams off = hanging_params(), far = hanging_params();
+    off.tear_strain = 0.0f;
+    far.tear_strain = kMaxTearStrain;
+    auto a = hanging("omp", SolveMode::Hybrid, 2, off), b = hanging("omp", SolveMode::Hybrid, 2, far);
+    ASSERT_TRUE(a->step(kFrames).ok());
+    ASSERT_TRUE(b->step(kFrames).ok());
+    EXPECT_EQ(b->torn_particles(), 0);
+    EXPECT_EQ(b->topology_version(), 0);
+    EXPECT_EQ(state_hash(a->positions()), state_hash(b->positions()));
+}
+
+TEST(Tearing, ResetGivesTheWholeClothBack) {
+    auto s = hanging("serial", SolveMode::Coloring, 1);
+    const ClothModel before = s->model();
+    ASSERT_TRUE(s->step(kFrames).ok());
+    ASSERT_GT(s->model().num_particles(), before.num_particles());
+    const int version = s->topology_version();
+    s->reset();
+    EXPECT_EQ(s->model().num_particles(), before.num_particles());
+    EXPECT_EQ(s->model().num_constraints(), before.num_constraints());
+    EXPECT_EQ(s->torn_particles(), 0);
+    EXPECT_GT(s->topology_version(), version);
+    EXPECT_EQ(state_hash(s->positions()), state_hash(before.positions));
+    // And it tears the same way again.
+    auto fresh = hanging("serial", SolveMode::Coloring, 1);
+    ASSERT_TRUE(s->step(kFrames).ok());
+    ASSERT_TRUE(fresh->step(kFrames).ok());
+    EXPECT_EQ(state_hash(s->positions()), state_hash(fresh->positions()));
+}
+
+// Pulling a free sheet apart by two held particles: the one held keeps its index and its hold.
+TEST(Tearing, ADraggedParticleStaysHeldThroughATear) {
+    SimParams p = hanging_params();
+    p.gravity = Vec3{0.0f, 0.0f, 0.0f};
+    auto s = hanging("serial", SolveMode::Hybrid, 1, p);
+    const int held = 12;  // middle of the pinned edge's row
+    ASSERT_TRUE(s->grab_particle(held));
+    const Vec3 start = s->positions()[held];
+    for (int f = 0; f < 60; ++f) {
+        s->drag_to(start + Vec3{0.0f, 0.0f, -0.02f * f});
+        ASSERT_TRUE(s->step(1).ok());
+    }
+    EXPECT_GT(s->torn_particles(), 0);
+    EXPECT_EQ(s->grabbed(), held);
+    EXPECT_LT(length(s->positions()[held] - s->drag_target()), 0.2f);
+}
+
+TEST(Tearing, BadThresholdsAreRefused) {
+    SimParams p;
+    for (float bad : {-0.1f, NAN, kMaxTearStrain * 2.0f}) {
+        p.tear_strain = bad;
+        EXPECT_FALSE(validate_params(p).empty()) << bad;
+    }
+}
+
+// The GPU through a tear gives the serial bits (skips without a CUDA device).
+TEST(Tearing, CudaEqualsSerialThroughATear) {
+    if (!create_solver("cuda").ok()) GTEST_SKIP() << "no CUDA device";
+    auto ref = hanging("serial", SolveMode::Hybrid, 1), gpu = hanging("cuda", SolveMode::Hybrid, 0);
+    ASSERT_TRUE(ref->step(kFrames).ok());
+    ASSERT_TRUE(gpu->step(kFrames).ok());
+    ASSERT_GT(ref->torn_particles(), 0);
+    EXPECT_EQ(gpu->torn_particles(), ref->torn_particles());
+    EXPECT_EQ(gpu->model().num_particles(), ref->model().num_particles());
+    EXPECT_EQ(state_hash(gpu->positions()), state_hash(ref->positions()));
+}
+
+}  // namespace
+}  // namespace drape
