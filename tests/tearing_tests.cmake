@@ -4,3 +4,8 @@ add_executable(drape_tearing_tests ${CMAKE_CURRENT_LIST_DIR}/test_tearing.cpp)
 target_include_directories(drape_tearing_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/src ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(drape_tearing_tests PRIVATE drape_solver GTest::gtest_main drape_warnings)
 gtest_discover_tests(drape_tearing_tests DISCOVERY_TIMEOUT 60)
+
+# What a tear event costs at 100x100 and 200x200 (docs/BENCHMARKS.md, "Tearing").
+add_executable(drape_tearing_study ${CMAKE_CURRENT_LIST_DIR}/tearing_study.cpp)
+target_include_directories(drape_tearing_study PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
+target_link_libraries(drape_tearing_study PRIVATE drape_solver drape_warnings)

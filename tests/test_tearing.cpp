@@ -87,12 +87,13 @@ TEST(TearCloth, NothingBelowTheThresholdOrWhenOff) {
     EXPECT_GT(tear_cloth(m, x, 0.1f).splits, 0);
 }
 
-// A 1.2 m sheet hanging from its two corners under gravity: the corners pull past 10 %.
+// A 1.2 m sheet hanging from its two corners under gravity: the corners pull past 2 % as it
+// swings down (3.5 % at most without tearing) and tear off.
 SimParams hanging_params() {
     SimParams p;
     p.sphere = false;
     p.ground = false;
-    p.tear_strain = 0.1f;
+    p.tear_strain = 0.02f;
     return p;
 }
 

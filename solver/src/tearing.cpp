@@ -58,7 +58,7 @@ public:
         bool any_near = false, any_far = false;
         for (size_t i = 0; i < fan.size(); ++i) {
             const Triangle& t = tris_[fan[i]];
-            const Vec3 c = (x_[t.v[0]] + x_[t.v[1]] + x_[t.v[2]]) * (1.0f / 3.0f);
+            const Vec3 c = (at(t.v[0]) + at(t.v[1]) + at(t.v[2])) * (1.0f / 3.0f);
             far[i] = holds(t, q) || dot(c - x_[p], n) > 0.0f;
             (far[i] ? any_far : any_near) = true;
         }
@@ -130,6 +130,9 @@ private:
         }
         return group;
     }
+
+    // Where particle i is: a copy made in this tear is where its source is.
+    Vec3 at(int i) const { return x_[source_[i]]; }
 
     static bool share_edge(const Triangle& a, const Triangle& b, int p) {
         for (int i = 0; i < 3; ++i)
