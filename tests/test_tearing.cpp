@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <utility>
 
@@ -76,6 +77,10 @@ TEST(TearCloth, SplitsTheCentreAcrossThePull) {
     EXPECT_FALSE(has(r.model, 4, 8, ConstraintType::Shear));
     EXPECT_TRUE(has(r.model, 0, 4, ConstraintType::Shear));
     EXPECT_TRUE(validate_model(r.model).empty());
+    // The coloring carried across: still a coloring, the seam's second copies colored anew.
+    const Coloring carried = carry_coloring(color_constraints(m), r);
+    ASSERT_GT(carried.num_colors, 0);
+    EXPECT_EQ(check_coloring(r.model, carried), "");
 }
 
 TEST(TearCloth, NothingBelowTheThresholdOrWhenOff) {
@@ -125,7 +130,39 @@ TEST(Tearing, AHangingSheetTearsKeepingItsMass) {
     EXPECT_NEAR(mass_after, mass, 1e-5 * mass);
     EXPECT_GE(pins_after, pins);  // a split pin stays pinned in every copy
     EXPECT_TRUE(check_plan(s->model(), s->plan()).empty());
+    EXPECT_EQ(check_coloring(s->model(), s->coloring()), "");
     EXPECT_EQ(s->model().triangles.size(), before.triangles.size());
+}
+
+// Applying a tear keeps every particle's bits; each copy has the position and velocity of one
+// of the old particles; mass and momentum are kept.
+TEST(Tearing, ATearKeepsTheStateBitwise) {
+    auto s = hanging("omp", SolveMode::Hybrid, 2);
+    while (!s->tear_pending() && s->frame() < kFrames) ASSERT_TRUE(s->step(1).ok());
+    ASSERT_TRUE(s->tear_pending());
+    const ParticleState before = s->state();
+    const TearResult again = tear_cloth(s->model(), before.x, s->params().tear_strain);
+    ASSERT_TRUE(s->apply_tear().ok());
+    EXPECT_FALSE(s->tear_pending());
+    const ParticleState after = s->solver().get_state();
+    ASSERT_EQ(after.x.size(), again.source.size());
+    auto same = [](Vec3 a, Vec3 b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+    double p0[3] = {0, 0, 0}, p1[3] = {0, 0, 0};
+    for (size_t i = 0; i < after.x.size(); ++i) {
+        const int from = again.source[i];
+        EXPECT_TRUE(same(after.x[i], before.x[from]) && same(after.v[i], before.v[from])) << i;
+        EXPECT_EQ(after.inv_mass[i], before.inv_mass[from] * static_cast<float>(again.copies[from])) << i;
+        if (after.inv_mass[i] > 0.0f) {
+            p1[0] += after.v[i].x / after.inv_mass[i], p1[1] += after.v[i].y / after.inv_mass[i],
+                p1[2] += after.v[i].z / after.inv_mass[i];
+        }
+    }
+    for (size_t i = 0; i < before.x.size(); ++i)
+        if (before.inv_mass[i] > 0.0f) {
+            p0[0] += before.v[i].x / before.inv_mass[i], p0[1] += before.v[i].y / before.inv_mass[i],
+                p0[2] += before.v[i].z / before.inv_mass[i];
+        }
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(p1[k], p0[k], 1e-5 * (1.0 + std::fabs(p0[k])));
 }
 
 TEST(Tearing, StaysFiniteInEveryModeAndBackend) {

@@ -12,6 +12,10 @@ namespace drape {
 
 void Simulation::rebuild_topology() {
     coloring_ = color_constraints(model_);
+    replan_topology();
+}
+
+void Simulation::replan_topology() {
     max_valence_ = drape::max_valence(model_);
     plan_ = make_plan(model_, coloring_, plan_.mode, hybrid_fraction_, tile_size_);
     ++topology_version_;
@@ -37,8 +41,10 @@ Status Simulation::apply_tear() {
         free_mass_ = carry_inverse_masses(free_mass_, *torn);
         if (grabbed_ >= 0) held_mass_ *= static_cast<float>(torn->copies[grabbed_]);  // it keeps its index
         if (!untorn_) untorn_.reset(new ClothModel(std::move(model_)));
+        coloring_ = carry_coloring(coloring_, *torn);  // what the cut changed, not a new coloring
         model_ = std::move(torn->model);
-        rebuild_topology();
+        if (coloring_.num_colors == 0) rebuild_topology();
+        else replan_topology();
         solver_->load(model_, plan_, params_);
         solver_->set_state(state);
         solver_->set_inputs(inputs_);

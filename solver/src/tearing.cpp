@@ -1,6 +1,7 @@
 #include "tearing.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <iterator>
 #include <numeric>
 
@@ -102,7 +103,10 @@ public:
             near[p] = 1;
             for (int q : neighbours(old_fans_, old_tris_, static_cast<int>(p))) near[q] = 1;
         }
-        for (const DistanceConstraint& c : m.constraints) move_constraint(c, near, r.model.constraints);
+        for (size_t k = 0; k < m.constraints.size(); ++k) {
+            move_constraint(m.constraints[k], near, r.model.constraints);
+            r.origin.resize(r.model.constraints.size(), static_cast<int>(k));
+        }
         return r;
     }
 
@@ -207,6 +211,41 @@ std::vector<float> carry_inverse_masses(const std::vector<float>& inv_mass, cons
     for (size_t i = 0; i < out.size(); ++i)
         out[i] = inv_mass[tear.source[i]] * static_cast<float>(tear.copies[tear.source[i]]);
     return out;
+}
+
+Coloring carry_coloring(const Coloring& old, const TearResult& tear) {
+    const std::vector<DistanceConstraint>& cons = tear.model.constraints;
+    Coloring c;
+    c.color.assign(cons.size(), -1);
+    std::vector<uint64_t> used(tear.model.positions.size(), 0);  // per particle: its colors
+    std::vector<size_t> second;
+    for (size_t i = 0; i < cons.size(); ++i) {
+        if (i > 0 && tear.origin[i] == tear.origin[i - 1]) {
+            second.push_back(i);
+            continue;
+        }
+        const int color = old.color[tear.origin[i]];
+        if (color < 0 || color >= 64) return {};
+        c.color[i] = color;
+        used[cons[i].a] |= uint64_t{1} << color;
+        used[cons[i].b] |= uint64_t{1} << color;
+    }
+    for (size_t i : second) {
+        const uint64_t taken = used[cons[i].a] | used[cons[i].b];
+        if (~taken == 0) return {};
+        int color = 0;
+        while (taken >> color & 1) ++color;
+        c.color[i] = color;
+        used[cons[i].a] |= uint64_t{1} << color;
+        used[cons[i].b] |= uint64_t{1} << color;
+    }
+    std::vector<int> renumber(64, -1);  // the colors in use, in order
+    for (int color : c.color) renumber[color] = 0;
+    for (int& r : renumber)
+        if (r == 0) r = c.num_colors++;
+    for (int& color : c.color) color = renumber[color];
+    c.order = old.order;
+    return c;
 }
 
 int cloth_pieces(const ClothModel& m) {

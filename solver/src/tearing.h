@@ -24,6 +24,7 @@
 
 #include <vector>
 
+#include "drape/coloring.h"
 #include "drape/model.h"
 
 namespace drape {
@@ -35,6 +36,9 @@ struct TearResult {
     std::vector<int> source;
     /// Per old particle: how many particles it became (1 where it did not split).
     std::vector<int> copies;
+    /// Per constraint of the torn cloth: the old constraint it comes from (ascending; an edge
+    /// on the cut comes twice, its first copy first).
+    std::vector<int> origin;
     int splits = 0;           ///< particles split (0: nothing changed, `model` is empty)
 };
 
@@ -50,6 +54,13 @@ std::vector<T> carry(const std::vector<T>& values, const TearResult& tear) {
     for (size_t i = 0; i < out.size(); ++i) out[i] = values[tear.source[i]];
     return out;
 }
+
+/// The coloring of the torn cloth from the old cloth's, without coloring it again: a constraint
+/// keeps its origin's color (no two of those share a particle: they shared it before the cut),
+/// the second copy of an edge on the cut takes the lowest color free at both its ends, and
+/// colors left empty go. Fails (empty color list) where more than 64 colors would be needed;
+/// then the caller colors anew (color_constraints).
+Coloring carry_coloring(const Coloring& old, const TearResult& tear);
 
 /// Pieces of the cloth: sets of triangles joined through shared particles (a cloth torn in
 /// two has 2; particles in no triangle are not counted).

@@ -140,6 +140,8 @@ private:
     void find_tear();
     /// The coloring and plan of model_ anew (a new topology).
     void rebuild_topology();
+    /// The plan of model_ anew from coloring_ (a coloring carried across a tear).
+    void replan_topology();
     void hold(int particle, Vec3 target);
     void apply_hold();
 
