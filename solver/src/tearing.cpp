@@ -9,14 +9,27 @@ namespace drape {
 
 namespace {
 
-using Fans = std::vector<std::vector<int>>;  // per particle: its triangles, ascending
+// Per particle: its triangles, ascending. The model's (one CSR for all) until a split gives a
+// particle its own list; copies have their own.
+class Fans {
+public:
+    explicit Fans(const ClothModel& m) : csr_(vertex_triangles(m)), own_(m.positions.size()), mine_(m.positions.size(), 0) {}
+    // Before any split.
+    std::vector<int> original(size_t p) const {
+        return {csr_.entries.begin() + csr_.offsets[p], csr_.entries.begin() + csr_.offsets[p + 1]};
+    }
+    std::vector<int> operator[](size_t p) const { return p < mine_.size() && !mine_[p] ? original(p) : own_[p]; }
+    void set(size_t p, std::vector<int> fan) {
+        if (p >= own_.size()) own_.resize(p + 1);
+        if (p < mine_.size()) mine_[p] = 1;
+        own_[p] = std::move(fan);
+    }
 
-Fans fans_of(const std::vector<Triangle>& tris, size_t particles) {
-    Fans fans(particles);
-    for (size_t t = 0; t < tris.size(); ++t)
-        for (int j = 0; j < 3; ++j) fans[tris[t].v[j]].push_back(static_cast<int>(t));
-    return fans;
-}
+private:
+    Csr csr_;
+    std::vector<std::vector<int>> own_;
+    std::vector<char> mine_;
+};
 
 bool holds(const Triangle& t, int p) { return t.v[0] == p || t.v[1] == p || t.v[2] == p; }
 
@@ -40,9 +53,7 @@ std::vector<int> candidates(const ClothModel& m, const std::vector<Vec3>& x, flo
 class Tear {
 public:
     Tear(const ClothModel& m, const std::vector<Vec3>& x)
-        : x_(x), old_tris_(m.triangles), tris_(m.triangles), fans_(fans_of(m.triangles, x.size())), old_fans_(fans_),
-          copies_(x.size()), touched_(x.size(), 0) {
-        for (size_t i = 0; i < x.size(); ++i) copies_[i] = {static_cast<int>(i)};
+        : x_(x), old_tris_(m.triangles), tris_(m.triangles), fans_(m), extra_(x.size()), touched_(x.size(), 0) {
         source_.resize(x.size());
         std::iota(source_.begin(), source_.end(), 0);
     }
@@ -53,7 +64,7 @@ public:
     // Splits particle p across the plane through it with normal x_q - x_p; false when all its
     // triangles lie on one side.
     bool split(int p, int q) {
-        const std::vector<int>& fan = fans_[p];
+        const std::vector<int> fan = fans_[p];
         const Vec3 n = x_[q] - x_[p];
         std::vector<char> far(fan.size());
         bool any_near = false, any_far = false;
@@ -64,7 +75,7 @@ public:
             (far[i] ? any_far : any_near) = true;
         }
         if (!any_far || !any_near) return false;
-        const std::vector<int> group = groups(p, far);
+        const std::vector<int> group = groups(p, fan, far);
         const int count = *std::max_element(group.begin(), group.end()) + 1;
         std::vector<std::vector<int>> parts(count);
         for (size_t i = 0; i < fan.size(); ++i) parts[group[i]].push_back(fan[i]);
@@ -74,13 +85,13 @@ public:
             const int copy = static_cast<int>(source_.size());
             source_.push_back(root);
             touched_.push_back(1);
-            copies_[root].push_back(copy);
+            extra_[root].push_back(copy);
             for (int t : parts[g])
                 for (int j = 0; j < 3; ++j)
                     if (tris_[t].v[j] == p) tris_[t].v[j] = copy;
-            fans_.push_back(parts[g]);
+            fans_.set(copy, parts[g]);
         }
-        fans_[p] = parts[0];
+        fans_.set(p, parts[0]);
         return true;
     }
 
@@ -89,8 +100,8 @@ public:
         TearResult r;
         r.splits = splits;
         r.source = source_;
-        r.copies.resize(copies_.size());
-        for (size_t i = 0; i < copies_.size(); ++i) r.copies[i] = static_cast<int>(copies_[i].size());
+        r.copies.resize(extra_.size());
+        for (size_t i = 0; i < extra_.size(); ++i) r.copies[i] = 1 + static_cast<int>(extra_[i].size());
         r.model.name = m.name;
         r.model.positions = carry(m.positions, r);
         if (!m.start.empty()) r.model.start = carry(m.start, r);
@@ -99,9 +110,9 @@ public:
         r.model.constraints.reserve(m.constraints.size());
         std::vector<char> near(m.positions.size(), 0);  // split, or next to a split particle
         for (size_t p = 0; p < m.positions.size(); ++p) {
-            if (copies_[p].size() == 1) continue;
+            if (extra_[p].empty()) continue;
             near[p] = 1;
-            for (int q : neighbours(old_fans_, old_tris_, static_cast<int>(p))) near[q] = 1;
+            for (int q : neighbours(fans_.original(p), old_tris_, static_cast<int>(p))) near[q] = 1;
         }
         for (size_t k = 0; k < m.constraints.size(); ++k) {
             move_constraint(m.constraints[k], near, r.model.constraints);
@@ -113,8 +124,7 @@ public:
 private:
     // Per triangle of p's fan: its group, the edge-connected runs of one side, numbered in order
     // of their first triangle.
-    std::vector<int> groups(int p, const std::vector<char>& far) const {
-        const std::vector<int>& fan = fans_[p];
+    std::vector<int> groups(int p, const std::vector<int>& fan, const std::vector<char>& far) const {
         std::vector<int> group(fan.size(), -1);
         int next = 0;
         for (size_t s = 0; s < fan.size(); ++s) {
@@ -135,6 +145,13 @@ private:
         return group;
     }
 
+    // Particle p (of the cloth before the tear) and its copies.
+    std::vector<int> copies(int p) const {
+        std::vector<int> out{p};
+        out.insert(out.end(), extra_[p].begin(), extra_[p].end());
+        return out;
+    }
+
     // Where particle i is: a copy made in this tear is where its source is.
     Vec3 at(int i) const { return x_[source_[i]]; }
 
@@ -145,9 +162,9 @@ private:
     }
 
     // The particles sharing a triangle with p (p's neighbours in the triangles).
-    std::vector<int> neighbours(const Fans& fans, const std::vector<Triangle>& tris, int p) const {
+    static std::vector<int> neighbours(const std::vector<int>& fan, const std::vector<Triangle>& tris, int p) {
         std::vector<int> out;
-        for (int t : fans[p])
+        for (int t : fan)
             for (int j = 0; j < 3; ++j)
                 if (tris[t].v[j] != p) out.push_back(tris[t].v[j]);
         std::sort(out.begin(), out.end());
@@ -171,24 +188,23 @@ private:
             out.push_back(c);
             return;
         }
-        const std::vector<int> old_a = neighbours(old_fans_, old_tris_, c.a);
-        const std::vector<int> old_b = neighbours(old_fans_, old_tris_, c.b);
+        const std::vector<int> old_a = neighbours(fans_.original(c.a), old_tris_, c.a);
+        const std::vector<int> old_b = neighbours(fans_.original(c.b), old_tris_, c.b);
         const bool edge = std::binary_search(old_a.begin(), old_a.end(), c.b);
-        const std::vector<int>& as = copies_[c.a];
-        const std::vector<int>& bs = copies_[c.b];
-        if ((edge && as.size() == 1 && bs.size() == 1) || (!edge && common_count(old_a, old_b) == 0)) {
+        const std::vector<int> as = copies(c.a), bs = copies(c.b);
+        if ((edge && extra_[c.a].empty() && extra_[c.b].empty()) || (!edge && common_count(old_a, old_b) == 0)) {
             out.push_back(c);  // an edge between unsplit particles; or not a neighbour's neighbour
             return;
         }
         int best_a = -1, best_b = -1, best = 0;
         for (int a : as) {
-            const std::vector<int> na = neighbours(fans_, tris_, a);
+            const std::vector<int> na = neighbours(fans_[a], tris_, a);
             for (int b : bs) {
                 if (edge) {
                     if (std::binary_search(na.begin(), na.end(), b)) out.push_back(DistanceConstraint{a, b, c.rest, c.type});
                     continue;
                 }
-                const int shared = common_count(na, neighbours(fans_, tris_, b));
+                const int shared = common_count(na, neighbours(fans_[b], tris_, b));
                 if (shared > best) { best = shared; best_a = a; best_b = b; }
             }
         }
@@ -198,8 +214,8 @@ private:
     const std::vector<Vec3>& x_;
     const std::vector<Triangle>& old_tris_;  // before the tear
     std::vector<Triangle> tris_;
-    Fans fans_, old_fans_;
-    std::vector<std::vector<int>> copies_;  // per old particle: itself, then its copies
+    Fans fans_;
+    std::vector<std::vector<int>> extra_;  // per old particle: its copies made in this tear
     std::vector<int> source_;
     std::vector<char> touched_;
 };
