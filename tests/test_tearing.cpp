@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "drape/metrics.h"
+#include "drape/scene_file.h"
 #include "tearing.h"
 #include "test_helpers.h"
 
@@ -247,6 +248,22 @@ TEST(Tearing, BadThresholdsAreRefused) {
         p.tear_strain = bad;
         EXPECT_FALSE(validate_params(p).empty()) << bad;
     }
+}
+
+// assets/scenes/torn_curtain.json tears open over the sphere: more pieces, a longer border.
+TEST(Tearing, TheTornCurtainSceneTears) {
+    Result<SceneDesc> scene = load_scene_file(std::string(DRAPE_ASSETS_DIR) + "/scenes/torn_curtain.json");
+    ASSERT_TRUE(scene.ok()) << scene.error();
+    scene.value().solve.backend = "omp";
+    Result<ClothModel> cloth = build_cloth(scene.value());
+    ASSERT_TRUE(cloth.ok()) << cloth.error();
+    const ClothModel before = cloth.value();
+    auto sim = create_simulation(scene.value(), cloth.take());
+    ASSERT_TRUE(sim.ok()) << sim.error();
+    ASSERT_TRUE(sim.value()->step(90).ok());
+    EXPECT_GT(sim.value()->torn_particles(), 0);
+    EXPECT_GT(cloth_pieces(sim.value()->model()), 1);
+    EXPECT_GT(border_edges(sim.value()->model()), border_edges(before));
 }
 
 // The GPU through a tear gives the serial bits (skips without a CUDA device).
