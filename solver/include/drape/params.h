@@ -59,6 +59,10 @@ struct SimParams {
     /// Long-range attachments (common/tethers.h): every particle that can reach a pin stays
     /// within its geodesic rest distance of its nearest pin. Only cloths with pins have them.
     bool tethers = true;
+    /// Tearing (src/tearing.h): at every frame's end a stretch constraint stretched by more
+    /// than this fraction of its rest length ((l - l0) / l0) splits the cloth there. 0 = off
+    /// (the default: a cloth does not come apart unless its scene asks for it).
+    float tear_strain = 0.0f;
 
     /// Substep length (s).
     float sdt() const { return frame_dt / static_cast<float>(substeps); }

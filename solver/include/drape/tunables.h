@@ -181,6 +181,9 @@ constexpr float kDragCompliance = 1e-5f;
 /// PhysX's default tether stretch limit of 1 does. A slack only lets the cloth stretch visibly
 /// before the tether takes over; nothing measured here needed one.
 constexpr float kTetherSlack = 0.0f;
+/// Largest tear strain accepted (SimParams::tear_strain): a constraint at 10 times its rest
+/// length is torn already by any measure; a larger value is a typo for "never".
+constexpr float kMaxTearStrain = 10.0f;
 
 /// Air (AirParams) defaults. Density of air at sea level and 20 C (kg/m^3).
 constexpr float kAirDensity = 1.2f;
