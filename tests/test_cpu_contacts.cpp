@@ -33,7 +33,7 @@ bool same(Vec3 a, Vec3 b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 // 45 particles in a 2.5 cm box (radius 5 mm: crowded, some lists overflow), 4-float arrays.
 struct Cluster {
     int n = 45;
-    SelfConsts s = make_self_consts(0.005f, 0.3f, 45);
+    SelfConsts s = make_self_consts(0.005f, 0.3f, 45, 1e-4f);  // the default lift: some pairs bounded
     std::vector<float> xw, p4, w;
     std::vector<int32_t> list, count;
     Cluster() {

@@ -206,7 +206,7 @@ TEST(SelfCollisionLists, OrderedKeysOrderLikeTheFloats) {
 }
 
 TEST(SelfCollisionLists, BucketsStayInTheTable) {
-    const SelfConsts s = make_self_consts(0.005f, 0.0f, 1000);
+    const SelfConsts s = make_self_consts(0.005f, 0.0f, 1000, 0.0f);
     EXPECT_EQ(s.table, 2048u);
     for (int32_t c : {-1000000000, -7, -1, 0, 1, 3, 1000000000})
         EXPECT_LT(cell_bucket(c, -c, c / 2, s.table), s.table);

@@ -174,6 +174,14 @@ constexpr float kDefaultThickness = 0.001f;
 /// lifted by one particle (it rose 0.3 m less than the target).
 constexpr float kDragCompliance = 1e-5f;
 
+/// The mouse drag's fastest pull (m/s): the attachment never moves the held particle toward
+/// the target faster than this over a substep (attachment_position), so a target jumped far
+/// away is followed, not thrown at (3 % of a 10 m jump per substep would be 540 m/s). 5 m/s is
+/// a quick flick of a hand; the drags a user makes in the viewer stay below it (pulling an edge
+/// up 1 m in 2 s: 0.5 m/s) and keep their bits. Holding is not weakened: the bound is on the
+/// particle's motion toward the target, not on the correction that carries the cloth's weight.
+constexpr float kMaxDragSpeed = 5.0f;
+
 /// Air (AirParams) defaults. Density of air at sea level and 20 C (kg/m^3).
 constexpr float kAirDensity = 1.2f;
 /// Drag coefficient of a flat plate face-on to the flow: about 1.2 for a square plate
@@ -221,6 +229,14 @@ constexpr float kSelfMargin = 0.5f;
 /// under a cloth lifts it in half a second. Contacts made within a substep are resolved
 /// fully, as before.
 constexpr float kMaxDepenetrationSpeed = 0.2f;
+
+/// Colliders: a contact whose outward normal turned by more than 60 degrees (cosine below
+/// this) since the substep's start came in through another face than the nearest one now, and
+/// is resolved along the normal it came in by (back_through_entry, common/collider_math.h). A
+/// box's neighbouring faces are 90 degrees apart and opposite faces of a thin wall 180; a
+/// particle sliding over a box's edge or a curved surface turns its normal by a few degrees a
+/// substep and keeps the nearest-face push.
+constexpr float kMinFaceAgreement = 0.5f;
 
 /// Self-collision on the CPU: the list rebuild indexes the cells through a dense grid over the
 /// cells' bounding box (a row of three cells is one range: 9 lookups per cell instead of 27

@@ -151,8 +151,9 @@ DRAPE_HD float collider_eval(const ColliderItem& c, const float* sdf, Vec3 x, Ve
 /// Resolves particle x against every collider in list order: on contact (closer than the
 /// reach, plus a mesh's edge allowance) it blends toward `prev` by the friction, then moves
 /// out along the normal to the reach, or, when `prev` was already deeper inside than one
-/// lift, to `prev`'s depth less one lift (allowed_depth). Pinned particles (w = 0) neither
-/// move nor collide.
+/// lift, to `prev`'s depth less one lift (allowed_depth); along `prev`'s normal when the
+/// nearest face changed (back_through_entry). Pinned particles (w = 0) neither move nor
+/// collide.
 DRAPE_HD void collide_particle(const ColliderView& view, float w, Vec3 prev, Vec3& x) {
     if (w == 0.0f) return;
     for (int k = 0; k < view.count; ++k) {
@@ -165,9 +166,18 @@ DRAPE_HD void collide_particle(const ColliderView& view, float w, Vec3 prev, Vec
         phi = collider_eval(c, view.sdf, x, &n);
         if (!(phi < reach)) continue;
         Vec3 n0;
-        const float start_depth = reach - collider_eval(c, view.sdf, prev, &n0);
-        const float target = reach - allowed_depth(start_depth, view.lift);
-        if (phi < target) x += n * (target - phi);
+        const float phi0 = collider_eval(c, view.sdf, prev, &n0);
+        const float held = allowed_depth(reach - phi0, view.lift);
+        const float target = reach - held;
+        if (dot(n, n0) < kMinFaceAgreement && dot(n0, n0) > 0.0f) {  // (n0 = 0: no start face)
+            n = n0;  // back through the face it came in by, onto the start's tangent plane
+            phi = phi0 + dot(n0, x - prev);
+        }
+        if (!(phi < target)) continue;
+        // A penetration that was there at the substep's start yields to the cloth: pushed out
+        // by one lift at most, so the solve can hold it where the cloth cannot follow.
+        const float push = held > 0.0f && target - phi > view.lift ? view.lift : target - phi;
+        x += n * push;
     }
 }
 

@@ -20,7 +20,7 @@ void HostContacts::set_params(const SimParams& params) {
     const int n = static_cast<int>(rest_.size());
     radius_ = params.collision_radius > 0.0f ? params.collision_radius : model_radius_;
     self_on_ = params.self_collision && n > 1;
-    self_ = make_self_consts(radius_, params.friction, n);
+    self_ = make_self_consts(radius_, params.friction, n, contact_lift(params.frame_dt, params.substeps));
     set_ = make_collider_set(params.colliders);
     reach_ = params.thickness;
     lift_ = contact_lift(params.frame_dt, params.substeps);

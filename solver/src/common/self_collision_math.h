@@ -30,12 +30,18 @@ struct SelfConsts {
     float exclude2 = 0.0f;      ///< (kSelfRestExclusion D)^2: rest pairs closer are never pushed
     float margin2 = 0.0f;       ///< (D margin)^2: displacements spreading wider trigger a rebuild
     float friction = 0.0f;      ///< share of the relative displacement removed on contact
+    /// Separation a pair closer than D at the substep's start gains per substep at most
+    /// (contact_lift): self-collision switched on over layers that already interpenetrate
+    /// parts them at kMaxDepenetrationSpeed instead of by the whole overlap at once.
+    float lift = 0.0f;
     uint32_t table = 1;         ///< hash buckets (a power of two, >= 2 particles)
 };
 
-/// Derives the constants from the radius, the friction and the particle count.
-inline SelfConsts make_self_consts(float radius, float friction, int num_particles) {
+/// Derives the constants from the radius, the friction, the particle count and the lift (m
+/// per substep, contact_lift; 0: pairs overlapping at a substep's start are never parted).
+inline SelfConsts make_self_consts(float radius, float friction, int num_particles, float lift) {
     SelfConsts s;
+    s.lift = lift;
     s.contact = 2.0f * radius;
     s.contact2 = s.contact * s.contact;
     const float query = s.contact * (1.0f + kSelfMargin);
@@ -213,17 +219,31 @@ DRAPE_HD int self_query(int i, Vec3 xi, Cell ci, const SelfConsts& s, const Vec3
     return found;
 }
 
+/// How much farther apart (m) a pair `len` apart, closer than D, is pushed: to D, or, when it
+/// already was closer than D less one lift at the substep's start (`start`: its distance then),
+/// toward that distance plus one lift but by one lift at most (common/depenetration.h: an
+/// overlap made within the substep is resolved fully; one that was there parts at the bounded
+/// speed and yields to the cloth, which otherwise would store the parting as stretch and throw
+/// the layers when it lets go).
+DRAPE_HD float self_gap(const SelfConsts& s, float start, float len) {
+    const float t = start + s.lift;
+    if (!(t < s.contact)) return s.contact - len;
+    const float g = t - len;
+    return g > s.lift ? s.lift : (g > 0.0f ? g : 0.0f);
+}
+
 /// New position of particle i after its self-contacts, gathered from the current positions
 /// in list order: each partner closer than D pushes i out by i's mass share of the overlap
-/// and removes the friction share of their relative displacement over the substep; i moves
-/// by the mean over its contacts. `w` is read with stride `wstride` (inverse masses), the
+/// (self_gap) and removes the friction share of their relative displacement over
+/// the substep; i moves by the mean over its contacts. `w` is read with stride `wstride` (inverse masses), the
 /// list's partners with stride `lstride`.
 DRAPE_HD Vec3 self_contact_position(int i, const SelfConsts& s, const float* x, const float* prev, int stride,
                                     const float* w, int wstride, const int32_t* list, int lstride, int count) {
     const Vec3 xi = load3(x, stride, i);
     const float wi = w[static_cast<int64_t>(i) * wstride];
     if (wi == 0.0f) return xi;
-    const Vec3 di = xi - load3(prev, stride, i);
+    const Vec3 pi = load3(prev, stride, i);
+    const Vec3 di = xi - pi;
     const int n = count < kSelfMaxNeighbours ? count : kSelfMaxNeighbours;
     Vec3 sum{0.0f, 0.0f, 0.0f};
     int hits = 0;
@@ -235,8 +255,9 @@ DRAPE_HD Vec3 self_contact_position(int i, const SelfConsts& s, const float* x, 
         if (!(d2 < s.contact2) || !(d2 > kMinConstraintLength * kMinConstraintLength)) continue;
         const float share = wi / (wi + w[static_cast<int64_t>(j) * wstride]);
         const float len = sqrtf(d2);
-        const Vec3 push = d * ((s.contact - len) / len * share);
-        const Vec3 slip = ((xj - load3(prev, stride, j)) - di) * (s.friction * share);
+        const Vec3 pj = load3(prev, stride, j);
+        const Vec3 push = d * (self_gap(s, length(pi - pj), len) / len * share);
+        const Vec3 slip = ((xj - pj) - di) * (s.friction * share);
         sum += push + slip;
         ++hits;
     }

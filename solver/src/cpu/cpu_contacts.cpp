@@ -76,7 +76,7 @@ HWY_INLINE void solve_lanes(DF d, const SelfConsts& s, const SelfSolveArrays& a,
     const V3 di_move = sub(xi, pi);
     const VF contact = hn::Set(d, s.contact), contact2 = hn::Set(d, s.contact2);
     const VF min2 = hn::Set(d, kMinConstraintLength * kMinConstraintLength);
-    const VF friction = hn::Set(d, s.friction), one = hn::Set(d, 1.0f);
+    const VF friction = hn::Set(d, s.friction), one = hn::Set(d, 1.0f), lift = hn::Set(d, s.lift);
     const VI self = hn::Iota(di, i);  // what lanes past their list's end read: in bounds
     const int32_t* slot = a.list + list_slot(i, 0);
     V3 sum{hn::Zero(d), hn::Zero(d), hn::Zero(d)};
@@ -92,8 +92,14 @@ HWY_INLINE void solve_lanes(DF d, const SelfConsts& s, const SelfSolveArrays& a,
         if (hn::AllFalse(d, hit)) continue;
         const VF share = hn::Div(wi, hn::Add(wi, hn::GatherIndex(d, a.w, j)));
         const VF len = hn::Sqrt(d2);
-        const V3 push = mul(dd, hn::Mul(hn::Div(hn::Sub(contact, len), len), share));
-        const V3 slip = mul(sub(sub(xj, gather3(d, a.p4, j4)), di_move), hn::Mul(friction, share));
+        const V3 pj = gather3(d, a.p4, j4);
+        const V3 ds = sub(pi, pj);  // self_gap of the pair's distance at the substep's start
+        const VF start = hn::Sqrt(hn::Add(hn::Add(hn::Mul(ds.x, ds.x), hn::Mul(ds.y, ds.y)), hn::Mul(ds.z, ds.z)));
+        const VF t = hn::Add(start, lift), g = hn::Sub(t, len);
+        const VF held = hn::IfThenElse(hn::Gt(g, lift), lift, hn::IfThenElseZero(hn::Gt(g, hn::Zero(d)), g));
+        const VF gap = hn::IfThenElse(hn::Lt(t, contact), held, hn::Sub(contact, len));
+        const V3 push = mul(dd, hn::Mul(hn::Div(gap, len), share));
+        const V3 slip = mul(sub(sub(xj, pj), di_move), hn::Mul(friction, share));
         sum = select(hit, add(sum, add(push, slip)), sum);
         hits = hn::Add(hits, hn::IfThenElseZero(hit, one));
     }

@@ -235,7 +235,7 @@ void CudaContacts::load(const ClothModel& model, const SimParams& params) {
 void CudaContacts::set_params(const SimParams& params) {
     const float radius = params.collision_radius > 0.0f ? params.collision_radius : model_radius_;
     self_on_ = params.self_collision && np_ > 1;
-    self_ = make_self_consts(radius, params.friction, np_);
+    self_ = make_self_consts(radius, params.friction, np_, contact_lift(params.frame_dt, params.substeps));
     if (self_on_) {
         const size_t n = static_cast<size_t>(np_), table = self_.table;
         built_.resize(n);
