@@ -1,12 +1,16 @@
 // A collider that appears under a resting cloth gives it no throw: a box placed into a cloth
 // lying on the ground lifts it at a bounded speed (common/depenetration.h) instead of turning a
-// deep penetration resolved in one substep into velocity.
+// deep penetration resolved in one substep into velocity; a narrow one, which the cloth cannot
+// rise onto without stretching, leaves it where it is; self-collision switched on over layers
+// that already interpenetrate parts them at the same bounded speed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "drape/collision.h"
+#include "drape/scene.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
 #include "test_helpers.h"
@@ -20,6 +24,13 @@ double mean_y(const std::vector<Vec3>& x) {
     return s / static_cast<double>(x.size());
 }
 
+double kinetic(const ParticleState& st) {
+    double e = 0.0;
+    for (size_t i = 0; i < st.v.size(); ++i)
+        if (st.inv_mass[i] != 0.0f) e += 0.5 / st.inv_mass[i] * static_cast<double>(dot(st.v[i], st.v[i]));
+    return e;
+}
+
 double max_speed(const std::vector<Vec3>& v) {
     double m = 0.0;
     for (const Vec3& u : v) m = std::max(m, static_cast<double>(std::sqrt(dot(u, u))));
@@ -27,6 +38,9 @@ double max_speed(const std::vector<Vec3>& v) {
 }
 
 struct Response {
+    double rest_y = 0.0;      // centre of mass before the change
+    double rest_kinetic = 0.0;
+    double peak_kinetic = 0.0;
     double rest_speed = 0.0;  // fastest particle before the change (at rest: ~0)
     double peak_speed = 0.0;  // fastest particle in any frame after it
     double peak_y = 0.0;      // highest centre of mass after it
@@ -41,6 +55,8 @@ Response respond(const ClothModel& m, SimParams p, int settle, Change change, in
     EXPECT_TRUE(s->step(settle).ok());
     Response r;
     r.rest_speed = max_speed(s->state().v);
+    r.rest_y = mean_y(s->state().x);
+    r.rest_kinetic = kinetic(s->state());
     change(p);
     EXPECT_TRUE(s->set_params(p).ok());
     for (int f = 0; f < after; ++f) {
@@ -48,8 +64,11 @@ Response respond(const ClothModel& m, SimParams p, int settle, Change change, in
         const ParticleState st = s->state();
         r.peak_speed = std::max(r.peak_speed, max_speed(st.v));
         r.peak_y = std::max(r.peak_y, mean_y(st.x));
+        r.peak_kinetic = std::max(r.peak_kinetic, kinetic(st));
         r.final_y = mean_y(st.x);
     }
+    std::printf("%s: speed %.3f -> peak %.3f m/s, centre of mass %.4f -> peak %.4f, final %.4f m, kinetic %.4f -> peak %.4f J\n",
+                backend.c_str(), r.rest_speed, r.peak_speed, r.rest_y, r.peak_y, r.final_y, r.rest_kinetic, r.peak_kinetic);
     return r;
 }
 
@@ -77,6 +96,79 @@ TEST(ContactEnergy, ABoxPlacedUnderARestingClothLiftsItWithoutAThrow) {
         EXPECT_GT(r.final_y, 0.045);
         EXPECT_LT(r.final_y, 0.06);
         EXPECT_LT(r.peak_y, r.final_y + 0.005);
+    }
+}
+
+// The default scene's cloth at 40x40 cells of 5 cm, draped on the sphere for 5 s.
+ClothModel draped_grid() {
+    GridSpec g;
+    g.nx = g.ny = 40;
+    g.spacing = 0.05f;
+    return build_grid(g).take();
+}
+
+// Without a new collider the draped cloth still creeps over the sphere (its fastest particle at
+// 1.0 m/s in the next 2 s, the centre of mass sinking 6 mm): what the checks below allow for.
+constexpr double kDrapeCreep = 1.2;
+// The centre of mass may rise by this much (m) while a collider placed through the cloth lifts
+// the few particles it holds at kMaxDepenetrationSpeed, as far as the cloth lets them go.
+constexpr double kLiftRise = 0.01;
+
+// A 10 cm wall through the sphere, its top 10 cm above the cloth's: the cloth cannot rise onto
+// it without stretching. Pushed out through the nearest sides, its particles parted across the
+// wall, their edges stretched over it and the cloth was thrown off when they let go (24 m/s,
+// the centre of mass 17 cm up). Yielding to the cloth, the wall holds the few it cannot free.
+TEST(ContactEnergy, ANarrowWallThroughADrapedClothThrowsNothing) {
+    for (const char* backend : {"serial", "omp"}) {
+        SCOPED_TRACE(backend);
+        const Response r = respond(draped_grid(), SimParams{}, 300, [](SimParams& q) {
+            q.colliders.push_back(box_collider(Vec3{0.0f, 1.05f, 0.0f}, Vec3{0.05f, 1.05f, 1.5f}));
+        }, 120, backend);
+        EXPECT_LT(r.peak_speed, kDrapeCreep);
+        EXPECT_LT(r.peak_y, r.rest_y + kLiftRise);
+    }
+}
+
+// A capsule of 3 cm radius across the sphere's top, its axis at the cloth: particles on either
+// side of the axis are pushed out in opposite directions, the narrow box's case in a round
+// shape.
+TEST(ContactEnergy, AThinCapsuleThroughADrapedClothThrowsNothing) {
+    for (const char* backend : {"serial", "omp"}) {
+        SCOPED_TRACE(backend);
+        const Response r = respond(draped_grid(), SimParams{}, 300, [](SimParams& q) {
+            q.colliders.push_back(capsule_collider(Vec3{-1.5f, 2.0f, 0.0f}, Vec3{1.5f, 2.0f, 0.0f}, 0.03f));
+        }, 120, backend);
+        EXPECT_LT(r.peak_speed, kDrapeCreep);
+        EXPECT_LT(r.peak_y, r.rest_y + kLiftRise);
+    }
+}
+
+// Two 1.2 m cloths draped on the sphere through each other (the second 2.7 cm off the first,
+// self-collision off), then self-collision switched on. Each pair pushed apart by its whole
+// overlap in one substep threw the layers (12.9 m/s, kinetic energy 0.3 J -> 14 kJ). Parted
+// at kMaxDepenetrationSpeed, every particle (mass 1) gains at most about that speed: the
+// kinetic energy stays below half the mass times its square, twice over (layers that part
+// slide on the sphere as they go).
+TEST(ContactEnergy, SelfCollisionSwitchedOnOverInterpenetratingLayersThrowsNothing) {
+    GridSpec g;
+    g.nx = g.ny = 24;
+    g.spacing = 0.05f;
+    ClothModel m = build_grid(g).take();
+    const int n = m.num_particles();
+    CopySpec copies;
+    copies.count = 2;
+    copies.offset = Vec3{0.0f, 5.0f, 0.0f};  // far apart at rest: never "neighbours"
+    copies.turn_deg = 0.0f;
+    ASSERT_TRUE(copy_cloth(m, copies).ok());
+    m.start = m.positions;
+    for (int i = 0; i < n; ++i) m.start[static_cast<size_t>(n + i)] = m.positions[static_cast<size_t>(i)] + Vec3{0.021f, 0.004f, 0.017f};
+    const double mass = 2.0 * n;
+    for (const char* backend : {"serial", "omp"}) {
+        SCOPED_TRACE(backend);
+        const Response r = respond(m, SimParams{}, 240, [](SimParams& q) { q.self_collision = true; }, 120, backend);
+        const double v = kMaxDepenetrationSpeed;
+        EXPECT_LT(r.peak_kinetic, r.rest_kinetic + 2.0 * 0.5 * mass * v * v);
+        EXPECT_LT(r.peak_speed, 10.0 * v);
     }
 }
 
