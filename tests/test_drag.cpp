@@ -7,7 +7,6 @@
 #include <cstdio>
 
 #include "drape/metrics.h"
-#include "drape/tunables.h"
 #include "test_helpers.h"
 
 namespace drape {
@@ -17,9 +16,6 @@ namespace {
 // mass height of the cloth's free particles.
 struct Energy {
     double kinetic = 0.0, total = 0.0, com_y = 0.0;
-    double com_vy = 0.0;  // upward velocity of the centre of mass
-    /// Highest the centre of mass can coast from here on its own upward velocity (v^2 / 2g).
-    double coast(double g) const { return com_y + (com_vy > 0.0 ? com_vy * com_vy / (2.0 * g) : 0.0); }
 };
 Energy energy(const Simulation& s) {
     const ParticleState st = s.state();
@@ -31,12 +27,10 @@ Energy energy(const Simulation& s) {
         const double m = 1.0 / st.inv_mass[i];
         e.kinetic += 0.5 * m * static_cast<double>(dot(st.v[i], st.v[i]));
         e.com_y += m * st.x[i].y;
-        e.com_vy += m * st.v[i].y;
         mass += m;
     }
     e.total = e.kinetic + g * e.com_y;
     e.com_y /= mass;
-    e.com_vy /= mass;
     return e;
 }
 
@@ -119,23 +113,17 @@ TEST(Drag, AtTheDefaultFrictionTheReleasedClothNeverRises) {
     EXPECT_LT(r.max_stretch_after, 0.5);
 }
 
-// A flick: the target jumps 2 m up at once and is held there 2 s, then let go. A kinematic
+// A flick: the target jumps 2 m up at once and is held there 1 s, then let go. A kinematic
 // drag put the particle there in one frame (max stretch 1.3 in hybrid, 3.3 in Jacobi) and the
-// cloth rose after release (its centre of mass 0.2 m above where it was let go, hybrid). The
-// pull goes at kMaxDragSpeed at most, so the cloth may still swing up when let go: its centre
-// of mass then coasts no higher than its upward speed at release carries it (hybrid).
+// cloth rose after release (its centre of mass 0.2 m above where it was let go, hybrid).
 TEST(Drag, AFlickIsAPullNotATeleport) {
-    const double g = -SimParams{}.gravity.y;
-    const DragRun h = drag_and_release("serial", SolveMode::Hybrid, 2.0f, 60, 120, SimParams{}, 1);
+    const DragRun h = drag_and_release("serial", SolveMode::Hybrid, 2.0f, 60, 60, SimParams{}, 1);
     EXPECT_LT(h.max_stretch, 0.8);
-    EXPECT_LE(h.max_com_after, h.at_release.coast(g));
+    EXPECT_LE(h.max_com_after, h.at_release.com_y);
     EXPECT_LE(h.max_total_after, h.at_release.total);
-    const DragRun j = drag_and_release("serial", SolveMode::Jacobi, 2.0f, 60, 120, SimParams{}, 1);
+    const DragRun j = drag_and_release("serial", SolveMode::Jacobi, 2.0f, 60, 60, SimParams{}, 1);
     EXPECT_LT(j.max_stretch, 1.0);
-    // Jacobi leaves the cloth stretched 29 % where it is held; let go, that stretch (which the
-    // sum leaves out) lifts the centre of mass 6 mm more than it coasts: kinetic plus
-    // potential energy still never exceeds what it was at release.
-    EXPECT_LE(j.max_total_after, j.at_release.total);
+    EXPECT_LE(j.max_com_after, j.at_release.com_y);
 }
 
 // The held particle keeps its mass (the attachment pulls it; the cloth's weight is not hung
@@ -160,42 +148,6 @@ TEST(Drag, TheHeldParticleKeepsItsMassAndFollows) {
         const Vec3 after = s->solver().get_state().v[60];
         EXPECT_TRUE(after.x == v.x && after.y == v.y && after.z == v.z) << backend;  // not zeroed
         EXPECT_GT(v.x, 0.1f) << backend;  // it was moving toward the new target
-    }
-}
-
-// The mouse target jumped 10 m up and 10 m aside (the pointer flung off the cloth) and held
-// there 1 s: the held particle follows at kMaxDragSpeed at most instead of a share of the
-// distance per substep (without the bound it went at 36 m/s, 3 % of 14 m a substep, and the
-// cloth after it), and letting go adds nothing: over the 3 s after release kinetic plus
-// potential energy never exceeds what it was at release.
-TEST(Drag, ATargetJumpedFarAwayIsFollowedAtABoundedSpeed) {
-    for (const char* backend : {"serial", "omp"}) {
-        SCOPED_TRACE(backend);
-        GridSpec g;
-        g.nx = g.ny = 40;
-        g.spacing = 0.05f;
-        auto s = test::sim(build_grid(g).take(), backend, SolveMode::Hybrid, 0, SimParams{});
-        ASSERT_TRUE(s->step(120).ok());
-        const int held = 20;  // the middle of the edge z = min
-        ASSERT_TRUE(s->grab_particle(held));
-        s->drag_to(s->positions()[held] + Vec3{10.0f, 10.0f, 0.0f});
-        double fastest = 0.0;
-        for (int f = 0; f < 60; ++f) {
-            ASSERT_TRUE(s->step(1).ok());
-            const Vec3 v = s->state().v[held];
-            fastest = std::max(fastest, static_cast<double>(length(v)));
-        }
-        s->release();
-        const Energy at_release = energy(*s);
-        double max_total = -1e300;
-        for (int f = 0; f < 180; ++f) {
-            ASSERT_TRUE(s->step(1).ok());
-            max_total = std::max(max_total, energy(*s).total);
-        }
-        std::printf("%s: held particle at most %.3f m/s; energy at release %.3f J, at most %.3f after\n", backend, fastest,
-                    at_release.total, max_total);
-        EXPECT_LE(fastest, kMaxDragSpeed);
-        EXPECT_LE(max_total, at_release.total);
     }
 }
 

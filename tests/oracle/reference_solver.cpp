@@ -27,8 +27,7 @@ public:
                 if (cloth_.params.air.on) air();
                 const int held = cloth_.inputs.attached;
                 if (held >= 0)
-                    cloth_.x[held] = attachment_position(cloth_.consts, cloth_.x[held], cloth_.w[held], cloth_.inputs.target,
-                                                         cloth_.prev[held]);
+                    cloth_.x[held] = attachment_position(cloth_.consts, cloth_.x[held], cloth_.w[held], cloth_.inputs.target);
                 clock.mark(times_, Stage::Forces);
                 for (const Pass& pass : cloth_.plan.passes) {
                     // A tiled pass in plan order is its tiles one after the other, each color

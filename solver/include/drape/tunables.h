@@ -174,14 +174,6 @@ constexpr float kDefaultThickness = 0.001f;
 /// lifted by one particle (it rose 0.3 m less than the target).
 constexpr float kDragCompliance = 1e-5f;
 
-/// The mouse drag's fastest pull (m/s): the attachment never moves the held particle toward
-/// the target faster than this over a substep (attachment_position), so a target jumped far
-/// away is followed, not thrown at (3 % of a 10 m jump per substep would be 540 m/s). 5 m/s is
-/// a quick flick of a hand; the drags a user makes in the viewer stay below it (pulling an edge
-/// up 1 m in 2 s: 0.5 m/s) and keep their bits. Holding is not weakened: the bound is on the
-/// particle's motion toward the target, not on the correction that carries the cloth's weight.
-constexpr float kMaxDragSpeed = 5.0f;
-
 /// Air (AirParams) defaults. Density of air at sea level and 20 C (kg/m^3).
 constexpr float kAirDensity = 1.2f;
 /// Drag coefficient of a flat plate face-on to the flow: about 1.2 for a square plate

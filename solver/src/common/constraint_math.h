@@ -25,7 +25,6 @@ struct SubstepConsts {
     float ground_y = 0.0f;                    ///< thickness above y = 0
     float friction = 0.0f;                    ///< blend factor toward p
     float drag_alpha = 0.0f;                  ///< the drag attachment's compliance / dt^2
-    float drag_step = 0.0f;                   ///< kMaxDragSpeed * dt
 };
 
 /// Precomputes the substep constants.
@@ -44,7 +43,6 @@ inline SubstepConsts make_substep_consts(const SimParams& p) {
     c.ground_y = p.thickness;
     c.friction = p.friction;
     c.drag_alpha = p.drag_compliance / (c.dt * c.dt);
-    c.drag_step = kMaxDragSpeed * c.dt;
     return c;
 }
 
@@ -116,20 +114,10 @@ DRAPE_HD Vec3 distance_correction(Vec3 xa, Vec3 xb, float wa, float wb, float re
 
 /// The drag's attachment: a zero-length XPBD distance constraint from a particle (inverse
 /// mass w, the target immovable) to `target`, multiplier starting at 0. Returns the particle's
-/// new position: it moves w / (w + alpha) of the way (alpha = compliance / dt^2), but never so
-/// far that its motion over the substep so far (from `prev`, its start) runs toward the target
-/// faster than kMaxDragSpeed: a target jumped far away (a flick, the mouse off the cloth) is
-/// followed at that speed instead of a share of the distance per substep (3 % of 10 m is 540
-/// m/s). The bound adds nothing; the cloth's weight pulling the particle back still gets the
-/// whole correction, so a hanging cloth is held as firmly. A pinned particle (w = 0) stays.
-DRAPE_HD Vec3 attachment_position(const SubstepConsts& c, Vec3 x, float w, Vec3 target, Vec3 prev) {
-    const Vec3 step = w * distance_correction(x, target, w, 0.0f, 0.0f, c.drag_alpha);
-    const float len = length(step);
-    if (!(len > 0.0f)) return x + step;
-    const Vec3 u = step * (1.0f / len);
-    const float room = c.drag_step - dot(x - prev, u);  // along u, before the bound binds
-    if (room >= len) return x + step;
-    return x + u * (room > 0.0f ? room : 0.0f);
+/// new position: it moves w / (w + alpha) of the way (alpha = compliance / dt^2). A pinned
+/// particle (w = 0) stays.
+DRAPE_HD Vec3 attachment_position(const SubstepConsts& c, Vec3 x, float w, Vec3 target) {
+    return x + w * distance_correction(x, target, w, 0.0f, 0.0f, c.drag_alpha);
 }
 
 /// Face normal (area-weighted, unnormalised) of a triangle.

@@ -286,8 +286,7 @@ void CpuSolver::air(const Team& team) {
 void CpuSolver::attach() {
     const int i = cloth_.inputs.attached;
     float* xw = cloth_.xw.data();
-    cpu::set3(xw, i, attachment_position(cloth_.consts, cpu::get3(xw, i), xw[4 * i + 3], cloth_.inputs.target,
-                                         cpu::get3(cloth_.p4.data(), i)));
+    cpu::set3(xw, i, attachment_position(cloth_.consts, cpu::get3(xw, i), xw[4 * i + 3], cloth_.inputs.target));
 }
 
 // The frame's end on the thread's particles: the last substep's velocity, positions copied

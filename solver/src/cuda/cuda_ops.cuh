@@ -152,7 +152,7 @@ __device__ __forceinline__ void air_particle_item(const DeviceView& d, const Air
 /// The drag's attachment of particle i toward d.inputs[1].
 __device__ __forceinline__ void attach_item(const DeviceView& d, const SubstepConsts& c, int i) {
     const float4 xi = d.x[i];
-    d.x[i] = with_w(attachment_position(c, xyz(xi), xi.w, xyz(d.inputs[1]), xyz(d.prev[i])), xi.w);
+    d.x[i] = with_w(attachment_position(c, xyz(xi), xi.w, xyz(d.inputs[1])), xi.w);
 }
 /// Normal of particle i in global memory (after every particle's last finish_substep).
 __device__ __forceinline__ void normal_item(const DeviceView& d, int i) {
