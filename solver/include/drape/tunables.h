@@ -233,6 +233,14 @@ constexpr float kSelfMargin = 0.5f;
 /// fully, as before.
 constexpr float kMaxDepenetrationSpeed = 0.2f;
 
+/// Colliders: a contact whose outward normal turned by more than 60 degrees (cosine below
+/// this) since the substep's start came in through another face than the nearest one now, and
+/// is resolved along the normal it came in by (back_through_entry, common/collider_math.h). A
+/// box's neighbouring faces are 90 degrees apart and opposite faces of a thin wall 180; a
+/// particle sliding over a box's edge or a curved surface turns its normal by a few degrees a
+/// substep and keeps the nearest-face push.
+constexpr float kMinFaceAgreement = 0.5f;
+
 /// Self-collision on the CPU: the list rebuild indexes the cells through a dense grid over the
 /// cells' bounding box (a row of three cells is one range: 9 lookups per cell instead of 27
 /// hashed ones) when that grid has at most this many cells per particle (4 bytes each), else
