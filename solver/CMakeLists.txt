@@ -17,6 +17,8 @@ add_library(drape_solver STATIC
   src/common/stage_plan.cpp
   src/air.cpp
   src/collision.cpp
+  src/collider_motion.cpp
+  src/common/collider_frames.cpp
   src/collider_mesh.cpp
   src/collider_surface.cpp
   src/cpu/cpu_solver.cpp

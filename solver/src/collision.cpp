@@ -2,6 +2,8 @@
 // self-collision radius and interpenetration measures.
 #include "drape/collision.h"
 
+#include "drape/collider_motion.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -104,7 +106,9 @@ const std::string kAtMost = "(at most " + std::to_string(static_cast<int>(kMaxSc
 
 }  // namespace
 
-std::string validate_collider(const Collider& c) {
+namespace {
+
+std::string validate_shape(const Collider& c) {
     switch (c.type) {
         case ColliderType::Sphere:
             if (!in_scene3(c.center)) return "the sphere centre must be finite and " + kWithin;
@@ -137,12 +141,16 @@ std::string validate_collider(const Collider& c) {
     return "unknown collider type";
 }
 
+}  // namespace
+
+std::string validate_collider(const Collider& c) {
+    const std::string shape = validate_shape(c);
+    return shape.empty() ? validate_motion(c) : shape;
+}
+
 void collider_axes(const Collider& c, Vec3 axes[3]) { rotation_axes(c.rotation_deg, &axes[0], &axes[1], &axes[2]); }
 
-namespace {
-
-// The item of one collider, its SDF (if any) at offset 0.
-ColliderItem collider_item(const Collider& c) {
+ColliderItem make_collider_item(const Collider& c) {
     ColliderItem it;
     it.type = static_cast<int32_t>(c.type);
     it.center = c.type == ColliderType::Capsule ? c.a : c.center;
@@ -164,12 +172,10 @@ ColliderItem collider_item(const Collider& c) {
     return it;
 }
 
-}  // namespace
-
 ColliderSet make_collider_set(const std::vector<Collider>& colliders) {
     ColliderSet set;
     for (const Collider& c : colliders) {
-        ColliderItem it = collider_item(c);
+        ColliderItem it = make_collider_item(c);
         const bool mesh = c.type == ColliderType::Mesh && c.mesh;
         if (mesh) {
             it.sdf_offset = static_cast<int64_t>(set.sdf.size());
@@ -183,7 +189,7 @@ ColliderSet make_collider_set(const std::vector<Collider>& colliders) {
 
 float collider_distance(const Collider& c, Vec3 p) {
     // The mesh's own SDF values (no copy): this is called per particle by checks and reports.
-    const ColliderItem it = collider_item(c);
+    const ColliderItem it = make_collider_item(c);
     const float* sdf = c.type == ColliderType::Mesh && c.mesh ? c.mesh->sdf.values.data() : nullptr;
     Vec3 n;
     return collider_eval(it, sdf, p, &n);

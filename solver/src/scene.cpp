@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "drape/collider_io.h"
+#include "drape/collider_motion.h"
 #include "drape/mesh.h"
 #include "drape/out_of_memory.h"
 #include "drape/printable.h"
@@ -120,7 +121,7 @@ std::string check_unread_mesh(const Collider& c) {
         std::fabs(o.y) > kMaxSceneExtent || std::fabs(o.z) > kMaxSceneExtent)
         return "the mesh placement must be finite and within +-" + kExtent;
     if (!std::isfinite(c.mesh_scale) || !(c.mesh_scale > 0.0f)) return "the mesh scale must be a finite number > 0";
-    return "";
+    return validate_motion(c);
 }
 
 // validate_params, with unread mesh colliders checked as far as they can be before reading.

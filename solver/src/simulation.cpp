@@ -6,6 +6,7 @@
 #include <new>
 #include <string>
 
+#include "drape/collider_motion.h"
 #include "drape/collision.h"
 #include "drape/out_of_memory.h"
 #include "drape/tunables.h"
@@ -77,6 +78,9 @@ SimResult Simulation::setup(ClothModel model, const SimParams& params, std::uniq
                             const std::string& backend, SolveMode mode, float hybrid_fraction, int tile_size) {
     std::unique_ptr<Simulation> sim(new Simulation());
     sim->model_ = std::move(model);
+    // Particles held by a collider have no mass of their own while held (as pins).
+    for (const ColliderAttachment& a : collider_attachments(params.colliders, sim->model_.start_positions()))
+        sim->model_.inv_mass[static_cast<size_t>(a.particle)] = 0.0f;
     sim->params_ = params;
     sim->hybrid_fraction_ = hybrid_fraction;
     sim->tile_size_ = tile_size;
@@ -99,8 +103,10 @@ SimResult Simulation::setup(ClothModel model, const SimParams& params, std::uniq
 Status Simulation::step(int frames) {
     for (int f = 0; f < frames; ++f) {
         if (grabbed_ >= 0 && held_pinned_) solver_->set_particle(grabbed_, grab_target_, 0.0f);
-        if (params_.air.on) {  // the gusts move on with the frame
-            inputs_.wind = wind_at(params_.air, static_cast<double>(frame_) * params_.frame_dt);
+        const double time = static_cast<double>(frame_) * params_.frame_dt;
+        if (params_.air.on || any_motion(params_.colliders)) {  // the gusts and colliders move on
+            if (params_.air.on) inputs_.wind = wind_at(params_.air, time);
+            inputs_.time = time;
             solver_->set_inputs(inputs_);
         }
         solver_->save_checkpoint();

@@ -51,6 +51,52 @@ struct ColliderMesh {
     std::string name;                 ///< e.g. the file name
 };
 
+/// How a collider moves (drape/collider_motion.h evaluates it at a time).
+enum class MotionKind : int32_t {
+    None = 0,       ///< it stays where it is placed
+    Velocity = 1,   ///< constant linear and angular velocity from its placement at time 0
+    Keyframes = 2,  ///< its centre and rotation interpolated between keys
+};
+
+/// One keyframe: where the collider is at a time.
+struct MotionKey {
+    float time = 0.0f;   ///< s since the start, >= 0, ascending along the keys
+    Vec3 center;         ///< the collider's centre (a capsule's: the midpoint of a-b) (m)
+    /// Rotations about x, then y, then z (degrees): a box's or mesh's own rotation; for a
+    /// capsule or sphere, from the placement its fields give.
+    Vec3 rotation_deg;
+};
+
+/// A collider's motion. Friction carries cloth with the moving surface and attached particles
+/// follow it (collide_particle, attached_position in common/collider_math.h).
+struct ColliderMotion {
+    MotionKind kind = MotionKind::None;  ///< which of the fields below are read
+    Vec3 velocity;           ///< Velocity: of the centre (m/s)
+    /// Velocity: turning rate about the world x, y and z axes through the centre (degrees/s),
+    /// as one rotation about the axis along this vector.
+    Vec3 angular_velocity_deg;
+    std::vector<MotionKey> keys;  ///< Keyframes: at least one, times ascending
+    /// Keyframes: ease out of and into every key (smoothstep of the segment's fraction),
+    /// else linear in the centre and the angles. Before the first key and after the last the
+    /// collider rests at that key.
+    bool smooth = false;
+};
+
+/// Which particles a collider holds: chosen once, from where the cloth starts; each is
+/// placed every substep where its point of the collider's frame has gone, inverse mass 0.
+struct ColliderAttach {
+    /// How the particles are chosen.
+    enum class Region : int32_t {
+        None = 0,    ///< none
+        Box = 1,     ///< those inside the world box [min, max]
+        Within = 2,  ///< those within `within` of the collider's surface (or inside it)
+    };
+    Region region = Region::None;  ///< which of the fields below are read
+    Vec3 min;                      ///< Box: lowest corner (m)
+    Vec3 max;                      ///< Box: highest corner (m)
+    float within = 0.0f;           ///< Within: distance from the surface (m), >= 0
+};
+
 /// One collider of a scene. Only the fields of its type are read.
 struct Collider {
     ColliderType type = ColliderType::Sphere;  ///< which shape
@@ -63,6 +109,8 @@ struct Collider {
     std::shared_ptr<const ColliderMesh> mesh;  ///< mesh: surface and SDF (shared, never changed)
     std::string mesh_file;           ///< mesh: the OBJ file it comes from (load_colliders reads it)
     float mesh_scale = 1.0f;         ///< mesh: uniform scale of the file's coordinates
+    ColliderMotion motion;           ///< how it moves (none: static)
+    ColliderAttach attach;           ///< the particles it holds (none by default)
 };
 
 /// A sphere collider.

@@ -102,6 +102,9 @@ struct FrameInputs {
     Vec3 wind{0.0f, 0.0f, 0.0f};  ///< air velocity (m/s) over the whole step
     int attached = -1;            ///< particle pulled toward `target` (SimParams::drag_compliance); -1 none
     Vec3 target{0.0f, 0.0f, 0.0f};  ///< where the attachment pulls (m)
+    /// Time at the start of the next step()'s first frame (s since the start): where moving
+    /// colliders are (collider_pose). step() moves it on by its frames.
+    double time = 0.0;
 };
 
 /// What the backend is and where it runs.

@@ -238,6 +238,10 @@ constexpr float kSelfRestExclusion = 1.01f;
 /// Most colliders in one scene: every particle tests every collider each substep.
 constexpr int kMaxColliders = 64;
 
+/// Most keys of one collider's keyframed motion: a pose is found by a walk along the keys each
+/// substep, on the host; a scene file's animation needs tens, not thousands.
+constexpr int kMaxMotionKeys = 1024;
+
 /// Largest collider SDF accepted (bytes, host; the GPU holds a second copy). 256 MiB is a
 /// 400^3 grid: 2.5 mm cells over a 1 m object. Finer grids are refused with their size.
 constexpr long long kMaxSdfBytes = 256LL << 20;

@@ -36,6 +36,13 @@ struct ColliderItem {
     float sdf_inv_cell = 0.0f;  ///< mesh: 1 / node spacing
     int64_t sdf_offset = 0;     ///< mesh: first value in the concatenated SDF array
     float extra_reach = 0.0f;   ///< mesh: kSdfEdgeAllowance cells added to the reach
+    /// Moving (common/collider_frames.h): the fields above are the pose at the substep's end,
+    /// center0 and u0, v0, w0 (the point `center` and the axes) the pose at its start.
+    int32_t moving = 0;
+    Vec3 center0;          ///< moving: `center` at the substep's start
+    Vec3 u0{1, 0, 0};      ///< moving: u at the substep's start
+    Vec3 v0{0, 1, 0};      ///< moving: v at the substep's start
+    Vec3 w0{0, 0, 1};      ///< moving: w at the substep's start
 };
 
 /// Everything the collider pass reads (host or device pointers).
@@ -59,6 +66,8 @@ struct ColliderSet {
 };
 /// Builds the items (rotations to axes in double precision, then rounded once).
 ColliderSet make_collider_set(const std::vector<Collider>& colliders);
+/// The item of one collider where its fields place it, its SDF (if any) at offset 0.
+ColliderItem make_collider_item(const Collider& c);
 
 DRAPE_HD float cmin(float a, float b) { return a < b ? a : b; }
 DRAPE_HD float cmax(float a, float b) { return a > b ? a : b; }
@@ -148,8 +157,22 @@ DRAPE_HD float collider_eval(const ColliderItem& c, const float* sdf, Vec3 x, Ve
     }
 }
 
+/// Where the surface point at `p` at the substep's start has gone by its end: `p` itself for
+/// a still collider, else carried rigidly from the start pose to the end pose.
+DRAPE_HD Vec3 carried_point(const ColliderItem& c, Vec3 p) {
+    if (c.moving == 0) return p;
+    const Vec3 d = p - c.center0;
+    return c.center + to_world(c, Vec3{dot(d, c.u0), dot(d, c.v0), dot(d, c.w0)});
+}
+
+/// An attached particle's position: its point `local` of the collider's frame at the item's
+/// (end) pose.
+DRAPE_HD Vec3 attached_position(const ColliderItem& c, Vec3 local) { return c.center + to_world(c, local); }
+
 /// Resolves particle x against every collider in list order: on contact (closer than the
-/// reach, plus a mesh's edge allowance) it blends toward `prev` by the friction, then moves
+/// reach, plus a mesh's edge allowance) it blends toward `prev` by the friction (`prev`
+/// carried with a moving collider's surface, carried_point: friction acts on the motion
+/// relative to the surface, and depth at the start is measured there), then moves
 /// out along the normal to the reach, or, when `prev` was already deeper inside than one
 /// lift, to `prev`'s depth less one lift (allowed_depth). Pinned particles (w = 0) neither
 /// move nor collide.
@@ -161,11 +184,12 @@ DRAPE_HD void collide_particle(const ColliderView& view, float w, Vec3 prev, Vec
         Vec3 n;
         float phi = collider_eval(c, view.sdf, x, &n);
         if (!(phi < reach)) continue;
-        x = x * (1.0f - view.friction) + prev * view.friction;
+        const Vec3 anchor = carried_point(c, prev);
+        x = x * (1.0f - view.friction) + anchor * view.friction;
         phi = collider_eval(c, view.sdf, x, &n);
         if (!(phi < reach)) continue;
         Vec3 n0;
-        const float start_depth = reach - collider_eval(c, view.sdf, prev, &n0);
+        const float start_depth = reach - collider_eval(c, view.sdf, anchor, &n0);
         const float target = reach - allowed_depth(start_depth, view.lift);
         if (phi < target) x += n * (target - phi);
     }

@@ -22,7 +22,9 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
     ck_x_.clear();  // a checkpoint belongs to the cloth it was taken of
     set_plan(new_plan);
     contacts.load(model, new_params);
+    start = x;
     set_params(new_params);
+    for (const ColliderAttachment& a : attached) w[static_cast<size_t>(a.particle)] = 0.0f;
 }
 
 void HostCloth::set_plan(const PassPlan& new_plan) {
@@ -43,6 +45,7 @@ void HostCloth::set_params(const SimParams& new_params) {
     params = new_params;
     consts = make_substep_consts(params);
     contacts.set_params(params);
+    attached = collider_attachments(params.colliders, start);
     fill_alpha();
     air = make_air_consts(params.air, consts.dt, air_mass_unit(params.air, rest_area, n()));
 }

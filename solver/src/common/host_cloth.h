@@ -8,6 +8,7 @@
 #include "common/air_math.h"
 #include "common/constraint_math.h"
 #include "common/host_contacts.h"
+#include "drape/collider_motion.h"
 #include "cpu/cpu_kernels.h"
 #include "drape/plan.h"
 #include "drape/solver.h"
@@ -31,6 +32,10 @@ struct HostCloth {
     SubstepConsts consts;       ///< derived from params
     HostContacts contacts;      ///< self-collision and colliders, after the passes
     FrameInputs inputs;         ///< wind and drag of the next steps
+    std::vector<Vec3> start;    ///< where the model's particles start (what attachments are chosen at)
+    /// Particles held by colliders (collider_attachments of the colliders at `start`):
+    /// placed with their collider every substep, inverse mass 0 from load().
+    std::vector<ColliderAttachment> attached;
     double rest_area = 0.0;     ///< the model's rest area (m^2), for the air's mass unit
     AirConsts air;              ///< derived from params.air and the substep
     std::vector<Vec3> tri_force;  ///< scratch: per-triangle vertex air force

@@ -22,6 +22,7 @@ void HostContacts::set_params(const SimParams& params) {
     self_on_ = params.self_collision && n > 1;
     self_ = make_self_consts(radius_, params.friction, n);
     set_ = make_collider_set(params.colliders);
+    frames_.set(params.colliders, set_, params.substeps, params.frame_dt);
     reach_ = params.thickness;
     lift_ = contact_lift(params.frame_dt, params.substeps);
     friction_ = params.friction;
@@ -95,12 +96,12 @@ HostContacts::Range HostContacts::thread_range(int n) {
     return r;
 }
 
-void HostContacts::apply(const ContactArrays& a, int n) {
+void HostContacts::apply(const ContactArrays& a, int n, int substep) {
     const Range mine = thread_range(n);
     if (self_on_) self_collide(a, n, mine);
     if (!set_.items.empty()) {
         ColliderView v;
-        v.items = set_.items.data();
+        v.items = frames_.items(substep);
         v.count = static_cast<int>(set_.items.size());
         v.sdf = set_.sdf.data();
         v.reach = reach_;

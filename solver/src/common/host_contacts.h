@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/collider_frames.h"
 #include "common/collider_math.h"
 #include "common/self_collision_math.h"
 #include "drape/model.h"
@@ -51,9 +52,15 @@ public:
     /// Runs the contacts on positions x (prev: the substep's start, w: inverse masses). Call
     /// from every thread of an OpenMP team, or from outside any parallel region (never from
     /// one thread inside a region: its work-sharing would wait for the others).
-    void apply(const ContactArrays& a, int n);
+    /// `substep`: which of the frame's substeps (where colliders move: their pose then).
+    void apply(const ContactArrays& a, int n, int substep = 0);
     /// apply() on arrays of Vec3.
     void apply(Vec3* x, const Vec3* prev, const float* w, int n) { apply(ContactArrays{&x[0].x, &prev[0].x, 3, w}, n); }
+    /// Before each frame (outside any parallel region): the moving colliders' poses of the
+    /// frame that starts at time t0 (s).
+    void begin_frame(double t0) { frames_.fill(t0); }
+    /// The colliders' items per substep (attachments read them too).
+    const ColliderFrames& frames() const { return frames_; }
     /// Counters (lists as of the last rebuild).
     SelfCollisionStats stats() const;
     /// Particle i's partners as of the last rebuild (for tests).
@@ -107,6 +114,7 @@ private:
     bool force_ = true;
     SelfConsts self_;
     ColliderSet set_;
+    ColliderFrames frames_;      // the items per substep where colliders move
     float reach_ = 0.0f;
     float friction_ = 0.0f;
     float lift_ = 0.0f;          // ColliderView::lift

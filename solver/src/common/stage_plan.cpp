@@ -58,6 +58,11 @@ StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& para
         attach.alone = true;  // one particle
         s.substep.push_back(attach);
     }
+    if (options.carried) {
+        StageOp carry = stage(StageKind::Carry, Stage::Forces);
+        carry.alone = true;  // a cloth's edge or a patch: fewer than a barrier's worth
+        s.substep.push_back(carry);
+    }
     add_passes(passes, s.substep);
     if (in_tiles) {  // the first tiled pass predicts its tiles' particles: one kernel, not two
         StageOp& first = s.substep.front();

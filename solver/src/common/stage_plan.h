@@ -30,6 +30,9 @@ enum class StageKind {
     Air,
     /// The drag: the attached particle moves toward its target (attachment_position).
     Attach,
+    /// Particles held by colliders go where their collider is at the substep's end
+    /// (attachment_at, common/collider_frames.h), before the solve.
+    Carry,
     /// A dependent pass of the plan: terms, rates, then every particle gathers its moves.
     Jacobi,
     /// A tiled pass of the plan: tile by tile, each tile's colors in order (tiles share no
@@ -85,6 +88,8 @@ struct StageOptions {
     bool integrate_in_tiles = false;
     /// A particle is attached to a drag target (FrameInputs): an Attach stage after integrate.
     bool attached = false;
+    /// Particles are held by colliders (ColliderAttachment): a Carry stage after integrate.
+    bool carried = false;
 };
 
 /// The stages for the plan's `passes` and `params` (substeps, the air).

@@ -96,6 +96,7 @@ private:
     void jacobi(const StageOp& op, const Team& team);
     void air(const Team& team);
     void attach();
+    void carry(int substep);
     void finish(const Team& team, const When& when);
     void normals();
 
@@ -125,6 +126,7 @@ void CpuSolver::restage() {
     StageOptions o;
     o.contacts = cloth_.contacts.active();  // integrate_in_tiles off: a separate integrate measured faster here
     o.attached = cloth_.inputs.attached >= 0;
+    o.carried = !cloth_.attached.empty();
     stages_ = make_stage_plan(cloth_.plan.passes, cloth_.params, o);
     governor_.reset();
 }
@@ -135,8 +137,10 @@ void CpuSolver::step(int frames) {
     StageClock clock;
     cloth_.pack();
     const int substeps = stages_.substeps;
+    const double time = cloth_.inputs.time;
     for (int f = 0; f < frames; ++f) {
         const bool last = f + 1 == frames;
+        cloth_.contacts.begin_frame(time + f * static_cast<double>(cloth_.params.frame_dt));
         if (fixed_) {
             run(governor_.max_threads(), 0, substeps, last, clock);
             continue;
@@ -154,6 +158,7 @@ void CpuSolver::step(int frames) {
             if (probed == 0) governor_.record(choice.threads, ms(t0, std::chrono::steady_clock::now()) / substeps);
         }
     }
+    cloth_.inputs.time = time + frames * static_cast<double>(cloth_.params.frame_dt);
     times_.total_ms = ms(start, std::chrono::steady_clock::now());
 }
 
@@ -220,6 +225,9 @@ void CpuSolver::dispatch(const StageOp& op, const Team& team, const When& when) 
         case StageKind::Attach:
             attach();
             return;
+        case StageKind::Carry:
+            carry(when.substep);
+            return;
         case StageKind::Jacobi:
             jacobi(op, team);
             return;
@@ -229,7 +237,7 @@ void CpuSolver::dispatch(const StageOp& op, const Team& team, const When& when) 
             return;
         }
         case StageKind::Contacts:  // every thread: its loops are work-shared
-            cloth_.contacts.apply(ContactArrays{p.xw, p.p4, 4, p.w}, cloth_.n());
+            cloth_.contacts.apply(ContactArrays{p.xw, p.p4, 4, p.w}, cloth_.n(), when.substep);
             return;
         case StageKind::Velocity:
             finish(team, when);
@@ -287,6 +295,13 @@ void CpuSolver::attach() {
     const int i = cloth_.inputs.attached;
     float* xw = cloth_.xw.data();
     cpu::set3(xw, i, attachment_position(cloth_.consts, cpu::get3(xw, i), xw[4 * i + 3], cloth_.inputs.target));
+}
+
+// The particles held by colliders, where their collider is at the substep's end (run alone).
+void CpuSolver::carry(int substep) {
+    float* xw = cloth_.xw.data();
+    const ColliderFrames& frames = cloth_.contacts.frames();
+    for (const ColliderAttachment& a : cloth_.attached) cpu::set3(xw, a.particle, attachment_at(frames, substep, a));
 }
 
 // The frame's end on the thread's particles: the last substep's velocity, positions copied
