@@ -218,12 +218,22 @@ __global__ void __launch_bounds__(kBlock) k_colliders(DeviceView d, ColliderView
     d.x[i] = with_w(p, xi.w);
 }
 
+// The held particles where their collider's item puts them (attached_position).
+__global__ void __launch_bounds__(kBlock) k_carry(DeviceView d, const ColliderItem* items,
+                                                  const ColliderAttachment* att, int count) {
+    const int k = blockIdx.x * blockDim.x + threadIdx.x;
+    if (k >= count) return;
+    const ColliderAttachment a = att[k];
+    d.x[a.particle] = with_w(attached_position(items[a.collider], a.local), d.x[a.particle].w);
+}
+
 }  // namespace
 
 void CudaContacts::load(const ClothModel& model, const SimParams& params) {
     np_ = model.num_particles();
     model_radius_ = effective_collision_radius(model, 0.0f);
     rest_.upload(model.positions);
+    start_ = model.start_positions();
     flags_.resize(2);
     CUDA_CHECK(cudaMemset(flags_.get(), 0, 2 * sizeof(int)));
     const DisplacementBox empty;
@@ -264,6 +274,10 @@ void CudaContacts::set_params(const SimParams& params) {
     lift_ = contact_lift(params.frame_dt, params.substeps);
     friction_ = params.friction;
     items_.upload(set.items);
+    frames_.set(params.colliders, set, params.substeps, params.frame_dt);
+    frame_items_.resize(frames_.frame_items().size());
+    attached_ = collider_attachments(params.colliders, start_);
+    attached_dev_.upload(attached_);
     std::vector<std::shared_ptr<const ColliderMesh>> meshes;
     for (const Collider& c : params.colliders)
         if (c.type == ColliderType::Mesh) meshes.push_back(c.mesh);
@@ -286,7 +300,28 @@ long long CudaContacts::rebuilds() const {
     return f[1];
 }
 
-void CudaContacts::enqueue(const DeviceView& d, cudaStream_t st) const {
+void CudaContacts::begin_frame(double t0, cudaStream_t st) {
+    if (!frames_.moving()) return;
+    frames_.fill(t0);
+    const std::vector<ColliderItem>& items = frames_.frame_items();
+    // From pageable memory: the call returns once the bytes are staged, so the next frame's
+    // fill may overwrite them.
+    CUDA_CHECK(cudaMemcpyAsync(frame_items_.get(), items.data(), items.size() * sizeof(ColliderItem),
+                               cudaMemcpyHostToDevice, st));
+}
+
+const ColliderItem* CudaContacts::substep_items(int substep) const {
+    return frames_.moving() ? frame_items_.get() + static_cast<size_t>(substep) * num_colliders_ : items_.get();
+}
+
+void CudaContacts::enqueue_carry(const DeviceView& d, cudaStream_t st, int substep) const {
+    const int count = static_cast<int>(attached_.size());
+    if (count == 0) return;
+    k_carry<<<blocks_of(count, kBlock), kBlock, 0, st>>>(d, substep_items(substep), attached_dev_.get(), count);
+    CUDA_CHECK_LAUNCH("k_carry");
+}
+
+void CudaContacts::enqueue(const DeviceView& d, cudaStream_t st, int substep) const {
     const int np = d.num_particles;
     if (np == 0) return;
     const int pb = blocks_of(np, kBlock);
@@ -329,7 +364,7 @@ void CudaContacts::enqueue(const DeviceView& d, cudaStream_t st) const {
     }
     if (num_colliders_ > 0) {
         ColliderView v;
-        v.items = items_.get();
+        v.items = substep_items(substep);
         v.count = num_colliders_;
         v.sdf = sdf_.get();
         v.reach = reach_;

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "common/collider_frames.h"
 #include "common/collider_math.h"
 #include "common/self_collision_math.h"
 #include "cuda/cuda_kernels.h"
@@ -29,12 +30,23 @@ public:
     void invalidate();
     /// True when enqueue() launches anything.
     bool active() const { return self_on_ || num_colliders_ > 0; }
-    /// Enqueues one substep's contacts on `stream` (no synchronisation).
-    void enqueue(const DeviceView& d, cudaStream_t stream) const;
+    /// Enqueues substep `substep`'s contacts on `stream` (no synchronisation).
+    void enqueue(const DeviceView& d, cudaStream_t stream, int substep) const;
+    /// True when colliders hold particles (a Carry stage).
+    bool carries() const { return !attached_.empty(); }
+    /// The particles colliders hold (as of the last set_params).
+    const std::vector<ColliderAttachment>& attached() const { return attached_; }
+    /// Enqueues substep `substep`'s placing of the held particles (collider_frames.h).
+    void enqueue_carry(const DeviceView& d, cudaStream_t stream, int substep) const;
+    /// Before each frame's launches on `stream`: the moving colliders' items of the frame that
+    /// starts at time t0 (s), computed on the host and copied in (nothing without motion).
+    void begin_frame(double t0, cudaStream_t stream);
     /// Hash and list rebuilds since load() (synchronises; for tests and benchmarks).
     long long rebuilds() const;
 
 private:
+    const ColliderItem* substep_items(int substep) const;  // device: substep's items
+
     int np_ = 0;
     float model_radius_ = 0.0f;
     bool self_on_ = false;
@@ -54,6 +66,11 @@ private:
     float friction_ = 0.0f;
     float lift_ = 0.0f;  // ColliderView::lift
     DeviceBuffer<ColliderItem> items_;
+    ColliderFrames frames_;                    // host: the items per substep where colliders move
+    DeviceBuffer<ColliderItem> frame_items_;   // the frame's items, substep by substep (moving)
+    std::vector<Vec3> start_;                  // where the particles start (attachments' choice)
+    std::vector<ColliderAttachment> attached_;
+    DeviceBuffer<ColliderAttachment> attached_dev_;
     DeviceBuffer<float> sdf_;
     std::vector<std::shared_ptr<const ColliderMesh>> meshes_;  // what sdf_ holds (kept alive)
 };

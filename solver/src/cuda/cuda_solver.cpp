@@ -5,6 +5,7 @@
 #include "cuda/cuda_solver.h"
 
 #include "common/host_normals.h"
+#include "drape/collider_motion.h"
 
 #include <algorithm>
 #include <chrono>
@@ -98,6 +99,8 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     s.x = model.start_positions();
     s.v.assign(np_, Vec3{0.0f, 0.0f, 0.0f});
     s.inv_mass = model.inv_mass;
+    for (const ColliderAttachment& a : collider_attachments(params.colliders, s.x))  // held: no mass
+        s.inv_mass[static_cast<size_t>(a.particle)] = 0.0f;
     set_state(s);  // also the normals of the initial positions, as in the CPU backends
     if (np_ > 0) CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));
     params_ = params;
@@ -163,6 +166,7 @@ void CudaSolver::restage() {
     o.contacts = contacts_.active();
     o.integrate_in_tiles = !passes_.empty() && passes_[0].tiled() && tilings_.covers_all(passes_[0].tiling);
     o.attached = inputs_.attached >= 0;
+    o.carried = contacts_.carries();
     stages_ = make_stage_plan(passes_, params_, o);
 }
 
@@ -233,6 +237,9 @@ void CudaSolver::enqueue_stage(const StageOp& op, int substep, const DeviceView&
         case StageKind::Attach:
             launch_attach(d, consts_, inputs_.attached, st, pdl);
             return;
+        case StageKind::Carry:
+            contacts_.enqueue_carry(d, st, substep);
+            return;
         case StageKind::Jacobi:
             launch_jacobi(d, consts_, op.begin, op.end, adj_offsets_[op.adjacency].get(),
                           adj_entries_[op.adjacency].get(), st, pdl);
@@ -241,7 +248,7 @@ void CudaSolver::enqueue_stage(const StageOp& op, int substep, const DeviceView&
             tilings_.enqueue(op.tiling, d, consts_, op.integrate, folds(op, substep), st, pdl);
             return;
         case StageKind::Contacts:
-            contacts_.enqueue(d, st);
+            contacts_.enqueue(d, st, substep);
             return;
         case StageKind::Velocity:
             launch_velocity(d, consts_, st, pdl);
@@ -254,7 +261,10 @@ void CudaSolver::enqueue_stage(const StageOp& op, int substep, const DeviceView&
 
 void CudaSolver::step_launch(int frames) {
     event_stage_.clear();
-    for (int f = 0; f < frames; ++f) enqueue_frame(true, false);
+    for (int f = 0; f < frames; ++f) {
+        contacts_.begin_frame(frame_time(f), stream_.get());
+        enqueue_frame(true, false);
+    }
     CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
     for (size_t k = 0; k + 1 < event_stage_.size(); ++k) {
         if (event_stage_[k] == Stage::Count) continue;  // a frame's end marker
@@ -282,9 +292,16 @@ void CudaSolver::step_graph(int frames) {
         graph_.instantiate(graph);
     }
     CUDA_CHECK(cudaEventRecord(start_.get(), st));
-    for (int f = 0; f < frames; ++f) CUDA_CHECK(cudaGraphLaunch(graph_.get(), st));
+    for (int f = 0; f < frames; ++f) {
+        contacts_.begin_frame(frame_time(f), st);  // the captured launches read these items
+        CUDA_CHECK(cudaGraphLaunch(graph_.get(), st));
+    }
     CUDA_CHECK(cudaEventRecord(stop_.get(), st));
     CUDA_CHECK(cudaEventSynchronize(stop_.get()));
+}
+
+double CudaSolver::frame_time(int f) const {
+    return inputs_.time + f * static_cast<double>(params_.frame_dt);
 }
 
 void CudaSolver::step(int frames) {
@@ -303,6 +320,7 @@ void CudaSolver::step(int frames) {
         times_.fused = true;
     }
     CUDA_CHECK(cudaGetLastError());  // faults inside kernels surface at the sync
+    inputs_.time = frame_time(frames);
     times_.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 

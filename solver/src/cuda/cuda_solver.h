@@ -66,6 +66,7 @@ private:
     void resolve_variant();
     void restage();
     void upload_inputs();
+    double frame_time(int f) const;  // the time frame f of this step starts at (moving colliders)
     void enqueue_frame(bool timed, bool pdl);
     void enqueue_stage(const StageOp& op, int substep, const DeviceView& d, cudaStream_t st, bool pdl) const;
     void step_launch(int frames);

@@ -16,6 +16,7 @@
 #include "drape/printable.h"
 #include "io/read_file.h"
 #include "io/scene_keys.h"
+#include "io/scene_motion.h"
 
 namespace drape {
 
@@ -117,12 +118,13 @@ Status read_collider(const json& v, Collider& out) {
     c.type = t.value();
     auto fields = collider_fields(c);
     for (auto it = v.begin(); it != v.end(); ++it) {
-        if (it.key() == "type") continue;
+        if (it.key() == "type" || it.key() == "motion" || it.key() == "attach") continue;  // after the fields
         auto f = std::find_if(fields.begin(), fields.end(), [&](const auto& e) { return it.key() == e.first; });
         if (f == fields.end()) {
             std::string names;
             for (const auto& e : fields) names += std::string(names.empty() ? "" : ", ") + e.first;
-            return Status::failure("unknown field " + drape::quoted(it.key(), 64) + " (a " + name + " has " + names + ")");
+            return Status::failure("unknown field " + drape::quoted(it.key(), 64) + " (a " + name + " has " + names +
+                                   ", motion, attach)");
         }
         const FieldRef& ref = f->second;
         Status st = std::holds_alternative<float*>(ref)  ? read_float(it.value(), *std::get<float*>(ref))
@@ -131,6 +133,14 @@ Status read_collider(const json& v, Collider& out) {
         if (!st.ok()) return Status::failure(it.key() + ": " + st.error);
     }
     if (c.type == ColliderType::Mesh && c.mesh_file.empty()) return Status::failure("a mesh needs its \"file\"");
+    if (v.contains("motion")) {
+        Status st = scene_motion::read_motion(v["motion"], c);
+        if (!st.ok()) return st;
+    }
+    if (v.contains("attach")) {
+        Status st = scene_motion::read_attach(v["attach"], c);
+        if (!st.ok()) return st;
+    }
     out = c;
     return Status::success();
 }

@@ -9,6 +9,7 @@
 #include "drape/printable.h"
 #include "drape/scene_file.h"
 #include "io/scene_keys.h"
+#include "io/scene_motion.h"
 
 namespace drape {
 
@@ -50,6 +51,9 @@ ordered_json colliders_json(std::vector<Collider> list, const std::string& folde
             if (auto* p = std::get_if<Vec3*>(&field)) o[name] = vec3_json(**p);
             if (auto* str = std::get_if<std::string*>(&field)) o[name] = path_json(**str, folder);
         }
+        if (c.motion.kind != MotionKind::None) o["motion"] = scene_motion::motion_json(c.motion, vec3_json, float_json);
+        if (c.attach.region != ColliderAttach::Region::None)
+            o["attach"] = scene_motion::attach_json(c.attach, vec3_json, float_json);
         out.push_back(o);
     }
     return out;
