@@ -5,7 +5,8 @@ if(DRAPE_CUDA)
     ${CMAKE_CURRENT_LIST_DIR}/test_cuda_solver.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test_cuda_api.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test_cuda_meshes.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_collision.cpp)
+    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_collision.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_moving.cpp)
   target_link_libraries(drape_cuda_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
   target_compile_definitions(drape_cuda_tests PRIVATE DRAPE_TEST_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
   gtest_discover_tests(drape_cuda_tests DISCOVERY_TIMEOUT 60)
