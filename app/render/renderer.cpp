@@ -8,6 +8,7 @@
 
 #include "render/scene_meshes.h"
 #include "render/shaders.h"
+#include "drape/collider_motion.h"
 
 namespace drape {
 
@@ -171,7 +172,7 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
     if (view.show_ground) m.draw_ground(f);
     m.begin_lit(f);
     if (sim.params().sphere) m.draw_sphere(sim.params());
-    m.draw_colliders(sim.params().colliders, sim.params().thickness);
+    m.draw_colliders(colliders_at(sim.params().colliders, sim.time()), sim.params().thickness);  // where they are now
     m.draw_cloth(view);
     if (view.pass_view) m.draw_pass_lines(f, view.pass_type, view.pass_index);
     for (const Vec3& p : view.pins) m.draw_marker(p, kPinColor, 0.8f);

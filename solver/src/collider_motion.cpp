@@ -140,6 +140,13 @@ RigidPose collider_pose(const Collider& c, double t) {
     return p;
 }
 
+std::vector<Collider> colliders_at(const std::vector<Collider>& colliders, double t) {
+    std::vector<Collider> out;
+    out.reserve(colliders.size());
+    for (const Collider& c : colliders) out.push_back(c.motion.kind == MotionKind::None ? c : collider_at(c, t));
+    return out;
+}
+
 bool any_motion(const std::vector<Collider>& colliders) {
     for (const Collider& c : colliders)
         if (c.motion.kind != MotionKind::None) return true;

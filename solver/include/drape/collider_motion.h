@@ -31,6 +31,9 @@ RigidPose collider_pose(const Collider& c, double t);
 /// moved to collider_pose(c, t), no motion. What a renderer draws.
 Collider collider_at(const Collider& c, double t);
 
+/// collider_at of every collider of the list.
+std::vector<Collider> colliders_at(const std::vector<Collider>& colliders, double t);
+
 /// True when any collider of the list moves.
 bool any_motion(const std::vector<Collider>& colliders);
 

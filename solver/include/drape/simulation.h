@@ -109,6 +109,8 @@ public:
     const Solver& solver() const { return *solver_; }
     /// Frames simulated since create/reset.
     long long frame() const { return frame_; }
+    /// Simulated time (s): frame() frames of the frame step; where moving colliders are now.
+    double time() const { return static_cast<double>(frame_) * params_.frame_dt; }
     /// Current positions (copied from the solver).
     std::vector<Vec3> positions() const;
 
