@@ -296,7 +296,7 @@ TEST(SceneFile, BadInputNamesTheKey) {
     expect_refused("{\"colliders\": [{\"type\": \"sphere\"}, {\"type\": \"cone\"}]}",
                    "colliders: collider 2: type: unknown collider type 'cone' (choose sphere, box, capsule or mesh)");
     expect_refused("{\"colliders\": [{\"type\": \"box\", \"radius\": 1}]}",
-                   "colliders: collider 1: unknown field 'radius' (a box has center, half_extents, rotation)");
+                   "colliders: collider 1: unknown field 'radius' (a box has center, half_extents, rotation, motion, attach)");
     expect_refused("{\"colliders\": [{\"type\": \"capsule\", \"a\": [0, 1]}]}",
                    "colliders: collider 1: a: must be [x, y, z]");
     expect_refused("{\"colliders\": [{\"type\": \"sphere\", \"radius\": \"big\"}]}",
