@@ -20,6 +20,8 @@ add_library(drape_solver STATIC
   src/air.cpp
   src/tethers.cpp
   src/collision.cpp
+  src/collider_motion.cpp
+  src/common/collider_frames.cpp
   src/collider_mesh.cpp
   src/collider_topology.cpp
   src/winding_number.cpp

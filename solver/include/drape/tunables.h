@@ -235,7 +235,7 @@ constexpr float kMaxDepenetrationSpeed = 0.2f;
 
 /// Colliders: a contact whose outward normal turned by more than 60 degrees (cosine below
 /// this) since the substep's start came in through another face than the nearest one now, and
-/// is resolved along the normal it came in by (back_through_entry, common/collider_math.h). A
+/// is resolved along the normal it came in by (collide_particle, common/collider_math.h). A
 /// box's neighbouring faces are 90 degrees apart and opposite faces of a thin wall 180; a
 /// particle sliding over a box's edge or a curved surface turns its normal by a few degrees a
 /// substep and keeps the nearest-face push.
@@ -256,6 +256,10 @@ constexpr float kSelfRestExclusion = 1.01f;
 
 /// Most colliders in one scene: every particle tests every collider each substep.
 constexpr int kMaxColliders = 64;
+
+/// Most keys of one collider's keyframed motion: a pose is found by a walk along the keys each
+/// substep, on the host; a scene file's animation needs tens, not thousands.
+constexpr int kMaxMotionKeys = 1024;
 
 /// Largest collider SDF accepted (bytes, host; the GPU holds a second copy). 256 MiB is a
 /// 400^3 grid: 2.5 mm cells over a 1 m object. Finer grids are refused with their size.
