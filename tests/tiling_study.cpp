@@ -1,6 +1,8 @@
 // Tiled mode study (not a test): the stretch error after draping per mode and tile size, with
-// its distribution, and the serial backend's CPU time per frame (this thread's, median), for
-// docs/BENCHMARKS.md ("Tiled mode").
+// its distribution, its mean over the second half of the frames (one final state of a draping
+// cloth depends on small differences of order: the average over many frames less so), and the
+// serial backend's CPU time per frame (this thread's, median), for docs/BENCHMARKS.md ("Tiled
+// mode").
 //   drape_tiling_study [--frames N] [--tiles 8,16,32] [--shrink S] (--grid N | mesh.obj)...
 // --shrink S builds the tiled plan from the rest shape scaled by S (fewer, larger tiles than
 // any tile size gives; S small enough: one tile, the tiles' own coloring alone).
@@ -62,13 +64,21 @@ void run(const ClothModel& m, const PassPlan& plan, const std::string& label, in
     auto s = create_solver("serial").take();
     s->load(m, plan, SimParams{});
     std::vector<double> ms;  // this thread's CPU time per frame: less hit by other processes than wall time
+    std::vector<Vec3> x;
+    double late = 0.0;  // sum over the second half's frames of the mean stretch error
     for (int f = 0; f < frames; ++f) {
         const double t0 = cpu_ms();
         s->step(1);
         ms.push_back(cpu_ms() - t0);
+        if (2 * f < frames) continue;
+        s->get_positions(x);
+        const std::vector<double> ef = errors(m, x);
+        double sum = 0.0;
+        for (double v : ef) sum += v;
+        late += ef.empty() ? 0.0 : sum / static_cast<double>(ef.size());
     }
+    late /= static_cast<double>(frames - (frames + 1) / 2);
     std::sort(ms.begin(), ms.end());
-    std::vector<Vec3> x;
     s->get_positions(x);
     const std::vector<double> e = errors(m, x);
     if (std::getenv("STUDY_WORST")) {  // the worst stretch constraints: where they are
@@ -89,8 +99,8 @@ void run(const ClothModel& m, const PassPlan& plan, const std::string& label, in
     for (double v : e) mean += v;
     mean /= e.empty() ? 1.0 : static_cast<double>(e.size());
     auto q = [&](double f) { return e.empty() ? 0.0 : e[static_cast<size_t>(f * (e.size() - 1))]; };
-    std::printf("| %s | %s | %zu | %.5f | %.5f | %.5f | %.5f | %.4f | %.2f |\n", m.name.c_str(), label.c_str(),
-                plan.passes.size(), mean, q(0.5), q(0.9), q(0.99), e.empty() ? 0.0 : e.back(),
+    std::printf("| %s | %s | %zu | %.5f | %.5f | %.5f | %.5f | %.5f | %.4f | %.2f |\n", m.name.c_str(),
+                label.c_str(), plan.passes.size(), late, mean, q(0.5), q(0.9), q(0.99), e.empty() ? 0.0 : e.back(),
                 ms.empty() ? 0.0 : ms[ms.size() / 2]);
 }
 
@@ -106,8 +116,8 @@ int main(int argc, char** argv) {
         else if (a == "--grid" && i + 1 < argc) o.scenes.push_back("grid:" + std::string(argv[++i]));
         else o.scenes.push_back(a);
     }
-    std::printf("| cloth | mode | passes | mean | p50 | p90 | p99 | max | serial CPU ms/frame (median) |\n"
-                "|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| cloth | mode | passes | mean, 2nd half | mean | p50 | p90 | p99 | max | serial CPU ms/frame (median) |\n"
+                "|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string& sc : o.scenes) {
         ClothModel m;
         if (sc.rfind("grid:", 0) == 0) {
