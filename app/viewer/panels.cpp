@@ -130,6 +130,14 @@ void parameter_sliders(const Simulation& sim, std::vector<Action>& out, Rects& r
         ImGui::SetTooltip("colors with at least this fraction of all constraints stay colored;\n"
                           "smaller ones join one Jacobi pass");
     ImGui::TextUnformatted("compliance (m/N, 0 = hard)");
+    // On the heading's row: the Scene panel stands right below, so every row pushes it down.
+    ImGui::SameLine(215);
+    // Tethers (long-range attachments): switched live they take the slack they find.
+    changed |= ImGui::Checkbox("tethers", &p.tethers);
+    note_rect(r, "tethers");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("every particle stays within its rest distance (along the cloth)\n"
+                          "of its nearest pin: no stretch at the pins");
     for (int t = 0; t < kNumConstraintTypes; ++t) {
         const char* name = to_string(static_cast<ConstraintType>(t));
         changed |= ImGui::SliderFloat(name, &p.compliance[t], 0.0f, 1e-2f, "%.1e", ImGuiSliderFlags_Logarithmic);
@@ -137,12 +145,6 @@ void parameter_sliders(const Simulation& sim, std::vector<Action>& out, Rects& r
     }
     changed |= ImGui::DragFloat3("gravity", &p.gravity.x, 0.1f, -50.0f, 50.0f, "%.1f");
     note_rect(r, "gravity");
-    // Tethers (long-range attachments): switched live they take the slack they find.
-    changed |= ImGui::Checkbox("tethers", &p.tethers);
-    note_rect(r, "tethers");
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("every particle stays within its rest distance (along the cloth)\n"
-                          "of its nearest pin: no stretch at the pins");
     if (changed) emit_params(out, p);
 }
 
