@@ -73,10 +73,20 @@ namespace {
 
 void backend_row(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r) {
     const std::string current = stats.backend.name;
-    // Wrapped: a CPU's or GPU's name is often wider than the panel.
-    ImGui::TextWrapped("%s on %s", current.c_str(), stats.backend.device.c_str());
+    // One row whatever the names: the Scene panel stands right below, and a CPU's or GPU's name
+    // is often wider than the panel (then the row is cut at the edge, and hovering it, like the
+    // window's title, shows it whole).
+    std::string line = current + " on " + stats.backend.device;
+    if (!stats.backend_note.empty()) line += " (" + stats.backend_note + ")";
+    ImGui::TextUnformatted(line.c_str());
     note_rect(r, "device");
-    if (!stats.backend_note.empty()) disabled_wrapped(stats.backend_note.c_str());
+    if (ImGui::IsItemHovered()) {
+        ImGui::BeginTooltip();
+        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
+        ImGui::TextUnformatted(line.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::EndTooltip();
+    }
     const bool backend_open = ImGui::BeginCombo("backend", current.c_str());
     note_rect(r, "backend");
     if (!backend_open) return;
