@@ -94,9 +94,12 @@ TEST(TearCloth, NothingBelowTheThresholdOrWhenOff) {
 }
 
 // A 1.2 m sheet hanging from its two corners under gravity: the corners pull past 2 % as it
-// swings down (3.5 % at most without tearing) and tear off.
+// swings down (3.5 % at most without tearing) and tear off. Without tethers: they hold every
+// particle within its rest distance of its pin, so the constraints at the pins (the ones that
+// tear here) carry no stretch (Tethers.* tests).
 SimParams hanging_params() {
     SimParams p;
+    p.tethers = false;
     p.sphere = false;
     p.ground = false;
     p.tear_strain = 0.02f;

@@ -71,14 +71,22 @@ void disabled_wrapped(const char* text) {
 
 namespace {
 
+// `text`, or as much of it as fits in `width` pixels followed by "...".
+std::string fit_row(const std::string& text, float width) {
+    if (ImGui::CalcTextSize(text.c_str()).x <= width) return text;
+    std::string cut = text;
+    while (!cut.empty() && ImGui::CalcTextSize((cut + "...").c_str()).x > width) cut.pop_back();
+    return cut + "...";
+}
+
 void backend_row(const Stats& stats, const UiState& ui, std::vector<Action>& out, Rects& r) {
     const std::string current = stats.backend.name;
     // One row whatever the names: the Scene panel stands right below, and a CPU's or GPU's name
-    // is often wider than the panel (then the row is cut at the edge, and hovering it, like the
+    // is often wider than the panel (then the row ends in "...", and hovering it, like the
     // window's title, shows it whole).
     std::string line = current + " on " + stats.backend.device;
     if (!stats.backend_note.empty()) line += " (" + stats.backend_note + ")";
-    ImGui::TextUnformatted(line.c_str());
+    ImGui::TextUnformatted(fit_row(line, ImGui::GetContentRegionAvail().x).c_str());
     note_rect(r, "device");
     if (ImGui::IsItemHovered()) {
         ImGui::BeginTooltip();
