@@ -11,6 +11,7 @@ add_library(drape_solver STATIC
   src/pick.cpp
   src/simulation.cpp
   src/simulation_tear.cpp
+  src/simulation_carry.cpp
   src/tearing.cpp
   src/factory.cpp
   src/cpu_info.cpp

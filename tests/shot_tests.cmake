@@ -76,10 +76,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/ui_tests.cpp)
 endif()
 
 # The strain view (its colours per triangle, the Solver panel's checkbox, the key, the legend) and
-# the wind controls (their effect on the cloth, no energy of their own, the arrow).
+# the wind controls (their effect on the cloth, no energy of their own, the arrow) and a collider
+# dragged under a resting cloth (carried by friction at a bounded speed).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/strain_view_tests.cpp)
   add_executable(drape_view_controls_tests ${CMAKE_CURRENT_SOURCE_DIR}/ui/strain_view_tests.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/ui/wind_controls_tests.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/ui/wind_controls_tests.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ui/collider_carry_tests.cpp)
   target_link_libraries(drape_view_controls_tests PRIVATE drape_viewer drape_platform_osmesa GTest::gtest_main
     drape_warnings)
   gtest_discover_tests(drape_view_controls_tests DISCOVERY_TIMEOUT 60

@@ -3,6 +3,7 @@
 add_library(drape_viewer STATIC
   viewer_app.cpp
   viewer_actions.cpp
+  viewer_colliders.cpp
   viewer_timeline.cpp
   panels.cpp
   panels_scene.cpp

@@ -33,6 +33,7 @@ struct Action {
         TogglePlayback,  ///< play the kept frames back (no simulation) from the one shown, or stop
         AddCollider,   ///< append `collider`, moved from the origin to under the cloth's centre
                        ///< (a mesh is read from its mesh_file)
+        MoveCollider,  ///< collider `index` to centre `point`: carried there while running, placed while paused
         OpenScene,     ///< a new simulation from the scene file `path` (its params, mode, backend)
         SaveScene,     ///< the running scene to the scene file `path`
         ExportObj,     ///< the timeline's frames to `path`/cloth_NNNN.obj
@@ -47,6 +48,8 @@ struct Action {
     SceneDesc scene;                      ///< for Rebuild
     long long frame = 0;                  ///< for Seek
     Collider collider;                    ///< for AddCollider
+    int index = -1;                       ///< for MoveCollider
+    Vec3 point;                           ///< for MoveCollider
     std::string path;                     ///< for OpenScene, SaveScene, ExportObj, ExportUsd
 };
 

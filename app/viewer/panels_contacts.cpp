@@ -19,11 +19,6 @@ constexpr int kShownColliders = 6;  // rows before the list scrolls
 constexpr float kPiF = 3.14159265358979f;
 constexpr float kDeg = kPiF / 180.0f;
 
-// Where a collider is moved from: the centre (the capsule's: its segment's middle).
-Vec3 collider_position(const Collider& c) { return c.type == ColliderType::Capsule ? (c.a + c.b) * 0.5f : c.center; }
-
-void move_collider(Collider& c, Vec3 to) { c = translated(c, to - collider_position(c)); }
-
 std::string collider_label(const Collider& c) {
     if (c.type == ColliderType::Mesh)
         return c.mesh ? c.mesh->name : std::filesystem::path(c.mesh_file).filename().string();
@@ -141,12 +136,15 @@ void collider_rows(const Simulation& sim, UiState& ui, int shown, std::vector<Ac
             ui.collider_chosen = static_cast<int>(k);
         note_rect(r, "choose " + n);
         ImGui::SameLine(90);
-        Vec3 at = collider_position(list[k]);
+        // Where it is going (a collider moved while running follows at a bounded speed).
+        Vec3 at = sim.collider_goal(static_cast<int>(k));
         ImGui::SetNextItemWidth(170);
         if (ImGui::DragFloat3("##at", &at.x, 0.01f, -50.0f, 50.0f, "%.2f")) {
-            SimParams p = sim.params();
-            move_collider(p.colliders[k], at);
-            emit_params(out, p);
+            Action a;
+            a.kind = Action::Kind::MoveCollider;
+            a.index = static_cast<int>(k);
+            a.point = at;
+            out.push_back(a);
         }
         note_rect(r, "collider " + n);
         ImGui::SameLine();

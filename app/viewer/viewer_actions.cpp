@@ -60,6 +60,34 @@ void ViewerApp::Impl::apply_actions() {
 
 void ViewerApp::Impl::apply(const Action& a) {
     switch (a.kind) {
+        case Action::Kind::SetMode:
+        case Action::Kind::SetHybrid:
+        case Action::Kind::SetBackend:
+        case Action::Kind::SetParams:
+            apply_solver(a);
+            break;
+        case Action::Kind::AddCollider:
+        case Action::Kind::MoveCollider:
+            apply_collider(a);  // viewer_colliders.cpp
+            break;
+        case Action::Kind::Rebuild:
+            apply_rebuild(a);
+            break;
+        case Action::Kind::OpenScene:
+        case Action::Kind::SaveScene:
+        case Action::Kind::ExportObj:
+        case Action::Kind::ExportUsd:
+            apply_file(a);
+            break;
+        default:
+            apply_control(a);
+            break;
+    }
+    update_title();
+}
+
+void ViewerApp::Impl::apply_control(const Action& a) {
+    switch (a.kind) {
         case Action::Kind::TogglePause:
             toggle_pause();
             break;
@@ -80,66 +108,45 @@ void ViewerApp::Impl::apply(const Action& a) {
             ui.playing_back = false;
             seek(a.frame);
             break;
-        case Action::Kind::SetMode:
-            if (sim->mode() != a.mode) {
-                sim->set_mode(a.mode);
-                renderer.set_cloth(sim->model(), sim->plan());
-            }
-            break;
-        case Action::Kind::SetHybrid:
-            sim->set_hybrid_fraction(a.fraction);
-            renderer.set_cloth(sim->model(), sim->plan());
-            break;
-        case Action::Kind::SetBackend: {
-            if (a.backend == sim->solver().info().name) break;
-            Status s = sim->set_backend(a.backend, config.scene.solve.options);
-            if (!s.ok()) {
-                stats.error = "backend " + a.backend + ": " + s.error;
-            } else {
-                stats.backend_note = "chosen in the Solver panel";
-                stats.error.clear();
-            }
-            refresh_backend();
-            renderer.set_cloth(sim->model(), sim->plan());  // the interop buffer re-registers
-            break;
-        }
-        case Action::Kind::SetParams: {
-            Status s = set_params(a.params);
-            if (!s.ok()) stats.error = s.error;
-            break;
-        }
-        case Action::Kind::AddCollider: {
-            // Under the cloth's centre as it is now: the panels must not read the positions while
-            // the worker steps, so the action comes placed at the origin and is moved here.
-            Box cloth;
-            for (const Vec3& p : sim->positions()) cloth.add(p);
-            const Vec3 mid = cloth.empty() ? Vec3{} : (cloth.lo + cloth.hi) * 0.5f;
-            SimParams with = sim->params();
-            with.colliders.push_back(translated(a.collider, Vec3{mid.x, 0.0f, mid.z}));
-            Status s = set_params(with);
-            stats.error = s.ok() ? "" : s.error;
-            ui.collider_chosen = -1;  // the Contacts tab shows the new one's size and turn
-            break;
-        }
-        case Action::Kind::Rebuild: {
-            const GridSpec before = ui.scene.grid;
-            Status s = rebuild(a.scene);
-            if (!s.ok()) stats.error = s.error;
-            const GridSpec& g = ui.scene.grid;  // a new grid (a preset's): the grid fields show it
-            if (s.ok() && (g.nx != before.nx || g.ny != before.ny || g.spacing != before.spacing)) ui.next_grid = g;
-            break;
-        }
         case Action::Kind::Quit:
             quit = true;
             break;
-        case Action::Kind::OpenScene:
-        case Action::Kind::SaveScene:
-        case Action::Kind::ExportObj:
-        case Action::Kind::ExportUsd:
-            apply_file(a);
+        default:
             break;
     }
-    update_title();
+}
+
+void ViewerApp::Impl::apply_solver(const Action& a) {
+    if (a.kind == Action::Kind::SetMode) {
+        if (sim->mode() == a.mode) return;
+        sim->set_mode(a.mode);
+        renderer.set_cloth(sim->model(), sim->plan());
+    } else if (a.kind == Action::Kind::SetHybrid) {
+        sim->set_hybrid_fraction(a.fraction);
+        renderer.set_cloth(sim->model(), sim->plan());
+    } else if (a.kind == Action::Kind::SetBackend) {
+        if (a.backend == sim->solver().info().name) return;
+        Status s = sim->set_backend(a.backend, config.scene.solve.options);
+        if (!s.ok()) {
+            stats.error = "backend " + a.backend + ": " + s.error;
+        } else {
+            stats.backend_note = "chosen in the Solver panel";
+            stats.error.clear();
+        }
+        refresh_backend();
+        renderer.set_cloth(sim->model(), sim->plan());  // the interop buffer re-registers
+    } else if (a.kind == Action::Kind::SetParams) {
+        Status s = set_params(a.params);
+        if (!s.ok()) stats.error = s.error;
+    }
+}
+
+void ViewerApp::Impl::apply_rebuild(const Action& a) {
+    const GridSpec before = ui.scene.grid;
+    Status s = rebuild(a.scene);
+    if (!s.ok()) stats.error = s.error;
+    const GridSpec& g = ui.scene.grid;  // a new grid (a preset's): the grid fields show it
+    if (s.ok() && (g.nx != before.nx || g.ny != before.ny || g.spacing != before.spacing)) ui.next_grid = g;
 }
 
 Status ViewerApp::Impl::set_params(const SimParams& params) {

@@ -94,8 +94,17 @@ struct ViewerApp::Impl {
     void apply_pointer(const InputState& in);
     /// Applies queued actions in order (solver idle).
     void apply_actions();
-    /// Applies one action.
+    /// Applies one action (by kind, one of the apply_ functions below).
     void apply(const Action& a);
+    /// Pause, step, reset, framing, the timeline's seek and play, quit.
+    void apply_control(const Action& a);
+    /// Mode, hybrid threshold, backend, parameters.
+    void apply_solver(const Action& a);
+    /// Add collider (under the cloth's centre), move collider (carried while running, placed
+    /// while paused): viewer_colliders.cpp.
+    void apply_collider(const Action& a);
+    /// A new cloth from the Scene panel; the grid fields follow a preset's grid.
+    void apply_rebuild(const Action& a);
     /// New parameters for the running cloth; mesh colliders without their mesh (new, rescaled) are
     /// read first. On failure nothing changes.
     Status set_params(const SimParams& params);

@@ -111,7 +111,8 @@ Status Simulation::step(int frames) {
         }
         if (grabbed_ >= 0 && held_pinned_) solver_->set_particle(grabbed_, grab_target_, 0.0f);
         const double time = static_cast<double>(frame_) * params_.frame_dt;
-        if (params_.air.on || any_motion(params_.colliders)) {  // the gusts and colliders move on
+        const bool carrying = begin_carry(time);  // colliders moved by hand (simulation_carry.cpp)
+        if (params_.air.on || carrying || any_motion(params_.colliders)) {  // the gusts and colliders move on
             if (params_.air.on) inputs_.wind = wind_at(params_.air, time);
             inputs_.time = time;
             solver_->set_inputs(inputs_);
@@ -125,6 +126,7 @@ Status Simulation::step(int frames) {
                                    solver_->info().name + "); the state of frame " + std::to_string(frame_) +
                                    " is kept");
         }
+        if (carrying) end_carry();
         ++frame_;
         if (params_.tear_strain > 0.0f) find_tear();  // at the frame boundary, on the host
     }
@@ -141,6 +143,8 @@ void Simulation::reset() {
     torn_particles_ = 0;
     pending_tear_.reset();
     solver_->load(model_, plan_, params_);  // clears the solver's inputs
+    carries_.clear();  // a collider moved by hand stays where it has got to
+    solver_carrying_ = false;
     inv_mass_ = model_.inv_mass;
     grabbed_ = -1;
     inputs_ = FrameInputs{};
@@ -161,6 +165,7 @@ Status Simulation::restore(const ParticleState& state, long long frame) {
     grabbed_ = -1;
     inputs_.attached = -1;
     pending_tear_.reset();  // found in the frames left
+    carries_.clear();       // (the next frame gives the solver params_ again)
     solver_->set_inputs(inputs_);
     solver_->set_state(state);
     inv_mass_ = state.inv_mass;
@@ -205,6 +210,7 @@ Status Simulation::set_backend(const std::string& backend, const SolverOptions& 
         return Status::failure(std::string("the ") + backend + " backend could not take the cloth: " + e.what());
     }
     solver_ = std::move(s);
+    solver_carrying_ = false;  // it has params_ (a carry goes on next frame)
     return Status::success();
 }
 
@@ -214,6 +220,8 @@ Status Simulation::set_params(const SimParams& params) {
     if (!err.empty()) return Status::failure(err);
     params_ = params;
     solver_->set_params(params_);
+    carries_.clear();  // the list may be another: a collider moved by hand stops where it is
+    solver_carrying_ = false;
     return Status::success();
 }
 

@@ -1,6 +1,7 @@
-// A paused, lockstep viewer on the off-screen platform (OSMesa) for the strain view's and the
-// wind controls' tests: open a scene, draw frames, click the panels' widgets by the names they
-// record (Panels::widget_rects), press keys.
+// The UI tests' one fixture: a paused, lockstep viewer on the off-screen platform (OSMesa):
+// open a scene, draw frames, click the panels' widgets by the names they record
+// (Panels::widget_rects), press keys. ui_tests.cpp's UiTest, the strain view's, the wind
+// controls' and the collider carry's tests build on it.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -40,8 +41,9 @@ constexpr int kOffscreenWidth = 1280, kOffscreenHeight = 720;
 /// The fixture.
 class OffscreenViewer : public ::testing::Test {
 protected:
-    /// A paused, lockstep, reproducible viewer on `scene` after `frames` frames.
-    void open(const SceneDesc& scene, int frames, bool show_ui) {
+    /// A paused, lockstep viewer on `scene` after `frames` frames, reproducible (no machine
+    /// names or wall clock in the picture) unless asked.
+    void open(const SceneDesc& scene, int frames, bool show_ui = true, bool reproducible = true) {
         app_.reset();
         platform_.reset();
         auto p = OsmesaPlatform::create(kOffscreenWidth, kOffscreenHeight);
@@ -54,16 +56,27 @@ protected:
         ASSERT_TRUE(sim.value()->step(frames).ok());
         ViewerConfig cfg;
         cfg.lockstep = true;
-        cfg.reproducible = true;
+        cfg.reproducible = reproducible;
         cfg.scene = scene;
         cfg.show_ui = show_ui;
         app_ = std::make_unique<ViewerApp>(*platform_, sim.take(), cfg);
         Status s = app_->init();
         ASSERT_TRUE(s.ok()) << s.error;
         app_->ui().paused = true;
-        platform_->set_mouse(-100.0f, -100.0f, false);
+        park_mouse();
         for (int i = 0; i < 3; ++i) frame();  // windows appear, then settle their size
     }
+
+    void TearDown() override {
+        app_.reset();
+        platform_.reset();
+    }
+
+    /// The viewer's simulation.
+    Simulation& sim() { return app_->simulation(); }
+
+    /// Off every panel and off the cloth: hovers nothing, clicks nothing.
+    void park_mouse() { platform_->set_mouse(-100.0f, -100.0f, false); }
 
     /// One frame, read back into last_.
     void frame() {
@@ -113,8 +126,8 @@ protected:
         frame();
         platform_->set_mouse(x, y, false);
         frame();  // the release: the panel returns its action, the app applies it
-        platform_->set_mouse(-100.0f, -100.0f, false);
-        frame();
+        park_mouse();
+        frame();  // the panels now show the new state
     }
 
     /// A key press, one frame.

@@ -24,6 +24,7 @@
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "image_compare.h"
+#include "offscreen_viewer.h"
 #include "platform/osmesa_platform.h"
 #include "render/camera.h"
 #include "drape/export.h"
@@ -35,10 +36,10 @@
 namespace drape {
 namespace {
 
-constexpr int kWidth = 1280, kHeight = 720;  // the window's default size
+constexpr int kWidth = kOffscreenWidth, kHeight = kOffscreenHeight;  // the window's default size
 constexpr int kStartFrame = 30;               // cloth mid-fall: modes differ visibly from here
 
-class UiTest : public ::testing::Test {
+class UiTest : public OffscreenViewer {
 protected:
     // The shot goldens' scene: a 4 m cloth of 40x40 cells over the 1 m sphere, Jacobi, serial.
     static SceneDesc default_scene() {
@@ -52,55 +53,9 @@ protected:
 
     void SetUp() override { open(default_scene(), kStartFrame); }
 
-    // A new viewer (paused, lockstep, reproducible unless asked) on `scene` simulated for `frames` frames.
-    void open(const SceneDesc& scene, int frames, bool show_ui = true, bool reproducible = true) {
-        app_.reset();
-        platform_.reset();
-        auto p = OsmesaPlatform::create(kWidth, kHeight);
-        ASSERT_TRUE(p.ok()) << p.error();
-        platform_ = p.take();
-        auto cloth = build_cloth(scene);
-        ASSERT_TRUE(cloth.ok()) << cloth.error();
-        auto sim = create_simulation(scene, cloth.take());
-        ASSERT_TRUE(sim.ok()) << sim.error();
-        ASSERT_TRUE(sim.value()->step(frames).ok());
-        ViewerConfig cfg;
-        cfg.lockstep = true;
-        cfg.reproducible = reproducible;
-        cfg.scene = scene;
-        cfg.show_ui = show_ui;
-        app_ = std::make_unique<ViewerApp>(*platform_, sim.take(), cfg);
-        Status s = app_->init();
-        ASSERT_TRUE(s.ok()) << s.error;
-        app_->ui().paused = true;
-        park_mouse();
-        for (int i = 0; i < 3; ++i) frame();  // windows appear, then settle their size
-    }
-
-    void TearDown() override {
-        app_.reset();
-        platform_.reset();
-    }
-
-    Simulation& sim() { return app_->simulation(); }
-
-    // One frame, read back into last_ (what expect_golden compares).
-    void frame() {
-        ASSERT_TRUE(app_->frame(&last_));
-        ASSERT_EQ(app_->error(), "");
-    }
-    // Off every panel and off the cloth: hovers nothing, clicks nothing.
-    void park_mouse() { platform_->set_mouse(-100.0f, -100.0f, false); }
-
     // Screen rect of a panel widget by the stable name the panels record it under.
     ImRect panel_widget(const std::string& name) {
-        const auto& rects = app_->panels().widget_rects();
-        auto it = rects.find(name);
-        if (it == rects.end()) {
-            ADD_FAILURE() << "the panels recorded no widget '" << name << "'";
-            return ImRect();
-        }
-        const auto& r = it->second;  // x, y, w, h
+        const auto r = widget(name);  // x, y, w, h
         return ImRect(r[0], r[1], r[0] + r[2], r[1] + r[3]);
     }
 
@@ -119,20 +74,12 @@ protected:
         return ImGui::WindowRectRelToAbs(popup, popup->NavRectRel[ImGuiNavLayer_Main]);
     }
 
-    // A press and release over the rect's centre, one frame each, as a user's click.
+    // A click over the rect's centre (OffscreenViewer::click_at).
+    using OffscreenViewer::click_at;
     void click_at(const ImRect& r) {
         if (r.GetWidth() <= 0.0f) return;
-        const ImVec2 c = r.GetCenter();
-        platform_->set_mouse(c.x, c.y, false);  // hover first, as a real pointer arrives
-        frame();
-        platform_->set_mouse(c.x, c.y, true);
-        frame();
-        platform_->set_mouse(c.x, c.y, false);
-        frame();  // the release: the panel returns its action, the app applies it
-        park_mouse();
-        frame();  // the panels now show the new state
+        click_at(r.GetCenter().x, r.GetCenter().y);
     }
-    void click(const std::string& name) { click_at(panel_widget(name)); }
 
     // Opens the combo recorded as `combo` and clicks its item `item`.
     void choose(const std::string& combo, const char* item) {
@@ -174,12 +121,6 @@ protected:
 
     // Window pixel (origin top-left) where particle `i` is drawn, through the view's camera.
     ImVec2 screen_of(int i) { return project(sim().positions()[i]); }
-
-    // A key press, one frame.
-    void press(char key) {
-        platform_->press_key(key);
-        frame();
-    }
 
     // A press and release at window pixel p with Ctrl held, as a user's Ctrl+click.
     void ctrl_click_at(ImVec2 p) {
@@ -249,9 +190,6 @@ protected:
         return ImVec2((clip[0] / clip[3] + 1.0f) * 0.5f * kWidth, (1.0f - clip[1] / clip[3]) * 0.5f * kHeight);
     }
 
-    std::unique_ptr<OsmesaPlatform> platform_;
-    std::unique_ptr<ViewerApp> app_;
-    Image last_;
 };
 
 TEST_F(UiTest, ModeButtonsSwitchTheSolveMode) {

@@ -97,6 +97,18 @@ public:
     /// Where the held particle is pulled to (bounded as drag_to() says); meaningless when none is held.
     Vec3 drag_target() const { return grab_target_; }
 
+    /// Moves collider `index` by hand toward placing its centre (a capsule's: mid a-b) at
+    /// `center`: each frame it goes at most kMaxColliderDragSpeed * frame_dt along the straight
+    /// line there, the frame's start and end poses handed to the solver as a motion, so the
+    /// contacts see its velocity and friction carries what rests on it. params() shows where it
+    /// has got to. A later call changes where it goes; set_params(), reset() and restore() stop
+    /// it where it is. False (nothing changes) for an index out of range, a centre not finite
+    /// or beyond the scene's bounds, and a collider that moves by itself or holds particles
+    /// (their place in its frame is chosen where it starts: set_params() places those).
+    bool move_collider(int index, Vec3 center);
+    /// Where collider `index` is being moved to by move_collider (where it is when it is not).
+    Vec3 collider_goal(int index) const;
+
     /// The model (initial state and topology).
     const ClothModel& model() const { return model_; }
     /// The coloring of all constraints.
@@ -144,6 +156,11 @@ private:
     void rebuild_topology();
     /// The plan of model_ anew from coloring_ (a coloring carried across a tear).
     void replan_topology();
+    /// Before the frame that starts at t0: the solver's colliders with this frame's hand moves
+    /// (simulation_carry.cpp); false when none moves.
+    bool begin_carry(double t0);
+    /// After that frame went well: the moved colliders are where it took them.
+    void end_carry();
     void hold(int particle, Vec3 target);
     void apply_hold();
 
@@ -167,6 +184,14 @@ private:
     std::unique_ptr<ClothModel> untorn_;  // the model before the first tear (what reset() goes back to)
     std::unique_ptr<TearResult> pending_tear_;
     int topology_version_ = 0;
+    struct ColliderCarry {  // a collider moved by hand (move_collider)
+        int index = 0;      // into params_.colliders
+        Vec3 goal;          // where its centre is asked to go
+        Vec3 next;          // where the frame being stepped takes it
+        bool arrives = false;  // ... which is the goal
+    };
+    std::vector<ColliderCarry> carries_;
+    bool solver_carrying_ = false;  // the solver's colliders are a carry's, not params_'s
     long long torn_particles_ = 0;
 };
 

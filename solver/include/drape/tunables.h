@@ -232,6 +232,14 @@ constexpr float kSelfMargin = 0.5f;
 /// under a cloth lifts it in half a second. Contacts made within a substep are resolved
 /// fully, as before.
 constexpr float kMaxDepenetrationSpeed = 0.2f;
+/// Fastest a collider moved by hand goes (m/s; Simulation::move_collider, the viewer's collider
+/// drag): the collider follows the pointer at most this fast and catches up once it stops.
+/// What rests on it is carried by friction at the collider's speed, so this bounds what a
+/// jerked mouse can give the cloth: after a stop the cloth slides on or rises at most
+/// v^2 / 2g = 5 cm at 1 m/s, where an unbounded flick of 100 pixels in one frame (1 m at the
+/// field's 1 cm a pixel) would move the collider at 60 m/s. 1 m/s is a brisk hand (a tray
+/// carried across a room) and moves a collider across a 1 m cloth in a second.
+constexpr float kMaxColliderDragSpeed = 1.0f;
 
 /// Colliders: a contact whose outward normal turned by more than 60 degrees (cosine below
 /// this) since the substep's start came in through another face than the nearest one now, and

@@ -1,0 +1,113 @@
+// A collider moved by its position field in the Contacts tab while the viewer runs carries the
+// cloth resting on it by friction (Simulation::move_collider): the box follows the field at
+// most kMaxColliderDragSpeed, however hard the mouse is jerked, the cloth's centre of mass
+// goes where the box goes, and no particle rises above where the cloth rested (the energy
+// rule: the drag gives the cloth the box's motion, nothing more).
+#include <algorithm>
+
+#include "drape/tunables.h"
+#include "offscreen_viewer.h"
+
+namespace drape {
+namespace {
+
+class ColliderCarry : public OffscreenViewer {
+protected:
+    // A 0.5 m cloth dropped 5 cm onto a 0.6 m box (assets/scenes/box_carry.json, the box still).
+    static SceneDesc box_scene() {
+        SceneDesc d;
+        d.grid.nx = d.grid.ny = 25;
+        d.grid.spacing = 0.02f;
+        d.grid.height = 0.65f;
+        d.params.sphere = false;
+        d.params.friction = 0.4f;
+        d.params.thickness = 0.005f;
+        d.params.colliders.push_back(box_collider(Vec3{0.0f, 0.5f, 0.0f}, Vec3{0.3f, 0.1f, 0.3f}));
+        d.solve.mode = SolveMode::Coloring;
+        d.solve.backend = "serial";
+        return d;
+    }
+
+    Vec3 centre_of_mass() {
+        const std::vector<Vec3> x = sim().positions();
+        Vec3 c{};
+        for (const Vec3& p : x) c = c + p;
+        return c * (1.0f / static_cast<float>(x.size()));
+    }
+
+    float highest() {
+        float y = -1e30f;
+        for (const Vec3& p : sim().positions()) y = std::max(y, p.y);
+        return y;
+    }
+
+    float box_x() { return sim().params().colliders[0].center.x; }
+
+    // One rendered frame (running in lockstep: one simulated frame), checking as it goes that
+    // the box moved no faster than the bound and the cloth rose nowhere.
+    void watched_frame(float rest_top) {
+        const float before = box_x();
+        frame();
+        const float step = box_x() - before;
+        EXPECT_LE(std::fabs(step), kMaxColliderDragSpeed * sim().params().frame_dt * 1.001f)
+            << "frame " << sim().frame() << ": the box jumped " << step << " m";
+        EXPECT_LE(highest(), rest_top + 1e-3f) << "frame " << sim().frame() << ": the cloth rose";
+    }
+};
+
+TEST_F(ColliderCarry, DraggingABoxSidewaysCarriesTheClothRestingOnIt) {
+    open(box_scene(), 120, true);  // settled on the box
+    const Vec3 com0 = centre_of_mass();
+    const float top = highest();
+    ASSERT_GT(com0.y, 0.6f) << "the cloth should rest on the box's top";
+    ASSERT_NEAR(com0.x, 0.0f, 1e-3f);
+    const float x0 = box_x();
+    click("Pause");  // running: one frame a rendered frame
+    ASSERT_FALSE(app_->ui().paused);
+
+    // A jerk of the x field: 30 px (0.3 m at 1 cm a pixel) in one frame, then let go.
+    const auto r = widget("collider 1");
+    const float px = r[0] + r[2] / 6.0f, py = r[1] + 0.5f * r[3];
+    platform_->set_mouse(px, py, false);
+    watched_frame(top);
+    platform_->set_mouse(px, py, true);
+    watched_frame(top);
+    platform_->set_mouse(px + 30.0f, py, true);
+    watched_frame(top);
+    platform_->set_mouse(px + 30.0f, py, false);
+    watched_frame(top);
+    park_mouse();
+    const float goal = sim().collider_goal(0).x;
+    ASSERT_NEAR(goal, x0 + 0.3f, 0.03f) << "the field asks for the box 0.3 m along +x";
+    EXPECT_LT(box_x(), x0 + 0.1f) << "the box follows the jerk at a bounded speed, not at once";
+
+    // 0.3 m at 1 m/s is 18 frames; then a second to settle.
+    for (int i = 0; i < 80; ++i) watched_frame(top);
+    EXPECT_EQ(box_x(), sim().collider_goal(0).x) << "the box arrives where the field asked";
+    const float moved = box_x() - x0;
+    const Vec3 com = centre_of_mass();
+    EXPECT_NEAR(com.x - com0.x, moved, 0.1f * moved) << "the cloth's centre follows the box within 10 %";
+    EXPECT_NEAR(com.z, com0.z, 0.01f);
+    EXPECT_GT(com.y, 0.6f) << "the cloth is still on the box";
+}
+
+// Paused, the field places the box at once: no frame runs, so nothing is carried.
+TEST_F(ColliderCarry, PausedTheFieldPlacesTheBoxAtOnce) {
+    open(box_scene(), 0, true);
+    const float x0 = box_x();
+    const auto r = widget("collider 1");
+    const float px = r[0] + r[2] / 6.0f, py = r[1] + 0.5f * r[3];
+    platform_->set_mouse(px, py, false);
+    frame();
+    platform_->set_mouse(px, py, true);
+    frame();
+    platform_->set_mouse(px + 20.0f, py, true);
+    frame();
+    platform_->set_mouse(px + 20.0f, py, false);
+    frame();
+    EXPECT_NEAR(box_x(), x0 + 0.2f, 0.03f);
+    EXPECT_EQ(sim().frame(), 0);
+}
+
+}  // namespace
+}  // namespace drape
