@@ -121,6 +121,7 @@ bool GlfwPlatform::poll() {
                glfwGetKey(m.window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
     in.ctrl = glfwGetKey(m.window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
               glfwGetKey(m.window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+    in.alt = glfwGetKey(m.window, GLFW_KEY_LEFT_ALT) == GLFW_PRESS || glfwGetKey(m.window, GLFW_KEY_RIGHT_ALT) == GLFW_PRESS;
     in.wheel = m.wheel_accum;
     in.keys_pressed = m.keys;
     glfwGetWindowSize(m.window, &in.window_w, &in.window_h);

@@ -18,6 +18,7 @@ void feed_imgui_input(const InputState& in, float dt) {
     io.MouseWheel = in.wheel;
     io.KeyShift = in.shift;
     io.KeyCtrl = in.ctrl;
+    io.KeyAlt = in.alt;
 }
 
 }  // namespace drape

@@ -55,9 +55,10 @@ public:
     /// Queues a key press (InputState::keys_pressed) for the next poll only.
     void press_key(char key) { pending_.keys_pressed.push_back(key); }
     /// Sets the modifiers held from the next poll on.
-    void set_modifiers(bool shift, bool ctrl) {
+    void set_modifiers(bool shift, bool ctrl, bool alt = false) {
         pending_.shift = shift;
         pending_.ctrl = ctrl;
+        pending_.alt = alt;
     }
     /// GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6".
     const std::string& description() const { return description_; }

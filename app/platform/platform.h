@@ -32,6 +32,7 @@ struct InputState {
     float wheel = 0.0f;                         ///< wheel steps since the last poll (+ = away from user)
     bool shift = false;                         ///< a shift key is held
     bool ctrl = false;                          ///< a control key is held
+    bool alt = false;                           ///< an Alt key is held
     /// Shortcut keys pressed since the last poll, as lower-case ASCII ('p', 'r', ' ', ...),
     /// '?' (typed, on any keyboard layout), kKeyEscape, kKeyTab, kKeyEnter and kKeyF1.
     std::vector<char> keys_pressed;

@@ -34,6 +34,7 @@ struct Action {
         AddCollider,   ///< append `collider`, moved from the origin to under the cloth's centre
                        ///< (a mesh is read from its mesh_file)
         MoveCollider,  ///< collider `index` to centre `point`: carried there while running, placed while paused
+        AttachTouching,  ///< the particles touching collider `index` attached to it where they are
         OpenScene,     ///< a new simulation from the scene file `path` (its params, mode, backend)
         SaveScene,     ///< the running scene to the scene file `path`
         ExportObj,     ///< the timeline's frames to `path`/cloth_NNNN.obj

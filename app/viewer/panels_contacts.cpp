@@ -96,6 +96,19 @@ void collider_editor(const Simulation& sim, const UiState& ui, std::vector<Actio
         changed |= ImGui::DragFloat3("##turn", &c.rotation_deg.x, 0.5f, -360.0f, 360.0f, "%.0f");
         note_rect(r, "collider turn");
     }
+    // Held particles: Alt+click adds one; the button, every particle touching it now.
+    const size_t held = c.attach.region == ColliderAttach::Region::Listed ? c.attach.particles.size() : 0;
+    if (ImGui::SmallButton("attach touching")) {
+        Action a;
+        a.kind = Action::Kind::AttachTouching;
+        a.index = k;
+        out.push_back(a);
+    }
+    note_rect(r, "attach touching");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("hold the particles touching it where they are (Alt+click holds one)");
+    ImGui::SameLine();
+    ImGui::Text("holds %d", static_cast<int>(held));
     ImGui::PopID();
     if (changed) emit_params(out, p);
 }

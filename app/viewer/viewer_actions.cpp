@@ -42,6 +42,10 @@ void ViewerApp::Impl::apply_pointer(const InputState& in) {
         ui.view.marked = -1;
         refresh_pins();
     }
+    if (pointer.attach) {
+        pointer.attach = false;
+        attach_picked(pointer.attach_ray);
+    }
     if (pointer.toggle_pin) {
         pointer.toggle_pin = false;
         const PickHit hit = pick(sim->model().triangles, sim->positions(), pointer.pin_ray);
@@ -68,6 +72,7 @@ void ViewerApp::Impl::apply(const Action& a) {
             break;
         case Action::Kind::AddCollider:
         case Action::Kind::MoveCollider:
+        case Action::Kind::AttachTouching:
             apply_collider(a);  // viewer_colliders.cpp
             break;
         case Action::Kind::Rebuild:

@@ -199,7 +199,10 @@ void ViewerApp::Impl::handle_pointer(const InputState& in, bool imgui_mouse) {
     const bool moved = dx != 0.0f || dy != 0.0f;
     auto ray = [&] { return cam.ray(in.mouse_x, in.mouse_y, in.window_w, in.window_h); };
     if (left && !was_left) {
-        if (!imgui_mouse && in.ctrl) {  // a pin toggle, unless it moves: then a drag
+        if (!imgui_mouse && in.alt) {  // the particle to the chosen collider (viewer_colliders.cpp)
+            pointer.attach = true;
+            pointer.attach_ray = ray();
+        } else if (!imgui_mouse && in.ctrl) {  // a pin toggle, unless it moves: then a drag
             ctrl_press = true;
             ctrl_press_ray = ray();
         } else if (!imgui_mouse) {

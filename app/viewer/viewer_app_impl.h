@@ -25,6 +25,8 @@ struct PendingPointer {
     bool pin_on_release = false;  ///< ... leaving the particle pinned where it is
     bool toggle_pin = false;   ///< pin or unpin the particle under pin_ray (a Ctrl+click)
     Ray pin_ray;               ///< ray of that click
+    bool attach = false;       ///< attach the particle under attach_ray to the chosen collider (an Alt+click)
+    Ray attach_ray;            ///< ray of that click
 };
 
 /// Everything ViewerApp owns and tracks between frames.
@@ -103,6 +105,12 @@ struct ViewerApp::Impl {
     /// Add collider (under the cloth's centre), move collider (carried while running, placed
     /// while paused): viewer_colliders.cpp.
     void apply_collider(const Action& a);
+    /// Attaches the particle under the ray to the chosen collider (Alt+click), where it is.
+    void attach_picked(const Ray& ray);
+    /// Attaches every particle touching collider `index` now to it, where it is.
+    void attach_touching(int index);
+    /// The collider the Contacts tab shows: the one chosen, else the newest (-1: none).
+    int chosen_collider() const;
     /// A new cloth from the Scene panel; the grid fields follow a preset's grid.
     void apply_rebuild(const Action& a);
     /// New parameters for the running cloth; mesh colliders without their mesh (new, rescaled) are

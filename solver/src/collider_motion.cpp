@@ -176,6 +176,14 @@ std::string validate_motion(const Collider& c) {
     } else if (a.region == ColliderAttach::Region::Within) {
         if (!std::isfinite(a.within) || a.within < 0.0f || a.within > kMaxSceneExtent)
             return "the attach distance must be finite and >= 0 (m)";
+    } else if (a.region == ColliderAttach::Region::Listed) {
+        for (size_t k = 0; k < a.particles.size(); ++k)
+            if (a.particles[k] < 0 || (k > 0 && a.particles[k] <= a.particles[k - 1]))
+                return "the attached particles must be indices >= 0, ascending, each once";
+        if (!a.local.empty() && a.local.size() != a.particles.size())
+            return "internal: an attach list's held places must be one per particle";
+        for (Vec3 l : a.local)
+            if (!in_scene3(l)) return "the attached particles' places must be finite and within the scene";
     }
     return "";
 }
@@ -212,16 +220,28 @@ Collider collider_at(const Collider& c, double t) {
 std::vector<ColliderAttachment> collider_attachments(const std::vector<Collider>& colliders,
                                                      const std::vector<Vec3>& start) {
     std::vector<ColliderAttachment> out;
+    std::vector<size_t> listed(colliders.size(), 0);  // each list's next entry (lists ascend, as i)
     for (size_t i = 0; i < start.size(); ++i) {
         const Vec3 x = start[i];
         for (size_t k = 0; k < colliders.size(); ++k) {
             const Collider& c = colliders[k];
             const ColliderAttach& a = c.attach;
+            if (a.region == ColliderAttach::Region::Listed) {
+                size_t& e = listed[k];
+                while (e < a.particles.size() && a.particles[e] < static_cast<int>(i)) ++e;
+                if (e == a.particles.size() || a.particles[e] != static_cast<int>(i)) continue;
+                if (!a.local.empty()) {  // where it was picked
+                    out.push_back({static_cast<int>(i), static_cast<int>(k), a.local[e]});
+                    break;
+                }
+            }
             const bool held =
-                a.region == ColliderAttach::Region::Box
-                    ? x.x >= a.min.x && x.y >= a.min.y && x.z >= a.min.z && x.x <= a.max.x && x.y <= a.max.y &&
-                          x.z <= a.max.z
-                    : a.region == ColliderAttach::Region::Within && collider_distance(collider_at(c, 0.0), x) <= a.within;
+                a.region == ColliderAttach::Region::Listed ||
+                (a.region == ColliderAttach::Region::Box
+                     ? x.x >= a.min.x && x.y >= a.min.y && x.z >= a.min.z && x.x <= a.max.x && x.y <= a.max.y &&
+                           x.z <= a.max.z
+                     : a.region == ColliderAttach::Region::Within &&
+                           collider_distance(collider_at(c, 0.0), x) <= a.within);
             if (!held) continue;
             // Its place in the frame of the item at time 0 (the point `center` and the axes).
             const ColliderItem it = posed_item(c, collider_pose(c, 0.0));

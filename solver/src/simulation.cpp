@@ -42,6 +42,9 @@ bool finite_ray(const Ray& r) {
 
 }  // namespace
 
+/// "" or why a collider's attach list names a particle the cloth does not have (simulation_carry.cpp).
+std::string attach_range_error(const std::vector<Collider>& colliders, int particles);
+
 std::string out_of_memory_message(long long particles, long long constraints) {
     const double gb = static_cast<double>(constraints * kBytesPerConstraint) / 1e9;
     char size[32];
@@ -57,6 +60,7 @@ SimResult Simulation::create(ClothModel model, const SimParams& params, const st
                              int tile_size) {
     std::string err = validate_model(model);
     if (err.empty()) err = validate_params(params);
+    if (err.empty()) err = attach_range_error(params.colliders, model.num_particles());
     if (err.empty() && params.collision_radius > 0.0f) err = validate_collision_radius(model, params.collision_radius);
     if (!err.empty()) return SimResult::failure(err);
     if (hybrid_fraction < 0.0f) hybrid_fraction = kDefaultHybridFraction;
@@ -142,10 +146,15 @@ void Simulation::reset() {
     }
     torn_particles_ = 0;
     pending_tear_.reset();
+    for (Collider& c : params_.colliders)  // particles attached by hand: held where they start
+        if (c.attach.region == ColliderAttach::Region::Listed) c.attach.local.clear();
     solver_->load(model_, plan_, params_);  // clears the solver's inputs
     carries_.clear();  // a collider moved by hand stays where it has got to
     solver_carrying_ = false;
     inv_mass_ = model_.inv_mass;
+    for (const Collider& c : params_.colliders)
+        if (c.attach.region == ColliderAttach::Region::Listed)
+            for (int p : c.attach.particles) inv_mass_[static_cast<size_t>(p)] = 0.0f;
     grabbed_ = -1;
     inputs_ = FrameInputs{};
     frame_ = 0;
@@ -216,6 +225,7 @@ Status Simulation::set_backend(const std::string& backend, const SolverOptions& 
 
 Status Simulation::set_params(const SimParams& params) {
     std::string err = validate_params(params);
+    if (err.empty()) err = attach_range_error(params.colliders, model_.num_particles());
     if (err.empty() && params.collision_radius > 0.0f) err = validate_collision_radius(model_, params.collision_radius);
     if (!err.empty()) return Status::failure(err);
     params_ = params;

@@ -1,10 +1,15 @@
-// Simulation's side of a collider moved by hand (move_collider): each frame the collider goes at
-// most kMaxColliderDragSpeed toward where it is asked to be, and the solver gets that frame's
-// start and end poses as a two-key motion (collider_motion.h), so its substeps move it on
-// smoothly, the contacts see its velocity and friction carries the cloth resting on it
+// Simulation's side of colliders handled by hand. A collider moved (move_collider): each frame
+// it goes at most kMaxColliderDragSpeed toward where it is asked to be, and the solver gets that
+// frame's start and end poses as a two-key motion (collider_motion.h), so its substeps move it
+// on smoothly, the contacts see its velocity and friction carries the cloth resting on it
 // (collide_particle). No backend knows about it: a keyframed collider is what they all run.
+// Particles attached (attach_particles): a Listed attach region with their places in the
+// collider's frame where they were picked.
+#include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "common/collider_frames.h"
 #include "drape/collider_motion.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
@@ -52,12 +57,60 @@ void shift(Collider& c, Vec3 d) {
     }
 }
 
+// A collider whose held particles keep their places in its frame wherever it is placed: none,
+// or a list of places picked (a region's places are chosen where it starts).
+bool holds_by_places(const ColliderAttach& a) {
+    return a.region == ColliderAttach::Region::None ||
+           (a.region == ColliderAttach::Region::Listed && a.local.size() == a.particles.size());
+}
+
 }  // namespace
+
+std::string attach_range_error(const std::vector<Collider>& colliders, int particles) {
+    for (size_t k = 0; k < colliders.size(); ++k) {
+        const ColliderAttach& a = colliders[k].attach;
+        if (a.region == ColliderAttach::Region::Listed && !a.particles.empty() && a.particles.back() >= particles)
+            return "collider " + std::to_string(k + 1) + ": attach: particle " + std::to_string(a.particles.back()) +
+                   " is beyond the cloth's " + std::to_string(particles) + " particles";
+    }
+    return "";
+}
+
+Status Simulation::attach_particles(int index, const std::vector<int>& particles) {
+    if (index < 0 || index >= static_cast<int>(params_.colliders.size()))
+        return Status::failure("no collider " + std::to_string(index + 1) + " to attach particles to");
+    SimParams next = params_;
+    Collider& c = next.colliders[static_cast<size_t>(index)];
+    ColliderAttach& a = c.attach;
+    if (a.region != ColliderAttach::Region::None && a.region != ColliderAttach::Region::Listed)
+        return Status::failure("collider " + std::to_string(index + 1) + " holds the particles of its region");
+    for (int p : particles)
+        if (p < 0 || p >= model_.num_particles())
+            return Status::failure("particle " + std::to_string(p) + " is not one of the cloth's");
+    if (a.region == ColliderAttach::Region::Listed && a.local.empty()) {  // a file's list: where they start
+        for (const ColliderAttachment& h : collider_attachments({c}, model_.start_positions()))
+            a.local.push_back(h.local);
+    }
+    a.region = ColliderAttach::Region::Listed;
+    // Their places in the collider's frame where it is now (a carry: where this frame begins).
+    const ColliderItem it = posed_item(c, collider_pose(c, time()));
+    const std::vector<Vec3> x = positions();
+    for (int p : particles) {
+        const auto at = std::lower_bound(a.particles.begin(), a.particles.end(), p);
+        if (at != a.particles.end() && *at == p) continue;  // held already
+        const Vec3 d = x[static_cast<size_t>(p)] - it.center;
+        a.local.insert(a.local.begin() + (at - a.particles.begin()), Vec3{dot(d, it.u), dot(d, it.v), dot(d, it.w)});
+        a.particles.insert(at, p);
+    }
+    Status s = set_params(next);
+    if (s.ok()) set_pinned(particles, true);  // no mass of their own while held
+    return s;
+}
 
 bool Simulation::move_collider(int index, Vec3 center) {
     if (index < 0 || index >= static_cast<int>(params_.colliders.size()) || !in_scene(center)) return false;
     const Collider& c = params_.colliders[static_cast<size_t>(index)];
-    if (c.motion.kind != MotionKind::None || c.attach.region != ColliderAttach::Region::None) return false;
+    if (c.motion.kind != MotionKind::None || !holds_by_places(c.attach)) return false;
     for (ColliderCarry& m : carries_)
         if (m.index == index) {
             m.goal = center;

@@ -2,9 +2,13 @@
 // cloth resting on it by friction (Simulation::move_collider): the box follows the field at
 // most kMaxColliderDragSpeed, however hard the mouse is jerked, the cloth's centre of mass
 // goes where the box goes, and no particle rises above where the cloth rested (the energy
-// rule: the drag gives the cloth the box's motion, nothing more).
+// rule: the drag gives the cloth the box's motion, nothing more). Particles attached to a
+// collider in the viewer (its "attach touching" button, Alt+click) go where it goes and are
+// saved with the scene.
 #include <algorithm>
+#include <filesystem>
 
+#include "drape/scene_file.h"
 #include "drape/tunables.h"
 #include "offscreen_viewer.h"
 
@@ -107,6 +111,67 @@ TEST_F(ColliderCarry, PausedTheFieldPlacesTheBoxAtOnce) {
     frame();
     EXPECT_NEAR(box_x(), x0 + 0.2f, 0.03f);
     EXPECT_EQ(sim().frame(), 0);
+}
+
+// An Alt+click holds the particle under the pointer; "attach touching" the rest of the cloth
+// resting on the box, where it lies; the box's y field then lifts it, the held particles exactly
+// where their point of the box has gone; Save scene lists them.
+TEST_F(ColliderCarry, AttachedParticlesGoWithTheBoxAndAreSaved) {
+    open(box_scene(), 120, true);
+    const std::vector<Vec3> rest = sim().positions();
+    const int centre = 12 * 26 + 12;  // the middle particle of the 26x26 grid
+    const ImVec2 c = project(rest[centre]);
+    platform_->set_modifiers(false, false, true);  // Alt+click
+    click_at(c.x, c.y);
+    platform_->set_modifiers(false, false, false);
+    ASSERT_EQ(sim().params().colliders[0].attach.particles, std::vector<int>{centre}) << app_->stats().error;
+    EXPECT_EQ(sim().inv_masses()[centre], 0.0f);
+    click("attach touching");
+    const ColliderAttach& a = sim().params().colliders[0].attach;
+    ASSERT_EQ(a.region, ColliderAttach::Region::Listed) << app_->stats().error;
+    const std::vector<int> held = a.particles;
+    ASSERT_GT(held.size(), rest.size() / 2) << "the cloth lies flat on the box: most of it touches";
+    for (int p : held) EXPECT_EQ(sim().inv_masses()[static_cast<size_t>(p)], 0.0f) << "held: no mass";
+    const Vec3 box0 = sim().params().colliders[0].center;
+
+    // Up 0.2 m while running (the y field, 20 px), then a second to settle.
+    click("Pause");
+    const auto r = widget("collider 1");
+    const float px = r[0] + r[2] / 2.0f, py = r[1] + 0.5f * r[3];
+    platform_->set_mouse(px, py, false);
+    frame();
+    platform_->set_mouse(px, py, true);
+    frame();
+    platform_->set_mouse(px + 20.0f, py, true);
+    frame();
+    platform_->set_mouse(px + 20.0f, py, false);
+    frame();
+    park_mouse();
+    for (int i = 0; i < 60; ++i) frame();
+    click("Pause");
+    const Vec3 lift = sim().params().colliders[0].center - box0;
+    ASSERT_NEAR(lift.y, 0.2f, 0.03f);
+    EXPECT_EQ(lift.x, 0.0f);
+    const std::vector<Vec3> x = sim().positions();
+    for (int p : held) {
+        const Vec3 want = rest[static_cast<size_t>(p)] + lift;
+        ASSERT_NEAR(x[static_cast<size_t>(p)].y, want.y, 1e-4f) << "held particle " << p;
+        ASSERT_NEAR(x[static_cast<size_t>(p)].x, want.x, 1e-4f) << "held particle " << p;
+    }
+
+    const std::string path = (std::filesystem::temp_directory_path() / "drape_attach_scene.json").string();
+    std::filesystem::remove(path);
+    app_->ui().scene_path = path;  // typed into the field
+    click("Files tab");
+    click("Save scene");
+    ASSERT_EQ(app_->ui().file_status, "saved " + path);
+    auto saved = load_scene_file(path);
+    ASSERT_TRUE(saved.ok()) << saved.error();
+    ASSERT_EQ(saved.value().params.colliders.size(), 1u);
+    const ColliderAttach& s = saved.value().params.colliders[0].attach;
+    EXPECT_EQ(s.region, ColliderAttach::Region::Listed);
+    EXPECT_EQ(s.particles, sim().params().colliders[0].attach.particles);
+    std::filesystem::remove(path);
 }
 
 }  // namespace

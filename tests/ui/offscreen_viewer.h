@@ -17,6 +17,7 @@
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "platform/osmesa_platform.h"
+#include "render/camera.h"
 #include "render/renderer.h"
 #include "viewer/viewer_app.h"
 
@@ -105,7 +106,9 @@ protected:
     /// recorded rectangle holds the label right of the frame, unless the label is hidden ("##").
     void click_slider(const std::string& name, float share) {
         const auto r = widget(name);
-        const float label = labelled_slider(name) ? ImGui::CalcTextSize(name.c_str()).x + ImGui::GetStyle().ItemInnerSpacing.x : 0.0f;
+        const float label = labelled_slider(name)
+                                ? ImGui::CalcTextSize(name.c_str()).x + ImGui::GetStyle().ItemInnerSpacing.x
+                                : 0.0f;
         const float w = r[2] - label;
         click_at(r[0] + 3.0f + share * (w - 6.0f), r[1] + 0.5f * r[3]);
     }
@@ -130,6 +133,17 @@ protected:
         frame();  // the panels now show the new state
     }
 
+    /// Window pixel (origin top-left) where world point x is drawn, through the view's camera.
+    ImVec2 project(Vec3 x) {
+        const Camera& cam = app_->ui().view.camera;
+        const Mat4 pv = cam.projection(float(kOffscreenWidth) / float(kOffscreenHeight)) * cam.view();
+        float clip[4];
+        for (int r = 0; r < 4; ++r)
+            clip[r] = pv.m[0 * 4 + r] * x.x + pv.m[1 * 4 + r] * x.y + pv.m[2 * 4 + r] * x.z + pv.m[3 * 4 + r];
+        return ImVec2((clip[0] / clip[3] + 1.0f) * 0.5f * kOffscreenWidth,
+                      (1.0f - clip[1] / clip[3]) * 0.5f * kOffscreenHeight);
+    }
+
     /// A key press, one frame.
     void press(char key) {
         platform_->press_key(key);
@@ -137,8 +151,8 @@ protected:
     }
 
     std::unique_ptr<OsmesaPlatform> platform_;  ///< the off-screen context
-    std::unique_ptr<ViewerApp> app_;             ///< the viewer
-    Image last_;                                 ///< the last frame drawn
+    std::unique_ptr<ViewerApp> app_;            ///< the viewer
+    Image last_;                                ///< the last frame drawn
 };
 
 }  // namespace drape

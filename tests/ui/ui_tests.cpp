@@ -181,15 +181,6 @@ protected:
         }
     }
 
-    ImVec2 project(Vec3 x) {
-        const Camera& cam = app_->ui().view.camera;
-        const Mat4 pv = cam.projection(float(kWidth) / float(kHeight)) * cam.view();
-        float clip[4];
-        for (int r = 0; r < 4; ++r)
-            clip[r] = pv.m[0 * 4 + r] * x.x + pv.m[1 * 4 + r] * x.y + pv.m[2 * 4 + r] * x.z + pv.m[3 * 4 + r];
-        return ImVec2((clip[0] / clip[3] + 1.0f) * 0.5f * kWidth, (1.0f - clip[1] / clip[3]) * 0.5f * kHeight);
-    }
-
 };
 
 TEST_F(UiTest, ModeButtonsSwitchTheSolveMode) {

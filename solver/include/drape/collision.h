@@ -98,11 +98,16 @@ struct ColliderAttach {
         None = 0,    ///< none
         Box = 1,     ///< those inside the world box [min, max]
         Within = 2,  ///< those within `within` of the collider's surface (or inside it)
+        Listed = 3,  ///< the particles of `particles` (picked in the viewer, or listed in a scene file)
     };
     Region region = Region::None;  ///< which of the fields below are read
     Vec3 min;                      ///< Box: lowest corner (m)
     Vec3 max;                      ///< Box: highest corner (m)
     float within = 0.0f;           ///< Within: distance from the surface (m), >= 0
+    std::vector<int> particles;    ///< Listed: particle indices (model order), ascending, each once
+    /// Listed: where each is held in the collider's frame (ColliderAttachment::local), one per
+    /// particle: where they were when picked. Empty: where they start, as the other regions.
+    std::vector<Vec3> local;
 };
 
 /// One collider of a scene. Only the fields of its type are read.

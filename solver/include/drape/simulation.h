@@ -108,6 +108,12 @@ public:
     bool move_collider(int index, Vec3 center);
     /// Where collider `index` is being moved to by move_collider (where it is when it is not).
     Vec3 collider_goal(int index) const;
+    /// Binds `particles` to collider `index`'s frame where they are now (ColliderAttach::Listed,
+    /// added to those it lists): from the next frame they go where their point of the collider
+    /// goes, pinned (inverse mass 0) while held. A collider holding particles by a region of a
+    /// scene file keeps those and holds these too only where it lists. Fails (nothing changes)
+    /// for a collider out of range, one with a Box or Within region, or a particle out of range.
+    Status attach_particles(int index, const std::vector<int>& particles);
 
     /// The model (initial state and topology).
     const ClothModel& model() const { return model_; }

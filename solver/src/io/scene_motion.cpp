@@ -2,7 +2,9 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "drape/printable.h"
 
@@ -67,6 +69,20 @@ Status read_keys(const json& v, const Collider& c, ColliderMotion& m) {
     return Status::success();
 }
 
+// Particle indices: integers >= 0, ascending, each once (their range is the cloth's to check).
+Status particle_list(const json& v, std::vector<int>& out) {
+    const Status bad = Status::failure("particles: must be a list of particle indices (integers >= 0, ascending)");
+    if (!v.is_array()) return bad;
+    out.clear();
+    for (const json& e : v) {
+        if (!e.is_number_integer() || e.get<long long>() < 0 || e.get<long long>() > INT32_MAX) return bad;
+        const int i = static_cast<int>(e.get<long long>());
+        if (!out.empty() && i <= out.back()) return bad;
+        out.push_back(i);
+    }
+    return Status::success();
+}
+
 }  // namespace
 
 Status read_motion(const json& v, Collider& c) {
@@ -104,13 +120,20 @@ Status read_motion(const json& v, Collider& c) {
 Status read_attach(const json& v, Collider& c) {
     auto fail = [](const Status& s) { return Status::failure("attach: " + s.error); };
     if (!v.is_object())
-        return Status::failure("attach: must be an object {\"min\": [x, y, z], \"max\": [x, y, z]} or {\"within\": m}");
-    Status st = known(v, {"min", "max", "within"}, "an attach");
+        return Status::failure(
+            "attach: must be an object {\"min\": [x, y, z], \"max\": [x, y, z]}, {\"within\": m} or "
+            "{\"particles\": [i, ...]}");
+    Status st = known(v, {"min", "max", "within", "particles"}, "an attach");
     if (!st.ok()) return fail(st);
     ColliderAttach a;
     const bool box = v.contains("min") || v.contains("max");
-    if (box == v.contains("within")) return Status::failure("attach: give either \"min\" and \"max\" or \"within\"");
-    if (box) {
+    if (int(box) + int(v.contains("within")) + int(v.contains("particles")) != 1)
+        return Status::failure("attach: give one of \"min\" and \"max\", \"within\" or \"particles\"");
+    if (v.contains("particles")) {
+        st = particle_list(v["particles"], a.particles);
+        if (!st.ok()) return fail(st);
+        a.region = ColliderAttach::Region::Listed;
+    } else if (box) {
         if (!v.contains("min") || !v.contains("max")) return Status::failure("attach: a box needs \"min\" and \"max\"");
         a.region = ColliderAttach::Region::Box;
         st = vec3(v["min"], "min", a.min);
@@ -149,6 +172,8 @@ ordered_json attach_json(const ColliderAttach& a, ordered_json (*vec)(Vec3), ord
     if (a.region == ColliderAttach::Region::Box) {
         o["min"] = vec(a.min);
         o["max"] = vec(a.max);
+    } else if (a.region == ColliderAttach::Region::Listed) {
+        o["particles"] = a.particles;  // held where they start when the file is read
     } else {
         o["within"] = num(a.within);
     }
