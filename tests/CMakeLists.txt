@@ -13,6 +13,7 @@ add_executable(drape_tests
   test_drag_bad_input.cpp
   test_drag.cpp
   test_air.cpp
+  test_collider_carry.cpp
 )
 target_link_libraries(drape_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
 target_compile_definitions(drape_tests PRIVATE DRAPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

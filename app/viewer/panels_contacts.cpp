@@ -237,7 +237,7 @@ void contacts_rows(const Simulation& sim, UiState& ui, float room, std::vector<A
     // collider's size and turn rows), at most kShownColliders.
     const float row = ImGui::GetFrameHeightWithSpacing();
     const float rest = ImGui::GetCursorPosY() + ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().WindowPadding.y;
-    const int editor = sim.params().colliders.empty() ? 0 : 2;
+    const int editor = sim.params().colliders.empty() ? 0 : 3;  // size, turn, attach
     const int fit = static_cast<int>((room - rest) / row) - editor;
     collider_rows(sim, ui, std::clamp(fit, 1, kShownColliders), out, r);
     collider_editor(sim, ui, out, r);
