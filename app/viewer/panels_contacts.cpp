@@ -234,7 +234,7 @@ void contacts_rows(const Simulation& sim, UiState& ui, float room, std::vector<A
     ImGui::Separator();
     add_row(sim, ui, out, r);  // above the list, so it stays in view however long the list is
     // As many collider rows as the room leaves beside the rest (the list's title and the chosen
-    // collider's size and turn rows), at most kShownColliders.
+    // collider's size, turn and attach rows), at most kShownColliders.
     const float row = ImGui::GetFrameHeightWithSpacing();
     const float rest = ImGui::GetCursorPosY() + ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().WindowPadding.y;
     const int editor = sim.params().colliders.empty() ? 0 : 3;  // size, turn, attach
