@@ -18,6 +18,7 @@ constexpr HelpLine kMouse[] = {
     {"wheel", "zoom"},
     {"Ctrl+click", "pin or unpin a particle (r keeps it)"},
     {"Ctrl held as a drag ends", "the particle stays pinned there"},
+    {"Alt+click", "attach a particle to the chosen collider"},
 };
 
 constexpr HelpLine kKeys[] = {
