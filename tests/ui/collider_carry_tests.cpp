@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "drape/collider_motion.h"
 #include "drape/scene_file.h"
 #include "drape/tunables.h"
 #include "offscreen_viewer.h"
@@ -44,6 +45,15 @@ protected:
         for (const Vec3& p : sim().positions()) y = std::max(y, p.y);
         return y;
     }
+
+    // The same cloth hung over a 4 cm rail (a capsule along x, 0.6 m up): a towel on a rail.
+    static SceneDesc rail_scene() {
+        SceneDesc d = box_scene();
+        d.params.colliders = {capsule_collider(Vec3{-0.35f, 0.6f, 0.0f}, Vec3{0.35f, 0.6f, 0.0f}, 0.02f)};
+        return d;
+    }
+
+    Vec3 collider_centre() { return collider_center(sim().params().colliders[0]); }
 
     float box_x() { return sim().params().colliders[0].center.x; }
 
@@ -114,12 +124,12 @@ TEST_F(ColliderCarry, PausedTheFieldPlacesTheBoxAtOnce) {
 }
 
 // An Alt+click holds the particle under the pointer; "attach touching" the rest of the cloth
-// resting on the box, where it lies; the box's y field then lifts it, the held particles exactly
-// where their point of the box has gone; Save scene lists them.
-TEST_F(ColliderCarry, AttachedParticlesGoWithTheBoxAndAreSaved) {
-    open(box_scene(), 120, true);
+// lying on the rail, where it lies; the rail's y field then lifts it, the held particles exactly
+// where their point of the rail has gone; Save scene lists them.
+TEST_F(ColliderCarry, AttachedParticlesGoWithTheRailAndAreSaved) {
+    open(rail_scene(), 120, true);  // hanging over the rail on both sides
     const std::vector<Vec3> rest = sim().positions();
-    const int centre = 12 * 26 + 12;  // the middle particle of the 26x26 grid
+    const int centre = 12 * 26 + 12;  // the middle particle of the 26x26 grid, on the rail's top
     const ImVec2 c = project(rest[centre]);
     platform_->set_modifiers(false, false, true);  // Alt+click
     click_at(c.x, c.y);
@@ -130,11 +140,12 @@ TEST_F(ColliderCarry, AttachedParticlesGoWithTheBoxAndAreSaved) {
     const ColliderAttach& a = sim().params().colliders[0].attach;
     ASSERT_EQ(a.region, ColliderAttach::Region::Listed) << app_->stats().error;
     const std::vector<int> held = a.particles;
-    ASSERT_GT(held.size(), rest.size() / 2) << "the cloth lies flat on the box: most of it touches";
+    EXPECT_GE(held.size(), 26u) << "at least the row lying along the rail's top";
+    EXPECT_LT(held.size(), rest.size() / 3) << "not the parts hanging clear of it";
     for (int p : held) EXPECT_EQ(sim().inv_masses()[static_cast<size_t>(p)], 0.0f) << "held: no mass";
-    const Vec3 box0 = sim().params().colliders[0].center;
+    const Vec3 rail0 = collider_centre();
 
-    // Up 0.2 m while running (the y field, 20 px), then a second to settle.
+    // Up 0.2 m while running (the y field, 20 px), then half a second to settle.
     click("Pause");
     const auto r = widget("collider 1");
     const float px = r[0] + r[2] / 2.0f, py = r[1] + 0.5f * r[3];
@@ -147,9 +158,9 @@ TEST_F(ColliderCarry, AttachedParticlesGoWithTheBoxAndAreSaved) {
     platform_->set_mouse(px + 20.0f, py, false);
     frame();
     park_mouse();
-    for (int i = 0; i < 60; ++i) frame();
+    for (int i = 0; i < 30; ++i) frame();
     click("Pause");
-    const Vec3 lift = sim().params().colliders[0].center - box0;
+    const Vec3 lift = collider_centre() - rail0;
     ASSERT_NEAR(lift.y, 0.2f, 0.03f);
     EXPECT_EQ(lift.x, 0.0f);
     const std::vector<Vec3> x = sim().positions();
