@@ -12,6 +12,7 @@
 #include "drape/collider_motion.h"
 #include "drape/metrics.h"
 #include "drape/scene.h"
+#include "drape/scene_file.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
 
@@ -152,6 +153,49 @@ TEST(ColliderCarry, AttachedParticlesFollowTheColliderFromWhereTheyLie) {
     ASSERT_TRUE(sim->step(1).ok());
     const std::vector<Vec3> x1 = sim->positions();
     for (int p : held) EXPECT_EQ(x1[static_cast<size_t>(p)].y, x0[static_cast<size_t>(p)].y) << "held still";
+}
+
+// A scene file's attach list: read, written back the same, run with those particles held; a
+// list out of order, of non-integers or naming a particle the cloth lacks is one clear error.
+TEST(ColliderCarry, AnAttachListInASceneFile) {
+    const std::string text = R"({"cloth": {"grid": [4, 4], "spacing": 0.1, "height": 1.0}, "sphere": {"on": false},
+        "colliders": [{"type": "box", "center": [0, 0.5, 0], "half_extents": [0.1, 0.1, 0.1],
+                       "attach": {"particles": [0, 4, 24]}}]})";
+    auto scene = parse_scene_file(text);
+    ASSERT_TRUE(scene.ok()) << scene.error();
+    const ColliderAttach& a = scene.value().params.colliders[0].attach;
+    EXPECT_EQ(a.region, ColliderAttach::Region::Listed);
+    EXPECT_EQ(a.particles, (std::vector<int>{0, 4, 24}));
+    auto again = parse_scene_file(write_scene_file(scene.value()));
+    ASSERT_TRUE(again.ok()) << again.error();
+    EXPECT_EQ(again.value().params.colliders[0].attach.particles, a.particles);
+    auto cloth = build_cloth(scene.value());
+    ASSERT_TRUE(cloth.ok()) << cloth.error();
+    auto sim = create_simulation(scene.value(), cloth.take());
+    ASSERT_TRUE(sim.ok()) << sim.error();
+    const std::vector<Vec3> x0 = sim.value()->positions();
+    ASSERT_TRUE(sim.value()->step(10).ok());
+    const std::vector<Vec3> x = sim.value()->positions();
+    for (int p : a.particles) EXPECT_EQ(x[static_cast<size_t>(p)].y, x0[static_cast<size_t>(p)].y) << "held";
+    EXPECT_LT(x[12].y, x0[12].y) << "a free one falls";
+
+    for (const char* bad : {"[4, 0]", "[1, 1]", "[-1]", "[0.5]", "3"}) {
+        std::string t = text;
+        t.replace(t.find("[0, 4, 24]"), 10, bad);
+        auto s = parse_scene_file(t);
+        ASSERT_FALSE(s.ok()) << bad;
+        EXPECT_NE(s.error().find("particles"), std::string::npos) << s.error();
+    }
+    std::string beyond = text;
+    beyond.replace(beyond.find("[0, 4, 24]"), 10, "[0, 25]");
+    auto s = parse_scene_file(beyond);
+    ASSERT_TRUE(s.ok()) << s.error();
+    auto c = build_cloth(s.value());
+    ASSERT_TRUE(c.ok());
+    auto refused = create_simulation(s.value(), c.take());
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().find("particle 25 is beyond the cloth's 25 particles"), std::string::npos)
+        << refused.error();
 }
 
 }  // namespace
