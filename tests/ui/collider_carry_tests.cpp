@@ -134,8 +134,10 @@ TEST_F(ColliderCarry, AttachedParticlesGoWithTheRailAndAreSaved) {
     platform_->set_modifiers(false, false, true);  // Alt+click
     click_at(c.x, c.y);
     platform_->set_modifiers(false, false, false);
-    ASSERT_EQ(sim().params().colliders[0].attach.particles, std::vector<int>{centre}) << app_->stats().error;
-    EXPECT_EQ(sim().inv_masses()[centre], 0.0f);
+    const std::vector<int> one = sim().params().colliders[0].attach.particles;
+    ASSERT_EQ(one.size(), 1u) << app_->stats().error;  // the one under the pointer (picked on its triangle)
+    EXPECT_LT(length(rest[static_cast<size_t>(one[0])] - rest[centre]), 0.1f) << "near the pointer";
+    EXPECT_EQ(sim().inv_masses()[static_cast<size_t>(one[0])], 0.0f);
     click("attach touching");
     const ColliderAttach& a = sim().params().colliders[0].attach;
     ASSERT_EQ(a.region, ColliderAttach::Region::Listed) << app_->stats().error;
