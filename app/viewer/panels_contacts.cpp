@@ -19,11 +19,6 @@ constexpr int kShownColliders = 6;  // rows before the list scrolls
 constexpr float kPiF = 3.14159265358979f;
 constexpr float kDeg = kPiF / 180.0f;
 
-// Where a collider is moved from: the centre (the capsule's: its segment's middle).
-Vec3 collider_position(const Collider& c) { return c.type == ColliderType::Capsule ? (c.a + c.b) * 0.5f : c.center; }
-
-void move_collider(Collider& c, Vec3 to) { c = translated(c, to - collider_position(c)); }
-
 std::string collider_label(const Collider& c) {
     if (c.type == ColliderType::Mesh)
         return c.mesh ? c.mesh->name : std::filesystem::path(c.mesh_file).filename().string();
@@ -101,6 +96,19 @@ void collider_editor(const Simulation& sim, const UiState& ui, std::vector<Actio
         changed |= ImGui::DragFloat3("##turn", &c.rotation_deg.x, 0.5f, -360.0f, 360.0f, "%.0f");
         note_rect(r, "collider turn");
     }
+    // Held particles: Alt+click adds one; the button, every particle touching it now.
+    const size_t held = c.attach.region == ColliderAttach::Region::Listed ? c.attach.particles.size() : 0;
+    if (ImGui::SmallButton("attach touching")) {
+        Action a;
+        a.kind = Action::Kind::AttachTouching;
+        a.index = k;
+        out.push_back(a);
+    }
+    note_rect(r, "attach touching");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("hold the particles touching it where they are (Alt+click holds one)");
+    ImGui::SameLine();
+    ImGui::Text("holds %d", static_cast<int>(held));
     ImGui::PopID();
     if (changed) emit_params(out, p);
 }
@@ -141,12 +149,15 @@ void collider_rows(const Simulation& sim, UiState& ui, int shown, std::vector<Ac
             ui.collider_chosen = static_cast<int>(k);
         note_rect(r, "choose " + n);
         ImGui::SameLine(90);
-        Vec3 at = collider_position(list[k]);
+        // Where it is going (a collider moved while running follows at a bounded speed).
+        Vec3 at = sim.collider_goal(static_cast<int>(k));
         ImGui::SetNextItemWidth(170);
         if (ImGui::DragFloat3("##at", &at.x, 0.01f, -50.0f, 50.0f, "%.2f")) {
-            SimParams p = sim.params();
-            move_collider(p.colliders[k], at);
-            emit_params(out, p);
+            Action a;
+            a.kind = Action::Kind::MoveCollider;
+            a.index = static_cast<int>(k);
+            a.point = at;
+            out.push_back(a);
         }
         note_rect(r, "collider " + n);
         ImGui::SameLine();
@@ -223,10 +234,10 @@ void contacts_rows(const Simulation& sim, UiState& ui, float room, std::vector<A
     ImGui::Separator();
     add_row(sim, ui, out, r);  // above the list, so it stays in view however long the list is
     // As many collider rows as the room leaves beside the rest (the list's title and the chosen
-    // collider's size and turn rows), at most kShownColliders.
+    // collider's size, turn and attach rows), at most kShownColliders.
     const float row = ImGui::GetFrameHeightWithSpacing();
     const float rest = ImGui::GetCursorPosY() + ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().WindowPadding.y;
-    const int editor = sim.params().colliders.empty() ? 0 : 2;
+    const int editor = sim.params().colliders.empty() ? 0 : 3;  // size, turn, attach
     const int fit = static_cast<int>((room - rest) / row) - editor;
     collider_rows(sim, ui, std::clamp(fit, 1, kShownColliders), out, r);
     collider_editor(sim, ui, out, r);

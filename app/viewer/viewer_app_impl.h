@@ -25,6 +25,8 @@ struct PendingPointer {
     bool pin_on_release = false;  ///< ... leaving the particle pinned where it is
     bool toggle_pin = false;   ///< pin or unpin the particle under pin_ray (a Ctrl+click)
     Ray pin_ray;               ///< ray of that click
+    bool attach = false;       ///< attach the particle under attach_ray to the chosen collider (an Alt+click)
+    Ray attach_ray;            ///< ray of that click
 };
 
 /// Everything ViewerApp owns and tracks between frames.
@@ -94,8 +96,23 @@ struct ViewerApp::Impl {
     void apply_pointer(const InputState& in);
     /// Applies queued actions in order (solver idle).
     void apply_actions();
-    /// Applies one action.
+    /// Applies one action (by kind, one of the apply_ functions below).
     void apply(const Action& a);
+    /// Pause, step, reset, framing, the timeline's seek and play, quit.
+    void apply_control(const Action& a);
+    /// Mode, hybrid threshold, backend, parameters.
+    void apply_solver(const Action& a);
+    /// Add collider (under the cloth's centre), move collider (carried while running, placed
+    /// while paused): viewer_colliders.cpp.
+    void apply_collider(const Action& a);
+    /// Attaches the particle under the ray to the chosen collider (Alt+click), where it is.
+    void attach_picked(const Ray& ray);
+    /// Attaches every particle touching collider `index` now to it, where it is.
+    void attach_touching(int index);
+    /// The collider the Contacts tab shows: the one chosen, else the newest (-1: none).
+    int chosen_collider() const;
+    /// A new cloth from the Scene panel; the grid fields follow a preset's grid.
+    void apply_rebuild(const Action& a);
     /// New parameters for the running cloth; mesh colliders without their mesh (new, rescaled) are
     /// read first. On failure nothing changes.
     Status set_params(const SimParams& params);

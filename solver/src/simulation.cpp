@@ -42,6 +42,9 @@ bool finite_ray(const Ray& r) {
 
 }  // namespace
 
+/// "" or why a collider's attach list names a particle the cloth does not have (simulation_carry.cpp).
+std::string attach_range_error(const std::vector<Collider>& colliders, int particles);
+
 std::string out_of_memory_message(long long particles, long long constraints) {
     const double gb = static_cast<double>(constraints * kBytesPerConstraint) / 1e9;
     char size[32];
@@ -57,6 +60,7 @@ SimResult Simulation::create(ClothModel model, const SimParams& params, const st
                              int tile_size) {
     std::string err = validate_model(model);
     if (err.empty()) err = validate_params(params);
+    if (err.empty()) err = attach_range_error(params.colliders, model.num_particles());
     if (err.empty() && params.collision_radius > 0.0f) err = validate_collision_radius(model, params.collision_radius);
     if (!err.empty()) return SimResult::failure(err);
     if (hybrid_fraction < 0.0f) hybrid_fraction = kDefaultHybridFraction;
@@ -111,7 +115,8 @@ Status Simulation::step(int frames) {
         }
         if (grabbed_ >= 0 && held_pinned_) solver_->set_particle(grabbed_, grab_target_, 0.0f);
         const double time = static_cast<double>(frame_) * params_.frame_dt;
-        if (params_.air.on || any_motion(params_.colliders)) {  // the gusts and colliders move on
+        const bool carrying = begin_carry(time);  // colliders moved by hand (simulation_carry.cpp)
+        if (params_.air.on || carrying || any_motion(params_.colliders)) {  // the gusts and colliders move on
             if (params_.air.on) inputs_.wind = wind_at(params_.air, time);
             inputs_.time = time;
             solver_->set_inputs(inputs_);
@@ -125,6 +130,7 @@ Status Simulation::step(int frames) {
                                    solver_->info().name + "); the state of frame " + std::to_string(frame_) +
                                    " is kept");
         }
+        if (carrying) end_carry();
         ++frame_;
         if (params_.tear_strain > 0.0f) find_tear();  // at the frame boundary, on the host
     }
@@ -140,8 +146,15 @@ void Simulation::reset() {
     }
     torn_particles_ = 0;
     pending_tear_.reset();
+    for (Collider& c : params_.colliders)  // particles attached by hand: held where they start
+        if (c.attach.region == ColliderAttach::Region::Listed) c.attach.local.clear();
     solver_->load(model_, plan_, params_);  // clears the solver's inputs
+    carries_.clear();  // a collider moved by hand stays where it has got to
+    solver_carrying_ = false;
     inv_mass_ = model_.inv_mass;
+    for (const Collider& c : params_.colliders)
+        if (c.attach.region == ColliderAttach::Region::Listed)
+            for (int p : c.attach.particles) inv_mass_[static_cast<size_t>(p)] = 0.0f;
     grabbed_ = -1;
     inputs_ = FrameInputs{};
     frame_ = 0;
@@ -161,6 +174,7 @@ Status Simulation::restore(const ParticleState& state, long long frame) {
     grabbed_ = -1;
     inputs_.attached = -1;
     pending_tear_.reset();  // found in the frames left
+    carries_.clear();       // (the next frame gives the solver params_ again)
     solver_->set_inputs(inputs_);
     solver_->set_state(state);
     inv_mass_ = state.inv_mass;
@@ -205,15 +219,19 @@ Status Simulation::set_backend(const std::string& backend, const SolverOptions& 
         return Status::failure(std::string("the ") + backend + " backend could not take the cloth: " + e.what());
     }
     solver_ = std::move(s);
+    solver_carrying_ = false;  // it has params_ (a carry goes on next frame)
     return Status::success();
 }
 
 Status Simulation::set_params(const SimParams& params) {
     std::string err = validate_params(params);
+    if (err.empty()) err = attach_range_error(params.colliders, model_.num_particles());
     if (err.empty() && params.collision_radius > 0.0f) err = validate_collision_radius(model_, params.collision_radius);
     if (!err.empty()) return Status::failure(err);
     params_ = params;
     solver_->set_params(params_);
+    carries_.clear();  // the list may be another: a collider moved by hand stops where it is
+    solver_carrying_ = false;
     return Status::success();
 }
 

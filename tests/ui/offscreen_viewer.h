@@ -1,6 +1,7 @@
-// A paused, lockstep viewer on the off-screen platform (OSMesa) for the strain view's and the
-// wind controls' tests: open a scene, draw frames, click the panels' widgets by the names they
-// record (Panels::widget_rects), press keys.
+// The UI tests' one fixture: a paused, lockstep viewer on the off-screen platform (OSMesa):
+// open a scene, draw frames, click the panels' widgets by the names they record
+// (Panels::widget_rects), press keys. ui_tests.cpp's UiTest, the strain view's, the wind
+// controls' and the collider carry's tests build on it.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "platform/osmesa_platform.h"
+#include "render/camera.h"
 #include "render/renderer.h"
 #include "viewer/viewer_app.h"
 
@@ -40,8 +42,9 @@ constexpr int kOffscreenWidth = 1280, kOffscreenHeight = 720;
 /// The fixture.
 class OffscreenViewer : public ::testing::Test {
 protected:
-    /// A paused, lockstep, reproducible viewer on `scene` after `frames` frames.
-    void open(const SceneDesc& scene, int frames, bool show_ui) {
+    /// A paused, lockstep viewer on `scene` after `frames` frames, reproducible (no machine
+    /// names or wall clock in the picture) unless asked.
+    void open(const SceneDesc& scene, int frames, bool show_ui = true, bool reproducible = true) {
         app_.reset();
         platform_.reset();
         auto p = OsmesaPlatform::create(kOffscreenWidth, kOffscreenHeight);
@@ -54,16 +57,27 @@ protected:
         ASSERT_TRUE(sim.value()->step(frames).ok());
         ViewerConfig cfg;
         cfg.lockstep = true;
-        cfg.reproducible = true;
+        cfg.reproducible = reproducible;
         cfg.scene = scene;
         cfg.show_ui = show_ui;
         app_ = std::make_unique<ViewerApp>(*platform_, sim.take(), cfg);
         Status s = app_->init();
         ASSERT_TRUE(s.ok()) << s.error;
         app_->ui().paused = true;
-        platform_->set_mouse(-100.0f, -100.0f, false);
+        park_mouse();
         for (int i = 0; i < 3; ++i) frame();  // windows appear, then settle their size
     }
+
+    void TearDown() override {
+        app_.reset();
+        platform_.reset();
+    }
+
+    /// The viewer's simulation.
+    Simulation& sim() { return app_->simulation(); }
+
+    /// Off every panel and off the cloth: hovers nothing, clicks nothing.
+    void park_mouse() { platform_->set_mouse(-100.0f, -100.0f, false); }
 
     /// One frame, read back into last_.
     void frame() {
@@ -92,7 +106,9 @@ protected:
     /// recorded rectangle holds the label right of the frame, unless the label is hidden ("##").
     void click_slider(const std::string& name, float share) {
         const auto r = widget(name);
-        const float label = labelled_slider(name) ? ImGui::CalcTextSize(name.c_str()).x + ImGui::GetStyle().ItemInnerSpacing.x : 0.0f;
+        const float label = labelled_slider(name)
+                                ? ImGui::CalcTextSize(name.c_str()).x + ImGui::GetStyle().ItemInnerSpacing.x
+                                : 0.0f;
         const float w = r[2] - label;
         click_at(r[0] + 3.0f + share * (w - 6.0f), r[1] + 0.5f * r[3]);
     }
@@ -113,8 +129,19 @@ protected:
         frame();
         platform_->set_mouse(x, y, false);
         frame();  // the release: the panel returns its action, the app applies it
-        platform_->set_mouse(-100.0f, -100.0f, false);
-        frame();
+        park_mouse();
+        frame();  // the panels now show the new state
+    }
+
+    /// Window pixel (origin top-left) where world point x is drawn, through the view's camera.
+    ImVec2 project(Vec3 x) {
+        const Camera& cam = app_->ui().view.camera;
+        const Mat4 pv = cam.projection(float(kOffscreenWidth) / float(kOffscreenHeight)) * cam.view();
+        float clip[4];
+        for (int r = 0; r < 4; ++r)
+            clip[r] = pv.m[0 * 4 + r] * x.x + pv.m[1 * 4 + r] * x.y + pv.m[2 * 4 + r] * x.z + pv.m[3 * 4 + r];
+        return ImVec2((clip[0] / clip[3] + 1.0f) * 0.5f * kOffscreenWidth,
+                      (1.0f - clip[1] / clip[3]) * 0.5f * kOffscreenHeight);
     }
 
     /// A key press, one frame.
@@ -124,8 +151,8 @@ protected:
     }
 
     std::unique_ptr<OsmesaPlatform> platform_;  ///< the off-screen context
-    std::unique_ptr<ViewerApp> app_;             ///< the viewer
-    Image last_;                                 ///< the last frame drawn
+    std::unique_ptr<ViewerApp> app_;            ///< the viewer
+    Image last_;                                ///< the last frame drawn
 };
 
 }  // namespace drape
