@@ -101,6 +101,7 @@ Run drive_forces(const ClothModel& model, SolveMode mode, std::unique_ptr<Solver
         if (f == 6) {
             in.attached = 5;
             in.target = s->get_state().x[5] + Vec3{0.2f, 0.3f, 0.0f};
+            in.anchor = in.target;  // pulled at the target at once
         }
         if (f == 14) in.attached = -1;
         s->set_inputs(in);

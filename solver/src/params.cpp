@@ -50,6 +50,8 @@ std::string validate_params(const SimParams& p) {
         if (!e.empty()) return "collider " + std::to_string(k + 1) + ": " + e;
     }
     if (!fin(p.drag_compliance) || p.drag_compliance < 0.0f) return "the drag compliance must be finite and >= 0";
+    if (!fin(p.drag_speed) || p.drag_speed <= 0.0f || p.drag_speed > kMaxDragSpeed)
+        return "the drag speed must be in (0, " + num(kMaxDragSpeed) + "] m/s";
     if (!fin(p.tear_strain) || p.tear_strain < 0.0f || p.tear_strain > kMaxTearStrain)
         return "the tear strain must be in [0, " + num(kMaxTearStrain) + "] (0 = no tearing)";
     return validate_air(p.air);

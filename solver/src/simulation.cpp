@@ -10,6 +10,7 @@
 #include "drape/collision.h"
 #include "drape/out_of_memory.h"
 #include "drape/tunables.h"
+#include "common/constraint_math.h"
 #include "tearing.h"
 
 namespace drape {
@@ -111,7 +112,9 @@ Status Simulation::step(int frames) {
         }
         if (grabbed_ >= 0 && held_pinned_) solver_->set_particle(grabbed_, grab_target_, 0.0f);
         const double time = static_cast<double>(frame_) * params_.frame_dt;
-        if (params_.air.on || any_motion(params_.colliders)) {  // the gusts and colliders move on
+        // The gusts and colliders move on; a drag's anchor still on its way is sent as the
+        // host follows it (the solver moves it the same way, but after a refused frame it is here).
+        if (params_.air.on || any_motion(params_.colliders) || anchor_moving()) {
             if (params_.air.on) inputs_.wind = wind_at(params_.air, time);
             inputs_.time = time;
             solver_->set_inputs(inputs_);
@@ -126,6 +129,7 @@ Status Simulation::step(int frames) {
                                    " is kept");
         }
         ++frame_;
+        follow_anchor();
         if (params_.tear_strain > 0.0f) find_tear();  // at the frame boundary, on the host
     }
     return Status::success();
@@ -264,6 +268,7 @@ bool Simulation::grab_particle(int particle) {
 void Simulation::hold(int particle, Vec3 target) {
     grabbed_ = particle;
     grab_target_ = target;
+    inputs_.anchor = target;  // where it is held: the anchor starts there and follows drag_to()
     held_mass_ = inv_mass_[particle];
     held_pinned_ = held_mass_ == 0.0f;
     apply_hold();
@@ -277,6 +282,18 @@ void Simulation::apply_hold() {
     inputs_.attached = grabbed_;
     inputs_.target = grab_target_;
     solver_->set_inputs(inputs_);
+}
+
+// The drag's anchor as the solver moved it over one frame: the same steps, the same bits.
+void Simulation::follow_anchor() {
+    if (inputs_.attached < 0) return;
+    const SubstepConsts c = make_substep_consts(params_);
+    for (int k = 0; k < params_.substeps; ++k) inputs_.anchor = drag_anchor_step(c, inputs_.anchor, inputs_.target);
+}
+
+bool Simulation::anchor_moving() const {
+    const Vec3 a = inputs_.anchor, t = inputs_.target;
+    return inputs_.attached >= 0 && !(a.x == t.x && a.y == t.y && a.z == t.z);
 }
 
 void Simulation::drag(const Ray& ray) {

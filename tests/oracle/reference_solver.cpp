@@ -27,8 +27,11 @@ public:
                 clock.mark(times_, Stage::Integrate);
                 if (cloth_.params.air.on) air();
                 const int held = cloth_.inputs.attached;
-                if (held >= 0)
-                    cloth_.x[held] = attachment_position(cloth_.consts, cloth_.x[held], cloth_.w[held], cloth_.inputs.target);
+                if (held >= 0) {
+                    FrameInputs& in = cloth_.inputs;
+                    in.anchor = drag_anchor_step(cloth_.consts, in.anchor, in.target);
+                    cloth_.x[held] = attachment_position(cloth_.consts, cloth_.x[held], cloth_.w[held], in.anchor);
+                }
                 clock.mark(times_, Stage::Forces);
                 for (const Pass& pass : cloth_.plan.passes) {
                     // A tiled pass in plan order is its tiles one after the other, each color

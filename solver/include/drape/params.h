@@ -56,6 +56,9 @@ struct SimParams {
     /// XPBD compliance of the mouse drag's attachment (m/N, per unit inverse mass): a
     /// zero-length distance constraint from the held particle to the target.
     float drag_compliance = kDragCompliance;
+    /// Fastest the drag's anchor follows the target (m/s, tunables.h kDragSpeed): a target
+    /// jumped far is reached at this speed, so the held particle is never yanked.
+    float drag_speed = kDragSpeed;
     /// Long-range attachments (common/tethers.h): every particle that can reach a pin stays
     /// within its geodesic rest distance of its nearest pin. Only cloths with pins have them.
     bool tethers = true;

@@ -94,8 +94,11 @@ public:
     void release();
     /// Held particle or -1.
     int grabbed() const { return grabbed_; }
-    /// Where the held particle is pulled to (bounded as drag_to() says); meaningless when none is held.
+    /// Where the held particle is dragged to (bounded as drag_to() says); meaningless when none is held.
     Vec3 drag_target() const { return grab_target_; }
+    /// Where the attachment pulls now: the drag's anchor, which follows drag_target() at most
+    /// SimParams::drag_speed fast (a free particle's drag; meaningless when none is held).
+    Vec3 drag_anchor() const { return inputs_.anchor; }
 
     /// The model (initial state and topology).
     const ClothModel& model() const { return model_; }
@@ -146,6 +149,8 @@ private:
     void replan_topology();
     void hold(int particle, Vec3 target);
     void apply_hold();
+    void follow_anchor();       // the drag's anchor over one frame, as the solver moved it
+    bool anchor_moving() const;  // a drag's anchor not yet at its target
 
     ClothModel model_;
     SimParams params_;

@@ -100,8 +100,12 @@ struct ParticleState {
 /// velocity (used where SimParams::air is on) and the mouse drag's attachment.
 struct FrameInputs {
     Vec3 wind{0.0f, 0.0f, 0.0f};  ///< air velocity (m/s) over the whole step
-    int attached = -1;            ///< particle pulled toward `target` (SimParams::drag_compliance); -1 none
-    Vec3 target{0.0f, 0.0f, 0.0f};  ///< where the attachment pulls (m)
+    int attached = -1;            ///< particle pulled toward `anchor` (SimParams::drag_compliance); -1 none
+    Vec3 target{0.0f, 0.0f, 0.0f};  ///< where the drag goes (m): the mouse's point
+    /// Where the attachment pulls at the start of the next step (m). Each substep it moves
+    /// toward `target` by at most SimParams::drag_speed times the substep (drag_anchor_step),
+    /// and the solver keeps it moving between steps; anchor = target pulls at the target at once.
+    Vec3 anchor{0.0f, 0.0f, 0.0f};
     /// Time at the start of the next step()'s first frame (s since the start): where moving
     /// colliders are (collider_pose). step() moves it on by its frames.
     double time = 0.0;

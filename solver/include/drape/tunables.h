@@ -174,6 +174,15 @@ constexpr float kDefaultThickness = 0.001f;
 /// lifted by one particle (it rose 0.3 m less than the target).
 constexpr float kDragCompliance = 1e-5f;
 
+/// The mouse drag's speed (SimParams::drag_speed, m/s): the attachment pulls toward an anchor
+/// that follows the mouse's point at most this fast (this times the substep per substep), so a
+/// mouse jumped far is followed, not leapt to: the held particle's speed stays near it however
+/// far the target jumps, and letting go mid-pull gives the cloth no more than that. Placeholder
+/// until measured (tests/drag_study.cpp).
+constexpr float kDragSpeed = 3.0f;
+/// Largest drag speed accepted (m/s): a flick of the whole scene in a frame. Faster is a typo.
+constexpr float kMaxDragSpeed = 1000.0f;
+
 /// Tethers (SimParams::tethers, common/tethers.h): each tether's length is its particle's
 /// geodesic rest distance to its pin times (1 + this). The stretch of the constraints at a pin
 /// can reach this fraction at most (the pin's neighbours are tethered at their rest length), so

@@ -25,6 +25,7 @@ struct SubstepConsts {
     float ground_y = 0.0f;                    ///< thickness above y = 0
     float friction = 0.0f;                    ///< blend factor toward p
     float drag_alpha = 0.0f;                  ///< the drag attachment's compliance / dt^2
+    float drag_reach = 0.0f;                  ///< how far the drag's anchor moves per substep (m)
 };
 
 /// Precomputes the substep constants.
@@ -43,6 +44,7 @@ inline SubstepConsts make_substep_consts(const SimParams& p) {
     c.ground_y = p.thickness;
     c.friction = p.friction;
     c.drag_alpha = p.drag_compliance / (c.dt * c.dt);
+    c.drag_reach = p.drag_speed * c.dt;
     return c;
 }
 
@@ -118,6 +120,16 @@ DRAPE_HD Vec3 distance_correction(Vec3 xa, Vec3 xb, float wa, float wb, float re
 /// particle (w = 0) stays.
 DRAPE_HD Vec3 attachment_position(const SubstepConsts& c, Vec3 x, float w, Vec3 target) {
     return x + w * distance_correction(x, target, w, 0.0f, 0.0f, c.drag_alpha);
+}
+
+/// The drag's anchor one substep on: toward `target` by at most drag_reach, onto it when
+/// nearer. The attachment then pulls toward the anchor, so a target that jumps is followed at
+/// SimParams::drag_speed and the held particle is never yanked toward it.
+DRAPE_HD Vec3 drag_anchor_step(const SubstepConsts& c, Vec3 anchor, Vec3 target) {
+    const Vec3 d = target - anchor;
+    const float len = length(d);
+    if (len <= c.drag_reach) return target;
+    return anchor + d * (c.drag_reach / len);
 }
 
 /// Face normal (area-weighted, unnormalised) of a triangle.

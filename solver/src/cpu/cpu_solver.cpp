@@ -296,11 +296,14 @@ void CpuSolver::air(const Team& team) {
     }
 }
 
-// The drag: the attached particle toward its target (one particle: run alone).
+// The drag: its anchor a substep on toward the target, the attached particle toward the
+// anchor (one particle: run alone).
 void CpuSolver::attach() {
     const int i = cloth_.inputs.attached;
     float* xw = cloth_.xw.data();
-    cpu::set3(xw, i, attachment_position(cloth_.consts, cpu::get3(xw, i), xw[4 * i + 3], cloth_.inputs.target));
+    FrameInputs& in = cloth_.inputs;
+    in.anchor = drag_anchor_step(cloth_.consts, in.anchor, in.target);
+    cpu::set3(xw, i, attachment_position(cloth_.consts, cpu::get3(xw, i), xw[4 * i + 3], in.anchor));
 }
 
 // The tethers, each thread its particles: a particle reads only its own position and reach and

@@ -30,6 +30,7 @@ struct DeviceView {
     const int32_t* vt_entries = nullptr;       ///< vertex -> triangles CSR entries (ascending)
     Vec3* tri_force = nullptr;          ///< air: per-triangle vertex force (scratch)
     const float4* inputs = nullptr;     ///< FrameInputs: [0] the wind, [1] the drag target (xyz)
+    float4* drag_anchor = nullptr;      ///< FrameInputs::anchor (xyz), moved on by the drag stage
     const int32_t* tether_pin = nullptr;  ///< tethers: per particle its pin, -1 none (common/tethers.h)
     const float* tether_rest = nullptr;   ///< tethers: per particle its rest distance (m)
     float* tether_reach = nullptr;        ///< tethers: per particle its reach (m), tightened by the stage
@@ -58,7 +59,8 @@ void launch_jacobi(const DeviceView& d, const SubstepConsts& c, int begin, int e
 /// The air: every triangle's vertex force into d.tri_force, then every free particle moves by
 /// its triangles' (ascending).
 void launch_air(const DeviceView& d, const AirConsts& c, cudaStream_t stream, bool pdl = false);
-/// The drag: particle `i` toward the target d.inputs[1] (attachment_position).
+/// The drag: its anchor a substep on toward the target d.inputs[1] (drag_anchor_step), then
+/// particle `i` toward the anchor (attachment_position).
 void launch_attach(const DeviceView& d, const SubstepConsts& c, int i, cudaStream_t stream, bool pdl = false);
 /// The tethers: every particle with a pin back within its length of it (tether_position).
 void launch_tether(const DeviceView& d, cudaStream_t stream, bool pdl = false);

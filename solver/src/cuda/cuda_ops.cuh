@@ -149,10 +149,13 @@ __device__ __forceinline__ void air_particle_item(const DeviceView& d, const Air
     for (int k = d.vt_offsets[i]; k < end; ++k) sum += d.tri_force[d.vt_entries[k]];
     d.x[i] = with_w(xyz(xi) + air_move(c, xi.w, sum), xi.w);
 }
-/// The drag's attachment of particle i toward d.inputs[1].
+/// The drag: its anchor a substep on toward the target d.inputs[1], then the attachment of
+/// particle i toward the anchor (one thread: the anchor is read and written here only).
 __device__ __forceinline__ void attach_item(const DeviceView& d, const SubstepConsts& c, int i) {
+    const Vec3 anchor = drag_anchor_step(c, xyz(*d.drag_anchor), xyz(d.inputs[1]));
+    *d.drag_anchor = make_float4(anchor.x, anchor.y, anchor.z, 0.0f);
     const float4 xi = d.x[i];
-    d.x[i] = with_w(attachment_position(c, xyz(xi), xi.w, xyz(d.inputs[1])), xi.w);
+    d.x[i] = with_w(attachment_position(c, xyz(xi), xi.w, anchor), xi.w);
 }
 /// The tether of particle i: back within its reach of its pin (the pin, inverse mass 0, is
 /// written by no thread of this kernel), the reach tightened.

@@ -60,6 +60,7 @@ DeviceView CudaSolver::view() const {
     d.vt_entries = vt_entries_.get();
     d.tri_force = tri_force_.get();
     d.inputs = inputs_dev_.get();
+    d.drag_anchor = inputs_dev_.get() + 2;
     d.tether_pin = tether_pin_.get();
     d.tether_rest = tether_rest_.get();
     d.tether_reach = tether_reach_.get();
@@ -177,9 +178,10 @@ void CudaSolver::restage() {
 }
 
 void CudaSolver::upload_inputs() {
-    const float4 in[2] = {make_float4(inputs_.wind.x, inputs_.wind.y, inputs_.wind.z, 0.0f),
-                          make_float4(inputs_.target.x, inputs_.target.y, inputs_.target.z, 0.0f)};
-    inputs_dev_.resize(2);
+    const float4 in[3] = {make_float4(inputs_.wind.x, inputs_.wind.y, inputs_.wind.z, 0.0f),
+                          make_float4(inputs_.target.x, inputs_.target.y, inputs_.target.z, 0.0f),
+                          make_float4(inputs_.anchor.x, inputs_.anchor.y, inputs_.anchor.z, 0.0f)};
+    inputs_dev_.resize(3);
     CUDA_CHECK(cudaMemcpy(inputs_dev_.get(), in, sizeof in, cudaMemcpyHostToDevice));
 }
 

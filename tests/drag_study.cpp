@@ -1,0 +1,119 @@
+// Not a test: the study behind tunables.h kDragSpeed. A draped 60x60 cloth of 5 cm cells
+// (the issue's), the middle of its edge grabbed and its target moved as a user's mouse might:
+// flick (the target jumps 2 m up, held 1 s, let go), throw (the same jump, let go after 1/6 s,
+// mid-pull), sideways (2 m along x, let go after 1/4 s) and slow (1 m up over 2 s, held 2 s).
+// For each drag speed (the anchor's, SimParams::drag_speed; 1000 m/s is the old drag, the
+// target reached within a few substeps) and with or without the held particle's velocity
+// bounded to that speed at release, it prints the held particle's and the cloth's largest
+// speed while dragging, the kinetic energy at release and the largest after, kinetic plus
+// potential at release and after, and how far the centre of mass rises after release above
+// the highest the drag took it (> 0: the cloth was thrown above where it was dragged).
+//   drape_drag_study [serial|omp]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "drape/metrics.h"
+#include "drape/scene.h"
+#include "drape/simulation.h"
+
+namespace drape {
+namespace {
+
+struct Sample {
+    double kinetic = 0.0, total = 0.0, com_y = 0.0, max_speed = 0.0;
+};
+Sample sample(const Simulation& s) {
+    const ParticleState st = s.state();
+    const double g = -s.params().gravity.y;
+    Sample e;
+    double mass = 0.0;
+    for (size_t i = 0; i < st.x.size(); ++i) {
+        if (st.inv_mass[i] == 0.0f) continue;
+        const double m = 1.0 / st.inv_mass[i], v2 = dot(st.v[i], st.v[i]);
+        e.kinetic += 0.5 * m * v2;
+        e.com_y += m * st.x[i].y;
+        e.max_speed = std::max(e.max_speed, std::sqrt(v2));
+        mass += m;
+    }
+    e.total = e.kinetic + g * e.com_y;
+    e.com_y /= mass;
+    return e;
+}
+
+struct Scenario {
+    const char* name;
+    Vec3 move;       // where the target goes, from the held particle (m)
+    int ramp;        // frames over which it gets there (1: a jump)
+    int held;        // frames dragged before letting go
+};
+
+void run(const char* backend, const Scenario& sc, float speed, bool clamp_release) {
+    GridSpec g;
+    g.nx = g.ny = 60;
+    g.spacing = 0.05f;
+    SimParams p;
+    p.drag_speed = speed;
+    SolverOptions o;
+    auto made = Simulation::create(build_grid(g).take(), p, backend, SolveMode::Hybrid, o);
+    if (!made.ok()) {
+        std::fprintf(stderr, "%s\n", made.error().c_str());
+        return;
+    }
+    auto s = made.take();
+    if (!s->step(60).ok()) return;
+    const int held = 30;
+    s->grab_particle(held);
+    const Vec3 start = s->positions()[held];
+    double held_speed = 0.0, cloth_speed = 0.0, com_drag = -1e300, stretch = 0.0;
+    for (int f = 1; f <= sc.held; ++f) {
+        const float k = std::min(1.0f, static_cast<float>(f) / static_cast<float>(sc.ramp));
+        s->drag_to(start + sc.move * k);
+        if (!s->step(1).ok()) return;
+        const Sample e = sample(*s);
+        held_speed = std::max(held_speed, static_cast<double>(length(s->state().v[held])));
+        cloth_speed = std::max(cloth_speed, e.max_speed);
+        com_drag = std::max(com_drag, e.com_y);
+        stretch = std::max(stretch, static_cast<double>(stretch_error(s->model(), s->positions()).max));
+    }
+    s->release();
+    if (clamp_release) {  // the candidate: the held particle let go at most at the drag's speed
+        ParticleState st = s->state();
+        const float v = length(st.v[held]);
+        if (v > speed) st.v[held] = st.v[held] * (speed / v);
+        s->restore(st, s->frame());
+    }
+    const Sample at = sample(*s);
+    double ke_after = 0.0, e_after = -1e300, com_after = -1e300, speed_after = 0.0;
+    for (int f = 0; f < 180; ++f) {
+        if (!s->step(1).ok()) return;
+        const Sample e = sample(*s);
+        ke_after = std::max(ke_after, e.kinetic);
+        e_after = std::max(e_after, e.total);
+        com_after = std::max(com_after, e.com_y);
+        speed_after = std::max(speed_after, e.max_speed);
+    }
+    std::printf("%-7s %-9s %7.0f %5s | %7.2f %7.2f %6.2f | %9.1f %9.1f | %10.1f %+9.1f | %+7.3f %6.2f\n", backend,
+                sc.name, speed, clamp_release ? "yes" : "no", held_speed, cloth_speed, stretch, at.kinetic, ke_after,
+                at.total, e_after - at.total, com_after - com_drag, speed_after);
+}
+
+}  // namespace
+}  // namespace drape
+
+int main(int argc, char** argv) {
+    using namespace drape;
+    const char* backend = argc > 1 ? argv[1] : "serial";
+    const Scenario scenarios[] = {{"flick", Vec3{0.0f, 2.0f, 0.0f}, 1, 60},
+                                  {"throw", Vec3{0.0f, 2.0f, 0.0f}, 1, 10},
+                                  {"sideways", Vec3{2.0f, 0.0f, 0.0f}, 1, 15},
+                                  {"slow", Vec3{0.0f, 1.0f, 0.0f}, 120, 240}};
+    std::printf("backend scenario  speed clamp | held v  max v  stretch | KE rel    max KE   | E rel      dE after  | "
+                "com rise max v after\n");
+    for (const Scenario& sc : scenarios)
+        for (float speed : {1000.0f, 1.0f, 2.0f, 3.0f, 5.0f})
+            for (bool clamp : {false, true}) run(backend, sc, speed, clamp);
+    return 0;
+}

@@ -1,0 +1,133 @@
+// No user action throws the cloth (issue 20), clicked and dragged off-screen as a user does:
+// a hard drag with the mouse and letting go, a box added under a resting cloth, self-collision
+// switched on over it. In each, the cloth's centre of mass never rises above where the user
+// took it: the highest it was while dragged, where it rested before the box came (plus the
+// box's own push out of it, which is no faster than the cloth falls), where it rested before
+// self-collision came on.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "offscreen_viewer.h"
+#include "render/camera.h"
+
+namespace drape {
+namespace {
+
+class DragRelease : public OffscreenViewer {
+protected:
+    // The issue's scene: a 3 m cloth of 60x60 cells of 5 cm over the sphere, serial, hybrid.
+    static SceneDesc issue_scene() {
+        SceneDesc d;
+        d.grid.nx = d.grid.ny = 60;
+        d.grid.spacing = 0.05f;
+        d.solve.mode = SolveMode::Hybrid;
+        d.solve.backend = "serial";
+        return d;
+    }
+
+    Simulation& sim() { return app_->simulation(); }
+
+    // Mass-weighted mean height of the free particles (m).
+    double com_y() {
+        const ParticleState s = sim().state();
+        double y = 0.0, mass = 0.0;
+        for (size_t i = 0; i < s.x.size(); ++i) {
+            if (!(s.inv_mass[i] > 0.0f)) continue;
+            y += s.x[i].y / s.inv_mass[i];
+            mass += 1.0 / s.inv_mass[i];
+        }
+        return y / mass;
+    }
+
+    // Running, one simulated frame per drawn frame (lockstep).
+    void run(int frames) {
+        app_->ui().paused = false;
+        for (int i = 0; i < frames; ++i) frame();
+    }
+
+    // Window pixel (origin top-left) where point x is drawn, through the view's camera.
+    ImVec2 project(Vec3 x) {
+        const Camera& cam = app_->ui().view.camera;
+        const Mat4 pv = cam.projection(float(kOffscreenWidth) / float(kOffscreenHeight)) * cam.view();
+        float clip[4];
+        for (int r = 0; r < 4; ++r)
+            clip[r] = pv.m[0 * 4 + r] * x.x + pv.m[1 * 4 + r] * x.y + pv.m[2 * 4 + r] * x.z + pv.m[3 * 4 + r];
+        return ImVec2((clip[0] / clip[3] + 1.0f) * 0.5f * kOffscreenWidth,
+                      (1.0f - clip[1] / clip[3]) * 0.5f * kOffscreenHeight);
+    }
+};
+
+// The issue's drag, done hard: the cloth on the sphere is grabbed at its top, the mouse thrown
+// 300 px up in two frames, held there a quarter of a second (the cloth still on its way up) and
+// let go. Before the drag had a speed, the held particle shot up at ~100 m/s, and the cloth went
+// on rising after release, far above where the drag had taken it.
+TEST_F(DragRelease, ADragDoneHardAndLetGoNeverThrowsTheClothAboveWhereItWasTaken) {
+    open(issue_scene(), 120, false);
+    const int top = 30 * 61 + 30;  // the middle particle, on top of the sphere
+    const ImVec2 p = project(sim().positions()[top]);
+    platform_->set_mouse(p.x, p.y, false);
+    frame();
+    platform_->set_mouse(p.x, p.y, true);
+    frame();
+    ASSERT_GE(sim().grabbed(), 0) << "the press on the cloth grabbed nothing";
+    app_->ui().paused = false;
+    double highest = com_y();
+    for (int k = 1; k <= 17; ++k) {
+        const float up = 150.0f * static_cast<float>(std::min(k, 2));
+        platform_->set_mouse(p.x, p.y - up, true);
+        frame();
+        highest = std::max(highest, com_y());
+    }
+    const float lifted = sim().drag_target().y - sim().positions()[top].y;
+    EXPECT_GT(lifted, 0.2f) << "the drag was not hard: the target is only " << lifted << " m above the particle";
+    platform_->set_mouse(p.x, p.y - 300.0f, false);
+    frame();
+    ASSERT_EQ(sim().grabbed(), -1);
+    double after = com_y();
+    for (int i = 0; i < 120; ++i) {
+        frame();
+        after = std::max(after, com_y());
+    }
+    std::printf("centre of mass: highest while dragged %.4f m, after release %.4f m\n", highest, after);
+    EXPECT_LE(after, highest) << "the cloth rose " << after - highest << " m above where the drag took it";
+}
+
+// A box added under the cloth resting on the sphere (the Contacts panel's "Add collider": a
+// 0.5 m box on the ground under the cloth's middle, where the cloth hangs down the sphere's sides
+// to the ground): the cloth it holds is pushed out onto it, but the cloth never pops upward.
+TEST_F(DragRelease, ABoxAddedUnderARestingClothDoesNotPopItUp) {
+    open(issue_scene(), 300, true);
+    run(1);
+    const double resting = com_y();
+    app_->ui().paused = true;
+    click("Add collider");
+    ASSERT_EQ(sim().params().colliders.size(), 1u);
+    double highest = com_y();
+    run(120);
+    highest = std::max(highest, com_y());
+    std::printf("centre of mass: resting %.4f m, highest after the box came %.4f m\n", resting, highest);
+    EXPECT_LE(highest, resting + 0.01) << "the box threw the cloth up";
+}
+
+// Self-collision switched on over the cloth resting on the sphere (the Contacts panel's checkbox):
+// where folds lie closer than two particle radii they are pushed apart, but nothing pops up.
+TEST_F(DragRelease, SelfCollisionSwitchedOnOverARestingClothDoesNotPopIt) {
+    open(issue_scene(), 300, true);
+    run(1);
+    const double resting = com_y();
+    app_->ui().paused = true;
+    click("self-collision");
+    ASSERT_TRUE(sim().params().self_collision);
+    double highest = com_y();
+    for (int i = 0; i < 120; ++i) {
+        run(1);
+        highest = std::max(highest, com_y());
+    }
+    std::printf("centre of mass: resting %.4f m, highest with self-collision %.4f m\n", resting, highest);
+    EXPECT_LE(highest, resting + 0.01) << "self-collision threw the cloth up";
+}
+
+}  // namespace
+}  // namespace drape
