@@ -2,9 +2,9 @@
 // (the issue's), the middle of its edge grabbed and its target moved as a user's mouse might:
 // flick (the target jumps 2 m up, held 1 s, let go), throw (the same jump, let go after 1/6 s,
 // mid-pull), sideways (2 m along x, let go after 1/4 s) and slow (1 m up over 2 s, held 2 s).
-// For each drag speed (the anchor's, SimParams::drag_speed; 1000 m/s is the old drag, the
-// target reached within a few substeps) and with or without the held particle's velocity
-// bounded to that speed at release, it prints the held particle's and the cloth's largest
+// From the cloth draped 5 s (at rest), for each drag speed (the anchor's, SimParams::drag_speed;
+// 1000 m/s is the old drag, the target reached within a few substeps) and with the held
+// particle's velocity at release left or bounded (rel v, 0: left), it prints the held particle's and the cloth's largest
 // speed while dragging, the kinetic energy at release and the largest after, kinetic plus
 // potential at release and after, and how far the centre of mass rises after release above
 // the highest the drag took it (> 0: the cloth was thrown above where it was dragged).
@@ -12,12 +12,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
+#include <cstdlib>
+#include <memory>
 #include <string>
 
 #include "drape/metrics.h"
 #include "drape/scene.h"
 #include "drape/simulation.h"
+#include "drape/tunables.h"
 
 namespace drape {
 namespace {
@@ -50,7 +52,8 @@ struct Scenario {
     int held;        // frames dragged before letting go
 };
 
-void run(const char* backend, const Scenario& sc, float speed, bool clamp_release) {
+// The cloth, 60x60 cells of 5 cm over the sphere, on `backend` with the drag's speed.
+std::unique_ptr<Simulation> cloth(const char* backend, float speed) {
     GridSpec g;
     g.nx = g.ny = 60;
     g.spacing = 0.05f;
@@ -60,10 +63,16 @@ void run(const char* backend, const Scenario& sc, float speed, bool clamp_releas
     auto made = Simulation::create(build_grid(g).take(), p, backend, SolveMode::Hybrid, o);
     if (!made.ok()) {
         std::fprintf(stderr, "%s\n", made.error().c_str());
-        return;
+        std::exit(1);
     }
-    auto s = made.take();
-    if (!s->step(60).ok()) return;
+    return made.take();
+}
+
+// From `rest` (the cloth draped 5 s, at rest), the drag of `sc`; `release_speed` > 0 bounds the
+// held particle's velocity at release (the other candidate).
+void run(const char* backend, const ParticleState& rest, const Scenario& sc, float speed, float release_speed) {
+    auto s = cloth(backend, speed);
+    if (!s->restore(rest, 300).ok()) return;
     const int held = 30;
     s->grab_particle(held);
     const Vec3 start = s->positions()[held];
@@ -79,10 +88,10 @@ void run(const char* backend, const Scenario& sc, float speed, bool clamp_releas
         stretch = std::max(stretch, static_cast<double>(stretch_error(s->model(), s->positions()).max));
     }
     s->release();
-    if (clamp_release) {  // the candidate: the held particle let go at most at the drag's speed
+    if (release_speed > 0.0f) {  // the other candidate: the held particle let go at most this fast
         ParticleState st = s->state();
         const float v = length(st.v[held]);
-        if (v > speed) st.v[held] = st.v[held] * (speed / v);
+        if (v > release_speed) st.v[held] = st.v[held] * (release_speed / v);
         s->restore(st, s->frame());
     }
     const Sample at = sample(*s);
@@ -95,8 +104,8 @@ void run(const char* backend, const Scenario& sc, float speed, bool clamp_releas
         com_after = std::max(com_after, e.com_y);
         speed_after = std::max(speed_after, e.max_speed);
     }
-    std::printf("%-7s %-9s %7.0f %5s | %7.2f %7.2f %6.2f | %9.1f %9.1f | %10.1f %+9.1f | %+7.3f %6.2f\n", backend,
-                sc.name, speed, clamp_release ? "yes" : "no", held_speed, cloth_speed, stretch, at.kinetic, ke_after,
+    std::printf("%-7s %-9s %7.0f %5.0f | %7.2f %7.2f %6.2f | %9.1f %9.1f | %10.1f %+9.1f | %+7.3f %6.2f\n", backend,
+                sc.name, speed, release_speed, held_speed, cloth_speed, stretch, at.kinetic, ke_after,
                 at.total, e_after - at.total, com_after - com_drag, speed_after);
 }
 
@@ -106,14 +115,20 @@ void run(const char* backend, const Scenario& sc, float speed, bool clamp_releas
 int main(int argc, char** argv) {
     using namespace drape;
     const char* backend = argc > 1 ? argv[1] : "serial";
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    auto drape = cloth(backend, kDragSpeed);
+    if (!drape->step(300).ok()) return 1;
+    const ParticleState rest = drape->state();
     const Scenario scenarios[] = {{"flick", Vec3{0.0f, 2.0f, 0.0f}, 1, 60},
                                   {"throw", Vec3{0.0f, 2.0f, 0.0f}, 1, 10},
                                   {"sideways", Vec3{2.0f, 0.0f, 0.0f}, 1, 15},
                                   {"slow", Vec3{0.0f, 1.0f, 0.0f}, 120, 240}};
-    std::printf("backend scenario  speed clamp | held v  max v  stretch | KE rel    max KE   | E rel      dE after  | "
+    std::printf("backend scenario  speed  rel v | held v  max v  stretch | KE rel    max KE   | E rel      dE after  | "
                 "com rise max v after\n");
-    for (const Scenario& sc : scenarios)
-        for (float speed : {1000.0f, 1.0f, 2.0f, 3.0f, 5.0f})
-            for (bool clamp : {false, true}) run(backend, sc, speed, clamp);
+    for (const Scenario& sc : scenarios) {
+        for (float speed : {kMaxDragSpeed, 1.0f, 2.0f, 3.0f, 5.0f}) run(backend, rest, sc, speed, 0.0f);
+        run(backend, rest, sc, kMaxDragSpeed, kDragSpeed);  // the old drag, let go at kDragSpeed
+        run(backend, rest, sc, kDragSpeed, kDragSpeed);     // both
+    }
     return 0;
 }

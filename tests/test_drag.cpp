@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "drape/metrics.h"
 #include "test_helpers.h"
@@ -148,6 +150,97 @@ TEST(Drag, TheHeldParticleKeepsItsMassAndFollows) {
         const Vec3 after = s->solver().get_state().v[60];
         EXPECT_TRUE(after.x == v.x && after.y == v.y && after.z == v.z) << backend;  // not zeroed
         EXPECT_GT(v.x, 0.1f) << backend;  // it was moving toward the new target
+    }
+}
+
+}  // namespace
+}  // namespace drape
+
+namespace drape {
+namespace {
+
+// The cloth draped 5 s over the sphere, at rest (computed once: serial and omp give the
+// same bits), and a simulation of it on `backend`.
+const ParticleState& rested_cloth() {
+    static const ParticleState rest = [] {
+        auto s = test::sim(test::grid(60, 60), "serial", SolveMode::Hybrid);
+        EXPECT_TRUE(s->step(300).ok());
+        return s->state();
+    }();
+    return rest;
+}
+std::unique_ptr<Simulation> rested(const char* backend) {
+    GridSpec g;
+    g.nx = g.ny = 60;
+    g.spacing = 0.05f;
+    auto s = test::sim(build_grid(g).take(), backend, SolveMode::Hybrid);
+    EXPECT_TRUE(s->restore(rested_cloth(), 300).ok());
+    return s;
+}
+
+double free_mass(const Simulation& s) {
+    double m = 0.0;
+    for (float w : s.inv_masses()) m += w > 0.0f ? 1.0 / w : 0.0;
+    return m;
+}
+
+// The mouse jumped 2 m up at once: the anchor follows at the drag speed (never further a frame)
+// and the held particle at about that speed. Before the drag had a speed the particle was pulled
+// toward the jumped target at once: 13.6 m/s, the cloth's fastest particle 21.8 m/s.
+TEST(DragSpeed, AJumpedTargetIsFollowedAtTheDragSpeed) {
+    for (const char* backend : {"serial", "omp"}) {
+        auto s = rested(backend);
+        const int top = 30 * 61 + 30;  // on top of the sphere
+        ASSERT_TRUE(s->grab_particle(top));
+        const Vec3 target = s->positions()[top] + Vec3{0.0f, 2.0f, 0.0f};
+        s->drag_to(target);
+        const float speed = s->params().drag_speed, per_frame = speed * s->params().frame_dt;
+        double held_speed = 0.0;
+        int arrived = -1;
+        for (int f = 1; f <= 90; ++f) {
+            const Vec3 before = s->drag_anchor();
+            ASSERT_TRUE(s->step(1).ok());
+            const Vec3 a = s->drag_anchor();
+            ASSERT_LE(length(a - before), per_frame * 1.0001f) << backend << " frame " << f;
+            ASSERT_LE(length(target - a), length(target - before)) << backend << ": the anchor went back";
+            if (arrived < 0 && a.x == target.x && a.y == target.y && a.z == target.z) arrived = f;
+            held_speed = std::max(held_speed, static_cast<double>(length(s->state().v[top])));
+        }
+        // 2 m at 2 m/s: a second, within a frame's rounding.
+        EXPECT_NEAR(arrived, std::ceil(2.0f / per_frame), 1) << backend;
+        EXPECT_LT(held_speed, 1.5 * speed) << backend;
+    }
+}
+
+// The same jump let go a sixth of a second in, mid-pull: the cloth has no more kinetic energy
+// at release, nor in the 3 s after (it falls back onto the sphere), than the whole cloth moving
+// at the drag's speed. Before, it had 10 times that at release (77600 J for a 3721 kg cloth,
+// 7442 J at 2 m/s) and was thrown 0.14 m above where the drag had taken it.
+TEST(DragSpeed, LettingGoMidPullLeavesNoMoreEnergyThanTheDragsSpeedGives) {
+    for (const char* backend : {"serial", "omp"}) {
+        auto s = rested(backend);
+        const int top = 30 * 61 + 30;
+        ASSERT_TRUE(s->grab_particle(top));
+        s->drag_to(s->positions()[top] + Vec3{0.0f, 2.0f, 0.0f});
+        double highest = energy(*s).com_y;
+        for (int f = 0; f < 10; ++f) {
+            ASSERT_TRUE(s->step(1).ok());
+            highest = std::max(highest, energy(*s).com_y);
+        }
+        s->release();
+        const double v = s->params().drag_speed, bound = 0.5 * free_mass(*s) * v * v;
+        const Energy at = energy(*s);
+        EXPECT_LE(at.kinetic, bound) << backend;
+        double kinetic = 0.0, com = -1e300;
+        for (int f = 0; f < 180; ++f) {
+            ASSERT_TRUE(s->step(1).ok());
+            const Energy e = energy(*s);
+            kinetic = std::max(kinetic, e.kinetic);
+            com = std::max(com, e.com_y);
+        }
+        std::printf("%s: KE at release %.1f J, most after %.1f J, bound %.1f J; centre of mass %.4f m -> %.4f m\n",
+                    backend, at.kinetic, kinetic, bound, highest, com);
+        EXPECT_LE(kinetic, bound) << backend;
     }
 }
 

@@ -30,13 +30,24 @@ TEST(Interaction, DragPullsTheParticleToTheRayDepthAndReleaseLetsItFall) {
         const int i = s->grabbed();
         ASSERT_GE(i, 0);
         // Move the ray sideways: the target is at the same depth (y = 2.2), and the particle,
-        // pulled by the attachment with the cloth hanging from it, comes within 2 cm of it.
+        // pulled by the attachment with the cloth hanging from it and swinging below it, settles
+        // there: over the second half second it is within 2 cm on average and never 4 cm away.
+        // (One frame's distance is the swing's phase: the drag without a speed was 1.4 cm away
+        // at frame 60 and 8.5 cm at frame 78, 5 cm on average.)
         s->drag(down_at(0.3f, 0.1f));
         EXPECT_FLOAT_EQ(s->drag_target().x, 0.3f);
         EXPECT_FLOAT_EQ(s->drag_target().y, 2.2f);
         EXPECT_FLOAT_EQ(s->drag_target().z, 0.1f);
         ASSERT_TRUE(s->step(60).ok());
-        EXPECT_LT(length(s->positions()[i] - s->drag_target()), 0.02f) << backend;
+        double sum = 0.0, most = 0.0;
+        for (int f = 0; f < 30; ++f) {
+            ASSERT_TRUE(s->step(1).ok());
+            const double d = length(s->positions()[i] - s->drag_target());
+            sum += d;
+            most = std::max(most, d);
+        }
+        EXPECT_LT(sum / 30.0, 0.02) << backend;
+        EXPECT_LT(most, 0.04) << backend;
         EXPECT_EQ(s->solver().get_state().inv_mass[i], 1.0f);  // it keeps its mass
         s->release();
         EXPECT_EQ(s->grabbed(), -1);
