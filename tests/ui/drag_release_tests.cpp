@@ -1,14 +1,14 @@
 // No user action throws the cloth (issue 20), clicked and dragged off-screen as a user does:
 // a hard drag with the mouse and letting go, a box added under a resting cloth, self-collision
 // switched on over it. In each, the cloth's centre of mass never rises above where the user
-// took it: the highest it was while dragged, where it rested before the box came (plus the
-// box's own push out of it, which is no faster than the cloth falls), where it rested before
-// self-collision came on.
+// took it: the highest it was while dragged, where it rested before the box came, where it
+// rested before self-collision came on.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cstdio>
 
+#include "drape/collision.h"
 #include "offscreen_viewer.h"
 #include "render/camera.h"
 
@@ -59,30 +59,33 @@ protected:
     }
 };
 
-// The issue's drag, done hard: the cloth on the sphere is grabbed at its top, the mouse thrown
-// 300 px up in two frames, held there a quarter of a second (the cloth still on its way up) and
-// let go. Before the drag had a speed, the held particle shot up at ~100 m/s, and the cloth went
-// on rising after release, far above where the drag had taken it.
+// The issue's drag, done hard: the cloth on the sphere is grabbed on top, the mouse thrown
+// 150 px up in two frames and held there 1.5 s, then let go. The held particle follows at about
+// the drag's speed (before the drag had one it shot toward the jumped target at ~13 m/s), and
+// after release the cloth never rises above where the drag took it.
 TEST_F(DragRelease, ADragDoneHardAndLetGoNeverThrowsTheClothAboveWhereItWasTaken) {
-    open(issue_scene(), 120, false);
+    open(issue_scene(), 300, false);
     const int top = 30 * 61 + 30;  // the middle particle, on top of the sphere
     const ImVec2 p = project(sim().positions()[top]);
     platform_->set_mouse(p.x, p.y, false);
     frame();
     platform_->set_mouse(p.x, p.y, true);
     frame();
-    ASSERT_GE(sim().grabbed(), 0) << "the press on the cloth grabbed nothing";
+    const int held = sim().grabbed();
+    ASSERT_GE(held, 0) << "the press on the cloth grabbed nothing";
+    const float y0 = sim().positions()[held].y;
     app_->ui().paused = false;
-    double highest = com_y();
-    for (int k = 1; k <= 17; ++k) {
-        const float up = 150.0f * static_cast<float>(std::min(k, 2));
-        platform_->set_mouse(p.x, p.y - up, true);
+    double highest = com_y(), fastest = 0.0;
+    for (int k = 1; k <= 90; ++k) {
+        platform_->set_mouse(p.x, p.y - 75.0f * static_cast<float>(std::min(k, 2)), true);
         frame();
         highest = std::max(highest, com_y());
+        fastest = std::max(fastest, static_cast<double>(length(sim().state().v[held])));
     }
-    const float lifted = sim().drag_target().y - sim().positions()[top].y;
-    EXPECT_GT(lifted, 0.2f) << "the drag was not hard: the target is only " << lifted << " m above the particle";
-    platform_->set_mouse(p.x, p.y - 300.0f, false);
+    const float lifted = sim().drag_target().y - y0;
+    EXPECT_GT(lifted, 0.3f) << "the drag was not hard: the target is only " << lifted << " m above where it was";
+    EXPECT_LT(fastest, 1.5 * sim().params().drag_speed) << "the held particle was yanked";
+    platform_->set_mouse(p.x, p.y - 150.0f, false);
     frame();
     ASSERT_EQ(sim().grabbed(), -1);
     double after = com_y();
@@ -90,7 +93,8 @@ TEST_F(DragRelease, ADragDoneHardAndLetGoNeverThrowsTheClothAboveWhereItWasTaken
         frame();
         after = std::max(after, com_y());
     }
-    std::printf("centre of mass: highest while dragged %.4f m, after release %.4f m\n", highest, after);
+    std::printf("lifted %.3f m, held particle at most %.2f m/s; centre of mass: highest while dragged %.4f m, "
+                "after release %.4f m\n", lifted, fastest, highest, after);
     EXPECT_LE(after, highest) << "the cloth rose " << after - highest << " m above where the drag took it";
 }
 
@@ -105,10 +109,16 @@ TEST_F(DragRelease, ABoxAddedUnderARestingClothDoesNotPopItUp) {
     click("Add collider");
     ASSERT_EQ(sim().params().colliders.size(), 1u);
     double highest = com_y();
-    run(120);
-    highest = std::max(highest, com_y());
-    std::printf("centre of mass: resting %.4f m, highest after the box came %.4f m\n", resting, highest);
-    EXPECT_LE(highest, resting + 0.01) << "the box threw the cloth up";
+    for (int i = 0; i < 120; ++i) {
+        run(1);
+        highest = std::max(highest, com_y());
+    }
+    int on_box = 0;  // particles lying on the box: it holds some of the cloth, or this tests nothing
+    for (const Vec3& x : sim().positions()) on_box += collider_distance(sim().params().colliders[0], x) < 0.01f ? 1 : 0;
+    EXPECT_GT(on_box, 0) << "the box touches none of the cloth";
+    std::printf("centre of mass: resting %.4f m, highest after the box came %.4f m; %d particles on the box\n", resting,
+                highest, on_box);
+    EXPECT_LE(highest, resting) << "the box threw the cloth up " << highest - resting << " m";
 }
 
 // Self-collision switched on over the cloth resting on the sphere (the Contacts panel's checkbox):
@@ -126,7 +136,7 @@ TEST_F(DragRelease, SelfCollisionSwitchedOnOverARestingClothDoesNotPopIt) {
         highest = std::max(highest, com_y());
     }
     std::printf("centre of mass: resting %.4f m, highest with self-collision %.4f m\n", resting, highest);
-    EXPECT_LE(highest, resting + 0.01) << "self-collision threw the cloth up";
+    EXPECT_LE(highest, resting) << "self-collision threw the cloth up " << highest - resting << " m";
 }
 
 }  // namespace
