@@ -161,19 +161,22 @@ namespace {
 
 // The issue's cloth draped 5 s over the sphere, at rest (computed once: serial and omp give the
 // same bits), and a simulation of it on `backend`.
+ClothModel issue_cloth() {
+    GridSpec g;
+    g.nx = g.ny = 60;
+    g.spacing = 0.05f;
+    return build_grid(g).take();
+}
 const ParticleState& rested_cloth() {
     static const ParticleState rest = [] {
-        auto s = test::sim(test::grid(60, 60), "serial", SolveMode::Hybrid);
+        auto s = test::sim(issue_cloth(), "serial", SolveMode::Hybrid);
         EXPECT_TRUE(s->step(300).ok());
         return s->state();
     }();
     return rest;
 }
 std::unique_ptr<Simulation> rested(const char* backend) {
-    GridSpec g;
-    g.nx = g.ny = 60;
-    g.spacing = 0.05f;
-    auto s = test::sim(build_grid(g).take(), backend, SolveMode::Hybrid);
+    auto s = test::sim(issue_cloth(), backend, SolveMode::Hybrid);
     EXPECT_TRUE(s->restore(rested_cloth(), 300).ok());
     return s;
 }
@@ -186,7 +189,7 @@ double free_mass(const Simulation& s) {
 
 // The mouse jumped 2 m up at once: the anchor follows at the drag speed (never further a frame)
 // and the held particle at about that speed. Before the drag had a speed the particle was pulled
-// toward the jumped target at once: 13.6 m/s, the cloth's fastest particle 21.8 m/s.
+// toward the jumped target at once (13.6 m/s from the edge in tests/drag_study.cpp).
 TEST(DragSpeed, AJumpedTargetIsFollowedAtTheDragSpeed) {
     for (const char* backend : {"serial", "omp"}) {
         auto s = rested(backend);
@@ -208,7 +211,9 @@ TEST(DragSpeed, AJumpedTargetIsFollowedAtTheDragSpeed) {
         }
         // 2 m at 2 m/s: a second, within a frame's rounding.
         EXPECT_NEAR(arrived, std::ceil(2.0f / per_frame), 1) << backend;
-        EXPECT_LT(held_speed, 1.5 * speed) << backend;
+        // A spring whose end starts moving at V swings its mass up to 2 V (V (1 - cos wt) without
+        // damping): 1.8 V here (3.5 m/s) where the sphere's cloth hangs from the particle.
+        EXPECT_LT(held_speed, 2.0 * speed) << backend;
     }
 }
 

@@ -84,7 +84,7 @@ TEST_F(DragRelease, ADragDoneHardAndLetGoNeverThrowsTheClothAboveWhereItWasTaken
     }
     const float lifted = sim().drag_target().y - y0;
     EXPECT_GT(lifted, 0.3f) << "the drag was not hard: the target is only " << lifted << " m above where it was";
-    EXPECT_LT(fastest, 1.5 * sim().params().drag_speed) << "the held particle was yanked";
+    EXPECT_LT(fastest, 2.0 * sim().params().drag_speed) << "the held particle was yanked";  // a spring's overshoot at most
     platform_->set_mouse(p.x, p.y - 150.0f, false);
     frame();
     ASSERT_EQ(sim().grabbed(), -1);

@@ -178,7 +178,8 @@ constexpr float kDragCompliance = 1e-5f;
 /// that follows the mouse's point at most this fast (this times the substep per substep), so a
 /// mouse jumped far is followed, not leapt to. Measured (tests/drag_study.cpp, docs/BENCHMARKS.md
 /// "Drag speed"; 60x60 cloth of 5 cm cells at rest on the sphere, the target jumped 2 m up): the
-/// held particle then moves at most 1.3 times this (13.6 m/s without the bound), and let go a
+/// held particle then moves at most 1.3 times this (13.6 m/s without the bound; 1.8 times held on
+/// top of the sphere, below the 2 times a spring swings to when its end starts moving), let go a
 /// sixth of a second in, the cloth's centre of mass rises after release 0.2 cm above where the
 /// drag took it at 2 m/s, 1.5 cm at 3, 7.8 cm at 5 and 13.6 cm without the bound. 2 m/s still
 /// lifts the 3 m cloth by a metre in half a second (a brisk hand); 1 m/s would take a second.
