@@ -2,8 +2,7 @@
 add_executable(drape_drag_study ${CMAKE_CURRENT_LIST_DIR}/drag_study.cpp)
 target_link_libraries(drape_drag_study PRIVATE drape_solver drape_io drape_warnings)
 
-# A hard drag let go, a box added and self-collision switched on under a resting cloth, clicked
-# off-screen: the cloth is never thrown up (tests/ui/drag_release_tests.cpp).
+# A hard drag let go, dragged off-screen: the cloth is never thrown up (tests/ui/drag_release_tests.cpp).
 if(TARGET drape_viewer AND TARGET drape_platform_osmesa)
   add_executable(drape_drag_ui_tests ${CMAKE_CURRENT_LIST_DIR}/ui/drag_release_tests.cpp)
   target_link_libraries(drape_drag_ui_tests PRIVATE drape_viewer drape_platform_osmesa GTest::gtest_main

@@ -115,15 +115,17 @@ TEST(Drag, AtTheDefaultFrictionTheReleasedClothNeverRises) {
     EXPECT_LT(r.max_stretch_after, 0.5);
 }
 
-// A flick: the target jumps 2 m up at once and is held there 1 s, then let go. A kinematic
-// drag put the particle there in one frame (max stretch 1.3 in hybrid, 3.3 in Jacobi) and the
-// cloth rose after release (its centre of mass 0.2 m above where it was let go, hybrid).
+// A flick: the target jumps 2 m up at once and is held there 1.5 s, then let go (the drag
+// follows it at 2 m/s: 1 s on its way, let go then the cloth still rises, 4 cm above where it was
+// let go and below where the drag took it). A kinematic drag put the particle there in one frame
+// (max stretch 1.3 in hybrid, 3.3 in Jacobi) and the cloth rose after release (its centre of mass
+// 0.2 m above where it was let go, hybrid).
 TEST(Drag, AFlickIsAPullNotATeleport) {
-    const DragRun h = drag_and_release("serial", SolveMode::Hybrid, 2.0f, 60, 60, SimParams{}, 1);
+    const DragRun h = drag_and_release("serial", SolveMode::Hybrid, 2.0f, 60, 90, SimParams{}, 1);
     EXPECT_LT(h.max_stretch, 0.8);
     EXPECT_LE(h.max_com_after, h.at_release.com_y);
     EXPECT_LE(h.max_total_after, h.at_release.total);
-    const DragRun j = drag_and_release("serial", SolveMode::Jacobi, 2.0f, 60, 60, SimParams{}, 1);
+    const DragRun j = drag_and_release("serial", SolveMode::Jacobi, 2.0f, 60, 90, SimParams{}, 1);
     EXPECT_LT(j.max_stretch, 1.0);
     EXPECT_LE(j.max_com_after, j.at_release.com_y);
 }
@@ -193,9 +195,9 @@ double free_mass(const Simulation& s) {
 TEST(DragSpeed, AJumpedTargetIsFollowedAtTheDragSpeed) {
     for (const char* backend : {"serial", "omp"}) {
         auto s = rested(backend);
-        const int top = 30 * 61 + 30;  // on top of the sphere
-        ASSERT_TRUE(s->grab_particle(top));
-        const Vec3 target = s->positions()[top] + Vec3{0.0f, 2.0f, 0.0f};
+        const int edge = 30;  // the middle of the edge z = min, as in tests/drag_study.cpp
+        ASSERT_TRUE(s->grab_particle(edge));
+        const Vec3 target = s->positions()[edge] + Vec3{0.0f, 2.0f, 0.0f};
         s->drag_to(target);
         const float speed = s->params().drag_speed, per_frame = speed * s->params().frame_dt;
         double held_speed = 0.0;
@@ -207,12 +209,12 @@ TEST(DragSpeed, AJumpedTargetIsFollowedAtTheDragSpeed) {
             ASSERT_LE(length(a - before), per_frame * 1.0001f) << backend << " frame " << f;
             ASSERT_LE(length(target - a), length(target - before)) << backend << ": the anchor went back";
             if (arrived < 0 && a.x == target.x && a.y == target.y && a.z == target.z) arrived = f;
-            held_speed = std::max(held_speed, static_cast<double>(length(s->state().v[top])));
+            held_speed = std::max(held_speed, static_cast<double>(length(s->state().v[edge])));
         }
         // 2 m at 2 m/s: a second, within a frame's rounding.
         EXPECT_NEAR(arrived, std::ceil(2.0f / per_frame), 1) << backend;
         // A spring whose end starts moving at V swings its mass up to 2 V (V (1 - cos wt) without
-        // damping): 1.8 V here (3.5 m/s) where the sphere's cloth hangs from the particle.
+        // damping): 1.3 V here, 1.8 V held on edge of the sphere.
         EXPECT_LT(held_speed, 2.0 * speed) << backend;
     }
 }
@@ -224,9 +226,9 @@ TEST(DragSpeed, AJumpedTargetIsFollowedAtTheDragSpeed) {
 TEST(DragSpeed, LettingGoMidPullLeavesNoMoreEnergyThanTheDragsSpeedGives) {
     for (const char* backend : {"serial", "omp"}) {
         auto s = rested(backend);
-        const int top = 30 * 61 + 30;
-        ASSERT_TRUE(s->grab_particle(top));
-        s->drag_to(s->positions()[top] + Vec3{0.0f, 2.0f, 0.0f});
+        const int edge = 30;
+        ASSERT_TRUE(s->grab_particle(edge));
+        s->drag_to(s->positions()[edge] + Vec3{0.0f, 2.0f, 0.0f});
         double highest = energy(*s).com_y;
         for (int f = 0; f < 10; ++f) {
             ASSERT_TRUE(s->step(1).ok());

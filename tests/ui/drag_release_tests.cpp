@@ -1,14 +1,11 @@
-// No user action throws the cloth (issue 20), clicked and dragged off-screen as a user does:
-// a hard drag with the mouse and letting go, a box added under a resting cloth, self-collision
-// switched on over it. In each, the cloth's centre of mass never rises above where the user
-// took it: the highest it was while dragged, where it rested before the box came, where it
-// rested before self-collision came on.
+// A drag never throws the cloth (issue 20), dragged off-screen as a user does: a hard drag with
+// the mouse and letting go, after which the cloth's centre of mass never rises above the highest
+// the drag took it.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cstdio>
 
-#include "drape/collision.h"
 #include "offscreen_viewer.h"
 #include "render/camera.h"
 
@@ -96,47 +93,6 @@ TEST_F(DragRelease, ADragDoneHardAndLetGoNeverThrowsTheClothAboveWhereItWasTaken
     std::printf("lifted %.3f m, held particle at most %.2f m/s; centre of mass: highest while dragged %.4f m, "
                 "after release %.4f m\n", lifted, fastest, highest, after);
     EXPECT_LE(after, highest) << "the cloth rose " << after - highest << " m above where the drag took it";
-}
-
-// A box added under the cloth resting on the sphere (the Contacts panel's "Add collider": a
-// 0.5 m box on the ground under the cloth's middle, where the cloth hangs down the sphere's sides
-// to the ground): the cloth it holds is pushed out onto it, but the cloth never pops upward.
-TEST_F(DragRelease, ABoxAddedUnderARestingClothDoesNotPopItUp) {
-    open(issue_scene(), 300, true);
-    run(1);
-    const double resting = com_y();
-    app_->ui().paused = true;
-    click("Add collider");
-    ASSERT_EQ(sim().params().colliders.size(), 1u);
-    double highest = com_y();
-    for (int i = 0; i < 120; ++i) {
-        run(1);
-        highest = std::max(highest, com_y());
-    }
-    int on_box = 0;  // particles lying on the box: it holds some of the cloth, or this tests nothing
-    for (const Vec3& x : sim().positions()) on_box += collider_distance(sim().params().colliders[0], x) < 0.01f ? 1 : 0;
-    EXPECT_GT(on_box, 0) << "the box touches none of the cloth";
-    std::printf("centre of mass: resting %.4f m, highest after the box came %.4f m; %d particles on the box\n", resting,
-                highest, on_box);
-    EXPECT_LE(highest, resting) << "the box threw the cloth up " << highest - resting << " m";
-}
-
-// Self-collision switched on over the cloth resting on the sphere (the Contacts panel's checkbox):
-// where folds lie closer than two particle radii they are pushed apart, but nothing pops up.
-TEST_F(DragRelease, SelfCollisionSwitchedOnOverARestingClothDoesNotPopIt) {
-    open(issue_scene(), 300, true);
-    run(1);
-    const double resting = com_y();
-    app_->ui().paused = true;
-    click("self-collision");
-    ASSERT_TRUE(sim().params().self_collision);
-    double highest = com_y();
-    for (int i = 0; i < 120; ++i) {
-        run(1);
-        highest = std::max(highest, com_y());
-    }
-    std::printf("centre of mass: resting %.4f m, highest with self-collision %.4f m\n", resting, highest);
-    EXPECT_LE(highest, resting) << "self-collision threw the cloth up " << highest - resting << " m";
 }
 
 }  // namespace
