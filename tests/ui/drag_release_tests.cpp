@@ -57,9 +57,11 @@ protected:
 };
 
 // The issue's drag, done hard: the cloth on the sphere is grabbed on top, the mouse thrown
-// 150 px up in two frames and held there 1.5 s, then let go. The held particle follows at about
-// the drag's speed (before the drag had one it shot toward the jumped target at ~13 m/s), and
-// after release the cloth never rises above where the drag took it.
+// 150 px up in two frames (the target 0.67 m up) and held there 1.5 s, then let go. The held
+// particle follows at most twice the drag's speed (a spring's overshoot; here 1.0 m/s), and after
+// release the cloth never rises above where the drag took it (1.484 m after, 1.494 m at most while
+// dragged). The drag without a speed passes here too (1.35 m/s: the whole cloth hangs from this
+// particle); tests/test_drag.cpp's DragSpeed tests are the ones that fail without it.
 TEST_F(DragRelease, ADragDoneHardAndLetGoNeverThrowsTheClothAboveWhereItWasTaken) {
     open(issue_scene(), 300, false);
     const int top = 30 * 61 + 30;  // the middle particle, on top of the sphere
