@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "drape/metrics.h"
 #include "test_helpers.h"
@@ -113,15 +115,17 @@ TEST(Drag, AtTheDefaultFrictionTheReleasedClothNeverRises) {
     EXPECT_LT(r.max_stretch_after, 0.5);
 }
 
-// A flick: the target jumps 2 m up at once and is held there 1 s, then let go. A kinematic
-// drag put the particle there in one frame (max stretch 1.3 in hybrid, 3.3 in Jacobi) and the
-// cloth rose after release (its centre of mass 0.2 m above where it was let go, hybrid).
+// A flick: the target jumps 2 m up at once and is held there 1.5 s, then let go (the drag
+// follows it at 2 m/s: 1 s on its way, let go then the cloth still rises, 4 cm above where it was
+// let go and below where the drag took it). A kinematic drag put the particle there in one frame
+// (max stretch 1.3 in hybrid, 3.3 in Jacobi) and the cloth rose after release (its centre of mass
+// 0.2 m above where it was let go, hybrid).
 TEST(Drag, AFlickIsAPullNotATeleport) {
-    const DragRun h = drag_and_release("serial", SolveMode::Hybrid, 2.0f, 60, 60, SimParams{}, 1);
+    const DragRun h = drag_and_release("serial", SolveMode::Hybrid, 2.0f, 60, 90, SimParams{}, 1);
     EXPECT_LT(h.max_stretch, 0.8);
     EXPECT_LE(h.max_com_after, h.at_release.com_y);
     EXPECT_LE(h.max_total_after, h.at_release.total);
-    const DragRun j = drag_and_release("serial", SolveMode::Jacobi, 2.0f, 60, 60, SimParams{}, 1);
+    const DragRun j = drag_and_release("serial", SolveMode::Jacobi, 2.0f, 60, 90, SimParams{}, 1);
     EXPECT_LT(j.max_stretch, 1.0);
     EXPECT_LE(j.max_com_after, j.at_release.com_y);
 }
@@ -148,6 +152,102 @@ TEST(Drag, TheHeldParticleKeepsItsMassAndFollows) {
         const Vec3 after = s->solver().get_state().v[60];
         EXPECT_TRUE(after.x == v.x && after.y == v.y && after.z == v.z) << backend;  // not zeroed
         EXPECT_GT(v.x, 0.1f) << backend;  // it was moving toward the new target
+    }
+}
+
+}  // namespace
+}  // namespace drape
+
+namespace drape {
+namespace {
+
+// The issue's cloth draped 5 s over the sphere, at rest (computed once: serial and omp give the
+// same bits), and a simulation of it on `backend`.
+ClothModel issue_cloth() {
+    GridSpec g;
+    g.nx = g.ny = 60;
+    g.spacing = 0.05f;
+    return build_grid(g).take();
+}
+const ParticleState& rested_cloth() {
+    static const ParticleState rest = [] {
+        auto s = test::sim(issue_cloth(), "serial", SolveMode::Hybrid);
+        EXPECT_TRUE(s->step(300).ok());
+        return s->state();
+    }();
+    return rest;
+}
+std::unique_ptr<Simulation> rested(const char* backend) {
+    auto s = test::sim(issue_cloth(), backend, SolveMode::Hybrid);
+    EXPECT_TRUE(s->restore(rested_cloth(), 300).ok());
+    return s;
+}
+
+double free_mass(const Simulation& s) {
+    double m = 0.0;
+    for (float w : s.inv_masses()) m += w > 0.0f ? 1.0 / w : 0.0;
+    return m;
+}
+
+// The mouse jumped 2 m up at once: the anchor follows at the drag speed (never further a frame)
+// and the held particle at about that speed. Before the drag had a speed the particle was pulled
+// toward the jumped target at once (13.6 m/s from the edge in tests/drag_study.cpp).
+TEST(DragSpeed, AJumpedTargetIsFollowedAtTheDragSpeed) {
+    for (const char* backend : {"serial", "omp"}) {
+        auto s = rested(backend);
+        const int edge = 30;  // the middle of the edge z = min, as in tests/drag_study.cpp
+        ASSERT_TRUE(s->grab_particle(edge));
+        const Vec3 target = s->positions()[edge] + Vec3{0.0f, 2.0f, 0.0f};
+        s->drag_to(target);
+        const float speed = s->params().drag_speed, per_frame = speed * s->params().frame_dt;
+        double held_speed = 0.0;
+        int arrived = -1;
+        for (int f = 1; f <= 90; ++f) {
+            const Vec3 before = s->drag_anchor();
+            ASSERT_TRUE(s->step(1).ok());
+            const Vec3 a = s->drag_anchor();
+            ASSERT_LE(length(a - before), per_frame * 1.0001f) << backend << " frame " << f;
+            ASSERT_LE(length(target - a), length(target - before)) << backend << ": the anchor went back";
+            if (arrived < 0 && a.x == target.x && a.y == target.y && a.z == target.z) arrived = f;
+            held_speed = std::max(held_speed, static_cast<double>(length(s->state().v[edge])));
+        }
+        // 2 m at 2 m/s: a second, within a frame's rounding.
+        EXPECT_NEAR(arrived, std::ceil(2.0f / per_frame), 1) << backend;
+        // A spring whose end starts moving at V swings its mass up to 2 V (V (1 - cos wt) without
+        // damping): 1.3 V here, 1.8 V held on edge of the sphere.
+        EXPECT_LT(held_speed, 2.0 * speed) << backend;
+    }
+}
+
+// The same jump let go a sixth of a second in, mid-pull: the cloth has no more kinetic energy
+// at release, nor in the 3 s after (it falls back onto the sphere), than the whole cloth moving
+// at the drag's speed. Before, it had 10 times that at release (77600 J for a 3721 kg cloth,
+// 7442 J at 2 m/s) and was thrown 0.14 m above where the drag had taken it.
+TEST(DragSpeed, LettingGoMidPullLeavesNoMoreEnergyThanTheDragsSpeedGives) {
+    for (const char* backend : {"serial", "omp"}) {
+        auto s = rested(backend);
+        const int edge = 30;
+        ASSERT_TRUE(s->grab_particle(edge));
+        s->drag_to(s->positions()[edge] + Vec3{0.0f, 2.0f, 0.0f});
+        double highest = energy(*s).com_y;
+        for (int f = 0; f < 10; ++f) {
+            ASSERT_TRUE(s->step(1).ok());
+            highest = std::max(highest, energy(*s).com_y);
+        }
+        s->release();
+        const double v = s->params().drag_speed, bound = 0.5 * free_mass(*s) * v * v;
+        const Energy at = energy(*s);
+        EXPECT_LE(at.kinetic, bound) << backend;
+        double kinetic = 0.0, com = -1e300;
+        for (int f = 0; f < 180; ++f) {
+            ASSERT_TRUE(s->step(1).ok());
+            const Energy e = energy(*s);
+            kinetic = std::max(kinetic, e.kinetic);
+            com = std::max(com, e.com_y);
+        }
+        std::printf("%s: KE at release %.1f J, most after %.1f J, bound %.1f J; centre of mass %.4f m -> %.4f m\n",
+                    backend, at.kinetic, kinetic, bound, highest, com);
+        EXPECT_LE(kinetic, bound) << backend;
     }
 }
 
