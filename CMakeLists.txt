@@ -10,8 +10,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # Defaults follow what this machine has: CUDA where nvcc is found, the viewer where GLFW is.
+# Looking for nvcc takes a while (it compiles a test project): skipped when DRAPE_CUDA is given.
 include(CheckLanguage)
-check_language(CUDA)
+if(NOT DEFINED DRAPE_CUDA)
+  check_language(CUDA)
+endif()
 if(CMAKE_CUDA_COMPILER)
   set(_drape_cuda_default ON)
 else()

@@ -66,4 +66,7 @@ if(DRAPE_TESTS)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python.${_n} PROPERTIES LABELS python TIMEOUT 300)
   endforeach()
+  # The sweep starts a Ray cluster and needs Ray, which only scripts/setup.sh --ray installs: a
+  # long test (scripts/test_long.sh), which without Ray would skip.
+  set_tests_properties(python.sweep PROPERTIES LABELS "python;long")
 endif()

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Installs everything drape needs on a fresh Debian 12 machine. Safe to run again.
 #   scripts/setup.sh          build packages + test packages
+#   scripts/setup.sh --ray    the same and Ray in .venv (drape.sweep; scripts/test_long.sh)
 # Creates .venv/ with glad2 (the GL loader generator) for the build, usd-core (Pixar's USD
 # library) with which the tests read exported stages back, and what the Python module needs:
-# nanobind and scikit-build-core to build it, NumPy, pytest and Ray (drape.sweep) for its
-# tests. The build puts the module in build/python, which a .pth file puts on .venv's path.
+# nanobind and scikit-build-core to build it, NumPy and pytest for its tests. Ray (240 MB
+# installed) is asked for only by the sweep's test, a long one. The build puts the module in
+# build/python, which a .pth file puts on .venv's path.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -27,8 +29,13 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 py_pkgs=('glad2==2.0.8' 'usd-core==26.11' 'nanobind==3.1.0' 'scikit-build-core==1.1.2' 'numpy==2.4.6'
-         'pytest==9.2.0' 'ray==2.60.0')
-py_mods="glad pxr nanobind scikit_build_core numpy pytest ray"
+         'pytest==9.2.0')
+py_mods="glad pxr nanobind scikit_build_core numpy pytest"
+case ${1:-} in
+  "") ;;
+  --ray) py_pkgs+=('ray==2.60.0'); py_mods+=" ray" ;;
+  *) echo "setup: unknown option '$1' (--ray)" >&2; exit 2 ;;
+esac
 if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import importlib.util as u, sys
 sys.exit(any(u.find_spec(m) is None for m in '$py_mods'.split()))" 2>/dev/null; then
   echo "setup: creating .venv with ${py_pkgs[*]}"

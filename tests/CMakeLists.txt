@@ -30,11 +30,12 @@ target_link_libraries(drape_oracle PUBLIC drape_solver PRIVATE drape_warnings)
 add_test(NAME cli_tests
   COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh)
-# The default scene stays draped on the sphere for 600 frames (default friction and thickness).
+# The default scene stays draped on the sphere for 600 frames (default friction and thickness):
+# a soak, labelled long (scripts/test_long.sh).
 add_test(NAME cli_default_drape
   COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape> OMP_WAIT_POLICY=passive
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/default_drape.sh)
-set_tests_properties(cli_default_drape PROPERTIES TIMEOUT 600)
+set_tests_properties(cli_default_drape PROPERTIES TIMEOUT 600 LABELS long)
 # Out of memory under `ulimit -v` (exit 3, one line); not in the sanitizer stages.
 add_test(NAME cli_memory_limit
   COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>

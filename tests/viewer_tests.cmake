@@ -26,13 +26,14 @@ add_test(NAME viewer.input COMMAND ${_xvfb} $<TARGET_FILE:drape_viewer_tests>)
 set_tests_properties(viewer.input PROPERTIES LABELS viewer TIMEOUT 300 RESOURCE_LOCK xvfb
   ENVIRONMENT "${DRAPE_VIEWER_ENV}")
 
-# A few hundred frames in every mode on both CPU backends, without error.
+# A few hundred frames in every mode on both CPU backends, without error: soaks, labelled long
+# (scripts/test_long.sh runs them; viewer.input drives the same window loop in the first command).
 foreach(_backend serial omp)
   foreach(_mode jacobi coloring hybrid seed)
     add_test(NAME viewer.run_${_backend}_${_mode}
       COMMAND ${_xvfb} $<TARGET_FILE:drape> view --backend ${_backend} --mode ${_mode}
               --grid 30 --frames 300 --threads 2)
-    set_tests_properties(viewer.run_${_backend}_${_mode} PROPERTIES LABELS viewer TIMEOUT 300
+    set_tests_properties(viewer.run_${_backend}_${_mode} PROPERTIES LABELS "viewer;long" TIMEOUT 300
       RESOURCE_LOCK xvfb
       ENVIRONMENT "${DRAPE_VIEWER_ENV}"
       PASS_REGULAR_EXPRESSION "300 frames rendered.*300 simulated")

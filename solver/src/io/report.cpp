@@ -87,34 +87,28 @@ void add_tether_report(nlohmann::json& r, const Simulation& sim, const std::vect
     r["pin_stretch_max"] = pin_stretch_max(sim.model(), x, w);
 }
 
-}  // namespace
-
-nlohmann::json make_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note) {
-    using nlohmann::json;
-    const BackendInfo info = sim.solver().info();
-    const std::vector<Vec3> x = sim.positions();
-    const StretchError se = stretch_error(sim.model(), x);
-    const PositionStats ps = position_stats(x, sim.params());
-    const PassPlan& plan = sim.plan();
-
-    json passes = json::array();
-    int independent = 0;
+// The plan's passes: each one's size and independence, and a tiled pass's tiles and their
+// colors (segments).
+nlohmann::json passes_report(const PassPlan& plan) {
+    nlohmann::json passes = nlohmann::json::array();
     for (const Pass& p : plan.passes) {
-        json pass = {{"size", p.size()}, {"independent", p.independent}};
-        if (p.tiled()) {  // tiles and the tiles' colors (segments) of a tiled pass
+        nlohmann::json pass = {{"size", p.size()}, {"independent", p.independent}};
+        if (p.tiled()) {
             pass["tiles"] = plan.tilings[p.tiling].num_tiles();
             pass["tile_colors"] = plan.tilings[p.tiling].num_segments();
         }
         passes.push_back(pass);
-        independent += p.independent ? 1 : 0;
     }
-    const double ms = median(frame_ms);
-    const double solves_per_frame = static_cast<double>(sim.model().num_constraints()) * sim.params().substeps;
-    json stages = json::object();
-    const StageTimes st = sim.solver().stage_times();
-    for (int s = 0; s < static_cast<int>(Stage::Count); ++s) stages[to_string(static_cast<Stage>(s))] = st.ms[s];
+    return passes;
+}
 
-    json r = {
+// What runs: the backend, the cloth's size and the solve plan (mode, colors, passes, substeps).
+nlohmann::json plan_report(const Simulation& sim) {
+    const BackendInfo info = sim.solver().info();
+    const PassPlan& plan = sim.plan();
+    const int independent = static_cast<int>(
+        std::count_if(plan.passes.begin(), plan.passes.end(), [](const Pass& p) { return p.independent; }));
+    return {
         {"backend", info.name},
         {"device", info.device},
         {"threads", info.threads},
@@ -128,23 +122,48 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
         {"plan_colors", plan.num_colors},
         {"hybrid_fraction", sim.hybrid_fraction()},
         {"tile_size", sim.tile_size()},
-        {"passes", passes},
+        {"passes", passes_report(plan)},
         {"independent_passes", independent},
         {"substeps", sim.params().substeps},
         {"dt", sim.params().frame_dt},
         {"frames", sim.frame()},
-        {"ms_per_frame", ms},
-        {"constraint_solves_per_s", ms > 0.0 ? solves_per_frame / (ms * 1e-3) : 0.0},
-        {"last_frame_stage_ms", stages},
-        {"stages_fused", st.fused},
-        {"stretch_error_mean", se.mean},
-        {"stretch_error_max", se.max},
-        {"min_y", ps.min_y},
-        {"mean_y", ps.mean_y},
-        {"max_sphere_depth", ps.max_sphere_depth},
-        {"finite", ps.finite},
-        {"state_hash", hash_hex(state_hash(x))},
     };
+}
+
+// The frame times: the median frame, the constraint solves a second it gives, the last frame's
+// stages.
+void add_timing_report(nlohmann::json& r, const Simulation& sim, const std::vector<double>& frame_ms) {
+    const double ms = median(frame_ms);
+    const double solves_per_frame = static_cast<double>(sim.model().num_constraints()) * sim.params().substeps;
+    nlohmann::json stages = nlohmann::json::object();
+    const StageTimes st = sim.solver().stage_times();
+    for (int s = 0; s < static_cast<int>(Stage::Count); ++s) stages[to_string(static_cast<Stage>(s))] = st.ms[s];
+    r["ms_per_frame"] = ms;
+    r["constraint_solves_per_s"] = ms > 0.0 ? solves_per_frame / (ms * 1e-3) : 0.0;
+    r["last_frame_stage_ms"] = stages;
+    r["stages_fused"] = st.fused;
+}
+
+// The cloth's state: its stretch, height, depth in the sphere, finiteness and state hash.
+void add_state_report(nlohmann::json& r, const Simulation& sim, const std::vector<Vec3>& x) {
+    const StretchError se = stretch_error(sim.model(), x);
+    const PositionStats ps = position_stats(x, sim.params());
+    r["stretch_error_mean"] = se.mean;
+    r["stretch_error_max"] = se.max;
+    r["min_y"] = ps.min_y;
+    r["mean_y"] = ps.mean_y;
+    r["max_sphere_depth"] = ps.max_sphere_depth;
+    r["finite"] = ps.finite;
+    r["state_hash"] = hash_hex(state_hash(x));
+}
+
+}  // namespace
+
+nlohmann::json make_report(const Simulation& sim, const std::vector<double>& frame_ms, const std::string& note) {
+    const std::vector<Vec3> x = sim.positions();
+    nlohmann::json r = plan_report(sim);
+    add_timing_report(r, sim, frame_ms);
+    add_state_report(r, sim, x);
     r["self_collision"] = sim.params().self_collision;
     r["collision_radius"] = effective_collision_radius(sim.model(), sim.params().collision_radius);
     r["colliders"] = sim.params().colliders.size();

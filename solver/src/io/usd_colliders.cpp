@@ -29,18 +29,22 @@ std::string vec(Vec3 v) {
 
 std::string extent(Vec3 lo, Vec3 hi) { return "        float3[] extent = [" + vec(lo) + ", " + vec(hi) + "]\n"; }
 
-std::string prim_start(const char* type, const std::string& name, const char* color) {
-    return "\n        def " + std::string(type) + " \"" + name + "\"\n        {\n" +
-           "            color3f[] primvars:displayColor = [" + color + "]\n";
+// One prim, opened and closed here: `def TYPE "NAME"` under /World, its colour after any `extra`
+// lines, then its body (lines at 8 spaces).
+std::string prim(const char* type, const std::string& name, const char* color, const std::string& body,
+                 const char* extra = "") {
+    return "\n    def " + std::string(type) + " \"" + name + "\"\n    {\n" + extra +
+           "        color3f[] primvars:displayColor = [" + color + "]\n" + body + "    }\n";
 }
 
-// Indents the prim's body lines (written at 8 spaces) to 12, under /World/Colliders.
-std::string indented(const std::string& body) {
+// Indents a prim's lines by 4 spaces (blank lines stay blank), to put it one level deeper.
+std::string indented(const std::string& text) {
     std::string out;
     size_t at = 0;
-    while (at < body.size()) {
-        const size_t end = body.find('\n', at);
-        out += "    " + body.substr(at, end - at + 1);
+    while (at < text.size()) {
+        const size_t end = text.find('\n', at);
+        if (end != at) out += "    ";
+        out += text.substr(at, end - at + 1);
         at = end + 1;
     }
     return out;
@@ -121,23 +125,19 @@ const char* prim_type(ColliderType t) {
 
 std::string usd_solids(const ClothModel& model, const SimParams& p) {
     std::string out;
-    if (p.sphere) {
-        out += "\n    def Sphere \"Sphere\"\n    {\n        color3f[] primvars:displayColor = [" + std::string(kGreyColor) +
-               "]\n" + collider_body(sphere_collider(p.sphere_center, p.sphere_radius)) + "    }\n";
-    }
+    if (p.sphere)
+        out += prim("Sphere", "Sphere", kGreyColor, collider_body(sphere_collider(p.sphere_center, p.sphere_radius)));
     if (p.ground) {
         const float g = ground_half_size(model);
         std::vector<Vec3> corners = {Vec3{-g, 0, -g}, Vec3{-g, 0, g}, Vec3{g, 0, g}, Vec3{g, 0, -g}};
         const std::string body = mesh_body(corners, {Triangle{{0, 1, 2}}, Triangle{{0, 2, 3}}});
-        out += "\n    def Mesh \"Ground\"\n    {\n        uniform bool doubleSided = 1\n        color3f[] primvars:displayColor = [" +
-               std::string(kGreyColor) + "]\n" + body + "    }\n";
+        out += prim("Mesh", "Ground", kGreyColor, body, "        uniform bool doubleSided = 1\n");
     }
     std::string colliders;
     for (size_t k = 0; k < p.colliders.size(); ++k) {
         const std::string body = collider_body(p.colliders[k]);
         if (body.empty()) continue;
-        colliders += prim_start(prim_type(p.colliders[k].type), collider_name(p.colliders[k], k), kWoodColor) +
-                     indented(body) + "        }\n";
+        colliders += indented(prim(prim_type(p.colliders[k].type), collider_name(p.colliders[k], k), kWoodColor, body));
     }
     if (!colliders.empty()) out += "\n    def Xform \"Colliders\"\n    {" + colliders + "    }\n";
     return out;

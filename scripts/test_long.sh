@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The second test command (CI runs it after scripts/test.sh: .ci/run): what the README's test
+# command leaves out. Run it after scripts/test.sh, whose build ($DRAPE_BUILD_DIR, default
+# build/) and .venv it uses.
+#   scripts/test_long.sh [long] [cuda] [asan] [fuzz] [tsan]    (default: all, in that order)
+#   long  the tests labelled `long` in that build: soaks of hundreds of frames (the viewer in
+#         every mode on both CPU backends, the default scene on the sphere) and the Ray sweep
+#         (Ray is put into .venv first: scripts/setup.sh --ray)
+#   cuda  where that build has no CUDA code and nvcc is found (test.sh compiles it only where a
+#         GPU is usable): build-cuda compiles every CUDA source (backend, CUDA-GL interop, the
+#         CUDA tests and benchmark) and runs the CUDA tests, which skip without a GPU
+#   asan, fuzz, tsan  scripts/sanitize.sh's stages (ASan + UBSan suite, fuzz targets, TSan)
+# Each stage prints its seconds.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+stages=("$@")
+[ ${#stages[@]} -gt 0 ] || stages=(long cuda asan fuzz tsan)
+build=${DRAPE_BUILD_DIR:-build}
+jobs=$(nproc)
+export MESA_SHADER_CACHE_DISABLE=true OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+[ -f "$build/CTestTestfile.cmake" ] || { echo "test_long: no build in $build; run scripts/test.sh first" >&2; exit 2; }
+
+for stage in "${stages[@]}"; do
+  start=$SECONDS
+  case $stage in
+    long)
+      echo "test_long: the long tests"
+      scripts/setup.sh --ray
+      cmake --build "$build" -j"$jobs"
+      # A label that matches nothing would pass silently: the long tests must be there.
+      n=$(ctest --test-dir "$build" -N -L '^long$' | sed -n 's/^Total Tests: //p')
+      [ "${n:-0}" -gt 0 ] || { echo "test_long: no test labelled long in $build" >&2; exit 1; }
+      ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900 -L '^long$'
+      ;;
+    cuda)
+      if grep -q '^DRAPE_CUDA:BOOL=ON' "$build/CMakeCache.txt"; then
+        echo "test_long: $build has the CUDA code (scripts/test.sh ran its tests)"
+      elif ! command -v nvcc >/dev/null; then
+        echo "test_long: no nvcc; the CUDA code is not compiled"
+      else
+        echo "test_long: the CUDA code, compiled in build-cuda"
+        cmake -S . -B build-cuda -G Ninja -DCMAKE_BUILD_TYPE=Release -DDRAPE_TESTS=ON -DDRAPE_CUDA=ON \
+              -DDRAPE_PYTHON=OFF -DPython3_EXECUTABLE="$PWD/.venv/bin/python" ${DRAPE_CMAKE_ARGS:-} >/dev/null
+        cmake --build build-cuda -j"$jobs" --target drape drape_cuda_tests drape_cuda_bench
+        build-cuda/tests/drape_cuda_tests
+      fi
+      ;;
+    asan | fuzz | tsan) scripts/sanitize.sh "$stage" ;;
+    *) echo "test_long: unknown stage '$stage' (long, cuda, asan, fuzz, tsan)" >&2; exit 2 ;;
+  esac
+  echo "test_long: $stage took $((SECONDS - start)) s"
+done
+echo "test_long: ok"
