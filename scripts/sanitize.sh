@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Sanitizer and fuzzing stages of CI (.ci/run runs them after scripts/test.sh's suite; see
-# docs/SANITIZERS.md). Builds with Debian's clang; any sanitizer report fails the stage.
+# Sanitizer and fuzzing stages of CI (scripts/test_long.sh runs them after the long tests, and
+# .ci/run that after scripts/test.sh; see docs/SANITIZERS.md). Builds with Debian's clang; any
+# sanitizer report fails the stage.
 #   scripts/sanitize.sh [asan] [fuzz] [tsan]    (default: all three, in that order)
 #   asan  build-asan: AddressSanitizer + UndefinedBehaviorSanitizer, the suite minus the
 #         tests listed in ASAN_SKIP below
