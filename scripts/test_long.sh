@@ -15,6 +15,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 stages=("$@")
 [ ${#stages[@]} -gt 0 ] || stages=(long cuda asan fuzz tsan)
+for stage in "${stages[@]}"; do
+  case $stage in
+    long | cuda | asan | fuzz | tsan) ;;
+    *) echo "test_long: unknown stage '$stage' (long, cuda, asan, fuzz, tsan)" >&2; exit 2 ;;
+  esac
+done
 build=${DRAPE_BUILD_DIR:-build}
 jobs=$(nproc)
 export MESA_SHADER_CACHE_DISABLE=true OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
@@ -46,7 +52,6 @@ for stage in "${stages[@]}"; do
       fi
       ;;
     asan | fuzz | tsan) scripts/sanitize.sh "$stage" ;;
-    *) echo "test_long: unknown stage '$stage' (long, cuda, asan, fuzz, tsan)" >&2; exit 2 ;;
   esac
   echo "test_long: $stage took $((SECONDS - start)) s"
 done
