@@ -8,7 +8,8 @@
 #         (Ray is put into .venv first: scripts/setup.sh --ray)
 #   cuda  where that build has no CUDA code and nvcc is found (test.sh compiles it only where a
 #         GPU is usable): build-cuda compiles every CUDA source (backend, CUDA-GL interop, the
-#         CUDA tests and benchmark) and runs the CUDA tests, which skip without a GPU
+#         CUDA tests and benchmark) and runs what a CUDA build does differently: the CUDA tests
+#         (they skip without a GPU), the factory's refusals (Solver.*) and the CLI's messages
 #   asan, fuzz, tsan  scripts/sanitize.sh's stages (ASan + UBSan suite, fuzz targets, TSan)
 # Each stage prints its seconds.
 set -euo pipefail
@@ -47,8 +48,10 @@ for stage in "${stages[@]}"; do
         echo "test_long: the CUDA code, compiled in build-cuda"
         cmake -S . -B build-cuda -G Ninja -DCMAKE_BUILD_TYPE=Release -DDRAPE_TESTS=ON -DDRAPE_CUDA=ON \
               -DDRAPE_PYTHON=OFF -DPython3_EXECUTABLE="$PWD/.venv/bin/python" ${DRAPE_CMAKE_ARGS:-} >/dev/null
-        cmake --build build-cuda -j"$jobs" --target drape drape_cuda_tests drape_cuda_bench
+        cmake --build build-cuda -j"$jobs" --target drape drape_tests drape_cuda_tests drape_cuda_bench
         build-cuda/tests/drape_cuda_tests
+        build-cuda/tests/drape_tests --gtest_filter='Solver.*'
+        ctest --test-dir build-cuda --output-on-failure --timeout 900 -R '^cli_tests$'
       fi
       ;;
     asan | fuzz | tsan) scripts/sanitize.sh "$stage" ;;
