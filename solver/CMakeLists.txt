@@ -26,6 +26,7 @@ add_library(drape_solver STATIC
   src/collider_topology.cpp
   src/winding_number.cpp
   src/collider_surface.cpp
+  src/scene_colliders.cpp
   src/cpu/cpu_solver.cpp
   src/cpu/thread_governor.cpp
   src/cpu/cpu_kernels.cpp

@@ -6,7 +6,8 @@ add_executable(drape_collision_tests
   ${CMAKE_CURRENT_LIST_DIR}/test_collider_winding.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_contact_energy.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_scene_shapes.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_moving_colliders.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_moving_colliders.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_scene_colliders.cpp)
 target_compile_definitions(drape_collision_tests PRIVATE
   DRAPE_COLLIDER_DIR="${CMAKE_CURRENT_LIST_DIR}/../assets/colliders")
 target_link_libraries(drape_collision_tests PRIVATE drape_oracle drape_io GTest::gtest_main drape_warnings)

@@ -9,6 +9,7 @@
 #include "render/scene_meshes.h"
 #include "render/shaders.h"
 #include "drape/collider_motion.h"
+#include "drape/scene_colliders.h"
 
 namespace drape {
 
@@ -181,8 +182,7 @@ void Renderer::draw(const Simulation& sim, const ViewState& view, int fb_w, int 
 
     if (view.show_ground) m.draw_ground(f);
     m.begin_lit(f);
-    if (sim.params().sphere) m.draw_sphere(sim.params());
-    m.draw_colliders(colliders_at(sim.params().colliders, sim.time()), sim.params().thickness);  // where they are now
+    m.draw_scene_colliders(colliders_at(scene_colliders(sim.params()), sim.time()), sim.params().thickness);
     if (view.strain_view) m.draw_strain(f, view);
     else m.draw_cloth(view);
     if (view.pass_view) m.draw_pass_lines(f, view.pass_type, view.pass_index);

@@ -47,7 +47,9 @@ Collider drawn_collider(const Collider& c, float edge, float thickness) {
             d.half_extents = Vec3{out[0], out[1], out[2]};
             break;
         }
-        case ColliderType::Mesh: break;  // drawn as it is and pushed back (draw_colliders)
+        case ColliderType::Mesh:   // drawn as it is and pushed back (draw_colliders)
+        case ColliderType::Plane:  // flat: a cloth on it is its thickness above
+            break;
     }
     return d;
 }
@@ -191,12 +193,21 @@ void Renderer::Impl::set_colors(Rgb front, Rgb back) {
     glUniform3f(u_back, back.r, back.g, back.b);
 }
 
-void Renderer::Impl::draw_sphere(const SimParams& prm) {
+void Renderer::Impl::draw_scene_colliders(const std::vector<Collider>& list, float thickness) {
+    std::vector<Collider> solids;
+    for (const Collider& c : list) {
+        if (c.type == ColliderType::Plane && c.center.y == 0.0f) continue;  // the checkered ground shows it
+        if (c.resolve == ColliderResolve::BeforeSolve && c.type == ColliderType::Sphere) draw_sphere(c, thickness);
+        else solids.push_back(c);
+    }
+    draw_colliders(solids, thickness);
+}
+
+void Renderer::Impl::draw_sphere(const Collider& sphere, float thickness) {
     // Inset by as much as the cloth's triangles can dip into it (less the contact thickness the
     // cloth rests above it): nothing of it shows through the cloth, outline included.
-    const Collider drawn =
-        drawn_collider(sphere_collider(prm.sphere_center, prm.sphere_radius), cloth_edge * kStretchMargin, prm.thickness);
-    Mat4 model = translate_scale(prm.sphere_center, drawn.radius);
+    const Collider drawn = drawn_collider(sphere, cloth_edge * kStretchMargin, thickness);
+    Mat4 model = translate_scale(sphere.center, drawn.radius);
     glUniformMatrix4fv(u_model, 1, GL_FALSE, model.m);
     set_colors(kSphereColor, kSphereColor);
     glBindVertexArray(sphere_vao);

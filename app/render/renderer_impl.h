@@ -118,8 +118,12 @@ struct Renderer::Impl {
     // The lit program's front and back colours.
     void set_colors(Rgb front, Rgb back);
 
-    // The seed's sphere collider.
-    void draw_sphere(const SimParams& prm);
+    // The scene's colliders (scene_colliders, placed at the time drawn): a sphere resolved before
+    // the solve (the scene's sphere) in the sphere's grey, the plane y = 0 as the checkered
+    // ground (draw_ground), the others as draw_colliders does.
+    void draw_scene_colliders(const std::vector<Collider>& list, float thickness);
+    // A sphere resolved before the solve, in the sphere's grey.
+    void draw_sphere(const Collider& sphere, float thickness);
 
     // The cloth: two-sided and lit, wireframe, or grey under the pass view's lines.
     void draw_cloth(const ViewState& view);

@@ -21,6 +21,14 @@ void push(SurfaceMesh& m, Vec3 p, Vec3 n) {
 
 void tri(SurfaceMesh& m, int a, int b, int c) { m.triangles.push_back(Triangle{{a, b, c}}); }
 
+// The square of half side g at height y around the y axis, facing up.
+void plane_surface(float y, float g, SurfaceMesh& m) {
+    const Vec3 up{0.0f, 1.0f, 0.0f};
+    for (Vec3 p : {Vec3{-g, y, -g}, Vec3{-g, y, g}, Vec3{g, y, g}, Vec3{g, y, -g}}) push(m, p, up);
+    tri(m, 0, 1, 2);  // counter-clockwise seen from above
+    tri(m, 0, 2, 3);
+}
+
 Vec3 unit(Vec3 v) {
     const float l = length(v);
     return l > 0.0f ? v * (1.0f / l) : Vec3{0.0f, 1.0f, 0.0f};
@@ -113,6 +121,9 @@ SurfaceMesh collider_surface(const Collider& c) {
         case ColliderType::Mesh:
             if (c.mesh) mesh_surface(c, ax, m);
             break;
+        case ColliderType::Plane:  // unbounded: the square the ground of a 5 m scene is written as
+            plane_surface(c.center.y, kPlaneSurfaceHalfSize, m);
+            break;
     }
     return m;
 }
@@ -124,7 +135,7 @@ std::string collider_name(const Collider& c, size_t index) {
 }
 
 float ground_half_size(const ClothModel& model) {
-    float reach = 5.0f;
+    float reach = kPlaneSurfaceHalfSize;
     for (const Vec3& v : model.positions) reach = std::max(reach, 2.0f * std::max(std::fabs(v.x), std::fabs(v.z)));
     return reach;
 }
@@ -136,13 +147,9 @@ std::vector<SurfaceMesh> scene_surfaces(const ClothModel& model, const SimParams
         out.back().name = "Sphere";
     }
     if (params.ground) {
-        const float g = ground_half_size(model);
         SurfaceMesh ground;
         ground.name = "Ground";
-        const Vec3 up{0.0f, 1.0f, 0.0f};
-        for (Vec3 p : {Vec3{-g, 0.0f, -g}, Vec3{-g, 0.0f, g}, Vec3{g, 0.0f, g}, Vec3{g, 0.0f, -g}}) push(ground, p, up);
-        tri(ground, 0, 1, 2);  // counter-clockwise seen from above
-        tri(ground, 0, 2, 3);
+        plane_surface(0.0f, ground_half_size(model), ground);
         out.push_back(ground);
     }
     for (size_t k = 0; k < params.colliders.size(); ++k) {

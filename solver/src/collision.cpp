@@ -21,17 +21,37 @@ const char* to_string(ColliderType t) {
         case ColliderType::Box: return "box";
         case ColliderType::Capsule: return "capsule";
         case ColliderType::Mesh: return "mesh";
+        case ColliderType::Plane: return "plane";
     }
     return "unknown";
 }
 
 Result<ColliderType> parse_collider_type(const std::string& name) {
     std::vector<std::string> names;
-    for (ColliderType t : {ColliderType::Sphere, ColliderType::Box, ColliderType::Capsule, ColliderType::Mesh}) {
+    for (ColliderType t : {ColliderType::Sphere, ColliderType::Box, ColliderType::Capsule, ColliderType::Mesh,
+                           ColliderType::Plane}) {
         if (name == to_string(t)) return t;
         names.push_back(to_string(t));
     }
     return Result<ColliderType>::failure("unknown collider type '" + name + "' (choose " + choice_list(names) + ")");
+}
+
+const char* to_string(ColliderResolve r) {
+    return r == ColliderResolve::BeforeSolve ? "before_solve" : "after_solve";
+}
+
+Result<ColliderResolve> parse_collider_resolve(const std::string& name) {
+    for (ColliderResolve r : {ColliderResolve::AfterSolve, ColliderResolve::BeforeSolve})
+        if (name == to_string(r)) return r;
+    return Result<ColliderResolve>::failure("unknown resolve '" + name + "' (choose after_solve or before_solve)");
+}
+
+Collider plane_collider(float height, ColliderResolve resolve) {
+    Collider c;
+    c.type = ColliderType::Plane;
+    c.center = Vec3{0.0f, height, 0.0f};
+    c.resolve = resolve;
+    return c;
 }
 
 Collider sphere_collider(Vec3 center, float radius) {
@@ -137,15 +157,32 @@ std::string validate_shape(const Collider& c) {
                     static_cast<size_t>(c.mesh->sdf.nx) * c.mesh->sdf.ny * static_cast<size_t>(c.mesh->sdf.nz))
                 return "the mesh has no signed distance field";
             return "";
+        case ColliderType::Plane:
+            if (!in_scene(c.center.y)) return "the plane's height must be finite and " + kWithin;
+            return "";
     }
     return "unknown collider type";
+}
+
+// A collider resolved before the solve has the seed's response, written for a still sphere
+// or plane (constraint_math.h integrate_particle).
+std::string validate_resolve(const Collider& c) {
+    if (c.resolve == ColliderResolve::AfterSolve) return "";
+    if (c.resolve != ColliderResolve::BeforeSolve) return "unknown collider resolve";
+    if (c.type != ColliderType::Sphere && c.type != ColliderType::Plane)
+        return std::string("a ") + to_string(c.type) + " cannot be resolved before the solve (only a sphere or a plane)";
+    if (c.motion.kind != MotionKind::None) return "a collider resolved before the solve cannot move";
+    if (c.attach.region != ColliderAttach::Region::None)
+        return "a collider resolved before the solve cannot hold particles (attach)";
+    return "";
 }
 
 }  // namespace
 
 std::string validate_collider(const Collider& c) {
-    const std::string shape = validate_shape(c);
-    return shape.empty() ? validate_motion(c) : shape;
+    std::string e = validate_shape(c);
+    if (e.empty()) e = validate_resolve(c);
+    return e.empty() ? validate_motion(c) : e;
 }
 
 void collider_axes(const Collider& c, Vec3 axes[3]) { rotation_axes(c.rotation_deg, &axes[0], &axes[1], &axes[2]); }

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "drape/params.h"
+#include "drape/scene_colliders.h"
 #include "drape/tunables.h"
 
 namespace drape {
@@ -49,6 +50,7 @@ std::string validate_params(const SimParams& p) {
         const std::string e = validate_collider(p.colliders[k]);
         if (!e.empty()) return "collider " + std::to_string(k + 1) + ": " + e;
     }
+    if (const std::string e = validate_integrate_colliders(p); !e.empty()) return e;
     if (!fin(p.drag_compliance) || p.drag_compliance < 0.0f) return "the drag compliance must be finite and >= 0";
     if (!fin(p.tear_strain) || p.tear_strain < 0.0f || p.tear_strain > kMaxTearStrain)
         return "the tear strain must be in [0, " + num(kMaxTearStrain) + "] (0 = no tearing)";

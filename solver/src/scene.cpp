@@ -3,6 +3,8 @@
 // dependencies.
 #include "drape/scene.h"
 
+#include "drape/scene_colliders.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -16,6 +18,7 @@
 #include "drape/mesh.h"
 #include "drape/out_of_memory.h"
 #include "drape/printable.h"
+#include "drape/scene_colliders.h"
 
 namespace drape {
 
@@ -134,10 +137,12 @@ std::string check_params(const SimParams& p) {
         return "at most " + std::to_string(kMaxColliders) + " colliders";
     for (size_t k = 0; k < p.colliders.size(); ++k) {
         const Collider& c = p.colliders[k];
-        const std::string e = unread_mesh(c) ? check_unread_mesh(c) : validate_collider(c);
+        std::string e = unread_mesh(c) ? check_unread_mesh(c) : validate_collider(c);
+        if (e.empty() && c.resolve != ColliderResolve::AfterSolve && unread_mesh(c))
+            e = "a mesh cannot be resolved before the solve (only a sphere or a plane)";
         if (!e.empty()) return "collider " + std::to_string(k + 1) + ": " + e;
     }
-    return "";
+    return validate_integrate_colliders(p);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "drape/collider_motion.h"
 #include "drape/collision.h"
 #include "drape/out_of_memory.h"
+#include "drape/scene_colliders.h"
 #include "drape/tunables.h"
 #include "tearing.h"
 
@@ -82,7 +83,7 @@ SimResult Simulation::setup(ClothModel model, const SimParams& params, std::uniq
     std::unique_ptr<Simulation> sim(new Simulation());
     sim->model_ = std::move(model);
     // Particles held by a collider have no mass of their own while held (as pins).
-    for (const ColliderAttachment& a : collider_attachments(params.colliders, sim->model_.start_positions()))
+    for (const ColliderAttachment& a : collider_attachments(after_solve_colliders(params), sim->model_.start_positions()))
         sim->model_.inv_mass[static_cast<size_t>(a.particle)] = 0.0f;
     sim->params_ = params;
     sim->hybrid_fraction_ = hybrid_fraction;
@@ -286,27 +287,36 @@ void Simulation::drag(const Ray& ray) {
 
 void Simulation::drag_to(Vec3 x) {
     if (grabbed_ < 0) return;
-    // Bounded to the scene: the box of the rest shape, the sphere and the ground, grown by its
-    // largest side (at least 1 m) all round, and outside the obstacles, which a held particle
-    // does not collide with. A target far away (a ray from 1e30 m) squares past float range.
+    // Bounded to the scene: the box of the rest shape and of the colliders resolved before the
+    // solve (the sphere, the ground), grown by its largest side (at least 1 m) all round, and
+    // outside those colliders, which a held particle does not collide with. A target far away
+    // (a ray from 1e30 m) squares past float range.
     Vec3 lo = model_.positions[0], hi = lo;
     auto include = [&](Vec3 p) {
         lo = Vec3{std::fmin(lo.x, p.x), std::fmin(lo.y, p.y), std::fmin(lo.z, p.z)};
         hi = Vec3{std::fmax(hi.x, p.x), std::fmax(hi.y, p.y), std::fmax(hi.z, p.z)};
     };
     for (const Vec3& p : model_.positions) include(p);
-    const Vec3 c = params_.sphere_center, r{params_.sphere_radius, params_.sphere_radius, params_.sphere_radius};
-    if (params_.sphere) { include(c - r); include(c + r); }
-    if (params_.ground) include(Vec3{lo.x, 0.0f, lo.z});
+    std::vector<Collider> before;
+    for (const Collider& c : scene_colliders(params_))
+        if (c.resolve == ColliderResolve::BeforeSolve) before.push_back(c);
+    for (const Collider& c : before) {
+        const Vec3 r{c.radius, c.radius, c.radius};
+        if (c.type == ColliderType::Sphere) { include(c.center - r); include(c.center + r); }
+        else include(Vec3{lo.x, c.center.y, lo.z});
+    }
     const float m = std::fmax(std::fmax(hi.x - lo.x, 1.0f), std::fmax(hi.y - lo.y, hi.z - lo.z));
     if (std::isnan(x.x) || std::isnan(x.y) || std::isnan(x.z)) return;
     x = Vec3{std::fmin(std::fmax(x.x, lo.x - m), hi.x + m), std::fmin(std::fmax(x.y, lo.y - m), hi.y + m),
              std::fmin(std::fmax(x.z, lo.z - m), hi.z + m)};
-    if (params_.sphere) {  // the order integrate_particle resolves collisions in
-        const float reach = params_.sphere_radius + params_.thickness, len = length(x - c);
-        if (len < reach) x = len > kMinConstraintLength ? c + (x - c) * (reach / len) : c + Vec3{0.0f, reach, 0.0f};
+    for (const Collider& c : before) {  // in the order integrate_particle resolves them
+        if (c.type != ColliderType::Sphere) {
+            x.y = std::fmax(x.y, c.center.y + params_.thickness);
+            continue;
+        }
+        const float reach = c.radius + params_.thickness, len = length(x - c.center);
+        if (len < reach) x = len > kMinConstraintLength ? c.center + (x - c.center) * (reach / len) : c.center + Vec3{0.0f, reach, 0.0f};
     }
-    if (params_.ground) x.y = std::fmax(x.y, params_.thickness);
     grab_target_ = x;
     apply_hold();
 }

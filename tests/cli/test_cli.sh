@@ -248,10 +248,10 @@ assert on["last_frame_stage_ms"]["collision"] > 0 and off["last_frame_stage_ms"]
 PY
 "$bin" run --grid 20 --spacing 0.07 --collider "$assets/colliders/table.obj" --no-sphere --friction 0.3 --frames 90 \
   --backend omp --json >"$tmp/table.json" 2>"$tmp/err" || { bad "table run"; cat "$tmp/err"; }
-python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["colliders"]==1 and r["inside_colliders"]==0 and r["min_y"]>0.3, r' \
+python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); assert r["colliders"]==2 and [c["name"] for c in r["collider_list"]]==["Mesh_1","Ground"] and r["inside_colliders"]==0 and r["min_y"]>0.3, r' \
   "$tmp/table.json" && ok || bad "cloth rests on the table, none inside"
 "$bin" run --grid 12 --spacing 0.1 --box 0,0.3,0,0.3,0.3,0.3,0,45,0 --capsule -1,0.2,0,1,0.2,0,0.1 --no-sphere \
-  --copies 2 --frames 60 --json 2>/dev/null | python3 -c 'import json,sys; r=json.load(sys.stdin); assert r["colliders"]==2 and r["inside_colliders"]==0 and r["particles"]==2*169, r' \
+  --copies 2 --frames 60 --json 2>/dev/null | python3 -c 'import json,sys; r=json.load(sys.stdin); assert r["colliders"]==3 and r["inside_colliders"]==0 and r["particles"]==2*169, r' \
   && ok || bad "box, capsule and copies"
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$tmp/open.obj"
 printf 'v 0 0 nan\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n' >"$tmp/nan.obj"
@@ -299,7 +299,7 @@ python3 - "$tmp/file.json" "$tmp/opts.json" "$tmp/replayed.json" "$tmp/more.json
 import json, sys
 f, o, r, m = (json.load(open(p)) for p in sys.argv[1:])
 assert f["state_hash"] == o["state_hash"] == r["state_hash"], (f["state_hash"], o["state_hash"], r["state_hash"])
-assert f["colliders"] == 2 and f["self_collision"] is True and abs(f["collision_radius"] - 0.03) < 1e-7, f
+assert f["colliders"] == 3 and f["self_collision"] is True and abs(f["collision_radius"] - 0.03) < 1e-7, f
 assert f["scene_file"]["contact"]["collision_radius"] == 0.03 and f["scene_file"]["cloth"]["copies"] == 2, f["scene_file"]
 assert [c["type"] for c in m["scene_file"]["colliders"]] == ["mesh", "capsule", "box"], m["scene_file"]["colliders"]
 PY

@@ -1,5 +1,5 @@
 // The surfaces of a scene's solid things as triangle meshes in world space: each collider
-// (sphere, box, capsule, mesh), the sphere of SimParams and the ground. The renderer draws
+// (sphere, box, capsule, mesh, plane), the sphere of SimParams and the ground. The renderer draws
 // them and the exporters write them (OBJ), so what is drawn and what is exported agree.
 #pragma once
 
@@ -21,8 +21,12 @@ struct SurfaceMesh {
     std::vector<Triangle> triangles;  ///< indices into positions
 };
 
+/// Half the side of the square a plane collider's surface is (m), around the y axis.
+constexpr float kPlaneSurfaceHalfSize = 5.0f;
+
 /// The collider's surface (a mesh collider without its mesh read: empty). Spheres and capsules
-/// have 40 slices around and 20 stacks pole to pole.
+/// have 40 slices around and 20 stacks pole to pole; a plane is a square of
+/// kPlaneSurfaceHalfSize at its height.
 SurfaceMesh collider_surface(const Collider& c);
 
 /// The name the exporters give collider `index` (0-based) of a scene: its type with the first

@@ -1,7 +1,8 @@
-// Contacts beyond the seed's sphere and ground: colliders (spheres, boxes, capsules, static
-// triangle meshes through a signed distance field) and what the tests and reports measure of
-// self-collision. The switches and the collider list live in SimParams (params.h); every
-// backend applies them after the constraint passes of each substep.
+// Colliders (spheres, boxes, capsules, planes, static triangle meshes through a signed
+// distance field) and what the tests and reports measure of self-collision. The switches and
+// the collider list live in SimParams (params.h); the scene's own sphere and ground join the
+// list as colliders resolved before the solve (drape/scene_colliders.h), the others act after
+// the constraint passes of each substep.
 #pragma once
 
 #include <cstdint>
@@ -21,11 +22,28 @@ enum class ColliderType : int32_t {
     Box = 1,      ///< centre, half extents and a rotation
     Capsule = 2,  ///< segment a-b and a radius
     Mesh = 3,     ///< any triangle mesh, queried through its signed distance field
+    Plane = 4,    ///< the half-space below the horizontal plane y = center.y (the ground)
 };
-/// Lower-case name ("sphere", "box", "capsule", "mesh").
+/// Lower-case name ("sphere", "box", "capsule", "mesh", "plane").
 const char* to_string(ColliderType t);
 /// The type of a to_string() name; fails naming the choices.
 Result<ColliderType> parse_collider_type(const std::string& name);
+
+/// When in the substep a collider acts on the cloth.
+enum class ColliderResolve : int32_t {
+    /// After the constraint passes, in the contact stage (collide_particle in
+    /// common/collider_math.h): the solve cannot pull the cloth back in afterwards.
+    AfterSolve = 0,
+    /// In the integrate, before the solve, with the seed's response (integrate_particle in
+    /// common/constraint_math.h), and once more onto the bare surface at the substep's end
+    /// (finish_substep): the scene's sphere and ground act so. A sphere or a plane, static,
+    /// holding no particles.
+    BeforeSolve = 1,
+};
+/// "after_solve" or "before_solve" (the scene file's collider "resolve").
+const char* to_string(ColliderResolve r);
+/// The ColliderResolve of a to_string() name; fails naming the choices.
+Result<ColliderResolve> parse_collider_resolve(const std::string& name);
 
 /// A signed distance field sampled on a regular grid: negative inside. Nodes are at
 /// origin + (i, j, k) * cell; values are stored with x fastest, then y, then z.
@@ -108,7 +126,7 @@ struct ColliderAttach {
 /// One collider of a scene. Only the fields of its type are read.
 struct Collider {
     ColliderType type = ColliderType::Sphere;  ///< which shape
-    Vec3 center;                     ///< sphere, box: centre; mesh: where the mesh's origin goes (m)
+    Vec3 center;  ///< sphere, box: centre; mesh: where the mesh's origin goes; plane: y its height (m)
     Vec3 rotation_deg;               ///< box, mesh: rotations about x, then y, then z (degrees)
     Vec3 half_extents{0.5f, 0.5f, 0.5f};  ///< box: half sizes along its own axes (m)
     float radius = 0.5f;             ///< sphere, capsule (m)
@@ -119,10 +137,13 @@ struct Collider {
     float mesh_scale = 1.0f;         ///< mesh: uniform scale of the file's coordinates
     ColliderMotion motion;           ///< how it moves (none: static)
     ColliderAttach attach;           ///< the particles it holds (none by default)
+    ColliderResolve resolve = ColliderResolve::AfterSolve;  ///< when in the substep it acts
 };
 
 /// A sphere collider.
 Collider sphere_collider(Vec3 center, float radius);
+/// The plane y = `height` (a plane collider), resolved as `resolve` says.
+Collider plane_collider(float height, ColliderResolve resolve = ColliderResolve::AfterSolve);
 /// A box collider (rotation in degrees about x, then y, then z).
 Collider box_collider(Vec3 center, Vec3 half_extents, Vec3 rotation_deg = Vec3{});
 /// A capsule collider: the points within `radius` of the segment a-b.

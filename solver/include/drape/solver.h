@@ -6,10 +6,11 @@
 // constraints between pairs of them. One frame is `substeps` repetitions of
 //
 //     integrate   v += g dt; p = x; x += v dt      (pinned particles, w = 0, stay put)
-//                 then sphere and ground: blend toward p by the friction, project out
+//                 then the colliders resolved before the solve (the scene's sphere and
+//                 ground, drape/scene_colliders.h): blend toward p by the friction, project out
 //     solve       the passes of the PassPlan, in order
 //     contacts    when on: self-collision (spatial hash, collision.h) and the colliders
-//     velocity    back onto the sphere or ground where the solve pulled a particle through
+//     velocity    back onto those colliders where the solve pulled a particle through
 //                 it, then v = (x - p) / dt
 //
 // followed by vertex normals for rendering. XPBD with one iteration per substep: the

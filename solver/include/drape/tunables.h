@@ -257,6 +257,11 @@ constexpr float kSelfRestExclusion = 1.01f;
 /// Most colliders in one scene: every particle tests every collider each substep.
 constexpr int kMaxColliders = 64;
 
+/// Most colliders resolved before the solve (ColliderResolve::BeforeSolve), the scene's sphere
+/// and ground included: they travel in the substep's constants (a kernel argument of every
+/// launch on the GPU), so their number is fixed; 8 leaves six beyond the sphere and ground.
+constexpr int kMaxIntegrateColliders = 8;
+
 /// Most keys of one collider's keyframed motion: a pose is found by a walk along the keys each
 /// substep, on the host; a scene file's animation needs tens, not thousands.
 constexpr int kMaxMotionKeys = 1024;

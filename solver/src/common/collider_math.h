@@ -24,7 +24,7 @@ struct ColliderItem {
     int32_t nx = 0;        ///< mesh: SDF nodes along x
     int32_t ny = 0;        ///< mesh: SDF nodes along y
     int32_t nz = 0;        ///< mesh: SDF nodes along z
-    Vec3 center;           ///< sphere, box: centre; capsule: end a; mesh: translation
+    Vec3 center;           ///< sphere, box: centre; capsule: end a; mesh: translation; plane: y its height
     Vec3 u{1, 0, 0};       ///< box, mesh: local x axis in world space
     Vec3 v{0, 1, 0};       ///< box, mesh: local y axis in world space
     Vec3 w{0, 0, 1};       ///< box, mesh: local z axis in world space
@@ -147,6 +147,10 @@ DRAPE_HD float collider_eval(const ColliderItem& c, const float* sdf, Vec3 x, Ve
             const Vec3 r = d - c.ab * t;
             *n = unit_or_zero(r);
             return length(r) - c.radius;
+        }
+        case static_cast<int32_t>(ColliderType::Plane): {
+            *n = Vec3{0.0f, 1.0f, 0.0f};
+            return d.y;
         }
         default: {  // mesh
             Vec3 g;

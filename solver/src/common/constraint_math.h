@@ -10,6 +10,15 @@
 
 namespace drape {
 
+/// A collider the integrate resolves (ColliderResolve::BeforeSolve, in scene_colliders order):
+/// a sphere or a plane, as the substep's constants carry it (a kernel argument on the GPU).
+struct IntegrateCollider {
+    int32_t type = 0;     ///< ColliderType::Sphere or ColliderType::Plane
+    Vec3 center;          ///< sphere: centre; plane: y is its height (m)
+    float radius = 0.0f;  ///< sphere: radius (m)
+    float reach = 0.0f;   ///< sphere: radius + thickness; plane: height + thickness (m)
+};
+
 /// Substep constants derived from SimParams once per step.
 struct SubstepConsts {
     Vec3 gravity_dt;                          ///< g * dt
@@ -17,15 +26,17 @@ struct SubstepConsts {
     float inv_dt = 0.0f;                      ///< 1 / dt
     float alpha[kNumConstraintTypes] = {0, 0, 0};  ///< compliance / dt^2 per type
     float jacobi_scale = 0.0f;                ///< omega of the Jacobi pass (jacobi_rate)
-    int sphere = 0;                           ///< sphere collision on
-    Vec3 sphere_center;                       ///< m
-    float sphere_radius = 0.0f;               ///< m
-    float sphere_reach = 0.0f;                ///< radius + thickness
-    int ground = 0;                           ///< ground collision on
-    float ground_y = 0.0f;                    ///< thickness above y = 0
+    int num_integrate_colliders = 0;          ///< entries of integrate_colliders in use
+    /// The colliders resolved before the solve, in list order (the scene's sphere first and its
+    /// ground last: scene_colliders).
+    IntegrateCollider integrate_colliders[kMaxIntegrateColliders];
     float friction = 0.0f;                    ///< blend factor toward p
     float drag_alpha = 0.0f;                  ///< the drag attachment's compliance / dt^2
 };
+
+/// Fills c.integrate_colliders from the scene's colliders resolved before the solve
+/// (scene_colliders.cpp; validate_params bounds their number).
+void set_integrate_colliders(const SimParams& p, SubstepConsts& c);
 
 /// Precomputes the substep constants.
 inline SubstepConsts make_substep_consts(const SimParams& p) {
@@ -35,46 +46,45 @@ inline SubstepConsts make_substep_consts(const SimParams& p) {
     c.gravity_dt = p.gravity * c.dt;
     for (int t = 0; t < kNumConstraintTypes; ++t) c.alpha[t] = p.compliance[t] / (c.dt * c.dt);
     c.jacobi_scale = p.jacobi_scale;
-    c.sphere = p.sphere ? 1 : 0;
-    c.sphere_center = p.sphere_center;
-    c.sphere_radius = p.sphere_radius;
-    c.sphere_reach = p.sphere_radius + p.thickness;
-    c.ground = p.ground ? 1 : 0;
-    c.ground_y = p.thickness;
+    set_integrate_colliders(p, c);
     c.friction = p.friction;
     c.drag_alpha = p.drag_compliance / (c.dt * c.dt);
     return c;
 }
 
+/// True for a sphere of the integrate's colliders (else a plane).
+DRAPE_HD bool is_sphere(const IntegrateCollider& s) { return s.type == static_cast<int32_t>(ColliderType::Sphere); }
+
 /// Integrate one particle and resolve its collisions. `prev` receives the start position.
 /// Pinned particles (w = 0) neither move nor collide.
 ///
-/// The seed's sphere and ground are not colliders (collider_math.h) and cannot become one
-/// without new bits: besides acting before the solve, their response is other arithmetic.
-/// After the friction blend the sphere always sets x = c + d (R / |d|) (R = radius + thickness),
-/// where collide_particle pushes x += n (reach - phi) and only while still inside; the ground
-/// sets y = thickness exactly; and finish_substep adds a second, frictionless response after
-/// the solve (onto the bare radius, or y = 0) that colliders do not have. At the same place in
-/// the substep the collider formula gives other bits for most contacts.
+/// The colliders resolved before the solve have the seed's response, not collide_particle's
+/// (collider_math.h; at the same place in the substep the latter gives other bits for most
+/// contacts). After the friction blend a sphere always sets x = c + d (R / |d|) (R = radius +
+/// thickness), where collide_particle pushes x += n (reach - phi) and only while still inside;
+/// a plane sets y = height + thickness exactly; and finish_substep adds a second, frictionless
+/// response after the solve (onto the bare radius, or the plane itself).
 DRAPE_HD void integrate_particle(const SubstepConsts& c, float w, Vec3& x, Vec3& v, Vec3& prev) {
     prev = x;
     if (w == 0.0f) return;
     v += c.gravity_dt;
     x += v * c.dt;
-    if (c.sphere) {
-        Vec3 d = x - c.sphere_center;
-        float len = length(d);
-        if (len < c.sphere_reach) {
-            // Friction: pull back toward where the particle came from, then project out.
+    for (int k = 0; k < c.num_integrate_colliders; ++k) {
+        const IntegrateCollider& s = c.integrate_colliders[k];
+        if (is_sphere(s)) {
+            Vec3 d = x - s.center;
+            float len = length(d);
+            if (len < s.reach) {
+                // Friction: pull back toward where the particle came from, then project out.
+                x = x * (1.0f - c.friction) + prev * c.friction;
+                d = x - s.center;
+                len = length(d);
+                if (len > kMinConstraintLength) x = s.center + d * (s.reach / len);
+            }
+        } else if (x.y < s.reach) {
             x = x * (1.0f - c.friction) + prev * c.friction;
-            d = x - c.sphere_center;
-            len = length(d);
-            if (len > kMinConstraintLength) x = c.sphere_center + d * (c.sphere_reach / len);
+            x.y = s.reach;
         }
-    }
-    if (c.ground && x.y < c.ground_y) {
-        x = x * (1.0f - c.friction) + prev * c.friction;
-        x.y = c.ground_y;
     }
 }
 
@@ -83,19 +93,23 @@ DRAPE_HD Vec3 substep_velocity(const SubstepConsts& c, Vec3 x, Vec3 prev) {
     return (x - prev) * c.inv_dt;
 }
 
-/// End of a substep for one particle: one the solve has pulled inside the sphere or below the
-/// ground plane itself (deeper than the collision thickness) goes back onto that surface, then
-/// v = (x - prev) / dt. Collisions are resolved before the solve (integrate_particle); without
-/// this a drag pulls neighbours through the sphere. A drape that never goes that deep keeps
-/// its bits. Pinned particles (w = 0) neither move nor collide.
+/// End of a substep for one particle: one the solve has pulled inside a sphere or below a
+/// plane of the integrate's colliders itself (deeper than the collision thickness) goes back
+/// onto that surface, then v = (x - prev) / dt. Those collisions are resolved before the solve
+/// (integrate_particle); without this a drag pulls neighbours through the sphere. A drape that
+/// never goes that deep keeps its bits. Pinned particles (w = 0) neither move nor collide.
 DRAPE_HD Vec3 finish_substep(const SubstepConsts& c, float w, Vec3& x, Vec3 prev) {
     if (w != 0.0f) {
-        if (c.sphere) {
-            Vec3 d = x - c.sphere_center;
-            float len = length(d);
-            if (len < c.sphere_radius && len > kMinConstraintLength) x = c.sphere_center + d * (c.sphere_radius / len);
+        for (int k = 0; k < c.num_integrate_colliders; ++k) {
+            const IntegrateCollider& s = c.integrate_colliders[k];
+            if (is_sphere(s)) {
+                Vec3 d = x - s.center;
+                float len = length(d);
+                if (len < s.radius && len > kMinConstraintLength) x = s.center + d * (s.radius / len);
+            } else if (x.y < s.center.y) {
+                x.y = s.center.y;
+            }
         }
-        if (c.ground && x.y < 0.0f) x.y = 0.0f;
     }
     return substep_velocity(c, x, prev);
 }

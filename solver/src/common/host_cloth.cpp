@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "drape/scene_colliders.h"
+
 namespace drape {
 
 void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params) {
@@ -46,7 +48,7 @@ void HostCloth::set_params(const SimParams& new_params) {
     params = new_params;
     consts = make_substep_consts(params);
     contacts.set_params(params);
-    attached = collider_attachments(params.colliders, start);
+    attached = collider_attachments(after_solve_colliders(params), start);
     fill_alpha();
     air = make_air_consts(params.air, consts.dt, air_mass_unit(params.air, rest_area, n()));
 }

@@ -6,6 +6,7 @@
 
 #include "cpu/cpu_contacts.h"
 #include "cpu/cpu_kernels.h"
+#include "drape/scene_colliders.h"
 
 namespace drape {
 
@@ -21,8 +22,9 @@ void HostContacts::set_params(const SimParams& params) {
     radius_ = params.collision_radius > 0.0f ? params.collision_radius : model_radius_;
     self_on_ = params.self_collision && n > 1;
     self_ = make_self_consts(radius_, params.friction, n, contact_lift(params.frame_dt, params.substeps));
-    set_ = make_collider_set(params.colliders);
-    frames_.set(params.colliders, set_, params.substeps, params.frame_dt);
+    const std::vector<Collider> after = after_solve_colliders(params);  // the integrate has the rest
+    set_ = make_collider_set(after);
+    frames_.set(after, set_, params.substeps, params.frame_dt);
     reach_ = params.thickness;
     lift_ = contact_lift(params.frame_dt, params.substeps);
     friction_ = params.friction;

@@ -20,7 +20,8 @@ namespace drape {
 
 /// What a stage does.
 enum class StageKind {
-    /// Every particle: v += g dt, p = x, x += v dt, then the sphere and the ground. With
+    /// Every particle: v += g dt, p = x, x += v dt, then the colliders resolved before the solve
+    /// (the sphere and the ground: SubstepConsts::integrate_colliders). With
     /// StageOp::fold_velocity it first finishes the previous substep (see folds()).
     Integrate,
     /// An independent pass of the plan: every constraint moves its two particles.

@@ -33,6 +33,28 @@ HWY_INLINE V3 blend(const V3& x, VF one_minus_f, const V3& prev, VF f) {
     return add(mul(x, one_minus_f), mul(prev, f));
 }
 
+// A sphere of the integrate's colliders (integrate_particle) for a vector of particles.
+HWY_INLINE V3 sphere_lanes(DF d, const IntegrateCollider& s, const V3& nx, VF omf, const V3& x0, VF f) {
+    const V3 center = splat3(d, s.center);
+    const VF reach = hn::Set(d, s.reach);
+    const auto hit = hn::Lt(length(sub(nx, center)), reach);
+    const V3 b = blend(nx, omf, x0, f);
+    const V3 db = sub(b, center);
+    const VF len = length(db);
+    const auto out = hn::Gt(len, hn::Set(d, kMinConstraintLength));
+    const V3 projected = add(center, mul(db, hn::Div(reach, len)));
+    return select(hit, select(out, projected, b), nx);
+}
+
+// A plane of the integrate's colliders (integrate_particle) for a vector of particles.
+HWY_INLINE V3 plane_lanes(DF d, const IntegrateCollider& s, const V3& nx, VF omf, const V3& x0, VF f) {
+    const VF gy = hn::Set(d, s.reach);
+    const auto low = hn::Lt(nx.y, gy);
+    V3 b = blend(nx, omf, x0, f);
+    b.y = gy;
+    return select(low, b, nx);
+}
+
 // integrate_particle for a vector of particles; x0 is the start position (prev).
 HWY_INLINE void integrate_lanes(DF d, const SubstepConsts& c, VF w, V3& x, V3& v) {
     const V3 x0 = x;
@@ -40,23 +62,9 @@ HWY_INLINE void integrate_lanes(DF d, const SubstepConsts& c, VF w, V3& x, V3& v
     V3 nx = add(x0, mul(nv, hn::Set(d, c.dt)));
     const VF f = hn::Set(d, c.friction);
     const VF omf = hn::Set(d, 1.0f - c.friction);
-    if (c.sphere) {
-        const V3 center = splat3(d, c.sphere_center);
-        const VF reach = hn::Set(d, c.sphere_reach);
-        const auto hit = hn::Lt(length(sub(nx, center)), reach);
-        const V3 b = blend(nx, omf, x0, f);
-        const V3 db = sub(b, center);
-        const VF len = length(db);
-        const auto out = hn::Gt(len, hn::Set(d, kMinConstraintLength));
-        const V3 projected = add(center, mul(db, hn::Div(reach, len)));
-        nx = select(hit, select(out, projected, b), nx);
-    }
-    if (c.ground) {
-        const VF gy = hn::Set(d, c.ground_y);
-        const auto low = hn::Lt(nx.y, gy);
-        V3 b = blend(nx, omf, x0, f);
-        b.y = gy;
-        nx = select(low, b, nx);
+    for (int k = 0; k < c.num_integrate_colliders; ++k) {
+        const IntegrateCollider& s = c.integrate_colliders[k];
+        nx = is_sphere(s) ? sphere_lanes(d, s, nx, omf, x0, f) : plane_lanes(d, s, nx, omf, x0, f);
     }
     const auto moves = hn::Not(hn::Eq(w, hn::Zero(d)));  // w == 0: pinned, stays put
     x = select(moves, nx, x0);
@@ -66,23 +74,25 @@ HWY_INLINE void integrate_lanes(DF d, const SubstepConsts& c, VF w, V3& x, V3& v
 // The surfaces of finish_substep for a vector of particles (before v = (x - prev) / dt).
 HWY_INLINE void surfaces_lanes(DF d, const SubstepConsts& c, VF w, V3& x) {
     const auto moves = hn::Not(hn::Eq(w, hn::Zero(d)));
-    if (c.sphere) {
-        const V3 center = splat3(d, c.sphere_center);
+    for (int k = 0; k < c.num_integrate_colliders; ++k) {
+        const IntegrateCollider& s = c.integrate_colliders[k];
+        if (!is_sphere(s)) {
+            const VF y = hn::Set(d, s.center.y);
+            const auto low = hn::And(moves, hn::Lt(x.y, y));
+            x.y = hn::IfThenElse(low, y, x.y);
+            continue;
+        }
+        const V3 center = splat3(d, s.center);
         const V3 dd = sub(x, center);
         const VF d2 = hn::Add(hn::Add(hn::Mul(dd.x, dd.x), hn::Mul(dd.y, dd.y)), hn::Mul(dd.z, dd.z));
         // Almost always every lane is well outside: skip the square root and the division.
         // (The margin keeps every lane the exact test below could take.)
-        const float r_margin = 1.001f * c.sphere_radius;
-        if (!hn::AllFalse(d, hn::And(moves, hn::Lt(d2, hn::Set(d, r_margin * r_margin))))) {
-            const VF radius = hn::Set(d, c.sphere_radius);
-            const VF len = hn::Sqrt(d2);  // length(dd)
-            const auto inside = hn::And(hn::Lt(len, radius), hn::Gt(len, hn::Set(d, kMinConstraintLength)));
-            x = select(hn::And(moves, inside), add(center, mul(dd, hn::Div(radius, len))), x);
-        }
-    }
-    if (c.ground) {
-        const auto low = hn::And(moves, hn::Lt(x.y, hn::Zero(d)));
-        x.y = hn::IfThenElse(low, hn::Zero(d), x.y);
+        const float r_margin = 1.001f * s.radius;
+        if (hn::AllFalse(d, hn::And(moves, hn::Lt(d2, hn::Set(d, r_margin * r_margin))))) continue;
+        const VF radius = hn::Set(d, s.radius);
+        const VF len = hn::Sqrt(d2);  // length(dd)
+        const auto inside = hn::And(hn::Lt(len, radius), hn::Gt(len, hn::Set(d, kMinConstraintLength)));
+        x = select(hn::And(moves, inside), add(center, mul(dd, hn::Div(radius, len))), x);
     }
 }
 

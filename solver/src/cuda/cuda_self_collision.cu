@@ -18,6 +18,7 @@
 #include <algorithm>
 
 #include "cuda/cuda_ops.cuh"
+#include "drape/scene_colliders.h"
 
 namespace drape {
 namespace cuda {
@@ -268,18 +269,19 @@ void CudaContacts::set_params(const SimParams& params) {
     }
     invalidate();
 
-    const ColliderSet set = make_collider_set(params.colliders);
+    const std::vector<Collider> after = after_solve_colliders(params);  // the integrate has the rest
+    const ColliderSet set = make_collider_set(after);
     num_colliders_ = static_cast<int>(set.items.size());
     reach_ = params.thickness;
     lift_ = contact_lift(params.frame_dt, params.substeps);
     friction_ = params.friction;
     items_.upload(set.items);
-    frames_.set(params.colliders, set, params.substeps, params.frame_dt);
+    frames_.set(after, set, params.substeps, params.frame_dt);
     frame_items_.resize(frames_.frame_items().size());
-    attached_ = collider_attachments(params.colliders, start_);
+    attached_ = collider_attachments(after, start_);
     attached_dev_.upload(attached_);
     std::vector<std::shared_ptr<const ColliderMesh>> meshes;
-    for (const Collider& c : params.colliders)
+    for (const Collider& c : after)
         if (c.type == ColliderType::Mesh) meshes.push_back(c.mesh);
     if (meshes != meshes_) {  // SDFs are large: upload only when the meshes change
         sdf_.upload(set.sdf);

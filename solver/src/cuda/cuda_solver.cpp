@@ -6,6 +6,7 @@
 
 #include "common/tethers.h"
 #include "drape/collider_motion.h"
+#include "drape/scene_colliders.h"
 
 #include <algorithm>
 #include <chrono>
@@ -102,7 +103,7 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     s.x = model.start_positions();
     s.v.assign(np_, Vec3{0.0f, 0.0f, 0.0f});
     s.inv_mass = model.inv_mass;
-    for (const ColliderAttachment& a : collider_attachments(params.colliders, s.x))  // held: no mass
+    for (const ColliderAttachment& a : collider_attachments(after_solve_colliders(params), s.x))  // held: no mass
         s.inv_mass[static_cast<size_t>(a.particle)] = 0.0f;
     set_state(s);  // also the normals of the initial positions, as in the CPU backends
     if (np_ > 0) CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));

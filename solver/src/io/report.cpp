@@ -6,6 +6,7 @@
 #include "common/tethers.h"
 #include "drape/collision.h"
 #include "drape/metrics.h"
+#include "drape/scene_colliders.h"
 #include "drape/scene_file.h"
 #include "tearing.h"
 
@@ -57,6 +58,17 @@ long long inside_colliders(const std::vector<Collider>& colliders, const std::ve
                 break;
             }
     return n;
+}
+
+// The scene's colliders (scene_colliders: the sphere and ground among them): name, type and
+// when in the substep each acts.
+nlohmann::json collider_list(const SimParams& p) {
+    const std::vector<Collider> list = scene_colliders(p);
+    const std::vector<std::string> names = scene_collider_names(p);
+    nlohmann::json out = nlohmann::json::array();
+    for (size_t k = 0; k < list.size(); ++k)
+        out.push_back({{"name", names[k]}, {"type", to_string(list[k].type)}, {"resolve", to_string(list[k].resolve)}});
+    return out;
 }
 
 // The air and what it did: the wind now (gusts included), the cloth's centre and mean velocity.
@@ -147,7 +159,8 @@ nlohmann::json make_report(const Simulation& sim, const std::vector<double>& fra
     };
     r["self_collision"] = sim.params().self_collision;
     r["collision_radius"] = effective_collision_radius(sim.model(), sim.params().collision_radius);
-    r["colliders"] = sim.params().colliders.size();
+    r["collider_list"] = collider_list(sim.params());
+    r["colliders"] = r["collider_list"].size();
     add_air_report(r, sim, x);
     add_tether_report(r, sim, x);
     r["tear"] = {{"strain", sim.params().tear_strain}, {"torn_particles", sim.torn_particles()},
@@ -160,7 +173,7 @@ void add_contact_report(nlohmann::json& r, const Simulation& sim) {
     const std::vector<Vec3> x = sim.positions();
     const float radius = effective_collision_radius(sim.model(), sim.params().collision_radius);
     r["close_pairs"] = count_close_pairs(sim.model(), x, radius, radius);
-    r["inside_colliders"] = inside_colliders(sim.params().colliders, x);
+    r["inside_colliders"] = inside_colliders(scene_colliders(sim.params()), x);
 }
 
 nlohmann::json run_report(const Simulation& sim, const std::vector<double>& frame_ms,

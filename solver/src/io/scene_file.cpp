@@ -109,7 +109,7 @@ Status read_radius(const json& v, float& out) {
 Status read_collider(const json& v, Collider& out) {
     if (!v.is_object()) return Status::failure("must be an object {\"type\": ..., ...}");
     const auto type = v.find("type");
-    if (type == v.end()) return Status::failure("has no \"type\" (sphere, box, capsule or mesh)");
+    if (type == v.end()) return Status::failure("has no \"type\" (sphere, box, capsule, mesh or plane)");
     std::string name;
     if (!read_string(*type, name).ok()) return Status::failure("type: must be a string");
     Result<ColliderType> t = parse_collider_type(name);
@@ -118,13 +118,14 @@ Status read_collider(const json& v, Collider& out) {
     c.type = t.value();
     auto fields = collider_fields(c);
     for (auto it = v.begin(); it != v.end(); ++it) {
-        if (it.key() == "type" || it.key() == "motion" || it.key() == "attach") continue;  // after the fields
+        if (it.key() == "type" || it.key() == "motion" || it.key() == "attach" || it.key() == "resolve")
+            continue;  // after the fields
         auto f = std::find_if(fields.begin(), fields.end(), [&](const auto& e) { return it.key() == e.first; });
         if (f == fields.end()) {
             std::string names;
             for (const auto& e : fields) names += std::string(names.empty() ? "" : ", ") + e.first;
             return Status::failure("unknown field " + drape::quoted(it.key(), 64) + " (a " + name + " has " + names +
-                                   ", motion, attach)");
+                                   ", motion, attach, resolve)");
         }
         const FieldRef& ref = f->second;
         Status st = std::holds_alternative<float*>(ref)  ? read_float(it.value(), *std::get<float*>(ref))
@@ -133,6 +134,13 @@ Status read_collider(const json& v, Collider& out) {
         if (!st.ok()) return Status::failure(it.key() + ": " + st.error);
     }
     if (c.type == ColliderType::Mesh && c.mesh_file.empty()) return Status::failure("a mesh needs its \"file\"");
+    if (v.contains("resolve")) {  // when in the substep it acts (ColliderResolve)
+        std::string when;
+        if (!read_string(v["resolve"], when).ok()) return Status::failure("resolve: must be a string");
+        Result<ColliderResolve> r = parse_collider_resolve(when);
+        if (!r) return Status::failure("resolve: " + printable(r.error(), 200));
+        c.resolve = r.value();
+    }
     if (v.contains("motion")) {
         Status st = scene_motion::read_motion(v["motion"], c);
         if (!st.ok()) return st;

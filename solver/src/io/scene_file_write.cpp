@@ -54,6 +54,7 @@ ordered_json colliders_json(std::vector<Collider> list, const std::string& folde
         if (c.motion.kind != MotionKind::None) o["motion"] = scene_motion::motion_json(c.motion, vec3_json, float_json);
         if (c.attach.region != ColliderAttach::Region::None)
             o["attach"] = scene_motion::attach_json(c.attach, vec3_json, float_json);
+        if (c.resolve != ColliderResolve::AfterSolve) o["resolve"] = to_string(c.resolve);  // the default unwritten
         out.push_back(o);
     }
     return out;

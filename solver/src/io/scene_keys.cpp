@@ -81,6 +81,7 @@ std::vector<std::pair<const char*, FieldRef>> collider_fields(Collider& c) {
         case ColliderType::Mesh:
             return {{"file", &c.mesh_file}, {"center", &c.center}, {"rotation", &c.rotation_deg},
                     {"scale", &c.mesh_scale}};
+        case ColliderType::Plane: return {{"center", &c.center}};  // its y is the height
     }
     return {};
 }

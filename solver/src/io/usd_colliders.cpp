@@ -103,6 +103,10 @@ std::string collider_body(const Collider& c) {
         case ColliderType::Mesh:
             if (!c.mesh) return "";
             return mesh_body(c.mesh->vertices, c.mesh->triangles) + translate_rotate(c.center, c.rotation_deg, nullptr);
+        case ColliderType::Plane: {  // its drawn square (collider_surface), a mesh in place
+            const SurfaceMesh s = collider_surface(c);
+            return mesh_body(s.positions, s.triangles);
+        }
     }
     return "";
 }
@@ -112,7 +116,8 @@ const char* prim_type(ColliderType t) {
         case ColliderType::Sphere: return "Sphere";
         case ColliderType::Box: return "Cube";
         case ColliderType::Capsule: return "Capsule";
-        case ColliderType::Mesh: break;
+        case ColliderType::Mesh:
+        case ColliderType::Plane: break;
     }
     return "Mesh";
 }
