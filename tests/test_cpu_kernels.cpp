@@ -117,9 +117,9 @@ TEST(CpuKernels, TheSceneCoversEveryBranch) {
     const SubstepConsts c = make_substep_consts(params);
     ASSERT_EQ(c.num_integrate_colliders, 2);  // the scene's sphere, then its ground
     const IntegrateCollider& ball = c.integrate_colliders[0];
-    const IntegrateCollider& floor = c.integrate_colliders[1];
+    const IntegrateCollider& plane = c.integrate_colliders[1];
     ASSERT_TRUE(is_sphere(ball));
-    ASSERT_FALSE(is_sphere(floor));
+    ASSERT_FALSE(is_sphere(plane));
     Particles s = scene_particles(203, 7);
     int pinned = 0, sphere = 0, ground = 0, inside = 0, below = 0;
     for (size_t i = 0; i < s.x.size(); ++i) {
@@ -127,10 +127,10 @@ TEST(CpuKernels, TheSceneCoversEveryBranch) {
         Vec3 v = s.v[i] + c.gravity_dt;
         Vec3 x = s.x[i] + v * c.dt;
         if (length(x - ball.center) < ball.reach) ++sphere;
-        if (x.y < floor.reach) ++ground;
+        if (x.y < plane.reach) ++ground;
         const float r = length(s.x[i] - ball.center);  // finish_substep's surfaces
         if (r < ball.radius && r > kMinConstraintLength) ++inside;
-        if (s.x[i].y < floor.center.y) ++below;
+        if (s.x[i].y < plane.center.y) ++below;
     }
     EXPECT_GT(pinned, 0);
     EXPECT_GT(sphere, 0);

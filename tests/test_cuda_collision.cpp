@@ -149,6 +149,29 @@ TEST(CudaContactLists, OverflowingListsMatchSerial) {
     EXPECT_TRUE(bitwise_equal(*gpu, *cpu));
 }
 
+// The integrate's collider loop on the GPU (SubstepConsts::integrate_colliders): the scene's
+// sphere and ground, a second sphere and a plane resolved before the solve, and a sphere after
+// it, on the kernels that integrate (plain, and tiled with the integrate in its tiles).
+TEST(CudaContactLists, BeforeSolveCollidersMatchSerial) {
+    DRAPE_REQUIRE_CUDA();
+    select_variant("graph");
+    SimParams p;
+    p.sphere_center = Vec3{0.45f, 0.35f, 0.0f};
+    p.colliders.push_back(sphere_collider(Vec3{-0.4f, 0.2f, 0.1f}, 0.2f));
+    p.colliders.back().resolve = ColliderResolve::BeforeSolve;
+    p.colliders.push_back(plane_collider(0.1f, ColliderResolve::BeforeSolve));
+    p.colliders.push_back(sphere_collider(Vec3{0.0f, 0.5f, -0.4f}, 0.15f));
+    const ClothModel m = contact_scene(30);
+    for (SolveMode mode : {SolveMode::Coloring, SolveMode::Tiled}) {
+        auto gpu = make_sim(m, "cuda", mode, p);
+        auto cpu = make_sim(m, "serial", mode, p);
+        ASSERT_TRUE(gpu && cpu);
+        ASSERT_TRUE(gpu->step(60).ok());
+        ASSERT_TRUE(cpu->step(60).ok());
+        EXPECT_TRUE(bitwise_equal(*gpu, *cpu)) << to_string(mode);
+    }
+}
+
 }  // namespace
 }  // namespace cuda_test
 }  // namespace drape

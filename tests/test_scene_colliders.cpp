@@ -18,7 +18,7 @@ namespace {
 // A cloth that lands half on the sphere and half on the ground within the run.
 SimParams off_centre_scene() {
     SimParams p;
-    p.sphere_center = Vec3{0.45f, 0.6f, 0.0f};
+    p.sphere_center = Vec3{0.45f, 0.35f, 0.0f};
     p.sphere_radius = 0.5f;
     return p;
 }
@@ -31,7 +31,7 @@ struct Run {
 };
 
 Run run(const SimParams& p, const std::string& backend, SolveMode mode, int threads) {
-    auto s = test::sim(test::grid(24, 24, 1.5f), backend, mode, threads, p);
+    auto s = test::sim(test::grid(24, 24, 1.2f), backend, mode, threads, p);
     if (!s) return {};
     EXPECT_TRUE(s->step(kFrames).ok());
     return {state_hash(s->positions()), position_stats(s->positions(), p).min_y};

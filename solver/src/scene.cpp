@@ -3,8 +3,6 @@
 // dependencies.
 #include "drape/scene.h"
 
-#include "drape/scene_colliders.h"
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>

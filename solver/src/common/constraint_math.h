@@ -69,7 +69,8 @@ DRAPE_HD void integrate_particle(const SubstepConsts& c, float w, Vec3& x, Vec3&
     if (w == 0.0f) return;
     v += c.gravity_dt;
     x += v * c.dt;
-    for (int k = 0; k < c.num_integrate_colliders; ++k) {
+    // A fixed bound as well: the GPU unrolls the loop and reads the kernel argument in place.
+    for (int k = 0; k < kMaxIntegrateColliders && k < c.num_integrate_colliders; ++k) {
         const IntegrateCollider& s = c.integrate_colliders[k];
         if (is_sphere(s)) {
             Vec3 d = x - s.center;
@@ -100,7 +101,7 @@ DRAPE_HD Vec3 substep_velocity(const SubstepConsts& c, Vec3 x, Vec3 prev) {
 /// never goes that deep keeps its bits. Pinned particles (w = 0) neither move nor collide.
 DRAPE_HD Vec3 finish_substep(const SubstepConsts& c, float w, Vec3& x, Vec3 prev) {
     if (w != 0.0f) {
-        for (int k = 0; k < c.num_integrate_colliders; ++k) {
+        for (int k = 0; k < kMaxIntegrateColliders && k < c.num_integrate_colliders; ++k) {
             const IntegrateCollider& s = c.integrate_colliders[k];
             if (is_sphere(s)) {
                 Vec3 d = x - s.center;
