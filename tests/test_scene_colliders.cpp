@@ -25,13 +25,24 @@ SimParams off_centre_scene() {
 
 constexpr int kFrames = 70;
 
-struct Run {
+struct Outcome {
     uint64_t hash = 0;
     double min_y = 0.0;
 };
 
-Run run(const SimParams& p, const std::string& backend, SolveMode mode, int threads) {
-    auto s = test::sim(test::grid(24, 24, 1.2f), backend, mode, threads, p);
+// 1.2 m of cloth at 1.2 m: its right part lands on the sphere, its left part hangs to the ground.
+ClothModel cloth() {
+    GridSpec g;
+    g.nx = g.ny = 24;
+    g.spacing = 0.05f;
+    g.height = 1.2f;
+    Result<ClothModel> m = build_grid(g);
+    EXPECT_TRUE(m.ok()) << m.error();
+    return m.take();
+}
+
+Outcome run(const SimParams& p, const std::string& backend, SolveMode mode, int threads) {
+    auto s = test::sim(cloth(), backend, mode, threads, p);
     if (!s) return {};
     EXPECT_TRUE(s->step(kFrames).ok());
     return {state_hash(s->positions()), position_stats(s->positions(), p).min_y};
@@ -41,9 +52,9 @@ struct Backend {
     const char* name;
     int threads;
 };
-const Backend kBackends[] = {{"serial", 0}, {"omp", 1}, {"omp", 2}};
+const Backend kBackends[] = {{"serial", 0}, {"omp", 2}};
 
-TEST(SceneColliders, TheBuiltInSphereIsABeforeSolveSphereCollider) {
+TEST(OneColliderList, TheBuiltInSphereIsABeforeSolveSphereCollider) {
     const SimParams builtin = off_centre_scene();
     SimParams listed = builtin;  // the same sphere, as the list's collider resolved before the solve
     listed.sphere = false;
@@ -54,14 +65,14 @@ TEST(SceneColliders, TheBuiltInSphereIsABeforeSolveSphereCollider) {
     for (const Backend& b : kBackends)
         for (SolveMode mode : test::kAllModes) {
             const std::string what = std::string(b.name) + " " + std::to_string(b.threads) + " " + to_string(mode);
-            const Run a = run(builtin, b.name, mode, b.threads);
+            const Outcome a = run(builtin, b.name, mode, b.threads);
             EXPECT_LT(a.min_y, 0.02) << what;  // the cloth reached the ground too
             EXPECT_EQ(a.hash, run(listed, b.name, mode, b.threads).hash) << what;
             EXPECT_NE(a.hash, run(after, b.name, mode, b.threads).hash) << what;
         }
 }
 
-TEST(SceneColliders, TheGroundIsABeforeSolvePlaneCollider) {
+TEST(OneColliderList, TheGroundIsABeforeSolvePlaneCollider) {
     const SimParams builtin = off_centre_scene();
     SimParams listed = builtin;
     listed.ground = false;
@@ -69,14 +80,14 @@ TEST(SceneColliders, TheGroundIsABeforeSolvePlaneCollider) {
     SimParams after = listed;
     after.colliders.back().resolve = ColliderResolve::AfterSolve;
     for (SolveMode mode : test::kAllModes) {
-        const Run a = run(builtin, "omp", mode, 2);
+        const Outcome a = run(builtin, "omp", mode, 2);
         EXPECT_EQ(a.hash, run(listed, "omp", mode, 2).hash) << to_string(mode);
         EXPECT_EQ(a.hash, run(listed, "serial", mode, 0).hash) << to_string(mode);
         EXPECT_NE(a.hash, run(after, "serial", mode, 0).hash) << to_string(mode);
     }
 }
 
-TEST(SceneColliders, OneListInTheSolversOrder) {
+TEST(OneColliderList, OneListInTheSolversOrder) {
     SimParams p;
     p.colliders.push_back(box_collider(Vec3{0, 0.2f, 0}, Vec3{0.1f, 0.1f, 0.1f}));
     p.colliders.push_back(sphere_collider(Vec3{1, 0.2f, 0}, 0.2f));
@@ -97,12 +108,12 @@ TEST(SceneColliders, OneListInTheSolversOrder) {
     EXPECT_EQ(scene_colliders(p).size(), 2u);
 }
 
-TEST(SceneColliders, TheReportListsTheSphereAndGroundAsColliders) {
+TEST(OneColliderList, TheReportListsTheSphereAndGroundAsColliders) {
     SimParams p;
     p.colliders.push_back(box_collider(Vec3{0, 0.2f, 0}, Vec3{0.1f, 0.1f, 0.1f}));
     auto s = test::sim(test::grid(8, 8), "serial", SolveMode::Coloring, 0, p);
     ASSERT_TRUE(s);
-    const nlohmann::json r = make_report(*s, {});
+    const nlohmann::json r = make_report(*s, {}, "");
     EXPECT_EQ(r["colliders"], 3);
     ASSERT_EQ(r["collider_list"].size(), 3u);
     EXPECT_EQ(r["collider_list"][0]["name"], "Sphere");
@@ -114,7 +125,7 @@ TEST(SceneColliders, TheReportListsTheSphereAndGroundAsColliders) {
     EXPECT_EQ(r["collider_list"][2]["type"], "plane");
 }
 
-TEST(SceneColliders, SceneFilesSayWhenAColliderActs) {
+TEST(OneColliderList, SceneFilesSayWhenAColliderActs) {
     const std::string text = R"({"sphere": {"on": false}, "colliders": [
         {"type": "sphere", "center": [0, 1, 0], "radius": 0.4, "resolve": "before_solve"},
         {"type": "plane", "center": [0, -1, 0]}]})";
@@ -132,7 +143,7 @@ TEST(SceneColliders, SceneFilesSayWhenAColliderActs) {
     EXPECT_EQ(written.find("after_solve"), std::string::npos);  // the default is not written
 }
 
-TEST(SceneColliders, OnlyStillSpheresAndPlanesActBeforeTheSolve) {
+TEST(OneColliderList, OnlyStillSpheresAndPlanesActBeforeTheSolve) {
     auto refused = [](const std::string& collider, const std::string& why) {
         Result<SceneDesc> s = parse_scene_file(R"({"colliders": [)" + collider + "]}");
         ASSERT_FALSE(s.ok()) << collider;

@@ -183,11 +183,12 @@ TEST(Copies, AppendTurnedAndRaisedCopiesThatCollideWithEachOther) {
 }
 
 TEST(SceneColliders, TypesByName) {
-    for (ColliderType t : {ColliderType::Sphere, ColliderType::Box, ColliderType::Capsule, ColliderType::Mesh})
+    for (ColliderType t : {ColliderType::Sphere, ColliderType::Box, ColliderType::Capsule, ColliderType::Mesh,
+                           ColliderType::Plane})
         EXPECT_EQ(parse_collider_type(to_string(t)).value(), t);
     const Result<ColliderType> bad = parse_collider_type("cone");
     ASSERT_FALSE(bad.ok());
-    EXPECT_NE(bad.error().find("sphere, box, capsule or mesh"), std::string::npos) << bad.error();
+    EXPECT_NE(bad.error().find("sphere, box, capsule, mesh or plane"), std::string::npos) << bad.error();
 }
 
 TEST(SceneColliders, MeshCollidersAreReadOnceFromTheirFiles) {

@@ -190,7 +190,8 @@ expect_refused "pins and pin" "--pins and --pin exclude each other" run --grid 8
 # Wording: plurals follow the count; every message of a command starts "drape <command>: ",
 # CLI11's parse errors too; the report's median solver step is told apart from the progress
 # line's mean wall time, which the report gives too.
-"$bin" run --grid 4 --frames 1 --threads 1 --backend omp --box 0,0.2,0,0.1,0.1,0.1 >"$tmp/one.txt" 2>/dev/null
+echo '{"sphere": {"on": false}, "ground": {"on": false}}' >"$tmp/bare.json"  # the box is the one collider
+"$bin" run --scene "$tmp/bare.json" --grid 4 --frames 1 --threads 1 --backend omp --box 0,0.2,0,0.1,0.1,0.1 >"$tmp/one.txt" 2>/dev/null
 grep -q "1 thread)" "$tmp/one.txt" && grep -q "1 frame x 30 substeps" "$tmp/one.txt" && grep -q "1 collider," "$tmp/one.txt" &&
   ! grep -qE "\b1 (threads|frames|colliders)\b" "$tmp/one.txt" && ok || { bad "plurals in the report"; cat "$tmp/one.txt"; }
 grep -q "ms/frame (the median solver step), .* ms/frame wall (mean, as the progress line)" "$tmp/one.txt" && ok ||
