@@ -9,9 +9,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_library(drape_cli STATIC
   cli/scene_options.cpp
-  cli/air_options.cpp
+  cli/param_options.cpp
   cli/int_option.cpp
   cli/run_command.cpp
+  cli/params_command.cpp
   cli/bench_command.cpp
   cli/report.cpp
   cli/progress.cpp

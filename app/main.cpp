@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
     drape::register_bench_command(app, exit_code);
     drape::register_view_command(app, exit_code);
     drape::register_shot_command(app, exit_code);
+    drape::register_params_command(app, exit_code);
     const std::string version = drape::version_text();
     app.set_version_flag("--version", version);
     for (CLI::App* sub : app.get_subcommands({})) sub->set_version_flag("--version", version);

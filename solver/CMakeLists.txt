@@ -4,6 +4,8 @@ add_library(drape_solver STATIC
   src/grid.cpp
   src/cloth_shapes.cpp
   src/params.cpp
+  src/param_table.cpp
+  src/param_text.cpp
   src/coloring.cpp
   src/plan.cpp
   src/tiling.cpp

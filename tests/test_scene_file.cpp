@@ -290,7 +290,7 @@ TEST(SceneFile, BadInputNamesTheKey) {
     expect_refused("{\"solve\": {\"tile_size\": 2}}", "solve.tile_size: the tile size must be in 4..64");
     expect_refused("{\"solve\": {\"tile_size\": 16.5}}", "solve.tile_size:");
     expect_refused("{\"cloth\": {\"spacing\": 0}}", "cloth.spacing:");
-    expect_refused("{\"step\": {\"frame_dt\": 5}}", "step.frame_dt: the frame step must be at most 1 s");
+    expect_refused("{\"step\": {\"frame_dt\": 5}}", "step.frame_dt: the frame step must be a finite number in (0, 1] s");
     expect_refused("{\"colliders\": {}}", "colliders: must be an array of colliders");
     expect_refused("{\"colliders\": [1]}", "colliders: collider 1: must be an object");
     expect_refused("{\"colliders\": [{\"center\": [0, 0, 0]}]}", "colliders: collider 1: has no \"type\"");

@@ -22,6 +22,8 @@ void register_bench_command(CLI::App& root, int& exit_code);
 void register_view_command(CLI::App& root, int& exit_code);
 /// `drape shot`: render off-screen through OSMesa (a stub in builds without the viewer).
 void register_shot_command(CLI::App& root, int& exit_code);
+/// `drape params`: the parameter table (--markdown: the README's).
+void register_params_command(CLI::App& root, int& exit_code);
 /// "drape 0.1.0 (CUDA backend: built; viewer: built)": what --version prints on every command.
 std::string version_text();
 /// What `drape` with no subcommand does: the viewer where built, else an explanation.

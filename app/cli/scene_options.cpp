@@ -3,7 +3,6 @@
 #include <cfloat>
 #include <climits>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "cli/int_option.h"
@@ -55,7 +54,6 @@ std::string check_options(const SceneOptions& o) {
             return "--pin wants particle indices I,J,... (whole numbers >= 0), got " + drape::quoted(p, 40);
     if (o.given("--grid") && o.given("--mesh")) return "--grid and --mesh exclude each other";
     if (o.given("--mesh") && o.given("--spacing")) return "--spacing applies to grids, not to --mesh";
-    if (o.tethers != "on" && o.tethers != "off") return "--tethers: expected on or off, got " + drape::quoted(o.tethers, 40);
     if (!parse_cuda_variant(o.cuda_variant))
         return "--cuda-variant: unknown variant " + drape::quoted(o.cuda_variant) + " (choose " +
                choice_list(cuda_variant_names()) + ")";
@@ -82,11 +80,10 @@ std::string check_contact_options(const SceneOptions& o) {
             return "--box wants 6 or 9 finite numbers: CX,CY,CZ,HX,HY,HZ[,RX,RY,RZ] (m, degrees)";
     for (const std::vector<float>& c : o.capsules)
         if (c.size() != 7 || !all_finite(c)) return "--capsule wants 7 finite numbers: AX,AY,AZ,BX,BY,BZ,R (m)";
-    if (o.given("--copy-offset") && o.copy_offset.size() != 3) return "--copy-offset wants 3 numbers: X,Y,Z (m)";
     return "";
 }
 
-// The given contact and cloth-start options as settings. --collider, --box and --capsule add to
+// The given compliance and collider options as settings. --collider, --box and --capsule add to
 // the scene's colliders (in that order); the others replace its values.
 void add_contact_settings(const SceneOptions& o, std::vector<SceneSetting>& out) {
     auto add = [&](const char* name, std::function<void(SceneDesc&)> apply) {
@@ -95,10 +92,6 @@ void add_contact_settings(const SceneOptions& o, std::vector<SceneSetting>& out)
     add("--compliance", [v = o.compliance](SceneDesc& s) {
         for (int t = 0; t < kNumConstraintTypes; ++t) s.params.compliance[t] = v[static_cast<size_t>(t)];
     });
-    add("--friction", [v = to_float(o.friction)](SceneDesc& s) { s.params.friction = v; });
-    add("--thickness", [v = to_float(o.thickness)](SceneDesc& s) { s.params.thickness = v; });
-    add("--tear", [v = to_float(o.tear)](SceneDesc& s) { s.params.tear_strain = v; });
-    add("--self-collision", [v = o.self_collision](SceneDesc& s) { s.params.self_collision = v; });
     add("--collision-radius", [v = to_float(o.collision_radius.value_or(0.0))](SceneDesc& s) {
         s.params.collision_radius = v;
     });
@@ -120,11 +113,6 @@ void add_contact_settings(const SceneOptions& o, std::vector<SceneSetting>& out)
         for (const std::vector<float>& c : caps)
             s.params.colliders.push_back(capsule_collider(Vec3{c[0], c[1], c[2]}, Vec3{c[3], c[4], c[5]}, c[6]));
     });
-    add("--folds", [v = o.folds](SceneDesc& s) { s.fold.folds = v; });
-    add("--fold-gap", [v = to_float(o.fold_gap)](SceneDesc& s) { s.fold.gap = v; });
-    add("--copies", [v = o.copies](SceneDesc& s) { s.copies.count = v; });
-    add("--copy-offset", [v = o.copy_offset](SceneDesc& s) { s.copies.offset = Vec3{v[0], v[1], v[2]}; });
-    add("--copy-turn", [v = to_float(o.copy_turn)](SceneDesc& s) { s.copies.turn_deg = v; });
 }
 
 // The given scene options as settings, in a fixed order (later ones win where they overlap).
@@ -145,7 +133,6 @@ Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
         s.grid.nx = g.nx;
         s.grid.ny = g.ny;
     });
-    add("--spacing", [v = to_float(o.spacing)](SceneDesc& s) { s.grid.spacing = v; });
     add("--mesh", [m = o.mesh](SceneDesc& s) { s.mesh_path = m; });
     add("--pins", [p = o.pins](SceneDesc& s) { s.pins = parse_pins(p) ? parse_pins(p).value() : Pins::None; });
     add("--pin", [list = o.pin_list](SceneDesc& s) {
@@ -155,15 +142,8 @@ Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
         for (const std::string& p : list)
             if (parse_decimal(p, 0, INT_MAX, i).empty()) s.pin_list.push_back(static_cast<int>(i));
     });
-    add("--substeps", [v = o.substeps](SceneDesc& s) { s.params.substeps = v; });
-    add("--dt", [v = to_float(o.dt)](SceneDesc& s) { s.params.frame_dt = v; });
-    add("--jacobi-scale", [v = to_float(o.jacobi_scale)](SceneDesc& s) { s.params.jacobi_scale = v; });
-    add("--hybrid-fraction", [v = to_float(o.hybrid_fraction)](SceneDesc& s) { s.solve.hybrid_fraction = v; });
-    add("--tile-size", [v = o.tile_size](SceneDesc& s) { s.solve.tile_size = v; });
-    add("--no-sphere", [v = o.no_sphere](SceneDesc& s) { s.params.sphere = !v; });
-    add("--tethers", [v = o.tethers == "on"](SceneDesc& s) { s.params.tethers = v; });
     add_contact_settings(o, out);
-    add_air_settings(o, out);
+    add_param_settings(o, out);  // the table's: --spacing, --substeps, --friction, --wind, ...
     // Not in scene files: always the command line's.
     out.push_back({"--threads", [v = o.threads](SceneDesc& s) { s.solve.options.threads = v; }});
     const Result<CudaVariant> variant = parse_cuda_variant(o.cuda_variant);  // checked by check_options
@@ -207,53 +187,41 @@ std::string check_mode_option(const std::string& name) {
     return "unknown mode " + drape::quoted(name) + " (choose " + choice_list(mode_names()) + ")";
 }
 
-void add_scene_options(CLI::App* cmd, SceneOptions& o) {
+namespace {
+
+// The cloth and how it is solved: what has its own syntax (choices, N or NXxNY, lists).
+void add_cloth_options(CLI::App* cmd, SceneOptions& o) {
     const CLI::Validator non_empty([](std::string& v) { return v.empty() ? std::string("must not be empty") : ""; },
                                    "NONEMPTY");
-    o.command = cmd;
     cmd->add_option("--scene", o.scene_file, "scene file (JSON, see assets/scenes/); the options below override it")
         ->check(non_empty);
     cmd->add_option("--backend", o.backend, joined(backend_choices(), " | ") + " (auto: cuda where usable, else omp)")
         ->capture_default_str();
     cmd->add_option("--mode", o.mode, joined(mode_names(), " | "))->capture_default_str();
     cmd->add_option("--grid", o.grid, "grid cells: N or NXxNY (cells of --spacing)")->check(non_empty);
-    cmd->add_option("--spacing", o.spacing, "grid cell size in m")->capture_default_str();
     cmd->add_option("--mesh", o.mesh, "Wavefront OBJ cloth instead of a grid")->check(non_empty);
     cmd->add_option("--pins", o.pins, "none | corners (grid: two corners; mesh: highest vertices)")
         ->capture_default_str();
     cmd->add_option("--pin", o.pin_list, "pin these particles instead: indices I,J,... (as scene files' cloth.pins)")
         ->delimiter(',')
         ->type_name("I,J,...");
+}
+
+// How long and on what: not scene-file keys (a scene says what, the command line how long).
+void add_run_options(CLI::App* cmd, SceneOptions& o) {
     add_int_option(cmd, "--frames", o.frames, "frames to simulate");
-    add_int_option(cmd, "--substeps", o.substeps, "substeps per frame");
-    cmd->add_option("--dt", o.dt, "frame step in seconds, split into the substeps")->capture_default_str();
     add_int_option(cmd, "--threads", o.threads, "omp threads (0 = automatic: up to all cores, fewer while measured faster)");
     cmd->add_option("--cuda-variant", o.cuda_variant,
                     joined(cuda_variant_names(), " | ") + ": how cuda issues a frame (auto: graph-pdl for small "
                                                           "cloths on sm_90, else graph; launch: per-stage times)")
         ->capture_default_str();
-    std::ostringstream jacobi_help;
-    jacobi_help << "Jacobi relaxation in (0, " << kMaxJacobiScale << "]";
-    cmd->add_option("--jacobi-scale", o.jacobi_scale, jacobi_help.str())->capture_default_str();
-    cmd->add_option("--hybrid-fraction", o.hybrid_fraction,
-                    "hybrid: colors holding at least this fraction of all constraints stay colored")
-        ->capture_default_str();
-    add_int_option(cmd, "--tile-size", o.tile_size,
-                   "tiled: particles along a tile's side, " + std::to_string(kMinTileSize) + ".." +
-                       std::to_string(kMaxTileSize));
-    cmd->add_flag("--no-sphere", o.no_sphere, "remove the sphere");
-    cmd->add_option("--tethers", o.tethers, "on | off: keep every particle within its rest distance of its nearest pin")
-        ->capture_default_str();
+}
+
+// The compliance triple and the colliders: several numbers or repeated options each.
+void add_collider_options(CLI::App* cmd, SceneOptions& o) {
     cmd->add_option("--compliance", o.compliance, "XPBD compliance STRETCH,SHEAR,BENDING in m/N (0 = hard)")
         ->delimiter(',')
         ->capture_default_str();
-    cmd->add_option("--friction", o.friction, "contact friction in [0, 1] (sphere, ground, colliders, self)")
-        ->capture_default_str();
-    cmd->add_option("--thickness", o.thickness, "contact thickness in m (sphere, ground, colliders)")
-        ->capture_default_str();
-    cmd->add_option("--tear", o.tear, "tear the cloth where a stretch constraint stretches past this fraction of its "
-                                      "rest length (0.5 = 50 %; 0 = never)");
-    cmd->add_flag("--self-collision", o.self_collision, "keep the cloth from passing through itself");
     cmd->add_option("--collision-radius", o.collision_radius,
                     "self-collision particle radius in m (default: half the cloth's mean edge)");
     cmd->add_option("--collider", o.colliders, "a closed OBJ mesh as a collider, at its file's coordinates (repeatable)");
@@ -263,15 +231,16 @@ void add_scene_options(CLI::App* cmd, SceneOptions& o) {
     cmd->add_option("--capsule", o.capsules, "capsule collider AX,AY,AZ,BX,BY,BZ,R: segment ends and radius (m) "
                                              "(repeatable)")
         ->delimiter(',');
-    add_int_option(cmd, "--folds", o.folds, "start folded like an accordion along x with this many folds");
-    cmd->add_option("--fold-gap", o.fold_gap, "distance between the folded layers in m")->capture_default_str();
-    add_int_option(cmd, "--copies", o.copies, "cloths in the scene, each moved by --copy-offset and turned by --copy-turn");
-    cmd->add_option("--copy-offset", o.copy_offset, "X,Y,Z from one copy to the next (m)")
-        ->delimiter(',')
-        ->capture_default_str();
-    cmd->add_option("--copy-turn", o.copy_turn, "degrees about the vertical from one copy to the next")
-        ->capture_default_str();
-    add_air_options(cmd, o);
+}
+
+}  // namespace
+
+void add_scene_options(CLI::App* cmd, SceneOptions& o) {
+    o.command = cmd;
+    add_cloth_options(cmd, o);
+    add_run_options(cmd, o);
+    add_param_options(cmd, o);  // the table's (param_table.h)
+    add_collider_options(cmd, o);
 }
 
 Result<GridSpec> parse_grid(const std::string& text, int default_n) {
@@ -296,7 +265,7 @@ Result<SceneDesc> scene_from_options(const SceneOptions& o, int default_grid, st
     using R = Result<SceneDesc>;
     std::string err = check_options(o);
     if (err.empty()) err = check_contact_options(o);
-    if (err.empty()) err = check_air_options(o);
+    if (err.empty()) err = check_param_options(o);
     if (!err.empty()) return R::failure(err);
     Result<std::vector<SceneSetting>> settings = option_settings(o);
     if (!settings) return R::failure(settings.error());

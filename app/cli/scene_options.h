@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "drape/param_table.h"
 #include "drape/result.h"
 #include "drape/scene.h"
 #include "drape/tunables.h"
@@ -22,50 +23,43 @@ inline std::vector<float> default_compliance() {
     return std::vector<float>(p.compliance, p.compliance + kNumConstraintTypes);
 }
 
+/// The value of one table parameter's option (param_table.h) while CLI11 parses: the field its
+/// kind reads into. Starts at the SceneDesc's default.
+struct ParamOption {
+    const ParamSpec* spec = nullptr;  ///< the table entry
+    double number = 0.0;              ///< a float parameter
+    int whole = 0;                    ///< an int parameter
+    bool flag = false;                ///< --flag / --no-flag given
+    std::string on_off;               ///< --flag on|off
+    std::vector<float> vec;           ///< X,Y,Z
+};
+
+/// One ParamOption per table entry with a ParamCli::Value, Flag, NoFlag or OnOff option.
+std::vector<ParamOption> param_options();
+
 /// What the user asked for on the command line. The defaults are the solver's (SceneDesc).
+/// The table's options (param_table.h) are in `params`; the rest have their own syntax.
 struct SceneOptions {
     std::string scene_file;                           ///< --scene: a scene file the options override
     std::string backend = SolveSetup().backend;       ///< "auto" or a backend_names() entry
     std::string mode = to_string(SolveSetup().mode);  ///< a solve_modes() name
     std::string grid;                                 ///< "N" or "NXxNY"; empty = the command's default
-    double spacing = GridSpec().spacing;              ///< grid cell size (m)
     std::string mesh;                                 ///< OBJ file instead of a grid
     std::string pins = "none";                        ///< none | corners
     std::vector<std::string> pin_list;                ///< --pin I,J,...: particle indices (decimal)
     int frames = 0;                                   ///< frames to simulate (command-specific default)
-    int substeps = SimParams().substeps;              ///< substeps per frame
-    double dt = SimParams().frame_dt;                 ///< frame step (s)
     int threads = SolverOptions().threads;            ///< omp threads, 0 = all cores
     std::string cuda_variant = to_string(SolverOptions().cuda_variant);  ///< how cuda issues a frame
-    double jacobi_scale = SimParams().jacobi_scale;   ///< Jacobi relaxation omega
-    double hybrid_fraction = SolveSetup().hybrid_fraction;  ///< hybrid threshold, [0, 1]
-    int tile_size = SolveSetup().tile_size;           ///< tiled: particles along a tile's side
-    bool no_sphere = !SimParams().sphere;             ///< drop the sphere
-    std::string tethers = SimParams().tethers ? "on" : "off";  ///< --tethers on|off
     std::vector<float> compliance = default_compliance();  ///< m/N per ConstraintType
-    double friction = SimParams().friction;           ///< contact friction, [0, 1]
-    double tear = 0.0;                                ///< tear strain (SimParams::tear_strain), 0 = off
-    double thickness = SimParams().thickness;         ///< contact thickness (m)
-    bool self_collision = SimParams().self_collision;  ///< keep the cloth from passing through itself
     std::optional<double> collision_radius;           ///< particle radius (m); absent: from the cloth
     std::vector<std::string> colliders;               ///< OBJ collider meshes, at their file's coordinates
     std::vector<std::vector<float>> boxes;            ///< box colliders: CX,CY,CZ,HX,HY,HZ[,RX,RY,RZ]
     std::vector<std::vector<float>> capsules;         ///< capsule colliders: AX,AY,AZ,BX,BY,BZ,R
     // --collider, --box and --capsule add to a scene file's colliders; the rest replace its values.
-    int folds = FoldSpec().folds;                     ///< folded start: folds (0 = flat)
-    double fold_gap = FoldSpec().gap;                 ///< folded start: distance between layers (m)
-    int copies = CopySpec().count;                    ///< cloths in the scene
-    std::vector<float> copy_offset = {CopySpec().offset.x, CopySpec().offset.y, CopySpec().offset.z};  ///< m
-    double copy_turn = CopySpec().turn_deg;           ///< degrees about the vertical per copy
-    // The air (air_options.cpp): any of these given turns it on.
-    std::vector<float> wind = {0.0f, 0.0f, 0.0f};     ///< --wind: mean air velocity X,Y,Z (m/s)
-    double gust = AirParams().gust;                   ///< --gust: strength in [0, 1]
-    double gust_period = AirParams().gust_period;     ///< --gust-period (s)
-    int gust_seed = AirParams().seed;                 ///< --gust-seed
-    double air_drag = AirParams().drag;               ///< --air-drag: C_d
-    double air_lift = AirParams().lift;               ///< --air-lift: C_l
-    double cloth_density = AirParams().cloth_density;  ///< --cloth-density (kg/m^2)
-    bool air = false;                                 ///< --air: on without other air options
+    std::vector<ParamOption> params = param_options();  ///< --spacing, --substeps, --friction, ...
+
+    /// The table option `flag` ("--substeps"); it must be one (else throws std::logic_error).
+    const ParamOption& param(const std::string& flag) const;
 
     /// The command the options were added to (add_scene_options): it says which were given.
     const CLI::App* command = nullptr;
@@ -84,12 +78,13 @@ std::string check_mode_option(const std::string& name);
 /// Adds the shared options to a (sub)command.
 void add_scene_options(CLI::App* cmd, SceneOptions& opts);
 
-/// Adds the air options (--air, --wind, --gust, ...) to a (sub)command (air_options.cpp).
-void add_air_options(CLI::App* cmd, SceneOptions& opts);
-/// "" or the one line for a badly shaped air option (--wind wants 3 numbers).
-std::string check_air_options(const SceneOptions& opts);
-/// The given air options as settings: each turns the air on and sets its value.
-void add_air_settings(const SceneOptions& opts, std::vector<SceneSetting>& out);
+/// Adds the table's options (param_table.h: --spacing, --friction, --wind, ...) to a
+/// (sub)command, with the table's help, range and default (param_options.cpp).
+void add_param_options(CLI::App* cmd, SceneOptions& opts);
+/// "" or the one line for a badly shaped table option (--wind wants 3 numbers).
+std::string check_param_options(const SceneOptions& opts);
+/// The given table options as settings; an air option also turns the air on.
+void add_param_settings(const SceneOptions& opts, std::vector<SceneSetting>& out);
 
 /// Parses "N" or "NXxNY"; fails with a message for junk, sizes < 1 or above the particle limit.
 Result<GridSpec> parse_grid(const std::string& text, int default_n);

@@ -15,6 +15,7 @@
 #include "drape/collider_motion.h"
 #include "drape/mesh.h"
 #include "drape/out_of_memory.h"
+#include "drape/param_table.h"
 #include "drape/printable.h"
 
 namespace drape {
@@ -51,20 +52,15 @@ std::string check_backend(const std::string& name) {
     return "unknown backend " + drape::quoted(name) + " (choose " + choice_list(names) + ")";
 }
 
+// The grid's size (its spacing, the cloth's height and a mesh's width are the table's ranges).
 std::string check_cloth(const SceneDesc& s) {
-    if (!std::isfinite(s.grid.height)) return "the cloth's height must be finite";
-    if (!s.mesh_path.empty())
-        return std::isfinite(s.mesh_width) && s.mesh_width >= 0.0f
-                   ? ""
-                   : "the mesh width must be a finite number >= 0 m (0 keeps the file's size)";
+    if (!s.mesh_path.empty()) return "";
     const GridSpec& g = s.grid;
     if (g.nx < 1 || g.ny < 1) return "the grid must have at least 1x1 cells";
     const long long particles = (static_cast<long long>(g.nx) + 1) * (static_cast<long long>(g.ny) + 1);
     if (particles > kMaxParticles)
         return "a grid of " + std::to_string(g.nx) + "x" + std::to_string(g.ny) + " cells has " +
                std::to_string(particles) + " particles, above the limit of " + std::to_string(kMaxParticles);
-    if (!std::isfinite(g.spacing) || !(g.spacing >= kMinGridSpacing) || g.spacing > kMaxGridSpacing)
-        return "the grid spacing must be a finite number in [0.0001, 1] m";
     return "";
 }
 
@@ -93,22 +89,6 @@ std::string check_pins(const SceneDesc& s) {
     const long long particles =
         s.mesh_path.empty() ? (s.grid.nx + 1LL) * (s.grid.ny + 1LL) * std::max(s.copies.count, 1) : 0;
     return check_pin_list(s.pin_list, particles);
-}
-
-// How the cloth starts: the ranges fold_cloth and copy_cloth accept (whether the folds fit is
-// known once the cloth is built).
-std::string check_start(const SceneDesc& s) {
-    if (s.fold.folds < 0 || s.fold.folds > kMaxFolds) return "the folds must be in 0.." + std::to_string(kMaxFolds);
-    if (!std::isfinite(s.fold.gap) || !(s.fold.gap > 0.0f) || s.fold.gap > kMaxSceneExtent)
-        return "the fold gap must be a finite number in (0, " + kExtentNumber + "] m";
-    if (s.copies.count < 1 || s.copies.count > kMaxCopies)
-        return "the number of cloths must be in 1.." + std::to_string(kMaxCopies);
-    const Vec3 d = s.copies.offset;
-    if (!finite3(d) || std::fabs(d.x) > kMaxSceneExtent || std::fabs(d.y) > kMaxSceneExtent ||
-        std::fabs(d.z) > kMaxSceneExtent)
-        return "the copy offset must be finite and within +-" + kExtent;
-    if (!std::isfinite(s.copies.turn_deg)) return "the copy turn must be a finite number (degrees)";
-    return "";
 }
 
 // A mesh collider named by its file is read later (load_colliders): its placement and scale
@@ -145,16 +125,11 @@ std::string check_params(const SimParams& p) {
 std::string validate_scene(const SceneDesc& s) {
     std::string err = check_backend(s.solve.backend);
     if (err.empty()) err = check_cloth(s);
+    if (err.empty()) err = check_scene_param_ranges(s);  // the table's (param_table.cpp)
     if (!err.empty()) return err;
-    if (!std::isfinite(s.solve.hybrid_fraction) || s.solve.hybrid_fraction < 0.0f || s.solve.hybrid_fraction > 1.0f)
-        return "the hybrid threshold must be a finite number in [0, 1]";
-    if (s.solve.tile_size < kMinTileSize || s.solve.tile_size > kMaxTileSize)
-        return "the tile size must be in " + std::to_string(kMinTileSize) + ".." + std::to_string(kMaxTileSize);
     if (s.solve.options.threads < 0 || s.solve.options.threads > kMaxThreads)
         return "threads must be in 0.." + std::to_string(kMaxThreads);
-    if (s.params.frame_dt > kMaxFrameDt) return "the frame step must be at most 1 s";
-    err = check_start(s);
-    if (err.empty()) err = check_pins(s);
+    err = check_pins(s);
     return err.empty() ? check_params(s.params) : err;
 }
 

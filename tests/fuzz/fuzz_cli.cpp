@@ -45,13 +45,13 @@ bool reference_decimal(const std::string& s, long long& out) {
     return out >= INT32_MIN && out <= INT32_MAX;
 }
 
-struct IntOption {
-    const char* name;
-    int SceneOptions::*field;
-};
-const IntOption kIntOptions[] = {
-    {"--frames", &SceneOptions::frames}, {"--substeps", &SceneOptions::substeps}, {"--threads", &SceneOptions::threads},
-    {"--folds", &SceneOptions::folds},   {"--copies", &SceneOptions::copies}};
+// The integer options: two of the commands' own, the rest the parameter table's.
+const char* const kIntOptions[] = {"--frames", "--substeps", "--threads", "--folds", "--copies"};
+int int_value(const SceneOptions& o, const std::string& name) {
+    if (name == "--frames") return o.frames;
+    if (name == "--threads") return o.threads;
+    return o.param(name).whole;
+}
 
 // The values the command line gives each option, read as CLI11 reads them: "--name=V", or
 // "--name" (and "--name=") taking the next argument whatever it is; "--" ends the options.
@@ -78,17 +78,17 @@ std::vector<std::pair<std::string, std::string>> option_values(const std::vector
 void check_int_options(const std::vector<std::pair<std::string, std::string>>& given, const SceneOptions& parsed,
                        bool ok) {
     const SceneOptions defaults;
-    for (const IntOption& o : kIntOptions) {
+    for (const char* option : kIntOptions) {
         bool spelled = false;
         for (const auto& [name, value] : given) {
-            if (name != o.name) continue;
+            if (name != option) continue;
             long long v = 0;
             const bool decimal = reference_decimal(value, v);
             require(!ok || decimal, "a non-decimal value was accepted", name + " " + value);
-            spelled = spelled || (decimal && v == parsed.*o.field);
+            spelled = spelled || (decimal && v == int_value(parsed, option));
         }
-        if (ok && parsed.*o.field != defaults.*o.field)
-            require(spelled, "an integer option holds a value nobody spelled", o.name);
+        if (ok && int_value(parsed, option) != int_value(defaults, option))
+            require(spelled, "an integer option holds a value nobody spelled", option);
     }
 }
 
@@ -97,12 +97,12 @@ void check_scene(const SceneOptions& o, const drape::SceneDesc& s) {
     require(drape::validate_scene(s).empty(), "accepted an invalid scene", drape::validate_scene(s));
     require(s.grid.nx >= 1 && s.grid.ny >= 1, "grid side below 1", o.grid);
     require((s.grid.nx + 1LL) * (s.grid.ny + 1LL) <= drape::kMaxParticles, "grid above the particle limit", o.grid);
-    require(s.grid.spacing >= 1e-4f && s.grid.spacing <= 1.0f, "spacing out of range", std::to_string(o.spacing));
+    require(s.grid.spacing >= 1e-4f && s.grid.spacing <= 1.0f, "spacing out of range", std::to_string(o.param("--spacing").number));
     require(o.frames >= 0 && o.frames <= drape::kMaxFrames, "frames out of range", std::to_string(o.frames));
     require(s.solve.options.threads >= 0 && s.solve.options.threads <= 1024, "threads out of range",
             std::to_string(o.threads));
     require(s.solve.hybrid_fraction >= 0.0f && s.solve.hybrid_fraction <= 1.0f, "hybrid fraction out of range",
-            std::to_string(o.hybrid_fraction));
+            std::to_string(o.param("--hybrid-fraction").number));
     require(drape::check_backend_option(s.solve.backend).empty(), "accepted an unknown backend", s.solve.backend);
     require(o.mesh.empty() || s.mesh_path == o.mesh, "mesh path changed", o.mesh);
 }

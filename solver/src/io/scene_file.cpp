@@ -263,7 +263,7 @@ std::vector<std::string> list_scene_files(const std::string& dir) {
 
 std::vector<std::string> scene_file_keys() {
     std::vector<std::string> names;
-    for (const Key& k : keys()) names.push_back(k.name);
+    for (const Key& k : keys()) names.push_back(k.key);
     return names;
 }
 
@@ -286,11 +286,11 @@ Result<SceneDesc> scene_from_json(const json& doc, const SceneDesc& base, std::v
         const json& value = entry.second;
         SceneDesc scratch = base;
         Status read = set_value(scratch, *key, value);
-        if (!read.ok()) return R::failure(std::string(key->name) + ": " + read.error);
+        if (!read.ok()) return R::failure(std::string(key->key) + ": " + read.error);
         grid |= std::holds_alternative<GridSpec*>(key->ref(scratch));
-        mesh |= std::string(key->name) == "cloth.mesh";
-        settings.push_back({key->name, [key, value](SceneDesc& s) { set_value(s, *key, value); }});
-        if (keys) keys->push_back(key->name);
+        mesh |= std::string(key->key) == "cloth.mesh";
+        settings.push_back({key->key, [key, value](SceneDesc& s) { set_value(s, *key, value); }});
+        if (keys) keys->push_back(key->key);
     }
     if (grid && mesh) return R::failure("cloth.grid and cloth.mesh exclude each other");
     return apply_settings(base, settings);

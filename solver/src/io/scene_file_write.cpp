@@ -114,7 +114,7 @@ std::string write_scene_file(const SceneDesc& scene, const std::string& folder) 
     ordered_json doc = ordered_json::object();
     for (const Key& k : keys()) {
         if (k.cloth != Cloth::Any && k.cloth != cloth) continue;
-        const std::string name = k.name;
+        const std::string name = k.key;
         const size_t dot = name.find('.');
         ordered_json value = value_json(k.ref(s), folder);
         if (dot == std::string::npos)
