@@ -30,6 +30,10 @@ target_link_libraries(drape_oracle PUBLIC drape_solver PRIVATE drape_warnings)
 add_test(NAME cli_tests
   COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh)
+# Every parameter of the table out of its range, on the command line and in a scene file.
+add_test(NAME cli_param_ranges
+  COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/param_ranges.sh)
 # The default scene stays draped on the sphere for 600 frames (default friction and thickness).
 add_test(NAME cli_default_drape
   COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape> OMP_WAIT_POLICY=passive

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "drape/param_table.h"
 #include "viewer/panels_internal.h"
 
 namespace drape {
@@ -131,13 +132,16 @@ void mode_buttons(const Simulation& sim, std::vector<Action>& out, Rects& r) {
 void parameter_sliders(const Simulation& sim, std::vector<Action>& out, Rects& r) {
     SimParams p = sim.params();
     bool changed = false;
-    changed |= ImGui::SliderInt("substeps", &p.substeps, 1, 100);
-    note_rect(r, "substeps");
-    changed |= ImGui::SliderFloat("Jacobi scale", &p.jacobi_scale, 0.05f, kMaxJacobiScale, "%.2f");
-    note_rect(r, "Jacobi scale");
+    // Labels and ranges from the parameter table (param_table.cpp).
+    const ParamSpec &sub = param("step.substeps"), &jacobi = param("solve.jacobi_scale"),
+                    &hybrid = param("solve.hybrid_fraction");
+    changed |= ImGui::SliderInt(sub.label, &p.substeps, static_cast<int>(sub.slider_lo), static_cast<int>(sub.slider_hi));
+    note_rect(r, sub.label);
+    changed |= ImGui::SliderFloat(jacobi.label, &p.jacobi_scale, jacobi.slider_lo, jacobi.slider_hi, "%.2f");
+    note_rect(r, jacobi.label);
     float frac = sim.hybrid_fraction();
-    ImGui::SliderFloat("hybrid threshold", &frac, 0.0f, 0.2f, "%.3f");
-    note_rect(r, "hybrid threshold");
+    ImGui::SliderFloat(hybrid.label, &frac, hybrid.slider_lo, hybrid.slider_hi, "%.3f");
+    note_rect(r, hybrid.label);
     if (ImGui::IsItemDeactivatedAfterEdit()) {  // replanning per slider tick would stall
         Action a;
         a.kind = Action::Kind::SetHybrid;

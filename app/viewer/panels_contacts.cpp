@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "drape/collision.h"
+#include "drape/param_table.h"
 #include "viewer/panels_internal.h"
 
 namespace drape {
@@ -117,10 +118,11 @@ void self_rows(const Simulation& sim, std::vector<Action>& out, Rects& r) {
         changed = true;
     }
     note_rect(r, "collision radius");
-    changed |= ImGui::SliderFloat("friction", &p.friction, 0.0f, 1.0f, "%.2f");
-    note_rect(r, "friction");
-    changed |= ImGui::SliderFloat("thickness", &p.thickness, 0.0f, 0.05f, "%.3f m");
-    note_rect(r, "thickness");
+    const ParamSpec &friction = param("contact.friction"), &thickness = param("contact.thickness");  // the table's
+    changed |= ImGui::SliderFloat(friction.label, &p.friction, friction.slider_lo, friction.slider_hi, "%.2f");
+    note_rect(r, friction.label);
+    changed |= ImGui::SliderFloat(thickness.label, &p.thickness, thickness.slider_lo, thickness.slider_hi, "%.3f m");
+    note_rect(r, thickness.label);
     if (changed) emit_params(out, p);
 }
 

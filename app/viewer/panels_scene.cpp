@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "drape/param_table.h"
 #include "viewer/panels_internal.h"
 
 namespace drape {
@@ -92,8 +93,9 @@ void sphere_row(const Simulation& sim, std::vector<Action>& out, Rects& r) {
     note_rect(r, "sphere");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(150);
-    changed |= ImGui::SliderFloat("radius", &p.sphere_radius, 0.1f, 2.0f, "%.2f m");
-    note_rect(r, "radius");
+    const ParamSpec& radius = param("sphere.radius");  // label and range: the table's
+    changed |= ImGui::SliderFloat(radius.label, &p.sphere_radius, radius.slider_lo, radius.slider_hi, "%.2f m");
+    note_rect(r, radius.label);
     if (changed) emit_params(out, p);
 }
 

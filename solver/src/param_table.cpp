@@ -184,7 +184,7 @@ std::vector<ParamSpec> build_table() {
             .cli("--jacobi-scale").slider("Jacobi scale", 0.05f, kMaxJacobiScale),
         entry("solve.hybrid_fraction", DRAPE_AT(&s.solve.hybrid_fraction), "the hybrid threshold", "",
               "hybrid: colors holding at least this fraction of all constraints stay colored", closed(0.0, 1.0))
-            .cli("--hybrid-fraction"),
+            .cli("--hybrid-fraction").slider("hybrid threshold", 0.0f, 0.2f),
         entry("solve.tile_size", DRAPE_AT(&s.solve.tile_size), "the tile size", "",
               "tiled: particles along a tile's side", closed(kMinTileSize, kMaxTileSize))
             .cli("--tile-size"),

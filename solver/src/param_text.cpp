@@ -178,7 +178,10 @@ std::string param_table_markdown() {
             }
         }
         if (p.cli == ParamCli::OnOff) option += " on\\|off";
-        const std::string range_cell = range.empty() || !*p.unit ? range : range + " " + p.unit;
+        const std::string unit = p.unit;
+        const std::string range_cell = range.empty() || unit.empty() ? range
+                                       : range == "finite"           ? "finite (" + unit + ")"
+                                                                     : range + " " + unit;
         out += "| `" + std::string(p.key) + "` | " + option + " | " + cell(range_cell) + " | " + cell(default_text(p)) +
                " | " + cell(p.help) + " |\n";
     }
