@@ -70,9 +70,12 @@ Entry entry(const char* key, ParamRef (*ref)(SceneDesc&), const char* what, cons
 // Where a value lives: a function of the scene, written once per entry.
 #define DRAPE_AT(place) [](SceneDesc& s) -> ParamRef { return place; }
 
-std::vector<ParamSpec> build_table() {
-    const double extent = kMaxSceneExtent;
-    const std::vector<Entry> e = {
+constexpr double kExtent = kMaxSceneExtent;
+
+// The cloth: its source, pins and how it starts.
+std::vector<Entry> cloth_entries() {
+    const double extent = kExtent;
+    return {
         entry("cloth.grid", DRAPE_AT(&s.grid), "the grid", "cells", "grid cells: N or NXxNY (files: [NX, NY]), of the spacing")
             .cloth(ParamCloth::Grid).cli("--grid", ParamCli::Custom)
             .shown_default("500x500 where CUDA runs, else 100x100"),
@@ -105,6 +108,13 @@ std::vector<ParamSpec> build_table() {
         entry("cloth.copy_turn", DRAPE_AT(&s.copies.turn_deg), "the copy turn", "degrees",
               "turn about the vertical from one copy to the next")
             .cli("--copy-turn"),
+    };
+}
+
+// The built-in colliders, the colliders, gravity, compliance and contacts.
+std::vector<Entry> contact_entries() {
+    const double extent = kExtent;
+    return {
         entry("sphere.on", DRAPE_AT(&s.params.sphere), "the sphere", "", "the built-in sphere collider")
             .cli("--no-sphere", ParamCli::NoFlag),
         entry("sphere.center", DRAPE_AT(&s.params.sphere_center), "the sphere centre", "m", "the sphere's centre",
@@ -138,6 +148,12 @@ std::vector<ParamSpec> build_table() {
         entry("contact.collision_radius", DRAPE_AT(ParamRadius{&s.params.collision_radius}), "the collision radius", "m",
               "self-collision particle radius, or auto: half the cloth's mean edge")
             .cli("--collision-radius", ParamCli::Custom).shown_default("auto"),
+    };
+}
+
+// The air and tearing.
+std::vector<Entry> air_entries() {
+    return {
         entry("air.on", DRAPE_AT(&s.params.air.on), "the air", "",
               "air drag and lift on the cloth, in still air unless the wind says otherwise")
             .cli("--air", ParamCli::Flag).air(),
@@ -168,6 +184,12 @@ std::vector<ParamSpec> build_table() {
               "tear where a stretch constraint stretches past this fraction of its rest length (0.5 = 50 %; 0 = never)",
               closed(0.0, kMaxTearStrain))
             .cli("--tear"),
+    };
+}
+
+// The step and the solve.
+std::vector<Entry> solve_entries() {
+    return {
         entry("step.frame_dt", DRAPE_AT(&s.params.frame_dt), "the frame step", "s",
               "frame step, split into the substeps", open_closed(0.0, kMaxFrameDt))
             .cli("--dt"),
@@ -192,8 +214,12 @@ std::vector<ParamSpec> build_table() {
               "keep every particle within its rest distance of its nearest pin")
             .cli("--tethers", ParamCli::OnOff),
     };
+}
+
+std::vector<ParamSpec> build_table() {
     std::vector<ParamSpec> out;
-    for (const Entry& x : e) out.push_back(x.p);
+    for (const auto& group : {cloth_entries(), contact_entries(), air_entries(), solve_entries()})
+        for (const Entry& e : group) out.push_back(e.p);
     return out;
 }
 
