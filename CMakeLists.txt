@@ -82,6 +82,7 @@ add_subdirectory(app)
 if(DRAPE_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(bench)  # the study programs and benches (not tests), built with them
 endif()
 # After tests/: its pytest suite uses the image tool defined there.
 if(DRAPE_PYTHON)

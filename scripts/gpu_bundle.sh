@@ -18,12 +18,14 @@ DRAPE="$BUILD/app/drape"
 [ -x "$DRAPE" ] || { echo "gpu_bundle: $DRAPE missing (build it with -DCMAKE_CUDA_ARCHITECTURES=90)"; exit 2; }
 STAGE="$(mktemp -d)"
 trap 'rm -rf "$STAGE"' EXIT
-for t in tests/drape_cuda_tests tests/drape_cuda_bench; do
+for t in tests/drape_cuda_tests bench/drape_cuda_bench; do
     [ -x "$BUILD/$t" ] || { echo "gpu_bundle: $BUILD/$t missing (configure with -DDRAPE_TESTS=ON)"; exit 2; }
 done
-mkdir -p "$STAGE/bin" "$STAGE/lib" "$STAGE/dri" "$STAGE/share" "$STAGE/build/app" "$STAGE/build/tests"
+mkdir -p "$STAGE/bin" "$STAGE/lib" "$STAGE/dri" "$STAGE/share" "$STAGE/build/app" "$STAGE/build/tests" \
+    "$STAGE/build/bench"
 cp "$DRAPE" "$STAGE/build/app/"
-cp "$BUILD/tests/drape_cuda_tests" "$BUILD/tests/drape_cuda_bench" "$STAGE/build/tests/"
+cp "$BUILD/tests/drape_cuda_tests" "$STAGE/build/tests/"
+cp "$BUILD/bench/drape_cuda_bench" "$STAGE/build/bench/"
 git -C "$ROOT" rev-parse HEAD >"$STAGE/build/REVISION"
 git -C "$ROOT" status --short >>"$STAGE/build/REVISION"
 cp /usr/bin/Xvfb /usr/bin/xkbcomp "$STAGE/bin/"
@@ -35,7 +37,7 @@ cp /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so "$STAGE/dri/"
 cp -r /usr/share/X11/xkb "$STAGE/share/"
 # Libraries beyond glibc and the C++ runtime (the host has newer ones of those).
 skip='^(linux-vdso|ld-linux|libc\.|libm\.|libdl\.|libpthread\.|librt\.|libstdc\+\+|libgcc_s)'
-for f in "$STAGE"/bin/* "$STAGE"/dri/* "$STAGE"/build/app/* "$STAGE"/build/tests/*; do
+for f in "$STAGE"/bin/* "$STAGE"/dri/* "$STAGE"/build/app/* "$STAGE"/build/tests/* "$STAGE"/build/bench/*; do
     ldd "$f" | awk '$3 ~ /^\// {print $1, $3}'
 done | sort -u | while read -r name path; do
     [[ "$name" =~ $skip ]] || cp -L "$path" "$STAGE/lib/$name"

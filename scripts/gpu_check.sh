@@ -80,7 +80,7 @@ TESTS="$BUILD/tests/drape_cuda_tests"
 # Resource report of the kernels (registers, spills) for the notes.
 cuobjdump --dump-resource-usage "$TESTS" 2>/dev/null | grep -E "Function|REG" |
     sed 's/_ZN5drape4cuda[^ ]*k_/k_/' >"$OUT/resources.txt"
-BENCH="$BUILD/tests/drape_cuda_bench"
+BENCH="$BUILD/bench/drape_cuda_bench"
 
 if has tests; then
     start=$SECONDS
@@ -262,7 +262,7 @@ if has fmad; then
     if configure_build "$BUILD-fmad" -DDRAPE_CUDA_FMAD=ON; then
         timeout "$(left 200)" "$BUILD-fmad/tests/drape_cuda_tests" --gtest_filter='*MatchesSerial*' >"$OUT/fmad.log" 2>&1
         note "fmad tests rc=$?"
-        "$BUILD-fmad/tests/drape_cuda_bench" --grids 100,500 --modes hybrid,coloring,jacobi,seed,tiled --variants auto \
+        "$BUILD-fmad/bench/drape_cuda_bench" --grids 100,500 --modes hybrid,coloring,jacobi,seed,tiled --variants auto \
             --frames 20 --warmup 2 --compare 2>&1 | grep compare >>"$OUT/fmad.log"
         grep compare "$OUT/fmad.log" | tee -a "$OUT/summary.txt"
     else

@@ -48,7 +48,9 @@ for stage in "${stages[@]}"; do
       echo "sanitize: ASan + UBSan suite"
       configure build-asan -DDRAPE_SANITIZE=address,undefined
       cmake --build build-asan -j"$jobs"
-      ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -E "$ASAN_SKIP"
+      ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -E "$ASAN_SKIP" \
+        --output-junit Testing/junit.xml || { python3 scripts/skipped_tests.py build-asan/Testing/junit.xml; exit 1; }
+      python3 scripts/skipped_tests.py build-asan/Testing/junit.xml | sed 's/^/sanitize: /'
       ;;
     fuzz)
       echo "sanitize: fuzz targets, $FUZZ_RUNS inputs each"
@@ -73,7 +75,9 @@ for stage in "${stages[@]}"; do
       echo "sanitize: TSan over the OpenMP tests"
       configure build-tsan -DDRAPE_SANITIZE=thread -DDRAPE_VIEWER=OFF
       cmake --build build-tsan -j"$jobs" --target drape_tests drape_collision_tests sanitizer_canaries
-      ctest --test-dir build-tsan --output-on-failure -j"$jobs" --timeout 900 -R "$TSAN_TESTS"
+      ctest --test-dir build-tsan --output-on-failure -j"$jobs" --timeout 900 -R "$TSAN_TESTS" \
+        --output-junit Testing/junit.xml || { python3 scripts/skipped_tests.py build-tsan/Testing/junit.xml; exit 1; }
+      python3 scripts/skipped_tests.py build-tsan/Testing/junit.xml | sed 's/^/sanitize: /'
       ;;
     *) echo "sanitize: unknown stage '$stage' (asan, tsan, fuzz)" >&2; exit 2 ;;
   esac

@@ -14,8 +14,9 @@ export MESA_SHADER_CACHE_DISABLE=true
 # ctest runs tests side by side on few cores: spinning OpenMP barriers then starve each other
 # (docs/BENCHMARKS.md, Screenshots: 43 s vs 0.9 s for one shot). Sleep-waiting costs nothing here.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900
-# Which tests skipped and why (CUDA ones without a GPU, say): gtest prints the reason.
-skipped=$(grep -h -A1 -E '^\[ +SKIPPED +\]' "$build"/Testing/Temporary/LastTest.log 2>/dev/null |
-          grep -cE '^\[ +SKIPPED +\] [A-Za-z]' || true)
-echo "test: suite passed ($skipped gtest cases skipped; see $build/Testing/Temporary/LastTest.log)"
+rc=0
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 --output-junit Testing/junit.xml || rc=$?
+# How many tests skipped and why (the CUDA ones without a GPU, say), failed or not.
+python3 scripts/skipped_tests.py "$build/Testing/junit.xml" | sed 's/^/test: /'
+[ "$rc" -eq 0 ] || { echo "test: suite FAILED (ctest exit $rc)"; exit "$rc"; }
+echo "test: suite passed"

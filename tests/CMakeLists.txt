@@ -1,22 +1,12 @@
+# The tests, by kind: unit/ (GoogleTest suites), cli/ (the real executable from the shell),
+# shots/ (golden screenshots), ui/ (the ImGui panels off screen), viewer/ (the real window),
+# fuzz/ (corpus replays; libFuzzer targets with DRAPE_FUZZ), sanitizers/ (canaries). The study
+# programs and benches are in bench/. Every folder is added here: a missing one is an error.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Core solver tests (CPU backends).
-add_executable(drape_tests
-  test_model.cpp
-  test_coloring.cpp
-  test_plan.cpp
-  test_tiling.cpp
-  test_solver.cpp
-  test_determinism.cpp
-  test_interaction.cpp
-  test_drag_bad_input.cpp
-  test_drag.cpp
-  test_air.cpp
-)
-target_link_libraries(drape_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
-target_compile_definitions(drape_tests PRIVATE DRAPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-gtest_discover_tests(drape_tests DISCOVERY_TIMEOUT 60)
+# Every test program lands in <build>/tests (scripts and docs name them there).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The test oracle: the substep as the plain scalar loops of its definition
 # (oracle/reference_solver.h), what the backends are compared with bit for bit. It reaches the
@@ -26,29 +16,13 @@ target_include_directories(drape_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVA
 target_compile_options(drape_oracle PRIVATE -ffp-contract=off -fno-math-errno)
 target_link_libraries(drape_oracle PUBLIC drape_solver PRIVATE drape_warnings)
 
-# CLI tests: run the real executable with good and bad arguments.
-add_test(NAME cli_tests
-  COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh)
-# The default scene stays draped on the sphere for 600 frames (default friction and thickness).
-add_test(NAME cli_default_drape
-  COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape> OMP_WAIT_POLICY=passive
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/default_drape.sh)
-set_tests_properties(cli_default_drape PROPERTIES TIMEOUT 600)
-# Out of memory under `ulimit -v` (exit 3, one line); not in the sanitizer stages.
-add_test(NAME cli_memory_limit
-  COMMAND ${CMAKE_COMMAND} -E env DRAPE_BIN=$<TARGET_FILE:drape>
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/memory_limit.sh)
+# Under AddressSanitizer the GL tests preload Mesa's driver (sanitizers/mesa_preload.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/mesa_preload.cmake)
 
-# Fragments owned by the other parts of the project.
-include(${CMAKE_CURRENT_SOURCE_DIR}/mesh_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/cpu_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/cuda_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/viewer_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/shot_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/stability_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/export_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/sanitizers.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/collision_tests.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/tearing_tests.cmake OPTIONAL)
+add_subdirectory(unit)
+add_subdirectory(cli)
+add_subdirectory(shots)
+add_subdirectory(ui)
+add_subdirectory(viewer)
+add_subdirectory(fuzz)
+add_subdirectory(sanitizers)

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # CLI tests: good runs produce the documented JSON; every bad input gets one clear line on
-# stderr and exit code 2. Needs DRAPE_BIN (set by CTest) and python3 (JSON checks).
+# stderr and exit code 2. Needs DRAPE_BIN and LIST_MODES (the drape_list_modes program; both set
+# by CTest) and python3 (JSON checks).
 set -u
 bin=${DRAPE_BIN:?DRAPE_BIN must point at the drape executable}
+modes=$("${LIST_MODES:?LIST_MODES must point at drape_list_modes}") || { echo "FAIL: $LIST_MODES"; exit 1; }
 pass=0; fail=0
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 
@@ -53,7 +55,7 @@ python3 -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); ass
 # After contact (frame 30), on a mesh whose hybrid plan has a Jacobi tail: same hash for
 # serial and omp at 1 and 2 threads, and different hashes for different modes.
 hashes=""
-for m in jacobi coloring hybrid seed tiled; do
+for m in $modes; do
   hs=""
   for b in "serial --threads 1" "omp --threads 1" "omp --threads 2"; do
     hs="$hs $("$bin" run --mesh "$assets/meshes/square_jitter.obj" --frames 30 --mode $m --backend $b --json 2>/dev/null | python3 -c 'import json,sys; print(json.load(sys.stdin)["state_hash"])')"
@@ -62,7 +64,7 @@ for m in jacobi coloring hybrid seed tiled; do
   [ $# -eq 3 ] && [ "$1" = "$2" ] && [ "$2" = "$3" ] && ok || bad "hash across backends/threads, mode $m:$hs"
   hashes="$hashes $1"
 done
-[ "$(echo $hashes | tr ' ' '\n' | sort -u | wc -l)" = 5 ] && ok || bad "modes should differ after contact:$hashes"
+[ "$(echo $hashes | tr ' ' '\n' | sort -u | wc -l)" = "$(echo $modes | wc -w)" ] && ok || bad "modes should differ after contact:$hashes"
 "$bin" run --grid 6 --spacing 0.02 --frames 1 --json 2>/dev/null | grep -q '"particles":49' && ok || bad "--spacing accepted"
 "$bin" bench --backends serial --modes jacobi --grids 4 --frames 3 --warmup 2 2>/dev/null | grep -q '"frames":3' && ok || bad "bench frames = timed frames"
 

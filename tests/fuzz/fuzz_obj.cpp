@@ -44,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             const ClothModel& m = model.value();
             require(validate_model(m).empty(), "accepted an invalid model", validate_model(m));
             const Coloring coloring = color_constraints(m);
-            for (SolveMode mode : {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit}) {
+            for (SolveMode mode : solve_modes()) {
                 const PassPlan plan = make_plan(m, coloring, mode, 0.01f);
                 size_t covered = 0;
                 for (const Pass& p : plan.passes) covered += static_cast<size_t>(p.end - p.begin);

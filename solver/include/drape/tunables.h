@@ -287,7 +287,7 @@ constexpr double kWindingBeta = 2.0;
 /// of a sheet (it bottoms out at up to half a cell there, sheet midway between nodes), so with
 /// a thin contact the cloth stepped through such a sheet: the reach (thickness +
 /// kSdfEdgeAllowance cells) must pass the field's half-cell floor with room for a substep's
-/// fall (tests/test_collider_winding.cpp, a sheet midway between nodes).
+/// fall (tests/unit/test_collider_winding.cpp, a sheet midway between nodes).
 constexpr float kSheetShellCells = 0.5f;
 
 /// Most folds of a folded start (FoldSpec): each adds a layer and a half turn of cloth; past

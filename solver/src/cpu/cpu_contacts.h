@@ -1,7 +1,7 @@
 // The per-substep loops of the CPU self-collision stage, vectorised with Google Highway like
 // cpu/cpu_kernels.h (runtime dispatch; every lane does the float operations of the formula in
 // common/self_collision_math.h in the same order, so every target gives the scalar bits;
-// tests/test_cpu_kernels.cpp checks that on every target the machine supports). They read
+// tests/unit/test_cpu_kernels.cpp checks that on every target the machine supports). They read
 // the kernels' 4-float particle arrays.
 #pragma once
 

@@ -2,7 +2,7 @@
 // Google Highway (runtime dispatch: one binary picks AVX-512, AVX2, SSE4, NEON or plain C++ on
 // the machine it runs on). Each lane does exactly the float operations of the formula in
 // common/constraint_math.h, in the same order (IEEE sqrt and division, no fused multiply-add),
-// so every target gives the bits of the scalar formula; tests/test_cpu_kernels.cpp checks
+// so every target gives the bits of the scalar formula; tests/unit/test_cpu_kernels.cpp checks
 // that on every target the machine supports. Ranges that do not fill a vector end with the
 // scalar formula itself.
 #pragma once

@@ -1,5 +1,5 @@
-# CUDA backend tests (tests/test_cuda*.cpp) and the CUDA benchmark tool. Built only with
-# DRAPE_CUDA; without a device every test but the factory's skips with a message.
+# CUDA backend tests (tests/unit/test_cuda*.cpp; the CUDA benchmark is bench/cuda_bench.cpp).
+# Built only with DRAPE_CUDA; without a device every test but the factory's skips with a message.
 if(DRAPE_CUDA)
   add_executable(drape_cuda_tests
     ${CMAKE_CURRENT_LIST_DIR}/test_cuda_solver.cpp
@@ -10,7 +10,4 @@ if(DRAPE_CUDA)
   target_link_libraries(drape_cuda_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
   target_compile_definitions(drape_cuda_tests PRIVATE DRAPE_TEST_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
   gtest_discover_tests(drape_cuda_tests DISCOVERY_TIMEOUT 60)
-
-  add_executable(drape_cuda_bench ${CMAKE_CURRENT_LIST_DIR}/test_cuda_bench.cpp)
-  target_link_libraries(drape_cuda_bench PRIVATE drape_solver drape_warnings)
 endif()

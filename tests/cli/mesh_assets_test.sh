@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The committed mesh assets are exactly what scripts/gen_meshes.py makes (deterministic, no
-# hand edits). Usage: bash tests/mesh_assets_test.sh PYTHON REPO_ROOT
+# hand edits). Usage: bash tests/cli/mesh_assets_test.sh PYTHON REPO_ROOT
 set -u
 py=${1:?python}
 root=${2:?repo root}

@@ -5,8 +5,3 @@ target_include_directories(drape_tearing_tests PRIVATE ${PROJECT_SOURCE_DIR}/sol
 target_link_libraries(drape_tearing_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
 target_compile_definitions(drape_tearing_tests PRIVATE DRAPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(drape_tearing_tests DISCOVERY_TIMEOUT 60)
-
-# What a tear event costs at 100x100 and 200x200 (docs/BENCHMARKS.md, "Tearing").
-add_executable(drape_tearing_study ${CMAKE_CURRENT_LIST_DIR}/tearing_study.cpp)
-target_include_directories(drape_tearing_study PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
-target_link_libraries(drape_tearing_study PRIVATE drape_solver drape_warnings)

@@ -1,11 +1,11 @@
-# Screenshot tests: golden images rendered off-screen by OSMesa, `drape shot` bad input, UI
-# tests that click the ImGui panels, and the real-window smoke test under Xvfb. Only where the
-# viewer and the OSMesa platform are built.
+# Screenshot tests: golden images rendered off-screen by OSMesa, `drape shot` bad input and the
+# real-window smoke test under Xvfb (the UI tests that click the panels are in tests/ui/). Only
+# where the viewer and the OSMesa platform are built.
 if(NOT TARGET drape_platform_osmesa)
   return()
 endif()
 
-set(DRAPE_SHOT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shots)
+set(DRAPE_SHOT_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(DRAPE_SHOT_OUT ${CMAKE_BINARY_DIR}/shots)
 # Goldens belong to llvmpipe (softpipe differs in pixels); its shader cache is kept out of
 # $HOME, and its thread count fixed (results do not depend on it, the 2-core CI does).
@@ -61,27 +61,4 @@ add_test(NAME shot.smoke_view
 # should take the same lock.
 set_tests_properties(shot.smoke_view PROPERTIES LABELS shot TIMEOUT 300 SKIP_RETURN_CODE 77
   RESOURCE_LOCK xvfb)
-
-# UI tests: ImGui driven through io.MousePos / io.MouseDown on the off-screen platform.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/ui_tests.cpp)
-  add_executable(drape_ui_tests ${CMAKE_CURRENT_SOURCE_DIR}/ui/ui_tests.cpp)
-  target_link_libraries(drape_ui_tests PRIVATE drape_viewer drape_platform_osmesa drape_test_image
-    GTest::gtest_main drape_warnings)
-  target_compile_definitions(drape_ui_tests PRIVATE
-    DRAPE_UI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/ui/golden"
-    DRAPE_UI_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
-    DRAPE_UI_OUT_DIR="${CMAKE_BINARY_DIR}/ui")
-  gtest_discover_tests(drape_ui_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS ui ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe;OMP_WAIT_POLICY=passive")
-endif()
-
-# The strain view (its colours per triangle, the Solver panel's checkbox, the key, the legend) and
-# the wind controls (their effect on the cloth, no energy of their own, the arrow).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/strain_view_tests.cpp)
-  add_executable(drape_view_controls_tests ${CMAKE_CURRENT_SOURCE_DIR}/ui/strain_view_tests.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/ui/wind_controls_tests.cpp)
-  target_link_libraries(drape_view_controls_tests PRIVATE drape_viewer drape_platform_osmesa GTest::gtest_main
-    drape_warnings)
-  gtest_discover_tests(drape_view_controls_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS ui ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe;OMP_WAIT_POLICY=passive")
-endif()
+drape_preload_mesa(shot.smoke_view)

@@ -1,5 +1,5 @@
 // Frame export read back with a real reader: the OBJ sequence through tinyobjloader (the USD
-// stage is read by Pixar's library in tests/export/check_export.py).
+// stage is read by Pixar's library in tests/cli/check_export.py).
 #include <gtest/gtest.h>
 
 #include <tiny_obj_loader.h>

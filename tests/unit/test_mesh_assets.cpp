@@ -13,6 +13,7 @@
 #include "drape/coloring.h"
 #include "drape/mesh.h"
 #include "drape/metrics.h"
+#include "drape/plan.h"
 #include "drape/simulation.h"
 #include "mesh_test_util.h"
 
@@ -114,8 +115,7 @@ TEST_P(MeshDrape, EveryAssetDrapesOntoTheSphere) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModes, MeshDrape,
-                         ::testing::Values(SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid,
-                                           SolveMode::SeedSplit),
+                         ::testing::ValuesIn(solve_modes()),
                          [](const ::testing::TestParamInfo<SolveMode>& p) {
                              return std::string(to_string(p.param));
                          });

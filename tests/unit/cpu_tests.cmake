@@ -13,10 +13,3 @@ target_compile_options(drape_cpu_tests PRIVATE -ffp-contract=off)
 target_compile_definitions(drape_cpu_tests PRIVATE DRAPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(drape_cpu_tests PRIVATE drape_oracle drape_solver drape_io GTest::gtest_main drape_warnings)
 gtest_discover_tests(drape_cpu_tests DISCOVERY_TIMEOUT 60)
-
-# Per-target kernel timings and the arithmetic floor (docs/BENCHMARKS.md, "CPU kernels").
-find_package(hwy REQUIRED)
-add_executable(drape_cpu_study ${CMAKE_CURRENT_LIST_DIR}/cpu_kernel_study.cpp)
-target_include_directories(drape_cpu_study PRIVATE ${PROJECT_SOURCE_DIR}/solver/src ${CMAKE_CURRENT_LIST_DIR})
-target_compile_options(drape_cpu_study PRIVATE -ffp-contract=off -fno-math-errno)
-target_link_libraries(drape_cpu_study PRIVATE drape_solver hwy::hwy drape_warnings)

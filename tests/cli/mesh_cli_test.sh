@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The viewer-free CLI and the mesh assets: every asset runs (exit 0, one JSON object on
 # stdout); bad meshes are refused with exit 2 and one line on stderr.
-# Usage: DRAPE_BIN=path/to/drape bash tests/mesh_cli_test.sh ASSET_DIR
+# Usage: DRAPE_BIN=path/to/drape bash tests/cli/mesh_cli_test.sh ASSET_DIR
 set -u
 bin=${DRAPE_BIN:?set DRAPE_BIN}
 assets=${1:?asset dir}

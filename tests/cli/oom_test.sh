@@ -2,7 +2,7 @@
 # A cloth larger than the memory the process may use gets one line naming its size and exit 3
 # (README), never a crash (signal) or a half-written report. The limit is set with
 # `ulimit -v`; exit 77 (skip) where the shell cannot set it.
-# Usage: DRAPE_BIN=path/to/drape bash tests/oom_test.sh
+# Usage: DRAPE_BIN=path/to/drape bash tests/cli/oom_test.sh
 set -u
 bin=${DRAPE_BIN:?set DRAPE_BIN}
 tmp=$(mktemp -d)

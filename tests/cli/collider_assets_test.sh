@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The committed collider meshes are exactly what scripts/gen_colliders.py makes.
-# Usage: bash tests/collider_assets_test.sh PYTHON REPO_ROOT
+# Usage: bash tests/cli/collider_assets_test.sh PYTHON REPO_ROOT
 set -u
 py=${1:?python}
 root=${2:?repo root}

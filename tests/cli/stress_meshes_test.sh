@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The committed stress meshes are exactly what scripts/gen_hostile_meshes.py makes
-# (deterministic, no hand edits). Usage: bash tests/stress_meshes_test.sh PYTHON REPO_ROOT
+# (deterministic, no hand edits). Usage: bash tests/cli/stress_meshes_test.sh PYTHON REPO_ROOT
 set -u
 py=${1:?python}
 root=${2:?repo root}

@@ -1,5 +1,5 @@
 // An alternative constraint coloring measured against the solver's greedy one (the mesh tests
-// and tests/mesh_coloring_study.cpp; docs/BENCHMARKS.md, ## Meshes). Not part of the product.
+// and bench/mesh_coloring_study.cpp; docs/BENCHMARKS.md, ## Meshes). Not part of the product.
 #pragma once
 
 #include <vector>
