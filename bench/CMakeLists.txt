@@ -13,7 +13,8 @@ target_link_libraries(drape_collision_study PRIVATE drape_io drape_warnings)
 # Per-target kernel timings and the arithmetic floor ("CPU kernels").
 find_package(hwy REQUIRED)
 add_executable(drape_cpu_study cpu_kernel_study.cpp)
-target_include_directories(drape_cpu_study PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
+# Highway's foreach_target re-includes the file itself (HWY_TARGET_INCLUDE), by its bare name.
+target_include_directories(drape_cpu_study PRIVATE ${PROJECT_SOURCE_DIR}/solver/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(drape_cpu_study PRIVATE -ffp-contract=off -fno-math-errno)
 target_link_libraries(drape_cpu_study PRIVATE drape_solver hwy::hwy drape_warnings)
 
