@@ -50,7 +50,7 @@ inline int count_matching(const std::vector<std::string>& warnings, const std::s
     return n;
 }
 
-/// Folder of the committed mesh assets (set by tests/mesh_tests.cmake).
+/// Folder of the committed mesh assets (set by tests/unit/mesh_tests.cmake).
 inline std::string asset_dir() { return DRAPE_ASSET_DIR; }
 
 }  // namespace drape_test
