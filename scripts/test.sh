@@ -25,11 +25,13 @@ export MESA_SHADER_CACHE_DISABLE=true
 # (docs/BENCHMARKS.md, Screenshots: 43 s vs 0.9 s for one shot). Sleep-waiting costs nothing here.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 start=$SECONDS
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -LE '^long$'
+rc=0
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -LE '^long$' \
+      --output-junit Testing/junit.xml || rc=$?
 suite_s=$((SECONDS - start))
-# Which tests skipped and why (CUDA ones without a GPU, say): gtest prints the reason.
-skipped=$(grep -h -A1 -E '^\[ +SKIPPED +\]' "$build"/Testing/Temporary/LastTest.log 2>/dev/null |
-          grep -cE '^\[ +SKIPPED +\] [A-Za-z]' || true)
-echo "test: suite passed ($skipped gtest cases skipped; see $build/Testing/Temporary/LastTest.log)"
+# How many tests skipped and why (the CUDA ones without a GPU, say), failed or not.
+python3 scripts/skipped_tests.py "$build/Testing/junit.xml" | sed 's/^/test: /'
 echo "test: set-up ${setup_s} s, configure ${configure_s} s, build ${build_s} s, suite ${suite_s} s" \
      "(the long tests: scripts/test_long.sh)"
+[ "$rc" -eq 0 ] || { echo "test: suite FAILED (ctest exit $rc)"; exit "$rc"; }
+echo "test: suite passed"

@@ -61,7 +61,7 @@ protected:
 // particle follows at most twice the drag's speed (a spring's overshoot; here 1.0 m/s), and after
 // release the cloth never rises above where the drag took it (1.484 m after, 1.494 m at most while
 // dragged). The drag without a speed passes here too (1.35 m/s: the whole cloth hangs from this
-// particle); tests/test_drag.cpp's DragSpeed tests are the ones that fail without it.
+// particle); tests/unit/test_drag.cpp's DragSpeed tests are the ones that fail without it.
 TEST_F(DragRelease, ADragDoneHardAndLetGoNeverThrowsTheClothAboveWhereItWasTaken) {
     open(issue_scene(), 300, false);
     const int top = 30 * 61 + 30;  // the middle particle, on top of the sphere

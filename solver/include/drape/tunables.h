@@ -169,14 +169,14 @@ constexpr float kDefaultThickness = 0.001f;
 /// stretches the cloth where it is held instead of teleporting one particle (the kinematic drag
 /// did: max stretch 1.3 in hybrid and 3.3 in Jacobi after a 2 m flick on a 60x60 cloth of 5 cm
 /// cells, and the cloth rose after release), and letting go removes only the spring. Measured
-/// on that flick (tests/test_drag.cpp): 1e-7 stretched 0.72 (hybrid) and 2.8 (Jacobi), 1e-6
+/// on that flick (tests/unit/test_drag.cpp): 1e-7 stretched 0.72 (hybrid) and 2.8 (Jacobi), 1e-6
 /// 0.49 and 2.1, 1e-5 0.42 and 0.71, 1e-4 0.12 and 0.30 but then the 3 m cloth can no longer be
 /// lifted by one particle (it rose 0.3 m less than the target).
 constexpr float kDragCompliance = 1e-5f;
 
 /// The mouse drag's speed (SimParams::drag_speed, m/s): the attachment pulls toward an anchor
 /// that follows the mouse's point at most this fast (this times the substep per substep), so a
-/// mouse jumped far is followed, not leapt to. Measured (tests/drag_study.cpp, docs/BENCHMARKS.md
+/// mouse jumped far is followed, not leapt to. Measured (bench/drag_study.cpp, docs/BENCHMARKS.md
 /// "Drag speed"; 60x60 cloth of 5 cm cells at rest on the sphere, the target jumped 2 m up): the
 /// held particle then moves at most 1.3 times this (13.6 m/s without the bound; 1.8 times held on
 /// top of the sphere, below the 2 times a spring swings to when its end starts moving), let go a
@@ -313,7 +313,7 @@ constexpr double kWindingBeta = 2.0;
 /// of a sheet (it bottoms out at up to half a cell there, sheet midway between nodes), so with
 /// a thin contact the cloth stepped through such a sheet: the reach (thickness +
 /// kSdfEdgeAllowance cells) must pass the field's half-cell floor with room for a substep's
-/// fall (tests/test_collider_winding.cpp, a sheet midway between nodes).
+/// fall (tests/unit/test_collider_winding.cpp, a sheet midway between nodes).
 constexpr float kSheetShellCells = 0.5f;
 
 /// Most folds of a folded start (FoldSpec): each adds a layer and a half turn of cloth; past

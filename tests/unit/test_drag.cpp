@@ -191,11 +191,11 @@ double free_mass(const Simulation& s) {
 
 // The mouse jumped 2 m up at once: the anchor follows at the drag speed (never further a frame)
 // and the held particle at about that speed. Before the drag had a speed the particle was pulled
-// toward the jumped target at once (13.6 m/s from the edge in tests/drag_study.cpp).
+// toward the jumped target at once (13.6 m/s from the edge in bench/drag_study.cpp).
 TEST(DragSpeed, AJumpedTargetIsFollowedAtTheDragSpeed) {
     for (const char* backend : {"serial", "omp"}) {
         auto s = rested(backend);
-        const int edge = 30;  // the middle of the edge z = min, as in tests/drag_study.cpp
+        const int edge = 30;  // the middle of the edge z = min, as in bench/drag_study.cpp
         ASSERT_TRUE(s->grab_particle(edge));
         const Vec3 target = s->positions()[edge] + Vec3{0.0f, 2.0f, 0.0f};
         s->drag_to(target);
