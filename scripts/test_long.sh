@@ -48,7 +48,7 @@ for stage in "${stages[@]}"; do
         echo "test_long: the CUDA code, compiled in build-cuda"
         cmake -S . -B build-cuda -G Ninja -DCMAKE_BUILD_TYPE=Release -DDRAPE_TESTS=ON -DDRAPE_CUDA=ON \
               -DDRAPE_PYTHON=OFF -DPython3_EXECUTABLE="$PWD/.venv/bin/python" ${DRAPE_CMAKE_ARGS:-} >/dev/null
-        cmake --build build-cuda -j"$jobs" --target drape drape_tests drape_cuda_tests drape_cuda_bench
+        cmake --build build-cuda -j"$jobs" --target drape drape_list_modes drape_tests drape_cuda_tests drape_cuda_bench
         build-cuda/tests/drape_cuda_tests
         build-cuda/tests/drape_tests --gtest_filter='Solver.*'
         ctest --test-dir build-cuda --output-on-failure --timeout 900 -R '^cli_tests$'
