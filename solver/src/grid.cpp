@@ -77,6 +77,17 @@ static Result<ClothModel> build_grid_unchecked(const GridSpec& s, long long part
     return m;
 }
 
+// Here, not with the scene file's parse_pins (drape_io): the parameter table's text of a
+// default (param_text.cpp, in this library) names the pins too.
+const char* to_string(Pins pins) {
+    switch (pins) {
+        case Pins::None: break;
+        case Pins::TopCorners: return "corners";
+        case Pins::Listed: return "list";
+    }
+    return "none";
+}
+
 void apply_pins(ClothModel& m, Pins pins) {
     if (pins != Pins::TopCorners || m.positions.empty()) return;
     // The two extreme particles of the edge with the smallest z: smallest z, then min / max x.

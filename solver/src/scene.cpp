@@ -21,15 +21,6 @@
 
 namespace drape {
 
-const char* to_string(Pins pins) {
-    switch (pins) {
-        case Pins::None: break;
-        case Pins::TopCorners: return "corners";
-        case Pins::Listed: return "list";
-    }
-    return "none";
-}
-
 std::vector<int> pinned_particles(const std::vector<float>& inv_mass) {
     std::vector<int> out;
     for (size_t i = 0; i < inv_mass.size(); ++i)
