@@ -296,9 +296,9 @@ TEST(SceneFile, BadInputNamesTheKey) {
     expect_refused("{\"colliders\": [{\"center\": [0, 0, 0]}]}", "colliders: collider 1: has no \"type\"");
     expect_refused("{\"colliders\": [{\"type\": 3}]}", "colliders: collider 1: type: must be a string");
     expect_refused("{\"colliders\": [{\"type\": \"sphere\"}, {\"type\": \"cone\"}]}",
-                   "colliders: collider 2: type: unknown collider type 'cone' (choose sphere, box, capsule or mesh)");
+                   "colliders: collider 2: type: unknown collider type 'cone' (choose sphere, box, capsule, mesh or plane)");
     expect_refused("{\"colliders\": [{\"type\": \"box\", \"radius\": 1}]}",
-                   "colliders: collider 1: unknown field 'radius' (a box has center, half_extents, rotation, motion, attach)");
+                   "colliders: collider 1: unknown field 'radius' (a box has center, half_extents, rotation, motion, attach, resolve)");
     expect_refused("{\"colliders\": [{\"type\": \"capsule\", \"a\": [0, 1]}]}",
                    "colliders: collider 1: a: must be [x, y, z]");
     expect_refused("{\"colliders\": [{\"type\": \"sphere\", \"radius\": \"big\"}]}",
