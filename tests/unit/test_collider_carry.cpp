@@ -61,7 +61,9 @@ TEST(ColliderCarry, AMovedColliderGoesAtMostTheBoundAFrameAndArrives) {
         ASSERT_TRUE(sim->step(1).ok());
         const Vec3 after = sim->params().colliders[0].center;
         EXPECT_LE(length(after - before), bound * 1.0001f) << "frame " << f;
-        if (f < needed - 1) EXPECT_NE(after.x, goal.x) << "arrived early, at frame " << f;
+        if (f < needed - 1) {
+            EXPECT_NE(after.x, goal.x) << "arrived early, at frame " << f;
+        }
     }
     const Vec3 end = sim->params().colliders[0].center;
     EXPECT_EQ(end.x, goal.x);
