@@ -7,7 +7,6 @@
 #include <cstdio>
 
 #include "offscreen_viewer.h"
-#include "render/camera.h"
 
 namespace drape {
 namespace {
@@ -23,8 +22,6 @@ protected:
         d.solve.backend = "serial";
         return d;
     }
-
-    Simulation& sim() { return app_->simulation(); }
 
     // Mass-weighted mean height of the free particles (m).
     double com_y() {
@@ -42,17 +39,6 @@ protected:
     void run(int frames) {
         app_->ui().paused = false;
         for (int i = 0; i < frames; ++i) frame();
-    }
-
-    // Window pixel (origin top-left) where point x is drawn, through the view's camera.
-    ImVec2 project(Vec3 x) {
-        const Camera& cam = app_->ui().view.camera;
-        const Mat4 pv = cam.projection(float(kOffscreenWidth) / float(kOffscreenHeight)) * cam.view();
-        float clip[4];
-        for (int r = 0; r < 4; ++r)
-            clip[r] = pv.m[0 * 4 + r] * x.x + pv.m[1 * 4 + r] * x.y + pv.m[2 * 4 + r] * x.z + pv.m[3 * 4 + r];
-        return ImVec2((clip[0] / clip[3] + 1.0f) * 0.5f * kOffscreenWidth,
-                      (1.0f - clip[1] / clip[3]) * 0.5f * kOffscreenHeight);
     }
 };
 
