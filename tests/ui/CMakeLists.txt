@@ -22,6 +22,8 @@ add_executable(drape_view_controls_tests ${CMAKE_CURRENT_SOURCE_DIR}/strain_view
   ${CMAKE_CURRENT_SOURCE_DIR}/wind_controls_tests.cpp ${CMAKE_CURRENT_SOURCE_DIR}/collider_carry_tests.cpp)
 target_link_libraries(drape_view_controls_tests PRIVATE drape_viewer drape_platform_osmesa GTest::gtest_main
   drape_warnings)
+# The carry test's scene is the unit tests' (tests/unit/moving_scenes.h).
+target_include_directories(drape_view_controls_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
 gtest_discover_tests(drape_view_controls_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS ui ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe;OMP_WAIT_POLICY=passive")
 

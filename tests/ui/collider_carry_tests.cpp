@@ -11,6 +11,7 @@
 #include "drape/collider_motion.h"
 #include "drape/scene_file.h"
 #include "drape/tunables.h"
+#include "moving_scenes.h"
 #include "offscreen_viewer.h"
 
 namespace drape {
@@ -18,20 +19,7 @@ namespace {
 
 class ColliderCarry : public OffscreenViewer {
 protected:
-    // A 0.5 m cloth dropped 5 cm onto a 0.6 m box (assets/scenes/box_carry.json, the box still).
-    static SceneDesc box_scene() {
-        SceneDesc d;
-        d.grid.nx = d.grid.ny = 25;
-        d.grid.spacing = 0.02f;
-        d.grid.height = 0.65f;
-        d.params.sphere = false;
-        d.params.friction = 0.4f;
-        d.params.thickness = 0.005f;
-        d.params.colliders.push_back(box_collider(Vec3{0.0f, 0.5f, 0.0f}, Vec3{0.3f, 0.1f, 0.3f}));
-        d.solve.mode = SolveMode::Coloring;
-        d.solve.backend = "serial";
-        return d;
-    }
+    static SceneDesc box_scene() { return moving_scenes::box_rest_scene(); }
 
     Vec3 centre_of_mass() {
         const std::vector<Vec3> x = sim().positions();

@@ -1,6 +1,9 @@
 // Scenes with moving colliders and attachments, shared by the CPU tests
-// (test_moving_colliders.cpp) and the CUDA ones (test_cuda_moving.cpp).
+// (test_moving_colliders.cpp, test_collider_carry.cpp), the CUDA ones (test_cuda_moving.cpp) and
+// the viewer's (tests/ui/collider_carry_tests.cpp).
 #pragma once
+
+#include <string>
 
 #include "drape/collision.h"
 #include "drape/params.h"
@@ -71,6 +74,23 @@ inline SimParams mixed_params() {
     p.colliders.push_back(sphere_collider(Vec3{0.3f, 0.3f, 0.3f}, 0.1f));
     p.self_collision = true;
     return p;
+}
+
+/// A 0.5 m cloth (25 x 25 cells of 2 cm) dropped 5 cm onto a still 0.6 m box, no sphere
+/// (assets/scenes/box_carry.json with the box still): the collider carried by hand.
+inline SceneDesc box_rest_scene(const std::string& backend = "serial", int threads = 0) {
+    SceneDesc d;
+    d.grid.nx = d.grid.ny = 25;
+    d.grid.spacing = 0.02f;
+    d.grid.height = 0.65f;
+    d.params.sphere = false;
+    d.params.friction = 0.4f;
+    d.params.thickness = 0.005f;
+    d.params.colliders.push_back(box_collider(Vec3{0.0f, 0.5f, 0.0f}, Vec3{0.3f, 0.1f, 0.3f}));
+    d.solve.mode = SolveMode::Coloring;
+    d.solve.backend = backend;
+    d.solve.options.threads = threads;
+    return d;
 }
 
 }  // namespace drape::moving_scenes

@@ -15,23 +15,14 @@
 #include "drape/scene_file.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
+#include "moving_scenes.h"
 
 namespace drape {
 namespace {
 
-// A 0.5 m cloth settled on a still 0.6 m box (no sphere), as the viewer's carry test has it.
+// The box scene settled for 2 s (moving_scenes::box_rest_scene, the viewer's carry test's too).
 std::unique_ptr<Simulation> cloth_on_box(const std::string& backend = "serial", int threads = 0) {
-    SceneDesc d;
-    d.grid.nx = d.grid.ny = 25;
-    d.grid.spacing = 0.02f;
-    d.grid.height = 0.65f;
-    d.params.sphere = false;
-    d.params.friction = 0.4f;
-    d.params.thickness = 0.005f;
-    d.params.colliders.push_back(box_collider(Vec3{0.0f, 0.5f, 0.0f}, Vec3{0.3f, 0.1f, 0.3f}));
-    d.solve.mode = SolveMode::Coloring;
-    d.solve.backend = backend;
-    d.solve.options.threads = threads;
+    const SceneDesc d = moving_scenes::box_rest_scene(backend, threads);
     auto cloth = build_cloth(d);
     EXPECT_TRUE(cloth.ok()) << cloth.error();
     auto sim = create_simulation(d, cloth.take());
