@@ -8,7 +8,9 @@
 // speed while dragging, the kinetic energy at release and the largest after, kinetic plus
 // potential at release and after, and how far the centre of mass rises after release above
 // the highest the drag took it (> 0: the cloth was thrown above where it was dragged).
-//   drape_drag_study [serial|omp]
+// "lift": the cloth lifted whole (the target 4 m up) and let go 0 to 1 s after the anchor
+// arrived, while it bounces on the drag spring.
+//   drape_drag_study [serial|omp] [lift]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -109,6 +111,39 @@ void run(const char* backend, const ParticleState& rest, const Scenario& sc, flo
                 at.total, e_after - at.total, com_after - com_drag, speed_after);
 }
 
+// Lift whole (issue 20): from `rest`, the target jumped `lift` m up from the held particle, so
+// the anchor rises at drag_speed until the whole cloth hangs from it, then stops; let go
+// `after` frames after the anchor arrived, while the cloth may still bounce on the drag spring.
+// Prints how far the centre of mass rises after release above its height at release and above
+// the highest it reached while dragged, and the kinetic energy at release.
+void lift(const char* backend, const ParticleState& rest, float lift_m, int after) {
+    auto s = cloth(backend, kDragSpeed);
+    const SimParams& p = s->params();
+    if (!s->restore(rest, 300).ok()) return;
+    const int held = 30;
+    s->grab_particle(held);
+    s->drag_to(s->positions()[held] + Vec3{0.0f, lift_m, 0.0f});
+    const double arrive_s = lift_m / kDragSpeed;
+    const int frames = static_cast<int>(std::ceil(arrive_s / p.frame_dt)) + after;
+    double com_drag = -1e300, stretch = 0.0;
+    for (int f = 0; f < frames; ++f) {
+        if (!s->step(1).ok()) return;
+        com_drag = std::max(com_drag, sample(*s).com_y);
+        stretch = std::max(stretch, static_cast<double>(stretch_error(s->model(), s->positions()).max));
+    }
+    s->release();
+    const Sample at = sample(*s);
+    double com_after = -1e300;
+    for (int f = 0; f < 120; ++f) {
+        if (!s->step(1).ok()) return;
+        com_after = std::max(com_after, sample(*s).com_y);
+    }
+    std::printf("%-7s lift %4.1f after %3d | stretch %5.2f | KE rel %8.1f | com rel %6.3f | rise over "
+                "release %+7.3f over drag max %+7.3f\n",
+                backend, lift_m, after, stretch, at.kinetic, at.com_y, com_after - at.com_y,
+                com_after - com_drag);
+}
+
 }  // namespace
 }  // namespace drape
 
@@ -119,6 +154,10 @@ int main(int argc, char** argv) {
     auto drape = cloth(backend, kDragSpeed);
     if (!drape->step(300).ok()) return 1;
     const ParticleState rest = drape->state();
+    if (argc > 2 && std::string(argv[2]) == "lift") {
+        for (int after = 0; after <= 60; after += 6) lift(backend, rest, 4.0f, after);
+        return 0;
+    }
     const Scenario scenarios[] = {{"flick", Vec3{0.0f, 2.0f, 0.0f}, 1, 60},
                                   {"throw", Vec3{0.0f, 2.0f, 0.0f}, 1, 10},
                                   {"sideways", Vec3{2.0f, 0.0f, 0.0f}, 1, 15},

@@ -187,6 +187,18 @@ std::vector<Entry> air_entries() {
     };
 }
 
+// The mouse drag (the viewer's; Simulation::grab and drag_to).
+std::vector<Entry> drag_entries() {
+    return {
+        entry("drag.compliance", DRAPE_AT(&s.params.drag_compliance), "the drag compliance", "m/N",
+              "XPBD compliance of the mouse drag's attachment (0 = hard)", at_least(0.0))
+            .cli("--drag-compliance"),
+        entry("drag.speed", DRAPE_AT(&s.params.drag_speed), "the drag speed", "m/s",
+              "fastest the mouse drag's anchor follows the pointer", open_closed(0.0, kMaxDragSpeed))
+            .cli("--drag-speed"),
+    };
+}
+
 // The step and the solve.
 std::vector<Entry> solve_entries() {
     return {
@@ -218,7 +230,7 @@ std::vector<Entry> solve_entries() {
 
 std::vector<ParamSpec> build_table() {
     std::vector<ParamSpec> out;
-    for (const auto& group : {cloth_entries(), contact_entries(), air_entries(), solve_entries()})
+    for (const auto& group : {cloth_entries(), contact_entries(), air_entries(), drag_entries(), solve_entries()})
         for (const Entry& e : group) out.push_back(e.p);
     return out;
 }

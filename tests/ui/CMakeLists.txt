@@ -27,8 +27,10 @@ target_include_directories(drape_view_controls_tests PRIVATE ${PROJECT_SOURCE_DI
 gtest_discover_tests(drape_view_controls_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS ui ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe;OMP_WAIT_POLICY=passive")
 
-# A hard drag let go, dragged off-screen: the cloth is never thrown up.
-add_executable(drape_drag_ui_tests ${CMAKE_CURRENT_SOURCE_DIR}/drag_release_tests.cpp)
+# A hard drag let go, dragged off-screen, a box added under a resting cloth and self-collision
+# switched on over one: the cloth is never thrown up.
+add_executable(drape_drag_ui_tests ${CMAKE_CURRENT_SOURCE_DIR}/drag_release_tests.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/rest_pop_tests.cpp)
 target_link_libraries(drape_drag_ui_tests PRIVATE drape_viewer drape_platform_osmesa GTest::gtest_main
   drape_warnings)
 gtest_discover_tests(drape_drag_ui_tests DISCOVERY_TIMEOUT 60

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <array>
 #include <cmath>
@@ -131,6 +132,38 @@ protected:
         frame();  // the release: the panel returns its action, the app applies it
         park_mouse();
         frame();  // the panels now show the new state
+    }
+
+    /// Screen rect of item `label` of an open popup (a combo's list, which the panels do not
+    /// record). Found through imgui_internal.h: ImGui records the rect of the nav-focused item
+    /// whenever that item is submitted, so focusing its ID and drawing one frame gives it.
+    ImRect popup_item(ImGuiWindow* popup, const char* label) {
+        const ImGuiID id = ImHashStr(label, 0, popup->ID);  // the ID ImGui gives it there
+        ImGui::SetFocusID(id, popup);
+        frame();
+        ImGuiContext& g = *ImGui::GetCurrentContext();
+        if (g.NavId != id || !g.NavIdIsAlive) {
+            ADD_FAILURE() << "no item '" << label << "' in popup '" << popup->Name << "'";
+            return ImRect();
+        }
+        return ImGui::WindowRectRelToAbs(popup, popup->NavRectRel[ImGuiNavLayer_Main]);
+    }
+
+    /// A click over the rect's centre.
+    void click_at(const ImRect& r) {
+        if (r.GetWidth() <= 0.0f) return;
+        click_at(r.GetCenter().x, r.GetCenter().y);
+    }
+
+    /// Opens the combo recorded as `combo` and clicks its item `item`.
+    void choose(const std::string& combo, const char* item) {
+        click(combo);
+        ImGuiContext& g = *ImGui::GetCurrentContext();
+        if (g.OpenPopupStack.Size == 0 || !g.OpenPopupStack.back().Window) {
+            ADD_FAILURE() << "combo '" << combo << "' did not open";
+            return;
+        }
+        click_at(popup_item(g.OpenPopupStack.back().Window, item));
     }
 
     /// Window pixel (origin top-left) where world point x is drawn, through the view's camera.

@@ -59,39 +59,6 @@ protected:
         return ImRect(r[0], r[1], r[0] + r[2], r[1] + r[3]);
     }
 
-    // Screen rect of item `label` of an open popup (a combo's list, which the panels do not
-    // record). Found through imgui_internal.h: ImGui records the rect of the nav-focused item
-    // whenever that item is submitted, so focusing its ID and drawing one frame gives it.
-    ImRect popup_item(ImGuiWindow* popup, const char* label) {
-        const ImGuiID id = ImHashStr(label, 0, popup->ID);  // the ID ImGui gives it there
-        ImGui::SetFocusID(id, popup);
-        frame();
-        ImGuiContext& g = *ImGui::GetCurrentContext();
-        if (g.NavId != id || !g.NavIdIsAlive) {
-            ADD_FAILURE() << "no item '" << label << "' in popup '" << popup->Name << "'";
-            return ImRect();
-        }
-        return ImGui::WindowRectRelToAbs(popup, popup->NavRectRel[ImGuiNavLayer_Main]);
-    }
-
-    // A click over the rect's centre (OffscreenViewer::click_at).
-    using OffscreenViewer::click_at;
-    void click_at(const ImRect& r) {
-        if (r.GetWidth() <= 0.0f) return;
-        click_at(r.GetCenter().x, r.GetCenter().y);
-    }
-
-    // Opens the combo recorded as `combo` and clicks its item `item`.
-    void choose(const std::string& combo, const char* item) {
-        click(combo);
-        ImGuiContext& g = *ImGui::GetCurrentContext();
-        if (g.OpenPopupStack.Size == 0 || !g.OpenPopupStack.back().Window) {
-            ADD_FAILURE() << "combo '" << combo << "' did not open";
-            return;
-        }
-        click_at(popup_item(g.OpenPopupStack.back().Window, item));
-    }
-
     // Compares the current frame with tests/ui/golden/NAME.png; on failure writes the actual
     // and diff images under the build's ui/ folder and prints their paths.
     void expect_golden(const std::string& name) {
