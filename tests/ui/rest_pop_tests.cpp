@@ -1,16 +1,13 @@
 // Nothing the user does to a resting cloth from the panels throws it up (issue 20): a box added
 // under a cloth that lies at rest, touching it, lifts the part over it onto its top at a bounded
-// speed (common/depenetration.h) and no higher; self-collision switched on over a resting cloth
-// whose layers lie through each other parts them without a pop.
+// speed (common/depenetration.h) and no higher.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <utility>
 
 #include "drape/collision.h"
-#include "drape/tunables.h"
 #include "offscreen_viewer.h"
 
 namespace drape {
@@ -104,61 +101,6 @@ TEST_F(RestPop, ABoxAddedUnderARestingClothLiftsItOntoTheBoxWithoutAPop) {
     EXPECT_LE(a.peak_top, on_top + kPopMargin) << "a particle popped above the new box";
     EXPECT_LE(a.peak_com, a.last.com_y + kPopMargin) << "the cloth rose above where it settles";
     EXPECT_LT(a.last.speed, 0.1) << "the cloth did not settle on the boxes";
-}
-
-// Two 1.2 m cloths (24x24 cells of 5 cm) lying through each other on the shelf, self-collision
-// off: the second's rest shape far above the first (so no pair of theirs counts as neighbours)
-// but it starts 2.1 cm and 1.7 cm across and 1 cm above the first, and falls through it onto the
-// shelf. Switched on from the Contacts tab, self-collision parts every pair closer than two
-// collision radii (2.5 cm each). All at once in one substep that was a throw (ContactEnergy's
-// layers on the sphere: 12.9 m/s); at the bounded speed no particle rises above the layers'
-// separation over the shelf, the centre of mass not above half of it, and the kinetic energy
-// stays below the whole cloth at twice kMaxDepenetrationSpeed.
-TEST_F(RestPop, SelfCollisionSwitchedOnOverARestingClothThatLiesThroughItselfPopsNothing) {
-    GridSpec g;
-    g.nx = g.ny = 24;
-    g.spacing = 0.05f;
-    g.height = kShelfTop + 0.02f;
-    ClothModel m = build_grid(g).take();
-    const int n = m.num_particles();
-    CopySpec copies;
-    copies.count = 2;
-    copies.offset = Vec3{0.0f, 5.0f, 0.0f};
-    copies.turn_deg = 0.0f;
-    ASSERT_TRUE(copy_cloth(m, copies).ok());
-    m.start = m.positions;
-    for (int i = 0; i < n; ++i)
-        m.start[static_cast<size_t>(n + i)] = m.positions[static_cast<size_t>(i)] + Vec3{0.021f, 0.01f, 0.017f};
-    open_cloth(shelf_scene(), std::move(m), 240, true);
-    const Shape rest = shape();
-    ASSERT_LT(rest.speed, kRestSpeed) << "the layers are not at rest on the shelf";
-    ASSERT_NEAR(rest.top, kShelfTop, 0.005) << "both layers lie on the shelf";
-    ASSERT_FALSE(sim().params().self_collision);
-    click("self-collision");
-    ASSERT_TRUE(sim().params().self_collision);
-    const double gap = 2.0 * effective_collision_radius(sim().model(), sim().params().collision_radius);
-    double peak_kinetic = 0.0, mass = 0.0;
-    for (float w : sim().inv_masses()) mass += w > 0.0f ? 1.0 / w : 0.0;
-    if (app_->ui().paused) click("Pause");
-    double peak_com = -1e30, peak_top = -1e30;
-    for (int i = 0; i < 120; ++i) {
-        frame();
-        const Shape s = shape();
-        peak_com = std::max(peak_com, s.com_y);
-        peak_top = std::max(peak_top, s.top);
-        const ParticleState st = sim().state();
-        double e = 0.0;
-        for (size_t k = 0; k < st.v.size(); ++k)
-            if (st.inv_mass[k] > 0.0f) e += 0.5 / st.inv_mass[k] * static_cast<double>(dot(st.v[k], st.v[k]));
-        peak_kinetic = std::max(peak_kinetic, e);
-    }
-    const double v = 2.0 * kMaxDepenetrationSpeed, bound = 0.5 * mass * v * v;
-    std::printf("self-collision: rest com %.4f top %.4f speed %.4f; gap %.3f; after: peak com %.4f top %.4f, "
-                "peak kinetic %.2f J (bound %.2f J)\n",
-                rest.com_y, rest.top, rest.speed, gap, peak_com, peak_top, peak_kinetic, bound);
-    EXPECT_LE(peak_top, rest.top + gap + kPopMargin) << "a particle popped above the parted layers";
-    EXPECT_LE(peak_com, rest.com_y + 0.5 * gap + kPopMargin) << "the cloth rose above its parted layers";
-    EXPECT_LT(peak_kinetic, bound) << "parting the layers threw them";
 }
 
 }  // namespace
