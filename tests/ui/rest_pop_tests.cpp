@@ -78,9 +78,11 @@ protected:
 };
 
 // The cloth lies at rest on the shelf; "Add collider" puts the panel's box under its centre, 2 cm
-// up through the cloth's middle. Pushed out in one substep, those particles would leave at 36 m/s.
-// Lifted at the bounded speed, they come to rest on the new box's top: no particle rises above
-// it by more than kPopMargin, the centre of mass never above where it settles by more.
+// up through the cloth's middle. Pushed out in one substep (allowed_depth always 0), those
+// particles threw the cloth: a particle 2.49 m up, the centre of mass 2.16 m. Lifted at the
+// bounded speed, they come to rest on the new box's top (the highest particle 0.503 m, the centre
+// of mass 0.4877 m at most, 0.4876 m settled): no particle rises above it by more than kPopMargin,
+// the centre of mass never above where it settles by more.
 TEST_F(RestPop, ABoxAddedUnderARestingClothLiftsItOntoTheBoxWithoutAPop) {
     open(shelf_scene(), 240, true);
     const Shape rest = shape();
