@@ -48,6 +48,9 @@ option(DRAPE_CUDA "Build the CUDA backend" ${_drape_cuda_default})
 option(DRAPE_VIEWER "Build the OpenGL viewer and the OSMesa screenshot path" ${_drape_viewer_default})
 option(DRAPE_PYTHON "Build the Python module (nanobind)" ${_drape_python_default})
 option(DRAPE_TESTS "Build the tests" ON)
+# The study programs and benches of bench/ (with the tests): the sanitizer builds leave them out,
+# as nothing there runs them.
+option(DRAPE_BENCH "Build the study programs and benchmarks (bench/) with the tests" ON)
 message(STATUS "drape: CUDA=${DRAPE_CUDA} VIEWER=${DRAPE_VIEWER} PYTHON=${DRAPE_PYTHON} TESTS=${DRAPE_TESTS}")
 # The module links the same static libraries as the executable, so they are built position
 # independent; -fno-semantic-interposition keeps the compiler inlining and optimising across
@@ -65,7 +68,14 @@ option(DRAPE_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if(DRAPE_SANITIZE)
   add_compile_options($<$<COMPILE_LANGUAGE:C,CXX>:-fsanitize=${DRAPE_SANITIZE}>
                       $<$<COMPILE_LANGUAGE:C,CXX>:-fno-sanitize-recover=all>
-                      $<$<COMPILE_LANGUAGE:C,CXX>:-fno-omit-frame-pointer> $<$<COMPILE_LANGUAGE:C,CXX>:-g>)
+                      $<$<COMPILE_LANGUAGE:C,CXX>:-fno-omit-frame-pointer>)
+  # File and line in every report (inlined frames included) at a fraction of full debug
+  # information's compile and link time (docs/BENCHMARKS.md, The test commands).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options($<$<COMPILE_LANGUAGE:C,CXX>:-gline-tables-only>)
+  else()
+    add_compile_options($<$<COMPILE_LANGUAGE:C,CXX>:-g1>)
+  endif()
   add_link_options(-fsanitize=${DRAPE_SANITIZE})
 endif()
 if(DRAPE_FUZZ)
@@ -85,7 +95,9 @@ add_subdirectory(app)
 if(DRAPE_TESTS)
   enable_testing()
   add_subdirectory(tests)
-  add_subdirectory(bench)  # the study programs and benches (not tests), built with them
+  if(DRAPE_BENCH)
+    add_subdirectory(bench)  # the study programs and benches (not tests), built with them
+  endif()
 endif()
 # After tests/: its pytest suite uses the image tool defined there.
 if(DRAPE_PYTHON)

@@ -4,7 +4,7 @@
 # sanitizer report fails the stage.
 #   scripts/sanitize.sh [asan] [fuzz] [tsan]    (default: all three, in that order)
 #   asan  build-asan: AddressSanitizer + UndefinedBehaviorSanitizer, the suite minus the
-#         tests listed in ASAN_SKIP below
+#         labels and tests listed below (ASAN_ALL=1: the whole suite)
 #   fuzz  build-fuzz: the same with libFuzzer coverage (solver, io and the fuzz targets
 #         only), each target for FUZZ_RUNS inputs from its seed corpus
 #   tsan  build-tsan: ThreadSanitizer with Archer over the OpenMP tests (TSAN_TESTS)
@@ -14,18 +14,36 @@ cd "$(dirname "$0")/.."
 stages=("$@")
 [ ${#stages[@]} -gt 0 ] || stages=(asan fuzz tsan)
 
-# The ASan suite skips only tests that repeat code a kept test runs, at a larger scale (the
-# solver runs ~5x slower under ASan + UBSan): determinism across thread counts
-# (the OpenMP paths run under TSan below, and in every other omp test), the viewer's 300-frame
-# runs in each mode (viewer.input and shot.smoke_view drive the same window loop), and the
-# 180-frame goldens (the 0- and 60-frame goldens render with the same code). cli_memory_limit
-# runs under `ulimit -v`, which ASan's terabytes of shadow memory cannot start in.
-ASAN_SKIP='^(Determinism\.SameHashAcrossRunsAndThreadCounts|MeshDeterminism\.SameStateOnAnyThreadCount|viewer\.run_.*|shot\..*_f180|cli_memory_limit)$'
+# The ASan suite runs every module's tests at the smallest scale the suite has (the solver runs
+# ~5x slower under ASan + UBSan; docs/SANITIZERS.md says what each skip repeats):
+# - the labels `long` (soaks) and `stability` (every mode on the hostile meshes, for hundreds of
+#   frames: fuzz_obj and the mesh tests run the same loader and plans on the same kinds of mesh);
+# - thread-count and backend comparisons repeated over more meshes (the OpenMP paths run under
+#   TSan below and in every other omp test): the tiled comparison keeps one mesh (fan_disc, with a
+#   hub), the CPU backends keep the grid's every-mode-every-path case;
+# - the goldens of 90 frames and more (the 0- and 60-frame goldens render with the same code; the
+#   contact scenes they simulate have their unit tests), the viewer's 300-frame runs in each mode;
+# - the UI tests that hold a drag or a carry for seconds (DragRelease, two ColliderCarry cases:
+#   the shorter drag and carry UI tests drive the same panels and input);
+# - cli_memory_limit runs under `ulimit -v`, which ASan's terabytes of shadow memory cannot
+#   start in.
+ASAN_SKIP_LIST=(
+  'Determinism\.SameHashAcrossRunsAndThreadCounts' 'MeshDeterminism\.SameStateOnAnyThreadCount'
+  'EveryAssetMesh/TiledMeshes\.SameBitsAt10And60Frames/(disc|flag_strip|square_jitter|bowtie_fans|hub1000|mixed_scales|needle_fan|slivers|zipped_disc)'
+  'CpuBackends\.(MeshWithJacobiTail|FanWithTinyColors)SameBits' 'SelfCollision\.SameBitsForAnyThreadCountAndRun'
+  'viewer\.run_.*' 'shot\..*_f(090|120|150|180)' 'cli_memory_limit'
+  'DragRelease\..*' 'ColliderCarry\.(DraggingABoxSidewaysCarriesTheClothRestingOnIt|AttachedParticlesGoWithTheRailAndAreSaved)'
+)
+ASAN_SKIP="^($(IFS='|'; echo "${ASAN_SKIP_LIST[*]}"))\$"
+ASAN_LABELS=(-LE '^(long|stability)$')
+# ASAN_ALL=1: every test but cli_memory_limit (about 45 minutes on 2 cores).
+if [ "${ASAN_ALL:-0}" = 1 ]; then ASAN_SKIP='^cli_memory_limit$'; ASAN_LABELS=(); fi
 # TSan: the core tests that step the omp backend and its contact stage (with 2+ threads; under TSan a step is ~20x
 # slower, so the larger determinism and convergence runs are left to the plain suite).
 TSAN_TESTS='^(Interaction\..*|DragBadInput\..*|Determinism\.(NormalsAgreeBitwiseAcrossBackends|HashChangesWhenTheStateDoes)|SelfCollision\.(SameBitsForAnyThreadCountAndRun|CrowdedListsOverflowTheSameWayOnEveryThreadCount)|Colliders\.NoParticle.*|sanitizer\..*)$'
-# Inputs per fuzz target in CI (a few seconds each); by hand: docs/SANITIZERS.md.
-FUZZ_RUNS=${FUZZ_RUNS:-50000}
+# Inputs per fuzz target in CI (fuzz_obj, the slowest, ~5 ms an input under ASan + UBSan +
+# coverage: ~100 s); longer runs by hand: docs/SANITIZERS.md.
+FUZZ_RUNS=${FUZZ_RUNS:-20000}
 
 jobs=$(nproc)
 sup=$PWD/tests/sanitizers
@@ -39,7 +57,10 @@ symbolizer=$(command -v llvm-symbolizer || command -v llvm-symbolizer-14 || echo
 
 configure() {  # configure DIR ARGS...
   local dir=$1; shift
+  # -O2 without -g: CMake adds line tables only (-gline-tables-only), enough for every report's
+  # file and line. No bench/: nothing here runs it.
   CC=clang CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDRAPE_TESTS=ON \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO='-O2 -DNDEBUG' -DCMAKE_CXX_FLAGS_RELWITHDEBINFO='-O2 -DNDEBUG' -DDRAPE_BENCH=OFF \
     -DDRAPE_CUDA=OFF -DPython3_EXECUTABLE="$PWD/.venv/bin/python" "$@" ${DRAPE_SAN_CMAKE_ARGS:-} >/dev/null
 }
 
@@ -49,7 +70,7 @@ for stage in "${stages[@]}"; do
       echo "sanitize: ASan + UBSan suite"
       configure build-asan -DDRAPE_SANITIZE=address,undefined
       cmake --build build-asan -j"$jobs"
-      ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 -E "$ASAN_SKIP" \
+      ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900 "${ASAN_LABELS[@]}" -E "$ASAN_SKIP" \
         --output-junit Testing/junit.xml || { python3 scripts/skipped_tests.py build-asan/Testing/junit.xml; exit 1; }
       python3 scripts/skipped_tests.py build-asan/Testing/junit.xml | sed 's/^/sanitize: /'
       ;;

@@ -106,6 +106,7 @@ public:
         r.model.positions = carry(m.positions, r);
         if (!m.start.empty()) r.model.start = carry(m.start, r);
         r.model.inv_mass = carry_inverse_masses(m.inv_mass, r);
+        r.model.unit_masses = m.mass_units();  // the copies share their particle's mass
         r.model.triangles = tris_;
         r.model.constraints.reserve(m.constraints.size());
         std::vector<char> near(m.positions.size(), 0);  // split, or next to a split particle

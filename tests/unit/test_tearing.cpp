@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "drape/metrics.h"
+#include "common/host_cloth.h"
 #include "drape/scene_file.h"
 #include "tearing.h"
 #include "test_helpers.h"
@@ -82,6 +83,26 @@ TEST(TearCloth, SplitsTheCentreAcrossThePull) {
     const Coloring carried = carry_coloring(color_constraints(m), r);
     ASSERT_GT(carried.num_colors, 0);
     EXPECT_EQ(check_coloring(r.model, carried), "");
+}
+
+// The air's kg per unit of model mass stays what it was: the split particle's copies share
+// its mass, so the cloth weighs the same (counting particles after the tear made it lighter).
+TEST(TearCloth, TheAirSeesTheClothWeighWhatItWeighed) {
+    const ClothModel m = test::grid(4, 4);
+    std::vector<Vec3> x = m.positions;
+    x[12].x += 0.5f * 0.01f;
+    const TearResult r = tear_cloth(m, x, 0.3f);
+    ASSERT_GT(r.splits, 0);
+    ASSERT_GT(r.model.num_particles(), m.num_particles());
+    EXPECT_EQ(r.model.mass_units(), m.num_particles());
+    const auto loaded = [](const ClothModel& model) {
+        SimParams p;
+        p.air.on = true;
+        HostCloth c;
+        c.load(model, make_plan(model, color_constraints(model), SolveMode::Coloring, kDefaultHybridFraction), p);
+        return c.air.move_scale;
+    };
+    EXPECT_EQ(loaded(r.model), loaded(m));
 }
 
 TEST(TearCloth, NothingBelowTheThresholdOrWhenOff) {

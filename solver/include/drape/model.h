@@ -48,11 +48,17 @@ struct ClothModel {
     std::vector<DistanceConstraint> constraints;  ///< in builder order (solvers reorder by pass)
     std::vector<Triangle> triangles;             ///< surface for rendering and ray picks
     std::string name;                            ///< e.g. "grid 100x100" or a mesh file name
+    /// How many unit masses the cloth weighs (the air's kg per unit of model mass comes from
+    /// it): 0 means one per particle, as every builder makes it. A tear splits a particle's
+    /// mass among its copies and keeps this count, so the cloth weighs what it weighed.
+    int unit_masses = 0;
 
     /// Number of particles.
     int num_particles() const { return static_cast<int>(positions.size()); }
     /// Number of constraints.
     int num_constraints() const { return static_cast<int>(constraints.size()); }
+    /// The cloth's mass in units of model mass: `unit_masses`, or its particle count.
+    int mass_units() const { return unit_masses > 0 ? unit_masses : num_particles(); }
     /// Count of constraints of one type.
     int count(ConstraintType t) const;
     /// Where the particles start: `start`, or the rest positions when it is empty.

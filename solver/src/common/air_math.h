@@ -19,11 +19,11 @@ struct AirConsts {
 };
 
 /// The cloth's physical mass per unit of model mass (kg): the cloth's rest area times its
-/// density over its particles' total model mass (meshes and grids have a mean model mass of
-/// 1, so this is area * density / particles). `rest_area` in m^2.
-inline float air_mass_unit(const AirParams& a, double rest_area, int particles) {
-    if (particles <= 0 || !(rest_area > 0.0)) return 1.0f;
-    return static_cast<float>(rest_area * a.cloth_density / particles);
+/// density over its total model mass, `mass_units` (ClothModel::mass_units: one per particle
+/// as built, kept through a tear). `rest_area` in m^2.
+inline float air_mass_unit(const AirParams& a, double rest_area, int mass_units) {
+    if (mass_units <= 0 || !(rest_area > 0.0)) return 1.0f;
+    return static_cast<float>(rest_area * a.cloth_density / mass_units);
 }
 
 /// Rest area of the cloth's triangles (m^2). Host only (common/air.cpp).

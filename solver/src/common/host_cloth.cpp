@@ -20,6 +20,7 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
     tri_force.assign(triangles.size(), Vec3{});
     inputs = FrameInputs{};
     rest_area = cloth_rest_area(model);
+    mass_units = model.mass_units();
     compute_normals();
     ck_x_.clear();  // a checkpoint belongs to the cloth it was taken of
     set_plan(new_plan);
@@ -50,7 +51,7 @@ void HostCloth::set_params(const SimParams& new_params) {
     contacts.set_params(params);
     attached = collider_attachments(after_solve_colliders(params), start);
     fill_alpha();
-    air = make_air_consts(params.air, consts.dt, air_mass_unit(params.air, rest_area, n()));
+    air = make_air_consts(params.air, consts.dt, air_mass_unit(params.air, rest_area, mass_units));
 }
 
 void HostCloth::fill_alpha() {

@@ -38,6 +38,7 @@ struct HostCloth {
     /// placed with their collider every substep, inverse mass 0 from load().
     std::vector<ColliderAttachment> attached;
     double rest_area = 0.0;     ///< the model's rest area (m^2), for the air's mass unit
+    int mass_units = 0;         ///< the model's mass in model units (ClothModel::mass_units)
     AirConsts air;              ///< derived from params.air and the substep
     std::vector<Vec3> tri_force;  ///< scratch: per-triangle vertex air force
     Tethers tethers;            ///< per particle: pin and length (refresh_tethers)

@@ -95,6 +95,7 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     host_tris_ = model.triangles;
     tri_force_.resize(model.triangles.size());
     rest_area_ = cloth_rest_area(model);
+    mass_units_ = model.mass_units();
     Csr vt = vertex_triangles(model);
     vt_offsets_.upload(vt.offsets);
     vt_entries_.upload(vt.entries);
@@ -110,7 +111,7 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     if (np_ > 0) CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));
     params_ = params;
     consts_ = make_substep_consts(params);
-    air_ = make_air_consts(params.air, consts_.dt, air_mass_unit(params.air, rest_area_, np_));
+    air_ = make_air_consts(params.air, consts_.dt, air_mass_unit(params.air, rest_area_, mass_units_));
     inputs_ = FrameInputs{};
     upload_inputs();
     contacts_.load(model, params);
@@ -160,7 +161,7 @@ void CudaSolver::set_params(const SimParams& params) {
     require_loaded("set_params");
     params_ = params;
     consts_ = make_substep_consts(params);
-    air_ = make_air_consts(params.air, consts_.dt, air_mass_unit(params.air, rest_area_, np_));
+    air_ = make_air_consts(params.air, consts_.dt, air_mass_unit(params.air, rest_area_, mass_units_));
     graph_.reset();
     contacts_.set_params(params);
     restage();

@@ -87,6 +87,7 @@ private:
     SubstepConsts consts_;
     AirConsts air_;           // from params_.air, the substep and the cloth's rest area
     double rest_area_ = 0.0;
+    int mass_units_ = 0;  // ClothModel::mass_units, for the air's mass unit
     FrameInputs inputs_;      // host copy of what inputs_dev_ holds
     std::vector<Pass> passes_;
     StagePlan stages_;  // what a frame enqueues (common/stage_plan.h)
