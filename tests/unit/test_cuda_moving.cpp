@@ -1,12 +1,15 @@
-// Moving colliders and attachments on the CUDA backend against serial: the per-substep poses
-// come from the host (uploaded once a frame), so positions, velocities and normals are bitwise
-// the serial backend's in every way of issuing a frame. Skips without a device.
+// Moving colliders and attachments on the CUDA backend against serial (keyed, attached, moved
+// by hand): the per-substep poses come from the host (uploaded once a frame), so positions,
+// velocities and normals are bitwise the serial backend's in every way of issuing a frame.
+// Skips without a device.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "drape/metrics.h"
+#include "drape/scene.h"
 #include "moving_scenes.h"
 #include "test_cuda_util.h"
 
@@ -58,6 +61,35 @@ TEST_P(CudaMovingVariants, LiftedClothMatchesSerial) {
     ASSERT_TRUE(gpu->step(70).ok());
     ASSERT_TRUE(cpu->step(70).ok());
     EXPECT_TRUE(same_bits(*gpu, *cpu)) << GetParam();
+}
+
+// A collider moved by hand (Simulation::move_collider: a two-key motion a frame, as the viewer's
+// position field makes it) under the box scene's resting cloth, turned round on the way: the
+// same bits as serial (the CPU side, test_collider_carry.cpp, checks serial against omp).
+TEST_P(CudaMovingVariants, AColliderCarriedByHandMatchesSerial) {
+    DRAPE_REQUIRE_CUDA();
+    select_variant(GetParam());
+    std::unique_ptr<Simulation> sims[2];
+    const char* backends[2] = {"cuda", "serial"};
+    for (int k = 0; k < 2; ++k) {
+        SceneDesc d = moving_scenes::box_rest_scene(backends[k]);
+        d.solve.options = options();
+        auto cloth = build_cloth(d);
+        ASSERT_TRUE(cloth.ok()) << cloth.error();
+        auto sim = create_simulation(d, cloth.take());
+        ASSERT_TRUE(sim.ok()) << sim.error();
+        sims[k] = sim.take();
+    }
+    for (auto& s : sims) ASSERT_TRUE(s->step(60).ok());
+    EXPECT_TRUE(same_bits(*sims[0], *sims[1])) << GetParam() << " at rest";
+    for (auto& s : sims) {
+        ASSERT_TRUE(s->move_collider(0, Vec3{0.2f, 0.55f, 0.0f}));
+        ASSERT_TRUE(s->step(7).ok());
+        ASSERT_TRUE(s->move_collider(0, Vec3{-0.1f, 0.5f, 0.05f}));
+        ASSERT_TRUE(s->step(40).ok());
+    }
+    EXPECT_TRUE(same_bits(*sims[0], *sims[1])) << GetParam() << " carried";
+    EXPECT_EQ(sims[0]->params().colliders[0].center.x, -0.1f);
 }
 
 std::string variant_name(const testing::TestParamInfo<const char*>& p) {
