@@ -48,6 +48,11 @@ option(DRAPE_CUDA "Build the CUDA backend" ${_drape_cuda_default})
 option(DRAPE_VIEWER "Build the OpenGL viewer and the OSMesa screenshot path" ${_drape_viewer_default})
 option(DRAPE_PYTHON "Build the Python module (nanobind)" ${_drape_python_default})
 option(DRAPE_TESTS "Build the tests" ON)
+# Unity builds (several sources per compiler run) for the tests and the CLI: each of their files
+# spends most of its compile on what it shares with the others (GoogleTest, CLI11, the solver's
+# headers), so one run per batch builds them in a fraction of the time (docs/BENCHMARKS.md, "The
+# test commands"). The solver's own sources stay one per run. Off: one run per file.
+option(DRAPE_UNITY_BUILD "Unity builds for the tests and the CLI" ON)
 message(STATUS "drape: CUDA=${DRAPE_CUDA} VIEWER=${DRAPE_VIEWER} PYTHON=${DRAPE_PYTHON} TESTS=${DRAPE_TESTS}")
 # The module links the same static libraries as the executable, so they are built position
 # independent; -fno-semantic-interposition keeps the compiler inlining and optimising across

@@ -19,6 +19,7 @@ add_library(drape_cli STATIC
   cli/interrupt.cpp
 )
 target_include_directories(drape_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(drape_cli PROPERTIES UNITY_BUILD ${DRAPE_UNITY_BUILD})  # CLI11 once per batch
 target_compile_definitions(drape_cli PRIVATE DRAPE_VERSION="${PROJECT_VERSION}"
   $<$<BOOL:${DRAPE_VIEWER}>:DRAPE_HAS_VIEWER=1>)
 target_link_libraries(drape_cli PUBLIC drape_solver drape_io CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -5,6 +5,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Every target made below is a unity build unless DRAPE_UNITY_BUILD is off (the top CMakeLists).
+set(CMAKE_UNITY_BUILD ${DRAPE_UNITY_BUILD})
+
 # Every test program lands in <build>/tests (scripts and docs name them there).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 

@@ -18,6 +18,7 @@
 
 #include "drape/mesh.h"
 #include "drape/metrics.h"
+#include "drape/plan.h"
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
@@ -30,7 +31,6 @@ long long soak_substeps() {
     return env ? std::atoll(env) : 4000;
 }
 
-const SolveMode kModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
 const char* const kBackends[] = {"serial", "omp"};
 const char* const kMeshes[] = {"zipped_disc", "slivers", "needle_fan", "mixed_scales", "bowtie_fans"};
 
@@ -194,7 +194,8 @@ private:
     }
 
     void switch_mode() {
-        sim_->set_mode(kModes[pick(4)]);
+        const std::vector<SolveMode>& modes = solve_modes();
+        sim_->set_mode(modes[pick(static_cast<int>(modes.size()))]);
         if (pick(2) == 0) sim_->set_hybrid_fraction(static_cast<float>(uni(0.0, 0.2)));
         trace("mode %s fraction %g", to_string(sim_->mode()), sim_->hybrid_fraction());
         ++t_.switches;
@@ -273,14 +274,28 @@ private:
     float depth_ = 0.0f;
 };
 
-class SoakRun : public ::testing::TestWithParam<int> {};
+// One run per solve mode (solve_modes(): a new mode is soaked as it lands) and CPU backend;
+// the seed follows the run's place in that list.
+struct SoakCase {
+    SolveMode mode;
+    const char* backend;
+    int index;
+};
 
-// Parameter: mode * 2 + backend.
+std::vector<SoakCase> soak_cases() {
+    std::vector<SoakCase> cases;
+    for (SolveMode m : solve_modes())
+        for (const char* b : kBackends) cases.push_back({m, b, static_cast<int>(cases.size())});
+    return cases;
+}
+
+class SoakRun : public ::testing::TestWithParam<SoakCase> {};
+
 TEST_P(SoakRun, RandomScript) {
-    const SolveMode mode = kModes[GetParam() / 2];
-    const char* backend = kBackends[GetParam() % 2];
+    const SolveMode mode = GetParam().mode;
+    const char* backend = GetParam().backend;
     const long long budget = soak_substeps();
-    Soak soak(20261215 + GetParam(), mode, backend);
+    Soak soak(20261215 + GetParam().index, mode, backend);
     soak.run(budget);
     const Tally& t = soak.tally();
     std::printf("[ soak     ] %-8s %-6s %lld substeps, %lld steps, %lld drags, %lld pins, %lld param changes "
@@ -292,7 +307,10 @@ TEST_P(SoakRun, RandomScript) {
     EXPECT_GT(t.drags, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(ModesAndBackends, SoakRun, ::testing::Range(0, 8));
+INSTANTIATE_TEST_SUITE_P(ModesAndBackends, SoakRun, ::testing::ValuesIn(soak_cases()),
+                         [](const ::testing::TestParamInfo<SoakCase>& i) {
+                             return std::string(to_string(i.param.mode)) + "_" + i.param.backend;
+                         });
 
 }  // namespace
 }  // namespace drape
