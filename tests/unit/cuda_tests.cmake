@@ -9,5 +9,7 @@ if(DRAPE_CUDA)
     ${CMAKE_CURRENT_LIST_DIR}/test_cuda_moving.cpp)
   target_link_libraries(drape_cuda_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
   target_compile_definitions(drape_cuda_tests PRIVATE DRAPE_TEST_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  # One run per file: its files define helpers of the same names in their anonymous namespaces.
+  set_target_properties(drape_cuda_tests PROPERTIES UNITY_BUILD OFF)
   gtest_discover_tests(drape_cuda_tests DISCOVERY_TIMEOUT 60)
 endif()
