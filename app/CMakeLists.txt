@@ -27,6 +27,10 @@ target_link_libraries(drape_cli PUBLIC drape_solver drape_io CLI11::CLI11 nlohma
 
 add_executable(drape main.cpp)
 target_link_libraries(drape PRIVATE drape_cli drape_warnings)
+# The executable's own CLI11 files too; shot_command.cpp has a fail() of its own beside
+# view_command.cpp's, so it is compiled alone.
+set_target_properties(drape PROPERTIES UNITY_BUILD ${DRAPE_UNITY_BUILD})
+set_source_files_properties(cli/shot_command.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # The whole assets tree next to the executable (find_asset_dir, drape/assets.h): the example
 # scenes name their meshes and colliders relative to themselves, so a copy must be complete.
 add_custom_command(TARGET drape POST_BUILD
