@@ -5,7 +5,8 @@
 // After every step: no error, finite, nothing but the held particle in the sphere or under the
 // ground beyond the collision thickness. At the end of each scene the cloth is let go and its
 // energy must not grow (the solve and contact dissipate). CI runs DRAPE_SOAK_SUBSTEPS = 4000 substeps
-// per starting mode and backend; by hand: DRAPE_SOAK_SUBSTEPS=100000 (docs/BENCHMARKS.md).
+// of script per starting mode and backend (each scene's settling comes on top); by hand:
+// DRAPE_SOAK_SUBSTEPS=100000 (docs/BENCHMARKS.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,6 +38,7 @@ const char* const kMeshes[] = {"zipped_disc", "slivers", "needle_fan", "mixed_sc
 struct Tally {
     long long substeps = 0, steps = 0, drags = 0, pins = 0, param_changes = 0, refused = 0, switches = 0,
               scenes = 0, flown = 0;
+    long long settled = 0;  // substeps of the settling after each scene (beyond the script's budget)
     double max_speed = 0.0, max_energy_gain = -1.0;
 };
 
@@ -253,7 +255,7 @@ private:
             top = std::fmax(top, energy());
             trace("settle energy %.6g", energy());
         }
-        t_.substeps += 240LL * p.substeps;
+        t_.settled += 240LL * p.substeps;
         if (flown()) {
             ++t_.flown;
             return;
@@ -298,10 +300,10 @@ TEST_P(SoakRun, RandomScript) {
     Soak soak(20261215 + GetParam().index, mode, backend);
     soak.run(budget);
     const Tally& t = soak.tally();
-    std::printf("[ soak     ] %-8s %-6s %lld substeps, %lld steps, %lld drags, %lld pins, %lld param changes "
-                "(%lld refused), %lld switches, %lld scenes (%lld flung out of range); max speed %.3g m/s, "
-                "largest energy gain at rest %+.3f\n",
-                to_string(mode), backend, t.substeps, t.steps, t.drags, t.pins, t.param_changes, t.refused,
+    std::printf("[ soak     ] %-8s %-6s %lld substeps (+%lld settling), %lld steps, %lld drags, %lld pins, "
+                "%lld param changes (%lld refused), %lld switches, %lld scenes (%lld flung out of range); "
+                "max speed %.3g m/s, largest energy gain at rest %+.3f\n",
+                to_string(mode), backend, t.substeps, t.settled, t.steps, t.drags, t.pins, t.param_changes, t.refused,
                 t.switches, t.scenes, t.flown, t.max_speed, t.max_energy_gain);
     EXPECT_GE(t.substeps, budget);
     EXPECT_GT(t.drags, 0);
