@@ -5,7 +5,8 @@
 // After every step: no error, finite, nothing but the held particle in the sphere or under the
 // ground beyond the collision thickness. At the end of each scene the cloth is let go and its
 // energy must not grow (the solve and contact dissipate). CI runs DRAPE_SOAK_SUBSTEPS = 4000 substeps
-// per starting mode and backend; by hand: DRAPE_SOAK_SUBSTEPS=100000 (docs/BENCHMARKS.md).
+// of script per starting mode and backend (each scene's settling comes on top); by hand:
+// DRAPE_SOAK_SUBSTEPS=100000 (docs/BENCHMARKS.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +19,7 @@
 
 #include "drape/mesh.h"
 #include "drape/metrics.h"
+#include "drape/plan.h"
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
@@ -30,13 +32,13 @@ long long soak_substeps() {
     return env ? std::atoll(env) : 4000;
 }
 
-const SolveMode kModes[] = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid, SolveMode::SeedSplit};
 const char* const kBackends[] = {"serial", "omp"};
 const char* const kMeshes[] = {"zipped_disc", "slivers", "needle_fan", "mixed_scales", "bowtie_fans"};
 
 struct Tally {
     long long substeps = 0, steps = 0, drags = 0, pins = 0, param_changes = 0, refused = 0, switches = 0,
               scenes = 0, flown = 0;
+    long long settled = 0;  // substeps of the settling after each scene (beyond the script's budget)
     double max_speed = 0.0, max_energy_gain = -1.0;
 };
 
@@ -194,7 +196,8 @@ private:
     }
 
     void switch_mode() {
-        sim_->set_mode(kModes[pick(4)]);
+        const std::vector<SolveMode>& modes = solve_modes();
+        sim_->set_mode(modes[pick(static_cast<int>(modes.size()))]);
         if (pick(2) == 0) sim_->set_hybrid_fraction(static_cast<float>(uni(0.0, 0.2)));
         trace("mode %s fraction %g", to_string(sim_->mode()), sim_->hybrid_fraction());
         ++t_.switches;
@@ -252,7 +255,7 @@ private:
             top = std::fmax(top, energy());
             trace("settle energy %.6g", energy());
         }
-        t_.substeps += 240LL * p.substeps;
+        t_.settled += 240LL * p.substeps;
         if (flown()) {
             ++t_.flown;
             return;
@@ -273,26 +276,43 @@ private:
     float depth_ = 0.0f;
 };
 
-class SoakRun : public ::testing::TestWithParam<int> {};
+// One run per solve mode (solve_modes(): a new mode is soaked as it lands) and CPU backend;
+// the seed follows the run's place in that list.
+struct SoakCase {
+    SolveMode mode;
+    const char* backend;
+    int index;
+};
 
-// Parameter: mode * 2 + backend.
+std::vector<SoakCase> soak_cases() {
+    std::vector<SoakCase> cases;
+    for (SolveMode m : solve_modes())
+        for (const char* b : kBackends) cases.push_back({m, b, static_cast<int>(cases.size())});
+    return cases;
+}
+
+class SoakRun : public ::testing::TestWithParam<SoakCase> {};
+
 TEST_P(SoakRun, RandomScript) {
-    const SolveMode mode = kModes[GetParam() / 2];
-    const char* backend = kBackends[GetParam() % 2];
+    const SolveMode mode = GetParam().mode;
+    const char* backend = GetParam().backend;
     const long long budget = soak_substeps();
-    Soak soak(20261215 + GetParam(), mode, backend);
+    Soak soak(20261215 + GetParam().index, mode, backend);
     soak.run(budget);
     const Tally& t = soak.tally();
-    std::printf("[ soak     ] %-8s %-6s %lld substeps, %lld steps, %lld drags, %lld pins, %lld param changes "
-                "(%lld refused), %lld switches, %lld scenes (%lld flung out of range); max speed %.3g m/s, "
-                "largest energy gain at rest %+.3f\n",
-                to_string(mode), backend, t.substeps, t.steps, t.drags, t.pins, t.param_changes, t.refused,
+    std::printf("[ soak     ] %-8s %-6s %lld substeps (+%lld settling), %lld steps, %lld drags, %lld pins, "
+                "%lld param changes (%lld refused), %lld switches, %lld scenes (%lld flung out of range); "
+                "max speed %.3g m/s, largest energy gain at rest %+.3f\n",
+                to_string(mode), backend, t.substeps, t.settled, t.steps, t.drags, t.pins, t.param_changes, t.refused,
                 t.switches, t.scenes, t.flown, t.max_speed, t.max_energy_gain);
     EXPECT_GE(t.substeps, budget);
     EXPECT_GT(t.drags, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(ModesAndBackends, SoakRun, ::testing::Range(0, 8));
+INSTANTIATE_TEST_SUITE_P(ModesAndBackends, SoakRun, ::testing::ValuesIn(soak_cases()),
+                         [](const ::testing::TestParamInfo<SoakCase>& i) {
+                             return std::string(to_string(i.param.mode)) + "_" + i.param.backend;
+                         });
 
 }  // namespace
 }  // namespace drape
