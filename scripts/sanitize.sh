@@ -24,7 +24,11 @@ stages=("$@")
 # - the goldens of 90 frames and more (the 0- and 60-frame goldens render with the same code; the
 #   contact scenes they simulate have their unit tests), the viewer's 300-frame runs in each mode;
 # - the UI tests that hold a drag or a carry for seconds (DragRelease, two ColliderCarry cases:
-#   the shorter drag and carry UI tests drive the same panels and input);
+#   the shorter drag and carry UI tests drive the same panels and input), and the drag tests
+#   that pull for seconds (Drag.AFlickIsAPullNotATeleport and DragSpeed's other case run the
+#   same attach stage);
+# - shot.smoke_view (viewer.input drives the same window loop under Xvfb) and export.end_to_end
+#   (drape export, then the formats' Python readers: the writers run in drape_export_tests);
 # - cli_memory_limit runs under `ulimit -v`, which ASan's terabytes of shadow memory cannot
 #   start in.
 ASAN_SKIP_LIST=(
@@ -33,6 +37,8 @@ ASAN_SKIP_LIST=(
   'CpuBackends\.(MeshWithJacobiTail|FanWithTinyColors)SameBits' 'SelfCollision\.SameBitsForAnyThreadCountAndRun'
   'viewer\.run_.*' 'shot\..*_f(090|120|150|180)' 'cli_memory_limit'
   'DragRelease\..*' 'ColliderCarry\.(DraggingABoxSidewaysCarriesTheClothRestingOnIt|AttachedParticlesGoWithTheRailAndAreSaved)'
+  'Drag\.(PullingAnEdgeUpAndLettingGoAddsNoEnergy|AtTheDefaultFrictionTheReleasedClothNeverRises)'
+  'DragSpeed\.LettingGoMidPullLeavesNoMoreEnergyThanTheDragsSpeedGives' 'shot\.smoke_view' 'export\.end_to_end'
 )
 ASAN_SKIP="^($(IFS='|'; echo "${ASAN_SKIP_LIST[*]}"))\$"
 ASAN_LABELS=(-LE '^(long|stability)$')
