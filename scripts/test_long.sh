@@ -7,7 +7,7 @@
 #         every mode on both CPU backends, the default scene on the sphere) and the Ray sweep
 #         (Ray is put into .venv first: scripts/setup.sh --ray)
 #   cuda  where that build has no CUDA code and nvcc is found (test.sh compiles it only where a
-#         GPU is usable): build-cuda compiles every CUDA source (backend, CUDA-GL interop, the
+#         GPU is usable, or where DRAPE_CMAKE_ARGS asks, as .ci/run does): build-cuda compiles every CUDA source (backend, CUDA-GL interop, the
 #         CUDA tests and benchmark) and runs what a CUDA build does differently: the CUDA tests
 #         (they skip without a GPU), the factory's refusals (Solver.*) and the CLI's messages
 #   asan, fuzz, tsan  scripts/sanitize.sh's stages (ASan + UBSan suite, fuzz targets, TSan)
