@@ -40,7 +40,7 @@ ASAN_SKIP_LIST=(
   'Drag\.(PullingAnEdgeUpAndLettingGoAddsNoEnergy|AtTheDefaultFrictionTheReleasedClothNeverRises)'
   'DragSpeed\.LettingGoMidPullLeavesNoMoreEnergyThanTheDragsSpeedGives' 'shot\.smoke_view' 'export\.end_to_end'
 )
-ASAN_SKIP="^($(IFS='|'; echo "${ASAN_SKIP_LIST[*]}"))\$"
+ASAN_SKIP="^($(IFS='|'; echo "${ASAN_SKIP_LIST[*]}"))( .*)?\$"  # a parameterized test's name goes on: "  # GetParam() = ..."
 ASAN_LABELS=(-LE '^(long|stability)$')
 # ASAN_ALL=1: every test but cli_memory_limit (about 45 minutes on 2 cores).
 if [ "${ASAN_ALL:-0}" = 1 ]; then ASAN_SKIP='^cli_memory_limit$'; ASAN_LABELS=(); fi
