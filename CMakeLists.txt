@@ -96,6 +96,7 @@ target_compile_options(drape_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wshadow -Wno-unused-parameter>)
 
 add_subdirectory(solver)
+add_subdirectory(io)  # drape_io: file formats, on top of drape_solver (never the reverse)
 add_subdirectory(app)
 if(DRAPE_TESTS)
   enable_testing()

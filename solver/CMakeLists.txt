@@ -1,4 +1,6 @@
-# drape_solver: the model, coloring, plans, metrics and every backend. No GL, no window.
+# drape_solver: the model, coloring, plans, metrics and every backend. No GL, no window, no
+# file formats: its headers (include/drape/) include only each other, never drape_io's
+# (io/include/drape/; tests/check_layering.py checks).
 add_library(drape_solver STATIC
   src/model.cpp
   src/grid.cpp
@@ -80,6 +82,3 @@ if(DRAPE_CUDA)
   target_compile_options(drape_solver PRIVATE
     $<$<COMPILE_LANGUAGE:CUDA>:-prec-div=true -prec-sqrt=true -ftz=false>)
 endif()
-
-# drape_io: file formats (OBJ meshes); separate so the solver itself has no file deps.
-include(${CMAKE_CURRENT_SOURCE_DIR}/io.cmake)

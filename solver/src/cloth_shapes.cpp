@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "drape/scene.h"
+#include "drape/cloth_spec.h"
 #include "drape/tunables.h"
 
 namespace drape {

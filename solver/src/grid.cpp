@@ -3,8 +3,8 @@
 #include <new>
 #include <string>
 
+#include "drape/cloth_spec.h"
 #include "drape/out_of_memory.h"
-#include "drape/scene.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
 

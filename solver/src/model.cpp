@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/host_normals.h"
 #include "drape/tunables.h"
 
 namespace drape {
@@ -74,6 +75,12 @@ Csr vertex_triangles(const ClothModel& m) {
     for (size_t k = 0; k < m.triangles.size(); ++k)
         for (int j = 0; j < 3; ++j) csr.entries[fill[m.triangles[k].v[j]]++] = static_cast<int32_t>(k);
     return csr;
+}
+
+std::vector<Vec3> cloth_normals(const ClothModel& model, const std::vector<Vec3>& x) {
+    std::vector<Vec3> n;
+    host_vertex_normals(model.triangles, x, n);
+    return n;
 }
 
 }  // namespace drape

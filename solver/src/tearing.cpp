@@ -5,6 +5,8 @@
 #include <iterator>
 #include <numeric>
 
+#include "drape/metrics.h"
+
 namespace drape {
 
 namespace {

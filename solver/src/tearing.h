@@ -62,10 +62,6 @@ std::vector<T> carry(const std::vector<T>& values, const TearResult& tear) {
 /// then the caller colors anew (color_constraints).
 Coloring carry_coloring(const Coloring& old, const TearResult& tear);
 
-/// Pieces of the cloth: sets of triangles joined through shared particles (a cloth torn in
-/// two has 2; particles in no triangle are not counted).
-int cloth_pieces(const ClothModel& model);
-
 /// Inverse masses carried to the torn cloth: a particle split into k copies gives each k times
 /// its inverse mass (a k-th of its mass; pinned ones stay 0).
 std::vector<float> carry_inverse_masses(const std::vector<float>& inv_mass, const TearResult& tear);

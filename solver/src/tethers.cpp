@@ -6,6 +6,7 @@
 #include <queue>
 #include <tuple>
 
+#include "drape/metrics.h"
 #include "drape/tunables.h"
 
 namespace drape {
@@ -103,6 +104,10 @@ bool pins_differ(const std::vector<float>& a, const std::vector<float>& b) {
     for (size_t i = 0; i < a.size(); ++i)
         if ((a[i] == 0.0f) != (b[i] == 0.0f)) return true;
     return false;
+}
+
+int tethered_particles(const ClothModel& model, const std::vector<float>& inv_mass) {
+    return build_tethers(model.num_particles(), model.constraints, inv_mass).count;
 }
 
 }  // namespace drape

@@ -24,6 +24,14 @@ StretchError stretch_error(const ClothModel& model, const std::vector<Vec3>& x);
 /// counted). 0 without pins or stretch.
 double pin_stretch_max(const ClothModel& model, const std::vector<Vec3>& x, const std::vector<float>& inv_mass);
 
+/// Particles that get a tether (a path over the constraints to a pin) with the pins (inverse
+/// mass 0) of `inv_mass`: what the tethers stage holds (tethers.cpp's build_tethers).
+int tethered_particles(const ClothModel& model, const std::vector<float>& inv_mass);
+
+/// Pieces of the cloth: sets of triangles joined through shared particles (a cloth torn in
+/// two has 2; particles in no triangle are not counted).
+int cloth_pieces(const ClothModel& model);
+
 /// Summary of positions for reports.
 struct PositionStats {
     double min_y = 0.0;            ///< lowest particle

@@ -80,4 +80,8 @@ struct Csr {
 /// Triangles incident to each particle, in increasing triangle order (for normals by gathering).
 Csr vertex_triangles(const ClothModel& model);
 
+/// Vertex normals of positions `x` over the model's triangles, by the formula and in the order
+/// the solvers compute them (bitwise what a step gives).
+std::vector<Vec3> cloth_normals(const ClothModel& model, const std::vector<Vec3>& x);
+
 }  // namespace drape

@@ -10,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-#include "drape/scene.h"
+#include "drape/scene_desc.h"
 
 namespace drape {
 

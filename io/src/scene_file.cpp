@@ -14,9 +14,9 @@
 
 #include "drape/atomic_file.h"
 #include "drape/printable.h"
-#include "io/read_file.h"
-#include "io/scene_keys.h"
-#include "io/scene_motion.h"
+#include "read_file.h"
+#include "scene_keys.h"
+#include "scene_motion.h"
 
 namespace drape {
 

@@ -8,8 +8,8 @@
 #include "drape/atomic_file.h"
 #include "drape/printable.h"
 #include "drape/scene_file.h"
-#include "io/scene_keys.h"
-#include "io/scene_motion.h"
+#include "scene_keys.h"
+#include "scene_motion.h"
 
 namespace drape {
 

@@ -1,4 +1,4 @@
-#include "io/scene_motion.h"
+#include "scene_motion.h"
 
 #include <cfloat>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "io/read_file.h"
+#include "read_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,5 +1,5 @@
 // The scene-file keys: the parameter table's (scene_keys.h), and the colliders' fields.
-#include "io/scene_keys.h"
+#include "scene_keys.h"
 
 namespace drape::scene_keys {
 

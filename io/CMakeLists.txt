@@ -2,10 +2,17 @@
 # scene files (JSON through nlohmann-json), builds scenes (src/scene.cpp: a scene's cloth may be
 # such a mesh), writes files atomically and exports frames (OBJ sequences, USD stages). Kept
 # apart from drape_solver so the solver and its GPU backend have no file-format deps.
+#
+# What io may include: its own headers (include/drape/, public; src/, private: "obj_text.h"),
+# the solver's public headers (solver/include/drape/, through drape_solver), nlohmann-json,
+# tinyobjloader and the standard library. Never the solver's private src/ (drape_solver keeps it
+# PRIVATE, so an io file naming "common/..." or "tearing.h" does not compile), nor app/. The
+# direction is one way: nothing under solver/ includes an io header (tests/check_layering.py,
+# the layering test, fails on either).
 find_package(tinyobjloader REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-file(GLOB DRAPE_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
-add_library(drape_io STATIC ${DRAPE_IO_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/src/scene.cpp)
+file(GLOB DRAPE_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(drape_io STATIC ${DRAPE_IO_SOURCES})
 target_include_directories(drape_io
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

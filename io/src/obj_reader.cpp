@@ -13,8 +13,8 @@
 
 #include "drape/mesh.h"
 #include "drape/printable.h"
-#include "io/obj_text.h"
-#include "io/read_file.h"
+#include "obj_text.h"
+#include "read_file.h"
 
 namespace drape {
 namespace {

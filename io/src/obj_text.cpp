@@ -1,6 +1,6 @@
 // Checks on an OBJ file's raw text, and the cleaned text handed to tinyobjloader. Both read
 // the same lines (for_each_line), so nothing the checks see differs from what the loader reads.
-#include "io/obj_text.h"
+#include "obj_text.h"
 
 #include <charconv>
 #include <climits>

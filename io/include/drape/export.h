@@ -36,10 +36,6 @@ std::string obj_frame_name(long long frame);
 /// the ground and every collider), one OBJ object ("o Box_2") each, written once: they do not move.
 constexpr const char* kObjSolidsFile = "colliders.obj";
 
-/// Vertex normals of positions `x` over the model's triangles, by the formula and in the order
-/// the solvers compute them (bitwise what a step gives).
-std::vector<Vec3> cloth_normals(const ClothModel& model, const std::vector<Vec3>& x);
-
 /// Writes one Wavefront OBJ atomically: `comment` as a # line, then positions (v), vertex
 /// normals (vn) and the triangles (f a//a b//b c//c), floats in their shortest exact form.
 Status write_obj(const std::string& path, const ClothModel& model, const std::vector<Vec3>& x,

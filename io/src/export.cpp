@@ -5,12 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "common/host_normals.h"
 #include "drape/collider_surface.h"
 #include "drape/atomic_file.h"
 #include "drape/printable.h"
-#include "io/export_usd.h"
-#include "io/float_text.h"
+#include "export_usd.h"
+#include "float_text.h"
 
 namespace drape {
 
@@ -26,12 +25,6 @@ std::string obj_frame_name(long long frame) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "cloth_%04lld.obj", frame);
     return buf;
-}
-
-std::vector<Vec3> cloth_normals(const ClothModel& model, const std::vector<Vec3>& x) {
-    std::vector<Vec3> n;
-    host_vertex_normals(model.triangles, x, n);
-    return n;
 }
 
 Status check_export(const ExportSpec& spec) {

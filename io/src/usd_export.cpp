@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "io/export_usd.h"
-#include "io/float_text.h"
+#include "export_usd.h"
+#include "float_text.h"
 
 namespace drape {
 

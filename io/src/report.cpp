@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <chrono>
 
-#include "common/tethers.h"
 #include "drape/collision.h"
 #include "drape/metrics.h"
 #include "drape/scene_colliders.h"
 #include "drape/scene_file.h"
-#include "tearing.h"
 
 namespace drape {
 
@@ -94,8 +92,7 @@ void add_air_report(nlohmann::json& r, const Simulation& sim, const std::vector<
 void add_tether_report(nlohmann::json& r, const Simulation& sim, const std::vector<Vec3>& x) {
     const std::vector<float> w = sim.solver().get_state().inv_mass;
     r["tethers"] = sim.params().tethers;
-    const int n = sim.model().num_particles();
-    r["tethered_particles"] = sim.params().tethers ? build_tethers(n, sim.model().constraints, w).count : 0;
+    r["tethered_particles"] = sim.params().tethers ? tethered_particles(sim.model(), w) : 0;
     r["pin_stretch_max"] = pin_stretch_max(sim.model(), x, w);
 }
 

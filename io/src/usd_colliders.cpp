@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "drape/collider_surface.h"
-#include "io/export_usd.h"
-#include "io/float_text.h"
+#include "export_usd.h"
+#include "float_text.h"
 
 namespace drape {
 

@@ -7,7 +7,7 @@
 
 #include "drape/model.h"
 #include "drape/result.h"
-#include "drape/scene.h"
+#include "drape/cloth_spec.h"
 #include "drape/tunables.h"
 
 namespace drape {
