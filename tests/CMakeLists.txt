@@ -1,7 +1,8 @@
 # The tests, by kind: unit/ (GoogleTest suites), cli/ (the real executable from the shell),
 # shots/ (golden screenshots), ui/ (the ImGui panels off screen), viewer/ (the real window),
-# fuzz/ (corpus replays; libFuzzer targets with DRAPE_FUZZ), sanitizers/ (canaries). The study
-# programs and benches are in bench/. Every folder is added here: a missing one is an error.
+# fuzz/ (corpus replays; libFuzzer targets with DRAPE_FUZZ), sanitizers/ (canaries), layering/
+# (which library may include which). The study programs and benches are in bench/. Every
+# folder is added here: a missing one is an error.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -29,3 +30,4 @@ add_subdirectory(ui)
 add_subdirectory(viewer)
 add_subdirectory(fuzz)
 add_subdirectory(sanitizers)
+add_subdirectory(layering)
