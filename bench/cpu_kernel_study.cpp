@@ -21,9 +21,9 @@
 
 #include "common/host_cloth.h"
 #include "cpu/cpu_kernels.h"
+#include "drape/cloth_spec.h"
 #include "drape/coloring.h"
 #include "drape/plan.h"
-#include "drape/scene.h"
 
 // The divisions and square root of distance_correction on vectors already in registers, 8
 // independent chains so their latency is hidden: the arithmetic floor of a solve. Returns the

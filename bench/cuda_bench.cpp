@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "drape/cloth_spec.h"
 #include "drape/metrics.h"
-#include "drape/scene.h"
 #include "drape/simulation.h"
 
 namespace {

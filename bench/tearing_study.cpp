@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "drape/scene.h"
+#include "drape/cloth_spec.h"
 #include "drape/simulation.h"
 #include "tearing.h"
 

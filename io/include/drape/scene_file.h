@@ -14,7 +14,7 @@
 // Collider's defaults): sphere center, radius; box center, half_extents, rotation (degrees about
 // x, y, z); capsule a, b, radius; mesh file (an OBJ, relative to the scene file), center (where
 // the file's origin goes), rotation, scale; any of them a "motion" and an "attach"
-// (io/scene_motion.h). The key replaces the base's colliders.
+// (io/src/scene_motion.h). The key replaces the base's colliders.
 #pragma once
 
 #include <string>
