@@ -12,11 +12,11 @@ drape=$build/app/drape
 ui_tests=$build/tests/drape_ui_tests
 [ -x "$drape" ] || { echo "regen_goldens: $drape not built (ninja -C $build drape)" >&2; exit 2; }
 [ -x "$ui_tests" ] || { echo "regen_goldens: $ui_tests not built (ninja -C $build drape_ui_tests)" >&2; exit 2; }
-# Goldens must match committed code: a build of a tree with uncommitted renderer or solver
+# Goldens must match committed code: a build of a tree with uncommitted renderer, solver or io
 # changes makes goldens that the next clean build cannot reproduce.
 if git -C "$root" rev-parse --git-dir >/dev/null 2>&1 &&
-   [ -n "$(git -C "$root" status --porcelain -- app solver third_party assets 2>/dev/null)" ]; then
-  echo "regen_goldens: warning: uncommitted changes under app/ solver/ third_party/ assets/;" \
+   [ -n "$(git -C "$root" status --porcelain -- app solver io third_party assets 2>/dev/null)" ]; then
+  echo "regen_goldens: warning: uncommitted changes under app/ solver/ io/ third_party/ assets/;" \
        "build from a clean checkout (or commit first) so the goldens match the code" >&2
 fi
 export GALLIUM_DRIVER=llvmpipe MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=2 OMP_NUM_THREADS=2
