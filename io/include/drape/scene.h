@@ -58,13 +58,13 @@ Result<SceneDesc> apply_settings(const SceneDesc& base, const std::vector<SceneS
 /// The cloth of a scene: the grid, or the mesh read from mesh_path, with its pins, folded and
 /// copied as asked. Mesh repairs go to `warnings`. Fails with one line (bad grid size,
 /// unreadable or unusable mesh, folds that do not fit, a pin beyond the cloth's particles); out of memory throws OutOfMemory
-/// naming the grid's size, the file or the copies. Defined in drape_io (it reads files).
+/// naming the grid's size, the file or the copies.
 Result<ClothModel> build_cloth(const SceneDesc& scene, std::vector<std::string>* warnings = nullptr);
 
 /// Reads every mesh collider of the scene that has a file (Collider::mesh_file) but no mesh
 /// yet, so the scene can be built again without reading it twice. Repairs go to `warnings`.
 /// Fails with one line naming the collider and the file; out of memory throws OutOfMemory naming
-/// the file. Defined in drape_io.
+/// the file.
 Status load_colliders(SceneDesc& scene, std::vector<std::string>* warnings = nullptr);
 
 /// The simulation of a scene on `cloth` (from build_cloth). Backend "auto" becomes
