@@ -196,6 +196,10 @@ std::vector<Entry> drag_entries() {
         entry("drag.speed", DRAPE_AT(&s.params.drag_speed), "the drag speed", "m/s",
               "fastest the mouse drag's anchor follows the pointer", open_closed(0.0, kMaxDragSpeed))
             .cli("--drag-speed"),
+        entry("drag.damping", DRAPE_AT(&s.params.drag_damping), "the drag damping", "1/s",
+              "rate the dragged cloth's mean velocity follows the pointer's (0 = undamped)",
+              closed(0.0, kMaxDragDamping))
+            .cli("--drag-damping"),
     };
 }
 

@@ -37,6 +37,8 @@ std::string validate_params(const SimParams& p) {
     if (!fin(p.drag_compliance) || p.drag_compliance < 0.0f) return "the drag compliance must be finite and >= 0";
     if (!fin(p.drag_speed) || p.drag_speed <= 0.0f || p.drag_speed > kMaxDragSpeed)
         return "the drag speed must be in (0, " + num(kMaxDragSpeed) + "] m/s";
+    if (!fin(p.drag_damping) || p.drag_damping < 0.0f || p.drag_damping > kMaxDragDamping)
+        return "the drag damping must be in [0, " + num(kMaxDragDamping) + "] 1/s";
     return "";
 }
 

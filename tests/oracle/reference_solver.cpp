@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "common/cpu_info.h"
+#include "common/dashpot_math.h"
 #include "common/host_cloth.h"
 #include "drape/coloring.h"
 #include "drape/tunables.h"
@@ -29,6 +30,7 @@ public:
                 const int held = cloth_.inputs.attached;
                 if (held >= 0) {
                     FrameInputs& in = cloth_.inputs;
+                    if (cloth_.params.drag_damping > 0.0f) dashpot();
                     in.anchor = drag_anchor_step(cloth_.consts, in.anchor, in.target);
                     cloth_.x[held] = attachment_position(cloth_.consts, cloth_.x[held], cloth_.w[held], in.anchor);
                 }
@@ -75,6 +77,20 @@ private:
         }
         for (int i = 0; i < cloth_.n(); ++i)
             if (cloth_.w[i] != 0.0f) cloth_.x[i] += air_move(cloth_.air, cloth_.w[i], sums_[i]);
+    }
+
+    // The drag's dashpot: the chunks' sums in chunk order, then every free particle moved.
+    void dashpot() {
+        const int n = cloth_.n();
+        chunks_.resize(dashpot_chunks(n));
+        for (int k = 0; k < static_cast<int>(chunks_.size()); ++k)
+            chunks_[k] = dashpot_chunk_sum(k * kDashpotChunk, n, [&](int i) { return cloth_.v[i]; },
+                                           [&](int i) { return cloth_.w[i]; });
+        const FrameInputs& in = cloth_.inputs;
+        const Vec3 shift = dashpot_shift(cloth_.consts, dashpot_total(chunks_.data(), static_cast<int>(chunks_.size())),
+                                         cloth_.w[in.attached], in.anchor, in.target);
+        for (int i = 0; i < n; ++i)
+            if (cloth_.w[i] != 0.0f) cloth_.x[i] += shift;
     }
 
     // Every tethered particle back within reach of its pin, in particle order.
@@ -132,6 +148,7 @@ private:
     std::vector<JacobiGram> grams_;  // per-particle Jacobi direction sums
     std::vector<Vec3> d_;            // per-particle Jacobi moves
     std::vector<Vec3> sums_;         // per-particle air forces
+    std::vector<DashpotSum> chunks_;  // the dashpot's chunk sums
 };
 
 }  // namespace

@@ -59,6 +59,11 @@ struct SimParams {
     /// Fastest the drag's anchor follows the target (m/s, tunables.h kDragSpeed): a target
     /// jumped far is reached at this speed, so the held particle is never yanked.
     float drag_speed = kDragSpeed;
+    /// Damping of the drag (1/s, tunables.h kDragDamping): while a particle is held, the free
+    /// particles' mean velocity relaxes toward the anchor's at this rate (a dashpot on the
+    /// whole cloth, common/dashpot_math.h), so a lifted cloth does not bounce on the drag's
+    /// spring. 0 = undamped.
+    float drag_damping = kDragDamping;
     /// Long-range attachments (common/tethers.h): every particle that can reach a pin stays
     /// within its geodesic rest distance of its nearest pin. Only cloths with pins have them.
     bool tethers = true;

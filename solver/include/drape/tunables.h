@@ -187,6 +187,17 @@ constexpr float kDragSpeed = 2.0f;
 /// Largest drag speed accepted (m/s): a flick of the whole scene in a frame. Faster is a typo.
 constexpr float kMaxDragSpeed = 1000.0f;
 
+/// The drag's dashpot (SimParams::drag_damping, 1/s; common/dashpot_math.h): while a drag is
+/// held, each substep every free particle loses the same 1 - exp(-c dt) of the difference
+/// between the cloth's mean velocity and the anchor's. The spring alone lets a lifted cloth
+/// bounce on it (3721 kg on 1e5 N/m: 0.8 Hz, undamped) and a release mid-bounce threw it up to
+/// 0.55 m higher (docs/BENCHMARKS.md "Damping the drag spring"); the rate is per unit mass, so
+/// any cloth is damped alike. TODO-MEASURED below.
+constexpr float kDragDamping = 10.0f;
+/// Largest drag damping accepted (1/s): at 1000 a substep of 1/1800 s removes 43 % of the
+/// relative velocity; beyond, the cloth is glued to the hand's velocity.
+constexpr float kMaxDragDamping = 1000.0f;
+
 /// Tethers (SimParams::tethers, common/tethers.h): each tether's length is its particle's
 /// geodesic rest distance to its pin times (1 + this). The stretch of the constraints at a pin
 /// can reach this fraction at most (the pin's neighbours are tethered at their rest length), so

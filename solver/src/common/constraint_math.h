@@ -3,6 +3,8 @@
 // they loop over particles and constraints, never in the arithmetic.
 #pragma once
 
+#include <cmath>
+
 #include "drape/math.h"
 #include "drape/model.h"
 #include "drape/params.h"
@@ -33,6 +35,9 @@ struct SubstepConsts {
     float friction = 0.0f;                    ///< blend factor toward p
     float drag_alpha = 0.0f;                  ///< the drag attachment's compliance / dt^2
     float drag_reach = 0.0f;                  ///< how far the drag's anchor moves per substep (m)
+    /// Fraction of the cloth's velocity relative to the drag's anchor the dashpot removes per
+    /// substep: 1 - exp(-drag_damping dt) (common/dashpot_math.h).
+    float drag_damping = 0.0f;
 };
 
 /// Fills c.integrate_colliders from the scene's colliders resolved before the solve
@@ -51,6 +56,7 @@ inline SubstepConsts make_substep_consts(const SimParams& p) {
     c.friction = p.friction;
     c.drag_alpha = p.drag_compliance / (c.dt * c.dt);
     c.drag_reach = p.drag_speed * c.dt;
+    c.drag_damping = 1.0f - std::exp(-p.drag_damping * c.dt);  // on the host only: every backend the same bits
     return c;
 }
 

@@ -53,6 +53,8 @@ StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& para
         air.barrier = true;  // its triangle loop ends in its own barrier, the particles' here
         s.substep.push_back(air);
     }
+    if (options.attached && params.drag_damping > 0.0f)  // a sum over every particle: shared
+        s.substep.push_back(stage(StageKind::Dashpot, Stage::Forces));
     if (options.attached) {
         StageOp attach = stage(StageKind::Attach, Stage::Forces);
         attach.alone = true;  // one particle

@@ -29,6 +29,10 @@ enum class StageKind {
     /// The air (SimParams::air): every triangle's vertex force from its velocity relative to the
     /// wind (common/air_math.h), then every particle gathers its triangles' and moves.
     Air,
+    /// The drag's dashpot (SimParams::drag_damping > 0, only with Attach, right before it):
+    /// every free particle's prediction moves by the same vector, taking a fraction of the
+    /// cloth's mean velocity relative to the anchor's (common/dashpot_math.h).
+    Dashpot,
     /// The drag: the attached particle moves toward its target (attachment_position).
     Attach,
     /// Particles held by colliders go where their collider is at the substep's end

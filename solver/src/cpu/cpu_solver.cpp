@@ -18,6 +18,7 @@
 #include <chrono>
 
 #include "common/cpu_info.h"
+#include "common/dashpot_math.h"
 #include "common/host_cloth.h"
 #include "common/stage_plan.h"
 #include "cpu/cpu_kernels.h"
@@ -95,6 +96,7 @@ private:
     void dispatch(const StageOp& op, const Team& team, const When& when);
     void jacobi(const StageOp& op, const Team& team);
     void air(const Team& team);
+    void dashpot(const Team& team);
     void attach();
     void tether(const Team& team);
     void carry(int substep);
@@ -108,6 +110,7 @@ private:
     std::vector<cpu::JacobiRows> rows_;  // per Jacobi adjacency of the plan
     std::vector<float> scratch_;         // per thread: scratch_floats_ floats of Jacobi terms
     size_t scratch_floats_ = 0;
+    std::vector<DashpotSum> dashpot_;    // the dashpot's chunk sums (dashpot_math.h)
 };
 
 // The Jacobi rows and scratch of a new plan, then its stages.
@@ -130,6 +133,7 @@ void CpuSolver::restage() {
     o.tethered = cloth_.tethered();
     o.carried = !cloth_.attached.empty();
     stages_ = make_stage_plan(cloth_.plan.passes, cloth_.params, o);
+    dashpot_.assign(dashpot_chunks(cloth_.n()), dashpot_zero());
     governor_.reset();
 }
 
@@ -225,6 +229,9 @@ void CpuSolver::dispatch(const StageOp& op, const Team& team, const When& when) 
         case StageKind::Air:
             air(team);
             return;
+        case StageKind::Dashpot:
+            dashpot(team);
+            return;
         case StageKind::Attach:
             attach();
             return;
@@ -294,6 +301,23 @@ void CpuSolver::air(const Team& team) {
         for (int e = off[i]; e < off[i + 1]; ++e) sum += force[ent[e]];
         cpu::set3(p.xw, i, cpu::get3(p.xw, i) + air_move(c, w, sum));
     }
+}
+
+// The drag's dashpot: the chunks' sums work-shared (a chunk's sum is the same whoever takes it;
+// the loop's barrier ends them), then every thread the same total, in chunk order, and its own
+// particles moved by the same vector. The velocities read and the positions written differ.
+void CpuSolver::dashpot(const Team& team) {
+    const cpu::ParticleArrays p = cloth_.particles();
+    const int n = cloth_.n(), chunks = static_cast<int>(dashpot_.size());
+    DashpotSum* sums = dashpot_.data();
+#pragma omp for schedule(static)
+    for (int k = 0; k < chunks; ++k)
+        sums[k] = dashpot_chunk_sum(k * kDashpotChunk, n, [&](int i) { return cpu::get3(p.v4, i); },
+                                    [&](int i) { return p.w[i]; });
+    const FrameInputs& in = cloth_.inputs;
+    const Vec3 shift = dashpot_shift(cloth_.consts, dashpot_total(sums, chunks), p.w[in.attached], in.anchor, in.target);
+    for (int i = team.mine.begin; i < team.mine.end; ++i)
+        if (p.w[i] != 0.0f) cpu::set3(p.xw, i, cpu::get3(p.xw, i) + shift);
 }
 
 // The drag: its anchor a substep on toward the target, the attached particle toward the

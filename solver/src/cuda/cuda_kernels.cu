@@ -91,6 +91,44 @@ __global__ void __launch_bounds__(kBlock) k_attach(DeviceView d, SubstepConsts c
     if (blockIdx.x == 0 && threadIdx.x == 0) attach_item(d, c, i);
 }
 
+static_assert(kDashpotChunk == kBlock, "a block sums one chunk of the dashpot");
+
+// One block per chunk: its terms in shared memory, then the tree of dashpot_chunk_level.
+__global__ void __launch_bounds__(kBlock) k_dashpot_chunks(DeviceView d) {
+    pdl_launch_dependents();
+    pdl_wait();
+    __shared__ DashpotSum a[kDashpotChunk];
+    const int t = threadIdx.x, i = blockIdx.x * kDashpotChunk + t;
+    a[t] = i < d.num_particles ? dashpot_term(d.x[i].w, xyz(d.v[i])) : dashpot_zero();
+    __syncthreads();
+    for (int half = kDashpotChunk / 2; half > 0; half /= 2) {
+        if (t < half) dashpot_chunk_level(a, t, half);
+        __syncthreads();
+    }
+    if (t == 0) d.dashpot[blockIdx.x] = a[0];
+}
+
+// One thread: the chunks' sums in order, the shift after them (the anchor before Attach moves it).
+__global__ void __launch_bounds__(kBlock) k_dashpot_total(DeviceView d, SubstepConsts c, int i) {
+    pdl_launch_dependents();
+    pdl_wait();
+    if (blockIdx.x != 0 || threadIdx.x != 0) return;
+    const int chunks = dashpot_chunks(d.num_particles);
+    const Vec3 s = dashpot_shift(c, dashpot_total(d.dashpot, chunks), d.x[i].w, xyz(*d.drag_anchor), xyz(d.inputs[1]));
+    d.dashpot[chunks] = DashpotSum{s.x, s.y, s.z, 0.0f};
+}
+
+__global__ void __launch_bounds__(kBlock) k_dashpot_apply(DeviceView d) {
+    pdl_launch_dependents();
+    pdl_wait();
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= d.num_particles) return;
+    const float4 xi = d.x[i];
+    if (xi.w == 0.0f) return;
+    const DashpotSum s = d.dashpot[dashpot_chunks(d.num_particles)];
+    d.x[i] = with_w(xyz(xi) + Vec3{s.x, s.y, s.z}, xi.w);
+}
+
 __global__ void __launch_bounds__(kBlock) k_tether(DeviceView d) {
     pdl_launch_dependents();
     pdl_wait();
@@ -165,6 +203,13 @@ void launch_air(const DeviceView& d, const AirConsts& c, cudaStream_t stream, bo
 void launch_attach(const DeviceView& d, const SubstepConsts& c, int i, cudaStream_t stream, bool pdl) {
     if (i < 0 || i >= d.num_particles) return;
     launch(k_attach, 1, pdl, stream, "k_attach", d, c, i);
+}
+
+void launch_dashpot(const DeviceView& d, const SubstepConsts& c, int i, cudaStream_t stream, bool pdl) {
+    if (i < 0 || i >= d.num_particles || d.dashpot == nullptr) return;
+    launch(k_dashpot_chunks, dashpot_chunks(d.num_particles), pdl, stream, "k_dashpot_chunks", d);
+    launch(k_dashpot_total, 1, pdl, stream, "k_dashpot_total", d, c, i);
+    launch(k_dashpot_apply, blocks_for(d.num_particles), pdl, stream, "k_dashpot_apply", d);
 }
 
 void launch_tether(const DeviceView& d, cudaStream_t stream, bool pdl) {

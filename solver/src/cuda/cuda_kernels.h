@@ -10,6 +10,7 @@
 
 #include "common/air_math.h"
 #include "common/constraint_math.h"
+#include "common/dashpot_math.h"
 #include "common/tethers.h"
 #include "drape/model.h"
 
@@ -34,6 +35,8 @@ struct DeviceView {
     const int32_t* tether_pin = nullptr;  ///< tethers: per particle its pin, -1 none (common/tethers.h)
     const float* tether_rest = nullptr;   ///< tethers: per particle its rest distance (m)
     float* tether_reach = nullptr;        ///< tethers: per particle its reach (m), tightened by the stage
+    /// The drag's dashpot: a sum per chunk of kDashpotChunk particles, then the shift (xyz).
+    DashpotSum* dashpot = nullptr;
     int num_particles = 0;    ///< particles
     int num_constraints = 0;  ///< constraints
     int num_triangles = 0;    ///< triangles
@@ -62,6 +65,9 @@ void launch_air(const DeviceView& d, const AirConsts& c, cudaStream_t stream, bo
 /// The drag: its anchor a substep on toward the target d.inputs[1] (drag_anchor_step), then
 /// particle `i` toward the anchor (attachment_position).
 void launch_attach(const DeviceView& d, const SubstepConsts& c, int i, cudaStream_t stream, bool pdl = false);
+/// The drag's dashpot (common/dashpot_math.h) for held particle `i`: each chunk's sum by a
+/// block, the chunks' sums and the shift by one thread, then every free particle moved by it.
+void launch_dashpot(const DeviceView& d, const SubstepConsts& c, int i, cudaStream_t stream, bool pdl = false);
 /// The tethers: every particle with a pin back within its length of it (tether_position).
 void launch_tether(const DeviceView& d, cudaStream_t stream, bool pdl = false);
 /// Vertex normals by gathering over each vertex's triangles.

@@ -65,6 +65,7 @@ DeviceView CudaSolver::view() const {
     d.tether_pin = tether_pin_.get();
     d.tether_rest = tether_rest_.get();
     d.tether_reach = tether_reach_.get();
+    d.dashpot = dashpot_.get();
     d.num_particles = np_;
     d.num_constraints = nc_;
     d.num_triangles = static_cast<int>(host_tris_.size());
@@ -94,6 +95,7 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     tris_.upload(model.triangles);
     host_tris_ = model.triangles;
     tri_force_.resize(model.triangles.size());
+    dashpot_.resize(static_cast<size_t>(dashpot_chunks(np_)) + 1);  // the chunks' sums, then the shift
     rest_area_ = cloth_rest_area(model);
     mass_units_ = model.mass_units();
     Csr vt = vertex_triangles(model);
@@ -243,6 +245,9 @@ void CudaSolver::enqueue_stage(const StageOp& op, int substep, const DeviceView&
             return;
         case StageKind::Air:
             launch_air(d, air_, st, pdl);
+            return;
+        case StageKind::Dashpot:
+            launch_dashpot(d, consts_, inputs_.attached, st, pdl);
             return;
         case StageKind::Attach:
             launch_attach(d, consts_, inputs_.attached, st, pdl);

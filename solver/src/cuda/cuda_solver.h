@@ -103,6 +103,7 @@ private:
     DeviceBuffer<DistanceConstraint> cons_;
     DeviceBuffer<Triangle> tris_;
     DeviceBuffer<Vec3> tri_force_;     // air scratch, per triangle
+    DeviceBuffer<DashpotSum> dashpot_;  // the drag's dashpot: chunk sums, then the shift
     DeviceBuffer<float4> inputs_dev_;  // [0] wind, [1] drag target, [2] drag anchor
     std::vector<Triangle> host_tris_;  // for normals of state set from the host
     DeviceBuffer<int32_t> vt_offsets_, vt_entries_;
