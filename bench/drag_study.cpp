@@ -9,8 +9,9 @@
 // potential at release and after, and how far the centre of mass rises after release above
 // the highest the drag took it (> 0: the cloth was thrown above where it was dragged).
 // "lift": the cloth lifted whole (the target 4 m up) and let go 0 to 1 s after the anchor
-// arrived, while it bounces on the drag spring.
-//   drape_drag_study [serial|omp] [lift]
+// arrived, while it bounces on the drag spring, at the drag damping given (1/s, SimParams::
+// drag_damping; default tunables.h kDragDamping; 0: the spring alone).
+//   drape_drag_study [serial|omp] [lift [DAMPING]]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -55,12 +56,13 @@ struct Scenario {
 };
 
 // The cloth, 60x60 cells of 5 cm over the sphere, on `backend` with the drag's speed.
-std::unique_ptr<Simulation> cloth(const char* backend, float speed) {
+std::unique_ptr<Simulation> cloth(const char* backend, float speed, float damping = kDragDamping) {
     GridSpec g;
     g.nx = g.ny = 60;
     g.spacing = 0.05f;
     SimParams p;
     p.drag_speed = speed;
+    p.drag_damping = damping;
     SolverOptions o;
     auto made = Simulation::create(build_grid(g).take(), p, backend, SolveMode::Hybrid, o);
     if (!made.ok()) {
@@ -116,8 +118,8 @@ void run(const char* backend, const ParticleState& rest, const Scenario& sc, flo
 // `after` frames after the anchor arrived, while the cloth may still bounce on the drag spring.
 // Prints how far the centre of mass rises after release above its height at release and above
 // the highest it reached while dragged, and the kinetic energy at release.
-void lift(const char* backend, const ParticleState& rest, float lift_m, int after) {
-    auto s = cloth(backend, kDragSpeed);
+void lift(const char* backend, const ParticleState& rest, float lift_m, int after, float damping) {
+    auto s = cloth(backend, kDragSpeed, damping);
     const SimParams& p = s->params();
     if (!s->restore(rest, 300).ok()) return;
     const int held = 30;
@@ -125,10 +127,12 @@ void lift(const char* backend, const ParticleState& rest, float lift_m, int afte
     s->drag_to(s->positions()[held] + Vec3{0.0f, lift_m, 0.0f});
     const double arrive_s = lift_m / kDragSpeed;
     const int frames = static_cast<int>(std::ceil(arrive_s / p.frame_dt)) + after;
-    double com_drag = -1e300, stretch = 0.0;
+    const int arrive = frames - after;
+    double com_drag = -1e300, stretch = 0.0, com_arrive = 0.0;
     for (int f = 0; f < frames; ++f) {
         if (!s->step(1).ok()) return;
         com_drag = std::max(com_drag, sample(*s).com_y);
+        if (f + 1 == arrive) com_arrive = sample(*s).com_y;
         stretch = std::max(stretch, static_cast<double>(stretch_error(s->model(), s->positions()).max));
     }
     s->release();
@@ -138,9 +142,9 @@ void lift(const char* backend, const ParticleState& rest, float lift_m, int afte
         if (!s->step(1).ok()) return;
         com_after = std::max(com_after, sample(*s).com_y);
     }
-    std::printf("%-7s lift %4.1f after %3d | stretch %5.2f | KE rel %8.1f | com rel %6.3f | rise over "
-                "release %+7.3f over drag max %+7.3f\n",
-                backend, lift_m, after, stretch, at.kinetic, at.com_y, com_after - at.com_y,
+    std::printf("%-7s damping %5.1f lift %4.1f after %3d | stretch %5.2f | com arrive %6.3f | KE rel %8.1f | "
+                "com rel %6.3f | rise over release %+7.3f over drag max %+7.3f\n",
+                backend, damping, lift_m, after, stretch, com_arrive, at.kinetic, at.com_y, com_after - at.com_y,
                 com_after - com_drag);
 }
 
@@ -155,7 +159,8 @@ int main(int argc, char** argv) {
     if (!drape->step(300).ok()) return 1;
     const ParticleState rest = drape->state();
     if (argc > 2 && std::string(argv[2]) == "lift") {
-        for (int after = 0; after <= 60; after += 6) lift(backend, rest, 4.0f, after);
+        const float damping = argc > 3 ? std::strtof(argv[3], nullptr) : kDragDamping;
+        for (int after = 0; after <= 60; after += 6) lift(backend, rest, 4.0f, after, damping);
         return 0;
     }
     const Scenario scenarios[] = {{"flick", Vec3{0.0f, 2.0f, 0.0f}, 1, 60},

@@ -6,6 +6,7 @@ add_executable(drape_cpu_tests
   ${CMAKE_CURRENT_LIST_DIR}/test_cpu_contacts.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_cpu_backends.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_stage_plan.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_drag_dashpot.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_tethers.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_tiled_backends.cpp)
 target_include_directories(drape_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)

@@ -4,6 +4,7 @@
 // passes as one stage each, integrated inside the first only where the executor asks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "common/stage_plan.h"
@@ -159,7 +160,7 @@ TEST(StagePlan, AirAndAttachmentFollowIntegrateOnlyWhenOn) {
             StageOptions o = with(false);
             o.attached = attached;
             const StagePlan s = make_stage_plan(passes, params, o);
-            ASSERT_EQ(s.substep.size(), plain + (air ? 1 : 0) + (attached ? 1 : 0));
+            ASSERT_EQ(s.substep.size(), plain + (air ? 1 : 0) + (attached ? 2 : 0));  // the dashpot too
             size_t k = 1;
             if (air) {
                 EXPECT_EQ(s.substep[k].kind, StageKind::Air);
@@ -168,6 +169,11 @@ TEST(StagePlan, AirAndAttachmentFollowIntegrateOnlyWhenOn) {
                 ++k;
             }
             if (attached) {
+                EXPECT_EQ(s.substep[k].kind, StageKind::Dashpot);  // the default drag damping is on
+                EXPECT_EQ(s.substep[k].timer, Stage::Forces);
+                EXPECT_FALSE(s.substep[k].alone);  // a sum over every particle, work-shared
+                EXPECT_TRUE(s.substep[k].barrier);  // Attach reads the positions it moved
+                ++k;
                 EXPECT_EQ(s.substep[k].kind, StageKind::Attach);
                 EXPECT_EQ(s.substep[k].timer, Stage::Forces);
                 EXPECT_TRUE(s.substep[k].alone);  // one particle
@@ -176,6 +182,24 @@ TEST(StagePlan, AirAndAttachmentFollowIntegrateOnlyWhenOn) {
             }
             EXPECT_EQ(s.substep[k].kind, StageKind::Colored);  // then the passes
         }
+}
+
+// The drag's dashpot comes only with the drag and only while its damping is on: at 0 the drag
+// runs the stages (and bits) it had before the dashpot; without a drag it never runs.
+TEST(StagePlan, DashpotOnlyWithADampedDrag) {
+    SimParams params;
+    const std::vector<Pass> passes = mixed_passes();
+    auto count = [&](const StageOptions& o) {
+        const StagePlan s = make_stage_plan(passes, params, o);
+        return std::count_if(s.substep.begin(), s.substep.end(),
+                             [](const StageOp& op) { return op.kind == StageKind::Dashpot; });
+    };
+    StageOptions held = with(false);
+    held.attached = true;
+    EXPECT_EQ(count(with(false)), 0);
+    EXPECT_EQ(count(held), 1);
+    params.drag_damping = 0.0f;
+    EXPECT_EQ(count(held), 0);
 }
 
 }  // namespace
