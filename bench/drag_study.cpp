@@ -128,9 +128,11 @@ void lift(const char* backend, const ParticleState& rest, float lift_m, int afte
     const double arrive_s = lift_m / kDragSpeed;
     const int frames = static_cast<int>(std::ceil(arrive_s / p.frame_dt)) + after;
     const int arrive = frames - after;
-    double com_drag = -1e300, stretch = 0.0, com_arrive = 0.0;
+    double com_drag = -1e300, stretch = 0.0, com_arrive = 0.0, far_y = 0.0;
+    const int far = 60 * 61 + 30;  // the middle of the far edge
     for (int f = 0; f < frames; ++f) {
         if (!s->step(1).ok()) return;
+        if (f + 1 == 30) far_y = s->positions()[far].y;  // half a second in: still on the sphere?
         com_drag = std::max(com_drag, sample(*s).com_y);
         if (f + 1 == arrive) com_arrive = sample(*s).com_y;
         stretch = std::max(stretch, static_cast<double>(stretch_error(s->model(), s->positions()).max));
@@ -142,9 +144,9 @@ void lift(const char* backend, const ParticleState& rest, float lift_m, int afte
         if (!s->step(1).ok()) return;
         com_after = std::max(com_after, sample(*s).com_y);
     }
-    std::printf("%-7s damping %5.1f lift %4.1f after %3d | stretch %5.2f | com arrive %6.3f | KE rel %8.1f | "
+    std::printf("%-7s damping %5.1f lift %4.1f after %3d | stretch %5.2f | far edge 0.5 s %6.3f | com arrive %6.3f | KE rel %8.1f | "
                 "com rel %6.3f | rise over release %+7.3f over drag max %+7.3f\n",
-                backend, damping, lift_m, after, stretch, com_arrive, at.kinetic, at.com_y, com_after - at.com_y,
+                backend, damping, lift_m, after, stretch, far_y, com_arrive, at.kinetic, at.com_y, com_after - at.com_y,
                 com_after - com_drag);
 }
 
