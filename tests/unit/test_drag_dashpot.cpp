@@ -38,6 +38,7 @@ Vec3 centre_of_mass(const Simulation& s) {
 }
 
 struct Lift {
+    double far_y = 0.0;        // the far edge's middle half a second in (m)
     double com_arrive = 0.0;   // the centre of mass's height when the anchor arrived (m)
     double com_release = 0.0;  // at release
     double rise = 0.0;         // the highest in the 2 s after release less com_release
@@ -58,8 +59,10 @@ Lift lift(float damping, int after) {
     EXPECT_TRUE(s->grab_particle(held));
     s->drag_to(s->positions()[held] + Vec3{0.0f, 4.0f, 0.0f});
     const int arrive = static_cast<int>(std::ceil(4.0 / kDragSpeed / p.frame_dt));
-    EXPECT_TRUE(s->step(arrive).ok());
     Lift r;
+    EXPECT_TRUE(s->step(30).ok());
+    r.far_y = s->positions()[60 * 61 + 30].y;
+    EXPECT_TRUE(s->step(arrive - 30).ok());
     r.com_arrive = centre_of_mass(*s).y;
     EXPECT_TRUE(s->step(after).ok());
     s->release();
@@ -70,44 +73,45 @@ Lift lift(float damping, int after) {
         top = std::max(top, static_cast<double>(centre_of_mass(*s).y));
     }
     r.rise = top - r.com_release;
-    std::printf("damping %.1f after %d: com at arrival %.3f, at release %.3f, rise %+.3f m\n", damping, after,
-                r.com_arrive, r.com_release, r.rise);
+    std::printf("damping %.1f after %d: far edge at 0.5 s %.3f, com at arrival %.3f, at release %.3f, rise %+.3f m\n",
+                damping, after, r.far_y, r.com_arrive, r.com_release, r.rise);
     return r;
 }
 
 // Let go 12 frames after the anchor arrived, the worst of docs/BENCHMARKS.md's table for the
-// spring alone (the cloth then rose 0.55 m above where it was let go, moving up at ~3 m/s): with
-// the default damping it rises at most 2 cm, and the lift still follows the hand (the cloth
-// hangs from the held particle 4 m up: its centre of mass above 2.5 m when the anchor arrives).
+// spring alone: the cloth then rises 0.55 m above where it was let go (moving up at ~3 m/s).
+// With the default damping it rises at most 2 cm, and the lift still follows the hand as the
+// spring alone does: the far edge lies on the sphere as long (within 1 cm half a second in: the
+// dashpot never pushes the cloth after the hand) and the centre of mass is within 10 cm of the
+// spring's when the anchor arrives.
 TEST(DragDashpot, ALiftLetGoMidBounceIsNotThrownUp) {
-    const Lift damped = lift(kDragDamping, 12);
+    const Lift spring = lift(0.0f, 12), damped = lift(kDragDamping, 12);
+    EXPECT_GT(spring.rise, 0.3);  // what the dashpot is for
     EXPECT_LE(damped.rise, 0.02);
-    EXPECT_GT(damped.com_arrive, 2.5);
-    EXPECT_GT(damped.com_release, 2.5);
+    EXPECT_NEAR(damped.far_y, spring.far_y, 0.01);
+    EXPECT_NEAR(damped.com_arrive, spring.com_arrive, 0.1);
 }
 
-// The same lift with the spring alone (drag_damping 0) is thrown: what the dashpot is for.
-TEST(DragDashpot, WithoutDampingTheSameLiftIsThrown) {
-    EXPECT_GT(lift(0.0f, 12).rise, 0.3);
-}
-
-// The dashpot on random particles (masses 0.5-2 kg, some pinned, velocities up to 3 m/s, an
-// anchor moving at up to 2 m/s): the same move for every free particle (the cloth keeps its
-// shape), none for a pinned one, the mean velocity relative to the anchor's down by 1 - f, the
-// motion about the centre of mass unchanged, the kinetic energy in the anchor's frame never up.
+// The dashpot on random particles (masses 0.5-2 kg, some pinned, a common drift and each its own
+// velocity up to 3 m/s, an anchor moving at up to 2 m/s): the same move for every free particle
+// (the cloth keeps its shape: the motion about the centre of mass unchanged), none for a pinned
+// one; the kinetic energy never up, in the anchor's frame nor (the centre of mass's) in the
+// world's; where the cloth outruns the anchor the relative mean velocity down by 1 - f.
 TEST(DragDashpot, AUniformChangeThatOnlyRemovesEnergyInTheAnchorsFrame) {
     SimParams p;
     p.drag_damping = 40.0f;  // a large rate: f = 2.2 % a substep, far from rounding
     const SubstepConsts c = make_substep_consts(p);
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    for (int trial = 0; trial < 20; ++trial) {
+    int braked = 0, left = 0;
+    for (int trial = 0; trial < 40; ++trial) {
         const int n = 100 + 97 * trial;  // from under a chunk to many, with a partial last one
         std::vector<float> w(n);
+        const Vec3 drift{3.0f * u(rng), 3.0f * u(rng), 3.0f * u(rng)};
         std::vector<Vec3> v(n), v4(n);  // v4: as the integrate leaves it, g dt added to the free
         for (int i = 0; i < n; ++i) {
             w[i] = i % 13 == 5 ? 0.0f : 1.0f / (1.25f + 0.75f * u(rng));
-            v[i] = Vec3{3.0f * u(rng), 3.0f * u(rng), 3.0f * u(rng)};
+            v[i] = drift + Vec3{3.0f * u(rng), 3.0f * u(rng), 3.0f * u(rng)};
             v4[i] = w[i] == 0.0f ? v[i] : v[i] + c.gravity_dt;
         }
         const Vec3 anchor{u(rng), 2.0f + u(rng), u(rng)}, target = anchor + Vec3{u(rng), u(rng), u(rng)};
@@ -119,6 +123,7 @@ TEST(DragDashpot, AUniformChangeThatOnlyRemovesEnergyInTheAnchorsFrame) {
                                       target) * c.inv_dt;
         // In double: the centre of mass's velocity relative to the anchor's, and the kinetic
         // energy in the anchor's frame and about the centre of mass, before and after.
+        double com_speed = 0.0, outruns = 0.0;
         auto measure = [&](Vec3 change, double& rel_mean, double& ke_anchor, double& ke_internal) {
             double m = 0.0, mv[3] = {0, 0, 0};
             for (int i = 0; i < n; ++i) {
@@ -129,6 +134,8 @@ TEST(DragDashpot, AUniformChangeThatOnlyRemovesEnergyInTheAnchorsFrame) {
             }
             const double V[3] = {mv[0] / m, mv[1] / m, mv[2] / m};
             const double a[3] = {anchor_v.x, anchor_v.y, anchor_v.z};
+            com_speed = std::sqrt(V[0] * V[0] + V[1] * V[1] + V[2] * V[2]);
+            outruns = V[0] * (V[0] - a[0]) + V[1] * (V[1] - a[1]) + V[2] * (V[2] - a[2]);  // V.(V - v_a)
             rel_mean = std::sqrt((V[0] - a[0]) * (V[0] - a[0]) + (V[1] - a[1]) * (V[1] - a[1]) + (V[2] - a[2]) * (V[2] - a[2]));
             ke_anchor = ke_internal = 0.0;
             for (int i = 0; i < n; ++i) {
@@ -143,11 +150,29 @@ TEST(DragDashpot, AUniformChangeThatOnlyRemovesEnergyInTheAnchorsFrame) {
         };
         double rel0, ka0, ki0, rel1, ka1, ki1;
         measure(Vec3{}, rel0, ka0, ki0);
+        const double speed0 = com_speed, outruns0 = outruns;
         measure(dv, rel1, ka1, ki1);
-        EXPECT_NEAR(rel1, (1.0 - c.drag_damping) * rel0, 1e-5 * (1.0 + rel0)) << "n " << n;
-        EXPECT_LT(ka1, ka0) << "n " << n;
+        EXPECT_LE(ka1, ka0) << "n " << n;
+        EXPECT_LE(com_speed, speed0 * (1.0 + 1e-6)) << "n " << n;
         EXPECT_NEAR(ki1, ki0, 1e-6 * ki0) << "n " << n;
+        if (outruns0 > 0.1 * rel0 * rel0) {  // well inside s = 1 (-2 V.dv / |dv|^2 >= 20 / f)
+            EXPECT_NEAR(rel1, (1.0 - c.drag_damping) * rel0, 1e-5 * (1.0 + rel0)) << "n " << n;
+            ++braked;
+        } else if (outruns0 < 0.0) {  // the cloth lags the anchor: the dashpot leaves it
+            EXPECT_EQ(dv.x, 0.0f);
+            EXPECT_EQ(dv.y, 0.0f);
+            EXPECT_EQ(dv.z, 0.0f);
+            ++left;
+        }
     }
+    EXPECT_GT(braked, 3);
+    EXPECT_GT(left, 3);
+    // A cloth at rest is never moved, whatever the anchor does.
+    const Vec3 rest = dashpot_shift(c, DashpotSum{c.gravity_dt.x, c.gravity_dt.y, c.gravity_dt.z, 1.0f}, 1.0f,
+                                    Vec3{}, Vec3{0.0f, 1.0f, 0.0f});
+    EXPECT_EQ(rest.x, 0.0f);
+    EXPECT_EQ(rest.y, 0.0f);
+    EXPECT_EQ(rest.z, 0.0f);
     // A held particle that is pinned: the drag moves nothing, nor does the dashpot.
     const Vec3 none = dashpot_shift(c, DashpotSum{5.0f, 1.0f, 0.0f, 2.0f}, 0.0f, Vec3{}, Vec3{1.0f, 0.0f, 0.0f});
     EXPECT_EQ(none.x, 0.0f);

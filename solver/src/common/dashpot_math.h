@@ -3,7 +3,16 @@
 //
 //     V   = sum_i m_i v_i / sum_i m_i - g dt      over the free particles (inverse mass > 0),
 //     v_a = (drag_anchor_step(anchor) - anchor) / dt,   the anchor's velocity this substep,
-//     x_i += -f (V - v_a) dt   for every free particle,  f = 1 - exp(-drag_damping dt).
+//     dv  = -f (V - v_a),   f = 1 - exp(-drag_damping dt),
+//     x_i += s dv dt   for every free particle,  s = clamp(-2 V.dv / |dv|^2, 0, 1).
+//
+// s keeps the centre of mass's kinetic energy in the world frame from growing too
+// (|V + s dv| <= |V|): the dashpot brakes a cloth that outruns the hand (the bounce past the
+// anchor, the throw at release) but never pushes a cloth after it. With s = 1 always, a lift
+// moved the whole sheet with the hand (dv up to 20 m/s^2 against g: the far edge of the lifted
+// 60x60 cloth left the sphere, 0.49 m up half a second in, where the spring alone leaves it
+// lying; docs/BENCHMARKS.md). A still anchor (v_a = 0) gives s = 1: the bounce is damped both
+// ways; a cloth at rest (V = 0) is never moved.
 //
 // v_i is the integrate's velocity (the substep's start plus g dt: the g dt is taken off the
 // mean, so a cloth hanging still is not held up). The held particle counts as one of the cloth's
@@ -13,7 +22,7 @@
 // every particle, taken up by v = (x - p) / dt at the substep's end. It cannot deform the cloth
 // (every difference x_i - x_j is kept) and in the anchor's frame it only removes energy: the
 // kinetic energy there is M |V - v_a|^2 / 2 plus the motion about the centre of mass, and only
-// the first changes, by (1 - f)^2.
+// the first changes, by (1 - s f)^2.
 //
 // The sum has one order on every backend and thread count: chunks of kDashpotChunk particles
 // in index order, each summed by the fixed tree of dashpot_chunk_level (CUDA: one block per
@@ -65,16 +74,20 @@ DRAPE_HD DashpotSum dashpot_total(const DashpotSum* chunks, int count) {
     return s;
 }
 
-/// The move of every free particle's predicted position: -f (V - v_a) dt, from the cloth's
+/// The move of every free particle's predicted position: s dv dt (above), from the cloth's
 /// sum, the held particle's inverse mass and the anchor before this substep's step toward the
-/// target. Nothing when the held particle is pinned (the drag moves nothing) or no particle is
-/// free.
+/// target. Nothing when the held particle is pinned (the drag moves nothing), no particle is
+/// free, or the change would speed the centre of mass up.
 DRAPE_HD Vec3 dashpot_shift(const SubstepConsts& c, DashpotSum total, float held_w, Vec3 anchor, Vec3 target) {
     if (held_w == 0.0f || !(total.m > 0.0f)) return Vec3{0.0f, 0.0f, 0.0f};
     const Vec3 mean{total.x / total.m - c.gravity_dt.x, total.y / total.m - c.gravity_dt.y,
                     total.z / total.m - c.gravity_dt.z};
     const Vec3 anchor_v = (drag_anchor_step(c, anchor, target) - anchor) * c.inv_dt;
-    return (mean - anchor_v) * (-c.drag_damping * c.dt);
+    const Vec3 dv = (mean - anchor_v) * (-c.drag_damping);
+    const float dd = dot(dv, dv), vd = dot(mean, dv);
+    if (!(dd > 0.0f) || !(vd < 0.0f)) return Vec3{0.0f, 0.0f, 0.0f};
+    const float brake = -2.0f * vd / dd;
+    return dv * ((brake < 1.0f ? brake : 1.0f) * c.dt);
 }
 
 /// The sum of one chunk of particles [begin, min(begin + kDashpotChunk, n)) from 4-float
