@@ -188,14 +188,19 @@ constexpr float kDragSpeed = 2.0f;
 constexpr float kMaxDragSpeed = 1000.0f;
 
 /// The drag's dashpot (SimParams::drag_damping, 1/s; common/dashpot_math.h): while a drag is
-/// held, each substep every free particle loses the same 1 - exp(-c dt) of the difference
-/// between the cloth's mean velocity and the anchor's. The spring alone lets a lifted cloth
-/// bounce on it (3721 kg on 1e5 N/m: 0.8 Hz, undamped) and a release mid-bounce threw it up to
-/// 0.55 m higher (docs/BENCHMARKS.md "Damping the drag spring"); the rate is per unit mass, so
-/// any cloth is damped alike. TODO-MEASURED below.
-constexpr float kDragDamping = 10.0f;
-/// Largest drag damping accepted (1/s): at 1000 a substep of 1/1800 s removes 43 % of the
-/// relative velocity; beyond, the cloth is glued to the hand's velocity.
+/// held, each substep the free particles take 1 - exp(-c dt) of the difference between the
+/// cloth's mean velocity and the anchor's, only where that slows the cloth's centre of mass.
+/// The spring alone lets a lifted cloth bounce on it (3721 kg on 1e5 N/m, 0.8 Hz, undamped): let
+/// go mid-bounce it rose up to 0.55 m above where it was let go. Measured (bench/drag_study.cpp
+/// lift, docs/BENCHMARKS.md "Damping the drag spring"; the 60x60 cloth lifted 4 m, let go 0-1 s
+/// after the anchor stopped): the largest rise after release 0.111 m at 10 (0.024 let go
+/// mid-bounce), 0.045 m at 20 (0.005 mid-bounce), 0.007 m at 40. 20: about twice critical for
+/// that cloth (2 sqrt(k / M) = 10.4), a bounce gone within a few frames, and let go while the hand
+/// still moves the cloth keeps only the drag's own speed (0.045 m of the 0.2 m that 2 m/s could
+/// throw it). The rate is per unit mass: every cloth is braked alike.
+constexpr float kDragDamping = 20.0f;
+/// Largest drag damping accepted (1/s): at 1000 a substep of 1/1800 s takes 43 % of the
+/// relative velocity; more is the cloth's centre of mass stopped dead at every overshoot.
 constexpr float kMaxDragDamping = 1000.0f;
 
 /// Tethers (SimParams::tethers, common/tethers.h): each tether's length is its particle's
