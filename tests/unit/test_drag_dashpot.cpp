@@ -82,14 +82,14 @@ Lift lift(float damping, int after) {
 // spring alone: the cloth then rises 0.55 m above where it was let go (moving up at ~3 m/s).
 // With the default damping it rises at most 2 cm, and the lift still follows the hand as the
 // spring alone does: the far edge lies on the sphere as long (within 1 cm half a second in: the
-// dashpot never pushes the cloth after the hand) and the centre of mass is within 10 cm of the
-// spring's when the anchor arrives.
+// dashpot never pushes the cloth after the hand) and the centre of mass is no more than 5 cm
+// below the spring's when the anchor arrives (it is braked only where it overshoots the hand).
 TEST(DragDashpot, ALiftLetGoMidBounceIsNotThrownUp) {
     const Lift spring = lift(0.0f, 12), damped = lift(kDragDamping, 12);
     EXPECT_GT(spring.rise, 0.3);  // what the dashpot is for
     EXPECT_LE(damped.rise, 0.02);
     EXPECT_NEAR(damped.far_y, spring.far_y, 0.01);
-    EXPECT_NEAR(damped.com_arrive, spring.com_arrive, 0.1);
+    EXPECT_GT(damped.com_arrive, spring.com_arrive - 0.05);
 }
 
 // The dashpot on random particles (masses 0.5-2 kg, some pinned, a common drift and each its own
@@ -107,15 +107,16 @@ TEST(DragDashpot, AUniformChangeThatOnlyRemovesEnergyInTheAnchorsFrame) {
     for (int trial = 0; trial < 40; ++trial) {
         const int n = 100 + 97 * trial;  // from under a chunk to many, with a partial last one
         std::vector<float> w(n);
-        const Vec3 drift{3.0f * u(rng), 3.0f * u(rng), 3.0f * u(rng)};
+        const Vec3 anchor{u(rng), 2.0f + u(rng), u(rng)}, target = anchor + Vec3{u(rng), u(rng), u(rng)};
+        const Vec3 anchor_v = (drag_anchor_step(c, anchor, target) - anchor) * c.inv_dt;
+        // Every other trial the cloth lags the anchor (half its velocity), else any drift.
+        const Vec3 drift = trial % 2 == 1 ? anchor_v * 0.5f : Vec3{3.0f * u(rng), 3.0f * u(rng), 3.0f * u(rng)};
         std::vector<Vec3> v(n), v4(n);  // v4: as the integrate leaves it, g dt added to the free
         for (int i = 0; i < n; ++i) {
             w[i] = i % 13 == 5 ? 0.0f : 1.0f / (1.25f + 0.75f * u(rng));
             v[i] = drift + Vec3{3.0f * u(rng), 3.0f * u(rng), 3.0f * u(rng)};
             v4[i] = w[i] == 0.0f ? v[i] : v[i] + c.gravity_dt;
         }
-        const Vec3 anchor{u(rng), 2.0f + u(rng), u(rng)}, target = anchor + Vec3{u(rng), u(rng), u(rng)};
-        const Vec3 anchor_v = (drag_anchor_step(c, anchor, target) - anchor) * c.inv_dt;
         std::vector<DashpotSum> chunks(dashpot_chunks(n));
         for (int k = 0; k < static_cast<int>(chunks.size()); ++k)
             chunks[k] = dashpot_chunk_sum(k * kDashpotChunk, n, [&](int i) { return v4[i]; }, [&](int i) { return w[i]; });
