@@ -89,10 +89,15 @@ DragRun drag_and_release(const char* backend, SolveMode mode, float lift, int dr
 // (the lecture's friction 0.01, the default when the issue was filed) and hangs from it, held
 // 2 s, let go. With the default 0.4 the cloth stays on the sphere and the sum below gains
 // ~0.02 % after release: it leaves out the stretch the pull stored in the cloth, which the
-// release gives back; the centre of mass checks hold there too (the next test).
+// release gives back; the centre of mass checks hold there too (the next test). The energy
+// sum is checked on the spring alone (drag_damping 0): the drag's dashpot stills the hanging
+// cloth (KE at release 577 J, against 5554 J swinging on the spring), so the release gives back
+// the stretch of a cloth hanging at rest, +0.01 % of the sum, as at the default friction. With
+// the dashpot the centre of mass checks hold (the last run).
 TEST(Drag, PullingAnEdgeUpAndLettingGoAddsNoEnergy) {
     SimParams params;
     params.friction = 0.01f;
+    params.drag_damping = 0.0f;
     for (const char* backend : {"serial", "omp"}) {
         const DragRun r = drag_and_release(backend, SolveMode::Hybrid, 1.0f, 10, 240, params);
         EXPECT_LT(r.max_stretch, 0.5);  // the cloth's own stretch where it hangs, no spike
@@ -103,6 +108,12 @@ TEST(Drag, PullingAnEdgeUpAndLettingGoAddsNoEnergy) {
         EXPECT_LE(r.max_com_after, r.max_com_while_dragging);
         EXPECT_LT(r.max_stretch_after, 0.5);
     }
+    params.drag_damping = kDragDamping;
+    const DragRun damped = drag_and_release("serial", SolveMode::Hybrid, 1.0f, 10, 240, params);
+    EXPECT_LT(damped.max_stretch, 0.5);
+    EXPECT_LE(damped.max_com_after, damped.max_com_while_dragging);
+    EXPECT_LE(damped.max_com_after, damped.at_release.com_y);
+    EXPECT_LT(damped.max_stretch_after, 0.5);
 }
 
 // The same drag at the default friction (the cloth stays on the sphere): let go, the cloth's
