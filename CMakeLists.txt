@@ -54,8 +54,9 @@ option(DRAPE_BENCH "Build the study programs and benchmarks (bench/) with the te
 # Unity builds (several sources per compiler run) for the tests and the CLI: each of their files
 # spends most of its compile on what it shares with the others (GoogleTest, CLI11, the solver's
 # headers), so one run per batch builds them in a fraction of the time (docs/BENCHMARKS.md, "The
-# test commands"). The solver's own sources stay one per run. Off: one run per file.
-option(DRAPE_UNITY_BUILD "Unity builds for the tests and the CLI" ON)
+# test commands"). The viewer's files join too; the solver's and io's own sources stay one per run
+# (their numerics are not to depend on build settings). Off: one run per file.
+option(DRAPE_UNITY_BUILD "Unity builds for the tests, the CLI and the viewer" ON)
 message(STATUS "drape: CUDA=${DRAPE_CUDA} VIEWER=${DRAPE_VIEWER} PYTHON=${DRAPE_PYTHON} TESTS=${DRAPE_TESTS}")
 # The module links the same static libraries as the executable, so they are built position
 # independent; -fno-semantic-interposition keeps the compiler inlining and optimising across

@@ -19,6 +19,8 @@ add_library(drape_viewer STATIC
   sim_runner.cpp
   still.cpp
 )
+# A unity build: its files share ImGui's and the solver's headers (no numerics of its own).
+set_target_properties(drape_viewer PROPERTIES UNITY_BUILD ${DRAPE_UNITY_BUILD})
 target_link_libraries(drape_viewer
   PUBLIC drape_render drape_platform drape_io Threads::Threads
   PRIVATE drape_warnings)

@@ -13,6 +13,4 @@ target_compile_definitions(drape_collision_tests PRIVATE
 target_link_libraries(drape_collision_tests PRIVATE drape_oracle drape_io GTest::gtest_main drape_warnings)
 # Some tests check the contact stage itself (when lists are rebuilt), an internal header.
 target_include_directories(drape_collision_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
-# One run per file: its files define helpers of the same names in their anonymous namespaces.
-set_target_properties(drape_collision_tests PROPERTIES UNITY_BUILD OFF)
 gtest_discover_tests(drape_collision_tests DISCOVERY_TIMEOUT 60)

@@ -13,6 +13,4 @@ target_include_directories(drape_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/
 target_compile_options(drape_cpu_tests PRIVATE -ffp-contract=off)
 target_compile_definitions(drape_cpu_tests PRIVATE DRAPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(drape_cpu_tests PRIVATE drape_oracle drape_solver drape_io GTest::gtest_main drape_warnings)
-# One run per file: its files define helpers of the same names in their anonymous namespaces.
-set_target_properties(drape_cpu_tests PROPERTIES UNITY_BUILD OFF)
 gtest_discover_tests(drape_cpu_tests DISCOVERY_TIMEOUT 60)

@@ -11,6 +11,4 @@ add_executable(drape_mesh_tests
   ${CMAKE_CURRENT_LIST_DIR}/edge_coloring.cpp)
 target_compile_definitions(drape_mesh_tests PRIVATE DRAPE_ASSET_DIR="${DRAPE_MESH_ASSETS}")
 target_link_libraries(drape_mesh_tests PRIVATE drape_io GTest::gtest_main drape_warnings)
-# One run per file: its files define helpers of the same names in their anonymous namespaces.
-set_target_properties(drape_mesh_tests PROPERTIES UNITY_BUILD OFF)
 gtest_discover_tests(drape_mesh_tests DISCOVERY_TIMEOUT 60)

@@ -17,7 +17,7 @@
 namespace drape {
 namespace {
 
-const std::string kDir = DRAPE_COLLIDER_DIR;
+const std::string kColliderDir = DRAPE_COLLIDER_DIR;
 using Faces = std::vector<std::vector<int>>;
 
 // A box [lo, hi] as six outward quads, its vertices appended to `v` (faces index into `v`).
@@ -76,7 +76,7 @@ TEST(ColliderWinding, SolidAngleOfAFaceOfACubeIsASixth) {
 TEST(ColliderWinding, AgreesWithRayParityOnEveryClosedAsset) {
     for (const char* name : {"table.obj", "torus.obj", "rocks.obj"}) {
         SCOPED_TRACE(name);
-        auto m = load_obj_collider(kDir + "/" + name);
+        auto m = load_obj_collider(kColliderDir + "/" + name);
         ASSERT_TRUE(m.ok()) << m.error();
         const MeshDistance q(m.value());
         const Vec3 pad{0.1f, 0.1f, 0.1f};
@@ -103,9 +103,9 @@ TEST(ColliderWinding, FastAndExactWindingBuildTheSameSdf) {
     for (const char* name : {"torus.obj", "rocks.obj"}) {
         ColliderMeshOptions o;
         o.cell = 0.03f;
-        auto fast = load_obj_collider(kDir + "/" + name, o);
+        auto fast = load_obj_collider(kColliderDir + "/" + name, o);
         o.exact_winding = true;
-        auto exact = load_obj_collider(kDir + "/" + name, o);
+        auto exact = load_obj_collider(kColliderDir + "/" + name, o);
         ASSERT_TRUE(fast.ok() && exact.ok());
         EXPECT_EQ(fast.value().sdf.values, exact.value().sdf.values) << name;
     }
@@ -170,7 +170,7 @@ TEST(ColliderWinding, OverlappingPiecesMakeTheirUnion) {
 
 TEST(ColliderWinding, RocksAreReportedNotRefused) {
     std::vector<std::string> warnings;
-    auto m = load_obj_collider(kDir + "/rocks.obj", {}, &warnings);
+    auto m = load_obj_collider(kColliderDir + "/rocks.obj", {}, &warnings);
     ASSERT_TRUE(m.ok()) << m.error();
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_NE(warnings[0].find("rocks.obj: 3 pieces (3 closed, 0 open), 0 open edges, 2 non-manifold edges"),

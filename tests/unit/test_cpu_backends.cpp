@@ -20,14 +20,13 @@
 #include "drape/tunables.h"
 #include "oracle/reference_solver.h"
 #include "cpu/thread_governor.h"
+#include "cpu_test_util.h"
 #include "test_helpers.h"
 
 namespace drape {
 namespace {
 
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
-}
+using test::same_bits;
 
 struct Run {
     ParticleState state;

@@ -12,21 +12,12 @@
 
 #include "cpu/cpu_contacts.h"
 #include "cpu/cpu_kernels.h"
+#include "cpu_test_util.h"
 
 namespace drape {
 namespace {
 
-template <class F>
-void for_each_target(F body) {
-    const std::vector<int64_t> targets = cpu::simd_targets_here();
-    ASSERT_FALSE(targets.empty());
-    for (int64_t t : targets) {
-        cpu::force_simd_target(t);
-        SCOPED_TRACE(cpu::simd_target() + " (" + std::to_string(cpu::simd_lanes()) + " lanes)");
-        body();
-    }
-    cpu::force_simd_target(0);
-}
+using test::for_each_target;
 
 bool same(Vec3 a, Vec3 b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

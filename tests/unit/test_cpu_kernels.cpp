@@ -14,26 +14,13 @@
 #include "drape/params.h"
 #include "drape/plan.h"
 #include "drape/scene.h"
+#include "cpu_test_util.h"
 
 namespace drape {
 namespace {
 
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
-}
-
-// Runs `body` once per target with the kernels forced to it, then restores the default.
-template <class F>
-void for_each_target(F body) {
-    const std::vector<int64_t> targets = cpu::simd_targets_here();
-    ASSERT_FALSE(targets.empty());
-    for (int64_t t : targets) {
-        cpu::force_simd_target(t);
-        SCOPED_TRACE(cpu::simd_target() + " (" + std::to_string(cpu::simd_lanes()) + " lanes)");
-        body();
-    }
-    cpu::force_simd_target(0);
-}
+using test::for_each_target;
+using test::same_bits;
 
 struct Particles {
     std::vector<Vec3> x, v, prev;

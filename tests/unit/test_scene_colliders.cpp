@@ -25,7 +25,7 @@ SimParams off_centre_scene() {
 
 constexpr int kFrames = 70;
 
-struct Outcome {
+struct SceneOutcome {
     uint64_t hash = 0;
     double min_y = 0.0;
 };
@@ -41,7 +41,7 @@ ClothModel cloth() {
     return m.take();
 }
 
-Outcome run(const SimParams& p, const std::string& backend, SolveMode mode, int threads) {
+SceneOutcome run(const SimParams& p, const std::string& backend, SolveMode mode, int threads) {
     auto s = test::sim(cloth(), backend, mode, threads, p);
     if (!s) return {};
     EXPECT_TRUE(s->step(kFrames).ok());
@@ -65,7 +65,7 @@ TEST(OneColliderList, TheBuiltInSphereIsABeforeSolveSphereCollider) {
     for (const Backend& b : kBackends)
         for (SolveMode mode : test::kAllModes) {
             const std::string what = std::string(b.name) + " " + std::to_string(b.threads) + " " + to_string(mode);
-            const Outcome a = run(builtin, b.name, mode, b.threads);
+            const SceneOutcome a = run(builtin, b.name, mode, b.threads);
             EXPECT_LT(a.min_y, 0.02) << what;  // the cloth reached the ground too
             EXPECT_EQ(a.hash, run(listed, b.name, mode, b.threads).hash) << what;
             EXPECT_NE(a.hash, run(after, b.name, mode, b.threads).hash) << what;
@@ -80,7 +80,7 @@ TEST(OneColliderList, TheGroundIsABeforeSolvePlaneCollider) {
     SimParams after = listed;
     after.colliders.back().resolve = ColliderResolve::AfterSolve;
     for (SolveMode mode : test::kAllModes) {
-        const Outcome a = run(builtin, "omp", mode, 2);
+        const SceneOutcome a = run(builtin, "omp", mode, 2);
         EXPECT_EQ(a.hash, run(listed, "omp", mode, 2).hash) << to_string(mode);
         EXPECT_EQ(a.hash, run(listed, "serial", mode, 0).hash) << to_string(mode);
         EXPECT_NE(a.hash, run(after, "serial", mode, 0).hash) << to_string(mode);

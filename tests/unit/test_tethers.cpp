@@ -18,6 +18,7 @@
 #include "drape/scene_file.h"
 #include "drape/simulation.h"
 #include "oracle/reference_solver.h"
+#include "cpu_test_util.h"
 #include "test_helpers.h"
 
 namespace drape {
@@ -37,7 +38,7 @@ struct HangRun {
     std::vector<Vec3> normals;
 };
 
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) { return state_hash(a) == state_hash(b); }
+using test::same_bits;
 
 // A grid hanging from its two corners at the edge of smallest z, no sphere, for `frames`.
 SimParams hanging_params(bool tethers) {
