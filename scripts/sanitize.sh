@@ -15,32 +15,13 @@ stages=("$@")
 [ ${#stages[@]} -gt 0 ] || stages=(asan fuzz tsan)
 
 # The ASan suite runs every module's tests at the smallest scale the suite has (the solver runs
-# ~5x slower under ASan + UBSan; docs/SANITIZERS.md says what each skip repeats):
-# - the labels `long` (soaks) and `stability` (every mode on the hostile meshes, for hundreds of
-#   frames: fuzz_obj and the mesh tests run the same loader and plans on the same kinds of mesh);
-# - thread-count and backend comparisons repeated over more meshes (the OpenMP paths run under
-#   TSan below and in every other omp test): the tiled comparison keeps one mesh (fan_disc, with a
-#   hub), the CPU backends keep the grid's every-mode-every-path case;
-# - the goldens of 90 frames and more (the 0- and 60-frame goldens render with the same code; the
-#   contact scenes they simulate have their unit tests), the viewer's 300-frame runs in each mode;
-# - the UI tests that hold a drag or a carry for seconds (DragRelease, two ColliderCarry cases:
-#   the shorter drag and carry UI tests drive the same panels and input), and the drag tests
-#   that pull for seconds (Drag.AFlickIsAPullNotATeleport and DragSpeed's other case run the
-#   same attach stage);
-# - shot.smoke_view (viewer.input drives the same window loop under Xvfb) and export.end_to_end
-#   (drape export, then the formats' Python readers: the writers run in drape_export_tests);
-# - cli_memory_limit runs under `ulimit -v`, which ASan's terabytes of shadow memory cannot
-#   start in.
-ASAN_SKIP_LIST=(
-  'Determinism\.SameHashAcrossRunsAndThreadCounts' 'MeshDeterminism\.SameStateOnAnyThreadCount'
-  'EveryAssetMesh/TiledMeshes\.SameBitsAt10And60Frames/(disc|flag_strip|square_jitter|bowtie_fans|hub1000|mixed_scales|needle_fan|slivers|zipped_disc)'
-  'CpuBackends\.(MeshWithJacobiTail|FanWithTinyColors)SameBits' 'SelfCollision\.SameBitsForAnyThreadCountAndRun'
-  'viewer\.run_.*' 'shot\..*_f(090|120|150|180)' 'cli_memory_limit'
-  'DragRelease\..*' 'ColliderCarry\.(DraggingABoxSidewaysCarriesTheClothRestingOnIt|AttachedParticlesGoWithTheRailAndAreSaved)'
-  'Drag\.(PullingAnEdgeUpAndLettingGoAddsNoEnergy|AtTheDefaultFrictionTheReleasedClothNeverRises)'
-  'DragSpeed\.LettingGoMidPullLeavesNoMoreEnergyThanTheDragsSpeedGives' 'shot\.smoke_view' 'export\.end_to_end'
-)
-ASAN_SKIP="^($(IFS='|'; echo "${ASAN_SKIP_LIST[*]}"))( .*)?\$"  # a parameterized test's name goes on: "  # GetParam() = ..."
+# ~5x slower under ASan + UBSan; docs/SANITIZERS.md): what the README's test command runs.
+# Out, as there: the labels `long` (soaks) and `stability` (every mode
+# on the hostile meshes, for hundreds of frames: fuzz_obj and the mesh tests run the same loader
+# and plans on the same kinds of mesh), and tests/long_tests.txt (each entry says what kept test
+# runs its code). cli_memory_limit, one of them, runs under `ulimit -v`, which ASan's terabytes of
+# shadow memory cannot start in.
+ASAN_SKIP=$(scripts/long_tests.sh)
 ASAN_LABELS=(-LE '^(long|stability)$')
 # ASAN_ALL=1: every test but cli_memory_limit (about 45 minutes on 2 cores).
 if [ "${ASAN_ALL:-0}" = 1 ]; then ASAN_SKIP='^cli_memory_limit$'; ASAN_LABELS=(); fi

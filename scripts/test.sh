@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: sets up a fresh Debian 12 machine (packages, .venv with glad2),
-# builds drape with its tests and runs the suite less its long tests (ctest label `long`: soaks
-# of hundreds of frames). Safe to run again. The CUDA code is compiled here where a GPU is
+# builds drape with its tests and runs the suite less its long tests (ctest labels `long` and
+# `stability`, and the tests in tests/long_tests.txt: soaks and repeats of hundreds of frames or
+# over more meshes). Safe to run again. The CUDA code is compiled here where a GPU is
 # usable (its tests then run); without one its tests would only skip, so its compile is left to
 # the second command, scripts/test_long.sh, with the long tests and the sanitizer and fuzz
 # stages (CI runs both: .ci/run). Prints the seconds of each phase at the end.
@@ -26,8 +27,8 @@ export MESA_SHADER_CACHE_DISABLE=true
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 start=$SECONDS
 rc=0
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -LE '^long$' \
-      --output-junit Testing/junit.xml || rc=$?
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" --timeout 900 -LE '^(long|stability)$' \
+      -E "$(scripts/long_tests.sh)" --output-junit Testing/junit.xml || rc=$?
 suite_s=$((SECONDS - start))
 # How many tests skipped and why (the CUDA ones without a GPU, say), failed or not.
 python3 scripts/skipped_tests.py "$build/Testing/junit.xml" | sed 's/^/test: /'

@@ -3,9 +3,11 @@
 # command leaves out. Run it after scripts/test.sh, whose build ($DRAPE_BUILD_DIR, default
 # build/) and .venv it uses.
 #   scripts/test_long.sh [long] [cuda] [asan] [fuzz] [tsan]    (default: all, in that order)
-#   long  the tests labelled `long` in that build: soaks of hundreds of frames (the viewer in
-#         every mode on both CPU backends, the default scene on the sphere) and the Ray sweep
-#         (Ray is put into .venv first: scripts/setup.sh --ray)
+#   long  what the first command leaves out of that build's suite: the labels `long` (soaks of
+#         hundreds of frames: the viewer in every mode on both CPU backends, the default scene on
+#         the sphere, the Ray sweep, with Ray put into .venv first: scripts/setup.sh --ray) and
+#         `stability` (every mode on the hostile meshes), and tests/long_tests.txt (repeats over
+#         more meshes or for longer)
 #   cuda  where that build has no CUDA code and nvcc is found (test.sh compiles it only where a
 #         GPU is usable, or where DRAPE_CMAKE_ARGS asks, as .ci/run does): build-cuda compiles every CUDA source (backend, CUDA-GL interop, the
 #         CUDA tests and benchmark) and runs what a CUDA build does differently: the CUDA tests
@@ -34,10 +36,14 @@ for stage in "${stages[@]}"; do
       echo "test_long: the long tests"
       scripts/setup.sh --ray
       cmake --build "$build" -j"$jobs"
-      # A label that matches nothing would pass silently: the long tests must be there.
-      n=$(ctest --test-dir "$build" -N -L '^long$' | sed -n 's/^Total Tests: //p')
-      [ "${n:-0}" -gt 0 ] || { echo "test_long: no test labelled long in $build" >&2; exit 1; }
-      ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900 -L '^long$'
+      # A label or a list entry that matches nothing would pass silently: each must name a test.
+      for label in long stability; do
+        n=$(ctest --test-dir "$build" -N -L "^$label\$" | sed -n 's/^Total Tests: //p')
+        [ "${n:-0}" -gt 0 ] || { echo "test_long: no test labelled $label in $build" >&2; exit 1; }
+      done
+      listed=$(scripts/long_tests.sh --check "$build")
+      ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900 -L '^(long|stability)$'
+      ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900 -R "$listed"
       ;;
     cuda)
       if grep -q '^DRAPE_CUDA:BOOL=ON' "$build/CMakeCache.txt"; then
