@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/dashpot_math.h"
+#include "cpu_test_util.h"
 #include "drape/metrics.h"
 #include "drape/tunables.h"
 #include "oracle/reference_solver.h"
@@ -181,9 +182,7 @@ TEST(DragDashpot, AUniformChangeThatOnlyRemovesEnergyInTheAnchorsFrame) {
     EXPECT_EQ(none.z, 0.0f);
 }
 
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
-}
+using test::same_bits;
 
 // A drag on a 53x41 cloth (2173 particles: 9 chunks, the last partial), with some pins so some
 // terms are zero: grabbed, pulled up and sideways a bit further every frame, let go. The states
