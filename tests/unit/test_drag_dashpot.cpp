@@ -231,8 +231,11 @@ void expect_same(const std::vector<ParticleState>& a, const std::vector<Particle
     }
 }
 
-// During a drag the dashpot's sum gives serial's bits on omp at 1, 2, 4 and 8 threads (each
-// thread its own chunks, every thread the same total) and in the oracle's plain loops.
+// During a drag the dashpot's sum gives serial's bits on omp at 8, 4, 2 and 1 threads (each
+// thread its own chunks, every thread the same total) and in the oracle's plain loops. The
+// largest team first: Debian's libomp (LLVM 14) leaks a team's buffers when one process's team
+// grows from four threads to eight (a plain `omp parallel` program shows it), which the ASan
+// stage's LeakSanitizer would report; a team that shrinks leaks nothing.
 TEST(DragDashpot, OmpAndTheOracleEqualSerialDuringADrag) {
     const ClothModel model = test::grid(53, 41);
     for (SolveMode mode : {SolveMode::Hybrid, SolveMode::Jacobi}) {
@@ -242,7 +245,7 @@ TEST(DragDashpot, OmpAndTheOracleEqualSerialDuringADrag) {
         ASSERT_TRUE(undamped.ok());
         EXPECT_FALSE(same_bits(drag_run(model, mode, undamped.take(), 0.0f).back().x, ref.back().x))
             << "the dashpot changed nothing";
-        for (int n : {1, 2, 4, 8}) expect_same(drag_run(model, mode, "omp", n), ref, "omp " + std::to_string(n));
+        for (int n : {8, 4, 2, 1}) expect_same(drag_run(model, mode, "omp", n), ref, "omp " + std::to_string(n));
         expect_same(drag_run(model, mode, make_reference_solver()), ref, "oracle");
     }
 }
