@@ -15,6 +15,33 @@ namespace drape {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// One mesh's OBJ lines: its vertices, normals and faces, vertex k numbered base + k.
+void append_obj_mesh(std::string& text, const std::vector<Vec3>& positions, const std::vector<Vec3>& normals,
+                     const std::vector<Triangle>& triangles, int base) {
+    for (const Vec3& p : positions) {
+        text += "v ";
+        append_vec3(text, p, " ");
+        text += '\n';
+    }
+    for (const Vec3& n : normals) {
+        text += "vn ";
+        append_vec3(text, n, " ");
+        text += '\n';
+    }
+    for (const Triangle& t : triangles) {
+        text += 'f';
+        for (int k = 0; k < 3; ++k) {
+            const std::string i = std::to_string(t.v[k] + base);
+            text += ' ' + i + "//" + i;
+        }
+        text += '\n';
+    }
+}
+
+}  // namespace
+
 double frames_per_second(float frame_dt) {
     const double fps = 1.0 / static_cast<double>(frame_dt);
     const double whole = std::round(fps);
@@ -50,24 +77,7 @@ Status write_obj(const std::string& path, const ClothModel& model, const std::ve
                  const std::vector<Vec3>& normals, const std::string& comment) {
     std::string text = "# " + comment + "\no cloth\n";
     text.reserve(x.size() * 64 + model.triangles.size() * 40);
-    for (const Vec3& p : x) {
-        text += "v ";
-        append_vec3(text, p, " ");
-        text += '\n';
-    }
-    for (const Vec3& n : normals) {
-        text += "vn ";
-        append_vec3(text, n, " ");
-        text += '\n';
-    }
-    for (const Triangle& t : model.triangles) {
-        text += 'f';
-        for (int k = 0; k < 3; ++k) {
-            const std::string i = std::to_string(t.v[k] + 1);  // OBJ counts from 1
-            text += ' ' + i + "//" + i;
-        }
-        text += '\n';
-    }
+    append_obj_mesh(text, x, normals, model.triangles, 1);  // OBJ counts from 1
     return write_file_atomic(path, text);
 }
 
@@ -80,24 +90,7 @@ Status write_solids_obj(const std::string& path, const std::vector<SurfaceMesh>&
     int base = 1;
     for (const SurfaceMesh& m : solids) {
         text += "o " + m.name + "\n";
-        for (const Vec3& p : m.positions) {
-            text += "v ";
-            append_vec3(text, p, " ");
-            text += '\n';
-        }
-        for (const Vec3& n : m.normals) {
-            text += "vn ";
-            append_vec3(text, n, " ");
-            text += '\n';
-        }
-        for (const Triangle& t : m.triangles) {
-            text += 'f';
-            for (int k = 0; k < 3; ++k) {
-                const std::string i = std::to_string(t.v[k] + base);
-                text += ' ' + i + "//" + i;
-            }
-            text += '\n';
-        }
+        append_obj_mesh(text, m.positions, m.normals, m.triangles, base);
         base += static_cast<int>(m.positions.size());
     }
     return write_file_atomic(path, text);
