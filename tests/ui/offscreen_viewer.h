@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "drape/scene.h"
 #include "drape/simulation.h"
@@ -46,14 +47,20 @@ protected:
     /// A paused, lockstep viewer on `scene` after `frames` frames, reproducible (no machine
     /// names or wall clock in the picture) unless asked.
     void open(const SceneDesc& scene, int frames, bool show_ui = true, bool reproducible = true) {
+        auto cloth = build_cloth(scene);
+        ASSERT_TRUE(cloth.ok()) << cloth.error();
+        open_model(scene, cloth.take(), frames, show_ui, reproducible);
+    }
+
+    /// The same on a cloth built by the test (a start shape no scene describes).
+    void open_model(const SceneDesc& scene, ClothModel cloth, int frames, bool show_ui = true,
+                    bool reproducible = true) {
         app_.reset();
         platform_.reset();
         auto p = OsmesaPlatform::create(kOffscreenWidth, kOffscreenHeight);
         ASSERT_TRUE(p.ok()) << p.error();
         platform_ = p.take();
-        auto cloth = build_cloth(scene);
-        ASSERT_TRUE(cloth.ok()) << cloth.error();
-        auto sim = create_simulation(scene, cloth.take());
+        auto sim = create_simulation(scene, std::move(cloth));
         ASSERT_TRUE(sim.ok()) << sim.error();
         ASSERT_TRUE(sim.value()->step(frames).ok());
         ViewerConfig cfg;
