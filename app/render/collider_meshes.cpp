@@ -1,5 +1,6 @@
 #include "render/collider_meshes.h"
 
+#include "drape/collider_motion.h"
 #include "drape/collider_surface.h"
 
 namespace drape {
@@ -18,6 +19,22 @@ void append_collider_surface(const Collider& c, std::vector<float>& verts, std::
 Box collider_bounds(const Collider& c) {
     Box b;
     for (const Vec3& p : collider_surface(c).positions) b.add(p);
+    return b;
+}
+
+Box collider_path_bounds(const Collider& c) {
+    const ColliderMotion& m = c.motion;
+    double span = 0.0;
+    if (m.kind == MotionKind::Velocity) span = kFramedVelocitySeconds;
+    if (m.kind == MotionKind::Keyframes && !m.keys.empty()) span = m.keys.back().time;
+    if (!(span > 0.0)) return collider_bounds(c);
+    Box b;
+    for (int k = 0; k <= kFramedMotionSamples; ++k) {
+        const Box at = collider_bounds(collider_at(c, span * k / kFramedMotionSamples));
+        if (at.empty()) continue;
+        b.add(at.lo);
+        b.add(at.hi);
+    }
     return b;
 }
 

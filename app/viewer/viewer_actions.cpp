@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <new>
 
+#include "drape/collider_motion.h"
 #include "drape/out_of_memory.h"
 #include "drape/pick.h"
 #include "drape/scene.h"
@@ -304,7 +305,8 @@ void ViewerApp::Impl::frame_camera(bool start_view) {
         box.add(prm.sphere_center + r);
     }
     for (const Collider& c : prm.colliders) {
-        const Box b = collider_bounds(c);
+        // The start view holds a moving collider's whole path; `f`, where it is now.
+        const Box b = start_view ? collider_path_bounds(c) : collider_bounds(collider_at(c, sim->time()));
         if (b.empty()) continue;
         box.add(b.lo);
         box.add(b.hi);
