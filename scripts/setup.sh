@@ -4,7 +4,8 @@
 #   scripts/setup.sh --ray    the same and Ray in .venv (drape.sweep; scripts/test_long.sh)
 # Creates .venv/ with glad2 (the GL loader generator) for the build, usd-core (Pixar's USD
 # library) with which the tests read exported stages back, and what the Python module needs:
-# nanobind and scikit-build-core to build it, NumPy and pytest for its tests. Ray (240 MB
+# nanobind and scikit-build-core to build it, NumPy and pytest for its tests, lizard (function
+# lengths, tests/layering). Ray (240 MB
 # installed) is asked for only by the sweep's test, a long one. The build puts the module in
 # build/python, which a .pth file puts on .venv's path.
 set -euo pipefail
@@ -29,8 +30,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 py_pkgs=('glad2==2.0.8' 'usd-core==26.11' 'nanobind==3.1.0' 'scikit-build-core==1.1.2' 'numpy==2.4.6'
-         'pytest==9.2.0')
-py_mods="glad pxr nanobind scikit_build_core numpy pytest"
+         'pytest==9.2.0' 'lizard==1.26.2')
+py_mods="glad pxr nanobind scikit_build_core numpy pytest lizard"
 case ${1:-} in
   "") ;;
   --ray) py_pkgs+=('ray==2.60.0'); py_mods+=" ray" ;;
