@@ -140,10 +140,9 @@ Csr jacobi_adjacency(const PassPlan& plan, const Pass& pass, int num_particles) 
     return csr;
 }
 
-}  // namespace
-
-PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode mode, float hybrid_fraction,
-                   int tile_size) {
+// The inputs make_plan refuses: a coloring of another model, an uncolored constraint in a mode
+// that solves by colors, a tile size outside the tunables' range.
+void check_plan_inputs(const ClothModel& model, const Coloring& coloring, SolveMode mode, int tile_size) {
     if (coloring.color.size() != model.constraints.size())
         throw std::invalid_argument("make_plan: the coloring does not match the model");
     if (mode == SolveMode::Coloring || mode == SolveMode::Hybrid || mode == SolveMode::Tiled)
@@ -153,79 +152,70 @@ PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode 
     if (mode == SolveMode::Tiled && (tile_size < kMinTileSize || tile_size > kMaxTileSize))
         throw std::invalid_argument("make_plan: the tile size must be in [" + std::to_string(kMinTileSize) + ", " +
                                     std::to_string(kMaxTileSize) + "]");
-    PassPlan plan;
-    plan.mode = mode;
-    plan.hybrid_fraction = mode == SolveMode::Hybrid ? hybrid_fraction : 0.0f;
-    Builder b{model, plan};
-    const int m = model.num_constraints();
-    std::vector<int> all(m);
-    std::iota(all.begin(), all.end(), 0);
+}
 
-    switch (mode) {
-        case SolveMode::Jacobi:
-            plan.num_colors = coloring.num_colors;
-            b.add_pass(all, false, -1);
-            break;
-        case SolveMode::Coloring:
-        case SolveMode::Hybrid: {
-            plan.num_colors = coloring.num_colors;
-            const double threshold = mode == SolveMode::Hybrid ? static_cast<double>(hybrid_fraction) * m : 0.0;
-            std::vector<int> tail, gauss_seidel;
-            std::vector<std::vector<int>> colored;
-            split_by_valence(model, all, &gauss_seidel, &tail);
-            for (std::vector<int>& cls : classes_by_size(coloring, gauss_seidel)) {
-                if (mode == SolveMode::Coloring || static_cast<double>(cls.size()) >= threshold)
-                    colored.push_back(std::move(cls));
-                else
-                    tail.insert(tail.end(), cls.begin(), cls.end());
-            }
-            std::sort(tail.begin(), tail.end());
-            order_for_accuracy(model, colored);
-            // The Jacobi tail (small colors and hub constraints; the loosest solve) runs first
-            // and the colored passes then correct what it leaves.
-            b.add_pass(tail, false, -1);
-            for (const std::vector<int>& cls : colored) b.add_pass(cls, true, coloring.color[cls.front()]);
-            break;
-        }
-        case SolveMode::SeedSplit: {
-            std::vector<int> all_stretch, stretch, rest;
-            for (int k = 0; k < m; ++k)
-                (model.constraints[k].type == ConstraintType::Stretch ? all_stretch : rest).push_back(k);
-            split_by_valence(model, all_stretch, &stretch, &rest);
-            std::sort(rest.begin(), rest.end());
-            Coloring sc = color_constraints(model, stretch);
-            plan.num_colors = sc.num_colors;
-            // As the seed's demo: the colored stretch passes, then one Jacobi pass for the rest.
-            for (const std::vector<int>& cls : classes_by_size(sc, stretch)) b.add_pass(cls, true, sc.color[cls.front()]);
-            b.add_pass(rest, false, -1);
-            break;
-        }
-        case SolveMode::Tiled: {
-            plan.num_colors = coloring.num_colors;
-            plan.tile_size = tile_size;
-            std::vector<int> gauss_seidel, hubs;
-            split_by_valence(model, all, &gauss_seidel, &hubs);
-            // The coloring mode's classes in its order: each tile solves its part of them so.
-            std::vector<std::vector<int>> classes = classes_by_size(coloring, gauss_seidel);
-            order_for_accuracy(model, classes);
-            std::vector<int> rank(m, -1);
-            for (size_t r = 0; r < classes.size(); ++r)
-                for (int id : classes[r]) rank[id] = static_cast<int>(r);
-            TileSplit split = split_into_tiles(model, gauss_seidel, rank, tile_size);
-            // Hubs first, as in the colored modes; then the tiles, the shifted tiles, the
-            // clusters inside neither and what no tile holds.
-            b.add_pass(hubs, false, -1);
-            for (int g = 0; g < 3; ++g) b.add_tiled(split.order[g], std::move(split.tiling[g]));
-            for (const std::vector<int>& cls : classes) {  // the rest, by the same classes
-                std::vector<int> part;
-                for (int id : cls)
-                    if (std::binary_search(split.rest.begin(), split.rest.end(), id)) part.push_back(id);
-                b.add_pass(part, true, coloring.color[cls.front()]);
-            }
-            break;
-        }
+// Coloring and hybrid: the Gauss-Seidel constraints by color; hybrid moves the colors smaller
+// than hybrid_fraction of all constraints to the Jacobi tail, with the hubs.
+void plan_colored(Builder& b, const Coloring& coloring, const std::vector<int>& all, bool hybrid,
+                  float hybrid_fraction) {
+    const double threshold = hybrid ? static_cast<double>(hybrid_fraction) * b.model.num_constraints() : 0.0;
+    std::vector<int> tail, gauss_seidel;
+    std::vector<std::vector<int>> colored;
+    split_by_valence(b.model, all, &gauss_seidel, &tail);
+    for (std::vector<int>& cls : classes_by_size(coloring, gauss_seidel)) {
+        if (!hybrid || static_cast<double>(cls.size()) >= threshold) colored.push_back(std::move(cls));
+        else tail.insert(tail.end(), cls.begin(), cls.end());
     }
+    std::sort(tail.begin(), tail.end());
+    order_for_accuracy(b.model, colored);
+    // The Jacobi tail (small colors and hub constraints; the loosest solve) runs first
+    // and the colored passes then correct what it leaves.
+    b.add_pass(tail, false, -1);
+    for (const std::vector<int>& cls : colored) b.add_pass(cls, true, coloring.color[cls.front()]);
+}
 
+// The seed's split: the stretch constraints colored on their own, the rest in one Jacobi pass.
+// Returns the stretch coloring's number of colors.
+int plan_seed_split(Builder& b) {
+    const ClothModel& model = b.model;
+    std::vector<int> all_stretch, stretch, rest;
+    for (int k = 0; k < model.num_constraints(); ++k)
+        (model.constraints[k].type == ConstraintType::Stretch ? all_stretch : rest).push_back(k);
+    split_by_valence(model, all_stretch, &stretch, &rest);
+    std::sort(rest.begin(), rest.end());
+    Coloring sc = color_constraints(model, stretch);
+    // As the seed's demo: the colored stretch passes, then one Jacobi pass for the rest.
+    for (const std::vector<int>& cls : classes_by_size(sc, stretch)) b.add_pass(cls, true, sc.color[cls.front()]);
+    b.add_pass(rest, false, -1);
+    return sc.num_colors;
+}
+
+// Tiled: the coloring mode's classes, solved tile by tile (tiling.h) where a tile holds them.
+void plan_tiled(Builder& b, const Coloring& coloring, const std::vector<int>& all, int tile_size) {
+    std::vector<int> gauss_seidel, hubs;
+    split_by_valence(b.model, all, &gauss_seidel, &hubs);
+    // The coloring mode's classes in its order: each tile solves its part of them so.
+    std::vector<std::vector<int>> classes = classes_by_size(coloring, gauss_seidel);
+    order_for_accuracy(b.model, classes);
+    std::vector<int> rank(all.size(), -1);
+    for (size_t r = 0; r < classes.size(); ++r)
+        for (int id : classes[r]) rank[id] = static_cast<int>(r);
+    TileSplit split = split_into_tiles(b.model, gauss_seidel, rank, tile_size);
+    // Hubs first, as in the colored modes; then the tiles, the shifted tiles, the
+    // clusters inside neither and what no tile holds.
+    b.add_pass(hubs, false, -1);
+    for (int g = 0; g < 3; ++g) b.add_tiled(split.order[g], std::move(split.tiling[g]));
+    for (const std::vector<int>& cls : classes) {  // the rest, by the same classes
+        std::vector<int> part;
+        for (int id : cls)
+            if (std::binary_search(split.rest.begin(), split.rest.end(), id)) part.push_back(id);
+        b.add_pass(part, true, coloring.color[cls.front()]);
+    }
+}
+
+// What the backends read besides the order: the constraints copied in pass order, each
+// slot's pass and every Jacobi pass's adjacency.
+void finish_plan(const ClothModel& model, PassPlan& plan) {
     plan.constraints.resize(plan.order.size());
     for (size_t k = 0; k < plan.order.size(); ++k) plan.constraints[k] = model.constraints[plan.order[k]];
     plan.pass_of.assign(plan.order.size(), 0);
@@ -237,6 +227,31 @@ PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode 
             plan.adjacency.push_back(jacobi_adjacency(plan, pass, model.num_particles()));
         }
     }
+}
+
+}  // namespace
+
+PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode mode, float hybrid_fraction,
+                   int tile_size) {
+    check_plan_inputs(model, coloring, mode, tile_size);
+    PassPlan plan;
+    plan.mode = mode;
+    plan.hybrid_fraction = mode == SolveMode::Hybrid ? hybrid_fraction : 0.0f;
+    plan.num_colors = coloring.num_colors;
+    Builder b{model, plan};
+    std::vector<int> all(model.num_constraints());
+    std::iota(all.begin(), all.end(), 0);
+    switch (mode) {
+        case SolveMode::Jacobi: b.add_pass(all, false, -1); break;
+        case SolveMode::Coloring:
+        case SolveMode::Hybrid: plan_colored(b, coloring, all, mode == SolveMode::Hybrid, hybrid_fraction); break;
+        case SolveMode::SeedSplit: plan.num_colors = plan_seed_split(b); break;
+        case SolveMode::Tiled:
+            plan.tile_size = tile_size;
+            plan_tiled(b, coloring, all, tile_size);
+            break;
+    }
+    finish_plan(model, plan);
     return plan;
 }
 
