@@ -36,6 +36,7 @@ add_library(drape_solver STATIC
   src/cpu/thread_governor.cpp
   src/cpu/cpu_kernels.cpp
   src/cpu/cpu_jacobi.cpp
+  src/cpu/jacobi_rows.cpp
   src/cpu/cpu_contacts.cpp
   src/cpu/contact_lists.cpp
 )

@@ -1,6 +1,7 @@
 // The Jacobi pass of the CPU kernels (cpu_kernels.h: JacobiRows), compiled once per SIMD
 // target like cpu_kernels.cpp and dispatched at run time; every vector expression mirrors
-// common/constraint_math.h with the same operands in the same order.
+// common/constraint_math.h with the same operands in the same order. The rows' layout is
+// built once per plan in jacobi_rows.cpp.
 
 // Scalable-vector targets (SVE, RVV) have no fixed number of 128-bit blocks; arm64 runs NEON.
 #ifndef HWY_DISABLED_TARGETS
@@ -10,7 +11,6 @@
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "cpu/cpu_jacobi.cpp"
 #include <algorithm>
-#include <cstdlib>
 
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 #include "hwy/highway.h"
@@ -131,68 +131,104 @@ HWY_INLINE void apply_one(const JacobiRows& r, Terms in, const float* rate, cons
     set3(xw, i, x);
 }
 
-// terms_rates_one for a vector of particles, one per lane: entry k of every lane in step k,
-// its term written at the slot's place in the step (n.x, n.y, n.z, dlambda, kJacobiBlock
-// floats apart). Padding slots name the lane's own particle: a zero-length constraint, whose
-// zero term leaves every sum unchanged (a sum that starts at +0 is never -0).
+#if DRAPE_BLOCKS
+// The partners of one step's entries, one per lane (slot codes e[4 k]): their positions and
+// inverse masses.
+HWY_INLINE void load_partners(DF d, const float* xw, const int32_t* e, V3& p, VF& pw) {
+    p.x = load_blocks<true>(d, xw, e);
+    p.y = load_blocks<true>(d, xw, e + 1);
+    p.z = load_blocks<true>(d, xw, e + 2);
+    pw = load_blocks<true>(d, xw, e + 3);
+    transpose4(d, p.x, p.y, p.z, pw);
+}
+
+// The terms of one step, one per lane.
+struct TermLanes {
+    V3 n;
+    VF dlambda;
+};
+
+// jacobi_term per lane: o, ow the lanes' own particles, p, pw their partners.
+HWY_INLINE TermLanes term_lanes(DF d, const V3& o, VF ow, const V3& p, VF pw, VF alpha, VF rest) {
+    const V3 dd = sub(o, p);
+    const VF l = length(dd);
+    const VF wsum = hn::Add(hn::Add(ow, pw), alpha);
+    const auto skip = hn::Or(hn::Lt(l, hn::Set(d, kMinConstraintLength)), hn::Eq(wsum, hn::Zero(d)));
+    V3 n = mul(dd, hn::Div(hn::Set(d, 1.0f), l));
+    VF dlambda = hn::Div(hn::Neg(hn::Sub(l, rest)), wsum);
+    if (!hn::AllFalse(d, skip)) {  // rare: coincident particles, two pinned ends
+        n = {hn::IfThenZeroElse(skip, n.x), hn::IfThenZeroElse(skip, n.y), hn::IfThenZeroElse(skip, n.z)};
+        dlambda = hn::IfThenZeroElse(skip, dlambda);
+    }
+    return {n, dlambda};
+}
+
+// A step's terms at q, the lanes' place in it: n.x, n.y, n.z, dlambda, kJacobiBlock floats apart.
+HWY_INLINE void store_term_lanes(DF d, const TermLanes& t, float* q) {
+    hn::StoreU(t.n.x, d, q);
+    hn::StoreU(t.n.y, d, q + kJacobiBlock);
+    hn::StoreU(t.n.z, d, q + 2 * kJacobiBlock);
+    hn::StoreU(t.dlambda, d, q + 3 * kJacobiBlock);
+}
+
+// gram_add per lane: the six sums of n n^T in JacobiGram's order.
+HWY_INLINE void gram_add_lanes(VF* sum, const V3& n) {
+    sum[0] = hn::Add(sum[0], hn::Mul(n.x, n.x));
+    sum[1] = hn::Add(sum[1], hn::Mul(n.y, n.y));
+    sum[2] = hn::Add(sum[2], hn::Mul(n.z, n.z));
+    sum[3] = hn::Add(sum[3], hn::Mul(n.x, n.y));
+    sum[4] = hn::Add(sum[4], hn::Mul(n.x, n.z));
+    sum[5] = hn::Add(sum[5], hn::Mul(n.y, n.z));
+}
+
+// terms_rates_one for the vector of particles i.. of a wide block, one per lane: entry k of
+// every lane in step k (base: the slot of lane 0's entry 0; steps: the longest row).
+HWY_INLINE void terms_rates_lanes(const SubstepConsts& c, const JacobiRows& r, Terms out, const float* xw, float* rate,
+                                  int i, int base, int steps) {
+    const DF d;
+    const DI di;
+    V3 o;
+    VF ow;
+    hn::LoadInterleaved4(d, xw + 4 * i, o.x, o.y, o.z, ow);
+    alignas(16) const float table[4] = {c.alpha[0], c.alpha[1], c.alpha[2], 0.0f};
+    const VF alphas = hn::LoadDup128(d, table);
+    const int j0 = i % kJacobiBlock;
+    // Locals, so the stores below cannot make the compiler reload them.
+    const int32_t* const codes = r.slots.data();
+    const float* const rests = r.rest.data();
+    float* const terms = out.p;
+    const int mask = out.mask;
+    const float* const x = xw;
+    VF sum[6];
+    for (VF& v : sum) v = hn::Zero(d);
+    for (int k = 0; k < steps; ++k) {
+        const int s = base + k * kJacobiBlock;
+        const int32_t* e = codes + s;
+        // Each entry's compliance: c.alpha of its type, bits 1-2 of its slot code.
+        const VI type = hn::And(hn::ShiftRight<1>(hn::LoadU(di, e)), hn::Set(di, 3));
+        const VF alpha = hn::TableLookupLanes(alphas, hn::IndicesFromVec(d, type));
+        V3 p;
+        VF pw;
+        load_partners(d, x, e, p, pw);
+        const TermLanes t = term_lanes(d, o, ow, p, pw, alpha, hn::LoadU(d, rests + s));
+        store_term_lanes(d, t, terms + 4 * ((s - j0) & mask) + j0);
+        gram_add_lanes(sum, t.n);
+    }
+    hn::StoreU(rate_lanes(d, sum, c.jacobi_scale), d, rate + i);
+}
+#endif
+
+// terms_rates_one over particles [begin, end), a vector of them at a time where a wide block
+// holds them (terms_rates_lanes: each term written at the slot's place in the step). Padding
+// slots name the lane's own particle: a zero-length constraint, whose zero term leaves every
+// sum unchanged (a sum that starts at +0 is never -0).
 HWY_INLINE void terms_rates(const SubstepConsts& c, const JacobiRows& r, Terms out, const float* xw, float* rate,
                             int begin, int end) {
     for_rows(
         r, begin, end,
         [&](int i, int base, int steps) {
 #if DRAPE_BLOCKS
-            const DF d;
-            const DI di;
-            V3 o;
-            VF ow;
-            hn::LoadInterleaved4(d, xw + 4 * i, o.x, o.y, o.z, ow);
-            alignas(16) const float table[4] = {c.alpha[0], c.alpha[1], c.alpha[2], 0.0f};
-            const VF alphas = hn::LoadDup128(d, table);
-            const int j0 = i % kJacobiBlock;
-            // Locals, so the stores below cannot make the compiler reload them.
-            const int32_t* const codes = r.slots.data();
-            const float* const rests = r.rest.data();
-            float* const terms = out.p;
-            const int mask = out.mask;
-            const float* const x = xw;
-            VF sum[6];
-            for (VF& v : sum) v = hn::Zero(d);
-            for (int k = 0; k < steps; ++k) {
-                const int s = base + k * kJacobiBlock;
-                const int32_t* e = codes + s;
-                const VI ev = hn::LoadU(di, e);
-                V3 p;
-                VF pw;
-                p.x = load_blocks<true>(d, x, e);
-                p.y = load_blocks<true>(d, x, e + 1);
-                p.z = load_blocks<true>(d, x, e + 2);
-                pw = load_blocks<true>(d, x, e + 3);
-                transpose4(d, p.x, p.y, p.z, pw);
-                const V3 dd = sub(o, p);
-                const VF alpha =
-                    hn::TableLookupLanes(alphas, hn::IndicesFromVec(d, hn::And(hn::ShiftRight<1>(ev), hn::Set(di, 3))));
-                const VF l = length(dd);
-                const VF wsum = hn::Add(hn::Add(ow, pw), alpha);
-                const auto skip = hn::Or(hn::Lt(l, hn::Set(d, kMinConstraintLength)), hn::Eq(wsum, hn::Zero(d)));
-                V3 n = mul(dd, hn::Div(hn::Set(d, 1.0f), l));
-                VF dlambda = hn::Div(hn::Neg(hn::Sub(l, hn::LoadU(d, rests + s))), wsum);
-                if (!hn::AllFalse(d, skip)) {  // rare: coincident particles, two pinned ends
-                    n = {hn::IfThenZeroElse(skip, n.x), hn::IfThenZeroElse(skip, n.y), hn::IfThenZeroElse(skip, n.z)};
-                    dlambda = hn::IfThenZeroElse(skip, dlambda);
-                }
-                float* q = terms + 4 * ((s - j0) & mask) + j0;
-                hn::StoreU(n.x, d, q);
-                hn::StoreU(n.y, d, q + kJacobiBlock);
-                hn::StoreU(n.z, d, q + 2 * kJacobiBlock);
-                hn::StoreU(dlambda, d, q + 3 * kJacobiBlock);
-                sum[0] = hn::Add(sum[0], hn::Mul(n.x, n.x));
-                sum[1] = hn::Add(sum[1], hn::Mul(n.y, n.y));
-                sum[2] = hn::Add(sum[2], hn::Mul(n.z, n.z));
-                sum[3] = hn::Add(sum[3], hn::Mul(n.x, n.y));
-                sum[4] = hn::Add(sum[4], hn::Mul(n.x, n.z));
-                sum[5] = hn::Add(sum[5], hn::Mul(n.y, n.z));
-            }
-            hn::StoreU(rate_lanes(d, sum, c.jacobi_scale), d, rate + i);
+            terms_rates_lanes(c, r, out, xw, rate, i, base, steps);
 #else
             (void)c, (void)i, (void)base, (void)steps;
 #endif
@@ -291,69 +327,6 @@ namespace drape::cpu {
 HWY_EXPORT(JacobiStrips);
 HWY_EXPORT(JacobiSweep);
 HWY_EXPORT(JacobiPass);
-
-namespace {
-// Slot code of row entry e (2 c + side) of particle i: the other particle, c's type, the side.
-int32_t slot_code(const DistanceConstraint& con, int32_t e) {
-    const int32_t side = e & 1;
-    return (side ? con.a : con.b) * 16 + static_cast<int32_t>(con.type) * 2 + side;
-}
-}  // namespace
-
-JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceConstraint>& constraints) {
-    static_assert(kMaxParticles * 16 <= INT32_MAX && kNumConstraintTypes <= 4, "slot code must fit");
-    JacobiRows rows;
-    rows.csr = &adjacency;
-    const std::vector<int32_t>& off = adjacency.offsets;
-    const std::vector<int32_t>& ent = adjacency.entries;
-    const int n = off.empty() ? 0 : static_cast<int>(off.size()) - 1;
-    const int blocks = (n + kJacobiBlock - 1) / kJacobiBlock;
-    rows.start.resize(blocks);
-    rows.wide.resize(blocks);
-    auto add = [&](int32_t code, float rest) {
-        rows.slots.push_back(code);
-        rows.rest.push_back(rest);
-    };
-    for (int b = 0; b < blocks; ++b) {
-        const int lo = b * kJacobiBlock, hi = std::min(n, lo + kJacobiBlock);
-        int longest = 0;
-        for (int i = lo; i < hi; ++i) longest = std::max(longest, off[i + 1] - off[i]);
-        rows.start[b] = static_cast<int32_t>(rows.slots.size());
-        rows.wide[b] = static_cast<long long>(longest) * kJacobiBlock <= kJacobiBlockPadding * (off[hi] - off[lo]);
-        if (!rows.wide[b]) {
-            for (int e = off[lo]; e < off[hi]; ++e) add(slot_code(constraints[ent[e] >> 1], ent[e]), constraints[ent[e] >> 1].rest);
-            while (rows.slots.size() % kJacobiBlock) add(lo * 16, 0.0f);  // the next block's steps stay whole
-            continue;
-        }
-        for (int k = 0; k < longest; ++k)
-            for (int j = 0; j < kJacobiBlock; ++j) {
-                const int i = std::min(lo + j, hi - 1);
-                if (lo + j < hi && k < off[i + 1] - off[i]) {
-                    const int32_t e = ent[off[i] + k];
-                    add(slot_code(constraints[e >> 1], e), constraints[e >> 1].rest);
-                } else {
-                    add(i * 16, 0.0f);  // the particle itself: a zero term
-                }
-            }
-    }
-    for (int i = 0; i < n; ++i)
-        for (int e = off[i]; e < off[i + 1]; ++e) {
-            const DistanceConstraint& con = constraints[ent[e] >> 1];
-            const int other = (ent[e] & 1) ? con.a : con.b;
-            rows.reach = std::max(rows.reach, std::abs(other / kJacobiBlock - i / kJacobiBlock));
-        }
-    // The ring of jacobi_pass: a power of two of slots >= those of any reach + 1 blocks.
-    const int total = static_cast<int>(rows.slots.size());
-    int window = 0;
-    for (int b = 0; b < blocks; ++b) {
-        const int last = std::min(blocks, b + rows.reach + 1);
-        window = std::max(window, (last < blocks ? rows.start[last] : total) - rows.start[b]);
-    }
-    rows.ring = kJacobiBlock;
-    while (rows.ring < window) rows.ring *= 2;
-    rows.terms.assign(4 * static_cast<size_t>(rows.ring), 0.0f);
-    return rows;
-}
 
 void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const float* w, float* xw) {
     HWY_DYNAMIC_DISPATCH(JacobiPass)(c, rows, rate, w, xw);
