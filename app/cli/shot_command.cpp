@@ -144,54 +144,72 @@ int record(const ShotOptions& o, StillSequence& seq, const std::pair<int, int>& 
     return 0;
 }
 
-int run_shot(const ShotOptions& o) {
+// What a shot runs on, made once every check has passed.
+struct ShotSetup {
+    std::pair<int, int> size;
+    SceneDesc scene;
+    std::unique_ptr<OsmesaPlatform> platform;
+    std::unique_ptr<Simulation> sim;
+    std::string note;  // why this backend (create_simulation's note)
+};
+
+// Every check that can fail, then the context and the simulation. Returns 0 with `s` set up,
+// or the exit code after one line on stderr.
+int set_up_shot(const ShotOptions& o, ShotSetup& s) {
     const std::string size_text = !o.size.empty() ? o.size
                                   : o.view.ui        ? kDefaultUiShotSize
                                   : !o.video.empty() ? kDefaultVideoSize
                                                      : kDefaultShotSize;
     auto size = parse_size(size_text);
     if (!size) return fail(size.error());
+    s.size = size.value();
     Status outputs = check_outputs(o);
     if (!outputs.ok()) return fail(outputs.error);
     // The frame and one image being encoded (a sequence or a video holds one recorded frame at a time).
-    const auto [width, height] = size.value();
+    const auto [width, height] = s.size;
     Status memory = check_frame_memory(width, height, kOffscreenFrameBytesPerPixel + kScreenshotBytesPerPixel,
                                        "--size " + size_text);
     if (!memory.ok()) return fail(memory.error, kExitOutOfMemory);
     Result<SceneDesc> scene = scene_from_options(o.scene, kDefaultShotGrid);
     if (!scene) return fail(scene.error());
-    Result<ClothModel> cloth = build_cloth(scene.value());
+    s.scene = scene.take();
+    Result<ClothModel> cloth = build_cloth(s.scene);
     if (!cloth) return fail(cloth.error());
-    Status colliders = load_colliders(scene.value());
+    Status colliders = load_colliders(s.scene);
     if (!colliders.ok()) return fail(colliders.error);
     // The context before the simulation: a machine without OSMesa fails in milliseconds.
     auto platform = OsmesaPlatform::create(width, height);
     if (!platform) return fail(platform.error());
-    std::string note;
-    auto sim = create_simulation(scene.value(), cloth.take(), &note);
+    s.platform = platform.take();
+    auto sim = create_simulation(s.scene, cloth.take(), &s.note);
     if (!sim) return fail(sim.error());
+    s.sim = sim.take();
+    return 0;
+}
 
-    const std::string backend = sim.value()->solver().info().name;
-    const std::string mode = to_string(sim.value()->mode());
+// Simulates --frames and writes the images: the recorded frames (record), or the last one.
+// Returns the exit code; `recorded` counts the recorded images. The viewer takes the simulation.
+int shoot(const ShotOptions& o, ShotSetup& s, int& recorded) {
     ViewerConfig config;
-    config.scene = scene.value();
-    config.backend_note = note;
-    int recorded = 0, code = 0;
+    config.scene = s.scene;
+    config.backend_note = s.note;
     if (o.recording()) {
-        auto seq = StillSequence::create(sim.take(), *platform.value(), o.view, config);
+        auto seq = StillSequence::create(std::move(s.sim), *s.platform, o.view, config);
         if (!seq) return fail(seq.error());
-        code = record(o, *seq.value(), size.value(), recorded);
-        if (code != 0 && code != kInterruptedExitCode) return code;
-    } else {
-        Status stepped = sim.value()->step(o.scene.frames);
-        if (!stepped.ok()) return fail(stepped.error, 1);
-        auto image = render_still(sim.take(), *platform.value(), o.view, config);
-        if (!image) return fail(image.error());
-        Status wrote = write_image_atomic(o.out, image.value());
-        if (!wrote.ok()) return fail(wrote.error);
+        return record(o, *seq.value(), s.size, recorded);
     }
-    if (o.quiet) return code;
-    std::string what;  // "6 frames (every 10) to DIR/frame_0010.png .. and v.mp4", or the image
+    Status stepped = s.sim->step(o.scene.frames);
+    if (!stepped.ok()) return fail(stepped.error, 1);
+    auto image = render_still(std::move(s.sim), *s.platform, o.view, config);
+    if (!image) return fail(image.error());
+    Status wrote = write_image_atomic(o.out, image.value());
+    if (!wrote.ok()) return fail(wrote.error);
+    return 0;
+}
+
+// What was written: "6 frames (every 10) to DIR/frame_0010.png .. and v.mp4", or the image.
+std::string written(const ShotOptions& o, int recorded) {
+    std::string what;
     if (o.recording()) {
         what = counted(recorded, "frame") + " (every " + std::to_string(o.every) + ") to ";
         if (o.sequence()) what += o.out + sequence_name(o.every) + " ..";
@@ -199,10 +217,23 @@ int run_shot(const ShotOptions& o) {
         if (!o.out.empty() && !o.sequence()) what += ", the last to ";
     }
     if (!o.out.empty() && !o.sequence()) what += o.out;
+    return what;
+}
+
+int run_shot(const ShotOptions& o) {
+    ShotSetup s;
+    int code = set_up_shot(o, s);
+    if (code != 0) return code;
+    // Named before the viewer takes the simulation.
+    const std::string backend = s.sim->solver().info().name;
+    const std::string mode = to_string(s.sim->mode());
+    int recorded = 0;
+    code = shoot(o, s, recorded);
+    if ((code != 0 && code != kInterruptedExitCode) || o.quiet) return code;
     // The frames simulated, which a sequence or a video (every K-th) holds fewer of.
-    std::printf("wrote %s (%dx%d, %s simulated, %s %s, %s)%s%s\n", what.c_str(), size.value().first,
-                size.value().second, counted(o.scene.frames, "frame").c_str(), backend.c_str(), mode.c_str(),
-                platform.value()->description().c_str(), note.empty() ? "" : "; ", note.c_str());
+    std::printf("wrote %s (%dx%d, %s simulated, %s %s, %s)%s%s\n", written(o, recorded).c_str(), s.size.first,
+                s.size.second, counted(o.scene.frames, "frame").c_str(), backend.c_str(), mode.c_str(),
+                s.platform->description().c_str(), s.note.empty() ? "" : "; ", s.note.c_str());
     return code;
 }
 
