@@ -7,7 +7,7 @@
 # the solver's public headers (solver/include/drape/, through drape_solver), nlohmann-json,
 # tinyobjloader and the standard library. Never the solver's private src/ (drape_solver keeps it
 # PRIVATE, so an io file naming "common/..." or "tearing.h" does not compile), nor app/. The
-# direction is one way: nothing under solver/ includes an io header (tests/check_layering.py,
+# direction is one way: nothing under solver/ includes an io header (tests/layering/check_layering.sh,
 # the layering test, fails on either).
 find_package(tinyobjloader REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -1,6 +1,6 @@
 # drape_solver: the model, coloring, plans, metrics and every backend. No GL, no window, no
 # file formats: its headers (include/drape/) include only each other, never drape_io's
-# (io/include/drape/; tests/check_layering.py checks).
+# (io/include/drape/; tests/layering/check_layering.sh checks).
 add_library(drape_solver STATIC
   src/model.cpp
   src/grid.cpp
