@@ -1,8 +1,9 @@
 // What tearing costs (docs/BENCHMARKS.md, "Tearing"): the scan every frame pays (the strain of
 // every stretch constraint, nothing torn) and a tear event (the split, the coloring, the plan
 // and the solver's reload). A grid of N x N cells of 1/N m hangs from two corners with
-// --tear 0.1 until its corners tear; then the first tear is applied and timed.
-//   drape_tearing_study [N ...] [--backend B] [--mode M]    (default: 100 200, omp, hybrid)
+// --tear 0.1 until its corners tear; then its first tear events are timed, each against a frame.
+//   drape_tearing_study [N ...] [--backend B] [--mode M] [--no-tethers]
+//   (default: 100 200, omp, hybrid, tethers on as SimParams has them)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,7 +20,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-int study(int n, const std::string& backend, drape::SolveMode mode) {
+int study(int n, const std::string& backend, drape::SolveMode mode, bool tethers) {
     using namespace drape;
     GridSpec g;
     g.nx = g.ny = n;
@@ -32,6 +33,7 @@ int study(int n, const std::string& backend, drape::SolveMode mode) {
     p.sphere = false;
     p.ground = false;
     p.tear_strain = 0.1f;
+    p.tethers = tethers;
     auto made = Simulation::create(cloth, p, backend, mode);
     if (!made) return std::fprintf(stderr, "%s\n", made.error().c_str()), 2;
     auto sim = made.take();
@@ -45,37 +47,51 @@ int study(int n, const std::string& backend, drape::SolveMode mode) {
         scan = std::min(scan, ms_since(t0));
         if (none.splits != 0) return std::fprintf(stderr, "the rest state tore\n"), 1;
     }
+    // Frames until the first tear; the mean leaves out the first two (the team's start).
     double frame = 0.0;
-    int frames = 0;
+    int frames = 0, counted = 0;
     while (!sim->tear_pending() && frames < 600) {
         const auto t0 = Clock::now();
         if (!sim->step(1).ok()) return std::fprintf(stderr, "non-finite\n"), 1;
-        frame += ms_since(t0);
+        if (++frames > 2) frame += ms_since(t0), ++counted;
+    }
+    if (!sim->tear_pending() || counted == 0) return std::fprintf(stderr, "no tear in 600 frames\n"), 1;
+    frame /= counted;
+    const int before = sim->model().num_particles();
+    // The first kEvents tear events: the split again (as the frame's end found it), the event
+    // (Simulation::apply_tear) and the frame after it (what the event leaves to it: tethers
+    // rebuilt on the new graph, the thread count measured again), each against the mean frame.
+    constexpr int kEvents = 5;
+    std::vector<double> split, event, after;
+    int splits = 0;
+    while (static_cast<int>(event.size()) < kEvents && frames < 600) {
+        if (!sim->tear_pending()) {
+            if (!sim->step(1).ok()) return std::fprintf(stderr, "non-finite\n"), 1;
+            ++frames;
+            continue;
+        }
+        auto t0 = Clock::now();
+        const TearResult again = tear_cloth(sim->model(), sim->positions(), p.tear_strain);
+        split.push_back(ms_since(t0));
+        splits += again.splits;
+        t0 = Clock::now();
+        if (!sim->apply_tear().ok()) return 1;
+        event.push_back(ms_since(t0));
+        t0 = Clock::now();
+        if (!sim->step(1).ok()) return std::fprintf(stderr, "non-finite\n"), 1;
+        after.push_back(ms_since(t0));
         ++frames;
     }
-    if (!sim->tear_pending()) return std::fprintf(stderr, "no tear in 600 frames\n"), 1;
-    const int before = sim->model().num_particles();
-    auto t0 = Clock::now();  // the split again, as the frame's end found it
-    const TearResult again = tear_cloth(sim->model(), sim->positions(), p.tear_strain);
-    const double split = ms_since(t0);
-    t0 = Clock::now();
-    if (!sim->apply_tear().ok()) return 1;
-    const double event = ms_since(t0);
-    // Its parts, again on the torn cloth: the coloring, the plan, the solver's load.
-    t0 = Clock::now();
-    const Coloring coloring = color_constraints(sim->model());
-    const double color_ms = ms_since(t0);
-    t0 = Clock::now();
-    const PassPlan plan = make_plan(sim->model(), coloring, mode, sim->hybrid_fraction(), sim->tile_size());
-    const double plan_ms = ms_since(t0);
-    t0 = Clock::now();
-    sim->solver().load(sim->model(), plan, sim->params());
-    const double load_ms = ms_since(t0);
-    std::printf("grid %dx%d (%d particles, %d constraints), %s %s, frame %d: scan %.3f ms a frame, a frame "
-                "%.2f ms (mean before the tear); tear of %d particles: split %.2f ms + rebuild %.2f ms "
-                "(coloring %.2f, plan %.2f, load %.2f)\n",
-                n, n, before, sim->model().num_constraints(), backend.c_str(), to_string(mode), frames, scan,
-                frame / frames, again.splits, split, event, color_ms, plan_ms, load_ms);
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    std::printf("grid %dx%d (%d particles), %s %s, first tear at frame %d: scan %.3f ms a frame, a frame %.2f ms "
+                "(mean of %d before the tear); %zu tear events (%d particles split), median: split %.2f ms "
+                "(%.3f frame), event %.2f ms (%.3f frame), the frame after %.2f ms (%.3f frame)\n",
+                n, n, before, backend.c_str(), to_string(mode), frames, scan, frame, counted, event.size(), splits,
+                median(split), median(split) / frame, median(event), median(event) / frame, median(after),
+                median(after) / frame);
     return 0;
 }
 
@@ -84,16 +100,18 @@ int study(int n, const std::string& backend, drape::SolveMode mode) {
 int main(int argc, char** argv) {
     std::vector<int> sizes;
     std::string backend = "omp", mode_name = "hybrid";
+    bool tethers = true;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--backend" && i + 1 < argc) backend = argv[++i];
         else if (a == "--mode" && i + 1 < argc) mode_name = argv[++i];
+        else if (a == "--no-tethers") tethers = false;
         else sizes.push_back(std::atoi(a.c_str()));
     }
     if (sizes.empty()) sizes = {100, 200};
     auto mode = drape::parse_mode(mode_name);
     if (!mode) return std::fprintf(stderr, "%s\n", mode.error().c_str()), 2;
     for (int n : sizes)
-        if (int rc = study(n, backend, mode.value())) return rc;
+        if (int rc = study(n, backend, mode.value(), tethers)) return rc;
     return 0;
 }

@@ -28,7 +28,8 @@ void Simulation::find_tear() {
 
 // The solver is loaded with the torn cloth as a backend switch loads a new solver: the state
 // (positions, velocities and inverse masses, the held particle's included) is read out, carried
-// to the new particles and set back, so a particle keeps its bits and its copies get them.
+// to the new particles and set back, so a particle keeps its bits and its copies get them. The
+// solver is told which particles the tear touched, so it may carry the rest (Solver::load_torn).
 Status Simulation::apply_tear() {
     if (!pending_tear_) return Status::success();
     std::unique_ptr<TearResult> torn = std::move(pending_tear_);
@@ -45,8 +46,7 @@ Status Simulation::apply_tear() {
         model_ = std::move(torn->model);
         if (coloring_.num_colors == 0) rebuild_topology();
         else replan_topology();
-        solver_->load(model_, plan_, params_);
-        solver_->set_state(state);
+        solver_->load_torn(model_, plan_, params_, state, torn->source, torn->changed);
         solver_->set_inputs(inputs_);
     } catch (const std::bad_alloc&) {
         throw OutOfMemory(out_of_memory_message(model_.num_particles(), model_.num_constraints()));

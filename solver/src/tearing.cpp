@@ -117,10 +117,19 @@ public:
             near[p] = 1;
             for (int q : neighbours(fans_.original(p), old_tris_, static_cast<int>(p))) near[q] = 1;
         }
+        std::vector<char> changed(r.source.size(), 0);
         for (size_t k = 0; k < m.constraints.size(); ++k) {
-            move_constraint(m.constraints[k], near, r.model.constraints);
+            const DistanceConstraint& c = m.constraints[k];
+            const size_t first = r.model.constraints.size();
+            move_constraint(c, near, r.model.constraints);
             r.origin.resize(r.model.constraints.size(), static_cast<int>(k));
+            if (!near[c.a] && !near[c.b]) continue;
+            changed[c.a] = changed[c.b] = 1;
+            for (size_t j = first; j < r.model.constraints.size(); ++j)
+                changed[r.model.constraints[j].a] = changed[r.model.constraints[j].b] = 1;
         }
+        for (size_t i = 0; i < changed.size(); ++i)
+            if (changed[i]) r.changed.push_back(static_cast<int>(i));
         return r;
     }
 

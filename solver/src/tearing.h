@@ -39,6 +39,10 @@ struct TearResult {
     /// Per constraint of the torn cloth: the old constraint it comes from (ascending; an edge
     /// on the cut comes twice, its first copy first).
     std::vector<int> origin;
+    /// Particles of the torn cloth whose constraints the tear may have changed (ascending): the
+    /// ends of every constraint at a split particle or a neighbour of one, before and after.
+    /// Constraints between two others are as they were (what repair_tethers relies on).
+    std::vector<int> changed;
     int splits = 0;           ///< particles split (0: nothing changed, `model` is empty)
 };
 

@@ -20,30 +20,89 @@ struct Graph {
     std::vector<std::pair<int32_t, float>> edges;
 };
 
+bool usable(const DistanceConstraint& c, int n) {
+    return c.a >= 0 && c.b >= 0 && c.a < n && c.b < n && c.a != c.b && c.rest >= 0.0f;
+}
+
+// Each particle's arcs counted into place in constraint order, then its few sorted by neighbour
+// and rest and the repeats dropped: the lists one sort of all 2m arcs gave, at a tenth of its cost.
 Graph make_graph(int n, const std::vector<DistanceConstraint>& constraints) {
-    std::vector<std::tuple<int32_t, int32_t, float>> arcs;
-    arcs.reserve(2 * constraints.size());
-    for (const DistanceConstraint& c : constraints) {
-        if (c.a < 0 || c.b < 0 || c.a >= n || c.b >= n || c.a == c.b || !(c.rest >= 0.0f)) continue;
-        arcs.emplace_back(c.a, c.b, c.rest);
-        arcs.emplace_back(c.b, c.a, c.rest);
-    }
-    std::sort(arcs.begin(), arcs.end());  // by particle, neighbour, then the shortest rest first
+    std::vector<int32_t> start(n + 1, 0);
+    for (const DistanceConstraint& c : constraints)
+        if (usable(c, n)) ++start[c.a + 1], ++start[c.b + 1];
+    for (int i = 0; i < n; ++i) start[i + 1] += start[i];
+    std::vector<std::pair<int32_t, float>> arcs(start[n]);
+    std::vector<int32_t> fill(start.begin(), start.end() - 1);
+    for (const DistanceConstraint& c : constraints)
+        if (usable(c, n)) arcs[fill[c.a]++] = {c.b, c.rest}, arcs[fill[c.b]++] = {c.a, c.rest};
     Graph g;
     g.offsets.assign(n + 1, 0);
-    for (size_t k = 0; k < arcs.size(); ++k) {
-        const auto [a, b, rest] = arcs[k];
-        if (k > 0 && std::get<0>(arcs[k - 1]) == a && std::get<1>(arcs[k - 1]) == b) continue;
-        g.edges.emplace_back(b, rest);
-        ++g.offsets[a + 1];
+    g.edges.reserve(arcs.size());
+    for (int i = 0; i < n; ++i) {
+        std::sort(arcs.begin() + start[i], arcs.begin() + start[i + 1]);
+        for (int k = start[i]; k < start[i + 1]; ++k)
+            if (k == start[i] || arcs[k].first != arcs[k - 1].first) g.edges.push_back(arcs[k]);
+        g.offsets[i + 1] = static_cast<int32_t>(g.edges.size());
     }
-    for (int i = 0; i < n; ++i) g.offsets[i + 1] += g.offsets[i];
     return g;
 }
 
 // A queue entry: the tentative distance, the pin it comes from, the particle. Popped smallest
 // first in this order, which is the tie-break common/tethers.h promises.
 using Entry = std::tuple<double, int32_t, int32_t>;
+using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+
+// (d, pin) before particle j's label: a smaller distance, then a smaller pin (none yet: any).
+bool better(double d, int32_t pin, const Tethers& t, int j) {
+    return t.dist[j] < 0.0 || d < t.dist[j] || (d == t.dist[j] && pin < t.from[j]);
+}
+
+// The Dijkstra: each entry popped with its particle's label relaxes its arcs. An entry whose
+// particle has since taken a better label is skipped, so every label is final when popped.
+void settle(const Graph& g, Tethers& t, Queue& queue) {
+    while (!queue.empty()) {
+        const auto [d, pin, i] = queue.top();
+        queue.pop();
+        if (d != t.dist[i] || pin != t.from[i]) continue;
+        for (int e = g.offsets[i]; e < g.offsets[i + 1]; ++e) {
+            const auto [j, rest] = g.edges[e];
+            const double nd = d + static_cast<double>(rest);
+            if (!better(nd, pin, t, j)) continue;
+            t.dist[j] = nd;
+            t.from[j] = pin;
+            queue.emplace(nd, pin, j);
+        }
+    }
+}
+
+// Pins, rests and the count from the labels.
+void finish(Tethers& t, const std::vector<float>& inv_mass) {
+    for (size_t i = 0; i < inv_mass.size(); ++i) {
+        if (inv_mass[i] == 0.0f || t.from[i] < 0) continue;  // a pin itself, or no pin reachable
+        t.pin[i] = t.from[i];
+        t.rest[i] = static_cast<float>(t.dist[i] * (1.0 + static_cast<double>(kTetherSlack)));
+        ++t.count;
+    }
+    t.reach = t.rest;
+}
+
+// A particle's label with nothing holding it up: a pin its own, any other none.
+void clear_label(Tethers& t, const std::vector<float>& inv_mass, int i) {
+    const bool pin = inv_mass[i] == 0.0f;
+    t.dist[i] = pin ? 0.0 : -1.0;
+    t.from[i] = pin ? i : -1;
+}
+
+// Particle j's label is what an arc from a neighbour with a smaller label gives it (or a pin's own).
+bool held(const Graph& g, const Tethers& t, const std::vector<float>& inv_mass, int j) {
+    if (inv_mass[j] == 0.0f && t.dist[j] == 0.0 && t.from[j] == j) return true;
+    for (int e = g.offsets[j]; e < g.offsets[j + 1]; ++e) {
+        const auto [i, rest] = g.edges[e];
+        if (t.dist[i] < 0.0 || t.from[i] != t.from[j] || t.dist[i] >= t.dist[j]) continue;
+        if (t.dist[i] + static_cast<double>(rest) == t.dist[j]) return true;
+    }
+    return false;
+}
 
 }  // namespace
 
@@ -54,38 +113,74 @@ Tethers build_tethers(int n, const std::vector<DistanceConstraint>& constraints,
     if (n <= 0 || inv_mass.size() != static_cast<size_t>(n)) return t;
     if (std::find(inv_mass.begin(), inv_mass.end(), 0.0f) == inv_mass.end()) return t;  // no pin: no graph
     const Graph g = make_graph(n, constraints);
-    std::vector<double> dist(n, -1.0);  // -1: not reached yet
-    std::vector<int32_t> from(n, -1);
-    std::vector<char> done(n, 0);
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    t.dist.assign(n, -1.0);  // -1: not reached yet
+    t.from.assign(n, -1);
+    Queue queue;
     for (int i = 0; i < n; ++i)
         if (inv_mass[i] == 0.0f) {
-            dist[i] = 0.0;
-            from[i] = i;
+            clear_label(t, inv_mass, i);
             queue.emplace(0.0, i, i);
         }
-    while (!queue.empty()) {
-        const auto [d, pin, i] = queue.top();
-        queue.pop();
-        if (done[i]) continue;
-        done[i] = 1;
-        for (int e = g.offsets[i]; e < g.offsets[i + 1]; ++e) {
-            const auto [j, rest] = g.edges[e];
-            const double nd = d + static_cast<double>(rest);
-            if (done[j]) continue;
-            if (dist[j] >= 0.0 && (nd > dist[j] || (nd == dist[j] && pin >= from[j]))) continue;
-            dist[j] = nd;
-            from[j] = pin;
-            queue.emplace(nd, pin, j);
+    settle(g, t, queue);
+    finish(t, inv_mass);
+    return t;
+}
+
+Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const std::vector<int>& changed,
+                       const std::vector<DistanceConstraint>& constraints, const std::vector<float>& inv_mass) {
+    const int n = static_cast<int>(source.size());
+    if (old.dist.empty() || inv_mass.size() != source.size()) return build_tethers(n, constraints, inv_mass);
+    Tethers t;
+    t.pin.assign(n, -1);
+    t.rest.assign(n, 0.0f);
+    t.dist.resize(n);
+    t.from.resize(n);
+    for (int i = 0; i < n; ++i) {  // old particles keep their labels, copies take their source's
+        const int s = source[i];
+        if (s < 0 || static_cast<size_t>(s) >= old.dist.size()) return build_tethers(n, constraints, inv_mass);
+        t.dist[i] = old.dist[s];
+        t.from[i] = old.from[s];
+        if (s != i && inv_mass[i] == 0.0f) clear_label(t, inv_mass, i);  // a pin's copy is a pin of its own
+    }
+    const Graph g = make_graph(n, constraints);
+    // Smallest label first, so whatever held a label up is settled before it: a label no arc
+    // holds any more is cleared, and the neighbours it may have held become suspects.
+    std::vector<char> seen(n, 0), cleared(n, 0);
+    Queue suspects;
+    auto suspect = [&](int i) {
+        if (seen[i] || t.dist[i] < 0.0) return;
+        seen[i] = 1;
+        suspects.emplace(t.dist[i], t.from[i], i);
+    };
+    for (int i : changed) suspect(i);
+    while (!suspects.empty()) {
+        const auto [d, pin, j] = suspects.top();
+        suspects.pop();
+        if (held(g, t, inv_mass, j)) continue;
+        clear_label(t, inv_mass, j);
+        cleared[j] = 1;
+        for (int e = g.offsets[j]; e < g.offsets[j + 1]; ++e) {
+            const auto [k, rest] = g.edges[e];
+            if (t.from[k] == pin && t.dist[k] == d + static_cast<double>(rest)) suspect(k);
         }
     }
-    for (int i = 0; i < n; ++i) {
-        if (inv_mass[i] == 0.0f || from[i] < 0) continue;  // a pin itself, or no pin reachable
-        t.pin[i] = from[i];
-        t.rest[i] = static_cast<float>(dist[i] * (1.0 + static_cast<double>(kTetherSlack)));
-        ++t.count;
+    // The Dijkstra again from what borders the change: the changed particles, the cleared ones
+    // and their neighbours, with the labels they hold now.
+    Queue queue;
+    std::vector<char> queued(n, 0);
+    auto push = [&](int i) {
+        if (queued[i] || t.dist[i] < 0.0) return;
+        queued[i] = 1;
+        queue.emplace(t.dist[i], t.from[i], i);
+    };
+    for (int i : changed) push(i);
+    for (int j = 0; j < n; ++j) {
+        if (!cleared[j]) continue;
+        push(j);
+        for (int e = g.offsets[j]; e < g.offsets[j + 1]; ++e) push(g.edges[e].first);
     }
-    t.reach = t.rest;
+    settle(g, t, queue);
+    finish(t, inv_mass);
     return t;
 }
 

@@ -178,6 +178,19 @@ public:
     virtual BackendInfo info() const = 0;
     /// Takes the topology and plan, sets x to the model's start positions, v to 0, masses to the model's.
     virtual void load(const ClothModel& model, const PassPlan& plan, const SimParams& params) = 0;
+    /// Takes a torn cloth (tearing): what load() then set_state(state) leave, the state carried
+    /// to the new particles. `source` per particle its particle before the tear (old ones keep
+    /// their index), `changed` the particles whose constraints the tear changed: a backend may
+    /// carry what the tear left alone (the CPU ones repair the tethers, repair_tethers) instead
+    /// of making it anew, with the same bits.
+    virtual void load_torn(const ClothModel& model, const PassPlan& plan, const SimParams& params,
+                           const ParticleState& state, const std::vector<int>& source,
+                           const std::vector<int>& changed) {
+        (void)source;
+        (void)changed;
+        load(model, plan, params);
+        set_state(state);
+    }
     /// Replaces the pass plan (same model); the particle state is kept.
     virtual void set_plan(const PassPlan& plan) = 0;
     /// Replaces the parameters; the particle state is kept.

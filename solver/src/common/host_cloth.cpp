@@ -30,6 +30,24 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
     for (const ColliderAttachment& a : attached) w[static_cast<size_t>(a.particle)] = 0.0f;
 }
 
+void HostCloth::load_torn(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params,
+                          const ParticleState& s, const std::vector<int>& source, const std::vector<int>& changed) {
+    // The old tethers still stand for the pins the torn cloth carries (a copy of a pin is one).
+    bool carried = params.tethers && new_params.tethers && !tethers_stale_ && !pins_differ(w, tether_w_) &&
+                   source.size() == s.inv_mass.size();
+    for (size_t i = 0; carried && i < source.size(); ++i)
+        carried = source[i] >= 0 && static_cast<size_t>(source[i]) < tether_w_.size() &&
+                  (s.inv_mass[i] == 0.0f) == (tether_w_[source[i]] == 0.0f);
+    Tethers old = std::move(tethers);
+    load(model, new_plan, new_params);
+    set_state(s);
+    if (!carried) return;  // built at the next step (refresh_tethers)
+    tethers = repair_tethers(old, source, changed, plan.constraints, w);
+    tether_w_ = w;
+    tethers_stale_ = false;
+    reach_stale_ = true;  // fitted to the positions at the next step, as a new build is
+}
+
 void HostCloth::set_plan(const PassPlan& new_plan) {
     plan = new_plan;
     tethers_stale_ = true;

@@ -68,6 +68,11 @@ struct HostCloth {
     }
     /// Takes the model's topology and initial state.
     void load(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params);
+    /// load() then set_state(s) for a torn cloth (Solver::load_torn), the tethers repaired
+    /// from the old cloth's (repair_tethers) where they were built for its pins, rather than
+    /// built anew at the next step: the same tethers, at the cost of what the tear changed.
+    void load_torn(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params,
+                   const ParticleState& s, const std::vector<int>& source, const std::vector<int>& changed);
     /// Replaces the plan.
     void set_plan(const PassPlan& new_plan);
     /// Replaces the parameters.

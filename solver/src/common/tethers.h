@@ -37,6 +37,11 @@ struct Tethers {
     /// shortens it toward rest as the particle comes closer (tether_position).
     std::vector<float> reach;
     int count = 0;             ///< particles with a tether
+    /// The Dijkstra's labels, kept so a tear can repair the tethers rather than build them
+    /// again (repair_tethers): per particle its geodesic distance to its pin (m, -1 where no pin
+    /// is reachable) and that pin (a pin: itself, or a pin at distance 0 with a smaller index).
+    std::vector<double> dist;
+    std::vector<int32_t> from;
 };
 
 /// The tethers of `num_particles` particles with inverse masses `inv_mass` (pins: 0) over the
@@ -47,6 +52,17 @@ struct Tethers {
 /// to them (tether_reach makes them fit a state). Host only (tethers.cpp).
 Tethers build_tethers(int num_particles, const std::vector<DistanceConstraint>& constraints,
                       const std::vector<float>& inv_mass);
+
+/// The tethers of a torn cloth from those of the cloth before the tear, equal to build_tethers
+/// on the torn cloth (same pins, rests, labels and count; reaches equal to rests): `old` built
+/// on the old cloth with the pins the torn one carries, `source` per particle of the torn cloth
+/// its old particle (old ones keep their index, copies are appended), `changed` the particles
+/// whose constraints the tear changed (moved, duplicated, dropped or re-pointed). Labels are
+/// carried to the copies, the ones no longer held up by an unchanged path from their pin are
+/// cleared, and a Dijkstra from the changed particles and the cleared ones' edge settles them:
+/// the work is that of the particles whose pin or distance may change, not of the cloth.
+Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const std::vector<int>& changed,
+                       const std::vector<DistanceConstraint>& constraints, const std::vector<float>& inv_mass);
 
 /// Sets every tether's reach to its rest distance or, where longer, its particle's current
 /// distance to its pin in `x`: a tether made now pulls nothing in. Host, every backend.

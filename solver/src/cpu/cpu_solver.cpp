@@ -72,6 +72,11 @@ public:
         HostSolver::load(m, p, s);
         replan();
     }
+    void load_torn(const ClothModel& m, const PassPlan& p, const SimParams& s, const ParticleState& state,
+                   const std::vector<int>& source, const std::vector<int>& changed) override {
+        cloth_.load_torn(m, p, s, state, source, changed);
+        replan();
+    }
     void set_plan(const PassPlan& p) override {
         HostSolver::set_plan(p);
         replan();
