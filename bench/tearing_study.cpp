@@ -47,49 +47,44 @@ int study(int n, const std::string& backend, drape::SolveMode mode, bool tethers
         scan = std::min(scan, ms_since(t0));
         if (none.splits != 0) return std::fprintf(stderr, "the rest state tore\n"), 1;
     }
-    // Frames until the first tear; the mean leaves out the first two (the team's start).
-    double frame = 0.0;
-    int frames = 0, counted = 0;
-    while (!sim->tear_pending() && frames < 600) {
-        const auto t0 = Clock::now();
-        if (!sim->step(1).ok()) return std::fprintf(stderr, "non-finite\n"), 1;
-        if (++frames > 2) frame += ms_since(t0), ++counted;
-    }
-    if (!sim->tear_pending() || counted == 0) return std::fprintf(stderr, "no tear in 600 frames\n"), 1;
-    frame /= counted;
-    const int before = sim->model().num_particles();
-    // The first kEvents tear events: the split again (as the frame's end found it), the event
-    // (Simulation::apply_tear) and the frame after it (what the event leaves to it: tethers
-    // rebuilt on the new graph, the thread count measured again), each against the mean frame.
+    // Until kEvents tear events are timed: each one's split again (as the frame's end found
+    // it), the event (Simulation::apply_tear) and the frame after it (what the event leaves to
+    // the next step: tethers fitted to the new cloth, new arrays touched), against the mean of
+    // the plain frames (after the first two, the team's start; neither after an event nor
+    // ending in a split).
     constexpr int kEvents = 5;
     std::vector<double> split, event, after;
-    int splits = 0;
+    double plain = 0.0;
+    int frames = 0, counted = 0, splits = 0, first = -1, before = 0;
     while (static_cast<int>(event.size()) < kEvents && frames < 600) {
-        if (!sim->tear_pending()) {
-            if (!sim->step(1).ok()) return std::fprintf(stderr, "non-finite\n"), 1;
-            ++frames;
-            continue;
+        bool torn = false;
+        if (sim->tear_pending()) {
+            if (first < 0) first = frames, before = sim->model().num_particles();
+            auto t0 = Clock::now();
+            const TearResult again = tear_cloth(sim->model(), sim->positions(), p.tear_strain);
+            split.push_back(ms_since(t0));
+            splits += again.splits;
+            t0 = Clock::now();
+            if (!sim->apply_tear().ok()) return 1;
+            event.push_back(ms_since(t0));
+            torn = true;
         }
-        auto t0 = Clock::now();
-        const TearResult again = tear_cloth(sim->model(), sim->positions(), p.tear_strain);
-        split.push_back(ms_since(t0));
-        splits += again.splits;
-        t0 = Clock::now();
-        if (!sim->apply_tear().ok()) return 1;
-        event.push_back(ms_since(t0));
-        t0 = Clock::now();
+        const auto t0 = Clock::now();
         if (!sim->step(1).ok()) return std::fprintf(stderr, "non-finite\n"), 1;
-        after.push_back(ms_since(t0));
-        ++frames;
+        const double ms = ms_since(t0);
+        if (torn) after.push_back(ms);
+        else if (++frames > 2 && !sim->tear_pending()) plain += ms, ++counted;
     }
+    if (event.empty() || counted == 0) return std::fprintf(stderr, "no tear in 600 frames\n"), 1;
+    const double frame = plain / counted;
     auto median = [](std::vector<double> v) {
         std::sort(v.begin(), v.end());
         return v.empty() ? 0.0 : v[v.size() / 2];
     };
     std::printf("grid %dx%d (%d particles), %s %s, first tear at frame %d: scan %.3f ms a frame, a frame %.2f ms "
-                "(mean of %d before the tear); %zu tear events (%d particles split), median: split %.2f ms "
+                "(mean of %d plain ones); %zu tear events (%d particles split), median: split %.2f ms "
                 "(%.3f frame), event %.2f ms (%.3f frame), the frame after %.2f ms (%.3f frame)\n",
-                n, n, before, backend.c_str(), to_string(mode), frames, scan, frame, counted, event.size(), splits,
+                n, n, before, backend.c_str(), to_string(mode), first, scan, frame, counted, event.size(), splits,
                 median(split), median(split) / frame, median(event), median(event) / frame, median(after),
                 median(after) / frame);
     return 0;

@@ -78,9 +78,14 @@ double type_rank(const ClothModel& model, const std::vector<int>& cls) {
 // (docs/BENCHMARKS.md): mean stretch error 0.0054 -> 0.0029 at 100x100 against the
 // largest-first order, and below the seed's split at both sizes.
 void order_for_accuracy(const ClothModel& model, std::vector<std::vector<int>>& classes) {
-    std::stable_sort(classes.begin(), classes.end(), [&](const std::vector<int>& a, const std::vector<int>& b) {
-        return type_rank(model, a) < type_rank(model, b);
-    });
+    std::vector<double> rank(classes.size());  // once per class, not once per comparison
+    for (size_t i = 0; i < classes.size(); ++i) rank[i] = type_rank(model, classes[i]);
+    std::vector<size_t> idx(classes.size());
+    std::iota(idx.begin(), idx.end(), size_t{0});
+    std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return rank[a] < rank[b]; });
+    std::vector<std::vector<int>> sorted(classes.size());
+    for (size_t i = 0; i < idx.size(); ++i) sorted[i] = std::move(classes[idx[i]]);
+    classes = std::move(sorted);
 }
 struct Builder {
     const ClothModel& model;

@@ -110,7 +110,8 @@ public:
         r.model.inv_mass = carry_inverse_masses(m.inv_mass, r);
         r.model.unit_masses = m.mass_units();  // the copies share their particle's mass
         r.model.triangles = tris_;
-        r.model.constraints.reserve(m.constraints.size());
+        r.model.constraints.reserve(m.constraints.size() + m.constraints.size() / 64 + 64);  // room for the seam's copies
+        r.origin.reserve(r.model.constraints.capacity());
         std::vector<char> near(m.positions.size(), 0);  // split, or next to a split particle
         for (size_t p = 0; p < m.positions.size(); ++p) {
             if (extra_[p].empty()) continue;
@@ -122,7 +123,7 @@ public:
             const DistanceConstraint& c = m.constraints[k];
             const size_t first = r.model.constraints.size();
             move_constraint(c, near, r.model.constraints);
-            r.origin.resize(r.model.constraints.size(), static_cast<int>(k));
+            while (r.origin.size() < r.model.constraints.size()) r.origin.push_back(static_cast<int>(k));
             if (!near[c.a] && !near[c.b]) continue;
             changed[c.a] = changed[c.b] = 1;
             for (size_t j = first; j < r.model.constraints.size(); ++j)

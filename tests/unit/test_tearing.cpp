@@ -10,6 +10,8 @@
 
 #include "drape/metrics.h"
 #include "common/host_cloth.h"
+#include "common/tethers.h"
+#include "drape/mesh.h"
 #include "drape/scene_file.h"
 #include "tearing.h"
 #include "test_helpers.h"
@@ -300,6 +302,110 @@ TEST(Tearing, CudaEqualsSerialThroughATear) {
     EXPECT_EQ(gpu->torn_particles(), ref->torn_particles());
     EXPECT_EQ(gpu->model().num_particles(), ref->model().num_particles());
     EXPECT_EQ(state_hash(gpu->positions()), state_hash(ref->positions()));
+}
+
+}  // namespace
+}  // namespace drape
+
+namespace drape {
+namespace {
+
+// A grid pinned at two corners and the disc pinned at its highest vertices, for the tests of
+// the reload after a tear.
+ClothModel torn_test_cloth(bool mesh) {
+    ClothModel cloth;
+    if (mesh) {
+        Result<ClothModel> m = load_obj_cloth(std::string(DRAPE_ASSETS_DIR) + "/meshes/disc.obj", MeshOptions{});
+        EXPECT_TRUE(m.ok()) << m.error();
+        cloth = m.take();
+    } else {
+        cloth = test::grid(16, 16);
+    }
+    apply_pins(cloth, Pins::TopCorners);
+    return cloth;
+}
+
+void expect_same_tethers(const Tethers& a, const Tethers& b) {
+    EXPECT_EQ(a.count, b.count);
+    EXPECT_EQ(a.pin, b.pin);
+    EXPECT_EQ(a.rest, b.rest);
+    EXPECT_EQ(a.reach, b.reach);
+    EXPECT_EQ(a.from, b.from);
+    EXPECT_EQ(a.dist, b.dist);
+}
+
+// Tears in turn at a pin, in the middle and at the border (each a particle pulled 50 % away
+// from its neighbour): the tethers repaired tear by tear equal those built on each torn cloth.
+TEST(TearCloth, RepairedTethersEqualBuiltOnes) {
+    for (bool mesh : {false, true}) {
+        SCOPED_TRACE(mesh ? "disc" : "grid");
+        ClothModel m = torn_test_cloth(mesh);
+        Tethers t = build_tethers(m.num_particles(), m.constraints, m.inv_mass);
+        ASSERT_GT(t.count, 0);
+        int tears = 0, moved = 0;
+        std::vector<int> pulled;
+        for (int p = 0; p < m.num_particles(); ++p)
+            if (m.inv_mass[p] == 0.0f) pulled.push_back(p);  // the pins first: a corner torn off
+        for (int p : {m.num_particles() / 2, m.num_particles() / 3, 1, m.num_particles() - 2}) pulled.push_back(p);
+        for (int p : pulled) {
+            std::vector<Vec3> x = m.positions;
+            const DistanceConstraint* pull = nullptr;
+            for (const DistanceConstraint& c : m.constraints)
+                if (c.type == ConstraintType::Stretch && (c.a == p || c.b == p)) pull = &c;
+            ASSERT_NE(pull, nullptr);
+            const int q = pull->a == p ? pull->b : pull->a;
+            x[q] = x[q] + (x[q] - x[p]) * 0.5f;
+            const TearResult r = tear_cloth(m, x, 0.3f);
+            if (r.splits == 0) continue;
+            ++tears;
+            ASSERT_FALSE(r.changed.empty());
+            EXPECT_TRUE(std::is_sorted(r.changed.begin(), r.changed.end()));
+            const Tethers built = build_tethers(r.model.num_particles(), r.model.constraints, r.model.inv_mass);
+            const Tethers repaired = repair_tethers(t, r.source, r.changed, r.model.constraints, r.model.inv_mass);
+            expect_same_tethers(repaired, built);
+            for (size_t i = 0; i < built.from.size() && i < t.from.size(); ++i) moved += built.from[i] != t.from[i];
+            t = repaired;
+            m = r.model;
+        }
+        EXPECT_GE(tears, 4);
+        EXPECT_GT(moved, 0) << "some particle's pin changed: the repair did more than carry";
+    }
+}
+
+// The CPU backends' reload of a torn cloth (the tethers repaired) against a full one (load,
+// set_state, the tethers built at the next step, what Solver's own load_torn does): the same
+// bits 20 frames after each of the first three tears of a grid and a mesh, every mode, serial
+// and omp. (The run goes on from the repaired solver, so each tear repairs a repaired cloth.)
+TEST(Tearing, ARepairedReloadGivesTheBitsOfAFullOne) {
+    SimParams p = hanging_params();
+    p.tethers = true;
+    for (bool mesh : {false, true})
+        for (const char* backend : {"serial", "omp"})
+            for (SolveMode mode : test::kAllModes) {
+                SCOPED_TRACE(std::string(mesh ? "disc " : "grid ") + backend + " " + to_string(mode));
+                auto s = test::sim(torn_test_cloth(mesh), backend, mode, 2, p);
+                int events = 0;
+                while (events < 3 && s->frame() < 200) {
+                    if (!s->tear_pending()) {
+                        ASSERT_TRUE(s->step(1).ok());
+                        continue;
+                    }
+                    ASSERT_TRUE(s->apply_tear().ok());
+                    ++events;
+                    Result<std::unique_ptr<Solver>> made = create_solver(backend, SolverOptions{2});
+                    ASSERT_TRUE(made.ok());
+                    std::unique_ptr<Solver> full = made.take();
+                    full->load(s->model(), s->plan(), s->params());
+                    full->set_state(s->solver().get_state());
+                    s->solver().step(20);
+                    full->step(20);
+                    const ParticleState a = s->solver().get_state(), b = full->get_state();
+                    ASSERT_EQ(a.x.size(), b.x.size());
+                    EXPECT_EQ(state_hash(a.x), state_hash(b.x)) << "tear " << events;
+                    EXPECT_EQ(state_hash(a.v), state_hash(b.v)) << "tear " << events;
+                }
+                EXPECT_EQ(events, 3);
+            }
 }
 
 }  // namespace
