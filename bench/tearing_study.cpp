@@ -13,6 +13,7 @@
 
 #include "drape/cloth_spec.h"
 #include "drape/simulation.h"
+#include "common/tethers.h"
 #include "tearing.h"
 
 namespace {
@@ -53,7 +54,7 @@ int study(int n, const std::string& backend, drape::SolveMode mode, bool tethers
     // the plain frames (after the first two, the team's start; neither after an event nor
     // ending in a split).
     constexpr int kEvents = 5;
-    std::vector<double> split, event, after;
+    std::vector<double> split, event, after, anew_ms, repaired;
     double plain = 0.0;
     int frames = 0, counted = 0, splits = 0, first = -1, before = 0;
     while (static_cast<int>(event.size()) < kEvents && frames < 600) {
@@ -64,6 +65,18 @@ int study(int n, const std::string& backend, drape::SolveMode mode, bool tethers
             const TearResult again = tear_cloth(sim->model(), sim->positions(), p.tear_strain);
             split.push_back(ms_since(t0));
             splits += again.splits;
+            // The tethers of the torn cloth built anew (what the reload did before the repair)
+            // and repaired from the old cloth's (what it does now).
+            const std::vector<float> w = sim->solver().get_state().inv_mass;
+            const Tethers old = build_tethers(sim->model().num_particles(), sim->model().constraints, w);
+            const std::vector<float> torn_w = carry_inverse_masses(w, again);
+            t0 = Clock::now();
+            const Tethers anew = build_tethers(again.model.num_particles(), again.model.constraints, torn_w);
+            anew_ms.push_back(ms_since(t0));
+            t0 = Clock::now();
+            const Tethers fixed = repair_tethers(old, again.source, again.changed, again.model.constraints, torn_w);
+            repaired.push_back(ms_since(t0));
+            if (fixed.from != anew.from || fixed.dist != anew.dist) return std::fprintf(stderr, "repair differs\n"), 1;
             t0 = Clock::now();
             if (!sim->apply_tear().ok()) return 1;
             event.push_back(ms_since(t0));
@@ -83,10 +96,11 @@ int study(int n, const std::string& backend, drape::SolveMode mode, bool tethers
     };
     std::printf("grid %dx%d (%d particles), %s %s, first tear at frame %d: scan %.3f ms a frame, a frame %.2f ms "
                 "(mean of %d plain ones); %zu tear events (%d particles split), median: split %.2f ms "
-                "(%.3f frame), event %.2f ms (%.3f frame), the frame after %.2f ms (%.3f frame)\n",
+                "(%.3f frame), event %.2f ms (%.3f frame), the frame after %.2f ms (%.3f frame); tethers built anew "
+                "%.2f ms (%.3f frame), repaired %.2f ms (%.3f frame)\n",
                 n, n, before, backend.c_str(), to_string(mode), first, scan, frame, counted, event.size(), splits,
                 median(split), median(split) / frame, median(event), median(event) / frame, median(after),
-                median(after) / frame);
+                median(after) / frame, median(anew_ms), median(anew_ms) / frame, median(repaired), median(repaired) / frame);
     return 0;
 }
 

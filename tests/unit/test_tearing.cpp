@@ -310,12 +310,12 @@ TEST(Tearing, CudaEqualsSerialThroughATear) {
 namespace drape {
 namespace {
 
-// A grid pinned at two corners and the disc pinned at its highest vertices, for the tests of
+// A grid pinned at two corners and a disc mesh pinned at its highest vertices, for the tests of
 // the reload after a tear.
 ClothModel torn_test_cloth(bool mesh) {
     ClothModel cloth;
     if (mesh) {
-        Result<ClothModel> m = load_obj_cloth(std::string(DRAPE_ASSETS_DIR) + "/meshes/disc.obj", MeshOptions{});
+        Result<ClothModel> m = load_obj_cloth(std::string(DRAPE_ASSETS_DIR) + "/meshes/stress/zipped_disc.obj", MeshOptions{});
         EXPECT_TRUE(m.ok()) << m.error();
         cloth = m.take();
     } else {
