@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,14 +22,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-int study(int n, const std::string& backend, drape::SolveMode mode, bool tethers) {
+std::unique_ptr<drape::Simulation> hanging(int n, const std::string& backend, drape::SolveMode mode, bool tethers) {
     using namespace drape;
     GridSpec g;
     g.nx = g.ny = n;
     g.spacing = 1.0f / static_cast<float>(n);
-    Result<ClothModel> built = build_grid(g);
-    if (!built) return std::fprintf(stderr, "%s\n", built.error().c_str()), 2;
-    ClothModel cloth = built.take();
+    Result<ClothModel> grid = build_grid(g);
+    if (!grid) return std::fprintf(stderr, "%s\n", grid.error().c_str()), nullptr;
+    ClothModel cloth = grid.take();
     apply_pins(cloth, Pins::TopCorners);
     SimParams p;
     p.sphere = false;
@@ -36,71 +37,89 @@ int study(int n, const std::string& backend, drape::SolveMode mode, bool tethers
     p.tear_strain = 0.1f;
     p.tethers = tethers;
     auto made = Simulation::create(cloth, p, backend, mode);
-    if (!made) return std::fprintf(stderr, "%s\n", made.error().c_str()), 2;
-    auto sim = made.take();
+    if (!made) return std::fprintf(stderr, "%s\n", made.error().c_str()), nullptr;
+    return made.take();
+}
 
+// Per tear event (ms): the split again (as the frame's end found it), the event
+// (Simulation::apply_tear), the frame after it (what the event leaves to the next step), and
+// the torn cloth's tethers built anew (what the reload did before the repair) and repaired
+// from the old cloth's (what it does now).
+struct EventTimes {
+    std::vector<double> split, event, after, built, repaired;
+    int splits = 0;
+};
+
+// Times the pending tear event; false where the repair differs from a build or a step fails.
+bool time_event(drape::Simulation& sim, EventTimes& t) {
+    using namespace drape;
+    auto t0 = Clock::now();
+    const TearResult again = tear_cloth(sim.model(), sim.positions(), sim.params().tear_strain);
+    t.split.push_back(ms_since(t0));
+    t.splits += again.splits;
+    const std::vector<float> w = sim.solver().get_state().inv_mass;
+    const Tethers old = build_tethers(sim.model().num_particles(), sim.model().constraints, w);
+    const std::vector<float> torn_w = carry_inverse_masses(w, again);
+    t0 = Clock::now();
+    const Tethers anew = build_tethers(again.model.num_particles(), again.model.constraints, torn_w);
+    t.built.push_back(ms_since(t0));
+    t0 = Clock::now();
+    const Tethers fixed = repair_tethers(old, again.source, again.changed, again.model.constraints, torn_w);
+    t.repaired.push_back(ms_since(t0));
+    if (fixed.from != anew.from || fixed.dist != anew.dist) return std::fprintf(stderr, "repair differs\n"), false;
+    t0 = Clock::now();
+    if (!sim.apply_tear().ok()) return false;
+    t.event.push_back(ms_since(t0));
+    t0 = Clock::now();
+    if (!sim.step(1).ok()) return std::fprintf(stderr, "non-finite\n"), false;
+    t.after.push_back(ms_since(t0));
+    return true;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+int study(int n, const std::string& backend, drape::SolveMode mode, bool tethers) {
+    using namespace drape;
+    auto sim = hanging(n, backend, mode, tethers);
+    if (!sim) return 2;
     // The scan alone, on the resting start (no candidate), best of 20.
     const std::vector<Vec3> x = sim->positions();
     double scan = 1e30;
     for (int i = 0; i < 20; ++i) {
         const auto t0 = Clock::now();
-        const TearResult none = tear_cloth(sim->model(), x, p.tear_strain);
+        const TearResult none = tear_cloth(sim->model(), x, sim->params().tear_strain);
         scan = std::min(scan, ms_since(t0));
         if (none.splits != 0) return std::fprintf(stderr, "the rest state tore\n"), 1;
     }
-    // Until kEvents tear events are timed: each one's split again (as the frame's end found
-    // it), the event (Simulation::apply_tear) and the frame after it (what the event leaves to
-    // the next step: tethers fitted to the new cloth, new arrays touched), against the mean of
-    // the plain frames (after the first two, the team's start; neither after an event nor
-    // ending in a split).
+    // Until kEvents tear events are timed, against the mean of the plain frames (after the
+    // first two, the team's start; neither after an event nor ending in a split).
     constexpr int kEvents = 5;
-    std::vector<double> split, event, after, anew_ms, repaired;
+    EventTimes t;
     double plain = 0.0;
-    int frames = 0, counted = 0, splits = 0, first = -1, before = 0;
-    while (static_cast<int>(event.size()) < kEvents && frames < 600) {
-        bool torn = false;
+    int frames = 0, counted = 0, first = -1, before = 0;
+    while (static_cast<int>(t.event.size()) < kEvents && frames < 600) {
+        ++frames;
         if (sim->tear_pending()) {
             if (first < 0) first = frames, before = sim->model().num_particles();
-            auto t0 = Clock::now();
-            const TearResult again = tear_cloth(sim->model(), sim->positions(), p.tear_strain);
-            split.push_back(ms_since(t0));
-            splits += again.splits;
-            // The tethers of the torn cloth built anew (what the reload did before the repair)
-            // and repaired from the old cloth's (what it does now).
-            const std::vector<float> w = sim->solver().get_state().inv_mass;
-            const Tethers old = build_tethers(sim->model().num_particles(), sim->model().constraints, w);
-            const std::vector<float> torn_w = carry_inverse_masses(w, again);
-            t0 = Clock::now();
-            const Tethers anew = build_tethers(again.model.num_particles(), again.model.constraints, torn_w);
-            anew_ms.push_back(ms_since(t0));
-            t0 = Clock::now();
-            const Tethers fixed = repair_tethers(old, again.source, again.changed, again.model.constraints, torn_w);
-            repaired.push_back(ms_since(t0));
-            if (fixed.from != anew.from || fixed.dist != anew.dist) return std::fprintf(stderr, "repair differs\n"), 1;
-            t0 = Clock::now();
-            if (!sim->apply_tear().ok()) return 1;
-            event.push_back(ms_since(t0));
-            torn = true;
+            if (!time_event(*sim, t)) return 1;
+            continue;
         }
         const auto t0 = Clock::now();
         if (!sim->step(1).ok()) return std::fprintf(stderr, "non-finite\n"), 1;
-        const double ms = ms_since(t0);
-        if (torn) after.push_back(ms);
-        else if (++frames > 2 && !sim->tear_pending()) plain += ms, ++counted;
+        if (frames > 2 && !sim->tear_pending()) plain += ms_since(t0), ++counted;
     }
-    if (event.empty() || counted == 0) return std::fprintf(stderr, "no tear in 600 frames\n"), 1;
-    const double frame = plain / counted;
-    auto median = [](std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        return v.empty() ? 0.0 : v[v.size() / 2];
-    };
+    if (t.event.empty() || counted == 0) return std::fprintf(stderr, "no tear in 600 frames\n"), 1;
+    const double f = plain / counted;
     std::printf("grid %dx%d (%d particles), %s %s, first tear at frame %d: scan %.3f ms a frame, a frame %.2f ms "
                 "(mean of %d plain ones); %zu tear events (%d particles split), median: split %.2f ms "
                 "(%.3f frame), event %.2f ms (%.3f frame), the frame after %.2f ms (%.3f frame); tethers built anew "
                 "%.2f ms (%.3f frame), repaired %.2f ms (%.3f frame)\n",
-                n, n, before, backend.c_str(), to_string(mode), first, scan, frame, counted, event.size(), splits,
-                median(split), median(split) / frame, median(event), median(event) / frame, median(after),
-                median(after) / frame, median(anew_ms), median(anew_ms) / frame, median(repaired), median(repaired) / frame);
+                n, n, before, backend.c_str(), to_string(mode), first, scan, f, counted, t.event.size(), t.splits,
+                median(t.split), median(t.split) / f, median(t.event), median(t.event) / f, median(t.after),
+                median(t.after) / f, median(t.built), median(t.built) / f, median(t.repaired), median(t.repaired) / f);
     return 0;
 }
 
