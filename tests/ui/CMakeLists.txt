@@ -33,5 +33,7 @@ add_executable(drape_drag_ui_tests ${CMAKE_CURRENT_SOURCE_DIR}/drag_release_test
   ${CMAKE_CURRENT_SOURCE_DIR}/rest_pop_tests.cpp)
 target_link_libraries(drape_drag_ui_tests PRIVATE drape_viewer drape_platform_osmesa GTest::gtest_main
   drape_warnings)
+# The self-collision test's two cloths are the unit tests' (tests/unit/layered_cloths.h).
+target_include_directories(drape_drag_ui_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
 gtest_discover_tests(drape_drag_ui_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS ui ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true;LP_NUM_THREADS=2;GALLIUM_DRIVER=llvmpipe;OMP_WAIT_POLICY=passive")

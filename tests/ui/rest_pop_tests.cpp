@@ -10,6 +10,7 @@
 
 #include "drape/collision.h"
 #include "drape/tunables.h"
+#include "layered_cloths.h"
 #include "offscreen_viewer.h"
 
 namespace drape {
@@ -130,14 +131,8 @@ TEST_F(RestPop, SelfCollisionSwitchedOnOverInterpenetratingLayersPartsThemWithou
     d.solve.backend = "serial";
     ClothModel m = build_cloth(d).take();
     const int n = m.num_particles();
-    CopySpec copies;
-    copies.count = 2;
-    copies.offset = Vec3{0.0f, 5.0f, 0.0f};
-    copies.turn_deg = 0.0f;
-    ASSERT_TRUE(copy_cloth(m, copies).ok());
-    m.start = m.positions;
-    for (int i = 0; i < n; ++i)
-        m.start[static_cast<size_t>(n + i)] = m.positions[static_cast<size_t>(i)] + Vec3{0.021f, 0.004f, 0.017f};
+    add_layer_through(m);
+    if (HasFatalFailure()) return;
     open_model(d, std::move(m), 240, true);
     const Shape rest = shape();
     ASSERT_FALSE(sim().params().self_collision);

@@ -13,6 +13,7 @@
 #include "drape/scene.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
+#include "layered_cloths.h"
 #include "test_helpers.h"
 
 namespace drape {
@@ -155,13 +156,8 @@ TEST(ContactEnergy, SelfCollisionSwitchedOnOverInterpenetratingLayersThrowsNothi
     g.spacing = 0.05f;
     ClothModel m = build_grid(g).take();
     const int n = m.num_particles();
-    CopySpec copies;
-    copies.count = 2;
-    copies.offset = Vec3{0.0f, 5.0f, 0.0f};  // far apart at rest: never "neighbours"
-    copies.turn_deg = 0.0f;
-    ASSERT_TRUE(copy_cloth(m, copies).ok());
-    m.start = m.positions;
-    for (int i = 0; i < n; ++i) m.start[static_cast<size_t>(n + i)] = m.positions[static_cast<size_t>(i)] + Vec3{0.021f, 0.004f, 0.017f};
+    add_layer_through(m);
+    if (HasFatalFailure()) return;
     const double mass = 2.0 * n;
     for (const char* backend : {"serial", "omp"}) {
         SCOPED_TRACE(backend);
