@@ -28,25 +28,28 @@ cp "$BUILD/tests/drape_cuda_tests" "$STAGE/build/tests/"
 cp "$BUILD/bench/drape_cuda_bench" "$STAGE/build/bench/"
 git -C "$ROOT" rev-parse HEAD >"$STAGE/build/REVISION"
 git -C "$ROOT" status --short >>"$STAGE/build/REVISION"
-cp /usr/bin/Xvfb /usr/bin/xkbcomp "$STAGE/bin/"
-if [ "$ONLY_PROGRAMS" = 1 ]; then
-    tar -C "$STAGE" -czf "$ROOT/.gpuapp/programs.tar.gz" build && ls -la "$ROOT"/.gpuapp/
-    exit 0
-fi
-cp /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so "$STAGE/dri/"
-cp -r /usr/share/X11/xkb "$STAGE/share/"
+# The tearing study (its cuda backend), where it was built.
+[ -x "$BUILD/bench/drape_tearing_study" ] && cp "$BUILD/bench/drape_tearing_study" "$STAGE/build/bench/"
 # Libraries beyond glibc and the C++ runtime (the host has newer ones of those).
 skip='^(linux-vdso|ld-linux|libc\.|libm\.|libdl\.|libpthread\.|librt\.|libstdc\+\+|libgcc_s)'
-for f in "$STAGE"/bin/* "$STAGE"/dri/* "$STAGE"/build/app/* "$STAGE"/build/tests/* "$STAGE"/build/bench/*; do
-    ldd "$f" | awk '$3 ~ /^\// {print $1, $3}'
-done | sort -u | while read -r name path; do
-    [[ "$name" =~ $skip ]] || cp -L "$path" "$STAGE/lib/$name"
-done
+copy_libs() {  # files... -> their libraries into $STAGE/lib
+    for f in "$@"; do ldd "$f" | awk '$3 ~ /^\// {print $1, $3}'; done | sort -u | while read -r name path; do
+        [[ "$name" =~ $skip ]] || cp -L "$path" "$STAGE/lib/$name"
+    done
+}
+# The test and bench programs' own libraries (Highway, tinyobjloader, libgomp) go with them,
+# so that `tests` and `bench` run without the bundle (drape itself needs the bundle's GL).
+copy_libs "$STAGE"/build/tests/* "$STAGE"/build/bench/*
+mkdir -p "$ROOT/.gpuapp"
+tar -C "$STAGE" -czf "$ROOT/.gpuapp/programs.tar.gz" build lib
+if [ "$ONLY_PROGRAMS" = 1 ]; then ls -la "$ROOT"/.gpuapp/; exit 0; fi
+cp /usr/bin/Xvfb /usr/bin/xkbcomp "$STAGE/bin/"
+cp /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so "$STAGE/dri/"
+cp -r /usr/share/X11/xkb "$STAGE/share/"
+copy_libs "$STAGE"/bin/* "$STAGE"/dri/* "$STAGE"/build/app/*
 # GLVND's Mesa vendor library for Xvfb's own GL, and its EGL/GLX dispatch.
 for l in libGLX_mesa.so.0 libglapi.so.0; do
     [ -e "/usr/lib/x86_64-linux-gnu/$l" ] && cp -L "/usr/lib/x86_64-linux-gnu/$l" "$STAGE/lib/"
 done
-mkdir -p "$ROOT/.gpuapp"
-tar -C "$STAGE" -czf "$ROOT/.gpuapp/programs.tar.gz" build
-[ "$ONLY_PROGRAMS" = 1 ] || XZ_OPT="-9e -T2" tar -C "$STAGE" -cJf "$ROOT/.gpuapp/bundle.tar.xz" bin lib dri share
+XZ_OPT="-9e -T2" tar -C "$STAGE" -cJf "$ROOT/.gpuapp/bundle.tar.xz" bin lib dri share
 ls -la "$ROOT"/.gpuapp/

@@ -176,6 +176,9 @@ Status Simulation::restore(const ParticleState& state, long long frame) {
     if (state.x.size() != n || state.v.size() != n || state.inv_mass.size() != n)
         return Status::failure("the state has " + std::to_string(state.x.size()) + " particles, the cloth " +
                                std::to_string(n));
+    if (!state.tether_reach.empty() && state.tether_reach.size() != n)
+        return Status::failure("the state has " + std::to_string(state.tether_reach.size()) +
+                               " tether reaches, the cloth " + std::to_string(n) + " particles");
     grabbed_ = -1;
     inputs_.attached = -1;
     pending_tear_.reset();  // found in the frames left

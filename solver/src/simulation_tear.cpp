@@ -38,6 +38,7 @@ Status Simulation::apply_tear() {
         state.x = carry(state.x, *torn);
         state.v = carry(state.v, *torn);
         state.inv_mass = carry_inverse_masses(state.inv_mass, *torn);
+        state.tether_reach.clear();  // the tethers are repaired and fitted to the torn cloth
         inv_mass_ = carry_inverse_masses(inv_mass_, *torn);
         free_mass_ = carry_inverse_masses(free_mass_, *torn);
         if (grabbed_ >= 0) held_mass_ *= static_cast<float>(torn->copies[grabbed_]);  // it keeps its index

@@ -194,6 +194,12 @@ void tether_reach(Tethers& t, const std::vector<Vec3>& x) {
     }
 }
 
+void settle_reach(Tethers& t, const std::vector<Vec3>& x, const std::vector<float>& built_w, HandedReach& handed) {
+    if (handed.reach.size() == t.pin.size() && !pins_differ(handed.w, built_w)) t.reach = std::move(handed.reach);
+    else tether_reach(t, x);
+    handed = HandedReach{};
+}
+
 bool pins_differ(const std::vector<float>& a, const std::vector<float>& b) {
     if (a.size() != b.size()) return true;
     for (size_t i = 0; i < a.size(); ++i)

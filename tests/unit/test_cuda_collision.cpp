@@ -143,7 +143,7 @@ TEST(CudaContactLists, OverflowingListsMatchSerial) {
     auto cpu = make_sim(m, "serial", SolveMode::Jacobi, p);
     ASSERT_TRUE(gpu && cpu);
     for (Simulation* s : {gpu.get(), cpu.get()})
-        s->solver().set_state(ParticleState{crowd, std::vector<Vec3>(crowd.size()), m.inv_mass});
+        s->solver().set_state(ParticleState{crowd, std::vector<Vec3>(crowd.size()), m.inv_mass, {}});
     ASSERT_TRUE(gpu->step(5).ok());
     ASSERT_TRUE(cpu->step(5).ok());
     EXPECT_TRUE(bitwise_equal(*gpu, *cpu));

@@ -12,6 +12,7 @@
 #include "drape/mesh.h"
 #include "drape/metrics.h"
 #include "drape/solver.h"
+#include "interaction_script.h"
 #include "test_cuda_util.h"
 
 namespace drape {
@@ -73,40 +74,16 @@ TEST(CudaMeshes, EveryAssetMeshEveryModeMatchesSerial) {
     }
 }
 
-// One script of user actions, applied to both simulations at the same frames.
-void interact(Simulation& s) {
-    const int n = static_cast<int>(s.model().num_particles());
-    s.set_pinned(0, true);
-    s.set_pinned(n - 1, true);
-    ASSERT_TRUE(s.step(5).ok());
-    // Grab the middle of the cloth from above and pull it up and sideways for a few frames.
-    const Vec3 mid = s.positions()[n / 2];
-    Ray down{Vec3{mid.x, mid.y + 2.0f, mid.z}, Vec3{0.0f, -1.0f, 0.0f}};
-    ASSERT_TRUE(s.grab(down));
-    for (int k = 1; k <= 6; ++k) {
-        s.drag(Ray{Vec3{mid.x + 0.05f * k, mid.y + 2.0f + 0.04f * k, mid.z}, Vec3{0.0f, -1.0f, 0.0f}});
-        ASSERT_TRUE(s.step(1).ok());
-    }
-    s.release();
-    s.set_pinned(0, false);
-    s.set_mode(SolveMode::Jacobi);
-    ASSERT_TRUE(s.step(5).ok());
-    s.set_mode(SolveMode::Tiled);
-    ASSERT_TRUE(s.step(5).ok());
-    s.set_mode(SolveMode::Hybrid);
-    ASSERT_TRUE(s.step(5).ok());
-}
-
 TEST(CudaMeshes, PinsDragsAndSwitchesMatchSerial) {
     DRAPE_REQUIRE_CUDA();
     for (const char* variant : {"launch", "graph", "graph-pdl", "auto"}) {
         select_variant(variant);
-        const ClothModel model = contact_scene(30);
+        const ClothModel model = interaction_script::draped_cloth();
         auto gpu = make_sim(model, "cuda", SolveMode::Coloring);
         auto cpu = make_sim(model, "serial", SolveMode::Coloring);
         ASSERT_TRUE(gpu && cpu);
-        interact(*gpu);
-        interact(*cpu);
+        interaction_script::interact(*gpu);
+        interaction_script::interact(*cpu);
         expect_same(*gpu, *cpu, std::string("interaction ") + variant);
         // Backend switches on the GPU side: cuda -> omp -> cuda, state carried across.
         ASSERT_TRUE(gpu->set_backend("omp").ok());

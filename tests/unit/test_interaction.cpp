@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 
 #include "drape/metrics.h"
+#include "interaction_script.h"
 #include "test_helpers.h"
 
 namespace drape {
@@ -93,6 +95,29 @@ TEST(Interaction, SwitchingBackendKeepsTheStateBitwise) {
     EXPECT_EQ(state_hash(a->positions()), state_hash(b->positions()));
     EXPECT_FALSE(b->set_backend("nonsense").ok());
     EXPECT_EQ(b->solver().info().name, "omp");  // unchanged on failure
+}
+
+// After pins, a drag and mode switches, a backend switched there and back again mid-run (what
+// the cuda test does cuda -> omp -> cuda) gives the bits of a run that never switched.
+TEST(Interaction, SwitchingBackendsThereAndBackAfterAnInteractionKeepsTheBits) {
+    for (const char* there : {"omp", "serial"}) {
+        const char* home = std::string(there) == "omp" ? "serial" : "omp";
+        SCOPED_TRACE(std::string(home) + " -> " + there + " -> " + home);
+        const ClothModel model = interaction_script::draped_cloth();
+        auto a = test::sim(model, "serial", SolveMode::Coloring);
+        auto b = test::sim(model, home, SolveMode::Coloring);
+        interaction_script::interact(*a);
+        interaction_script::interact(*b);
+        ASSERT_EQ(state_hash(a->positions()), state_hash(b->positions()));
+        ASSERT_TRUE(b->set_backend(there).ok());
+        ASSERT_TRUE(b->step(3).ok());
+        ASSERT_TRUE(b->set_backend(home).ok());
+        ASSERT_TRUE(b->step(3).ok());
+        ASSERT_TRUE(a->step(6).ok());
+        const ParticleState sa = a->solver().get_state(), sb = b->solver().get_state();
+        EXPECT_EQ(state_hash(sa.x), state_hash(sb.x));
+        EXPECT_EQ(state_hash(sa.v), state_hash(sb.v));
+    }
 }
 
 TEST(Interaction, SwitchingModeKeepsPositionsAndReplansOnly) {
@@ -192,6 +217,10 @@ TEST(Interaction, RestoringAStateContinuesBitwiseAsTheFirstRun) {
         ParticleState wrong = at10;
         wrong.x.pop_back();
         EXPECT_FALSE(s->restore(wrong, 3).ok());
+        EXPECT_EQ(at10.tether_reach.size(), at10.x.size());  // pinned: the tethers' reach goes with it
+        ParticleState short_reach = at10;
+        short_reach.tether_reach.pop_back();
+        EXPECT_FALSE(s->restore(short_reach, 3).ok());
         EXPECT_EQ(s->frame(), 25);  // a refused restore changes nothing
     }
 }

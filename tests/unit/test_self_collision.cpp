@@ -113,7 +113,7 @@ TEST(SelfCollision, CrowdedListsOverflowTheSameWayOnEveryThreadCount) {
     long long before = 0, after = 0;
     for (int threads : {0, 1, 2, 3}) {
         auto s = test::sim(m, threads == 0 ? "serial" : "omp", SolveMode::Jacobi, threads, p);
-        s->solver().set_state(ParticleState{crowd, std::vector<Vec3>(crowd.size()), m.inv_mass});
+        s->solver().set_state(ParticleState{crowd, std::vector<Vec3>(crowd.size()), m.inv_mass, {}});
         before = count_close_pairs(m, s->positions(), 0.01f, 0.01f);
         ASSERT_TRUE(s->step(5).ok());
         after = count_close_pairs(m, s->positions(), 0.01f, 0.01f);

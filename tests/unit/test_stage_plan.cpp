@@ -148,6 +148,34 @@ TEST(StagePlan, TheFirstTiledPassIntegratesOnlyWhereAskedAndFirst) {
     for (const StageOp& op : hubs.substep) EXPECT_FALSE(op.integrate);
 }
 
+// Stages that read or set predictions before the solve (the air, the drag, particles held by
+// colliders) need every particle integrated first: with any of them an Integrate stage leads,
+// the stage follows it and no tiled pass integrates, even where the executor asks for it.
+// (With the integration folded into the first tiled pass and collider-held particles, the
+// Carry stage once took the fold and nothing integrated: the cuda tiled mode went wrong.)
+TEST(StagePlan, StagesBeforeTheSolveKeepIntegrateOutOfTheTiles) {
+    std::vector<Pass> passes = tiled_passes();
+    passes.erase(passes.begin());  // no hubs: the tiled pass is first
+    for (int which = 0; which < 3; ++which) {
+        SCOPED_TRACE(which);
+        SimParams params;
+        StageOptions o = with(false, true);
+        StageKind expected = StageKind::Air;
+        if (which == 0) params.air.on = true;
+        if (which == 1) o.attached = true, expected = StageKind::Dashpot;
+        if (which == 2) o.carried = true, expected = StageKind::Carry;
+        const StagePlan s = make_stage_plan(passes, params, o);
+        ASSERT_GE(s.substep.size(), 3u);
+        EXPECT_EQ(s.substep[0].kind, StageKind::Integrate);
+        EXPECT_TRUE(s.substep[0].fold_velocity);
+        EXPECT_EQ(s.substep[1].kind, expected);
+        for (const StageOp& op : s.substep) {
+            EXPECT_FALSE(op.integrate);
+            if (op.kind != StageKind::Integrate) EXPECT_FALSE(op.fold_velocity);
+        }
+    }
+}
+
 // The forces stage: the air and the drag's attachment come right after integrate, only when
 // on (without them the list, and so the bits, is what it was), timed as "forces".
 TEST(StagePlan, AirAndAttachmentFollowIntegrateOnlyWhenOn) {

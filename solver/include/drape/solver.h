@@ -95,6 +95,11 @@ struct ParticleState {
     std::vector<Vec3> x;         ///< positions
     std::vector<Vec3> v;         ///< velocities
     std::vector<float> inv_mass;  ///< current inverse masses (pins and drags included)
+    /// Per particle: how far its tether may reach now (common/tethers.h, Tethers::reach), where
+    /// the solver's tethers stand for these pins; empty otherwise. A solver given a state with it
+    /// (a backend switch, a restore) takes it for tethers of the same pins, so the run goes on
+    /// with the bits it had; without it (or with other pins) the reach is fitted to the positions.
+    std::vector<float> tether_reach;
 };
 
 /// What drives the cloth from outside in the next step(), set between steps: the air's

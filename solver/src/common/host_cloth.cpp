@@ -23,6 +23,7 @@ void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const Si
     mass_units = model.mass_units();
     compute_normals();
     ck_x_.clear();  // a checkpoint belongs to the cloth it was taken of
+    handed_ = HandedReach{};
     set_plan(new_plan);
     contacts.load(model, new_params);
     start = x;
@@ -78,7 +79,15 @@ void HostCloth::fill_alpha() {
         con_alpha[k] = consts.alpha[static_cast<int>(plan.constraints[k].type)];
 }
 
-ParticleState HostCloth::get_state() const { return ParticleState{x, v, w}; }
+ParticleState HostCloth::get_state() const {
+    ParticleState s{x, v, w, {}};
+    if (!handed_.reach.empty()) {  // set with the state, not fitted yet
+        if (!pins_differ(handed_.w, w)) s.tether_reach = handed_.reach;
+    } else if (params.tethers && !tethers_stale_ && !reach_stale_ && !pins_differ(w, tether_w_)) {
+        s.tether_reach = tethers.reach;
+    }
+    return s;
+}
 
 void HostCloth::set_state(const ParticleState& s) {
     if (s.x.size() != x.size() || s.v.size() != x.size() || s.inv_mass.size() != x.size())
@@ -87,6 +96,11 @@ void HostCloth::set_state(const ParticleState& s) {
     v = s.v;
     w = s.inv_mass;
     prev = x;
+    handed_ = HandedReach{};
+    if (s.tether_reach.size() == x.size()) {  // taken at the next step where the pins are the same
+        handed_ = HandedReach{s.tether_reach, s.inv_mass};
+        reach_stale_ = true;
+    }
     contacts.invalidate();
     compute_normals();  // a renderer may draw before the next step
 }
@@ -158,6 +172,7 @@ bool HostCloth::refresh_tethers() {
     const bool had = tethered();
     if (!params.tethers) {
         reach_stale_ = true;  // not kept while off
+        handed_ = HandedReach{};
         return false;         // no stage while off, before or now
     }
     if (tethers_stale_ || pins_differ(w, tether_w_)) {
@@ -166,7 +181,7 @@ bool HostCloth::refresh_tethers() {
         tethers_stale_ = false;
         reach_stale_ = true;
     }
-    if (reach_stale_) tether_reach(tethers, x);
+    if (reach_stale_) settle_reach(tethers, x, tether_w_, handed_);
     reach_stale_ = false;
     return had != tethered();
 }

@@ -110,6 +110,7 @@ private:
     std::vector<float> tether_w_;  // the inverse masses the tethers were built from
     bool tethers_stale_ = true;    // a new cloth or plan: rebuild whatever the pins
     bool reach_stale_ = true;      // tethers were off: fit the reach
+    HandedReach handed_;           // a reach set with the state (set_state), for the next fit
     std::vector<Vec3> ck_x_, ck_v_, ck_normals_;  // checkpoint
     std::vector<float> ck_w_;
 };

@@ -38,11 +38,12 @@ StagePlan make_stage_plan(const std::vector<Pass>& passes, const SimParams& para
     s.substeps = params.substeps;
     // A substep: predict (finishing the previous substep), the outside forces on the
     // prediction (the air, explicit in the velocity integrate left; the drag's attachment),
-    // solve (the cloth's constraints have the last word), resolve contacts. The forces need the
-    // prediction of every particle before the first pass, so with them the first tiled pass
-    // does not integrate its tiles itself (the same bits: only the launches differ).
-    const bool forces = params.air.on || options.attached;
-    const bool in_tiles = options.integrate_in_tiles && !forces && !passes.empty() && passes.front().tiled();
+    // the particles collider-held put in place, solve (the cloth's constraints have the last
+    // word), resolve contacts. Those stages need the prediction of every particle before the
+    // first pass, so with any of them the first tiled pass does not integrate its tiles itself
+    // (the same bits: only the launches differ).
+    const bool before_solve = params.air.on || options.attached || options.carried;
+    const bool in_tiles = options.integrate_in_tiles && !before_solve && !passes.empty() && passes.front().tiled();
     if (!in_tiles) {
         StageOp integrate = stage(StageKind::Integrate, Stage::Integrate);
         integrate.fold_velocity = true;

@@ -68,6 +68,18 @@ Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const
 /// distance to its pin in `x`: a tether made now pulls nothing in. Host, every backend.
 void tether_reach(Tethers& t, const std::vector<Vec3>& x);
 
+/// A reach handed over with a state (ParticleState::tether_reach), kept by a solver's set_state
+/// until its tethers are next fitted, with the inverse masses of that state.
+struct HandedReach {
+    std::vector<float> reach;  ///< per particle; empty: none handed over
+    std::vector<float> w;      ///< the inverse masses it was taken with
+};
+
+/// Fits the reach of `t`, built from the inverse masses `built_w`: the handed-over one where it
+/// was taken with the same pins (the run goes on with the bits it had), else tether_reach's
+/// fit to `x`. Uses `handed` up.
+void settle_reach(Tethers& t, const std::vector<Vec3>& x, const std::vector<float>& built_w, HandedReach& handed);
+
 /// True when the set of pinned particles (inverse mass 0) differs between `a` and `b`.
 bool pins_differ(const std::vector<float>& a, const std::vector<float>& b);
 

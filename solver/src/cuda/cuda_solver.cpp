@@ -323,6 +323,7 @@ void CudaSolver::step_graph(int frames) {
 void CudaSolver::refresh_tethers() {
     if (!params_.tethers) {
         reach_stale_ = true;  // not kept while off
+        handed_ = HandedReach{};
         return;
     }
     std::vector<float4> x4;  // the state as it is now, read only where needed
@@ -346,7 +347,7 @@ void CudaSolver::refresh_tethers() {
         graph_.reset();  // the buffers may have moved
         if (had != (tethers_.count > 0)) restage();
     }
-    tether_reach(tethers_, x);  // as the CPU backends fit it: the same bits
+    settle_reach(tethers_, x, tether_w_, handed_);  // as the CPU backends fit it: the same bits
     tether_reach_.upload(tethers_.reach);  // the size of the cloth: the buffer stays where it is
     reach_stale_ = false;
 }

@@ -126,6 +126,7 @@ private:
     std::vector<float> tether_w_;  // the inverse masses the tethers were built from
     bool tethers_stale_ = true;    // a new cloth or plan
     bool reach_stale_ = true;      // tethers were off: fit the reach
+    HandedReach handed_;           // a reach set with the state (set_state), for the next fit
     Tethers tethers_;              // host copy of pins and rest distances (reach: on the device)
     DeviceBuffer<int32_t> tether_pin_;
     DeviceBuffer<float> tether_rest_, tether_reach_;

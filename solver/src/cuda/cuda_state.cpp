@@ -25,6 +25,11 @@ ParticleState CudaSolver::get_state() const {
         s.inv_mass[i] = x[i].w;
         s.v[i] = Vec3{v[i].x, v[i].y, v[i].z};
     }
+    if (!handed_.reach.empty()) {  // set with the state, not fitted yet
+        if (!pins_differ(handed_.w, s.inv_mass)) s.tether_reach = handed_.reach;
+    } else if (params_.tethers && !tethers_stale_ && !reach_stale_ && !pins_differ(s.inv_mass, tether_w_)) {
+        tether_reach_.download(s.tether_reach);
+    }
     return s;
 }
 
@@ -43,6 +48,11 @@ void CudaSolver::set_state(const ParticleState& state) {
     v_.upload(v);
     host_w_ = state.inv_mass;
     host_w_valid_ = true;
+    handed_ = HandedReach{};
+    if (state.tether_reach.size() == n) {  // taken at the next step where the pins are the same
+        handed_ = HandedReach{state.tether_reach, state.inv_mass};
+        reach_stale_ = true;
+    }
     contacts_.invalidate();
     // A renderer may draw before the next step: normals of the new positions (host formula,
     // same order and bits as the normals kernel's gather).
