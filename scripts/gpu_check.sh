@@ -2,8 +2,8 @@
 # One run on a GPU host: build the CUDA backend, run its tests, compute-sanitizer (memcheck,
 # racecheck, synccheck) on them, then the benchmarks. Logs go to $OUT (default /tmp/drape-gpu).
 #
-#   scripts/gpu_check.sh [stage...]     stages: build tests bench ncu cli omp viewer sanitize fmad tiled
-#                                       (default: all but viewer, fmad and tiled)
+#   scripts/gpu_check.sh [stage...]     stages: build tests bench ncu cli features omp viewer sanitize fmad tiled
+#                                       (default: all but features, viewer, fmad and tiled)
 #
 # `tiled` is the tiled mode's own run (`scripts/gpu_check.sh build tiled` fits one call): its
 # CUDA tests, the tile-size sweep (TILED_SIZES, default 8,12,16,24,32, at 100x100, 500x500 and
@@ -42,8 +42,9 @@ GPX=/tmp/drape-gpx
 if [ -f "$ROOT/.gpuapp/bundle.tar.xz" ] && [ ! -d "$GPX/lib" ]; then
     mkdir -p "$GPX" && tar -C "$GPX" -xJf "$ROOT/.gpuapp/bundle.tar.xz"
 fi
-if [ -f "$ROOT/.gpuapp/programs.tar.gz" ]; then
-    rm -rf "$GPX/build" && mkdir -p "$GPX" && tar -C "$GPX" -xzf "$ROOT/.gpuapp/programs.tar.gz"
+PROGRAMS="$ROOT/.gpuapp/${PROGRAMS:-programs.tar.gz}"  # viewer_programs.tar.gz: drape alone
+if [ -f "$PROGRAMS" ]; then
+    rm -rf "$GPX/build" && mkdir -p "$GPX" && tar -C "$GPX" -xzf "$PROGRAMS"
 fi
 [[ " $STAGES " == *" build "* ]] || { BUILD="$GPX/build"; export LD_LIBRARY_PATH="$GPX/lib:${LD_LIBRARY_PATH:-}"; }
 
@@ -185,6 +186,35 @@ if has cli; then
     note "table_cloth cuda rc=$?: $(python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); print(r["ms_per_frame"], "ms/frame,", r["particles"], "particles, finite", r["finite"], r["state_hash"])' "$OUT/table_cloth_cuda.json" 2>&1 | tail -1)"
 fi
 
+if has features; then
+    # What each feature costs a frame on the GPU (docs/BENCHMARKS.md, issue 21): the seed grid with
+    # one feature at a time, then the feature scenes as users run them; `drape run` wall ms a frame.
+    J="$OUT/features.jsonl"
+    for grid in 100 500; do
+        for f in "" "--air --wind 3,0,0" "--pins corners" "--pins corners --tethers off" "--self-collision" \
+                 "--pins corners --tear 0.05"; do
+            echo "{\"features\": \"--grid $grid $f\"}" >>"$J"
+            timeout "$(left 60)" "$BUILD/app/drape" run --grid $grid $f --backend cuda --frames 200 --json --quiet \
+                >>"$J" 2>>"$OUT/features.err"
+        done
+    done
+    for scene in wind_flag flag box_carry lift_cloth torn_curtain rocks table_cloth; do
+        echo "{\"features\": \"$scene\"}" >>"$J"
+        timeout "$(left 60)" "$BUILD/app/drape" run --scene "$ROOT/assets/scenes/$scene.json" --backend cuda --frames 200 \
+            --json --quiet >>"$J" 2>>"$OUT/features.err"
+    done
+    python3 - "$J" <<'PY' | tee -a "$OUT/summary.txt"
+import json, sys
+what = None
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    if "features" in r:
+        what = r["features"]
+        continue
+    print(f"  {what:<40} {r['ms_per_frame']:.3f} ms/f {r['particles']} particles finite={r['finite']} {r['mode']} {r['state_hash']}")
+PY
+fi
+
 if has omp; then
     # The CPU backends on this host's cores: serial and omp at 1..16 threads, every mode, one run
     # (docs/BENCHMARKS.md, CPU scaling). OMP_WAIT_POLICY stays the default (spinning barriers).
@@ -219,7 +249,7 @@ if has viewer; then
         NVLIB=$(ls -d /usr/local/nvidia/lib64 /usr/local/nvidia/lib 2>/dev/null | tr '\n' ':')
         { ldconfig -p | grep -iE 'nvidia|libGLX|libGL\.' ; echo "NVLIB=$NVLIB"; } >"$OUT/viewer_env.txt" 2>&1
         LIBGL_DRIVERS_PATH="$GPX/dri" LD_LIBRARY_PATH="$GPX/lib:${LD_LIBRARY_PATH:-}" \
-            "$GPX/bin/Xvfb" :7 -screen 0 1280x720x24 -nolisten tcp +extension GLX -verbose 5 >"$OUT/xvfb.log" 2>&1 &
+            "$GPX/bin/Xvfb" :7 -screen 0 1280x720x24 -nolisten tcp +extension GLX >"$OUT/xvfb.log" 2>&1 &
         XPID=$!
         sleep 2
         for mode in ${VIEW_MODES:-interop host mesa}; do
@@ -231,7 +261,16 @@ if has viewer; then
                 LD_LIBRARY_PATH="${NVLIB}$GPX/lib:${LD_LIBRARY_PATH:-}" \
                 timeout "$(left 45)" "$GPX/build/app/drape" view --frames 200 --screenshot "$OUT/view_$mode.png" \
                 >"$OUT/view_$mode.log" 2>&1
-            note "viewer $mode rc=$? ($((SECONDS - start)) s): $(grep -E 'fps|error|GL|interop' "$OUT/view_$mode.log" | head -3 | tr '\n' ' ')"
+            rc=$?
+            note "viewer $mode rc=$rc ($((SECONDS - start)) s): $(grep -E 'fps|error|GL|interop' "$OUT/view_$mode.log" | head -3 | tr '\n' ' ')"
+            if [ $rc -ne 0 ] && [ -x "$GPX/bin/strace" ]; then  # the libraries the client could not open
+                DISPLAY=:7 __GLX_VENDOR_LIBRARY_NAME=$vendor LIBGL_DRIVERS_PATH="$GPX/dri" LIBGL_DEBUG=verbose \
+                    LD_LIBRARY_PATH="${NVLIB}$GPX/lib:${LD_LIBRARY_PATH:-}" timeout 30 "$GPX/bin/strace" -f -e trace=openat \
+                    -o "$OUT/view_$mode.strace" "$GPX/build/app/drape" view --frames 2 >/dev/null 2>&1
+                grep -E 'ENOENT' "$OUT/view_$mode.strace" | grep -oE '"[^"]*\.so[^"]*"' | xargs -rn1 basename |
+                    sort | uniq -c | sort -rn | head -8 >"$OUT/view_$mode.missing"
+                note "  not found: $(awk '{print $2}' "$OUT/view_$mode.missing" | tr '\n' ' ')"
+            fi
         done
         kill "$XPID" 2>/dev/null
     else

@@ -7,7 +7,8 @@ if(DRAPE_CUDA)
     ${CMAKE_CURRENT_LIST_DIR}/test_cuda_meshes.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test_cuda_collision.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test_cuda_moving.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_drag.cpp)
+    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_drag.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test_cuda_tearing.cpp)
   target_link_libraries(drape_cuda_tests PRIVATE drape_solver drape_io GTest::gtest_main drape_warnings)
   target_compile_definitions(drape_cuda_tests PRIVATE DRAPE_TEST_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
   # One run per file: its files define helpers of the same names in their anonymous namespaces.

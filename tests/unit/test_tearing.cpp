@@ -13,6 +13,7 @@
 #include "common/tethers.h"
 #include "drape/mesh.h"
 #include "drape/scene_file.h"
+#include "hanging_sheet.h"
 #include "tearing.h"
 #include "test_helpers.h"
 
@@ -116,32 +117,16 @@ TEST(TearCloth, NothingBelowTheThresholdOrWhenOff) {
     EXPECT_GT(tear_cloth(m, x, 0.1f).splits, 0);
 }
 
-// A 1.2 m sheet hanging from its two corners under gravity: the corners pull past 2 % as it
-// swings down (3.5 % at most without tearing) and tear off. Without tethers: they hold every
-// particle within its rest distance of its pin, so the constraints at the pins (the ones that
-// tear here) carry no stretch (Tethers.* tests).
-SimParams hanging_params() {
-    SimParams p;
-    p.tethers = false;
-    p.sphere = false;
-    p.ground = false;
-    p.tear_strain = 0.02f;
-    return p;
-}
+// A 1.2 m sheet hanging from its two corners under gravity (hanging_sheet.h): the corners pull
+// past 2 % as it swings down and tear off.
+SimParams hanging_params() { return hanging_sheet::params(); }
 
 std::unique_ptr<Simulation> hanging(const std::string& backend, SolveMode mode, int threads,
                                     SimParams p = hanging_params()) {
-    GridSpec g;
-    g.nx = g.ny = 24;
-    g.spacing = 0.05f;
-    Result<ClothModel> m = build_grid(g);
-    EXPECT_TRUE(m.ok());
-    ClothModel cloth = m.take();
-    apply_pins(cloth, Pins::TopCorners);
-    return test::sim(std::move(cloth), backend, mode, threads, p);
+    return test::sim(hanging_sheet::cloth(), backend, mode, threads, p);
 }
 
-constexpr int kFrames = 120;
+constexpr int kFrames = hanging_sheet::kFrames;
 
 TEST(Tearing, AHangingSheetTearsKeepingItsMass) {
     auto s = hanging("serial", SolveMode::Hybrid, 1);
@@ -290,18 +275,6 @@ TEST(Tearing, TheTornCurtainSceneTears) {
     EXPECT_GT(sim.value()->torn_particles(), 0);
     EXPECT_GT(cloth_pieces(sim.value()->model()), 1);
     EXPECT_GT(border_edges(sim.value()->model()), border_edges(before));
-}
-
-// The GPU through a tear gives the serial bits (skips without a CUDA device).
-TEST(Tearing, CudaEqualsSerialThroughATear) {
-    if (!create_solver("cuda").ok()) GTEST_SKIP() << "no CUDA device";
-    auto ref = hanging("serial", SolveMode::Hybrid, 1), gpu = hanging("cuda", SolveMode::Hybrid, 0);
-    ASSERT_TRUE(ref->step(kFrames).ok());
-    ASSERT_TRUE(gpu->step(kFrames).ok());
-    ASSERT_GT(ref->torn_particles(), 0);
-    EXPECT_EQ(gpu->torn_particles(), ref->torn_particles());
-    EXPECT_EQ(gpu->model().num_particles(), ref->model().num_particles());
-    EXPECT_EQ(state_hash(gpu->positions()), state_hash(ref->positions()));
 }
 
 }  // namespace
