@@ -161,6 +161,42 @@ int cost(const std::vector<int>& grids, int reps, int threads) {
     return 0;
 }
 
+struct QueryTimes {
+    double sdf_ns = 0.0, exact_ns = 0.0;  // per query
+    double err = 0.0;                     // largest |sdf - exact| (m)
+    double sink = 0.0;                    // keeps the loops
+};
+
+// The SDF's and the exact distance's query times at `queries` random points of the mesh's box.
+QueryTimes time_queries(const ColliderMesh& mesh, int queries) {
+    auto shared = std::make_shared<const ColliderMesh>(mesh);
+    const Collider col = mesh_collider(shared);
+    const MeshDistance exact(mesh);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> ux(mesh.min.x, mesh.max.x), uy(mesh.min.y, mesh.max.y),
+        uz(mesh.min.z, mesh.max.z);
+    std::vector<Vec3> pts(queries);
+    for (Vec3& p : pts) p = Vec3{ux(rng), uy(rng), uz(rng)};
+    const ColliderSet set = make_collider_set({col});
+    QueryTimes q;
+    auto t2 = Clock::now();
+    std::vector<float> approx(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i) {
+        Vec3 nrm;
+        approx[i] = collider_eval(set.items[0], set.sdf.data(), pts[i], &nrm);
+        q.sink += approx[i];
+    }
+    q.sdf_ns = ms_since(t2) * 1e6 / queries;
+    t2 = Clock::now();
+    for (size_t i = 0; i < pts.size(); ++i) {
+        const float e = exact.signed_distance(pts[i]);
+        q.err = std::max(q.err, static_cast<double>(std::fabs(e - approx[i])));
+        q.sink += e;
+    }
+    q.exact_ns = ms_since(t2) * 1e6 / queries;
+    return q;
+}
+
 int sdf(const std::string& path, const std::vector<int>& cells, int queries, bool exact_winding) {
     for (int k : cells) {
         ColliderMeshOptions o;
@@ -190,39 +226,15 @@ int sdf(const std::string& path, const std::vector<int>& cells, int queries, boo
             same = x.ok() && x.value().sdf.values == m.value().sdf.values;
         }
         const ColliderMesh& mesh = m.value();
-        auto shared = std::make_shared<const ColliderMesh>(mesh);
-        const Collider col = mesh_collider(shared);
-        const MeshDistance exact(mesh);
-        std::mt19937 rng(7);
-        std::uniform_real_distribution<float> ux(mesh.min.x, mesh.max.x), uy(mesh.min.y, mesh.max.y),
-            uz(mesh.min.z, mesh.max.z);
-        std::vector<Vec3> pts(queries);
-        for (Vec3& p : pts) p = Vec3{ux(rng), uy(rng), uz(rng)};
-        const ColliderSet set = make_collider_set({col});
-        double sink = 0.0, err = 0.0;
-        auto t2 = Clock::now();
-        std::vector<float> approx(pts.size());
-        for (size_t i = 0; i < pts.size(); ++i) {
-            Vec3 nrm;
-            approx[i] = collider_eval(set.items[0], set.sdf.data(), pts[i], &nrm);
-            sink += approx[i];
-        }
-        const double sdf_ns = ms_since(t2) * 1e6 / queries;
-        t2 = Clock::now();
-        for (size_t i = 0; i < pts.size(); ++i) {
-            const float e = exact.signed_distance(pts[i]);
-            err = std::max(err, static_cast<double>(std::fabs(e - approx[i])));
-            sink += e;
-        }
-        const double exact_ns = ms_since(t2) * 1e6 / queries;
+        const QueryTimes q = time_queries(mesh, queries);
         std::printf("{\"study\":\"sdf\",\"mesh\":\"%s\",\"triangles\":%zu,\"cells_across\":%d,\"nodes\":\"%dx%dx%d\","
                     "\"mib\":%.2f,\"build_ms\":%.1f,\"sdf_query_ns\":%.1f,\"exact_query_ns\":%.1f,"
                     "\"max_abs_error_m\":%.5f,\"cell_m\":%.5f,\"build_exact_ms\":%.1f,"
                     "\"build_cpu_ms\":%.1f,\"build_exact_cpu_ms\":%.1f,\"exact_same_sdf\":%s,\"sink\":%.1f}\n",
                     path.c_str(), mesh.triangles.size(), k, mesh.sdf.nx, mesh.sdf.ny, mesh.sdf.nz,
-                    mesh.sdf.bytes() / 1048576.0, build_ms, sdf_ns, exact_ns, err,
+                    mesh.sdf.bytes() / 1048576.0, build_ms, q.sdf_ns, q.exact_ns, q.err,
                     static_cast<double>(mesh.sdf.cell), build_exact_ms, build_cpu_ms,
-                    build_exact_cpu_ms, same ? "true" : "false", sink);
+                    build_exact_cpu_ms, same ? "true" : "false", q.sink);
         std::fflush(stdout);
     }
     return 0;

@@ -87,14 +87,10 @@ HostCloth cloth(int n, SolveMode mode) {
     return c;
 }
 
-int run(int n, int repeats) {
-    HostCloth col = cloth(n, SolveMode::Coloring);
-    HostCloth jac = cloth(n, SolveMode::Jacobi);
-    cpu::JacobiRows rows = cpu::make_jacobi_rows(jac.plan.adjacency[0], jac.plan.constraints);
+// The scalar reference: the colored passes, the integrate and the oracle's Jacobi pass, timed.
+void run_reference(HostCloth& col, HostCloth& jac, int repeats) {
     const double solves = static_cast<double>(col.plan.constraints.size());
     const double particles = col.n();
-    std::printf("grid %dx%d: %d particles, %.0f constraints, %zu colored passes\n", n, n, col.n(), solves,
-                col.plan.passes.size());
     const double ref = best_ms(repeats, [&] {
         for (const Pass& p : col.plan.passes)
             for (int k = p.begin; k < p.end; ++k) {
@@ -135,6 +131,17 @@ int run(int n, int repeats) {
     });
     std::printf("%-10s %5s  colored %5.2f ns/solve  integrate %5.2f ns/particle  jacobi %5.2f ns/solve\n", "reference",
                 "", ref * 1e6 / solves, ref_int * 1e6 / particles, ref_jac * 1e6 / solves);
+}
+
+int run(int n, int repeats) {
+    HostCloth col = cloth(n, SolveMode::Coloring);
+    HostCloth jac = cloth(n, SolveMode::Jacobi);
+    cpu::JacobiRows rows = cpu::make_jacobi_rows(jac.plan.adjacency[0], jac.plan.constraints);
+    const double solves = static_cast<double>(col.plan.constraints.size());
+    const double particles = col.n();
+    std::printf("grid %dx%d: %d particles, %.0f constraints, %zu colored passes\n", n, n, col.n(), solves,
+                col.plan.passes.size());
+    run_reference(col, jac, repeats);
     for (int64_t t : cpu::simd_targets_here()) {
         cpu::force_simd_target(t);
         const cpu::ParticleArrays p = col.particles();

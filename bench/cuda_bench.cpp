@@ -152,35 +152,33 @@ void compare_with_omp(Simulation& gpu, int grid, const std::string& variant) {
     std::fflush(stdout);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    Options o;
+// The arguments into `o`; an error's text, or "" when they are good.
+std::string parse_args(int argc, char** argv, Options& o) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&]() -> std::string { return i + 1 < argc ? argv[++i] : std::string(); };
         if (a == "--grids") {
-            if (!parse_ints(value(), o.grids, 1)) return usage("--grids wants sizes >= 1, e.g. 100,500");
+            if (!parse_ints(value(), o.grids, 1)) return "--grids wants sizes >= 1, e.g. 100,500";
         } else if (a == "--modes") {
             o.modes = split(value());
             for (const std::string& m : o.modes)
-                if (!parse_mode(m)) return usage(parse_mode(m).error().c_str());
+                if (!parse_mode(m)) return parse_mode(m).error();
         } else if (a == "--tile-sizes") {
             if (!parse_ints(value(), o.tile_sizes, kMinTileSize) ||
                 *std::max_element(o.tile_sizes.begin(), o.tile_sizes.end()) > kMaxTileSize)
-                return usage(("--tile-sizes wants sides in " + std::to_string(kMinTileSize) + ".." +
-                              std::to_string(kMaxTileSize) + ", e.g. 8,16,32").c_str());
+                return "--tile-sizes wants sides in " + std::to_string(kMinTileSize) + ".." +
+                       std::to_string(kMaxTileSize) + ", e.g. 8,16,32";
         } else if (a == "--variants") {
             o.variants = split(value());
             for (const std::string& v : o.variants)
-                if (!parse_cuda_variant(v)) return usage(parse_cuda_variant(v).error().c_str());
+                if (!parse_cuda_variant(v)) return parse_cuda_variant(v).error();
         } else if (a == "--frames") {
             std::vector<int> v;
-            if (!parse_ints(value(), v, 1) || v.size() != 1) return usage("--frames wants one count >= 1");
+            if (!parse_ints(value(), v, 1) || v.size() != 1) return "--frames wants one count >= 1";
             o.frames = v[0];
         } else if (a == "--warmup") {
             std::vector<int> v;
-            if (!parse_ints(value(), v, 0) || v.size() != 1) return usage("--warmup wants one count >= 0");
+            if (!parse_ints(value(), v, 0) || v.size() != 1) return "--warmup wants one count >= 0";
             o.warmup = v[0];
         } else if (a == "--compare") {
             o.compare = true;
@@ -191,31 +189,45 @@ int main(int argc, char** argv) {
             char* end = nullptr;
             o.collision_radius = std::strtof(v.c_str(), &end);
             if (v.empty() || *end != '\0' || !(o.collision_radius > 0.0f))
-                return usage("--collision-radius wants a radius > 0 (m)");
+                return "--collision-radius wants a radius > 0 (m)";
         } else {
-            return usage(("unknown argument '" + a + "'").c_str());
+            return "unknown argument '" + a + "'";
         }
     }
-    if (o.modes.empty() || o.variants.empty()) return usage("empty --modes or --variants");
-    for (int grid : o.grids) {
-        GridSpec g;
-        g.nx = g.ny = grid;
-        Result<ClothModel> model = build_grid(g);
-        if (!model.ok()) return usage(model.error().c_str());
-        SimParams params;
-        params.self_collision = o.self_collision;
-        params.collision_radius = o.collision_radius;
-        auto sim = Simulation::create(model.take(), params, "cuda", parse_mode(o.modes[0]).value());
-        if (!sim.ok()) return usage(sim.error().c_str());
-        for (const std::string& m : o.modes) {
-            const SolveMode mode = parse_mode(m).value();
-            for (size_t k = 0; k < (mode == SolveMode::Tiled ? o.tile_sizes.size() : 1); ++k) {
-                if (mode == SolveMode::Tiled) sim.value()->set_tile_size(o.tile_sizes[k]);
-                sim.value()->set_mode(mode);
-                for (const std::string& v : o.variants) bench_variant(*sim.value(), o, v, grid);
-                if (o.compare) compare_with_omp(*sim.value(), grid, o.variants.back());
-            }
+    if (o.modes.empty() || o.variants.empty()) return "empty --modes or --variants";
+    return "";
+}
+
+// Every mode (each tile size) and variant on one grid.
+int bench_grid(const Options& o, int grid) {
+    GridSpec g;
+    g.nx = g.ny = grid;
+    Result<ClothModel> model = build_grid(g);
+    if (!model.ok()) return usage(model.error().c_str());
+    SimParams params;
+    params.self_collision = o.self_collision;
+    params.collision_radius = o.collision_radius;
+    auto sim = Simulation::create(model.take(), params, "cuda", parse_mode(o.modes[0]).value());
+    if (!sim.ok()) return usage(sim.error().c_str());
+    for (const std::string& m : o.modes) {
+        const SolveMode mode = parse_mode(m).value();
+        for (size_t k = 0; k < (mode == SolveMode::Tiled ? o.tile_sizes.size() : 1); ++k) {
+            if (mode == SolveMode::Tiled) sim.value()->set_tile_size(o.tile_sizes[k]);
+            sim.value()->set_mode(mode);
+            for (const std::string& v : o.variants) bench_variant(*sim.value(), o, v, grid);
+            if (o.compare) compare_with_omp(*sim.value(), grid, o.variants.back());
         }
     }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    const std::string error = parse_args(argc, argv, o);
+    if (!error.empty()) return usage(error.c_str());
+    for (int grid : o.grids)
+        if (const int rc = bench_grid(o, grid)) return rc;
     return 0;
 }

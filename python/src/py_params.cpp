@@ -79,12 +79,8 @@ size_t checked(const nb::list& cols, long long index) {
     return static_cast<size_t>(index);
 }
 
-}  // namespace
-
-void bind_params(nb::module_& m, nb::class_<PySimulation>& cls) {
-    m.def("live_keys", &live_keys,
-          "The scene keys a running Simulation changes (Simulation.set, Simulation.params): all but\n"
-          "cloth.* and solve.backend.");
+// The running scene and its live keys.
+void bind_scene_keys(nb::class_<PySimulation>& cls) {
     cls.def_prop_ro(
            "scene",
            [](PySimulation& s) {
@@ -112,8 +108,12 @@ void bind_params(nb::module_& m, nb::class_<PySimulation>& cls) {
                 keys["solve.mode"] = mode;
                 set_live(s, keys);
             },
-            nb::arg("mode"), "Switches the solve mode (jacobi, coloring, hybrid, seed); the state is kept.")
-        .def_prop_ro("colliders", &colliders, "The colliders now, as the scene file's list of dicts (a copy).")
+            nb::arg("mode"), "Switches the solve mode (jacobi, coloring, hybrid, seed, tiled); the state is kept.");
+}
+
+// The colliders as the scene file's list, and its edits.
+void bind_colliders(nb::class_<PySimulation>& cls) {
+    cls.def_prop_ro("colliders", &colliders, "The colliders now, as the scene file's list of dicts (a copy).")
         .def(
             "add_collider",
             [](PySimulation& s, nb::kwargs fields) {
@@ -143,6 +143,16 @@ void bind_params(nb::module_& m, nb::class_<PySimulation>& cls) {
                 set_colliders(s, cols);
             },
             nb::arg("index"), "Removes collider `index` (IndexError out of range).");
+}
+
+}  // namespace
+
+void bind_params(nb::module_& m, nb::class_<PySimulation>& cls) {
+    m.def("live_keys", &live_keys,
+          "The scene keys a running Simulation changes (Simulation.set, Simulation.params): all but\n"
+          "cloth.* and solve.backend.");
+    bind_scene_keys(cls);
+    bind_colliders(cls);
 }
 
 }  // namespace drape::py

@@ -220,9 +220,10 @@ PySimulation::~PySimulation() {
         if (*e) (*e)->finish();  // what was stepped stays readable, even without finish_exports()
 }
 
-void bind_simulation(nb::module_& m) {
-    nb::exception<SimulationError>(m, "SimulationError", PyExc_RuntimeError);
-    nb::class_<PySimulation> cls(m, "Simulation", kSimulationDoc);
+namespace {
+
+// Making, stepping and reading the simulation.
+void bind_stepping(nb::class_<PySimulation>& cls) {
     cls.def("__init__", &init, nb::arg("scene"), nb::arg("backend") = nb::none(), nb::arg("mode") = nb::none(),
             nb::arg("threads") = nb::none(), "Builds the scene's cloth and starts the solver (see the class).")
         .def("step", &step, nb::arg("frames") = 1,
@@ -262,8 +263,12 @@ void bind_simulation(nb::module_& m) {
                      "Why the backend is the one it is (\"\" when named), e.g. no CUDA device.")
         .def_prop_ro("num_particles", [](PySimulation& s) { return s.sim->model().num_particles(); }, "Particles.")
         .def_prop_ro("num_constraints", [](PySimulation& s) { return s.sim->model().num_constraints(); },
-                     "Distance constraints (stretch, shear, bending).")
-        .def(
+                     "Distance constraints (stretch, shear, bending).");
+}
+
+// Pins and the drag, as the viewer's mouse gives them.
+void bind_interaction(nb::class_<PySimulation>& cls) {
+    cls.def(
             "pin",
             [](PySimulation& s, nb::handle which) {
                 const std::vector<int> idx = indices(s, which);
@@ -315,8 +320,12 @@ void bind_simulation(nb::module_& m) {
                 const int g = s.sim->grabbed();
                 return g < 0 ? std::nullopt : std::optional<int>(g);
             },
-            "The grabbed particle, or None.")
-        .def(
+            "The grabbed particle, or None.");
+}
+
+// The exports of the frames stepped from now on, and the ``with`` block that finishes them.
+void bind_exports(nb::class_<PySimulation>& cls) {
+    cls.def(
             "export_obj",
             [](PySimulation& s, const std::filesystem::path& dir, int every) {
                 ExportSpec spec;
@@ -346,6 +355,16 @@ void bind_simulation(nb::module_& m) {
         .def(
             "__exit__", [](PySimulation& s, nb::handle, nb::handle, nb::handle) { finish_exports(s); },
             nb::arg("exc_type").none(), nb::arg("exc").none(), nb::arg("tb").none(), "Finishes the exports.");
+}
+
+}  // namespace
+
+void bind_simulation(nb::module_& m) {
+    nb::exception<SimulationError>(m, "SimulationError", PyExc_RuntimeError);
+    nb::class_<PySimulation> cls(m, "Simulation", kSimulationDoc);
+    bind_stepping(cls);
+    bind_interaction(cls);
+    bind_exports(cls);
     bind_state(m, cls);
     bind_params(m, cls);
     m.def("backends", &available_backends, "The backends that can run here now (cuda only with a usable GPU).");

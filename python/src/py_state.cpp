@@ -140,9 +140,8 @@ The buffer stays valid while the Simulation lives.)";
     "\n\nOn the CPU backends (serial, omp): a NumPy view of the solver's own float32 array, (N, 3), no\n" \
     "copy; it stays valid for the simulation's life (reset() included). On cuda: a read-only copy."
 
-}  // namespace
-
-void bind_state(nb::module_& m, nb::class_<PySimulation>& cls) {
+// The GPU buffer type the *_device() calls return.
+void bind_device_array(nb::module_& m) {
     nb::class_<DeviceArray>(m, "DeviceArray", kDeviceDoc)
         .def("__dlpack__", &dlpack, "The DLPack capsule (stream, max_version, dl_device, copy accepted).")
         .def("__dlpack_device__", [](const DeviceArray& d) { return std::make_tuple(2, d.device); },
@@ -155,6 +154,10 @@ void bind_state(nb::module_& m, nb::class_<PySimulation>& cls) {
             return "drape.DeviceArray(shape=(" + std::to_string(d.rows) + ", " + std::to_string(d.cols) + "), cuda:" +
                    std::to_string(d.device) + ")";
         });
+}
+
+// The state as arrays: views on the CPU backends, copies or device buffers on cuda.
+void bind_state_arrays(nb::class_<PySimulation>& cls) {
     cls.def_prop_rw(
            "positions", [](nb::handle self) { return state_array(self, Which::Positions); },
            [](PySimulation& s, nb::handle v) { set_state_array(s, v, Which::Positions); },
@@ -185,8 +188,12 @@ void bind_state(nb::module_& m, nb::class_<PySimulation>& cls) {
             nb::arg("padded") = false, "As positions_device(), for the velocities (fourth column 0).")
         .def(
             "normals_device", [](nb::handle self) { return device_array(self, Which::Normals, false); },
-            "As positions_device(), for the vertex normals: (N, 3) contiguous, read-only.")
-        .def_prop_ro(
+            "As positions_device(), for the vertex normals: (N, 3) contiguous, read-only.");
+}
+
+// The cloth's model: rest shape, triangles, masses.
+void bind_model_arrays(nb::class_<PySimulation>& cls) {
+    cls.def_prop_ro(
             "rest_positions",
             [](nb::handle self) {
                 PySimulation& s = nb::cast<PySimulation&>(self);
@@ -215,6 +222,14 @@ void bind_state(nb::module_& m, nb::class_<PySimulation>& cls) {
             },
             nb::for_getter(nb::sig("def inv_masses(self, /) -> numpy.typing.NDArray[numpy.float32]")),
             "Inverse masses (1/kg) with the pins (0), without the drag: a read-only copy.");
+}
+
+}  // namespace
+
+void bind_state(nb::module_& m, nb::class_<PySimulation>& cls) {
+    bind_device_array(m);
+    bind_state_arrays(cls);
+    bind_model_arrays(cls);
 }
 
 }  // namespace drape::py

@@ -9,7 +9,7 @@ add_test(NAME layering_self_test
 
 # Functions that fit on a screen and files small enough to read whole (CONTRIBUTING.md,
 # "Style"): `function_length` fails naming each function over 60 lines and each file over 400
-# in solver/, app/ and io/ (lizard, from PyPI, measures); `function_length_self_test` plants one
+# in solver/, app/, io/, python/ and bench/ (lizard, from PyPI, measures); `function_length_self_test` plants one
 # of each, and ones exactly at the limits, in a copy and checks that only the long ones are caught.
 find_package(Python3 COMPONENTS Interpreter)
 add_test(NAME function_length

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Functions that fit on a screen and files small enough to read whole (CONTRIBUTING.md, "Style").
 
-Under solver/, app/ and io/: no function longer than MAX_FUNCTION_LINES lines (as lizard measures
+Under solver/, app/, io/, python/ and bench/: no function longer than MAX_FUNCTION_LINES lines (as lizard measures
 a function: from the line of its name to its closing brace), no source file longer than
 MAX_FILE_LINES lines. Lizard picks a reader by a file's name and knows no CUDA name (its command
 line skips them), so a .cu or .cuh file is read as C++, which CUDA's code is to a function counter.
@@ -21,7 +21,7 @@ import tempfile
 
 MAX_FUNCTION_LINES = 60
 MAX_FILE_LINES = 400
-FOLDERS = ("solver", "app", "io")
+FOLDERS = ("solver", "app", "io", "python", "bench")
 SOURCE_SUFFIXES = (".h", ".hpp", ".cpp", ".cc", ".cu", ".cuh")
 CUDA_SUFFIXES = (".cu", ".cuh")
 
