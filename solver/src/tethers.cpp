@@ -200,6 +200,17 @@ void settle_reach(Tethers& t, const std::vector<Vec3>& x, const std::vector<floa
     handed = HandedReach{};
 }
 
+bool tethers_outlast_tear(const std::vector<float>& built_w, const std::vector<float>& w,
+                          const std::vector<float>& torn_w, const std::vector<int>& source) {
+    if (pins_differ(w, built_w) || source.size() != torn_w.size()) return false;
+    for (size_t i = 0; i < source.size(); ++i) {
+        const int s = source[i];
+        if (s < 0 || static_cast<size_t>(s) >= built_w.size() || (torn_w[i] == 0.0f) != (built_w[s] == 0.0f))
+            return false;
+    }
+    return true;
+}
+
 bool pins_differ(const std::vector<float>& a, const std::vector<float>& b) {
     if (a.size() != b.size()) return true;
     for (size_t i = 0; i < a.size(); ++i)

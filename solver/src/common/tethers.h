@@ -64,6 +64,14 @@ Tethers build_tethers(int num_particles, const std::vector<DistanceConstraint>& 
 Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const std::vector<int>& changed,
                        const std::vector<DistanceConstraint>& constraints, const std::vector<float>& inv_mass);
 
+/// Whether tethers built from the inverse masses `built_w` still stand for the cloth torn from
+/// one with inverse masses `w` into particles from `source` (per torn particle its old one) with
+/// inverse masses `torn_w`: the pins are the ones they were built for, and every torn particle
+/// is a pin exactly where its source was one (a pin's copies are pins). Then repair_tethers may
+/// carry them to the torn cloth; else they are built anew.
+bool tethers_outlast_tear(const std::vector<float>& built_w, const std::vector<float>& w,
+                          const std::vector<float>& torn_w, const std::vector<int>& source);
+
 /// Sets every tether's reach to its rest distance or, where longer, its particle's current
 /// distance to its pin in `x`: a tether made now pulls nothing in. Host, every backend.
 void tether_reach(Tethers& t, const std::vector<Vec3>& x);

@@ -38,6 +38,10 @@ public:
 
     BackendInfo info() const override;
     void load(const ClothModel& model, const PassPlan& plan, const SimParams& params) override;
+    /// Takes a torn cloth as load() then set_state() would, the tethers repaired from the old
+    /// cloth's (repair_tethers, as the CPU backends do) where they outlast the tear.
+    void load_torn(const ClothModel& model, const PassPlan& plan, const SimParams& params, const ParticleState& state,
+                   const std::vector<int>& source, const std::vector<int>& changed) override;
     void set_plan(const PassPlan& plan) override;
     void set_params(const SimParams& params) override;
     void step(int frames) override;

@@ -1,11 +1,12 @@
-// CudaSolver's state in and out: reading and setting particles, checkpoints on the device,
-// the arrays the viewer and Python share, and the finite check. The frame itself (the stage
-// list walked into launches) is in cuda_solver.cpp.
+// CudaSolver's state in and out: reading and setting particles, a torn cloth's state carried,
+// checkpoints on the device, the arrays the viewer and Python share, and the finite check. The
+// frame itself (the stage list walked into launches) is in cuda_solver.cpp.
 #include "cuda/cuda_solver.h"
 
 #include "common/host_normals.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace drape {
 namespace cuda {
@@ -59,6 +60,28 @@ void CudaSolver::set_state(const ParticleState& state) {
     std::vector<Vec3> n_host;
     host_vertex_normals(host_tris_, state.x, n_host);
     normals_.upload(n_host);
+}
+
+// As the CPU backends take a torn cloth (HostCloth::load_torn): the whole cloth uploaded anew,
+// but the tethers repaired on the host from the old cloth's where they outlast the tear, not
+// built anew at the next step (repair_tethers gives build_tethers' result: the same bits).
+void CudaSolver::load_torn(const ClothModel& model, const PassPlan& plan, const SimParams& params,
+                           const ParticleState& state, const std::vector<int>& source, const std::vector<int>& changed) {
+    const bool carried = loaded_ && params_.tethers && params.tethers && !tethers_stale_ && host_w_valid_ &&
+                         tethers_outlast_tear(tether_w_, host_w_, state.inv_mass, source);
+    Tethers old = std::move(tethers_);
+    tethers_ = Tethers{};
+    load(model, plan, params);
+    set_state(state);
+    if (!carried) return;  // built at the next step (refresh_tethers)
+    tethers_ = repair_tethers(std::move(old), source, changed, host_cons_, host_w_);
+    tether_pin_.upload(tethers_.pin);
+    tether_rest_.upload(tethers_.rest);
+    tether_w_ = host_w_;
+    tethers_stale_ = false;
+    reach_stale_ = true;  // fitted to the positions at the next step, as a new build is
+    graph_.reset();       // the buffers may have moved
+    restage();            // with the tethers' stage where they have one
 }
 
 void CudaSolver::get_positions(std::vector<Vec3>& out) const {
