@@ -171,7 +171,9 @@ TEST(StagePlan, StagesBeforeTheSolveKeepIntegrateOutOfTheTiles) {
         EXPECT_EQ(s.substep[1].kind, expected);
         for (const StageOp& op : s.substep) {
             EXPECT_FALSE(op.integrate);
-            if (op.kind != StageKind::Integrate) EXPECT_FALSE(op.fold_velocity);
+            if (op.kind != StageKind::Integrate) {
+                EXPECT_FALSE(op.fold_velocity);
+            }
         }
     }
 }

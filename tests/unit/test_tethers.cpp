@@ -205,6 +205,23 @@ TEST(Tethers, SerialOmpAndTheOracleGiveTheSameBitsInEveryMode) {
     }
 }
 
+// A tear keeps tethers only where every torn particle is a pin exactly where its source was
+// one and the pins are those the tethers were built for; else they are built anew.
+TEST(Tethers, TheyOutlastATearOnlyWithTheirPins) {
+    const std::vector<float> built = {0.0f, 1.0f, 1.0f, 0.0f};
+    const std::vector<int> source = {0, 1, 2, 3, 0, 2};  // particles 0 and 2 split once each
+    EXPECT_TRUE(tethers_outlast_tear(built, built, {0.0f, 2.0f, 2.0f, 0.0f, 0.0f, 2.0f}, source));
+    // A pin set or cleared since they were built.
+    EXPECT_FALSE(tethers_outlast_tear(built, {0.0f, 0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 2.0f, 0.0f, 0.0f, 2.0f}, source));
+    // A pin's copy that is not a pin, a free particle's copy that is one.
+    EXPECT_FALSE(tethers_outlast_tear(built, built, {0.0f, 2.0f, 2.0f, 0.0f, 1.0f, 2.0f}, source));
+    EXPECT_FALSE(tethers_outlast_tear(built, built, {0.0f, 2.0f, 2.0f, 0.0f, 0.0f, 0.0f}, source));
+    // Sizes or sources that do not belong together.
+    EXPECT_FALSE(tethers_outlast_tear(built, built, {0.0f, 2.0f, 2.0f, 0.0f}, source));
+    EXPECT_FALSE(tethers_outlast_tear(built, built, {0.0f, 2.0f}, {0, 4}));
+    EXPECT_FALSE(tethers_outlast_tear(built, built, {0.0f, 2.0f}, {0, -1}));
+}
+
 TEST(Tethers, RepinningRebuildsThem) {
     // Pinned mid-run, a particle becomes a pin for its neighbours at once: the run equals one
     // that loads the same state with that pin from the start (tethers built fresh); kept, the
