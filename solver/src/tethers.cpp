@@ -13,36 +13,78 @@ namespace drape {
 
 namespace {
 
-// The constraint graph as adjacency lists sorted by neighbour: (neighbour, rest length). A
-// pair joined by several constraints keeps its shortest.
-struct Graph {
-    std::vector<int32_t> offsets;
-    std::vector<std::pair<int32_t, float>> edges;
-};
+using Graph = TetherGraph;
 
 bool usable(const DistanceConstraint& c, int n) {
     return c.a >= 0 && c.b >= 0 && c.a < n && c.b < n && c.a != c.b && c.rest >= 0.0f;
 }
 
-// Each particle's arcs counted into place in constraint order, then its few sorted by neighbour
-// and rest and the repeats dropped: the lists one sort of all 2m arcs gave, at a tenth of its cost.
-Graph make_graph(int n, const std::vector<DistanceConstraint>& constraints) {
-    std::vector<int32_t> start(n + 1, 0);
+// The arcs of the rows `slot` numbers (slot[i] >= 0: row slot[i]; `rows` of them), counted
+// into place in constraint order, then each row's few sorted by neighbour and rest and the
+// repeats dropped: the lists one sort of all 2m arcs gave, at a tenth of its cost. The result
+// depends on the set of constraints, not on their order.
+Graph rows_of(const std::vector<int32_t>& slot, int rows, const std::vector<DistanceConstraint>& constraints) {
+    const int n = static_cast<int>(slot.size());
+    std::vector<int32_t> start(rows + 1, 0);
     for (const DistanceConstraint& c : constraints)
-        if (usable(c, n)) ++start[c.a + 1], ++start[c.b + 1];
-    for (int i = 0; i < n; ++i) start[i + 1] += start[i];
-    std::vector<std::pair<int32_t, float>> arcs(start[n]);
+        if (usable(c, n)) {
+            if (slot[c.a] >= 0) ++start[slot[c.a] + 1];
+            if (slot[c.b] >= 0) ++start[slot[c.b] + 1];
+        }
+    for (int r = 0; r < rows; ++r) start[r + 1] += start[r];
+    std::vector<std::pair<int32_t, float>> arcs(start[rows]);
     std::vector<int32_t> fill(start.begin(), start.end() - 1);
     for (const DistanceConstraint& c : constraints)
-        if (usable(c, n)) arcs[fill[c.a]++] = {c.b, c.rest}, arcs[fill[c.b]++] = {c.a, c.rest};
+        if (usable(c, n)) {
+            if (slot[c.a] >= 0) arcs[fill[slot[c.a]]++] = {c.b, c.rest};
+            if (slot[c.b] >= 0) arcs[fill[slot[c.b]]++] = {c.a, c.rest};
+        }
+    Graph g;
+    g.offsets.assign(rows + 1, 0);
+    g.edges.reserve(arcs.size());
+    for (int r = 0; r < rows; ++r) {
+        std::sort(arcs.begin() + start[r], arcs.begin() + start[r + 1]);
+        for (int k = start[r]; k < start[r + 1]; ++k)
+            if (k == start[r] || arcs[k].first != arcs[k - 1].first) g.edges.push_back(arcs[k]);
+        g.offsets[r + 1] = static_cast<int32_t>(g.edges.size());
+    }
+    return g;
+}
+
+// The whole cloth's graph: every particle a row.
+Graph make_graph(int n, const std::vector<DistanceConstraint>& constraints) {
+    std::vector<int32_t> slot(n);
+    for (int i = 0; i < n; ++i) slot[i] = i;
+    return rows_of(slot, n, constraints);
+}
+
+// The torn cloth's graph from the old cloth's: a particle the tear did not change keeps its row
+// (its constraints are as they were, TearResult::changed), the changed ones and the copies get
+// theirs from the constraints again. Equal to make_graph on the torn cloth.
+Graph patch_graph(const Graph& old, int n, const std::vector<int>& changed,
+                  const std::vector<DistanceConstraint>& constraints) {
+    const int old_n = static_cast<int>(old.offsets.size()) - 1;
+    std::vector<int32_t> slot(n, -1);
+    int rows = 0;
+    for (int i : changed)
+        if (i < old_n) slot[i] = rows++;
+    for (int i = old_n; i < n; ++i) slot[i] = rows++;
+    const Graph fresh = rows_of(slot, rows, constraints);
     Graph g;
     g.offsets.assign(n + 1, 0);
-    g.edges.reserve(arcs.size());
-    for (int i = 0; i < n; ++i) {
-        std::sort(arcs.begin() + start[i], arcs.begin() + start[i + 1]);
-        for (int k = start[i]; k < start[i + 1]; ++k)
-            if (k == start[i] || arcs[k].first != arcs[k - 1].first) g.edges.push_back(arcs[k]);
-        g.offsets[i + 1] = static_cast<int32_t>(g.edges.size());
+    g.edges.reserve(old.edges.size() + fresh.edges.size());
+    for (int i = 0; i < n;) {
+        if (slot[i] >= 0) {  // a row made again
+            const int r = slot[i];
+            g.edges.insert(g.edges.end(), fresh.edges.begin() + fresh.offsets[r], fresh.edges.begin() + fresh.offsets[r + 1]);
+            g.offsets[++i] = static_cast<int32_t>(g.edges.size());
+            continue;
+        }
+        int j = i;  // a run of kept rows, copied at once
+        while (j < n && slot[j] < 0) ++j;
+        const int32_t shift = static_cast<int32_t>(g.edges.size()) - old.offsets[i];
+        g.edges.insert(g.edges.end(), old.edges.begin() + old.offsets[i], old.edges.begin() + old.offsets[j]);
+        for (; i < j; ++i) g.offsets[i + 1] = old.offsets[i + 1] + shift;
     }
     return g;
 }
@@ -112,7 +154,8 @@ Tethers build_tethers(int n, const std::vector<DistanceConstraint>& constraints,
     t.rest.assign(n, 0.0f);
     if (n <= 0 || inv_mass.size() != static_cast<size_t>(n)) return t;
     if (std::find(inv_mass.begin(), inv_mass.end(), 0.0f) == inv_mass.end()) return t;  // no pin: no graph
-    const Graph g = make_graph(n, constraints);
+    t.graph = make_graph(n, constraints);
+    const Graph& g = t.graph;
     t.dist.assign(n, -1.0);  // -1: not reached yet
     t.from.assign(n, -1);
     Queue queue;
@@ -142,7 +185,9 @@ Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const
         t.from[i] = old.from[s];
         if (s != i && inv_mass[i] == 0.0f) clear_label(t, inv_mass, i);  // a pin's copy is a pin of its own
     }
-    const Graph g = make_graph(n, constraints);
+    const bool kept = old.graph.offsets.size() == old.dist.size() + 1 && old.dist.size() <= source.size();
+    t.graph = kept ? patch_graph(old.graph, n, changed, constraints) : make_graph(n, constraints);
+    const Graph& g = t.graph;
     // Smallest label first, so whatever held a label up is settled before it: a label no arc
     // holds any more is cleared, and the neighbours it may have held become suspects.
     std::vector<char> seen(n, 0), cleared(n, 0);

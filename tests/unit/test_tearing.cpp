@@ -332,6 +332,8 @@ void expect_same_tethers(const Tethers& a, const Tethers& b) {
     EXPECT_EQ(a.reach, b.reach);
     EXPECT_EQ(a.from, b.from);
     EXPECT_EQ(a.dist, b.dist);
+    EXPECT_EQ(a.graph.offsets, b.graph.offsets);  // the graph kept for the next repair
+    EXPECT_TRUE(a.graph.edges == b.graph.edges);
 }
 
 // Tears in turn at a pin, in the middle and at the border (each a particle pulled 50 % away

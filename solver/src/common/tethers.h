@@ -21,12 +21,20 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "drape/math.h"
 #include "drape/model.h"
 
 namespace drape {
+
+/// The constraint graph the tethers' Dijkstra runs on: per particle its arcs sorted by
+/// neighbour, (neighbour, rest length), a pair joined by several constraints at its shortest.
+struct TetherGraph {
+    std::vector<int32_t> offsets;                    ///< per particle + 1: its first arc
+    std::vector<std::pair<int32_t, float>> edges;    ///< the arcs, row after row
+};
 
 /// Each particle's tether: the pin it is bound to and how far from it it may go.
 struct Tethers {
@@ -42,6 +50,9 @@ struct Tethers {
     /// is reachable) and that pin (a pin: itself, or a pin at distance 0 with a smaller index).
     std::vector<double> dist;
     std::vector<int32_t> from;
+    /// The graph the labels were settled on, kept so a tear's repair patches the rows of the
+    /// particles it changed instead of making the whole cloth's again (empty: made anew).
+    TetherGraph graph;
 };
 
 /// The tethers of `num_particles` particles with inverse masses `inv_mass` (pins: 0) over the
