@@ -242,6 +242,30 @@ std::vector<float> carry_inverse_masses(const std::vector<float>& inv_mass, cons
     return out;
 }
 
+Csr torn_vertex_triangles(const Csr& old, const std::vector<Triangle>& tris, const std::vector<int>& source) {
+    const int n = static_cast<int>(source.size()), old_n = static_cast<int>(old.offsets.size()) - 1;
+    std::vector<char> split(n, 0);  // split, or a copy: its row made again
+    for (int i = old_n; i < n; ++i) split[i] = split[source[i]] = 1;
+    Csr out;
+    out.offsets.assign(n + 1, 0);
+    out.entries.reserve(old.entries.size());
+    for (int i = 0; i < n;) {
+        if (split[i]) {
+            const int s = source[i];
+            for (int e = old.offsets[s]; e < old.offsets[s + 1]; ++e)
+                if (holds(tris[old.entries[e]], i)) out.entries.push_back(old.entries[e]);
+            out.offsets[++i] = static_cast<int32_t>(out.entries.size());
+            continue;
+        }
+        int j = i;  // a run of kept rows, copied at once
+        while (j < n && !split[j]) ++j;
+        const int32_t shift = static_cast<int32_t>(out.entries.size()) - old.offsets[i];
+        out.entries.insert(out.entries.end(), old.entries.begin() + old.offsets[i], old.entries.begin() + old.offsets[j]);
+        for (; i < j; ++i) out.offsets[i + 1] = old.offsets[i + 1] + shift;
+    }
+    return out;
+}
+
 Coloring carry_coloring(const Coloring& old, const TearResult& tear) {
     const std::vector<DistanceConstraint>& cons = tear.model.constraints;
     Coloring c;

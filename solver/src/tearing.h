@@ -66,6 +66,13 @@ std::vector<T> carry(const std::vector<T>& values, const TearResult& tear) {
 /// then the caller colors anew (color_constraints).
 Coloring carry_coloring(const Coloring& old, const TearResult& tear);
 
+/// The triangles per particle (vertex_triangles) of a torn cloth with triangles `tris` from
+/// those of the cloth before the tear (`old`; the triangles are the same ones, in the same
+/// order, re-pointed at the copies), `source` per particle its old one: a particle that did not
+/// split keeps its row, a split one and its copies take the triangles of the old row that hold
+/// them. Equal to vertex_triangles of the torn cloth, at the cost of a copy.
+Csr torn_vertex_triangles(const Csr& old, const std::vector<Triangle>& tris, const std::vector<int>& source);
+
 /// Inverse masses carried to the torn cloth: a particle split into k copies gives each k times
 /// its inverse mass (a k-th of its mass; pinned ones stay 0).
 std::vector<float> carry_inverse_masses(const std::vector<float>& inv_mass, const TearResult& tear);

@@ -1,5 +1,6 @@
 #include "common/host_cloth.h"
 #include "common/host_normals.h"
+#include "tearing.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -39,13 +40,45 @@ void HostCloth::load_torn(const ClothModel& model, const PassPlan& new_plan, con
         carried = source[i] >= 0 && static_cast<size_t>(source[i]) < tether_w_.size() &&
                   (s.inv_mass[i] == 0.0f) == (tether_w_[source[i]] == 0.0f);
     Tethers old = std::move(tethers);
-    load(model, new_plan, new_params);
-    set_state(s);
+    const size_t n = model.positions.size();
+    const bool same_faces = triangles.size() == model.triangles.size() && vertex_tris.offsets.size() == x.size() + 1 &&
+                            source.size() == n && s.x.size() == n && s.v.size() == n && s.inv_mass.size() == n;
+    if (same_faces) {
+        reload_torn(model, new_plan, new_params, s, source);
+    } else {
+        load(model, new_plan, new_params);
+        set_state(s);
+    }
     if (!carried) return;  // built at the next step (refresh_tethers)
     tethers = repair_tethers(old, source, changed, plan.constraints, w);
     tether_w_ = w;
     tethers_stale_ = false;
     reach_stale_ = true;  // fitted to the positions at the next step, as a new build is
+}
+
+// What load() then set_state() leave, without what the tear keeps: the triangles per particle
+// are patched (torn_vertex_triangles) and the rest area kept (the same triangles, re-pointed at
+// copies at the same rest positions, summed in the same order), the normals made once.
+void HostCloth::reload_torn(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params,
+                            const ParticleState& s, const std::vector<int>& source) {
+    x = s.x;
+    v = s.v;
+    w = s.inv_mass;
+    prev = x;
+    rate.assign(x.size(), 0.0f);
+    triangles = model.triangles;
+    vertex_tris = torn_vertex_triangles(vertex_tris, triangles, source);
+    face_n.assign(triangles.size(), Vec3{});
+    tri_force.assign(triangles.size(), Vec3{});
+    inputs = FrameInputs{};
+    mass_units = model.mass_units();
+    ck_x_.clear();
+    set_plan(new_plan);
+    contacts.load(model, new_params);
+    start = model.start_positions();
+    set_params(new_params);
+    contacts.invalidate();
+    compute_normals();
 }
 
 void HostCloth::set_plan(const PassPlan& new_plan) {

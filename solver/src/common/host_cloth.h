@@ -107,6 +107,9 @@ struct HostCloth {
     bool tethered() const { return params.tethers && tethers.count > 0; }
 
 private:
+    // load_torn's load and set_state where the torn cloth's triangles are the loaded ones'.
+    void reload_torn(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params,
+                     const ParticleState& s, const std::vector<int>& source);
     std::vector<float> tether_w_;  // the inverse masses the tethers were built from
     bool tethers_stale_ = true;    // a new cloth or plan: rebuild whatever the pins
     bool reach_stale_ = true;      // tethers were off: fit the reach
