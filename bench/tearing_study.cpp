@@ -63,8 +63,9 @@ bool time_event(drape::Simulation& sim, EventTimes& t) {
     t0 = Clock::now();
     const Tethers anew = build_tethers(again.model.num_particles(), again.model.constraints, torn_w);
     t.built.push_back(ms_since(t0));
+    Tethers spare = old;  // the repair patches the old graph in place, as the solver's does
     t0 = Clock::now();
-    const Tethers fixed = repair_tethers(old, again.source, again.changed, again.model.constraints, torn_w);
+    const Tethers fixed = repair_tethers(std::move(spare), again.source, again.changed, again.model.constraints, torn_w);
     t.repaired.push_back(ms_since(t0));
     if (fixed.from != anew.from || fixed.dist != anew.dist) return std::fprintf(stderr, "repair differs\n"), false;
     t0 = Clock::now();

@@ -15,6 +15,12 @@ namespace {
 
 using Graph = TetherGraph;
 
+// Rows of arcs, one after another.
+struct Rows {
+    std::vector<int32_t> offsets;
+    std::vector<std::pair<int32_t, float>> edges;
+};
+
 bool usable(const DistanceConstraint& c, int n) {
     return c.a >= 0 && c.b >= 0 && c.a < n && c.b < n && c.a != c.b && c.rest >= 0.0f;
 }
@@ -23,7 +29,7 @@ bool usable(const DistanceConstraint& c, int n) {
 // into place in constraint order, then each row's few sorted by neighbour and rest and the
 // repeats dropped: the lists one sort of all 2m arcs gave, at a tenth of its cost. The result
 // depends on the set of constraints, not on their order.
-Graph rows_of(const std::vector<int32_t>& slot, int rows, const std::vector<DistanceConstraint>& constraints) {
+Rows rows_of(const std::vector<int32_t>& slot, int rows, const std::vector<DistanceConstraint>& constraints) {
     const int n = static_cast<int>(slot.size());
     std::vector<int32_t> start(rows + 1, 0);
     for (const DistanceConstraint& c : constraints)
@@ -39,7 +45,7 @@ Graph rows_of(const std::vector<int32_t>& slot, int rows, const std::vector<Dist
             if (slot[c.a] >= 0) arcs[fill[slot[c.a]]++] = {c.b, c.rest};
             if (slot[c.b] >= 0) arcs[fill[slot[c.b]]++] = {c.a, c.rest};
         }
-    Graph g;
+    Rows g;
     g.offsets.assign(rows + 1, 0);
     g.edges.reserve(arcs.size());
     for (int r = 0; r < rows; ++r) {
@@ -51,42 +57,46 @@ Graph rows_of(const std::vector<int32_t>& slot, int rows, const std::vector<Dist
     return g;
 }
 
-// The whole cloth's graph: every particle a row.
+// The whole cloth's graph: every particle a row, in particle order.
 Graph make_graph(int n, const std::vector<DistanceConstraint>& constraints) {
     std::vector<int32_t> slot(n);
     for (int i = 0; i < n; ++i) slot[i] = i;
-    return rows_of(slot, n, constraints);
+    Rows rows = rows_of(slot, n, constraints);
+    Graph g;
+    g.begin.assign(rows.offsets.begin(), rows.offsets.end() - 1);
+    g.end.assign(rows.offsets.begin() + 1, rows.offsets.end());
+    g.edges.reserve(rows.edges.size() + rows.edges.size() / 8 + 64);  // room for the rows repairs append
+    g.edges.insert(g.edges.end(), rows.edges.begin(), rows.edges.end());
+    return g;
 }
 
-// The torn cloth's graph from the old cloth's: a particle the tear did not change keeps its row
-// (its constraints are as they were, TearResult::changed), the changed ones and the copies get
-// theirs from the constraints again. Equal to make_graph on the torn cloth.
-Graph patch_graph(const Graph& old, int n, const std::vector<int>& changed,
-                  const std::vector<DistanceConstraint>& constraints) {
-    const int old_n = static_cast<int>(old.offsets.size()) - 1;
+// The torn cloth's graph from the old cloth's, in place: a particle the tear did not change
+// keeps its row where it is (its constraints are as they were, TearResult::changed), the
+// changed ones and the copies get theirs from the constraints again, appended. Once the rows
+// left behind outweigh the live ones the graph is made anew, in particle order. Row by row
+// equal to make_graph on the torn cloth.
+void patch_graph(Graph& g, int n, const std::vector<int>& changed, const std::vector<DistanceConstraint>& constraints) {
+    const int old_n = static_cast<int>(g.begin.size());
     std::vector<int32_t> slot(n, -1);
-    int rows = 0;
+    std::vector<int> remade;
     for (int i : changed)
-        if (i < old_n) slot[i] = rows++;
-    for (int i = old_n; i < n; ++i) slot[i] = rows++;
-    const Graph fresh = rows_of(slot, rows, constraints);
-    Graph g;
-    g.offsets.assign(n + 1, 0);
-    g.edges.reserve(old.edges.size() + fresh.edges.size());
-    for (int i = 0; i < n;) {
-        if (slot[i] >= 0) {  // a row made again
-            const int r = slot[i];
-            g.edges.insert(g.edges.end(), fresh.edges.begin() + fresh.offsets[r], fresh.edges.begin() + fresh.offsets[r + 1]);
-            g.offsets[++i] = static_cast<int32_t>(g.edges.size());
-            continue;
-        }
-        int j = i;  // a run of kept rows, copied at once
-        while (j < n && slot[j] < 0) ++j;
-        const int32_t shift = static_cast<int32_t>(g.edges.size()) - old.offsets[i];
-        g.edges.insert(g.edges.end(), old.edges.begin() + old.offsets[i], old.edges.begin() + old.offsets[j]);
-        for (; i < j; ++i) g.offsets[i + 1] = old.offsets[i + 1] + shift;
+        if (i < old_n) slot[i] = static_cast<int32_t>(remade.size()), remade.push_back(i);
+    for (int i = old_n; i < n; ++i) slot[i] = static_cast<int32_t>(remade.size()), remade.push_back(i);
+    const Rows fresh = rows_of(slot, static_cast<int>(remade.size()), constraints);
+    g.begin.resize(n);
+    g.end.resize(n);
+    size_t live = fresh.edges.size();
+    for (int i = 0; i < old_n; ++i)
+        if (slot[i] < 0) live += static_cast<size_t>(g.end[i] - g.begin[i]);
+    if (g.edges.size() + fresh.edges.size() > 2 * live) {
+        g = make_graph(n, constraints);
+        return;
     }
-    return g;
+    for (size_t r = 0; r < remade.size(); ++r) {
+        g.begin[remade[r]] = static_cast<int32_t>(g.edges.size());
+        g.edges.insert(g.edges.end(), fresh.edges.begin() + fresh.offsets[r], fresh.edges.begin() + fresh.offsets[r + 1]);
+        g.end[remade[r]] = static_cast<int32_t>(g.edges.size());
+    }
 }
 
 // A queue entry: the tentative distance, the pin it comes from, the particle. Popped smallest
@@ -106,7 +116,7 @@ void settle(const Graph& g, Tethers& t, Queue& queue) {
         const auto [d, pin, i] = queue.top();
         queue.pop();
         if (d != t.dist[i] || pin != t.from[i]) continue;
-        for (int e = g.offsets[i]; e < g.offsets[i + 1]; ++e) {
+        for (int e = g.begin[i]; e < g.end[i]; ++e) {
             const auto [j, rest] = g.edges[e];
             const double nd = d + static_cast<double>(rest);
             if (!better(nd, pin, t, j)) continue;
@@ -138,7 +148,7 @@ void clear_label(Tethers& t, const std::vector<float>& inv_mass, int i) {
 // Particle j's label is what an arc from a neighbour with a smaller label gives it (or a pin's own).
 bool held(const Graph& g, const Tethers& t, const std::vector<float>& inv_mass, int j) {
     if (inv_mass[j] == 0.0f && t.dist[j] == 0.0 && t.from[j] == j) return true;
-    for (int e = g.offsets[j]; e < g.offsets[j + 1]; ++e) {
+    for (int e = g.begin[j]; e < g.end[j]; ++e) {
         const auto [i, rest] = g.edges[e];
         if (t.dist[i] < 0.0 || t.from[i] != t.from[j] || t.dist[i] >= t.dist[j]) continue;
         if (t.dist[i] + static_cast<double>(rest) == t.dist[j]) return true;
@@ -169,7 +179,7 @@ Tethers build_tethers(int n, const std::vector<DistanceConstraint>& constraints,
     return t;
 }
 
-Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const std::vector<int>& changed,
+Tethers repair_tethers(Tethers old, const std::vector<int>& source, const std::vector<int>& changed,
                        const std::vector<DistanceConstraint>& constraints, const std::vector<float>& inv_mass) {
     const int n = static_cast<int>(source.size());
     if (old.dist.empty() || inv_mass.size() != source.size()) return build_tethers(n, constraints, inv_mass);
@@ -185,8 +195,12 @@ Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const
         t.from[i] = old.from[s];
         if (s != i && inv_mass[i] == 0.0f) clear_label(t, inv_mass, i);  // a pin's copy is a pin of its own
     }
-    const bool kept = old.graph.offsets.size() == old.dist.size() + 1 && old.dist.size() <= source.size();
-    t.graph = kept ? patch_graph(old.graph, n, changed, constraints) : make_graph(n, constraints);
+    if (old.graph.begin.size() == old.dist.size() && old.graph.end.size() == old.dist.size()) {
+        t.graph = std::move(old.graph);
+        patch_graph(t.graph, n, changed, constraints);
+    } else {
+        t.graph = make_graph(n, constraints);
+    }
     const Graph& g = t.graph;
     // Smallest label first, so whatever held a label up is settled before it: a label no arc
     // holds any more is cleared, and the neighbours it may have held become suspects.
@@ -204,7 +218,7 @@ Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const
         if (held(g, t, inv_mass, j)) continue;
         clear_label(t, inv_mass, j);
         cleared[j] = 1;
-        for (int e = g.offsets[j]; e < g.offsets[j + 1]; ++e) {
+        for (int e = g.begin[j]; e < g.end[j]; ++e) {
             const auto [k, rest] = g.edges[e];
             if (t.from[k] == pin && t.dist[k] == d + static_cast<double>(rest)) suspect(k);
         }
@@ -222,7 +236,7 @@ Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const
     for (int j = 0; j < n; ++j) {
         if (!cleared[j]) continue;
         push(j);
-        for (int e = g.offsets[j]; e < g.offsets[j + 1]; ++e) push(g.edges[e].first);
+        for (int e = g.begin[j]; e < g.end[j]; ++e) push(g.edges[e].first);
     }
     settle(g, t, queue);
     finish(t, inv_mass);

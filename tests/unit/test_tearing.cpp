@@ -332,8 +332,17 @@ void expect_same_tethers(const Tethers& a, const Tethers& b) {
     EXPECT_EQ(a.reach, b.reach);
     EXPECT_EQ(a.from, b.from);
     EXPECT_EQ(a.dist, b.dist);
-    EXPECT_EQ(a.graph.offsets, b.graph.offsets);  // the graph kept for the next repair
-    EXPECT_TRUE(a.graph.edges == b.graph.edges);
+    // The graph kept for the next repair: row by row the same (a repaired one's rows may lie
+    // anywhere in its arcs).
+    ASSERT_EQ(a.graph.begin.size(), b.graph.begin.size());
+    ASSERT_EQ(a.graph.end.size(), b.graph.end.size());
+    for (size_t i = 0; i < a.graph.begin.size(); ++i) {
+        const auto row = [i](const Tethers& t) {
+            return std::vector<std::pair<int32_t, float>>(t.graph.edges.begin() + t.graph.begin[i],
+                                                          t.graph.edges.begin() + t.graph.end[i]);
+        };
+        ASSERT_TRUE(row(a) == row(b)) << "row " << i;
+    }
 }
 
 // Tears in turn at a pin, in the middle and at the border (each a particle pulled 50 % away

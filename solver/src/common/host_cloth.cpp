@@ -50,7 +50,7 @@ void HostCloth::load_torn(const ClothModel& model, const PassPlan& new_plan, con
         set_state(s);
     }
     if (!carried) return;  // built at the next step (refresh_tethers)
-    tethers = repair_tethers(old, source, changed, plan.constraints, w);
+    tethers = repair_tethers(std::move(old), source, changed, plan.constraints, w);
     tether_w_ = w;
     tethers_stale_ = false;
     reach_stale_ = true;  // fitted to the positions at the next step, as a new build is

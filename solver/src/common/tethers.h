@@ -31,9 +31,11 @@ namespace drape {
 
 /// The constraint graph the tethers' Dijkstra runs on: per particle its arcs sorted by
 /// neighbour, (neighbour, rest length), a pair joined by several constraints at its shortest.
+/// A row need not follow the one before it: a repair appends the rows it makes again.
 struct TetherGraph {
-    std::vector<int32_t> offsets;                    ///< per particle + 1: its first arc
-    std::vector<std::pair<int32_t, float>> edges;    ///< the arcs, row after row
+    std::vector<int32_t> begin;                    ///< per particle: its first arc in `edges`
+    std::vector<int32_t> end;                      ///< per particle: one past its last arc
+    std::vector<std::pair<int32_t, float>> edges;  ///< the rows' arcs (and rows left behind)
 };
 
 /// Each particle's tether: the pin it is bound to and how far from it it may go.
@@ -71,8 +73,10 @@ Tethers build_tethers(int num_particles, const std::vector<DistanceConstraint>& 
 /// whose constraints the tear changed (moved, duplicated, dropped or re-pointed). Labels are
 /// carried to the copies, the ones no longer held up by an unchanged path from their pin are
 /// cleared, and a Dijkstra from the changed particles and the cleared ones' edge settles them:
-/// the work is that of the particles whose pin or distance may change, not of the cloth.
-Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const std::vector<int>& changed,
+/// the work is that of the particles whose pin or distance may change, not of the cloth. The
+/// graph of `old` is patched in place (its rows of the changed particles made again): move
+/// `old` in where it is not needed after.
+Tethers repair_tethers(Tethers old, const std::vector<int>& source, const std::vector<int>& changed,
                        const std::vector<DistanceConstraint>& constraints, const std::vector<float>& inv_mass);
 
 /// Sets every tether's reach to its rest distance or, where longer, its particle's current
