@@ -54,7 +54,10 @@ namespace {
 
 // Colors of `coloring` restricted to `ids`, largest first (ties: lower color first).
 std::vector<std::vector<int>> classes_by_size(const Coloring& coloring, const std::vector<int>& ids) {
+    std::vector<size_t> count(coloring.num_colors, 0);  // counted first: each class allocated once
+    for (int id : ids) ++count[coloring.color[id]];
     std::vector<std::vector<int>> cls(coloring.num_colors);
+    for (size_t c = 0; c < cls.size(); ++c) cls[c].reserve(count[c]);
     for (int id : ids) cls[coloring.color[id]].push_back(id);
     std::vector<int> idx(cls.size());
     std::iota(idx.begin(), idx.end(), 0);
@@ -120,6 +123,7 @@ void split_by_valence(const ClothModel& model, const std::vector<int>& ids, std:
         ++valence[c.a];
         ++valence[c.b];
     }
+    colored->reserve(colored->size() + ids.size());  // untouched room costs no page
     for (int id : ids) {
         const DistanceConstraint& c = model.constraints[id];
         const bool hub = valence[c.a] > kMaxGaussSeidelValence || valence[c.b] > kMaxGaussSeidelValence;
@@ -243,6 +247,7 @@ PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode 
     plan.mode = mode;
     plan.hybrid_fraction = mode == SolveMode::Hybrid ? hybrid_fraction : 0.0f;
     plan.num_colors = coloring.num_colors;
+    plan.order.reserve(model.constraints.size());
     Builder b{model, plan};
     std::vector<int> all(model.num_constraints());
     std::iota(all.begin(), all.end(), 0);

@@ -15,58 +15,33 @@ namespace {
 
 using Graph = TetherGraph;
 
-// Rows of arcs, one after another.
-struct Rows {
-    std::vector<int32_t> offsets;
-    std::vector<std::pair<int32_t, float>> edges;
-};
-
 bool usable(const DistanceConstraint& c, int n) {
     return c.a >= 0 && c.b >= 0 && c.a < n && c.b < n && c.a != c.b && c.rest >= 0.0f;
 }
 
-// The arcs of the rows `slot` numbers (slot[i] >= 0: row slot[i]; `rows` of them), counted
-// into place in constraint order, then each row's few sorted by neighbour and rest and the
-// repeats dropped: the lists one sort of all 2m arcs gave, at a tenth of its cost. The result
-// depends on the set of constraints, not on their order.
-Rows rows_of(const std::vector<int32_t>& slot, int rows, const std::vector<DistanceConstraint>& constraints) {
-    const int n = static_cast<int>(slot.size());
-    std::vector<int32_t> start(rows + 1, 0);
+// Each particle's arcs counted into place in constraint order, then its few sorted by neighbour
+// and rest and the repeats dropped: the lists one sort of all 2m arcs gave, at a tenth of its
+// cost. Rows in particle order, with room after them for the rows a repair appends.
+Graph make_graph(int n, const std::vector<DistanceConstraint>& constraints) {
+    std::vector<int32_t> start(n + 1, 0);
     for (const DistanceConstraint& c : constraints)
-        if (usable(c, n)) {
-            if (slot[c.a] >= 0) ++start[slot[c.a] + 1];
-            if (slot[c.b] >= 0) ++start[slot[c.b] + 1];
-        }
-    for (int r = 0; r < rows; ++r) start[r + 1] += start[r];
-    std::vector<std::pair<int32_t, float>> arcs(start[rows]);
+        if (usable(c, n)) ++start[c.a + 1], ++start[c.b + 1];
+    for (int i = 0; i < n; ++i) start[i + 1] += start[i];
+    std::vector<std::pair<int32_t, float>> arcs(start[n]);
     std::vector<int32_t> fill(start.begin(), start.end() - 1);
     for (const DistanceConstraint& c : constraints)
-        if (usable(c, n)) {
-            if (slot[c.a] >= 0) arcs[fill[slot[c.a]]++] = {c.b, c.rest};
-            if (slot[c.b] >= 0) arcs[fill[slot[c.b]]++] = {c.a, c.rest};
-        }
-    Rows g;
-    g.offsets.assign(rows + 1, 0);
-    g.edges.reserve(arcs.size());
-    for (int r = 0; r < rows; ++r) {
-        std::sort(arcs.begin() + start[r], arcs.begin() + start[r + 1]);
-        for (int k = start[r]; k < start[r + 1]; ++k)
-            if (k == start[r] || arcs[k].first != arcs[k - 1].first) g.edges.push_back(arcs[k]);
-        g.offsets[r + 1] = static_cast<int32_t>(g.edges.size());
-    }
-    return g;
-}
-
-// The whole cloth's graph: every particle a row, in particle order.
-Graph make_graph(int n, const std::vector<DistanceConstraint>& constraints) {
-    std::vector<int32_t> slot(n);
-    for (int i = 0; i < n; ++i) slot[i] = i;
-    Rows rows = rows_of(slot, n, constraints);
+        if (usable(c, n)) arcs[fill[c.a]++] = {c.b, c.rest}, arcs[fill[c.b]++] = {c.a, c.rest};
     Graph g;
-    g.begin.assign(rows.offsets.begin(), rows.offsets.end() - 1);
-    g.end.assign(rows.offsets.begin() + 1, rows.offsets.end());
-    g.edges.reserve(rows.edges.size() + rows.edges.size() / 8 + 64);  // room for the rows repairs append
-    g.edges.insert(g.edges.end(), rows.edges.begin(), rows.edges.end());
+    g.begin.assign(n, 0);
+    g.end.assign(n, 0);
+    g.edges.reserve(arcs.size() + arcs.size() / 8 + 64);
+    for (int i = 0; i < n; ++i) {
+        std::sort(arcs.begin() + start[i], arcs.begin() + start[i + 1]);
+        g.begin[i] = static_cast<int32_t>(g.edges.size());
+        for (int k = start[i]; k < start[i + 1]; ++k)
+            if (k == start[i] || arcs[k].first != arcs[k - 1].first) g.edges.push_back(arcs[k]);
+        g.end[i] = static_cast<int32_t>(g.edges.size());
+    }
     return g;
 }
 
@@ -77,25 +52,37 @@ Graph make_graph(int n, const std::vector<DistanceConstraint>& constraints) {
 // equal to make_graph on the torn cloth.
 void patch_graph(Graph& g, int n, const std::vector<int>& changed, const std::vector<DistanceConstraint>& constraints) {
     const int old_n = static_cast<int>(g.begin.size());
-    std::vector<int32_t> slot(n, -1);
-    std::vector<int> remade;
-    for (int i : changed)
-        if (i < old_n) slot[i] = static_cast<int32_t>(remade.size()), remade.push_back(i);
-    for (int i = old_n; i < n; ++i) slot[i] = static_cast<int32_t>(remade.size()), remade.push_back(i);
-    const Rows fresh = rows_of(slot, static_cast<int>(remade.size()), constraints);
-    g.begin.resize(n);
-    g.end.resize(n);
-    size_t live = fresh.edges.size();
-    for (int i = 0; i < old_n; ++i)
-        if (slot[i] < 0) live += static_cast<size_t>(g.end[i] - g.begin[i]);
-    if (g.edges.size() + fresh.edges.size() > 2 * live) {
+    std::vector<char> remade(n, 0);
+    for (int i : changed) remade[i] = 1;
+    for (int i = old_n; i < n; ++i) remade[i] = 1;
+    // The remade rows' arcs in one pass (few), sorted by particle, neighbour and rest.
+    std::vector<std::pair<int32_t, std::pair<int32_t, float>>> arcs;
+    for (const DistanceConstraint& c : constraints)
+        if (usable(c, n) && (remade[c.a] || remade[c.b])) {
+            if (remade[c.a]) arcs.push_back({c.a, {c.b, c.rest}});
+            if (remade[c.b]) arcs.push_back({c.b, {c.a, c.rest}});
+        }
+    std::sort(arcs.begin(), arcs.end());
+    g.begin.resize(n, 0);
+    g.end.resize(n, 0);
+    size_t live = 0, dropped = 0;  // the remade rows' arcs, less the repeats
+    for (int i = 0; i < n; ++i)
+        if (!remade[i]) live += static_cast<size_t>(g.end[i] - g.begin[i]);
+    for (size_t k = 1; k < arcs.size(); ++k)
+        dropped += arcs[k].first == arcs[k - 1].first && arcs[k].second.first == arcs[k - 1].second.first;
+    live += arcs.size() - dropped;
+    if (g.edges.size() + arcs.size() > 2 * live) {
         g = make_graph(n, constraints);
         return;
     }
-    for (size_t r = 0; r < remade.size(); ++r) {
-        g.begin[remade[r]] = static_cast<int32_t>(g.edges.size());
-        g.edges.insert(g.edges.end(), fresh.edges.begin() + fresh.offsets[r], fresh.edges.begin() + fresh.offsets[r + 1]);
-        g.end[remade[r]] = static_cast<int32_t>(g.edges.size());
+    for (int i = 0; i < n; ++i)
+        if (remade[i]) g.begin[i] = g.end[i] = 0;  // rows without arcs
+    for (size_t k = 0; k < arcs.size(); ++k) {
+        const int i = arcs[k].first;
+        if (k == 0 || i != arcs[k - 1].first) g.begin[i] = static_cast<int32_t>(g.edges.size());
+        else if (arcs[k].second.first == arcs[k - 1].second.first) continue;  // a repeat: the shorter came first
+        g.edges.push_back(arcs[k].second);
+        g.end[i] = static_cast<int32_t>(g.edges.size());
     }
 }
 
