@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <iterator>
+#include <map>
 #include <numeric>
 
 #include "drape/metrics.h"
@@ -12,25 +13,24 @@ namespace drape {
 namespace {
 
 // Per particle: its triangles, ascending. The model's (one CSR for all) until a split gives a
-// particle its own list; copies have their own.
+// particle its own list; copies have their own. Kept by particle (few) rather than per particle.
 class Fans {
 public:
-    explicit Fans(const ClothModel& m) : csr_(vertex_triangles(m)), own_(m.positions.size()), mine_(m.positions.size(), 0) {}
+    explicit Fans(const ClothModel& m) : csr_(vertex_triangles(m)) {}
     // Before any split.
     std::vector<int> original(size_t p) const {
-        return {csr_.entries.begin() + csr_.offsets[p], csr_.entries.begin() + csr_.offsets[p + 1]};
+        const int32_t* row = csr_.entries.data();
+        return std::vector<int>(row + csr_.offsets[p], row + csr_.offsets[p + 1]);
     }
-    std::vector<int> operator[](size_t p) const { return p < mine_.size() && !mine_[p] ? original(p) : own_[p]; }
-    void set(size_t p, std::vector<int> fan) {
-        if (p >= own_.size()) own_.resize(p + 1);
-        if (p < mine_.size()) mine_[p] = 1;
-        own_[p] = std::move(fan);
+    std::vector<int> operator[](size_t p) const {
+        const auto it = own_.find(p);
+        return it == own_.end() ? original(p) : it->second;
     }
+    void set(size_t p, std::vector<int> fan) { own_[p] = std::move(fan); }
 
 private:
     Csr csr_;
-    std::vector<std::vector<int>> own_;
-    std::vector<char> mine_;
+    std::map<size_t, std::vector<int>> own_;
 };
 
 bool holds(const Triangle& t, int p) { return t.v[0] == p || t.v[1] == p || t.v[2] == p; }
@@ -55,7 +55,7 @@ std::vector<int> candidates(const ClothModel& m, const std::vector<Vec3>& x, flo
 class Tear {
 public:
     Tear(const ClothModel& m, const std::vector<Vec3>& x)
-        : x_(x), old_tris_(m.triangles), tris_(m.triangles), fans_(m), extra_(x.size()), touched_(x.size(), 0) {
+        : x_(x), old_tris_(m.triangles), tris_(m.triangles), fans_(m), touched_(x.size(), 0) {
         source_.resize(x.size());
         std::iota(source_.begin(), source_.end(), 0);
     }
@@ -102,8 +102,8 @@ public:
         TearResult r;
         r.splits = splits;
         r.source = source_;
-        r.copies.resize(extra_.size());
-        for (size_t i = 0; i < extra_.size(); ++i) r.copies[i] = 1 + static_cast<int>(extra_[i].size());
+        r.copies.assign(m.positions.size(), 1);
+        for (const auto& [p, made] : extra_) r.copies[p] = 1 + static_cast<int>(made.size());
         r.model.name = m.name;
         r.model.positions = carry(m.positions, r);
         if (!m.start.empty()) r.model.start = carry(m.start, r);
@@ -113,18 +113,22 @@ public:
         r.model.constraints.reserve(m.constraints.size() + m.constraints.size() / 64 + 64);  // room for the seam's copies
         r.origin.reserve(r.model.constraints.capacity());
         std::vector<char> near(m.positions.size(), 0);  // split, or next to a split particle
-        for (size_t p = 0; p < m.positions.size(); ++p) {
-            if (extra_[p].empty()) continue;
-            near[p] = 1;
-            for (int q : neighbours(fans_.original(p), old_tris_, static_cast<int>(p))) near[q] = 1;
+        for (const auto& entry : extra_) {  // p and the particles sharing a triangle with it
+            near[entry.first] = 1;
+            for (int t : fans_.original(entry.first))
+                for (int j = 0; j < 3; ++j) near[old_tris_[t].v[j]] = 1;
         }
         std::vector<char> changed(r.source.size(), 0);
         for (size_t k = 0; k < m.constraints.size(); ++k) {
             const DistanceConstraint& c = m.constraints[k];
+            if (!near[c.a] && !near[c.b]) {  // most of them: as they were
+                r.model.constraints.push_back(c);
+                r.origin.push_back(static_cast<int>(k));
+                continue;
+            }
             const size_t first = r.model.constraints.size();
             move_constraint(c, near, r.model.constraints);
             while (r.origin.size() < r.model.constraints.size()) r.origin.push_back(static_cast<int>(k));
-            if (!near[c.a] && !near[c.b]) continue;
             changed[c.a] = changed[c.b] = 1;
             for (size_t j = first; j < r.model.constraints.size(); ++j)
                 changed[r.model.constraints[j].a] = changed[r.model.constraints[j].b] = 1;
@@ -161,7 +165,8 @@ private:
     // Particle p (of the cloth before the tear) and its copies.
     std::vector<int> copies(int p) const {
         std::vector<int> out{p};
-        out.insert(out.end(), extra_[p].begin(), extra_[p].end());
+        const auto it = extra_.find(p);
+        if (it != extra_.end()) out.insert(out.end(), it->second.begin(), it->second.end());
         return out;
     }
 
@@ -205,7 +210,7 @@ private:
         const std::vector<int> old_b = neighbours(fans_.original(c.b), old_tris_, c.b);
         const bool edge = std::binary_search(old_a.begin(), old_a.end(), c.b);
         const std::vector<int> as = copies(c.a), bs = copies(c.b);
-        if ((edge && extra_[c.a].empty() && extra_[c.b].empty()) || (!edge && common_count(old_a, old_b) == 0)) {
+        if ((edge && !extra_.count(c.a) && !extra_.count(c.b)) || (!edge && common_count(old_a, old_b) == 0)) {
             out.push_back(c);  // an edge between unsplit particles; or not a neighbour's neighbour
             return;
         }
@@ -228,7 +233,7 @@ private:
     const std::vector<Triangle>& old_tris_;  // before the tear
     std::vector<Triangle> tris_;
     Fans fans_;
-    std::vector<std::vector<int>> extra_;  // per old particle: its copies made in this tear
+    std::map<int, std::vector<int>> extra_;  // old particles split in this tear: their copies
     std::vector<int> source_;
     std::vector<char> touched_;
 };
