@@ -383,6 +383,39 @@ TEST(TearCloth, RepairedTethersEqualBuiltOnes) {
     }
 }
 
+// Tears in turn at the pins and in the middle, as above: the triangles per particle carried
+// tear by tear (torn_vertex_triangles, what the CPU backends' reload keeps) equal those built
+// on each torn cloth.
+TEST(TearCloth, CarriedTrianglesPerParticleEqualBuiltOnes) {
+    for (bool mesh : {false, true}) {
+        SCOPED_TRACE(mesh ? "disc" : "grid");
+        ClothModel m = torn_test_cloth(mesh);
+        Csr fans = vertex_triangles(m);
+        int tears = 0;
+        std::vector<int> pulled;
+        for (int p = 0; p < m.num_particles(); ++p)
+            if (m.inv_mass[p] == 0.0f) pulled.push_back(p);
+        for (int p : {m.num_particles() / 2, m.num_particles() / 3, 1, m.num_particles() - 2}) pulled.push_back(p);
+        for (int p : pulled) {
+            std::vector<Vec3> x = m.positions;
+            for (const DistanceConstraint& c : m.constraints)
+                if (c.type == ConstraintType::Stretch && (c.a == p || c.b == p)) {
+                    const int q = c.a == p ? c.b : c.a;
+                    x[q] = x[q] + (x[q] - x[p]) * 0.5f;  // every neighbour pulled away: more splits
+                }
+            const TearResult r = tear_cloth(m, x, 0.3f);
+            if (r.splits == 0) continue;
+            ++tears;
+            fans = torn_vertex_triangles(fans, r.model.triangles, r.source);
+            const Csr built = vertex_triangles(r.model);
+            EXPECT_EQ(fans.offsets, built.offsets) << "tear " << tears;
+            EXPECT_EQ(fans.entries, built.entries) << "tear " << tears;
+            m = r.model;
+        }
+        EXPECT_GE(tears, 4);
+    }
+}
+
 // The CPU backends' reload of a torn cloth (the tethers repaired) against a full one (load,
 // set_state, the tethers built at the next step, what Solver's own load_torn does): the same
 // bits 20 frames after each of the first three tears of a grid and a mesh, every mode, serial
