@@ -86,6 +86,14 @@ void patch_graph(Graph& g, int n, const std::vector<int>& changed, const std::ve
     }
 }
 
+// The torn cloth's graph: the old one patched where it is the old cloth's (`old_n` rows).
+Graph torn_graph(Graph old, size_t old_n, int n, const std::vector<int>& changed,
+                 const std::vector<DistanceConstraint>& constraints) {
+    if (old.begin.size() != old_n || old.end.size() != old_n) return make_graph(n, constraints);
+    patch_graph(old, n, changed, constraints);
+    return old;
+}
+
 // A queue entry: the tentative distance, the pin it comes from, the particle. Popped smallest
 // first in this order, which is the tie-break common/tethers.h promises.
 using Entry = std::tuple<double, int32_t, int32_t>;
@@ -182,12 +190,7 @@ Tethers repair_tethers(Tethers old, const std::vector<int>& source, const std::v
         t.from[i] = old.from[s];
         if (s != i && inv_mass[i] == 0.0f) clear_label(t, inv_mass, i);  // a pin's copy is a pin of its own
     }
-    if (old.graph.begin.size() == old.dist.size() && old.graph.end.size() == old.dist.size()) {
-        t.graph = std::move(old.graph);
-        patch_graph(t.graph, n, changed, constraints);
-    } else {
-        t.graph = make_graph(n, constraints);
-    }
+    t.graph = torn_graph(std::move(old.graph), old.dist.size(), n, changed, constraints);
     const Graph& g = t.graph;
     // Smallest label first, so whatever held a label up is settled before it: a label no arc
     // holds any more is cleared, and the neighbours it may have held become suspects.
