@@ -119,26 +119,36 @@ public:
                 for (int j = 0; j < 3; ++j) near[old_tris_[t].v[j]] = 1;
         }
         std::vector<char> changed(r.source.size(), 0);
-        for (size_t k = 0; k < m.constraints.size(); ++k) {
-            const DistanceConstraint& c = m.constraints[k];
-            if (!near[c.a] && !near[c.b]) {  // most of them: as they were
-                r.model.constraints.push_back(c);
-                r.origin.push_back(static_cast<int>(k));
-                continue;
-            }
-            const size_t first = r.model.constraints.size();
-            move_constraint(c, near, r.model.constraints);
-            while (r.origin.size() < r.model.constraints.size()) r.origin.push_back(static_cast<int>(k));
-            changed[c.a] = changed[c.b] = 1;
-            for (size_t j = first; j < r.model.constraints.size(); ++j)
-                changed[r.model.constraints[j].a] = changed[r.model.constraints[j].b] = 1;
-        }
+        move_constraints(m, near, r, changed);
         for (size_t i = 0; i < changed.size(); ++i)
             if (changed[i]) r.changed.push_back(static_cast<int>(i));
         return r;
     }
 
 private:
+    // The constraints onto the torn cloth, their origins and the particles they changed: the runs
+    // near no split copied as they are (most of the cloth), the others moved (move_constraint).
+    void move_constraints(const ClothModel& m, const std::vector<char>& near, TearResult& r,
+                          std::vector<char>& changed) const {
+        std::vector<DistanceConstraint>& out = r.model.constraints;
+        const size_t count = m.constraints.size();
+        for (size_t k = 0; k < count; ++k) {
+            size_t j = k;
+            while (j < count && !near[m.constraints[j].a] && !near[m.constraints[j].b]) ++j;
+            out.insert(out.end(), m.constraints.begin() + k, m.constraints.begin() + j);
+            r.origin.resize(r.origin.size() + (j - k));
+            std::iota(r.origin.end() - static_cast<std::ptrdiff_t>(j - k), r.origin.end(), static_cast<int>(k));
+            k = j;
+            if (k == count) break;
+            const DistanceConstraint& c = m.constraints[k];
+            const size_t first = out.size();
+            move_constraint(c, near, out);
+            while (r.origin.size() < out.size()) r.origin.push_back(static_cast<int>(k));
+            changed[c.a] = changed[c.b] = 1;
+            for (size_t i = first; i < out.size(); ++i) changed[out[i].a] = changed[out[i].b] = 1;
+        }
+    }
+
     // Per triangle of p's fan: its group, the edge-connected runs of one side, numbered in order
     // of their first triangle.
     std::vector<int> groups(int p, const std::vector<int>& fan, const std::vector<char>& far) const {
@@ -190,10 +200,14 @@ private:
         return out;
     }
 
-    static int common_count(const std::vector<int>& na, const std::vector<int>& nb) {
-        std::vector<int> common;
-        std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(common));
-        return static_cast<int>(common.size());
+    static int common_count(const std::vector<int>& na, const std::vector<int>& nb) {  // both ascending
+        int count = 0;
+        for (size_t i = 0, j = 0; i < na.size() && j < nb.size();) {
+            if (na[i] < nb[j]) ++i;
+            else if (nb[j] < na[i]) ++j;
+            else ++count, ++i, ++j;
+        }
+        return count;
     }
 
     // Constraints near no split (neither end split nor next to a split particle) stay as they
@@ -206,8 +220,8 @@ private:
             out.push_back(c);
             return;
         }
-        const std::vector<int> old_a = neighbours(fans_.original(c.a), old_tris_, c.a);
-        const std::vector<int> old_b = neighbours(fans_.original(c.b), old_tris_, c.b);
+        const std::vector<int>& old_a = neighbours_before(c.a);
+        const std::vector<int>& old_b = neighbours_before(c.b);
         const bool edge = std::binary_search(old_a.begin(), old_a.end(), c.b);
         const std::vector<int> as = copies(c.a), bs = copies(c.b);
         if ((edge && !extra_.count(c.a) && !extra_.count(c.b)) || (!edge && common_count(old_a, old_b) == 0)) {
@@ -216,17 +230,30 @@ private:
         }
         int best_a = -1, best_b = -1, best = 0;
         for (int a : as) {
-            const std::vector<int> na = neighbours(fans_[a], tris_, a);
+            const std::vector<int>& na = neighbours_now(a);
             for (int b : bs) {
                 if (edge) {
                     if (std::binary_search(na.begin(), na.end(), b)) out.push_back(DistanceConstraint{a, b, c.rest, c.type});
                     continue;
                 }
-                const int shared = common_count(na, neighbours(fans_[b], tris_, b));
+                const int shared = common_count(na, neighbours_now(b));
                 if (shared > best) { best = shared; best_a = a; best_b = b; }
             }
         }
         if (best > 0) out.push_back(DistanceConstraint{best_a, best_b, c.rest, c.type});  // none: it spanned the tear
+    }
+
+    // Particle p's neighbours before the tear and after it, each made once (a particle near a
+    // split has a dozen constraints, each asking for both ends').
+    const std::vector<int>& neighbours_before(int p) const {
+        auto it = before_.find(p);
+        if (it == before_.end()) it = before_.emplace(p, neighbours(fans_.original(p), old_tris_, p)).first;
+        return it->second;
+    }
+    const std::vector<int>& neighbours_now(int p) const {
+        auto it = now_.find(p);
+        if (it == now_.end()) it = now_.emplace(p, neighbours(fans_[p], tris_, p)).first;
+        return it->second;
     }
 
     const std::vector<Vec3>& x_;
@@ -236,6 +263,7 @@ private:
     std::map<int, std::vector<int>> extra_;  // old particles split in this tear: their copies
     std::vector<int> source_;
     std::vector<char> touched_;
+    mutable std::map<int, std::vector<int>> before_, now_;  // neighbours_before, neighbours_now
 };
 
 }  // namespace
