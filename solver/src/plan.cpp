@@ -103,6 +103,16 @@ struct Builder {
         p.color = color;
         plan.passes.push_back(p);
     }
+    // A pass over order [begin, end), already in place.
+    void add_placed(int begin, int end, bool independent, int color) {
+        if (end <= begin) return;
+        Pass p;
+        p.begin = begin;
+        p.end = end;
+        p.independent = independent;
+        p.color = color;
+        plan.passes.push_back(p);
+    }
     // A tiled pass: `ids` in the tiling's order, its segments moved to the pass's place.
     void add_tiled(const std::vector<int>& ids, Tiling tiling) {
         if (ids.empty()) return;
@@ -114,21 +124,29 @@ struct Builder {
     }
 };
 
-// Splits `ids` into those Gauss-Seidel may solve (both particles' valence at most
-// kMaxGaussSeidelValence, tunables.h) and the rest, which go to the mode's Jacobi pass.
-void split_by_valence(const ClothModel& model, const std::vector<int>& ids, std::vector<int>* colored,
-                      std::vector<int>* jacobi) {
+// Per constraint: whether it meets a hub (a particle with more than kMaxGaussSeidelValence
+// constraints, tunables.h), which no mode solves by Gauss-Seidel.
+std::vector<char> hub_constraints(const ClothModel& model) {
     std::vector<int> valence(model.positions.size(), 0);
     for (const DistanceConstraint& c : model.constraints) {
         ++valence[c.a];
         ++valence[c.b];
     }
-    colored->reserve(colored->size() + ids.size());  // untouched room costs no page
-    for (int id : ids) {
-        const DistanceConstraint& c = model.constraints[id];
-        const bool hub = valence[c.a] > kMaxGaussSeidelValence || valence[c.b] > kMaxGaussSeidelValence;
-        (hub ? jacobi : colored)->push_back(id);
+    std::vector<char> hub(model.constraints.size());
+    for (size_t k = 0; k < hub.size(); ++k) {
+        const DistanceConstraint& c = model.constraints[k];
+        hub[k] = valence[c.a] > kMaxGaussSeidelValence || valence[c.b] > kMaxGaussSeidelValence;
     }
+    return hub;
+}
+
+// Splits `ids` into those Gauss-Seidel may solve (neither particle a hub) and the rest, which go
+// to the mode's Jacobi pass.
+void split_by_valence(const ClothModel& model, const std::vector<int>& ids, std::vector<int>* colored,
+                      std::vector<int>* jacobi) {
+    const std::vector<char> hub = hub_constraints(model);
+    colored->reserve(colored->size() + ids.size());  // untouched room costs no page
+    for (int id : ids) (hub[id] ? jacobi : colored)->push_back(id);
 }
 
 // Incident constraints per particle for one Jacobi pass, entries 2*position+side, ascending.
@@ -164,23 +182,51 @@ void check_plan_inputs(const ClothModel& model, const Coloring& coloring, SolveM
 }
 
 // Coloring and hybrid: the Gauss-Seidel constraints by color; hybrid moves the colors smaller
-// than hybrid_fraction of all constraints to the Jacobi tail, with the hubs.
-void plan_colored(Builder& b, const Coloring& coloring, const std::vector<int>& all, bool hybrid,
-                  float hybrid_fraction) {
-    const double threshold = hybrid ? static_cast<double>(hybrid_fraction) * b.model.num_constraints() : 0.0;
-    std::vector<int> tail, gauss_seidel;
-    std::vector<std::vector<int>> colored;
-    split_by_valence(b.model, all, &gauss_seidel, &tail);
-    for (std::vector<int>& cls : classes_by_size(coloring, gauss_seidel)) {
-        if (!hybrid || static_cast<double>(cls.size()) >= threshold) colored.push_back(std::move(cls));
-        else tail.insert(tail.end(), cls.begin(), cls.end());
+// than hybrid_fraction of all constraints to the Jacobi tail, with the hubs. The classes are
+// ordered as classes_by_size and order_for_accuracy order lists (largest first, ties the lower
+// color; then by mean type rank, summed in constraint order), and the constraints counted into
+// place in one pass in constraint order: each pass ascending, as the sorted lists were.
+void plan_colored(Builder& b, const Coloring& coloring, bool hybrid, float hybrid_fraction) {
+    static const double rank[kNumConstraintTypes] = {2.0, 1.0, 0.0};  // as type_rank
+    const ClothModel& model = b.model;
+    const int m = model.num_constraints(), colors = coloring.num_colors;
+    const std::vector<char> hub = hub_constraints(model);
+    std::vector<int> size(colors, 0);
+    std::vector<double> rank_sum(colors, 0.0);
+    for (int k = 0; k < m; ++k)
+        if (!hub[k]) {
+            ++size[coloring.color[k]];
+            rank_sum[coloring.color[k]] += rank[static_cast<int>(model.constraints[k].type)];
+        }
+    std::vector<int> by_size(colors);
+    std::iota(by_size.begin(), by_size.end(), 0);
+    std::stable_sort(by_size.begin(), by_size.end(), [&](int x, int y) { return size[x] > size[y]; });
+    const double threshold = hybrid ? static_cast<double>(hybrid_fraction) * m : 0.0;
+    std::vector<int> colored;
+    std::vector<char> to_tail(colors, 1);  // a small color's constraints go with the hubs
+    int tail = 0;
+    for (int k = 0; k < m; ++k) tail += hub[k];
+    for (int c : by_size) {
+        if (size[c] == 0) continue;
+        if (!hybrid || static_cast<double>(size[c]) >= threshold) colored.push_back(c), to_tail[c] = 0;
+        else tail += size[c];
     }
-    std::sort(tail.begin(), tail.end());
-    order_for_accuracy(b.model, colored);
+    std::stable_sort(colored.begin(), colored.end(),
+                     [&](int x, int y) { return rank_sum[x] / size[x] < rank_sum[y] / size[y]; });
     // The Jacobi tail (small colors and hub constraints; the loosest solve) runs first
     // and the colored passes then correct what it leaves.
-    b.add_pass(tail, false, -1);
-    for (const std::vector<int>& cls : colored) b.add_pass(cls, true, coloring.color[cls.front()]);
+    std::vector<int> next(colors, 0);
+    int place = tail;
+    for (int c : colored) next[c] = place, place += size[c];
+    PassPlan& plan = b.plan;
+    plan.order.resize(m);
+    int tail_next = 0;
+    for (int k = 0; k < m; ++k) {
+        const int c = coloring.color[k];
+        plan.order[hub[k] || to_tail[c] ? tail_next++ : next[c]++] = k;
+    }
+    b.add_placed(0, tail, false, -1);
+    for (int c : colored) b.add_placed(next[c] - size[c], next[c], true, c);
 }
 
 // The seed's split: the stretch constraints colored on their own, the rest in one Jacobi pass.
@@ -249,12 +295,12 @@ PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode 
     plan.num_colors = coloring.num_colors;
     plan.order.reserve(model.constraints.size());
     Builder b{model, plan};
-    std::vector<int> all(model.num_constraints());
+    std::vector<int> all(mode == SolveMode::Jacobi || mode == SolveMode::Tiled ? model.num_constraints() : 0);
     std::iota(all.begin(), all.end(), 0);
     switch (mode) {
         case SolveMode::Jacobi: b.add_pass(all, false, -1); break;
         case SolveMode::Coloring:
-        case SolveMode::Hybrid: plan_colored(b, coloring, all, mode == SolveMode::Hybrid, hybrid_fraction); break;
+        case SolveMode::Hybrid: plan_colored(b, coloring, mode == SolveMode::Hybrid, hybrid_fraction); break;
         case SolveMode::SeedSplit: plan.num_colors = plan_seed_split(b); break;
         case SolveMode::Tiled:
             plan.tile_size = tile_size;
