@@ -325,11 +325,14 @@ Coloring carry_coloring(const Coloring& old, const TearResult& tear) {
         used[cons[i].a] |= uint64_t{1} << color;
         used[cons[i].b] |= uint64_t{1} << color;
     }
-    std::vector<int> renumber(64, -1);  // the colors in use, in order
-    for (int color : c.color) renumber[color] = 0;
-    for (int& r : renumber)
-        if (r == 0) r = c.num_colors++;
-    for (int& color : c.color) color = renumber[color];
+    uint64_t in_use = 0;  // the colors in use, renumbered in order (where one emptied)
+    for (uint64_t u : used) in_use |= u;
+    std::vector<int> renumber(64, -1);
+    for (int color = 0; color < 64; ++color)
+        if (in_use >> color & 1) renumber[color] = c.num_colors++;
+    const uint64_t first = c.num_colors == 64 ? ~uint64_t{0} : (uint64_t{1} << c.num_colors) - 1;
+    if (in_use != first)  // a color in between emptied
+        for (int& color : c.color) color = renumber[color];
     c.order = old.order;
     return c;
 }
