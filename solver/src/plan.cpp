@@ -224,10 +224,13 @@ void plan_colored(Builder& b, const Coloring& coloring, bool hybrid, float hybri
     for (int c : colored) next[c] = place, place += size[c];
     PassPlan& plan = b.plan;
     plan.order.resize(m);
+    plan.constraints.resize(m);  // copied here in constraint order: read in one sweep, not one a class
     int tail_next = 0;
     for (int k = 0; k < m; ++k) {
         const int c = coloring.color[k];
-        plan.order[hub[k] || to_tail[c] ? tail_next++ : next[c]++] = k;
+        const int at = hub[k] || to_tail[c] ? tail_next++ : next[c]++;
+        plan.order[at] = k;
+        plan.constraints[at] = model.constraints[k];
     }
     b.add_placed(0, tail, false, -1);
     for (int c : colored) b.add_placed(next[c] - size[c], next[c], true, c);
@@ -275,8 +278,10 @@ void plan_tiled(Builder& b, const Coloring& coloring, const std::vector<int>& al
 // What the backends read besides the order: the constraints copied in pass order, each
 // slot's pass and every Jacobi pass's adjacency.
 void finish_plan(const ClothModel& model, PassPlan& plan) {
-    plan.constraints.resize(plan.order.size());
-    for (size_t k = 0; k < plan.order.size(); ++k) plan.constraints[k] = model.constraints[plan.order[k]];
+    if (plan.constraints.size() != plan.order.size()) {  // not copied with the order
+        plan.constraints.resize(plan.order.size());
+        for (size_t k = 0; k < plan.order.size(); ++k) plan.constraints[k] = model.constraints[plan.order[k]];
+    }
     plan.pass_of.assign(plan.order.size(), 0);
     for (size_t p = 0; p < plan.passes.size(); ++p) {
         Pass& pass = plan.passes[p];
