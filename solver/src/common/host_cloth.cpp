@@ -9,20 +9,6 @@
 
 namespace drape {
 
-namespace {
-
-// Storage for `n` elements, and an eighth more where `v` must grow (its contents are about to be
-// replaced): the few particles and constraints each later tear adds then fit, and the copy into
-// it reuses its pages (fresh ones cost several times the copy).
-template <class T>
-void room(std::vector<T>& v, size_t n) {
-    if (v.capacity() >= n) return;
-    v.clear();
-    v.reserve(n + n / 8);
-}
-
-}  // namespace
-
 void HostCloth::load(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params) {
     x = model.start_positions();
     v.assign(x.size(), Vec3{});
@@ -75,9 +61,6 @@ void HostCloth::load_torn(const ClothModel& model, const PassPlan& new_plan, con
 // copies at the same rest positions, summed in the same order), the normals made once.
 void HostCloth::reload_torn(const ClothModel& model, const PassPlan& new_plan, const SimParams& new_params,
                             const ParticleState& s, const std::vector<int>& source) {
-    for (std::vector<Vec3>* a : {&x, &v, &prev, &start}) room(*a, s.x.size());
-    room(w, s.x.size());
-    room(rate, s.x.size());
     x = s.x;
     v = s.v;
     w = s.inv_mass;
@@ -99,15 +82,6 @@ void HostCloth::reload_torn(const ClothModel& model, const PassPlan& new_plan, c
 }
 
 void HostCloth::set_plan(const PassPlan& new_plan) {
-    const bool other = &new_plan != &plan;  // not our own (room() empties what it grows)
-    if (other) room(plan.order, new_plan.order.size());
-    if (other) room(plan.constraints, new_plan.constraints.size());
-    if (other) room(plan.pass_of, new_plan.pass_of.size());
-    if (other && plan.adjacency.size() == new_plan.adjacency.size())
-        for (size_t i = 0; i < plan.adjacency.size(); ++i) {
-            room(plan.adjacency[i].offsets, new_plan.adjacency[i].offsets.size());
-            room(plan.adjacency[i].entries, new_plan.adjacency[i].entries.size());
-        }
     plan = new_plan;
     tethers_stale_ = true;
     const size_t m = plan.constraints.size();
