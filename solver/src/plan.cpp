@@ -187,21 +187,17 @@ void check_plan_inputs(const ClothModel& model, const Coloring& coloring, SolveM
 // color; then by mean type rank, summed in constraint order), and the constraints counted into
 // place in one pass in constraint order: each pass ascending, as the sorted lists were.
 void plan_colored(Builder& b, const Coloring& coloring, bool hybrid, float hybrid_fraction) {
+    static const double rank[kNumConstraintTypes] = {2.0, 1.0, 0.0};  // as type_rank
     const ClothModel& model = b.model;
     const int m = model.num_constraints(), colors = coloring.num_colors;
     const std::vector<char> hub = hub_constraints(model);
-    // Per color its stretch and shear counts: type_rank's sum of 2s and 1s, exact in a double.
-    std::vector<int> size(colors, 0), stretch(colors, 0), shear(colors, 0);
+    std::vector<int> size(colors, 0);
+    std::vector<double> rank_sum(colors, 0.0);
     for (int k = 0; k < m; ++k)
         if (!hub[k]) {
-            const int c = coloring.color[k];
-            const ConstraintType t = model.constraints[k].type;
-            ++size[c];
-            stretch[c] += t == ConstraintType::Stretch;
-            shear[c] += t == ConstraintType::Shear;
+            ++size[coloring.color[k]];
+            rank_sum[coloring.color[k]] += rank[static_cast<int>(model.constraints[k].type)];
         }
-    std::vector<double> rank_sum(colors);
-    for (int c = 0; c < colors; ++c) rank_sum[c] = 2.0 * stretch[c] + 1.0 * shear[c];
     std::vector<int> by_size(colors);
     std::iota(by_size.begin(), by_size.end(), 0);
     std::stable_sort(by_size.begin(), by_size.end(), [&](int x, int y) { return size[x] > size[y]; });

@@ -15,10 +15,6 @@ namespace {
 
 using Graph = TetherGraph;
 
-bool in_range(const DistanceConstraint& c, int n) {
-    return static_cast<uint32_t>(c.a) < static_cast<uint32_t>(n) && static_cast<uint32_t>(c.b) < static_cast<uint32_t>(n);
-}
-
 bool usable(const DistanceConstraint& c, int n) {
     return c.a >= 0 && c.b >= 0 && c.a < n && c.b < n && c.a != c.b && c.rest >= 0.0f;
 }
@@ -62,7 +58,7 @@ void patch_graph(Graph& g, int n, const std::vector<int>& changed, const std::ve
     // The remade rows' arcs in one pass (few), sorted by particle, neighbour and rest.
     std::vector<std::pair<int32_t, std::pair<int32_t, float>>> arcs;
     for (const DistanceConstraint& c : constraints)
-        if (in_range(c, n) && (remade[c.a] || remade[c.b]) && usable(c, n)) {
+        if (usable(c, n) && (remade[c.a] || remade[c.b])) {
             if (remade[c.a]) arcs.push_back({c.a, {c.b, c.rest}});
             if (remade[c.b]) arcs.push_back({c.b, {c.a, c.rest}});
         }
