@@ -10,6 +10,7 @@ add_library(drape_solver STATIC
   src/param_text.cpp
   src/coloring.cpp
   src/plan.cpp
+  src/solve_modes.cpp
   src/tiling.cpp
   src/metrics.cpp
   src/pick.cpp

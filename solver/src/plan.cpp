@@ -10,46 +10,6 @@
 
 namespace drape {
 
-const char* to_string(SolveMode m) {
-    switch (m) {
-        case SolveMode::Jacobi: return "jacobi";
-        case SolveMode::Coloring: return "coloring";
-        case SolveMode::Hybrid: return "hybrid";
-        case SolveMode::SeedSplit: return "seed";
-        case SolveMode::Tiled: return "tiled";
-    }
-    return "unknown";
-}
-
-const std::vector<SolveMode>& solve_modes() {
-    static const std::vector<SolveMode> modes = {SolveMode::Jacobi, SolveMode::Coloring, SolveMode::Hybrid,
-                                                 SolveMode::SeedSplit, SolveMode::Tiled};
-    return modes;
-}
-
-const char* mode_label(SolveMode m) {
-    switch (m) {
-        case SolveMode::Jacobi: return "Jacobi";
-        case SolveMode::Coloring: return "Coloring";
-        case SolveMode::Hybrid: return "Hybrid";
-        case SolveMode::SeedSplit: return "Seed split";
-        case SolveMode::Tiled: return "Tiled";
-    }
-    return "unknown";
-}
-
-std::string mode_choices() {
-    std::vector<std::string> names;
-    for (SolveMode m : solve_modes()) names.push_back(to_string(m));
-    return choice_list(names);
-}
-
-Result<SolveMode> parse_mode(const std::string& name) {
-    for (SolveMode m : solve_modes())
-        if (name == to_string(m)) return m;
-    return Result<SolveMode>::failure("unknown mode '" + name + "' (choose " + mode_choices() + ")");
-}
-
 namespace {
 
 // Colors of `coloring` restricted to `ids`, largest first (ties: lower color first).
