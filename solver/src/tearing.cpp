@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <iterator>
+#include <map>
 #include <numeric>
 
 #include "drape/metrics.h"
@@ -12,25 +13,24 @@ namespace drape {
 namespace {
 
 // Per particle: its triangles, ascending. The model's (one CSR for all) until a split gives a
-// particle its own list; copies have their own.
+// particle its own list; copies have their own. Kept by particle (few) rather than per particle.
 class Fans {
 public:
-    explicit Fans(const ClothModel& m) : csr_(vertex_triangles(m)), own_(m.positions.size()), mine_(m.positions.size(), 0) {}
+    explicit Fans(const ClothModel& m) : csr_(vertex_triangles(m)) {}
     // Before any split.
     std::vector<int> original(size_t p) const {
-        return {csr_.entries.begin() + csr_.offsets[p], csr_.entries.begin() + csr_.offsets[p + 1]};
+        const int32_t* row = csr_.entries.data();
+        return std::vector<int>(row + csr_.offsets[p], row + csr_.offsets[p + 1]);
     }
-    std::vector<int> operator[](size_t p) const { return p < mine_.size() && !mine_[p] ? original(p) : own_[p]; }
-    void set(size_t p, std::vector<int> fan) {
-        if (p >= own_.size()) own_.resize(p + 1);
-        if (p < mine_.size()) mine_[p] = 1;
-        own_[p] = std::move(fan);
+    std::vector<int> operator[](size_t p) const {
+        const auto it = own_.find(p);
+        return it == own_.end() ? original(p) : it->second;
     }
+    void set(size_t p, std::vector<int> fan) { own_[p] = std::move(fan); }
 
 private:
     Csr csr_;
-    std::vector<std::vector<int>> own_;
-    std::vector<char> mine_;
+    std::map<size_t, std::vector<int>> own_;
 };
 
 bool holds(const Triangle& t, int p) { return t.v[0] == p || t.v[1] == p || t.v[2] == p; }
@@ -55,7 +55,7 @@ std::vector<int> candidates(const ClothModel& m, const std::vector<Vec3>& x, flo
 class Tear {
 public:
     Tear(const ClothModel& m, const std::vector<Vec3>& x)
-        : x_(x), old_tris_(m.triangles), tris_(m.triangles), fans_(m), extra_(x.size()), touched_(x.size(), 0) {
+        : x_(x), old_tris_(m.triangles), tris_(m.triangles), fans_(m), touched_(x.size(), 0) {
         source_.resize(x.size());
         std::iota(source_.begin(), source_.end(), 0);
     }
@@ -102,8 +102,8 @@ public:
         TearResult r;
         r.splits = splits;
         r.source = source_;
-        r.copies.resize(extra_.size());
-        for (size_t i = 0; i < extra_.size(); ++i) r.copies[i] = 1 + static_cast<int>(extra_[i].size());
+        r.copies.assign(m.positions.size(), 1);
+        for (const auto& [p, made] : extra_) r.copies[p] = 1 + static_cast<int>(made.size());
         r.model.name = m.name;
         r.model.positions = carry(m.positions, r);
         if (!m.start.empty()) r.model.start = carry(m.start, r);
@@ -113,28 +113,42 @@ public:
         r.model.constraints.reserve(m.constraints.size() + m.constraints.size() / 64 + 64);  // room for the seam's copies
         r.origin.reserve(r.model.constraints.capacity());
         std::vector<char> near(m.positions.size(), 0);  // split, or next to a split particle
-        for (size_t p = 0; p < m.positions.size(); ++p) {
-            if (extra_[p].empty()) continue;
-            near[p] = 1;
-            for (int q : neighbours(fans_.original(p), old_tris_, static_cast<int>(p))) near[q] = 1;
+        for (const auto& entry : extra_) {  // p and the particles sharing a triangle with it
+            near[entry.first] = 1;
+            for (int t : fans_.original(entry.first))
+                for (int j = 0; j < 3; ++j) near[old_tris_[t].v[j]] = 1;
         }
         std::vector<char> changed(r.source.size(), 0);
-        for (size_t k = 0; k < m.constraints.size(); ++k) {
-            const DistanceConstraint& c = m.constraints[k];
-            const size_t first = r.model.constraints.size();
-            move_constraint(c, near, r.model.constraints);
-            while (r.origin.size() < r.model.constraints.size()) r.origin.push_back(static_cast<int>(k));
-            if (!near[c.a] && !near[c.b]) continue;
-            changed[c.a] = changed[c.b] = 1;
-            for (size_t j = first; j < r.model.constraints.size(); ++j)
-                changed[r.model.constraints[j].a] = changed[r.model.constraints[j].b] = 1;
-        }
+        move_constraints(m, near, r, changed);
         for (size_t i = 0; i < changed.size(); ++i)
             if (changed[i]) r.changed.push_back(static_cast<int>(i));
         return r;
     }
 
 private:
+    // The constraints onto the torn cloth, their origins and the particles they changed: the runs
+    // near no split copied as they are (most of the cloth), the others moved (move_constraint).
+    void move_constraints(const ClothModel& m, const std::vector<char>& near, TearResult& r,
+                          std::vector<char>& changed) const {
+        std::vector<DistanceConstraint>& out = r.model.constraints;
+        const size_t count = m.constraints.size();
+        for (size_t k = 0; k < count; ++k) {
+            size_t j = k;
+            while (j < count && !near[m.constraints[j].a] && !near[m.constraints[j].b]) ++j;
+            out.insert(out.end(), m.constraints.begin() + k, m.constraints.begin() + j);
+            r.origin.resize(r.origin.size() + (j - k));
+            std::iota(r.origin.end() - static_cast<std::ptrdiff_t>(j - k), r.origin.end(), static_cast<int>(k));
+            k = j;
+            if (k == count) break;
+            const DistanceConstraint& c = m.constraints[k];
+            const size_t first = out.size();
+            move_constraint(c, near, out);
+            while (r.origin.size() < out.size()) r.origin.push_back(static_cast<int>(k));
+            changed[c.a] = changed[c.b] = 1;
+            for (size_t i = first; i < out.size(); ++i) changed[out[i].a] = changed[out[i].b] = 1;
+        }
+    }
+
     // Per triangle of p's fan: its group, the edge-connected runs of one side, numbered in order
     // of their first triangle.
     std::vector<int> groups(int p, const std::vector<int>& fan, const std::vector<char>& far) const {
@@ -161,7 +175,8 @@ private:
     // Particle p (of the cloth before the tear) and its copies.
     std::vector<int> copies(int p) const {
         std::vector<int> out{p};
-        out.insert(out.end(), extra_[p].begin(), extra_[p].end());
+        const auto it = extra_.find(p);
+        if (it != extra_.end()) out.insert(out.end(), it->second.begin(), it->second.end());
         return out;
     }
 
@@ -185,10 +200,14 @@ private:
         return out;
     }
 
-    static int common_count(const std::vector<int>& na, const std::vector<int>& nb) {
-        std::vector<int> common;
-        std::set_intersection(na.begin(), na.end(), nb.begin(), nb.end(), std::back_inserter(common));
-        return static_cast<int>(common.size());
+    static int common_count(const std::vector<int>& na, const std::vector<int>& nb) {  // both ascending
+        int count = 0;
+        for (size_t i = 0, j = 0; i < na.size() && j < nb.size();) {
+            if (na[i] < nb[j]) ++i;
+            else if (nb[j] < na[i]) ++j;
+            else ++count, ++i, ++j;
+        }
+        return count;
     }
 
     // Constraints near no split (neither end split nor next to a split particle) stay as they
@@ -201,36 +220,50 @@ private:
             out.push_back(c);
             return;
         }
-        const std::vector<int> old_a = neighbours(fans_.original(c.a), old_tris_, c.a);
-        const std::vector<int> old_b = neighbours(fans_.original(c.b), old_tris_, c.b);
+        const std::vector<int>& old_a = neighbours_before(c.a);
+        const std::vector<int>& old_b = neighbours_before(c.b);
         const bool edge = std::binary_search(old_a.begin(), old_a.end(), c.b);
         const std::vector<int> as = copies(c.a), bs = copies(c.b);
-        if ((edge && extra_[c.a].empty() && extra_[c.b].empty()) || (!edge && common_count(old_a, old_b) == 0)) {
+        if ((edge && !extra_.count(c.a) && !extra_.count(c.b)) || (!edge && common_count(old_a, old_b) == 0)) {
             out.push_back(c);  // an edge between unsplit particles; or not a neighbour's neighbour
             return;
         }
         int best_a = -1, best_b = -1, best = 0;
         for (int a : as) {
-            const std::vector<int> na = neighbours(fans_[a], tris_, a);
+            const std::vector<int>& na = neighbours_now(a);
             for (int b : bs) {
                 if (edge) {
                     if (std::binary_search(na.begin(), na.end(), b)) out.push_back(DistanceConstraint{a, b, c.rest, c.type});
                     continue;
                 }
-                const int shared = common_count(na, neighbours(fans_[b], tris_, b));
+                const int shared = common_count(na, neighbours_now(b));
                 if (shared > best) { best = shared; best_a = a; best_b = b; }
             }
         }
         if (best > 0) out.push_back(DistanceConstraint{best_a, best_b, c.rest, c.type});  // none: it spanned the tear
     }
 
+    // Particle p's neighbours before the tear and after it, each made once (a particle near a
+    // split has a dozen constraints, each asking for both ends').
+    const std::vector<int>& neighbours_before(int p) const {
+        auto it = before_.find(p);
+        if (it == before_.end()) it = before_.emplace(p, neighbours(fans_.original(p), old_tris_, p)).first;
+        return it->second;
+    }
+    const std::vector<int>& neighbours_now(int p) const {
+        auto it = now_.find(p);
+        if (it == now_.end()) it = now_.emplace(p, neighbours(fans_[p], tris_, p)).first;
+        return it->second;
+    }
+
     const std::vector<Vec3>& x_;
     const std::vector<Triangle>& old_tris_;  // before the tear
     std::vector<Triangle> tris_;
     Fans fans_;
-    std::vector<std::vector<int>> extra_;  // per old particle: its copies made in this tear
+    std::map<int, std::vector<int>> extra_;  // old particles split in this tear: their copies
     std::vector<int> source_;
     std::vector<char> touched_;
+    mutable std::map<int, std::vector<int>> before_, now_;  // neighbours_before, neighbours_now
 };
 
 }  // namespace
@@ -239,6 +272,30 @@ std::vector<float> carry_inverse_masses(const std::vector<float>& inv_mass, cons
     std::vector<float> out(tear.source.size());
     for (size_t i = 0; i < out.size(); ++i)
         out[i] = inv_mass[tear.source[i]] * static_cast<float>(tear.copies[tear.source[i]]);
+    return out;
+}
+
+Csr torn_vertex_triangles(const Csr& old, const std::vector<Triangle>& tris, const std::vector<int>& source) {
+    const int n = static_cast<int>(source.size()), old_n = static_cast<int>(old.offsets.size()) - 1;
+    std::vector<char> split(n, 0);  // split, or a copy: its row made again
+    for (int i = old_n; i < n; ++i) split[i] = split[source[i]] = 1;
+    Csr out;
+    out.offsets.assign(n + 1, 0);
+    out.entries.reserve(old.entries.size());
+    for (int i = 0; i < n;) {
+        if (split[i]) {
+            const int s = source[i];
+            for (int e = old.offsets[s]; e < old.offsets[s + 1]; ++e)
+                if (holds(tris[old.entries[e]], i)) out.entries.push_back(old.entries[e]);
+            out.offsets[++i] = static_cast<int32_t>(out.entries.size());
+            continue;
+        }
+        int j = i;  // a run of kept rows, copied at once
+        while (j < n && !split[j]) ++j;
+        const int32_t shift = static_cast<int32_t>(out.entries.size()) - old.offsets[i];
+        out.entries.insert(out.entries.end(), old.entries.begin() + old.offsets[i], old.entries.begin() + old.offsets[j]);
+        for (; i < j; ++i) out.offsets[i + 1] = old.offsets[i + 1] + shift;
+    }
     return out;
 }
 
@@ -268,11 +325,14 @@ Coloring carry_coloring(const Coloring& old, const TearResult& tear) {
         used[cons[i].a] |= uint64_t{1} << color;
         used[cons[i].b] |= uint64_t{1} << color;
     }
-    std::vector<int> renumber(64, -1);  // the colors in use, in order
-    for (int color : c.color) renumber[color] = 0;
-    for (int& r : renumber)
-        if (r == 0) r = c.num_colors++;
-    for (int& color : c.color) color = renumber[color];
+    uint64_t in_use = 0;  // the colors in use, renumbered in order (where one emptied)
+    for (uint64_t u : used) in_use |= u;
+    std::vector<int> renumber(64, -1);
+    for (int color = 0; color < 64; ++color)
+        if (in_use >> color & 1) renumber[color] = c.num_colors++;
+    const uint64_t first = c.num_colors == 64 ? ~uint64_t{0} : (uint64_t{1} << c.num_colors) - 1;
+    if (in_use != first)  // a color in between emptied
+        for (int& color : c.color) color = renumber[color];
     c.order = old.order;
     return c;
 }

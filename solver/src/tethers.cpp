@@ -13,19 +13,15 @@ namespace drape {
 
 namespace {
 
-// The constraint graph as adjacency lists sorted by neighbour: (neighbour, rest length). A
-// pair joined by several constraints keeps its shortest.
-struct Graph {
-    std::vector<int32_t> offsets;
-    std::vector<std::pair<int32_t, float>> edges;
-};
+using Graph = TetherGraph;
 
 bool usable(const DistanceConstraint& c, int n) {
     return c.a >= 0 && c.b >= 0 && c.a < n && c.b < n && c.a != c.b && c.rest >= 0.0f;
 }
 
 // Each particle's arcs counted into place in constraint order, then its few sorted by neighbour
-// and rest and the repeats dropped: the lists one sort of all 2m arcs gave, at a tenth of its cost.
+// and rest and the repeats dropped: the lists one sort of all 2m arcs gave, at a tenth of its
+// cost. Rows in particle order, with room after them for the rows a repair appends.
 Graph make_graph(int n, const std::vector<DistanceConstraint>& constraints) {
     std::vector<int32_t> start(n + 1, 0);
     for (const DistanceConstraint& c : constraints)
@@ -36,15 +32,66 @@ Graph make_graph(int n, const std::vector<DistanceConstraint>& constraints) {
     for (const DistanceConstraint& c : constraints)
         if (usable(c, n)) arcs[fill[c.a]++] = {c.b, c.rest}, arcs[fill[c.b]++] = {c.a, c.rest};
     Graph g;
-    g.offsets.assign(n + 1, 0);
-    g.edges.reserve(arcs.size());
+    g.begin.assign(n, 0);
+    g.end.assign(n, 0);
+    g.edges.reserve(arcs.size() + arcs.size() / 8 + 64);
     for (int i = 0; i < n; ++i) {
         std::sort(arcs.begin() + start[i], arcs.begin() + start[i + 1]);
+        g.begin[i] = static_cast<int32_t>(g.edges.size());
         for (int k = start[i]; k < start[i + 1]; ++k)
             if (k == start[i] || arcs[k].first != arcs[k - 1].first) g.edges.push_back(arcs[k]);
-        g.offsets[i + 1] = static_cast<int32_t>(g.edges.size());
+        g.end[i] = static_cast<int32_t>(g.edges.size());
     }
     return g;
+}
+
+// The torn cloth's graph from the old cloth's, in place: a particle the tear did not change
+// keeps its row where it is (its constraints are as they were, TearResult::changed), the
+// changed ones and the copies get theirs from the constraints again, appended. Once the rows
+// left behind outweigh the live ones the graph is made anew, in particle order. Row by row
+// equal to make_graph on the torn cloth.
+void patch_graph(Graph& g, int n, const std::vector<int>& changed, const std::vector<DistanceConstraint>& constraints) {
+    const int old_n = static_cast<int>(g.begin.size());
+    std::vector<char> remade(n, 0);
+    for (int i : changed) remade[i] = 1;
+    for (int i = old_n; i < n; ++i) remade[i] = 1;
+    // The remade rows' arcs in one pass (few), sorted by particle, neighbour and rest.
+    std::vector<std::pair<int32_t, std::pair<int32_t, float>>> arcs;
+    for (const DistanceConstraint& c : constraints)
+        if (usable(c, n) && (remade[c.a] || remade[c.b])) {
+            if (remade[c.a]) arcs.push_back({c.a, {c.b, c.rest}});
+            if (remade[c.b]) arcs.push_back({c.b, {c.a, c.rest}});
+        }
+    std::sort(arcs.begin(), arcs.end());
+    g.begin.resize(n, 0);
+    g.end.resize(n, 0);
+    size_t live = 0, dropped = 0;  // the remade rows' arcs, less the repeats
+    for (int i = 0; i < n; ++i)
+        if (!remade[i]) live += static_cast<size_t>(g.end[i] - g.begin[i]);
+    for (size_t k = 1; k < arcs.size(); ++k)
+        dropped += arcs[k].first == arcs[k - 1].first && arcs[k].second.first == arcs[k - 1].second.first;
+    live += arcs.size() - dropped;
+    if (g.edges.size() + arcs.size() > 2 * live) {
+        g = make_graph(n, constraints);
+        return;
+    }
+    for (int i = 0; i < n; ++i)
+        if (remade[i]) g.begin[i] = g.end[i] = 0;  // rows without arcs
+    for (size_t k = 0; k < arcs.size(); ++k) {
+        const int i = arcs[k].first;
+        if (k == 0 || i != arcs[k - 1].first) g.begin[i] = static_cast<int32_t>(g.edges.size());
+        else if (arcs[k].second.first == arcs[k - 1].second.first) continue;  // a repeat: the shorter came first
+        g.edges.push_back(arcs[k].second);
+        g.end[i] = static_cast<int32_t>(g.edges.size());
+    }
+}
+
+// The torn cloth's graph: the old one patched where it is the old cloth's (`old_n` rows).
+Graph torn_graph(Graph old, size_t old_n, int n, const std::vector<int>& changed,
+                 const std::vector<DistanceConstraint>& constraints) {
+    if (old.begin.size() != old_n || old.end.size() != old_n) return make_graph(n, constraints);
+    patch_graph(old, n, changed, constraints);
+    return old;
 }
 
 // A queue entry: the tentative distance, the pin it comes from, the particle. Popped smallest
@@ -64,7 +111,7 @@ void settle(const Graph& g, Tethers& t, Queue& queue) {
         const auto [d, pin, i] = queue.top();
         queue.pop();
         if (d != t.dist[i] || pin != t.from[i]) continue;
-        for (int e = g.offsets[i]; e < g.offsets[i + 1]; ++e) {
+        for (int e = g.begin[i]; e < g.end[i]; ++e) {
             const auto [j, rest] = g.edges[e];
             const double nd = d + static_cast<double>(rest);
             if (!better(nd, pin, t, j)) continue;
@@ -96,7 +143,7 @@ void clear_label(Tethers& t, const std::vector<float>& inv_mass, int i) {
 // Particle j's label is what an arc from a neighbour with a smaller label gives it (or a pin's own).
 bool held(const Graph& g, const Tethers& t, const std::vector<float>& inv_mass, int j) {
     if (inv_mass[j] == 0.0f && t.dist[j] == 0.0 && t.from[j] == j) return true;
-    for (int e = g.offsets[j]; e < g.offsets[j + 1]; ++e) {
+    for (int e = g.begin[j]; e < g.end[j]; ++e) {
         const auto [i, rest] = g.edges[e];
         if (t.dist[i] < 0.0 || t.from[i] != t.from[j] || t.dist[i] >= t.dist[j]) continue;
         if (t.dist[i] + static_cast<double>(rest) == t.dist[j]) return true;
@@ -112,7 +159,8 @@ Tethers build_tethers(int n, const std::vector<DistanceConstraint>& constraints,
     t.rest.assign(n, 0.0f);
     if (n <= 0 || inv_mass.size() != static_cast<size_t>(n)) return t;
     if (std::find(inv_mass.begin(), inv_mass.end(), 0.0f) == inv_mass.end()) return t;  // no pin: no graph
-    const Graph g = make_graph(n, constraints);
+    t.graph = make_graph(n, constraints);
+    const Graph& g = t.graph;
     t.dist.assign(n, -1.0);  // -1: not reached yet
     t.from.assign(n, -1);
     Queue queue;
@@ -126,7 +174,7 @@ Tethers build_tethers(int n, const std::vector<DistanceConstraint>& constraints,
     return t;
 }
 
-Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const std::vector<int>& changed,
+Tethers repair_tethers(Tethers old, const std::vector<int>& source, const std::vector<int>& changed,
                        const std::vector<DistanceConstraint>& constraints, const std::vector<float>& inv_mass) {
     const int n = static_cast<int>(source.size());
     if (old.dist.empty() || inv_mass.size() != source.size()) return build_tethers(n, constraints, inv_mass);
@@ -142,7 +190,8 @@ Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const
         t.from[i] = old.from[s];
         if (s != i && inv_mass[i] == 0.0f) clear_label(t, inv_mass, i);  // a pin's copy is a pin of its own
     }
-    const Graph g = make_graph(n, constraints);
+    t.graph = torn_graph(std::move(old.graph), old.dist.size(), n, changed, constraints);
+    const Graph& g = t.graph;
     // Smallest label first, so whatever held a label up is settled before it: a label no arc
     // holds any more is cleared, and the neighbours it may have held become suspects.
     std::vector<char> seen(n, 0), cleared(n, 0);
@@ -159,7 +208,7 @@ Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const
         if (held(g, t, inv_mass, j)) continue;
         clear_label(t, inv_mass, j);
         cleared[j] = 1;
-        for (int e = g.offsets[j]; e < g.offsets[j + 1]; ++e) {
+        for (int e = g.begin[j]; e < g.end[j]; ++e) {
             const auto [k, rest] = g.edges[e];
             if (t.from[k] == pin && t.dist[k] == d + static_cast<double>(rest)) suspect(k);
         }
@@ -177,7 +226,7 @@ Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const
     for (int j = 0; j < n; ++j) {
         if (!cleared[j]) continue;
         push(j);
-        for (int e = g.offsets[j]; e < g.offsets[j + 1]; ++e) push(g.edges[e].first);
+        for (int e = g.begin[j]; e < g.end[j]; ++e) push(g.edges[e].first);
     }
     settle(g, t, queue);
     finish(t, inv_mass);

@@ -305,6 +305,17 @@ void expect_same_tethers(const Tethers& a, const Tethers& b) {
     EXPECT_EQ(a.reach, b.reach);
     EXPECT_EQ(a.from, b.from);
     EXPECT_EQ(a.dist, b.dist);
+    // The graph kept for the next repair: row by row the same (a repaired one's rows may lie
+    // anywhere in its arcs).
+    ASSERT_EQ(a.graph.begin.size(), b.graph.begin.size());
+    ASSERT_EQ(a.graph.end.size(), b.graph.end.size());
+    for (size_t i = 0; i < a.graph.begin.size(); ++i) {
+        const auto row = [i](const Tethers& t) {
+            return std::vector<std::pair<int32_t, float>>(t.graph.edges.begin() + t.graph.begin[i],
+                                                          t.graph.edges.begin() + t.graph.end[i]);
+        };
+        ASSERT_TRUE(row(a) == row(b)) << "row " << i;
+    }
 }
 
 // Tears in turn at a pin, in the middle and at the border (each a particle pulled 50 % away
@@ -342,6 +353,39 @@ TEST(TearCloth, RepairedTethersEqualBuiltOnes) {
         }
         EXPECT_GE(tears, 4);
         EXPECT_GT(moved, 0) << "some particle's pin changed: the repair did more than carry";
+    }
+}
+
+// Tears in turn at the pins and in the middle, as above: the triangles per particle carried
+// tear by tear (torn_vertex_triangles, what the CPU backends' reload keeps) equal those built
+// on each torn cloth.
+TEST(TearCloth, CarriedTrianglesPerParticleEqualBuiltOnes) {
+    for (bool mesh : {false, true}) {
+        SCOPED_TRACE(mesh ? "disc" : "grid");
+        ClothModel m = torn_test_cloth(mesh);
+        Csr fans = vertex_triangles(m);
+        int tears = 0;
+        std::vector<int> pulled;
+        for (int p = 0; p < m.num_particles(); ++p)
+            if (m.inv_mass[p] == 0.0f) pulled.push_back(p);
+        for (int p : {m.num_particles() / 2, m.num_particles() / 3, 1, m.num_particles() - 2}) pulled.push_back(p);
+        for (int p : pulled) {
+            std::vector<Vec3> x = m.positions;
+            for (const DistanceConstraint& c : m.constraints)
+                if (c.type == ConstraintType::Stretch && (c.a == p || c.b == p)) {
+                    const int q = c.a == p ? c.b : c.a;
+                    x[q] = x[q] + (x[q] - x[p]) * 0.5f;  // every neighbour pulled away: more splits
+                }
+            const TearResult r = tear_cloth(m, x, 0.3f);
+            if (r.splits == 0) continue;
+            ++tears;
+            fans = torn_vertex_triangles(fans, r.model.triangles, r.source);
+            const Csr built = vertex_triangles(r.model);
+            EXPECT_EQ(fans.offsets, built.offsets) << "tear " << tears;
+            EXPECT_EQ(fans.entries, built.entries) << "tear " << tears;
+            m = r.model;
+        }
+        EXPECT_GE(tears, 4);
     }
 }
 

@@ -21,12 +21,22 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "drape/math.h"
 #include "drape/model.h"
 
 namespace drape {
+
+/// The constraint graph the tethers' Dijkstra runs on: per particle its arcs sorted by
+/// neighbour, (neighbour, rest length), a pair joined by several constraints at its shortest.
+/// A row need not follow the one before it: a repair appends the rows it makes again.
+struct TetherGraph {
+    std::vector<int32_t> begin;                    ///< per particle: its first arc in `edges`
+    std::vector<int32_t> end;                      ///< per particle: one past its last arc
+    std::vector<std::pair<int32_t, float>> edges;  ///< the rows' arcs (and rows left behind)
+};
 
 /// Each particle's tether: the pin it is bound to and how far from it it may go.
 struct Tethers {
@@ -42,6 +52,9 @@ struct Tethers {
     /// is reachable) and that pin (a pin: itself, or a pin at distance 0 with a smaller index).
     std::vector<double> dist;
     std::vector<int32_t> from;
+    /// The graph the labels were settled on, kept so a tear's repair patches the rows of the
+    /// particles it changed instead of making the whole cloth's again (empty: made anew).
+    TetherGraph graph;
 };
 
 /// The tethers of `num_particles` particles with inverse masses `inv_mass` (pins: 0) over the
@@ -60,8 +73,10 @@ Tethers build_tethers(int num_particles, const std::vector<DistanceConstraint>& 
 /// whose constraints the tear changed (moved, duplicated, dropped or re-pointed). Labels are
 /// carried to the copies, the ones no longer held up by an unchanged path from their pin are
 /// cleared, and a Dijkstra from the changed particles and the cleared ones' edge settles them:
-/// the work is that of the particles whose pin or distance may change, not of the cloth.
-Tethers repair_tethers(const Tethers& old, const std::vector<int>& source, const std::vector<int>& changed,
+/// the work is that of the particles whose pin or distance may change, not of the cloth. The
+/// graph of `old` is patched in place (its rows of the changed particles made again): move
+/// `old` in where it is not needed after.
+Tethers repair_tethers(Tethers old, const std::vector<int>& source, const std::vector<int>& changed,
                        const std::vector<DistanceConstraint>& constraints, const std::vector<float>& inv_mass);
 
 /// Whether tethers built from the inverse masses `built_w` still stand for the cloth torn from
