@@ -203,6 +203,9 @@ if has features; then
         timeout "$(left 60)" "$BUILD/app/drape" run --scene "$ROOT/assets/scenes/$scene.json" --backend cuda --frames 200 \
             --json --quiet >>"$J" 2>>"$OUT/features.err"
     done
+    # A tear's cost on the GPU: the split, the event (the cuda load_torn) and the frame after it.
+    [ -x "$BUILD/bench/drape_tearing_study" ] && timeout "$(left 90)" "$BUILD/bench/drape_tearing_study" 100 200 \
+        --backend cuda >"$OUT/tearing_cuda.txt" 2>&1 && sed 's/^/  /' "$OUT/tearing_cuda.txt" | tee -a "$OUT/summary.txt"
     python3 - "$J" <<'PY' | tee -a "$OUT/summary.txt"
 import json, sys
 what = None
