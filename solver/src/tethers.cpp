@@ -243,6 +243,12 @@ void tether_reach(Tethers& t, const std::vector<Vec3>& x) {
     }
 }
 
+bool HandedReach::pending(const std::vector<float>& now_w, std::vector<float>& out) const {
+    if (reach.empty()) return false;
+    if (!pins_differ(w, now_w)) out = reach;
+    return true;
+}
+
 void settle_reach(Tethers& t, const std::vector<Vec3>& x, const std::vector<float>& built_w, HandedReach& handed) {
     if (handed.reach.size() == t.pin.size() && !pins_differ(handed.w, built_w)) t.reach = std::move(handed.reach);
     else tether_reach(t, x);

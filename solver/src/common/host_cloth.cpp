@@ -112,11 +112,9 @@ void HostCloth::fill_alpha() {
 
 ParticleState HostCloth::get_state() const {
     ParticleState s{x, v, w, {}};
-    if (!handed_.reach.empty()) {  // set with the state, not fitted yet
-        if (!pins_differ(handed_.w, w)) s.tether_reach = handed_.reach;
-    } else if (params.tethers && !tethers_stale_ && !reach_stale_ && !pins_differ(w, tether_w_)) {
+    if (!handed_.pending(w, s.tether_reach) && params.tethers && !tethers_stale_ && !reach_stale_ &&
+        !pins_differ(w, tether_w_))
         s.tether_reach = tethers.reach;
-    }
     return s;
 }
 
@@ -127,11 +125,7 @@ void HostCloth::set_state(const ParticleState& s) {
     v = s.v;
     w = s.inv_mass;
     prev = x;
-    handed_ = HandedReach{};
-    if (s.tether_reach.size() == x.size()) {  // taken at the next step where the pins are the same
-        handed_ = HandedReach{s.tether_reach, s.inv_mass};
-        reach_stale_ = true;
-    }
+    if (handed_.keep(s.tether_reach, s.inv_mass, x.size())) reach_stale_ = true;  // taken where the pins are the same
     contacts.invalidate();
     compute_normals();  // a renderer may draw before the next step
 }

@@ -96,6 +96,19 @@ void tether_reach(Tethers& t, const std::vector<Vec3>& x);
 struct HandedReach {
     std::vector<float> reach;  ///< per particle; empty: none handed over
     std::vector<float> w;      ///< the inverse masses it was taken with
+
+    /// Keeps a state's reach (`state_reach`, with the state's inverse masses) where it has one
+    /// per particle of `n`, else none; true when it kept one (the reach is then to be fitted).
+    bool keep(const std::vector<float>& state_reach, const std::vector<float>& state_w, size_t n) {
+        *this = HandedReach{};
+        if (state_reach.size() != n) return false;
+        reach = state_reach;
+        w = state_w;
+        return true;
+    }
+    /// True while one waits to be fitted; `out` gets it where it still stands for the pins of
+    /// `now_w` (a state read before the next step hands it on).
+    bool pending(const std::vector<float>& now_w, std::vector<float>& out) const;
 };
 
 /// Fits the reach of `t`, built from the inverse masses `built_w`: the handed-over one where it

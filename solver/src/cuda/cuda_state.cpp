@@ -26,11 +26,9 @@ ParticleState CudaSolver::get_state() const {
         s.inv_mass[i] = x[i].w;
         s.v[i] = Vec3{v[i].x, v[i].y, v[i].z};
     }
-    if (!handed_.reach.empty()) {  // set with the state, not fitted yet
-        if (!pins_differ(handed_.w, s.inv_mass)) s.tether_reach = handed_.reach;
-    } else if (params_.tethers && !tethers_stale_ && !reach_stale_ && !pins_differ(s.inv_mass, tether_w_)) {
+    if (!handed_.pending(s.inv_mass, s.tether_reach) && params_.tethers && !tethers_stale_ && !reach_stale_ &&
+        !pins_differ(s.inv_mass, tether_w_))
         tether_reach_.download(s.tether_reach);
-    }
     return s;
 }
 
@@ -49,11 +47,7 @@ void CudaSolver::set_state(const ParticleState& state) {
     v_.upload(v);
     host_w_ = state.inv_mass;
     host_w_valid_ = true;
-    handed_ = HandedReach{};
-    if (state.tether_reach.size() == n) {  // taken at the next step where the pins are the same
-        handed_ = HandedReach{state.tether_reach, state.inv_mass};
-        reach_stale_ = true;
-    }
+    if (handed_.keep(state.tether_reach, state.inv_mass, n)) reach_stale_ = true;  // taken where the pins are the same
     contacts_.invalidate();
     // A renderer may draw before the next step: normals of the new positions (host formula,
     // same order and bits as the normals kernel's gather).
@@ -66,7 +60,8 @@ void CudaSolver::set_state(const ParticleState& state) {
 // but the tethers repaired on the host from the old cloth's where they outlast the tear, not
 // built anew at the next step (repair_tethers gives build_tethers' result: the same bits).
 void CudaSolver::load_torn(const ClothModel& model, const PassPlan& plan, const SimParams& params,
-                           const ParticleState& state, const std::vector<int>& source, const std::vector<int>& changed) {
+                           const ParticleState& state, const std::vector<int>& source,
+                           const std::vector<int>& changed) {
     const bool carried = loaded_ && params_.tethers && params.tethers && !tethers_stale_ && host_w_valid_ &&
                          tethers_outlast_tear(tether_w_, host_w_, state.inv_mass, source);
     Tethers old = std::move(tethers_);
