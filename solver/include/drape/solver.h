@@ -131,8 +131,12 @@ enum class CudaVariant {
     Launch,    ///< every stage launched from the host, CUDA events between stages (per-stage times)
     Graph,     ///< the frame's launches captured once per plan and parameters, one graph launch a frame
     GraphPdl,  ///< the graph with programmatic dependent launches (sm_90): launch gaps overlap
+    /// The graph with a run of tiled passes (the tiled mode's substep; a whole frame of them
+    /// where the substep has nothing else) as one kernel, each tile waiting only for the tiles
+    /// that last wrote its particles; other plans as Graph.
+    Chained,
 };
-/// "auto", "launch", "graph", "graph-pdl": the names --cuda-variant takes.
+/// "auto", "launch", "graph", "graph-pdl", "chained": the names --cuda-variant takes.
 const char* to_string(CudaVariant v);
 /// Every variant's name, in that order.
 const std::vector<std::string>& cuda_variant_names();

@@ -74,6 +74,7 @@ private:
     double frame_time(int f) const;  // the time frame f of this step starts at (moving colliders)
     void enqueue_frame(bool timed, bool pdl);
     void enqueue_stage(const StageOp& op, int substep, const DeviceView& d, cudaStream_t st, bool pdl) const;
+    size_t chain_at(size_t i) const;
     void step_launch(int frames);
     void step_graph(int frames);
     DeviceView view() const;
