@@ -3,17 +3,13 @@
 # racecheck, synccheck) on them, then the benchmarks. Logs go to $OUT (default /tmp/drape-gpu).
 #
 #   scripts/gpu_check.sh [stage...]     stages: build tests bench ncu cli features omp viewer sanitize fmad tiled
-#                                       chained (default: all but features, viewer, fmad, tiled and chained)
+#                                       (default: all but features, viewer, fmad and tiled)
 #
 # `tiled` is the tiled mode's own run (`scripts/gpu_check.sh build tiled` fits one call): its
 # CUDA tests, the tile-size sweep (TILED_SIZES, default 8,12,16,24,32, at 100x100, 500x500 and
 # 2000x2000), the frame-time benches tiled vs hybrid (100, 500, 2000; graph and graph-pdl; the
 # device median of >= 100 frames; 100 and 500 compared with omp bit for bit), and ncu of the tiled kernels,
 # into $OUT/tiled*.
-#
-# `chained` is the chained variant's run (a tiled frame as one kernel): its CUDA tests and
-# memcheck, the tiled mode chained against graph-pdl / graph at every tile size (100, 500, 2000;
-# 100 and 500 compared with omp bit for bit), and ncu of its kernel, into $OUT/chained*.
 #
 # `viewer` runs the viewer in a real window under Xvfb with GLX on the NVIDIA driver, once with
 # CUDA-GL interop and once with the host upload; it needs .gpuapp/bundle.tar.xz
@@ -162,42 +158,6 @@ for line in open(sys.argv[1]):
 EOF
     grep -E '^  (void drape::cuda::)?k_|Duration|DRAM Throughput|L2 Cache Throughput|Achieved Occupancy' \
         "$OUT/tiled_ncu.txt" | tee -a "$OUT/summary.txt"
-fi
-
-if has chained; then
-    # The chained variant: serial's bits, then its frame time against the graphs per tile size.
-    timeout "$(left 150)" "$TESTS" --gtest_filter='*chained*:CudaSolver.TiledMatchesSerialForEveryTileSize' \
-        >"$OUT/chained_tests.log" 2>&1
-    note "chained tests rc=$?: $(grep -E '^\[ +(PASSED|FAILED) +\] [0-9]+ test' "$OUT/chained_tests.log" | tr '\n' ' ')"
-    grep -E '^\[  FAILED' "$OUT/chained_tests.log" | head -10
-    C="$OUT/chained.jsonl"
-    sizes="${TILED_SIZES:-8,12,16,24,32}"
-    timeout "$(left 150)" "$BENCH" --grids 100,500 --modes tiled --tile-sizes "$sizes" --variants graph-pdl,graph,chained \
-        --frames 200 --warmup 20 --compare >>"$C" 2>>"$OUT/chained.err"
-    timeout "$(left 120)" "$BENCH" --grids 2000 --modes tiled --tile-sizes 8,16,32 --variants graph,chained \
-        --frames 100 --warmup 3 >>"$C" 2>>"$OUT/chained.err"
-    timeout "$(left 60)" ncu --clock-control none --kernel-name k_chained --launch-skip 2 --launch-count 1 \
-        --section SpeedOfLight --section MemoryWorkloadAnalysis --section LaunchStats --section Occupancy \
-        --section WarpStateStats "$BENCH" --grids 500 --modes tiled --variants chained --frames 3 --warmup 1 \
-        >"$OUT/chained_ncu.txt" 2>&1
-    timeout "$(left 90)" compute-sanitizer --tool memcheck --error-exitcode 3 "$TESTS" \
-        --gtest_filter='*tiled_chained*' >"$OUT/chained_memcheck.log" 2>&1
-    note "chained memcheck rc=$?: $(grep -E 'ERROR SUMMARY' "$OUT/chained_memcheck.log" | tail -1)"
-    note "chained bench: $(wc -l <"$C") lines"
-    python3 - "$C" <<'EOF' | tee -a "$OUT/summary.txt"
-import json, sys
-for line in open(sys.argv[1]):
-    r = json.loads(line)
-    if "compare" in r:
-        print(f"  cmp {r['grid']:>5} {r['mode']:<8} t={r.get('tile_size', 0):<2} {r['variant']:<10} "
-              f"equal={r['hash_equal_60']} dx10={r['max_abs_dx_10']:.3g} dx60={r['max_abs_dx_60']:.3g}")
-    else:
-        dev = r.get('device_ms_median', 0)
-        print(f"  {r['grid']:>5} {r['mode']:<8} t={r.get('tile_size', 0):<2} {r['variant']:<10} dev med {dev:.4f} ms/f "
-              f"{1000.0 / dev if dev > 0 else 0:.0f} f/s {r['gsolves_per_s']:.1f} G/s stretch={r['stretch_mean']:.2e}")
-EOF
-    grep -E 'Duration|DRAM Throughput|L2 Cache Throughput|Achieved Occupancy|Registers Per|Block Limit' \
-        "$OUT/chained_ncu.txt" | tee -a "$OUT/summary.txt"
 fi
 
 if has ncu; then

@@ -23,7 +23,6 @@ add_library(drape_solver STATIC
   src/common/host_cloth.cpp
   src/common/host_contacts.cpp
   src/common/stage_plan.cpp
-  src/common/tile_chain.cpp
   src/air.cpp
   src/tethers.cpp
   src/collision.cpp

@@ -28,7 +28,6 @@ const char* to_string(CudaVariant v) {
         case CudaVariant::Launch: return "launch";
         case CudaVariant::Graph: return "graph";
         case CudaVariant::GraphPdl: return "graph-pdl";
-        case CudaVariant::Chained: return "chained";
     }
     return "unknown";
 }
@@ -36,13 +35,12 @@ const char* to_string(CudaVariant v) {
 const std::vector<std::string>& cuda_variant_names() {
     static const std::vector<std::string> names = {
         to_string(CudaVariant::Auto), to_string(CudaVariant::Launch), to_string(CudaVariant::Graph),
-        to_string(CudaVariant::GraphPdl), to_string(CudaVariant::Chained)};
+        to_string(CudaVariant::GraphPdl)};
     return names;
 }
 
 Result<CudaVariant> parse_cuda_variant(const std::string& name) {
-    for (CudaVariant v :
-         {CudaVariant::Auto, CudaVariant::Launch, CudaVariant::Graph, CudaVariant::GraphPdl, CudaVariant::Chained})
+    for (CudaVariant v : {CudaVariant::Auto, CudaVariant::Launch, CudaVariant::Graph, CudaVariant::GraphPdl})
         if (name == to_string(v)) return v;
     return Result<CudaVariant>::failure("unknown CUDA variant '" + name + "' (choose " +
                                         choice_list(cuda_variant_names()) + ")");

@@ -8,8 +8,7 @@ add_executable(drape_cpu_tests
   ${CMAKE_CURRENT_LIST_DIR}/test_stage_plan.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_drag_dashpot.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_tethers.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_tiled_backends.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/test_tile_chain.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/test_tiled_backends.cpp)
 target_include_directories(drape_cpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 target_compile_options(drape_cpu_tests PRIVATE -ffp-contract=off)
 target_compile_definitions(drape_cpu_tests PRIVATE DRAPE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -18,7 +18,7 @@ namespace drape {
 namespace cuda_test {
 namespace {
 
-const char* const kVariants[] = {"launch", "graph", "graph-pdl", "chained", "auto"};
+const char* const kVariants[] = {"launch", "graph", "graph-pdl", "auto"};
 
 // A soft pile with every kind of collider: a tilted box, a capsule, a sphere and the table.
 SimParams contact_params() {
@@ -99,8 +99,7 @@ TEST_P(CudaContactsSwitch, TogglingMidRunStaysEqual) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Variants, CudaContactsSwitch, testing::Values("launch", "graph", "graph-pdl", "chained"),
-                         variant_name);
+INSTANTIATE_TEST_SUITE_P(Variants, CudaContactsSwitch, testing::Values("launch", "graph", "graph-pdl"), variant_name);
 
 // A folded start (flat rest shape, start positions of their own) and a copied cloth: the
 // device starts from the same positions and keeps the same rest shape as serial.

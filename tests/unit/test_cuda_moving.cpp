@@ -99,8 +99,7 @@ std::string variant_name(const testing::TestParamInfo<const char*>& p) {
     return s;
 }
 
-INSTANTIATE_TEST_SUITE_P(Variants, CudaMovingVariants, testing::Values("launch", "graph", "graph-pdl", "chained"),
-                         variant_name);
+INSTANTIATE_TEST_SUITE_P(Variants, CudaMovingVariants, testing::Values("launch", "graph", "graph-pdl"), variant_name);
 
 }  // namespace
 }  // namespace cuda_test

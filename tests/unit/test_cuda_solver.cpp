@@ -27,7 +27,7 @@ bool have_device(std::string* why) {
 namespace {
 
 const std::vector<SolveMode>& kModes = solve_modes();
-const char* const kVariants[] = {"launch", "graph", "graph-pdl", "chained", "auto"};
+const char* const kVariants[] = {"launch", "graph", "graph-pdl", "auto"};
 
 using Combo = std::tuple<SolveMode, const char*>;
 
@@ -191,7 +191,7 @@ TEST(CudaSolver, TiledMatchesSerialForEveryTileSize) {
             auto cpu = make_sim(m, "serial", SolveMode::Tiled, SimParams{}, tile);
             ASSERT_TRUE(cpu);
             ASSERT_TRUE(cpu->step(10).ok());
-            for (const char* variant : {"launch", "graph", "graph-pdl", "chained"}) {
+            for (const char* variant : {"launch", "graph", "graph-pdl"}) {
                 select_variant(variant);
                 auto gpu = make_sim(m, "cuda", SolveMode::Tiled, SimParams{}, tile);
                 ASSERT_TRUE(gpu);

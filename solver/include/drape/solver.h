@@ -46,7 +46,7 @@
 // instruction), on one thread or on a team of OpenMP threads: one parallel region per frame,
 // a barrier only where the list puts one, passes too small to share run by one thread, and by
 // default a thread count picked frame by frame from measured times, so a busy machine does
-// not stall it. `cuda` (src/cuda/cuda_solver.cpp) walks the list into launches, issued one
+// not stall it. `cuda` (src/cuda/cuda_frame.cpp) walks the list into launches, issued one
 // by one or as a CUDA graph (SolverOptions::cuda_variant). The kernels do every float
 // operation of the scalar formulas in the same order, so every backend, SIMD target, thread
 // count and variant gives the bits of the plain loops of the definition, which live on as the
@@ -131,12 +131,8 @@ enum class CudaVariant {
     Launch,    ///< every stage launched from the host, CUDA events between stages (per-stage times)
     Graph,     ///< the frame's launches captured once per plan and parameters, one graph launch a frame
     GraphPdl,  ///< the graph with programmatic dependent launches (sm_90): launch gaps overlap
-    /// The graph with a run of tiled passes (the tiled mode's substep; a whole frame of them
-    /// where the substep has nothing else) as one kernel, each tile waiting only for the tiles
-    /// that last wrote its particles; other plans as Graph.
-    Chained,
 };
-/// "auto", "launch", "graph", "graph-pdl", "chained": the names --cuda-variant takes.
+/// "auto", "launch", "graph", "graph-pdl": the names --cuda-variant takes.
 const char* to_string(CudaVariant v);
 /// Every variant's name, in that order.
 const std::vector<std::string>& cuda_variant_names();

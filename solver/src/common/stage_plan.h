@@ -3,7 +3,7 @@
 // substep is and in which order). Executors only dispatch on StageKind: the CPU executor
 // (cpu/cpu_solver.cpp) runs each stage on its threads' shares and places barriers as the
 // list says (a tiled pass: a range of tiles per thread, one barrier); the CUDA executor
-// (cuda/cuda_solver.cpp) records one launch sequence per frame (a tiled pass: one kernel, a
+// (cuda/cuda_frame.cpp) records one launch sequence per frame (a tiled pass: one kernel, a
 // block per tile).
 //
 // A new stage (a force, a constraint kind, an attachment) is one StageKind value, one line in

@@ -1,7 +1,6 @@
 // Issuing a frame: the stage list (common/stage_plan.h) walked into launches, one by one with
 // events between stages (Launch) or captured once into a CUDA graph (the other variants).
-// Every variant runs the same per-tile and per-particle work in the same order of updates of
-// each particle, so all give the same bits.
+// Every variant enqueues the same kernels in the same order, so all give the same bits.
 #include <algorithm>
 
 #include "cuda/cuda_solver.h"
@@ -25,41 +24,16 @@ void CudaSolver::enqueue_frame(bool timed, bool pdl) {
         event_stage_[next++] = s;
         current = s;
     };
-    const bool chained = !timed && active_ == CudaVariant::Chained && !tilings_.chain_tilings().empty();
-    if (chained && chain_at(0) == stages_.substep.size()) {  // tiled passes alone: one kernel a frame
-        const StageOp& first = stages_.substep.front();
-        tilings_.enqueue_chain(d, consts_, stages_.substeps, first.integrate, false, first.fold_velocity, st);
-    } else {
-        for (int s = 0; s < stages_.substeps; ++s)
-            for (size_t i = 0; i < stages_.substep.size(); ++i) {
-                const StageOp& op = stages_.substep[i];
-                const size_t run = chained ? chain_at(i) : 0;
-                if (run > 0) {  // the substep's tiled passes: one kernel
-                    tilings_.enqueue_chain(d, consts_, 1, op.integrate, folds(op, s), false, st);
-                    i += run - 1;
-                    continue;
-                }
-                mark(op.timer);
-                enqueue_stage(op, s, d, st, pdl);
-            }
-    }
+    for (int s = 0; s < stages_.substeps; ++s)
+        for (const StageOp& op : stages_.substep) {
+            mark(op.timer);
+            enqueue_stage(op, s, d, st, pdl);
+        }
     for (const StageOp& op : stages_.frame) {
         mark(op.timer);
         enqueue_stage(op, 0, d, st, pdl);
     }
     mark(Stage::Count);  // end marker
-}
-
-// The number of substep stages from `i` on that are the chained run's passes (its tilings in
-// order), or 0 when they are not.
-size_t CudaSolver::chain_at(size_t i) const {
-    const std::vector<int>& run = tilings_.chain_tilings();
-    if (i + run.size() > stages_.substep.size()) return 0;
-    for (size_t k = 0; k < run.size(); ++k) {
-        const StageOp& op = stages_.substep[i + k];
-        if (op.kind != StageKind::Tiled || op.tiling != run[k] || (k > 0 && op.integrate)) return 0;
-    }
-    return run.size();
 }
 
 // One stage's launches at substep `substep` (0 for the frame's stages).

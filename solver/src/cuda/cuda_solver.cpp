@@ -1,7 +1,7 @@
 // CudaSolver: state on the device; a frame is the stage list (common/stage_plan.h) walked into
 // launches, issued one by one or as one CUDA graph (SolverOptions::cuda_variant). Every
-// variant enqueues the same kernels in the same order (enqueue_frame), so all give the same
-// bits.
+// variant enqueues the same kernels in the same order (enqueue_frame, cuda_frame.cpp), so all
+// give the same bits.
 #include "cuda/cuda_solver.h"
 
 #include "common/tethers.h"
@@ -73,17 +73,25 @@ DeviceView CudaSolver::view() const {
 }
 
 void CudaSolver::load(const ClothModel& model, const PassPlan& plan, const SimParams& params) {
+    load_with(model, plan, params, nullptr);
+}
+
+void CudaSolver::load_with(const ClothModel& model, const PassPlan& plan, const SimParams& params,
+                           const ParticleState* state) {
     bind();
     loaded_ = false;
     try {
-        load_unchecked(model, plan, params);
+        load_unchecked(model, plan, params, state);
     } catch (...) {
         loaded_ = false;
         throw;
     }
 }
 
-void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params) {
+// A new cloth: its buffers sized, then `state` (or, without one, the model at rest with its
+// collider-held particles massless) as set_state() takes it.
+void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params,
+                                const ParticleState* state) {
     ck_valid_ = false;
     np_ = model.num_particles();
     if (model.inv_mass.size() != static_cast<size_t>(np_))
@@ -103,13 +111,17 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     vt_entries_.upload(vt.entries);
     loaded_ = true;
 
-    ParticleState s;
-    s.x = model.start_positions();
-    s.v.assign(np_, Vec3{0.0f, 0.0f, 0.0f});
-    s.inv_mass = model.inv_mass;
-    for (const ColliderAttachment& a : collider_attachments(after_solve_colliders(params), s.x))  // held: no mass
-        s.inv_mass[static_cast<size_t>(a.particle)] = 0.0f;
-    set_state(s);  // also the normals of the initial positions, as in the CPU backends
+    if (state != nullptr) {
+        set_state(*state);
+    } else {
+        ParticleState s;
+        s.x = model.start_positions();
+        s.v.assign(np_, Vec3{0.0f, 0.0f, 0.0f});
+        s.inv_mass = model.inv_mass;
+        for (const ColliderAttachment& a : collider_attachments(after_solve_colliders(params), s.x))  // held
+            s.inv_mass[static_cast<size_t>(a.particle)] = 0.0f;
+        set_state(s);  // also the normals of the initial positions, as in the CPU backends
+    }
     if (np_ > 0) CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));
     params_ = params;
     consts_ = make_substep_consts(params);

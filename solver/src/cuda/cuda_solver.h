@@ -64,7 +64,9 @@ public:
     long long contact_rebuilds() const { return contacts_.rebuilds(); }
 
 private:
-    void load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params);
+    void load_with(const ClothModel& model, const PassPlan& plan, const SimParams& params, const ParticleState* state);
+    void load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params,
+                        const ParticleState* state);
     void bind() const;
     void require_loaded(const char* what) const;
     void resolve_variant();
@@ -74,7 +76,6 @@ private:
     double frame_time(int f) const;  // the time frame f of this step starts at (moving colliders)
     void enqueue_frame(bool timed, bool pdl);
     void enqueue_stage(const StageOp& op, int substep, const DeviceView& d, cudaStream_t st, bool pdl) const;
-    size_t chain_at(size_t i) const;
     void step_launch(int frames);
     void step_graph(int frames);
     DeviceView view() const;

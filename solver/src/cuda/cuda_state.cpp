@@ -1,6 +1,6 @@
 // CudaSolver's state in and out: reading and setting particles, a torn cloth's state carried,
 // checkpoints on the device, the arrays the viewer and Python share, and the finite check. The
-// frame itself (the stage list walked into launches) is in cuda_solver.cpp.
+// frame itself (the stage list walked into launches) is in cuda_frame.cpp.
 #include "cuda/cuda_solver.h"
 
 #include "common/host_normals.h"

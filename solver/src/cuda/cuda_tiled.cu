@@ -26,22 +26,14 @@ __device__ __forceinline__ DistanceConstraint load_tile_constraint(const TileCon
     return c;
 }
 
-// A particle's state: through L1 in a kernel of its own pass (no other block writes it while
-// the kernel runs), from L2 in the chained kernel (another multiprocessor wrote it there).
-template <bool kCoherent>
-__device__ __forceinline__ float4 load_state(const float4* p) {
-    if (kCoherent) return __ldcg(p);
-    return *p;
-}
-
-// One tile: positions to shared memory (integrated first with `integrate`), the tile's
-// classes in order, positions back. `wait()` stands between what never changes (the plan
-// arrays, the first constraints) and the particles.
-template <bool kCoherent, class Wait>
-__device__ __forceinline__ void solve_tile(const DeviceView& d, const SubstepConsts& c, const TilingView& t, int tile,
-                                           bool integrate, bool fold, Wait wait) {
+// One tile per block: positions to shared memory (integrated first with kIntegrate), the
+// tile's classes in order, positions back.
+template <bool kIntegrate>
+__global__ void k_tiled(DeviceView d, SubstepConsts c, TilingView t, int fold) {
     extern __shared__ float4 sx[];
     __shared__ int32_t seg[kMaxTileSegments + 1];
+    pdl_launch_dependents();
+    const int tile = blockIdx.x;
     const int s0 = t.tile_segments[tile], ns = t.tile_segments[tile + 1] - s0;
     for (int i = threadIdx.x; i <= ns; i += blockDim.x) seg[i] = t.segment_begin[s0 + i];
     const int p0 = t.part_offsets[tile], np = t.part_offsets[tile + 1] - p0;
@@ -50,18 +42,18 @@ __device__ __forceinline__ void solve_tile(const DeviceView& d, const SubstepCon
     int k = seg[0] + static_cast<int>(threadIdx.x);
     DistanceConstraint next{};
     if (ns > 0 && k < seg[1]) next = load_tile_constraint(t.cons, k - t.first);
-    wait();
+    pdl_wait();
     for (int i = threadIdx.x; i < np; i += blockDim.x) {
         const int g = t.parts[p0 + i];
-        if (integrate) {
-            float4 x = load_state<kCoherent>(d.x + g), v = load_state<kCoherent>(d.v + g);
-            float4 prev = fold ? load_state<kCoherent>(d.prev + g) : make_float4(0.0f, 0.0f, 0.0f, 0.0f);
-            integrate_at(c, &x, &v, &prev, fold);
+        if (kIntegrate) {
+            float4 x = d.x[g], v = d.v[g];
+            float4 prev = fold ? d.prev[g] : make_float4(0.0f, 0.0f, 0.0f, 0.0f);
+            integrate_at(c, &x, &v, &prev, fold != 0);
             d.v[g] = v;
             d.prev[g] = prev;
             sx[i] = x;
         } else {
-            sx[i] = load_state<kCoherent>(d.x + g);
+            sx[i] = d.x[g];
         }
     }
     __syncthreads();
@@ -82,69 +74,6 @@ __device__ __forceinline__ void solve_tile(const DeviceView& d, const SubstepCon
         __syncthreads();
     }
     for (int i = threadIdx.x; i < np; i += blockDim.x) d.x[t.parts[p0 + i]] = sx[i];
-}
-
-// One tile per block, after the previous kernel of the stream (PDL).
-template <bool kIntegrate>
-__global__ void k_tiled(DeviceView d, SubstepConsts c, TilingView t, int fold) {
-    pdl_launch_dependents();
-    solve_tile<false>(d, c, t, blockIdx.x, kIntegrate, fold != 0, [] { pdl_wait(); });
-}
-
-__device__ __forceinline__ int load_acquire(const int32_t* p) {
-    int v;
-    asm volatile("ld.acquire.gpu.global.s32 %0, [%1];" : "=r"(v) : "l"(p) : "memory");
-    return v;
-}
-
-__device__ __forceinline__ unsigned long long global_ns() {
-    unsigned long long t;
-    asm volatile("mov.u64 %0, %%globaltimer;" : "=l"(t));
-    return t;
-}
-
-// Longest a chained tile waits for another before the kernel traps (a launch error, not a hang).
-constexpr unsigned long long kChainWaitLimitNs = 10000000000ull;
-
-__device__ __forceinline__ void store_release(int32_t* p, int v) {
-    asm volatile("st.release.gpu.global.s32 [%0], %1;" ::"l"(p), "r"(v) : "memory");
-}
-
-// The chained run (common/tile_chain.h): a block takes the next tile of the run in order
-// (a ticket, so that every tile it waits for belongs to a block already running: no
-// deadlock whatever order the hardware starts blocks in), waits until the tiles that last
-// wrote its particles are done, solves its tile and marks it done (periods completed).
-__global__ void k_chained(DeviceView d, SubstepConsts c, ChainView ch, int fold_first, int fold_later) {
-    __shared__ int ticket;
-    if (threadIdx.x == 0) ticket = atomicAdd(ch.counters, 1);
-    __syncthreads();
-    const int period = ticket / ch.period_blocks, r = ticket % ch.period_blocks;
-    int q = 0;
-    while (r >= ch.blocks[q + 1]) ++q;
-    const int table = period == 0 ? 0 : 1;
-    int32_t* done = ch.counters + 1;
-    auto wait = [&] {
-        const int32_t* entries = ch.wait_entries[table];
-        for (int w = ch.wait_offsets[table][r] + threadIdx.x; w < ch.wait_offsets[table][r + 1]; w += blockDim.x) {
-            const TileWait tw = unpack_wait(entries[w]);
-            const int j = period * ch.passes + q - tw.back;  // the waited pass in the run (>= 0)
-            const int32_t* flag = done + ch.blocks[j % ch.passes] + tw.tile;
-            const unsigned long long since = global_ns();
-            while (load_acquire(flag) <= j / ch.passes) {
-                __nanosleep(32);
-                // A tile waits microseconds; seconds mean a broken chain: fail, never hang.
-                if (global_ns() - since > kChainWaitLimitNs) __trap();
-            }
-        }
-        __syncthreads();
-    };
-    const bool fold = period == 0 ? fold_first != 0 : fold_later != 0;
-    solve_tile<true>(d, c, ch.pass[q], r - ch.blocks[q], ch.integrate != 0 && q == 0, fold, wait);
-    __syncthreads();  // the block's positions written, then marked at the device's scope
-    if (threadIdx.x == 0) {
-        __threadfence();
-        store_release(done + r, period + 1);
-    }
 }
 
 // The host side of one tiling: sizes checked, its constraints packed with tile-local particles.
@@ -218,41 +147,6 @@ void CudaTilings::load(const PassPlan& plan, int np) {
     const int bytes = static_cast<int>(most_bytes);
     CUDA_CHECK(cudaFuncSetAttribute(k_tiled<true>, cudaFuncAttributeMaxDynamicSharedMemorySize, bytes));
     CUDA_CHECK(cudaFuncSetAttribute(k_tiled<false>, cudaFuncAttributeMaxDynamicSharedMemorySize, bytes));
-    CUDA_CHECK(cudaFuncSetAttribute(k_chained, cudaFuncAttributeMaxDynamicSharedMemorySize, bytes));
-    load_chain(plan, np);
-}
-
-// The plan's first run of consecutive tiled passes, when it has two to kMaxChainPasses.
-void CudaTilings::load_chain(const PassPlan& plan, int np) {
-    chain_tilings_.clear();
-    chain_ = ChainView{};
-    std::vector<int> run;
-    for (const Pass& p : plan.passes) {
-        if (p.tiled()) run.push_back(p.tiling);
-        if (!p.tiled() && !run.empty()) break;
-    }
-    if (run.size() < 2 || run.size() > static_cast<size_t>(kMaxChainPasses)) return;
-    const TileChain chain = make_tile_chain(plan, run, np);
-    for (int k = 0; k < 2; ++k) {
-        wait_offsets_[k].upload(chain.waits[k].offsets);
-        wait_entries_[k].upload(chain.waits[k].entries.empty() ? std::vector<int32_t>{0} : chain.waits[k].entries);
-        chain_.wait_offsets[k] = wait_offsets_[k].get();
-        chain_.wait_entries[k] = wait_entries_[k].get();
-    }
-    chain_.passes = chain.passes();
-    chain_.period_blocks = chain.period_blocks();
-    for (int q = 0; q <= chain_.passes; ++q) chain_.blocks[q] = chain.blocks[q];
-    for (int q = 0; q < chain_.passes; ++q) {
-        const TilingView& v = tilings_[run[q]].view;
-        chain_.pass[q] = v;
-        // The first pass's shape: it holds most constraints (a larger color of a later pass
-        // loops); a block as wide as the widest pass halves the blocks resident.
-        if (q == 0) chain_.threads = v.threads;
-        chain_.smem = std::max(chain_.smem, sizeof(float4) * static_cast<size_t>(v.max_particles));
-    }
-    counters_.resize(static_cast<size_t>(chain_.period_blocks) + 1);
-    chain_.counters = counters_.get();
-    chain_tilings_ = run;
 }
 
 void CudaTilings::enqueue(int t, const DeviceView& d, const SubstepConsts& c, bool integrate, bool fold,
@@ -264,18 +158,6 @@ void CudaTilings::enqueue(int t, const DeviceView& d, const SubstepConsts& c, bo
         launch_kernel(k_tiled<true>, v.tiles, v.threads, smem, pdl, stream, "k_tiled<integrate>", d, c, v, fold ? 1 : 0);
     else
         launch_kernel(k_tiled<false>, v.tiles, v.threads, smem, pdl, stream, "k_tiled", d, c, v, 0);
-}
-
-void CudaTilings::enqueue_chain(const DeviceView& d, const SubstepConsts& c, int periods, bool integrate,
-                                bool fold_first, bool fold_later, cudaStream_t stream) const {
-    if (chain_tilings_.empty() || periods <= 0 || chain_.period_blocks == 0) return;
-    CUDA_CHECK(cudaMemsetAsync(counters_.get(), 0, sizeof(int32_t) * counters_.size(), stream));
-    ChainView ch = chain_;
-    ch.integrate = integrate ? 1 : 0;
-    const long long blocks = static_cast<long long>(periods) * ch.period_blocks;
-    if (blocks > 0x7fffffffLL) throw std::invalid_argument("cuda solver: a chained run of too many tiles");
-    launch_kernel(k_chained, static_cast<int>(blocks), ch.threads, ch.smem, false, stream, "k_chained", d, c, ch,
-                  fold_first ? 1 : 0, fold_later ? 1 : 0);
 }
 
 }  // namespace cuda

@@ -5,15 +5,10 @@
 // color, with every particle read and written once. Tiles share no particle, so blocks never
 // race, and each constraint does the serial backend's float operations (cuda_ops.cuh), so the
 // result is the serial backend's bit for bit.
-//
-// The chained variant (CudaVariant::Chained) runs a run of tiled passes, a whole frame of
-// substeps where they are all the substep has, as one kernel: a block per tile of every pass,
-// each waiting only for the tiles that last wrote its particles (common/tile_chain.h).
 #pragma once
 
 #include <vector>
 
-#include "common/tile_chain.h"
 #include "cuda/cuda_kernels.h"
 #include "cuda/cuda_util.h"
 #include "drape/plan.h"
@@ -44,23 +39,6 @@ struct TilingView {
     int max_particles = 0;                   ///< largest tile (its positions in shared memory)
 };
 
-/// Passes in a chained run at most (a tiled substep has two or three).
-constexpr int kMaxChainPasses = 4;
-
-/// A chained run on the device (common/tile_chain.h) and its launch shape.
-struct ChainView {
-    TilingView pass[kMaxChainPasses];            ///< per pass of a period: its tiling
-    int32_t blocks[kMaxChainPasses + 1] = {};    ///< per pass + 1: its first block in a period
-    const int32_t* wait_offsets[2] = {};         ///< TileChain::waits, first and later periods
-    const int32_t* wait_entries[2] = {};         ///< their pack_wait entries
-    int32_t* counters = nullptr;  ///< [0] blocks started, then per block of a period: periods done
-    int passes = 0;               ///< passes in a period
-    int period_blocks = 0;        ///< blocks in a period
-    int integrate = 0;            ///< the first pass integrates its tiles
-    int threads = 0;              ///< threads per block: the passes' largest
-    size_t smem = 0;              ///< dynamic shared memory: the passes' largest tile
-};
-
 /// The plan's tilings on the device.
 class CudaTilings {
 public:
@@ -76,18 +54,7 @@ public:
     void enqueue(int t, const DeviceView& d, const SubstepConsts& c, bool integrate, bool fold, cudaStream_t stream,
                  bool pdl) const;
 
-    /// The tilings of the chained run (the plan's first run of two or more tiled passes, at
-    /// most kMaxChainPasses), in order; empty when the plan has none.
-    const std::vector<int>& chain_tilings() const { return chain_tilings_; }
-    /// Enqueues `periods` periods of the chained run as one kernel, its counters zeroed first;
-    /// with `integrate` the first pass integrates its tiles, folding the previous substep's
-    /// velocity in the first period when `fold_first`, in later ones when `fold_later`.
-    void enqueue_chain(const DeviceView& d, const SubstepConsts& c, int periods, bool integrate, bool fold_first,
-                       bool fold_later, cudaStream_t stream) const;
-
 private:
-    void load_chain(const PassPlan& plan, int np);
-
     struct Arrays {
         DeviceBuffer<int32_t> tile_segments, segment_begin, part_offsets, parts;
         DeviceBuffer<TileConstraint> cons;
@@ -95,10 +62,6 @@ private:
     };
     std::vector<Arrays> tilings_;
     std::vector<bool> covers_all_;
-    std::vector<int> chain_tilings_;
-    DeviceBuffer<int32_t> wait_offsets_[2], wait_entries_[2];
-    mutable DeviceBuffer<int32_t> counters_;
-    ChainView chain_;
 };
 
 }  // namespace cuda
