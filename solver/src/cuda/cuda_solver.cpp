@@ -73,25 +73,17 @@ DeviceView CudaSolver::view() const {
 }
 
 void CudaSolver::load(const ClothModel& model, const PassPlan& plan, const SimParams& params) {
-    load_with(model, plan, params, nullptr);
-}
-
-void CudaSolver::load_with(const ClothModel& model, const PassPlan& plan, const SimParams& params,
-                           const ParticleState* state) {
     bind();
     loaded_ = false;
     try {
-        load_unchecked(model, plan, params, state);
+        load_unchecked(model, plan, params);
     } catch (...) {
         loaded_ = false;
         throw;
     }
 }
 
-// A new cloth: its buffers sized, then `state` (or, without one, the model at rest with its
-// collider-held particles massless) as set_state() takes it.
-void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params,
-                                const ParticleState* state) {
+void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params) {
     ck_valid_ = false;
     np_ = model.num_particles();
     if (model.inv_mass.size() != static_cast<size_t>(np_))
@@ -111,17 +103,13 @@ void CudaSolver::load_unchecked(const ClothModel& model, const PassPlan& plan, c
     vt_entries_.upload(vt.entries);
     loaded_ = true;
 
-    if (state != nullptr) {
-        set_state(*state);
-    } else {
-        ParticleState s;
-        s.x = model.start_positions();
-        s.v.assign(np_, Vec3{0.0f, 0.0f, 0.0f});
-        s.inv_mass = model.inv_mass;
-        for (const ColliderAttachment& a : collider_attachments(after_solve_colliders(params), s.x))  // held
-            s.inv_mass[static_cast<size_t>(a.particle)] = 0.0f;
-        set_state(s);  // also the normals of the initial positions, as in the CPU backends
-    }
+    ParticleState s;
+    s.x = model.start_positions();
+    s.v.assign(np_, Vec3{0.0f, 0.0f, 0.0f});
+    s.inv_mass = model.inv_mass;
+    for (const ColliderAttachment& a : collider_attachments(after_solve_colliders(params), s.x))  // held: no mass
+        s.inv_mass[static_cast<size_t>(a.particle)] = 0.0f;
+    set_state(s);  // also the normals of the initial positions, as in the CPU backends
     if (np_ > 0) CUDA_CHECK(cudaMemset(prev_.get(), 0, sizeof(float4) * prev_.size()));
     params_ = params;
     consts_ = make_substep_consts(params);

@@ -64,9 +64,7 @@ public:
     long long contact_rebuilds() const { return contacts_.rebuilds(); }
 
 private:
-    void load_with(const ClothModel& model, const PassPlan& plan, const SimParams& params, const ParticleState* state);
-    void load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params,
-                        const ParticleState* state);
+    void load_unchecked(const ClothModel& model, const PassPlan& plan, const SimParams& params);
     void bind() const;
     void require_loaded(const char* what) const;
     void resolve_variant();
