@@ -25,9 +25,11 @@ std::vector<std::string> backend_choices() {
     return names;
 }
 
+// The modes --mode takes: every mode, then auto (the backend's, resolve_mode).
 std::vector<std::string> mode_names() {
     std::vector<std::string> names;
     for (SolveMode m : solve_modes()) names.push_back(to_string(m));
+    names.push_back(to_string(SolveMode::Auto));
     return names;
 }
 
@@ -127,7 +129,7 @@ Result<std::vector<SceneSetting>> option_settings(const SceneOptions& o) {
     Result<GridSpec> grid = parse_grid(o.grid, 1);
     if (o.given("--grid") && !grid) return R::failure(grid.error());
     add("--backend", [b = o.backend](SceneDesc& s) { s.solve.backend = b; });
-    add("--mode", [m = mode ? mode.value() : SolveMode::Hybrid](SceneDesc& s) { s.solve.mode = m; });
+    add("--mode", [m = mode ? mode.value() : SolveMode::Auto](SceneDesc& s) { s.solve.mode = m; });
     add("--grid", [g = grid ? grid.value() : GridSpec()](SceneDesc& s) {
         s.mesh_path.clear();
         s.grid.nx = g.nx;

@@ -42,7 +42,7 @@ std::vector<ParamOption> param_options();
 struct SceneOptions {
     std::string scene_file;                           ///< --scene: a scene file the options override
     std::string backend = SolveSetup().backend;       ///< "auto" or a backend_names() entry
-    std::string mode = to_string(SolveSetup().mode);  ///< a solve_modes() name
+    std::string mode = to_string(SolveSetup().mode);  ///< a solve_modes() name or "auto"
     std::string grid;                                 ///< "N" or "NXxNY"; empty = the command's default
     std::string mesh;                                 ///< OBJ file instead of a grid
     std::string pins = "none";                        ///< none | corners

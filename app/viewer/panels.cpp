@@ -22,7 +22,8 @@ char mode_key(SolveMode m) {
         case SolveMode::Coloring: return 'c';
         case SolveMode::Hybrid: return 'h';
         case SolveMode::Tiled: return 't';
-        case SolveMode::SeedSplit: break;
+        case SolveMode::SeedSplit:
+        case SolveMode::Auto: break;
     }
     return '\0';
 }

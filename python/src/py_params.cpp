@@ -108,7 +108,7 @@ void bind_scene_keys(nb::class_<PySimulation>& cls) {
                 keys["solve.mode"] = mode;
                 set_live(s, keys);
             },
-            nb::arg("mode"), "Switches the solve mode (jacobi, coloring, hybrid, seed, tiled); the state is kept.");
+            nb::arg("mode"), "Switches the solve mode (jacobi, coloring, hybrid, seed, tiled, or auto: the backend's); the state is kept.");
 }
 
 // The colliders as the scene file's list, and its edits.

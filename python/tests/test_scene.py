@@ -108,7 +108,7 @@ def test_replace_changes_only_the_given_keys():
     changed = base.replace(**{"compliance.stretch": 1e-6}, solve={"mode": "coloring"})
     assert changed["compliance.stretch"] == pytest.approx(1e-6)
     assert changed["compliance.bending"] == pytest.approx(1e-3)
-    assert changed["solve.mode"] == "coloring" and base["solve.mode"] == "hybrid"
+    assert changed["solve.mode"] == "coloring" and base["solve.mode"] == "auto"
     assert changed["cloth.grid"] == [10, 10]
     with pytest.raises(ValueError, match="substeps"):
         base.replace(step={"substeps": -3})

@@ -212,7 +212,7 @@ std::vector<Entry> solve_entries() {
         entry("step.substeps", DRAPE_AT(&s.params.substeps), "substeps", "", "substeps per frame",
               closed(1, kMaxSubsteps))
             .cli("--substeps").slider("substeps", 1.0f, 100.0f),
-        entry("solve.mode", DRAPE_AT(&s.solve.mode), "the mode", "", "jacobi, coloring, hybrid, seed or tiled (above)")
+        entry("solve.mode", DRAPE_AT(&s.solve.mode), "the mode", "", "jacobi, coloring, hybrid, seed, tiled or auto (tiled on cuda, hybrid on the CPU)")
             .cli("--mode", ParamCli::Custom),
         entry("solve.backend", DRAPE_AT(&s.solve.backend), "the backend", "",
               "auto, serial, omp or cuda (auto: cuda where usable, else omp)")

@@ -132,6 +132,7 @@ Csr jacobi_adjacency(const PassPlan& plan, const Pass& pass, int num_particles) 
 void check_plan_inputs(const ClothModel& model, const Coloring& coloring, SolveMode mode, int tile_size) {
     if (coloring.color.size() != model.constraints.size())
         throw std::invalid_argument("make_plan: the coloring does not match the model");
+    if (mode == SolveMode::Auto) throw std::invalid_argument("make_plan: auto stands for a mode: resolve_mode first");
     if (mode == SolveMode::Coloring || mode == SolveMode::Hybrid || mode == SolveMode::Tiled)
         for (int c : coloring.color)
             if (c < 0 || c >= coloring.num_colors)
@@ -271,6 +272,7 @@ PassPlan make_plan(const ClothModel& model, const Coloring& coloring, SolveMode 
             plan.tile_size = tile_size;
             plan_tiled(b, coloring, all, tile_size);
             break;
+        case SolveMode::Auto: break;  // refused by check_plan_inputs
     }
     finish_plan(model, plan);
     return plan;

@@ -74,6 +74,7 @@ SimResult Simulation::create(ClothModel model, const SimParams& params, const st
 
     Result<std::unique_ptr<Solver>> solver = create_solver(backend, options);
     if (!solver) return SimResult::failure(solver.error());
+    mode = resolve_mode(mode, solver.value()->info().name);  // auto: the backend's fastest
 
     const long long particles = model.num_particles(), constraints = model.num_constraints();
     try {
@@ -196,7 +197,7 @@ void Simulation::rebuild_plan() {
 }
 
 void Simulation::set_mode(SolveMode mode) {
-    plan_.mode = mode;
+    plan_.mode = resolve_mode(mode, solver_->info().name);
     rebuild_plan();
 }
 

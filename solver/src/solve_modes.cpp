@@ -13,6 +13,7 @@ const char* to_string(SolveMode m) {
         case SolveMode::Hybrid: return "hybrid";
         case SolveMode::SeedSplit: return "seed";
         case SolveMode::Tiled: return "tiled";
+        case SolveMode::Auto: return "auto";
     }
     return "unknown";
 }
@@ -30,6 +31,7 @@ const char* mode_label(SolveMode m) {
         case SolveMode::Hybrid: return "Hybrid";
         case SolveMode::SeedSplit: return "Seed split";
         case SolveMode::Tiled: return "Tiled";
+        case SolveMode::Auto: return "Auto";
     }
     return "unknown";
 }
@@ -37,13 +39,20 @@ const char* mode_label(SolveMode m) {
 std::string mode_choices() {
     std::vector<std::string> names;
     for (SolveMode m : solve_modes()) names.push_back(to_string(m));
+    names.push_back(to_string(SolveMode::Auto));
     return choice_list(names);
 }
 
 Result<SolveMode> parse_mode(const std::string& name) {
     for (SolveMode m : solve_modes())
         if (name == to_string(m)) return m;
+    if (name == to_string(SolveMode::Auto)) return SolveMode::Auto;
     return Result<SolveMode>::failure("unknown mode '" + name + "' (choose " + mode_choices() + ")");
+}
+
+SolveMode resolve_mode(SolveMode mode, const std::string& backend) {
+    if (mode != SolveMode::Auto) return mode;
+    return backend == "cuda" ? SolveMode::Tiled : SolveMode::Hybrid;
 }
 
 }  // namespace drape

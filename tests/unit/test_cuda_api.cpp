@@ -59,6 +59,18 @@ TEST(CudaFactory, VariantOptionIsUsed) {
     }
 }
 
+// The default mode on the GPU is the tiled one (resolve_mode); a named mode is kept.
+TEST(CudaFactory, AutoModeIsTiledOnCuda) {
+    DRAPE_REQUIRE_CUDA();
+    for (SolveMode asked : {SolveMode::Auto, SolveMode::Hybrid}) {
+        auto sim = Simulation::create(contact_scene(20), SimParams{}, "cuda", asked, options());
+        ASSERT_TRUE(sim.ok()) << sim.error();
+        EXPECT_EQ(sim.value()->mode(), asked == SolveMode::Auto ? SolveMode::Tiled : SolveMode::Hybrid);
+        sim.value()->set_mode(SolveMode::Auto);
+        EXPECT_EQ(sim.value()->mode(), SolveMode::Tiled);
+    }
+}
+
 TEST(CudaSolverApi, StateRoundTripAndSizeCheck) {
     DRAPE_REQUIRE_CUDA();
     select_variant("auto");

@@ -112,6 +112,22 @@ TEST(Plan, ParsesModeNames) {
     EXPECT_EQ(parse_mode("jacobi").value(), SolveMode::Jacobi);
     EXPECT_EQ(parse_mode("seed").value(), SolveMode::SeedSplit);
     EXPECT_FALSE(parse_mode("gauss").ok());
+    EXPECT_EQ(parse_mode("auto").value(), SolveMode::Auto);
+    EXPECT_NE(parse_mode("gauss").error().find("auto"), std::string::npos);  // named among the choices
+}
+
+// Auto stands for the backend's mode: tiled on cuda, hybrid on the CPU; a mode named stays.
+TEST(Plan, AutoIsTiledOnCudaAndHybridOnTheCpu) {
+    EXPECT_EQ(resolve_mode(SolveMode::Auto, "cuda"), SolveMode::Tiled);
+    EXPECT_EQ(resolve_mode(SolveMode::Auto, "omp"), SolveMode::Hybrid);
+    EXPECT_EQ(resolve_mode(SolveMode::Auto, "serial"), SolveMode::Hybrid);
+    for (SolveMode m : solve_modes()) {
+        EXPECT_NE(m, SolveMode::Auto);  // panels and benches list real modes only
+        EXPECT_EQ(resolve_mode(m, "cuda"), m);
+        EXPECT_EQ(resolve_mode(m, "serial"), m);
+    }
+    const ClothModel m = test::grid(4, 4);
+    EXPECT_THROW(make_plan(m, color_constraints(m), SolveMode::Auto, 0.0f), std::invalid_argument);
 }
 
 }  // namespace drape

@@ -4,6 +4,7 @@
 
 #include "drape/mesh.h"
 #include "drape/metrics.h"
+#include "drape/scene_desc.h"
 #include "drape/simulation.h"
 #include "drape/tunables.h"
 #include "test_helpers.h"
@@ -44,6 +45,19 @@ TEST(Solver, EveryModeDrapesOverTheSphere) {
         EXPECT_LT(d.err.mean, 0.02);
         EXPECT_LT(d.err.max, 0.2);
     }
+}
+
+// Auto (the scenes' default mode) is hybrid on the CPU backends, at creation and when switched to.
+TEST(Solver, AutoModeIsHybridOnTheCpu) {
+    for (const char* backend : {"serial", "omp"}) {
+        auto sim = Simulation::create(test::grid(6, 6), SimParams{}, backend, SolveMode::Auto);
+        ASSERT_TRUE(sim.ok()) << sim.error();
+        EXPECT_EQ(sim.value()->mode(), SolveMode::Hybrid) << backend;
+        sim.value()->set_mode(SolveMode::Tiled);
+        sim.value()->set_mode(SolveMode::Auto);
+        EXPECT_EQ(sim.value()->mode(), SolveMode::Hybrid) << backend;
+    }
+    EXPECT_EQ(SceneDesc().solve.mode, SolveMode::Auto);
 }
 
 TEST(Solver, ColoringConvergesAtLeastAsWellAsJacobi) {

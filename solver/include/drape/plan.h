@@ -27,17 +27,27 @@ enum class SolveMode {
     /// tile solves its part of the coloring's classes in coloring's order; hubs: Jacobi first
     /// (src/tiling.h).
     Tiled,
+    /// Not a mode of its own: the one a simulation takes from its backend when it is made
+    /// (resolve_mode). No plan has it.
+    Auto,
 };
-/// Every mode, in the order commands and panels list them.
+/// Every mode, in the order commands and panels list them (Auto, which stands for one of them,
+/// is not listed).
 const std::vector<SolveMode>& solve_modes();
-/// "jacobi", "coloring", "hybrid", "seed", "tiled": the name commands take.
+/// "jacobi", "coloring", "hybrid", "seed", "tiled", "auto": the name commands take.
 const char* to_string(SolveMode m);
-/// "Jacobi", "Coloring", "Hybrid", "Seed split", "Tiled": the name panels show.
+/// "Jacobi", "Coloring", "Hybrid", "Seed split", "Tiled", "Auto": the name panels show.
 const char* mode_label(SolveMode m);
-/// The mode names, for messages: "jacobi, coloring, hybrid, seed or tiled".
+/// The mode names, for messages: "jacobi, coloring, hybrid, seed, tiled or auto".
 std::string mode_choices();
-/// Parses a mode name; fails with the list of valid names.
+/// Parses a mode name ("auto" included); fails with the list of valid names.
 Result<SolveMode> parse_mode(const std::string& name);
+/// The mode `mode` stands for on the backend named `backend` ("serial", "omp", "cuda"): itself,
+/// except Auto: `tiled` on cuda, where it is the fastest mode (1.7x hybrid's frame rate at
+/// 500x500, 2.1x at 2000x2000 on an H100, docs/BENCHMARKS.md "Tiled mode / On the GPU"), and
+/// `hybrid` on the CPU backends, where hybrid is as fast or faster on quiet cores (tiled takes
+/// 0.98-1.29x its time); both drape within a few % of each other's stretch error.
+SolveMode resolve_mode(SolveMode mode, const std::string& backend);
 
 /// How a tiled pass is cut: tiles that share no particle, each a run of the pass's
 /// constraints grouped by the tile's own colors. A segment is one color of one tile: no two of

@@ -17,7 +17,7 @@ namespace drape {
 
 /// How a scene is solved: the solve mode, its hybrid threshold and the backend.
 struct SolveSetup {
-    SolveMode mode = SolveMode::Hybrid;                ///< jacobi, coloring, hybrid, seed or tiled
+    SolveMode mode = SolveMode::Auto;                  ///< jacobi, coloring, hybrid, seed, tiled or auto
     float hybrid_fraction = kDefaultHybridFraction;    ///< hybrid threshold, [0, 1]
     int tile_size = kDefaultTileSize;                  ///< tiled: particles along a tile's side
     std::string backend = "auto";                      ///< a backend_names() entry, or "auto"

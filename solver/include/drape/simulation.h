@@ -29,7 +29,8 @@ class Simulation {
 public:
     /// Defined where TearResult is complete.
     ~Simulation();
-    /// Colors the model, builds the plan for `mode` and loads it into a new `backend` solver.
+    /// Colors the model, builds the plan for `mode` (Auto: the backend's, resolve_mode) and loads
+    /// it into a new `backend` solver.
     /// A negative hybrid fraction or a tile size of 0 take the defaults (tunables.h).
     /// Out of host memory throws OutOfMemory (drape/out_of_memory.h) naming the cloth's size.
     static Result<std::unique_ptr<Simulation>> create(ClothModel model, const SimParams& params,
@@ -54,7 +55,7 @@ public:
 
     /// Current mode.
     SolveMode mode() const { return plan_.mode; }
-    /// Switches the solve mode (new plan, state kept).
+    /// Switches the solve mode (new plan, state kept); Auto takes the backend's (resolve_mode).
     void set_mode(SolveMode mode);
     /// Hybrid threshold (fraction of all constraints); rebuilds the plan if hybrid.
     void set_hybrid_fraction(float fraction);
