@@ -33,7 +33,9 @@ has() {
     [[ " $STAGES " == *" $1 "* ]] || return 1
     if [ "$SECONDS" -ge "$DEADLINE" ]; then note "skipped $1: deadline"; return 1; fi
 }
-left() { local l=$((DEADLINE - SECONDS)); [ "$l" -lt "$1" ] && echo "$l" || echo "$1"; }
+# Seconds a command may take: at most $1, at most what is left, at least 1 (timeout 0 would
+# mean no limit at all).
+left() { local l=$((DEADLINE - SECONDS)); [ "$l" -lt 1 ] && l=1; [ "$l" -lt "$1" ] && echo "$l" || echo "$1"; }
 status=0
 note() { echo "== $*" | tee -a "$OUT/summary.txt"; }
 

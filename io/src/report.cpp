@@ -196,7 +196,8 @@ nlohmann::json run_report(const Simulation& sim, const std::vector<double>& fram
                           const std::vector<double>& wall_ms, const std::string& note, const SceneDesc& scene,
                           long long frames_requested, bool interrupted) {
     SceneDesc ran = scene;
-    ran.solve.backend = sim.solver().info().name;
+    ran.solve.backend = sim.solver().info().name;  // what ran: "auto" resolved, so it replays the bits
+    ran.solve.mode = sim.mode();
     nlohmann::json r = make_report(sim, frame_ms, note);
     r["wall_ms_per_frame"] = mean(wall_ms);
     add_contact_report(r, sim);

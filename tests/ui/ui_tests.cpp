@@ -666,7 +666,7 @@ TEST_F(UiTest, FilesPanelOpensAnExampleScene) {
     EXPECT_EQ(sim().params().sphere, w.params.sphere);
     EXPECT_EQ(sim().params().substeps, w.params.substeps);
     EXPECT_EQ(sim().params().compliance[2], w.params.compliance[2]);
-    EXPECT_EQ(sim().mode(), w.solve.mode);
+    EXPECT_EQ(sim().mode(), resolve_mode(w.solve.mode, sim().solver().info().name));  // auto: the backend's
     EXPECT_EQ(ui.view.pins.size(), 2u);  // the two corners
     EXPECT_EQ(ui.scene_path, "flag.json");  // Save scene writes a copy, not over the example
     EXPECT_EQ(ui.next_grid.nx, w.grid.nx);  // the Scene panel's fields show the opened grid
