@@ -206,8 +206,9 @@ constexpr const char* kSimulationDoc = R"(A cloth simulation: the scene's cloth 
 ``Simulation(scene, backend=None, mode=None, threads=None)`` builds the scene's cloth (reading
 its meshes) and starts the backend: ``backend`` and ``mode`` override the scene's
 ``solve.backend`` ("auto": cuda where usable, else omp) and ``solve.mode`` (jacobi, coloring,
-hybrid, seed, tiled; "auto", the default: tiled on cuda, hybrid on the CPU); ``threads`` is the omp thread count (None or 0: automatic). Bad values raise
-ValueError with the CLI's message, a cloth too large for memory MemoryError.
+hybrid, seed, tiled; "auto", the default: tiled on cuda, hybrid on the CPU); ``threads`` is the
+omp thread count (None or 0: automatic). Bad values raise ValueError with the CLI's message, a
+cloth too large for memory MemoryError.
 
 ``step(frames)`` releases the GIL; the same object must not be used from two threads at once
 (a second thread gets RuntimeError). Results are bitwise those of ``drape run`` for the same
