@@ -42,7 +42,8 @@ std::unique_ptr<drape::Simulation> hanging(int n, const std::string& backend, dr
 }
 
 // Per tear event (ms): the split again (as the frame's end found it), the event
-// (Simulation::apply_tear), the frame after it (what the event leaves to the next step), and
+// (Simulation::apply_tear), the frame after it (what the event leaves to the next step; where
+// that frame's end found the next tear, less that split, timed again as the next event's is), and
 // the torn cloth's tethers built anew (what the reload did before the repair) and repaired
 // from the old cloth's (what it does now).
 struct EventTimes {
@@ -73,7 +74,14 @@ bool time_event(drape::Simulation& sim, EventTimes& t) {
     t.event.push_back(ms_since(t0));
     t0 = Clock::now();
     if (!sim.step(1).ok()) return std::fprintf(stderr, "non-finite\n"), false;
-    t.after.push_back(ms_since(t0));
+    double after = ms_since(t0);
+    if (sim.tear_pending()) {  // the step's end split the next tear: not the event's to pay
+        t0 = Clock::now();
+        const TearResult next = tear_cloth(sim.model(), sim.positions(), sim.params().tear_strain);
+        after -= ms_since(t0);
+        if (next.splits == 0) return std::fprintf(stderr, "the pending tear did not split again\n"), false;
+    }
+    t.after.push_back(after);
     return true;
 }
 
