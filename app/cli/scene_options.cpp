@@ -25,14 +25,6 @@ std::vector<std::string> backend_choices() {
     return names;
 }
 
-// The modes --mode takes: every mode, then auto (the backend's, resolve_mode).
-std::vector<std::string> mode_names() {
-    std::vector<std::string> names;
-    for (SolveMode m : solve_modes()) names.push_back(to_string(m));
-    names.push_back(to_string(SolveMode::Auto));
-    return names;
-}
-
 // A grid side: 1 up to a billion (the particle limit is checked on the product).
 bool parse_positive_int(const std::string& s, long long& out) { return parse_decimal(s, 1, 999999999, out).empty(); }
 

@@ -36,12 +36,17 @@ const char* mode_label(SolveMode m) {
     return "unknown";
 }
 
-std::string mode_choices() {
-    std::vector<std::string> names;
-    for (SolveMode m : solve_modes()) names.push_back(to_string(m));
-    names.push_back(to_string(SolveMode::Auto));
-    return choice_list(names);
+const std::vector<std::string>& mode_names() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> out;
+        for (SolveMode m : solve_modes()) out.push_back(to_string(m));
+        out.push_back(to_string(SolveMode::Auto));
+        return out;
+    }();
+    return names;
 }
+
+std::string mode_choices() { return choice_list(mode_names()); }
 
 Result<SolveMode> parse_mode(const std::string& name) {
     for (SolveMode m : solve_modes())

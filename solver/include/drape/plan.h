@@ -38,6 +38,8 @@ const std::vector<SolveMode>& solve_modes();
 const char* to_string(SolveMode m);
 /// "Jacobi", "Coloring", "Hybrid", "Seed split", "Tiled", "Auto": the name panels show.
 const char* mode_label(SolveMode m);
+/// The names a mode is given by: every mode's, then "auto".
+const std::vector<std::string>& mode_names();
 /// The mode names, for messages: "jacobi, coloring, hybrid, seed, tiled or auto".
 std::string mode_choices();
 /// Parses a mode name ("auto" included); fails with the list of valid names.
