@@ -15,6 +15,9 @@ namespace {
 
 static_assert(kMaxTileParticles <= 4096, "a TileConstraint holds 12-bit places in a tile");
 
+// Particle indices a thread of a tile loads before the wait (a 16x16 tile: 2 a thread).
+constexpr int kTilePrefetch = 4;
+
 // A TileConstraint as a DistanceConstraint over the tile's particle list.
 __device__ __forceinline__ DistanceConstraint load_tile_constraint(const TileConstraint* cons, int k) {
     const uint2 raw = __ldg(cons + k);
@@ -42,9 +45,16 @@ __global__ void k_tiled(DeviceView d, SubstepConsts c, TilingView t, int fold) {
     int k = seg[0] + static_cast<int>(threadIdx.x);
     DistanceConstraint next{};
     if (ns > 0 && k < seg[1]) next = load_tile_constraint(t.cons, k - t.first);
+    // The tile's particle indices too (a plan array): the first kTilePrefetch of each thread's
+    // before the wait, so that after it the particles' loads are the only round trip.
+    int gs[kTilePrefetch];
+#pragma unroll
+    for (int j = 0; j < kTilePrefetch; ++j) {
+        const int i = static_cast<int>(threadIdx.x) + j * static_cast<int>(blockDim.x);
+        gs[j] = i < np ? t.parts[p0 + i] : 0;
+    }
     pdl_wait();
-    for (int i = threadIdx.x; i < np; i += blockDim.x) {
-        const int g = t.parts[p0 + i];
+    auto take = [&](int i, int g) {
         if (kIntegrate) {
             float4 x = d.x[g], v = d.v[g];
             float4 prev = fold ? d.prev[g] : make_float4(0.0f, 0.0f, 0.0f, 0.0f);
@@ -55,7 +65,13 @@ __global__ void k_tiled(DeviceView d, SubstepConsts c, TilingView t, int fold) {
         } else {
             sx[i] = d.x[g];
         }
+    };
+#pragma unroll
+    for (int j = 0; j < kTilePrefetch; ++j) {
+        const int i = static_cast<int>(threadIdx.x) + j * static_cast<int>(blockDim.x);
+        if (i < np) take(i, gs[j]);
     }
+    for (int i = threadIdx.x + kTilePrefetch * blockDim.x; i < np; i += blockDim.x) take(i, t.parts[p0 + i]);
     __syncthreads();
     for (int s = 0; s < ns; ++s) {
         const DistanceConstraint cur = next;
