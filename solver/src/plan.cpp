@@ -243,7 +243,7 @@ void finish_plan(const ClothModel& model, PassPlan& plan) {
     for (size_t p = 0; p < plan.passes.size(); ++p) {
         Pass& pass = plan.passes[p];
         std::fill(plan.pass_of.begin() + pass.begin, plan.pass_of.begin() + pass.end, static_cast<int>(p));
-        if (!pass.independent) {
+        if (pass.jacobi()) {  // a tiled pass solves by tiles: no adjacency to build or load
             pass.adjacency = static_cast<int>(plan.adjacency.size());
             plan.adjacency.push_back(jacobi_adjacency(plan, pass, model.num_particles()));
         }

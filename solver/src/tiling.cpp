@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -84,33 +85,62 @@ void add_cell(const ClothModel& m, const CellFrame& f, std::vector<int>& parts, 
             add_cell(m, f, quarter[q], cu + (q & 1) * half, cv + (q >> 1) * half, half, depth - 1, cap, tiles);
 }
 
+// The particles by cell, rows of cells along v, cells along u, ascending within a cell
+// (`cell`: each particle's (cv, cu)); counted into place where the cells' box is not much
+// larger than the cloth (a tear's replan runs this twice), sorted where it is sparse.
+std::vector<int> by_cell(const std::vector<std::array<int64_t, 2>>& cell) {
+    const size_t n = cell.size();
+    std::vector<int> out(n);
+    std::array<int64_t, 2> lo{INT64_MAX, INT64_MAX}, hi{INT64_MIN, INT64_MIN};
+    for (const std::array<int64_t, 2>& c : cell)
+        for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
+    const uint64_t bound = 4 * static_cast<uint64_t>(n) + 64;
+    const uint64_t wv = n ? static_cast<uint64_t>(hi[0] - lo[0]) + 1 : 0, wu = n ? static_cast<uint64_t>(hi[1] - lo[1]) + 1 : 0;
+    if (n == 0 || wv > bound || wu > bound || wv * wu > bound) {
+        std::iota(out.begin(), out.end(), 0);
+        std::sort(out.begin(), out.end(), [&](int a, int b) { return cell[a] != cell[b] ? cell[a] < cell[b] : a < b; });
+        return out;
+    }
+    auto key = [&](size_t i) { return static_cast<size_t>(cell[i][0] - lo[0]) * wu + static_cast<size_t>(cell[i][1] - lo[1]); };
+    std::vector<int> start(wv * wu + 1, 0);
+    for (size_t i = 0; i < n; ++i) ++start[key(i) + 1];
+    for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+    for (size_t i = 0; i < n; ++i) out[start[key(i)]++] = static_cast<int>(i);
+    return out;
+}
+
 // Tiles of the cells of `f`: particle lists ascending, in cell order (rows of cells along v,
 // cells along u), every particle in exactly one.
 std::vector<std::vector<int>> cell_tiles(const ClothModel& m, const CellFrame& f, size_t cap) {
-    struct Keyed {
-        int64_t cv, cu;
-        int p;
-    };
-    std::vector<Keyed> keyed(m.positions.size());
-    for (size_t i = 0; i < keyed.size(); ++i) {
+    std::vector<std::array<int64_t, 2>> cell(m.positions.size());
+    for (size_t i = 0; i < cell.size(); ++i) {
         const Vec3 x = m.positions[i];
-        keyed[i] = Keyed{static_cast<int64_t>(std::floor((component(x, f.v) - f.v0) / f.width)),
-                         static_cast<int64_t>(std::floor((component(x, f.u) - f.u0) / f.width)), static_cast<int>(i)};
+        cell[i] = {static_cast<int64_t>(std::floor((component(x, f.v) - f.v0) / f.width)),
+                   static_cast<int64_t>(std::floor((component(x, f.u) - f.u0) / f.width))};
     }
-    std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
-        return a.cv != b.cv ? a.cv < b.cv : a.cu != b.cu ? a.cu < b.cu : a.p < b.p;
-    });
+    const std::vector<int> order = by_cell(cell);
     std::vector<std::vector<int>> tiles;
     std::vector<int> parts;
-    for (size_t i = 0; i < keyed.size();) {
-        size_t j = i;
+    for (size_t i = 0; i < order.size();) {
+        const std::array<int64_t, 2> c = cell[order[i]];
         parts.clear();
-        while (j < keyed.size() && keyed[j].cv == keyed[i].cv && keyed[j].cu == keyed[i].cu) parts.push_back(keyed[j++].p);
-        add_cell(m, f, parts, f.u0 + static_cast<double>(keyed[i].cu) * f.width,
-                 f.v0 + static_cast<double>(keyed[i].cv) * f.width, f.width, 12, cap, &tiles);
-        i = j;
+        for (; i < order.size() && cell[order[i]] == c; ++i) parts.push_back(order[i]);
+        add_cell(m, f, parts, f.u0 + static_cast<double>(c[1]) * f.width, f.v0 + static_cast<double>(c[0]) * f.width,
+                 f.width, 12, cap, &tiles);
     }
     return tiles;
+}
+
+// `ids` (ascending) by the rank of their class, ascending within one: counted into place, so
+// that each tile's constraints come out in solve order as they are handed out.
+std::vector<int> by_rank(const std::vector<int>& ids, const std::vector<int>& rank) {
+    int classes = 0;
+    for (int id : ids) classes = std::max(classes, rank[id] + 1);
+    std::vector<int> start(static_cast<size_t>(classes) + 1, 0), out(ids.size());
+    for (int id : ids) ++start[rank[id] + 1];
+    for (size_t r = 1; r < start.size(); ++r) start[r] += start[r - 1];
+    for (int id : ids) out[start[rank[id]]++] = id;
+    return out;
 }
 
 // Appends one tile: its particles, then its constraints (model indices) by the solve rank of
@@ -120,7 +150,8 @@ void append_tile(const std::vector<int>& parts, std::vector<int> cons, const std
                  std::vector<int>* order) {
     t->particles.entries.insert(t->particles.entries.end(), parts.begin(), parts.end());
     t->particles.offsets.push_back(static_cast<int32_t>(t->particles.entries.size()));
-    std::sort(cons.begin(), cons.end(), [&](int x, int y) { return rank[x] != rank[y] ? rank[x] < rank[y] : x < y; });
+    auto solve_order = [&](int x, int y) { return rank[x] != rank[y] ? rank[x] < rank[y] : x < y; };
+    if (!std::is_sorted(cons.begin(), cons.end(), solve_order)) std::sort(cons.begin(), cons.end(), solve_order);
     for (size_t k = 0; k < cons.size(); ++k) {
         order->push_back(cons[k]);
         if (k + 1 == cons.size() || rank[cons[k + 1]] != rank[cons[k]])
@@ -145,6 +176,19 @@ std::vector<int> touched_by(const ClothModel& m, const std::vector<int>& cons) {
     }
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+// The same where all of them lie in `tile` (ascending; empty: not known): picked from the
+// tile by marks, with no sort.
+std::vector<int> touched_by(const ClothModel& m, const std::vector<int>& cons, const std::vector<int>& tile,
+                            std::vector<char>& mark) {
+    if (tile.empty()) return touched_by(m, cons);
+    mark.resize(m.positions.size(), 0);
+    for (int id : cons) mark[m.constraints[id].a] = mark[m.constraints[id].b] = 1;
+    std::vector<int> out;
+    for (int p : tile)
+        if (mark[p]) out.push_back(p), mark[p] = 0;
     return out;
 }
 
@@ -197,13 +241,14 @@ std::vector<std::vector<int>> pack_components(const ClothModel& m, std::vector<i
 void build_tiling(const ClothModel& m, const std::vector<std::vector<int>>& tiles,
                   const std::vector<std::vector<int>>& inside, const std::vector<int>& rank, bool all, Tiling* t,
                   std::vector<int>* order) {
+    std::vector<char> mark;
     t->covers_all = all;
     t->tile_segments.assign(1, 0);
     t->segment_begin.assign(1, 0);
     t->particles.offsets.assign(1, 0);
     for (size_t k = 0; k < tiles.size(); ++k) {
         if (all) append_tile(tiles[k], inside[k], rank, t, order);
-        else if (!inside[k].empty()) append_tile(touched_by(m, inside[k]), inside[k], rank, t, order);
+        else if (!inside[k].empty()) append_tile(touched_by(m, inside[k], tiles[k], mark), inside[k], rank, t, order);
     }
 }
 
@@ -226,7 +271,7 @@ TileSplit split_into_tiles(const ClothModel& m, const std::vector<int>& ids, con
     std::vector<std::vector<int>> inside[2] = {std::vector<std::vector<int>>(tiles[0].size()),
                                                std::vector<std::vector<int>>(tiles[1].size())};
     TileSplit out;
-    for (int id : ids) {
+    for (int id : by_rank(ids, rank)) {
         const DistanceConstraint& c = m.constraints[id];
         const int first = preferred_tiling(c.type);
         bool placed = false;
@@ -237,6 +282,7 @@ TileSplit split_into_tiles(const ClothModel& m, const std::vector<int>& ids, con
             }
         if (!placed) out.rest.push_back(id);
     }
+    std::sort(out.rest.begin(), out.rest.end());
     for (int g = 0; g < 2; ++g) build_tiling(m, tiles[g], inside[g], rank, g == 0, &out.tiling[g], &out.order[g]);
     // What is inside neither lies where the two tilings' borders cross (and in long
     // constraints): small clusters, each a tile of the third tiling.
