@@ -143,20 +143,38 @@ std::vector<int> by_rank(const std::vector<int>& ids, const std::vector<int>& ra
     return out;
 }
 
-// Appends one tile: its particles, then its constraints (model indices) by the solve rank of
-// their class of the coloring, each class a segment (classes share no particle within, so
-// neither do their parts in a tile).
-void append_tile(const std::vector<int>& parts, std::vector<int> cons, const std::vector<int>& rank, Tiling* t,
-                 std::vector<int>* order) {
+// Appends one tile: its particles, then its constraints (model indices) in segments, run one
+// after another, the constraints of a segment at once. The order to reproduce is the colored
+// mode's: by the solve rank of the class, then by index. Each constraint goes to the first
+// segment after those of the constraints before it in that order that share a particle with
+// it, so every particle sees the same updates in the same order as class by class would give
+// (the same bits), in as few segments as that order allows: never more than the classes, and
+// one where no two constraints meet (the clusters). `last`: per model particle, 0 (left so).
+void append_tile(const ClothModel& m, const std::vector<int>& parts, std::vector<int> cons,
+                 const std::vector<int>& rank, std::vector<int>& last, Tiling* t, std::vector<int>* order) {
     t->particles.entries.insert(t->particles.entries.end(), parts.begin(), parts.end());
     t->particles.offsets.push_back(static_cast<int32_t>(t->particles.entries.size()));
     auto solve_order = [&](int x, int y) { return rank[x] != rank[y] ? rank[x] < rank[y] : x < y; };
     if (!std::is_sorted(cons.begin(), cons.end(), solve_order)) std::sort(cons.begin(), cons.end(), solve_order);
+    last.resize(m.positions.size(), 0);
+    std::vector<int> level(cons.size());
+    int levels = 0;
     for (size_t k = 0; k < cons.size(); ++k) {
-        order->push_back(cons[k]);
-        if (k + 1 == cons.size() || rank[cons[k + 1]] != rank[cons[k]])
-            t->segment_begin.push_back(static_cast<int32_t>(order->size()));
+        const DistanceConstraint& c = m.constraints[cons[k]];
+        level[k] = std::max(last[c.a], last[c.b]);
+        last[c.a] = last[c.b] = level[k] + 1;
+        levels = std::max(levels, level[k] + 1);
     }
+    std::vector<int> start(static_cast<size_t>(levels) + 1, 0);
+    for (size_t k = 0; k < cons.size(); ++k) {
+        ++start[level[k] + 1];
+        last[m.constraints[cons[k]].a] = last[m.constraints[cons[k]].b] = 0;
+    }
+    for (int l = 0; l < levels; ++l) start[l + 1] += start[l];
+    const size_t base = order->size();
+    order->resize(base + cons.size());
+    for (size_t k = 0; k < cons.size(); ++k) (*order)[base + start[level[k]]++] = cons[k];
+    for (int l = 0; l < levels; ++l) t->segment_begin.push_back(static_cast<int32_t>(base + start[l]));
     t->tile_segments.push_back(static_cast<int32_t>(t->segment_begin.size()) - 1);
 }
 
@@ -242,13 +260,15 @@ void build_tiling(const ClothModel& m, const std::vector<std::vector<int>>& tile
                   const std::vector<std::vector<int>>& inside, const std::vector<int>& rank, bool all, Tiling* t,
                   std::vector<int>* order) {
     std::vector<char> mark;
+    std::vector<int> last;
     t->covers_all = all;
     t->tile_segments.assign(1, 0);
     t->segment_begin.assign(1, 0);
     t->particles.offsets.assign(1, 0);
     for (size_t k = 0; k < tiles.size(); ++k) {
-        if (all) append_tile(tiles[k], inside[k], rank, t, order);
-        else if (!inside[k].empty()) append_tile(touched_by(m, inside[k], tiles[k], mark), inside[k], rank, t, order);
+        if (all) append_tile(m, tiles[k], inside[k], rank, last, t, order);
+        else if (!inside[k].empty())
+            append_tile(m, touched_by(m, inside[k], tiles[k], mark), inside[k], rank, last, t, order);
     }
 }
 

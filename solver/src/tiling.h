@@ -5,8 +5,9 @@
 // along both axes, takes the constraints that cross the first grid's cell borders; only those
 // crossing a border of both (where a border of one meets a border of the other, and constraints
 // longer than half a cell) are left over; they form small clusters, which a third tiling
-// takes, cluster by cluster. A tile solves its constraints class by class of the colored
-// mode's coloring, in that mode's order: within a tile, the colored mode's order of updates.
+// takes, cluster by cluster. Within a tile every particle sees its updates in the colored
+// mode's order (class by class of its coloring): a tile's segments are the levels of that
+// order, each constraint as early as the constraints before it at its particles allow.
 #pragma once
 
 #include <string>

@@ -118,12 +118,15 @@ TEST(Tiling, ClustersTooLargeForATileAreColored) {
     EXPECT_EQ(springs, (cols * cols - 31) / 30 + 1);
 }
 
-// Within a tile the updates come in the coloring mode's order: each segment is part of one of
-// its passes (a class of the coloring), the segments in the order of those passes.
-TEST(Tiling, TilesSolveTheColoringsClassesInItsOrder) {
+// Within a tile every particle sees its updates in the coloring mode's order: of two of a
+// tile's constraints that meet at a particle, the one of the earlier class (pass of the colored
+// plan) is in an earlier segment; a segment never holds two that meet; and a tile has no more
+// segments than the classes it holds (fewer where the order allows: the clusters, whose
+// constraints meet nowhere, in one).
+TEST(Tiling, TilesSolveInTheColoringsOrderInNoMoreSegmentsThanClasses) {
     std::vector<ClothModel> models = asset_models();
     models.push_back(test::grid(30, 30));
-    int segments = 0;
+    int segments = 0, classes = 0;
     for (const ClothModel& m : models) {
         const Coloring c = color_constraints(m);
         const PassPlan colored = make_plan(m, c, SolveMode::Coloring, 0.0f);
@@ -131,17 +134,26 @@ TEST(Tiling, TilesSolveTheColoringsClassesInItsOrder) {
         for (size_t i = 0; i < colored.order.size(); ++i) pass_of[colored.order[i]] = colored.pass_of[i];
         const PassPlan p = make_plan(m, c, SolveMode::Tiled, 0.0f, 16);
         for (const Tiling& t : p.tilings)
-            for (int tile = 0; tile < t.num_tiles(); ++tile)
-                for (int s = t.tile_segments[tile]; s < t.tile_segments[tile + 1]; ++s, ++segments) {
-                    const int pass = pass_of[p.order[t.segment_begin[s]]];
-                    for (int i = t.segment_begin[s]; i < t.segment_begin[s + 1]; ++i)
-                        EXPECT_EQ(pass_of[p.order[i]], pass) << m.name << ": one class per segment";
-                    if (s > t.tile_segments[tile]) {
-                        EXPECT_LT(pass_of[p.order[t.segment_begin[s - 1]]], pass) << m.name;
+            for (int tile = 0; tile < t.num_tiles(); ++tile) {
+                std::vector<std::vector<std::pair<int, int>>> seen(m.positions.size());  // (segment, class)
+                std::set<int> held;
+                for (int s = t.tile_segments[tile]; s < t.tile_segments[tile + 1]; ++s, ++segments)
+                    for (int i = t.segment_begin[s]; i < t.segment_begin[s + 1]; ++i) {
+                        const int cls = pass_of[p.order[i]];
+                        held.insert(cls);
+                        for (int q : {p.constraints[i].a, p.constraints[i].b}) seen[q].emplace_back(s, cls);
                     }
-                }
+                classes += static_cast<int>(held.size());
+                EXPECT_LE(t.tile_segments[tile + 1] - t.tile_segments[tile], static_cast<int>(held.size())) << m.name;
+                for (const auto& updates : seen)
+                    for (size_t k = 1; k < updates.size(); ++k) {
+                        ASSERT_LT(updates[k - 1].first, updates[k].first) << m.name << ": two in a segment meet";
+                        ASSERT_LT(updates[k - 1].second, updates[k].second) << m.name << ": out of the coloring's order";
+                    }
+            }
     }
     EXPECT_GT(segments, 1000);
+    EXPECT_LT(segments, classes);  // some tiles take fewer segments than classes
 }
 
 TEST(Tiling, AGridTileNeedsTheGridsFourColorsPerType) {
