@@ -95,13 +95,16 @@ std::vector<int> by_cell(const std::vector<std::array<int64_t, 2>>& cell) {
     for (const std::array<int64_t, 2>& c : cell)
         for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
     const uint64_t bound = 4 * static_cast<uint64_t>(n) + 64;
-    const uint64_t wv = n ? static_cast<uint64_t>(hi[0] - lo[0]) + 1 : 0, wu = n ? static_cast<uint64_t>(hi[1] - lo[1]) + 1 : 0;
+    const uint64_t wv = n ? static_cast<uint64_t>(hi[0] - lo[0]) + 1 : 0;
+    const uint64_t wu = n ? static_cast<uint64_t>(hi[1] - lo[1]) + 1 : 0;
     if (n == 0 || wv > bound || wu > bound || wv * wu > bound) {
         std::iota(out.begin(), out.end(), 0);
         std::sort(out.begin(), out.end(), [&](int a, int b) { return cell[a] != cell[b] ? cell[a] < cell[b] : a < b; });
         return out;
     }
-    auto key = [&](size_t i) { return static_cast<size_t>(cell[i][0] - lo[0]) * wu + static_cast<size_t>(cell[i][1] - lo[1]); };
+    auto key = [&](size_t i) {
+        return static_cast<size_t>(cell[i][0] - lo[0]) * wu + static_cast<size_t>(cell[i][1] - lo[1]);
+    };
     std::vector<int> start(wv * wu + 1, 0);
     for (size_t i = 0; i < n; ++i) ++start[key(i) + 1];
     for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];

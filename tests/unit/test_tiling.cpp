@@ -320,3 +320,45 @@ TEST_F(BrokenTiling, TilesOutOfOrderWithinAPass) {
 
 }  // namespace
 }  // namespace drape
+
+namespace drape {
+namespace {
+
+// A 20 x 20 particle grid of 0.25 m cells whose right half lies `gap` m further along x (its
+// rest positions only: the constraints keep their rest lengths), every coordinate exact.
+ClothModel split_grid(float gap) {
+    GridSpec s;
+    s.nx = s.ny = 19;
+    s.spacing = 0.25f;
+    Result<ClothModel> made = build_grid(s);
+    EXPECT_TRUE(made.ok()) << made.error();
+    ClothModel m = made.take();
+    for (int i = 0; i < m.num_particles(); ++i) {
+        const int col = i % 20, row = i / 20;
+        m.positions[i] = Vec3{col * 0.25f + (col >= 10 ? gap : 0.0f), 0.0f, row * 0.25f};
+    }
+    return m;
+}
+
+// The cells are counted into place where their box is small and sorted where it is sparse (a
+// piece far from the rest): both give the same tiles in the same order.
+TEST(Tiling, FarApartPiecesTileAsNearOnes) {
+    const ClothModel near = split_grid(16.0f), far = split_grid(1048576.0f);  // 8 cells, 2^19 cells
+    ASSERT_EQ(near.num_particles(), 400);
+    for (int tile : {kMinTileSize, 8}) {
+        const PassPlan a = tiled_plan(near, tile), b = tiled_plan(far, tile);
+        EXPECT_EQ(check_plan(near, a), "");
+        EXPECT_EQ(check_plan(far, b), "");
+        EXPECT_EQ(a.order, b.order) << tile;
+        ASSERT_EQ(a.tilings.size(), b.tilings.size());
+        for (size_t g = 0; g < a.tilings.size(); ++g) {
+            EXPECT_EQ(a.tilings[g].particles.entries, b.tilings[g].particles.entries) << tile << " " << g;
+            EXPECT_EQ(a.tilings[g].particles.offsets, b.tilings[g].particles.offsets) << tile << " " << g;
+            EXPECT_EQ(a.tilings[g].segment_begin, b.tilings[g].segment_begin) << tile << " " << g;
+        }
+        EXPECT_GT(a.tilings[0].num_tiles(), 2);  // both pieces cut into tiles
+    }
+}
+
+}  // namespace
+}  // namespace drape
