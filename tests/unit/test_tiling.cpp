@@ -148,7 +148,7 @@ TEST(Tiling, TilesSolveInTheColoringsOrderInNoMoreSegmentsThanClasses) {
                 for (const auto& updates : seen)
                     for (size_t k = 1; k < updates.size(); ++k) {
                         ASSERT_LT(updates[k - 1].first, updates[k].first) << m.name << ": two in a segment meet";
-                        ASSERT_LT(updates[k - 1].second, updates[k].second) << m.name << ": out of the coloring's order";
+                        ASSERT_LT(updates[k - 1].second, updates[k].second) << m.name << ": not the coloring's order";
                     }
             }
     }
