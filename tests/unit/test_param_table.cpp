@@ -92,9 +92,15 @@ TEST(ParamTable, EveryKeyRoundTrips) {
         ASSERT_TRUE(back) << p.key << ": " << back.error();
         EXPECT_EQ(write_scene_file(back.value()), text) << p.key;
         const ParamRef a = p.ref(s), b = p.ref(back.value());
-        if (auto* f = std::get_if<float*>(&a)) EXPECT_EQ(std::memcmp(*f, std::get<float*>(b), sizeof(float)), 0) << p.key;
-        if (auto* i = std::get_if<int*>(&a)) EXPECT_EQ(**i, *std::get<int*>(b)) << p.key;
-        if (auto* v = std::get_if<Vec3*>(&a)) EXPECT_EQ(std::memcmp(*v, std::get<Vec3*>(b), sizeof(Vec3)), 0) << p.key;
+        if (auto* f = std::get_if<float*>(&a)) {
+            EXPECT_EQ(std::memcmp(*f, std::get<float*>(b), sizeof(float)), 0) << p.key;
+        }
+        if (auto* i = std::get_if<int*>(&a)) {
+            EXPECT_EQ(**i, *std::get<int*>(b)) << p.key;
+        }
+        if (auto* v = std::get_if<Vec3*>(&a)) {
+            EXPECT_EQ(std::memcmp(*v, std::get<Vec3*>(b), sizeof(Vec3)), 0) << p.key;
+        }
     }
 }
 
