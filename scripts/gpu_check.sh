@@ -2,8 +2,8 @@
 # One run on a GPU host: build the CUDA backend, run its tests, compute-sanitizer (memcheck,
 # racecheck, synccheck) on them, then the benchmarks. Logs go to $OUT (default /tmp/drape-gpu).
 #
-#   scripts/gpu_check.sh [stage...]     stages: build tests bench ncu cli features omp viewer sanitize fmad tiled
-#                                       (default: all but features, viewer, fmad and tiled)
+#   scripts/gpu_check.sh [stage...]     stages: build tests bench ncu cli features omp viewer sanitize fmad tiled pair
+#                                       (default: all but features, viewer, fmad, tiled and pair)
 #
 # `tiled` is the tiled mode's own run (`scripts/gpu_check.sh build tiled` fits one call): its
 # CUDA tests, the tile-size sweep (TILED_SIZES, default 8,12,16,24,32, at 100x100, 500x500 and
@@ -299,6 +299,35 @@ if has sanitize; then
         note "compute-sanitizer $tool rc=$rc ($((SECONDS - start)) s): $(grep -E 'ERROR SUMMARY|RACECHECK SUMMARY' "$OUT/sanitizer.log" | tail -1)"
         [ $rc -eq 0 ] || status=1
     done
+fi
+
+if has pair; then
+    # Builds side by side: PAIR="name=path ..." (bench binaries; the path "main" is this bundle's
+    # drape_cuda_bench), run in turn for PAIR_ROUNDS rounds with the same PAIR_ARGS; per row the
+    # device median of each build and whether their state hashes agree (a change meant to keep
+    # the bits must keep them).
+    P="$OUT/pair.jsonl"
+    args="${PAIR_ARGS:---grids 100,500 --modes tiled --tile-sizes 8,16 --variants graph,graph-pdl --frames 200 --warmup 20}"
+    for r in $(seq "${PAIR_ROUNDS:-2}"); do
+        for entry in ${PAIR:-main=main}; do
+            name=${entry%%=*} path=${entry#*=}
+            [ "$path" = main ] && path=$BENCH
+            timeout "$(left 90)" "$path" $args 2>>"$OUT/pair.err" | sed "s/^{/{\"build\": \"$name\", /" >>"$P"
+        done
+    done
+    note "pair: $(wc -l <"$P") lines"
+    python3 - "$P" <<'PY' | tee -a "$OUT/summary.txt"
+import collections, json, sys
+rows = collections.OrderedDict()
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    key = (r["grid"], r["mode"], r.get("tile_size", 0), r["variant"])
+    rows.setdefault(key, collections.OrderedDict()).setdefault(r["build"], []).append((r.get("device_ms_median", 0), r["hash"]))
+for (grid, mode, tile, variant), builds in rows.items():
+    hashes = {h for runs in builds.values() for _, h in runs}
+    cells = "  ".join(f"{b} " + "/".join(f"{ms:.4f}" for ms, _ in runs) for b, runs in builds.items())
+    print(f"  {grid:>5} {mode:<8} t={tile:<2} {variant:<10} {cells}  same bits={len(hashes) == 1}")
+PY
 fi
 
 if has fmad; then
