@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <string>
@@ -294,7 +295,14 @@ std::vector<std::vector<float>> run_threads(const JacobiScene& j, const cpu::Jac
 // A Jacobi pass against the serial backend's scatter in constraint order, bit for bit: the
 // rates and positions of jacobi_pass and of the threads' split over several block ranges,
 // and (ranges of one block each: every block a strip) every slot's term.
-void check_jacobi(const Particles& start, const JacobiScene& j) {
+// The serial backend's Jacobi pass (its scatter in constraint order) on `start`: each
+// constraint's term, each particle's rate and the positions after the move.
+struct JacobiReference {
+    std::vector<JacobiTerm> ref;
+    std::vector<float> rate_ref;
+    std::vector<Vec3> x;
+};
+JacobiReference jacobi_reference(const Particles& start, const JacobiScene& j) {
     const int n = static_cast<int>(start.x.size());
     const int m = static_cast<int>(j.cons.size());
     std::vector<JacobiTerm> ref(m);
@@ -317,7 +325,15 @@ void check_jacobi(const Particles& start, const JacobiScene& j) {
         jacobi_add(move[con.b], t, start.w[con.b], true);
     }
     for (int i = 0; i < n; ++i) x[i] += move[i];
+    return {ref, rate_ref, x};
+}
 
+void check_jacobi(const Particles& start, const JacobiScene& j) {
+    const int n = static_cast<int>(start.x.size());
+    const JacobiReference reference = jacobi_reference(start, j);
+    const std::vector<JacobiTerm>& ref = reference.ref;
+    const std::vector<float>& rate_ref = reference.rate_ref;
+    const std::vector<Vec3>& x = reference.x;
     const Csr adj = adjacency_of(j.cons, n);
     cpu::JacobiRows rows = cpu::make_jacobi_rows(adj, j.cons);
     const int blocks = static_cast<int>(rows.start.size());
@@ -385,6 +401,44 @@ TEST(CpuKernels, JacobiPassMatchesTheFormulas) {
             Particles s = scene_particles(40 * 30, 8);
             const JacobiScene j = lattice(s, 40, 30, 0, 2);
             check_jacobi(s, j);
+        }
+    });
+}
+
+// A pass of few constraints over many particles (hybrid's tail) takes the sparse path: its
+// rows alone, then +0 for every other particle, as the sweeps would; bit for bit the serial
+// scatter's positions (a -0 coordinate of a particle outside the pass included) and its
+// touched rows' rates, on one thread and split in parts as threads would (moves in reverse).
+TEST(CpuKernels, SparseJacobiPassMatchesTheFormulas) {
+    for_each_target([&] {
+        const int n = 2000;
+        Particles s = scene_particles(n, 3);
+        s.x[n - 1].x = -0.0f;
+        JacobiScene j = random_pairs(s, 60, 5);
+        for (DistanceConstraint& con : j.cons)  // none at the -0 particle
+            if (con.a == n - 1 || con.b == n - 1) con.a = con.b == 0 ? 1 : 0;
+        const JacobiReference expected = jacobi_reference(s, j);
+        const Csr adj = adjacency_of(j.cons, n);
+        cpu::JacobiRows rows = cpu::make_jacobi_rows(adj, j.cons);
+        ASSERT_TRUE(rows.sparse());
+        ASSERT_EQ(adj.offsets[n], adj.offsets[n - 1]);  // the -0 particle is outside the pass
+        const int t = static_cast<int>(rows.touched.size());
+        for (int parts : {1, 3}) {
+            Particles p = s;
+            std::vector<float> rate(n, -1.0f);
+            if (parts == 1) cpu::jacobi_pass(j.consts, rows, rate.data(), p.w.data(), p.xw.data());
+            for (int k = 0; parts > 1 && k < parts; ++k) {
+                const int first = t * k / parts, last = t * (k + 1) / parts;
+                cpu::jacobi_sparse_terms(j.consts, rows, p.xw.data(), rate.data(), first, last);
+            }
+            for (int k = parts - 1; parts > 1 && k >= 0; --k) {
+                const int first = t * k / parts, last = t * (k + 1) / parts;
+                cpu::jacobi_sparse_moves(rows, rate.data(), p.w.data(), p.xw.data(), first, last, n * k / parts,
+                                         n * (k + 1) / parts);
+            }
+            EXPECT_TRUE(same_bits(p.unpacked(), expected.x)) << parts << " parts";
+            for (int i : rows.touched) ASSERT_EQ(rate[i], expected.rate_ref[i]) << parts << " parts, particle " << i;
+            EXPECT_FALSE(std::signbit(p.unpacked()[n - 1].x)) << "+0 added";
         }
     });
 }

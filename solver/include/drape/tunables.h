@@ -118,6 +118,13 @@ constexpr int kSerialPassMax = 1024;
 /// kernels").
 constexpr int kJacobiBlockPadding = 4;
 
+/// CPU Jacobi passes whose rows with entries are at most this share of the particles (1 in
+/// kJacobiSparseShare) are done row by row over those rows alone, rather than in sweeps over
+/// every block: hybrid's tail on a mesh touches 2-14 % of the particles scattered over most
+/// blocks, whose sweeps cost about what the whole cloth's would (docs/BENCHMARKS.md, "CPU
+/// kernels", the sparse Jacobi pass).
+constexpr int kJacobiSparseShare = 4;
+
 /// omp with automatic threads: frames between two probes of another thread count, first and
 /// at most. A probe runs part of a frame at a count that is usually slower; the interval
 /// doubles after each losing probe, so on a steady machine probes cost well under 1 % of the

@@ -313,7 +313,34 @@ void JacobiSweep(const SubstepConsts& c, const JacobiRows& r, float* scratch, fl
     }
 }
 
+// The sparse pass (JacobiRows::sparse): each touched row alone, as the sweeps do a row one
+// particle at a time, with its terms at their slots' places in all_terms (no ring: the
+// moves follow every row's terms).
+void JacobiSparseTerms(const SubstepConsts& c, JacobiRows& r, const float* xw, float* rate, int first, int last) {
+    const Terms out{r.all_terms.data(), r.all_mask};
+    for (int k = first; k < last; ++k) terms_rates_one(c, r, out, xw, rate, r.touched[k]);
+}
+
+void JacobiSparseMoves(const JacobiRows& r, const float* rate, const float* w, float* xw, int first, int last,
+                       int pfirst, int plast) {
+    const Terms in{const_cast<float*>(r.all_terms.data()), r.all_mask};
+    for (int k = first; k < last; ++k) apply_one(r, in, rate, w, xw, r.touched[k]);
+    const int32_t* off = r.csr->offsets.data();
+    for (int i = pfirst; i < plast; ++i)
+        if (off[i + 1] == off[i]) {  // a row without entries: x += +0, as apply_one adds it
+            Vec3 x = get3(xw, i);
+            x += Vec3{0.0f, 0.0f, 0.0f};
+            set3(xw, i, x);
+        }
+}
+
 void JacobiPass(const SubstepConsts& c, JacobiRows& r, float* rate, const float* w, float* xw) {
+    if (r.sparse()) {
+        const int t = static_cast<int>(r.touched.size());
+        JacobiSparseTerms(c, r, xw, rate, 0, t);
+        JacobiSparseMoves(r, rate, w, xw, 0, t, 0, static_cast<int>(r.csr->offsets.size()) - 1);
+        return;
+    }
     JacobiSweep(c, r, r.terms.data(), rate, w, xw, 0, static_cast<int>(r.start.size()), false);
 }
 
@@ -327,9 +354,20 @@ namespace drape::cpu {
 HWY_EXPORT(JacobiStrips);
 HWY_EXPORT(JacobiSweep);
 HWY_EXPORT(JacobiPass);
+HWY_EXPORT(JacobiSparseTerms);
+HWY_EXPORT(JacobiSparseMoves);
 
 void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const float* w, float* xw) {
     HWY_DYNAMIC_DISPATCH(JacobiPass)(c, rows, rate, w, xw);
+}
+
+void jacobi_sparse_terms(const SubstepConsts& c, JacobiRows& rows, const float* xw, float* rate, int first, int last) {
+    HWY_DYNAMIC_DISPATCH(JacobiSparseTerms)(c, rows, xw, rate, first, last);
+}
+
+void jacobi_sparse_moves(const JacobiRows& rows, const float* rate, const float* w, float* xw, int first, int last,
+                         int pfirst, int plast) {
+    HWY_DYNAMIC_DISPATCH(JacobiSparseMoves)(rows, rate, w, xw, first, last, pfirst, plast);
 }
 
 void jacobi_strips(const SubstepConsts& c, const JacobiRows& rows, float* scratch, const float* xw, float* rate,

@@ -95,6 +95,12 @@ struct JacobiRows {
     int reach = 0;               ///< most blocks between a particle's and a partner's
     int ring = 0;                ///< slots of a sweep's ring of terms: a power of two >= those
                                  ///< of any reach + 1 blocks
+    /// A pass of few rows (tunables.h kJacobiSparseShare: hybrid's tail): the particles whose
+    /// rows hold entries, ascending, done alone (jacobi_sparse_*); empty for the sweeps.
+    std::vector<int32_t> touched;
+    std::vector<float> all_terms;  ///< the sparse pass's terms: every slot's, no ring
+    int all_mask = 0;              ///< all_terms' slots - 1 (a power of two - 1)
+    bool sparse() const { return !touched.empty(); }
 };
 
 /// The rows of `adjacency` (which must outlive the result) over `constraints` (plan order).
@@ -113,6 +119,16 @@ JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceCons
 /// follows the terms of the blocks up to `reach` after it; the terms in JacobiRows::terms, a
 /// ring).
 void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const float* w, float* xw);
+
+/// A sparse pass (JacobiRows::sparse), part 1: the terms and rates of the touched rows
+/// [first, last) (indices into `touched`). Every thread's part 1 must end before any part 2.
+void jacobi_sparse_terms(const SubstepConsts& c, JacobiRows& rows, const float* xw, float* rate, int first, int last);
+
+/// Part 2: the moves of the touched rows [first, last), and of particles [pfirst, plast) those
+/// whose rows are empty, to which the sweeps add +0, the same +0 (a -0 coordinate becomes +0).
+/// The same bits as jacobi_pass or the strips and sweep.
+void jacobi_sparse_moves(const JacobiRows& rows, const float* rate, const float* w, float* xw, int first, int last,
+                         int pfirst, int plast);
 
 /// Floats of a thread's scratch for jacobi_strips and jacobi_sweep.
 inline size_t jacobi_scratch_floats(const JacobiRows& rows) { return 12 * static_cast<size_t>(rows.ring); }

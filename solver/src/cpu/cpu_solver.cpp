@@ -271,6 +271,14 @@ void CpuSolver::dispatch(const StageOp& op, const Team& team, const When& when) 
 void CpuSolver::jacobi(const StageOp& op, const Team& team) {
     const cpu::ParticleArrays p = cloth_.particles();
     cpu::JacobiRows& rows = rows_[op.adjacency];
+    if (rows.sparse() && team.count > 1) {  // the touched rows shared out, a barrier, their moves
+        const Range a = share(0, static_cast<int>(rows.touched.size()), team.t, team.count, 1);
+        cpu::jacobi_sparse_terms(cloth_.consts, rows, p.xw, cloth_.rate.data(), a.begin, a.end);
+#pragma omp barrier
+        const Range n = share(0, cloth_.n(), team.t, team.count, 1);
+        cpu::jacobi_sparse_moves(rows, cloth_.rate.data(), p.w, p.xw, a.begin, a.end, n.begin, n.end);
+        return;
+    }
     if (team.count == 1) {
         cpu::jacobi_pass(cloth_.consts, rows, cloth_.rate.data(), p.w, p.xw);
         return;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "cpu/cpu_kernels.h"
+#include "drape/tunables.h"
 
 namespace drape::cpu {
 
@@ -13,6 +14,22 @@ namespace {
 int32_t slot_code(const DistanceConstraint& con, int32_t e) {
     const int32_t side = e & 1;
     return (side ? con.a : con.b) * 16 + static_cast<int32_t>(con.type) * 2 + side;
+}
+// Where few particles have entries (tunables.h kJacobiSparseShare): those particles, and room
+// for every slot's term; elsewhere nothing (the sweeps).
+void make_sparse(JacobiRows& rows) {
+    const std::vector<int32_t>& off = rows.csr->offsets;
+    const int n = off.empty() ? 0 : static_cast<int>(off.size()) - 1;
+    for (int i = 0; i < n; ++i)
+        if (off[i + 1] > off[i]) rows.touched.push_back(i);
+    if (rows.touched.empty() || static_cast<long long>(rows.touched.size()) * kJacobiSparseShare > n) {
+        rows.touched.clear();
+        return;
+    }
+    int all = kJacobiBlock;
+    while (all < static_cast<int>(rows.slots.size())) all *= 2;
+    rows.all_mask = all - 1;
+    rows.all_terms.assign(4 * static_cast<size_t>(all), 0.0f);
 }
 }  // namespace
 
@@ -69,6 +86,7 @@ JacobiRows make_jacobi_rows(const Csr& adjacency, const std::vector<DistanceCons
     rows.ring = kJacobiBlock;
     while (rows.ring < window) rows.ring *= 2;
     rows.terms.assign(4 * static_cast<size_t>(rows.ring), 0.0f);
+    make_sparse(rows);
     return rows;
 }
 
