@@ -432,9 +432,8 @@ TEST(CpuKernels, SparseJacobiPassMatchesTheFormulas) {
                 cpu::jacobi_sparse_terms(j.consts, rows, p.xw.data(), rate.data(), first, last);
             }
             for (int k = parts - 1; parts > 1 && k >= 0; --k) {
-                const int first = t * k / parts, last = t * (k + 1) / parts;
-                cpu::jacobi_sparse_moves(rows, rate.data(), p.w.data(), p.xw.data(), first, last, n * k / parts,
-                                         n * (k + 1) / parts);
+                const int first = n * k / parts, last = n * (k + 1) / parts;
+                cpu::jacobi_sparse_moves(rows, rate.data(), p.w.data(), p.xw.data(), first, last);
             }
             EXPECT_TRUE(same_bits(p.unpacked(), expected.x)) << parts << " parts";
             for (int i : rows.touched) ASSERT_EQ(rate[i], expected.rate_ref[i]) << parts << " parts, particle " << i;

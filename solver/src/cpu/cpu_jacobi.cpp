@@ -321,24 +321,22 @@ void JacobiSparseTerms(const SubstepConsts& c, JacobiRows& r, const float* xw, f
     for (int k = first; k < last; ++k) terms_rates_one(c, r, out, xw, rate, r.touched[k]);
 }
 
-void JacobiSparseMoves(const JacobiRows& r, const float* rate, const float* w, float* xw, int first, int last,
-                       int pfirst, int plast) {
-    const Terms in{const_cast<float*>(r.all_terms.data()), r.all_mask};
-    for (int k = first; k < last; ++k) apply_one(r, in, rate, w, xw, r.touched[k]);
-    const int32_t* off = r.csr->offsets.data();
+// Particles [pfirst, plast): +0 added to each (what the sweeps add to a particle whose row is
+// empty; it changes only a -0 coordinate), then the touched ones' moves. Adding +0 first
+// leaves a move's bits alone: x + d with d the move's sum, which is never -0, is (x + 0) + d.
+void JacobiSparseMoves(const JacobiRows& r, const float* rate, const float* w, float* xw, int pfirst, int plast) {
     for (int i = pfirst; i < plast; ++i)
-        if (off[i + 1] == off[i]) {  // a row without entries: x += +0, as apply_one adds it
-            Vec3 x = get3(xw, i);
-            x += Vec3{0.0f, 0.0f, 0.0f};
-            set3(xw, i, x);
-        }
+        for (int q = 0; q < 3; ++q) xw[4 * i + q] += 0.0f;
+    const Terms in{const_cast<float*>(r.all_terms.data()), r.all_mask};
+    auto k = std::lower_bound(r.touched.begin(), r.touched.end(), pfirst);
+    for (; k != r.touched.end() && *k < plast; ++k) apply_one(r, in, rate, w, xw, *k);
 }
 
 void JacobiPass(const SubstepConsts& c, JacobiRows& r, float* rate, const float* w, float* xw) {
     if (r.sparse()) {
         const int t = static_cast<int>(r.touched.size());
         JacobiSparseTerms(c, r, xw, rate, 0, t);
-        JacobiSparseMoves(r, rate, w, xw, 0, t, 0, static_cast<int>(r.csr->offsets.size()) - 1);
+        JacobiSparseMoves(r, rate, w, xw, 0, static_cast<int>(r.csr->offsets.size()) - 1);
         return;
     }
     JacobiSweep(c, r, r.terms.data(), rate, w, xw, 0, static_cast<int>(r.start.size()), false);
@@ -365,9 +363,8 @@ void jacobi_sparse_terms(const SubstepConsts& c, JacobiRows& rows, const float* 
     HWY_DYNAMIC_DISPATCH(JacobiSparseTerms)(c, rows, xw, rate, first, last);
 }
 
-void jacobi_sparse_moves(const JacobiRows& rows, const float* rate, const float* w, float* xw, int first, int last,
-                         int pfirst, int plast) {
-    HWY_DYNAMIC_DISPATCH(JacobiSparseMoves)(rows, rate, w, xw, first, last, pfirst, plast);
+void jacobi_sparse_moves(const JacobiRows& rows, const float* rate, const float* w, float* xw, int pfirst, int plast) {
+    HWY_DYNAMIC_DISPATCH(JacobiSparseMoves)(rows, rate, w, xw, pfirst, plast);
 }
 
 void jacobi_strips(const SubstepConsts& c, const JacobiRows& rows, float* scratch, const float* xw, float* rate,

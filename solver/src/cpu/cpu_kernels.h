@@ -124,11 +124,10 @@ void jacobi_pass(const SubstepConsts& c, JacobiRows& rows, float* rate, const fl
 /// [first, last) (indices into `touched`). Every thread's part 1 must end before any part 2.
 void jacobi_sparse_terms(const SubstepConsts& c, JacobiRows& rows, const float* xw, float* rate, int first, int last);
 
-/// Part 2: the moves of the touched rows [first, last), and of particles [pfirst, plast) those
-/// whose rows are empty, to which the sweeps add +0, the same +0 (a -0 coordinate becomes +0).
-/// The same bits as jacobi_pass or the strips and sweep.
-void jacobi_sparse_moves(const JacobiRows& rows, const float* rate, const float* w, float* xw, int first, int last,
-                         int pfirst, int plast);
+/// Part 2: particles [pfirst, plast) moved: the touched ones by their terms, the others by the
+/// +0 the sweeps add to an empty row (a -0 coordinate becomes +0). The same bits as
+/// jacobi_pass's sweep or the strips and sweep.
+void jacobi_sparse_moves(const JacobiRows& rows, const float* rate, const float* w, float* xw, int pfirst, int plast);
 
 /// Floats of a thread's scratch for jacobi_strips and jacobi_sweep.
 inline size_t jacobi_scratch_floats(const JacobiRows& rows) { return 12 * static_cast<size_t>(rows.ring); }

@@ -276,7 +276,7 @@ void CpuSolver::jacobi(const StageOp& op, const Team& team) {
         cpu::jacobi_sparse_terms(cloth_.consts, rows, p.xw, cloth_.rate.data(), a.begin, a.end);
 #pragma omp barrier
         const Range n = share(0, cloth_.n(), team.t, team.count, 1);
-        cpu::jacobi_sparse_moves(rows, cloth_.rate.data(), p.w, p.xw, a.begin, a.end, n.begin, n.end);
+        cpu::jacobi_sparse_moves(rows, cloth_.rate.data(), p.w, p.xw, n.begin, n.end);
         return;
     }
     if (team.count == 1) {
