@@ -121,8 +121,9 @@ constexpr int kJacobiBlockPadding = 4;
 /// CPU Jacobi passes whose rows with entries are at most this share of the particles (1 in
 /// kJacobiSparseShare) are done row by row over those rows alone, rather than in sweeps over
 /// every block: hybrid's tail on a mesh touches 2-14 % of the particles scattered over most
-/// blocks, whose sweeps cost about what the whole cloth's would (docs/BENCHMARKS.md, "CPU
-/// kernels", the sparse Jacobi pass).
+/// blocks, whose sweeps cost about what the whole cloth's would; there the rows alone are
+/// 2.5-4x cheaper (docs/BENCHMARKS.md, "CPU kernels", the sparse Jacobi pass). A quarter keeps
+/// every measured tail on that path and whole-cloth passes (the jacobi mode) on the sweeps.
 constexpr int kJacobiSparseShare = 4;
 
 /// omp with automatic threads: frames between two probes of another thread count, first and
