@@ -122,7 +122,7 @@ constexpr int kJacobiBlockPadding = 4;
 /// kJacobiSparseShare) are done row by row over those rows alone, rather than in sweeps over
 /// every block: hybrid's tail on a mesh touches 2-14 % of the particles scattered over most
 /// blocks, whose sweeps cost about what the whole cloth's would; there the rows alone are
-/// 2.5-4x cheaper (docs/BENCHMARKS.md, "CPU kernels", the sparse Jacobi pass). A quarter keeps
+/// 2-4x cheaper (docs/BENCHMARKS.md, "CPU kernels", the sparse Jacobi pass). A quarter keeps
 /// every measured tail on that path and whole-cloth passes (the jacobi mode) on the sweeps.
 constexpr int kJacobiSparseShare = 4;
 
